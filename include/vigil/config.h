@@ -1,0 +1,99 @@
+/*
+ * vigil/config.h - compile-time limits of the core.
+ *
+ * Every state struct of the core has a size fixed by these limits, so a
+ * flight firmware can place it in .bss and know its RAM at link time. Each
+ * limit can be overridden with -DVIGIL_... (or a header included before any
+ * vigil header); the static asserts at the bottom reject impossible values
+ * at compile time rather than at run time.
+ */
+#ifndef VIGIL_CONFIG_H
+#define VIGIL_CONFIG_H
+
+#include "vigil/port.h"
+
+/* ---- radio frames (wire) ------------------------------------------------ */
+
+/* Largest frame on the radio, header and trailer included (bytes). 255 lets
+ * the length fit one byte and matches common sub-GHz / 802.15.4-class links;
+ * state larger than one frame is sent in chunks. */
+#ifndef VIGIL_FRAME_MAX
+#define VIGIL_FRAME_MAX 255
+#endif
+
+/* Number of distinct senders whose sequence numbers the replay filter
+ * remembers. When full, the least recently heard sender is forgotten. */
+#ifndef VIGIL_REPLAY_PEERS
+#define VIGIL_REPLAY_PEERS 16
+#endif
+
+/* Width of the per-sender replay window (sequence numbers, <= 32). */
+#ifndef VIGIL_REPLAY_WINDOW
+#define VIGIL_REPLAY_WINDOW 32
+#endif
+
+/* ---- information vector (info) ----------------------------------------- */
+
+/* Elements of the information vector (seed 000, "info_i"), one byte each. */
+#ifndef VIGIL_INFO_LEN
+#define VIGIL_INFO_LEN 32
+#endif
+
+/* Entries in the bounded event table (event id, where, when, by whom). */
+#ifndef VIGIL_EVENT_MAX
+#define VIGIL_EVENT_MAX 8
+#endif
+
+/* ---- path (patrol, plan) ------------------------------------------------- */
+
+/* Vertices of the closed path the team patrols (polyline, metres). */
+#ifndef VIGIL_PATH_MAX_PTS
+#define VIGIL_PATH_MAX_PTS 512
+#endif
+
+/* ---- coverage planner (plan) ------------------------------------------- */
+
+/* Rectangular obstacles accepted by the planner. */
+#ifndef VIGIL_PLAN_MAX_OBST
+#define VIGIL_PLAN_MAX_OBST 16
+#endif
+
+/* Obstacle-free rectangles (cells) of the decomposition. */
+#ifndef VIGIL_PLAN_MAX_CELLS
+#define VIGIL_PLAN_MAX_CELLS 96
+#endif
+
+/* ---- grid search (grid) -------------------------------------------------- */
+
+/* Largest grid, in cells along x and y. */
+#ifndef VIGIL_GRID_MAX_W
+#define VIGIL_GRID_MAX_W 32
+#endif
+#ifndef VIGIL_GRID_MAX_H
+#define VIGIL_GRID_MAX_H 32
+#endif
+#define VIGIL_GRID_MAX_CELLS (VIGIL_GRID_MAX_W * VIGIL_GRID_MAX_H)
+
+/* ---- checks ------------------------------------------------------------- */
+
+VIGIL_STATIC_ASSERT(VIGIL_FRAME_MAX >= 64 && VIGIL_FRAME_MAX <= 255,
+                    "VIGIL_FRAME_MAX must be in [64, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_REPLAY_PEERS >= 1 && VIGIL_REPLAY_PEERS <= 1024,
+                    "VIGIL_REPLAY_PEERS must be in [1, 1024]");
+VIGIL_STATIC_ASSERT(VIGIL_REPLAY_WINDOW >= 1 && VIGIL_REPLAY_WINDOW <= 32,
+                    "VIGIL_REPLAY_WINDOW must be in [1, 32]");
+VIGIL_STATIC_ASSERT(VIGIL_INFO_LEN >= 1 && VIGIL_INFO_LEN <= 255,
+                    "VIGIL_INFO_LEN must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_EVENT_MAX >= 1 && VIGIL_EVENT_MAX <= 255,
+                    "VIGIL_EVENT_MAX must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_PATH_MAX_PTS >= 4 && VIGIL_PATH_MAX_PTS <= 65535,
+                    "VIGIL_PATH_MAX_PTS must be in [4, 65535]");
+VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_OBST >= 1 && VIGIL_PLAN_MAX_OBST <= 255,
+                    "VIGIL_PLAN_MAX_OBST must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_CELLS >= 1 && VIGIL_PLAN_MAX_CELLS <= 4096,
+                    "VIGIL_PLAN_MAX_CELLS must be in [1, 4096]");
+VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_W >= 2 && VIGIL_GRID_MAX_W <= 255 &&
+                    VIGIL_GRID_MAX_H >= 2 && VIGIL_GRID_MAX_H <= 255,
+                    "VIGIL_GRID_MAX_W/H must be in [2, 255]");
+
+#endif

@@ -1,0 +1,33 @@
+#!/bin/sh
+# Install the Debian packages Vigil needs, only those that are missing.
+# Quiet and fast (one dpkg query per package) when everything is present.
+#   tools/bootstrap.sh            everything (host, target, harness, plots)
+#   tools/bootstrap.sh host       only what `make test` on the host needs
+set -eu
+
+host_pkgs="build-essential libcmocka-dev"
+target_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
+sim_pkgs="liblcm-dev liblcm-bin gnuplot-nox iproute2"
+dev_pkgs="clang libclang-rt-14-dev valgrind"
+
+case "${1:-all}" in
+  host) want="$host_pkgs" ;;
+  target) want="$host_pkgs $target_pkgs" ;;
+  sim) want="$host_pkgs $sim_pkgs" ;;
+  all) want="$host_pkgs $target_pkgs $sim_pkgs $dev_pkgs" ;;
+  *) echo "bootstrap: unknown set '$1' (host, target, sim, all)" >&2; exit 2 ;;
+esac
+
+missing=""
+for p in $want; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+
+echo "bootstrap: installing$missing" >&2
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq >/dev/null
+# shellcheck disable=SC2086
+$sudo apt-get install -y -qq --no-install-recommends $missing >/dev/null
