@@ -1,0 +1,146 @@
+/*
+ * Polyline with arc-length parametrisation (see vigil/path.h).
+ */
+#include <math.h>
+#include <stddef.h>
+#include "vigil/path.h"
+#include "vigil/err.h"
+
+static float seg_len(struct vigil_pt a, struct vigil_pt b)
+{
+    return hypotf(b.x - a.x, b.y - a.y);
+}
+
+void vigil_path_clear(struct vigil_path *p)
+{
+    p->n = 0u;
+    p->length = 0.0f;
+}
+
+int vigil_path_push(struct vigil_path *p, struct vigil_pt q)
+{
+    if (p == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (!isfinite(q.x) || !isfinite(q.y)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (p->n == 0u) {
+        p->pt[0] = q;
+        p->cum[0] = 0.0f;
+        p->n = 1u;
+        p->length = 0.0f;
+        return VIGIL_OK;
+    }
+    float d = seg_len(p->pt[p->n - 1u], q);
+    if (d <= 0.0f) {
+        return VIGIL_OK;
+    }
+    if (p->n >= VIGIL_PATH_MAX_PTS) {
+        return VIGIL_ERR_LIMIT;
+    }
+    p->pt[p->n] = q;
+    p->cum[p->n] = p->cum[p->n - 1u] + d;
+    p->length = p->cum[p->n];
+    p->n++;
+    return VIGIL_OK;
+}
+
+int vigil_path_init(struct vigil_path *p, const struct vigil_pt *pts, uint16_t n)
+{
+    if (p == NULL || pts == NULL || n < 2u) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (n > VIGIL_PATH_MAX_PTS) {
+        return VIGIL_ERR_LIMIT;
+    }
+    float total = 0.0f;
+    for (uint16_t i = 0; i < n; i++) {
+        if (!isfinite(pts[i].x) || !isfinite(pts[i].y)) {
+            return VIGIL_ERR_NONFINITE;
+        }
+        if (i > 0u) {
+            total += seg_len(pts[i - 1u], pts[i]);
+        }
+    }
+    if (!(total > 0.0f) || !isfinite(total)) {
+        return VIGIL_ERR_INVAL;
+    }
+    vigil_path_clear(p);
+    for (uint16_t i = 0; i < n; i++) {
+        int rc = vigil_path_push(p, pts[i]);
+        VIGIL_ASSERT(rc == VIGIL_OK); /* cannot fail: checked above */
+        (void)rc;
+    }
+    return VIGIL_OK;
+}
+
+float vigil_path_length(const struct vigil_path *p)
+{
+    return p->length;
+}
+
+struct vigil_pt vigil_path_at(const struct vigil_path *p, float s)
+{
+    struct vigil_pt r = {0.0f, 0.0f};
+    if (p->n == 0u) {
+        return r;
+    }
+    if (p->n == 1u || !(s > 0.0f)) {
+        return p->pt[0];
+    }
+    if (s >= p->length) {
+        return p->pt[p->n - 1u];
+    }
+    /* binary search for the edge [lo, lo + 1] holding s */
+    uint16_t lo = 0u, hi = (uint16_t)(p->n - 1u);
+    while ((uint16_t)(hi - lo) > 1u) {
+        uint16_t mid = (uint16_t)(lo + (hi - lo) / 2u);
+        if (p->cum[mid] <= s) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    float e = p->cum[hi] - p->cum[lo];
+    float t = e > 0.0f ? (s - p->cum[lo]) / e : 0.0f;
+    r.x = p->pt[lo].x + t * (p->pt[hi].x - p->pt[lo].x);
+    r.y = p->pt[lo].y + t * (p->pt[hi].y - p->pt[lo].y);
+    return r;
+}
+
+float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
+                             float lo, float hi)
+{
+    if (p->n < 2u) {
+        return 0.0f;
+    }
+    lo = fmaxf(lo, 0.0f);
+    hi = fminf(hi, p->length);
+    float best_s = lo, best_d2 = INFINITY;
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        float s0 = p->cum[i], s1 = p->cum[i + 1u];
+        if (s1 < lo || s0 > hi) {
+            continue;
+        }
+        struct vigil_pt a = p->pt[i], b = p->pt[i + 1u];
+        float ex = b.x - a.x, ey = b.y - a.y;
+        float e2 = ex * ex + ey * ey;
+        float t = e2 > 0.0f ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2 : 0.0f;
+        float s = s0 + t * (s1 - s0);
+        s = fminf(fmaxf(s, fmaxf(s0, lo)), fminf(s1, hi));
+        t = (s1 > s0) ? (s - s0) / (s1 - s0) : 0.0f;
+        float dx = a.x + t * ex - q.x, dy = a.y + t * ey - q.y;
+        float d2 = dx * dx + dy * dy;
+        if (d2 < best_d2) {
+            best_d2 = d2;
+            best_s = s;
+        }
+    }
+    return best_s;
+}
+
+float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q)
+{
+    return vigil_path_locate_near(p, q, 0.0f, p->length);
+}
