@@ -1,0 +1,289 @@
+/*
+ * Distributed patrolling with one-to-one segment division.
+ * The reconstruction of Algorithms 1 and 2 and every choice the paper
+ * leaves open are written down in include/vigil/patrol.h.
+ */
+#include <math.h>
+#include <stddef.h>
+#include "vigil/patrol.h"
+#include "vigil/err.h"
+
+#define SPEED_MAX 100.0f
+
+static float clampf(float x, float lo, float hi)
+{
+    return fminf(fmaxf(x, lo), hi);
+}
+
+static int finite_view(const struct vigil_patrol_view *v)
+{
+    return isfinite(v->s) && isfinite(v->a) && isfinite(v->b) &&
+           isfinite(v->vmax) && isfinite(v->vl) && isfinite(v->vr);
+}
+
+static int check_view(float length, const struct vigil_patrol_view *v)
+{
+    if (!finite_view(v)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (v->id == 0u || v->id == 0xFFFFu) {
+        return VIGIL_ERR_ID;
+    }
+    /* A small tolerance absorbs float rounding of L between senders. */
+    float tol = length * 1e-5f;
+    if (v->a < 0.0f || v->a > v->b || v->b > length + tol || v->s < 0.0f ||
+        v->s > length + tol || !(v->vmax > 0.0f) || v->vmax > SPEED_MAX ||
+        v->vl < 0.0f || v->vr < 0.0f || (v->dir != 1 && v->dir != -1) ||
+        (v->flags & ~(VIGIL_PATROL_LEAVING | VIGIL_PATROL_KNOWN_LEFT |
+                      VIGIL_PATROL_KNOWN_RIGHT)) != 0u) {
+        return VIGIL_ERR_RANGE;
+    }
+    return VIGIL_OK;
+}
+
+/* Left/right order of a pair, evaluated identically by both sides: segment
+ * midpoint, then position, then id. Returns 1 if x is left of y. */
+static int is_left(const struct vigil_patrol_view *x, const struct vigil_patrol_view *y)
+{
+    float mx = x->a + x->b, my = y->a + y->b;
+    if (mx != my) {
+        return mx < my;
+    }
+    if (x->s != y->s) {
+        return x->s < y->s;
+    }
+    return x->id < y->id;
+}
+
+int vigil_patrol_divide(uint8_t mode, float length,
+                        const struct vigil_patrol_view *self,
+                        const struct vigil_patrol_view *peer, float *a, float *b)
+{
+    int left = is_left(self, peer);
+    const struct vigil_patrol_view *l = left ? self : peer;
+    const struct vigil_patrol_view *r = left ? peer : self;
+
+    if (mode == VIGIL_DIV_FAST) {
+        /* Coordination variables of self after hearing peer. */
+        float vl = left ? self->vl : peer->vmax + peer->vl;
+        float vr = left ? peer->vmax + peer->vr : self->vr;
+        int known_l = left ? (self->flags & VIGIL_PATROL_KNOWN_LEFT) != 0u
+                           : (peer->flags & VIGIL_PATROL_KNOWN_LEFT) != 0u;
+        int known_r = left ? (peer->flags & VIGIL_PATROL_KNOWN_RIGHT) != 0u
+                           : (self->flags & VIGIL_PATROL_KNOWN_RIGHT) != 0u;
+        if (known_l && known_r) {
+            float total = vl + self->vmax + vr;
+            *a = clampf(length * vl / total, 0.0f, length);
+            *b = clampf(length * (vl + self->vmax) / total, *a, length);
+            return left;
+        }
+    }
+    /* Algorithm 2 on the union [A, B], gap included, in canonical order so
+     * that both robots compute the same m bit for bit. */
+    float lo = fminf(l->a, r->a), hi = fmaxf(l->b, r->b);
+    float m = lo + (hi - lo) * (l->vmax / (l->vmax + r->vmax));
+    m = clampf(m, lo, hi);
+    if (left) {
+        *a = lo;
+        *b = m;
+    } else {
+        *a = m;
+        *b = hi;
+    }
+    return left;
+}
+
+int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg,
+                      float s0, int8_t dir0)
+{
+    if (p == NULL || cfg == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (!isfinite(cfg->length) || !isfinite(cfg->vmax) ||
+        !isfinite(cfg->contact_span) || !isfinite(cfg->end_tol) || !isfinite(s0)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (cfg->id == 0u || cfg->id == 0xFFFFu) {
+        return VIGIL_ERR_ID;
+    }
+    if (!(cfg->length > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > SPEED_MAX ||
+        !(cfg->contact_span > 0.0f) || cfg->end_tol < 0.0f ||
+        cfg->end_tol > 0.25f * cfg->length ||
+        (cfg->mode != VIGIL_DIV_PAPER && cfg->mode != VIGIL_DIV_FAST) ||
+        (dir0 != 1 && dir0 != -1)) {
+        return VIGIL_ERR_RANGE;
+    }
+    p->cfg = *cfg;
+    float s = clampf(s0, 0.0f, cfg->length);
+    p->me.s = s;
+    p->me.a = s;
+    p->me.b = s;
+    p->me.vmax = cfg->vmax;
+    p->me.vl = 0.0f;
+    p->me.vr = 0.0f;
+    p->me.nl = 0u;
+    p->me.nr = 0u;
+    p->me.id = cfg->id;
+    p->me.dir = dir0;
+    p->me.flags = 0u;
+    p->turn_at = -1.0f;
+    p->turn_dir = 0;
+    p->divisions = 0u;
+    return VIGIL_OK;
+}
+
+/* Fast mode: once both sides are known, the segment follows directly. */
+static void fast_segment(struct vigil_patrol *p)
+{
+    const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
+    if (p->cfg.mode != VIGIL_DIV_FAST || (p->me.flags & both) != both) {
+        return;
+    }
+    float total = p->me.vl + p->me.vmax + p->me.vr;
+    float L = p->cfg.length;
+    p->me.a = clampf(L * p->me.vl / total, 0.0f, L);
+    p->me.b = clampf(L * (p->me.vl + p->me.vmax) / total, p->me.a, L);
+}
+
+int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
+{
+    if (!isfinite(s)) {
+        return p->me.dir;
+    }
+    const float L = p->cfg.length;
+    s = clampf(s, 0.0f, L);
+    p->me.s = s;
+    /* Ground covered past one's own segment end is claimed as it is
+     * flown (the path-end rule a = 0 / b = L, applied everywhere): without
+     * it a robot exploring towards a path end is "outside its segment" at
+     * the next contact and gets turned back before it gets there. */
+    if (p->me.dir > 0 && s > p->me.b) {
+        p->me.b = s;
+    } else if (p->me.dir < 0 && s < p->me.a) {
+        p->me.a = s;
+    }
+    if (s <= p->cfg.end_tol && p->me.dir < 0) {
+        p->me.a = 0.0f;
+        p->me.dir = 1;
+        p->turn_at = -1.0f;
+        p->me.vl = 0.0f;
+        p->me.nl = 0u;
+        p->me.flags |= VIGIL_PATROL_KNOWN_LEFT;
+        fast_segment(p);
+    } else if (s >= L - p->cfg.end_tol && p->me.dir > 0) {
+        p->me.b = L;
+        p->me.dir = -1;
+        p->turn_at = -1.0f;
+        p->me.vr = 0.0f;
+        p->me.nr = 0u;
+        p->me.flags |= VIGIL_PATROL_KNOWN_RIGHT;
+        fast_segment(p);
+    } else if (p->turn_at >= 0.0f &&
+               ((p->me.dir > 0 && s >= p->turn_at) ||
+                (p->me.dir < 0 && s <= p->turn_at))) {
+        p->me.dir = p->turn_dir;
+        p->turn_at = -1.0f;
+    }
+    return p->me.dir;
+}
+
+/* Motion after a division: into the new segment if outside it; on to the
+ * common endpoint m and turn there if heading for it; otherwise unchanged
+ * (never turned back). */
+static void after_division(struct vigil_patrol *p, int left)
+{
+    float s = p->me.s;
+    if (s < p->me.a) {
+        p->me.dir = 1;
+        p->turn_at = -1.0f;
+    } else if (s > p->me.b) {
+        p->me.dir = -1;
+        p->turn_at = -1.0f;
+    } else if (left && p->me.dir > 0) {
+        p->turn_at = p->me.b;
+        p->turn_dir = -1;
+    } else if (!left && p->me.dir < 0) {
+        p->turn_at = p->me.a;
+        p->turn_dir = 1;
+    } else {
+        p->turn_at = -1.0f;
+    }
+}
+
+int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view *peer)
+{
+    if (p == NULL || peer == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    int rc = check_view(p->cfg.length, peer);
+    if (rc < 0) {
+        return rc;
+    }
+    if (peer->id == p->me.id) {
+        return VIGIL_ERR_ID;
+    }
+    if (fabsf(peer->s - p->me.s) > p->cfg.contact_span) {
+        return 0; /* folded lane or path ends: information only */
+    }
+    int left = is_left(&p->me, peer);
+    if ((peer->flags & VIGIL_PATROL_LEAVING) != 0u) {
+        /* Hand-over: take the leaving robot's segment whole. */
+        p->me.a = fminf(p->me.a, peer->a);
+        p->me.b = fmaxf(p->me.b, peer->b);
+        if (left) {
+            p->me.vr = peer->vr;
+            p->me.nr = peer->nr;
+            p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_RIGHT) |
+                                    (peer->flags & VIGIL_PATROL_KNOWN_RIGHT));
+        } else {
+            p->me.vl = peer->vl;
+            p->me.nl = peer->nl;
+            p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_LEFT) |
+                                    (peer->flags & VIGIL_PATROL_KNOWN_LEFT));
+        }
+        fast_segment(p);
+        p->divisions++;
+        return 1;
+    }
+    if ((p->me.flags & VIGIL_PATROL_LEAVING) != 0u) {
+        return 0; /* a leaving robot hands over, it takes nothing */
+    }
+    float a, b;
+    (void)vigil_patrol_divide(p->cfg.mode, p->cfg.length, &p->me, peer, &a, &b);
+    if (left) {
+        p->me.vr = peer->vmax + peer->vr;
+        p->me.nr = (uint16_t)(peer->nr < 0xFFFEu ? peer->nr + 1u : 0xFFFFu);
+        p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_RIGHT) |
+                                (peer->flags & VIGIL_PATROL_KNOWN_RIGHT));
+    } else {
+        p->me.vl = peer->vmax + peer->vl;
+        p->me.nl = (uint16_t)(peer->nl < 0xFFFEu ? peer->nl + 1u : 0xFFFFu);
+        p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_LEFT) |
+                                (peer->flags & VIGIL_PATROL_KNOWN_LEFT));
+    }
+    p->me.a = a;
+    p->me.b = b;
+    after_division(p, left);
+    p->divisions++;
+    return 1;
+}
+
+void vigil_patrol_view(const struct vigil_patrol *p, struct vigil_patrol_view *out)
+{
+    *out = p->me;
+}
+
+int vigil_patrol_set_speed(struct vigil_patrol *p, float vmax)
+{
+    if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > SPEED_MAX) {
+        return VIGIL_ERR_RANGE;
+    }
+    p->cfg.vmax = vmax;
+    p->me.vmax = vmax;
+    return VIGIL_OK;
+}
+
+void vigil_patrol_leave(struct vigil_patrol *p)
+{
+    p->me.flags |= VIGIL_PATROL_LEAVING;
+}

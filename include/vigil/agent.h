@@ -1,0 +1,138 @@
+/*
+ * vigil/agent.h - one UAV's mission logic: the single object a flight
+ * firmware (or the host harness) drives.
+ *
+ * The agent composes path + patrol + info + wire (and, for search
+ * missions, grid). It never reads a clock, a radio or a sensor itself: the
+ * caller feeds time, the vehicle's pose and received frames in, and takes
+ * setpoints and frames out. It never learns a teammate's position except
+ * from frames: radio range is physics, and the caller plays physics.
+ *
+ * Typical loop (10 Hz):
+ *     for each frame heard:   vigil_agent_rx(ag, buf, len, now)
+ *     vigil_agent_step(ag, now, &pose, &cmd);      fly towards cmd
+ *     while ((n = vigil_agent_tx(ag, buf, sizeof buf, now)) > 0) radio_send(buf, n)
+ *     if the camera saw something: vigil_agent_detect(ag, id, x, y, now)
+ *
+ * Storage: struct vigil_agent is caller-allocated (see `make size` for its
+ * size); it holds no pointers into caller memory after init returns.
+ * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
+ */
+#ifndef VIGIL_AGENT_H
+#define VIGIL_AGENT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "vigil/config.h"
+#include "vigil/info.h"
+#include "vigil/path.h"
+#include "vigil/patrol.h"
+#include "vigil/rng.h"
+#include "vigil/wire.h"
+
+#define VIGIL_MISSION_PATROL 1u /* patrol a closed path (coverage/perimeter) */
+
+struct vigil_agent_cfg {
+    uint16_t id;          /* 1..65534, unique in the team */
+    uint8_t mission;      /* VIGIL_MISSION_* */
+    uint8_t division;     /* VIGIL_DIV_PAPER or VIGIL_DIV_FAST */
+    float vmax;           /* max speed, m/s, (0, 100] */
+    float z;              /* flight altitude, m */
+    float rcomm;          /* radio range, m; sets the contact span (> 0) */
+    const struct vigil_path *path; /* patrol path; copied at init */
+    float s0;             /* start position along the path, m; < 0: nearest
+                             point of the path to the first pose given */
+    int8_t dir0;          /* +1 / -1; 0: drawn from the seed */
+    uint32_t beacon_ms;   /* beacon period, ms (> 0) */
+    uint32_t info_ms;     /* info chunk period while in contact, ms (> 0) */
+    uint32_t contact_ms;  /* a neighbour counts as in contact this long
+                             after its last beacon, ms (> 0) */
+    const struct vigil_wire_key *key; /* team key, or NULL: no MAC */
+    uint64_t seed;        /* PRNG seed (tie-breaks, initial direction) */
+};
+
+struct vigil_pose {
+    float x, y, z; /* metres, mission frame */
+};
+
+#define VIGIL_CMD_FLY 1u  /* fly towards (x, y, z) at `speed` */
+#define VIGIL_CMD_HOLD 2u /* hover (left the mission) */
+
+struct vigil_cmd {
+    float x, y, z; /* setpoint, metres */
+    float speed;   /* m/s */
+    uint8_t mode;  /* VIGIL_CMD_* */
+};
+
+/* Statistics, for logs and tests. */
+struct vigil_agent_stats {
+    uint32_t rx_ok;        /* frames accepted */
+    uint32_t rx_rejected;  /* frames rejected (any reason) */
+    uint32_t tx;           /* frames produced */
+    uint32_t contacts;     /* beacons from neighbours accepted */
+    uint32_t divisions;    /* divisions applied */
+    int32_t last_error;    /* code of the last rejected frame */
+};
+
+struct vigil_agent {
+    /* internal; do not touch fields, use the accessors */
+    struct vigil_agent_cfg cfg;
+    struct vigil_wire_key key;
+    uint8_t has_key;
+    uint8_t started;
+    uint8_t leaving;
+    uint8_t pending_info;
+    uint32_t seq;
+    uint32_t last_beacon_ms;
+    uint32_t last_info_ms;
+    uint32_t last_contact_ms;
+    uint16_t info_cursor;
+    uint16_t last_peer;
+    struct vigil_rng rng;
+    struct vigil_path path;
+    struct vigil_patrol patrol;
+    struct vigil_info info;
+    struct vigil_replay replay;
+    struct vigil_pose pose;
+    struct vigil_agent_stats stats;
+};
+
+/* Initialise from cfg (copied, path included). Returns 0 or a negative
+ * code naming the bad field class (VIGIL_ERR_ID, _RANGE, _INVAL,
+ * _NONFINITE); *ag is untouched on error. */
+VIGIL_CHECK int vigil_agent_init(struct vigil_agent *ag,
+                                 const struct vigil_agent_cfg *cfg);
+
+/* A frame heard on the radio. Returns 0 if accepted, or the decoder's
+ * negative code; a rejected frame leaves all state untouched except the
+ * rejection counters in the stats. */
+VIGIL_CHECK int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame,
+                               size_t len, uint32_t now_ms);
+
+/* Decide: given the current pose, write the next setpoint to *cmd.
+ * Returns 0 or VIGIL_ERR_INVAL / _NONFINITE (bad pose; *cmd untouched). */
+VIGIL_CHECK int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
+                                 const struct vigil_pose *pose,
+                                 struct vigil_cmd *cmd);
+
+/* Next frame to send, written to buf (cap >= VIGIL_FRAME_MAX is always
+ * enough). Returns its length, 0 when there is nothing to send now, or
+ * VIGIL_ERR_NOSPC. Call repeatedly until it returns 0. */
+VIGIL_CHECK int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap,
+                               uint32_t now_ms);
+
+/* The monitoring module saw event `event_id` at (x, y). Returns 1 if new,
+ * 0 if already known, or a negative code. */
+VIGIL_CHECK int vigil_agent_detect(struct vigil_agent *ag, uint16_t event_id,
+                                   float x, float y, uint32_t now_ms);
+
+/* Mission events. */
+VIGIL_CHECK int vigil_agent_set_speed(struct vigil_agent *ag, float vmax);
+void vigil_agent_leave(struct vigil_agent *ag);
+
+/* Read-only views. */
+const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag);
+const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag);
+const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag);
+
+#endif
