@@ -39,10 +39,25 @@
 #define VIGIL_INFO_LEN 32
 #endif
 
-/* Entries in the bounded event table (event id, where, when, by whom). */
+/* Entries in the bounded event table (event id, where, when, by whom).
+ * When more ids are known, the largest ids are kept (see info.h). */
 #ifndef VIGIL_EVENT_MAX
 #define VIGIL_EVENT_MAX 8
 #endif
+
+/* Largest INFO chunk: elements of the vector and events per frame. With
+ * the defaults one chunk carries the whole vector and half the table
+ * (99 bytes of payload); info.h asserts that a chunk fits one frame. */
+#ifndef VIGIL_INFO_CHUNK_BYTES
+#define VIGIL_INFO_CHUNK_BYTES 64
+#endif
+#ifndef VIGIL_INFO_CHUNK_EVENTS
+#define VIGIL_INFO_CHUNK_EVENTS 4
+#endif
+VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_BYTES >= 1 && VIGIL_INFO_CHUNK_BYTES <= 255,
+                    "VIGIL_INFO_CHUNK_BYTES must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_EVENTS >= 1 && VIGIL_INFO_CHUNK_EVENTS <= 14,
+                    "VIGIL_INFO_CHUNK_EVENTS must be in [1, 14]");
 
 /* ---- path (patrol, plan) ------------------------------------------------- */
 

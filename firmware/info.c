@@ -1,0 +1,232 @@
+/*
+ * info.c - information vector, event table, and their chunked transport.
+ *
+ * The join and the full-table policy are defined and argued in
+ * vigil/info.h. fuse() and chunk_apply() both reduce to "join one event
+ * into the table" applied event by event, which equals the join with the
+ * whole set because the join is associative and commutative; that keeps
+ * the work in place (no scratch table on the stack) at O(VIGIL_EVENT_MAX)
+ * moves per event.
+ */
+#include <math.h>
+#include <string.h>
+#include "vigil/info.h"
+
+void vigil_info_init(struct vigil_info *info)
+{
+    memset(info, 0, sizeof *info);
+}
+
+static uint32_t f32_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+/* 1 if sighting a beats sighting b of the same id (see info.h). */
+static int ev_before(const struct vigil_event *a, const struct vigil_event *b)
+{
+    if (a->t_ms != b->t_ms) {
+        return a->t_ms < b->t_ms;
+    }
+    if (a->by != b->by) {
+        return a->by < b->by;
+    }
+    uint32_t ax = f32_bits(a->x), bx = f32_bits(b->x);
+    if (ax != bx) {
+        return ax < bx;
+    }
+    return f32_bits(a->y) < f32_bits(b->y);
+}
+
+/* Join one event into the table: 1 new id stored, 0 id known, or
+ * VIGIL_ERR_NOSPC (table full of larger ids; unchanged). */
+static int ev_join(struct vigil_info *info, const struct vigil_event *e)
+{
+    unsigned n = info->n_ev, i = 0;
+    while (i < n && info->ev[i].id < e->id) {
+        i++;
+    }
+    if (i < n && info->ev[i].id == e->id) {
+        if (ev_before(e, &info->ev[i])) {
+            info->ev[i] = *e;
+        }
+        return 0;
+    }
+    if (n < VIGIL_EVENT_MAX) {
+        memmove(&info->ev[i + 1], &info->ev[i], (n - i) * sizeof info->ev[0]);
+        info->n_ev = (uint8_t)(n + 1);
+    } else if (i == 0) {
+        return VIGIL_ERR_NOSPC;
+    } else {
+        /* full: the smallest id (ev[0]) gives way, the new one goes below i */
+        i--;
+        memmove(&info->ev[0], &info->ev[1], i * sizeof info->ev[0]);
+    }
+    info->ev[i] = *e;
+    return 1;
+}
+
+void vigil_info_fuse(struct vigil_info *dst, const struct vigil_info *src)
+{
+    if (dst == src) {
+        return;
+    }
+    for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+        if (src->v[i] > dst->v[i]) {
+            dst->v[i] = src->v[i];
+        }
+    }
+    unsigned n = src->n_ev < VIGIL_EVENT_MAX ? src->n_ev : VIGIL_EVENT_MAX;
+    for (unsigned k = 0; k < n; k++) {
+        (void)ev_join(dst, &src->ev[k]);
+    }
+}
+
+static int ev_valid(const struct vigil_event *e)
+{
+    if (e->by == VIGIL_SENDER_NONE || e->by == VIGIL_SENDER_BROADCAST) {
+        return VIGIL_ERR_ID;
+    }
+    if (!isfinite(e->x) || !isfinite(e->y)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    return 0;
+}
+
+int vigil_info_note(struct vigil_info *info, const struct vigil_event *e)
+{
+    if (info == NULL || e == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    int rc = ev_valid(e);
+    return rc != 0 ? rc : ev_join(info, e);
+}
+
+int vigil_info_knows(const struct vigil_info *info, uint16_t event_id)
+{
+    for (unsigned i = 0; i < info->n_ev && i < VIGIL_EVENT_MAX; i++) {
+        if (info->ev[i].id == event_id) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* ---- chunks ---------------------------------------------------------------- */
+
+static void put32(uint8_t *p, uint32_t x)
+{
+    for (unsigned i = 0; i < 4; i++) {
+        p[i] = (uint8_t)(x >> (8u * i));
+    }
+}
+
+static uint32_t get32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) |
+           ((uint32_t)p[3] << 24);
+}
+
+static void ev_put(uint8_t *p, const struct vigil_event *e)
+{
+    put32(p, (uint32_t)e->id | ((uint32_t)e->by << 16));
+    put32(p + 4, e->t_ms);
+    put32(p + 8, f32_bits(e->x));
+    put32(p + 12, f32_bits(e->y));
+}
+
+static void ev_get(const uint8_t *p, struct vigil_event *e)
+{
+    uint32_t w = get32(p);
+    e->id = (uint16_t)w;
+    e->by = (uint16_t)(w >> 16);
+    e->t_ms = get32(p + 4);
+    w = get32(p + 8);
+    memcpy(&e->x, &w, sizeof w);
+    w = get32(p + 12);
+    memcpy(&e->y, &w, sizeof w);
+}
+
+int vigil_info_chunk_encode(const struct vigil_info *info, uint16_t *cursor,
+                            uint8_t *buf, size_t cap)
+{
+    if (info == NULL || cursor == NULL || buf == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (cap < VIGIL_INFO_CHUNK_MAX) {
+        return VIGIL_ERR_NOSPC;
+    }
+    unsigned off = *cursor & 0xFFu, e0 = *cursor >> 8;
+    unsigned n_ev = info->n_ev < VIGIL_EVENT_MAX ? info->n_ev : VIGIL_EVENT_MAX;
+    if (off >= VIGIL_INFO_LEN) {
+        off = 0;
+    }
+    if (e0 >= n_ev) {
+        e0 = 0;
+    }
+    unsigned cnt = VIGIL_INFO_LEN - off;
+    if (cnt > VIGIL_INFO_CHUNK_V) {
+        cnt = VIGIL_INFO_CHUNK_V;
+    }
+    unsigned nev = n_ev < VIGIL_INFO_CHUNK_EVENTS ? n_ev : VIGIL_INFO_CHUNK_EVENTS;
+    buf[0] = (uint8_t)off;
+    buf[1] = (uint8_t)cnt;
+    memcpy(buf + 2, info->v + off, cnt);
+    uint8_t *p = buf + 2 + cnt;
+    *p++ = (uint8_t)nev;
+    unsigned e = e0;
+    for (unsigned k = 0; k < nev; k++) {
+        ev_put(p, &info->ev[e]);
+        p += VIGIL_INFO_EVENT_BYTES;
+        e = e + 1 < n_ev ? e + 1 : 0;
+    }
+    off += cnt;
+    if (off >= VIGIL_INFO_LEN) {
+        off = 0;
+    }
+    *cursor = (uint16_t)(off | (e << 8));
+    return (int)(p - buf);
+}
+
+int vigil_info_chunk_apply(struct vigil_info *info, const uint8_t *payload,
+                           size_t len)
+{
+    if (info == NULL || payload == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (len < 3) {
+        return VIGIL_ERR_LENGTH;
+    }
+    size_t off = payload[0], cnt = payload[1];
+    if (len < 3 + cnt) {
+        return VIGIL_ERR_LENGTH;
+    }
+    size_t nev = payload[2 + cnt];
+    if (len != 3 + cnt + VIGIL_INFO_EVENT_BYTES * nev) {
+        return VIGIL_ERR_LENGTH;
+    }
+    if (off + cnt > VIGIL_INFO_LEN) {
+        return VIGIL_ERR_RANGE;
+    }
+    const uint8_t *evp = payload + 3 + cnt;
+    struct vigil_event e;
+    for (size_t k = 0; k < nev; k++) {
+        ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
+        int rc = ev_valid(&e);
+        if (rc != 0) {
+            return rc;
+        }
+    }
+    for (size_t i = 0; i < cnt; i++) {
+        if (payload[2 + i] > info->v[off + i]) {
+            info->v[off + i] = payload[2 + i];
+        }
+    }
+    for (size_t k = 0; k < nev; k++) {
+        ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
+        (void)ev_join(info, &e);
+    }
+    return 0;
+}

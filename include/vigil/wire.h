@@ -1,0 +1,250 @@
+/*
+ * vigil/wire.h - radio frames: envelope, integrity, authentication, replay
+ * filter and the BEACON payload.
+ *
+ * Everything is encoded into and decoded from caller buffers; nothing here
+ * keeps a pointer after it returns, allocates, or holds global state.
+ *
+ * ---- Frame layout (all multi-byte fields little-endian) -------------------
+ *
+ *   offset  size  field
+ *   0       1     version   VIGIL_WIRE_VERSION (1)
+ *   1       1     kind      VIGIL_FRAME_BEACON 1, _INFO 2, _GRID 3, _INTENT 4
+ *   2       1     flags     bit 0 VIGIL_WIRE_F_MAC: a tag follows the payload;
+ *                           bits 1..7 reserved, must be 0
+ *   3       1     n         payload length in bytes
+ *   4       2     sender    sender id, 1 .. 0xFFFE (0 and 0xFFFF reserved)
+ *   6       4     seq       sender's sequence number (never reused per key)
+ *   10      n     payload   kind-specific (below; GRID/INTENT: grid.h)
+ *   10+n    8     tag       only if flags bit 0: SipHash-2-4 of bytes
+ *                           [0, 10+n) under the 128-bit team key, as the
+ *                           64-bit result in little-endian order
+ *   end-4   4     crc       CRC-32C (Castagnoli, reflected 0x82F63B78,
+ *                           init and final xor 0xFFFFFFFF) of every byte
+ *                           before it, tag included
+ *
+ * Total = 14 + n (+ 8 with a tag) <= VIGIL_FRAME_MAX. The CRC catches
+ * radio noise (every single-bit error and every burst up to 32 bits, at any
+ * length; CRC-32C keeps Hamming distance 6 well past 255 bytes, Castagnoli
+ * 1993); the tag catches anyone without the key. The tag is inside
+ * the CRC so a noisy tag is reported as noise, not as an attack.
+ *
+ * ---- What open() checks, in this order (first failure wins) ---------------
+ *
+ *   len < 14                                   VIGIL_ERR_TRUNC
+ *   len > VIGIL_FRAME_MAX                      VIGIL_ERR_TOOBIG
+ *   version != VIGIL_WIRE_VERSION, or any
+ *   reserved flag bit set (a newer format)     VIGIL_ERR_VERSION
+ *   len < 14 + n (+ 8)                         VIGIL_ERR_TRUNC
+ *   len > 14 + n (+ 8) (trailing bytes)        VIGIL_ERR_TOOBIG
+ *   CRC mismatch                               VIGIL_ERR_CRC
+ *   kind unknown                               VIGIL_ERR_KIND
+ *   sender 0 or 0xFFFF                         VIGIL_ERR_ID
+ *   key given, frame untagged or tag wrong;
+ *   no key given, frame tagged                 VIGIL_ERR_AUTH
+ *   n wrong for the kind (BEACON: exactly
+ *   VIGIL_BEACON_LEN; INFO: >= 3; GRID and
+ *   INTENT: opaque, any n that fits)           VIGIL_ERR_LENGTH
+ *
+ * Authentication policy: a receiver is either in a keyed team or not, and
+ * accepts only frames of its own mode. A keyed receiver rejects untagged
+ * frames (anyone could have sent them). A keyless receiver rejects tagged
+ * frames too: it cannot check them, and a tagged frame belongs to a secured
+ * team whose state an open team must not absorb (mixed modes are a
+ * configuration error that should show up in the rejection counters, not be
+ * papered over).
+ *
+ * open() checks the envelope only: the payload is then parsed by
+ * vigil_beacon_decode(), vigil_info_chunk_apply() or the grid module, and
+ * only when that also succeeds does the caller vigil_replay_commit() the
+ * (sender, seq) pair. Replays are a property of the receiver's history, so
+ * open() stays pure: vigil_replay_check() before or after open(), commit
+ * last.
+ *
+ * ---- BEACON payload (VIGIL_BEACON_LEN = 46 bytes) -------------------------
+ *
+ *   0   4 x   float32  pose, metres (mission frame)
+ *   4   4 y   float32
+ *   8   4 z   float32
+ *   12  4 s   float32  position along the path, metres
+ *   16  4 a   float32  own segment [a, b] on the path, metres
+ *   20  4 b   float32
+ *   24  4 L   float32  sender's path length, metres (> 0)
+ *   28  4 vmax float32 sender's max speed, m/s, (0, 100]
+ *   32  4 vl  float32  sum of max speeds known left of the sender, m/s
+ *   36  4 vr  float32  same, right of the sender
+ *   40  2 nl  uint16   robots known left of the sender
+ *   42  2 nr  uint16   robots known right of the sender
+ *   44  1 dir int8     +1 or -1 (direction of travel along the path)
+ *   45  1 flags uint8  VIGIL_BEACON_LEAVING 1, _KNOWN_LEFT 2, _KNOWN_RIGHT 4;
+ *                      other bits rejected
+ *
+ * float32 is IEEE 754 binary32, its bit pattern sent little-endian.
+ * Validation (decode and encode alike): every float finite, else
+ * VIGIL_ERR_NONFINITE; then L > 0, 0 <= a <= b <= L and 0 <= s <= L each up
+ * to a tolerance tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L
+ * (1 mm + 10 ppm of L: float rounding of path arithmetic on the sender),
+ * vmax in (0, 100], vl >= 0, vr >= 0, dir in {-1, +1}, no unknown flag
+ * bits, else VIGIL_ERR_RANGE. Values within tolerance are clamped on decode
+ * (to [0, L], then a = min(a, b)), so a consumer sees exact ranges; a
+ * payload needing no clamp re-encodes to the same bytes.
+ */
+#ifndef VIGIL_WIRE_H
+#define VIGIL_WIRE_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "vigil/config.h"
+#include "vigil/err.h"
+
+#define VIGIL_WIRE_VERSION 1u
+
+#define VIGIL_FRAME_BEACON 1u
+#define VIGIL_FRAME_INFO 2u
+#define VIGIL_FRAME_GRID 3u
+#define VIGIL_FRAME_INTENT 4u
+
+#define VIGIL_WIRE_F_MAC 1u /* flags bit 0: a SipHash-2-4 tag is present */
+
+#define VIGIL_WIRE_HDR 10u /* version .. seq */
+#define VIGIL_WIRE_TAG 8u  /* MAC tag */
+#define VIGIL_WIRE_CRC 4u  /* CRC-32C */
+/* Envelope overhead with a tag, i.e. the worst case. */
+#define VIGIL_WIRE_OVERHEAD (VIGIL_WIRE_HDR + VIGIL_WIRE_TAG + VIGIL_WIRE_CRC)
+/* Largest payload that fits one frame whether or not a key is used. */
+#define VIGIL_WIRE_PAYLOAD_MAX (VIGIL_FRAME_MAX - VIGIL_WIRE_OVERHEAD)
+
+#define VIGIL_SENDER_NONE 0u        /* reserved sender ids */
+#define VIGIL_SENDER_BROADCAST 0xFFFFu
+
+/* 128-bit team key (raw bytes, k0 = bytes 0..7 LE, k1 = bytes 8..15 LE, as
+ * in the SipHash paper). Caller-owned; copy it wherever it is needed. */
+struct vigil_wire_key {
+    uint8_t k[16];
+};
+
+/* Envelope fields of a frame that opened successfully. */
+struct vigil_frame_hdr {
+    uint8_t version; /* VIGIL_WIRE_VERSION */
+    uint8_t kind;    /* VIGIL_FRAME_* */
+    uint8_t flags;   /* VIGIL_WIRE_F_* */
+    uint8_t len;     /* payload length, bytes */
+    uint16_t sender; /* 1 .. 0xFFFE */
+    uint32_t seq;    /* sender's sequence number */
+};
+
+/* Build a frame into out[0, cap): header, a copy of payload[0, n), a tag if
+ * key is non-NULL, the CRC. payload may be NULL only when n == 0; it may
+ * not overlap out. Returns the frame length (14 + n, or 22 + n with a key)
+ * or VIGIL_ERR_INVAL (NULL out), _KIND, _ID (reserved sender), _TOOBIG
+ * (frame would exceed VIGIL_FRAME_MAX), _LENGTH (n wrong for the kind),
+ * _NOSPC (cap too small; out untouched). Whatever seal() accepts, open()
+ * with the same key accepts and returns unchanged. */
+VIGIL_CHECK int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
+                                uint16_t sender, uint32_t seq,
+                                const uint8_t *payload, size_t n, uint8_t *out,
+                                size_t cap);
+
+/* Check a received frame[0, len) (see the order above). On success writes
+ * *hdr, points *payload into frame (valid as long as frame is) and returns
+ * the payload length (>= 0); on failure returns the negative code and
+ * leaves *hdr and *payload untouched. Reads only frame[0, len). key: the
+ * team key, or NULL for an open team. */
+VIGIL_CHECK int vigil_wire_open(const struct vigil_wire_key *key,
+                                const uint8_t *frame, size_t len,
+                                struct vigil_frame_hdr *hdr,
+                                const uint8_t **payload);
+
+/* CRC-32C of m[0, n) (check value: "123456789" -> 0xE3069283). */
+uint32_t vigil_crc32c(const uint8_t *m, size_t n);
+
+/* SipHash-2-4 of m[0, n) under key (Aumasson & Bernstein 2012). */
+uint64_t vigil_siphash24(const struct vigil_wire_key *key, const uint8_t *m,
+                         size_t n);
+
+/* ---- replay filter --------------------------------------------------------
+ *
+ * Per sender, the highest sequence number accepted (top) and a bit window
+ * of the VIGIL_REPLAY_WINDOW numbers at and below it (bit k: top - k seen).
+ * A seq is fresh if it is ahead of top (wrap-safe: by 1 .. 2^31 - 1), or
+ * behind by less than the window and not yet seen; a sender not in the
+ * table is fresh with any seq. Up to VIGIL_REPLAY_PEERS senders are
+ * remembered; committing a new one when full forgets the least recently
+ * committed. Limits, by design: a forgotten sender's old frames are fresh
+ * again, and a sender that restarts its counter is refused until it passes
+ * its old top, so senders must keep seq monotonic across reboots (persist
+ * it, or put a boot count in the high bits).
+ */
+struct vigil_replay_peer {
+    uint16_t sender; /* 0: slot free */
+    uint32_t top;    /* highest seq committed */
+    uint32_t seen;   /* bit k: top - k committed */
+    uint32_t stamp;  /* commit clock at the last commit, for LRU */
+};
+
+struct vigil_replay {
+    /* internal; do not touch fields */
+    struct vigil_replay_peer peer[VIGIL_REPLAY_PEERS];
+    uint32_t clock;
+};
+
+/* Forget every sender. */
+void vigil_replay_init(struct vigil_replay *r);
+
+/* 0 if (sender, seq) would be accepted now, VIGIL_ERR_REPLAY if it is a
+ * duplicate or older than the window, VIGIL_ERR_ID for a reserved sender,
+ * VIGIL_ERR_INVAL for NULL. Pure: r is not modified. */
+VIGIL_CHECK int vigil_replay_check(const struct vigil_replay *r,
+                                   uint16_t sender, uint32_t seq);
+
+/* Record (sender, seq) as seen. Call only after the whole frame and its
+ * payload validated. Returns what vigil_replay_check() would, and changes
+ * nothing unless that is 0. */
+VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
+                                    uint32_t seq);
+
+/* ---- BEACON payload -------------------------------------------------------- */
+
+#define VIGIL_BEACON_LEN 46u
+
+#define VIGIL_BEACON_LEAVING 1u     /* sender is leaving the mission */
+#define VIGIL_BEACON_KNOWN_LEFT 2u  /* vl, nl are meaningful */
+#define VIGIL_BEACON_KNOWN_RIGHT 4u /* vr, nr are meaningful */
+#define VIGIL_BEACON_FLAGS_ALL 7u
+
+#ifndef VIGIL_BEACON_TOL_ABS
+#define VIGIL_BEACON_TOL_ABS 1e-3f /* m */
+#endif
+#ifndef VIGIL_BEACON_TOL_REL
+#define VIGIL_BEACON_TOL_REL 1e-5f /* of the path length */
+#endif
+#define VIGIL_BEACON_VMAX 100.0f /* m/s, largest accepted vmax */
+
+struct vigil_beacon {
+    float x, y, z;  /* pose, m */
+    float s;        /* position along the path, m */
+    float a, b;     /* own segment, m */
+    float path_len; /* sender's path length L, m */
+    float vmax;     /* sender's max speed, m/s */
+    float vl, vr;   /* sums of max speeds known left / right, m/s */
+    uint16_t nl, nr; /* robot counts known left / right */
+    int8_t dir;     /* +1 / -1 */
+    uint8_t flags;  /* VIGIL_BEACON_* */
+};
+
+/* Write b as VIGIL_BEACON_LEN bytes into buf. Returns VIGIL_BEACON_LEN, or
+ * VIGIL_ERR_INVAL, _NOSPC, _NONFINITE, _RANGE (b fails the checks decode
+ * makes; buf untouched). */
+VIGIL_CHECK int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf,
+                                    size_t cap);
+
+/* Parse and validate payload[0, n). Returns 0 and writes *out on success;
+ * VIGIL_ERR_INVAL, _LENGTH (n != VIGIL_BEACON_LEN), _NONFINITE or _RANGE
+ * otherwise, with *out untouched. */
+VIGIL_CHECK int vigil_beacon_decode(const uint8_t *payload, size_t n,
+                                    struct vigil_beacon *out);
+
+VIGIL_STATIC_ASSERT(VIGIL_WIRE_PAYLOAD_MAX >= VIGIL_BEACON_LEN,
+                    "VIGIL_FRAME_MAX too small for a beacon");
+
+#endif
