@@ -34,9 +34,9 @@ SUITES  ?= $(sort $(patsubst tests/test_%.c,%,$(wildcard tests/test_*.c)))
 CORE_WARN := -std=c99 -pedantic -Wall -Wextra -Werror -Wundef -Wcast-qual \
   -Wconversion -Wdouble-promotion -Wmissing-prototypes -Wstrict-prototypes \
   -Wshadow -Wvla -Wpointer-arith -Wcast-align -Wformat=2 -Wnull-dereference \
-  -fno-math-errno -fno-common
+  -fno-math-errno -fno-common -ffp-contract=off
 # Tests and host tools: strict, but they may print doubles.
-TEST_WARN := -std=gnu99 -Wall -Wextra -Werror -Wno-double-promotion -fno-common
+TEST_WARN := -std=gnu99 -Wall -Wextra -Werror -Wno-double-promotion -fno-common -ffp-contract=off
 INCLUDES  := -Iinclude
 
 HOST_SAN  := -fsanitize=address,undefined -fno-sanitize-recover=all \

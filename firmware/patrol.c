@@ -55,29 +55,12 @@ static int is_left(const struct vigil_patrol_view *x, const struct vigil_patrol_
     return x->id < y->id;
 }
 
-int vigil_patrol_divide(uint8_t mode, float length,
-                        const struct vigil_patrol_view *self,
+int vigil_patrol_divide(const struct vigil_patrol_view *self,
                         const struct vigil_patrol_view *peer, float *a, float *b)
 {
     int left = is_left(self, peer);
     const struct vigil_patrol_view *l = left ? self : peer;
     const struct vigil_patrol_view *r = left ? peer : self;
-
-    if (mode == VIGIL_DIV_FAST) {
-        /* Coordination variables of self after hearing peer. */
-        float vl = left ? self->vl : peer->vmax + peer->vl;
-        float vr = left ? peer->vmax + peer->vr : self->vr;
-        int known_l = left ? (self->flags & VIGIL_PATROL_KNOWN_LEFT) != 0u
-                           : (peer->flags & VIGIL_PATROL_KNOWN_LEFT) != 0u;
-        int known_r = left ? (peer->flags & VIGIL_PATROL_KNOWN_RIGHT) != 0u
-                           : (self->flags & VIGIL_PATROL_KNOWN_RIGHT) != 0u;
-        if (known_l && known_r) {
-            float total = vl + self->vmax + vr;
-            *a = clampf(length * vl / total, 0.0f, length);
-            *b = clampf(length * (vl + self->vmax) / total, *a, length);
-            return left;
-        }
-    }
     /* Algorithm 2 on the union [A, B], gap included, in canonical order so
      * that both robots compute the same m bit for bit. */
     float lo = fminf(l->a, r->a), hi = fmaxf(l->b, r->b);
@@ -128,21 +111,47 @@ int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg
     p->me.flags = 0u;
     p->turn_at = -1.0f;
     p->turn_dir = 0;
+    p->left_id = 0u;
+    p->right_id = 0u;
     p->divisions = 0u;
     return VIGIL_OK;
 }
 
-/* Fast mode: once both sides are known, the segment follows directly. */
+/* Fast mode: segment straight from the coordination variables. */
+static void fast_bounds(const struct vigil_patrol *p, float *a, float *b)
+{
+    float total = p->me.vl + p->me.vmax + p->me.vr;
+    float L = p->cfg.length;
+    *a = clampf(L * p->me.vl / total, 0.0f, L);
+    *b = clampf(L * (p->me.vl + p->me.vmax) / total, *a, L);
+}
+
 static void fast_segment(struct vigil_patrol *p)
 {
     const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
-    if (p->cfg.mode != VIGIL_DIV_FAST || (p->me.flags & both) != both) {
-        return;
+    if (p->cfg.mode == VIGIL_DIV_FAST && (p->me.flags & both) == both) {
+        fast_bounds(p, &p->me.a, &p->me.b);
     }
-    float total = p->me.vl + p->me.vmax + p->me.vr;
-    float L = p->cfg.length;
-    p->me.a = clampf(L * p->me.vl / total, 0.0f, L);
-    p->me.b = clampf(L * (p->me.vl + p->me.vmax) / total, p->me.a, L);
+}
+
+/* Coordination variables of one side after hearing the neighbour on that
+ * side. A neighbour that knows its far side gives the exact chain. One that
+ * does not (it has just joined, and has not yet met anyone beyond) is
+ * assumed to sit between us and the chain we already knew, unless it is the
+ * very neighbour we knew, whose speed our estimate already holds. */
+static void learn_side(float *v, uint16_t *n, uint16_t *nb_id, uint8_t bit,
+                       uint8_t *flags, const struct vigil_patrol_view *peer,
+                       float peer_v, uint16_t peer_n)
+{
+    if ((peer->flags & bit) != 0u) {
+        *v = peer->vmax + peer_v;
+        *n = (uint16_t)(peer_n < 0xFFFEu ? peer_n + 1u : 0xFFFFu);
+        *flags |= bit;
+    } else if (*nb_id != peer->id) {
+        *v = peer->vmax + *v;
+        *n = (uint16_t)(*n < 0xFFFEu ? *n + 1u : 0xFFFFu);
+    }
+    *nb_id = peer->id;
 }
 
 int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
@@ -157,9 +166,11 @@ int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
      * flown (the path-end rule a = 0 / b = L, applied everywhere): without
      * it a robot exploring towards a path end is "outside its segment" at
      * the next contact and gets turned back before it gets there. */
-    if (p->me.dir > 0 && s > p->me.b) {
+    const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
+    int exact = p->cfg.mode == VIGIL_DIV_FAST && (p->me.flags & both) == both;
+    if (!exact && p->me.dir > 0 && s > p->me.b) {
         p->me.b = s;
-    } else if (p->me.dir < 0 && s < p->me.a) {
+    } else if (!exact && p->me.dir < 0 && s < p->me.a) {
         p->me.a = s;
     }
     if (s <= p->cfg.end_tol && p->me.dir < 0) {
@@ -249,17 +260,19 @@ int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view 
         return 0; /* a leaving robot hands over, it takes nothing */
     }
     float a, b;
-    (void)vigil_patrol_divide(p->cfg.mode, p->cfg.length, &p->me, peer, &a, &b);
+    (void)vigil_patrol_divide(&p->me, peer, &a, &b);
     if (left) {
-        p->me.vr = peer->vmax + peer->vr;
-        p->me.nr = (uint16_t)(peer->nr < 0xFFFEu ? peer->nr + 1u : 0xFFFFu);
-        p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_RIGHT) |
-                                (peer->flags & VIGIL_PATROL_KNOWN_RIGHT));
+        learn_side(&p->me.vr, &p->me.nr, &p->right_id, VIGIL_PATROL_KNOWN_RIGHT,
+                   &p->me.flags, peer, peer->vr, peer->nr);
     } else {
-        p->me.vl = peer->vmax + peer->vl;
-        p->me.nl = (uint16_t)(peer->nl < 0xFFFEu ? peer->nl + 1u : 0xFFFFu);
-        p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_LEFT) |
-                                (peer->flags & VIGIL_PATROL_KNOWN_LEFT));
+        learn_side(&p->me.vl, &p->me.nl, &p->left_id, VIGIL_PATROL_KNOWN_LEFT,
+                   &p->me.flags, peer, peer->vl, peer->nl);
+    }
+    if (p->cfg.mode == VIGIL_DIV_FAST) {
+        const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
+        if ((p->me.flags & both) == both) {
+            fast_bounds(p, &a, &b);
+        }
     }
     p->me.a = a;
     p->me.b = b;

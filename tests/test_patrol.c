@@ -37,8 +37,8 @@ static void division_fixed_point_is_proportional(void **state)
     struct vigil_patrol_view i = view(1, 40.0f, 0.0f, 50.0f, 0.3f, 1);
     struct vigil_patrol_view j = view(2, 41.0f, 50.0f, 300.0f, 0.5f, -1);
     float ai, bi, aj, bj;
-    assert_int_equal(vigil_patrol_divide(VIGIL_DIV_PAPER, 300.0f, &i, &j, &ai, &bi), 1);
-    assert_int_equal(vigil_patrol_divide(VIGIL_DIV_PAPER, 300.0f, &j, &i, &aj, &bj), 0);
+    assert_int_equal(vigil_patrol_divide(&i, &j, &ai, &bi), 1);
+    assert_int_equal(vigil_patrol_divide(&j, &i, &aj, &bj), 0);
     /* L_i = L v_i / (v_i + v_j) on the union [0, 300] */
     assert_near(bi - ai, 300.0f * 0.3f / 0.8f, 1e-3f);
     assert_near(bj - aj, 300.0f * 0.5f / 0.8f, 1e-3f);
@@ -48,8 +48,8 @@ static void division_fixed_point_is_proportional(void **state)
     /* applying it again to its own output changes nothing */
     i.a = ai; i.b = bi; j.a = aj; j.b = bj;
     float ai2, bi2, aj2, bj2;
-    vigil_patrol_divide(VIGIL_DIV_PAPER, 300.0f, &i, &j, &ai2, &bi2);
-    vigil_patrol_divide(VIGIL_DIV_PAPER, 300.0f, &j, &i, &aj2, &bj2);
+    vigil_patrol_divide(&i, &j, &ai2, &bi2);
+    vigil_patrol_divide(&j, &i, &aj2, &bj2);
     assert_true(ai2 == ai && bi2 == bi && aj2 == aj && bj2 == bj);
 }
 
@@ -62,13 +62,14 @@ static void both_sides_agree_on_random_pairs(void **state)
         float L = 50.0f + 500.0f * vigil_rng_unit(&r);
         float p1 = L * vigil_rng_unit(&r), p2 = L * vigil_rng_unit(&r);
         float p3 = L * vigil_rng_unit(&r), p4 = L * vigil_rng_unit(&r);
-        struct vigil_patrol_view x = view(3, L * vigil_rng_unit(&r), fminf(p1, p2),
-                                          fmaxf(p1, p2), 0.25f + 0.25f * vigil_rng_unit(&r), 1);
-        struct vigil_patrol_view y = view(9, L * vigil_rng_unit(&r), fminf(p3, p4),
-                                          fmaxf(p3, p4), 0.25f + 0.25f * vigil_rng_unit(&r), -1);
+        /* one draw per statement: argument evaluation order is unspecified */
+        float sx = L * vigil_rng_unit(&r), vx = 0.25f + 0.25f * vigil_rng_unit(&r);
+        float sy = L * vigil_rng_unit(&r), vy = 0.25f + 0.25f * vigil_rng_unit(&r);
+        struct vigil_patrol_view x = view(3, sx, fminf(p1, p2), fmaxf(p1, p2), vx, 1);
+        struct vigil_patrol_view y = view(9, sy, fminf(p3, p4), fmaxf(p3, p4), vy, -1);
         float xa, xb, ya, yb;
-        int xl = vigil_patrol_divide(VIGIL_DIV_PAPER, L, &x, &y, &xa, &xb);
-        int yl = vigil_patrol_divide(VIGIL_DIV_PAPER, L, &y, &x, &ya, &yb);
+        int xl = vigil_patrol_divide(&x, &y, &xa, &xb);
+        int yl = vigil_patrol_divide(&y, &x, &ya, &yb);
         assert_int_equal(xl, !yl);
         /* one left, one right, touching at one shared point, covering the union */
         if (xl) {
@@ -251,8 +252,9 @@ static void bunched_start_spreads_out_and_visits_everything(void **state)
         s1_init(&w, 300.0f, 2.0f, VIGIL_DIV_PAPER);
         float s0 = 298.0f * vigil_rng_unit(&r);
         for (int i = 0; i < 5; i++) {
-            assert_int_equal(s1_add(&w, (uint16_t)(i + 1), 0.25f + 0.25f * vigil_rng_unit(&r),
-                                    s0 + 2.0f * vigil_rng_unit(&r), 1), 0);
+            float v = 0.25f + 0.25f * vigil_rng_unit(&r);
+            float s = s0 + 2.0f * vigil_rng_unit(&r);
+            assert_int_equal(s1_add(&w, (uint16_t)(i + 1), v, s, 1), 0);
         }
         float t = s1_converge(&w, 0.01f, 200.0f, 20000.0f);
         if (t < 0.0f) {
@@ -335,8 +337,9 @@ static void team_recovers_from_join_and_silent_failure(void **state)
             assert_true(q >= 0.0f);
             worst_start = fmaxf(worst_start, q);
             /* a sixth robot joins */
-            assert_int_equal(s1_add(&w, 6, 0.25f + 0.25f * vigil_rng_unit(&r),
-                                    300.0f * vigil_rng_unit(&r), 1), 0);
+            float v6 = 0.25f + 0.25f * vigil_rng_unit(&r);
+            float s6 = 300.0f * vigil_rng_unit(&r);
+            assert_int_equal(s1_add(&w, 6, v6, s6, 1), 0);
             q = after(&w, t_max);
             if (q < 0.0f) {
                 fail_msg("mode %u seed %u: no convergence after join", mode, (unsigned)seed);
@@ -349,9 +352,10 @@ static void team_recovers_from_join_and_silent_failure(void **state)
                 fail_msg("mode %u seed %u: no convergence after failure", mode, (unsigned)seed);
             }
             worst_fail = fmaxf(worst_fail, q);
-            if (mode == VIGIL_DIV_FAST) {
+            if (mode == VIGIL_DIV_FAST && (worst_join > 2.0f || worst_fail > 2.0f)) {
                 /* finite time: within 2 N L / sum v after each disturbance */
-                assert_true(worst_join <= 2.0f && worst_fail <= 2.0f);
+                fail_msg("fast mode seed %u: join %.2f, failure %.2f (N L / sum v)",
+                         (unsigned)seed, (double)worst_join, (double)worst_fail);
             }
         }
         print_message("%s mode: worst convergence / (N L / sum v): start %.2f, join %.2f, failure %.2f\n",

@@ -95,8 +95,11 @@
  *     a_i = L V_l / (V_l + v_i + V_r),   b_i = L (V_l + v_i) / (V_l + v_i + V_r)
  * Exact values enter at the path ends and travel one neighbour per meeting,
  * so after a disturbance the partition is exact within a bounded number of
- * sweeps (tests check <= 2 N L / sum v). Until both sides are known a robot
- * uses the one-to-one division, so the two modes share all motion rules.
+ * sweeps (tests check <= 2 N L / sum v). A neighbour that does not know its
+ * far side yet (it has just joined) is taken to sit between us and the
+ * chain we knew, so a join updates both of its neighbours at once. Until
+ * both sides are known a robot uses the one-to-one division; the two modes
+ * share all motion rules.
  *
  * The module is pure: it holds one robot's state and is driven with the
  * robot's position along the path and the neighbours' views (from beacons).
@@ -147,6 +150,7 @@ struct vigil_patrol {
     struct vigil_patrol_view me; /* own s, segment, coordination variables */
     float turn_at;   /* common endpoint to turn at, or < 0 when none */
     int8_t turn_dir; /* direction to take at turn_at */
+    uint16_t left_id, right_id; /* last neighbour heard on each side, 0 none */
     uint32_t divisions; /* divisions applied (statistics) */
 };
 
@@ -178,12 +182,11 @@ VIGIL_CHECK int vigil_patrol_set_speed(struct vigil_patrol *p, float vmax);
 /* Mark this robot as leaving (the flag goes out in its beacons). */
 void vigil_patrol_leave(struct vigil_patrol *p);
 
-/* Pure division (Algorithm 2 or fast mode) of `self` with `peer`, both
- * views in the same path of length L. Writes the new segment of `self` to
- * *a, *b and returns 1 if self is the left robot of the pair, 0 if right.
- * Exposed so tests can check both sides agree. */
-int vigil_patrol_divide(uint8_t mode, float length,
-                        const struct vigil_patrol_view *self,
+/* Algorithm 2 alone: the one-to-one division of `self` with `peer` (both
+ * views on the same path). Writes the new segment of `self` to *a, *b and
+ * returns 1 if self is the left robot of the pair, 0 if right. Pure;
+ * exposed so tests can check that both sides agree bit for bit. */
+int vigil_patrol_divide(const struct vigil_patrol_view *self,
                         const struct vigil_patrol_view *peer, float *a,
                         float *b);
 
