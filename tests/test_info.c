@@ -1,0 +1,525 @@
+/*
+ * Tests for firmware/info.c: the join laws (idempotent, commutative,
+ * associative) over seeded random states, full tables included, against a
+ * brute-force reference join; the event winner and full-table policy; and
+ * chunked transport under loss, duplication and reordering.
+ */
+#include "vt.h"
+#include "vigil/info.h"
+#include "vigil/rng.h"
+
+/* ---- helpers ---------------------------------------------------------------- */
+
+static uint32_t bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, 4);
+    return u;
+}
+
+/* Reference winner for one id, written independently of info.c as a
+ * lexicographic key compare. */
+static int ref_before(const struct vigil_event *a, const struct vigil_event *b)
+{
+    uint64_t ka = ((uint64_t)a->t_ms << 16) | a->by;
+    uint64_t kb = ((uint64_t)b->t_ms << 16) | b->by;
+    if (ka != kb) {
+        return ka < kb;
+    }
+    uint64_t pa = ((uint64_t)bits(a->x) << 32) | bits(a->y);
+    uint64_t pb = ((uint64_t)bits(b->x) << 32) | bits(b->y);
+    return pa < pb;
+}
+
+/* Brute-force join of k states: pool every event, keep one winner per id,
+ * sort by id, keep the VIGIL_EVENT_MAX largest ids. */
+static void ref_join(const struct vigil_info *const *in, unsigned k,
+                     struct vigil_info *out)
+{
+    struct vigil_event pool[3 * VIGIL_EVENT_MAX];
+    unsigned n = 0;
+    struct vigil_info r;
+    memset(&r, 0, sizeof r);
+    for (unsigned s = 0; s < k; s++) {
+        for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+            if (in[s]->v[i] > r.v[i]) {
+                r.v[i] = in[s]->v[i];
+            }
+        }
+        for (unsigned i = 0; i < in[s]->n_ev; i++) {
+            const struct vigil_event *e = &in[s]->ev[i];
+            unsigned j = 0;
+            while (j < n && pool[j].id != e->id) {
+                j++;
+            }
+            if (j == n) {
+                pool[n++] = *e;
+            } else if (ref_before(e, &pool[j])) {
+                pool[j] = *e;
+            }
+        }
+    }
+    for (unsigned i = 1; i < n; i++) { /* insertion sort by id */
+        for (unsigned j = i; j > 0 && pool[j - 1].id > pool[j].id; j--) {
+            struct vigil_event t = pool[j];
+            pool[j] = pool[j - 1];
+            pool[j - 1] = t;
+        }
+    }
+    unsigned first = n > VIGIL_EVENT_MAX ? n - VIGIL_EVENT_MAX : 0;
+    for (unsigned i = first; i < n; i++) {
+        r.ev[r.n_ev++] = pool[i];
+    }
+    memcpy(out, &r, sizeof r);
+}
+
+/* The representation invariant: ids strictly increasing, tail zeroed. */
+static void assert_canonical(const struct vigil_info *a)
+{
+    assert_true(a->n_ev <= VIGIL_EVENT_MAX);
+    for (unsigned i = 1; i < a->n_ev; i++) {
+        assert_true(a->ev[i - 1].id < a->ev[i].id);
+    }
+    static const struct vigil_event zero;
+    for (unsigned i = a->n_ev; i < VIGIL_EVENT_MAX; i++) {
+        assert_memory_equal(&a->ev[i], &zero, sizeof zero);
+    }
+}
+
+static void assert_same(const struct vigil_info *a, const struct vigil_info *b)
+{
+    assert_memory_equal(a->v, b->v, sizeof a->v);
+    assert_int_equal(a->n_ev, b->n_ev);
+    assert_memory_equal(a->ev, b->ev, sizeof a->ev);
+}
+
+/* A random event: ids from a small range so that states collide on ids and
+ * tables overflow; times, senders and positions from small ranges so that
+ * every tie-break level gets exercised. */
+static struct vigil_event rand_event(struct vigil_rng *r, unsigned id_range)
+{
+    struct vigil_event e;
+    e.id = (uint16_t)vigil_rng_below(r, id_range);
+    e.by = (uint16_t)(1 + vigil_rng_below(r, 3));
+    e.t_ms = vigil_rng_below(r, 4);
+    e.x = (float)vigil_rng_below(r, 3) - 1.0f;
+    e.y = vigil_rng_unit(r) < 0.5f ? 0.0f : -0.0f;
+    if (vigil_rng_below(r, 4) == 0) {
+        e.x = 1000.0f * vigil_rng_unit(r);
+        e.t_ms = vigil_rng_next(r);
+    }
+    return e;
+}
+
+static void rand_state(struct vigil_rng *r, struct vigil_info *a)
+{
+    vigil_info_init(a);
+    unsigned density = vigil_rng_below(r, 4);
+    for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+        if (vigil_rng_below(r, 4) < density) {
+            a->v[i] = (uint8_t)vigil_rng_below(r, 256);
+        }
+    }
+    unsigned id_range = 1 + vigil_rng_below(r, 3 * VIGIL_EVENT_MAX);
+    unsigned n = vigil_rng_below(r, 3 * VIGIL_EVENT_MAX);
+    for (unsigned k = 0; k < n; k++) {
+        struct vigil_event e = rand_event(r, id_range);
+        int rc = vigil_info_note(a, &e);
+        assert_true(rc == 0 || rc == 1 || rc == VIGIL_ERR_NOSPC);
+    }
+    assert_canonical(a);
+}
+
+static struct vigil_info join2(const struct vigil_info *a, const struct vigil_info *b)
+{
+    struct vigil_info t = *a;
+    vigil_info_fuse(&t, b);
+    return t;
+}
+
+/* ---- laws -------------------------------------------------------------------- */
+
+static void fusion_laws_random(void **state)
+{
+    (void)state;
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 20260101u, 1u);
+    unsigned full = 0;
+    for (int iter = 0; iter < 1500; iter++) {
+        struct vigil_info a, b, c, ref;
+        rand_state(&r, &a);
+        rand_state(&r, &b);
+        rand_state(&r, &c);
+        full += (a.n_ev == VIGIL_EVENT_MAX) + (b.n_ev == VIGIL_EVENT_MAX);
+
+        /* idempotent: a join a = a, also through a distinct copy */
+        struct vigil_info aa = join2(&a, &a);
+        assert_same(&aa, &a);
+        struct vigil_info self = a;
+        vigil_info_fuse(&self, &self);
+        assert_same(&self, &a);
+
+        /* commutative */
+        struct vigil_info ab = join2(&a, &b), ba = join2(&b, &a);
+        assert_same(&ab, &ba);
+        assert_canonical(&ab);
+        const struct vigil_info *p2[2] = {&a, &b};
+        ref_join(p2, 2, &ref);
+        assert_same(&ab, &ref);
+
+        /* associative */
+        struct vigil_info ab_c = join2(&ab, &c);
+        struct vigil_info bc = join2(&b, &c);
+        struct vigil_info a_bc = join2(&a, &bc);
+        assert_same(&ab_c, &a_bc);
+        const struct vigil_info *p3[3] = {&a, &b, &c};
+        ref_join(p3, 3, &ref);
+        assert_same(&ab_c, &ref);
+
+        /* absorbing: the join already contains each part */
+        struct vigil_info again = join2(&ab_c, &b);
+        assert_same(&again, &ab_c);
+        for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+            assert_true(ab_c.v[i] >= a.v[i] && ab_c.v[i] >= b.v[i] &&
+                        ab_c.v[i] >= c.v[i]);
+        }
+    }
+    /* the random states must really exercise the full-table policy */
+    assert_true(full > 500);
+}
+
+static void fusion_laws_full_tables(void **state)
+{
+    (void)state;
+    /* three full tables with interleaved and shared ids */
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 77u, 3u);
+    for (int iter = 0; iter < 1000; iter++) {
+        struct vigil_info s[3], ref;
+        for (unsigned k = 0; k < 3; k++) {
+            vigil_info_init(&s[k]);
+            for (unsigned guard = 0; s[k].n_ev < VIGIL_EVENT_MAX && guard < 1000; guard++) {
+                struct vigil_event e = rand_event(&r, 4 * VIGIL_EVENT_MAX);
+                int rc = vigil_info_note(&s[k], &e);
+                assert_true(rc >= 0);
+            }
+            assert_int_equal(s[k].n_ev, VIGIL_EVENT_MAX);
+        }
+        /* all six orders give the same state, equal to the reference */
+        static const unsigned perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                            {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+        const struct vigil_info *p3[3] = {&s[0], &s[1], &s[2]};
+        ref_join(p3, 3, &ref);
+        for (unsigned q = 0; q < 6; q++) {
+            struct vigil_info t = s[perm[q][0]];
+            vigil_info_fuse(&t, &s[perm[q][1]]);
+            vigil_info_fuse(&t, &s[perm[q][2]]);
+            assert_same(&t, &ref);
+        }
+    }
+}
+
+/* ---- events ------------------------------------------------------------------- */
+
+static void note_and_knows(void **state)
+{
+    (void)state;
+    struct vigil_info a, keep;
+    vigil_info_init(&a);
+    struct vigil_event e = {42, 3, 1000, 1.0f, 2.0f};
+    assert_int_equal(vigil_info_knows(&a, 42), 0);
+    assert_int_equal(vigil_info_note(&a, &e), 1);
+    assert_int_equal(vigil_info_knows(&a, 42), 1);
+    assert_int_equal(vigil_info_knows(&a, 43), 0);
+    assert_int_equal(vigil_info_note(&a, &e), 0);
+    keep = a;
+    struct vigil_event bad = e;
+    bad.by = 0;
+    assert_int_equal(vigil_info_note(&a, &bad), VIGIL_ERR_ID);
+    bad.by = 0xFFFF;
+    assert_int_equal(vigil_info_note(&a, &bad), VIGIL_ERR_ID);
+    bad = e;
+    bad.id = 7;
+    bad.x = NAN;
+    assert_int_equal(vigil_info_note(&a, &bad), VIGIL_ERR_NONFINITE);
+    bad.x = 0.0f;
+    bad.y = -INFINITY;
+    assert_int_equal(vigil_info_note(&a, &bad), VIGIL_ERR_NONFINITE);
+    assert_int_equal(vigil_info_note(NULL, &e), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_info_note(&a, NULL), VIGIL_ERR_INVAL);
+    assert_memory_equal(&a, &keep, sizeof a);
+}
+
+static void event_winner_order(void **state)
+{
+    (void)state;
+    struct vigil_info a;
+    vigil_info_init(&a);
+    const struct vigil_event late = {5, 1, 2000, 0.0f, 0.0f};
+    const struct vigil_event early = {5, 9, 1000, 3.0f, 3.0f};
+    const struct vigil_event tie_by = {5, 4, 1000, 9.0f, 9.0f};
+    const struct vigil_event tie_pos = {5, 4, 1000, 8.0f, 9.0f};
+    assert_int_equal(vigil_info_note(&a, &late), 1);
+    assert_int_equal(vigil_info_note(&a, &early), 0); /* known, but earlier */
+    assert_int_equal(a.ev[0].by, 9);
+    assert_int_equal(a.ev[0].t_ms, 1000);
+    assert_int_equal(vigil_info_note(&a, &tie_by), 0);
+    assert_int_equal(a.ev[0].by, 4);
+    assert_true(a.ev[0].x == 9.0f);
+    assert_int_equal(vigil_info_note(&a, &tie_pos), 0);
+    assert_true(a.ev[0].x == 8.0f);
+    assert_int_equal(vigil_info_note(&a, &late), 0);
+    assert_memory_equal(&a.ev[0], &tie_pos, sizeof tie_pos);
+    assert_int_equal(a.n_ev, 1);
+}
+
+static void full_table_policy(void **state)
+{
+    (void)state;
+    struct vigil_info a, keep;
+    vigil_info_init(&a);
+    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
+        struct vigil_event e = {(uint16_t)(100 + 10 * i), 1, i, 0.0f, 0.0f};
+        assert_int_equal(vigil_info_note(&a, &e), 1);
+    }
+    assert_int_equal(a.n_ev, VIGIL_EVENT_MAX);
+    keep = a;
+    /* smaller than every id held: forgotten at once, nothing changes */
+    struct vigil_event small = {99, 2, 0, 0.0f, 0.0f};
+    assert_int_equal(vigil_info_note(&a, &small), VIGIL_ERR_NOSPC);
+    assert_memory_equal(&a, &keep, sizeof a);
+    assert_int_equal(vigil_info_knows(&a, 99), 0);
+    /* a larger id pushes out the smallest one (100) */
+    struct vigil_event mid = {105, 2, 0, 0.0f, 0.0f};
+    assert_int_equal(vigil_info_note(&a, &mid), 1);
+    assert_int_equal(vigil_info_knows(&a, 100), 0);
+    assert_int_equal(vigil_info_knows(&a, 105), 1);
+    assert_int_equal(a.ev[0].id, 105);
+    struct vigil_event top = {60000, 2, 0, 0.0f, 0.0f};
+    assert_int_equal(vigil_info_note(&a, &top), 1);
+    assert_int_equal(a.ev[VIGIL_EVENT_MAX - 1].id, 60000);
+    assert_int_equal(vigil_info_knows(&a, 105), 0); /* now the smallest */
+    assert_int_equal(vigil_info_knows(&a, 110), VIGIL_EVENT_MAX >= 2);
+    assert_canonical(&a);
+    /* a known id still merges in a full table */
+    struct vigil_event earlier = top;
+    earlier.t_ms = 0;
+    earlier.by = 1;
+    assert_int_equal(vigil_info_note(&a, &earlier), 0);
+    assert_int_equal(a.ev[VIGIL_EVENT_MAX - 1].by, 1);
+    /* fusion of two full tables keeps the largest ids of the union */
+    struct vigil_info b;
+    vigil_info_init(&b);
+    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
+        struct vigil_event e = {(uint16_t)(101 + 10 * i), 1, 0, 0.0f, 0.0f};
+        assert_int_equal(vigil_info_note(&b, &e), 1);
+    }
+    struct vigil_info ab = join2(&a, &b), ref;
+    const struct vigil_info *p2[2] = {&a, &b};
+    ref_join(p2, 2, &ref);
+    assert_same(&ab, &ref);
+    assert_int_equal(ab.n_ev, VIGIL_EVENT_MAX);
+    assert_int_equal(ab.ev[VIGIL_EVENT_MAX - 1].id, 60000);
+}
+
+/* ---- chunks -------------------------------------------------------------------- */
+
+/* Hand-built chunk: v[off, off + cnt) of s and events ev[e0, e0 + nev). */
+static size_t make_chunk(const struct vigil_info *s, unsigned off, unsigned cnt,
+                         unsigned e0, unsigned nev, uint8_t *buf)
+{
+    size_t n = 0;
+    buf[n++] = (uint8_t)off;
+    buf[n++] = (uint8_t)cnt;
+    memcpy(buf + n, s->v + off, cnt);
+    n += cnt;
+    buf[n++] = (uint8_t)nev;
+    for (unsigned k = 0; k < nev; k++) {
+        const struct vigil_event *e = &s->ev[e0 + k];
+        uint32_t w[4] = {(uint32_t)e->id | ((uint32_t)e->by << 16), e->t_ms,
+                         bits(e->x), bits(e->y)};
+        for (unsigned i = 0; i < 16; i++) {
+            buf[n++] = (uint8_t)(w[i / 4] >> (8 * (i % 4)));
+        }
+    }
+    return n;
+}
+
+static void chunk_round_robin_covers_state(void **state)
+{
+    (void)state;
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 9u, 9u);
+    uint8_t buf[VIGIL_INFO_CHUNK_MAX];
+    for (int iter = 0; iter < 200; iter++) {
+        struct vigil_info s, d;
+        rand_state(&r, &s);
+        vigil_info_init(&d);
+        uint16_t cur = (uint16_t)vigil_rng_next(&r); /* any cursor is safe */
+        unsigned per = VIGIL_INFO_CHUNK_EVENTS;
+        unsigned rounds = (s.n_ev + per - 1) / per;
+        unsigned vr = (VIGIL_INFO_LEN + VIGIL_INFO_CHUNK_V - 1) / VIGIL_INFO_CHUNK_V;
+        rounds = (rounds > vr ? rounds : vr) + 1; /* +1: a wild first cursor */
+        for (unsigned k = 0; k < rounds; k++) {
+            int n = vigil_info_chunk_encode(&s, &cur, buf, sizeof buf);
+            assert_true(n >= 3 && n <= (int)VIGIL_INFO_CHUNK_MAX);
+            assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
+        }
+        assert_same(&d, &s);
+    }
+    uint16_t cur = 0;
+    struct vigil_info s;
+    vigil_info_init(&s);
+    assert_int_equal(vigil_info_chunk_encode(&s, &cur, buf, VIGIL_INFO_CHUNK_MAX - 1),
+                     VIGIL_ERR_NOSPC);
+    assert_int_equal(vigil_info_chunk_encode(NULL, &cur, buf, sizeof buf),
+                     VIGIL_ERR_INVAL);
+}
+
+static void chunks_lost_duplicated_reordered_converge(void **state)
+{
+    (void)state;
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 31337u, 4u);
+    enum { MAXC = 64 };
+    static uint8_t chunk[MAXC][VIGIL_INFO_CHUNK_MAX];
+    static size_t clen[MAXC];
+    for (int iter = 0; iter < 300; iter++) {
+        struct vigil_info src[2], rx0, want;
+        rand_state(&r, &src[0]);
+        rand_state(&r, &src[1]);
+        rand_state(&r, &rx0);
+        want = rx0;
+        vigil_info_fuse(&want, &src[0]);
+        vigil_info_fuse(&want, &src[1]);
+        /* the chunks of both senders: partial hand-built ones covering v in
+         * random slices, one per event, and encoder output */
+        unsigned nc = 0;
+        for (unsigned s = 0; s < 2; s++) {
+            unsigned off = 0;
+            while (off < VIGIL_INFO_LEN) {
+                unsigned cnt = 1 + vigil_rng_below(&r, 9);
+                if (cnt > VIGIL_INFO_LEN - off) {
+                    cnt = VIGIL_INFO_LEN - off;
+                }
+                clen[nc] = make_chunk(&src[s], off, cnt, 0, 0, chunk[nc]);
+                nc++;
+                off += cnt;
+            }
+            for (unsigned e = 0; e < src[s].n_ev; e++) {
+                clen[nc] = make_chunk(&src[s], 0, 0, e, 1, chunk[nc]);
+                nc++;
+            }
+            uint16_t cur = 0;
+            int n = vigil_info_chunk_encode(&src[s], &cur, chunk[nc], VIGIL_INFO_CHUNK_MAX);
+            assert_true(n > 0);
+            clen[nc++] = (size_t)n;
+        }
+        assert_true(nc <= MAXC);
+        /* deliver: each round shuffles, drops ~30 %, duplicates ~20 %;
+         * repeat until every chunk arrived at least once */
+        struct vigil_info d = rx0;
+        uint8_t got[MAXC] = {0};
+        unsigned missing = nc;
+        for (unsigned round = 0; missing > 0 && round < 100; round++) {
+            unsigned order[MAXC];
+            for (unsigned i = 0; i < nc; i++) {
+                order[i] = i;
+            }
+            for (unsigned i = nc; i > 1; i--) {
+                unsigned j = vigil_rng_below(&r, i);
+                unsigned t = order[i - 1];
+                order[i - 1] = order[j];
+                order[j] = t;
+            }
+            for (unsigned i = 0; i < nc; i++) {
+                unsigned c = order[i];
+                if (vigil_rng_below(&r, 10) < 3) {
+                    continue;
+                }
+                unsigned times = vigil_rng_below(&r, 5) == 0 ? 2 : 1;
+                for (unsigned t = 0; t < times; t++) {
+                    assert_int_equal(vigil_info_chunk_apply(&d, chunk[c], clen[c]), 0);
+                    assert_canonical(&d);
+                }
+                missing -= !got[c];
+                got[c] = 1;
+            }
+        }
+        assert_int_equal(missing, 0);
+        assert_same(&d, &want);
+    }
+}
+
+static void chunk_apply_rejects_bad_chunks(void **state)
+{
+    (void)state;
+    struct vigil_info s, d, keep;
+    vigil_info_init(&s);
+    for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+        s.v[i] = (uint8_t)(i + 1);
+    }
+    struct vigil_event e = {7, 2, 5, 1.0f, 1.0f};
+    assert_int_equal(vigil_info_note(&s, &e), 1);
+    vigil_info_init(&d);
+    d.v[0] = 3;
+    keep = d;
+    uint8_t buf[VIGIL_INFO_CHUNK_MAX + 32];
+    size_t n = make_chunk(&s, 0, 4, 0, 1, buf); /* 3 + 4 + 16 = 23 bytes */
+    assert_int_equal(n, 23);
+    for (size_t m = 0; m < n; m++) {
+        assert_int_equal(vigil_info_chunk_apply(&d, buf, m), VIGIL_ERR_LENGTH);
+    }
+    buf[n] = 0;
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n + 1), VIGIL_ERR_LENGTH);
+    buf[6] = 2; /* claims two events, carries one */
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_LENGTH);
+    buf[6] = 1;
+    buf[0] = (uint8_t)(VIGIL_INFO_LEN - 3); /* off + cnt one past the end */
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_RANGE);
+    buf[0] = 0;
+    buf[9] = 0;
+    buf[10] = 0; /* by = 0 */
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_ID);
+    buf[9] = 0xFF;
+    buf[10] = 0xFF; /* by = 0xFFFF */
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_ID);
+    buf[9] = 2;
+    buf[10] = 0;
+    buf[18] = 0x7F; /* x = 1.0f = 0x3F800000 becomes +inf, then a NaN */
+    buf[17] = 0x80;
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_NONFINITE);
+    buf[17] = 0xC0;
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), VIGIL_ERR_NONFINITE);
+    assert_int_equal(vigil_info_chunk_apply(NULL, buf, n), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_info_chunk_apply(&d, NULL, n), VIGIL_ERR_INVAL);
+    assert_memory_equal(&d, &keep, sizeof d);
+    /* repaired, it applies: v max-fused, event added */
+    n = make_chunk(&s, 0, 4, 0, 1, buf);
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, n), 0);
+    assert_int_equal(d.v[0], 3);
+    assert_int_equal(d.v[1], 2);
+    assert_int_equal(d.v[3], 4);
+    assert_int_equal(d.v[4], 0);
+    assert_int_equal(vigil_info_knows(&d, 7), 1);
+    /* an empty chunk at the very end is valid and changes nothing */
+    keep = d;
+    const uint8_t empty[3] = {VIGIL_INFO_LEN, 0, 0};
+    assert_int_equal(vigil_info_chunk_apply(&d, empty, 3), 0);
+    assert_memory_equal(&d, &keep, sizeof d);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(fusion_laws_random),
+        cmocka_unit_test(fusion_laws_full_tables),
+        cmocka_unit_test(note_and_knows),
+        cmocka_unit_test(event_winner_order),
+        cmocka_unit_test(full_table_policy),
+        cmocka_unit_test(chunk_round_robin_covers_state),
+        cmocka_unit_test(chunks_lost_duplicated_reordered_converge),
+        cmocka_unit_test(chunk_apply_rejects_bad_chunks),
+    };
+    return cmocka_run_group_tests_name("info", tests, NULL, NULL);
+}
