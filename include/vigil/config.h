@@ -78,6 +78,24 @@ VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_EVENTS >= 1 && VIGIL_INFO_CHUNK_EVENTS <= 1
 #define VIGIL_PLAN_MAX_CELLS 96
 #endif
 
+/* Geometric tolerance of the planner, in millionths of the area's larger
+ * side (10 = 0.4 mm on a 40 m block): walls are touchable, not crossable. */
+#ifndef VIGIL_PLAN_TOL_PPM
+#define VIGIL_PLAN_TOL_PPM 10
+#endif
+
+/* Free strips thinner than this (millionths of the larger side) are gaps,
+ * not cells; obstacles thinner than twice the tolerance are ignored. */
+#ifndef VIGIL_PLAN_GAP_PPM
+#define VIGIL_PLAN_GAP_PPM 100
+#endif
+
+VIGIL_STATIC_ASSERT(VIGIL_PLAN_TOL_PPM >= 1 && VIGIL_PLAN_TOL_PPM <= 1000,
+                    "VIGIL_PLAN_TOL_PPM must be in [1, 1000]");
+VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
+                    VIGIL_PLAN_GAP_PPM <= 10000,
+                    "VIGIL_PLAN_GAP_PPM must be in [2 * VIGIL_PLAN_TOL_PPM, 10000]");
+
 /* ---- grid search (grid) -------------------------------------------------- */
 
 /* Largest grid, in cells along x and y. */
@@ -88,6 +106,23 @@ VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_EVENTS >= 1 && VIGIL_INFO_CHUNK_EVENTS <= 1
 #define VIGIL_GRID_MAX_H 32
 #endif
 #define VIGIL_GRID_MAX_CELLS (VIGIL_GRID_MAX_W * VIGIL_GRID_MAX_H)
+
+/* UAV ids a grid state knows about (0 .. VIGIL_GRID_MAX_UAVS - 1): each copy
+ * keeps the last announced cell and claimed target of every teammate. */
+#ifndef VIGIL_GRID_MAX_UAVS
+#define VIGIL_GRID_MAX_UAVS 16
+#endif
+
+/* Largest D (visits required per cell) a grid config may ask for. */
+#ifndef VIGIL_GRID_MAX_D
+#define VIGIL_GRID_MAX_D 1000
+#endif
+
+/* Largest GRID / INTENT payload (bytes) the grid module writes or accepts;
+ * it sits inside one wire frame next to a ~30-byte envelope. */
+#ifndef VIGIL_GRID_PAYLOAD_MAX
+#define VIGIL_GRID_PAYLOAD_MAX 200
+#endif
 
 /* ---- checks ------------------------------------------------------------- */
 
@@ -110,5 +145,12 @@ VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_CELLS >= 1 && VIGIL_PLAN_MAX_CELLS <= 4096,
 VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_W >= 2 && VIGIL_GRID_MAX_W <= 255 &&
                     VIGIL_GRID_MAX_H >= 2 && VIGIL_GRID_MAX_H <= 255,
                     "VIGIL_GRID_MAX_W/H must be in [2, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_UAVS >= 1 && VIGIL_GRID_MAX_UAVS <= 255,
+                    "VIGIL_GRID_MAX_UAVS must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_D >= 1 && VIGIL_GRID_MAX_D <= 10000,
+                    "VIGIL_GRID_MAX_D must be in [1, 10000]");
+VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX >= 32 &&
+                    VIGIL_GRID_PAYLOAD_MAX <= VIGIL_FRAME_MAX,
+                    "VIGIL_GRID_PAYLOAD_MAX must be in [32, VIGIL_FRAME_MAX]");
 
 #endif

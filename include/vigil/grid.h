@@ -1,0 +1,263 @@
+/*
+ * vigil/grid.h - real-time search coverage of a grid graph (seed 001,
+ * Nattero, Recchiuto, Sgorbissa, Wanderlingh): each UAV picks its next cell
+ * from counters it shares with its team until every free cell has been
+ * visited D times, then flies home.
+ *
+ * ---- Reconstruction of the paper (formulas were garbled in extraction) ----
+ *
+ * Graph. A W x H grid, row-major cell index c = y * W + x, row 0 on top.
+ * Free cells are vertices; two free cells sharing a side are joined by two
+ * opposite directed edges (footnote 3). A_i = edges leaving s_i, |A_i| in
+ * 1..4. Edges are listed per vertex in the fixed order N, E, S, W
+ * (dir 0..3) skipping closed ones; Edge Counting depends on this order.
+ *
+ * Algorithm 1 (per UAV):  s := s_start;  while min_i u(s_i) < D:
+ *   a := choose(s, Alg);  s := succ(s, a);  u(s) := u(s) + 1;  move along a.
+ *   Then go back to s_start.  Remark 1: u(s) is raised when the move is
+ *   decided, before the UAV flies, so a teammate deciding meanwhile already
+ *   sees it.  Here the start cell counts as visited: u(s_start) = 1 at t = 0
+ *   (the UAVs stand on it), and the path lengths l_i of the tables count the
+ *   search moves only, not the trip home (both are reported).
+ *
+ * Node Count (Alg. 2):  a := oneof(argmin_{a in A_i} u(succ(s_i, a))).
+ * LRTA* (Alg. 3):       a := oneof(argmin_{a in A_i} u*(succ(s_i, a)));
+ *                       u*(s_i) := 1 + u*(succ(s_i, a))   (before leaving s_i).
+ * Edge Counting (Alg. 4): a := get(A_i, switch(s_i));
+ *                       switch(s_i) := (switch(s_i) + 1) mod |A_i|.
+ *                       get() takes edge (switch(s_i) + o(s_i)) mod |A_i| of
+ *                       the N, E, S, W list, where the offset o(s_i) is a hash
+ *                       of the team seed and the cell: the result depends a
+ *                       lot on this per-vertex order (from corner (0,0) of a
+ *                       4x4, D = 1: 81 moves with o = 0, 47 with o = 1), so
+ *                       it is a seeded choice and the tables average over it.
+ * PatrolGRAPH* (Alg. 5): a := oneof(argmin_{a in A_i} dp(s_i, a)),
+ *                       dp(s_i, a_ij) = k(a_ij) / u(s_i) - p_ij;  k(a) := k(a) + 1.
+ *                       p_ij: desired share of departures from s_i towards
+ *                       s_j (sum_j p_ij = 1), computed off-line so that the
+ *                       stationary visit distribution lambda is as uniform as
+ *                       the graph allows (tools/pg_opt).  With uniform
+ *                       p_ij = 1/|A_i| the argmin is "least used edge, ties at
+ *                       random", i.e. exactly a randomised Edge Counting, and
+ *                       lambda_i is proportional to |A_i| [Cannata & Sgorbissa
+ *                       2011]; the paper's numbers need the optimised p.
+ * Random Walk:          a uniform among A_i.
+ * oneof(...) draws uniformly among the tied edges with the state's own PCG32
+ * stream (seed, id): runs are deterministic functions of their seeds.
+ *
+ * Beyond the paper: VIGIL_GRID_FRONTIER. If a neighbour has u < D, step to
+ * one (not the claimed target of a teammate), preferring the neighbour with
+ * the fewest under-visited neighbours of its own (it hugs walls and covered
+ * area, so it leaves no isolated holes), then going straight, then at
+ * random. Otherwise ("escape") one BFS from the current cell finds the
+ * nearest under-visited cell that no teammate claims and that is not nearer
+ * (Manhattan) to a teammate's last known cell than to us; that cell becomes
+ * our claimed target, announced in every INTENT, and we take the first step
+ * of a shortest path to it. Work per decision: at most one BFS over the free
+ * cells, each reached cell tested against at most VIGIL_GRID_MAX_UAVS
+ * teammates, i.e. O(F * (4 + M)) with F free cells and M teammates.
+ *
+ * Home: after the loop, each step follows a shortest path to s_start: one
+ * BFS from s_start (fixed-size queue in the caller's workspace) and a step to
+ * the neighbour one layer closer (first in N, E, S, W order).
+ *
+ * ---- Distributed state and fusion ----
+ *
+ * Each UAV holds its own copy. All counters are grow-only and fuse by
+ * element-wise maximum (a join semilattice: idempotent, commutative,
+ * associative), so lost, repeated or reordered chunks never corrupt a copy:
+ *   u(s)       visits                               join = max
+ *   u*(s)      LRTA* value; non-decreasing in the   join = max (a local update
+ *              shared-memory algorithm, by          writes max(old, 1 + min))
+ *              induction from u* = 0
+ *   sw(s)      Edge Counting departures from s;     join = max
+ *              switch(s) = sw(s) mod |A_i|
+ *   k(a)       PatrolGRAPH* departures along a      join = max
+ *   teammate j: (step, cell, target), last-writer-wins on step (a join too).
+ * Cost of the choice: two UAVs that raise the same counter without having
+ * heard from each other count one increment, not two (a max register, not a
+ * G-counter). Counts never exceed the true ones, so "min u >= D" still
+ * implies every cell was really visited D times; the price is occasional
+ * extra visits under delay. A G-counter (one vector per UAV) would count
+ * exactly but cost M times the RAM and radio. With all-to-all immediate
+ * delivery every increment is made on the current value, the maximum equals
+ * the shared-memory count, and the behaviour is the paper's (tested). The
+ * shared start is counted once (every copy holds u(start) = 1).
+ *
+ * ---- Payloads (inside a wire frame, kinds VIGIL_FRAME_GRID / _INTENT) ----
+ *
+ * Little-endian, no floats. GRID chunk: version 1, alg, W, H, sender id,
+ * first cell (u16), count n (u8), then n records of u (u16) followed by the
+ * algorithm's extra counters (u16 each: LRTA* u*, EC sw, PG* k[N,E,S,W]).
+ * INTENT (21 bytes): version, alg, W, H, sender id, phase, step (u32), from
+ * (u16), to (u16), u(to) (u16), dir (u8, 255 = none), the extra counter
+ * written at `from` (u16: u*, sw or k(from, dir)), claimed target (u16,
+ * 0xFFFF = none). Decoders validate everything before merging and change
+ * nothing on failure.
+ *
+ * Storage: struct vigil_grid and struct vigil_grid_ws are caller-owned,
+ * sized by VIGIL_GRID_MAX_W/H and VIGIL_GRID_MAX_UAVS (config.h):
+ *   sizeof(struct vigil_grid) ~= 10 * MAX_CELLS + MAX_CELLS / 8
+ *                                + 8 * MAX_UAVS + 48 bytes,
+ *   sizeof(struct vigil_grid_ws) = 4 * MAX_CELLS bytes;
+ * tools/grid_sizeof prints both exactly.
+ */
+#ifndef VIGIL_GRID_H
+#define VIGIL_GRID_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdbool.h>
+#include "vigil/config.h"
+#include "vigil/port.h"
+#include "vigil/rng.h"
+
+VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_CELLS <= 65000, "cell indices are u16");
+
+#define VIGIL_GRID_NONE 0xFFFFu /* "no cell" */
+#define VIGIL_GRID_P_ONE 32768u /* p_ij fixed point: 32768 = 1.0 */
+#define VIGIL_GRID_INTENT_LEN 21u
+#define VIGIL_GRID_CHUNK_HDR 8u
+
+enum vigil_grid_alg {
+    VIGIL_GRID_NC = 0,       /* Node Count, Alg. 2 */
+    VIGIL_GRID_LRTA = 1,     /* LRTA*, Alg. 3 */
+    VIGIL_GRID_EC = 2,       /* Edge Counting, Alg. 4 */
+    VIGIL_GRID_PG = 3,       /* PatrolGRAPH*, Alg. 5 */
+    VIGIL_GRID_RW = 4,       /* Random Walk */
+    VIGIL_GRID_FRONTIER = 5, /* beyond the paper, see above */
+    VIGIL_GRID_ALG_COUNT = 6
+};
+
+enum vigil_grid_phase {
+    VIGIL_GRID_SEARCH = 0, /* while min u < D */
+    VIGIL_GRID_HOME = 1,   /* flying back to the start */
+    VIGIL_GRID_DONE = 2    /* at the start, finished */
+};
+
+/* Directions, the per-vertex edge order. */
+enum { VIGIL_GRID_N = 0, VIGIL_GRID_E = 1, VIGIL_GRID_S = 2, VIGIL_GRID_W = 3 };
+
+struct vigil_grid_config {
+    uint16_t w, h;          /* cells, 1..VIGIL_GRID_MAX_W / _H */
+    const uint8_t *blocked; /* w*h bytes row-major, nonzero = blocked; NULL = none.
+                               Read during init only. */
+    uint16_t start;         /* start cell index, free */
+    uint16_t d;             /* visits required per cell, 1..VIGIL_GRID_MAX_D */
+    uint8_t alg;            /* enum vigil_grid_alg */
+    uint8_t id;             /* this UAV, 0..VIGIL_GRID_MAX_UAVS-1 */
+    uint64_t seed;          /* team seed, the same in every UAV of a team:
+                               tie-break stream (seed, id), EC edge order */
+    const uint16_t *p;      /* PatrolGRAPH* only: 4*w*h entries, p_ij of cell c
+                               towards dir k at [4c + k], VIGIL_GRID_P_ONE = 1;
+                               0 for closed directions, each free cell's sum
+                               within 4 of VIGIL_GRID_P_ONE. NULL = uniform.
+                               Must stay valid while the state is used. */
+};
+
+/* A grid state: one UAV's copy of the counters plus its own position.
+ * Internal; read through the functions below. */
+struct vigil_grid {
+    uint16_t w, h, ncells, nfree;
+    uint16_t start, d, cur, target;
+    uint16_t nunder;        /* free cells with u < d in this copy */
+    uint16_t sync_next;     /* next chunk to send (round-robin) */
+    uint8_t alg, id, phase, last_dir;
+    uint16_t last_from;
+    uint32_t moves;         /* search moves (edges) of this UAV */
+    uint32_t home_moves;    /* moves of the trip home */
+    uint32_t team_key;      /* from the team seed: EC's per-vertex edge order */
+    const uint16_t *p;
+    struct vigil_rng rng;
+    uint32_t peer_step[VIGIL_GRID_MAX_UAVS]; /* 0 = never heard */
+    uint16_t peer_cell[VIGIL_GRID_MAX_UAVS];
+    uint16_t peer_target[VIGIL_GRID_MAX_UAVS];
+    uint8_t peer_phase[VIGIL_GRID_MAX_UAVS];
+    uint8_t blocked[(VIGIL_GRID_MAX_CELLS + 7) / 8];
+    uint16_t u[VIGIL_GRID_MAX_CELLS];
+    uint16_t x[VIGIL_GRID_MAX_CELLS][4]; /* LRTA*: x[c][0] = u*; EC: x[c][0] =
+                                            sw; PG*: x[c][k] = k(a_c,k) */
+};
+
+/* Caller-owned scratch for the BFS; contents are meaningless between calls. */
+struct vigil_grid_ws {
+    uint16_t queue[VIGIL_GRID_MAX_CELLS];
+    uint16_t dist[VIGIL_GRID_MAX_CELLS];
+};
+
+/* Initialise g from cfg: checks ranges, that every free cell is reachable
+ * from start (4-connected) and the p table; u(start) = 1. Returns 0, or
+ * VIGIL_ERR_INVAL / _RANGE / _LIMIT / _INFEASIBLE (disconnected) leaving g
+ * untouched. ws is scratch. */
+VIGIL_CHECK int vigil_grid_init(struct vigil_grid *g,
+                                const struct vigil_grid_config *cfg,
+                                struct vigil_grid_ws *ws);
+
+/* One step of Algorithm 1 (or of the trip home). On success *next is the
+ * cell to fly to, already committed (u raised, counters updated, INTENT
+ * ready), and g's current cell becomes *next. Returns 0 = a move, 1 = done
+ * (at the start, *next = start), negative on error (VIGIL_ERR_INFEASIBLE:
+ * the current cell has no edge). */
+VIGIL_CHECK int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws,
+                                uint16_t *next);
+
+/* Accessors. */
+int vigil_grid_phase(const struct vigil_grid *g);
+uint16_t vigil_grid_cell(const struct vigil_grid *g);        /* current cell */
+uint32_t vigil_grid_moves(const struct vigil_grid *g);       /* search moves */
+uint32_t vigil_grid_home_moves(const struct vigil_grid *g);  /* trip home */
+uint16_t vigil_grid_visits(const struct vigil_grid *g, uint16_t cell); /* u */
+uint16_t vigil_grid_counter(const struct vigil_grid *g, uint16_t cell, int k);
+uint16_t vigil_grid_under(const struct vigil_grid *g); /* cells with u < D */
+uint16_t vigil_grid_target(const struct vigil_grid *g); /* FRONTIER claim */
+bool vigil_grid_is_free(const struct vigil_grid *g, uint16_t cell);
+/* Neighbour of cell towards dir, or VIGIL_GRID_NONE (edge, blocked). */
+uint16_t vigil_grid_neighbor(const struct vigil_grid *g, uint16_t cell, int dir);
+
+/* BFS distance in edges between two free cells, or -1 if either is not
+ * free. ws is scratch. */
+int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
+                        uint16_t from, uint16_t to);
+
+/* Join (element-wise max, teammate table by step) of src into dst, the
+ * same operation decoders apply. Both must share W, H, blocked cells and
+ * algorithm; returns 0, or VIGIL_ERR_INVAL leaving dst untouched. */
+VIGIL_CHECK int vigil_grid_join(struct vigil_grid *dst,
+                                const struct vigil_grid *src);
+
+/* True if the counters (u and the extra ones) of a and b are equal. */
+bool vigil_grid_same_counters(const struct vigil_grid *a,
+                              const struct vigil_grid *b);
+
+/* ---- payloads ---- */
+
+/* Chunks needed to carry all counters with cap = VIGIL_GRID_PAYLOAD_MAX. */
+uint16_t vigil_grid_chunk_count(const struct vigil_grid *g);
+
+/* Encode chunk `index` (0 .. chunk_count - 1) into buf (cap bytes). Returns
+ * the length written, or VIGIL_ERR_RANGE (index) / VIGIL_ERR_NOSPC. */
+VIGIL_CHECK int vigil_grid_chunk_encode(const struct vigil_grid *g,
+                                        uint16_t index, uint8_t *buf,
+                                        size_t cap);
+
+/* Index of the next chunk to send, advancing the round-robin pointer. */
+uint16_t vigil_grid_sync_next(struct vigil_grid *g);
+
+/* Validate a received GRID payload and merge it. Returns the number of
+ * counters it raised (>= 0), or VIGIL_ERR_LENGTH / _VERSION / _RANGE /
+ * _KIND (other algorithm or grid shape) / _ID, leaving g untouched. */
+VIGIL_CHECK int vigil_grid_chunk_decode(struct vigil_grid *g,
+                                        const uint8_t *buf, size_t len);
+
+/* Encode the INTENT of g's last decision (VIGIL_GRID_INTENT_LEN bytes).
+ * Returns the length, or VIGIL_ERR_NOSPC. */
+VIGIL_CHECK int vigil_grid_intent_encode(const struct vigil_grid *g,
+                                         uint8_t *buf, size_t cap);
+
+/* Validate and merge a teammate's INTENT. Returns 0 or a negative code as
+ * for chunks, leaving g untouched on failure. A UAV's own intents (same id)
+ * are accepted and are no-ops. */
+VIGIL_CHECK int vigil_grid_intent_decode(struct vigil_grid *g,
+                                         const uint8_t *buf, size_t len);
+
+#endif

@@ -1,0 +1,455 @@
+/*
+ * tools/bench_grid.c - `make bench-grid [MAPS=<dir>]`: reproduces seed 001's
+ * Tables I and II without LCM, runs every chooser on the Moving AI maps of
+ * <dir>, and repeats Node Count and the frontier chooser under a limited
+ * radio range. Prints tables; timing-free, deterministic for given seeds.
+ *
+ * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]
+ */
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "grid_layouts.h"
+#include "gridsim.h"
+#include "mapload.h"
+#include "pgopt.h"
+#include "vigil/grid.h"
+
+#define PG_FLOOR 0.02
+#define PG_ITERS 20000
+#define NALG VIGIL_GRID_ALG_COUNT
+
+static const char *alg_name[NALG] = {"NC", "LRTA*", "EC", "PG*", "RW", "FRONT"};
+
+struct map {
+    char name[64];
+    uint16_t w, h, start;
+    uint8_t blocked[VIGIL_GRID_MAX_CELLS];
+    uint16_t p[4 * VIGIL_GRID_MAX_CELLS];
+    struct pgopt_report prep;
+    int free_cells;
+};
+
+struct stats {
+    double max_l, sum_l, sigma, cover, end, home;
+    int runs, completed;
+    double log_lb_ratio; /* sum of log(max_l / LB) */
+};
+
+static int load_text(struct map *m, const char *name, const char *text, size_t len)
+{
+    char msg[160];
+    if (mapload_parse(text, len, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H, &m->w, &m->h,
+                      m->blocked, msg, sizeof msg) != 0) {
+        fprintf(stderr, "%s: %s\n", name, msg);
+        return -1;
+    }
+    snprintf(m->name, sizeof m->name, "%s", name);
+    m->free_cells = 0;
+    m->start = VIGIL_GRID_NONE;
+    for (int c = 0; c < m->w * m->h; c++) {
+        if (!m->blocked[c]) {
+            m->free_cells++;
+            if (m->start == VIGIL_GRID_NONE) {
+                m->start = (uint16_t)c; /* first free cell in row-major order */
+            }
+        }
+    }
+    if (pgopt_solve(m->w, m->h, m->blocked, PG_FLOOR, PG_ITERS, m->p, &m->prep) != 0) {
+        return -1;
+    }
+    return 0;
+}
+
+static long lower_bound(const struct map *m, int nuav, int d)
+{
+    static uint16_t dist[VIGIL_GRID_MAX_CELLS], q[VIGIL_GRID_MAX_CELLS];
+    long cnt[VIGIL_GRID_MAX_CELLS + 1];
+    int n = m->w * m->h, head = 0, tail = 0, maxd = 0;
+    for (int c = 0; c < n; c++) {
+        dist[c] = 0xFFFF;
+    }
+    dist[m->start] = 0;
+    q[tail++] = m->start;
+    while (head < tail) {
+        int c = q[head++], x = c % m->w, y = c / m->w;
+        int nb[4] = {y > 0 ? c - m->w : -1, x + 1 < m->w ? c + 1 : -1,
+                     y + 1 < m->h ? c + m->w : -1, x > 0 ? c - 1 : -1};
+        for (int k = 0; k < 4; k++) {
+            if (nb[k] >= 0 && !m->blocked[nb[k]] && dist[nb[k]] == 0xFFFF) {
+                dist[nb[k]] = (uint16_t)(dist[c] + 1);
+                maxd = dist[nb[k]] > maxd ? dist[nb[k]] : maxd;
+                q[tail++] = (uint16_t)nb[k];
+            }
+        }
+    }
+    memset(cnt, 0, sizeof cnt);
+    for (int c = 0; c < n; c++) {
+        if (dist[c] != 0xFFFF) {
+            cnt[dist[c]]++;
+        }
+    }
+    long lb = ((long)m->free_cells * d - 1 + nuav - 1) / nuav;
+    long atleast = 0;
+    for (int r = maxd; r >= 1; r--) {
+        atleast += cnt[r];
+        long v = r - 1 + (d * atleast + nuav - 1) / nuav;
+        lb = v > lb ? v : lb;
+    }
+    return lb;
+}
+
+static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds,
+                        double rcomm, int chunks, long lb)
+{
+    struct stats s;
+    memset(&s, 0, sizeof s);
+    for (int k = 0; k < seeds; k++) {
+        struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, (uint16_t)d,
+                                alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0};
+        struct gridsim_result r;
+        if (gridsim_run(&c, &r) != 0) {
+            fprintf(stderr, "simulation failed: %s %s\n", m->name, alg_name[alg]);
+            exit(1);
+        }
+        s.max_l += r.max_l;
+        s.sum_l += r.sum_l;
+        s.sigma += r.sigma;
+        s.cover += r.cover_tick;
+        s.end += r.end_tick;
+        for (int i = 0; i < nuav; i++) {
+            s.home += r.home[i];
+        }
+        s.completed += r.completed;
+        if (lb > 0) {
+            s.log_lb_ratio += log((double)r.max_l / lb);
+        }
+        s.runs++;
+    }
+    s.max_l /= seeds;
+    s.sum_l /= seeds;
+    s.sigma /= seeds;
+    s.cover /= seeds;
+    s.end /= seeds;
+    s.home /= seeds * nuav;
+    return s;
+}
+
+static void uniform_p(const struct map *m, uint16_t *p)
+{
+    for (int c = 0; c < m->w * m->h; c++) {
+        int x = c % m->w, y = c / m->w, open[4], deg = 0;
+        open[0] = y > 0 && !m->blocked[c - m->w];
+        open[1] = x + 1 < m->w && !m->blocked[c + 1];
+        open[2] = y + 1 < m->h && !m->blocked[c + m->w];
+        open[3] = x > 0 && !m->blocked[c - 1];
+        for (int k = 0; k < 4; k++) {
+            open[k] = open[k] && !m->blocked[c];
+            deg += open[k];
+        }
+        int first = 1;
+        for (int k = 0; k < 4; k++) {
+            p[4 * c + k] = 0;
+            if (open[k]) {
+                p[4 * c + k] = (uint16_t)(32768 / deg + (first ? 32768 % deg : 0));
+                first = 0;
+            }
+        }
+    }
+}
+
+static const struct map *layout(const char *name)
+{
+    static struct map maps[16];
+    static int n;
+    for (int i = 0; i < n; i++) {
+        if (strcmp(maps[i].name, name) == 0) {
+            return &maps[i];
+        }
+    }
+    const struct grid_layout *l = grid_layout_find(name);
+    if (l == NULL || n == 16 || load_text(&maps[n], name, l->text, strlen(l->text)) != 0) {
+        fprintf(stderr, "no layout %s\n", name);
+        exit(1);
+    }
+    return &maps[n++];
+}
+
+static void pct(double ours, double paper)
+{
+    if (paper > 0) {
+        printf(" %+5.0f%%", 100.0 * (ours - paper) / paper);
+    } else {
+        printf("       ");
+    }
+}
+
+static void table1(int seeds)
+{
+    static const int dv[4] = {10, 5, 2, 1};
+    static const double paper[4][4] = {
+        {178, 160, 250, 178}, {98, 79, 134, 108}, {51, 35, 75, 57}, {17, 17, 34, 47}};
+    const struct map *m = layout("m0-4-4");
+    printf("\n== Table I: one UAV, 4x4 grid without holes, start (0,0), %d seeds\n", seeds);
+    printf("   max l_i (search moves, trip home excluded): ours / paper (difference)\n");
+    printf("%4s", "D");
+    for (int a = 0; a < NALG; a++) {
+        printf(" %22s", alg_name[a]);
+    }
+    printf("\n");
+    for (int i = 0; i < 4; i++) {
+        printf("%4d", dv[i]);
+        for (int a = 0; a < NALG; a++) {
+            struct stats s = run(m, a, 1, dv[i], seeds, 0, 0, 0);
+            if (a < 4) {
+                printf("  %6.1f / %4.0f", s.max_l, paper[i][a]);
+                pct(s.max_l, paper[i][a]);
+            } else {
+                printf("  %6.1f %14s", s.max_l, "");
+            }
+        }
+        printf("\n");
+    }
+}
+
+struct prow {
+    const char *label, *layout;
+    int nuav, d;
+    double paper[4][3]; /* NC, LRTA*, EC, PG*: max l_i, sum l_i, sigma; -1 unknown */
+};
+
+static void set_table(const char *title, const struct prow *rows, int nrows, int seeds)
+{
+    printf("\n== %s (%d seeds)\n", title, seeds);
+    printf("%-10s %-6s %8s %8s %7s   %8s %8s %6s %6s\n", "row", "alg", "max l_i",
+           "paper", "diff", "sum l_i", "paper", "sigma", "sigmaP");
+    for (int r = 0; r < nrows; r++) {
+        const struct map *m = layout(rows[r].layout);
+        for (int a = 0; a < NALG; a++) {
+            struct stats s = run(m, a, rows[r].nuav, rows[r].d, seeds, 0, 0, 0);
+            printf("%-10s %-6s %8.1f", a == 0 ? rows[r].label : "", alg_name[a], s.max_l);
+            if (a < 4 && rows[r].paper[a][0] > 0) {
+                printf(" %8.0f", rows[r].paper[a][0]);
+                pct(s.max_l, rows[r].paper[a][0]);
+                printf("   %8.1f %8.0f %6.2f %6.3g\n", s.sum_l, rows[r].paper[a][1], s.sigma,
+                       rows[r].paper[a][2]);
+            } else {
+                printf(" %8s %7s   %8.1f %8s %6.2f %6s\n", a < 4 ? "?" : "", "", s.sum_l,
+                       a < 4 ? "?" : "", s.sigma, "");
+            }
+        }
+    }
+}
+
+static void table2(int seeds)
+{
+    static const struct prow set1[] = {
+        {"4x4", "m1-4-4", 3, 1, {{7, 19, .394}, {7, 24, .558}, {18, 52, .605}, {25, 74, .662}}},
+        {"6x6", "m1-6-6", 3, 1, {{20, 60, .673}, {19, 56, .773}, {69, 203, 1.15}, {65, 192, .908}}},
+        {"8x8", "m1-8-8", 3, 1, {{37, 109, .785}, {43, 125, .558}, {142, 442, 1.32}, {150, 447, 1.17}}},
+    };
+    static const struct prow set2[] = {
+        {"M1", "m1-6-6", 3, 1, {{20, 58, .605}, {23, 68, .762}, {59, 175, 1.04}, {61, 182, .836}}},
+        {"M2", "m2-6-6", 3, 1, {{16, 45, .625}, {20, 60, .490}, {56, 167, .860}, {66, 193, 1.19}}},
+        {"M3", "m3-6-6", 3, 1, {{19, 55, .394}, {16, 46, .840}, {46, 133, .958}, {69, 204, 1.39}}},
+    };
+    static const struct prow set3[] = {
+        {"2 UAVs", "m1-6-6", 2, 1, {{27, 54, .341}, {26, 50, .624}, {75, 148, .974}, {88, 174, .832}}},
+        {"4 UAVs", "m1-6-6", 4, 1, {{14, 54, .615}, {19, 72, .387}, {44, 171, .800}, {51, 201, .852}}},
+        {"6 UAVs", "m1-6-6", 6, 1, {{11, 60, .770}, {15, 85, .725}, {42, 244, 1.06}, {41, 241, .539}}},
+    };
+    static const struct prow set4[] = {
+        {"D=10", "m1-6-6", 3, 10, {{-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}}},
+        {"D=5", "m1-6-6", 3, 5, {{-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}}},
+        {"D=2", "m1-6-6", 3, 2, {{-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}}},
+        {"D=1", "m1-6-6", 3, 1, {{20, 58, .605}, {23, 68, .762}, {59, 175, 1.04}, {61, 182, .836}}},
+    };
+    printf("\nTable II: start cell (0,0) for every UAV; layouts are ours (Fig. 1 was\n"
+           "lost): m1-4-4 two corners blocked, m1-6-6 / m1-8-8 a central 2x2 hole,\n"
+           "m2-6-6 four holes one cell from the border, m3-6-6 the same plus a blocked\n"
+           "corner (two degree-1 cells). Paper sigma printed as given, not judged.\n");
+    set_table("Table II Set 1: M1 grid, 3 UAVs, D = 1", set1, 3, seeds);
+    set_table("Table II Set 2: 6x6, 3 UAVs, D = 1", set2, 3, seeds);
+    set_table("Table II Set 3: 6x6 M1, D = 1", set3, 3, seeds);
+    set_table("Table II Set 4: 6x6 M1, 3 UAVs (paper rows garbled; D = 1 row is"
+              " Set 2's M1, same configuration)", set4, 4, seeds);
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static int load_dir(const char *dir, struct map **out)
+{
+    DIR *d = opendir(dir);
+    if (d == NULL) {
+        fprintf(stderr, "bench_grid: cannot open maps directory %s\n", dir);
+        return -1;
+    }
+    char *names[64];
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL && n < 64) {
+        size_t l = strlen(e->d_name);
+        if (l > 4 && strcmp(e->d_name + l - 4, ".map") == 0) {
+            names[n++] = strdup(e->d_name);
+        }
+    }
+    closedir(d);
+    qsort(names, (size_t)n, sizeof names[0], cmp_str);
+    struct map *maps = calloc((size_t)n, sizeof *maps);
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        FILE *f = fopen(path, "rb");
+        static char text[1 << 17];
+        size_t len = f ? fread(text, 1, sizeof text, f) : 0;
+        if (f) {
+            fclose(f);
+        }
+        names[i][strlen(names[i]) - 4] = '\0';
+        if (len > 0 && load_text(&maps[k], names[i], text, len) == 0) {
+            k++;
+        } else {
+            printf("  (skipped %s: see message above)\n", names[i]);
+        }
+        free(names[i]);
+    }
+    *out = maps;
+    return k;
+}
+
+static void maps_section(struct map *maps, int n, int seeds)
+{
+    static const int teams[4] = {1, 3, 6, 10}, dv[2] = {1, 3};
+    printf("\n== Maps: every chooser, UAVs start together at the first free cell\n"
+           "   (row-major); %d seeds; moves exclude the trip home; LB = max(ceil((F D - 1)/M),\n"
+           "   max_r r - 1 + ceil(D N_r / M)); 'cover' = ticks until every cell truly had D\n"
+           "   visits; 'ok' = runs where every UAV finished at home\n", seeds);
+    for (int i = 0; i < n; i++) {
+        printf("   %-18s %2ux%-2u F = %4d  PG* p: LS rms %.2e, stationary max |N pi - 1| %.3f\n",
+               maps[i].name, maps[i].w, maps[i].h, maps[i].free_cells, maps[i].prep.ls_rms,
+               maps[i].prep.stat_maxdev);
+    }
+    printf("%-18s %3s %2s %5s %-6s %8s %9s %8s %7s %5s\n", "map", "M", "D", "LB", "alg",
+           "max l_i", "sum l_i", "cover", "max/LB", "ok");
+    double logsum = 0;
+    int logn = 0, fails = 0;
+    double worst = 0;
+    for (int i = 0; i < n; i++) {
+        for (int t = 0; t < 4; t++) {
+            for (int di = 0; di < 2; di++) {
+                long lb = lower_bound(&maps[i], teams[t], dv[di]);
+                struct stats st[NALG];
+                for (int a = 0; a < NALG; a++) {
+                    st[a] = run(&maps[i], a, teams[t], dv[di], seeds, 0, 0, lb);
+                    printf("%-18s %3d %2d %5ld %-6s %8.1f %9.1f %8.1f %7.2f %2d/%-2d\n",
+                           a == 0 ? maps[i].name : "", teams[t], dv[di], lb, alg_name[a],
+                           st[a].max_l, st[a].sum_l, st[a].cover, st[a].max_l / lb,
+                           st[a].completed, st[a].runs);
+                }
+                if (maps[i].w == 32 && maps[i].h == 32 && teams[t] >= 3 && dv[di] == 1) {
+                    double ratio = st[VIGIL_GRID_FRONTIER].max_l / st[VIGIL_GRID_NC].max_l;
+                    worst = ratio > worst ? ratio : worst;
+                    fails += ratio > 0.5;
+                    logsum += st[VIGIL_GRID_FRONTIER].log_lb_ratio;
+                    logn += st[VIGIL_GRID_FRONTIER].runs;
+                    printf("%-18s   -> FRONT / NC max l_i = %.3f (target <= 0.5)\n", "", ratio);
+                }
+            }
+        }
+    }
+    if (logn > 0) {
+        double gm = exp(logsum / logn);
+        printf("\nTargets on 32x32 maps, M >= 3, D = 1 (%d runs): worst FRONT/NC = %.3f"
+               " (target <= 0.5: %s), geometric mean FRONT max l_i / LB = %.3f"
+               " (target <= 1.4: %s)\n",
+               logn, worst, fails == 0 ? "met" : "MISSED", gm, gm <= 1.4 ? "met" : "MISSED");
+    }
+}
+
+static void radio_section(struct map *maps, int n, int seeds)
+{
+    static const double rc[4] = {0, 8, 4, 2};
+    static const int teams[2] = {3, 10};
+    static const int algs[2] = {VIGIL_GRID_NC, VIGIL_GRID_FRONTIER};
+    printf("\n== Radio range: INTENT to teammates within Rcomm cells at once, one GRID\n"
+           "   chunk per UAV per tick; D = 1; %d seeds; 'end' = ticks until the last UAV\n"
+           "   is home\n", seeds);
+    printf("%-18s %3s %-6s %6s %8s %9s %8s %8s %5s\n", "map", "M", "alg", "Rcomm", "max l_i",
+           "sum l_i", "cover", "end", "ok");
+    for (int i = 0; i < n; i++) {
+        if (maps[i].w != 32 || maps[i].h != 32) {
+            continue;
+        }
+        for (int t = 0; t < 2; t++) {
+            for (int a = 0; a < 2; a++) {
+                for (int r = 0; r < 4; r++) {
+                    struct stats s = run(&maps[i], algs[a], teams[t], 1, seeds, rc[r], 1, 0);
+                    char rs[16];
+                    if (rc[r] > 0) {
+                        snprintf(rs, sizeof rs, "%.0f", rc[r]);
+                    } else {
+                        snprintf(rs, sizeof rs, "inf");
+                    }
+                    printf("%-18s %3d %-6s %6s %8.1f %9.1f %8.1f %8.1f %2d/%-2d\n",
+                           (t == 0 && a == 0 && r == 0) ? maps[i].name : "", teams[t],
+                           alg_name[algs[a]], rs, s.max_l, s.sum_l, s.cover, s.end,
+                           s.completed, s.runs);
+                }
+            }
+        }
+    }
+}
+
+int main(int argc, char **argv)
+{
+    int seeds_tab = 50, seeds_maps = 20;
+    const char *dir = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "-s") == 0 && i + 1 < argc) {
+            seeds_tab = atoi(argv[++i]);
+        } else if (strcmp(argv[i], "-S") == 0 && i + 1 < argc) {
+            seeds_maps = atoi(argv[++i]);
+        } else if (argv[i][0] != '\0') {
+            dir = argv[i];
+        }
+    }
+    printf("bench-grid: seed 001 (Nattero et al.) Tables I and II, maps, radio range\n");
+    printf("PG* uses p_ij from tools/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
+    static const char *lay[] = {"m0-4-4", "m1-4-4", "m1-6-6", "m2-6-6", "m3-6-6", "m1-8-8"};
+    for (int i = 0; i < 6; i++) {
+        const struct map *m = layout(lay[i]);
+        struct pgopt_report u;
+        uint16_t *pu = calloc(4u * m->w * m->h, sizeof(uint16_t));
+        uniform_p(m, pu);
+        pgopt_evaluate(m->w, m->h, m->blocked, pu, &u);
+        free(pu);
+        printf("   %-7s F = %2d  optimised: LS rms %.2e, stationary max |N pi - 1| = %.3f;"
+               " uniform p: %.2e, %.3f\n",
+               m->name, m->free_cells, m->prep.ls_rms, m->prep.stat_maxdev, u.ls_rms,
+               u.stat_maxdev);
+    }
+    table1(seeds_tab);
+    table2(seeds_tab);
+    if (dir == NULL) {
+        printf("\n== Maps and radio range: skipped (no maps directory; run make bench-grid"
+               " MAPS=<dir>)\n");
+        return 0;
+    }
+    struct map *maps = NULL;
+    int n = load_dir(dir, &maps);
+    if (n <= 0) {
+        printf("\n== Maps: none loaded from the given directory\n");
+        return n < 0 ? 1 : 0;
+    }
+    maps_section(maps, n, seeds_maps);
+    radio_section(maps, n, seeds_maps);
+    free(maps);
+    return 0;
+}

@@ -1,0 +1,38 @@
+# grid module: host tools, benchmark and per-suite extra sources.
+
+test_grid_EXTRA := tools/mapload.c tools/grid_layouts.c
+
+GRID_BENCH_SRC := tools/bench_grid.c tools/gridsim.c tools/pgopt.c tools/mapload.c \
+  tools/grid_layouts.c
+GRID_BENCH := $(BUILD)/rel/bench_grid
+GRID_PGOPT := $(BUILD)/rel/pg_opt
+GRID_CHECK := $(BUILD)/rel/grid_check
+
+ALL_EXTRA += $(GRID_BENCH) $(GRID_PGOPT) $(GRID_CHECK)
+EXTRA_PHONY += bench-grid grid-check grid-sizeof
+
+$(GRID_BENCH): $(patsubst %.c,$(BUILD)/rel/obj/%.o,$(GRID_BENCH_SRC)) $(BUILD)/rel/libvigil.a
+	$(CC) $(HOST_REL) $^ -o $@ -lm
+
+$(GRID_PGOPT): $(patsubst %.c,$(BUILD)/rel/obj/%.o,tools/pg_opt.c tools/pgopt.c \
+    tools/mapload.c tools/grid_layouts.c) $(BUILD)/rel/libvigil.a
+	$(CC) $(HOST_REL) $^ -o $@ -lm
+
+$(GRID_CHECK): $(patsubst %.c,$(BUILD)/rel/obj/%.o,tools/grid_check.c tools/mapload.c \
+    tools/grid_layouts.c) $(BUILD)/rel/libvigil.a
+	$(CC) $(HOST_REL) $^ -o $@ -lm
+
+bench-grid: deps-host $(GRID_BENCH) ## seed 001 Tables I-II, maps (MAPS=<dir>), radio range
+	$(GRID_BENCH) $(MAPS)
+
+grid-check: deps-host $(GRID_CHECK) ## check the M0-M3 layouts in tools/grids/
+	$(GRID_CHECK) tools/grids
+
+# RAM of the grid state at 32x32 and 16x16 (compiled twice with other limits).
+grid-sizeof: deps-host ## sizeof(grid state / workspace) at 32x32 and 16x16
+	@mkdir -p $(BUILD)/grid-sizeof
+	@for n in 32 16; do \
+	  $(CC) $(TEST_WARN) $(INCLUDES) -DVIGIL_GRID_MAX_W=$$n -DVIGIL_GRID_MAX_H=$$n \
+	    tools/grid_sizeof.c -o $(BUILD)/grid-sizeof/grid_sizeof_$$n && \
+	  $(BUILD)/grid-sizeof/grid_sizeof_$$n; \
+	done
