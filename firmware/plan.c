@@ -1,0 +1,1329 @@
+/*
+ * Coverage path planner (see vigil/plan.h for the reconstruction of
+ * Algorithm 3 and eqs. 3, 16, 17).
+ */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+#include "vigil/plan.h"
+#include "vigil/err.h"
+
+#define HALF_PI 1.57079633f
+#define NPTS VIGIL_PATH_MAX_PTS
+#define NCELL VIGIL_PLAN_MAX_CELLS
+/* the tour buffer keeps one slot free for the closing vertex of the path */
+#define TOUR_CAP (NPTS - 1u)
+/* shortcut passes over the finished tour */
+#define SHORTCUT_PASSES 8u
+
+enum { DEC_PAPER, DEC_SLAB_X, DEC_SLAB_Y };
+
+/* ---- small geometry ------------------------------------------------------- */
+
+static struct vigil_pt pt(float x, float y)
+{
+    struct vigil_pt p;
+    p.x = x;
+    p.y = y;
+    return p;
+}
+
+static float dist(struct vigil_pt a, struct vigil_pt b)
+{
+    float dx = b.x - a.x, dy = b.y - a.y;
+    return sqrtf(dx * dx + dy * dy);
+}
+
+static bool same_pt(struct vigil_pt a, struct vigil_pt b)
+{
+    return a.x == b.x && a.y == b.y;
+}
+
+static float rect_w(const struct vigil_rect *r)
+{
+    return r->x1 - r->x0;
+}
+
+static float rect_h(const struct vigil_rect *r)
+{
+    return r->y1 - r->y0;
+}
+
+static struct vigil_rect rect(float x0, float y0, float x1, float y1)
+{
+    struct vigil_rect r;
+    r.x0 = x0;
+    r.y0 = y0;
+    r.x1 = x1;
+    r.y1 = y1;
+    return r;
+}
+
+/* Does segment a-b meet the interior of r shrunk by tol (a set of positive
+ * length, so grazing a corner does not count)? a == b tests a point. */
+static bool seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
+                     struct vigil_pt b)
+{
+    float lo[2], hi[2], p[2], d[2];
+    lo[0] = r->x0 + tol;
+    lo[1] = r->y0 + tol;
+    hi[0] = r->x1 - tol;
+    hi[1] = r->y1 - tol;
+    if (!(lo[0] < hi[0]) || !(lo[1] < hi[1])) {
+        return false;
+    }
+    p[0] = a.x;
+    p[1] = a.y;
+    d[0] = b.x - a.x;
+    d[1] = b.y - a.y;
+    float t0 = 0.0f, t1 = 1.0f;
+    for (unsigned k = 0; k < 2u; k++) {
+        if (d[k] == 0.0f) {
+            if (p[k] <= lo[k] || p[k] >= hi[k]) {
+                return false;
+            }
+        } else {
+            float ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
+            if (ta > tb) {
+                float sw = ta;
+                ta = tb;
+                tb = sw;
+            }
+            t0 = fmaxf(t0, ta);
+            t1 = fminf(t1, tb);
+        }
+    }
+    if (d[0] == 0.0f && d[1] == 0.0f) {
+        return true;
+    }
+    return t0 < t1;
+}
+
+static bool in_area(const struct vigil_rect *r, float tol, struct vigil_pt p)
+{
+    return p.x >= r->x0 - tol && p.x <= r->x1 + tol && p.y >= r->y0 - tol &&
+           p.y <= r->y1 + tol;
+}
+
+/* Extent of side `up` (+1 above/right of the line, -1 below/left) of an
+ * axis-parallel line that obstacle i (or, for i == n, the outside of the
+ * area) blocks next to the line; false if it blocks nothing there. */
+static bool side_cover(const struct vigil_rect *area, const struct vigil_rect *ob,
+                       uint32_t n, uint32_t i, bool horiz, int up, float line,
+                       float tol, float *lo, float *hi)
+{
+    if (i == n) {
+        float edge = up > 0 ? (horiz ? area->y1 : area->x1) : (horiz ? area->y0 : area->x0);
+        return up > 0 ? line >= edge - tol : line <= edge + tol;
+    }
+    const struct vigil_rect *o = &ob[i];
+    float o0 = horiz ? o->y0 : o->x0, o1 = horiz ? o->y1 : o->x1;
+    bool covers = up > 0 ? (o0 <= line + tol && o1 > line + tol)
+                         : (o1 >= line - tol && o0 < line - tol);
+    *lo = fmaxf(*lo, horiz ? o->x0 : o->y0);
+    *hi = fminf(*hi, horiz ? o->x1 : o->y1);
+    return covers && *hi - *lo > tol;
+}
+
+/* An axis-parallel segment running between two blocked sides (a seam
+ * where two obstacles meet, or a wall flush with the area's edge) is not
+ * free, although it touches no single obstacle's interior. */
+static bool on_seam(const struct vigil_rect *area, const struct vigil_rect *ob,
+                    uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
+{
+    bool horiz = fabsf(a.y - b.y) <= tol, vert = fabsf(a.x - b.x) <= tol;
+    if (horiz == vert) {
+        return false;
+    }
+    float line = horiz ? a.y : a.x;
+    float lo = horiz ? fminf(a.x, b.x) : fminf(a.y, b.y);
+    float hi = horiz ? fmaxf(a.x, b.x) : fmaxf(a.y, b.y);
+    for (uint32_t i = 0; i <= n; i++) {
+        float ulo = lo, uhi = hi;
+        if (!side_cover(area, ob, n, i, horiz, 1, line, tol, &ulo, &uhi)) {
+            continue;
+        }
+        for (uint32_t j = 0; j <= n; j++) {
+            float dlo = ulo, dhi = uhi;
+            if (side_cover(area, ob, n, j, horiz, -1, line, tol, &dlo, &dhi)) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b);
+
+/* A segment through a point where two obstacles touch corner to corner
+ * would squeeze through a gap of zero width. */
+static bool squeezes(const struct vigil_rect *ob, uint32_t n, float tol,
+                     struct vigil_pt a, struct vigil_pt b)
+{
+    for (uint32_t i = 0; i < n; i++) {
+        for (unsigned k = 0; k < 4u; k++) {
+            bool right = (k & 1u) != 0u, top = (k & 2u) != 0u;
+            struct vigil_pt p = pt(right ? ob[i].x1 : ob[i].x0, top ? ob[i].y1 : ob[i].y0);
+            if (pt_seg_dist(p, a, b) > tol || dist(p, a) <= tol || dist(p, b) <= tol) {
+                continue;
+            }
+            for (uint32_t j = 0; j < n; j++) {
+                float qx = right ? ob[j].x0 : ob[j].x1, qy = top ? ob[j].y0 : ob[j].y1;
+                if (j != i && fabsf(qx - p.x) <= tol && fabsf(qy - p.y) <= tol) {
+                    return true;
+                }
+            }
+        }
+    }
+    return false;
+}
+
+static bool free_seg(const struct vigil_rect *area, const struct vigil_rect *ob,
+                     uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
+{
+    if (!in_area(area, tol, a) || !in_area(area, tol, b)) {
+        return false;
+    }
+    for (uint32_t i = 0; i < n; i++) {
+        if (seg_hits(&ob[i], tol, a, b)) {
+            return false;
+        }
+    }
+    return !on_seam(area, ob, n, tol, a, b) && !squeezes(ob, n, tol, a, b);
+}
+
+/* Against the caller's obstacles, not the clipped ones: an obstacle that
+ * crosses the boundary also blocks the boundary line itself. */
+static bool ws_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
+                    struct vigil_pt b)
+{
+    return free_seg(&ws->area, ws->src, ws->n_src, ws->tol, a, b);
+}
+
+static float tol_of(const struct vigil_rect *area)
+{
+    return (float)VIGIL_PLAN_TOL_PPM * 1e-6f *
+           fmaxf(area->x1 - area->x0, area->y1 - area->y0);
+}
+
+/* Closest point to q on segment a-b, as the parameter t in [0, 1]. */
+static float seg_param(struct vigil_pt a, struct vigil_pt b, struct vigil_pt q)
+{
+    float ex = b.x - a.x, ey = b.y - a.y;
+    float e2 = ex * ex + ey * ey;
+    if (!(e2 > 0.0f)) {
+        return 0.0f;
+    }
+    float t = ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2;
+    return fminf(fmaxf(t, 0.0f), 1.0f);
+}
+
+static struct vigil_pt lerp(struct vigil_pt a, struct vigil_pt b, float t)
+{
+    return pt(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+}
+
+static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
+{
+    return dist(q, lerp(a, b, seg_param(a, b, q)));
+}
+
+static float cross3(struct vigil_pt o, struct vigil_pt a, struct vigil_pt b)
+{
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+/* Nearest points p on a0-a1 and q on b0-b1; returns |p - q|. */
+static float seg_seg(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                     struct vigil_pt b1, struct vigil_pt *p, struct vigil_pt *q)
+{
+    float d1 = cross3(a0, a1, b0), d2 = cross3(a0, a1, b1);
+    float d3 = cross3(b0, b1, a0), d4 = cross3(b0, b1, a1);
+    if (((d1 > 0.0f && d2 < 0.0f) || (d1 < 0.0f && d2 > 0.0f)) &&
+        ((d3 > 0.0f && d4 < 0.0f) || (d3 < 0.0f && d4 > 0.0f))) {
+        float t = d3 / (d3 - d4);
+        *p = lerp(a0, a1, t);
+        *q = *p;
+        return 0.0f;
+    }
+    struct vigil_pt cp[4], cq[4];
+    cp[0] = a0;
+    cq[0] = lerp(b0, b1, seg_param(b0, b1, a0));
+    cp[1] = a1;
+    cq[1] = lerp(b0, b1, seg_param(b0, b1, a1));
+    cq[2] = b0;
+    cp[2] = lerp(a0, a1, seg_param(a0, a1, b0));
+    cq[3] = b1;
+    cp[3] = lerp(a0, a1, seg_param(a0, a1, b1));
+    float best = INFINITY;
+    for (unsigned k = 0; k < 4u; k++) {
+        float d = dist(cp[k], cq[k]);
+        if (d < best) {
+            best = d;
+            *p = cp[k];
+            *q = cq[k];
+        }
+    }
+    return best;
+}
+
+/* ---- public helpers ---------------------------------------------------------- */
+
+float vigil_plan_radius(float z, float theta, float a_max)
+{
+    if (!isfinite(z) || !isfinite(theta) || !isfinite(a_max)) {
+        return 0.0f;
+    }
+    if (z < 0.0f || z > a_max || !(theta > 0.0f) || !(theta < HALF_PI)) {
+        return 0.0f;
+    }
+    return z * tanf(theta);
+}
+
+float vigil_plan_lopt(float a_free, float c)
+{
+    return c > 0.0f ? a_free / (2.0f * c) : 0.0f;
+}
+
+float vigil_plan_quality(float a_free, float c, float length)
+{
+    return length > 0.0f ? vigil_plan_lopt(a_free, c) / length : 0.0f;
+}
+
+bool vigil_plan_seg_free(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+                         struct vigil_pt b)
+{
+    if (cfg == NULL || (cfg->obst == NULL && cfg->n_obst > 0u)) {
+        return false;
+    }
+    return free_seg(&cfg->area, cfg->obst, cfg->n_obst, tol_of(&cfg->area), a, b);
+}
+
+bool vigil_plan_pt_free(const struct vigil_plan_cfg *cfg, struct vigil_pt p)
+{
+    return vigil_plan_seg_free(cfg, p, p);
+}
+
+const char *vigil_plan_why(const struct vigil_plan_ws *ws)
+{
+    if (ws == NULL || ws->why == NULL) {
+        return "no plan";
+    }
+    return ws->why;
+}
+
+uint16_t vigil_plan_cells(const struct vigil_plan_ws *ws,
+                          const struct vigil_rect **cells)
+{
+    *cells = ws->best_cell;
+    return ws->n_best_cell;
+}
+
+/* ---- input ------------------------------------------------------------------- */
+
+static bool rect_finite(const struct vigil_rect *r)
+{
+    return isfinite(r->x0) && isfinite(r->y0) && isfinite(r->x1) &&
+           isfinite(r->y1);
+}
+
+static int fail(struct vigil_plan_ws *ws, int rc, const char *why)
+{
+    ws->why = why;
+    return rc;
+}
+
+static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+{
+    if (cfg->method > (uint8_t)VIGIL_PLAN_MERGED) {
+        return fail(ws, VIGIL_ERR_INVAL, "unknown method");
+    }
+    if (cfg->mode > (uint8_t)VIGIL_PLAN_PERIMETER) {
+        return fail(ws, VIGIL_ERR_INVAL, "unknown mode");
+    }
+    if (!rect_finite(&cfg->area) || !isfinite(cfg->z) || !isfinite(cfg->theta) ||
+        !isfinite(cfg->a_max)) {
+        return fail(ws, VIGIL_ERR_NONFINITE, "non-finite area, z, theta or a_max");
+    }
+    if (!(cfg->area.x1 > cfg->area.x0) || !(cfg->area.y1 > cfg->area.y0)) {
+        return fail(ws, VIGIL_ERR_INVAL, "empty area (need x0 < x1, y0 < y1)");
+    }
+    if (cfg->n_obst > VIGIL_PLAN_MAX_OBST) {
+        return fail(ws, VIGIL_ERR_LIMIT, "more obstacles than VIGIL_PLAN_MAX_OBST");
+    }
+    if (cfg->n_obst > 0u && cfg->obst == NULL) {
+        return fail(ws, VIGIL_ERR_INVAL, "obstacle list is NULL");
+    }
+    for (uint32_t i = 0; i < cfg->n_obst; i++) {
+        if (!rect_finite(&cfg->obst[i])) {
+            return fail(ws, VIGIL_ERR_NONFINITE, "non-finite obstacle");
+        }
+        if (!(cfg->obst[i].x1 > cfg->obst[i].x0) ||
+            !(cfg->obst[i].y1 > cfg->obst[i].y0)) {
+            return fail(ws, VIGIL_ERR_RANGE, "obstacle with x1 <= x0 or y1 <= y0");
+        }
+    }
+    if (!(cfg->theta > 0.0f) || !(cfg->theta < HALF_PI)) {
+        return fail(ws, VIGIL_ERR_RANGE, "theta outside (0, pi/2)");
+    }
+    if (cfg->a_max < 0.0f) {
+        return fail(ws, VIGIL_ERR_RANGE, "a_max < 0");
+    }
+    if (!(vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max) > 0.0f)) {
+        return fail(ws, VIGIL_ERR_INFEASIBLE,
+                    "coverage radius c(z) = 0 (z <= 0 or z > a_max)");
+    }
+    return VIGIL_OK;
+}
+
+/* Obstacles clipped to the area; slivers thinner than 2 tol carry no
+ * interior the free-space test could see, so they are dropped too. */
+static void clip_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+{
+    ws->n_ob = 0u;
+    for (uint32_t i = 0; i < cfg->n_obst; i++) {
+        const struct vigil_rect *o = &cfg->obst[i];
+        struct vigil_rect r = rect(fmaxf(o->x0, ws->area.x0), fmaxf(o->y0, ws->area.y0),
+                                   fminf(o->x1, ws->area.x1), fminf(o->y1, ws->area.y1));
+        if (rect_w(&r) > 2.0f * ws->tol && rect_h(&r) > 2.0f * ws->tol) {
+            ws->ob[ws->n_ob++] = r;
+        }
+    }
+}
+
+/* ---- decompositions ------------------------------------------------------------ */
+
+static bool cell_ok(const struct vigil_plan_ws *ws, const struct vigil_rect *r)
+{
+    return rect_w(r) > ws->gap && rect_h(r) > ws->gap;
+}
+
+/* Algorithm 3, "partition" applied to every cell an obstacle meets. */
+static int decompose_paper(struct vigil_plan_ws *ws)
+{
+    ws->n_cell = 1u;
+    ws->cell[0] = ws->area;
+    for (uint32_t j = 0; j < ws->n_ob; j++) {
+        const struct vigil_rect *o = &ws->ob[j];
+        uint32_t k = 0;
+        while (k < ws->n_cell) { /* bounded: n_cell <= NCELL, k only grows */
+            struct vigil_rect m = ws->cell[k];
+            float ix0 = fmaxf(m.x0, o->x0), ix1 = fminf(m.x1, o->x1);
+            float iy0 = fmaxf(m.y0, o->y0), iy1 = fminf(m.y1, o->y1);
+            if (!(ix1 > ix0) || !(iy1 > iy0)) {
+                k++;
+                continue;
+            }
+            struct vigil_rect piece[4];
+            uint32_t np = 0;
+            piece[np] = rect(m.x0, m.y0, ix0, m.y1); /* left */
+            np += cell_ok(ws, &piece[np]) ? 1u : 0u;
+            piece[np] = rect(ix0, m.y0, ix1, iy0);   /* bottom */
+            np += cell_ok(ws, &piece[np]) ? 1u : 0u;
+            piece[np] = rect(ix1, m.y0, m.x1, m.y1); /* right */
+            np += cell_ok(ws, &piece[np]) ? 1u : 0u;
+            piece[np] = rect(ix0, iy1, ix1, m.y1);   /* top */
+            np += cell_ok(ws, &piece[np]) ? 1u : 0u;
+            if (ws->n_cell - 1u + np > NCELL) {
+                return fail(ws, VIGIL_ERR_LIMIT, "more cells than VIGIL_PLAN_MAX_CELLS");
+            }
+            memmove(&ws->cell[k + np], &ws->cell[k + 1u],
+                    (ws->n_cell - k - 1u) * sizeof ws->cell[0]);
+            for (uint32_t i = 0; i < np; i++) {
+                ws->cell[k + i] = piece[i];
+            }
+            ws->n_cell = (uint16_t)(ws->n_cell - 1u + np);
+            k += np;
+        }
+    }
+    return VIGIL_OK;
+}
+
+static void transpose(struct vigil_rect *r)
+{
+    float a = r->x0, b = r->x1;
+    r->x0 = r->y0;
+    r->x1 = r->y1;
+    r->y0 = a;
+    r->y1 = b;
+}
+
+static void transpose_all(struct vigil_plan_ws *ws)
+{
+    transpose(&ws->area);
+    for (uint32_t i = 0; i < ws->n_ob; i++) {
+        transpose(&ws->ob[i]);
+    }
+}
+
+/* Sorted, distinct x coordinates of the area and the obstacles. */
+static uint32_t slab_edges(struct vigil_plan_ws *ws)
+{
+    uint32_t n = 0;
+    ws->sx[n++] = ws->area.x0;
+    ws->sx[n++] = ws->area.x1;
+    for (uint32_t i = 0; i < ws->n_ob; i++) {
+        ws->sx[n++] = ws->ob[i].x0;
+        ws->sx[n++] = ws->ob[i].x1;
+    }
+    for (uint32_t i = 1; i < n; i++) {
+        float v = ws->sx[i];
+        uint32_t j = i;
+        while (j > 0u && ws->sx[j - 1u] > v) {
+            ws->sx[j] = ws->sx[j - 1u];
+            j--;
+        }
+        ws->sx[j] = v;
+    }
+    uint32_t m = 1;
+    for (uint32_t i = 1; i < n; i++) {
+        if (ws->sx[i] != ws->sx[m - 1u]) {
+            ws->sx[m++] = ws->sx[i];
+        }
+    }
+    return m;
+}
+
+/* Obstacle y-intervals over the slab [xa, xb], sorted by lower end. */
+static uint32_t slab_blocked(struct vigil_plan_ws *ws, float xa, float xb)
+{
+    uint32_t n = 0;
+    for (uint32_t i = 0; i < ws->n_ob; i++) {
+        const struct vigil_rect *o = &ws->ob[i];
+        if (o->x0 <= xa && o->x1 >= xb) {
+            uint32_t j = n++;
+            while (j > 0u && ws->ylo[j - 1u] > o->y0) {
+                ws->ylo[j] = ws->ylo[j - 1u];
+                ws->yhi[j] = ws->yhi[j - 1u];
+                j--;
+            }
+            ws->ylo[j] = o->y0;
+            ws->yhi[j] = o->y1;
+        }
+    }
+    return n;
+}
+
+/* Free area by a sweep over x slabs (exact union of the obstacles). */
+static float free_area(struct vigil_plan_ws *ws)
+{
+    uint32_t ns = slab_edges(ws);
+    float total = 0.0f;
+    for (uint32_t s = 0; s + 1u < ns; s++) {
+        float xa = ws->sx[s], xb = ws->sx[s + 1u];
+        uint32_t nb = slab_blocked(ws, xa, xb);
+        float y = ws->area.y0, blocked = 0.0f;
+        for (uint32_t i = 0; i < nb; i++) {
+            float lo = fmaxf(ws->ylo[i], y);
+            if (ws->yhi[i] > lo) {
+                blocked += ws->yhi[i] - lo;
+                y = ws->yhi[i];
+            }
+        }
+        total += (xb - xa) * (rect_h(&ws->area) - blocked);
+    }
+    return total;
+}
+
+static int add_slab_cell(struct vigil_plan_ws *ws, float xa, float xb, float lo,
+                         float hi)
+{
+    for (uint32_t k = 0; k < ws->n_cell; k++) {
+        struct vigil_rect *m = &ws->cell[k];
+        if (m->x1 == xa && m->y0 == lo && m->y1 == hi) {
+            m->x1 = xb;
+            return VIGIL_OK;
+        }
+    }
+    if (ws->n_cell >= NCELL) {
+        return fail(ws, VIGIL_ERR_LIMIT, "more cells than VIGIL_PLAN_MAX_CELLS");
+    }
+    ws->cell[ws->n_cell++] = rect(xa, lo, xb, hi);
+    return VIGIL_OK;
+}
+
+/* Sweep along x: free intervals of each slab, extended across slabs while
+ * they keep the same y extent (maximal slabs, a boustrophedon-like cut). */
+static int decompose_slabs(struct vigil_plan_ws *ws)
+{
+    ws->n_cell = 0u;
+    uint32_t ns = slab_edges(ws);
+    for (uint32_t s = 0; s + 1u < ns; s++) {
+        float xa = ws->sx[s], xb = ws->sx[s + 1u];
+        uint32_t nb = slab_blocked(ws, xa, xb);
+        float y = ws->area.y0;
+        for (uint32_t i = 0; i <= nb; i++) {
+            float hi = i < nb ? ws->ylo[i] : ws->area.y1;
+            if (hi > y) {
+                int rc = add_slab_cell(ws, xa, xb, y, hi);
+                if (rc != VIGIL_OK) {
+                    return rc;
+                }
+            }
+            if (i < nb) {
+                y = fmaxf(y, ws->yhi[i]);
+            }
+        }
+    }
+    return VIGIL_OK;
+}
+
+static void remove_cell(struct vigil_plan_ws *ws, uint32_t k)
+{
+    memmove(&ws->cell[k], &ws->cell[k + 1u], (ws->n_cell - k - 1u) * sizeof ws->cell[0]);
+    ws->n_cell--;
+}
+
+static void drop_thin_cells(struct vigil_plan_ws *ws)
+{
+    uint32_t k = 0;
+    while (k < ws->n_cell) {
+        if (cell_ok(ws, &ws->cell[k])) {
+            k++;
+        } else {
+            remove_cell(ws, k);
+        }
+    }
+}
+
+/* Merge any two cells whose union is a rectangle, until none is left. */
+static void merge_cells(struct vigil_plan_ws *ws)
+{
+    bool changed = true;
+    for (uint32_t pass = 0; changed && pass < NCELL; pass++) {
+        changed = false;
+        for (uint32_t i = 0; i < ws->n_cell; i++) {
+            uint32_t j = i + 1u;
+            while (j < ws->n_cell) {
+                struct vigil_rect *a = &ws->cell[i];
+                const struct vigil_rect *b = &ws->cell[j];
+                if (a->y0 == b->y0 && a->y1 == b->y1 &&
+                    (a->x1 == b->x0 || b->x1 == a->x0)) {
+                    a->x0 = fminf(a->x0, b->x0);
+                    a->x1 = fmaxf(a->x1, b->x1);
+                } else if (a->x0 == b->x0 && a->x1 == b->x1 &&
+                           (a->y1 == b->y0 || b->y1 == a->y0)) {
+                    a->y0 = fminf(a->y0, b->y0);
+                    a->y1 = fmaxf(a->y1, b->y1);
+                } else {
+                    j++;
+                    continue;
+                }
+                remove_cell(ws, j);
+                changed = true;
+            }
+        }
+    }
+}
+
+static int decompose(struct vigil_plan_ws *ws, unsigned dec)
+{
+    int rc;
+    if (dec == DEC_PAPER) {
+        rc = decompose_paper(ws);
+    } else if (dec == DEC_SLAB_X) {
+        rc = decompose_slabs(ws);
+    } else {
+        transpose_all(ws);
+        rc = decompose_slabs(ws);
+        transpose_all(ws);
+        for (uint32_t k = 0; k < ws->n_cell; k++) {
+            transpose(&ws->cell[k]);
+        }
+    }
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    drop_thin_cells(ws);
+    if (ws->n_cell == 0u) {
+        return fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
+    }
+    return VIGIL_OK;
+}
+
+/* ---- one cell: closed back-and-forth loop ------------------------------------- */
+
+/* Lanes across a width w: at most 2c apart, at most c from either side. */
+static uint32_t lanes_for(float w, float c)
+{
+    float f = ceilf(w / (2.0f * c));
+    if (!(f >= 1.0f)) {
+        return 1u;
+    }
+    if (f > (float)NPTS) {
+        return NPTS;
+    }
+    return (uint32_t)f;
+}
+
+static float loop_len(uint32_t n, float w, float h)
+{
+    if (n <= 1u) {
+        return 2.0f * h;
+    }
+    float span = (float)(n - 1u) * (w / (float)n);
+    if ((n & 1u) == 0u) {
+        return (float)n * h + 2.0f * span;
+    }
+    return (float)n * h + span + sqrtf(h * h + span * span);
+}
+
+/* Lane count for the cell across w (odd counts may take one lane more when
+ * that closes the loop more cheaply); *len gets the loop length. */
+static uint32_t plan_lanes(float w, float h, float c, float *len)
+{
+    uint32_t n = lanes_for(w, c);
+    float l = loop_len(n, w, h);
+    if (n > 1u && (n & 1u) != 0u && n < NPTS) {
+        float l2 = loop_len(n + 1u, w, h);
+        if (l2 < l) {
+            n++;
+            l = l2;
+        }
+    }
+    *len = l;
+    return n;
+}
+
+static void cell_frame(const struct vigil_rect *r, unsigned dir, float *u0,
+                       float *u1, float *v0, float *v1)
+{
+    if (dir == 0u) {
+        *u0 = r->x0;
+        *u1 = r->x1;
+        *v0 = r->y0;
+        *v1 = r->y1;
+    } else {
+        *u0 = r->y0;
+        *u1 = r->y1;
+        *v0 = r->x0;
+        *v1 = r->x1;
+    }
+}
+
+static float cell_cost(const struct vigil_rect *r, unsigned dir, float c)
+{
+    float u0, u1, v0, v1, len;
+    cell_frame(r, dir, &u0, &u1, &v0, &v1);
+    (void)plan_lanes(u1 - u0, v1 - v0, c, &len);
+    return len;
+}
+
+/* The loop of cell k into ws->lv / ws->ll (edge i = lv[i] -> lv[i + 1]). */
+static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
+{
+    const struct vigil_rect *r = &ws->cell[k];
+    unsigned dir = ws->cell_dir[k];
+    float u0, u1, v0, v1, len;
+    cell_frame(r, dir, &u0, &u1, &v0, &v1);
+    uint32_t n = plan_lanes(u1 - u0, v1 - v0, ws->c, &len);
+    if (2u * n > TOUR_CAP) {
+        return fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
+    }
+    float s = (u1 - u0) / (float)n;
+    uint32_t m = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        float u = (i + 1u == n) ? u1 - 0.5f * s : u0 + ((float)i + 0.5f) * s;
+        float va = (i & 1u) ? v1 : v0, vb = (i & 1u) ? v0 : v1;
+        struct vigil_pt a = dir == 0u ? pt(u, va) : pt(va, u);
+        struct vigil_pt b = dir == 0u ? pt(u, vb) : pt(vb, u);
+        ws->lv[m] = a;
+        ws->ll[m++] = 1u;  /* the lane itself */
+        ws->lv[m] = b;
+        ws->ll[m++] = 0u;  /* turn to the next lane, or the way home */
+    }
+    ws->n_lv = (uint16_t)m;
+    return VIGIL_OK;
+}
+
+/* ---- tours ------------------------------------------------------------------- */
+
+struct tour {
+    struct vigil_pt *v;
+    uint8_t *l;
+    uint32_t n;
+    bool over;
+};
+
+static struct tour tour_of(struct vigil_plan_ws *ws, unsigned which)
+{
+    struct tour t;
+    t.v = ws->t[which];
+    t.l = ws->tl[which];
+    t.n = ws->n_t[which];
+    t.over = false;
+    return t;
+}
+
+/* Append vertex p whose outgoing edge has lane flag f; a repeat of the last
+ * vertex replaces the flag (the zero-length edge disappears). */
+static void tour_push(struct tour *t, struct vigil_pt p, uint8_t f)
+{
+    if (t->n > 0u && same_pt(t->v[t->n - 1u], p)) {
+        t->l[t->n - 1u] = f;
+        return;
+    }
+    if (t->n >= TOUR_CAP) {
+        t->over = true;
+        return;
+    }
+    t->v[t->n] = p;
+    t->l[t->n] = f;
+    t->n++;
+}
+
+static void tour_close(struct tour *t)
+{
+    while (t->n > 1u && same_pt(t->v[t->n - 1u], t->v[0])) {
+        t->n--;
+    }
+}
+
+static float tour_len(const struct vigil_pt *v, uint32_t n)
+{
+    float l = 0.0f;
+    for (uint32_t i = 0; i < n; i++) {
+        l += dist(v[i], v[(i + 1u) % n]);
+    }
+    return l;
+}
+
+static int tour_commit(struct vigil_plan_ws *ws, struct tour *t)
+{
+    if (t->over) {
+        return fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
+    }
+    tour_close(t);
+    ws->cur ^= 1u;
+    ws->n_t[ws->cur] = (uint16_t)t->n;
+    return VIGIL_OK;
+}
+
+/* ---- routing around obstacles -------------------------------------------------- */
+
+static void build_nodes(struct vigil_plan_ws *ws)
+{
+    float d = 4.0f * ws->tol;
+    ws->n_node = 0u;
+    for (uint32_t i = 0; i < ws->n_ob; i++) {
+        for (unsigned k = 0; k < 4u; k++) {
+            const struct vigil_rect *o = &ws->ob[i];
+            struct vigil_pt p = pt((k & 1u) ? o->x1 + d : o->x0 - d,
+                                   (k & 2u) ? o->y1 + d : o->y0 - d);
+            bool ok = in_area(&ws->area, 0.0f, p);
+            for (uint32_t j = 0; ok && j < ws->n_ob; j++) {
+                ok = !seg_hits(&ws->ob[j], -0.5f * d, p, p);
+            }
+            if (ok) {
+                ws->node[ws->n_node++] = p;
+            }
+        }
+    }
+    memset(ws->vis, 0, sizeof ws->vis);
+    for (uint32_t i = 0; i < ws->n_node; i++) {
+        for (uint32_t j = i + 1u; j < ws->n_node; j++) {
+            if (ws_free(ws, ws->node[i], ws->node[j])) {
+                ws->vis[i][j >> 3] |= (uint8_t)(1u << (j & 7u));
+                ws->vis[j][i >> 3] |= (uint8_t)(1u << (i & 7u));
+            }
+        }
+    }
+}
+
+static bool node_sees(const struct vigil_plan_ws *ws, uint32_t u, uint32_t v)
+{
+    uint32_t np = ws->n_node, nq = ws->n_node + 1u;
+    if (u == np || v == np) {
+        uint32_t o = u == np ? v : u;
+        return o < ws->n_node && ws->visp[o] != 0u;
+    }
+    if (u == nq || v == nq) {
+        uint32_t o = u == nq ? v : u;
+        return o < ws->n_node && ws->visq[o] != 0u;
+    }
+    return ((uint32_t)ws->vis[u][v >> 3] >> (v & 7u)) & 1u;
+}
+
+/* Shortest route p -> q through obstacle corners (Dijkstra on the
+ * visibility graph); fills ws->route with the inner corners. Returns the
+ * route's length, INFINITY if there is none. */
+static float route(struct vigil_plan_ws *ws, struct vigil_pt p, struct vigil_pt q)
+{
+    uint32_t nn = ws->n_node, np = nn, nq = nn + 1u, nv = nn + 2u;
+    for (uint32_t i = 0; i < nn; i++) {
+        ws->visp[i] = ws_free(ws, p, ws->node[i]) ? 1u : 0u;
+        ws->visq[i] = ws_free(ws, ws->node[i], q) ? 1u : 0u;
+    }
+    ws->node[np] = p;
+    ws->node[nq] = q;
+    for (uint32_t i = 0; i < nv; i++) {
+        ws->dist[i] = INFINITY;
+        ws->seen[i] = 0u;
+        ws->prev[i] = (uint16_t)nv;
+    }
+    ws->dist[np] = 0.0f;
+    for (uint32_t it = 0; it < nv; it++) {
+        uint32_t u = nv;
+        float best = INFINITY;
+        for (uint32_t i = 0; i < nv; i++) {
+            if (!ws->seen[i] && ws->dist[i] < best) {
+                best = ws->dist[i];
+                u = i;
+            }
+        }
+        if (u == nv || u == nq) {
+            break;
+        }
+        ws->seen[u] = 1u;
+        for (uint32_t v = 0; v < nv; v++) {
+            if (ws->seen[v] || !node_sees(ws, u, v)) {
+                continue;
+            }
+            float d = ws->dist[u] + dist(ws->node[u], ws->node[v]);
+            if (d < ws->dist[v]) {
+                ws->dist[v] = d;
+                ws->prev[v] = (uint16_t)u;
+            }
+        }
+    }
+    ws->n_route = 0u;
+    if (!(ws->dist[nq] < INFINITY)) {
+        return INFINITY;
+    }
+    uint32_t n = 0;
+    for (uint32_t v = ws->prev[nq]; v != np && v < nn && n < nn; v = ws->prev[v]) {
+        ws->route[n++] = ws->node[v];
+    }
+    for (uint32_t i = 0; i < n / 2u; i++) {
+        struct vigil_pt sw = ws->route[i];
+        ws->route[i] = ws->route[n - 1u - i];
+        ws->route[n - 1u - i] = sw;
+    }
+    ws->n_route = (uint16_t)n;
+    return ws->dist[nq];
+}
+
+/* ---- join ------------------------------------------------------------------- */
+
+struct link {
+    uint32_t i, j;        /* edge of the tour, edge of the loop          */
+    struct vigil_pt p, q; /* connector ends (doubled join)               */
+    bool routed;          /* connector follows ws->route                 */
+    bool splice;          /* splice instead of a connector               */
+    bool reverse;         /* splice: walk the loop backwards             */
+    float cost;           /* added length                                */
+};
+
+/* Cheapest connector between the tour and ws->lv, flown out and back. */
+static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
+                          struct link *lk)
+{
+    const struct vigil_pt *lv = ws->lv;
+    uint32_t nb = ws->n_lv;
+    float best = INFINITY;
+    for (uint32_t i = 0; i < a->n; i++) {
+        for (uint32_t j = 0; j < nb; j++) {
+            struct vigil_pt p, q;
+            float d = seg_seg(a->v[i], a->v[(i + 1u) % a->n], lv[j], lv[(j + 1u) % nb],
+                              &p, &q);
+            if (d < best) {
+                best = d;
+                lk->i = i;
+                lk->j = j;
+                lk->p = p;
+                lk->q = q;
+            }
+        }
+    }
+    lk->splice = false;
+    lk->routed = false;
+    lk->cost = 2.0f * best;
+    if (ws_free(ws, lk->p, lk->q)) {
+        return VIGIL_OK;
+    }
+    float r = route(ws, lk->p, lk->q);
+    lk->routed = r < INFINITY;
+    lk->cost = 2.0f * r;
+    /* a farther pair may see each other directly and be cheaper */
+    for (uint32_t i = 0; i < a->n; i++) {
+        for (uint32_t j = 0; j < nb; j++) {
+            struct vigil_pt p, q;
+            float d = seg_seg(a->v[i], a->v[(i + 1u) % a->n], lv[j], lv[(j + 1u) % nb],
+                              &p, &q);
+            if (2.0f * d < lk->cost && ws_free(ws, p, q)) {
+                lk->cost = 2.0f * d;
+                lk->i = i;
+                lk->j = j;
+                lk->p = p;
+                lk->q = q;
+                lk->routed = false;
+            }
+        }
+    }
+    if (!(lk->cost < INFINITY)) {
+        return fail(ws, VIGIL_ERR_INFEASIBLE, "free space is not connected");
+    }
+    return VIGIL_OK;
+}
+
+/* Cheaper than lk: remove one non-lane edge of the tour and one of the
+ * loop and close the two cycles with two free edges. */
+static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
+                        struct link *lk)
+{
+    const struct vigil_pt *lv = ws->lv;
+    uint32_t nb = ws->n_lv;
+    for (uint32_t i = 0; i < a->n; i++) {
+        if (a->l[i]) {
+            continue;
+        }
+        struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
+        float da = dist(a0, a1);
+        for (uint32_t j = 0; j < nb; j++) {
+            if (ws->ll[j]) {
+                continue;
+            }
+            struct vigil_pt b0 = lv[j], b1 = lv[(j + 1u) % nb];
+            float base = da + dist(b0, b1);
+            float c1 = dist(a0, b1) + dist(b0, a1) - base;
+            float c2 = dist(a0, b0) + dist(b1, a1) - base;
+            if (c1 < lk->cost && ws_free(ws, a0, b1) && ws_free(ws, b0, a1)) {
+                lk->cost = c1;
+                lk->i = i;
+                lk->j = j;
+                lk->splice = true;
+                lk->reverse = false;
+            }
+            if (c2 < lk->cost && ws_free(ws, a0, b0) && ws_free(ws, b1, a1)) {
+                lk->cost = c2;
+                lk->i = i;
+                lk->j = j;
+                lk->splice = true;
+                lk->reverse = true;
+            }
+        }
+    }
+}
+
+static int apply_link(struct vigil_plan_ws *ws, const struct link *lk)
+{
+    struct tour a = tour_of(ws, ws->cur);
+    struct tour t = tour_of(ws, ws->cur ^ 1u);
+    const struct vigil_pt *lv = ws->lv;
+    const uint8_t *ll = ws->ll;
+    uint32_t nb = ws->n_lv;
+    t.n = 0u;
+    for (uint32_t k = 0; k <= lk->i; k++) {
+        tour_push(&t, a.v[k], a.l[k]);
+    }
+    if (lk->splice && !lk->reverse) {
+        t.l[t.n - 1u] = 0u;
+        for (uint32_t m = 1; m <= nb; m++) {
+            uint32_t k = (lk->j + m) % nb;
+            tour_push(&t, lv[k], m == nb ? 0u : ll[k]);
+        }
+    } else if (lk->splice) {
+        t.l[t.n - 1u] = 0u;
+        for (uint32_t m = 0; m < nb; m++) {
+            uint32_t k = (lk->j + nb - m) % nb;
+            tour_push(&t, lv[k], m + 1u == nb ? 0u : ll[(k + nb - 1u) % nb]);
+        }
+    } else {
+        uint32_t nr = lk->routed ? ws->n_route : 0u;
+        tour_push(&t, lk->p, 0u);
+        for (uint32_t k = 0; k < nr; k++) {
+            tour_push(&t, ws->route[k], 0u);
+        }
+        tour_push(&t, lk->q, ll[lk->j]);
+        for (uint32_t m = 1; m <= nb; m++) {
+            uint32_t k = (lk->j + m) % nb;
+            tour_push(&t, lv[k], ll[k]);
+        }
+        tour_push(&t, lk->q, 0u);
+        for (uint32_t k = nr; k > 0u; k--) {
+            tour_push(&t, ws->route[k - 1u], 0u);
+        }
+        tour_push(&t, lk->p, a.l[lk->i]);
+    }
+    for (uint32_t k = lk->i + 1u; k < a.n; k++) {
+        tour_push(&t, a.v[k], a.l[k]);
+    }
+    return tour_commit(ws, &t);
+}
+
+/* Join ws->lv into the current tour. */
+static int join(struct vigil_plan_ws *ws, bool improved)
+{
+    struct tour a = tour_of(ws, ws->cur);
+    struct link lk;
+    int rc = best_connector(ws, &a, &lk);
+    if (improved) {
+        struct link sp = lk;
+        best_splice(ws, &a, &sp);
+        if (sp.splice) {
+            lk = sp;
+        }
+    }
+    if (rc != VIGIL_OK && !lk.splice) {
+        return rc;
+    }
+    return apply_link(ws, &lk);
+}
+
+static int start_tour(struct vigil_plan_ws *ws)
+{
+    struct tour t = tour_of(ws, ws->cur ^ 1u);
+    t.n = 0u;
+    for (uint32_t k = 0; k < ws->n_lv; k++) {
+        tour_push(&t, ws->lv[k], ws->ll[k]);
+    }
+    return tour_commit(ws, &t);
+}
+
+static float rect_gap(const struct vigil_rect *a, const struct vigil_rect *b)
+{
+    float dx = fmaxf(0.0f, fmaxf(a->x0 - b->x1, b->x0 - a->x1));
+    float dy = fmaxf(0.0f, fmaxf(a->y0 - b->y1, b->y0 - a->y1));
+    return sqrtf(dx * dx + dy * dy);
+}
+
+/* Join every cell's loop into one tour: in the paper's order (Algorithm 3,
+ * last cell first) or nearest cell first. */
+static int build_tour(struct vigil_plan_ws *ws, bool improved)
+{
+    uint32_t nc = ws->n_cell;
+    uint32_t first = improved ? 0u : nc - 1u;
+    int rc = cell_loop(ws, first);
+    if (rc == VIGIL_OK) {
+        rc = start_tour(ws);
+    }
+    for (uint32_t k = 0; k < nc; k++) {
+        ws->cell_done[k] = 0u;
+        ws->cell_gap[k] = INFINITY;
+    }
+    ws->cell_done[first] = 1u;
+    uint32_t last = first;
+    for (uint32_t step = 1; rc == VIGIL_OK && step < nc; step++) {
+        uint32_t next;
+        if (improved) {
+            next = nc;
+            float best = INFINITY;
+            for (uint32_t k = 0; k < nc; k++) {
+                if (ws->cell_done[k]) {
+                    continue;
+                }
+                ws->cell_gap[k] = fminf(ws->cell_gap[k],
+                                        rect_gap(&ws->cell[k], &ws->cell[last]));
+                if (ws->cell_gap[k] < best || next == nc) {
+                    best = ws->cell_gap[k];
+                    next = k;
+                }
+            }
+        } else {
+            next = nc - 1u - step;
+        }
+        ws->cell_done[next] = 1u;
+        last = next;
+        rc = cell_loop(ws, next);
+        if (rc == VIGIL_OK) {
+            rc = join(ws, improved);
+        }
+    }
+    return rc;
+}
+
+/* ---- finishing ---------------------------------------------------------------- */
+
+static void tour_remove(struct tour *t, uint32_t i)
+{
+    memmove(&t->v[i], &t->v[i + 1u], (t->n - i - 1u) * sizeof t->v[0]);
+    memmove(&t->l[i], &t->l[i + 1u], (t->n - i - 1u) * sizeof t->l[0]);
+    t->n--;
+}
+
+/* Drop vertices that change nothing: repeats, and straight-through points
+ * between edges of the same kind. Geometry and coverage are unchanged. */
+static void tour_tidy(struct tour *t)
+{
+    uint32_t i = 0, guard = 0;
+    while (i < t->n && t->n > 2u && guard++ < 4u * NPTS) {
+        uint32_t ip = (i + t->n - 1u) % t->n, in = (i + 1u) % t->n;
+        struct vigil_pt a = t->v[ip], b = t->v[i], c = t->v[in];
+        if (same_pt(a, b)) {
+            t->l[ip] = t->l[i];
+            tour_remove(t, i);
+            continue;
+        }
+        float cr = cross3(a, b, c);
+        float dt = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+        if (t->l[ip] == t->l[i] && dt > 0.0f &&
+            fabsf(cr) <= 1e-6f * dist(a, b) * dist(b, c)) {
+            tour_remove(t, i);
+            continue;
+        }
+        i++;
+    }
+}
+
+/* Cut corners made of two non-lane edges when the shortcut is free. */
+static void tour_shortcut(const struct vigil_plan_ws *ws, struct tour *t)
+{
+    for (uint32_t pass = 0; pass < SHORTCUT_PASSES; pass++) {
+        bool changed = false;
+        uint32_t i = 0;
+        while (i < t->n && t->n > 3u) {
+            uint32_t ip = (i + t->n - 1u) % t->n, in = (i + 1u) % t->n;
+            if (!t->l[ip] && !t->l[i] && ws_free(ws, t->v[ip], t->v[in])) {
+                tour_remove(t, i);
+                changed = true;
+                continue;
+            }
+            i++;
+        }
+        tour_tidy(t);
+        if (!changed) {
+            break;
+        }
+    }
+}
+
+static uint32_t count_turns(const struct vigil_pt *v, uint32_t n)
+{
+    uint32_t turns = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        struct vigil_pt a = v[(i + n - 1u) % n], b = v[i], c = v[(i + 1u) % n];
+        float cr = cross3(a, b, c);
+        float dt = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
+        if (!(dt > 0.0f) || fabsf(cr) > 1e-6f * dist(a, b) * dist(b, c)) {
+            turns++;
+        }
+    }
+    return turns;
+}
+
+/* Plan one candidate and keep it if it is the shortest so far. */
+static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved)
+{
+    int rc = decompose(ws, dec);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    if (improved) {
+        merge_cells(ws);
+    }
+    for (uint32_t k = 0; k < ws->n_cell; k++) {
+        ws->cell_dir[k] = 0u;
+        if (improved && cell_cost(&ws->cell[k], 1u, ws->c) <
+                            cell_cost(&ws->cell[k], 0u, ws->c)) {
+            ws->cell_dir[k] = 1u;
+        }
+    }
+    rc = build_tour(ws, improved);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    struct tour t = tour_of(ws, ws->cur);
+    if (improved) {
+        tour_shortcut(ws, &t);
+    }
+    tour_tidy(&t);
+    float len = tour_len(t.v, t.n);
+    if (len < ws->best_len) {
+        ws->best_len = len;
+        ws->n_best = (uint16_t)t.n;
+        memcpy(ws->best, t.v, t.n * sizeof t.v[0]);
+        ws->n_best_cell = ws->n_cell;
+        memcpy(ws->best_cell, ws->cell, ws->n_cell * sizeof ws->cell[0]);
+    }
+    return VIGIL_OK;
+}
+
+static int plan_perimeter(struct vigil_plan_ws *ws)
+{
+    const struct vigil_rect *r = &ws->area;
+    ws->best[0] = pt(r->x0, r->y0);
+    ws->best[1] = pt(r->x1, r->y0);
+    ws->best[2] = pt(r->x1, r->y1);
+    ws->best[3] = pt(r->x0, r->y1);
+    for (uint32_t i = 0; i < 4u; i++) {
+        if (!ws_free(ws, ws->best[i], ws->best[(i + 1u) % 4u])) {
+            return fail(ws, VIGIL_ERR_INFEASIBLE, "an obstacle blocks the perimeter");
+        }
+    }
+    ws->n_best = 4u;
+    ws->best_len = tour_len(ws->best, 4u);
+    ws->n_best_cell = 1u;
+    ws->best_cell[0] = *r;
+    return VIGIL_OK;
+}
+
+int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
+               struct vigil_path *out, struct vigil_plan_stats *stats)
+{
+    if (ws == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    ws->n_best_cell = 0u;
+    if (cfg == NULL || out == NULL) {
+        return fail(ws, VIGIL_ERR_INVAL, "NULL argument");
+    }
+    int rc = validate(cfg, ws);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    ws->area = cfg->area;
+    ws->src = cfg->obst;
+    ws->n_src = cfg->n_obst;
+    ws->tol = tol_of(&cfg->area);
+    ws->gap = (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
+              fmaxf(rect_w(&cfg->area), rect_h(&cfg->area));
+    ws->c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
+    clip_obstacles(cfg, ws);
+    ws->a_free = free_area(ws);
+    ws->best_len = INFINITY;
+    ws->n_best = 0u;
+    ws->cur = 0u;
+    if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {
+        rc = plan_perimeter(ws);
+    } else if (!(ws->a_free > ws->gap * ws->gap)) {
+        rc = fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
+    } else {
+        build_nodes(ws);
+        rc = candidate(ws, DEC_PAPER, false);
+        if (cfg->method == (uint8_t)VIGIL_PLAN_MERGED) {
+            static const uint8_t decs[3] = {DEC_SLAB_X, DEC_SLAB_Y, DEC_PAPER};
+            for (uint32_t k = 0; k < 3u; k++) {
+                int r2 = candidate(ws, decs[k], true);
+                rc = (rc == VIGIL_OK || r2 == VIGIL_OK) ? VIGIL_OK : rc;
+            }
+        }
+    }
+    if (rc != VIGIL_OK) {
+        ws->n_best_cell = 0u;
+        return rc;
+    }
+    ws->best[ws->n_best] = ws->best[0];
+    rc = vigil_path_init(out, ws->best, (uint16_t)(ws->n_best + 1u));
+    if (rc != VIGIL_OK) {
+        ws->n_best_cell = 0u;
+        return fail(ws, rc, "path could not be stored");
+    }
+    ws->why = "ok";
+    if (stats != NULL) {
+        stats->cells = ws->n_best_cell;
+        stats->turns = (uint16_t)count_turns(ws->best, ws->n_best);
+        stats->points = (uint16_t)(ws->n_best + 1u);
+        stats->c = ws->c;
+        stats->length = out->length;
+        if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {
+            stats->a_free = 0.0f;
+            stats->l_opt = out->length;
+            stats->q = 1.0f;
+        } else {
+            stats->a_free = ws->a_free;
+            stats->l_opt = vigil_plan_lopt(ws->a_free, ws->c);
+            stats->q = vigil_plan_quality(ws->a_free, ws->c, out->length);
+        }
+    }
+    return VIGIL_OK;
+}

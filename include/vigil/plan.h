@@ -1,0 +1,233 @@
+/*
+ * vigil/plan.h - coverage path planning over a rectangle with rectangular
+ * obstacles (seed 000, Acevedo et al. 2013, section 5, Algorithm 3).
+ *
+ * Every UAV of a team runs the same planner on the same input and gets the
+ * same closed path (last vertex = first vertex); patrolling then happens on
+ * that path (vigil/path.h). All coordinates are metres in the mission frame,
+ * angles radians.
+ *
+ * Reconstruction of the paper (the extracted text lost its formulas):
+ *
+ *   eq. (3)   c(z) = z tan(theta)   if 0 <= z <= a_max,
+ *             c(z) = 0              otherwise;
+ *             theta is the half field-of-view angle, so the footprint is a
+ *             disc of radius c(z) (eq. 2: C_i = { r : |r - r_i| <= c(z_i) }).
+ *   eq. (16)  L_opt = A / (2 c(z)), A the obstacle-free area (m^2): a
+ *             footprint of width 2c sweeps 2c m^2 per metre flown.
+ *   eq. (17)  Q = L_opt / L for a coverage path of length L (Q <= ~1).
+ *
+ *   Algorithm 3 (as implemented by VIGIL_PLAN_PAPER):
+ *     map[] = { area };
+ *     for each obstacle o:                      ("partition", Fig. 6)
+ *       for each cell m in map[] meeting the interior of o:
+ *         replace m by the non-empty parts of
+ *           left   [m.x0, o.x0] x [m.y0, m.y1]   (full height of m)
+ *           right  [o.x1, m.x1] x [m.y0, m.y1]   (full height of m)
+ *           bottom [o.x0, o.x1] x [m.y0, o.y0]   (clipped to m in x)
+ *           top    [o.x0, o.x1] x [o.y1, m.y1]
+ *     for each cell k: path[k] = coverage(map[k], c)  ("back and forth",
+ *       Fig. 7, closed: see below);
+ *     for k = K-1 down to 1: path[k] = join(path[k], path[k+1]);
+ *     return path[1].
+ *   The paper applies "partition" to the one cell holding an obstacle; here
+ *   it is applied to every cell the obstacle meets, which makes obstacles
+ *   that span cells, overlap each other or cross the boundary work.
+ *
+ *   coverage(cell, c): n = max(1, ceil(w / 2c)) lanes parallel to the
+ *     cell's y axis at x0 + (k + 1/2) w / n (so lanes are at most 2c apart
+ *     and at most c from the side edges), each running the full height, so
+ *     every point of the cell is within c of a lane. Lanes are joined
+ *     back and forth; the "slight modification" that closes the loop is the
+ *     return to the first lane: along the bottom edge when n is even, along
+ *     the diagonal when n is odd (or one more lane, if that is shorter);
+ *     n = 1 is one lane flown up and back.
+ *   join(P, R): the two closed paths are cut at their nearest points p, q
+ *     and R is inserted into P through the connector p-q, flown out and
+ *     back. A connector that would cross an obstacle is replaced by the
+ *     shortest route through the corners of the obstacles (visibility
+ *     graph), or by the nearest pair with a free straight connector if that
+ *     is shorter. A UAV below roof height never cuts through a building.
+ *
+ *   VIGIL_PLAN_MERGED (the improved method) keeps lanes and completeness but
+ *   spends less on everything else: it builds fewer, larger cells (a sweep
+ *   of the free space into maximal slabs along x and along y, then merges
+ *   any two cells whose union is a rectangle), chooses the lane direction of
+ *   each cell, joins cells in nearest-first order by splicing two tours
+ *   (remove one non-lane edge of each, add two free edges) when that is
+ *   cheaper than a connector, then shortcuts non-lane vertices whose
+ *   neighbours see each other. It plans several decompositions (x slabs,
+ *   y slabs, the paper's cells) and the plain paper plan, and returns the
+ *   shortest, so Q(MERGED) >= Q(PAPER) on every input by construction.
+ *
+ *   Perimeter mode (seed 000, section 6): the path is the boundary of the
+ *   area, counter-clockwise from (x0, y0); Q is reported as 1.
+ *
+ * Free space and tolerances. Obstacles are closed at their boundary: a path
+ * may run along a wall or the area's edge, never through an obstacle's
+ * interior. Geometry tests use tol = VIGIL_PLAN_TOL_REL * max(width, height)
+ * of the area. Free cells thinner than VIGIL_PLAN_GAP_REL * max(w, h) are
+ * dropped as gaps; completeness therefore holds for every free point at
+ * least that far from any obstacle: such a point is within c + tol of the
+ * path. Where free space is narrower than 2c a single lane runs down its
+ * middle, so those points are covered too. Two obstacles that touch only at
+ * a corner leave a zero-width gap that the path may pass through; enlarge
+ * one of them if that gap must be closed.
+ *
+ * Determinism: the result depends only on the input (no randomness, fixed
+ * iteration order), so equal inputs give bit-identical paths on one build.
+ */
+#ifndef VIGIL_PLAN_H
+#define VIGIL_PLAN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "vigil/config.h"
+#include "vigil/path.h"
+
+/* Axis-aligned rectangle [x0, x1] x [y0, y1], metres, x0 < x1, y0 < y1. */
+struct vigil_rect {
+    float x0, y0, x1, y1;
+};
+
+enum vigil_plan_method {
+    VIGIL_PLAN_PAPER = 0,  /* Algorithm 3 as published (reproduction)       */
+    VIGIL_PLAN_MERGED = 1  /* fewer, larger cells, splicing joins (default) */
+};
+
+enum vigil_plan_mode {
+    VIGIL_PLAN_AREA = 0,      /* cover the free area (section 5)            */
+    VIGIL_PLAN_PERIMETER = 1  /* patrol the boundary of the area (section 6) */
+};
+
+/* Planner input. Caller-owned; read only during vigil_plan(). */
+struct vigil_plan_cfg {
+    struct vigil_rect area;         /* the area to cover (circumscribing
+                                       rectangle, Fig. 5)                   */
+    const struct vigil_rect *obst;  /* n_obst obstacles; may overlap each
+                                       other and cross the area boundary    */
+    uint16_t n_obst;                /* <= VIGIL_PLAN_MAX_OBST               */
+    float z;                        /* flight altitude, metres              */
+    float theta;                    /* half field of view, rad, (0, pi/2)   */
+    float a_max;                    /* highest useful altitude, metres      */
+    uint8_t method;                 /* enum vigil_plan_method               */
+    uint8_t mode;                   /* enum vigil_plan_mode                 */
+};
+
+/* What the planner reports about its result. */
+struct vigil_plan_stats {
+    uint16_t cells;  /* obstacle-free rectangles of the chosen decomposition */
+    uint16_t turns;  /* vertices where the heading changes (closed path)    */
+    uint16_t points; /* vertices of the returned path, closing one included */
+    float c;         /* coverage radius c(z), metres                        */
+    float a_free;    /* obstacle-free area A, m^2 (perimeter: 0)            */
+    float length;    /* L, metres                                           */
+    float l_opt;     /* A / (2c) (perimeter: L)                             */
+    float q;         /* L_opt / L                                           */
+};
+
+/* ---- workspace (internal; do not touch fields) -------------------------- */
+
+/* Corner nodes of the routing graph: 4 per obstacle plus 2 endpoints. */
+#define VIGIL_PLAN_NODES_ (4 * VIGIL_PLAN_MAX_OBST + 2)
+
+struct vigil_plan_ws {
+    struct vigil_rect area;
+    struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];     /* obstacles, clipped    */
+    uint16_t n_ob;
+    const struct vigil_rect *src;                  /* cfg->obst during plan */
+    uint16_t n_src;
+    float tol, gap, c, a_free;
+    /* current decomposition; dir 0 = lanes along y, 1 = lanes along x */
+    struct vigil_rect cell[VIGIL_PLAN_MAX_CELLS];
+    uint8_t cell_dir[VIGIL_PLAN_MAX_CELLS];
+    uint8_t cell_done[VIGIL_PLAN_MAX_CELLS];
+    float cell_gap[VIGIL_PLAN_MAX_CELLS];          /* to the joined cells   */
+    uint16_t n_cell;
+    struct vigil_rect best_cell[VIGIL_PLAN_MAX_CELLS]; /* of the result     */
+    uint16_t n_best_cell;
+    /* slab sweep scratch */
+    float sx[2 * VIGIL_PLAN_MAX_OBST + 2];
+    float ylo[VIGIL_PLAN_MAX_OBST], yhi[VIGIL_PLAN_MAX_OBST];
+    /* two tour buffers (old, new); edge i = t[i] -> t[(i + 1) % n] */
+    struct vigil_pt t[2][VIGIL_PATH_MAX_PTS];
+    uint8_t tl[2][VIGIL_PATH_MAX_PTS];             /* edge i is a lane      */
+    uint16_t n_t[2];
+    uint8_t cur;
+    /* one cell's loop */
+    struct vigil_pt lv[VIGIL_PATH_MAX_PTS];
+    uint8_t ll[VIGIL_PATH_MAX_PTS];
+    uint16_t n_lv;
+    /* best closed tour so far */
+    struct vigil_pt best[VIGIL_PATH_MAX_PTS];
+    uint16_t n_best;
+    float best_len;
+    /* routing graph over obstacle corners; the last two nodes are p, q */
+    struct vigil_pt node[VIGIL_PLAN_NODES_];
+    float dist[VIGIL_PLAN_NODES_];
+    uint16_t prev[VIGIL_PLAN_NODES_];
+    uint8_t seen[VIGIL_PLAN_NODES_];
+    uint8_t visp[VIGIL_PLAN_NODES_], visq[VIGIL_PLAN_NODES_];
+    uint8_t vis[VIGIL_PLAN_NODES_][(VIGIL_PLAN_NODES_ + 7) / 8];
+    uint16_t n_node;
+    struct vigil_pt route[VIGIL_PLAN_NODES_];      /* inner corners p -> q  */
+    uint16_t n_route;
+    const char *why;                               /* last failure reason   */
+};
+
+/* ---- planning ------------------------------------------------------------ */
+
+/* Plan the closed coverage (or perimeter) path for cfg into *out.
+ * ws is scratch owned by the caller (its contents are meaningless between
+ * calls except for vigil_plan_cells() and vigil_plan_why()); stats may be
+ * NULL. On success returns 0 and *out holds a closed path; on failure *out
+ * and *stats are untouched and returns:
+ *   VIGIL_ERR_INVAL       NULL pointer, empty area, unknown method or mode
+ *   VIGIL_ERR_NONFINITE   NaN or infinity in any number
+ *   VIGIL_ERR_RANGE       theta outside (0, pi/2), a_max < 0, an obstacle
+ *                         with x1 <= x0 or y1 <= y0
+ *   VIGIL_ERR_LIMIT       more than VIGIL_PLAN_MAX_OBST obstacles, more than
+ *                         VIGIL_PLAN_MAX_CELLS cells, or a path longer than
+ *                         VIGIL_PATH_MAX_PTS vertices
+ *   VIGIL_ERR_INFEASIBLE  c(z) = 0 (z < 0, z = 0 or z > a_max), obstacles
+ *                         cover the whole area, the free space is not
+ *                         connected, or (perimeter) an obstacle blocks the
+ *                         boundary
+ * vigil_plan_why(ws) names the exact cause (and the limit's macro). */
+VIGIL_CHECK int vigil_plan(const struct vigil_plan_cfg *cfg,
+                           struct vigil_plan_ws *ws, struct vigil_path *out,
+                           struct vigil_plan_stats *stats);
+
+/* Short static text naming why the last vigil_plan() on ws failed, e.g.
+ * "more obstacles than VIGIL_PLAN_MAX_OBST"; "ok" after a success. Never
+ * NULL. */
+const char *vigil_plan_why(const struct vigil_plan_ws *ws);
+
+/* Cells of the decomposition behind the last successful plan on ws (for
+ * plots): returns their number and points *cells at ws-owned storage valid
+ * until the next vigil_plan() on ws. */
+uint16_t vigil_plan_cells(const struct vigil_plan_ws *ws,
+                          const struct vigil_rect **cells);
+
+/* ---- helpers shared with the harness and tests ------------------------- */
+
+/* Coverage radius c(z) of eq. (3), metres; 0 outside 0 <= z <= a_max or for
+ * non-finite input. */
+float vigil_plan_radius(float z, float theta, float a_max);
+
+/* L_opt = a_free / (2c) of eq. (16), metres; 0 when c <= 0. */
+float vigil_plan_lopt(float a_free, float c);
+
+/* Q = L_opt / L of eq. (17); 0 when L <= 0. */
+float vigil_plan_quality(float a_free, float c, float length);
+
+/* True when the segment a-b lies in the free space of cfg: inside the area
+ * and through no obstacle's interior (up to tol, see above). Touching a wall
+ * or running along it is free. */
+bool vigil_plan_seg_free(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+                         struct vigil_pt b);
+
+/* True when point p lies in the free space of cfg (same tolerance). */
+bool vigil_plan_pt_free(const struct vigil_plan_cfg *cfg, struct vigil_pt p);
+
+#endif

@@ -1,0 +1,513 @@
+/* Tests for firmware/plan.c (and the parts of firmware/path.c it relies on):
+ * closed paths, free-space-only segments, completeness on a sampling grid,
+ * quality of both decompositions, errors, and seeded random layouts. */
+#include "vt.h"
+#include "vigil/err.h"
+#include "vigil/path.h"
+#include "vigil/plan.h"
+#include "vigil/rng.h"
+#include "plan_cases.h"
+
+#define N_RANDOM 200u
+
+/* big structs live here rather than on the target's stack */
+static struct vigil_plan_ws ws;
+static struct vigil_path path, path2;
+static uint8_t flood_grid[200 * 160];
+static uint32_t flood_stack[200 * 160];
+
+static float tol_of(const struct vigil_plan_cfg *cfg)
+{
+    return (float)VIGIL_PLAN_TOL_PPM * 1e-6f *
+           fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
+}
+
+static float gap_of(const struct vigil_plan_cfg *cfg)
+{
+    return (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
+           fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
+}
+
+static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
+{
+    float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
+    float t = e2 > 0.0f ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2 : 0.0f;
+    t = fminf(fmaxf(t, 0.0f), 1.0f);
+    return hypotf(a.x + t * ex - q.x, a.y + t * ey - q.y);
+}
+
+static float path_dist(const struct vigil_path *p, struct vigil_pt q)
+{
+    float best = INFINITY;
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        best = fminf(best, pt_seg_dist(q, p->pt[i], p->pt[i + 1u]));
+    }
+    return best;
+}
+
+/* Distance from q to the nearest obstacle (0 inside one). */
+static float obst_dist(const struct vigil_plan_cfg *cfg, struct vigil_pt q)
+{
+    float best = INFINITY;
+    for (uint16_t i = 0; i < cfg->n_obst; i++) {
+        const struct vigil_rect *o = &cfg->obst[i];
+        float dx = fmaxf(0.0f, fmaxf(o->x0 - q.x, q.x - o->x1));
+        float dy = fmaxf(0.0f, fmaxf(o->y0 - q.y, q.y - o->y1));
+        best = fminf(best, hypotf(dx, dy));
+    }
+    return best;
+}
+
+/* Everything a plan must satisfy; grid = samples per axis for coverage. */
+static void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+                       const struct vigil_plan_stats *st, unsigned grid)
+{
+    float tol = tol_of(cfg), gap = gap_of(cfg);
+    float c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
+    assert_true(p->n >= 3u);
+    /* closed */
+    assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
+    /* free space only */
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        if (!vigil_plan_seg_free(cfg, p->pt[i], p->pt[i + 1u])) {
+            fail_msg("segment %u (%g,%g)-(%g,%g) is not free", (unsigned)i,
+                     (double)p->pt[i].x, (double)p->pt[i].y,
+                     (double)p->pt[i + 1u].x, (double)p->pt[i + 1u].y);
+        }
+    }
+    /* complete: every free sample point away from walls is within c */
+    float w = cfg->area.x1 - cfg->area.x0, h = cfg->area.y1 - cfg->area.y0;
+    for (unsigned i = 0; i <= grid; i++) {
+        for (unsigned j = 0; j <= grid; j++) {
+            struct vigil_pt q = {cfg->area.x0 + w * (float)i / (float)grid,
+                                 cfg->area.y0 + h * (float)j / (float)grid};
+            if (obst_dist(cfg, q) <= gap) {
+                continue;
+            }
+            float d = path_dist(p, q);
+            if (!(d <= c + gap + tol)) {
+                fail_msg("free point (%g,%g) is %g m from the path, c = %g",
+                         (double)q.x, (double)q.y, (double)d, (double)c);
+            }
+        }
+    }
+    /* stats agree with the path */
+    assert_near(st->length, vigil_path_length(p), 1e-3f);
+    assert_int_equal(st->points, p->n);
+    assert_near(st->c, c, 1e-6f);
+    assert_near(st->l_opt, vigil_plan_lopt(st->a_free, c), 1e-3f);
+    assert_near(st->q, st->l_opt / st->length, 1e-6f);
+    assert_true(st->q > 0.0f && st->q <= 1.05f);
+    assert_true(st->turns >= 2u && st->turns <= p->n);
+    /* cells: inside the area, obstacle-free, their area is the free area */
+    const struct vigil_rect *cells;
+    uint16_t nc = vigil_plan_cells(&ws, &cells);
+    assert_int_equal(nc, st->cells);
+    assert_true(nc >= 1u);
+    float sum = 0.0f;
+    for (uint16_t k = 0; k < nc; k++) {
+        const struct vigil_rect *r = &cells[k];
+        assert_true(r->x0 >= cfg->area.x0 && r->x1 <= cfg->area.x1);
+        assert_true(r->y0 >= cfg->area.y0 && r->y1 <= cfg->area.y1);
+        assert_true(r->x1 > r->x0 && r->y1 > r->y0);
+        struct vigil_pt d0 = {r->x0, r->y0}, d1 = {r->x1, r->y1};
+        struct vigil_pt e0 = {r->x0, r->y1}, e1 = {r->x1, r->y0};
+        assert_true(vigil_plan_seg_free(cfg, d0, d1));
+        assert_true(vigil_plan_seg_free(cfg, e0, e1));
+        sum += (r->x1 - r->x0) * (r->y1 - r->y0);
+    }
+    assert_true(sum <= st->a_free * 1.0001f + 1e-3f);
+    assert_true(sum >= st->a_free * 0.999f - 1e-3f);
+    /* arc-length maps round-trip on the path */
+    for (unsigned k = 0; k <= 16u; k++) {
+        float s = vigil_path_length(p) * (float)k / 16.0f;
+        struct vigil_pt a = vigil_path_at(p, s);
+        struct vigil_pt b = vigil_path_at(p, vigil_path_locate(p, a));
+        assert_near(a.x, b.x, 1e-3f);
+        assert_near(a.y, b.y, 1e-3f);
+    }
+}
+
+static int plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_stats *st)
+{
+    return vigil_plan(cfg, &ws, &path, st);
+}
+
+/* ---- named cases -------------------------------------------------------- */
+
+static void named_cases_both_methods(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < PLAN_N_CASES; k++) {
+        const struct plan_case *pc = &plan_cases[k];
+        float q[2];
+        for (uint8_t m = 0; m < 2u; m++) {
+            struct vigil_plan_cfg cfg = plan_case_cfg(pc, m);
+            struct vigil_plan_stats st;
+            int rc = plan(&cfg, &st);
+            if (rc != VIGIL_OK) {
+                fail_msg("%s/%u: %s (%s)", pc->name, (unsigned)m, vigil_strerror(rc),
+                         vigil_plan_why(&ws));
+            }
+            check_plan(&cfg, &path, &st, 80u);
+            q[m] = st.q;
+        }
+        if (!(q[1] >= q[0])) {
+            fail_msg("%s: Q merged %g < Q paper %g", pc->name, (double)q[1], (double)q[0]);
+        }
+    }
+}
+
+static const struct plan_case *find_case(const char *name)
+{
+    for (size_t k = 0; k < PLAN_N_CASES; k++) {
+        if (strcmp(plan_cases[k].name, name) == 0) {
+            return &plan_cases[k];
+        }
+    }
+    fail_msg("no case %s", name);
+    return NULL;
+}
+
+static void free_areas_are_exact(void **state)
+{
+    (void)state;
+    static const struct { const char *name; float a; } want[] = {
+        {"empty", 1200.0f}, {"urban6", 1216.0f}, {"holes160", 13900.0f},
+        {"touch", 1400.0f}, {"cross", 1370.0f}, {"overlap", 1305.0f},
+        {"narrow", 840.0f},
+    };
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+        struct vigil_plan_cfg cfg = plan_case_cfg(find_case(want[k].name), VIGIL_PLAN_PAPER);
+        struct vigil_plan_stats st;
+        assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+        assert_near(st.a_free, want[k].a, 1e-2f);
+    }
+}
+
+static void empty_rectangle_is_one_back_and_forth(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    /* 40 / (2 * 2.071) -> 10 lanes of 30 m, 4 m apart, home along y = 0 */
+    assert_int_equal(st.cells, 1);
+    assert_near(st.length, 10.0f * 30.0f + 2.0f * 36.0f, 1e-3f);
+    assert_int_equal(st.points, 21);
+    assert_int_equal(st.turns, 20);
+    cfg.method = VIGIL_PLAN_MERGED;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    assert_true(st.length <= 372.0f + 1e-3f);
+}
+
+static void urban_block_merged_beats_paper(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_PAPER);
+    struct vigil_plan_stats sp, sm;
+    assert_int_equal(plan(&cfg, &sp), VIGIL_OK);
+    cfg.method = VIGIL_PLAN_MERGED;
+    assert_int_equal(plan(&cfg, &sm), VIGIL_OK);
+    assert_near(sp.c, 2.0710678f, 1e-5f);
+    assert_true(sm.q > sp.q);
+    assert_true(sm.cells < sp.cells);
+}
+
+static void plans_are_deterministic(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct vigil_plan_stats st;
+    assert_int_equal(vigil_plan(&cfg, &ws, &path, &st), VIGIL_OK);
+    assert_int_equal(vigil_plan(&cfg, &ws, &path2, &st), VIGIL_OK);
+    assert_int_equal(path.n, path2.n);
+    assert_memory_equal(path.pt, path2.pt, path.n * sizeof path.pt[0]);
+}
+
+/* ---- perimeter ---------------------------------------------------------- */
+
+static void perimeter_mode_is_the_boundary(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    cfg.mode = VIGIL_PLAN_PERIMETER;
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    assert_int_equal(path.n, 5);
+    assert_near(st.length, 160.0f, 1e-4f);
+    assert_near(st.q, 1.0f, 1e-6f);
+    assert_int_equal(st.turns, 4);
+    struct vigil_pt mid = vigil_path_at(&path, 60.0f);
+    assert_near(mid.x, 40.0f, 1e-4f);
+    assert_near(mid.y, 20.0f, 1e-4f);
+    assert_near(vigil_path_locate(&path, mid), 60.0f, 1e-4f);
+    cfg = plan_case_cfg(find_case("cross"), VIGIL_PLAN_PAPER);
+    cfg.mode = VIGIL_PLAN_PERIMETER;
+    assert_int_equal(plan(&cfg, &st), VIGIL_ERR_INFEASIBLE);
+    assert_non_null(strstr(vigil_plan_why(&ws), "perimeter"));
+}
+
+/* ---- errors --------------------------------------------------------------- */
+
+static void expect_error(const struct vigil_plan_cfg *cfg, int rc, const char *why)
+{
+    struct vigil_plan_stats st;
+    memset(&path, 0xA5, sizeof path);
+    memset(&st, 0x5A, sizeof st);
+    memcpy(&path2, &path, sizeof path);
+    struct vigil_plan_stats st2 = st;
+    assert_int_equal(vigil_plan(cfg, &ws, &path, &st), rc);
+    assert_memory_equal(&path, &path2, sizeof path);
+    assert_memory_equal(&st, &st2, sizeof st);
+    if (strstr(vigil_plan_why(&ws), why) == NULL) {
+        fail_msg("why = \"%s\", expected it to mention \"%s\"", vigil_plan_why(&ws), why);
+    }
+}
+
+static void errors_name_their_cause(void **state)
+{
+    (void)state;
+    const struct plan_case *u = find_case("urban6");
+    struct vigil_plan_cfg cfg = plan_case_cfg(u, VIGIL_PLAN_MERGED);
+    struct vigil_rect all = {-1.0f, -1.0f, 41.0f, 41.0f};
+    struct vigil_rect two[2] = {{-1.0f, -1.0f, 20.0f, 41.0f}, {19.0f, -5.0f, 45.0f, 45.0f}};
+    struct vigil_rect wall = {19.0f, -1.0f, 21.0f, 41.0f};
+    struct vigil_rect many[VIGIL_PLAN_MAX_OBST + 1];
+    for (unsigned i = 0; i <= VIGIL_PLAN_MAX_OBST; i++) {
+        many[i].x0 = (float)i;
+        many[i].y0 = 1.0f;
+        many[i].x1 = (float)i + 0.5f;
+        many[i].y1 = 2.0f;
+    }
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg = plan_case_cfg(u, m);
+        cfg.obst = &all;
+        cfg.n_obst = 1;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "cover");
+        cfg.obst = two;
+        cfg.n_obst = 2;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "cover");
+        cfg.obst = &wall;
+        cfg.n_obst = 1;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "not connected");
+        cfg = plan_case_cfg(u, m);
+        cfg.z = 10.5f; /* above a_max: c = 0 */
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "c(z) = 0");
+        cfg.z = 0.0f;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "c(z) = 0");
+        cfg.z = -1.0f;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "c(z) = 0");
+        cfg = plan_case_cfg(u, m);
+        cfg.theta = 0.0f;
+        expect_error(&cfg, VIGIL_ERR_RANGE, "theta");
+        cfg.theta = 1.6f;
+        expect_error(&cfg, VIGIL_ERR_RANGE, "theta");
+        cfg = plan_case_cfg(u, m);
+        cfg.obst = many;
+        cfg.n_obst = VIGIL_PLAN_MAX_OBST + 1u;
+        expect_error(&cfg, VIGIL_ERR_LIMIT, "VIGIL_PLAN_MAX_OBST");
+        cfg = plan_case_cfg(u, m);
+        cfg.z = NAN;
+        expect_error(&cfg, VIGIL_ERR_NONFINITE, "non-finite");
+        cfg = plan_case_cfg(u, m);
+        struct vigil_rect bad = {5.0f, 5.0f, 5.0f, 9.0f};
+        cfg.obst = &bad;
+        cfg.n_obst = 1;
+        expect_error(&cfg, VIGIL_ERR_RANGE, "obstacle");
+        cfg = plan_case_cfg(u, m);
+        cfg.area.x1 = cfg.area.x0;
+        expect_error(&cfg, VIGIL_ERR_INVAL, "empty area");
+        cfg = plan_case_cfg(u, m);
+        cfg.obst = NULL;
+        expect_error(&cfg, VIGIL_ERR_INVAL, "NULL");
+        cfg = plan_case_cfg(u, m);
+        cfg.method = 7;
+        expect_error(&cfg, VIGIL_ERR_INVAL, "method");
+    }
+    /* exactly the limit is fine */
+    cfg = plan_case_cfg(u, VIGIL_PLAN_MERGED);
+    cfg.obst = many;
+    cfg.n_obst = VIGIL_PLAN_MAX_OBST;
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    assert_string_equal(vigil_plan_why(&ws), "ok");
+    assert_int_equal(vigil_plan(NULL, &ws, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_plan(&cfg, NULL, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_plan(&cfg, &ws, NULL, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_plan(&cfg, &ws, &path, NULL), VIGIL_OK);
+}
+
+/* ---- helpers ---------------------------------------------------------------- */
+
+static void helpers(void **state)
+{
+    (void)state;
+    assert_near(vigil_plan_radius(5.0f, PLAN_PI_8, 10.0f), 2.0710678f, 1e-5f);
+    assert_near(vigil_plan_radius(10.0f, PLAN_PI_8, 10.0f), 4.1421356f, 1e-5f);
+    assert_true(vigil_plan_radius(10.01f, PLAN_PI_8, 10.0f) == 0.0f);
+    assert_true(vigil_plan_radius(-1.0f, PLAN_PI_8, 10.0f) == 0.0f);
+    assert_true(vigil_plan_radius(NAN, PLAN_PI_8, 10.0f) == 0.0f);
+    assert_near(vigil_plan_lopt(1200.0f, 2.0f), 300.0f, 1e-4f);
+    assert_true(vigil_plan_lopt(1200.0f, 0.0f) == 0.0f);
+    assert_near(vigil_plan_quality(1200.0f, 2.0f, 600.0f), 0.5f, 1e-6f);
+    assert_true(vigil_plan_quality(1200.0f, 2.0f, 0.0f) == 0.0f);
+
+    struct vigil_rect ob[2] = {{10.0f, 10.0f, 20.0f, 20.0f}, {20.0f, 20.0f, 30.0f, 30.0f}};
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
+    cfg.area.y1 = 40.0f;
+    cfg.obst = ob;
+    cfg.n_obst = 2;
+    struct vigil_pt a = {0.0f, 15.0f}, b = {40.0f, 15.0f};
+    assert_false(vigil_plan_seg_free(&cfg, a, b));             /* through */
+    a.y = b.y = 10.0f;
+    assert_true(vigil_plan_seg_free(&cfg, a, b));              /* along a wall */
+    struct vigil_pt c0 = {0.0f, 0.0f}, c1 = {40.0f, 40.0f};
+    assert_false(vigil_plan_seg_free(&cfg, c0, c1));           /* diagonal */
+    struct vigil_pt d0 = {10.0f, 30.0f}, d1 = {30.0f, 10.0f};
+    assert_false(vigil_plan_seg_free(&cfg, d0, d1));           /* corner squeeze */
+    struct vigil_pt g0 = {0.0f, 20.0f}, g1 = {20.0f, 0.0f};
+    assert_true(vigil_plan_seg_free(&cfg, g0, g1));            /* grazes a corner */
+    struct vigil_pt h0 = {20.0f, 40.0f}, h1 = {20.0f, 0.0f};
+    assert_false(vigil_plan_seg_free(&cfg, h0, h1));           /* x = 20 seam pieces */
+    struct vigil_rect glued[2] = {{10.0f, 10.0f, 20.0f, 20.0f}, {20.0f, 12.0f, 30.0f, 18.0f}};
+    cfg.obst = glued;
+    struct vigil_pt s0 = {20.0f, 11.0f}, s1 = {20.0f, 19.0f};
+    assert_false(vigil_plan_seg_free(&cfg, s0, s1));           /* seam of two walls */
+    s0.y = 10.0f;
+    s1.y = 11.9f;
+    assert_true(vigil_plan_seg_free(&cfg, s0, s1));            /* one wall only */
+    struct vigil_rect flush = {0.0f, 10.0f, 10.0f, 20.0f};
+    cfg.obst = &flush;
+    cfg.n_obst = 1;
+    struct vigil_pt f0 = {0.0f, 5.0f}, f1 = {0.0f, 25.0f};
+    assert_false(vigil_plan_seg_free(&cfg, f0, f1));           /* wall flush with edge */
+    f0.x = f1.x = 10.0f;
+    assert_true(vigil_plan_seg_free(&cfg, f0, f1));            /* its inner face */
+    cfg.obst = ob;
+    cfg.n_obst = 2;
+    struct vigil_pt e0 = {-1.0f, 5.0f}, e1 = {5.0f, 5.0f};
+    assert_false(vigil_plan_seg_free(&cfg, e0, e1));           /* leaves area */
+    struct vigil_pt in = {15.0f, 15.0f}, on = {10.0f, 15.0f};
+    assert_false(vigil_plan_pt_free(&cfg, in));
+    assert_true(vigil_plan_pt_free(&cfg, on));
+}
+
+/* path.c pieces the patrol relies on: arc length both ways on a square */
+static void path_maps_on_a_square(void **state)
+{
+    (void)state;
+    const struct vigil_pt sq[5] = {{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}};
+    assert_int_equal(vigil_path_init(&path, sq, 5), VIGIL_OK);
+    assert_near(vigil_path_length(&path), 40.0f, 1e-5f);
+    struct vigil_pt p = vigil_path_at(&path, 25.0f);
+    assert_near(p.x, 5.0f, 1e-5f);
+    assert_near(p.y, 10.0f, 1e-5f);
+    struct vigil_pt q = {12.0f, 3.0f};
+    assert_near(vigil_path_locate(&path, q), 13.0f, 1e-5f);
+    struct vigil_pt r = {5.0f, 1.0f}; /* nearest is the bottom edge, s = 5 */
+    assert_near(vigil_path_locate(&path, r), 5.0f, 1e-5f);
+    assert_near(vigil_path_locate_near(&path, r, 20.0f, 40.0f), 39.0f, 1e-4f);
+    p = vigil_path_at(&path, 1000.0f);
+    assert_near(p.x, 0.0f, 1e-6f);
+}
+
+/* ---- seeded random layouts ----------------------------------------------------- */
+
+/* Independent connectivity check on a 0.5 m grid (random obstacles are at
+ * least 3 m wide, so the grid cannot see through a wall). */
+static bool free_space_connected(const struct vigil_plan_cfg *cfg)
+{
+    const unsigned W = 200, H = 160;
+    uint32_t nfree = 0, start = W * H;
+    for (unsigned j = 0; j < H; j++) {
+        for (unsigned i = 0; i < W; i++) {
+            struct vigil_pt q = {cfg->area.x0 + 0.5f * ((float)i + 0.5f),
+                                 cfg->area.y0 + 0.5f * ((float)j + 0.5f)};
+            bool f = obst_dist(cfg, q) > 0.0f;
+            flood_grid[j * W + i] = f ? 1u : 0u;
+            if (f) {
+                nfree++;
+                start = start == W * H ? j * W + i : start;
+            }
+        }
+    }
+    if (nfree == 0u) {
+        return false;
+    }
+    uint32_t top = 0, seen = 0;
+    flood_stack[top++] = start;
+    flood_grid[start] = 2u;
+    while (top > 0u) {
+        uint32_t v = flood_stack[--top];
+        seen++;
+        unsigned i = v % W, j = v / W;
+        uint32_t nb[4] = {i > 0 ? v - 1 : v, i + 1 < W ? v + 1 : v,
+                          j > 0 ? v - W : v, j + 1 < H ? v + W : v};
+        for (unsigned k = 0; k < 4; k++) {
+            if (flood_grid[nb[k]] == 1u) {
+                flood_grid[nb[k]] = 2u;
+                flood_stack[top++] = nb[k];
+            }
+        }
+    }
+    return seen == nfree;
+}
+
+static void random_layouts(void **state)
+{
+    (void)state;
+    static struct vigil_rect obst[VIGIL_PLAN_MAX_OBST];
+    unsigned ok = 0, infeasible = 0, better = 0;
+    for (uint32_t k = 0; k < N_RANDOM; k++) {
+        struct vigil_plan_cfg cfg;
+        plan_random_layout(k, &cfg, obst);
+        float q[2];
+        int rc[2];
+        for (uint8_t m = 0; m < 2u; m++) {
+            cfg.method = m;
+            struct vigil_plan_stats st;
+            rc[m] = plan(&cfg, &st);
+            if (rc[m] == VIGIL_OK) {
+                check_plan(&cfg, &path, &st, 24u);
+                q[m] = st.q;
+            } else if (rc[m] != VIGIL_ERR_INFEASIBLE) {
+                fail_msg("layout %u method %u: %s (%s)", (unsigned)k, (unsigned)m,
+                         vigil_strerror(rc[m]), vigil_plan_why(&ws));
+            }
+        }
+        assert_int_equal(rc[0], rc[1]);
+        if (rc[0] == VIGIL_OK) {
+            ok++;
+            if (!(q[1] >= q[0])) {
+                fail_msg("layout %u: Q merged %g < Q paper %g", (unsigned)k,
+                         (double)q[1], (double)q[0]);
+            }
+            better += q[1] > q[0] * 1.001f;
+        } else {
+            infeasible++;
+            assert_false(free_space_connected(&cfg));
+        }
+    }
+    print_message("random layouts: %u planned, %u infeasible, merged better on %u\n", ok,
+                  infeasible, better);
+    assert_true(ok >= N_RANDOM * 3u / 4u);
+    assert_true(better >= ok / 2u);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(helpers),
+        cmocka_unit_test(path_maps_on_a_square),
+        cmocka_unit_test(empty_rectangle_is_one_back_and_forth),
+        cmocka_unit_test(free_areas_are_exact),
+        cmocka_unit_test(named_cases_both_methods),
+        cmocka_unit_test(urban_block_merged_beats_paper),
+        cmocka_unit_test(plans_are_deterministic),
+        cmocka_unit_test(perimeter_mode_is_the_boundary),
+        cmocka_unit_test(errors_name_their_cause),
+        cmocka_unit_test(random_layouts),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,1 @@
+# Coverage planner (plan): benchmark and figures. Included by the Makefile.
