@@ -1,0 +1,246 @@
+/* host_sim/output.c - summary, results and CSV files; see output.h. */
+#include "output.h"
+
+#include <string.h>
+
+static FILE *open_in(const char *dir, const char *name)
+{
+    char p[512];
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    return fopen(p, "w");
+}
+
+static const char *kind_name(int k)
+{
+    switch (k) {
+    case 0: return "start";
+    case SIM_EV_JOIN: return "join";
+    case SIM_EV_FAIL: return "silent failure";
+    case SIM_EV_LEAVE: return "announced leave";
+    case SIM_EV_SPEED: return "speed change";
+    default: return "?";
+    }
+}
+
+static int count_live(const struct world *w)
+{
+    int n = 0;
+    for (int i = 0; i < w->n; i++)
+        n += w->u[i].joined && !w->u[i].failed && !w->u[i].left;
+    return n;
+}
+
+/* Warm-up: every run starts with all cells idle since t = 0; the window
+ * that compares coop with baseline starts once the first patrol sweep is
+ * done, 2 L / sum v of the starting team (eq. 15), or at 10% of the run. */
+static double warmup(const struct world *w)
+{
+    double sumv = 0;
+    for (int i = 0; i < w->n; i++)
+        if (w->sc->uav[i].join <= 0.0)
+            sumv += w->sc->uav[i].vmax;
+    double t = sumv > 0 ? 2.0 * w->L / sumv : 0;
+    double tenth = 0.1 * (double)w->nticks * w->sc->tick_ms / 1000.0;
+    return t > tenth ? t : tenth;
+}
+
+static void summary(const struct world *c, const struct world *nc, FILE *f,
+                    FILE *r)
+{
+    const struct sim_scenario *sc = c->sc;
+    double dur = (double)c->nticks * sc->tick_ms / 1000.0;
+    fprintf(f, "Vigil swarm run: %s (%s), seed %llu, %.0f s of simulated time, "
+               "tick %d ms\n", sc->name, sc->file, (unsigned long long)sc->seed, dur,
+            sc->tick_ms);
+    fprintf(f, "  path: L = %.1f m, c(z) = %.3f m, Q = %.3f; Rcomm = %.2f m; %d UAVs\n",
+            (double)c->L, (double)c->c, (double)c->q, (double)sc->radio.rcomm, c->n);
+    fprintf(r, "L = %.3f\nc = %.4f\nn_uav = %d\n", (double)c->L, (double)c->c, c->n);
+    double w0 = warmup(c);
+    double pk, avg, mavg;
+    world_idle_window(c, w0, &pk, &avg, &mavg);
+    fprintf(f, "\nArea idleness h(r,t) over the free cells, t >= %.0f s:\n", w0);
+    fprintf(f, "  cooperative:      max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
+            pk, avg, mavg);
+    fprintf(r, "coop_hmax_peak = %.3f\ncoop_hmax_avg = %.3f\ncoop_hmean_avg = %.3f\n",
+            pk, avg, mavg);
+    if (nc) {
+        double npk, navg, nmavg;
+        world_idle_window(nc, w0, &npk, &navg, &nmavg);
+        fprintf(f, "  non-cooperative:  max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
+                npk, navg, nmavg);
+        fprintf(f, "  ratio cooperative / non-cooperative: max %.2f, average max %.2f, "
+                   "average mean %.2f (%s)\n",
+                npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0,
+                nmavg > 0 ? mavg / nmavg : 0,
+                pk < npk ? "cooperative is better" : "cooperative is NOT better");
+        fprintf(r, "nc_hmax_peak = %.3f\nnc_hmax_avg = %.3f\nnc_hmean_avg = %.3f\n"
+                   "ratio_hmax_peak = %.4f\nratio_hmax_avg = %.4f\n",
+                npk, navg, nmavg, npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0);
+    }
+    if (c->n_smp > 0) {
+        const struct sample *last = &c->smp[c->n_smp - 1];
+        fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) 2L/sum v = %.1f s, "
+                   "eq. (9) L/sum v = %.1f s (%d live UAVs, sum v = %.2f m/s)\n",
+                last->phmax, 2.0 * c->L / last->sumv, c->L / last->sumv, last->nlive,
+                last->sumv);
+        fprintf(f, "Segment error at the end: %.4f, partition error %.4f\n", last->seg,
+                last->part);
+        fprintf(r, "path_hmax_end = %.3f\nseg_err_end = %.6f\npart_err_end = %.6f\n"
+                   "n_live_end = %d\n",
+                last->phmax, last->seg, last->part, last->nlive);
+    }
+    fprintf(f, "\nConvergence (segment and partition error < %.3f, held >= %.0f s):\n",
+            (double)sc->converge_eps, (double)sc->converge_hold);
+    for (int d = 0; d < c->n_dist; d++) {
+        const struct disturbance *ds = &c->dist[d];
+        char who[32] = "";
+        if (ds->uav)
+            snprintf(who, sizeof who, " of UAV %d", ds->uav);
+        if (ds->conv >= 0)
+            fprintf(f, "  t = %6.0f s  %s%s: converged after %.0f s\n", ds->t,
+                    kind_name(ds->kind), who, ds->conv);
+        else
+            fprintf(f, "  t = %6.0f s  %s%s: NOT converged\n", ds->t, kind_name(ds->kind),
+                    who);
+        fprintf(r, "conv_%d_kind = %d\nconv_%d_t = %.1f\nconv_%d = %.1f\n", d, ds->kind, d,
+                ds->t, d, ds->conv);
+    }
+    fprintf(r, "n_conv = %d\n", c->n_dist);
+    fprintf(f, "\nInformation (intruders):\n");
+    for (int k = 0; k < c->n_in; k++) {
+        const struct intruder *in = &c->in[k];
+        if (in->t_detect < 0) {
+            fprintf(f, "  intruder %d at (%.1f, %.1f) from %.0f s: never detected\n", in->id,
+                    (double)in->x, (double)in->y, in->t_appear);
+        } else if (in->t_all < 0) {
+            fprintf(f, "  intruder %d at (%.1f, %.1f) from %.0f s: detected at %.1f s by UAV "
+                       "%d; NOT known by every live UAV\n",
+                    in->id, (double)in->x, (double)in->y, in->t_appear, in->t_detect, in->by);
+        } else {
+            fprintf(f, "  intruder %d at (%.1f, %.1f) from %.0f s: detected at %.1f s by UAV "
+                       "%d; all %d live UAVs knew at %.1f s: latency %.1f s "
+                       "(eq. 18 bound N L / sum v = %.1f s)\n",
+                    in->id, (double)in->x, (double)in->y, in->t_appear, in->t_detect, in->by,
+                    in->n_live_at_all, in->t_all, in->t_all - in->t_detect, in->bound);
+        }
+        fprintf(r, "intruder_%d_detect = %.1f\nintruder_%d_all = %.1f\nintruder_%d_bound = %.1f\n",
+                in->id, in->t_detect, in->id, in->t_all, in->id, in->bound);
+        if (nc) {
+            const struct intruder *ni = &nc->in[k];
+            int known = 0, live = 0;
+            for (int i = 0; i < nc->n; i++)
+                if (nc->u[i].joined && !nc->u[i].failed) {
+                    live++;
+                    known += nc->u[i].t_know[k] >= 0;
+                }
+            fprintf(f, "    non-cooperative: first detected at %.1f s; %d of %d live UAVs "
+                       "ever knew it\n", ni->t_detect, known, live);
+        }
+    }
+    uint64_t lost = 0;
+    for (int i = 0; i < c->n; i++)
+        lost += 0;
+    (void)lost;
+    const struct radio_stats *rs = &c->radio.st;
+    fprintf(f, "\nRadio: %llu frames sent, %llu delivered, %llu lost, %llu duplicated, "
+               "%llu reordered, %llu corrupted\n",
+            (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
+            (unsigned long long)rs->lost, (unsigned long long)rs->duplicated,
+            (unsigned long long)rs->reordered, (unsigned long long)rs->corrupted);
+    if (!c->o.remote)
+        fprintf(f, "Agents: %llu frames accepted, %llu rejected (%llu CRC, %llu replay, "
+                   "%llu other); corrupted frames accepted: %llu of %llu\n",
+                (unsigned long long)c->rx_ok, (unsigned long long)c->rx_rej,
+                (unsigned long long)c->rej_code[9], (unsigned long long)c->rej_code[11],
+                (unsigned long long)(c->rx_rej - c->rej_code[9] - c->rej_code[11]),
+                (unsigned long long)c->rx_corrupt_ok, (unsigned long long)c->rx_corrupt);
+    fprintf(r, "frames_sent = %llu\nframes_delivered = %llu\nframes_corrupted = %llu\n"
+               "rx_ok = %llu\nrx_rejected = %llu\nrx_corrupt = %llu\nrx_corrupt_ok = %llu\n"
+               "n_live = %d\n",
+            (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
+            (unsigned long long)rs->corrupted, (unsigned long long)c->rx_ok,
+            (unsigned long long)c->rx_rej, (unsigned long long)c->rx_corrupt,
+            (unsigned long long)c->rx_corrupt_ok, count_live(c));
+}
+
+static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)
+{
+    fprintf(f, "t;coop_hmax;coop_hmean;nc_hmax;nc_hmean;path_hmax;seg_err;part_err;"
+               "n_live;sum_v\n");
+    for (int s = 0; s < c->n_smp; s++) {
+        const struct sample *a = &c->smp[s];
+        const struct sample *b = nc && s < nc->n_smp ? &nc->smp[s] : NULL;
+        fprintf(f, "%.1f;%.1f;%.2f;", a->t, a->hmax, a->hmean);
+        if (b)
+            fprintf(f, "%.1f;%.2f;", b->hmax, b->hmean);
+        else
+            fprintf(f, ";;");
+        fprintf(f, "%.1f;%.5f;%.5f;%d;%.3f\n", a->phmax, a->seg, a->part, a->nlive, a->sumv);
+    }
+}
+
+static void write_info(const struct world *w, const char *mode, FILE *f)
+{
+    for (int k = 0; k < w->n_in; k++)
+        for (int i = 0; i < w->n; i++)
+            fprintf(f, "%s;%d;%d;%.1f;%.1f\n", mode, w->in[k].id, w->sc->uav[i].id,
+                    w->in[k].t_detect, w->u[i].t_know[k]);
+}
+
+int sim_write_outputs(const struct world *c, const struct world *nc, const char *dir,
+                      FILE *to)
+{
+    FILE *f = open_in(dir, "summary.txt"), *r = open_in(dir, "results.txt");
+    FILE *ts = open_in(dir, "timeseries.csv"), *inf = open_in(dir, "info.csv");
+    FILE *pa = open_in(dir, "path.csv"), *ob = open_in(dir, "obstacles.csv");
+    FILE *hm = open_in(dir, "heatmap.csv");
+    int rc = (f && r && ts && inf && pa && ob && hm) ? 0 : -1;
+    if (rc == 0) {
+        summary(c, nc, f, r);
+        write_timeseries(c, nc, ts);
+        fprintf(inf, "mode;intruder;uav;t_detect;t_know\n");
+        write_info(c, "coop", inf);
+        if (nc)
+            write_info(nc, "noncoop", inf);
+        fprintf(pa, "s;x;y\n");
+        for (int i = 0; i < c->path.n; i++)
+            fprintf(pa, "%.3f;%.3f;%.3f\n", (double)c->path.cum[i], (double)c->path.pt[i].x,
+                    (double)c->path.pt[i].y);
+        fprintf(ob, "x0;y0;x1;y1\n");
+        fprintf(ob, "%.3f;%.3f;%.3f;%.3f\n", (double)c->sc->area.x0, (double)c->sc->area.y0,
+                (double)c->sc->area.x1, (double)c->sc->area.y1);
+        for (int i = 0; i < c->sc->n_obst; i++)
+            fprintf(ob, "%.3f;%.3f;%.3f;%.3f\n", (double)c->sc->obst[i].x0,
+                    (double)c->sc->obst[i].y0, (double)c->sc->obst[i].x1,
+                    (double)c->sc->obst[i].y1);
+        const struct area_idle *a = &c->area;
+        for (int j = 0; j < a->gh; j++) {
+            for (int i = 0; i < a->gw; i++) {
+                size_t k = (size_t)j * (size_t)a->gw + (size_t)i;
+                fprintf(hm, "%.3f %.3f %d\n", (double)(a->x0 + ((float)i + 0.5f) * a->cell),
+                        (double)(a->y0 + ((float)j + 0.5f) * a->cell),
+                        a->free[k] ? (int)a->visits[k] : -1);
+            }
+            fprintf(hm, "\n");
+        }
+    }
+    if (f) fclose(f);
+    if (r) fclose(r);
+    if (ts) fclose(ts);
+    if (inf) fclose(inf);
+    if (pa) fclose(pa);
+    if (ob) fclose(ob);
+    if (hm) fclose(hm);
+    if (rc == 0 && to) {
+        char p[512];
+        snprintf(p, sizeof p, "%s/summary.txt", dir);
+        FILE *s = fopen(p, "r");
+        if (s) {
+            char buf[512];
+            while (fgets(buf, sizeof buf, s))
+                fputs(buf, to);
+            fclose(s);
+        }
+    }
+    return rc;
+}

@@ -1,0 +1,113 @@
+/* host_sim/sim_agent.c - shared agent glue; see sim_agent.h. */
+#include "sim_agent.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "vigil/err.h"
+#include "vigil/info.h"
+#include "vigil/plan.h"
+
+int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
+                   float *q, char *err, size_t errcap)
+{
+    *q = 1.0f;
+    if (sc->path_src == SIM_PATH_INLINE) {
+        static struct vigil_pt pts[SIM_MAX_POINTS];
+        for (int i = 0; i < sc->n_pts; i++)
+            pts[i] = (struct vigil_pt){ sc->pts[i][0], sc->pts[i][1] };
+        int rc = vigil_path_init(path, pts, (uint16_t)sc->n_pts);
+        if (rc != 0) {
+            snprintf(err, errcap, "%s: [area] point: bad inline path: %s", sc->file,
+                     vigil_strerror(rc));
+            return -1;
+        }
+        return 0;
+    }
+    static struct vigil_plan_ws ws;
+    struct vigil_rect ob[SIM_MAX_OBST];
+    for (int i = 0; i < sc->n_obst; i++)
+        ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
+                                     sc->obst[i].y1 };
+    struct vigil_plan_cfg pc = {
+        .area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 },
+        .obst = ob,
+        .n_obst = (uint16_t)sc->n_obst,
+        .z = sc->z,
+        .theta = sc->theta,
+        .a_max = sc->a_max,
+        .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
+        .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
+                                                             : VIGIL_PLAN_AREA),
+    };
+    struct vigil_plan_stats st;
+    int rc = vigil_plan(&pc, &ws, path, &st);
+    if (rc != 0) {
+        snprintf(err, errcap, "%s: [area]: the planner failed: %s (%s)", sc->file,
+                 vigil_strerror(rc), vigil_plan_why(&ws));
+        return -1;
+    }
+    *q = st.q;
+    return 0;
+}
+
+float sim_radius(const struct sim_scenario *sc, float z)
+{
+    return vigil_plan_radius(z, sc->theta, sc->a_max);
+}
+
+void sim_agent_cfg(const struct sim_scenario *sc, int slot,
+                   const struct vigil_path *path, struct vigil_wire_key *key,
+                   struct vigil_agent_cfg *cfg)
+{
+    const struct sim_uav *u = &sc->uav[slot];
+    memset(cfg, 0, sizeof *cfg);
+    cfg->id = (uint16_t)u->id;
+    cfg->mission = VIGIL_MISSION_PATROL;
+    cfg->division = (uint8_t)(sc->division ? VIGIL_DIV_FAST : VIGIL_DIV_PAPER);
+    cfg->vmax = u->vmax;
+    cfg->z = u->z;
+    cfg->rcomm = sc->radio.rcomm;
+    cfg->path = path;
+    cfg->s0 = u->s;
+    cfg->dir0 = 0;
+    cfg->beacon_ms = (uint32_t)sc->beacon_ms;
+    cfg->info_ms = (uint32_t)sc->info_ms;
+    cfg->contact_ms = (uint32_t)sc->contact_ms;
+    if (sc->radio.use_key) {
+        memcpy(key->k, sc->radio.key, 16);
+        cfg->key = key;
+    } else {
+        cfg->key = NULL;
+    }
+    /* splitmix-style spread so neighbouring ids get unrelated streams */
+    uint64_t z = sc->seed + 0x9E3779B97F4A7C15ull * (uint64_t)(u->id + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    cfg->seed = z ^ (z >> 31);
+}
+
+void sim_start_pose(const struct sim_scenario *sc, int slot,
+                    const struct vigil_path *path, float pos[3])
+{
+    const struct sim_uav *u = &sc->uav[slot];
+    if (u->has_xy) {
+        pos[0] = u->x;
+        pos[1] = u->y;
+    } else {
+        struct vigil_pt p = vigil_path_at(path, u->s < 0.0f ? 0.0f : u->s);
+        pos[0] = p.x;
+        pos[1] = p.y;
+    }
+    pos[2] = u->z;
+}
+
+int32_t sim_known_mask(const struct vigil_agent *ag)
+{
+    const struct vigil_info *info = vigil_agent_info(ag);
+    int32_t m = 0;
+    for (uint16_t e = 1; e < 16; e++)
+        if (vigil_info_knows(info, e))
+            m |= (int32_t)(1u << e);
+    return m;
+}

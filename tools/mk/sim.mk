@@ -1,0 +1,79 @@
+# tools/mk/sim.mk - the swarm harness (host_sim/): vigil-sim, vigil-node,
+# bench-sim, the LCM types and the harness tests.
+#
+#   make sim          run host_sim/scenarios/urban6.ini (+ baseline), figures in out/urban6/
+#   make test-sim     every harness test (units, determinism, faults, udpm, log replay)
+#   make bench-sim    throughput table, N = 10 .. 10000 UAVs
+#   make sim-netns2   two hosts (ip netns + veth), frames crossing between them
+
+SIM_DIR   := $(BUILD)/sim
+SIM_GEN   := $(BUILD)/lcmgen
+SIM_TYPES := $(sort $(wildcard host_sim/lcmtypes/*.lcm))
+SIM_GEN_C := $(patsubst host_sim/lcmtypes/%.lcm,$(SIM_GEN)/%.c,$(SIM_TYPES))
+SIM_GEN_O := $(SIM_GEN_C:$(SIM_GEN)/%.c=$(SIM_DIR)/gen/%.o)
+SIM_CORE  := scenario radio metrics sim_agent world output
+SIM_OBJ   := $(SIM_CORE:%=$(SIM_DIR)/obj/%.o)
+SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CFLAGS)
+# lcm-gen's C does not pass the strict flags; it gets its own.
+SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)
+SIM_LIBS  := -llcm -lm
+SIM_BINS  := $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim \
+  $(SIM_DIR)/vigil-logcheck
+SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
+
+test_sim_scenario_EXTRA := host_sim/scenario.c
+test_sim_scenario_HOSTONLY := 1
+test_sim_radio_EXTRA := host_sim/radio.c
+test_sim_radio_HOSTONLY := 1
+test_sim_metrics_EXTRA := host_sim/metrics.c
+test_sim_metrics_HOSTONLY := 1
+
+EXTRA_PHONY += sim sim-build test-sim bench-sim sim-netns2 deps-sim
+
+deps-sim:
+	@$(BOOTSTRAP) sim
+
+$(SIM_GEN)/.stamp: $(SIM_TYPES) | deps-sim
+	@rm -rf $(SIM_GEN) && mkdir -p $(SIM_GEN)
+	lcm-gen -c --c-cpath $(SIM_GEN) --c-hpath $(SIM_GEN) $(SIM_TYPES)
+	@touch $@
+
+$(SIM_GEN_C): $(SIM_GEN)/.stamp
+	@:
+
+$(SIM_DIR)/gen/%.o: $(SIM_GEN)/%.c
+	@mkdir -p $(@D)
+	$(CC) $(SIM_GEN_CFLAGS) -c $< -o $@
+
+$(SIM_DIR)/obj/%.o: host_sim/%.c $(SIM_GEN)/.stamp
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
+
+$(SIM_DIR)/vigil-sim: $(SIM_DIR)/obj/vigil_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+	$(CC) $^ -o $@ $(SIM_LIBS)
+$(SIM_DIR)/vigil-node: $(SIM_DIR)/obj/vigil_node.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+	$(CC) $^ -o $@ $(SIM_LIBS)
+$(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/bench_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+	$(CC) $^ -o $@ $(SIM_LIBS)
+$(SIM_DIR)/vigil-logcheck: $(SIM_DIR)/obj/vigil_logcheck.o $(SIM_GEN_O)
+	$(CC) $^ -o $@ $(SIM_LIBS)
+
+sim-build: deps-sim $(SIM_BINS)
+
+sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): summary and figures in out/
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
+	@tools/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
+
+test-sim: sim-build $(filter $(BUILD)/host/test_sim_%,$(HOST_TESTS)) ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
+	@fail=0; for t in $(filter $(BUILD)/host/test_sim_%,$(HOST_TESTS)); do \
+	  echo "== $$t"; $$t || fail=1; done; \
+	for t in tests/sim/test_*.sh; do \
+	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \
+	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
+	echo "harness tests: all passed"
+
+bench-sim: sim-build ## swarm throughput, N = 10 .. 10000 UAVs in-process, vs raw LCM memq
+	@$(SIM_DIR)/bench-sim
+
+sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
+	@host_sim/netns2.sh $(SIM_DIR) host_sim/scenarios/netns6.ini

@@ -1,0 +1,66 @@
+# tools/plot_sim.gp - figures of a vigil-sim run. Call with
+#   gnuplot -e "d='out/urban6'" tools/plot_sim.gp
+# (tools/plot_sim.sh does). Inputs: the CSV files of host_sim/output.h.
+set datafile separator ';'
+set terminal pngcairo size 1200,700 font ',11'
+set key outside right top
+set grid
+
+# Fig. 11 of seed 000: positions along the path over time, with segments
+set output d.'/positions.png'
+set title 'Positions along the path s_i(t) (lines) and segments [a_i, b_i] (dots), cooperative'
+set xlabel 'time (s)'
+set ylabel 's (m)'
+stats d.'/tracks.csv' using 2 nooutput
+nu = int(STATS_max)
+plot for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 ? $7 : 1/0) with lines lw 1.5 title sprintf('UAV %d', i), \
+     for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 && int($1)%20==0 ? $8 : 1/0) with points pt 7 ps 0.2 lc i notitle, \
+     for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 && int($1)%20==0 ? $9 : 1/0) with points pt 7 ps 0.2 lc i notitle
+
+# Figs. 13 and 14: max and mean area idleness, cooperative vs non-cooperative
+set output d.'/area_idleness.png'
+set title 'Area idleness h(r,t) over the free cells'
+set ylabel 'idleness (s)'
+plot d.'/timeseries.csv' using 1:2 with lines lw 2 title 'max, cooperative', \
+     '' using 1:3 with lines lw 2 title 'mean, cooperative', \
+     '' using 1:4 with lines lw 1.5 dt 2 title 'max, non-cooperative', \
+     '' using 1:5 with lines lw 1.5 dt 2 title 'mean, non-cooperative'
+
+set output d.'/segment_error.png'
+set title 'Segment error max_i |L_i - L v_i / sum v| / L and partition error'
+set ylabel 'fraction of L'
+set logscale y
+plot d.'/timeseries.csv' using 1:($7 > 1e-6 ? $7 : 1e-6) with lines title 'segment error', \
+     '' using 1:($8 > 1e-6 ? $8 : 1e-6) with lines title 'partition error'
+unset logscale y
+
+# Figs. 12 and 15: info flags per UAV (intruder 1 known) over time
+set output d.'/info_flags.png'
+set title 'Intruder 1 in each UAV''s info (cooperative: solid, non-cooperative: dashed)'
+set ylabel 'UAV (flag raised = knows)'
+set yrange [0:nu+1]
+plot for [i=1:nu] d.'/tracks.csv' using 1:($2==i ? i + 0.6*(int($11)/2 % 2) : 1/0) with steps lw 2 lc i title sprintf('UAV %d', i), \
+     for [i=1:nu] d.'/tracks_noncoop.csv' using 1:($2==i ? i + 0.3*(int($11)/2 % 2) : 1/0) with steps lw 1 dt 2 lc i notitle
+unset yrange
+
+# Area map: obstacles, coverage path, tracks
+set terminal pngcairo size 900,900 font ',11'
+set output d.'/map.png'
+set title 'Area, buildings, coverage path and UAV tracks (cooperative)'
+set xlabel 'x (m)'
+set ylabel 'y (m)'
+set size ratio -1
+plot d.'/obstacles.csv' every ::1::1 using 1:2:($3-$1):($4-$2) with vectors nohead lc 'black' notitle, \
+     d.'/obstacles.csv' every ::2 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 0.6 lc 'gray40' title 'buildings', \
+     d.'/path.csv' using 2:3 with lines lc 'black' lw 1 title 'coverage path', \
+     for [i=1:nu] d.'/tracks.csv' using ($2==i && $3==1 ? $4 : 1/0):5 with points pt 7 ps 0.15 lc i title sprintf('UAV %d', i)
+
+# Visit heatmap (footprint visits per cell; blocked cells white)
+set output d.'/heatmap.png'
+set title 'Footprint visits per cell (cooperative)'
+set datafile separator whitespace
+set view map
+set palette rgb 33,13,10
+set cbrange [0:*]
+set clipping
+plot d.'/heatmap.csv' using 1:2:($3 < 0 ? 1/0 : $3) with image notitle
