@@ -79,10 +79,12 @@ struct vigil_agent {
     struct vigil_agent_cfg cfg;
     struct vigil_wire_key key;
     uint8_t has_key;
-    uint8_t started;
+    uint8_t started;     /* patrol state initialised (first step seen) */
     uint8_t leaving;
-    uint8_t pending_info;
-    uint32_t seq;
+    uint8_t sent_beacon;
+    uint8_t sent_info;
+    uint32_t seq;        /* next sequence number */
+    uint32_t last_step_ms;
     uint32_t last_beacon_ms;
     uint32_t last_info_ms;
     uint32_t last_contact_ms;

@@ -1,0 +1,337 @@
+/*
+ * One UAV's mission logic (see vigil/agent.h): path tracking, patrol rules,
+ * information fusion and the radio protocol.
+ *
+ * Radio protocol: a BEACON every beacon_ms (pose, segment, speed,
+ * direction, coordination variables). While a neighbour has been heard
+ * within contact_ms, an INFO chunk every info_ms, walking round-robin over
+ * the information vector and the event table, so two UAVs in contact fuse
+ * their whole information within a few chunks (paper: "they interchange
+ * their info variables and store the maximum value").
+ */
+#include <math.h>
+#include <string.h>
+#include "vigil/agent.h"
+#include "vigil/err.h"
+
+/* How far ahead along the path the setpoint is placed, in seconds of
+ * flight at max speed (at least VIGIL_AGENT_LOOKAHEAD_MIN metres). */
+#define LOOKAHEAD_S 2.0f
+#define LOOKAHEAD_MIN 0.5f
+/* A contact divides only if the two positions along the path are within
+ * this many radio ranges; further apart they are on folded lanes or at the
+ * two ends of a closed path, and only share information. */
+#define CONTACT_SPAN_RCOMM 3.0f
+
+static int finite_pose(const struct vigil_pose *p)
+{
+    return isfinite(p->x) && isfinite(p->y) && isfinite(p->z);
+}
+
+static int check_cfg(const struct vigil_agent_cfg *cfg)
+{
+    if (cfg->id == VIGIL_SENDER_NONE || cfg->id == VIGIL_SENDER_BROADCAST) {
+        return VIGIL_ERR_ID;
+    }
+    if (!isfinite(cfg->vmax) || !isfinite(cfg->z) || !isfinite(cfg->rcomm) ||
+        !isfinite(cfg->s0)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (cfg->mission != VIGIL_MISSION_PATROL || cfg->path == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (!(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX ||
+        !(cfg->rcomm > 0.0f) || cfg->z < 0.0f ||
+        (cfg->division != VIGIL_DIV_PAPER && cfg->division != VIGIL_DIV_FAST) ||
+        (cfg->dir0 != 0 && cfg->dir0 != 1 && cfg->dir0 != -1) ||
+        cfg->beacon_ms == 0u || cfg->info_ms == 0u || cfg->contact_ms == 0u ||
+        cfg->path->n < 2u || cfg->path->n > VIGIL_PATH_MAX_PTS ||
+        !(cfg->path->length > 0.0f) || cfg->s0 > cfg->path->length) {
+        return VIGIL_ERR_RANGE;
+    }
+    return VIGIL_OK;
+}
+
+int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
+{
+    if (ag == NULL || cfg == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    int rc = check_cfg(cfg);
+    if (rc < 0) {
+        return rc;
+    }
+    memset(ag, 0, sizeof *ag);
+    ag->cfg = *cfg;
+    ag->path = *cfg->path;
+    ag->cfg.path = NULL; /* no pointer into caller memory survives init */
+    if (cfg->key != NULL) {
+        ag->key = *cfg->key;
+        ag->has_key = 1u;
+    }
+    ag->cfg.key = NULL;
+    vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
+    vigil_info_init(&ag->info);
+    vigil_replay_init(&ag->replay);
+    ag->seq = 1u;
+    return VIGIL_OK;
+}
+
+/* Start patrolling at the first pose: the patrol state needs s0. */
+static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
+{
+    struct vigil_pt q = {pose->x, pose->y};
+    float s0 = ag->cfg.s0 >= 0.0f ? ag->cfg.s0 : vigil_path_locate(&ag->path, q);
+    int8_t dir = ag->cfg.dir0;
+    if (dir == 0) {
+        dir = vigil_rng_below(&ag->rng, 2u) ? 1 : -1;
+    }
+    struct vigil_patrol_cfg pc = {
+        .length = vigil_path_length(&ag->path),
+        .vmax = ag->cfg.vmax,
+        .contact_span = CONTACT_SPAN_RCOMM * ag->cfg.rcomm,
+        .end_tol = 0.0f,
+        .id = ag->cfg.id,
+        .mode = ag->cfg.division,
+    };
+    int rc = vigil_patrol_init(&ag->patrol, &pc, s0, dir);
+    if (rc < 0) {
+        return rc;
+    }
+    ag->started = 1u;
+    return VIGIL_OK;
+}
+
+static int in_contact(const struct vigil_agent *ag, uint32_t now)
+{
+    return ag->stats.contacts > 0u &&
+           (uint32_t)(now - ag->last_contact_ms) < ag->cfg.contact_ms;
+}
+
+static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
+                     const uint8_t *pl, int n, uint32_t now)
+{
+    struct vigil_beacon b;
+    int rc = vigil_beacon_decode(pl, (size_t)n, &b);
+    if (rc < 0) {
+        return rc;
+    }
+    if (!ag->started) {
+        return VIGIL_OK; /* heard before our first step: nothing to divide */
+    }
+    float L = vigil_path_length(&ag->path);
+    if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
+        return VIGIL_OK; /* another path (another altitude): info only */
+    }
+    struct vigil_patrol_view v = {
+        .s = fminf(b.s, L), .a = fminf(b.a, L), .b = fminf(b.b, L),
+        .vmax = b.vmax, .vl = b.vl, .vr = b.vr, .nl = b.nl, .nr = b.nr,
+        .id = hdr->sender, .dir = b.dir, .flags = b.flags,
+    };
+    rc = vigil_patrol_contact(&ag->patrol, &v);
+    if (rc < 0) {
+        return rc;
+    }
+    ag->stats.divisions += (uint32_t)rc;
+    ag->stats.contacts++;
+    ag->last_contact_ms = now;
+    ag->last_peer = hdr->sender;
+    return VIGIL_OK;
+}
+
+int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
+                   uint32_t now_ms)
+{
+    if (ag == NULL || frame == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    struct vigil_frame_hdr hdr;
+    const uint8_t *pl = NULL;
+    const struct vigil_wire_key *key = ag->has_key ? &ag->key : NULL;
+    int n = vigil_wire_open(key, frame, len, &hdr, &pl);
+    int rc = n < 0 ? n : VIGIL_OK;
+    if (rc == VIGIL_OK && hdr.sender == ag->cfg.id) {
+        rc = VIGIL_ERR_ID; /* our own frame, looped back */
+    }
+    if (rc == VIGIL_OK && ag->has_key) {
+        rc = vigil_replay_check(&ag->replay, hdr.sender, hdr.seq);
+    }
+    if (rc == VIGIL_OK) {
+        switch (hdr.kind) {
+        case VIGIL_FRAME_BEACON:
+            rc = on_beacon(ag, &hdr, pl, n, now_ms);
+            break;
+        case VIGIL_FRAME_INFO:
+            rc = vigil_info_chunk_apply(&ag->info, pl, (size_t)n);
+            break;
+        default:
+            rc = VIGIL_ERR_KIND; /* valid frame of another mission */
+            break;
+        }
+    }
+    if (rc == VIGIL_OK && ag->has_key) {
+        rc = vigil_replay_commit(&ag->replay, hdr.sender, hdr.seq);
+    }
+    if (rc < 0) {
+        ag->stats.rx_rejected++;
+        ag->stats.last_error = rc;
+        return rc;
+    }
+    ag->stats.rx_ok++;
+    return VIGIL_OK;
+}
+
+int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
+                     const struct vigil_pose *pose, struct vigil_cmd *cmd)
+{
+    if (ag == NULL || pose == NULL || cmd == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (!finite_pose(pose)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (!ag->started) {
+        int rc = start(ag, pose);
+        if (rc < 0) {
+            return rc;
+        }
+        ag->last_step_ms = now_ms;
+    }
+    ag->pose = *pose;
+    if (ag->leaving) {
+        cmd->x = pose->x;
+        cmd->y = pose->y;
+        cmd->z = pose->z;
+        cmd->speed = 0.0f;
+        cmd->mode = VIGIL_CMD_HOLD;
+        return VIGIL_OK;
+    }
+    /* Track the position along the path near where we were, so that a
+     * neighbouring lane of a back-and-forth sweep is never mistaken for
+     * ours. */
+    float dt = (float)(uint32_t)(now_ms - ag->last_step_ms) * 0.001f;
+    ag->last_step_ms = now_ms;
+    float win = 2.0f * ag->cfg.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
+    float s_prev = ag->patrol.me.s;
+    struct vigil_pt q = {pose->x, pose->y};
+    float s = vigil_path_locate_near(&ag->path, q, s_prev - win, s_prev + win);
+    int8_t dir = vigil_patrol_advance(&ag->patrol, s);
+    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->cfg.vmax);
+    struct vigil_pt t = vigil_path_at(&ag->path, s + (float)dir * ahead);
+    cmd->x = t.x;
+    cmd->y = t.y;
+    cmd->z = ag->cfg.z;
+    cmd->speed = ag->patrol.me.vmax;
+    cmd->mode = VIGIL_CMD_FLY;
+    return VIGIL_OK;
+}
+
+static int seal(struct vigil_agent *ag, uint8_t kind, const uint8_t *pl, int n,
+                uint8_t *buf, size_t cap)
+{
+    const struct vigil_wire_key *key = ag->has_key ? &ag->key : NULL;
+    int len = vigil_wire_seal(key, kind, ag->cfg.id, ag->seq, pl, (size_t)n, buf, cap);
+    if (len > 0) {
+        ag->seq++;
+        ag->stats.tx++;
+    }
+    return len;
+}
+
+int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t now_ms)
+{
+    if (ag == NULL || buf == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    if (!ag->started) {
+        return 0;
+    }
+    uint8_t pl[VIGIL_WIRE_PAYLOAD_MAX];
+    if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
+        struct vigil_beacon b = {
+            .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
+            .s = ag->patrol.me.s, .a = ag->patrol.me.a, .b = ag->patrol.me.b,
+            .path_len = vigil_path_length(&ag->path), .vmax = ag->patrol.me.vmax,
+            .vl = ag->patrol.me.vl, .vr = ag->patrol.me.vr,
+            .nl = ag->patrol.me.nl, .nr = ag->patrol.me.nr,
+            .dir = ag->patrol.me.dir, .flags = ag->patrol.me.flags,
+        };
+        int n = vigil_beacon_encode(&b, pl, sizeof pl);
+        if (n < 0) {
+            return n;
+        }
+        int len = seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
+        if (len > 0) {
+            ag->last_beacon_ms = now_ms;
+            ag->sent_beacon = 1u;
+        }
+        return len;
+    }
+    if (in_contact(ag, now_ms) &&
+        (!ag->sent_info || (uint32_t)(now_ms - ag->last_info_ms) >= ag->cfg.info_ms)) {
+        uint16_t cursor = ag->info_cursor;
+        int n = vigil_info_chunk_encode(&ag->info, &cursor, pl, sizeof pl);
+        if (n < 0) {
+            return n;
+        }
+        int len = seal(ag, VIGIL_FRAME_INFO, pl, n, buf, cap);
+        if (len > 0) {
+            ag->info_cursor = cursor;
+            ag->last_info_ms = now_ms;
+            ag->sent_info = 1u;
+        }
+        return len;
+    }
+    return 0;
+}
+
+int vigil_agent_detect(struct vigil_agent *ag, uint16_t event_id, float x, float y,
+                       uint32_t now_ms)
+{
+    if (ag == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    struct vigil_event e = {
+        .id = event_id, .by = ag->cfg.id, .t_ms = now_ms, .x = x, .y = y,
+    };
+    int rc = vigil_info_note(&ag->info, &e);
+    if (rc >= 0) {
+        /* the paper's info flag: element id mod VIGIL_INFO_LEN goes to 1 */
+        uint8_t *flag = &ag->info.v[event_id % VIGIL_INFO_LEN];
+        *flag = *flag > 0u ? *flag : 1u;
+    }
+    return rc;
+}
+
+int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
+{
+    if (ag == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    int rc = vigil_patrol_set_speed(&ag->patrol, vmax);
+    if (rc == VIGIL_OK) {
+        ag->cfg.vmax = vmax;
+    }
+    return rc;
+}
+
+void vigil_agent_leave(struct vigil_agent *ag)
+{
+    ag->leaving = 1u;
+    vigil_patrol_leave(&ag->patrol);
+}
+
+const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
+{
+    return &ag->patrol.me;
+}
+
+const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag)
+{
+    return &ag->info;
+}
+
+const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag)
+{
+    return &ag->stats;
+}

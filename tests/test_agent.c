@@ -1,0 +1,239 @@
+/* Tests for firmware/agent.c: configuration checks, the radio protocol
+ * between two agents, rejection of bad frames without state change, keys,
+ * detection and information spread. */
+#include "vt.h"
+#include "vigil/agent.h"
+#include "vigil/err.h"
+
+static struct vigil_path line_path(float L)
+{
+    struct vigil_path p;
+    struct vigil_pt pts[2] = {{0.0f, 0.0f}, {L, 0.0f}};
+    assert_int_equal(vigil_path_init(&p, pts, 2), 0);
+    return p;
+}
+
+static struct vigil_agent_cfg base_cfg(uint16_t id, const struct vigil_path *path)
+{
+    struct vigil_agent_cfg c;
+    memset(&c, 0, sizeof c);
+    c.id = id;
+    c.mission = VIGIL_MISSION_PATROL;
+    c.division = VIGIL_DIV_PAPER;
+    c.vmax = 0.5f;
+    c.z = 5.0f;
+    c.rcomm = 2.0f;
+    c.path = path;
+    c.s0 = -1.0f;
+    c.dir0 = 1;
+    c.beacon_ms = 1000u;
+    c.info_ms = 500u;
+    c.contact_ms = 3000u;
+    c.seed = 1u;
+    return c;
+}
+
+static void config_is_validated_and_state_untouched(void **state)
+{
+    (void)state;
+    struct vigil_path path = line_path(100.0f);
+    struct vigil_agent ag, before;
+    memset(&ag, 0xA5, sizeof ag);
+    before = ag;
+    struct vigil_agent_cfg c = base_cfg(0, &path);
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_ID);
+    c = base_cfg(0xFFFF, &path);
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_ID);
+    c = base_cfg(1, &path); c.vmax = NAN;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_NONFINITE);
+    c = base_cfg(1, &path); c.vmax = 0.0f;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_RANGE);
+    c = base_cfg(1, &path); c.rcomm = -1.0f;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_RANGE);
+    c = base_cfg(1, &path); c.beacon_ms = 0u;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_RANGE);
+    c = base_cfg(1, &path); c.division = 7u;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_RANGE);
+    c = base_cfg(1, &path); c.s0 = 101.0f;
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_RANGE);
+    c = base_cfg(1, NULL);
+    assert_int_equal(vigil_agent_init(&ag, &c), VIGIL_ERR_INVAL);
+    assert_memory_equal(&ag, &before, sizeof ag);
+    c = base_cfg(1, &path);
+    assert_int_equal(vigil_agent_init(&ag, &c), 0);
+}
+
+/* Two agents 1 m apart on a 100 m line, facing each other. */
+struct pair {
+    struct vigil_path path;
+    struct vigil_agent a, b;
+    struct vigil_pose pa, pb;
+};
+
+static void pair_setup(struct pair *w, const struct vigil_wire_key *ka,
+                       const struct vigil_wire_key *kb)
+{
+    w->path = line_path(100.0f);
+    struct vigil_agent_cfg ca = base_cfg(1, &w->path), cb = base_cfg(2, &w->path);
+    ca.key = ka;
+    cb.key = kb;
+    cb.dir0 = -1;
+    cb.vmax = 0.25f;
+    assert_int_equal(vigil_agent_init(&w->a, &ca), 0);
+    assert_int_equal(vigil_agent_init(&w->b, &cb), 0);
+    w->pa = (struct vigil_pose){40.0f, 0.0f, 5.0f};
+    w->pb = (struct vigil_pose){41.0f, 0.0f, 5.0f};
+    struct vigil_cmd cmd;
+    assert_int_equal(vigil_agent_step(&w->a, 0, &w->pa, &cmd), 0);
+    assert_int_equal(vigil_agent_step(&w->b, 0, &w->pb, &cmd), 0);
+}
+
+/* Deliver every frame x has to y; returns frames delivered. */
+static int pump(struct vigil_agent *x, struct vigil_agent *y, uint32_t now)
+{
+    uint8_t buf[VIGIL_FRAME_MAX];
+    int n, count = 0;
+    while ((n = vigil_agent_tx(x, buf, sizeof buf, now)) > 0) {
+        assert_int_equal(vigil_agent_rx(y, buf, (size_t)n, now), 0);
+        count++;
+        assert_true(count < 10);
+    }
+    assert_true(n == 0);
+    return count;
+}
+
+static void two_agents_divide_their_union_by_speed(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    assert_int_equal(pump(&w.a, &w.b, 0), 1); /* a beacon, no contact yet */
+    assert_true(pump(&w.b, &w.a, 0) >= 1);
+    (void)pump(&w.a, &w.b, 0);
+    const struct vigil_patrol_view *va = vigil_agent_view(&w.a);
+    const struct vigil_patrol_view *vb = vigil_agent_view(&w.b);
+    /* the union is [40, 41]; a is twice as fast: m = 40 + 1 * 2/3 */
+    assert_true(va->b == vb->a);
+    assert_near(va->b, 40.0f + 2.0f / 3.0f, 1e-4f);
+    assert_int_equal(vigil_agent_stats(&w.a)->divisions, 1);
+    /* nothing more to say until the next period */
+    uint8_t buf[VIGIL_FRAME_MAX];
+    assert_int_equal(vigil_agent_tx(&w.a, buf, sizeof buf, 100), 0);
+    /* in contact: an info chunk follows after info_ms */
+    assert_true(vigil_agent_tx(&w.a, buf, sizeof buf, 600) > 0);
+}
+
+static void bad_frames_are_rejected_and_change_nothing(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    uint8_t good[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, good, sizeof good, 0);
+    assert_true(n > 0);
+    struct vigil_agent before = w.a;
+    uint8_t bad[VIGIL_FRAME_MAX];
+    for (int bit = 0; bit < n * 8; bit++) {
+        memcpy(bad, good, (size_t)n);
+        bad[bit / 8] ^= (uint8_t)(1u << (bit % 8));
+        assert_true(vigil_agent_rx(&w.a, bad, (size_t)n, 0) < 0);
+    }
+    assert_int_equal(vigil_agent_rx(&w.a, good, (size_t)n - 1, 0), VIGIL_ERR_TRUNC);
+    /* everything but the rejection counters is as it was */
+    struct vigil_agent after = w.a;
+    assert_int_equal(after.stats.rx_rejected, (uint32_t)(n * 8 + 1));
+    after.stats = before.stats;
+    assert_memory_equal(&after, &before, sizeof after);
+    /* our own frame, looped back by the radio, is not a neighbour */
+    uint8_t own[VIGIL_FRAME_MAX];
+    int m = vigil_agent_tx(&w.a, own, sizeof own, 0);
+    assert_true(m > 0);
+    assert_int_equal(vigil_agent_rx(&w.a, own, (size_t)m, 0), VIGIL_ERR_ID);
+    /* and the good frame is still accepted */
+    assert_int_equal(vigil_agent_rx(&w.a, good, (size_t)n, 0), 0);
+}
+
+static void keyed_team_rejects_strangers_and_replays(void **state)
+{
+    (void)state;
+    struct vigil_wire_key k1, k2;
+    for (int i = 0; i < 16; i++) {
+        k1.k[i] = (uint8_t)i;
+        k2.k[i] = (uint8_t)(i + 1);
+    }
+    struct pair w;
+    pair_setup(&w, &k1, &k1);
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, f, sizeof f, 0);
+    assert_true(n > 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), VIGIL_ERR_REPLAY);
+    /* a stranger with another key, and one without a key */
+    struct pair s;
+    pair_setup(&s, &k2, &k2);
+    n = vigil_agent_tx(&s.b, f, sizeof f, 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), VIGIL_ERR_AUTH);
+    pair_setup(&s, NULL, NULL);
+    n = vigil_agent_tx(&s.b, f, sizeof f, 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), VIGIL_ERR_AUTH);
+}
+
+static void detection_spreads_to_the_neighbour(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    assert_int_equal(vigil_agent_detect(&w.a, 7, 12.0f, 3.0f, 50), 1);
+    assert_int_equal(vigil_agent_detect(&w.a, 7, 12.0f, 3.0f, 60), 0);
+    assert_int_equal(vigil_agent_info(&w.a)->v[7], 1);
+    assert_int_equal(vigil_info_knows(vigil_agent_info(&w.b), 7), 0);
+    for (uint32_t t = 0; t < 5000; t += 100) {
+        (void)pump(&w.a, &w.b, t);
+        (void)pump(&w.b, &w.a, t);
+    }
+    assert_int_equal(vigil_info_knows(vigil_agent_info(&w.b), 7), 1);
+    assert_int_equal(vigil_agent_info(&w.b)->v[7], 1);
+    assert_int_equal(vigil_agent_info(&w.b)->ev[0].by, 1);
+}
+
+static void setpoint_follows_the_path_and_leave_holds(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    struct vigil_cmd cmd;
+    struct vigil_pose p = {40.0f, 0.3f, 5.0f};
+    assert_int_equal(vigil_agent_step(&w.a, 100, &p, &cmd), 0);
+    assert_int_equal(cmd.mode, VIGIL_CMD_FLY);
+    assert_true(cmd.x > 40.0f && fabsf(cmd.y) < 1e-6f);
+    assert_near(cmd.z, 5.0f, 0.0f);
+    assert_near(cmd.speed, 0.5f, 0.0f);
+    p.x = NAN;
+    struct vigil_cmd keep = cmd;
+    assert_int_equal(vigil_agent_step(&w.a, 200, &p, &cmd), VIGIL_ERR_NONFINITE);
+    assert_memory_equal(&cmd, &keep, sizeof cmd);
+    vigil_agent_leave(&w.a);
+    p.x = 40.0f;
+    assert_int_equal(vigil_agent_step(&w.a, 300, &p, &cmd), 0);
+    assert_int_equal(cmd.mode, VIGIL_CMD_HOLD);
+    /* the neighbour in contact takes the leaving robot's segment whole */
+    (void)pump(&w.a, &w.b, 1300);
+    const struct vigil_patrol_view *vb = vigil_agent_view(&w.b);
+    assert_near(vb->a, 40.0f, 1e-4f);
+    assert_int_equal(vigil_agent_set_speed(&w.b, 0.0f), VIGIL_ERR_RANGE);
+    assert_int_equal(vigil_agent_set_speed(&w.b, 0.4f), 0);
+    assert_near(vigil_agent_view(&w.b)->vmax, 0.4f, 0.0f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(config_is_validated_and_state_untouched),
+        cmocka_unit_test(two_agents_divide_their_union_by_speed),
+        cmocka_unit_test(bad_frames_are_rejected_and_change_nothing),
+        cmocka_unit_test(keyed_team_rejects_strangers_and_replays),
+        cmocka_unit_test(detection_spreads_to_the_neighbour),
+        cmocka_unit_test(setpoint_follows_the_path_and_leave_holds),
+    };
+    return cmocka_run_group_tests_name("agent", tests, NULL, NULL);
+}
