@@ -137,7 +137,7 @@ static int sw_live(const struct sw *w)
 static float sw_error(const struct sw *w)
 {
     float sum = sw_speed_sum(w), err = 0.0f;
-    float a[SW_MAX], b[SW_MAX];
+    float a[SW_MAX] = {0}, b[SW_MAX] = {0};
     int m = 0;
     for (int i = 0; i < w->n; i++) {
         if (!w->alive[i]) {
@@ -153,6 +153,9 @@ static float sw_error(const struct sw *w)
         }
         a[k] = v->a;
         b[k] = v->b;
+    }
+    if (m == 0) {
+        return 1.0f;
     }
     err = fmaxf(err, a[0] / w->L);
     err = fmaxf(err, (w->L - b[m - 1]) / w->L);
