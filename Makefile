@@ -85,7 +85,7 @@ all: deps-host $(HOST_LIB) $(REL_LIB) $(ALL_EXTRA) ## host build of the core lib
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror)
 
-test-host: deps-host $(HOST_TESTS)
+test-host: deps-host check-core $(HOST_TESTS)
 	@fail=0; for t in $(HOST_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
@@ -104,8 +104,9 @@ test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cor
 	if [ $$fail -ne 0 ]; then echo "target tests: FAILED"; exit 1; fi; \
 	echo "target tests: all $(words $(ARM_TESTS)) suites passed on Cortex-M4"
 
-size: deps-target $(ARM_LIB) $(BUILD)/host/sizeof ## flash/RAM per module, stack frames, struct sizes, no-heap check
-	@tools/size-report.sh $(ARM_LIB) $(BUILD)/arm/core $(BUILD)/host/sizeof
+size: deps-target $(ARM_LIB) $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o ## flash/RAM per module, stack frames, struct sizes, no-heap check
+	@ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) tools/size-report.sh $(ARM_LIB) $(BUILD)/arm/core \
+	  $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o
 
 check-core: ## grep the core for host-only headers, heap, stdio and double
 	@tools/check-core.sh
@@ -158,9 +159,6 @@ $(BUILD)/host/test_$(1): $(BUILD)/host/obj/tests/test_$(1).o \
 endef
 $(foreach s,$(SUITES),$(eval $(call host_test_rule,$(s))))
 
-$(BUILD)/host/sizeof: tools/sizeof.c $(HOST_LIB)
-	@mkdir -p $(@D)
-	$(CC) $(TEST_WARN) $(HOST_REL) $(INCLUDES) $< -o $@
 
 # ---- target -----------------------------------------------------------------
 
@@ -171,6 +169,13 @@ $(BUILD)/arm/core/%.o: firmware/%.c | deps-target
 $(ARM_LIB): $(ARM_OBJ)
 	@rm -f $@
 	$(ARM_AR) rcs $@ $^
+
+$(BUILD)/arm/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -c $< -o $@
+$(BUILD)/arm/sizeof16.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_GRID_MAX_W=16 -DVIGIL_GRID_MAX_H=16 -c $< -o $@
 
 $(CMOCKA_SRC)/src/cmocka.c:
 	@tools/fetch-cmocka-src.sh $(CMOCKA_SRC)

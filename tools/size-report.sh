@@ -1,0 +1,54 @@
+#!/bin/sh
+# make size: footprint of the core on Cortex-M4 (arm-none-eabi, -Os).
+#   tools/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16]
+# Prints .text/.data/.bss per module, the largest stack frames, the size of
+# each public state struct, and fails if the library references the heap
+# or stdio.
+set -eu
+lib=$1 objdir=$2 szobj=$3 szobj16=${4:-}
+SIZE=${ARM_SIZE:-arm-none-eabi-size}
+NM=${ARM_NM:-arm-none-eabi-nm}
+status=0
+
+echo "== flash and RAM per module (Cortex-M4F, -Os, bytes)"
+printf '  %-10s %7s %7s %7s\n' module .text .data .bss
+patrol_core=0 total=0
+for o in "$objdir"/*.o; do
+  m=$(basename "$o" .o)
+  set -- $($SIZE -B "$o" | awk 'NR == 2 { print $1, $2, $3 }')
+  printf '  %-10s %7d %7d %7d\n' "$m" "$1" "$2" "$3"
+  total=$((total + $1 + $2))
+  case $m in patrol|info|wire|agent|path) patrol_core=$((patrol_core + $1 + $2)) ;; esac
+done
+printf '  %-10s %7d\n' total "$total"
+printf '  patrol core (patrol + info + wire + agent + path): %d bytes flash' "$patrol_core"
+if [ "$patrol_core" -le 6144 ]; then echo " (budget 6144: ok)"; else echo " (budget 6144: OVER)"; fi
+
+echo "== largest stack frames (-fstack-usage; budget 512 B per function)"
+cat "$objdir"/*.su 2>/dev/null | awk -F'\t' '{ n = split($1, a, ":"); printf "%7d  %-8s %s\n", $2, $3, a[n] }' |
+  sort -rn | head -12 | sed 's/^/  /'
+over=$(cat "$objdir"/*.su | awk -F'\t' '$2 > 512 || $3 !~ /static/' | head -5)
+if [ -n "$over" ]; then echo "  FAIL: frames over 512 B or not static:"; echo "$over"; status=1; fi
+
+show_sizes() {
+  $NM -S "$1" | awk '/vigil_sizeof_/ { sub("vigil_sizeof_", "", $4); print $4, $2 }' |
+    while read -r name hex; do printf '  %-10s %8d\n' "$name" "$((0x$hex))"; done
+}
+echo "== sizeof public state structs on the target (bytes; limits from config.h)"
+show_sizes "$szobj"
+if [ -n "$szobj16" ]; then
+  echo "== the same with VIGIL_GRID_MAX_W = _H = 16"
+  show_sizes "$szobj16" | grep -E '^  grid'
+fi
+
+echo "== heap and stdio references in $(basename "$lib")"
+defined=$($NM --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u)
+external=$($NM -u "$lib" | awk '$1 == "U" { print $2 }' | sort -u |
+  while read -r sym; do echo "$defined" | grep -qx "$sym" || echo "$sym"; done)
+bad=$(echo "$external" | grep -xE 'malloc|free|calloc|realloc|_malloc_r|_free_r|_calloc_r|_realloc_r|_sbrk|_sbrk_r|printf|fprintf|sprintf|snprintf|vprintf|vsnprintf|puts|fputs|putchar|fputc|fwrite|fread|fopen|fclose|fflush|_printf_r|_puts_r|_fwrite_r|__sfvwrite_r|stdout|stderr|_impure_ptr|abort|exit|__assert_func' || true)
+if [ -n "$bad" ]; then
+  echo "  FAIL: $(echo $bad)"; status=1
+else
+  echo "  none; everything the core needs from outside: $(echo $external)"
+fi
+exit $status

@@ -1,0 +1,20 @@
+/* Sizes of the core's public state structs as the target compiler lays
+ * them out. Each array below has exactly the size of one struct; the size
+ * report reads them back with nm -S. Compiled for Cortex-M4, never run. */
+#include "vigil/agent.h"
+#include "vigil/grid.h"
+#include "vigil/info.h"
+#include "vigil/path.h"
+#include "vigil/patrol.h"
+#include "vigil/plan.h"
+#include "vigil/wire.h"
+
+#define SZ(name, type) char vigil_sizeof_##name[sizeof(type)]
+SZ(agent, struct vigil_agent);
+SZ(patrol, struct vigil_patrol);
+SZ(path, struct vigil_path);
+SZ(info, struct vigil_info);
+SZ(replay, struct vigil_replay);
+SZ(plan_ws, struct vigil_plan_ws);
+SZ(grid, struct vigil_grid);
+SZ(grid_ws, struct vigil_grid_ws);
