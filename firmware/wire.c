@@ -44,15 +44,6 @@ uint32_t vigil_crc32c(const uint8_t *m, size_t n)
     return c ^ 0xFFFFFFFFu;
 }
 
-static uint64_t get64(const uint8_t *p)
-{
-    uint64_t w = 0;
-    for (unsigned i = 8; i-- > 0;) {
-        w = (w << 8) | p[i];
-    }
-    return w;
-}
-
 static uint64_t rotl(uint64_t x, unsigned r)
 {
     return (x << r) | (x >> (64u - r));
@@ -71,24 +62,26 @@ static void sipround(uint64_t v[4], unsigned rounds)
 uint64_t vigil_siphash24(const struct vigil_wire_key *key, const uint8_t *m,
                          size_t n)
 {
-    uint64_t k0 = get64(key->k), k1 = get64(key->k + 8);
-    uint64_t v[4] = {k0 ^ 0x736f6d6570736575u, k1 ^ 0x646f72616e646f6du,
-                     k0 ^ 0x6c7967656e657261u, k1 ^ 0x7465646279746573u};
-    size_t full = n & ~(size_t)7;
-    /* i <= full makes the final, padded word one more trip of the loop */
-    for (size_t i = 0; i <= full; i += 8) {
-        uint64_t w;
-        if (i < full) {
-            w = get64(m + i);
-        } else {
-            w = (uint64_t)(n & 0xFFu) << 56;
-            for (size_t j = n - full; j-- > 0;) {
-                w |= (uint64_t)m[i + j] << (8u * j);
-            }
+    uint64_t k[2] = {0, 0};
+    for (unsigned i = 16; i-- > 0;) {
+        k[i >> 3] = (k[i >> 3] << 8) | key->k[i];
+    }
+    uint64_t v[4] = {k[0] ^ 0x736f6d6570736575u, k[1] ^ 0x646f72616e646f6du,
+                     k[0] ^ 0x6c7967656e657261u, k[1] ^ 0x7465646279746573u};
+    /* Bytes are shifted in from the top, so after eight of them w holds a
+     * little-endian word; the message is padded with zeros to the last
+     * byte of a word, which carries n mod 256. One loop, constant shifts:
+     * smaller on a 32-bit core than separate full-word and tail paths. */
+    size_t total = (n | 7u) + 1u;
+    uint64_t w = 0;
+    for (size_t i = 0; i < total; i++) {
+        uint8_t c = i < n ? m[i] : i + 1u == total ? (uint8_t)n : 0u;
+        w = (w >> 8) | ((uint64_t)c << 56);
+        if ((i & 7u) == 7u) {
+            v[3] ^= w;
+            sipround(v, 2);
+            v[0] ^= w;
         }
-        v[3] ^= w;
-        sipround(v, 2);
-        v[0] ^= w;
     }
     v[2] ^= 0xFFu;
     sipround(v, 4);
@@ -231,13 +224,10 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
         return VIGIL_ERR_AUTH;
     }
     if (key != NULL) {
-        uint8_t want[VIGIL_WIRE_TAG];
-        put_tag(want, vigil_siphash24(key, frame, VIGIL_WIRE_HDR + n));
-        /* constant-time compare: no early exit on the first wrong byte */
-        uint8_t diff = 0;
-        for (unsigned i = 0; i < VIGIL_WIRE_TAG; i++) {
-            diff |= (uint8_t)(want[i] ^ frame[VIGIL_WIRE_HDR + n + i]);
-        }
+        const uint8_t *t = frame + VIGIL_WIRE_HDR + n;
+        uint64_t d = vigil_siphash24(key, frame, VIGIL_WIRE_HDR + n);
+        /* fold the difference first: no early exit on a matching half */
+        uint32_t diff = ((uint32_t)d ^ get32(t)) | ((uint32_t)(d >> 32) ^ get32(t + 4));
         if (diff != 0) {
             return VIGIL_ERR_AUTH;
         }
@@ -263,15 +253,15 @@ void vigil_replay_init(struct vigil_replay *r)
     memset(r, 0, sizeof *r);
 }
 
-static const struct vigil_replay_peer *replay_find(const struct vigil_replay *r,
-                                                   uint16_t sender)
+/* Slot holding sender, or VIGIL_REPLAY_PEERS if none (free slots hold the
+ * reserved id 0, which no valid sender matches). */
+static unsigned replay_find(const struct vigil_replay *r, uint16_t sender)
 {
-    for (unsigned i = 0; i < VIGIL_REPLAY_PEERS; i++) {
-        if (r->peer[i].sender == sender) {
-            return &r->peer[i];
-        }
+    unsigned i = 0;
+    while (i < VIGIL_REPLAY_PEERS && r->peer[i].sender != sender) {
+        i++;
     }
-    return NULL;
+    return i;
 }
 
 /* 0 fresh, VIGIL_ERR_REPLAY otherwise, for a known peer. */
@@ -297,8 +287,8 @@ int vigil_replay_check(const struct vigil_replay *r, uint16_t sender,
     if (!sender_ok(sender)) {
         return VIGIL_ERR_ID;
     }
-    const struct vigil_replay_peer *p = replay_find(r, sender);
-    return p != NULL ? replay_fresh(p, seq) : 0;
+    unsigned i = replay_find(r, sender);
+    return i < VIGIL_REPLAY_PEERS ? replay_fresh(&r->peer[i], seq) : 0;
 }
 
 int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
@@ -307,12 +297,21 @@ int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
     if (rc != 0) {
         return rc;
     }
-    struct vigil_replay_peer *p =
-        (struct vigil_replay_peer *)(uintptr_t)replay_find(r, sender);
-    if (p == NULL) {
-        /* a free slot (sender 0) or else the least recently committed */
+    unsigned i = replay_find(r, sender);
+    struct vigil_replay_peer *p;
+    if (i < VIGIL_REPLAY_PEERS) {
+        p = &r->peer[i];
+        uint32_t ahead = seq - p->top;
+        if (ahead != 0 && ahead < 0x80000000u) {
+            p->seen = ahead < 32u ? (p->seen << ahead) | 1u : 1u;
+            p->top = seq;
+        } else {
+            p->seen |= 1u << (p->top - seq);
+        }
+    } else {
+        /* a free slot, else the least recently committed (largest age) */
         p = &r->peer[0];
-        for (unsigned i = 0; i < VIGIL_REPLAY_PEERS && p->sender != 0; i++) {
+        for (i = 1; i < VIGIL_REPLAY_PEERS && p->sender != 0; i++) {
             struct vigil_replay_peer *q = &r->peer[i];
             if (q->sender == 0 || r->clock - q->stamp > r->clock - p->stamp) {
                 p = q;
@@ -321,20 +320,61 @@ int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
         p->sender = sender;
         p->top = seq;
         p->seen = 1u;
-    } else {
-        uint32_t ahead = seq - p->top;
-        if (ahead != 0 && ahead < 0x80000000u) {
-            p->seen = ahead < 32u ? (p->seen << ahead) | 1u : 1u;
-            p->top = seq;
-        } else {
-            p->seen |= 1u << (p->top - seq);
-        }
     }
     p->stamp = r->clock++;
     return 0;
 }
 
 /* ---- beacon ---------------------------------------------------------------- */
+
+/* The ten floats of a beacon in wire order. */
+enum { BF_X, BF_Y, BF_Z, BF_S, BF_A, BF_B, BF_L, BF_VMAX, BF_VL, BF_VR, BF_N };
+
+static void beacon_floats(const struct vigil_beacon *b, float f[BF_N])
+{
+    f[BF_X] = b->x;
+    f[BF_Y] = b->y;
+    f[BF_Z] = b->z;
+    f[BF_S] = b->s;
+    f[BF_A] = b->a;
+    f[BF_B] = b->b;
+    f[BF_L] = b->path_len;
+    f[BF_VMAX] = b->vmax;
+    f[BF_VL] = b->vl;
+    f[BF_VR] = b->vr;
+}
+
+static float clamp(float x, float lo, float hi)
+{
+    return x < lo ? lo : x > hi ? hi : x;
+}
+
+/* Validate f, dir and flags; clamps s, a, b within tolerance. */
+static int beacon_check(float f[BF_N], int dir, unsigned flags)
+{
+    for (unsigned i = 0; i < BF_N; i++) {
+        if (!isfinite(f[i])) {
+            return VIGIL_ERR_NONFINITE;
+        }
+    }
+    float L = f[BF_L];
+    float tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L;
+    if (!(L > 0.0f) || f[BF_A] > f[BF_B] + tol || !(f[BF_VMAX] > 0.0f) ||
+        f[BF_VMAX] > VIGIL_BEACON_VMAX || f[BF_VL] < 0.0f || f[BF_VR] < 0.0f ||
+        (dir != 1 && dir != -1) || (flags & ~VIGIL_BEACON_FLAGS_ALL) != 0) {
+        return VIGIL_ERR_RANGE;
+    }
+    for (unsigned i = BF_S; i <= BF_B; i++) {
+        if (f[i] < -tol || f[i] > L + tol) {
+            return VIGIL_ERR_RANGE;
+        }
+        f[i] = clamp(f[i], 0.0f, L);
+    }
+    if (f[BF_A] > f[BF_B]) {
+        f[BF_A] = f[BF_B];
+    }
+    return 0;
+}
 
 static void put_f32(uint8_t *p, float f)
 {
@@ -343,62 +383,27 @@ static void put_f32(uint8_t *p, float f)
     put32(p, u);
 }
 
-static float get_f32(const uint8_t *p)
-{
-    uint32_t u = get32(p);
-    float f;
-    memcpy(&f, &u, sizeof f);
-    return f;
-}
-
-/* Validate b in place; clamps the path coordinates within tolerance. */
-static int beacon_check(struct vigil_beacon *b)
-{
-    const float fl[10] = {b->x, b->y, b->z, b->s, b->a,
-                          b->b, b->path_len, b->vmax, b->vl, b->vr};
-    for (unsigned i = 0; i < 10u; i++) {
-        if (!isfinite(fl[i])) {
-            return VIGIL_ERR_NONFINITE;
-        }
-    }
-    float L = b->path_len;
-    float tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L;
-    if (!(L > 0.0f) || b->a < -tol || b->a > b->b + tol || b->b > L + tol ||
-        b->s < -tol || b->s > L + tol || !(b->vmax > 0.0f) ||
-        b->vmax > VIGIL_BEACON_VMAX || b->vl < 0.0f || b->vr < 0.0f ||
-        (b->dir != 1 && b->dir != -1) ||
-        (b->flags & ~VIGIL_BEACON_FLAGS_ALL) != 0) {
-        return VIGIL_ERR_RANGE;
-    }
-    b->s = fminf(fmaxf(b->s, 0.0f), L);
-    b->a = fminf(fmaxf(b->a, 0.0f), L);
-    b->b = fminf(fmaxf(b->b, 0.0f), L);
-    b->a = fminf(b->a, b->b);
-    return 0;
-}
-
 int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
 {
     if (b == NULL || buf == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    struct vigil_beacon c = *b;
-    int rc = beacon_check(&c);
+    float f[BF_N];
+    beacon_floats(b, f);
+    int rc = beacon_check(f, b->dir, b->flags);
     if (rc != 0) {
         return rc;
     }
     if (cap < VIGIL_BEACON_LEN) {
         return VIGIL_ERR_NOSPC;
     }
-    const float fl[10] = {c.x, c.y, c.z, c.s, c.a,
-                          c.b, c.path_len, c.vmax, c.vl, c.vr};
-    for (unsigned i = 0; i < 10u; i++) {
-        put_f32(buf + 4u * i, fl[i]);
+    for (unsigned i = 0; i < BF_N; i++) {
+        put_f32(buf + 4u * i, f[i]);
     }
-    put16(buf + 40, c.nl);
-    put16(buf + 42, c.nr);
-    buf[44] = (uint8_t)c.dir;
-    buf[45] = c.flags;
+    put16(buf + 40, b->nl);
+    put16(buf + 42, b->nr);
+    buf[44] = (uint8_t)b->dir;
+    buf[45] = b->flags;
     return (int)VIGIL_BEACON_LEN;
 }
 
@@ -411,20 +416,30 @@ int vigil_beacon_decode(const uint8_t *payload, size_t n,
     if (n != VIGIL_BEACON_LEN) {
         return VIGIL_ERR_LENGTH;
     }
-    struct vigil_beacon c;
-    float *fl[10] = {&c.x, &c.y, &c.z, &c.s, &c.a,
-                     &c.b, &c.path_len, &c.vmax, &c.vl, &c.vr};
-    for (unsigned i = 0; i < 10u; i++) {
-        *fl[i] = get_f32(payload + 4u * i);
+    float f[BF_N];
+    for (unsigned i = 0; i < BF_N; i++) {
+        uint32_t u = get32(payload + 4u * i);
+        memcpy(&f[i], &u, sizeof u);
     }
-    c.nl = get16(payload + 40);
-    c.nr = get16(payload + 42);
-    c.dir = (int8_t)(payload[44] == 0xFFu ? -1 : payload[44] == 1u ? 1 : 0);
-    c.flags = payload[45];
-    int rc = beacon_check(&c);
+    /* int8 from the byte without implementation-defined conversions */
+    int dir = payload[44] == 0xFFu ? -1 : payload[44];
+    int rc = beacon_check(f, dir, payload[45]);
     if (rc != 0) {
         return rc;
     }
-    *out = c;
+    out->x = f[BF_X];
+    out->y = f[BF_Y];
+    out->z = f[BF_Z];
+    out->s = f[BF_S];
+    out->a = f[BF_A];
+    out->b = f[BF_B];
+    out->path_len = f[BF_L];
+    out->vmax = f[BF_VMAX];
+    out->vl = f[BF_VL];
+    out->vr = f[BF_VR];
+    out->nl = get16(payload + 40);
+    out->nr = get16(payload + 42);
+    out->dir = (int8_t)dir;
+    out->flags = payload[45];
     return 0;
 }
