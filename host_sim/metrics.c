@@ -148,7 +148,7 @@ double segment_error(const struct seg_view *v, int n, float length, double *part
         if (d > e)
             e = d;
     }
-    struct seg_view s[SIM_MAX_UAV];
+    static struct seg_view s[SIM_MAX_UAV];
     int m = n < SIM_MAX_UAV ? n : SIM_MAX_UAV;
     memcpy(s, v, (size_t)m * sizeof *s);
     qsort(s, (size_t)m, sizeof *s, cmp_a);

@@ -19,7 +19,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define SIM_MAX_UAV 64      /* slots of a scenario (distributed clock too) */
+#define SIM_MAX_UAV 16384   /* slots of a scenario (bench-sim swarms) */
+#define SIM_MAX_NODES 64    /* slots of a distributed run (clock_t arrays) */
 #define SIM_MAX_EVENTS 64
 #define SIM_MAX_OBST 16
 #define SIM_MAX_POINTS 512

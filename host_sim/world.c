@@ -140,6 +140,11 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->L = vigil_path_length(&w->path);
     w->c = sim_radius(sc, sc->z);
     w->n = sc->n_uav;
+    if (o->remote && w->n > SIM_MAX_NODES) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: a distributed run takes at most %d UAVs",
+                 sc->file, SIM_MAX_NODES);
+        return -1;
+    }
     w->u = calloc((size_t)w->n, sizeof *w->u);
     w->pos = calloc((size_t)w->n, sizeof *w->pos);
     w->live = calloc((size_t)w->n, 1);
@@ -605,7 +610,7 @@ static void radio_gate(struct world *w)
 static void measure(struct world *w)
 {
     double t = tick_s(w, w->tick + 1);
-    int nb[SIM_MAX_UAV];
+    static int nb[SIM_MAX_UAV];
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view)
@@ -616,11 +621,9 @@ static void measure(struct world *w)
         /* patrolling_sim-style visits of the nodes every c metres */
         float lo = s0 < u->s ? s0 : u->s, hi = s0 < u->s ? u->s : s0;
         float step = w->L / (float)(w->n_nodes - 1);
-        int n0 = (int)ceilf(lo / step), n1 = (int)floorf(hi / step);
-        if (u->prev_s >= 0 && w->f_idle)
+        int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
+        if (u->prev_s >= 0 && w->f_idle && hi > lo)
             for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
-                if (s0 == u->s && nd * step != u->s)
-                    continue;
                 int k = radio_neighbours(&w->radio, i, nb, SIM_MAX_UAV);
                 fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%d\n", t, w->sc->uav[i].id, nd,
                         t - w->node_last[nd], k);
@@ -654,7 +657,7 @@ static void measure(struct world *w)
     sm.t = t;
     area_idle_stat(&w->area, t, &sm.hmax, &sm.hmean);
     sm.phmax = path_idle_max(&w->pidle, t);
-    struct seg_view sv[SIM_MAX_UAV];
+    static struct seg_view sv[SIM_MAX_UAV];
     int n = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
@@ -702,7 +705,15 @@ int world_tick(struct world *w)
         return -1;
     if ((w->o.remote ? step_remote(w) : step_local(w)) != 0)
         return -1;
-    radio_gate(w);
+    if (w->o.time_gate) {
+        struct timespec a, b;
+        clock_gettime(CLOCK_MONOTONIC, &a);
+        radio_gate(w);
+        clock_gettime(CLOCK_MONOTONIC, &b);
+        w->gate_s += (double)(b.tv_sec - a.tv_sec) + (double)(b.tv_nsec - a.tv_nsec) * 1e-9;
+    } else {
+        radio_gate(w);
+    }
     fly(w);
     measure(w);
     w->tick++;

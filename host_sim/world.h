@@ -93,6 +93,7 @@ struct world_opts {
     int write_log;          /* LCM event log */
     int progress;           /* progress line on stderr */
     double duration;        /* > 0: override the scenario's */
+    int time_gate;          /* 1: measure the wall time of radio gating */
 };
 
 struct world {
@@ -127,6 +128,7 @@ struct world {
     uint64_t rej_code[32];
     uint64_t memq_pub, memq_handled;
     uint64_t log_events;
+    double gate_s;           /* wall time in radio gating (time_gate) */
     int err;                 /* first fatal error */
     char errmsg[1024];
 };

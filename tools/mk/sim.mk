@@ -17,6 +17,10 @@ SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CF
 # lcm-gen's C does not pass the strict flags; it gets its own.
 SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)
 SIM_LIBS  := -llcm -lm
+# The Makefile defines REL_LIB after including this file: spell it out.
+SIM_CORE_LIB := $(BUILD)/rel/libvigil.a
+SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
+  $(BUILD)/host/test_sim_metrics
 SIM_BINS  := $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim \
   $(SIM_DIR)/vigil-logcheck
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
@@ -49,11 +53,11 @@ $(SIM_DIR)/obj/%.o: host_sim/%.c $(SIM_GEN)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
 
-$(SIM_DIR)/vigil-sim: $(SIM_DIR)/obj/vigil_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+$(SIM_DIR)/vigil-sim: $(SIM_DIR)/obj/vigil_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
 	$(CC) $^ -o $@ $(SIM_LIBS)
-$(SIM_DIR)/vigil-node: $(SIM_DIR)/obj/vigil_node.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+$(SIM_DIR)/vigil-node: $(SIM_DIR)/obj/vigil_node.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
 	$(CC) $^ -o $@ $(SIM_LIBS)
-$(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/bench_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(REL_LIB)
+$(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/bench_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
 	$(CC) $^ -o $@ $(SIM_LIBS)
 $(SIM_DIR)/vigil-logcheck: $(SIM_DIR)/obj/vigil_logcheck.o $(SIM_GEN_O)
 	$(CC) $^ -o $@ $(SIM_LIBS)
@@ -64,8 +68,8 @@ sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): sum
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
 	@tools/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
-test-sim: sim-build $(filter $(BUILD)/host/test_sim_%,$(HOST_TESTS)) ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
-	@fail=0; for t in $(filter $(BUILD)/host/test_sim_%,$(HOST_TESTS)); do \
+test-sim: sim-build deps-host $(SIM_UNIT_TESTS) ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
+	@fail=0; for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \
 	for t in tests/sim/test_*.sh; do \
 	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \

@@ -1,0 +1,25 @@
+#!/bin/sh
+# Faults through the harness: 30% loss + duplication + reordering + bit-flip
+# corruption; then a join and a silent failure. Asserts the outcomes.
+. tests/sim/lib.sh
+echo "faults: 30% loss, 20% duplication, 20% reordering, 20% corruption"
+$SIM tests/sim/faults.ini --out "$TMP" --quiet || bad "vigil-sim crashed or failed"
+r=$TMP/faults/results.txt
+[ -f "$r" ] || { bad "no results"; finish; }
+check "$(value frames_corrupted "$r") > 100" "corrupted deliveries injected: $(value frames_corrupted "$r")"
+check "$(value rx_corrupt "$r") == $(value frames_corrupted "$r")" "every corrupted delivery reached an agent"
+check "$(value rx_corrupt_ok "$r") == 0" "corrupted frames accepted: $(value rx_corrupt_ok "$r") (all rejected)"
+check "$(value part_err_end "$r") < 0.05" "partition of [0, L] restored: error $(value part_err_end "$r")"
+check "$(value seg_err_end "$r") < 0.05" "segments proportional to speed: error $(value seg_err_end "$r")"
+check "$(value conv_0 "$r") >= 0" "converged from the start after $(value conv_0 "$r") s"
+check "$(value intruder_1_all "$r") > 0" "no info lost: intruder known by every UAV at $(value intruder_1_all "$r") s"
+
+echo "join at 600 s and silent failure at 1500 s"
+$SIM tests/sim/joinfail.ini --out "$TMP" --quiet || bad "vigil-sim failed"
+r=$TMP/joinfail/results.txt
+check "$(value conv_1_kind "$r") == 1 && $(value conv_1 "$r") >= 0" "team recovers after the join: $(value conv_1 "$r") s"
+check "$(value conv_2_kind "$r") == 2 && $(value conv_2 "$r") >= 0" "team recovers after the silent failure: $(value conv_2 "$r") s"
+check "$(value n_live_end "$r") == 4" "4 live UAVs at the end"
+check "$(value part_err_end "$r") < 0.05" "partition restored: error $(value part_err_end "$r")"
+check "$(value intruder_2_all "$r") > 0" "intruder 2 known by every live UAV"
+finish
