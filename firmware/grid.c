@@ -163,6 +163,7 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
         return VIGIL_ERR_INFEASIBLE;
     }
     memset(g, 0, sizeof(*g));
+    memcpy(g->hd, ws->dist, sizeof(g->hd[0]) * ncells);
     g->w = cfg->w;
     g->h = cfg->h;
     g->ncells = ncells;
@@ -248,9 +249,9 @@ static unsigned open_mask(const struct vigil_grid *g, uint16_t c)
 }
 
 /* Directions minimising key[k] among the open ones. */
-static unsigned argmin_mask(unsigned open, const uint32_t key[4])
+static unsigned argmin_mask(unsigned open, const uint64_t key[4])
 {
-    uint32_t best = 0xFFFFFFFFu;
+    uint64_t best = UINT64_MAX;
     unsigned m = 0u;
     for (int k = 0; k < 4; k++) {
         if (((open >> k) & 1u) == 0u) {
@@ -268,7 +269,7 @@ static unsigned argmin_mask(unsigned open, const uint32_t key[4])
 
 static int choose_nc(struct vigil_grid *g, unsigned open, int lrta)
 {
-    uint32_t key[4] = {0u, 0u, 0u, 0u};
+    uint64_t key[4] = {0u, 0u, 0u, 0u};
     for (int k = 0; k < 4; k++) {
         uint16_t n = vigil_grid_neighbor(g, g->cur, k);
         if (n != VIGIL_GRID_NONE) {
@@ -377,18 +378,6 @@ static uint16_t manhattan(const struct vigil_grid *g, uint16_t a, uint16_t b)
     return (uint16_t)(dx + dy);
 }
 
-/* A searching teammate looks nearer to c than our BFS distance dist. */
-static bool nearer_peer(const struct vigil_grid *g, uint16_t c, uint16_t dist)
-{
-    for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
-        if (peer_active(g, j) && g->peer_cell[j] < g->ncells &&
-            manhattan(g, g->peer_cell[j], c) < dist) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static unsigned under_neighbors(const struct vigil_grid *g, uint16_t c)
 {
     unsigned n = 0u;
@@ -401,31 +390,47 @@ static unsigned under_neighbors(const struct vigil_grid *g, uint16_t c)
     return n;
 }
 
-/* One BFS from the current cell: the nearest under-visited cell that no
- * teammate claims or looks nearer to; else the nearest unclaimed one; else
- * the nearest one. Leaves the BFS layers in ws->dist. */
+/* Estimated distance from the nearest searching teammate (its cell or its
+ * claimed target) to c: the larger of two lower bounds, Manhattan distance
+ * and |d(c) - d(p)| from our BFS layers d (triangle inequality). */
+static uint16_t teammate_estimate(const struct vigil_grid *g,
+                                  const struct vigil_grid_ws *ws, uint16_t c)
+{
+    uint16_t best = 0xFFFFu;
+    for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
+        if (!peer_active(g, j)) {
+            continue;
+        }
+        uint16_t pts[2] = {g->peer_cell[j], g->peer_target[j]};
+        for (int i = 0; i < 2; i++) {
+            if (pts[i] >= g->ncells || ws->dist[pts[i]] >= DIST_BLOCKED) {
+                continue;
+            }
+            uint16_t m = manhattan(g, pts[i], c);
+            uint16_t dc = ws->dist[c], dp = ws->dist[pts[i]];
+            uint16_t t = (uint16_t)(dc > dp ? dc - dp : dp - dc);
+            m = t > m ? t : m;
+            best = m < best ? m : best;
+        }
+    }
+    return best;
+}
+
+/* One BFS from the current cell, then one pass over the cells it reached:
+ * the under-visited cell, unclaimed by teammates, minimising
+ *     10 d(c) - 15 e(c) - h(c)
+ * (d: our distance, e: teammate_estimate, h: distance from the start), so we
+ * head for near work that teammates are far from, outward first. Falls back
+ * to the nearest under-visited cell if all are claimed. Leaves the BFS
+ * layers in ws->dist. */
 static uint16_t find_frontier(const struct vigil_grid *g, struct vigil_grid_ws *ws)
 {
-    uint16_t unclaimed = VIGIL_GRID_NONE, any = VIGIL_GRID_NONE;
     uint16_t head = 0u, tail = 0u;
     mark_from_state(g, ws);
     ws->dist[g->cur] = 0u;
     ws->queue[tail++] = g->cur;
     while (head < tail && head < g->ncells) {
         uint16_t c = ws->queue[head++];
-        if (c != g->cur && g->u[c] < g->d) {
-            if (any == VIGIL_GRID_NONE) {
-                any = c;
-            }
-            if (!claimed(g, c, false)) {
-                if (unclaimed == VIGIL_GRID_NONE) {
-                    unclaimed = c;
-                }
-                if (!nearer_peer(g, c, ws->dist[c])) {
-                    return c;
-                }
-            }
-        }
         for (int k = 0; k < 4; k++) {
             uint16_t n = step_in(g->w, g->h, c, k);
             if (n != VIGIL_GRID_NONE && ws->dist[n] == DIST_UNSEEN && tail < g->ncells) {
@@ -434,7 +439,28 @@ static uint16_t find_frontier(const struct vigil_grid *g, struct vigil_grid_ws *
             }
         }
     }
-    return unclaimed != VIGIL_GRID_NONE ? unclaimed : any;
+    uint16_t any = VIGIL_GRID_NONE, best = VIGIL_GRID_NONE;
+    int32_t best_score = 0;
+    for (uint16_t i = 1u; i < tail; i++) {
+        uint16_t c = ws->queue[i];
+        if (g->u[c] >= g->d) {
+            continue;
+        }
+        if (any == VIGIL_GRID_NONE) {
+            any = c;
+        }
+        if (claimed(g, c, false)) {
+            continue;
+        }
+        uint16_t e = teammate_estimate(g, ws, c);
+        int32_t score = 10 * (int32_t)ws->dist[c] - 15 * (int32_t)(e > 1000u ? 1000u : e) -
+                        (int32_t)g->hd[c];
+        if (best == VIGIL_GRID_NONE || score < best_score) {
+            best = c;
+            best_score = score;
+        }
+    }
+    return best != VIGIL_GRID_NONE ? best : any;
 }
 
 /* Direction from `from` to the neighbour one BFS layer closer to the BFS
@@ -485,13 +511,18 @@ static int step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws,
 static int choose_frontier(struct vigil_grid *g, struct vigil_grid_ws *ws,
                            unsigned open)
 {
-    uint32_t key[4] = {0u, 0u, 0u, 0u};
+    /* Local step key, smallest first: fewest visits, then dead ends (no
+     * under-visited neighbour of their own), then farthest from the start,
+     * then fewest under-visited neighbours, then straight on. */
+    uint64_t key[4] = {0u, 0u, 0u, 0u};
     unsigned cand = 0u;
     for (int k = 0; k < 4; k++) {
         uint16_t n = vigil_grid_neighbor(g, g->cur, k);
         if (n != VIGIL_GRID_NONE && g->u[n] < g->d && !claimed(g, n, false)) {
+            unsigned under = under_neighbors(g, n);
             cand |= 1u << k;
-            key[k] = (uint32_t)g->u[n] * 16u + under_neighbors(g, n) * 2u +
+            key[k] = ((uint64_t)g->u[n] << 24) | ((uint64_t)(under != 0u) << 22) |
+                     ((uint64_t)(0xFFFFu - g->hd[n]) << 5) | ((uint64_t)under << 1) |
                      ((unsigned)k == g->last_dir ? 0u : 1u);
         }
     }
@@ -517,7 +548,7 @@ static int choose_frontier(struct vigil_grid *g, struct vigil_grid_ws *ws,
 
 /* ---- Algorithm 1 ---------------------------------------------------------- */
 
-static int home_step(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *next)
+static int home_step(struct vigil_grid *g, uint16_t *next)
 {
     g->last_from = g->cur;
     if (g->cur == g->start) {
@@ -527,9 +558,13 @@ static int home_step(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *n
         return 1;
     }
     g->phase = VIGIL_GRID_HOME;
-    mark_from_state(g, ws);
-    (void)bfs_plain(g->w, g->h, g->ncells, ws, g->start, g->cur);
-    int k = downhill(g, ws, g->cur);
+    int k = -1;
+    for (int j = 0; j < 4 && k < 0; j++) {
+        uint16_t n = vigil_grid_neighbor(g, g->cur, j);
+        if (n != VIGIL_GRID_NONE && g->hd[n] + 1u == g->hd[g->cur]) {
+            k = j;
+        }
+    }
     if (k < 0) {
         return VIGIL_ERR_INFEASIBLE;
     }
@@ -550,7 +585,7 @@ int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *ne
         g->target = VIGIL_GRID_NONE;
     }
     if (g->phase != VIGIL_GRID_SEARCH) {
-        return home_step(g, ws, next);
+        return home_step(g, next);
     }
     unsigned open = open_mask(g, g->cur);
     if (open == 0u) {

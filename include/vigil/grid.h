@@ -175,6 +175,7 @@ struct vigil_grid {
     uint8_t peer_phase[VIGIL_GRID_MAX_UAVS];
     uint8_t blocked[(VIGIL_GRID_MAX_CELLS + 7) / 8];
     uint16_t u[VIGIL_GRID_MAX_CELLS];
+    uint16_t hd[VIGIL_GRID_MAX_CELLS];   /* BFS distance from the start */
     uint16_t x[VIGIL_GRID_MAX_CELLS][4]; /* LRTA*: x[c][0] = u*; EC: x[c][0] =
                                             sw; PG*: x[c][k] = k(a_c,k) */
 };
