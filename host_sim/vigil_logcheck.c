@@ -3,7 +3,8 @@
  * [--idle S]`: subscribes to every VIGIL_* channel, decodes each message
  * with the generated types and counts them; exits 0 once at least N
  * messages decoded (or after S s without traffic, then 0 only if every
- * message decoded and N was reached). Used to check that lcm-logplayer
+ * message decoded and N was reached). --count FILE: print the number of
+ * events in an LCM log and exit. Used to check that lcm-logplayer
  * replays a run's log into a second process.
  */
 #include <poll.h>
@@ -11,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <lcm/eventlog.h>
 #include <lcm/lcm.h>
 
 #include "vigil_event_t.h"
@@ -54,7 +56,20 @@ int main(int argc, char **argv)
             url = argv[++i];
         else if (!strcmp(argv[i], "--expect") && i + 1 < argc)
             expect = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--idle") && i + 1 < argc)
+        else if (!strcmp(argv[i], "--count") && i + 1 < argc) {
+            lcm_eventlog_t *lg = lcm_eventlog_create(argv[++i], "r");
+            if (!lg)
+                return 1;
+            long n = 0;
+            lcm_eventlog_event_t *e;
+            while ((e = lcm_eventlog_read_next_event(lg)) != NULL) {
+                n++;
+                lcm_eventlog_free_event(e);
+            }
+            lcm_eventlog_destroy(lg);
+            printf("%ld\n", n);
+            return 0;
+        } else if (!strcmp(argv[i], "--idle") && i + 1 < argc)
             idle = atoi(argv[++i]);
         else {
             fprintf(stderr, "usage: vigil-logcheck [--lcm URL] [--expect N] [--idle S]\n");

@@ -1,0 +1,30 @@
+#!/bin/sh
+# host_sim/netns.sh BINDIR SCENARIO OUTDIR [vigil-sim options...]
+#
+# Distributed run over udpm: one vigil-node process per UAV and the world
+# (vigil-sim --distributed), all inside a private network namespace where
+# only loopback exists (multicast must never reach a real interface).
+# Re-executes itself under `unshare -n` when not already inside one.
+set -eu
+bin=${1:?usage: netns.sh BINDIR SCENARIO OUTDIR [options]}
+sc=${2:?scenario}
+out=${3:?outdir}
+shift 3
+url=${VIGIL_LCM_URL:-udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304}
+if [ "${VIGIL_IN_NETNS:-}" != 1 ]; then
+  exec unshare -n env VIGIL_IN_NETNS=1 sh -c \
+    'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "$0" "$@"' \
+    "$0" "$bin" "$sc" "$out" "$@"
+fi
+# only the ids of [uav] blocks
+ids=$(awk '/^\[/{s=$0} s=="[uav]" && $1=="id"{print $3}' "$sc")
+pids=""
+for id in $ids; do
+  "$bin/vigil-node" "$sc" --id "$id" --lcm "$url" &
+  pids="$pids $!"
+done
+sleep 0.3
+rc=0
+"$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed "$@" || rc=$?
+for p in $pids; do wait "$p" || rc=1; done
+exit $rc

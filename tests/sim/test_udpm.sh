@@ -1,0 +1,22 @@
+#!/bin/sh
+# The udpm multi-process run (6 vigil-node processes + the world, inside a
+# private network namespace) gives the same metrics as the in-process run:
+# tracks, time series, idleness and info files byte-identical.
+. tests/sim/lib.sh
+if ! can_unshare; then
+  echo "  SKIP: cannot create a network namespace (unshare -n needs root or"
+  echo "        user namespaces); the udpm test did not run"
+  exit 0
+fi
+sc=tests/sim/udpm6.ini
+host_sim/netns.sh "$BUILD/sim" "$sc" "$TMP/udpm" --quiet || bad "distributed run failed"
+$SIM "$sc" --out "$TMP/mem" --quiet || bad "in-process run failed"
+for f in tracks.csv timeseries.csv idleness.csv info.csv; do
+  if cmp -s "$TMP/udpm/udpm6/$f" "$TMP/mem/udpm6/$f"; then ok "$f identical (udpm vs memq)"
+  else bad "$f differs between udpm and memq"; fi
+done
+grep -v '^rx_' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
+grep -v '^rx_' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
+if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
+else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
+finish
