@@ -20,6 +20,17 @@ enum { DEC_PAPER, DEC_SLAB_X, DEC_SLAB_Y };
 
 /* ---- small geometry ------------------------------------------------------- */
 
+/* fmaxf/fminf are library calls on the Cortex-M4; inputs here are finite */
+static float mx(float a, float b)
+{
+    return a > b ? a : b;
+}
+
+static float mn(float a, float b)
+{
+    return a < b ? a : b;
+}
+
 static struct vigil_pt pt(float x, float y)
 {
     struct vigil_pt p;
@@ -69,7 +80,8 @@ static bool seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
     lo[1] = r->y0 + tol;
     hi[0] = r->x1 - tol;
     hi[1] = r->y1 - tol;
-    if (!(lo[0] < hi[0]) || !(lo[1] < hi[1])) {
+    if (!(lo[0] < hi[0]) || !(lo[1] < hi[1]) || mx(a.x, b.x) <= lo[0] ||
+        mn(a.x, b.x) >= hi[0] || mx(a.y, b.y) <= lo[1] || mn(a.y, b.y) >= hi[1]) {
         return false;
     }
     p[0] = a.x;
@@ -89,8 +101,8 @@ static bool seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
                 ta = tb;
                 tb = sw;
             }
-            t0 = fmaxf(t0, ta);
-            t1 = fminf(t1, tb);
+            t0 = mx(t0, ta);
+            t1 = mn(t1, tb);
         }
     }
     if (d[0] == 0.0f && d[1] == 0.0f) {
@@ -120,8 +132,8 @@ static bool side_cover(const struct vigil_rect *area, const struct vigil_rect *o
     float o0 = horiz ? o->y0 : o->x0, o1 = horiz ? o->y1 : o->x1;
     bool covers = up > 0 ? (o0 <= line + tol && o1 > line + tol)
                          : (o1 >= line - tol && o0 < line - tol);
-    *lo = fmaxf(*lo, horiz ? o->x0 : o->y0);
-    *hi = fminf(*hi, horiz ? o->x1 : o->y1);
+    *lo = mx(*lo, horiz ? o->x0 : o->y0);
+    *hi = mn(*hi, horiz ? o->x1 : o->y1);
     return covers && *hi - *lo > tol;
 }
 
@@ -136,8 +148,8 @@ static bool on_seam(const struct vigil_rect *area, const struct vigil_rect *ob,
         return false;
     }
     float line = horiz ? a.y : a.x;
-    float lo = horiz ? fminf(a.x, b.x) : fminf(a.y, b.y);
-    float hi = horiz ? fmaxf(a.x, b.x) : fmaxf(a.y, b.y);
+    float lo = horiz ? mn(a.x, b.x) : mn(a.y, b.y);
+    float hi = horiz ? mx(a.x, b.x) : mx(a.y, b.y);
     for (uint32_t i = 0; i <= n; i++) {
         float ulo = lo, uhi = hi;
         if (!side_cover(area, ob, n, i, horiz, 1, line, tol, &ulo, &uhi)) {
@@ -164,6 +176,10 @@ static bool squeezes(const struct vigil_rect *ob, uint32_t n, float tol,
         for (unsigned k = 0; k < 4u; k++) {
             bool right = (k & 1u) != 0u, top = (k & 2u) != 0u;
             struct vigil_pt p = pt(right ? ob[i].x1 : ob[i].x0, top ? ob[i].y1 : ob[i].y0);
+            if (p.x < mn(a.x, b.x) - tol || p.x > mx(a.x, b.x) + tol ||
+                p.y < mn(a.y, b.y) - tol || p.y > mx(a.y, b.y) + tol) {
+                continue;
+            }
             if (pt_seg_dist(p, a, b) > tol || dist(p, a) <= tol || dist(p, b) <= tol) {
                 continue;
             }
@@ -203,7 +219,7 @@ static bool ws_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
 static float tol_of(const struct vigil_rect *area)
 {
     return (float)VIGIL_PLAN_TOL_PPM * 1e-6f *
-           fmaxf(area->x1 - area->x0, area->y1 - area->y0);
+           mx(area->x1 - area->x0, area->y1 - area->y0);
 }
 
 /* Closest point to q on segment a-b, as the parameter t in [0, 1]. */
@@ -215,7 +231,7 @@ static float seg_param(struct vigil_pt a, struct vigil_pt b, struct vigil_pt q)
         return 0.0f;
     }
     float t = ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2;
-    return fminf(fmaxf(t, 0.0f), 1.0f);
+    return mn(mx(t, 0.0f), 1.0f);
 }
 
 static struct vigil_pt lerp(struct vigil_pt a, struct vigil_pt b, float t)
@@ -231,6 +247,18 @@ static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b
 static float cross3(struct vigil_pt o, struct vigil_pt a, struct vigil_pt b)
 {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+/* Squared distance between the bounding boxes of two segments: a lower
+ * bound of their distance that costs no square root. */
+static float box_gap2(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                      struct vigil_pt b1)
+{
+    float dx = mx(0.0f, mx(mn(b0.x, b1.x) - mx(a0.x, a1.x),
+                                 mn(a0.x, a1.x) - mx(b0.x, b1.x)));
+    float dy = mx(0.0f, mx(mn(b0.y, b1.y) - mx(a0.y, a1.y),
+                                 mn(a0.y, a1.y) - mx(b0.y, b1.y)));
+    return dx * dx + dy * dy;
 }
 
 /* Nearest points p on a0-a1 and q on b0-b1; returns |p - q|. */
@@ -383,8 +411,8 @@ static void clip_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan_w
     ws->n_ob = 0u;
     for (uint32_t i = 0; i < cfg->n_obst; i++) {
         const struct vigil_rect *o = &cfg->obst[i];
-        struct vigil_rect r = rect(fmaxf(o->x0, ws->area.x0), fmaxf(o->y0, ws->area.y0),
-                                   fminf(o->x1, ws->area.x1), fminf(o->y1, ws->area.y1));
+        struct vigil_rect r = rect(mx(o->x0, ws->area.x0), mx(o->y0, ws->area.y0),
+                                   mn(o->x1, ws->area.x1), mn(o->y1, ws->area.y1));
         if (rect_w(&r) > 2.0f * ws->tol && rect_h(&r) > 2.0f * ws->tol) {
             ws->ob[ws->n_ob++] = r;
         }
@@ -408,8 +436,8 @@ static int decompose_paper(struct vigil_plan_ws *ws)
         uint32_t k = 0;
         while (k < ws->n_cell) { /* bounded: n_cell <= NCELL, k only grows */
             struct vigil_rect m = ws->cell[k];
-            float ix0 = fmaxf(m.x0, o->x0), ix1 = fminf(m.x1, o->x1);
-            float iy0 = fmaxf(m.y0, o->y0), iy1 = fminf(m.y1, o->y1);
+            float ix0 = mx(m.x0, o->x0), ix1 = mn(m.x1, o->x1);
+            float iy0 = mx(m.y0, o->y0), iy1 = mn(m.y1, o->y1);
             if (!(ix1 > ix0) || !(iy1 > iy0)) {
                 k++;
                 continue;
@@ -514,7 +542,7 @@ static float free_area(struct vigil_plan_ws *ws)
         uint32_t nb = slab_blocked(ws, xa, xb);
         float y = ws->area.y0, blocked = 0.0f;
         for (uint32_t i = 0; i < nb; i++) {
-            float lo = fmaxf(ws->ylo[i], y);
+            float lo = mx(ws->ylo[i], y);
             if (ws->yhi[i] > lo) {
                 blocked += ws->yhi[i] - lo;
                 y = ws->yhi[i];
@@ -561,7 +589,7 @@ static int decompose_slabs(struct vigil_plan_ws *ws)
                 }
             }
             if (i < nb) {
-                y = fmaxf(y, ws->yhi[i]);
+                y = mx(y, ws->yhi[i]);
             }
         }
     }
@@ -599,12 +627,12 @@ static void merge_cells(struct vigil_plan_ws *ws)
                 const struct vigil_rect *b = &ws->cell[j];
                 if (a->y0 == b->y0 && a->y1 == b->y1 &&
                     (a->x1 == b->x0 || b->x1 == a->x0)) {
-                    a->x0 = fminf(a->x0, b->x0);
-                    a->x1 = fmaxf(a->x1, b->x1);
+                    a->x0 = mn(a->x0, b->x0);
+                    a->x1 = mx(a->x1, b->x1);
                 } else if (a->x0 == b->x0 && a->x1 == b->x1 &&
                            (a->y1 == b->y0 || b->y1 == a->y0)) {
-                    a->y0 = fminf(a->y0, b->y0);
-                    a->y1 = fmaxf(a->y1, b->y1);
+                    a->y0 = mn(a->y0, b->y0);
+                    a->y1 = mx(a->y1, b->y1);
                 } else {
                     j++;
                     continue;
@@ -920,12 +948,23 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
 {
     const struct vigil_pt *lv = ws->lv;
     uint32_t nb = ws->n_lv;
+    struct vigil_pt blo = lv[0], bhi = lv[0];
+    for (uint32_t j = 1; j < nb; j++) {
+        blo = pt(mn(blo.x, lv[j].x), mn(blo.y, lv[j].y));
+        bhi = pt(mx(bhi.x, lv[j].x), mx(bhi.y, lv[j].y));
+    }
     float best = INFINITY;
     for (uint32_t i = 0; i < a->n; i++) {
+        struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
+        if (box_gap2(a0, a1, blo, bhi) >= best * best) {
+            continue;
+        }
         for (uint32_t j = 0; j < nb; j++) {
             struct vigil_pt p, q;
-            float d = seg_seg(a->v[i], a->v[(i + 1u) % a->n], lv[j], lv[(j + 1u) % nb],
-                              &p, &q);
+            if (box_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >= best * best) {
+                continue;
+            }
+            float d = seg_seg(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
             if (d < best) {
                 best = d;
                 lk->i = i;
@@ -946,10 +985,13 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
     lk->cost = 2.0f * r;
     /* a farther pair may see each other directly and be cheaper */
     for (uint32_t i = 0; i < a->n; i++) {
+        struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
         for (uint32_t j = 0; j < nb; j++) {
             struct vigil_pt p, q;
-            float d = seg_seg(a->v[i], a->v[(i + 1u) % a->n], lv[j], lv[(j + 1u) % nb],
-                              &p, &q);
+            if (4.0f * box_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >= lk->cost * lk->cost) {
+                continue;
+            }
+            float d = seg_seg(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
             if (2.0f * d < lk->cost && ws_free(ws, p, q)) {
                 lk->cost = 2.0f * d;
                 lk->i = i;
@@ -973,17 +1015,33 @@ static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
 {
     const struct vigil_pt *lv = ws->lv;
     uint32_t nb = ws->n_lv;
+    struct vigil_pt blo = lv[0], bhi = lv[0];
+    float bmax = 0.0f;
+    for (uint32_t j = 0; j < nb; j++) {
+        blo = pt(mn(blo.x, lv[j].x), mn(blo.y, lv[j].y));
+        bhi = pt(mx(bhi.x, lv[j].x), mx(bhi.y, lv[j].y));
+        bmax = mx(bmax, dist(lv[j], lv[(j + 1u) % nb]));
+    }
     for (uint32_t i = 0; i < a->n; i++) {
         if (a->l[i]) {
             continue;
         }
         struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
         float da = dist(a0, a1);
+        float reach = lk->cost + da + bmax;
+        if (reach <= 0.0f || 4.0f * box_gap2(a0, a1, blo, bhi) >= reach * reach) {
+            continue; /* no edge of the loop is near enough to pay off */
+        }
         for (uint32_t j = 0; j < nb; j++) {
             if (ws->ll[j]) {
                 continue;
             }
             struct vigil_pt b0 = lv[j], b1 = lv[(j + 1u) % nb];
+            float g2 = box_gap2(a0, a1, b0, b1);
+            float bound = lk->cost + da + dist(b0, b1);
+            if (bound <= 0.0f || 4.0f * g2 >= bound * bound) {
+                continue; /* both new edges span at least the box gap */
+            }
             float base = da + dist(b0, b1);
             float c1 = dist(a0, b1) + dist(b0, a1) - base;
             float c2 = dist(a0, b0) + dist(b1, a1) - base;
@@ -1082,8 +1140,8 @@ static int start_tour(struct vigil_plan_ws *ws)
 
 static float rect_gap(const struct vigil_rect *a, const struct vigil_rect *b)
 {
-    float dx = fmaxf(0.0f, fmaxf(a->x0 - b->x1, b->x0 - a->x1));
-    float dy = fmaxf(0.0f, fmaxf(a->y0 - b->y1, b->y0 - a->y1));
+    float dx = mx(0.0f, mx(a->x0 - b->x1, b->x0 - a->x1));
+    float dy = mx(0.0f, mx(a->y0 - b->y1, b->y0 - a->y1));
     return sqrtf(dx * dx + dy * dy);
 }
 
@@ -1112,7 +1170,7 @@ static int build_tour(struct vigil_plan_ws *ws, bool improved)
                 if (ws->cell_done[k]) {
                     continue;
                 }
-                ws->cell_gap[k] = fminf(ws->cell_gap[k],
+                ws->cell_gap[k] = mn(ws->cell_gap[k],
                                         rect_gap(&ws->cell[k], &ws->cell[last]));
                 if (ws->cell_gap[k] < best || next == nc) {
                     best = ws->cell_gap[k];
@@ -1276,7 +1334,7 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
     ws->n_src = cfg->n_obst;
     ws->tol = tol_of(&cfg->area);
     ws->gap = (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
-              fmaxf(rect_w(&cfg->area), rect_h(&cfg->area));
+              mx(rect_w(&cfg->area), rect_h(&cfg->area));
     ws->c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
     clip_obstacles(cfg, ws);
     ws->a_free = free_area(ws);

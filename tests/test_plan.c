@@ -28,21 +28,24 @@ static float gap_of(const struct vigil_plan_cfg *cfg)
            fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
 }
 
-static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
+static float pt_seg_dist2(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
 {
     float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
     float t = e2 > 0.0f ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2 : 0.0f;
-    t = fminf(fmaxf(t, 0.0f), 1.0f);
-    return hypotf(a.x + t * ex - q.x, a.y + t * ey - q.y);
+    t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+    float dx = a.x + t * ex - q.x, dy = a.y + t * ey - q.y;
+    return dx * dx + dy * dy;
 }
 
+/* distance from q to the path (square roots are slow on the target) */
 static float path_dist(const struct vigil_path *p, struct vigil_pt q)
 {
     float best = INFINITY;
     for (uint16_t i = 0; i + 1u < p->n; i++) {
-        best = fminf(best, pt_seg_dist(q, p->pt[i], p->pt[i + 1u]));
+        float d2 = pt_seg_dist2(q, p->pt[i], p->pt[i + 1u]);
+        best = d2 < best ? d2 : best;
     }
-    return best;
+    return sqrtf(best);
 }
 
 /* Distance from q to the nearest obstacle (0 inside one). */
@@ -53,9 +56,9 @@ static float obst_dist(const struct vigil_plan_cfg *cfg, struct vigil_pt q)
         const struct vigil_rect *o = &cfg->obst[i];
         float dx = fmaxf(0.0f, fmaxf(o->x0 - q.x, q.x - o->x1));
         float dy = fmaxf(0.0f, fmaxf(o->y0 - q.y, q.y - o->y1));
-        best = fminf(best, hypotf(dx, dy));
+        best = fminf(best, dx * dx + dy * dy);
     }
-    return best;
+    return sqrtf(best);
 }
 
 /* Everything a plan must satisfy; grid = samples per axis for coverage. */
