@@ -23,53 +23,52 @@
  * two ends of a closed path, and only share information. */
 #define CONTACT_SPAN_RCOMM 3.0f
 
-static int finite_pose(const struct vigil_pose *p)
+static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
+                       struct vigil_patrol_cfg *pc)
 {
-    return isfinite(p->x) && isfinite(p->y) && isfinite(p->z);
-}
-
-static int check_cfg(const struct vigil_agent_cfg *cfg)
-{
-    if (cfg->id == VIGIL_SENDER_NONE || cfg->id == VIGIL_SENDER_BROADCAST) {
-        return VIGIL_ERR_ID;
-    }
-    if (!isfinite(cfg->vmax) || !isfinite(cfg->z) || !isfinite(cfg->rcomm) ||
-        !isfinite(cfg->s0)) {
-        return VIGIL_ERR_NONFINITE;
-    }
-    if (cfg->mission != VIGIL_MISSION_PATROL || cfg->path == NULL) {
-        return VIGIL_ERR_INVAL;
-    }
-    if (!(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX ||
-        !(cfg->rcomm > 0.0f) || cfg->z < 0.0f ||
-        (cfg->division != VIGIL_DIV_PAPER && cfg->division != VIGIL_DIV_FAST) ||
-        (cfg->dir0 != 0 && cfg->dir0 != 1 && cfg->dir0 != -1) ||
-        cfg->beacon_ms == 0u || cfg->info_ms == 0u || cfg->contact_ms == 0u ||
-        cfg->path->n < 2u || cfg->path->n > VIGIL_PATH_MAX_PTS ||
-        !(cfg->path->length > 0.0f) || cfg->s0 > cfg->path->length) {
-        return VIGIL_ERR_RANGE;
-    }
-    return VIGIL_OK;
+    pc->length = length;
+    pc->vmax = cfg->vmax;
+    pc->contact_span = CONTACT_SPAN_RCOMM * cfg->rcomm;
+    pc->end_tol = 0.0f;
+    pc->id = cfg->id;
+    pc->mode = cfg->division;
 }
 
 int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
 {
-    if (ag == NULL || cfg == NULL) {
+    if (ag == NULL || cfg == NULL || cfg->path == NULL ||
+        cfg->mission != VIGIL_MISSION_PATROL) {
         return VIGIL_ERR_INVAL;
     }
-    int rc = check_cfg(cfg);
+    const struct vigil_path *path = cfg->path;
+    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (!(cfg->rcomm > 0.0f) || cfg->z < 0.0f || cfg->dir0 < -1 || cfg->dir0 > 1 ||
+        cfg->beacon_ms == 0u || cfg->info_ms == 0u || cfg->contact_ms == 0u ||
+        path->n < 2u || path->n > VIGIL_PATH_MAX_PTS || !(path->length > 0.0f) ||
+        cfg->s0 > path->length) {
+        return VIGIL_ERR_RANGE;
+    }
+    /* The patrol module checks id, speed and division mode; a trial init
+     * into scratch keeps *ag untouched when it refuses. */
+    struct vigil_patrol trial;
+    struct vigil_patrol_cfg pc;
+    patrol_cfg(cfg, path->length, &pc);
+    int rc = vigil_patrol_init(&trial, &pc, 0.0f, 1);
     if (rc < 0) {
         return rc;
     }
     memset(ag, 0, sizeof *ag);
     ag->cfg = *cfg;
-    ag->path = *cfg->path;
+    ag->path = *path;
     ag->cfg.path = NULL; /* no pointer into caller memory survives init */
     if (cfg->key != NULL) {
         ag->key = *cfg->key;
         ag->has_key = 1u;
     }
     ag->cfg.key = NULL;
+    ag->patrol = trial;
     vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
     vigil_info_init(&ag->info);
     vigil_replay_init(&ag->replay);
@@ -86,14 +85,7 @@ static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
     if (dir == 0) {
         dir = vigil_rng_below(&ag->rng, 2u) ? 1 : -1;
     }
-    struct vigil_patrol_cfg pc = {
-        .length = vigil_path_length(&ag->path),
-        .vmax = ag->cfg.vmax,
-        .contact_span = CONTACT_SPAN_RCOMM * ag->cfg.rcomm,
-        .end_tol = 0.0f,
-        .id = ag->cfg.id,
-        .mode = ag->cfg.division,
-    };
+    struct vigil_patrol_cfg pc = ag->patrol.cfg;
     int rc = vigil_patrol_init(&ag->patrol, &pc, s0, dir);
     if (rc < 0) {
         return rc;
@@ -187,7 +179,7 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
     if (ag == NULL || pose == NULL || cmd == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (!finite_pose(pose)) {
+    if (!isfinite(pose->x) || !isfinite(pose->y) || !isfinite(pose->z)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!ag->started) {
@@ -211,12 +203,12 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
      * ours. */
     float dt = (float)(uint32_t)(now_ms - ag->last_step_ms) * 0.001f;
     ag->last_step_ms = now_ms;
-    float win = 2.0f * ag->cfg.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
+    float win = 2.0f * ag->patrol.me.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
     float s_prev = ag->patrol.me.s;
     struct vigil_pt q = {pose->x, pose->y};
     float s = vigil_path_locate_near(&ag->path, q, s_prev - win, s_prev + win);
     int8_t dir = vigil_patrol_advance(&ag->patrol, s);
-    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->cfg.vmax);
+    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->patrol.me.vmax);
     struct vigil_pt t = vigil_path_at(&ag->path, s + (float)dir * ahead);
     cmd->x = t.x;
     cmd->y = t.y;
@@ -308,11 +300,7 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
     if (ag == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    int rc = vigil_patrol_set_speed(&ag->patrol, vmax);
-    if (rc == VIGIL_OK) {
-        ag->cfg.vmax = vmax;
-    }
-    return rc;
+    return vigil_patrol_set_speed(&ag->patrol, vmax);
 }
 
 void vigil_agent_leave(struct vigil_agent *ag)

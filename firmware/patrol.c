@@ -15,25 +15,22 @@ static float clampf(float x, float lo, float hi)
     return fminf(fmaxf(x, lo), hi);
 }
 
-static int finite_view(const struct vigil_patrol_view *v)
-{
-    return isfinite(v->s) && isfinite(v->a) && isfinite(v->b) &&
-           isfinite(v->vmax) && isfinite(v->vl) && isfinite(v->vr);
-}
-
 static int check_view(float length, const struct vigil_patrol_view *v)
 {
-    if (!finite_view(v)) {
-        return VIGIL_ERR_NONFINITE;
+    const float f[6] = {v->s, v->a, v->b, v->vmax, v->vl, v->vr};
+    for (unsigned i = 0; i < 6u; i++) {
+        if (!isfinite(f[i])) {
+            return VIGIL_ERR_NONFINITE;
+        }
     }
     if (v->id == 0u || v->id == 0xFFFFu) {
         return VIGIL_ERR_ID;
     }
     /* A small tolerance absorbs float rounding of L between senders. */
-    float tol = length * 1e-5f;
-    if (v->a < 0.0f || v->a > v->b || v->b > length + tol || v->s < 0.0f ||
-        v->s > length + tol || !(v->vmax > 0.0f) || v->vmax > SPEED_MAX ||
-        v->vl < 0.0f || v->vr < 0.0f || (v->dir != 1 && v->dir != -1) ||
+    float top = length * (1.0f + 1e-5f);
+    if (v->a < 0.0f || v->a > v->b || v->b > top || v->s < 0.0f || v->s > top ||
+        !(v->vmax > 0.0f) || v->vmax > SPEED_MAX || v->vl < 0.0f || v->vr < 0.0f ||
+        v->dir * v->dir != 1 ||
         (v->flags & ~(VIGIL_PATROL_LEAVING | VIGIL_PATROL_KNOWN_LEFT |
                       VIGIL_PATROL_KNOWN_RIGHT)) != 0u) {
         return VIGIL_ERR_RANGE;
@@ -233,50 +230,44 @@ int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view 
     if (peer->id == p->me.id) {
         return VIGIL_ERR_ID;
     }
-    if (fabsf(peer->s - p->me.s) > p->cfg.contact_span) {
-        return 0; /* folded lane or path ends: information only */
+    if (fabsf(peer->s - p->me.s) > p->cfg.contact_span ||
+        (p->me.flags & VIGIL_PATROL_LEAVING) != 0u) {
+        /* folded lane or the two path ends, or we are the one leaving (a
+         * leaving robot hands over and takes nothing): information only */
+        return 0;
     }
     int left = is_left(&p->me, peer);
-    if ((peer->flags & VIGIL_PATROL_LEAVING) != 0u) {
-        /* Hand-over: take the leaving robot's segment whole. */
-        p->me.a = fminf(p->me.a, peer->a);
-        p->me.b = fmaxf(p->me.b, peer->b);
-        if (left) {
-            p->me.vr = peer->vr;
-            p->me.nr = peer->nr;
-            p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_RIGHT) |
-                                    (peer->flags & VIGIL_PATROL_KNOWN_RIGHT));
-        } else {
-            p->me.vl = peer->vl;
-            p->me.nl = peer->nl;
-            p->me.flags = (uint8_t)((p->me.flags & ~VIGIL_PATROL_KNOWN_LEFT) |
-                                    (peer->flags & VIGIL_PATROL_KNOWN_LEFT));
-        }
-        fast_segment(p);
-        p->divisions++;
-        return 1;
-    }
-    if ((p->me.flags & VIGIL_PATROL_LEAVING) != 0u) {
-        return 0; /* a leaving robot hands over, it takes nothing */
-    }
+    int leaving = (peer->flags & VIGIL_PATROL_LEAVING) != 0u;
     float a, b;
-    (void)vigil_patrol_divide(&p->me, peer, &a, &b);
-    if (left) {
-        learn_side(&p->me.vr, &p->me.nr, &p->right_id, VIGIL_PATROL_KNOWN_RIGHT,
-                   &p->me.flags, peer, peer->vr, peer->nr);
+    if (leaving) {
+        /* hand-over: take the leaving robot's segment whole */
+        a = fminf(p->me.a, peer->a);
+        b = fmaxf(p->me.b, peer->b);
     } else {
-        learn_side(&p->me.vl, &p->me.nl, &p->left_id, VIGIL_PATROL_KNOWN_LEFT,
-                   &p->me.flags, peer, peer->vl, peer->nl);
+        (void)vigil_patrol_divide(&p->me, peer, &a, &b);
     }
-    if (p->cfg.mode == VIGIL_DIV_FAST) {
-        const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
-        if ((p->me.flags & both) == both) {
-            fast_bounds(p, &a, &b);
-        }
+    /* coordination variables of the side the peer is on */
+    uint8_t bit = left ? VIGIL_PATROL_KNOWN_RIGHT : VIGIL_PATROL_KNOWN_LEFT;
+    float *v = left ? &p->me.vr : &p->me.vl;
+    uint16_t *n = left ? &p->me.nr : &p->me.nl;
+    uint16_t *nb = left ? &p->right_id : &p->left_id;
+    float peer_v = left ? peer->vr : peer->vl;
+    uint16_t peer_n = left ? peer->nr : peer->nl;
+    if (leaving) {
+        /* the leaving robot's far side becomes ours */
+        *v = peer_v;
+        *n = peer_n;
+        p->me.flags = (uint8_t)((p->me.flags & ~bit) | (peer->flags & bit));
+        *nb = 0u;
+    } else {
+        learn_side(v, n, nb, bit, &p->me.flags, peer, peer_v, peer_n);
     }
     p->me.a = a;
     p->me.b = b;
-    after_division(p, left);
+    fast_segment(p);
+    if (!leaving) {
+        after_division(p, left);
+    }
     p->divisions++;
     return 1;
 }
