@@ -1,6 +1,6 @@
 /*
  * host_sim/bench_sim.c - `bench-sim`: swarm throughput in-process at 10 Hz
- * for N = 10, 100, 1000, 10000 UAVs at a fixed density (one UAV per 4 m of
+ * for N = 10, 100, 1000, 10000 UAVs at a fixed density (one UAV per 1.5 m of
  * a back-and-forth path whose lanes are 2 c apart, Rcomm 2 m), against the
  * raw LCM memq publish + handle rate for the same number of messages.
  *
@@ -21,6 +21,8 @@
 #include "scenario.h"
 #include "world.h"
 #include "vigil_frame_t.h"
+
+#define SPACING 1.5 /* m of path per UAV: two neighbours in range at the start */
 
 static double wall(void)
 {
@@ -55,8 +57,8 @@ static double raw_memq(long n, int batch)
             m.tick = (int32_t)k;
             vigil_frame_t_publish(l, "VIGIL_TX", &m);
         }
-        while (lcm_handle_timeout(l, 0) > 0) {
-        }
+        while (raw_count < k)
+            lcm_handle(l);
     }
     double dt = wall() - t0;
     lcm_destroy(l);
@@ -72,7 +74,7 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
         exit(1);
     }
     float c = 5.0f * tanf(0.39269908f), lane = 2.0f * c;
-    double L = 4.0 * n;
+    double L = SPACING * n;
     int k = (int)ceil(sqrt(L / lane));
     if (k < 2)
         k = 2;
@@ -111,7 +113,7 @@ int main(int argc, char **argv)
     int quick = argc > 1 && !strcmp(argv[1], "--quick");
     static const int ns[] = { 10, 100, 1000, 10000 };
     static const double durs[] = { 1200, 600, 120, 20 };
-    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 4 m "
+    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m "
            "of path, Rcomm 2 m), beacons every 500 ms\n\n");
     printf("%6s %7s %9s %10s %12s %11s %12s %6s %9s %9s\n", "N", "sim s", "sim s/s",
            "sent/s", "delivered/s", "memq msgs", "raw memq/s", "ratio", "gate ns", "wall s");

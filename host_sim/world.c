@@ -491,9 +491,11 @@ static int step_local(struct world *w)
         }
         read_view(u);
     }
-    /* memq delivers one message per handle, in publish order */
-    while (lcm_handle_timeout(w->lcm, 0) > 0) {
-    }
+    /* memq delivers one message per handle, in publish order; handling
+     * exactly what was published avoids a select() per call */
+    for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)
+        if (lcm_handle(w->lcm) != 0)
+            return wfail(w, "lcm_handle", 0);
     return 0;
 }
 

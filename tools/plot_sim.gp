@@ -1,6 +1,6 @@
 # tools/plot_sim.gp - figures of a vigil-sim run. Call with
 #   gnuplot -e "d='out/urban6'" tools/plot_sim.gp
-# (tools/plot_sim.sh does). Inputs: the CSV files of host_sim/output.h.
+# (tools/plot_sim.sh does, after splitting the tracks per UAV). Inputs: the CSV files of host_sim/output.h.
 set datafile separator ';'
 set terminal pngcairo size 1200,700 font ',11'
 set key outside right top
@@ -11,11 +11,13 @@ set output d.'/positions.png'
 set title 'Positions along the path s_i(t) (lines) and segments [a_i, b_i] (dots), cooperative'
 set xlabel 'time (s)'
 set ylabel 's (m)'
-stats d.'/tracks.csv' using 2 nooutput
-nu = int(STATS_max)
-plot for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 ? $7 : 1/0) with lines lw 1.5 title sprintf('UAV %d', i), \
-     for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 && int($1)%20==0 ? $8 : 1/0) with points pt 7 ps 0.2 lc i notitle, \
-     for [i=1:nu] d.'/tracks.csv' using 1:($2==i && $3==1 && int($1)%20==0 ? $9 : 1/0) with points pt 7 ps 0.2 lc i notitle
+# p is the directory of per-UAV files made by plot_sim.sh (u<id>.csv,
+# n<id>.csv for the baseline); nu the largest UAV id
+u(i) = sprintf('%s/u%d.csv', p, i)
+n(i) = sprintf('%s/n%d.csv', p, i)
+plot for [i=1:nu] u(i) using 1:($3==1 ? $7 : 1/0) with lines lw 1.5 lc i title sprintf('UAV %d', i), \
+     for [i=1:nu] u(i) using 1:($3==1 && int($1)%10==0 ? $8 : 1/0) with points pt 7 ps 0.25 lc i notitle, \
+     for [i=1:nu] u(i) using 1:($3==1 && int($1)%10==0 ? $9 : 1/0) with points pt 7 ps 0.25 lc i notitle
 
 # Figs. 13 and 14: max and mean area idleness, cooperative vs non-cooperative
 set output d.'/area_idleness.png'
@@ -36,11 +38,11 @@ unset logscale y
 
 # Figs. 12 and 15: info flags per UAV (intruder 1 known) over time
 set output d.'/info_flags.png'
-set title 'Intruder 1 in each UAV''s info (cooperative: solid, non-cooperative: dashed)'
+set title 'Intruder info in each UAV''s info vector (cooperative: solid, non-cooperative: dashed)'
 set ylabel 'UAV (flag raised = knows)'
 set yrange [0:nu+1]
-plot for [i=1:nu] d.'/tracks.csv' using 1:($2==i ? i + 0.6*(int($11)/2 % 2) : 1/0) with steps lw 2 lc i title sprintf('UAV %d', i), \
-     for [i=1:nu] d.'/tracks_noncoop.csv' using 1:($2==i ? i + 0.3*(int($11)/2 % 2) : 1/0) with steps lw 1 dt 2 lc i notitle
+plot for [i=1:nu] u(i) using 1:(i + 0.6*(int($11) != 0)) with steps lw 2 lc i title sprintf('UAV %d', i), \
+     for [i=1:nu] n(i) using 1:(i + 0.3*(int($11) != 0)) with steps lw 1 dt 2 lc i notitle
 unset yrange
 
 # Area map: obstacles, coverage path, tracks
@@ -50,10 +52,10 @@ set title 'Area, buildings, coverage path and UAV tracks (cooperative)'
 set xlabel 'x (m)'
 set ylabel 'y (m)'
 set size ratio -1
-plot d.'/obstacles.csv' every ::1::1 using 1:2:($3-$1):($4-$2) with vectors nohead lc 'black' notitle, \
+plot d.'/obstacles.csv' every ::1::1 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs empty lc 'black' title 'area', \
      d.'/obstacles.csv' every ::2 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 0.6 lc 'gray40' title 'buildings', \
      d.'/path.csv' using 2:3 with lines lc 'black' lw 1 title 'coverage path', \
-     for [i=1:nu] d.'/tracks.csv' using ($2==i && $3==1 ? $4 : 1/0):5 with points pt 7 ps 0.15 lc i title sprintf('UAV %d', i)
+     for [i=1:nu] u(i) using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.15 lc i title sprintf('UAV %d', i)
 
 # Visit heatmap (footprint visits per cell; blocked cells white)
 set output d.'/heatmap.png'
@@ -62,5 +64,4 @@ set datafile separator whitespace
 set view map
 set palette rgb 33,13,10
 set cbrange [0:*]
-set clipping
 plot d.'/heatmap.csv' using 1:2:($3 < 0 ? 1/0 : $3) with image notitle
