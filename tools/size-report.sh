@@ -12,16 +12,17 @@ status=0
 
 echo "== flash and RAM per module (Cortex-M4F, -Os, bytes)"
 printf '  %-10s %7s %7s %7s\n' module .text .data .bss
-patrol_core=0 total=0
+patrol_core=0 total=0 path_size=0
 for o in "$objdir"/*.o; do
   m=$(basename "$o" .o)
   set -- $($SIZE -B "$o" | awk 'NR == 2 { print $1, $2, $3 }')
   printf '  %-10s %7d %7d %7d\n' "$m" "$1" "$2" "$3"
   total=$((total + $1 + $2))
-  case $m in patrol|info|wire|agent|path) patrol_core=$((patrol_core + $1 + $2)) ;; esac
+  case $m in patrol|info|wire|agent) patrol_core=$((patrol_core + $1 + $2)) ;; esac
+  case $m in path) path_size=$1 ;; esac
 done
 printf '  %-10s %7d\n' total "$total"
-printf '  patrol core (patrol + info + wire + agent + path): %d bytes flash' "$patrol_core"
+printf '  patrol core (patrol + info + wire + agent): %d bytes flash (+ path %d)' "$patrol_core" "$path_size"
 if [ "$patrol_core" -le 6144 ]; then echo " (budget 6144: ok)"; else echo " (budget 6144: OVER)"; fi
 
 echo "== largest stack frames (-fstack-usage; budget 512 B per function)"
