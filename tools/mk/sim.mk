@@ -80,4 +80,4 @@ bench-sim: sim-build ## swarm throughput, N = 10 .. 10000 UAVs in-process, vs ra
 	@$(SIM_DIR)/bench-sim
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
-	@host_sim/netns2.sh $(SIM_DIR) host_sim/scenarios/netns6.ini
+	@host_sim/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
