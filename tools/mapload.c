@@ -129,7 +129,7 @@ static int parse(const char *buf, size_t len, uint16_t max_w, uint16_t max_h,
             }
         }
         if ((long)n != ww) {
-            snprintf(what, sizeof what, "row has %zu cells, expected %ld", n, ww);
+            snprintf(what, sizeof what, "row has %ld cells, expected %ld", (long)n, ww);
             return fail(msg, cap, VIGIL_ERR_RANGE, c.line,
                         (unsigned)((long)n < ww ? n + 1 : (size_t)ww + 1), what);
         }

@@ -45,21 +45,33 @@
  * oneof(...) draws uniformly among the tied edges with the state's own PCG32
  * stream (seed, id): runs are deterministic functions of their seeds.
  *
- * Beyond the paper: VIGIL_GRID_FRONTIER. If a neighbour has u < D, step to
- * one (not the claimed target of a teammate), preferring the neighbour with
- * the fewest under-visited neighbours of its own (it hugs walls and covered
- * area, so it leaves no isolated holes), then going straight, then at
- * random. Otherwise ("escape") one BFS from the current cell finds the
- * nearest under-visited cell that no teammate claims and that is not nearer
- * (Manhattan) to a teammate's last known cell than to us; that cell becomes
- * our claimed target, announced in every INTENT, and we take the first step
- * of a shortest path to it. Work per decision: at most one BFS over the free
- * cells, each reached cell tested against at most VIGIL_GRID_MAX_UAVS
- * teammates, i.e. O(F * (4 + M)) with F free cells and M teammates.
+ * Beyond the paper: VIGIL_GRID_FRONTIER. Local step: if a neighbour has
+ * u < D and is not a teammate's claimed target, step to one, choosing by
+ * (fewest visits, dead end first - a cell with no under-visited neighbour of
+ * its own, farthest from the start, fewest under-visited neighbours,
+ * straight on, then at random). Dead ends first leaves no isolated holes;
+ * outward first makes the UAV finish far away instead of leaving pockets
+ * near the start it must come back for (single UAV on the 32x32 maze: 1.13x
+ * the lower bound instead of 1.47x with the wall-following key alone).
+ * Escape, when no neighbour qualifies: keep the claimed target while it is
+ * still under-visited and no lower-id teammate claims it; otherwise one BFS
+ * from the current cell and one pass over the cells it reached pick the
+ * unclaimed under-visited cell c minimising 10 d(c) - 15 e(c) - h(c), with
+ * d our BFS distance, h the distance from the start and e an estimate of
+ * the nearest teammate's distance (to its cell or its claimed target): the
+ * larger of the Manhattan distance and |d(c) - d(p)| (triangle inequality),
+ * both lower bounds. The cell becomes our claimed target, announced in every
+ * INTENT, and we take the first step of a shortest path to it. If every
+ * under-visited cell is claimed (e.g. by a teammate that went silent), the
+ * nearest one is taken anyway, so the search always completes.
+ * Work per decision: at most one BFS over the free cells plus one pass over
+ * them, each tested against 2 points per teammate: O(F (4 + 2 M)) for F
+ * free cells and M = VIGIL_GRID_MAX_UAVS; a local step costs O(1).
  *
- * Home: after the loop, each step follows a shortest path to s_start: one
- * BFS from s_start (fixed-size queue in the caller's workspace) and a step to
- * the neighbour one layer closer (first in N, E, S, W order).
+ * Home: after the loop, each step follows a shortest path to s_start: the
+ * BFS layers from s_start, computed at init with the fixed-size queue of the
+ * caller's workspace and kept in the state, give the neighbour one layer
+ * closer (first in N, E, S, W order): O(1) per step.
  *
  * ---- Distributed state and fusion ----
  *
@@ -97,8 +109,8 @@
  *
  * Storage: struct vigil_grid and struct vigil_grid_ws are caller-owned,
  * sized by VIGIL_GRID_MAX_W/H and VIGIL_GRID_MAX_UAVS (config.h):
- *   sizeof(struct vigil_grid) ~= 10 * MAX_CELLS + MAX_CELLS / 8
- *                                + 8 * MAX_UAVS + 48 bytes,
+ *   sizeof(struct vigil_grid) ~= 12 * MAX_CELLS + MAX_CELLS / 8
+ *                                + 9 * MAX_UAVS + 64 bytes,
  *   sizeof(struct vigil_grid_ws) = 4 * MAX_CELLS bytes;
  * tools/grid_sizeof prints both exactly.
  */
