@@ -10,6 +10,7 @@
  * their info variables and store the maximum value").
  */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "vigil/agent.h"
 #include "vigil/err.h"
@@ -34,19 +35,86 @@ static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
     pc->mode = cfg->division;
 }
 
-int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
+static int check_common(const struct vigil_agent_cfg *cfg)
 {
-    if (ag == NULL || cfg == NULL || cfg->path == NULL ||
-        cfg->mission != VIGIL_MISSION_PATROL) {
-        return VIGIL_ERR_INVAL;
-    }
-    const struct vigil_path *path = cfg->path;
-    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0)) {
+    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0) ||
+        !isfinite(cfg->vmax)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!(cfg->rcomm > 0.0f) || cfg->z < 0.0f || cfg->dir0 < -1 || cfg->dir0 > 1 ||
-        cfg->beacon_ms == 0u || cfg->info_ms == 0u || cfg->contact_ms == 0u ||
-        path->n < 2u || path->n > VIGIL_PATH_MAX_PTS || !(path->length > 0.0f) ||
+        cfg->beacon_ms == 0u || cfg->info_ms == 0u || cfg->contact_ms == 0u) {
+        return VIGIL_ERR_RANGE;
+    }
+    return VIGIL_OK;
+}
+
+static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
+{
+    ag->cfg = *cfg;
+    ag->cfg.path = NULL; /* no pointer into caller memory survives init */
+    ag->cfg.grid = NULL;
+    if (cfg->key != NULL) {
+        ag->key = *cfg->key;
+        ag->has_key = 1u;
+    }
+    ag->cfg.key = NULL;
+    vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
+    vigil_info_init(&ag->info);
+    vigil_replay_init(&ag->replay);
+    ag->seq = 1u;
+}
+
+static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
+{
+    const struct vigil_agent_grid *at = cfg->grid;
+    if (!isfinite(at->cell) || !isfinite(at->x0) || !isfinite(at->y0)) {
+        return VIGIL_ERR_NONFINITE;
+    }
+    if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX) {
+        return VIGIL_ERR_RANGE;
+    }
+    if (cfg->id == VIGIL_SENDER_NONE || cfg->id > VIGIL_GRID_MAX_UAVS) {
+        return VIGIL_ERR_ID;
+    }
+    struct vigil_grid_config gc = at->grid;
+    gc.id = (uint8_t)(cfg->id - 1u);
+    /* vigil_grid_init leaves the state alone on error (only its BFS scratch
+     * is used), so *ag keeps its contents apart from that scratch area */
+    int rc = vigil_grid_init(&ag->m.g.g, &gc, &ag->m.g.ws);
+    if (rc < 0) {
+        return rc;
+    }
+    /* clear everything around the grid state, which stays as initialised */
+    memset(ag, 0, offsetof(struct vigil_agent, m));
+    size_t tail = offsetof(struct vigil_agent, info);
+    memset((char *)ag + tail, 0, sizeof *ag - tail);
+    common_init(ag, cfg);
+    ag->m.g.at = *at;
+    ag->m.g.target = gc.start;
+    ag->m.g.intent = 0u;
+    ag->m.g.done = 0u;
+    ag->m.g.at.grid.blocked = NULL;
+    ag->m.g.target = gc.start;
+    return VIGIL_OK;
+}
+
+int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
+{
+    if (ag == NULL || cfg == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    int rc = check_common(cfg);
+    if (rc < 0) {
+        return rc;
+    }
+    if (cfg->mission == VIGIL_MISSION_GRID && cfg->grid != NULL) {
+        return init_grid(ag, cfg);
+    }
+    if (cfg->mission != VIGIL_MISSION_PATROL || cfg->path == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    const struct vigil_path *path = cfg->path;
+    if (path->n < 2u || path->n > VIGIL_PATH_MAX_PTS || !(path->length > 0.0f) ||
         cfg->s0 > path->length) {
         return VIGIL_ERR_RANGE;
     }
@@ -55,38 +123,32 @@ int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     struct vigil_patrol trial;
     struct vigil_patrol_cfg pc;
     patrol_cfg(cfg, path->length, &pc);
-    int rc = vigil_patrol_init(&trial, &pc, 0.0f, 1);
+    rc = vigil_patrol_init(&trial, &pc, 0.0f, 1);
     if (rc < 0) {
         return rc;
     }
     memset(ag, 0, sizeof *ag);
-    ag->cfg = *cfg;
-    ag->path = *path;
-    ag->cfg.path = NULL; /* no pointer into caller memory survives init */
-    if (cfg->key != NULL) {
-        ag->key = *cfg->key;
-        ag->has_key = 1u;
-    }
-    ag->cfg.key = NULL;
-    ag->patrol = trial;
-    vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
-    vigil_info_init(&ag->info);
-    vigil_replay_init(&ag->replay);
-    ag->seq = 1u;
+    common_init(ag, cfg);
+    ag->m.p.path = *path;
+    ag->m.p.patrol = trial;
     return VIGIL_OK;
 }
 
 /* Start patrolling at the first pose: the patrol state needs s0. */
 static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
 {
+    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+        ag->started = 1u;
+        return VIGIL_OK;
+    }
     struct vigil_pt q = {pose->x, pose->y};
-    float s0 = ag->cfg.s0 >= 0.0f ? ag->cfg.s0 : vigil_path_locate(&ag->path, q);
+    float s0 = ag->cfg.s0 >= 0.0f ? ag->cfg.s0 : vigil_path_locate(&ag->m.p.path, q);
     int8_t dir = ag->cfg.dir0;
     if (dir == 0) {
         dir = vigil_rng_below(&ag->rng, 2u) ? 1 : -1;
     }
-    struct vigil_patrol_cfg pc = ag->patrol.cfg;
-    int rc = vigil_patrol_init(&ag->patrol, &pc, s0, dir);
+    struct vigil_patrol_cfg pc = ag->m.p.patrol.cfg;
+    int rc = vigil_patrol_init(&ag->m.p.patrol, &pc, s0, dir);
     if (rc < 0) {
         return rc;
     }
@@ -111,7 +173,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (!ag->started) {
         return VIGIL_OK; /* heard before our first step: nothing to divide */
     }
-    float L = vigil_path_length(&ag->path);
+    float L = vigil_path_length(&ag->m.p.path);
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
         return VIGIL_OK; /* another path (another altitude): info only */
     }
@@ -120,11 +182,27 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         .vmax = b.vmax, .vl = b.vl, .vr = b.vr, .nl = b.nl, .nr = b.nr,
         .id = hdr->sender, .dir = b.dir, .flags = b.flags,
     };
-    rc = vigil_patrol_contact(&ag->patrol, &v);
+    rc = vigil_patrol_contact(&ag->m.p.patrol, &v);
     if (rc < 0) {
         return rc;
     }
     ag->stats.divisions += (uint32_t)rc;
+    ag->stats.contacts++;
+    ag->last_contact_ms = now;
+    ag->last_peer = hdr->sender;
+    return VIGIL_OK;
+}
+
+static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
+                   const uint8_t *pl, int n, uint32_t now)
+{
+    int rc = hdr->kind == VIGIL_FRAME_GRID
+                 ? vigil_grid_chunk_decode(&ag->m.g.g, pl, (size_t)n)
+                 : vigil_grid_intent_decode(&ag->m.g.g, pl, (size_t)n);
+    if (rc < 0) {
+        return rc;
+    }
+    ag->stats.grid_merged += (uint32_t)rc;
     ag->stats.contacts++;
     ag->last_contact_ms = now;
     ag->last_peer = hdr->sender;
@@ -149,15 +227,20 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
         rc = vigil_replay_check(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc == VIGIL_OK) {
+        int grid = ag->cfg.mission == VIGIL_MISSION_GRID;
         switch (hdr.kind) {
         case VIGIL_FRAME_BEACON:
-            rc = on_beacon(ag, &hdr, pl, n, now_ms);
+            rc = grid ? VIGIL_ERR_KIND : on_beacon(ag, &hdr, pl, n, now_ms);
             break;
         case VIGIL_FRAME_INFO:
             rc = vigil_info_chunk_apply(&ag->info, pl, (size_t)n);
             break;
+        case VIGIL_FRAME_GRID:
+        case VIGIL_FRAME_INTENT:
+            rc = grid ? on_grid(ag, &hdr, pl, n, now_ms) : VIGIL_ERR_KIND;
+            break;
         default:
-            rc = VIGIL_ERR_KIND; /* valid frame of another mission */
+            rc = VIGIL_ERR_KIND;
             break;
         }
     }
@@ -170,6 +253,42 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
         return rc;
     }
     ag->stats.rx_ok++;
+    return VIGIL_OK;
+}
+
+/* Grid mission: fly to the centre of the committed cell; on arrival take
+ * the next decision (Algorithm 1: the cell is committed, u raised and an
+ * INTENT queued before the UAV moves, Remark 1). */
+static struct vigil_pt cell_centre(const struct vigil_agent *ag, uint16_t c)
+{
+    const struct vigil_agent_grid *at = &ag->m.g.at;
+    uint16_t w = at->grid.w;
+    struct vigil_pt q = {at->x0 + ((float)(c % w) + 0.5f) * at->cell,
+                         at->y0 + ((float)(c / w) + 0.5f) * at->cell};
+    return q;
+}
+
+static int grid_step(struct vigil_agent *ag, const struct vigil_pose *pose,
+                     struct vigil_cmd *cmd)
+{
+    struct vigil_pt t = cell_centre(ag, ag->m.g.target);
+    if (!ag->m.g.done &&
+        hypotf(pose->x - t.x, pose->y - t.y) <= 0.05f * ag->m.g.at.cell) {
+        uint16_t next = ag->m.g.target;
+        int rc = vigil_grid_next(&ag->m.g.g, &ag->m.g.ws, &next);
+        if (rc < 0) {
+            return rc;
+        }
+        ag->m.g.done = (uint8_t)(rc == 1);
+        ag->m.g.intent = (uint8_t)(rc == 0);
+        ag->m.g.target = next;
+        t = cell_centre(ag, next);
+    }
+    cmd->x = t.x;
+    cmd->y = t.y;
+    cmd->z = ag->cfg.z;
+    cmd->speed = ag->cfg.vmax;
+    cmd->mode = ag->m.g.done ? VIGIL_CMD_DONE : VIGIL_CMD_FLY;
     return VIGIL_OK;
 }
 
@@ -198,22 +317,25 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         cmd->mode = VIGIL_CMD_HOLD;
         return VIGIL_OK;
     }
+    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+        return grid_step(ag, pose, cmd);
+    }
     /* Track the position along the path near where we were, so that a
      * neighbouring lane of a back-and-forth sweep is never mistaken for
      * ours. */
     float dt = (float)(uint32_t)(now_ms - ag->last_step_ms) * 0.001f;
     ag->last_step_ms = now_ms;
-    float win = 2.0f * ag->patrol.me.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
-    float s_prev = ag->patrol.me.s;
+    float win = 2.0f * ag->m.p.patrol.me.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
+    float s_prev = ag->m.p.patrol.me.s;
     struct vigil_pt q = {pose->x, pose->y};
-    float s = vigil_path_locate_near(&ag->path, q, s_prev - win, s_prev + win);
-    int8_t dir = vigil_patrol_advance(&ag->patrol, s);
-    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->patrol.me.vmax);
-    struct vigil_pt t = vigil_path_at(&ag->path, s + (float)dir * ahead);
+    float s = vigil_path_locate_near(&ag->m.p.path, q, s_prev - win, s_prev + win);
+    int8_t dir = vigil_patrol_advance(&ag->m.p.patrol, s);
+    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->m.p.patrol.me.vmax);
+    struct vigil_pt t = vigil_path_at(&ag->m.p.path, s + (float)dir * ahead);
     cmd->x = t.x;
     cmd->y = t.y;
     cmd->z = ag->cfg.z;
-    cmd->speed = ag->patrol.me.vmax;
+    cmd->speed = ag->m.p.patrol.me.vmax;
     cmd->mode = VIGIL_CMD_FLY;
     return VIGIL_OK;
 }
@@ -230,6 +352,36 @@ static int seal(struct vigil_agent *ag, uint8_t kind, const uint8_t *pl, int n,
     return len;
 }
 
+/* Grid mission frames: a fresh INTENT at once, then every beacon period
+ * one GRID chunk (round-robin over the counters) and the INTENT again, so
+ * lost frames are made good and late joiners catch up. */
+static int grid_tx(struct vigil_agent *ag, uint8_t *pl, size_t plcap, uint8_t *buf,
+                   size_t cap, uint32_t now)
+{
+    struct vigil_grid *g = &ag->m.g.g;
+    int periodic = !ag->sent_beacon || (uint32_t)(now - ag->last_beacon_ms) >= ag->cfg.beacon_ms;
+    if (periodic && !ag->m.g.intent) {
+        uint16_t idx = vigil_grid_sync_next(g);
+        int n = vigil_grid_chunk_encode(g, idx, pl, plcap);
+        int len = n < 0 ? n : seal(ag, VIGIL_FRAME_GRID, pl, n, buf, cap);
+        if (len > 0) {
+            ag->last_beacon_ms = now;
+            ag->sent_beacon = 1u;
+            ag->m.g.intent = 1u;
+        }
+        return len;
+    }
+    if (ag->m.g.intent) {
+        int n = vigil_grid_intent_encode(g, pl, plcap);
+        int len = n < 0 ? n : seal(ag, VIGIL_FRAME_INTENT, pl, n, buf, cap);
+        if (len > 0) {
+            ag->m.g.intent = 0u;
+        }
+        return len;
+    }
+    return 0;
+}
+
 int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t now_ms)
 {
     if (ag == NULL || buf == NULL) {
@@ -239,14 +391,19 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         return 0;
     }
     uint8_t pl[VIGIL_WIRE_PAYLOAD_MAX];
-    if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
+    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+        int len = grid_tx(ag, pl, sizeof pl, buf, cap, now_ms);
+        if (len != 0) {
+            return len;
+        }
+    } else if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
         struct vigil_beacon b = {
             .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
-            .s = ag->patrol.me.s, .a = ag->patrol.me.a, .b = ag->patrol.me.b,
-            .path_len = vigil_path_length(&ag->path), .vmax = ag->patrol.me.vmax,
-            .vl = ag->patrol.me.vl, .vr = ag->patrol.me.vr,
-            .nl = ag->patrol.me.nl, .nr = ag->patrol.me.nr,
-            .dir = ag->patrol.me.dir, .flags = ag->patrol.me.flags,
+            .s = ag->m.p.patrol.me.s, .a = ag->m.p.patrol.me.a, .b = ag->m.p.patrol.me.b,
+            .path_len = vigil_path_length(&ag->m.p.path), .vmax = ag->m.p.patrol.me.vmax,
+            .vl = ag->m.p.patrol.me.vl, .vr = ag->m.p.patrol.me.vr,
+            .nl = ag->m.p.patrol.me.nl, .nr = ag->m.p.patrol.me.nr,
+            .dir = ag->m.p.patrol.me.dir, .flags = ag->m.p.patrol.me.flags,
         };
         int n = vigil_beacon_encode(&b, pl, sizeof pl);
         if (n < 0) {
@@ -300,18 +457,35 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
     if (ag == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    return vigil_patrol_set_speed(&ag->patrol, vmax);
+    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+        if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_BEACON_VMAX) {
+            return VIGIL_ERR_RANGE;
+        }
+        ag->cfg.vmax = vmax;
+        return VIGIL_OK;
+    }
+    return vigil_patrol_set_speed(&ag->m.p.patrol, vmax);
 }
 
 void vigil_agent_leave(struct vigil_agent *ag)
 {
     ag->leaving = 1u;
-    vigil_patrol_leave(&ag->patrol);
+    if (ag->cfg.mission == VIGIL_MISSION_PATROL) {
+        vigil_patrol_leave(&ag->m.p.patrol);
+    }
 }
 
 const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 {
-    return &ag->patrol.me;
+    if (ag->cfg.mission != VIGIL_MISSION_PATROL || !ag->started) {
+        return NULL;
+    }
+    return &ag->m.p.patrol.me;
+}
+
+const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
+{
+    return ag->cfg.mission == VIGIL_MISSION_GRID ? &ag->m.g.g : NULL;
 }
 
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag)

@@ -225,6 +225,107 @@ static void setpoint_follows_the_path_and_leave_holds(void **state)
     assert_near(vigil_agent_view(&w.b)->vmax, 0.4f, 0.0f);
 }
 
+/* Grid mission: three agents on a 6 x 6 grid with two blocked cells, all
+ * frames to all (optionally dropping some), flying 1 m cells at 1 m/s. */
+static int grid_team(uint8_t alg, unsigned drop_percent, uint32_t *done_ms)
+{
+    static struct vigil_agent ag[3];
+    uint8_t blocked[36] = {0};
+    blocked[14] = blocked[21] = 1;
+    struct vigil_agent_grid at;
+    memset(&at, 0, sizeof at);
+    at.grid.w = 6;
+    at.grid.h = 6;
+    at.grid.blocked = blocked;
+    at.grid.start = 0;
+    at.grid.d = 1;
+    at.grid.alg = alg;
+    at.grid.seed = 5;
+    at.cell = 1.0f;
+    struct vigil_pose pose[3];
+    for (int i = 0; i < 3; i++) {
+        struct vigil_agent_cfg c;
+        memset(&c, 0, sizeof c);
+        c.id = (uint16_t)(i + 1);
+        c.mission = VIGIL_MISSION_GRID;
+        c.vmax = 1.0f;
+        c.z = 5.0f;
+        c.rcomm = 100.0f;
+        c.grid = &at;
+        c.s0 = -1.0f;
+        c.beacon_ms = 500u;
+        c.info_ms = 1000u;
+        c.contact_ms = 3000u;
+        assert_int_equal(vigil_agent_init(&ag[i], &c), 0);
+        pose[i] = (struct vigil_pose){0.5f, 0.5f, 5.0f};
+    }
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 99u, drop_percent);
+    for (uint32_t now = 0; now < 600000u; now += 100u) {
+        int finished = 0;
+        for (int i = 0; i < 3; i++) {
+            struct vigil_cmd cmd;
+            assert_int_equal(vigil_agent_step(&ag[i], now, &pose[i], &cmd), 0);
+            finished += cmd.mode == VIGIL_CMD_DONE;
+            float dx = cmd.x - pose[i].x, dy = cmd.y - pose[i].y, d = hypotf(dx, dy);
+            float step = cmd.speed * 0.1f;
+            if (d <= step) {
+                pose[i].x = cmd.x;
+                pose[i].y = cmd.y;
+            } else {
+                pose[i].x += dx / d * step;
+                pose[i].y += dy / d * step;
+            }
+            uint8_t buf[VIGIL_FRAME_MAX];
+            int n;
+            while ((n = vigil_agent_tx(&ag[i], buf, sizeof buf, now)) > 0) {
+                for (int j = 0; j < 3; j++) {
+                    if (j != i && vigil_rng_below(&r, 100u) >= drop_percent) {
+                        assert_int_equal(vigil_agent_rx(&ag[j], buf, (size_t)n, now), 0);
+                    }
+                }
+            }
+            assert_int_equal(n, 0);
+        }
+        if (finished == 3) {
+            *done_ms = now;
+            for (int i = 0; i < 3; i++) {
+                const struct vigil_grid *g = vigil_agent_grid(&ag[i]);
+                assert_non_null(g);
+                assert_int_equal(vigil_grid_cell(g), 0); /* home */
+                assert_near(pose[i].x, 0.5f, 1e-4f);
+            }
+            /* every free cell was visited at least once by someone: the union
+             * of the copies (which never over-count) says so */
+            for (uint16_t c = 0; c < 36; c++) {
+                if (blocked[c]) {
+                    continue;
+                }
+                uint16_t u = 0;
+                for (int i = 0; i < 3; i++) {
+                    uint16_t ui = vigil_grid_visits(vigil_agent_grid(&ag[i]), c);
+                    u = ui > u ? ui : u;
+                }
+                assert_true(u >= 1);
+            }
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void grid_mission_covers_and_returns_home(void **state)
+{
+    (void)state;
+    for (uint8_t alg = VIGIL_GRID_NC; alg < VIGIL_GRID_ALG_COUNT; alg++) {
+        uint32_t t_clean = 0, t_lossy = 0;
+        assert_int_equal(grid_team(alg, 0, &t_clean), 1);
+        assert_int_equal(grid_team(alg, 30, &t_lossy), 1);
+        print_message("grid alg %u: done in %.1f s, %.1f s with 30%% loss\n", alg,
+                      (double)t_clean * 1e-3, (double)t_lossy * 1e-3);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -234,6 +335,7 @@ int main(void)
         cmocka_unit_test(keyed_team_rejects_strangers_and_replays),
         cmocka_unit_test(detection_spreads_to_the_neighbour),
         cmocka_unit_test(setpoint_follows_the_path_and_leave_holds),
+        cmocka_unit_test(grid_mission_covers_and_returns_home),
     };
     return cmocka_run_group_tests_name("agent", tests, NULL, NULL);
 }

@@ -24,6 +24,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "vigil/config.h"
+#include "vigil/grid.h"
 #include "vigil/info.h"
 #include "vigil/path.h"
 #include "vigil/patrol.h"
@@ -31,6 +32,18 @@
 #include "vigil/wire.h"
 
 #define VIGIL_MISSION_PATROL 1u /* patrol a closed path (coverage/perimeter) */
+#define VIGIL_MISSION_GRID 2u   /* real-time grid search, then home */
+
+/* Grid search mission: the grid and where it lies. Cell (col, row), index
+ * row * w + col, has its centre at (x0 + (col + 0.5) cell, y0 + (row + 0.5)
+ * cell). grid.id is ignored: the agent uses id - 1 (so agent ids 1 ..
+ * VIGIL_GRID_MAX_UAVS). grid.blocked is read during init only; grid.p (the
+ * PatrolGRAPH* table, if any) must outlive the agent. */
+struct vigil_agent_grid {
+    struct vigil_grid_config grid;
+    float cell;   /* cell side, metres, > 0 */
+    float x0, y0; /* corner of cell (0, 0), metres */
+};
 
 struct vigil_agent_cfg {
     uint16_t id;          /* 1..65534, unique in the team */
@@ -39,7 +52,8 @@ struct vigil_agent_cfg {
     float vmax;           /* max speed, m/s, (0, 100] */
     float z;              /* flight altitude, m */
     float rcomm;          /* radio range, m; sets the contact span (> 0) */
-    const struct vigil_path *path; /* patrol path; copied at init */
+    const struct vigil_path *path; /* patrol: the path; copied at init */
+    const struct vigil_agent_grid *grid; /* grid: the grid; copied at init */
     float s0;             /* start position along the path, m; < 0: nearest
                              point of the path to the first pose given */
     int8_t dir0;          /* +1 / -1; 0: drawn from the seed */
@@ -57,6 +71,7 @@ struct vigil_pose {
 
 #define VIGIL_CMD_FLY 1u  /* fly towards (x, y, z) at `speed` */
 #define VIGIL_CMD_HOLD 2u /* hover (left the mission) */
+#define VIGIL_CMD_DONE 3u /* grid search complete, back at the start: land */
 
 struct vigil_cmd {
     float x, y, z; /* setpoint, metres */
@@ -70,7 +85,8 @@ struct vigil_agent_stats {
     uint32_t rx_rejected;  /* frames rejected (any reason) */
     uint32_t tx;           /* frames produced */
     uint32_t contacts;     /* beacons from neighbours accepted */
-    uint32_t divisions;    /* divisions applied */
+    uint32_t divisions;    /* divisions applied (patrol) */
+    uint32_t grid_merged;  /* counters raised by received GRID/INTENT */
     int32_t last_error;    /* code of the last rejected frame */
 };
 
@@ -91,8 +107,20 @@ struct vigil_agent {
     uint16_t info_cursor;
     uint16_t last_peer;
     struct vigil_rng rng;
-    struct vigil_path path;
-    struct vigil_patrol patrol;
+    union {
+        struct {
+            struct vigil_path path;
+            struct vigil_patrol patrol;
+        } p; /* VIGIL_MISSION_PATROL */
+        struct {
+            struct vigil_grid g;
+            struct vigil_grid_ws ws;
+            struct vigil_agent_grid at;
+            uint16_t target;   /* cell flying to */
+            uint8_t intent;    /* an INTENT is waiting to be sent */
+            uint8_t done;
+        } g; /* VIGIL_MISSION_GRID */
+    } m;
     struct vigil_info info;
     struct vigil_replay replay;
     struct vigil_pose pose;
@@ -132,8 +160,10 @@ VIGIL_CHECK int vigil_agent_detect(struct vigil_agent *ag, uint16_t event_id,
 VIGIL_CHECK int vigil_agent_set_speed(struct vigil_agent *ag, float vmax);
 void vigil_agent_leave(struct vigil_agent *ag);
 
-/* Read-only views. */
+/* Read-only views. vigil_agent_view: NULL unless a patrol mission has
+ * started; vigil_agent_grid: NULL unless a grid mission. */
 const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag);
+const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag);
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag);
 const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag);
 
