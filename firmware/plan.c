@@ -744,6 +744,9 @@ static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     unsigned dir = ws->cell_dir[k];
     float u0, u1, v0, v1, len;
     cell_frame(r, dir, &u0, &u1, &v0, &v1);
+    /* the lanes may also cover narrow neighbours (absorb_slivers) */
+    u0 = ws->cell_lo[k];
+    u1 = ws->cell_hi[k];
     uint32_t n = plan_lanes(u1 - u0, v1 - v0, ws->c, &len);
     if (2u * n > TOUR_CAP) {
         return fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
@@ -762,6 +765,63 @@ static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     }
     ws->n_lv = (uint16_t)m;
     return VIGIL_OK;
+}
+
+static void reset_extents(struct vigil_plan_ws *ws)
+{
+    for (uint32_t k = 0; k < ws->n_cell; k++) {
+        float u0, u1, v0, v1;
+        cell_frame(&ws->cell[k], ws->cell_dir[k], &u0, &u1, &v0, &v1);
+        ws->cell_lo[k] = u0;
+        ws->cell_hi[k] = u1;
+        ws->cell_abs[k] = 0u;
+    }
+}
+
+/* Let the lanes of cell k also cover a narrow neighbour j that lies beside
+ * them (across the lanes) and within their length, when k's lanes spread
+ * over both are shorter than the two loops. The lanes stay inside k. */
+static void absorb_slivers(struct vigil_plan_ws *ws)
+{
+    for (uint32_t k = 0; k < ws->n_cell; k++) {
+        if (ws->cell_abs[k] == 1u) {
+            continue;
+        }
+        unsigned dir = ws->cell_dir[k];
+        float u0, u1, v0, v1, cost;
+        cell_frame(&ws->cell[k], dir, &u0, &u1, &v0, &v1);
+        (void)plan_lanes(ws->cell_hi[k] - ws->cell_lo[k], v1 - v0, ws->c, &cost);
+        for (uint32_t j = 0; j < ws->n_cell; j++) {
+            float ju0, ju1, jv0, jv1;
+            if (j == k || ws->cell_abs[j] != 0u) {
+                continue;
+            }
+            cell_frame(&ws->cell[j], dir, &ju0, &ju1, &jv0, &jv1);
+            if (jv0 < v0 || jv1 > v1) {
+                continue;
+            }
+            float lo = ws->cell_lo[k], hi = ws->cell_hi[k];
+            if (ju1 == lo) {
+                lo = ju0;
+            } else if (ju0 == hi) {
+                hi = ju1;
+            } else {
+                continue;
+            }
+            float len;
+            uint32_t n = plan_lanes(hi - lo, v1 - v0, ws->c, &len);
+            float half = 0.5f * (hi - lo) / (float)n;
+            if (lo + half < u0 || hi - half > u1 ||
+                !(len < cost + cell_cost(&ws->cell[j], ws->cell_dir[j], ws->c))) {
+                continue;
+            }
+            ws->cell_lo[k] = lo;
+            ws->cell_hi[k] = hi;
+            ws->cell_abs[j] = 1u; /* covered by k */
+            ws->cell_abs[k] = 2u; /* covers others: cannot be absorbed */
+            cost = len;
+        }
+    }
 }
 
 /* ---- tours ------------------------------------------------------------------- */
@@ -1149,19 +1209,23 @@ static float rect_gap(const struct vigil_rect *a, const struct vigil_rect *b)
  * last cell first) or nearest cell first. */
 static int build_tour(struct vigil_plan_ws *ws, bool improved)
 {
-    uint32_t nc = ws->n_cell;
+    uint32_t nc = ws->n_cell, todo = 0;
     uint32_t first = improved ? 0u : nc - 1u;
+    for (uint32_t k = 0; k < nc; k++) {
+        ws->cell_done[k] = ws->cell_abs[k] == 1u ? 1u : 0u;
+        ws->cell_gap[k] = INFINITY;
+        todo += ws->cell_done[k] ? 0u : 1u;
+    }
+    while (first + 1u < nc && ws->cell_done[first]) {
+        first++; /* the first cell with a loop of its own */
+    }
     int rc = cell_loop(ws, first);
     if (rc == VIGIL_OK) {
         rc = start_tour(ws);
     }
-    for (uint32_t k = 0; k < nc; k++) {
-        ws->cell_done[k] = 0u;
-        ws->cell_gap[k] = INFINITY;
-    }
     ws->cell_done[first] = 1u;
     uint32_t last = first;
-    for (uint32_t step = 1; rc == VIGIL_OK && step < nc; step++) {
+    for (uint32_t step = 1; rc == VIGIL_OK && step < todo; step++) {
         uint32_t next;
         if (improved) {
             next = nc;
@@ -1275,6 +1339,10 @@ static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved)
                             cell_cost(&ws->cell[k], 0u, ws->c)) {
             ws->cell_dir[k] = 1u;
         }
+    }
+    reset_extents(ws);
+    if (improved) {
+        absorb_slivers(ws);
     }
     rc = build_tour(ws, improved);
     if (rc != VIGIL_OK) {

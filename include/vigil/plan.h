@@ -56,7 +56,10 @@
  *   each cell, joins cells in nearest-first order by splicing two tours
  *   (remove one non-lane edge of each, add two free edges) when that is
  *   cheaper than a connector, then shortcuts non-lane vertices whose
- *   neighbours see each other. It plans several decompositions (x slabs,
+ *   neighbours see each other. A narrow cell beside a cell whose lanes
+ *   run along it and span its length is covered by those lanes instead of
+ *   its own loop (the neighbour's lanes are spread over both) when that is
+ *   shorter. It plans several decompositions (x slabs,
  *   y slabs, the paper's cells) and the plain paper plan, and returns the
  *   shortest, so Q(MERGED) >= Q(PAPER) on every input by construction.
  *
@@ -142,6 +145,9 @@ struct vigil_plan_ws {
     struct vigil_rect cell[VIGIL_PLAN_MAX_CELLS];
     uint8_t cell_dir[VIGIL_PLAN_MAX_CELLS];
     uint8_t cell_done[VIGIL_PLAN_MAX_CELLS];
+    uint8_t cell_abs[VIGIL_PLAN_MAX_CELLS];        /* covered by a neighbour */
+    float cell_lo[VIGIL_PLAN_MAX_CELLS];           /* extent its lanes cover */
+    float cell_hi[VIGIL_PLAN_MAX_CELLS];           /* across them            */
     float cell_gap[VIGIL_PLAN_MAX_CELLS];          /* to the joined cells   */
     uint16_t n_cell;
     struct vigil_rect best_cell[VIGIL_PLAN_MAX_CELLS]; /* of the result     */
