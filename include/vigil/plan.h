@@ -66,16 +66,18 @@
  *   Perimeter mode (seed 000, section 6): the path is the boundary of the
  *   area, counter-clockwise from (x0, y0); Q is reported as 1.
  *
- * Free space and tolerances. Obstacles are closed at their boundary: a path
- * may run along a wall or the area's edge, never through an obstacle's
- * interior. Geometry tests use tol = VIGIL_PLAN_TOL_REL * max(width, height)
- * of the area. Free cells thinner than VIGIL_PLAN_GAP_REL * max(w, h) are
- * dropped as gaps; completeness therefore holds for every free point at
- * least that far from any obstacle: such a point is within c + tol of the
- * path. Where free space is narrower than 2c a single lane runs down its
- * middle, so those points are covered too. Two obstacles that touch only at
- * a corner leave a zero-width gap that the path may pass through; enlarge
- * one of them if that gap must be closed.
+ * Free space and tolerances. With s = max(width, height) of the area,
+ * tol = VIGIL_PLAN_TOL_PPM * 1e-6 * s and gap = VIGIL_PLAN_GAP_PPM * 1e-6 * s.
+ * A path may run along a wall or along the area's edge, never through an
+ * obstacle's interior (shrunk by tol), never along a seam where two
+ * obstacles meet or where a wall is flush with the area's edge, and never
+ * through a point where two obstacles touch corner to corner: gaps of zero
+ * width are closed. vigil_plan_seg_free() is exactly this test. Free strips
+ * thinner than gap are not cells and obstacles thinner than 2 tol are
+ * ignored, so completeness reads: every free point farther than gap from
+ * every obstacle is within c + gap + tol of the path. Where free space is
+ * narrower than 2c a single lane runs down its middle, so it is covered
+ * too.
  *
  * Determinism: the result depends only on the input (no randomness, fixed
  * iteration order), so equal inputs give bit-identical paths on one build.
@@ -195,7 +197,7 @@ struct vigil_plan_ws {
  *   VIGIL_ERR_LIMIT       more than VIGIL_PLAN_MAX_OBST obstacles, more than
  *                         VIGIL_PLAN_MAX_CELLS cells, or a path longer than
  *                         VIGIL_PATH_MAX_PTS vertices
- *   VIGIL_ERR_INFEASIBLE  c(z) = 0 (z < 0, z = 0 or z > a_max), obstacles
+ *   VIGIL_ERR_INFEASIBLE  c(z) = 0 (z < 0, z = 0 or z > a_max; both modes), obstacles
  *                         cover the whole area, the free space is not
  *                         connected, or (perimeter) an obstacle blocks the
  *                         boundary
