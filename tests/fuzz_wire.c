@@ -2,9 +2,9 @@
  * Fuzz target for the frame and payload decoders (firmware/wire.c,
  * firmware/info.c). Every input is tried four ways:
  *
- *   1. as a received frame, with and without the team key;
- *   2. as a raw BEACON payload and as a raw INFO chunk (the fuzzer cannot
- *      forge CRCs, so this is how it reaches the payload parsers);
+ *   1. as a received frame, with and without the team key, as is and with
+ *      its CRC made valid (the fuzzer cannot solve a CRC by itself);
+ *   2. as a raw BEACON payload and as a raw INFO chunk;
  *   3. as the payload of a frame of each kind we seal ourselves;
  *   4. as a script of (sender, seq) operations on a replay filter.
  *
@@ -17,8 +17,9 @@
  *     lies inside the frame, and a decoded beacon re-encodes to a payload
  *     that decodes to the same beacon (and to the same bytes unless a
  *     tolerance clamp applied, which touches only s, a and b);
- *   - applying a valid chunk twice equals applying it once, and never
- *     lowers any element of v;
+ *   - applying a valid chunk twice equals applying it once, equals fusing
+ *     with the state the chunk alone builds, and never lowers an element
+ *     of v; the result re-chunks into a state equal to it;
  *   - whatever seal() accepts, open() accepts and returns unchanged, and
  *     open() rejects the same frame cut short by one byte;
  *   - replay_check is pure; commit succeeds exactly when check says 0, and
@@ -59,7 +60,7 @@ static void base_info(struct vigil_info *in)
     for (unsigned k = 0; k < VIGIL_EVENT_MAX; k++) {
         struct vigil_event e = {(uint16_t)(1000u + 7u * k), (uint16_t)(k + 1u),
                                 500u * k, (float)k, -(float)k};
-        (void)vigil_info_note(in, &e);
+        CHECK(vigil_info_note(in, &e) == 1);
     }
 }
 
@@ -107,6 +108,12 @@ static void check_info_payload(const uint8_t *p, size_t n)
     for (unsigned i = 1; i < in.n_ev; i++) {
         CHECK(in.ev[i - 1].id < in.ev[i].id);
     }
+    /* applying a chunk is joining with the state the chunk describes */
+    struct vigil_info alone, via_fuse = keep;
+    vigil_info_init(&alone);
+    CHECK(vigil_info_chunk_apply(&alone, p, n) == 0);
+    vigil_info_fuse(&via_fuse, &alone);
+    CHECK(memcmp(&via_fuse, &in, sizeof in) == 0);
     struct vigil_info once = in;
     CHECK(vigil_info_chunk_apply(&in, p, n) == 0);
     CHECK(memcmp(&in, &once, sizeof in) == 0);
@@ -152,6 +159,26 @@ static void check_frame(const struct vigil_wire_key *key, const uint8_t *f,
     } else if (h.kind == VIGIL_FRAME_INFO) {
         check_info_payload(p, (size_t)n);
     }
+}
+
+/* The same bytes with their CRC made valid, so mutations reach the checks
+ * behind it (kind, sender, tag, payload length, payload parsers); on an
+ * exactly sized heap copy so overreads still hit a redzone. */
+static void check_fixed_crc(const uint8_t *d, size_t size)
+{
+    if (size < VIGIL_WIRE_HDR + VIGIL_WIRE_CRC || size > VIGIL_FRAME_MAX) {
+        return;
+    }
+    uint8_t *f = malloc(size);
+    CHECK(f != NULL);
+    memcpy(f, d, size);
+    uint32_t c = vigil_crc32c(f, size - VIGIL_WIRE_CRC);
+    for (unsigned i = 0; i < 4; i++) {
+        f[size - 4 + i] = (uint8_t)(c >> (8 * i));
+    }
+    check_frame(NULL, f, size);
+    check_frame(&fuzz_key, f, size);
+    free(f);
 }
 
 static void check_seal(const struct vigil_wire_key *key, uint8_t kind,
@@ -202,6 +229,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     check_frame(NULL, data, size);
     check_frame(&fuzz_key, data, size);
+    check_fixed_crc(data, size);
     check_beacon_payload(data, size);
     check_info_payload(data, size);
     for (uint8_t kind = 0; kind <= 5; kind++) {
