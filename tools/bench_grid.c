@@ -35,6 +35,7 @@ struct map {
 
 struct stats {
     double max_l, sum_l, sigma, cover, end, home;
+    double max_l_sd; /* standard deviation of max l_i over seeds */
     int runs, completed;
     double log_lb_ratio; /* sum of log(max_l / LB) */
 };
@@ -116,6 +117,7 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
             exit(1);
         }
         s.max_l += r.max_l;
+        s.max_l_sd += (double)r.max_l * r.max_l;
         s.sum_l += r.sum_l;
         s.sigma += r.sigma;
         s.cover += r.cover_tick;
@@ -130,6 +132,7 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
         s.runs++;
     }
     s.max_l /= seeds;
+    s.max_l_sd = sqrt(fmax(0.0, s.max_l_sd / seeds - s.max_l * s.max_l));
     s.sum_l /= seeds;
     s.sigma /= seeds;
     s.cover /= seeds;
@@ -193,6 +196,7 @@ static void table1(int seeds)
     static const double paper[4][4] = {
         {178, 160, 250, 178}, {98, 79, 134, 108}, {51, 35, 75, 57}, {17, 17, 34, 47}};
     const struct map *m = layout("m0-4-4");
+    struct stats st[4][NALG];
     printf("\n== Table I: one UAV, 4x4 grid without holes, start (0,0), %d seeds\n", seeds);
     printf("   max l_i (search moves, trip home excluded): ours / paper (difference)\n");
     printf("%4s", "D");
@@ -203,15 +207,49 @@ static void table1(int seeds)
     for (int i = 0; i < 4; i++) {
         printf("%4d", dv[i]);
         for (int a = 0; a < NALG; a++) {
-            struct stats s = run(m, a, 1, dv[i], seeds, 0, 0, 0);
+            st[i][a] = run(m, a, 1, dv[i], seeds, 0, 0, 0);
             if (a < 4) {
-                printf("  %6.1f / %4.0f", s.max_l, paper[i][a]);
-                pct(s.max_l, paper[i][a]);
+                printf("  %6.1f / %4.0f", st[i][a].max_l, paper[i][a]);
+                pct(st[i][a].max_l, paper[i][a]);
             } else {
-                printf("  %6.1f %14s", s.max_l, "");
+                printf("  %6.1f %14s", st[i][a].max_l, "");
             }
         }
         printf("\n");
+    }
+    printf("   Differences over 20%%, and what in the paper's setup could explain them:\n");
+    for (int i = 0; i < 4; i++) {
+        for (int a = 0; a < 4; a++) {
+            double d = (st[i][a].max_l - paper[i][a]) / paper[i][a];
+            if (fabs(d) <= 0.2) {
+                continue;
+            }
+            printf("   - %s, D = %d: %+.0f%%. ", alg_name[a], dv[i], 100 * d);
+            if (a == VIGIL_GRID_NC) {
+                double se = st[i][a].max_l_sd / sqrt(5.0);
+                double gap = fabs(st[i][a].max_l - paper[i][a]);
+                printf("The paper averages 5 trials; a 5-trial mean of ours has a\n"
+                       "     standard error of %.1f, so a gap of %.1f is %s. The start cell and\n"
+                       "     the tie rule are not given (we start in a corner, ties uniform); the\n"
+                       "     rows D = 1 (ours longer) and D = 2 (ours shorter) do not point to one\n"
+                       "     systematic cause such as counting the trip home.\n",
+                       se, gap, gap <= 2.5 * se ? "within sampling noise" : "more than sampling noise");
+            } else if (a == VIGIL_GRID_LRTA) {
+                printf("The paper's %.0f is %s the optimum F D - 1 = %d: its LRTA* settled\n"
+                       "     on a Hamiltonian cycle. Algorithm 3 as printed (random or fixed N,E,S,W\n"
+                       "     ties) does not, here; their implementation must differ in a detail the\n"
+                       "     text does not give (tie rule, update order).\n",
+                       paper[i][a], fabs(paper[i][a] - (16.0 * dv[i] - 1)) <= 4 ? "at or near" : "above",
+                       16 * dv[i] - 1);
+            } else if (a == VIGIL_GRID_EC) {
+                printf("Edge Counting depends on the per-vertex edge order, which the\n"
+                       "     paper does not give: from the corner, D = 1 takes 81 moves with N,E,S,W\n"
+                       "     order and 47 rotated by one; we average over seeded orders.\n");
+            } else {
+                printf("PatrolGRAPH* depends on the p_ij the paper computed; ours are\n"
+                       "     exact least squares with floor %.2f.\n", PG_FLOOR);
+            }
+        }
     }
 }
 
@@ -422,8 +460,9 @@ int main(int argc, char **argv)
     }
     printf("bench-grid: seed 001 (Nattero et al.) Tables I and II, maps, radio range\n");
     printf("PG* uses p_ij from tools/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
-    static const char *lay[] = {"m0-4-4", "m1-4-4", "m1-6-6", "m2-6-6", "m3-6-6", "m1-8-8"};
-    for (int i = 0; i < 6; i++) {
+    static const char *lay[] = {"m0-4-4", "m1-4-4", "m0-6-6", "m1-6-6", "m2-6-6", "m3-6-6",
+                                "m1-8-8"};
+    for (int i = 0; i < 7; i++) {
         const struct map *m = layout(lay[i]);
         struct pgopt_report u;
         uint16_t *pu = calloc(4u * m->w * m->h, sizeof(uint16_t));
