@@ -9,7 +9,7 @@
  * message count; ratio of the harness's message rate to the raw rate;
  * radio gating cost per UAV and tick (flat in N means linear per tick).
  *
- *   bench-sim [--quick]
+ *   bench-sim [--quick] [--only N]
  */
 #include <math.h>
 #include <stdio.h>
@@ -110,15 +110,24 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
 
 int main(int argc, char **argv)
 {
-    int quick = argc > 1 && !strcmp(argv[1], "--quick");
+    int quick = 0, only = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--quick"))
+            quick = 1;
+        else if (!strcmp(argv[i], "--only") && i + 1 < argc)
+            only = atoi(argv[++i]);
+    }
     static const int ns[] = { 10, 100, 1000, 10000 };
     static const double durs[] = { 1200, 600, 120, 20 };
     printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m "
            "of path, Rcomm 2 m), beacons every 500 ms\n\n");
-    printf("%6s %7s %9s %10s %12s %11s %12s %6s %9s %9s\n", "N", "sim s", "sim s/s",
-           "sent/s", "delivered/s", "memq msgs", "raw memq/s", "ratio", "gate ns", "wall s");
+    printf("%6s %7s %9s %10s %12s %11s %10s %12s %6s %9s %8s\n", "N", "sim s", "sim s/s",
+           "frames/s", "delivered/s", "frames", "memq msgs", "raw memq/s", "ratio",
+           "gate ns", "wall s");
     for (int t = 0; t < 4; t++) {
         int n = ns[t];
+        if (only && n != only)
+            continue;
         double dur = quick ? durs[t] / 10 : durs[t];
         static struct sim_scenario sc;
         make_scenario(&sc, n, dur);
@@ -134,19 +143,21 @@ int main(int argc, char **argv)
             return 1;
         }
         double dt = wall() - t0;
-        long msgs = (long)w.memq_pub;
-        int batch = msgs / (w.nticks > 0 ? w.nticks : 1) + 1;
-        double raw = raw_memq(msgs > 1000 ? msgs : 1000, batch);
-        double rate = (double)msgs / dt;
-        printf("%6d %7.0f %9.1f %10.0f %12.0f %11ld %12.0f %6.3f %9.1f %9.2f\n", n, dur,
-               dur / dt, rate, (double)w.radio.st.delivered / dt, msgs, raw, rate / raw,
-               w.gate_s * 1e9 / ((double)w.nticks * n), dt);
+        long frames = (long)w.frames_out;
+        int batch = (int)(frames / (w.nticks > 0 ? w.nticks : 1)) + 1;
+        /* the same number of frames, one memq message each */
+        double raw = raw_memq(frames > 1000 ? frames : 1000, batch);
+        double rate = (double)frames / dt;
+        printf("%6d %7.0f %9.1f %10.0f %12.0f %11ld %10ld %12.0f %6.2f %9.1f %8.2f\n", n,
+               dur, dur / dt, rate, (double)w.radio.st.delivered / dt, frames,
+               (long)w.memq_pub, raw, rate / raw, w.gate_s * 1e9 / ((double)w.nticks * n), dt);
         fflush(stdout);
         world_free(&w);
     }
     printf("\nsim s/s: simulated seconds per wall second (targets: N = 1000 >= 100, "
-           "N = 10000 >= 5).\nratio: harness memq message rate / raw memq publish+handle "
-           "rate for the same count.\ngate ns: radio gating (index + range checks + fault "
+           "N = 10000 >= 5).\nframes/s: frames the agents sent, through memq (32 per "
+           "message) and the radio.\nraw memq/s: bare memq publish+handle of the same number of "
+           "frames, one message each;\nratio: frames/s over raw memq/s.\ngate ns: radio gating (index + range checks + fault "
            "draws) per UAV per tick; flat in N = linear per tick.\n");
     return 0;
 }

@@ -10,6 +10,7 @@
 
 #include "sim_agent.h"
 #include "vigil/err.h"
+#include "vigil_batch_t.h"
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
 #include "vigil_event_t.h"
@@ -101,6 +102,37 @@ static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_
     log_msg(w, "VIGIL_TX", m->sim_us, rb->data, (int)rb->data_size);
 }
 
+static void on_batch(const lcm_recv_buf_t *rb, const char *chan, const vigil_batch_t *m,
+                     void *user)
+{
+    (void)rb;
+    (void)chan;
+    struct world *w = user;
+    w->memq_handled++;
+    if (m->tick != w->tick || m->n < 0 || m->n > 32)
+        return;
+    for (int k = 0; k < m->n; k++) {
+        if (m->src[k] < 1 || m->src[k] > 65534 || m->len[k] < 0 ||
+            m->len[k] > RADIO_FRAME_MAX || w->slot_of[m->src[k]] < 0)
+            continue;
+        stage_tx(w, w->slot_of[m->src[k]], m->data[k], m->len[k]);
+        if (w->log) { /* the log keeps one frame_t per frame, like a node run */
+            static vigil_frame_t f;
+            f.sim_us = m->sim_us;
+            f.tick = m->tick;
+            f.src = m->src[k];
+            f.dst = 0;
+            f.len = m->len[k];
+            memset(f.data, 0, sizeof f.data);
+            memcpy(f.data, m->data[k], (size_t)m->len[k]);
+            uint8_t buf[320];
+            int n = vigil_frame_t_encode(buf, 0, sizeof buf, &f);
+            if (n > 0)
+                log_msg(w, "VIGIL_TX", f.sim_us, buf, n);
+        }
+    }
+}
+
 static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done_t *m,
                     void *user)
 {
@@ -146,6 +178,9 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         return -1;
     }
     w->u = calloc((size_t)w->n, sizeof *w->u);
+    w->agents = o->remote ? NULL : calloc((size_t)w->n, sizeof *w->agents);
+    if (!o->remote && !w->agents)
+        return -1;
     w->pos = calloc((size_t)w->n, sizeof *w->pos);
     w->live = calloc((size_t)w->n, 1);
     w->slot_of = malloc(65536 * sizeof *w->slot_of);
@@ -156,6 +191,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     for (int i = 0; i < w->n; i++) {
         w->slot_of[sc->uav[i].id] = (int16_t)i;
         w->u[i].vmax = sc->uav[i].vmax;
+        w->u[i].ag = w->agents ? &w->agents[i] : NULL;
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;
     }
@@ -201,6 +237,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(w->lcm, "VIGIL_TX", on_tx, w);
     vigil_frame_t_subscription_set_queue_capacity(s, 0);
+    vigil_batch_t_subscription_t *sb = vigil_batch_t_subscribe(w->lcm, "VIGIL_TXB", on_batch, w);
+    vigil_batch_t_subscription_set_queue_capacity(sb, 0);
     if (o->remote) {
         vigil_done_t_subscription_t *d = vigil_done_t_subscribe(w->lcm, "VIGIL_DONE", on_done, w);
         vigil_done_t_subscription_set_queue_capacity(d, 0);
@@ -242,6 +280,7 @@ void world_free(struct world *w)
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);
+    free(w->agents);
     free(w->pos);
     free(w->live);
     free(w->slot_of);
@@ -269,7 +308,7 @@ static int uav_join(struct world *w, int i)
     if (!w->o.remote) {
         struct vigil_agent_cfg cfg;
         sim_agent_cfg(w->sc, i, &w->path, &u->key, &cfg);
-        int rc = vigil_agent_init(&u->ag, &cfg);
+        int rc = vigil_agent_init(u->ag, &cfg);
         if (rc != 0)
             return wfail(w, "vigil_agent_init", rc);
     }
@@ -280,13 +319,13 @@ static int uav_join(struct world *w, int i)
 
 static void read_view(struct wuav *u)
 {
-    const struct vigil_patrol_view *v = vigil_agent_view(&u->ag);
+    const struct vigil_patrol_view *v = vigil_agent_view(u->ag);
     u->s = v->s;
     u->a = v->a;
     u->b = v->b;
     u->dir = v->dir;
     u->vmax = v->vmax;
-    u->known = sim_known_mask(&u->ag);
+    u->known = sim_known_mask(u->ag);
     u->has_view = 1;
 }
 
@@ -335,7 +374,7 @@ static int apply_events(struct world *w)
                 if (w->o.remote)
                     u->do_leave = 1;
                 else
-                    vigil_agent_leave(&u->ag);
+                    vigil_agent_leave(u->ag);
                 log_event(w, VIGIL_EVENT_T_LEAVE, ev->uav, 0, 0, 0);
                 add_dist(w, SIM_EV_LEAVE, ev->uav);
             }
@@ -345,7 +384,7 @@ static int apply_events(struct world *w)
                 if (w->o.remote) {
                     u->set_speed = ev->speed;
                 } else {
-                    int rc = vigil_agent_set_speed(&u->ag, ev->speed);
+                    int rc = vigil_agent_set_speed(u->ag, ev->speed);
                     if (rc != 0)
                         return wfail(w, "vigil_agent_set_speed", rc);
                 }
@@ -398,7 +437,7 @@ static int deliver(struct world *w)
             u->nrx++;
             continue;
         }
-        int rc = vigil_agent_rx(&u->ag, p, len, now);
+        int rc = vigil_agent_rx(u->ag, p, len, now);
         if (rc == 0) {
             w->rx_ok++;
             if (d[i].nflip)
@@ -449,7 +488,7 @@ static int detect(struct world *w)
                 u->det_x = in->x;
                 u->det_y = in->y;
             } else {
-                int rc = vigil_agent_detect(&u->ag, (uint16_t)in->id, in->x, in->y, now);
+                int rc = vigil_agent_detect(u->ag, (uint16_t)in->id, in->x, in->y, now);
                 if (rc < 0)
                     return wfail(w, "vigil_agent_detect", rc);
             }
@@ -459,38 +498,51 @@ static int detect(struct world *w)
     return 0;
 }
 
+static int flush_batch(struct world *w, vigil_batch_t *b)
+{
+    if (b->n == 0)
+        return 0;
+    if (vigil_batch_t_publish(w->lcm, "VIGIL_TXB", b) != 0)
+        return wfail(w, "publish VIGIL_TXB", 0);
+    w->memq_pub++;
+    b->n = 0;
+    return 0;
+}
+
 static int step_local(struct world *w)
 {
     uint32_t now = (uint32_t)tick_us(w, w->tick) / 1000u;
-    uint8_t buf[VIGIL_FRAME_MAX];
+    static vigil_batch_t b;
+    b.sim_us = tick_us(w, w->tick);
+    b.tick = w->tick;
+    b.n = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
             continue;
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
-        int rc = vigil_agent_step(&u->ag, now, &pose, &u->cmd);
+        int rc = vigil_agent_step(u->ag, now, &pose, &u->cmd);
         if (rc != 0)
             return wfail(w, "vigil_agent_step", rc);
         for (int guard = 0; guard < 64; guard++) {
-            int n = vigil_agent_tx(&u->ag, buf, sizeof buf, now);
+            if (b.n == 32 && flush_batch(w, &b) != 0)
+                return -1;
+            int n = vigil_agent_tx(u->ag, b.data[b.n], sizeof b.data[b.n], now);
             if (n < 0)
                 return wfail(w, "vigil_agent_tx", n);
             if (n == 0)
                 break;
-            vigil_frame_t m;
-            m.sim_us = tick_us(w, w->tick);
-            m.tick = w->tick;
-            m.src = w->sc->uav[i].id;
-            m.dst = 0;
-            m.len = n;
-            memset(m.data, 0, sizeof m.data);
-            memcpy(m.data, buf, (size_t)n);
-            if (vigil_frame_t_publish(w->lcm, "VIGIL_TX", &m) != 0)
-                return wfail(w, "publish VIGIL_TX", 0);
-            w->memq_pub++;
+            /* unused bytes zero: the log and the wire carry no stale data */
+            memset(b.data[b.n] + n, 0, sizeof b.data[b.n] - (size_t)n);
+            b.src[b.n] = w->sc->uav[i].id;
+            b.len[b.n] = (int16_t)n;
+            b.n++;
+            w->frames_out++;
         }
         read_view(u);
     }
+    if (flush_batch(w, &b) != 0)
+        return -1;
     /* memq delivers one message per handle, in publish order; handling
      * exactly what was published avoids a select() per call */
     for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)

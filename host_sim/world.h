@@ -37,7 +37,7 @@
 #include "vigil/agent.h"
 
 struct wuav {
-    struct vigil_agent ag;   /* in-process mode only */
+    struct vigil_agent *ag;  /* in-process mode only (w->agents[slot]) */
     struct vigil_wire_key key;
     float pos[3];
     float vmax;
@@ -103,6 +103,7 @@ struct world {
     float L, c, q;
     int n;
     struct wuav *u;
+    struct vigil_agent *agents; /* apart from u[], which stays small and dense */
     int16_t *slot_of;        /* id -> slot, -1 */
     struct radio radio;
     float (*pos)[3];
@@ -126,7 +127,8 @@ struct world {
     /* counters */
     uint64_t rx_ok, rx_rej, rx_corrupt, rx_corrupt_ok, rx_dead;
     uint64_t rej_code[32];
-    uint64_t memq_pub, memq_handled;
+    uint64_t memq_pub, memq_handled; /* LCM messages of this process */
+    uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
     double gate_s;           /* wall time in radio gating (time_gate) */
     int err;                 /* first fatal error */
