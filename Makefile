@@ -104,9 +104,9 @@ test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cor
 	if [ $$fail -ne 0 ]; then echo "target tests: FAILED"; exit 1; fi; \
 	echo "target tests: all $(words $(ARM_TESTS)) suites passed on Cortex-M4"
 
-size: deps-target $(ARM_LIB) $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o ## flash/RAM per module, stack frames, struct sizes, no-heap check
+size: deps-target $(ARM_LIB) $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only/agent.o $(BUILD)/arm/patrol-only/sizeof.o ## flash/RAM per module, stack frames, struct sizes, no-heap check
 	@ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) tools/size-report.sh $(ARM_LIB) $(BUILD)/arm/core \
-	  $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o
+	  $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only
 
 check-core: ## grep the core for host-only headers, heap, stdio and double
 	@tools/check-core.sh
@@ -176,6 +176,14 @@ $(BUILD)/arm/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | dep
 $(BUILD)/arm/sizeof16.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_GRID_MAX_W=16 -DVIGIL_GRID_MAX_H=16 -c $< -o $@
+
+# A patrol-only agent (VIGIL_AGENT_GRID=0), for the patrol core's footprint.
+$(BUILD)/arm/patrol-only/agent.o: firmware/agent.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CORE) $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
+$(BUILD)/arm/patrol-only/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
 
 $(CMOCKA_SRC)/src/cmocka.c:
 	@tools/fetch-cmocka-src.sh $(CMOCKA_SRC)

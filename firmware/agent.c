@@ -64,6 +64,7 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
     ag->seq = 1u;
 }
 
+#if VIGIL_AGENT_GRID
 static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
 {
     const struct vigil_agent_grid *at = cfg->grid;
@@ -98,6 +99,8 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     return VIGIL_OK;
 }
 
+#endif
+
 int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
 {
     if (ag == NULL || cfg == NULL) {
@@ -107,9 +110,11 @@ int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     if (rc < 0) {
         return rc;
     }
+#if VIGIL_AGENT_GRID
     if (cfg->mission == VIGIL_MISSION_GRID && cfg->grid != NULL) {
         return init_grid(ag, cfg);
     }
+#endif
     if (cfg->mission != VIGIL_MISSION_PATROL || cfg->path == NULL) {
         return VIGIL_ERR_INVAL;
     }
@@ -193,6 +198,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     return VIGIL_OK;
 }
 
+#if VIGIL_AGENT_GRID
 static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
                    const uint8_t *pl, int n, uint32_t now)
 {
@@ -208,6 +214,8 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     ag->last_peer = hdr->sender;
     return VIGIL_OK;
 }
+
+#endif
 
 int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
                    uint32_t now_ms)
@@ -235,10 +243,12 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
         case VIGIL_FRAME_INFO:
             rc = vigil_info_chunk_apply(&ag->info, pl, (size_t)n);
             break;
+#if VIGIL_AGENT_GRID
         case VIGIL_FRAME_GRID:
         case VIGIL_FRAME_INTENT:
             rc = grid ? on_grid(ag, &hdr, pl, n, now_ms) : VIGIL_ERR_KIND;
             break;
+#endif
         default:
             rc = VIGIL_ERR_KIND;
             break;
@@ -256,6 +266,7 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
     return VIGIL_OK;
 }
 
+#if VIGIL_AGENT_GRID
 /* Grid mission: fly to the centre of the committed cell; on arrival take
  * the next decision (Algorithm 1: the cell is committed, u raised and an
  * INTENT queued before the UAV moves, Remark 1). */
@@ -292,6 +303,8 @@ static int grid_step(struct vigil_agent *ag, const struct vigil_pose *pose,
     return VIGIL_OK;
 }
 
+#endif
+
 int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
                      const struct vigil_pose *pose, struct vigil_cmd *cmd)
 {
@@ -317,9 +330,11 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         cmd->mode = VIGIL_CMD_HOLD;
         return VIGIL_OK;
     }
+#if VIGIL_AGENT_GRID
     if (ag->cfg.mission == VIGIL_MISSION_GRID) {
         return grid_step(ag, pose, cmd);
     }
+#endif
     /* Track the position along the path near where we were, so that a
      * neighbouring lane of a back-and-forth sweep is never mistaken for
      * ours. */
@@ -352,6 +367,7 @@ static int seal(struct vigil_agent *ag, uint8_t kind, const uint8_t *pl, int n,
     return len;
 }
 
+#if VIGIL_AGENT_GRID
 /* Grid mission frames: a fresh INTENT at once, then every beacon period
  * one GRID chunk (round-robin over the counters) and the INTENT again, so
  * lost frames are made good and late joiners catch up. */
@@ -382,6 +398,8 @@ static int grid_tx(struct vigil_agent *ag, uint8_t *pl, size_t plcap, uint8_t *b
     return 0;
 }
 
+#endif
+
 int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t now_ms)
 {
     if (ag == NULL || buf == NULL) {
@@ -391,12 +409,15 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         return 0;
     }
     uint8_t pl[VIGIL_WIRE_PAYLOAD_MAX];
+#if VIGIL_AGENT_GRID
     if (ag->cfg.mission == VIGIL_MISSION_GRID) {
         int len = grid_tx(ag, pl, sizeof pl, buf, cap, now_ms);
         if (len != 0) {
             return len;
         }
-    } else if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
+    } else
+#endif
+    if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
         struct vigil_beacon b = {
             .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
             .s = ag->m.p.patrol.me.s, .a = ag->m.p.patrol.me.a, .b = ag->m.p.patrol.me.b,
@@ -485,7 +506,12 @@ const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 
 const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
 {
+#if VIGIL_AGENT_GRID
     return ag->cfg.mission == VIGIL_MISSION_GRID ? &ag->m.g.g : NULL;
+#else
+    (void)ag;
+    return NULL;
+#endif
 }
 
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag)

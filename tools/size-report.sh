@@ -1,11 +1,11 @@
 #!/bin/sh
 # make size: footprint of the core on Cortex-M4 (arm-none-eabi, -Os).
-#   tools/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16]
+#   tools/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR]]
 # Prints .text/.data/.bss per module, the largest stack frames, the size of
 # each public state struct, and fails if the library references the heap
 # or stdio.
 set -eu
-lib=$1 objdir=$2 szobj=$3 szobj16=${4:-}
+lib=$1 objdir=$2 szobj=$3 szobj16=${4:-} patrol_only=${5:-}
 SIZE=${ARM_SIZE:-arm-none-eabi-size}
 NM=${ARM_NM:-arm-none-eabi-nm}
 status=0
@@ -22,6 +22,12 @@ for o in "$objdir"/*.o; do
   case $m in path) path_size=$1 ;; esac
 done
 printf '  %-10s %7d\n' total "$total"
+if [ -n "$patrol_only" ]; then
+  a_full=$($SIZE -B "$objdir/agent.o" | awk 'NR == 2 { print $1 + $2 }')
+  a_po=$($SIZE -B "$patrol_only/agent.o" | awk 'NR == 2 { print $1 + $2 }')
+  patrol_core=$((patrol_core - a_full + a_po))
+  echo "  agent built patrol-only (VIGIL_AGENT_GRID=0): $a_po bytes .text (with the grid mission: $a_full)"
+fi
 printf '  patrol core (patrol + info + wire + agent): %d bytes flash (+ path %d)' "$patrol_core" "$path_size"
 if [ "$patrol_core" -le 6144 ]; then echo " (budget 6144: ok)"; else echo " (budget 6144: OVER)"; fi
 
@@ -37,6 +43,10 @@ show_sizes() {
 }
 echo "== sizeof public state structs on the target (bytes; limits from config.h)"
 show_sizes "$szobj"
+if [ -n "$patrol_only" ]; then
+  echo "== patrol-only build (VIGIL_AGENT_GRID=0)"
+  show_sizes "$patrol_only/sizeof.o" | grep -E '^  agent'
+fi
 if [ -n "$szobj16" ]; then
   echo "== the same with VIGIL_GRID_MAX_W = _H = 16"
   show_sizes "$szobj16" | grep -E '^  grid'

@@ -112,6 +112,7 @@ struct vigil_agent {
             struct vigil_path path;
             struct vigil_patrol patrol;
         } p; /* VIGIL_MISSION_PATROL */
+#if VIGIL_AGENT_GRID
         struct {
             struct vigil_grid g;
             struct vigil_grid_ws ws;
@@ -120,6 +121,7 @@ struct vigil_agent {
             uint8_t intent;    /* an INTENT is waiting to be sent */
             uint8_t done;
         } g; /* VIGIL_MISSION_GRID */
+#endif
     } m;
     struct vigil_info info;
     struct vigil_replay replay;

@@ -124,6 +124,15 @@ VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
 #define VIGIL_GRID_PAYLOAD_MAX 200
 #endif
 
+/* ---- agent ---------------------------------------------------------------- */
+
+/* 1: the agent also runs grid-search missions; 0: patrol only, which leaves
+ * the grid glue out of flash and the grid state out of struct vigil_agent
+ * (a patrol-only firmware's RAM and flash; see `make size`). */
+#ifndef VIGIL_AGENT_GRID
+#define VIGIL_AGENT_GRID 1
+#endif
+
 /* ---- checks ------------------------------------------------------------- */
 
 VIGIL_STATIC_ASSERT(VIGIL_FRAME_MAX >= 64 && VIGIL_FRAME_MAX <= 255,
