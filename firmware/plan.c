@@ -1323,8 +1323,28 @@ static uint32_t count_turns(const struct vigil_pt *v, uint32_t n)
     return turns;
 }
 
+/* The shortest closed tour so far goes straight to the caller's path: once
+ * one candidate has succeeded the plan as a whole succeeds, so *out is still
+ * untouched whenever vigil_plan() fails. v has room for the closing vertex. */
+static int keep_best(struct vigil_plan_ws *ws, struct vigil_pt *v, uint32_t n,
+                     float len, struct vigil_path *out)
+{
+    v[n] = v[0];
+    int rc = vigil_path_init(out, v, (uint16_t)(n + 1u));
+    if (rc != VIGIL_OK) {
+        return fail(ws, rc, "path could not be stored");
+    }
+    ws->best_len = len;
+    ws->n_best = (uint16_t)(n + 1u);
+    ws->best_turns = (uint16_t)count_turns(v, n);
+    ws->n_best_cell = ws->n_cell;
+    memcpy(ws->best_cell, ws->cell, ws->n_cell * sizeof ws->cell[0]);
+    return VIGIL_OK;
+}
+
 /* Plan one candidate and keep it if it is the shortest so far. */
-static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved)
+static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved,
+                     struct vigil_path *out)
 {
     int rc = decompose(ws, dec);
     if (rc != VIGIL_OK) {
@@ -1355,32 +1375,27 @@ static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved)
     tour_tidy(&t);
     float len = tour_len(t.v, t.n);
     if (len < ws->best_len) {
-        ws->best_len = len;
-        ws->n_best = (uint16_t)t.n;
-        memcpy(ws->best, t.v, t.n * sizeof t.v[0]);
-        ws->n_best_cell = ws->n_cell;
-        memcpy(ws->best_cell, ws->cell, ws->n_cell * sizeof ws->cell[0]);
+        return keep_best(ws, t.v, t.n, len, out);
     }
     return VIGIL_OK;
 }
 
-static int plan_perimeter(struct vigil_plan_ws *ws)
+static int plan_perimeter(struct vigil_plan_ws *ws, struct vigil_path *out)
 {
     const struct vigil_rect *r = &ws->area;
-    ws->best[0] = pt(r->x0, r->y0);
-    ws->best[1] = pt(r->x1, r->y0);
-    ws->best[2] = pt(r->x1, r->y1);
-    ws->best[3] = pt(r->x0, r->y1);
+    struct vigil_pt *v = ws->lv;
+    v[0] = pt(r->x0, r->y0);
+    v[1] = pt(r->x1, r->y0);
+    v[2] = pt(r->x1, r->y1);
+    v[3] = pt(r->x0, r->y1);
     for (uint32_t i = 0; i < 4u; i++) {
-        if (!ws_free(ws, ws->best[i], ws->best[(i + 1u) % 4u])) {
+        if (!ws_free(ws, v[i], v[(i + 1u) % 4u])) {
             return fail(ws, VIGIL_ERR_INFEASIBLE, "an obstacle blocks the perimeter");
         }
     }
-    ws->n_best = 4u;
-    ws->best_len = tour_len(ws->best, 4u);
-    ws->n_best_cell = 1u;
-    ws->best_cell[0] = *r;
-    return VIGIL_OK;
+    ws->n_cell = 1u;
+    ws->cell[0] = *r;
+    return keep_best(ws, v, 4u, tour_len(v, 4u), out);
 }
 
 int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
@@ -1410,16 +1425,16 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
     ws->n_best = 0u;
     ws->cur = 0u;
     if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {
-        rc = plan_perimeter(ws);
+        rc = plan_perimeter(ws, out);
     } else if (!(ws->a_free > ws->gap * ws->gap)) {
         rc = fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
     } else {
         build_nodes(ws);
-        rc = candidate(ws, DEC_PAPER, false);
+        rc = candidate(ws, DEC_PAPER, false, out);
         if (cfg->method == (uint8_t)VIGIL_PLAN_MERGED) {
             static const uint8_t decs[3] = {DEC_SLAB_X, DEC_SLAB_Y, DEC_PAPER};
             for (uint32_t k = 0; k < 3u; k++) {
-                int r2 = candidate(ws, decs[k], true);
+                int r2 = candidate(ws, decs[k], true, out);
                 rc = (rc == VIGIL_OK || r2 == VIGIL_OK) ? VIGIL_OK : rc;
             }
         }
@@ -1428,17 +1443,11 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
         ws->n_best_cell = 0u;
         return rc;
     }
-    ws->best[ws->n_best] = ws->best[0];
-    rc = vigil_path_init(out, ws->best, (uint16_t)(ws->n_best + 1u));
-    if (rc != VIGIL_OK) {
-        ws->n_best_cell = 0u;
-        return fail(ws, rc, "path could not be stored");
-    }
     ws->why = "ok";
     if (stats != NULL) {
         stats->cells = ws->n_best_cell;
-        stats->turns = (uint16_t)count_turns(ws->best, ws->n_best);
-        stats->points = (uint16_t)(ws->n_best + 1u);
+        stats->turns = ws->best_turns;
+        stats->points = out->n;
         stats->c = ws->c;
         stats->length = out->length;
         if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {

@@ -166,9 +166,8 @@ struct vigil_plan_ws {
     struct vigil_pt lv[VIGIL_PATH_MAX_PTS];
     uint8_t ll[VIGIL_PATH_MAX_PTS];
     uint16_t n_lv;
-    /* best closed tour so far */
-    struct vigil_pt best[VIGIL_PATH_MAX_PTS];
-    uint16_t n_best;
+    /* best closed tour so far (kept in the caller's path) */
+    uint16_t n_best, best_turns;
     float best_len;
     /* routing graph over obstacle corners; the last two nodes are p, q */
     struct vigil_pt node[VIGIL_PLAN_NODES_];
