@@ -25,8 +25,10 @@ $(GRID_CHECK): $(patsubst %.c,$(BUILD)/rel/obj/%.o,tools/grid_check.c tools/mapl
 bench-grid: deps-host $(GRID_BENCH) ## seed 001 Tables I-II, maps (MAPS=<dir>), radio range
 	$(GRID_BENCH) $(MAPS)
 
-grid-check: deps-host $(GRID_CHECK) ## check the M0-M3 layouts in tools/grids/
+grid-check: deps-host $(GRID_CHECK) $(GRID_PGOPT) ## check the M0-M3 layouts and the committed p_ij table
 	$(GRID_CHECK) tools/grids
+	$(GRID_PGOPT) m1-6-6 grid_p_m1_6x6 | cmp - tools/grids/m1-6-6.p.h && \
+	  echo "tools/grids/m1-6-6.p.h: matches tools/pg_opt output"
 
 # RAM of the grid state at 32x32 and 16x16 (compiled twice with other limits).
 grid-sizeof: deps-host ## sizeof(grid state / workspace) at 32x32 and 16x16
