@@ -235,10 +235,13 @@ static void table1(int seeds)
                        "     systematic cause such as counting the trip home.\n",
                        se, gap, gap <= 2.5 * se ? "within sampling noise" : "more than sampling noise");
             } else if (a == VIGIL_GRID_LRTA) {
-                printf("The paper's %.0f is %s the optimum F D - 1 = %d: its LRTA* settled\n"
-                       "     on a Hamiltonian cycle. Algorithm 3 as printed (random or fixed N,E,S,W\n"
-                       "     ties) does not, here; their implementation must differ in a detail the\n"
-                       "     text does not give (tie rule, update order).\n",
+                printf("The paper's %.0f is %s the optimum F D - 1 = %d. Algorithm 3 as\n"
+                       "     printed (oneof = uniform ties) wanders once every u* is set; breaking\n"
+                       "     ties by fewest visits u instead gives +9%%, +13%%, +10%%, +17%% here (D = 10,\n"
+                       "     5, 2, 1) but puts multi-UAV LRTA* 13-36%% below Table II, where the\n"
+                       "     literal rule matches; so the paper's code likely differs between\n"
+                       "     its single- and multi-robot runs, or in a detail not given. We keep\n"
+                       "     the literal rule.\n",
                        paper[i][a], fabs(paper[i][a] - (16.0 * dv[i] - 1)) <= 4 ? "at or near" : "above",
                        16 * dv[i] - 1);
             } else if (a == VIGIL_GRID_EC) {
