@@ -43,6 +43,30 @@ int area_idle_init(struct area_idle *m, const struct sim_scenario *sc)
     return m->nfree > 0 ? 0 : -1;
 }
 
+int area_idle_init_grid(struct area_idle *m, const struct sim_scenario *sc)
+{
+    const struct sim_grid *g = &sc->grid;
+    memset(m, 0, sizeof *m);
+    m->cell = g->cell;
+    m->x0 = sc->area.x0;
+    m->y0 = sc->area.y0;
+    m->gw = g->w;
+    m->gh = g->h;
+    size_t n = (size_t)m->gw * (size_t)m->gh;
+    m->free = calloc(n, 1);
+    m->last = calloc(n, sizeof *m->last);
+    m->visits = calloc(n, sizeof *m->visits);
+    if (!m->free || !m->last || !m->visits)
+        return -1;
+    for (int j = 0; j < g->h; j++)
+        for (int i = 0; i < g->w; i++)
+            if (g->rows[j][i] == '.') {
+                m->free[(size_t)j * (size_t)m->gw + (size_t)i] = 1;
+                m->nfree++;
+            }
+    return m->nfree > 0 ? 0 : -1;
+}
+
 void area_idle_free(struct area_idle *m)
 {
     free(m->free);

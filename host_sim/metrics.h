@@ -27,6 +27,8 @@ struct area_idle {
 };
 
 int area_idle_init(struct area_idle *m, const struct sim_scenario *sc);
+/* Grid search runs: one idleness cell per free grid cell. */
+int area_idle_init_grid(struct area_idle *m, const struct sim_scenario *sc);
 void area_idle_free(struct area_idle *m);
 void area_idle_cover(struct area_idle *m, float x, float y, float c, double t);
 void area_idle_stat(const struct area_idle *m, double t, double *max, double *mean);

@@ -1,6 +1,7 @@
 /* host_sim/output.c - summary, results and CSV files; see output.h. */
 #include "output.h"
 
+#include <math.h>
 #include <string.h>
 
 static FILE *open_in(const char *dir, const char *name)
@@ -44,6 +45,59 @@ static double warmup(const struct world *w)
     return t > tenth ? t : tenth;
 }
 
+/* Grid search: l_i in edges per UAV (Tables I and II of seed 001), with
+ * and without the trip home; cover time; all home. */
+static void grid_summary(const struct world *c, FILE *f, FILE *r)
+{
+    const struct sim_grid *g = &c->sc->grid;
+    fprintf(f, "\nGrid search: %d x %d cells of %.2f m, %d free, algorithm %s, D = %d, start "
+               "(%d, %d)\n", g->w, g->h, (double)g->cell, c->area.nfree, g->algorithm, g->d,
+            g->start_x, g->start_y);
+    double lmax = 0, lsum = 0, lsq = 0, tmax = 0, tsum = 0, tsq = 0, done = 0;
+    int n = 0, all_done = 1;
+    for (int i = 0; i < c->n; i++) {
+        const struct wuav *u = &c->u[i];
+        if (!u->joined)
+            continue;
+        double l = u->moves, lt = (double)u->moves + u->home_moves;
+        fprintf(f, "  UAV %d: l_i = %u edges searching, %u home (total %u); ", c->sc->uav[i].id,
+                u->moves, u->home_moves, u->moves + u->home_moves);
+        if (u->t_done >= 0)
+            fprintf(f, "done at %.1f s\n", u->t_done);
+        else
+            fprintf(f, "%s\n", u->failed ? "failed" : "NOT done");
+        if (u->failed)
+            continue;
+        all_done &= u->t_done >= 0;
+        if (u->t_done > done)
+            done = u->t_done;
+        n++;
+        lmax = l > lmax ? l : lmax;
+        lsum += l;
+        lsq += l * l;
+        tmax = lt > tmax ? lt : tmax;
+        tsum += lt;
+        tsq += lt * lt;
+    }
+    double lstd = n ? sqrt(fmax(0.0, lsq / n - (lsum / n) * (lsum / n))) : 0;
+    double tstd = n ? sqrt(fmax(0.0, tsq / n - (tsum / n) * (tsum / n))) : 0;
+    fprintf(f, "  l_i without the trip home: max %.0f, sum %.0f, std %.2f\n", lmax, lsum, lstd);
+    fprintf(f, "  l_i with the trip home:    max %.0f, sum %.0f, std %.2f\n", tmax, tsum, tstd);
+    if (c->t_cover >= 0)
+        fprintf(f, "  cover time (every free cell reached %d times): %.1f s\n", g->d, c->t_cover);
+    else
+        fprintf(f, "  cover time: NOT covered %d times\n", g->d);
+    fprintf(f, "  all UAVs home and done: %s", all_done ? "yes" : "NO");
+    if (all_done)
+        fprintf(f, ", at %.1f s", done);
+    fprintf(f, "\n");
+    fprintf(r, "grid_lmax = %.0f\ngrid_lsum = %.0f\ngrid_lstd = %.4f\ngrid_tmax = %.0f\n"
+               "grid_tsum = %.0f\ngrid_tstd = %.4f\ngrid_cover = %.1f\ngrid_done = %.1f\n"
+               "grid_free = %d\ngrid_all_done = %d\n",
+            lmax, lsum, lstd, tmax, tsum, tstd, c->t_cover, all_done ? done : -1.0,
+            c->area.nfree, all_done);
+}
+
 static void summary(const struct world *c, const struct world *nc, FILE *f,
                     FILE *r)
 {
@@ -52,8 +106,14 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
     fprintf(f, "Vigil swarm run: %s (%s), seed %llu, %.0f s of simulated time, "
                "tick %d ms\n", sc->name, sc->file, (unsigned long long)sc->seed, dur,
             sc->tick_ms);
-    fprintf(f, "  path: L = %.1f m, c(z) = %.3f m, Q = %.3f; Rcomm = %.2f m; %d UAVs\n",
-            (double)c->L, (double)c->c, (double)c->q, (double)sc->radio.rcomm, c->n);
+    if (c->grid)
+        fprintf(f, "  grid search; c(z) = %.3f m; Rcomm = %.2f m; %d UAVs\n", (double)c->c,
+                (double)sc->radio.rcomm, c->n);
+    else
+        fprintf(f, "  path: L = %.1f m, c(z) = %.3f m, Q = %.3f; Rcomm = %.2f m; %d UAVs\n",
+                (double)c->L, (double)c->c, (double)c->q, (double)sc->radio.rcomm, c->n);
+    if (c->grid)
+        grid_summary(c, f, r);
     fprintf(r, "L = %.3f\nc = %.4f\nn_uav = %d\n", (double)c->L, (double)c->c, c->n);
     double w0 = warmup(c);
     double pk, avg, mavg;
@@ -77,7 +137,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                    "ratio_hmax_peak = %.4f\nratio_hmax_avg = %.4f\n",
                 npk, navg, nmavg, npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0);
     }
-    if (c->n_smp > 0) {
+    if (c->n_smp > 0 && !c->grid) {
         const struct sample *last = &c->smp[c->n_smp - 1];
         fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) 2L/sum v = %.1f s, "
                    "eq. (9) L/sum v = %.1f s (%d live UAVs, sum v = %.2f m/s)\n",
@@ -89,9 +149,10 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                    "n_live_end = %d\n",
                 last->phmax, last->seg, last->part, last->nlive);
     }
-    fprintf(f, "\nConvergence (segment and partition error < %.3f, held >= %.0f s):\n",
-            (double)sc->converge_eps, (double)sc->converge_hold);
-    for (int d = 0; d < c->n_dist; d++) {
+    if (!c->grid)
+        fprintf(f, "\nConvergence (segment and partition error < %.3f, held >= %.0f s):\n",
+                (double)sc->converge_eps, (double)sc->converge_hold);
+    for (int d = 0; d < c->n_dist && !c->grid; d++) {
         const struct disturbance *ds = &c->dist[d];
         char who[32] = "";
         if (ds->uav)
@@ -203,12 +264,25 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
         if (nc)
             write_info(nc, "noncoop", inf);
         fprintf(pa, "s;x;y\n");
+        if (c->grid) /* the grid's cell centres stand in for the path */
+            for (int k = 0; k < c->sc->grid.w * c->sc->grid.h; k++)
+                if (c->sc->grid.rows[k / c->sc->grid.w][k % c->sc->grid.w] == '.')
+                    fprintf(pa, "0;%.3f;%.3f\n\n",
+                            (double)(c->sc->area.x0 + ((float)(k % c->sc->grid.w) + 0.5f) * c->sc->grid.cell),
+                            (double)(c->sc->area.y0 + ((float)(k / c->sc->grid.w) + 0.5f) * c->sc->grid.cell));
         for (int i = 0; i < c->path.n; i++)
             fprintf(pa, "%.3f;%.3f;%.3f\n", (double)c->path.cum[i], (double)c->path.pt[i].x,
                     (double)c->path.pt[i].y);
         fprintf(ob, "x0;y0;x1;y1\n");
         fprintf(ob, "%.3f;%.3f;%.3f;%.3f\n", (double)c->sc->area.x0, (double)c->sc->area.y0,
                 (double)c->sc->area.x1, (double)c->sc->area.y1);
+        for (int k = 0; c->grid && k < c->sc->grid.w * c->sc->grid.h; k++)
+            if (c->sc->grid.rows[k / c->sc->grid.w][k % c->sc->grid.w] != '.') {
+                float x0 = c->sc->area.x0 + (float)(k % c->sc->grid.w) * c->sc->grid.cell;
+                float y0 = c->sc->area.y0 + (float)(k / c->sc->grid.w) * c->sc->grid.cell;
+                fprintf(ob, "%.3f;%.3f;%.3f;%.3f\n", (double)x0, (double)y0,
+                        (double)(x0 + c->sc->grid.cell), (double)(y0 + c->sc->grid.cell));
+            }
         for (int i = 0; i < c->sc->n_obst; i++)
             fprintf(ob, "%.3f;%.3f;%.3f;%.3f\n", (double)c->sc->obst[i].x0,
                     (double)c->sc->obst[i].y0, (double)c->sc->obst[i].x1,
@@ -219,7 +293,7 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
                 size_t k = (size_t)j * (size_t)a->gw + (size_t)i;
                 fprintf(hm, "%.3f %.3f %d\n", (double)(a->x0 + ((float)i + 0.5f) * a->cell),
                         (double)(a->y0 + ((float)j + 0.5f) * a->cell),
-                        a->free[k] ? (int)a->visits[k] : -1);
+                        a->free[k] ? (int)(c->grid ? c->gvisits[k] : a->visits[k]) : -1);
             }
             fprintf(hm, "\n");
         }

@@ -388,6 +388,7 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
         if (strlen(v) >= sizeof g->map || !*v)
             return fail(c, "path too long or empty");
         strcpy(g->map, v);
+        g->map_line = c->line;
         return 0;
     }
     if (!strcmp(k, "row")) {
@@ -401,17 +402,21 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
         for (size_t i = 0; i < n; i++)
             if (!strchr(".@TG", v[i]))
                 return fail(c, "cell '%c' is not one of . @ T G", v[i]);
-        strcpy(g->rows[g->nrows++], v);
+        for (size_t i = 0; i < n; i++)
+            g->rows[g->nrows][i] = strchr(".G", v[i]) ? '.' : '@';
+        g->rows[g->nrows][n] = '\0';
+        g->nrows++;
         g->w = (int)n;
         g->h = g->nrows;
         return 0;
     }
     if (!strcmp(k, "algorithm")) {
-        static const char *const m[] = { "nc", "lrta", "ec", "pg", "rw" };
+        static const char *const m[] = { "nc", "lrta", "ec", "pg", "rw", "frontier" };
         int a;
-        if (choice(c, v, m, 5, &a) != 0)
+        if (choice(c, v, m, 6, &a) != 0)
             return -1;
         strcpy(g->algorithm, m[a]);
+        g->alg = a;
         return 0;
     }
     if (!strcmp(k, "D"))
@@ -459,6 +464,76 @@ static void defaults(struct sim_scenario *sc, const char *name)
     sc->grid.d = 1;
     sc->grid.cell = 1.0f;
     strcpy(sc->grid.algorithm, "nc");
+}
+
+/* Moving AI map: "type octile", "height H", "width W", "map", H rows;
+ * '.', 'G', 'S' passable, '@', 'O', 'T', 'W' blocked. */
+static int load_map(struct pctx *c)
+{
+    struct sim_grid *g = &c->sc->grid;
+    char path[600];
+    const char *slash = strrchr(c->file, '/');
+    if (g->map[0] == '/' || !slash)
+        snprintf(path, sizeof path, "%s", g->map);
+    else
+        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - c->file), c->file, g->map);
+    c->line = g->map_line;
+    c->sec = SEC_GRID;
+    c->key = "map";
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return fail(c, "cannot open %s: %s", path, strerror(errno));
+    char line[256];
+    int w = -1, h = -1, in_map = 0, row = 0, rc = 0;
+    int ln = 0;
+    while (fgets(line, sizeof line, f)) {
+        ln++;
+        char *t = trim(line);
+        if (!in_map) {
+            if (!strncmp(t, "height ", 7))
+                h = atoi(t + 7);
+            else if (!strncmp(t, "width ", 6))
+                w = atoi(t + 6);
+            else if (!strcmp(t, "map"))
+                in_map = 1;
+            continue;
+        }
+        if (*t == '\0')
+            continue;
+        if (w < 2 || h < 2 || w > 64 || h > 64) {
+            rc = fail(c, "%s: width and height must be 2..64 (got %d x %d)", path, w, h);
+            break;
+        }
+        if ((int)strlen(t) != w || row >= h) {
+            rc = fail(c, "%s:%d: row of %zu cells, expected %d (%d rows)", path, ln,
+                      strlen(t), w, h);
+            break;
+        }
+        for (int i = 0; i < w; i++) {
+            char ch = t[i];
+            if (strchr(".GS", ch))
+                g->rows[row][i] = '.';
+            else if (strchr("@OTW", ch))
+                g->rows[row][i] = '@';
+            else {
+                rc = fail(c, "%s:%d: unknown map cell '%c'", path, ln, ch);
+                break;
+            }
+        }
+        if (rc)
+            break;
+        g->rows[row][w] = '\0';
+        row++;
+    }
+    fclose(f);
+    if (rc)
+        return rc;
+    if (!in_map || row != h)
+        return fail(c, "%s: not a Moving AI map (%d of %d rows)", path, row, h);
+    g->w = w;
+    g->h = h;
+    g->nrows = h;
+    return 0;
 }
 
 /* Cross-field checks, reported at the line of the block at fault. */
@@ -535,11 +610,37 @@ static int finish(struct pctx *c)
             sc->uav[sim_scenario_slot(sc, e->uav)].join = e->at;
         }
     }
-    if (sc->mission == 2 && !sc->grid.present) {
-        c->sec = SEC_WORLD;
-        c->key = "mission";
-        c->line = 0;
-        return fail(c, "grid mission needs a [grid] section");
+    if (sc->mission == 2) {
+        struct sim_grid *g = &sc->grid;
+        if (!g->present) {
+            c->sec = SEC_WORLD;
+            c->key = "mission";
+            return fail(c, "grid mission needs a [grid] section");
+        }
+        if (g->map[0] && g->nrows) {
+            c->sec = SEC_GRID;
+            c->key = "map";
+            c->line = g->map_line;
+            return fail(c, "give either map or row lines, not both");
+        }
+        if (g->map[0] && load_map(c) != 0)
+            return -1;
+        c->sec = SEC_GRID;
+        c->line = g->line;
+        c->key = "row";
+        if (g->nrows < 2)
+            return fail(c, "the grid needs at least 2 rows (or a map file)");
+        c->key = "start";
+        if (g->start_x >= g->w || g->start_y >= g->h ||
+            g->rows[g->start_y][g->start_x] != '.')
+            return fail(c, "start cell (%d, %d) is outside the grid or blocked", g->start_x,
+                        g->start_y);
+        float ex = sc->area.x0 + (float)g->w * g->cell, ey = sc->area.y0 + (float)g->h * g->cell;
+        if (ex > sc->area.x1 + 1e-3f || ey > sc->area.y1 + 1e-3f) {
+            c->key = "cell";
+            return fail(c, "a %d x %d grid of %g m cells does not fit the area", g->w, g->h,
+                        (double)g->cell);
+        }
     }
     return 0;
 }
@@ -583,6 +684,8 @@ int sim_scenario_parse(struct sim_scenario *out, const char *name,
                     sec = i;
             if (sec == SEC_NONE)
                 return fail(&c, "unknown section [%s]", s + 1);
+            if (sec == SEC_GRID)
+                sc->grid.line = c.line;
             if (sec == SEC_UAV) {
                 if (sc->n_uav >= SIM_MAX_UAV)
                     return fail(&c, "more than %d [uav] blocks", SIM_MAX_UAV);

@@ -70,10 +70,13 @@ struct sim_radio {
 struct sim_grid {
     int present;
     char map[256];           /* Moving AI .map file (relative to the scenario) */
+    int map_line;            /* line of the map key, for errors */
+    int line;                /* line of the [grid] header */
     int w, h;                /* inline grid size */
     char rows[64][65];       /* inline grid rows ('.' free, '@' / 'T' blocked) */
     int nrows;
-    char algorithm[16];      /* nc, lrta, ec, pg, rw */
+    char algorithm[16];      /* nc, lrta, ec, pg, rw, frontier */
+    int alg;                 /* index of algorithm in that list */
     int d;                   /* visits per vertex D */
     int start_x, start_y;    /* start cell */
     float cell;              /* metres per grid cell */

@@ -12,6 +12,10 @@ int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
                    float *q, char *err, size_t errcap)
 {
     *q = 1.0f;
+    if (sc->mission == 2) { /* grid search: no path */
+        vigil_path_clear(path);
+        return 0;
+    }
     if (sc->path_src == SIM_PATH_INLINE) {
         static struct vigil_pt pts[SIM_MAX_POINTS];
         for (int i = 0; i < sc->n_pts; i++)
@@ -64,6 +68,30 @@ void sim_agent_cfg(const struct sim_scenario *sc, int slot,
     memset(cfg, 0, sizeof *cfg);
     cfg->id = (uint16_t)u->id;
     cfg->mission = VIGIL_MISSION_PATROL;
+    if (sc->mission == 2) {
+        /* read by vigil_agent_init only (copied), so one buffer serves all */
+        static struct vigil_agent_grid ag;
+        static uint8_t blocked[64 * 64];
+        const struct sim_grid *g = &sc->grid;
+        for (int r = 0; r < g->h; r++)
+            for (int col = 0; col < g->w; col++)
+                blocked[r * g->w + col] = (uint8_t)(g->rows[r][col] != '.');
+        memset(&ag, 0, sizeof ag);
+        ag.grid.w = (uint16_t)g->w;
+        ag.grid.h = (uint16_t)g->h;
+        ag.grid.blocked = blocked;
+        ag.grid.start = (uint16_t)(g->start_y * g->w + g->start_x);
+        ag.grid.d = (uint16_t)g->d;
+        ag.grid.alg = (uint8_t)g->alg;
+        ag.grid.seed = sc->seed;
+        ag.grid.p = NULL;
+        ag.cell = g->cell;
+        ag.x0 = sc->area.x0;
+        ag.y0 = sc->area.y0;
+        cfg->mission = VIGIL_MISSION_GRID;
+        cfg->grid = &ag;
+        path = NULL;
+    }
     cfg->division = (uint8_t)(sc->division ? VIGIL_DIV_FAST : VIGIL_DIV_PAPER);
     cfg->vmax = u->vmax;
     cfg->z = u->z;
@@ -91,7 +119,10 @@ void sim_start_pose(const struct sim_scenario *sc, int slot,
                     const struct vigil_path *path, float pos[3])
 {
     const struct sim_uav *u = &sc->uav[slot];
-    if (u->has_xy) {
+    if (sc->mission == 2) { /* grid search: everyone starts at the start cell */
+        pos[0] = sc->area.x0 + ((float)sc->grid.start_x + 0.5f) * sc->grid.cell;
+        pos[1] = sc->area.y0 + ((float)sc->grid.start_y + 0.5f) * sc->grid.cell;
+    } else if (u->has_xy) {
         pos[0] = u->x;
         pos[1] = u->y;
     } else {

@@ -126,12 +126,25 @@ static int try_step(struct node *n)
         ntx++;
     }
     const struct vigil_patrol_view *v = vigil_agent_view(&n->ag);
+    const struct vigil_grid *g = vigil_agent_grid(&n->ag);
     const struct vigil_agent_stats *st = vigil_agent_stats(&n->ag);
     vigil_done_t d = { .tick = c->tick, .id = n->id, .ntx = ntx, .cx = cmd.x, .cy = cmd.y,
                        .cz = cmd.z, .speed = cmd.speed, .mode = (int8_t)cmd.mode,
-                       .s = v->s, .a = v->a, .b = v->b, .vmax = v->vmax, .dir = v->dir,
                        .known = sim_known_mask(&n->ag), .rx_ok = (int32_t)st->rx_ok,
                        .rx_rejected = (int32_t)st->rx_rejected };
+    if (v) {
+        d.s = v->s;
+        d.a = v->a;
+        d.b = v->b;
+        d.vmax = v->vmax;
+        d.dir = v->dir;
+    } else {
+        d.vmax = n->sc->uav[n->slot].vmax;
+    }
+    if (g) {
+        d.moves = (int32_t)vigil_grid_moves(g);
+        d.home_moves = (int32_t)vigil_grid_home_moves(g);
+    }
     vigil_done_t_publish(n->lcm, "VIGIL_DONE", &d);
     return 1;
 }

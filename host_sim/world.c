@@ -153,6 +153,8 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     u->known = m->known;
     u->rx_ok = (uint32_t)m->rx_ok;
     u->rx_rej = (uint32_t)m->rx_rejected;
+    u->moves = (uint32_t)m->moves;
+    u->home_moves = (uint32_t)m->home_moves;
     u->has_view = 1;
 }
 
@@ -169,7 +171,9 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         snprintf(w->errmsg, sizeof w->errmsg, "%s", err);
         return -1;
     }
-    w->L = vigil_path_length(&w->path);
+    w->grid = sc->mission == 2;
+    w->t_cover = -1.0;
+    w->L = w->grid ? 0.0f : vigil_path_length(&w->path);
     w->c = sim_radius(sc, sc->z);
     w->n = sc->n_uav;
     if (o->remote && w->n > SIM_MAX_NODES) {
@@ -192,6 +196,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         w->slot_of[sc->uav[i].id] = (int16_t)i;
         w->u[i].vmax = sc->uav[i].vmax;
         w->u[i].ag = w->agents ? &w->agents[i] : NULL;
+        w->u[i].gcell = -1;
+        w->u[i].t_done = -1.0;
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;
     }
@@ -208,12 +214,17 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->sample_ticks = (int)llround(sc->sample * 1000.0 / sc->tick_ms);
     if (w->sample_ticks < 1)
         w->sample_ticks = 1;
-    if (area_idle_init(&w->area, sc) != 0) {
+    if ((w->grid ? area_idle_init_grid(&w->area, sc) : area_idle_init(&w->area, sc)) != 0) {
         snprintf(w->errmsg, sizeof w->errmsg, "%s: [area]: no free cell", sc->file);
         return -1;
     }
-    if (path_idle_init(&w->pidle, w->L, 0.25f) != 0)
+    if (path_idle_init(&w->pidle, w->grid ? 1.0f : w->L, 0.25f) != 0)
         return -1;
+    if (w->grid) {
+        w->gvisits = calloc((size_t)(sc->grid.w * sc->grid.h), sizeof *w->gvisits);
+        if (!w->gvisits)
+            return -1;
+    }
     w->n_nodes = (int)ceilf(w->L / (w->c > 0.1f ? w->c : 0.1f)) + 1;
     w->node_last = calloc((size_t)w->n_nodes, sizeof *w->node_last);
     for (int i = 0; i < sc->n_ev; i++)
@@ -285,6 +296,7 @@ void world_free(struct world *w)
     free(w->live);
     free(w->slot_of);
     free(w->node_last);
+    free(w->gvisits);
     free(w->smp);
     radio_free(&w->radio);
     area_idle_free(&w->area);
@@ -320,11 +332,18 @@ static int uav_join(struct world *w, int i)
 static void read_view(struct wuav *u)
 {
     const struct vigil_patrol_view *v = vigil_agent_view(u->ag);
-    u->s = v->s;
-    u->a = v->a;
-    u->b = v->b;
-    u->dir = v->dir;
-    u->vmax = v->vmax;
+    if (v) {
+        u->s = v->s;
+        u->a = v->a;
+        u->b = v->b;
+        u->dir = v->dir;
+        u->vmax = v->vmax;
+    }
+    const struct vigil_grid *g = vigil_agent_grid(u->ag);
+    if (g) {
+        u->moves = vigil_grid_moves(g);
+        u->home_moves = vigil_grid_home_moves(g);
+    }
     u->known = sim_known_mask(u->ag);
     u->has_view = 1;
 }
@@ -624,6 +643,8 @@ static void fly(struct world *w)
         if (u->cmd.mode != VIGIL_CMD_FLY) {
             if (u->leaving) /* it has left the mission: it lands */
                 u->left = 1;
+            if (u->cmd.mode == VIGIL_CMD_DONE && u->t_done < 0)
+                u->t_done = tick_s(w, w->tick + 1);
             continue;
         }
         float v = u->cmd.speed < u->vmax ? u->cmd.speed : u->vmax;
@@ -661,6 +682,31 @@ static void radio_gate(struct world *w)
     }
 }
 
+/* A UAV near a cell centre has reached that cell. */
+static void grid_arrival(struct world *w, struct wuav *u, double t)
+{
+    const struct sim_grid *g = &w->sc->grid;
+    float fx = (u->pos[0] - w->sc->area.x0) / g->cell, fy = (u->pos[1] - w->sc->area.y0) / g->cell;
+    int cx = (int)floorf(fx), cy = (int)floorf(fy);
+    if (cx < 0 || cy < 0 || cx >= g->w || cy >= g->h)
+        return;
+    /* the agent counts a cell reached within 5% of a cell of its centre */
+    float dx = fx - ((float)cx + 0.5f), dy = fy - ((float)cy + 0.5f);
+    if (dx * dx + dy * dy > 0.05f * 0.05f)
+        return;
+    int c = cy * g->w + cx;
+    if (c == u->gcell)
+        return;
+    u->gcell = c;
+    w->gvisits[c]++;
+    if (w->t_cover >= 0)
+        return;
+    for (int k = 0; k < g->w * g->h; k++)
+        if (g->rows[k / g->w][k % g->w] == '.' && w->gvisits[k] < (unsigned)g->d)
+            return;
+    w->t_cover = t;
+}
+
 static void measure(struct world *w)
 {
     double t = tick_s(w, w->tick + 1);
@@ -670,6 +716,8 @@ static void measure(struct world *w)
         if (!is_live(u) || !u->has_view)
             continue;
         area_idle_cover(&w->area, u->pos[0], u->pos[1], sim_radius(w->sc, u->pos[2]), t);
+        if (w->grid)
+            grid_arrival(w, u, t);
         float s0 = u->prev_s < 0 ? u->s : u->prev_s;
         path_idle_visit(&w->pidle, s0, u->s, t);
         /* patrolling_sim-style visits of the nodes every c metres */
@@ -721,8 +769,11 @@ static void measure(struct world *w)
         sm.sumv += u->vmax;
     }
     sm.nlive = n;
-    sm.seg = n ? segment_error(sv, n, w->L, &sm.part) : 1.0;
-    if (!n)
+    if (w->grid)
+        sm.seg = sm.part = 0.0; /* no path to divide */
+    else
+        sm.seg = n ? segment_error(sv, n, w->L, &sm.part) : 1.0;
+    if (!n && !w->grid)
         sm.part = 1.0;
     if (w->n_smp >= w->cap_smp) {
         w->cap_smp = w->cap_smp ? 2 * w->cap_smp : 1024;

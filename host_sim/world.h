@@ -58,6 +58,10 @@ struct wuav {
     int nstx, capstx;
     int got_done, want_tx;
     uint32_t rx_ok, rx_rej;
+    /* grid search */
+    int gcell;               /* last cell reached, -1 none */
+    double t_done;           /* reported VIGIL_CMD_DONE; < 0 not yet */
+    uint32_t moves, home_moves;
 };
 
 struct intruder {
@@ -115,6 +119,9 @@ struct world {
     struct intruder in[SIM_MAX_INTRUDERS];
     int n_in;
     struct area_idle area;
+    int grid;                /* 1: grid search mission */
+    unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
+    double t_cover;          /* every free cell reached D times; < 0 not yet */
     struct path_idle pidle;
     double *node_last;       /* idleness CSV nodes, every c metres */
     int n_nodes;

@@ -6,18 +6,22 @@ set terminal pngcairo size 1200,700 font ',11'
 set key outside right top
 set grid
 
+# p is the directory of per-UAV files made by plot_sim.sh (u<id>.csv,
+# n<id>.csv for the baseline); nu the largest UAV id
+u(i) = sprintf('%s/u%d.csv', p, i)
+n(i) = sprintf('%s/n%d.csv', p, i)
+
+if (!grid) {
 # Fig. 11 of seed 000: positions along the path over time, with segments
 set output d.'/positions.png'
 set title 'Positions along the path s_i(t) (lines) and segments [a_i, b_i] (dots), cooperative'
 set xlabel 'time (s)'
 set ylabel 's (m)'
-# p is the directory of per-UAV files made by plot_sim.sh (u<id>.csv,
-# n<id>.csv for the baseline); nu the largest UAV id
-u(i) = sprintf('%s/u%d.csv', p, i)
-n(i) = sprintf('%s/n%d.csv', p, i)
 plot for [i=1:nu] u(i) using 1:($3==1 ? $7 : 1/0) with lines lw 1.5 lc i title sprintf('UAV %d', i), \
      for [i=1:nu] u(i) using 1:($3==1 && int($1)%10==0 ? $8 : 1/0) with points pt 7 ps 0.25 lc i notitle, \
      for [i=1:nu] u(i) using 1:($3==1 && int($1)%10==0 ? $9 : 1/0) with points pt 7 ps 0.25 lc i notitle
+
+}
 
 # Figs. 13 and 14: max and mean area idleness, cooperative vs non-cooperative
 set output d.'/area_idleness.png'
@@ -28,6 +32,7 @@ plot d.'/timeseries.csv' using 1:2 with lines lw 2 title 'max, cooperative', \
      '' using 1:4 with lines lw 1.5 dt 2 title 'max, non-cooperative', \
      '' using 1:5 with lines lw 1.5 dt 2 title 'mean, non-cooperative'
 
+if (!grid) {
 set output d.'/segment_error.png'
 set title 'Segment error max_i |L_i - L v_i / sum v| / L and partition error'
 set ylabel 'fraction of L'
@@ -35,6 +40,8 @@ set logscale y
 plot d.'/timeseries.csv' using 1:($7 > 1e-6 ? $7 : 1e-6) with lines title 'segment error', \
      '' using 1:($8 > 1e-6 ? $8 : 1e-6) with lines title 'partition error'
 unset logscale y
+
+}
 
 # Figs. 12 and 15: info flags per UAV (intruder 1 known) over time
 set output d.'/info_flags.png'
@@ -48,18 +55,18 @@ unset yrange
 # Area map: obstacles, coverage path, tracks
 set terminal pngcairo size 900,900 font ',11'
 set output d.'/map.png'
-set title 'Area, buildings, coverage path and UAV tracks (cooperative)'
+set title (grid ? 'Grid, blocked cells and UAV tracks' : 'Area, buildings, coverage path and UAV tracks (cooperative)')
 set xlabel 'x (m)'
 set ylabel 'y (m)'
 set size ratio -1
 plot d.'/obstacles.csv' every ::1::1 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs empty lc 'black' title 'area', \
      d.'/obstacles.csv' every ::2 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 0.6 lc 'gray40' title 'buildings', \
-     d.'/path.csv' using 2:3 with lines lc 'black' lw 1 title 'coverage path', \
+     d.'/path.csv' using 2:3 with linespoints pt 7 ps (grid ? 0.6 : 0) lc 'black' lw 1 title (grid ? 'grid cells' : 'coverage path'), \
      for [i=1:nu] u(i) using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.15 lc i title sprintf('UAV %d', i)
 
 # Visit heatmap (footprint visits per cell; blocked cells white)
 set output d.'/heatmap.png'
-set title 'Footprint visits per cell (cooperative)'
+set title (grid ? 'Arrivals per grid cell (all UAVs)' : 'Footprint visits per cell (cooperative)')
 set datafile separator whitespace
 set view map
 set palette rgb 33,13,10

@@ -15,5 +15,11 @@ for i in $(seq 1 "$nu"); do
   [ -f "$p/u$i.csv" ] || : > "$p/u$i.csv"
   [ -f "$p/n$i.csv" ] || : > "$p/n$i.csv"
 done
-gnuplot -e "d='$d'; p='$p'; nu=$nu" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
-echo "figures: $d/positions.png area_idleness.png segment_error.png info_flags.png map.png heatmap.png"
+grid=0
+grep -q '^grid_lmax' "$d/results.txt" 2>/dev/null && grid=1
+gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
+if [ $grid -eq 1 ]; then
+  echo "figures: $d/area_idleness.png info_flags.png map.png heatmap.png"
+else
+  echo "figures: $d/positions.png area_idleness.png segment_error.png info_flags.png map.png heatmap.png"
+fi

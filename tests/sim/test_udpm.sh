@@ -19,4 +19,12 @@ grep -v '^rx_' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
 grep -v '^rx_' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
+echo "grid search over udpm (4 vigil-node processes)"
+host_sim/netns.sh "$BUILD/sim" host_sim/scenarios/grid12.ini "$TMP/gudpm" --duration 700 --quiet ||
+  bad "distributed grid run failed"
+$SIM host_sim/scenarios/grid12.ini --out "$TMP/gmem" --duration 700 --quiet || bad "grid run failed"
+for f in tracks.csv timeseries.csv heatmap.csv; do
+  if cmp -s "$TMP/gudpm/grid12/$f" "$TMP/gmem/grid12/$f"; then ok "grid $f identical (udpm vs memq)"
+  else bad "grid $f differs between udpm and memq"; fi
+done
 finish
