@@ -1,6 +1,7 @@
 #!/bin/sh
 # Faults through the harness: 30% loss + duplication + reordering + bit-flip
-# corruption; then a join and a silent failure. Asserts the outcomes.
+# corruption; a join and a silent failure; an announced leave and a speed
+# change. Asserts the outcomes.
 . tests/sim/lib.sh
 echo "faults: 30% loss, 20% duplication, 20% reordering, 20% corruption"
 $SIM tests/sim/faults.ini --out "$TMP" --quiet || bad "vigil-sim crashed or failed"
@@ -22,4 +23,11 @@ check "$(value conv_2_kind "$r") == 2 && $(value conv_2 "$r") >= 0" "team recove
 check "$(value n_live_end "$r") == 4" "4 live UAVs at the end"
 check "$(value part_err_end "$r") < 0.05" "partition restored: error $(value part_err_end "$r")"
 check "$(value intruder_2_all "$r") > 0" "intruder 2 known by every live UAV"
+
+echo "announced leave at 1500 s and speed change at 2200 s"
+$SIM tests/sim/leavespeed.ini --out "$TMP" --quiet || bad "vigil-sim failed"
+r=$TMP/leavespeed/results.txt
+check "$(value conv_2_kind "$r") == 3 && $(value conv_2 "$r") >= 0" "team recovers after the leave: $(value conv_2 "$r") s"
+check "$(value conv_3_kind "$r") == 4 && $(value conv_3 "$r") >= 0" "segments follow the speed change: $(value conv_3 "$r") s"
+check "$(value n_live_end "$r") == 4" "4 UAVs left in the mission"
 finish
