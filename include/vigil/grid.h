@@ -112,7 +112,8 @@
  *   sizeof(struct vigil_grid) ~= 12 * MAX_CELLS + MAX_CELLS / 8
  *                                + 9 * MAX_UAVS + 64 bytes,
  *   sizeof(struct vigil_grid_ws) = 4 * MAX_CELLS bytes;
- * tools/grid_sizeof prints both exactly.
+ * at 32 x 32 with 16 UAVs 12624 + 4096 bytes, at 16 x 16 3312 + 1024 bytes
+ * (Cortex-M4; `make size` and `make grid-sizeof` print them).
  */
 #ifndef VIGIL_GRID_H
 #define VIGIL_GRID_H
