@@ -208,7 +208,12 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
             (unsigned long long)rs->lost, (unsigned long long)rs->duplicated,
             (unsigned long long)rs->reordered, (unsigned long long)rs->corrupted);
-    if (!c->o.remote)
+    if (c->o.remote)
+        fprintf(f, "Agents (vigil-node stats): %llu frames accepted, %llu rejected; %llu "
+                   "deliveries were corrupted\n",
+                (unsigned long long)c->rx_ok, (unsigned long long)c->rx_rej,
+                (unsigned long long)c->rx_corrupt);
+    else
         fprintf(f, "Agents: %llu frames accepted, %llu rejected (%llu CRC, %llu replay, "
                    "%llu other); corrupted frames accepted: %llu of %llu\n",
                 (unsigned long long)c->rx_ok, (unsigned long long)c->rx_rej,

@@ -454,6 +454,8 @@ static int deliver(struct world *w)
             if (vigil_frame_t_publish(w->lcm, chan, &m) != 0)
                 return wfail(w, "publish VIGIL_RX", 0);
             u->nrx++;
+            if (d[i].nflip)
+                w->rx_corrupt++; /* whether it was accepted only the node knows */
             continue;
         }
         int rc = vigil_agent_rx(u->ag, p, len, now);
@@ -857,6 +859,13 @@ int world_run(struct world *w)
 
 void world_finish(struct world *w)
 {
+    if (w->o.remote) { /* acceptance counts come from the nodes' agent stats */
+        w->rx_ok = w->rx_rej = 0;
+        for (int i = 0; i < w->n; i++) {
+            w->rx_ok += w->u[i].rx_ok;
+            w->rx_rej += w->u[i].rx_rej;
+        }
+    }
     double eps = w->sc->converge_eps, hold = w->sc->converge_hold;
     for (int d = 0; d < w->n_dist; d++) {
         double t0 = w->dist[d].t;
