@@ -167,6 +167,15 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 ds->t, d, ds->conv);
     }
     fprintf(r, "n_conv = %d\n", c->n_dist);
+    int stalls = 0;
+    for (int i = 0; i < c->n && !c->grid; i++)
+        if (c->u[i].stall_max >= 60.0) {
+            stalls++;
+            fprintf(f, "  WARNING: UAV %d stood still on the path (s = %.2f m) for %.0f s from "
+                       "t = %.0f s\n", c->sc->uav[i].id, (double)c->u[i].stall_pos,
+                    c->u[i].stall_max, c->u[i].stall_at);
+        }
+    fprintf(r, "stalls = %d\n", stalls);
     fprintf(f, "\nInformation (intruders):\n");
     for (int k = 0; k < c->n_in; k++) {
         const struct intruder *in = &c->in[k];

@@ -788,6 +788,18 @@ static void measure(struct world *w)
         struct wuav *u = &w->u[i];
         if (!u->joined)
             continue;
+        /* a live patrolling UAV whose s does not change is stuck: that is a
+         * finding to report, not a state the algorithms allow */
+        if (!w->grid && is_live(u) && u->has_view && !u->leaving) {
+            if (u->s != u->stall_s || u->stall_from <= 0) {
+                u->stall_s = u->s;
+                u->stall_from = t;
+            } else if (t - u->stall_from > u->stall_max) {
+                u->stall_max = t - u->stall_from;
+                u->stall_at = u->stall_from;
+                u->stall_pos = u->s;
+            }
+        }
         if (w->f_tracks)
             fprintf(w->f_tracks, "%.1f;%d;%d;%.3f;%.3f;%.3f;%.3f;%.3f;%.3f;%d;%d\n", t,
                     w->sc->uav[i].id, is_live(u), u->pos[0], u->pos[1], u->pos[2],

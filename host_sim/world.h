@@ -62,6 +62,9 @@ struct wuav {
     int gcell;               /* last cell reached, -1 none */
     double t_done;           /* reported VIGIL_CMD_DONE; < 0 not yet */
     uint32_t moves, home_moves;
+    /* patrol: stuck detection (s unchanged while flying) */
+    float stall_s, stall_pos;
+    double stall_from, stall_max, stall_at;
 };
 
 struct intruder {

@@ -14,6 +14,7 @@ check "$(value part_err_end "$r") < 0.05" "partition of [0, L] restored: error $
 check "$(value seg_err_end "$r") < 0.05" "segments proportional to speed: error $(value seg_err_end "$r")"
 check "$(value conv_0 "$r") >= 0" "converged from the start after $(value conv_0 "$r") s"
 check "$(value intruder_1_all "$r") > 0" "no info lost: intruder known by every UAV at $(value intruder_1_all "$r") s"
+check "$(value stalls "$r") == 0" "no UAV stuck on the path"
 
 echo "join at 600 s and silent failure at 1500 s"
 $SIM tests/sim/joinfail.ini --out "$TMP" --quiet || bad "vigil-sim failed"
