@@ -239,6 +239,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         }
     w->dist[w->n_dist++] = (struct disturbance){ 0.0, 0, 0, -1.0 };
     const char *url = o->lcm_url ? o->lcm_url : "memq://";
+    w->memq = strncmp(url, "memq://", 7) == 0;
     w->lcm = lcm_create(url);
     if (!w->lcm) {
         snprintf(w->errmsg, sizeof w->errmsg,
@@ -566,9 +567,19 @@ static int step_local(struct world *w)
         return -1;
     /* memq delivers one message per handle, in publish order; handling
      * exactly what was published avoids a select() per call */
-    for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)
-        if (lcm_handle(w->lcm) != 0)
-            return wfail(w, "lcm_handle", 0);
+    if (w->memq) {
+        for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)
+            if (lcm_handle(w->lcm) != 0)
+                return wfail(w, "lcm_handle", 0);
+        return 0;
+    }
+    /* another provider (--lcm udpm://...): our own messages come back
+     * through the network stack; wait for them, but not forever */
+    while (w->memq_handled < w->memq_pub) {
+        int rc = lcm_handle_timeout(w->lcm, REMOTE_TIMEOUT_MS);
+        if (rc <= 0)
+            return wfail(w, "own LCM messages did not come back (lost or no loopback)", 0);
+    }
     return 0;
 }
 

@@ -116,6 +116,7 @@ struct world {
     float (*pos)[3];
     uint8_t *live;
     lcm_t *lcm;
+    int memq;                /* the provider is memq:// */
     int32_t tick, nticks;
     int sample_ticks;
     uint8_t ev_done[SIM_MAX_EVENTS];

@@ -20,6 +20,12 @@ grep -v '^rx_corrupt_ok' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
 grep -v '^rx_corrupt_ok' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
+echo "in-process agents, frames over udpm (--lcm)"
+unshare -n sh -c 'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "$0" "$@"' \
+  "$SIM" "$sc" --out "$TMP/lcm" --quiet --lcm 'udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304' ||
+  bad "--lcm udpm run failed"
+if cmp -s "$TMP/lcm/udpm6/tracks.csv" "$TMP/mem/udpm6/tracks.csv"; then ok "--lcm udpm: tracks identical to memq"
+else bad "--lcm udpm: tracks differ"; fi
 echo "grid search over udpm (4 vigil-node processes)"
 host_sim/netns.sh "$BUILD/sim" host_sim/scenarios/grid12.ini "$TMP/gudpm" --duration 700 --quiet ||
   bad "distributed grid run failed"
