@@ -207,10 +207,6 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                        "ever knew it\n", ni->t_detect, known, live);
         }
     }
-    uint64_t lost = 0;
-    for (int i = 0; i < c->n; i++)
-        lost += 0;
-    (void)lost;
     const struct radio_stats *rs = &c->radio.st;
     fprintf(f, "\nRadio: %llu frames sent, %llu delivered, %llu lost, %llu duplicated, "
                "%llu reordered, %llu corrupted\n",
