@@ -104,9 +104,10 @@ test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cor
 	if [ $$fail -ne 0 ]; then echo "target tests: FAILED"; exit 1; fi; \
 	echo "target tests: all $(words $(ARM_TESTS)) suites passed on Cortex-M4"
 
-size: deps-target $(ARM_LIB) $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only/agent.o $(BUILD)/arm/patrol-only/sizeof.o ## flash/RAM per module, stack frames, struct sizes, no-heap check
+size: deps-target $(ARM_LIB) $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only/agent.o $(BUILD)/arm/patrol-only/sizeof.o $(BUILD)/arm/flight-example.elf ## flash/RAM per module, stack frames, struct sizes, no-heap check
 	@ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) tools/size-report.sh $(ARM_LIB) $(BUILD)/arm/core \
-	  $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only
+	  $(BUILD)/arm/sizeof.o $(BUILD)/arm/sizeof16.o $(BUILD)/arm/patrol-only \
+	  $(BUILD)/arm/flight-example.elf
 
 check-core: ## grep the core for host-only headers, heap, stdio and double
 	@tools/check-core.sh
@@ -184,6 +185,16 @@ $(BUILD)/arm/patrol-only/agent.o: firmware/agent.c | deps-target
 $(BUILD)/arm/patrol-only/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
+
+# The same agent in a minimal linked image (nano newlib, --gc-sections):
+# what the patrol core really costs in flash once unused code is dropped.
+PATROL_ONLY_OBJ := $(patsubst %,$(BUILD)/arm/core/%.o,patrol info wire path rng err) \
+  $(BUILD)/arm/patrol-only/agent.o
+$(BUILD)/arm/flight-example.elf: firmware/target/flight_example.c $(PATROL_ONLY_OBJ) | deps-target
+	$(ARM_CC) $(ARM_ARCH) -Os -std=c99 -Wall -Wextra -Werror -ffunction-sections -fdata-sections \
+	  -DVIGIL_AGENT_GRID=0 $(INCLUDES) --specs=nano.specs --specs=nosys.specs -nostartfiles \
+	  -Tfirmware/target/mps2.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments \
+	  -Wl,--entry=flight_reset $< $(PATROL_ONLY_OBJ) -o $@ -lm
 
 $(CMOCKA_SRC)/src/cmocka.c:
 	@tools/fetch-cmocka-src.sh $(CMOCKA_SRC)

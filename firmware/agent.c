@@ -61,7 +61,7 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
     vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
     vigil_info_init(&ag->info);
     vigil_replay_init(&ag->replay);
-    ag->seq = 1u;
+    ag->seq = cfg->seq0 != 0u ? cfg->seq0 : 1u;
 }
 
 #if VIGIL_AGENT_GRID

@@ -5,7 +5,7 @@
 # each public state struct, and fails if the library references the heap
 # or stdio.
 set -eu
-lib=$1 objdir=$2 szobj=$3 szobj16=${4:-} patrol_only=${5:-}
+lib=$1 objdir=$2 szobj=$3 szobj16=${4:-} patrol_only=${5:-} image=${6:-}
 SIZE=${ARM_SIZE:-arm-none-eabi-size}
 NM=${ARM_NM:-arm-none-eabi-nm}
 status=0
@@ -30,6 +30,23 @@ if [ -n "$patrol_only" ]; then
 fi
 printf '  patrol core (patrol + info + wire + agent): %d bytes flash (+ path %d)' "$patrol_core" "$path_size"
 if [ "$patrol_core" -le 6144 ]; then echo " (budget 6144: ok)"; else echo " (budget 6144: OVER)"; fi
+
+if [ -n "$image" ]; then
+  # Sum, in a linked image (--gc-sections), the code of the symbols each
+  # group of objects defines: what a flight firmware really carries.
+  in_image() {
+    syms=$(for o in "$@"; do $NM --defined-only "$o" | awk 'NF == 3 && $2 ~ /[TtRr]/ { print $3 }'; done | sort -u)
+    $NM -S "$image" | awk 'NF == 4 { print $4, $2 }' | sort -u |
+      while read -r name hex; do echo "$syms" | grep -qx "$name" && echo $((0x$hex)); done |
+      awk '{ t += $1 } END { print t + 0 }'
+  }
+  core_linked=$(in_image "$objdir/patrol.o" "$objdir/info.o" "$objdir/wire.o" "$patrol_only/agent.o")
+  path_linked=$(in_image "$objdir/path.o")
+  img_text=$($SIZE -B "$image" | awk 'NR == 2 { print $1 }')
+  echo "  in a linked patrol-only image (firmware/target/flight_example.c, --gc-sections):"
+  printf '    patrol core %d bytes, path %d bytes, whole image .text %d (with libc/libm parts)\n' \
+    "$core_linked" "$path_linked" "$img_text"
+fi
 
 echo "== largest stack frames (-fstack-usage; budget 512 B per function)"
 cat "$objdir"/*.su 2>/dev/null | awk -F'\t' '{ n = split($1, a, ":"); printf "%7d  %-8s %s\n", $2, $3, a[n] }' |

@@ -63,6 +63,11 @@ struct vigil_agent_cfg {
                              after its last beacon, ms (> 0) */
     const struct vigil_wire_key *key; /* team key, or NULL: no MAC */
     uint64_t seed;        /* PRNG seed (tie-breaks, initial direction) */
+    uint32_t seq0;        /* first frame sequence number (0 means 1). In a
+                             keyed team, teammates refuse sequence numbers
+                             they have seen, so a UAV that reboots must not
+                             start again from 1: put a persisted boot count
+                             in the high bits, e.g. seq0 = boot << 20. */
 };
 
 struct vigil_pose {

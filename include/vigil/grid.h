@@ -124,6 +124,7 @@
 #include "vigil/config.h"
 #include "vigil/port.h"
 #include "vigil/rng.h"
+#include "vigil/wire.h"
 
 VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_CELLS <= 65000, "cell indices are u16");
 
@@ -273,5 +274,8 @@ VIGIL_CHECK int vigil_grid_intent_encode(const struct vigil_grid *g,
  * are accepted and are no-ops. */
 VIGIL_CHECK int vigil_grid_intent_decode(struct vigil_grid *g,
                                          const uint8_t *buf, size_t len);
+
+VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX <= VIGIL_WIRE_PAYLOAD_MAX,
+                    "VIGIL_GRID_PAYLOAD_MAX must fit one frame: lower it or raise VIGIL_FRAME_MAX");
 
 #endif
