@@ -249,11 +249,14 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(w->lcm, "VIGIL_TX", on_tx, w);
     vigil_frame_t_subscription_set_queue_capacity(s, 0);
+    w->sub_tx = s;
     vigil_batch_t_subscription_t *sb = vigil_batch_t_subscribe(w->lcm, "VIGIL_TXB", on_batch, w);
     vigil_batch_t_subscription_set_queue_capacity(sb, 0);
+    w->sub_txb = sb;
     if (o->remote) {
         vigil_done_t_subscription_t *d = vigil_done_t_subscribe(w->lcm, "VIGIL_DONE", on_done, w);
         vigil_done_t_subscription_set_queue_capacity(d, 0);
+        w->sub_done = d;
     }
     if (o->outdir) {
         char p[512];
@@ -287,8 +290,15 @@ void world_free(struct world *w)
         fclose(w->f_idle);
     if (w->log)
         lcm_eventlog_destroy(w->log);
-    if (w->lcm)
+    if (w->lcm) {
+        if (w->sub_tx)
+            vigil_frame_t_unsubscribe(w->lcm, w->sub_tx);
+        if (w->sub_txb)
+            vigil_batch_t_unsubscribe(w->lcm, w->sub_txb);
+        if (w->sub_done)
+            vigil_done_t_unsubscribe(w->lcm, w->sub_done);
         lcm_destroy(w->lcm);
+    }
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);

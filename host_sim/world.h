@@ -117,6 +117,7 @@ struct world {
     uint8_t *live;
     lcm_t *lcm;
     int memq;                /* the provider is memq:// */
+    void *sub_tx, *sub_txb, *sub_done; /* generated subscriptions */
     int32_t tick, nticks;
     int sample_ticks;
     uint8_t ev_done[SIM_MAX_EVENTS];

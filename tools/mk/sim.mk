@@ -62,13 +62,21 @@ $(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/bench_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_C
 $(SIM_DIR)/vigil-logcheck: $(SIM_DIR)/obj/vigil_logcheck.o $(SIM_GEN_O)
 	$(CC) $^ -o $@ $(SIM_LIBS)
 
+# The same harness with ASan + UBSan over the sanitized core, for test-sim.
+SIM_ASAN_OBJ := $(patsubst %,$(SIM_DIR)/asan/%.o,$(SIM_CORE) vigil_sim)
+$(SIM_DIR)/asan/%.o: host_sim/%.c $(SIM_GEN)/.stamp
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) $(HOST_DBG) -MMD -MP -c $< -o $@
+$(SIM_DIR)/vigil-sim-asan: $(SIM_ASAN_OBJ) $(SIM_GEN_O) $(BUILD)/host/libvigil.a
+	$(CC) $(HOST_DBG) $^ -o $@ $(SIM_LIBS)
+
 sim-build: deps-sim $(SIM_BINS)
 
 sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): summary and figures in out/
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
 	@tools/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
-test-sim: sim-build deps-host $(SIM_UNIT_TESTS) ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
+test-sim: sim-build deps-host $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
 	@fail=0; for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \
 	for t in tests/sim/test_*.sh; do \
