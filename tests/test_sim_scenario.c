@@ -2,6 +2,7 @@
  * file, line and field; a failed parse leaves the output untouched. */
 #include "vt.h"
 #include "../host_sim/scenario.h"
+#include "vigil/rng.h"
 
 static struct sim_scenario sc;
 static char err[SIM_ERR_LEN];
@@ -66,11 +67,46 @@ static void errors_name_file_line_field(void **state)
     }
 }
 
+/* Seeded mutations of a valid scenario: every outcome is a clean accept or
+ * a reject whose message starts with the file name and a line number. */
+static void mutations_never_crash(void **state)
+{
+    (void)state;
+    static const char base[] =
+        "[world]\nname = m\nduration = 50\n[area]\nrect = 0 0 10 5\nobstacle = 1 1 2 2\n"
+        "[radio]\nloss = 0.3\n[uav]\nid = 4\nvmax = 0.5\nstart = 1 2\n"
+        "[event]\nat = 20\nkind = intruder\nid = 2\npos = 3 4\n";
+    static const char alphabet[] = "[]=;#.-0123456789 \n\tpiabcdxyz/,";
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 2024u, 1u);
+    char buf[sizeof base + 16];
+    int accepted = 0, rejected = 0;
+    for (int k = 0; k < 3000; k++) {
+        memcpy(buf, base, sizeof base);
+        size_t n = sizeof base - 1;
+        int edits = 1 + (int)vigil_rng_below(&r, 4);
+        for (int e = 0; e < edits; e++) {
+            size_t at = vigil_rng_below(&r, (uint32_t)n);
+            buf[at] = alphabet[vigil_rng_below(&r, sizeof alphabet - 1)];
+        }
+        if (parse(buf) == 0) {
+            accepted++;
+        } else {
+            rejected++;
+            if (strncmp(err, "t.ini:", 6) != 0 || err[6] < '0' || err[6] > '9')
+                fail_msg("mutation %d: message '%s'", k, err);
+        }
+    }
+    assert_true(accepted > 0);
+    assert_true(rejected > 1000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(good_scenario),
         cmocka_unit_test(errors_name_file_line_field),
+        cmocka_unit_test(mutations_never_crash),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
