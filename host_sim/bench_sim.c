@@ -9,7 +9,7 @@
  * message count; ratio of the harness's message rate to the raw rate;
  * radio gating cost per UAV and tick (flat in N means linear per tick).
  *
- *   bench-sim [--quick] [--only N]
+ *   bench-sim [--quick] [--only N] [--no-raw]
  */
 #include <math.h>
 #include <stdio.h>
@@ -110,12 +110,14 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
 
 int main(int argc, char **argv)
 {
-    int quick = 0, only = 0;
+    int quick = 0, only = 0, noraw = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
         else if (!strcmp(argv[i], "--only") && i + 1 < argc)
             only = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--no-raw"))
+            noraw = 1;
     }
     static const int ns[] = { 10, 100, 1000, 10000 };
     static const double durs[] = { 1200, 600, 120, 20 };
@@ -146,7 +148,7 @@ int main(int argc, char **argv)
         long frames = (long)w.frames_out;
         int batch = (int)(frames / (w.nticks > 0 ? w.nticks : 1)) + 1;
         /* the same number of frames, one memq message each */
-        double raw = raw_memq(frames > 1000 ? frames : 1000, batch);
+        double raw = noraw ? 1.0 : raw_memq(frames > 1000 ? frames : 1000, batch);
         double rate = (double)frames / dt;
         printf("%6d %7.0f %9.1f %10.0f %12.0f %11ld %10ld %12.0f %6.2f %9.1f %8.2f\n", n,
                dur, dur / dt, rate, (double)w.radio.st.delivered / dt, frames,
