@@ -870,14 +870,15 @@ static double wall_now(void)
 int world_run(struct world *w)
 {
     double t0 = wall_now(), last = t0;
-    int tty = w->o.progress && isatty(2);
+    int tty = w->o.progress && isatty(2), shown = 0;
     while (w->tick < w->nticks) {
         if (world_tick(w) != 0)
             return -1;
         if (tty && (w->tick & 255) == 0) {
             double now = wall_now();
-            if (now - last > 0.5) {
+            if (now - last > 0.25) {
                 last = now;
+                shown = 1;
                 double sim = tick_s(w, w->tick), total = tick_s(w, w->nticks);
                 double x = sim / (now - t0);
                 fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.0fx real time, ETA %.0f s   ",
@@ -885,8 +886,8 @@ int world_run(struct world *w)
             }
         }
     }
-    if (tty)
-        fprintf(stderr, "\r%70s\r", "");
+    if (shown)
+        fprintf(stderr, "\r%78s\r", "");
     return 0;
 }
 
