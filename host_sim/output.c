@@ -227,11 +227,13 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 (unsigned long long)c->rx_corrupt_ok, (unsigned long long)c->rx_corrupt);
     fprintf(r, "frames_sent = %llu\nframes_delivered = %llu\nframes_corrupted = %llu\n"
                "rx_ok = %llu\nrx_rejected = %llu\nrx_corrupt = %llu\nrx_corrupt_ok = %llu\n"
-               "n_live = %d\n",
+               "n_live = %d\nrx_rej_crc = %llu\nrx_rej_replay = %llu\nrx_rej_auth = %llu\n",
             (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
             (unsigned long long)rs->corrupted, (unsigned long long)c->rx_ok,
             (unsigned long long)c->rx_rej, (unsigned long long)c->rx_corrupt,
-            (unsigned long long)c->rx_corrupt_ok, count_live(c));
+            (unsigned long long)c->rx_corrupt_ok, count_live(c),
+            (unsigned long long)c->rej_code[9], (unsigned long long)c->rej_code[11],
+            (unsigned long long)c->rej_code[10]);
 }
 
 static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)

@@ -16,6 +16,16 @@ check "$(value conv_0 "$r") >= 0" "converged from the start after $(value conv_0
 check "$(value intruder_1_all "$r") > 0" "no info lost: intruder known by every UAV at $(value intruder_1_all "$r") s"
 check "$(value stalls "$r") == 0" "no UAV stuck on the path"
 
+echo "the same with a team key (SipHash tags, replay filter): duplicates are replays"
+sed 's/^delay = 1/delay = 1\nkey = 00112233445566778899aabbccddeeff/; s/^name = faults/name = faultskey/' \
+  tests/sim/faults.ini > "$TMP/faultskey.ini"
+$SIM "$TMP/faultskey.ini" --out "$TMP" --quiet || bad "vigil-sim failed (keyed)"
+r=$TMP/faultskey/results.txt
+check "$(value rx_rej_replay "$r") > 100" "duplicated or replayed frames rejected: $(value rx_rej_replay "$r")"
+check "$(value rx_corrupt_ok "$r") == 0" "corrupted frames accepted: 0 of $(value rx_corrupt "$r")"
+check "$(value part_err_end "$r") < 0.05" "partition restored: error $(value part_err_end "$r")"
+check "$(value intruder_1_all "$r") > 0" "no info lost (keyed)"
+
 echo "join at 600 s and silent failure at 1500 s"
 $SIM tests/sim/joinfail.ini --out "$TMP" --quiet || bad "vigil-sim failed"
 r=$TMP/joinfail/results.txt

@@ -15,9 +15,10 @@ for f in tracks.csv timeseries.csv idleness.csv info.csv; do
   if cmp -s "$TMP/udpm/udpm6/$f" "$TMP/mem/udpm6/$f"; then ok "$f identical (udpm vs memq)"
   else bad "$f differs between udpm and memq"; fi
 done
-# every value but rx_corrupt_ok, which only the in-process world can see
-grep -v '^rx_corrupt_ok' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
-grep -v '^rx_corrupt_ok' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
+# every value but those only the in-process world can see (which frames
+# an agent accepted after corruption, rejection reasons)
+grep -Ev '^rx_(corrupt_ok|rej_)' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
+grep -Ev '^rx_(corrupt_ok|rej_)' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
 echo "in-process agents, frames over udpm (--lcm)"
