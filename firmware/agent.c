@@ -340,10 +340,12 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
      * ours. */
     float dt = (float)(uint32_t)(now_ms - ag->last_step_ms) * 0.001f;
     ag->last_step_ms = now_ms;
-    float win = 2.0f * ag->m.p.patrol.me.vmax * fminf(dt, 60.0f) + 2.0f * ag->cfg.rcomm;
+    float v = ag->m.p.patrol.me.vmax;
     float s_prev = ag->m.p.patrol.me.s;
+    float pred = s_prev + (float)ag->m.p.patrol.me.dir * v * fminf(dt, 60.0f);
+    float win = v * fminf(dt, 60.0f) + ag->cfg.rcomm;
     struct vigil_pt q = {pose->x, pose->y};
-    float s = vigil_path_locate_near(&ag->m.p.path, q, s_prev - win, s_prev + win);
+    float s = vigil_path_track(&ag->m.p.path, q, pred - win, pred + win, pred);
     int8_t dir = vigil_patrol_advance(&ag->m.p.patrol, s);
     float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->m.p.patrol.me.vmax);
     struct vigil_pt t = vigil_path_at(&ag->m.p.path, s + (float)dir * ahead);

@@ -109,35 +109,61 @@ struct vigil_pt vigil_path_at(const struct vigil_path *p, float s)
     return r;
 }
 
-float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
-                             float lo, float hi)
+/* First edge i (pt[i] -> pt[i + 1]) whose end is at or after arc length s. */
+static uint16_t edge_at(const struct vigil_path *p, float s)
+{
+    uint16_t lo = 0u, hi = (uint16_t)(p->n - 2u); /* edges 0 .. n - 2 */
+    while (lo < hi) {
+        uint16_t mid = (uint16_t)(lo + (hi - lo) / 2u);
+        if (p->cum[mid + 1u] < s) {
+            lo = (uint16_t)(mid + 1u);
+        } else {
+            hi = mid;
+        }
+    }
+    return lo;
+}
+
+float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
+                       float hi, float pref)
 {
     if (p->n < 2u) {
         return 0.0f;
     }
     lo = fmaxf(lo, 0.0f);
     hi = fminf(hi, p->length);
+    if (!(lo <= hi)) {
+        return fminf(fmaxf(pref, 0.0f), p->length);
+    }
     float best_s = lo, best_d2 = INFINITY;
-    for (uint16_t i = 0; i + 1u < p->n; i++) {
+    for (uint16_t i = edge_at(p, lo); i + 1u < p->n && p->cum[i] <= hi; i++) {
         float s0 = p->cum[i], s1 = p->cum[i + 1u];
-        if (s1 < lo || s0 > hi) {
-            continue;
-        }
         struct vigil_pt a = p->pt[i], b = p->pt[i + 1u];
         float ex = b.x - a.x, ey = b.y - a.y;
         float e2 = ex * ex + ey * ey;
         float t = e2 > 0.0f ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2 : 0.0f;
-        float s = s0 + t * (s1 - s0);
-        s = fminf(fmaxf(s, fmaxf(s0, lo)), fminf(s1, hi));
-        t = (s1 > s0) ? (s - s0) / (s1 - s0) : 0.0f;
+        float sc = s0 + t * (s1 - s0);
+        sc = fminf(fmaxf(sc, fmaxf(s0, lo)), fminf(s1, hi));
+        t = (s1 > s0) ? (sc - s0) / (s1 - s0) : 0.0f;
         float dx = a.x + t * ex - q.x, dy = a.y + t * ey - q.y;
         float d2 = dx * dx + dy * dy;
-        if (d2 < best_d2) {
-            best_d2 = d2;
-            best_s = s;
+        /* equally near points (an out-and-back spur, a lane crossing): the
+         * one nearest the preferred arc length wins */
+        int first = !(best_d2 < INFINITY);
+        float tie = first ? 0.0f : 1e-6f * (1.0f + best_d2);
+        if (first || d2 < best_d2 - tie ||
+            (d2 <= best_d2 + tie && fabsf(sc - pref) < fabsf(best_s - pref))) {
+            best_d2 = first ? d2 : fminf(d2, best_d2);
+            best_s = sc;
         }
     }
     return best_s;
+}
+
+float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
+                             float lo, float hi)
+{
+    return vigil_path_track(p, q, lo, hi, lo);
 }
 
 float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q)

@@ -54,8 +54,16 @@ float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q);
 
 /* Like vigil_path_locate, but searches only s in [lo, hi] (clamped to
  * [0, L]); used to track a UAV along the path without jumping to a
- * neighbouring lane of a back-and-forth sweep. */
+ * neighbouring lane of a back-and-forth sweep. Ties: smallest s. */
 float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
                              float lo, float hi);
+
+/* Like vigil_path_locate_near, but among equally near points (an
+ * out-and-back spur, where both legs lie on the same line) the one nearest
+ * to arc length `pref` wins; with pref = the position predicted from the
+ * last one, a UAV is tracked through the tip of a spur instead of being
+ * pulled back to the outgoing leg. O(log n + edges in [lo, hi]). */
+float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
+                       float hi, float pref);
 
 #endif
