@@ -35,6 +35,11 @@ int main(void)
         bench_die("FPGAIO counter does not move (run QEMU with -icount)");
     }
     double ipt = 2.0 * calib_iter / (double)calib;
+#ifdef BENCH_BANNER
+    BENCH_BANNER();
+#endif
+    printf("target (Cortex-M4, -Os core, QEMU -icount): %.2f instructions per counter tick\n",
+           ipt);
     for (unsigned k = 0; k < N_OPS; k++) {
         uint32_t base = bench_ticks(ops[k].prep, bench_empty);
         uint32_t t = bench_ticks(ops[k].prep, ops[k].run);
@@ -48,6 +53,9 @@ int main(int argc, char **argv)
 {
     bench_setup();
     if (argc == 2 && strcmp(argv[1], "list") == 0) {
+#ifdef BENCH_BANNER
+        BENCH_BANNER();
+#endif
         for (unsigned k = 0; k < N_OPS; k++) {
             printf("%s\t%s\n", ops[k].name, ops[k].what);
         }

@@ -1,29 +1,15 @@
 /*
  * bench_wire - instruction counts of the wire and info hot paths.
  *
- * Each operation runs N times on fixed inputs; its per-call setup (restoring
- * the state it changes) runs outside the measured function.
- *
- *   host:   bench_wire OP        runs OP N times; callgrind, collecting only
- *                                inside the op_* function
- *                                (--toggle-collect=op_OP), divided by N,
- *                                gives instructions per call (make bench-wire);
- *           bench_wire list      prints the op names.
- *   target: the same ops on QEMU mps2-an386 with -icount shift=0,sleep=off,
- *           timed with the MPS2 FPGAIO free-running counter (0x40028018).
- *           Ticks are converted to instructions with a calibration loop of
- *           known length, and the cost of an empty op is subtracted.
+ * Each operation runs on fixed inputs; its per-call setup (restoring the
+ * state it changes) runs outside the measured function. How it is measured
+ * on the host and on the target: tools/bench_main.h.
  */
-#include <stdint.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 #include "vigil/info.h"
 #include "vigil/wire.h"
 
-#define N_CALLS 2000
-
-#define NOINLINE __attribute__((noinline))
+#define BENCH_NAME "bench_wire"
+#include "bench_ops.h"
 
 static const struct vigil_wire_key bkey = {
     {0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
@@ -39,17 +25,10 @@ static uint8_t f_info[VIGIL_FRAME_MAX], f_info_mac[VIGIL_FRAME_MAX];
 static size_t n_beacon, n_beacon_mac, n_info, n_info_mac;
 static struct vigil_replay replay;
 static uint32_t replay_seq;
-static volatile int sink;
-
-static void die(const char *what)
-{
-    printf("bench_wire: %s\n", what);
-    exit(1);
-}
 
 /* Two full states with interleaved ids (the most work for the merge) and
  * vectors where each side wins half the elements. */
-static void setup_all(void)
+static void bench_setup(void)
 {
     vigil_info_init(&info_a);
     vigil_info_init(&info_b);
@@ -61,7 +40,7 @@ static void setup_all(void)
         struct vigil_event ea = {(uint16_t)(2u * k + 1u), 3, 100u * k, 1.0f, 2.0f};
         struct vigil_event eb = {(uint16_t)(2u * k + 2u), 4, 100u * k, 3.0f, 4.0f};
         if (vigil_info_note(&info_a, &ea) != 1 || vigil_info_note(&info_b, &eb) != 1) {
-            die("setup: note");
+            bench_die("setup: note");
         }
     }
     int n = vigil_beacon_encode(&bbeacon, pl, sizeof pl);
@@ -70,7 +49,7 @@ static void setup_all(void)
     int k = vigil_wire_seal(&bkey, VIGIL_FRAME_BEACON, 5, 1, pl, (size_t)n,
                             f_beacon_mac, sizeof f_beacon_mac);
     if (n < 0 || m < 0 || k < 0) {
-        die("setup: beacon");
+        bench_die("setup: beacon");
     }
     n_beacon = (size_t)m;
     n_beacon_mac = (size_t)k;
@@ -81,7 +60,7 @@ static void setup_all(void)
     k = vigil_wire_seal(&bkey, VIGIL_FRAME_INFO, 5, 2, pl, (size_t)n, f_info_mac,
                         sizeof f_info_mac);
     if (n < 0 || m < 0 || k < 0) {
-        die("setup: info");
+        bench_die("setup: info");
     }
     n_info = (size_t)m;
     n_info_mac = (size_t)k;
@@ -97,7 +76,7 @@ NOINLINE static void op_fuse(void) { vigil_info_fuse(&info_tmp, &info_b); }
 static void beacon_tx(const struct vigil_wire_key *key)
 {
     int n = vigil_beacon_encode(&bbeacon, pl, sizeof pl);
-    sink = vigil_wire_seal(key, VIGIL_FRAME_BEACON, 5, 7, pl, (size_t)n, frame,
+    bench_sink = vigil_wire_seal(key, VIGIL_FRAME_BEACON, 5, 7, pl, (size_t)n, frame,
                            sizeof frame);
 }
 
@@ -107,7 +86,7 @@ static void beacon_rx(const struct vigil_wire_key *key, const uint8_t *f, size_t
     const uint8_t *p;
     struct vigil_beacon b;
     int n = vigil_wire_open(key, f, len, &h, &p);
-    sink = n >= 0 ? vigil_beacon_decode(p, (size_t)n, &b) : n;
+    bench_sink = n >= 0 ? vigil_beacon_decode(p, (size_t)n, &b) : n;
 }
 
 NOINLINE static void op_beacon_enc(void) { beacon_tx(NULL); }
@@ -119,7 +98,7 @@ static void info_tx(const struct vigil_wire_key *key)
 {
     uint16_t cur = 0;
     int n = vigil_info_chunk_encode(&info_a, &cur, pl, sizeof pl);
-    sink = vigil_wire_seal(key, VIGIL_FRAME_INFO, 5, 7, pl, (size_t)n, frame,
+    bench_sink = vigil_wire_seal(key, VIGIL_FRAME_INFO, 5, 7, pl, (size_t)n, frame,
                            sizeof frame);
 }
 
@@ -128,7 +107,7 @@ static void info_rx(const struct vigil_wire_key *key, const uint8_t *f, size_t l
     struct vigil_frame_hdr h;
     const uint8_t *p;
     int n = vigil_wire_open(key, f, len, &h, &p);
-    sink = n >= 0 ? vigil_info_chunk_apply(&info_tmp, p, (size_t)n) : n;
+    bench_sink = n >= 0 ? vigil_info_chunk_apply(&info_tmp, p, (size_t)n) : n;
 }
 
 NOINLINE static void op_info_enc(void) { info_tx(NULL); }
@@ -140,19 +119,12 @@ NOINLINE static void op_replay(void)
 {
     uint16_t sender = (uint16_t)(1u + (replay_seq % VIGIL_REPLAY_PEERS));
     if (vigil_replay_check(&replay, sender, replay_seq) == 0) {
-        sink = vigil_replay_commit(&replay, sender, replay_seq);
+        bench_sink = vigil_replay_commit(&replay, sender, replay_seq);
     }
     replay_seq++;
 }
 
-struct op {
-    const char *name;
-    const char *what;
-    void (*prep)(void);
-    void (*run)(void);
-};
-
-static const struct op ops[] = {
+static const struct bench_op ops[] = {
     {"fuse", "info_fuse, two full states (v + event tables)", prep_fuse, op_fuse},
     {"beacon_enc", "BEACON frame encode (beacon_encode + seal)", prep_none, op_beacon_enc},
     {"beacon_enc_mac", "BEACON frame encode with MAC", prep_none, op_beacon_enc_mac},
@@ -172,78 +144,6 @@ static void sizes(void)
            (unsigned)n_beacon, (unsigned)n_beacon_mac, (unsigned)n_info,
            (unsigned)n_info_mac);
 }
+#define BENCH_BANNER sizes
 
-#if defined(__arm__)
-/* ---- target: QEMU -icount, FPGAIO counter ------------------------------- */
-
-#define FPGAIO_COUNTER (*(volatile uint32_t *)0x40028018u)
-
-NOINLINE static void op_empty(void) { sink = 0; }
-
-NOINLINE static void spin(uint32_t n)
-{
-    /* two instructions per iteration: subs, bne */
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-}
-
-static uint32_t loop_ticks(const struct op *o)
-{
-    uint32_t t0 = FPGAIO_COUNTER;
-    for (unsigned i = 0; i < N_CALLS; i++) {
-        o->prep();
-        o->run();
-    }
-    return FPGAIO_COUNTER - t0;
-}
-
-int main(void)
-{
-    setup_all();
-    const uint32_t calib_iter = 1000000u;
-    uint32_t t0 = FPGAIO_COUNTER;
-    spin(calib_iter);
-    uint32_t calib = FPGAIO_COUNTER - t0;
-    if (calib == 0) {
-        die("FPGAIO counter does not move");
-    }
-    double ipt = 2.0 * calib_iter / (double)calib; /* instructions per tick */
-    sizes();
-    printf("target (Cortex-M4, -Os core, QEMU -icount): %.2f instructions per counter tick\n",
-           ipt);
-    for (unsigned k = 0; k < N_OPS; k++) {
-        const struct op empty = {"", "", ops[k].prep, op_empty};
-        uint32_t base = loop_ticks(&empty);
-        uint32_t t = loop_ticks(&ops[k]);
-        double per = ((double)t - (double)base) * ipt / N_CALLS;
-        printf("target %-15s %8.0f  %s\n", ops[k].name, per, ops[k].what);
-    }
-    return 0;
-}
-
-#else
-/* ---- host: one op per run, measured by callgrind ------------------------- */
-
-int main(int argc, char **argv)
-{
-    setup_all();
-    if (argc == 2 && strcmp(argv[1], "list") == 0) {
-        sizes();
-        for (unsigned k = 0; k < N_OPS; k++) {
-            printf("%s\t%s\n", ops[k].name, ops[k].what);
-        }
-        return 0;
-    }
-    for (unsigned k = 0; k < N_OPS; k++) {
-        if (argc == 2 && strcmp(argv[1], ops[k].name) == 0) {
-            for (unsigned i = 0; i < N_CALLS; i++) {
-                ops[k].prep();
-                ops[k].run();
-            }
-            printf("%u\n", N_CALLS);
-            return 0;
-        }
-    }
-    printf("usage: bench_wire list | OP\n");
-    return 2;
-}
-#endif
+#include "bench_main.h"

@@ -54,16 +54,4 @@ $(BENCH_WIRE_ARM): $(BUILD)/arm/obj/tools/bench_wire.o $(BUILD)/arm/libvigil.a \
 	$(ARM_CC) $(ARM_LDFLAGS) $(filter %.o %.a,$^) -o $@ -lm
 
 bench-wire: deps-all $(BENCH_WIRE_HOST) $(BENCH_WIRE_ARM) ## instructions per call of fusion and frame encode/decode (callgrind, QEMU -icount)
-	@mkdir -p $(BUILD)/bench
-	@$(BENCH_WIRE_HOST) list | head -1
-	@echo "host (x86-64, -O2 core, callgrind Ir per call):"
-	@$(BENCH_WIRE_HOST) list | tail -n +2 | while IFS='	' read -r op what; do \
-	  out=$(BUILD)/bench/callgrind.wire.$$op; \
-	  n=$$(valgrind --tool=callgrind --callgrind-out-file=$$out \
-	       --toggle-collect=op_$$op $(BENCH_WIRE_HOST) $$op 2>/dev/null) || exit 1; \
-	  ir=$$(awk '/^summary:/ { print $$2 }' $$out); \
-	  awk -v op="$$op" -v ir="$$ir" -v n="$$n" -v what="$$what" \
-	    'BEGIN { printf "host   %-15s %8.0f  %s\n", op, ir / n, what }'; \
-	done
-	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) -icount shift=0,sleep=off \
-	  -kernel $(BENCH_WIRE_ARM) </dev/null | grep -v '^frames:'
+	$(call bench_ops,$(BENCH_WIRE_HOST),$(BENCH_WIRE_ARM))
