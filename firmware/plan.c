@@ -117,6 +117,18 @@ static bool in_area(const struct vigil_rect *r, float tol, struct vigil_pt p)
            p.y <= r->y1 + tol;
 }
 
+/* Obstacle o as the planner sees it: clipped to the area, and ignored
+ * (false) when thinner than 2 tol, so it has no interior to avoid. */
+static bool clip_one(const struct vigil_rect *area, const struct vigil_rect *o,
+                     float tol, struct vigil_rect *r)
+{
+    r->x0 = mx(o->x0, area->x0);
+    r->y0 = mx(o->y0, area->y0);
+    r->x1 = mn(o->x1, area->x1);
+    r->y1 = mn(o->y1, area->y1);
+    return r->x1 - r->x0 > 2.0f * tol && r->y1 - r->y0 > 2.0f * tol;
+}
+
 /* Extent of side `up` (+1 above/right of the line, -1 below/left) of an
  * axis-parallel line that obstacle i (or, for i == n, the outside of the
  * area) blocks next to the line; false if it blocks nothing there. */
@@ -128,7 +140,11 @@ static bool side_cover(const struct vigil_rect *area, const struct vigil_rect *o
         float edge = up > 0 ? (horiz ? area->y1 : area->x1) : (horiz ? area->y0 : area->x0);
         return up > 0 ? line >= edge - tol : line <= edge + tol;
     }
-    const struct vigil_rect *o = &ob[i];
+    struct vigil_rect cr;
+    const struct vigil_rect *o = &cr;
+    if (!clip_one(area, &ob[i], tol, &cr)) {
+        return false;
+    }
     float o0 = horiz ? o->y0 : o->x0, o1 = horiz ? o->y1 : o->x1;
     bool covers = up > 0 ? (o0 <= line + tol && o1 > line + tol)
                          : (o1 >= line - tol && o0 < line - tol);
@@ -137,19 +153,12 @@ static bool side_cover(const struct vigil_rect *area, const struct vigil_rect *o
     return covers && *hi - *lo > tol;
 }
 
-/* An axis-parallel segment running between two blocked sides (a seam
- * where two obstacles meet, or a wall flush with the area's edge) is not
- * free, although it touches no single obstacle's interior. */
-static bool on_seam(const struct vigil_rect *area, const struct vigil_rect *ob,
-                    uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
+/* Is the stretch [lo, hi] of the axis-parallel line `line` (y = line when
+ * horiz, else x = line) blocked on both sides over more than tol: a seam
+ * where two obstacles meet, or a wall flush with the area's edge? */
+static bool seam_at(const struct vigil_rect *area, const struct vigil_rect *ob,
+                    uint32_t n, float tol, bool horiz, float line, float lo, float hi)
 {
-    bool horiz = fabsf(a.y - b.y) <= tol, vert = fabsf(a.x - b.x) <= tol;
-    if (horiz == vert) {
-        return false;
-    }
-    float line = horiz ? a.y : a.x;
-    float lo = horiz ? mn(a.x, b.x) : mn(a.y, b.y);
-    float hi = horiz ? mx(a.x, b.x) : mx(a.y, b.y);
     for (uint32_t i = 0; i <= n; i++) {
         float ulo = lo, uhi = hi;
         if (!side_cover(area, ob, n, i, horiz, 1, line, tol, &ulo, &uhi)) {
@@ -165,17 +174,69 @@ static bool on_seam(const struct vigil_rect *area, const struct vigil_rect *ob,
     return false;
 }
 
+/* Does the part of a-b within tol of the line run along a seam? */
+static bool seam_near(const struct vigil_rect *area, const struct vigil_rect *ob,
+                      uint32_t n, float tol, bool horiz, float line,
+                      struct vigil_pt a, struct vigil_pt b)
+{
+    float c0 = horiz ? a.y : a.x, c1 = horiz ? b.y : b.x;
+    float e0 = horiz ? a.x : a.y, e1 = horiz ? b.x : b.y;
+    float t0 = 0.0f, t1 = 1.0f;
+    if (c1 != c0) {
+        float ta = (line - tol - c0) / (c1 - c0), tb = (line + tol - c0) / (c1 - c0);
+        t0 = mx(0.0f, mn(ta, tb));
+        t1 = mn(1.0f, mx(ta, tb));
+    } else if (fabsf(c0 - line) > tol) {
+        return false;
+    }
+    float lo = e0 + t0 * (e1 - e0), hi = e0 + t1 * (e1 - e0);
+    if (lo > hi) {
+        float sw = lo;
+        lo = hi;
+        hi = sw;
+    }
+    return t0 < t1 && hi - lo > tol && seam_at(area, ob, n, tol, horiz, line, lo, hi);
+}
+
+/* A segment that runs along a seam (two obstacles meeting, or a wall flush
+ * with the area's edge) is not free, although it may stay within tol of
+ * each single obstacle: it would pass through the inside of their union.
+ * Candidate lines are the obstacles' faces and the area's edges. */
+static bool on_seam(const struct vigil_rect *area, const struct vigil_rect *ob,
+                    uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
+{
+    for (unsigned axis = 0; axis < 2u; axis++) {
+        bool horiz = axis == 0u;
+        for (uint32_t i = 0; i <= n; i++) {
+            struct vigil_rect r = *area;
+            if (i < n && !clip_one(area, &ob[i], tol, &r)) {
+                continue;
+            }
+            float l0 = horiz ? r.y0 : r.x0, l1 = horiz ? r.y1 : r.x1;
+            if (seam_near(area, ob, n, tol, horiz, l0, a, b) ||
+                seam_near(area, ob, n, tol, horiz, l1, a, b)) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 static float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b);
 
 /* A segment through a point where two obstacles touch corner to corner
  * would squeeze through a gap of zero width. */
-static bool squeezes(const struct vigil_rect *ob, uint32_t n, float tol,
-                     struct vigil_pt a, struct vigil_pt b)
+static bool squeezes(const struct vigil_rect *area, const struct vigil_rect *ob,
+                     uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
 {
     for (uint32_t i = 0; i < n; i++) {
+        struct vigil_rect oi, oj;
+        if (!clip_one(area, &ob[i], tol, &oi)) {
+            continue;
+        }
         for (unsigned k = 0; k < 4u; k++) {
             bool right = (k & 1u) != 0u, top = (k & 2u) != 0u;
-            struct vigil_pt p = pt(right ? ob[i].x1 : ob[i].x0, top ? ob[i].y1 : ob[i].y0);
+            struct vigil_pt p = pt(right ? oi.x1 : oi.x0, top ? oi.y1 : oi.y0);
             if (p.x < mn(a.x, b.x) - tol || p.x > mx(a.x, b.x) + tol ||
                 p.y < mn(a.y, b.y) - tol || p.y > mx(a.y, b.y) + tol) {
                 continue;
@@ -184,8 +245,11 @@ static bool squeezes(const struct vigil_rect *ob, uint32_t n, float tol,
                 continue;
             }
             for (uint32_t j = 0; j < n; j++) {
-                float qx = right ? ob[j].x0 : ob[j].x1, qy = top ? ob[j].y0 : ob[j].y1;
-                if (j != i && fabsf(qx - p.x) <= tol && fabsf(qy - p.y) <= tol) {
+                if (j == i || !clip_one(area, &ob[j], tol, &oj)) {
+                    continue;
+                }
+                float qx = right ? oj.x0 : oj.x1, qy = top ? oj.y0 : oj.y1;
+                if (fabsf(qx - p.x) <= tol && fabsf(qy - p.y) <= tol) {
                     return true;
                 }
             }
@@ -201,19 +265,21 @@ static bool free_seg(const struct vigil_rect *area, const struct vigil_rect *ob,
         return false;
     }
     for (uint32_t i = 0; i < n; i++) {
-        if (seg_hits(&ob[i], tol, a, b)) {
+        struct vigil_rect r;
+        if (clip_one(area, &ob[i], tol, &r) && seg_hits(&r, tol, a, b)) {
             return false;
         }
     }
-    return !on_seam(area, ob, n, tol, a, b) && !squeezes(ob, n, tol, a, b);
+    return !on_seam(area, ob, n, tol, a, b) && !squeezes(area, ob, n, tol, a, b);
 }
 
-/* Against the caller's obstacles, not the clipped ones: an obstacle that
- * crosses the boundary also blocks the boundary line itself. */
+/* The clipped obstacles: an obstacle crossing the boundary ends flush with
+ * it, and a wall flush with the edge is a seam, so the boundary line beside
+ * it is blocked as the caller's unclipped obstacle would block it. */
 static bool ws_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
                     struct vigil_pt b)
 {
-    return free_seg(&ws->area, ws->src, ws->n_src, ws->tol, a, b);
+    return free_seg(&ws->area, ws->ob, ws->n_ob, ws->tol, a, b);
 }
 
 static float tol_of(const struct vigil_rect *area)
@@ -318,18 +384,28 @@ float vigil_plan_quality(float a_free, float c, float length)
     return length > 0.0f ? vigil_plan_lopt(a_free, c) / length : 0.0f;
 }
 
-bool vigil_plan_seg_free(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+bool vigil_plan_seg_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
                          struct vigil_pt b)
 {
-    if (cfg == NULL || (cfg->obst == NULL && cfg->n_obst > 0u)) {
-        return false;
-    }
-    return free_seg(&cfg->area, cfg->obst, cfg->n_obst, tol_of(&cfg->area), a, b);
+    return ws != NULL && ws_free(ws, a, b);
 }
 
-bool vigil_plan_pt_free(const struct vigil_plan_cfg *cfg, struct vigil_pt p)
+bool vigil_plan_seg_clear(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+                          struct vigil_pt b, float margin)
 {
-    return vigil_plan_seg_free(cfg, p, p);
+    if (cfg == NULL || (cfg->obst == NULL && cfg->n_obst > 0u) || !(margin >= 0.0f)) {
+        return false;
+    }
+    float tol = tol_of(&cfg->area);
+    if (!in_area(&cfg->area, tol, a) || !in_area(&cfg->area, tol, b)) {
+        return false;
+    }
+    for (uint32_t i = 0; i < cfg->n_obst; i++) {
+        if (seg_hits(&cfg->obst[i], margin, a, b)) {
+            return false;
+        }
+    }
+    return true;
 }
 
 const char *vigil_plan_why(const struct vigil_plan_ws *ws)
@@ -406,17 +482,92 @@ static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
 
 /* Obstacles clipped to the area; slivers thinner than 2 tol carry no
  * interior the free-space test could see, so they are dropped too. */
-static void clip_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+/* Edges that face each other across less than gap along one axis are made
+ * to meet: an obstacle's low edge moves down to the lowest facing edge
+ * (another obstacle's high edge, or the area's low edge) within gap below
+ * it, and its high edge up to the highest facing edge within gap above. So
+ * obstacles only grow, by at most gap, and gaps narrower than gap close
+ * exactly instead of leaving slivers that only a tolerance could tell open
+ * or shut. */
+static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
 {
+    float g = ws->gap;
+    float alo = axis ? ws->area.y0 : ws->area.x0, ahi = axis ? ws->area.y1 : ws->area.x1;
+    for (uint32_t i = 0; i < n; i++) {
+        ws->ylo[i] = axis ? ws->ob[i].y0 : ws->ob[i].x0;
+        ws->yhi[i] = axis ? ws->ob[i].y1 : ws->ob[i].x1;
+    }
+    for (uint32_t i = 0; i < n; i++) {
+        float lo = ws->ylo[i], hi = ws->yhi[i];
+        float nlo = (lo - alo <= g && alo < lo) ? alo : lo;
+        float nhi = (ahi - hi <= g && ahi > hi) ? ahi : hi;
+        for (uint32_t j = 0; j < n; j++) {
+            if (j != i && ws->yhi[j] < nlo && lo - ws->yhi[j] <= g) {
+                nlo = ws->yhi[j];
+            }
+            if (j != i && ws->ylo[j] > nhi && ws->ylo[j] - hi <= g) {
+                nhi = ws->ylo[j];
+            }
+        }
+        if (axis) {
+            ws->ob[i].y0 = nlo;
+            ws->ob[i].y1 = nhi;
+        } else {
+            ws->ob[i].x0 = nlo;
+            ws->ob[i].x1 = nhi;
+        }
+    }
+}
+
+/* A plug over every point where two obstacles touch corner to corner, so
+ * that no path (not even one with a vertex right there) slips through. */
+static int plug_contacts(struct vigil_plan_ws *ws)
+{
+    float h = 1.5f * ws->tol;
+    for (uint32_t i = 0; i < ws->n_real; i++) {
+        for (unsigned k = 0; k < 4u; k++) {
+            bool right = (k & 1u) != 0u, top = (k & 2u) != 0u;
+            const struct vigil_rect *a = &ws->ob[i];
+            struct vigil_pt p = pt(right ? a->x1 : a->x0, top ? a->y1 : a->y0);
+            bool contact = false;
+            for (uint32_t j = 0; j < ws->n_real && !contact; j++) {
+                const struct vigil_rect *b = &ws->ob[j];
+                contact = j != i && (right ? b->x0 : b->x1) == p.x &&
+                          (top ? b->y0 : b->y1) == p.y;
+            }
+            for (uint32_t j = ws->n_real; contact && j < ws->n_ob; j++) {
+                contact = !(ws->ob[j].x0 == p.x - h && ws->ob[j].y0 == p.y - h);
+            }
+            if (!contact) {
+                continue;
+            }
+            if (ws->n_ob >= VIGIL_PLAN_OB_) {
+                return fail(ws, VIGIL_ERR_LIMIT,
+                            "more corner contacts than VIGIL_PLAN_MAX_OBST");
+            }
+            ws->ob[ws->n_ob++] = rect(p.x - h, p.y - h, p.x + h, p.y + h);
+        }
+    }
+    return VIGIL_OK;
+}
+
+static int clip_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+{
+    uint32_t n = cfg->n_obst;
+    if (n > 0u) {
+        memcpy(ws->ob, cfg->obst, n * sizeof ws->ob[0]);
+    }
+    snap_axis(ws, n, 0u);
+    snap_axis(ws, n, 1u);
     ws->n_ob = 0u;
-    for (uint32_t i = 0; i < cfg->n_obst; i++) {
-        const struct vigil_rect *o = &cfg->obst[i];
-        struct vigil_rect r = rect(mx(o->x0, ws->area.x0), mx(o->y0, ws->area.y0),
-                                   mn(o->x1, ws->area.x1), mn(o->y1, ws->area.y1));
-        if (rect_w(&r) > 2.0f * ws->tol && rect_h(&r) > 2.0f * ws->tol) {
+    for (uint32_t i = 0; i < n; i++) {
+        struct vigil_rect r;
+        if (clip_one(&ws->area, &ws->ob[i], ws->tol, &r)) {
             ws->ob[ws->n_ob++] = r;
         }
     }
+    ws->n_real = ws->n_ob;
+    return plug_contacts(ws);
 }
 
 /* ---- decompositions ------------------------------------------------------------ */
@@ -893,7 +1044,7 @@ static void build_nodes(struct vigil_plan_ws *ws)
 {
     float d = 4.0f * ws->tol;
     ws->n_node = 0u;
-    for (uint32_t i = 0; i < ws->n_ob; i++) {
+    for (uint32_t i = 0; i < ws->n_real; i++) {
         for (unsigned k = 0; k < 4u; k++) {
             const struct vigil_rect *o = &ws->ob[i];
             struct vigil_pt p = pt((k & 1u) ? o->x1 + d : o->x0 - d,
@@ -1413,13 +1564,14 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
         return rc;
     }
     ws->area = cfg->area;
-    ws->src = cfg->obst;
-    ws->n_src = cfg->n_obst;
     ws->tol = tol_of(&cfg->area);
     ws->gap = (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
               mx(rect_w(&cfg->area), rect_h(&cfg->area));
     ws->c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
-    clip_obstacles(cfg, ws);
+    rc = clip_obstacles(cfg, ws);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
     ws->a_free = free_area(ws);
     ws->best_len = INFINITY;
     ws->n_best = 0u;

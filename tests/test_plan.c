@@ -13,8 +13,9 @@
 /* big structs live here rather than on the target's stack */
 static struct vigil_plan_ws ws;
 static struct vigil_path path, path2;
-static uint8_t flood_grid[200 * 160];
-static uint32_t flood_stack[200 * 160];
+#define FLOOD_MAX ((2 * VIGIL_PLAN_MAX_OBST + 1) * (2 * VIGIL_PLAN_MAX_OBST + 1))
+static uint8_t flood_grid[FLOOD_MAX];
+static uint32_t flood_stack[FLOOD_MAX];
 
 static float tol_of(const struct vigil_plan_cfg *cfg)
 {
@@ -72,7 +73,8 @@ static void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path
     assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
     /* free space only */
     for (uint16_t i = 0; i + 1u < p->n; i++) {
-        if (!vigil_plan_seg_free(cfg, p->pt[i], p->pt[i + 1u])) {
+        if (!vigil_plan_seg_free(&ws, p->pt[i], p->pt[i + 1u]) ||
+            !vigil_plan_seg_clear(cfg, p->pt[i], p->pt[i + 1u], gap)) {
             fail_msg("segment %u (%g,%g)-(%g,%g) is not free", (unsigned)i,
                      (double)p->pt[i].x, (double)p->pt[i].y,
                      (double)p->pt[i + 1u].x, (double)p->pt[i + 1u].y);
@@ -84,7 +86,7 @@ static void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path
         for (unsigned j = 0; j <= grid; j++) {
             struct vigil_pt q = {cfg->area.x0 + w * (float)i / (float)grid,
                                  cfg->area.y0 + h * (float)j / (float)grid};
-            if (obst_dist(cfg, q) <= gap) {
+            if (obst_dist(cfg, q) <= 3.0f * gap) {
                 continue;
             }
             float d = path_dist(p, q);
@@ -115,8 +117,9 @@ static void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path
         assert_true(r->x1 > r->x0 && r->y1 > r->y0);
         struct vigil_pt d0 = {r->x0, r->y0}, d1 = {r->x1, r->y1};
         struct vigil_pt e0 = {r->x0, r->y1}, e1 = {r->x1, r->y0};
-        assert_true(vigil_plan_seg_free(cfg, d0, d1));
-        assert_true(vigil_plan_seg_free(cfg, e0, e1));
+        assert_true(vigil_plan_seg_free(&ws, d0, d1));
+        assert_true(vigil_plan_seg_free(&ws, e0, e1));
+        assert_true(vigil_plan_seg_clear(cfg, d0, d1, gap));
         sum += (r->x1 - r->x0) * (r->y1 - r->y0);
     }
     assert_true(sum <= st->a_free * 1.0001f + 1e-3f);
@@ -361,39 +364,65 @@ static void helpers(void **state)
     cfg.area.y1 = 40.0f;
     cfg.obst = ob;
     cfg.n_obst = 2;
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK); /* the free-space test needs ws */
     struct vigil_pt a = {0.0f, 15.0f}, b = {40.0f, 15.0f};
-    assert_false(vigil_plan_seg_free(&cfg, a, b));             /* through */
+    assert_false(vigil_plan_seg_free(&ws, a, b));              /* through */
+    assert_false(vigil_plan_seg_clear(&cfg, a, b, 0.0f));
     a.y = b.y = 10.0f;
-    assert_true(vigil_plan_seg_free(&cfg, a, b));              /* along a wall */
+    assert_true(vigil_plan_seg_free(&ws, a, b));               /* along a wall */
+    assert_true(vigil_plan_seg_clear(&cfg, a, b, 0.0f));
     struct vigil_pt c0 = {0.0f, 0.0f}, c1 = {40.0f, 40.0f};
-    assert_false(vigil_plan_seg_free(&cfg, c0, c1));           /* diagonal */
+    assert_false(vigil_plan_seg_free(&ws, c0, c1));            /* diagonal */
     struct vigil_pt d0 = {10.0f, 30.0f}, d1 = {30.0f, 10.0f};
-    assert_false(vigil_plan_seg_free(&cfg, d0, d1));           /* corner squeeze */
+    assert_false(vigil_plan_seg_free(&ws, d0, d1));            /* corner contact */
+    assert_true(vigil_plan_seg_clear(&cfg, d0, d1, 0.0f));     /* (plain check) */
+    struct vigil_pt m0 = {10.0f, 30.0f}, m1 = {20.0f, 20.0f};
+    assert_false(vigil_plan_seg_free(&ws, m0, m1));            /* ... even to it */
     struct vigil_pt g0 = {0.0f, 20.0f}, g1 = {20.0f, 0.0f};
-    assert_true(vigil_plan_seg_free(&cfg, g0, g1));            /* grazes a corner */
+    assert_true(vigil_plan_seg_free(&ws, g0, g1));             /* grazes a corner */
     struct vigil_pt h0 = {20.0f, 40.0f}, h1 = {20.0f, 0.0f};
-    assert_false(vigil_plan_seg_free(&cfg, h0, h1));           /* x = 20 seam pieces */
+    assert_false(vigil_plan_seg_free(&ws, h0, h1));            /* x = 20 past contact */
+    struct vigil_pt e0 = {-1.0f, 5.0f}, e1 = {5.0f, 5.0f};
+    assert_false(vigil_plan_seg_free(&ws, e0, e1));            /* leaves area */
+    assert_false(vigil_plan_seg_clear(&cfg, e0, e1, 0.0f));
+    struct vigil_pt in = {15.0f, 15.0f}, on = {10.0f, 15.0f};
+    assert_false(vigil_plan_seg_free(&ws, in, in));
+    assert_true(vigil_plan_seg_free(&ws, on, on));
+    struct vigil_pt n0 = {10.0f, 14.0f}, n1 = {10.0f, 16.0f};
+    assert_true(vigil_plan_seg_clear(&cfg, n0, n1, 0.0f));
+    n0.x = n1.x = 10.5f;
+    assert_false(vigil_plan_seg_clear(&cfg, n0, n1, 0.4f));
+    assert_true(vigil_plan_seg_clear(&cfg, n0, n1, 0.6f));    /* margin */
+
     struct vigil_rect glued[2] = {{10.0f, 10.0f, 20.0f, 20.0f}, {20.0f, 12.0f, 30.0f, 18.0f}};
     cfg.obst = glued;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
     struct vigil_pt s0 = {20.0f, 11.0f}, s1 = {20.0f, 19.0f};
-    assert_false(vigil_plan_seg_free(&cfg, s0, s1));           /* seam of two walls */
+    assert_false(vigil_plan_seg_free(&ws, s0, s1));            /* seam of two walls */
+    struct vigil_pt t0 = {20.0f, 11.0f}, t1 = {20.001f, 19.0f};
+    assert_false(vigil_plan_seg_free(&ws, t0, t1));            /* ... slightly askew */
     s0.y = 10.0f;
     s1.y = 11.9f;
-    assert_true(vigil_plan_seg_free(&cfg, s0, s1));            /* one wall only */
+    assert_true(vigil_plan_seg_free(&ws, s0, s1));             /* one wall only */
+
     struct vigil_rect flush = {0.0f, 10.0f, 10.0f, 20.0f};
     cfg.obst = &flush;
     cfg.n_obst = 1;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
     struct vigil_pt f0 = {0.0f, 5.0f}, f1 = {0.0f, 25.0f};
-    assert_false(vigil_plan_seg_free(&cfg, f0, f1));           /* wall flush with edge */
+    assert_false(vigil_plan_seg_free(&ws, f0, f1));            /* wall flush with edge */
     f0.x = f1.x = 10.0f;
-    assert_true(vigil_plan_seg_free(&cfg, f0, f1));            /* its inner face */
-    cfg.obst = ob;
+    assert_true(vigil_plan_seg_free(&ws, f0, f1));             /* its inner face */
+
+    /* edges 3 mm apart (gap = 4 mm here) meet: the slit is closed */
+    struct vigil_rect slit[2] = {{10.0f, 0.0f, 20.0f, 20.0f}, {20.003f, 0.0f, 30.0f, 20.0f}};
+    cfg.obst = slit;
     cfg.n_obst = 2;
-    struct vigil_pt e0 = {-1.0f, 5.0f}, e1 = {5.0f, 5.0f};
-    assert_false(vigil_plan_seg_free(&cfg, e0, e1));           /* leaves area */
-    struct vigil_pt in = {15.0f, 15.0f}, on = {10.0f, 15.0f};
-    assert_false(vigil_plan_pt_free(&cfg, in));
-    assert_true(vigil_plan_pt_free(&cfg, on));
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    struct vigil_pt k0 = {20.0015f, 0.0f}, k1 = {20.0015f, 19.0f};
+    assert_false(vigil_plan_seg_free(&ws, k0, k1));
+    assert_true(vigil_plan_seg_clear(&cfg, k0, k1, 0.0f));     /* raw: a slit */
 }
 
 /* path.c pieces the patrol relies on: arc length both ways on a square */
@@ -417,19 +446,104 @@ static void path_maps_on_a_square(void **state)
 
 /* ---- seeded random layouts ----------------------------------------------------- */
 
-/* Independent connectivity check on a 0.5 m grid (random obstacles are at
- * least 3 m wide, so the grid cannot see through a wall). */
+/* Sorted copy of the n values v[] into out[]. */
+static void sort_into(float *out, const float *v, unsigned n)
+{
+    for (unsigned i = 0; i < n; i++) {
+        unsigned j = i;
+        while (j > 0 && out[j - 1] > v[i]) {
+            out[j] = out[j - 1];
+            j--;
+        }
+        out[j] = v[i];
+    }
+}
+
+/* The documented snapping along one axis: low edge i moves down to the
+ * lowest facing edge (another's high edge, the area's low edge) within gap
+ * below it, its high edge up to the highest facing edge within gap above. */
+static void snap_edges(const float *lo, const float *hi, unsigned n, float alo, float ahi,
+                       float gap, float *nlo, float *nhi)
+{
+    for (unsigned i = 0; i < n; i++) {
+        nlo[i] = (lo[i] > alo && lo[i] - alo <= gap) ? alo : lo[i];
+        nhi[i] = (hi[i] < ahi && ahi - hi[i] <= gap) ? ahi : hi[i];
+        for (unsigned j = 0; j < n; j++) {
+            if (j != i && hi[j] < nlo[i] && lo[i] - hi[j] <= gap) {
+                nlo[i] = hi[j];
+            }
+            if (j != i && lo[j] > nhi[i] && lo[j] - hi[i] <= gap) {
+                nhi[i] = lo[j];
+            }
+        }
+    }
+}
+
+/* Exact connectivity of the free space as the header defines it (gaps
+ * narrower than gap closed, corner contacts closed): obstacles snapped as
+ * documented, then a flood fill over the grid of all their coordinates,
+ * whose cells are each wholly free or wholly blocked; connected when every
+ * free cell wider and taller than gap is reached. */
 static bool free_space_connected(const struct vigil_plan_cfg *cfg)
 {
-    const unsigned W = 200, H = 160;
+    enum { M = 2 * VIGIL_PLAN_MAX_OBST + 2 };
+    float gap = gap_of(cfg), tol = tol_of(cfg);
+    unsigned n = cfg->n_obst;
+    struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];
+    float lo[2][VIGIL_PLAN_MAX_OBST], hi[2][VIGIL_PLAN_MAX_OBST];
+    float nlo[2][VIGIL_PLAN_MAX_OBST], nhi[2][VIGIL_PLAN_MAX_OBST], xs[M], ys[M];
+    for (unsigned i = 0; i < n; i++) {
+        lo[0][i] = cfg->obst[i].x0;
+        hi[0][i] = cfg->obst[i].x1;
+        lo[1][i] = cfg->obst[i].y0;
+        hi[1][i] = cfg->obst[i].y1;
+    }
+    snap_edges(lo[0], hi[0], n, cfg->area.x0, cfg->area.x1, gap, nlo[0], nhi[0]);
+    snap_edges(lo[1], hi[1], n, cfg->area.y0, cfg->area.y1, gap, nlo[1], nhi[1]);
+    unsigned k = 0, nx = 0, ny = 0;
+    xs[nx++] = cfg->area.x0;
+    xs[nx++] = cfg->area.x1;
+    ys[ny++] = cfg->area.y0;
+    ys[ny++] = cfg->area.y1;
+    for (unsigned i = 0; i < n; i++) {
+        struct vigil_rect r = {fmaxf(nlo[0][i], cfg->area.x0), fmaxf(nlo[1][i], cfg->area.y0),
+                               fminf(nhi[0][i], cfg->area.x1), fminf(nhi[1][i], cfg->area.y1)};
+        if (r.x1 - r.x0 > 2.0f * tol && r.y1 - r.y0 > 2.0f * tol) {
+            ob[k++] = r;
+            xs[nx++] = r.x0;
+            xs[nx++] = r.x1;
+            ys[ny++] = r.y0;
+            ys[ny++] = r.y1;
+        }
+    }
+    float sx[M], sy[M];
+    sort_into(sx, xs, nx);
+    sort_into(sy, ys, ny);
+    unsigned ux = 1, uy = 1;
+    for (unsigned i = 1; i < nx; i++) {
+        if (sx[i] != sx[ux - 1]) {
+            sx[ux++] = sx[i];
+        }
+    }
+    for (unsigned i = 1; i < ny; i++) {
+        if (sy[i] != sy[uy - 1]) {
+            sy[uy++] = sy[i];
+        }
+    }
+    const unsigned W = ux - 1, H = uy - 1;
     uint32_t nfree = 0, start = W * H;
     for (unsigned j = 0; j < H; j++) {
         for (unsigned i = 0; i < W; i++) {
-            struct vigil_pt q = {cfg->area.x0 + 0.5f * ((float)i + 0.5f),
-                                 cfg->area.y0 + 0.5f * ((float)j + 0.5f)};
-            bool f = obst_dist(cfg, q) > 0.0f;
+            /* in double: neighbouring coordinates may be adjacent floats */
+            double cx = 0.5 * ((double)sx[i] + sx[i + 1]), cy = 0.5 * ((double)sy[j] + sy[j + 1]);
+            bool f = true;
+            for (unsigned o = 0; o < k && f; o++) {
+                f = !(cx > ob[o].x0 && cx < ob[o].x1 && cy > ob[o].y0 && cy < ob[o].y1);
+            }
             flood_grid[j * W + i] = f ? 1u : 0u;
-            if (f) {
+            /* a free strip thinner than gap is a gap, not a place to reach */
+            bool big = sx[i + 1] - sx[i] > gap && sy[j + 1] - sy[j] > gap;
+            if (f && big) {
                 nfree++;
                 start = start == W * H ? j * W + i : start;
             }
@@ -443,14 +557,14 @@ static bool free_space_connected(const struct vigil_plan_cfg *cfg)
     flood_grid[start] = 2u;
     while (top > 0u) {
         uint32_t v = flood_stack[--top];
-        seen++;
         unsigned i = v % W, j = v / W;
+        seen += sx[i + 1] - sx[i] > gap && sy[j + 1] - sy[j] > gap;
         uint32_t nb[4] = {i > 0 ? v - 1 : v, i + 1 < W ? v + 1 : v,
                           j > 0 ? v - W : v, j + 1 < H ? v + W : v};
-        for (unsigned k = 0; k < 4; k++) {
-            if (flood_grid[nb[k]] == 1u) {
-                flood_grid[nb[k]] = 2u;
-                flood_stack[top++] = nb[k];
+        for (unsigned q = 0; q < 4; q++) {
+            if (flood_grid[nb[q]] == 1u) {
+                flood_grid[nb[q]] = 2u;
+                flood_stack[top++] = nb[q];
             }
         }
     }
@@ -481,6 +595,7 @@ static void random_layouts(void **state)
         }
         assert_int_equal(rc[0], rc[1]);
         if (rc[0] == VIGIL_OK) {
+            assert_true(free_space_connected(&cfg));
             ok++;
             if (!(q[1] >= q[0])) {
                 fail_msg("layout %u: Q merged %g < Q paper %g", (unsigned)k,

@@ -68,14 +68,20 @@
  *
  * Free space and tolerances. With s = max(width, height) of the area,
  * tol = VIGIL_PLAN_TOL_PPM * 1e-6 * s and gap = VIGIL_PLAN_GAP_PPM * 1e-6 * s.
- * A path may run along a wall or along the area's edge, never through an
- * obstacle's interior (shrunk by tol), never along a seam where two
- * obstacles meet or where a wall is flush with the area's edge, and never
- * through a point where two obstacles touch corner to corner: gaps of zero
- * width are closed. vigil_plan_seg_free() is exactly this test. Free strips
- * thinner than gap are not cells and obstacles thinner than 2 tol are
- * ignored, so completeness reads: every free point farther than gap from
- * every obstacle is within c + gap + tol of the path. Where free space is
+ * Before planning, obstacle edges that face another obstacle's edge or the
+ * area's edge across less than gap are made to meet (a low edge moves down
+ * to the lowest such facing edge, a high edge up to the highest: obstacles
+ * only grow, by at most gap), obstacles are clipped to the area,
+ * obstacles thinner than 2 tol are dropped, and every
+ * corner-to-corner contact gets a plug 3 tol wide. So gaps narrower than gap
+ * are closed, and the planner never has to tell a hairline gap from a
+ * closed one. On that geometry a path may run along a wall or along the
+ * area's edge, but never through an obstacle's interior (shrunk by tol),
+ * never along a seam where two obstacles meet or a wall is flush with the
+ * area's edge, never through a corner contact. vigil_plan_seg_free() is
+ * exactly this test. Free strips thinner than gap are not cells, so
+ * completeness reads: every free point farther than 3 gap from every
+ * obstacle is within c + gap + tol of the path. Where free space is
  * narrower than 2c a single lane runs down its middle, so it is covered
  * too.
  *
@@ -135,13 +141,13 @@ struct vigil_plan_stats {
 
 /* Corner nodes of the routing graph: 4 per obstacle plus 2 endpoints. */
 #define VIGIL_PLAN_NODES_ (4 * VIGIL_PLAN_MAX_OBST + 2)
+/* Obstacles plus the plugs that close corner-to-corner contacts. */
+#define VIGIL_PLAN_OB_ (2 * VIGIL_PLAN_MAX_OBST)
 
 struct vigil_plan_ws {
     struct vigil_rect area;
-    struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];     /* obstacles, clipped    */
-    uint16_t n_ob;
-    const struct vigil_rect *src;                  /* cfg->obst during plan */
-    uint16_t n_src;
+    struct vigil_rect ob[VIGIL_PLAN_OB_];          /* snapped, clipped; the */
+    uint16_t n_ob, n_real;                         /* plugs come after n_real */
     float tol, gap, c, a_free;
     /* current decomposition; dir 0 = lanes along y, 1 = lanes along x */
     struct vigil_rect cell[VIGIL_PLAN_MAX_CELLS];
@@ -155,8 +161,8 @@ struct vigil_plan_ws {
     struct vigil_rect best_cell[VIGIL_PLAN_MAX_CELLS]; /* of the result     */
     uint16_t n_best_cell;
     /* slab sweep scratch */
-    float sx[2 * VIGIL_PLAN_MAX_OBST + 2];
-    float ylo[VIGIL_PLAN_MAX_OBST], yhi[VIGIL_PLAN_MAX_OBST];
+    float sx[2 * VIGIL_PLAN_OB_ + 2];
+    float ylo[VIGIL_PLAN_OB_], yhi[VIGIL_PLAN_OB_];
     /* two tour buffers (old, new); edge i = t[i] -> t[(i + 1) % n] */
     struct vigil_pt t[2][VIGIL_PATH_MAX_PTS];
     uint8_t tl[2][VIGIL_PATH_MAX_PTS];             /* edge i is a lane      */
@@ -228,13 +234,18 @@ float vigil_plan_lopt(float a_free, float c);
 /* Q = L_opt / L of eq. (17); 0 when L <= 0. */
 float vigil_plan_quality(float a_free, float c, float length);
 
-/* True when the segment a-b lies in the free space of cfg: inside the area
- * and through no obstacle's interior (up to tol, see above). Touching a wall
- * or running along it is free. */
-bool vigil_plan_seg_free(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+/* True when the segment a-b lies in the free space the last vigil_plan()
+ * on ws used (area mode, past input validation; see "Free space" above):
+ * the planner's own test, which every segment of its path passes. Touching
+ * a wall or running along it is free; a == b tests a point. */
+bool vigil_plan_seg_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
                          struct vigil_pt b);
 
-/* True when point p lies in the free space of cfg (same tolerance). */
-bool vigil_plan_pt_free(const struct vigil_plan_cfg *cfg, struct vigil_pt p);
+/* True when the segment a-b stays inside cfg's area (up to tol) and out of
+ * the interior of every obstacle of cfg shrunk by margin metres: the plain
+ * geometric check on the caller's own rectangles, for harnesses and tests
+ * (the planner's paths pass it with margin = gap). */
+bool vigil_plan_seg_clear(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
+                          struct vigil_pt b, float margin);
 
 #endif
