@@ -485,10 +485,10 @@ static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
 /* Edges that face each other across less than gap along one axis are made
  * to meet: an obstacle's low edge moves down to the lowest facing edge
  * (another obstacle's high edge, or the area's low edge) within gap below
- * it, and its high edge up to the highest facing edge within gap above. So
- * obstacles only grow, by at most gap, and gaps narrower than gap close
- * exactly instead of leaving slivers that only a tolerance could tell open
- * or shut. */
+ * it, and its high edge up to the highest facing edge within gap above,
+ * repeated until nothing moves (a moved edge may face a new one). So
+ * obstacles only grow, and gaps narrower than gap close exactly instead of
+ * leaving slivers that only a tolerance could tell open or shut. */
 static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
 {
     float g = ws->gap;
@@ -497,24 +497,33 @@ static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
         ws->ylo[i] = axis ? ws->ob[i].y0 : ws->ob[i].x0;
         ws->yhi[i] = axis ? ws->ob[i].y1 : ws->ob[i].x1;
     }
-    for (uint32_t i = 0; i < n; i++) {
-        float lo = ws->ylo[i], hi = ws->yhi[i];
-        float nlo = (lo - alo <= g && alo < lo) ? alo : lo;
-        float nhi = (ahi - hi <= g && ahi > hi) ? ahi : hi;
-        for (uint32_t j = 0; j < n; j++) {
-            if (j != i && ws->yhi[j] < nlo && lo - ws->yhi[j] <= g) {
-                nlo = ws->yhi[j];
+    bool moved = true;
+    for (uint32_t pass = 0; moved && pass < 2u * n + 2u; pass++) {
+        moved = false;
+        for (uint32_t i = 0; i < n; i++) { /* new edges of i, into ob */
+            float lo = ws->ylo[i], hi = ws->yhi[i];
+            float nlo = (lo - alo <= g && alo < lo) ? alo : lo;
+            float nhi = (ahi - hi <= g && ahi > hi) ? ahi : hi;
+            for (uint32_t j = 0; j < n; j++) {
+                if (j != i && ws->yhi[j] < nlo && lo - ws->yhi[j] <= g) {
+                    nlo = ws->yhi[j];
+                }
+                if (j != i && ws->ylo[j] > nhi && ws->ylo[j] - hi <= g) {
+                    nhi = ws->ylo[j];
+                }
             }
-            if (j != i && ws->ylo[j] > nhi && ws->ylo[j] - hi <= g) {
-                nhi = ws->ylo[j];
+            moved = moved || nlo != lo || nhi != hi;
+            if (axis) {
+                ws->ob[i].y0 = nlo;
+                ws->ob[i].y1 = nhi;
+            } else {
+                ws->ob[i].x0 = nlo;
+                ws->ob[i].x1 = nhi;
             }
         }
-        if (axis) {
-            ws->ob[i].y0 = nlo;
-            ws->ob[i].y1 = nhi;
-        } else {
-            ws->ob[i].x0 = nlo;
-            ws->ob[i].x1 = nhi;
+        for (uint32_t i = 0; i < n; i++) {
+            ws->ylo[i] = axis ? ws->ob[i].y0 : ws->ob[i].x0;
+            ws->yhi[i] = axis ? ws->ob[i].y1 : ws->ob[i].x1;
         }
     }
 }

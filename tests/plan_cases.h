@@ -80,7 +80,9 @@ static inline struct vigil_plan_cfg plan_case_cfg(const struct plan_case *pc,
 
 /* Seeded random layout number k: up to VIGIL_PLAN_MAX_OBST obstacles in a
  * 100 m x 80 m area, some crossing the boundary, half of the layouts
- * snapped to a 5 m grid so that edges coincide, touch and overlap. */
+ * snapped to a 5 m grid so that edges coincide, touch and overlap, and
+ * every fourth one of those shaken by +-6 mm so that they nearly do (the
+ * planner's gap is 10 mm here). */
 static inline void plan_random_layout(uint32_t k, struct vigil_plan_cfg *cfg,
                                       struct vigil_rect *obst)
 {
@@ -103,6 +105,12 @@ static inline void plan_random_layout(uint32_t k, struct vigil_plan_cfg *cfg,
             y = 5.0f * floorf(y / 5.0f);
             w = 5.0f * ceilf(w / 5.0f);
             h = 5.0f * ceilf(h / 5.0f);
+        }
+        if ((k & 3u) == 3u) { /* edges a few millimetres apart: near-misses */
+            x += 0.012f * (vigil_rng_unit(&r) - 0.5f);
+            y += 0.012f * (vigil_rng_unit(&r) - 0.5f);
+            w += 0.012f * (vigil_rng_unit(&r) - 0.5f);
+            h += 0.012f * (vigil_rng_unit(&r) - 0.5f);
         }
         obst[i].x0 = x;
         obst[i].y0 = y;

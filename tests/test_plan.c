@@ -461,20 +461,30 @@ static void sort_into(float *out, const float *v, unsigned n)
 
 /* The documented snapping along one axis: low edge i moves down to the
  * lowest facing edge (another's high edge, the area's low edge) within gap
- * below it, its high edge up to the highest facing edge within gap above. */
-static void snap_edges(const float *lo, const float *hi, unsigned n, float alo, float ahi,
-                       float gap, float *nlo, float *nhi)
+ * below it, its high edge up to the highest facing edge within gap above,
+ * all edges at once, until nothing moves. */
+static void snap_edges(float *lo, float *hi, unsigned n, float alo, float ahi, float gap)
 {
-    for (unsigned i = 0; i < n; i++) {
-        nlo[i] = (lo[i] > alo && lo[i] - alo <= gap) ? alo : lo[i];
-        nhi[i] = (hi[i] < ahi && ahi - hi[i] <= gap) ? ahi : hi[i];
-        for (unsigned j = 0; j < n; j++) {
-            if (j != i && hi[j] < nlo[i] && lo[i] - hi[j] <= gap) {
-                nlo[i] = hi[j];
+    float nlo[VIGIL_PLAN_MAX_OBST], nhi[VIGIL_PLAN_MAX_OBST];
+    for (unsigned pass = 0; pass < 2 * n + 2; pass++) {
+        bool moved = false;
+        for (unsigned i = 0; i < n; i++) {
+            nlo[i] = (lo[i] > alo && lo[i] - alo <= gap) ? alo : lo[i];
+            nhi[i] = (hi[i] < ahi && ahi - hi[i] <= gap) ? ahi : hi[i];
+            for (unsigned j = 0; j < n; j++) {
+                if (j != i && hi[j] < nlo[i] && lo[i] - hi[j] <= gap) {
+                    nlo[i] = hi[j];
+                }
+                if (j != i && lo[j] > nhi[i] && lo[j] - hi[i] <= gap) {
+                    nhi[i] = lo[j];
+                }
             }
-            if (j != i && lo[j] > nhi[i] && lo[j] - hi[i] <= gap) {
-                nhi[i] = lo[j];
-            }
+            moved = moved || nlo[i] != lo[i] || nhi[i] != hi[i];
+        }
+        memcpy(lo, nlo, n * sizeof lo[0]);
+        memcpy(hi, nhi, n * sizeof hi[0]);
+        if (!moved) {
+            break;
         }
     }
 }
@@ -491,23 +501,23 @@ static bool free_space_connected(const struct vigil_plan_cfg *cfg)
     unsigned n = cfg->n_obst;
     struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];
     float lo[2][VIGIL_PLAN_MAX_OBST], hi[2][VIGIL_PLAN_MAX_OBST];
-    float nlo[2][VIGIL_PLAN_MAX_OBST], nhi[2][VIGIL_PLAN_MAX_OBST], xs[M], ys[M];
+    float xs[M], ys[M];
     for (unsigned i = 0; i < n; i++) {
         lo[0][i] = cfg->obst[i].x0;
         hi[0][i] = cfg->obst[i].x1;
         lo[1][i] = cfg->obst[i].y0;
         hi[1][i] = cfg->obst[i].y1;
     }
-    snap_edges(lo[0], hi[0], n, cfg->area.x0, cfg->area.x1, gap, nlo[0], nhi[0]);
-    snap_edges(lo[1], hi[1], n, cfg->area.y0, cfg->area.y1, gap, nlo[1], nhi[1]);
+    snap_edges(lo[0], hi[0], n, cfg->area.x0, cfg->area.x1, gap);
+    snap_edges(lo[1], hi[1], n, cfg->area.y0, cfg->area.y1, gap);
     unsigned k = 0, nx = 0, ny = 0;
     xs[nx++] = cfg->area.x0;
     xs[nx++] = cfg->area.x1;
     ys[ny++] = cfg->area.y0;
     ys[ny++] = cfg->area.y1;
     for (unsigned i = 0; i < n; i++) {
-        struct vigil_rect r = {fmaxf(nlo[0][i], cfg->area.x0), fmaxf(nlo[1][i], cfg->area.y0),
-                               fminf(nhi[0][i], cfg->area.x1), fminf(nhi[1][i], cfg->area.y1)};
+        struct vigil_rect r = {fmaxf(lo[0][i], cfg->area.x0), fmaxf(lo[1][i], cfg->area.y0),
+                               fminf(hi[0][i], cfg->area.x1), fminf(hi[1][i], cfg->area.y1)};
         if (r.x1 - r.x0 > 2.0f * tol && r.y1 - r.y0 > 2.0f * tol) {
             ob[k++] = r;
             xs[nx++] = r.x0;

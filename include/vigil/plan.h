@@ -70,8 +70,9 @@
  * tol = VIGIL_PLAN_TOL_PPM * 1e-6 * s and gap = VIGIL_PLAN_GAP_PPM * 1e-6 * s.
  * Before planning, obstacle edges that face another obstacle's edge or the
  * area's edge across less than gap are made to meet (a low edge moves down
- * to the lowest such facing edge, a high edge up to the highest: obstacles
- * only grow, by at most gap), obstacles are clipped to the area,
+ * to the lowest such facing edge, a high edge up to the highest, repeated
+ * until nothing moves: obstacles only grow, by about gap per edge in a run
+ * of close edges), obstacles are clipped to the area,
  * obstacles thinner than 2 tol are dropped, and every
  * corner-to-corner contact gets a plug 3 tol wide. So gaps narrower than gap
  * are closed, and the planner never has to tell a hairline gap from a
