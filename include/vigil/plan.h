@@ -56,12 +56,12 @@
  *   each cell, joins cells in nearest-first order by splicing two tours
  *   (remove one non-lane edge of each, add two free edges) when that is
  *   cheaper than a connector, then shortcuts non-lane vertices whose
- *   neighbours see each other. A narrow cell beside a cell whose lanes
- *   run along it and span its length is covered by those lanes instead of
- *   its own loop (the neighbour's lanes are spread over both) when that is
- *   shorter. It plans several decompositions (x slabs,
- *   y slabs, the paper's cells) and the plain paper plan, and returns the
- *   shortest, so Q(MERGED) >= Q(PAPER) on every input by construction.
+ *   neighbours see each other. A narrow cell beside a cell whose lanes run
+ *   along it and span its length is covered by those lanes instead of its
+ *   own loop (the neighbour's lanes are spread over both) when that is
+ *   shorter. It plans several decompositions (x slabs, y slabs, the paper's
+ *   cells) and the plain paper plan, and returns the shortest, so
+ *   Q(MERGED) >= Q(PAPER) on every input by construction.
  *
  *   Perimeter mode (seed 000, section 6): the path is the boundary of the
  *   area, counter-clockwise from (x0, y0); Q is reported as 1.
@@ -128,7 +128,8 @@ struct vigil_plan_cfg {
 
 /* What the planner reports about its result. */
 struct vigil_plan_stats {
-    uint16_t cells;  /* obstacle-free rectangles of the chosen decomposition */
+    uint16_t cells;  /* obstacle-free rectangles of the chosen decomposition
+                        (narrow ones a neighbour's lanes cover included) */
     uint16_t turns;  /* vertices where the heading changes (closed path)    */
     uint16_t points; /* vertices of the returned path, closing one included */
     float c;         /* coverage radius c(z), metres                        */
@@ -200,9 +201,9 @@ struct vigil_plan_ws {
  *   VIGIL_ERR_NONFINITE   NaN or infinity in any number
  *   VIGIL_ERR_RANGE       theta outside (0, pi/2), a_max < 0, an obstacle
  *                         with x1 <= x0 or y1 <= y0
- *   VIGIL_ERR_LIMIT       more than VIGIL_PLAN_MAX_OBST obstacles, more than
- *                         VIGIL_PLAN_MAX_CELLS cells, or a path longer than
- *                         VIGIL_PATH_MAX_PTS vertices
+ *   VIGIL_ERR_LIMIT       more than VIGIL_PLAN_MAX_OBST obstacles (or corner
+ *                         contacts), more than VIGIL_PLAN_MAX_CELLS cells,
+ *                         or a path longer than VIGIL_PATH_MAX_PTS vertices
  *   VIGIL_ERR_INFEASIBLE  c(z) = 0 (z < 0, z = 0 or z > a_max; both modes), obstacles
  *                         cover the whole area, the free space is not
  *                         connected, or (perimeter) an obstacle blocks the
