@@ -218,40 +218,49 @@ static void table1(int seeds)
         printf("\n");
     }
     printf("   Differences over 20%%, and what in the paper's setup could explain them:\n");
-    for (int i = 0; i < 4; i++) {
-        for (int a = 0; a < 4; a++) {
+    for (int a = 0; a < 4; a++) {
+        int any = 0;
+        for (int i = 0; i < 4; i++) {
             double d = (st[i][a].max_l - paper[i][a]) / paper[i][a];
-            if (fabs(d) <= 0.2) {
-                continue;
+            if (fabs(d) > 0.2) {
+                if (!any) {
+                    printf("   - %s:", alg_name[a]);
+                }
+                printf("%s D = %d: %+.0f%%", any ? ";" : "", dv[i], 100 * d);
+                if (a == VIGIL_GRID_LRTA) {
+                    printf(" (paper %.0f, optimum F D - 1 = %d)", paper[i][a], 16 * dv[i] - 1);
+                } else if (a == VIGIL_GRID_NC) {
+                    double se = st[i][a].max_l_sd / sqrt(5.0);
+                    double gap = fabs(st[i][a].max_l - paper[i][a]);
+                    printf(" (gap %.1f vs a 5-trial standard error of %.1f: %s)", gap, se,
+                           gap <= 2.5 * se ? "within sampling noise" : "more than noise");
+                }
+                any = 1;
             }
-            printf("   - %s, D = %d: %+.0f%%. ", alg_name[a], dv[i], 100 * d);
-            if (a == VIGIL_GRID_NC) {
-                double se = st[i][a].max_l_sd / sqrt(5.0);
-                double gap = fabs(st[i][a].max_l - paper[i][a]);
-                printf("The paper averages 5 trials; a 5-trial mean of ours has a\n"
-                       "     standard error of %.1f, so a gap of %.1f is %s. The start cell and\n"
-                       "     the tie rule are not given (we start in a corner, ties uniform); the\n"
-                       "     rows D = 1 (ours longer) and D = 2 (ours shorter) do not point to one\n"
-                       "     systematic cause such as counting the trip home.\n",
-                       se, gap, gap <= 2.5 * se ? "within sampling noise" : "more than sampling noise");
-            } else if (a == VIGIL_GRID_LRTA) {
-                printf("The paper's %.0f is %s the optimum F D - 1 = %d. Algorithm 3 as\n"
-                       "     printed (oneof = uniform ties) wanders once every u* is set; breaking\n"
-                       "     ties by fewest visits u instead gives +9%%, +13%%, +10%%, +17%% here (D = 10,\n"
-                       "     5, 2, 1) but puts multi-UAV LRTA* 13-36%% below Table II, where the\n"
-                       "     literal rule matches; so the paper's code likely differs between\n"
-                       "     its single- and multi-robot runs, or in a detail not given. We keep\n"
-                       "     the literal rule.\n",
-                       paper[i][a], fabs(paper[i][a] - (16.0 * dv[i] - 1)) <= 4 ? "at or near" : "above",
-                       16 * dv[i] - 1);
-            } else if (a == VIGIL_GRID_EC) {
-                printf("Edge Counting depends on the per-vertex edge order, which the\n"
-                       "     paper does not give: from the corner, D = 1 takes 81 moves with N,E,S,W\n"
-                       "     order and 47 rotated by one; we average over seeded orders.\n");
-            } else {
-                printf("PatrolGRAPH* depends on the p_ij the paper computed; ours are\n"
-                       "     exact least squares with floor %.2f.\n", PG_FLOOR);
-            }
+        }
+        if (!any) {
+            continue;
+        }
+        printf(".\n");
+        if (a == VIGIL_GRID_NC) {
+            printf("     The paper averages 5 trials. The start cell and the tie rule are not\n"
+                   "     given (we start in a corner, ties uniform); a row where ours is longer\n"
+                   "     and one where it is shorter do not point to one systematic cause such\n"
+                   "     as counting the trip home.\n");
+        } else if (a == VIGIL_GRID_LRTA) {
+            printf("     The paper's values sit at or near the optimum. Algorithm 3 as printed\n"
+                   "     (oneof = uniform ties) wanders once every u* is set; breaking ties by\n"
+                   "     fewest visits u instead gives +9%%, +13%%, +10%%, +17%% here (D = 10, 5, 2,\n"
+                   "     1) but puts multi-UAV LRTA* 13-36%% below Table II, where the literal\n"
+                   "     rule matches; so the paper's code likely differs between its single-\n"
+                   "     and multi-robot runs, or in a detail not given. We keep the literal rule.\n");
+        } else if (a == VIGIL_GRID_EC) {
+            printf("     Edge Counting depends on the per-vertex edge order, which the paper\n"
+                   "     does not give: from the corner, D = 1 takes 81 moves with N,E,S,W order\n"
+                   "     and 47 rotated by one; we average over seeded orders.\n");
+        } else {
+            printf("     PatrolGRAPH* depends on the p_ij the paper computed; ours are exact\n"
+                   "     least squares with floor %.2f.\n", PG_FLOOR);
         }
     }
 }
