@@ -331,6 +331,26 @@ static void errors_name_their_cause(void **state)
         cfg.method = 7;
         expect_error(&cfg, VIGIL_ERR_INVAL, "method");
     }
+    /* a lattice of bars: more cells than the table holds */
+    struct vigil_rect bars[16];
+    for (unsigned i = 0; i < 8; i++) {
+        struct vigil_rect v = {5.0f * (float)i + 6.0f, 1.0f, 5.0f * (float)i + 7.0f, 49.0f};
+        struct vigil_rect h = {1.0f, 5.0f * (float)i + 6.0f, 49.0f, 5.0f * (float)i + 7.0f};
+        bars[i] = v;
+        bars[8 + i] = h;
+    }
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg = plan_case_cfg(u, m);
+        cfg.area.x1 = cfg.area.y1 = 50.0f;
+        cfg.obst = bars;
+        cfg.n_obst = 16;
+        expect_error(&cfg, VIGIL_ERR_LIMIT, "VIGIL_PLAN_MAX_CELLS");
+    }
+    /* 1 km square, c = 0.41 m: about 1200 lanes, more than a path holds */
+    cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
+    cfg.area.x1 = cfg.area.y1 = 1000.0f;
+    cfg.z = 1.0f;
+    expect_error(&cfg, VIGIL_ERR_LIMIT, "VIGIL_PATH_MAX_PTS");
     /* exactly the limit is fine */
     cfg = plan_case_cfg(u, VIGIL_PLAN_MERGED);
     cfg.obst = many;
