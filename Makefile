@@ -55,13 +55,7 @@ ARM_LDFLAGS := $(ARM_ARCH) --specs=rdimon.specs -Tfirmware/target/mps2.ld \
 QEMU_RUN  := $(QEMU) -M mps2-an386 -cpu cortex-m4 -nographic -monitor none \
   -semihosting-config enable=on,target=native
 
-# ---- module fragments (may add to *_EXTRA, BENCHES, targets) ---------------
-
-# test_<suite>_EXTRA: extra sources (host and target) a suite links with.
-# test_<suite>_HOSTONLY = 1: the suite does not run on the target.
-include $(sort $(wildcard tools/mk/*.mk))
-
-# ---- derived lists ----------------------------------------------------------
+# ---- the core libraries (fragments may use these names) ----------------------
 
 HOST_OBJ := $(MODULES:%=$(BUILD)/host/core/%.o)
 REL_OBJ  := $(MODULES:%=$(BUILD)/rel/core/%.o)
@@ -69,6 +63,23 @@ ARM_OBJ  := $(MODULES:%=$(BUILD)/arm/core/%.o)
 HOST_LIB := $(BUILD)/host/libvigil.a
 REL_LIB  := $(BUILD)/rel/libvigil.a
 ARM_LIB  := $(BUILD)/arm/libvigil.a
+# Rewritten only when the module list changes, so that an archive built from
+# a subset (MODULES="...") is rebuilt when the full set is asked for again.
+MODULES_STAMP := $(BUILD)/modules.list
+$(shell mkdir -p $(BUILD) && echo '$(MODULES)' | cmp -s - $(MODULES_STAMP) || \
+  echo '$(MODULES)' > $(MODULES_STAMP))
+
+# ---- module fragments (may add to *_EXTRA, ALL_EXTRA, EXTRA_PHONY, targets) --
+
+# test_<suite>_EXTRA: extra sources (host and target) a suite links with.
+# test_<suite>_HOSTONLY = 1: the suite does not run on the target.
+# Fragments are included here, before the lists below that read their
+# variables; a prerequisite list in a fragment is expanded when read, so it
+# can use the library names above but not HOST_TESTS or TARGET_SUITES.
+include $(sort $(wildcard tools/mk/*.mk))
+
+# ---- derived lists ----------------------------------------------------------
+
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 TARGET_SUITES := $(foreach s,$(SUITES),$(if $(test_$(s)_HOSTONLY),,$(s)))
 ARM_TESTS := $(TARGET_SUITES:%=$(BUILD)/arm/test_%.elf)
@@ -136,13 +147,13 @@ $(BUILD)/rel/core/%.o: firmware/%.c | deps-host
 	@mkdir -p $(@D)
 	$(CC) $(CORE_WARN) $(HOST_REL) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 
-$(HOST_LIB): $(HOST_OBJ)
+$(HOST_LIB): $(HOST_OBJ) $(MODULES_STAMP)
 	@rm -f $@
-	$(AR) rcs $@ $^
+	$(AR) rcs $@ $(HOST_OBJ)
 
-$(REL_LIB): $(REL_OBJ)
+$(REL_LIB): $(REL_OBJ) $(MODULES_STAMP)
 	@rm -f $@
-	$(AR) rcs $@ $^
+	$(AR) rcs $@ $(REL_OBJ)
 
 # Host objects of tests and their extra sources (tests/, tools/, host_sim/).
 $(BUILD)/host/obj/%.o: %.c | deps-host
@@ -167,9 +178,9 @@ $(BUILD)/arm/core/%.o: firmware/%.c | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_CORE) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 
-$(ARM_LIB): $(ARM_OBJ)
+$(ARM_LIB): $(ARM_OBJ) $(MODULES_STAMP)
 	@rm -f $@
-	$(ARM_AR) rcs $@ $^
+	$(ARM_AR) rcs $@ $(ARM_OBJ)
 
 $(BUILD)/arm/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
