@@ -34,3 +34,12 @@ endef
 bench-core: deps-all bench-wire $(BENCH_CORE_HOST) $(BENCH_CORE_ARM) ## instructions per call: division, fusion, agent step, frames (+/- MAC), host and target
 	$(call bench_ops,$(BENCH_CORE_HOST),$(BENCH_CORE_ARM))
 	@$(MAKE) --no-print-directory size | grep -E 'patrol core|largest|^ +[0-9]+ +static' | head -6
+
+# A planner case drawn in text (README, terminals): make plan-ascii PLAN_CASE=urban6
+PLAN_ASCII := $(BUILD)/rel/plan_ascii
+ALL_EXTRA += $(PLAN_ASCII)
+EXTRA_PHONY += plan-ascii
+$(PLAN_ASCII): $(BUILD)/rel/obj/tools/plan_ascii.o $(BUILD)/rel/libvigil.a
+	$(CC) $(HOST_REL) $^ -o $@ -lm
+plan-ascii: deps-host $(PLAN_ASCII) ## draw PLAN_CASE (default urban6) with PLAN_METHOD in text
+	@$(PLAN_ASCII) $(or $(PLAN_CASE),urban6) $(or $(PLAN_METHOD),merged)
