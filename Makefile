@@ -47,7 +47,7 @@ EXTRA_CFLAGS ?=
 
 ARM_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 ARM_CORE  := $(ARM_ARCH) -Os -ffunction-sections -fdata-sections \
-  -Wstack-usage=512 -fstack-usage $(CORE_WARN)
+  -Wstack-usage=512 -fstack-usage -fcallgraph-info=su $(CORE_WARN)
 ARM_TEST  := $(ARM_ARCH) -O2 -g -ffunction-sections -fdata-sections \
   -D_POSIX_C_SOURCE=200809L $(TEST_WARN)
 ARM_LDFLAGS := $(ARM_ARCH) --specs=rdimon.specs -Tfirmware/target/mps2.ld \

@@ -54,6 +54,13 @@ cat "$objdir"/*.su 2>/dev/null | awk -F'\t' '{ n = split($1, a, ":"); printf "%7
 over=$(cat "$objdir"/*.su | awk -F'\t' '$2 > 512 || $3 !~ /static/' | head -5)
 if [ -n "$over" ]; then echo "  FAIL: frames over 512 B or not static:"; echo "$over"; status=1; fi
 
+echo "== worst-case stack depth per entry point (frame + deepest callee chain; -fcallgraph-info)"
+if ls "$objdir"/*.ci >/dev/null 2>&1; then
+  awk -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci || status=1
+else
+  echo "  (no call-graph files: rebuild the target objects)"
+fi
+
 show_sizes() {
   $NM -S "$1" | awk '/vigil_sizeof_/ { sub("vigil_sizeof_", "", $4); print $4, $2 }' |
     while read -r name hex; do printf '  %-10s %8d\n' "$name" "$((0x$hex))"; done
