@@ -844,8 +844,24 @@ static uint32_t lanes_for(float w, float c)
     return (uint32_t)f;
 }
 
-static float loop_len(uint32_t n, float w, float h)
+/* How far lane ends stay off the cell's end edges (inset cells only): the
+ * largest d with (s/2)^2 + d^2 <= c^2 for lanes s apart, so every point of
+ * the cell, corners included, stays within c of a lane or its end; capped
+ * so that lanes keep a positive length in short cells. */
+static float lane_inset(bool inset, uint32_t n, float w, float h, float c)
 {
+    if (!inset) {
+        return 0.0f;
+    }
+    float half = 0.5f * w / (float)n;
+    float d2 = c * c - half * half;
+    float d = d2 > 0.0f ? sqrtf(d2) : 0.0f;
+    return mn(d, 0.45f * h);
+}
+
+static float loop_len(bool inset, uint32_t n, float w, float h, float c)
+{
+    h -= 2.0f * lane_inset(inset, n, w, h, c);
     if (n <= 1u) {
         return 2.0f * h;
     }
@@ -858,12 +874,12 @@ static float loop_len(uint32_t n, float w, float h)
 
 /* Lane count for the cell across w (odd counts may take one lane more when
  * that closes the loop more cheaply); *len gets the loop length. */
-static uint32_t plan_lanes(float w, float h, float c, float *len)
+static uint32_t plan_lanes(bool inset, float w, float h, float c, float *len)
 {
     uint32_t n = lanes_for(w, c);
-    float l = loop_len(n, w, h);
+    float l = loop_len(inset, n, w, h, c);
     if (n > 1u && (n & 1u) != 0u && n < NPTS) {
-        float l2 = loop_len(n + 1u, w, h);
+        float l2 = loop_len(inset, n + 1u, w, h, c);
         if (l2 < l) {
             n++;
             l = l2;
@@ -889,11 +905,12 @@ static void cell_frame(const struct vigil_rect *r, unsigned dir, float *u0,
     }
 }
 
-static float cell_cost(const struct vigil_rect *r, unsigned dir, float c)
+static float cell_cost(const struct vigil_plan_ws *ws, const struct vigil_rect *r,
+                       unsigned dir)
 {
     float u0, u1, v0, v1, len;
     cell_frame(r, dir, &u0, &u1, &v0, &v1);
-    (void)plan_lanes(u1 - u0, v1 - v0, c, &len);
+    (void)plan_lanes(ws->inset != 0u, u1 - u0, v1 - v0, ws->c, &len);
     return len;
 }
 
@@ -907,11 +924,14 @@ static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     /* the lanes may also cover narrow neighbours (absorb_slivers) */
     u0 = ws->cell_lo[k];
     u1 = ws->cell_hi[k];
-    uint32_t n = plan_lanes(u1 - u0, v1 - v0, ws->c, &len);
+    uint32_t n = plan_lanes(ws->inset != 0u, u1 - u0, v1 - v0, ws->c, &len);
     if (2u * n > TOUR_CAP) {
         return fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
     }
     float s = (u1 - u0) / (float)n;
+    float d = lane_inset(ws->inset != 0u, n, u1 - u0, v1 - v0, ws->c);
+    v0 += d;
+    v1 -= d;
     uint32_t m = 0;
     for (uint32_t i = 0; i < n; i++) {
         float u = (i + 1u == n) ? u1 - 0.5f * s : u0 + ((float)i + 0.5f) * s;
@@ -950,7 +970,8 @@ static void absorb_slivers(struct vigil_plan_ws *ws)
         unsigned dir = ws->cell_dir[k];
         float u0, u1, v0, v1, cost;
         cell_frame(&ws->cell[k], dir, &u0, &u1, &v0, &v1);
-        (void)plan_lanes(ws->cell_hi[k] - ws->cell_lo[k], v1 - v0, ws->c, &cost);
+        (void)plan_lanes(ws->inset != 0u, ws->cell_hi[k] - ws->cell_lo[k], v1 - v0, ws->c,
+                         &cost);
         for (uint32_t j = 0; j < ws->n_cell; j++) {
             float ju0, ju1, jv0, jv1;
             if (j == k || ws->cell_abs[j] != 0u) {
@@ -969,10 +990,10 @@ static void absorb_slivers(struct vigil_plan_ws *ws)
                 continue;
             }
             float len;
-            uint32_t n = plan_lanes(hi - lo, v1 - v0, ws->c, &len);
+            uint32_t n = plan_lanes(ws->inset != 0u, hi - lo, v1 - v0, ws->c, &len);
             float half = 0.5f * (hi - lo) / (float)n;
             if (lo + half < u0 || hi - half > u1 ||
-                !(len < cost + cell_cost(&ws->cell[j], ws->cell_dir[j], ws->c))) {
+                !(len < cost + cell_cost(ws, &ws->cell[j], ws->cell_dir[j]))) {
                 continue;
             }
             ws->cell_lo[k] = lo;
@@ -1504,8 +1525,9 @@ static int keep_best(struct vigil_plan_ws *ws, struct vigil_pt *v, uint32_t n,
 
 /* Plan one candidate and keep it if it is the shortest so far. */
 static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved,
-                     struct vigil_path *out)
+                     bool inset, struct vigil_path *out)
 {
+    ws->inset = inset ? 1u : 0u;
     int rc = decompose(ws, dec);
     if (rc != VIGIL_OK) {
         return rc;
@@ -1515,8 +1537,7 @@ static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved,
     }
     for (uint32_t k = 0; k < ws->n_cell; k++) {
         ws->cell_dir[k] = 0u;
-        if (improved && cell_cost(&ws->cell[k], 1u, ws->c) <
-                            cell_cost(&ws->cell[k], 0u, ws->c)) {
+        if (improved && cell_cost(ws, &ws->cell[k], 1u) < cell_cost(ws, &ws->cell[k], 0u)) {
             ws->cell_dir[k] = 1u;
         }
     }
@@ -1591,11 +1612,12 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
         rc = fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
     } else {
         build_nodes(ws);
-        rc = candidate(ws, DEC_PAPER, false, out);
+        rc = candidate(ws, DEC_PAPER, false, false, out);
         if (cfg->method == (uint8_t)VIGIL_PLAN_MERGED) {
+            /* inset lanes first: on a tie they stay off the walls */
             static const uint8_t decs[3] = {DEC_SLAB_X, DEC_SLAB_Y, DEC_PAPER};
-            for (uint32_t k = 0; k < 3u; k++) {
-                int r2 = candidate(ws, decs[k], true, out);
+            for (uint32_t k = 0; k < 6u; k++) {
+                int r2 = candidate(ws, decs[k % 3u], true, k < 3u, out);
                 rc = (rc == VIGIL_OK || r2 == VIGIL_OK) ? VIGIL_OK : rc;
             }
         }

@@ -6,6 +6,10 @@
  *                                     seeded layouts) once; run under
  *                                     callgrind --toggle-collect=vigil_plan
  *                                     to count host instructions
+ *   bench_plan dump                   one line per case, method and random
+ *                                     layout (cells, turns, L, Q, clearance
+ *                                     to obstacles and to the area's edge),
+ *                                     for comparing two builds
  *   bench_plan table HOST TARGET      print the table: cells, turns, L, L_opt,
  *                                     Q and both instruction counts (read
  *                                     from the files HOST and TARGET, lines
@@ -20,6 +24,7 @@
  *
  * METHOD is paper or merged. The cases are those of tests/plan_cases.h.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,7 +43,78 @@ static const char *const method_name[2] = {"paper", "merged"};
 struct row {
     unsigned planned;
     double cells, turns, len, lopt, q;
+    double clr_obst, clr_edge; /* least clearance, m (random: least over all) */
 };
+
+/* Distance from point (px, py) to the closed rectangle r (0 inside). */
+static double pt_rect(double px, double py, const struct vigil_rect *r)
+{
+    double dx = px < r->x0 ? r->x0 - px : (px > r->x1 ? px - r->x1 : 0.0);
+    double dy = py < r->y0 ? r->y0 - py : (py > r->y1 ? py - r->y1 : 0.0);
+    return sqrt(dx * dx + dy * dy);
+}
+
+static double pt_seg(double px, double py, struct vigil_pt a, struct vigil_pt b)
+{
+    double ex = (double)b.x - a.x, ey = (double)b.y - a.y, e2 = ex * ex + ey * ey;
+    double t = e2 > 0.0 ? ((px - a.x) * ex + (py - a.y) * ey) / e2 : 0.0;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    double dx = a.x + t * ex - px, dy = a.y + t * ey - py;
+    return sqrt(dx * dx + dy * dy);
+}
+
+/* Does segment a-b meet the closed rectangle r? (clipping, in double) */
+static int seg_meets(struct vigil_pt a, struct vigil_pt b, const struct vigil_rect *r)
+{
+    double p[2] = {a.x, a.y}, d[2] = {(double)b.x - a.x, (double)b.y - a.y};
+    double lo[2] = {r->x0, r->y0}, hi[2] = {r->x1, r->y1}, t0 = 0.0, t1 = 1.0;
+    for (int k = 0; k < 2; k++) {
+        if (d[k] == 0.0) {
+            if (p[k] < lo[k] || p[k] > hi[k]) {
+                return 0;
+            }
+            continue;
+        }
+        double ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
+        if (ta > tb) {
+            double sw = ta;
+            ta = tb;
+            tb = sw;
+        }
+        t0 = ta > t0 ? ta : t0;
+        t1 = tb < t1 ? tb : t1;
+    }
+    return t0 <= t1;
+}
+
+/* Least distance from the path to any obstacle of cfg (as the caller gave
+ * them) and to the area's edge, metres. */
+static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+                      double *obst, double *edge)
+{
+    double bo = INFINITY, be = INFINITY;
+    for (uint16_t i = 0; i < p->n; i++) {
+        double x = p->pt[i].x, y = p->pt[i].y, e = x - cfg->area.x0;
+        e = fmin(e, cfg->area.x1 - x);
+        e = fmin(e, y - cfg->area.y0);
+        e = fmin(e, cfg->area.y1 - y);
+        be = fmin(be, e); /* least over a segment is at one of its ends */
+    }
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        struct vigil_pt a = p->pt[i], b = p->pt[i + 1u];
+        for (uint16_t k = 0; k < cfg->n_obst; k++) {
+            const struct vigil_rect *r = &cfg->obst[k];
+            double d = seg_meets(a, b, r) ? 0.0 : fmin(pt_rect(a.x, a.y, r), pt_rect(b.x, b.y, r));
+            d = fmin(d, pt_seg(r->x0, r->y0, a, b));
+            d = fmin(d, pt_seg(r->x1, r->y0, a, b));
+            d = fmin(d, pt_seg(r->x0, r->y1, a, b));
+            d = fmin(d, pt_seg(r->x1, r->y1, a, b));
+            bo = fmin(bo, d);
+        }
+    }
+    *obst = bo;
+    *edge = be < 0.0 ? 0.0 : be;
+}
 
 /* Plan case k (k == PLAN_N_CASES: every random layout) with method m. */
 static int run_case(size_t k, uint8_t m, struct row *r)
@@ -57,8 +133,10 @@ static int run_case(size_t k, uint8_t m, struct row *r)
         r->len = st.length;
         r->lopt = st.l_opt;
         r->q = st.q;
+        clearance(&cfg, &path, &r->clr_obst, &r->clr_edge);
         return VIGIL_OK;
     }
+    r->clr_obst = r->clr_edge = INFINITY;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
         struct vigil_plan_cfg cfg;
         struct vigil_plan_stats st;
@@ -73,6 +151,10 @@ static int run_case(size_t k, uint8_t m, struct row *r)
         r->len += st.length;
         r->lopt += st.l_opt;
         r->q += st.q;
+        double co, ce;
+        clearance(&cfg, &path, &co, &ce);
+        r->clr_obst = fmin(r->clr_obst, co);
+        r->clr_edge = fmin(r->clr_edge, ce);
     }
     if (r->planned > 0u) {
         r->cells /= r->planned;
@@ -174,8 +256,9 @@ static void count_str(char *buf, size_t n, double v)
 static int table(const char *host, const char *target)
 {
     int bad = 0;
-    printf("%-9s %-7s %7s %7s %10s %10s %7s %14s %14s\n", "case", "method", "cells",
-           "turns", "L [m]", "L_opt [m]", "Q", "instr host", "instr target");
+    printf("%-9s %-7s %7s %7s %10s %10s %7s %8s %8s %14s %14s\n", "case", "method", "cells",
+           "turns", "L [m]", "L_opt [m]", "Q", "clr_o[m]", "clr_e[m]", "instr host",
+           "instr target");
     for (size_t k = 0; k <= PLAN_N_CASES; k++) {
         double q[2] = {0.0, 0.0};
         for (uint8_t m = 0; m < 2u; m++) {
@@ -191,8 +274,15 @@ static int table(const char *host, const char *target)
             count_str(hb, sizeof hb, lookup(host, case_name(k), method_name[m]));
             count_str(tb, sizeof tb, lookup(target, case_name(k), method_name[m]));
             int prec = k < PLAN_N_CASES ? 0 : 1;
-            printf("%-9s %-7s %7.*f %7.*f %10.1f %10.1f %7.4f %14s %14s\n", case_name(k),
-                   method_name[m], prec, r.cells, prec, r.turns, r.len, r.lopt, r.q, hb, tb);
+            char cb[32];
+            if (isinf(r.clr_obst)) {
+                snprintf(cb, sizeof cb, "-");
+            } else {
+                snprintf(cb, sizeof cb, "%.3f", r.clr_obst);
+            }
+            printf("%-9s %-7s %7.*f %7.*f %10.1f %10.1f %7.4f %8s %8.3f %14s %14s\n",
+                   case_name(k), method_name[m], prec, r.cells, prec, r.turns, r.len, r.lopt,
+                   r.q, cb, r.clr_edge, hb, tb);
             q[m] = r.q;
         }
         if (k < PLAN_N_CASES && !(q[1] >= q[0])) {
@@ -251,6 +341,32 @@ int main(int argc, char **argv)
     if (argc == 4 && strcmp(argv[1], "table") == 0) {
         return table(argv[2], argv[3]);
     }
+    if (argc == 2 && strcmp(argv[1], "dump") == 0) {
+        /* one line per case, method and random layout: for comparing builds */
+        for (size_t k = 0; k < PLAN_N_CASES + N_RANDOM; k++) {
+            for (uint8_t m = 0; m < 2u; m++) {
+                struct vigil_plan_cfg cfg;
+                struct vigil_plan_stats st;
+                if (k < PLAN_N_CASES) {
+                    cfg = plan_case_cfg(&plan_cases[k], m);
+                } else {
+                    plan_random_layout((uint32_t)(k - PLAN_N_CASES), &cfg, robst);
+                    cfg.method = m;
+                }
+                int rc = vigil_plan(&cfg, &ws, &path, &st);
+                double co = 0.0, ce = 0.0;
+                if (rc == VIGIL_OK) {
+                    clearance(&cfg, &path, &co, &ce);
+                }
+                printf("%s.%u %s %d %u %u %.3f %.5f %.3f %.3f\n",
+                       k < PLAN_N_CASES ? plan_cases[k].name : "r",
+                       (unsigned)(k < PLAN_N_CASES ? 0u : k - PLAN_N_CASES), method_name[m],
+                       rc, rc ? 0u : st.cells, rc ? 0u : st.turns, rc ? 0.0 : st.length,
+                       rc ? 0.0 : st.q, co, ce);
+            }
+        }
+        return 0;
+    }
     if (argc == 2 && strcmp(argv[1], "cases") == 0) {
         for (size_t k = 0; k <= PLAN_N_CASES; k++) {
             printf("%s\n", case_name(k));
@@ -259,6 +375,7 @@ int main(int argc, char **argv)
     }
     fprintf(stderr, "usage: bench_plan one CASE paper|merged\n"
                     "       bench_plan table HOST_COUNTS TARGET_COUNTS\n"
+                    "       bench_plan dump\n"
                     "       bench_plan cases\n");
     return 2;
 }

@@ -170,6 +170,7 @@ struct vigil_plan_ws {
     uint8_t tl[2][VIGIL_PATH_MAX_PTS];             /* edge i is a lane      */
     uint16_t n_t[2];
     uint8_t cur;
+    uint8_t inset;                                 /* lane ends off the edges */
     /* one cell's loop */
     struct vigil_pt lv[VIGIL_PATH_MAX_PTS];
     uint8_t ll[VIGIL_PATH_MAX_PTS];
