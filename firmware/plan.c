@@ -859,22 +859,35 @@ static float lane_inset(bool inset, uint32_t n, float w, float h, float c)
     return mn(d, 0.45f * h);
 }
 
-static float loop_len(bool inset, uint32_t n, float w, float h, float c)
+/* With an even number (>= 4) of inset lanes the way home runs along the
+ * low ends of all of them and covers a band c deep beyond its line, so the
+ * inner lanes (1 .. n-2) can stop short of it by this much; then the way
+ * home is needed for coverage and counts as a lane. h is the inset length. */
+static float home_short(bool home, uint32_t n, float h, float d, float c)
 {
-    h -= 2.0f * lane_inset(inset, n, w, h, c);
+    if (!home || n < 4u || (n & 1u) != 0u) {
+        return 0.0f;
+    }
+    return mn(c + d, 0.5f * h);
+}
+
+static float loop_len(unsigned inset, uint32_t n, float w, float h, float c)
+{
+    float d = lane_inset(inset != 0u, n, w, h, c);
+    h -= 2.0f * d;
     if (n <= 1u) {
         return 2.0f * h;
     }
     float span = (float)(n - 1u) * (w / (float)n);
     if ((n & 1u) == 0u) {
-        return (float)n * h + 2.0f * span;
+        return (float)n * h + 2.0f * span - (float)(n - 2u) * home_short(inset > 1u, n, h, d, c);
     }
     return (float)n * h + span + sqrtf(h * h + span * span);
 }
 
 /* Lane count for the cell across w (odd counts may take one lane more when
  * that closes the loop more cheaply); *len gets the loop length. */
-static uint32_t plan_lanes(bool inset, float w, float h, float c, float *len)
+static uint32_t plan_lanes(unsigned inset, float w, float h, float c, float *len)
 {
     uint32_t n = lanes_for(w, c);
     float l = loop_len(inset, n, w, h, c);
@@ -910,7 +923,7 @@ static float cell_cost(const struct vigil_plan_ws *ws, const struct vigil_rect *
 {
     float u0, u1, v0, v1, len;
     cell_frame(r, dir, &u0, &u1, &v0, &v1);
-    (void)plan_lanes(ws->inset != 0u, u1 - u0, v1 - v0, ws->c, &len);
+    (void)plan_lanes(ws->inset, u1 - u0, v1 - v0, ws->c, &len);
     return len;
 }
 
@@ -924,7 +937,7 @@ static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     /* the lanes may also cover narrow neighbours (absorb_slivers) */
     u0 = ws->cell_lo[k];
     u1 = ws->cell_hi[k];
-    uint32_t n = plan_lanes(ws->inset != 0u, u1 - u0, v1 - v0, ws->c, &len);
+    uint32_t n = plan_lanes(ws->inset, u1 - u0, v1 - v0, ws->c, &len);
     if (2u * n > TOUR_CAP) {
         return fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
     }
@@ -932,16 +945,21 @@ static int cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     float d = lane_inset(ws->inset != 0u, n, u1 - u0, v1 - v0, ws->c);
     v0 += d;
     v1 -= d;
+    float x = home_short(ws->inset > 1u, n, v1 - v0, d, ws->c);
     uint32_t m = 0;
     for (uint32_t i = 0; i < n; i++) {
         float u = (i + 1u == n) ? u1 - 0.5f * s : u0 + ((float)i + 0.5f) * s;
-        float va = (i & 1u) ? v1 : v0, vb = (i & 1u) ? v0 : v1;
+        float lo = (i == 0u || i + 1u == n) ? v0 : v0 + x;
+        float va = (i & 1u) ? v1 : lo, vb = (i & 1u) ? lo : v1;
         struct vigil_pt a = dir == 0u ? pt(u, va) : pt(va, u);
         struct vigil_pt b = dir == 0u ? pt(u, vb) : pt(vb, u);
         ws->lv[m] = a;
         ws->ll[m++] = 1u;  /* the lane itself */
         ws->lv[m] = b;
         ws->ll[m++] = 0u;  /* turn to the next lane, or the way home */
+    }
+    if (x > 0.0f) {
+        ws->ll[m - 1u] = 1u; /* the way home covers the inner lanes' ends */
     }
     ws->n_lv = (uint16_t)m;
     return VIGIL_OK;
@@ -970,7 +988,7 @@ static void absorb_slivers(struct vigil_plan_ws *ws)
         unsigned dir = ws->cell_dir[k];
         float u0, u1, v0, v1, cost;
         cell_frame(&ws->cell[k], dir, &u0, &u1, &v0, &v1);
-        (void)plan_lanes(ws->inset != 0u, ws->cell_hi[k] - ws->cell_lo[k], v1 - v0, ws->c,
+        (void)plan_lanes(ws->inset, ws->cell_hi[k] - ws->cell_lo[k], v1 - v0, ws->c,
                          &cost);
         for (uint32_t j = 0; j < ws->n_cell; j++) {
             float ju0, ju1, jv0, jv1;
@@ -990,7 +1008,7 @@ static void absorb_slivers(struct vigil_plan_ws *ws)
                 continue;
             }
             float len;
-            uint32_t n = plan_lanes(ws->inset != 0u, hi - lo, v1 - v0, ws->c, &len);
+            uint32_t n = plan_lanes(ws->inset, hi - lo, v1 - v0, ws->c, &len);
             float half = 0.5f * (hi - lo) / (float)n;
             if (lo + half < u0 || hi - half > u1 ||
                 !(len < cost + cell_cost(ws, &ws->cell[j], ws->cell_dir[j]))) {
@@ -1525,9 +1543,9 @@ static int keep_best(struct vigil_plan_ws *ws, struct vigil_pt *v, uint32_t n,
 
 /* Plan one candidate and keep it if it is the shortest so far. */
 static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved,
-                     bool inset, struct vigil_path *out)
+                     unsigned inset, struct vigil_path *out)
 {
-    ws->inset = inset ? 1u : 0u;
+    ws->inset = (uint8_t)inset;
     int rc = decompose(ws, dec);
     if (rc != VIGIL_OK) {
         return rc;
@@ -1612,12 +1630,12 @@ int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
         rc = fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
     } else {
         build_nodes(ws);
-        rc = candidate(ws, DEC_PAPER, false, false, out);
+        rc = candidate(ws, DEC_PAPER, false, 0u, out);
         if (cfg->method == (uint8_t)VIGIL_PLAN_MERGED) {
-            /* inset lanes first: on a tie they stay off the walls */
+            /* most inset first: on a tie the path stays off the walls */
             static const uint8_t decs[3] = {DEC_SLAB_X, DEC_SLAB_Y, DEC_PAPER};
-            for (uint32_t k = 0; k < 6u; k++) {
-                int r2 = candidate(ws, decs[k % 3u], true, k < 3u, out);
+            for (uint32_t k = 0; k < 9u; k++) {
+                int r2 = candidate(ws, decs[k % 3u], true, 2u - k / 3u, out);
                 rc = (rc == VIGIL_OK || r2 == VIGIL_OK) ? VIGIL_OK : rc;
             }
         }
