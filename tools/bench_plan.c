@@ -46,6 +46,7 @@ struct row {
     double clr_obst, clr_edge; /* least clearance, m (random: least over all) */
 };
 
+#ifndef BENCH_PLAN_TARGET /* host only (the target prints counts) */
 /* Distance from point (px, py) to the closed rectangle r (0 inside). */
 static double pt_rect(double px, double py, const struct vigil_rect *r)
 {
@@ -115,6 +116,7 @@ static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path 
     *obst = bo;
     *edge = be < 0.0 ? 0.0 : be;
 }
+#endif
 
 /* Plan case k (k == PLAN_N_CASES: every random layout) with method m. */
 static int run_case(size_t k, uint8_t m, struct row *r)
@@ -133,7 +135,9 @@ static int run_case(size_t k, uint8_t m, struct row *r)
         r->len = st.length;
         r->lopt = st.l_opt;
         r->q = st.q;
+#ifndef BENCH_PLAN_TARGET /* soft double on the M4: keep it out of the counts */
         clearance(&cfg, &path, &r->clr_obst, &r->clr_edge);
+#endif
         return VIGIL_OK;
     }
     r->clr_obst = r->clr_edge = INFINITY;
@@ -151,10 +155,12 @@ static int run_case(size_t k, uint8_t m, struct row *r)
         r->len += st.length;
         r->lopt += st.l_opt;
         r->q += st.q;
+#ifndef BENCH_PLAN_TARGET
         double co, ce;
         clearance(&cfg, &path, &co, &ce);
         r->clr_obst = fmin(r->clr_obst, co);
         r->clr_edge = fmin(r->clr_edge, ce);
+#endif
     }
     if (r->planned > 0u) {
         r->cells /= r->planned;

@@ -49,8 +49,24 @@
  *     graph), or by the nearest pair with a free straight connector if that
  *     is shorter. A UAV below roof height never cuts through a building.
  *
- *   VIGIL_PLAN_MERGED (the improved method) keeps lanes and completeness but
- *   spends less on everything else: it builds fewer, larger cells (a sweep
+ *   VIGIL_PLAN_MERGED (the improved method) keeps completeness but spends
+ *   less on everything else. Its lanes end off the cell's end edges: with n
+ *   lanes s = w / n apart (s <= 2c) each lane stops
+ *     d = sqrt(c^2 - (s/2)^2)   (at most 0.45 h, h the cell's length)
+ *   short of both end edges, the largest inset for which every point of the
+ *   cell, its corners included, stays within c of a lane or a lane's end
+ *   ((s/2)^2 + d^2 <= c^2). So each cell still covers its own closed
+ *   rectangle on its lanes alone (turns are free to be spliced away), the
+ *   lanes are L shorter by 2 n d, and the UAV keeps d off the walls at the
+ *   lane ends (s/2 at the sides). With an even n >= 4 it also tries a
+ *   "way home" variant: the closing run along the low ends of the lanes
+ *   covers a band c deep beyond its line, so the inner lanes 1 .. n-2 stop
+ *   min(c + d, h'/2) earlier still (h' = h - 2d; a point between two
+ *   lanes above the band is then within d of their ends' level, and
+ *   (s/2)^2 + d^2 <= c^2 again); that run then counts as a lane and is
+ *   never spliced away. Plain lanes to the edges stay a candidate too
+ *   (the join costs of the three differ), so the choice below still only
+ *   ever shortens the path. It builds fewer, larger cells (a sweep
  *   of the free space into maximal slabs along x and along y, then merges
  *   any two cells whose union is a rectangle), chooses the lane direction of
  *   each cell, joins cells in nearest-first order by splicing two tours
@@ -60,8 +76,20 @@
  *   along it and span its length is covered by those lanes instead of its
  *   own loop (the neighbour's lanes are spread over both) when that is
  *   shorter. It plans several decompositions (x slabs, y slabs, the paper's
- *   cells) and the plain paper plan, and returns the shortest, so
- *   Q(MERGED) >= Q(PAPER) on every input by construction.
+ *   cells), each with way-home, inset and plain lanes (in that order, so a
+ *   tie goes to the more inset path), and the plain paper plan, and
+ *   returns the shortest, so Q(MERGED) >= Q(PAPER) on every input by
+ *   construction.
+ *
+ *   Clearance (make bench-plan reports, per case, the least distance from
+ *   the path to any obstacle and to the area's edge): VIGIL_PLAN_PAPER
+ *   flies along walls and the boundary by design (clearance 0). MERGED
+ *   paths keep about min(d, s/2) off walls where their lanes end, but 0
+ *   where lanes are exactly 2c apart (d = 0, e.g. holes160 with c = 5 m and
+ *   30 m cells) or where the plain-lane candidate was shorter, and joins
+ *   may still run along a wall or pass an obstacle's corner at 4 tol (the
+ *   routing nodes sit 4 tol off the corners). Clearance is a by-product,
+ *   not a guarantee: the free-space rule below is.
  *
  *   Perimeter mode (seed 000, section 6): the path is the boundary of the
  *   area, counter-clockwise from (x0, y0); Q is reported as 1.
