@@ -886,12 +886,23 @@ static float loop_len(unsigned inset, uint32_t n, float w, float h, float c)
 }
 
 /* Lane count for the cell across w (odd counts may take one lane more when
- * that closes the loop more cheaply); *len gets the loop length. */
+ * that closes the loop more cheaply; with a way home (inset 2) up to two
+ * more lanes of any parity, whose closer spacing lets them end farther off
+ * the edges); *len gets the loop length. */
 static uint32_t plan_lanes(unsigned inset, float w, float h, float c, float *len)
 {
     uint32_t n = lanes_for(w, c);
     float l = loop_len(inset, n, w, h, c);
-    if (n > 1u && (n & 1u) != 0u && n < NPTS) {
+    if (inset > 1u) { /* closer lanes end farther off the edges */
+        uint32_t n0 = n;
+        for (uint32_t k = n0 + 1u; k <= n0 + 2u && k < NPTS; k++) {
+            float l2 = loop_len(inset, k, w, h, c);
+            if (l2 < l) {
+                n = k;
+                l = l2;
+            }
+        }
+    } else if (n > 1u && (n & 1u) != 0u && n < NPTS) {
         float l2 = loop_len(inset, n + 1u, w, h, c);
         if (l2 < l) {
             n++;

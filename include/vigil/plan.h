@@ -56,17 +56,20 @@
  *   short of both end edges, the largest inset for which every point of the
  *   cell, its corners included, stays within c of a lane or a lane's end
  *   ((s/2)^2 + d^2 <= c^2). So each cell still covers its own closed
- *   rectangle on its lanes alone (turns are free to be spliced away), the
- *   lanes are L shorter by 2 n d, and the UAV keeps d off the walls at the
+ *   rectangle on its lanes alone (turns are free to be spliced away), L
+ *   is 2 n d shorter per cell, and the UAV keeps d off the walls at the
  *   lane ends (s/2 at the sides). With an even n >= 4 it also tries a
  *   "way home" variant: the closing run along the low ends of the lanes
  *   covers a band c deep beyond its line, so the inner lanes 1 .. n-2 stop
  *   min(c + d, h'/2) earlier still (h' = h - 2d; a point between two
  *   lanes above the band is then within d of their ends' level, and
  *   (s/2)^2 + d^2 <= c^2 again); that run then counts as a lane and is
- *   never spliced away. Plain lanes to the edges stay a candidate too
- *   (the join costs of the three differ), so the choice below still only
- *   ever shortens the path. It builds fewer, larger cells (a sweep
+ *   never spliced away. That variant also weighs up to two lanes more than
+ *   ceil(w / 2c) (closer lanes end farther off the edges; the shortest
+ *   loop wins). Inset lanes without a way home, and plain lanes to the
+ *   edges, stay candidates too (the join costs of the three differ), so
+ *   the choice below still only ever shortens the path. It builds fewer,
+ *   larger cells (a sweep
  *   of the free space into maximal slabs along x and along y, then merges
  *   any two cells whose union is a rectangle), chooses the lane direction of
  *   each cell, joins cells in nearest-first order by splicing two tours
