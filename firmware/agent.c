@@ -347,8 +347,14 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
     struct vigil_pt q = {pose->x, pose->y};
     float s = vigil_path_track(&ag->m.p.path, q, pred - win, pred + win, pred);
     int8_t dir = vigil_patrol_advance(&ag->m.p.patrol, s);
+    /* The setpoint runs ahead along the path, but never past the next
+     * vertex: cutting a corner would leave the corner's footprint
+     * uncovered, and on an out-and-back spur shorter than the lookahead it
+     * would fold back onto the UAV itself. */
     float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->m.p.patrol.me.vmax);
-    struct vigil_pt t = vigil_path_at(&ag->m.p.path, s + (float)dir * ahead);
+    float corner = vigil_path_vertex_after(&ag->m.p.path, s, dir);
+    float goal = dir > 0 ? fminf(s + ahead, corner) : fmaxf(s - ahead, corner);
+    struct vigil_pt t = vigil_path_at(&ag->m.p.path, goal);
     cmd->x = t.x;
     cmd->y = t.y;
     cmd->z = ag->cfg.z;

@@ -160,6 +160,20 @@ float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
     return best_s;
 }
 
+float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir)
+{
+    if (p->n < 2u) {
+        return 0.0f;
+    }
+    const float eps = 1e-3f; /* at a vertex, the next one counts */
+    if (dir > 0) {
+        uint16_t i = edge_at(p, s + eps);
+        return fminf(p->cum[i + 1u], p->length);
+    }
+    uint16_t i = edge_at(p, s - eps);
+    return (s - eps > p->cum[i]) ? p->cum[i] : (i > 0u ? p->cum[i - 1u] : 0.0f);
+}
+
 float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
                              float lo, float hi)
 {

@@ -441,7 +441,7 @@ static int deliver(struct world *w)
 {
     const struct radio_delivery *d;
     size_t nd = radio_due(&w->radio, w->tick, &d);
-    uint32_t now = (uint32_t)tick_us(w, w->tick) / 1000u;
+    uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
     for (size_t i = 0; i < nd; i++) {
         struct wuav *u = &w->u[d[i].dst];
         size_t len;
@@ -488,7 +488,7 @@ static int deliver(struct world *w)
 
 static int detect(struct world *w)
 {
-    uint32_t now = (uint32_t)tick_us(w, w->tick) / 1000u;
+    uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
@@ -543,7 +543,7 @@ static int flush_batch(struct world *w, vigil_batch_t *b)
 
 static int step_local(struct world *w)
 {
-    uint32_t now = (uint32_t)tick_us(w, w->tick) / 1000u;
+    uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
     static vigil_batch_t b;
     b.sim_us = tick_us(w, w->tick);
     b.tick = w->tick;

@@ -58,6 +58,12 @@ float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q);
 float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
                              float lo, float hi);
 
+/* Arc length of the first vertex strictly beyond s (by more than 1 mm)
+ * towards increasing s (dir > 0) or decreasing s (dir < 0); L or 0 past the
+ * last one. A setpoint never placed beyond it keeps a UAV on the path
+ * through corners instead of cutting them. O(log n). */
+float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir);
+
 /* Like vigil_path_locate_near, but among equally near points (an
  * out-and-back spur, where both legs lie on the same line) the one nearest
  * to arc length `pref` wins; with pref = the position predicted from the
