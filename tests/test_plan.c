@@ -220,6 +220,47 @@ static void urban_block_merged_beats_paper(void **state)
     assert_true(sm.cells < sp.cells);
 }
 
+/* Least distance from the path to the area's edge (at a vertex: the path is
+ * inside) and, sampled every 5 cm, to the obstacles. */
+static void path_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+                           float *edge, float *obst)
+{
+    *edge = INFINITY;
+    *obst = INFINITY;
+    for (uint16_t i = 0; i < p->n; i++) {
+        struct vigil_pt v = p->pt[i];
+        *edge = fminf(*edge, fminf(fminf(v.x - cfg->area.x0, cfg->area.x1 - v.x),
+                                   fminf(v.y - cfg->area.y0, cfg->area.y1 - v.y)));
+    }
+    for (float s = 0.0f; s < vigil_path_length(p); s += 0.05f) {
+        *obst = fminf(*obst, obst_dist(cfg, vigil_path_at(p, s)));
+    }
+}
+
+/* Merged lanes end d = sqrt(c^2 - (s/2)^2) short of walls and the area's
+ * edge, so the path keeps off them and is shorter than lanes to the edge. */
+static void merged_paths_keep_off_walls(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
+    struct vigil_plan_stats st;
+    float edge, obst;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    path_clearance(&cfg, &path, &edge, &obst);
+    assert_true(edge >= 0.5f);          /* 10 lanes 4 m apart: d = 0.54 m */
+    assert_true(st.length < 372.0f - 20.0f);
+    cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    path_clearance(&cfg, &path, &edge, &obst);
+    assert_true(edge >= 0.5f);
+    assert_true(obst >= 0.2f);
+    cfg.method = VIGIL_PLAN_PAPER;      /* the paper's lanes run to the walls */
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    path_clearance(&cfg, &path, &edge, &obst);
+    assert_true(edge == 0.0f);
+    assert_true(obst <= 1e-3f);
+}
+
 static void plans_are_deterministic(void **state)
 {
     (void)state;
@@ -652,6 +693,7 @@ int main(void)
         cmocka_unit_test(free_areas_are_exact),
         cmocka_unit_test(named_cases_both_methods),
         cmocka_unit_test(urban_block_merged_beats_paper),
+        cmocka_unit_test(merged_paths_keep_off_walls),
         cmocka_unit_test(plans_are_deterministic),
         cmocka_unit_test(perimeter_mode_is_the_boundary),
         cmocka_unit_test(errors_name_their_cause),
