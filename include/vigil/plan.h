@@ -89,10 +89,11 @@
  *   flies along walls and the boundary by design (clearance 0). MERGED
  *   paths keep about min(d, s/2) off walls where their lanes end, but 0
  *   where lanes are exactly 2c apart (d = 0, e.g. holes160 with c = 5 m and
- *   30 m cells) or where the plain-lane candidate was shorter, and joins
- *   may still run along a wall or pass an obstacle's corner at 4 tol (the
- *   routing nodes sit 4 tol off the corners). Clearance is a by-product,
- *   not a guarantee: the free-space rule below is.
+ *   30 m cells) or where the plain-lane candidate was shorter; joins
+ *   (connectors, splices, shortcuts) may pass an obstacle's corner as
+ *   closely as the free-space rule allows (narrow: 6 mm), routed ones at
+ *   4 tol (the routing nodes sit 4 tol off the corners). Clearance is a
+ *   by-product, not a guarantee: the free-space rule below is.
  *
  *   Perimeter mode (seed 000, section 6): the path is the boundary of the
  *   area, counter-clockwise from (x0, y0); Q is reported as 1.
