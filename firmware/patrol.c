@@ -8,7 +8,7 @@
 #include "vigil/patrol.h"
 #include "vigil/err.h"
 
-#define SPEED_MAX 100.0f
+#define SPEED_MAX VIGIL_SPEED_MAX
 
 static float clampf(float x, float lo, float hi)
 {
@@ -30,6 +30,7 @@ static int check_view(float length, const struct vigil_patrol_view *v)
     float top = length * (1.0f + 1e-5f);
     if (v->a < 0.0f || v->a > v->b || v->b > top || v->s < 0.0f || v->s > top ||
         !(v->vmax > 0.0f) || v->vmax > SPEED_MAX || v->vl < 0.0f || v->vr < 0.0f ||
+        v->vl > (float)v->nl * SPEED_MAX || v->vr > (float)v->nr * SPEED_MAX ||
         v->dir * v->dir != 1 ||
         (v->flags & ~(VIGIL_PATROL_LEAVING | VIGIL_PATROL_KNOWN_LEFT |
                       VIGIL_PATROL_KNOWN_RIGHT)) != 0u) {

@@ -349,8 +349,10 @@ static float clamp(float x, float lo, float hi)
     return x < lo ? lo : x > hi ? hi : x;
 }
 
-/* Validate f, dir and flags; clamps s, a, b within tolerance. */
-static int beacon_check(float f[BF_N], int dir, unsigned flags)
+/* Validate f, dir, flags and the counts; clamps s, a, b within tolerance.
+ * A sum of speeds is at most count x VIGIL_BEACON_VMAX: anything larger is
+ * garbage that would squeeze the receiver's fast-mode segment to nothing. */
+static int beacon_check(float f[BF_N], int dir, unsigned flags, unsigned nl, unsigned nr)
 {
     for (unsigned i = 0; i < BF_N; i++) {
         if (!isfinite(f[i])) {
@@ -361,6 +363,7 @@ static int beacon_check(float f[BF_N], int dir, unsigned flags)
     float tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L;
     if (!(L > 0.0f) || f[BF_A] > f[BF_B] + tol || !(f[BF_VMAX] > 0.0f) ||
         f[BF_VMAX] > VIGIL_BEACON_VMAX || f[BF_VL] < 0.0f || f[BF_VR] < 0.0f ||
+        f[BF_VL] > (float)nl * VIGIL_BEACON_VMAX || f[BF_VR] > (float)nr * VIGIL_BEACON_VMAX ||
         (dir != 1 && dir != -1) || (flags & ~VIGIL_BEACON_FLAGS_ALL) != 0) {
         return VIGIL_ERR_RANGE;
     }
@@ -390,7 +393,7 @@ int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
     }
     float f[BF_N];
     beacon_floats(b, f);
-    int rc = beacon_check(f, b->dir, b->flags);
+    int rc = beacon_check(f, b->dir, b->flags, b->nl, b->nr);
     if (rc != 0) {
         return rc;
     }
@@ -423,7 +426,7 @@ int vigil_beacon_decode(const uint8_t *payload, size_t n,
     }
     /* int8 from the byte without implementation-defined conversions */
     int dir = payload[44] == 0xFFu ? -1 : payload[44];
-    int rc = beacon_check(f, dir, payload[45]);
+    int rc = beacon_check(f, dir, payload[45], get16(payload + 40), get16(payload + 42));
     if (rc != 0) {
         return rc;
     }

@@ -182,6 +182,8 @@ static void invalid_views_are_rejected_without_state_change(void **state)
     assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
     v = ok; v.dir = 0;
     assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
+    v = ok; v.vr = 3e38f; v.nr = 1; /* finite, but no single robot is that fast */
+    assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
     v = ok; v.flags = 0x80u;
     assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
     v = ok; v.id = 0u;

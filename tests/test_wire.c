@@ -410,7 +410,7 @@ static void beacon_nonfinite_and_range(void **state)
         }
     }
     /* out-of-range fields, one at a time, from the golden beacon */
-    struct vigil_beacon cases[16];
+    struct vigil_beacon cases[24];
     unsigned nc = 0;
     struct vigil_beacon b = gold_b;
     b.dir = 0; cases[nc++] = b; b = gold_b;
@@ -422,6 +422,9 @@ static void beacon_nonfinite_and_range(void **state)
     b.vmax = 100.5f; cases[nc++] = b; b = gold_b;
     b.vl = -0.01f; cases[nc++] = b; b = gold_b;
     b.vr = -1.0f; cases[nc++] = b; b = gold_b;
+    /* a sum of speeds larger than its count allows */
+    b.vr = (float)b.nr * VIGIL_BEACON_VMAX + 1.0f; cases[nc++] = b; b = gold_b;
+    b.nl = 0; b.vl = 0.5f; cases[nc++] = b; b = gold_b;
     b.path_len = 0.0f; b.a = 0; b.b = 0; b.s = 0; cases[nc++] = b; b = gold_b;
     b.a = 21.0f; cases[nc++] = b; b = gold_b;          /* a > b */
     b.b = 301.0f; cases[nc++] = b; b = gold_b;         /* b > L */
@@ -443,6 +446,10 @@ static void beacon_nonfinite_and_range(void **state)
                 pl[4 * i + j] = (uint8_t)(u >> (8 * j));
             }
         }
+        pl[40] = (uint8_t)q->nl;
+        pl[41] = (uint8_t)(q->nl >> 8);
+        pl[42] = (uint8_t)q->nr;
+        pl[43] = (uint8_t)(q->nr >> 8);
         pl[44] = (uint8_t)q->dir;
         pl[45] = q->flags;
         rx_reject(NULL, &st, f, beacon_frame(f, pl), VIGIL_ERR_RANGE);

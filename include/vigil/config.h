@@ -12,6 +12,14 @@
 
 #include "vigil/port.h"
 
+/* ---- vehicles ------------------------------------------------------------ */
+
+/* Largest max speed a UAV may have or announce (m/s); also bounds the sums
+ * of speeds in the coordination variables (count x this). */
+#ifndef VIGIL_SPEED_MAX
+#define VIGIL_SPEED_MAX 100.0f
+#endif
+
 /* ---- radio frames (wire) ------------------------------------------------ */
 
 /* Largest frame on the radio, header and trailer included (bytes). 255 lets
@@ -135,6 +143,8 @@ VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
 
 /* ---- checks ------------------------------------------------------------- */
 
+VIGIL_STATIC_ASSERT((int)VIGIL_SPEED_MAX >= 1 && (int)VIGIL_SPEED_MAX <= 1000,
+                    "VIGIL_SPEED_MAX must be in [1, 1000] m/s");
 VIGIL_STATIC_ASSERT(VIGIL_FRAME_MAX >= 64 && VIGIL_FRAME_MAX <= 255,
                     "VIGIL_FRAME_MAX must be in [64, 255]");
 VIGIL_STATIC_ASSERT(VIGIL_REPLAY_PEERS >= 1 && VIGIL_REPLAY_PEERS <= 1024,

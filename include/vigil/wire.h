@@ -84,7 +84,8 @@
  * VIGIL_ERR_NONFINITE; then L > 0, 0 <= a <= b <= L and 0 <= s <= L each up
  * to a tolerance tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L
  * (1 mm + 10 ppm of L: float rounding of path arithmetic on the sender),
- * vmax in (0, 100], vl >= 0, vr >= 0, dir in {-1, +1}, no unknown flag
+ * vmax in (0, 100], 0 <= vl <= nl x 100, 0 <= vr <= nr x 100 (a sum of
+ * speeds cannot exceed its count times the largest speed), dir in {-1, +1}, no unknown flag
  * bits, else VIGIL_ERR_RANGE. Values within tolerance are clamped on decode
  * (to [0, L], then a = min(a, b)), so a consumer sees exact ranges; a
  * payload needing no clamp re-encodes to the same bytes.
@@ -218,7 +219,7 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 #ifndef VIGIL_BEACON_TOL_REL
 #define VIGIL_BEACON_TOL_REL 1e-5f /* of the path length */
 #endif
-#define VIGIL_BEACON_VMAX 100.0f /* m/s, largest accepted vmax */
+#define VIGIL_BEACON_VMAX VIGIL_SPEED_MAX /* m/s, largest accepted vmax */
 
 struct vigil_beacon {
     float x, y, z;  /* pose, m */
