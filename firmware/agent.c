@@ -79,16 +79,17 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     }
     struct vigil_grid_config gc = at->grid;
     gc.id = (uint8_t)(cfg->id - 1u);
-    /* vigil_grid_init leaves the state alone on error (only its BFS scratch
-     * is used), so *ag keeps its contents apart from that scratch area */
-    int rc = vigil_grid_init(&ag->m.g.g, &gc, &ag->m.g.ws);
+    /* vigil_grid_init leaves the state alone on error and only uses its
+     * BFS scratch, which lies outside the mission union */
+    int rc = vigil_grid_init(&ag->m.g.g, &gc, &ag->ws);
     if (rc < 0) {
         return rc;
     }
-    /* clear everything around the grid state, which stays as initialised */
+    /* clear everything around the grid state, which stays as initialised
+     * (the scratch after it needs no clearing) */
     memset(ag, 0, offsetof(struct vigil_agent, m));
     size_t tail = offsetof(struct vigil_agent, info);
-    memset((char *)ag + tail, 0, sizeof *ag - tail);
+    memset((char *)ag + tail, 0, offsetof(struct vigil_agent, ws) - tail);
     common_init(ag, cfg);
     ag->m.g.at = *at;
     ag->m.g.target = gc.start;
@@ -202,6 +203,11 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
 static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
                    const uint8_t *pl, int n, uint32_t now)
 {
+    /* a payload speaks for one UAV (byte 4, its grid id): only that UAV may
+     * send it, or anyone in range could rewrite a teammate's claims */
+    if (n > 4 && (uint16_t)(pl[4] + 1u) != hdr->sender) {
+        return VIGIL_ERR_ID;
+    }
     int rc = hdr->kind == VIGIL_FRAME_GRID
                  ? vigil_grid_chunk_decode(&ag->m.g.g, pl, (size_t)n)
                  : vigil_grid_intent_decode(&ag->m.g.g, pl, (size_t)n);
@@ -286,7 +292,7 @@ static int grid_step(struct vigil_agent *ag, const struct vigil_pose *pose,
     if (!ag->m.g.done &&
         hypotf(pose->x - t.x, pose->y - t.y) <= 0.05f * ag->m.g.at.cell) {
         uint16_t next = ag->m.g.target;
-        int rc = vigil_grid_next(&ag->m.g.g, &ag->m.g.ws, &next);
+        int rc = vigil_grid_next(&ag->m.g.g, &ag->ws, &next);
         if (rc < 0) {
             return rc;
         }

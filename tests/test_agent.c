@@ -61,6 +61,29 @@ static void config_is_validated_and_state_untouched(void **state)
     assert_memory_equal(&ag, &before, sizeof ag);
     c = base_cfg(1, &path);
     assert_int_equal(vigil_agent_init(&ag, &c), 0);
+    /* a live patrol agent given a grid whose free cells are split in two:
+     * refused, and nothing but the BFS scratch changes */
+    uint8_t wall[9] = {0, 1, 0, 0, 1, 0, 0, 1, 0};
+    struct vigil_agent_grid at;
+    memset(&at, 0, sizeof at);
+    at.grid.w = 3;
+    at.grid.h = 3;
+    at.grid.blocked = wall;
+    at.grid.d = 1;
+    at.cell = 1.0f;
+    struct vigil_agent_cfg g = base_cfg(1, NULL);
+    g.mission = VIGIL_MISSION_GRID;
+    g.grid = &at;
+    static struct vigil_agent keep;
+    keep = ag;
+    assert_int_equal(vigil_agent_init(&ag, &g), VIGIL_ERR_INFEASIBLE);
+    assert_memory_equal(&ag, &keep, offsetof(struct vigil_agent, ws));
+    /* ids beyond the grid's team size are refused too */
+    wall[1] = wall[4] = wall[7] = 0;
+    g.id = VIGIL_GRID_MAX_UAVS + 1;
+    assert_int_equal(vigil_agent_init(&ag, &g), VIGIL_ERR_ID);
+    g.id = 1;
+    assert_int_equal(vigil_agent_init(&ag, &g), 0);
 }
 
 /* Two agents 1 m apart on a 100 m line, facing each other. */
@@ -151,6 +174,45 @@ static void bad_frames_are_rejected_and_change_nothing(void **state)
     assert_int_equal(vigil_agent_rx(&w.a, own, (size_t)m, 0), VIGIL_ERR_ID);
     /* and the good frame is still accepted */
     assert_int_equal(vigil_agent_rx(&w.a, good, (size_t)n, 0), 0);
+}
+
+static void grid_payloads_only_from_their_own_uav(void **state)
+{
+    (void)state;
+    static struct vigil_agent a, b;
+    struct vigil_agent_grid at;
+    memset(&at, 0, sizeof at);
+    at.grid.w = 4;
+    at.grid.h = 4;
+    at.grid.d = 1;
+    at.cell = 1.0f;
+    struct vigil_agent_cfg c = base_cfg(1, NULL);
+    c.mission = VIGIL_MISSION_GRID;
+    c.grid = &at;
+    assert_int_equal(vigil_agent_init(&a, &c), 0);
+    c.id = 2;
+    assert_int_equal(vigil_agent_init(&b, &c), 0);
+    struct vigil_pose home = {0.5f, 0.5f, 5.0f};
+    struct vigil_cmd cmd;
+    assert_int_equal(vigil_agent_step(&a, 0, &home, &cmd), 0);
+    assert_int_equal(vigil_agent_step(&b, 0, &home, &cmd), 0);
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&a, f, sizeof f, 0); /* a's INTENT, payload byte 4 = 0 */
+    assert_true(n > 0);
+    assert_int_equal(vigil_agent_rx(&b, f, (size_t)n, 0), 0);
+    /* the same payload re-sealed by UAV 3 claims to speak for UAV 1 */
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    int m = vigil_wire_open(NULL, f, (size_t)n, &h, &pl);
+    assert_true(m > 4);
+    uint8_t copy[VIGIL_FRAME_MAX], forged[VIGIL_FRAME_MAX];
+    memcpy(copy, pl, (size_t)m);
+    int k = vigil_wire_seal(NULL, h.kind, 3, 99, copy, (size_t)m, forged, sizeof forged);
+    assert_true(k > 0);
+    struct vigil_agent before = b;
+    assert_int_equal(vigil_agent_rx(&b, forged, (size_t)k, 0), VIGIL_ERR_ID);
+    before.stats = b.stats;
+    assert_memory_equal(&b, &before, sizeof b);
 }
 
 static void keyed_team_rejects_strangers_and_replays(void **state)
@@ -333,6 +395,7 @@ int main(void)
         cmocka_unit_test(two_agents_divide_their_union_by_speed),
         cmocka_unit_test(bad_frames_are_rejected_and_change_nothing),
         cmocka_unit_test(keyed_team_rejects_strangers_and_replays),
+        cmocka_unit_test(grid_payloads_only_from_their_own_uav),
         cmocka_unit_test(detection_spreads_to_the_neighbour),
         cmocka_unit_test(setpoint_follows_the_path_and_leave_holds),
         cmocka_unit_test(grid_mission_covers_and_returns_home),

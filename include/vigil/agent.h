@@ -15,7 +15,9 @@
  *     if the camera saw something: vigil_agent_detect(ag, id, x, y, now)
  *
  * Storage: struct vigil_agent is caller-allocated (see `make size` for its
- * size); it holds no pointers into caller memory after init returns.
+ * size); it holds no pointers into caller memory after init returns, except
+ * a grid mission's PatrolGRAPH* table (vigil_agent_grid.grid.p), which must
+ * outlive the agent.
  * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
  */
 #ifndef VIGIL_AGENT_H
@@ -120,7 +122,6 @@ struct vigil_agent {
 #if VIGIL_AGENT_GRID
         struct {
             struct vigil_grid g;
-            struct vigil_grid_ws ws;
             struct vigil_agent_grid at;
             uint16_t target;   /* cell flying to */
             uint8_t intent;    /* an INTENT is waiting to be sent */
@@ -132,11 +133,19 @@ struct vigil_agent {
     struct vigil_replay replay;
     struct vigil_pose pose;
     struct vigil_agent_stats stats;
+#if VIGIL_AGENT_GRID
+    /* BFS scratch of the grid mission, outside the union so that a grid
+     * init that fails (it uses this as scratch) leaves a live patrol
+     * mission's path intact; meaningless between calls */
+    struct vigil_grid_ws ws;
+#endif
 };
 
 /* Initialise from cfg (copied, path included). Returns 0 or a negative
  * code naming the bad field class (VIGIL_ERR_ID, _RANGE, _INVAL,
- * _NONFINITE); *ag is untouched on error. */
+ * _NONFINITE, _INFEASIBLE for a grid whose free cells are not connected).
+ * On error *ag is untouched, but for its grid BFS scratch (ag->ws), which a
+ * grid config's reachability check uses. */
 VIGIL_CHECK int vigil_agent_init(struct vigil_agent *ag,
                                  const struct vigil_agent_cfg *cfg);
 
