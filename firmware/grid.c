@@ -637,11 +637,11 @@ int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
                         uint16_t from, uint16_t to)
 {
     if (!vigil_grid_is_free(g, from) || !vigil_grid_is_free(g, to)) {
-        return -1;
+        return VIGIL_ERR_RANGE;
     }
     mark_from_state(g, ws);
     (void)bfs_plain(g->w, g->h, g->ncells, ws, from, to);
-    return ws->dist[to] == DIST_UNSEEN ? -1 : (int)ws->dist[to];
+    return ws->dist[to] == DIST_UNSEEN ? VIGIL_ERR_INFEASIBLE : (int)ws->dist[to];
 }
 
 /* ---- fusion -------------------------------------------------------------- */

@@ -425,7 +425,7 @@ static void bfs_over_a_maze(void **state)
     assert_int_equal(vigil_grid_distance(&ga, &ws, 80, 0), 48);
     assert_int_equal(vigil_grid_distance(&ga, &ws, 0, 0), 0);
     assert_int_equal(vigil_grid_distance(&ga, &ws, 0, 18), 18);
-    assert_int_equal(vigil_grid_distance(&ga, &ws, 0, 9), -1); /* blocked */
+    assert_int_equal(vigil_grid_distance(&ga, &ws, 0, 9), VIGIL_ERR_RANGE); /* blocked */
     /* A disconnected map is refused at init, leaving the state untouched. */
     static uint8_t cut[81];
     memcpy(cut, b, sizeof cut);

@@ -229,9 +229,10 @@ bool vigil_grid_is_free(const struct vigil_grid *g, uint16_t cell);
 /* Neighbour of cell towards dir, or VIGIL_GRID_NONE (edge, blocked). */
 uint16_t vigil_grid_neighbor(const struct vigil_grid *g, uint16_t cell, int dir);
 
-/* BFS distance in edges between two free cells, or -1 if either is not
- * free. ws is scratch. */
-int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
+/* BFS distance in edges between two free cells (>= 0), VIGIL_ERR_RANGE if
+ * either is not a free cell, VIGIL_ERR_INFEASIBLE if no path joins them.
+ * ws is scratch. */
+VIGIL_CHECK int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
                         uint16_t from, uint16_t to);
 
 /* Join (element-wise max, teammate table by step) of src into dst, the
