@@ -271,7 +271,12 @@ struct prow {
     double paper[4][3]; /* NC, LRTA*, EC, PG*: max l_i, sum l_i, sigma; -1 unknown */
 };
 
-static void set_table(const char *title, const struct prow *rows, int nrows, int seeds)
+/* Targets missed; main exits non-zero if any. */
+static int misses;
+
+/* check15: Node Count must land within 15 % of the paper's max l_i. */
+static void set_table(const char *title, const struct prow *rows, int nrows, int seeds,
+                      int check15)
 {
     printf("\n== %s (%d seeds)\n", title, seeds);
     printf("%-10s %-6s %8s %8s %7s   %8s %8s %6s %6s\n", "row", "alg", "max l_i",
@@ -284,6 +289,11 @@ static void set_table(const char *title, const struct prow *rows, int nrows, int
             if (a < 4 && rows[r].paper[a][0] > 0) {
                 printf(" %8.0f", rows[r].paper[a][0]);
                 pct(s.max_l, rows[r].paper[a][0]);
+                if (check15 && a == VIGIL_GRID_NC &&
+                    fabs(s.max_l - rows[r].paper[a][0]) > 0.15 * rows[r].paper[a][0]) {
+                    printf(" MISSED (NC within 15 %% of the paper)");
+                    misses++;
+                }
                 printf("   %8.1f %8.0f %6.2f %6.3g\n", s.sum_l, rows[r].paper[a][1], s.sigma,
                        rows[r].paper[a][2]);
             } else {
@@ -321,11 +331,13 @@ static void table2(int seeds)
            "lost): m1-4-4 two corners blocked, m1-6-6 / m1-8-8 a central 2x2 hole,\n"
            "m2-6-6 four holes one cell from the border, m3-6-6 the same plus a blocked\n"
            "corner (two degree-1 cells). Paper sigma printed as given, not judged.\n");
-    set_table("Table II Set 1: M1 grid, 3 UAVs, D = 1", set1, 3, seeds);
-    set_table("Table II Set 2: 6x6, 3 UAVs, D = 1", set2, 3, seeds);
-    set_table("Table II Set 3: 6x6 M1, D = 1", set3, 3, seeds);
+    set_table("Table II Set 1: M1 grid, 3 UAVs, D = 1", set1, 3, seeds, 1);
+    set_table("Table II Set 2: 6x6, 3 UAVs, D = 1", set2, 3, seeds, 0);
+    set_table("Table II Set 3: 6x6 M1, D = 1", set3, 3, seeds, 1);
     set_table("Table II Set 4: 6x6 M1, 3 UAVs (paper rows garbled; D = 1 row is"
-              " Set 2's M1, same configuration)", set4, 4, seeds);
+              " Set 2's M1, same configuration)", set4, 4, seeds, 0);
+    printf("\nNode Count within 15 %% of the paper's max l_i on Sets 1 and 3: %s\n",
+           misses == 0 ? "met" : "MISSED");
 }
 
 static int cmp_str(const void *a, const void *b)
@@ -420,6 +432,7 @@ static void maps_section(struct map *maps, int n, int seeds)
                " (target <= 0.5: %s), geometric mean FRONT max l_i / LB = %.3f"
                " (target <= 1.4: %s)\n",
                logn, worst, fails == 0 ? "met" : "MISSED", gm, gm <= 1.4 ? "met" : "MISSED");
+        misses += (fails != 0) + (gm > 1.4);
     }
 }
 
@@ -447,10 +460,12 @@ static void radio_section(struct map *maps, int n, int seeds)
                     } else {
                         snprintf(rs, sizeof rs, "inf");
                     }
-                    printf("%-18s %3d %-6s %6s %8.1f %9.1f %8.1f %8.1f %2d/%-2d\n",
+                    printf("%-18s %3d %-6s %6s %8.1f %9.1f %8.1f %8.1f %2d/%-2d%s\n",
                            (t == 0 && a == 0 && r == 0) ? maps[i].name : "", teams[t],
                            alg_name[algs[a]], rs, s.max_l, s.sum_l, s.cover, s.end,
-                           s.completed, s.runs);
+                           s.completed, s.runs,
+                           s.completed == s.runs ? "" : "  MISSED (must always complete)");
+                    misses += s.completed != s.runs;
                 }
             }
         }
@@ -491,7 +506,7 @@ int main(int argc, char **argv)
     if (dir == NULL) {
         printf("\n== Maps and radio range: skipped (no maps directory; run make bench-grid"
                " MAPS=<dir>)\n");
-        return 0;
+        return misses != 0;
     }
     struct map *maps = NULL;
     int n = load_dir(dir, &maps);
@@ -502,5 +517,8 @@ int main(int argc, char **argv)
     maps_section(maps, n, seeds_maps);
     radio_section(maps, n, seeds_maps);
     free(maps);
-    return 0;
+    if (misses != 0) {
+        printf("\nbench-grid: %d target(s) MISSED\n", misses);
+    }
+    return misses != 0;
 }
