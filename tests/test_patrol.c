@@ -289,7 +289,9 @@ static void paper_mode_converges_and_meets_eq15(void **state)
         worst_t = fmaxf(worst_t, t);
         /* steady state: let the geometric convergence of the one-to-one
          * division settle further before measuring idleness */
-        (void)s1_converge(&w, 0.002f, 100.0f, 40000.0f);
+        if (s1_converge(&w, 0.002f, 100.0f, 40000.0f) < 0.0f) {
+            fail_msg("seed %u: segment error never settled below 0.2 %% of L", (unsigned)seed);
+        }
         /* steady state: max idleness along the path vs eq. (15) */
         float bound = 2.0f * w.L / s1_speed_sum(&w);
         float t_end = w.t + 6.0f * bound;

@@ -1,9 +1,9 @@
 /* Whole-team test through the real agents and frames, no LCM: a 1-D model
  * of a straight 300 m path, where a frame sent at one tick reaches every
- * live agent with |x_i - x_j| <= Rcomm at the next tick. Acceptance 2 of
- * the foundation: convergence of the paper mode, idleness vs eq. (15), join
- * and silent failure, information spread vs eq. (18), and the fast mode's
- * finite-time bound. */
+ * live agent with |x_i - x_j| <= Rcomm at the next tick. It checks the
+ * paper mode's convergence, idleness against eq. (15), recovery from a join
+ * and a silent failure, information spread against eq. (18), and the fast
+ * mode's finite-time bound. */
 #include "vt.h"
 #include "vigil/agent.h"
 #include "vigil/err.h"
@@ -211,7 +211,9 @@ static void paper_mode_team_converges_and_meets_eq15(void **state)
                      (double)sw_error(&world));
         }
         worst_t = fmaxf(worst_t, t);
-        (void)sw_converge(&world, 0.002f, 100.0f, 40000.0f);
+        if (sw_converge(&world, 0.002f, 100.0f, 40000.0f) < 0.0f) {
+            fail_msg("seed %u: segment error never settled below 0.2 %% of L", (unsigned)seed);
+        }
         float bound = 2.0f * world.L / sw_speed_sum(&world);
         world.gap_from = sw_t(&world);
         world.max_gap = 0.0f;
