@@ -215,6 +215,65 @@ static void grid_payloads_only_from_their_own_uav(void **state)
     assert_memory_equal(&b, &before, sizeof b);
 }
 
+static void well_formed_frames_with_bad_payloads_change_nothing(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, f, sizeof f, 0);
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    int m = vigil_wire_open(NULL, f, (size_t)n, &h, &pl);
+    assert_int_equal(m, VIGIL_BEACON_LEN);
+    struct vigil_beacon good;
+    assert_int_equal(vigil_beacon_decode(pl, (size_t)m, &good), 0);
+    struct vigil_beacon bad[6];
+    for (int k = 0; k < 6; k++) {
+        bad[k] = good;
+    }
+    bad[0].b = good.path_len * 2.0f; /* segment beyond the path */
+    bad[1].vmax = 1000.0f;           /* faster than any UAV */
+    bad[2].vr = 1e30f;               /* sum of speeds beyond its count */
+    bad[3].dir = 0;
+    bad[4].flags = 0x40u;
+    bad[5].s = -5.0f;
+    const int want[6] = {VIGIL_ERR_RANGE, VIGIL_ERR_RANGE, VIGIL_ERR_RANGE,
+                         VIGIL_ERR_RANGE, VIGIL_ERR_RANGE, VIGIL_ERR_RANGE};
+    struct vigil_agent before = w.a;
+    for (int k = 0; k < 6; k++) {
+        /* encode refuses these, so build the payload by patching bytes */
+        uint8_t p2[VIGIL_BEACON_LEN], frame[VIGIL_FRAME_MAX];
+        memcpy(p2, pl, sizeof p2);
+        const float fl[10] = {bad[k].x, bad[k].y, bad[k].z, bad[k].s, bad[k].a,
+                              bad[k].b, bad[k].path_len, bad[k].vmax, bad[k].vl, bad[k].vr};
+        for (int i = 0; i < 10; i++) {
+            uint32_t u;
+            memcpy(&u, &fl[i], 4);
+            for (int j = 0; j < 4; j++) {
+                p2[4 * i + j] = (uint8_t)(u >> (8 * j));
+            }
+        }
+        p2[44] = (uint8_t)bad[k].dir;
+        p2[45] = bad[k].flags;
+        int len = vigil_wire_seal(NULL, VIGIL_FRAME_BEACON, 2, 100u + (uint32_t)k, p2,
+                                  sizeof p2, frame, sizeof frame);
+        assert_true(len > 0);
+        assert_int_equal(vigil_agent_rx(&w.a, frame, (size_t)len, 0), want[k]);
+    }
+    /* an INFO chunk that lies about its length, CRC intact */
+    uint8_t chunk[8] = {0, 200, 1, 2, 3, 4, 5, 0};
+    uint8_t frame[VIGIL_FRAME_MAX];
+    int len = vigil_wire_seal(NULL, VIGIL_FRAME_INFO, 2, 200u, chunk, sizeof chunk, frame,
+                              sizeof frame);
+    assert_true(len > 0);
+    assert_true(vigil_agent_rx(&w.a, frame, (size_t)len, 0) < 0);
+    struct vigil_agent after = w.a;
+    assert_int_equal(after.stats.rx_rejected, 7);
+    after.stats = before.stats;
+    assert_memory_equal(&after, &before, sizeof after);
+}
+
 static void keyed_team_rejects_strangers_and_replays(void **state)
 {
     (void)state;
@@ -394,6 +453,7 @@ int main(void)
         cmocka_unit_test(config_is_validated_and_state_untouched),
         cmocka_unit_test(two_agents_divide_their_union_by_speed),
         cmocka_unit_test(bad_frames_are_rejected_and_change_nothing),
+        cmocka_unit_test(well_formed_frames_with_bad_payloads_change_nothing),
         cmocka_unit_test(keyed_team_rejects_strangers_and_replays),
         cmocka_unit_test(grid_payloads_only_from_their_own_uav),
         cmocka_unit_test(detection_spreads_to_the_neighbour),

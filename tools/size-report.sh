@@ -18,6 +18,9 @@ for o in "$objdir"/*.o; do
   set -- $($SIZE -B "$o" | awk 'NR == 2 { print $1, $2, $3 }')
   printf '  %-10s %7d %7d %7d\n' "$m" "$1" "$2" "$3"
   total=$((total + $1 + $2))
+  if [ "$2" -ne 0 ] || [ "$3" -ne 0 ]; then
+    echo "  FAIL: $m has .data/.bss: the core keeps no state in globals"; status=1
+  fi
   case $m in patrol|info|wire|agent) patrol_core=$((patrol_core + $1 + $2)) ;; esac
   case $m in path) path_size=$1 ;; esac
 done
@@ -29,7 +32,7 @@ if [ -n "$patrol_only" ]; then
   echo "  agent built patrol-only (VIGIL_AGENT_GRID=0): $a_po bytes .text (with the grid mission: $a_full)"
 fi
 printf '  patrol core (patrol + info + wire + agent): %d bytes flash (+ path %d)' "$patrol_core" "$path_size"
-if [ "$patrol_core" -le 6144 ]; then echo " (budget 6144: ok)"; else echo " (budget 6144: OVER)"; fi
+if [ "$patrol_core" -le 6144 ]; then echo " (target 6144: met)"; else echo " (target 6144: over by $((patrol_core - 6144)))"; fi
 
 if [ -n "$image" ]; then
   # Sum, in a linked image (--gc-sections), the code of the symbols each
