@@ -1273,7 +1273,7 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
         }
     }
     if (!(lk->cost < INFINITY)) {
-        return fail(ws, VIGIL_ERR_INFEASIBLE, "free space is not connected");
+        return fail(ws, VIGIL_ERR_INFEASIBLE, "the open space between the obstacles is not connected");
     }
     return VIGIL_OK;
 }

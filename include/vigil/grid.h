@@ -156,7 +156,7 @@ struct vigil_grid_config {
     uint16_t w, h;          /* cells, 1..VIGIL_GRID_MAX_W / _H */
     const uint8_t *blocked; /* w*h bytes row-major, nonzero = blocked; NULL = none.
                                Read during init only. */
-    uint16_t start;         /* start cell index, free */
+    uint16_t start;         /* start cell index, not blocked */
     uint16_t d;             /* visits required per cell, 1..VIGIL_GRID_MAX_D */
     uint8_t alg;            /* enum vigil_grid_alg */
     uint8_t id;             /* this UAV, 0..VIGIL_GRID_MAX_UAVS-1 */
@@ -164,7 +164,7 @@ struct vigil_grid_config {
                                tie-break stream (seed, id), EC edge order */
     const uint16_t *p;      /* PatrolGRAPH* only: 4*w*h entries, p_ij of cell c
                                towards dir k at [4c + k], VIGIL_GRID_P_ONE = 1;
-                               0 for closed directions, each free cell's sum
+                               0 for closed directions, each open cell's sum
                                within 4 of VIGIL_GRID_P_ONE. NULL = uniform.
                                Must stay valid while the state is used. */
 };
@@ -174,7 +174,7 @@ struct vigil_grid_config {
 struct vigil_grid {
     uint16_t w, h, ncells, nfree;
     uint16_t start, d, cur, target;
-    uint16_t nunder;        /* free cells with u < d in this copy */
+    uint16_t nunder;        /* open cells with u < d in this copy */
     uint16_t sync_next;     /* next chunk to send (round-robin) */
     uint8_t alg, id, phase, last_dir;
     uint16_t last_from;

@@ -140,7 +140,7 @@ enum vigil_plan_method {
 };
 
 enum vigil_plan_mode {
-    VIGIL_PLAN_AREA = 0,      /* cover the free area (section 5)            */
+    VIGIL_PLAN_AREA = 0,      /* cover the area outside the obstacles (s.5) */
     VIGIL_PLAN_PERIMETER = 1  /* patrol the boundary of the area (section 6) */
 };
 
@@ -160,12 +160,12 @@ struct vigil_plan_cfg {
 
 /* What the planner reports about its result. */
 struct vigil_plan_stats {
-    uint16_t cells;  /* obstacle-free rectangles of the chosen decomposition
+    uint16_t cells;  /* rectangles clear of obstacles in the chosen decomposition
                         (narrow ones a neighbour's lanes cover included) */
     uint16_t turns;  /* vertices where the heading changes (closed path)    */
     uint16_t points; /* vertices of the returned path, closing one included */
     float c;         /* coverage radius c(z), metres                        */
-    float a_free;    /* obstacle-free area A, m^2 (perimeter: 0)            */
+    float a_free;    /* area A clear of obstacles, m^2 (perimeter: 0)        */
     float length;    /* L, metres                                           */
     float l_opt;     /* A / (2c) (perimeter: L)                             */
     float q;         /* L_opt / L                                           */

@@ -177,7 +177,7 @@ uint64_t vigil_siphash24(const struct vigil_wire_key *key, const uint8_t *m,
  * it, or put a boot count in the high bits).
  */
 struct vigil_replay_peer {
-    uint16_t sender; /* 0: slot free */
+    uint16_t sender; /* 0: slot unused */
     uint32_t top;    /* highest seq committed */
     uint32_t seen;   /* bit k: top - k committed */
     uint32_t stamp;  /* commit clock at the last commit, for LRU */
