@@ -168,6 +168,14 @@ static int in_contact(const struct vigil_agent *ag, uint32_t now)
            (uint32_t)(now - ag->last_contact_ms) < ag->cfg.contact_ms;
 }
 
+/* A teammate was heard in a way that counts as contact. */
+static void heard(struct vigil_agent *ag, uint16_t sender, uint32_t now)
+{
+    ag->stats.contacts++;
+    ag->last_contact_ms = now;
+    ag->last_peer = sender;
+}
+
 static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
                      const uint8_t *pl, int n, uint32_t now)
 {
@@ -193,9 +201,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         return rc;
     }
     ag->stats.divisions += (uint32_t)rc;
-    ag->stats.contacts++;
-    ag->last_contact_ms = now;
-    ag->last_peer = hdr->sender;
+    heard(ag, hdr->sender, now);
     return VIGIL_OK;
 }
 
@@ -215,9 +221,7 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         return rc;
     }
     ag->stats.grid_merged += (uint32_t)rc;
-    ag->stats.contacts++;
-    ag->last_contact_ms = now;
-    ag->last_peer = hdr->sender;
+    heard(ag, hdr->sender, now);
     return VIGIL_OK;
 }
 
