@@ -16,7 +16,8 @@
 #include "vigil/err.h"
 
 /* How far ahead along the path the setpoint is placed, in seconds of
- * flight at max speed (at least VIGIL_AGENT_LOOKAHEAD_MIN metres). */
+ * flight at max speed (at least LOOKAHEAD_MIN metres, and never past the
+ * next vertex). */
 #define LOOKAHEAD_S 2.0f
 #define LOOKAHEAD_MIN 0.5f
 /* A contact divides only if the two positions along the path are within
@@ -95,8 +96,7 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     ag->m.g.target = gc.start;
     ag->m.g.intent = 0u;
     ag->m.g.done = 0u;
-    ag->m.g.at.grid.blocked = NULL;
-    ag->m.g.target = gc.start;
+    ag->m.g.at.grid.blocked = NULL; /* read during init only */
     return VIGIL_OK;
 }
 
@@ -189,7 +189,8 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     }
     float L = vigil_path_length(&ag->m.p.path);
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
-        return VIGIL_OK; /* another path (another altitude): info only */
+        heard(ag, hdr->sender, now); /* another path (altitude): info only */
+        return VIGIL_OK;
     }
     struct vigil_patrol_view v = {
         .s = fminf(b.s, L), .a = fminf(b.a, L), .b = fminf(b.b, L),
