@@ -174,9 +174,16 @@ $(foreach s,$(SUITES),$(eval $(call host_test_rule,$(s))))
 
 # ---- target -----------------------------------------------------------------
 
+# The patrol core (what a patrol-only flight firmware links) is tuned for
+# size: not inlining static functions called once saves about 80 B there,
+# but costs the planner 270 B and stack, so it is applied per module.
+ARM_TUNE := -fno-inline-functions-called-once
+PATROL_CORE := patrol info wire agent
+$(PATROL_CORE:%=$(BUILD)/arm/core/%.o) $(BUILD)/arm/patrol-only/agent.o: ARM_MODULE_FLAGS := $(ARM_TUNE)
+
 $(BUILD)/arm/core/%.o: firmware/%.c | deps-target
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CORE) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+	$(ARM_CC) $(ARM_CORE) $(ARM_MODULE_FLAGS) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 
 $(ARM_LIB): $(ARM_OBJ) $(MODULES_STAMP)
 	@rm -f $@
@@ -192,7 +199,7 @@ $(BUILD)/arm/sizeof16.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | d
 # A patrol-only agent (VIGIL_AGENT_GRID=0), for the patrol core's footprint.
 $(BUILD)/arm/patrol-only/agent.o: firmware/agent.c | deps-target
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CORE) $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
+	$(ARM_CC) $(ARM_CORE) $(ARM_MODULE_FLAGS) $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
 $(BUILD)/arm/patrol-only/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@

@@ -197,10 +197,9 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         .vmax = b.vmax, .vl = b.vl, .vr = b.vr, .nl = b.nl, .nr = b.nr,
         .id = hdr->sender, .dir = b.dir, .flags = b.flags,
     };
-    rc = vigil_patrol_contact(&ag->m.p.patrol, &v);
-    if (rc < 0) {
-        return rc;
-    }
+    /* vigil_beacon_decode has checked every field against the sender's L,
+     * which equals ours within the tolerance, and rx refused our own id */
+    rc = vigil_patrol_meet(&ag->m.p.patrol, &v);
     ag->stats.divisions += (uint32_t)rc;
     heard(ag, hdr->sender, now);
     return VIGIL_OK;
@@ -334,11 +333,8 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
     }
     ag->pose = *pose;
     if (ag->leaving) {
-        cmd->x = pose->x;
-        cmd->y = pose->y;
-        cmd->z = pose->z;
-        cmd->speed = 0.0f;
-        cmd->mode = VIGIL_CMD_HOLD;
+        const struct vigil_cmd hold = {pose->x, pose->y, pose->z, 0.0f, VIGIL_CMD_HOLD};
+        *cmd = hold;
         return VIGIL_OK;
     }
 #if VIGIL_AGENT_GRID
@@ -351,10 +347,10 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
      * ours. */
     float dt = (float)(uint32_t)(now_ms - ag->last_step_ms) * 0.001f;
     ag->last_step_ms = now_ms;
-    float v = ag->m.p.patrol.me.vmax;
-    float s_prev = ag->m.p.patrol.me.s;
-    float pred = s_prev + (float)ag->m.p.patrol.me.dir * v * fminf(dt, 60.0f);
-    float win = v * fminf(dt, 60.0f) + ag->cfg.rcomm;
+    const struct vigil_patrol_view *me = &ag->m.p.patrol.me;
+    float travel = me->vmax * fminf(dt, 60.0f);
+    float pred = me->s + (float)me->dir * travel;
+    float win = travel + ag->cfg.rcomm;
     struct vigil_pt q = {pose->x, pose->y};
     float s = vigil_path_track(&ag->m.p.path, q, pred - win, pred + win, pred);
     int8_t dir = vigil_patrol_advance(&ag->m.p.patrol, s);
@@ -362,15 +358,12 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
      * vertex: cutting a corner would leave the corner's footprint
      * uncovered, and on an out-and-back spur shorter than the lookahead it
      * would fold back onto the UAV itself. */
-    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * ag->m.p.patrol.me.vmax);
+    float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * me->vmax) * (float)dir;
     float corner = vigil_path_vertex_after(&ag->m.p.path, s, dir);
-    float goal = dir > 0 ? fminf(s + ahead, corner) : fmaxf(s - ahead, corner);
+    float goal = (s + ahead - corner) * (float)dir > 0.0f ? corner : s + ahead;
     struct vigil_pt t = vigil_path_at(&ag->m.p.path, goal);
-    cmd->x = t.x;
-    cmd->y = t.y;
-    cmd->z = ag->cfg.z;
-    cmd->speed = ag->m.p.patrol.me.vmax;
-    cmd->mode = VIGIL_CMD_FLY;
+    const struct vigil_cmd fly = {t.x, t.y, ag->cfg.z, me->vmax, VIGIL_CMD_FLY};
+    *cmd = fly;
     return VIGIL_OK;
 }
 

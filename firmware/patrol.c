@@ -5,6 +5,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 #include "vigil/patrol.h"
 #include "vigil/err.h"
 
@@ -80,9 +81,11 @@ int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg
     if (p == NULL || cfg == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (!isfinite(cfg->length) || !isfinite(cfg->vmax) ||
-        !isfinite(cfg->contact_span) || !isfinite(cfg->end_tol) || !isfinite(s0)) {
-        return VIGIL_ERR_NONFINITE;
+    const float f[5] = {cfg->length, cfg->vmax, cfg->contact_span, cfg->end_tol, s0};
+    for (unsigned i = 0; i < 5u; i++) {
+        if (!isfinite(f[i])) {
+            return VIGIL_ERR_NONFINITE;
+        }
     }
     if (cfg->id == 0u || cfg->id == 0xFFFFu) {
         return VIGIL_ERR_ID;
@@ -94,24 +97,16 @@ int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg
         (dir0 != 1 && dir0 != -1)) {
         return VIGIL_ERR_RANGE;
     }
+    memset(p, 0, sizeof *p);
     p->cfg = *cfg;
     float s = clampf(s0, 0.0f, cfg->length);
     p->me.s = s;
     p->me.a = s;
     p->me.b = s;
     p->me.vmax = cfg->vmax;
-    p->me.vl = 0.0f;
-    p->me.vr = 0.0f;
-    p->me.nl = 0u;
-    p->me.nr = 0u;
     p->me.id = cfg->id;
     p->me.dir = dir0;
-    p->me.flags = 0u;
     p->turn_at = -1.0f;
-    p->turn_dir = 0;
-    p->left_id = 0u;
-    p->right_id = 0u;
-    p->divisions = 0u;
     return VIGIL_OK;
 }
 
@@ -171,21 +166,21 @@ int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
     } else if (!exact && p->me.dir < 0 && s < p->me.a) {
         p->me.a = s;
     }
-    if (s <= p->cfg.end_tol && p->me.dir < 0) {
-        p->me.a = 0.0f;
-        p->me.dir = 1;
+    int at_start = s <= p->cfg.end_tol && p->me.dir < 0;
+    if (at_start || (s >= L - p->cfg.end_tol && p->me.dir > 0)) {
+        /* a path end: claim up to it, turn, and know that side exactly */
+        if (at_start) {
+            p->me.a = 0.0f;
+            p->me.vl = 0.0f;
+            p->me.nl = 0u;
+        } else {
+            p->me.b = L;
+            p->me.vr = 0.0f;
+            p->me.nr = 0u;
+        }
+        p->me.flags |= at_start ? VIGIL_PATROL_KNOWN_LEFT : VIGIL_PATROL_KNOWN_RIGHT;
+        p->me.dir = (int8_t)-p->me.dir;
         p->turn_at = -1.0f;
-        p->me.vl = 0.0f;
-        p->me.nl = 0u;
-        p->me.flags |= VIGIL_PATROL_KNOWN_LEFT;
-        fast_segment(p);
-    } else if (s >= L - p->cfg.end_tol && p->me.dir > 0) {
-        p->me.b = L;
-        p->me.dir = -1;
-        p->turn_at = -1.0f;
-        p->me.vr = 0.0f;
-        p->me.nr = 0u;
-        p->me.flags |= VIGIL_PATROL_KNOWN_RIGHT;
         fast_segment(p);
     } else if (p->turn_at >= 0.0f &&
                ((p->me.dir > 0 && s >= p->turn_at) ||
@@ -231,6 +226,11 @@ int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view 
     if (peer->id == p->me.id) {
         return VIGIL_ERR_ID;
     }
+    return vigil_patrol_meet(p, peer);
+}
+
+int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *peer)
+{
     if (fabsf(peer->s - p->me.s) > p->cfg.contact_span ||
         (p->me.flags & VIGIL_PATROL_LEAVING) != 0u) {
         /* folded lane or the two path ends, or we are the one leaving (a

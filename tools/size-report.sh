@@ -31,8 +31,7 @@ if [ -n "$patrol_only" ]; then
   patrol_core=$((patrol_core - a_full + a_po))
   echo "  agent built patrol-only (VIGIL_AGENT_GRID=0): $a_po bytes .text (with the grid mission: $a_full)"
 fi
-printf '  patrol core (patrol + info + wire + agent): %d bytes flash (+ path %d)' "$patrol_core" "$path_size"
-if [ "$patrol_core" -le 6144 ]; then echo " (target 6144: met)"; else echo " (target 6144: over by $((patrol_core - 6144)))"; fi
+printf '  patrol core (patrol + info + wire + agent): %d bytes in the objects (+ path %d)\n' "$patrol_core" "$path_size"
 
 if [ -n "$image" ]; then
   # Sum, in a linked image (--gc-sections), the code of the symbols each
@@ -49,6 +48,11 @@ if [ -n "$image" ]; then
   echo "  in a linked patrol-only image (firmware/target/flight_example.c, --gc-sections):"
   printf '    patrol core %d bytes, path %d bytes, whole image .text %d (with libc/libm parts)\n' \
     "$core_linked" "$path_linked" "$img_text"
+  if [ "$core_linked" -le 6144 ]; then
+    echo "    patrol core target 6144 B: met ($((6144 - core_linked)) B to spare)"
+  else
+    echo "    patrol core target 6144 B: over by $((core_linked - 6144)) B"
+  fi
 fi
 
 echo "== largest stack frames (-fstack-usage; budget 512 B per function)"

@@ -173,6 +173,14 @@ int8_t vigil_patrol_advance(struct vigil_patrol *p, float s);
 VIGIL_CHECK int vigil_patrol_contact(struct vigil_patrol *p,
                                      const struct vigil_patrol_view *peer);
 
+/* vigil_patrol_contact without the validation, for a caller that has
+ * already checked the view at its boundary (the agent: vigil_beacon_decode
+ * checks every field, the agent checks the path length, clamps to its own
+ * L and refuses its own id). Precondition: peer passes every check
+ * vigil_patrol_contact makes; otherwise the behaviour is undefined. Lets
+ * a firmware link the checks once. Returns 1 or 0 as vigil_patrol_contact. */
+int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *peer);
+
 /* Own view, for the next beacon. */
 void vigil_patrol_view(const struct vigil_patrol *p, struct vigil_patrol_view *out);
 
