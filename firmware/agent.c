@@ -24,6 +24,10 @@
  * this many radio ranges; further apart they are on folded lanes or at the
  * two ends of a closed path, and only share information. */
 #define CONTACT_SPAN_RCOMM 3.0f
+/* Within this distance of the next vertex the setpoint moves on to the one
+ * after (metres): a corner is cut by at most about 0.15 m, far inside any
+ * footprint the planner assumes. */
+#define HANDOVER_M 0.2f
 
 static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
                        struct vigil_patrol_cfg *pc)
@@ -38,8 +42,8 @@ static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
 
 static int check_common(const struct vigil_agent_cfg *cfg)
 {
-    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0) ||
-        !isfinite(cfg->vmax)) {
+    /* vmax is checked by the mission (vigil_patrol_init, init_grid) */
+    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!(cfg->rcomm > 0.0f) || cfg->z < 0.0f || cfg->dir0 < -1 || cfg->dir0 > 1 ||
@@ -69,7 +73,8 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
 static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
 {
     const struct vigil_agent_grid *at = cfg->grid;
-    if (!isfinite(at->cell) || !isfinite(at->x0) || !isfinite(at->y0)) {
+    if (!isfinite(at->cell) || !isfinite(at->x0) || !isfinite(at->y0) ||
+        !isfinite(cfg->vmax)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX) {
@@ -153,8 +158,8 @@ static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
     if (dir == 0) {
         dir = vigil_rng_below(&ag->rng, 2u) ? 1 : -1;
     }
-    struct vigil_patrol_cfg pc = ag->m.p.patrol.cfg;
-    int rc = vigil_patrol_init(&ag->m.p.patrol, &pc, s0, dir);
+    /* vigil_patrol_init copies its config before it writes the state */
+    int rc = vigil_patrol_init(&ag->m.p.patrol, &ag->m.p.patrol.cfg, s0, dir);
     if (rc < 0) {
         return rc;
     }
@@ -164,8 +169,7 @@ static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
 
 static int in_contact(const struct vigil_agent *ag, uint32_t now)
 {
-    return ag->stats.contacts > 0u &&
-           (uint32_t)(now - ag->last_contact_ms) < ag->cfg.contact_ms;
+    return (uint32_t)(now - ag->last_contact_ms) < ag->cfg.contact_ms;
 }
 
 /* A teammate was heard in a way that counts as contact. */
@@ -329,7 +333,12 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         if (rc < 0) {
             return rc;
         }
+        /* timers start expired: beacon and info are due at once, and no
+         * neighbour has been heard */
         ag->last_step_ms = now_ms;
+        ag->last_beacon_ms = now_ms - ag->cfg.beacon_ms;
+        ag->last_info_ms = now_ms - ag->cfg.info_ms;
+        ag->last_contact_ms = now_ms - ag->cfg.contact_ms;
     }
     ag->pose = *pose;
     if (ag->leaving) {
@@ -360,6 +369,11 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
      * would fold back onto the UAV itself. */
     float ahead = fmaxf(LOOKAHEAD_MIN, LOOKAHEAD_S * me->vmax) * (float)dir;
     float corner = vigil_path_vertex_after(&ag->m.p.path, s, dir);
+    if (fabsf(corner - s) < HANDOVER_M) {
+        /* close enough: aim past it, so a position controller that slows
+         * down onto its setpoint does not crawl into every corner */
+        corner = vigil_path_vertex_after(&ag->m.p.path, corner, dir);
+    }
     float goal = (s + ahead - corner) * (float)dir > 0.0f ? corner : s + ahead;
     struct vigil_pt t = vigil_path_at(&ag->m.p.path, goal);
     const struct vigil_cmd fly = {t.x, t.y, ag->cfg.z, me->vmax, VIGIL_CMD_FLY};
@@ -387,14 +401,13 @@ static int grid_tx(struct vigil_agent *ag, uint8_t *pl, size_t plcap, uint8_t *b
                    size_t cap, uint32_t now)
 {
     struct vigil_grid *g = &ag->m.g.g;
-    int periodic = !ag->sent_beacon || (uint32_t)(now - ag->last_beacon_ms) >= ag->cfg.beacon_ms;
+    int periodic = (uint32_t)(now - ag->last_beacon_ms) >= ag->cfg.beacon_ms;
     if (periodic && !ag->m.g.intent) {
         uint16_t idx = vigil_grid_sync_next(g);
         int n = vigil_grid_chunk_encode(g, idx, pl, plcap);
         int len = n < 0 ? n : seal(ag, VIGIL_FRAME_GRID, pl, n, buf, cap);
         if (len > 0) {
             ag->last_beacon_ms = now;
-            ag->sent_beacon = 1u;
             ag->m.g.intent = 1u;
         }
         return len;
@@ -429,7 +442,7 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         }
     } else
 #endif
-    if (!ag->sent_beacon || (uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
+    if ((uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
         struct vigil_beacon b = {
             .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
             .s = ag->m.p.patrol.me.s, .a = ag->m.p.patrol.me.a, .b = ag->m.p.patrol.me.b,
@@ -445,12 +458,11 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         int len = seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
         if (len > 0) {
             ag->last_beacon_ms = now_ms;
-            ag->sent_beacon = 1u;
         }
         return len;
     }
     if (in_contact(ag, now_ms) &&
-        (!ag->sent_info || (uint32_t)(now_ms - ag->last_info_ms) >= ag->cfg.info_ms)) {
+        (uint32_t)(now_ms - ag->last_info_ms) >= ag->cfg.info_ms) {
         uint16_t cursor = ag->info_cursor;
         int n = vigil_info_chunk_encode(&ag->info, &cursor, pl, sizeof pl);
         if (n < 0) {
@@ -460,7 +472,6 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         if (len > 0) {
             ag->info_cursor = cursor;
             ag->last_info_ms = now_ms;
-            ag->sent_info = 1u;
         }
         return len;
     }
@@ -480,7 +491,9 @@ int vigil_agent_detect(struct vigil_agent *ag, uint16_t event_id, float x, float
     if (rc >= 0) {
         /* the paper's info flag: element id mod VIGIL_INFO_LEN goes to 1 */
         uint8_t *flag = &ag->info.v[event_id % VIGIL_INFO_LEN];
-        *flag = *flag > 0u ? *flag : 1u;
+        if (*flag == 0u) {
+            *flag = 1u;
+        }
     }
     return rc;
 }

@@ -116,36 +116,23 @@ int vigil_info_knows(const struct vigil_info *info, uint16_t event_id)
 
 /* ---- chunks ---------------------------------------------------------------- */
 
-static void put32(uint8_t *p, uint32_t x)
-{
-    for (unsigned i = 0; i < 4; i++) {
-        p[i] = (uint8_t)(x >> (8u * i));
-    }
-}
-
-static uint32_t get32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) |
-           ((uint32_t)p[3] << 24);
-}
-
 static void ev_put(uint8_t *p, const struct vigil_event *e)
 {
-    put32(p, (uint32_t)e->id | ((uint32_t)e->by << 16));
-    put32(p + 4, e->t_ms);
-    put32(p + 8, f32_bits(e->x));
-    put32(p + 12, f32_bits(e->y));
+    vigil_le32_put(p, (uint32_t)e->id | ((uint32_t)e->by << 16));
+    vigil_le32_put(p + 4, e->t_ms);
+    vigil_le32_put(p + 8, f32_bits(e->x));
+    vigil_le32_put(p + 12, f32_bits(e->y));
 }
 
 static void ev_get(const uint8_t *p, struct vigil_event *e)
 {
-    uint32_t w = get32(p);
+    uint32_t w = vigil_le32_get(p);
     e->id = (uint16_t)w;
     e->by = (uint16_t)(w >> 16);
-    e->t_ms = get32(p + 4);
-    w = get32(p + 8);
+    e->t_ms = vigil_le32_get(p + 4);
+    w = vigil_le32_get(p + 8);
     memcpy(&e->x, &w, sizeof w);
-    w = get32(p + 12);
+    w = vigil_le32_get(p + 12);
     memcpy(&e->y, &w, sizeof w);
 }
 

@@ -165,7 +165,9 @@ float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir)
     if (p->n < 2u) {
         return 0.0f;
     }
-    const float eps = 1e-3f; /* at a vertex, the next one counts */
+    /* at a vertex, the next one counts: 1 mm, or more where the float
+     * spacing of arc lengths is coarser (long paths) */
+    const float eps = fmaxf(1e-3f, 1e-6f * p->length);
     if (dir > 0) {
         uint16_t i = edge_at(p, s + eps);
         return fminf(p->cum[i + 1u], p->length);

@@ -32,6 +32,7 @@ static int check_view(float length, const struct vigil_patrol_view *v)
     if (v->a < 0.0f || v->a > v->b || v->b > top || v->s < 0.0f || v->s > top ||
         !(v->vmax > 0.0f) || v->vmax > SPEED_MAX || v->vl < 0.0f || v->vr < 0.0f ||
         v->vl > (float)v->nl * SPEED_MAX || v->vr > (float)v->nr * SPEED_MAX ||
+        (unsigned)v->nl + v->nr >= VIGIL_TEAM_MAX ||
         v->dir * v->dir != 1 ||
         (v->flags & ~(VIGIL_PATROL_LEAVING | VIGIL_PATROL_KNOWN_LEFT |
                       VIGIL_PATROL_KNOWN_RIGHT)) != 0u) {
@@ -97,14 +98,15 @@ int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg
         (dir0 != 1 && dir0 != -1)) {
         return VIGIL_ERR_RANGE;
     }
+    const struct vigil_patrol_cfg c = *cfg; /* cfg may point into *p */
     memset(p, 0, sizeof *p);
-    p->cfg = *cfg;
-    float s = clampf(s0, 0.0f, cfg->length);
+    p->cfg = c;
+    float s = clampf(s0, 0.0f, c.length);
     p->me.s = s;
     p->me.a = s;
     p->me.b = s;
-    p->me.vmax = cfg->vmax;
-    p->me.id = cfg->id;
+    p->me.vmax = c.vmax;
+    p->me.id = c.id;
     p->me.dir = dir0;
     p->turn_at = -1.0f;
     return VIGIL_OK;
@@ -136,14 +138,22 @@ static void learn_side(float *v, uint16_t *n, uint16_t *nb_id, uint8_t bit,
                        uint8_t *flags, const struct vigil_patrol_view *peer,
                        float peer_v, uint16_t peer_n)
 {
+    float base_v = peer_v;
+    unsigned base_n = peer_n;
     if ((peer->flags & bit) != 0u) {
-        *v = peer->vmax + peer_v;
-        *n = (uint16_t)(peer_n < 0xFFFEu ? peer_n + 1u : 0xFFFFu);
         *flags |= bit;
     } else if (*nb_id != peer->id) {
-        *v = peer->vmax + *v;
-        *n = (uint16_t)(*n < 0xFFFEu ? *n + 1u : 0xFFFFu);
+        base_v = *v;
+        base_n = *n;
+    } else {
+        *nb_id = peer->id;
+        return;
     }
+    /* stay within what a beacon may carry (n < VIGIL_TEAM_MAX, v <= n x
+     * VIGIL_SPEED_MAX), so our own beacons stay valid whatever we heard */
+    unsigned cnt = base_n + 1u < VIGIL_TEAM_MAX - 1u ? base_n + 1u : VIGIL_TEAM_MAX - 2u;
+    *n = (uint16_t)cnt;
+    *v = fminf(peer->vmax + base_v, (float)cnt * SPEED_MAX);
     *nb_id = peer->id;
 }
 

@@ -94,7 +94,7 @@ static void put16(uint8_t *p, uint16_t x)
     p[1] = (uint8_t)(x >> 8);
 }
 
-static void put32(uint8_t *p, uint32_t x)
+void vigil_le32_put(uint8_t *p, uint32_t x)
 {
     for (unsigned i = 0; i < 4; i++) {
         p[i] = (uint8_t)(x >> (8u * i));
@@ -106,7 +106,7 @@ static uint16_t get16(const uint8_t *p)
     return (uint16_t)(p[0] | (p[1] << 8));
 }
 
-static uint32_t get32(const uint8_t *p)
+uint32_t vigil_le32_get(const uint8_t *p)
 {
     return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) |
            ((uint32_t)p[3] << 24);
@@ -114,8 +114,8 @@ static uint32_t get32(const uint8_t *p)
 
 static void put_tag(uint8_t *p, uint64_t t)
 {
-    put32(p, (uint32_t)t);
-    put32(p + 4, (uint32_t)(t >> 32));
+    vigil_le32_put(p, (uint32_t)t);
+    vigil_le32_put(p + 4, (uint32_t)(t >> 32));
 }
 
 static int sender_ok(uint16_t id)
@@ -170,7 +170,7 @@ int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
     out[2] = key != NULL ? VIGIL_WIRE_F_MAC : 0u;
     out[3] = (uint8_t)n;
     put16(out + 4, sender);
-    put32(out + 6, seq);
+    vigil_le32_put(out + 6, seq);
     if (n > 0) {
         memcpy(out + VIGIL_WIRE_HDR, payload, n);
     }
@@ -179,7 +179,7 @@ int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
         put_tag(out + end, vigil_siphash24(key, out, end));
         end += VIGIL_WIRE_TAG;
     }
-    put32(out + end, vigil_crc32c(out, end));
+    vigil_le32_put(out + end, vigil_crc32c(out, end));
     return (int)total;
 }
 
@@ -209,7 +209,7 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
     if (len > end + VIGIL_WIRE_CRC) {
         return VIGIL_ERR_TOOBIG;
     }
-    if (get32(frame + end) != vigil_crc32c(frame, end)) {
+    if (vigil_le32_get(frame + end) != vigil_crc32c(frame, end)) {
         return VIGIL_ERR_CRC;
     }
     int rc = kind_len(frame[1], 0);
@@ -227,7 +227,7 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
         const uint8_t *t = frame + VIGIL_WIRE_HDR + n;
         uint64_t d = vigil_siphash24(key, frame, VIGIL_WIRE_HDR + n);
         /* fold the difference first: no early exit on a matching half */
-        uint32_t diff = ((uint32_t)d ^ get32(t)) | ((uint32_t)(d >> 32) ^ get32(t + 4));
+        uint32_t diff = ((uint32_t)d ^ vigil_le32_get(t)) | ((uint32_t)(d >> 32) ^ vigil_le32_get(t + 4));
         if (diff != 0) {
             return VIGIL_ERR_AUTH;
         }
@@ -241,7 +241,7 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
     hdr->flags = flags;
     hdr->len = (uint8_t)n;
     hdr->sender = sender;
-    hdr->seq = get32(frame + 6);
+    hdr->seq = vigil_le32_get(frame + 6);
     *payload = frame + VIGIL_WIRE_HDR;
     return (int)n;
 }
@@ -364,6 +364,7 @@ static int beacon_check(float f[BF_N], int dir, unsigned flags, unsigned nl, uns
     if (!(L > 0.0f) || f[BF_A] > f[BF_B] + tol || !(f[BF_VMAX] > 0.0f) ||
         f[BF_VMAX] > VIGIL_BEACON_VMAX || f[BF_VL] < 0.0f || f[BF_VR] < 0.0f ||
         f[BF_VL] > (float)nl * VIGIL_BEACON_VMAX || f[BF_VR] > (float)nr * VIGIL_BEACON_VMAX ||
+        nl + nr >= VIGIL_TEAM_MAX ||
         (dir != 1 && dir != -1) || (flags & ~VIGIL_BEACON_FLAGS_ALL) != 0) {
         return VIGIL_ERR_RANGE;
     }
@@ -383,7 +384,7 @@ static void put_f32(uint8_t *p, float f)
 {
     uint32_t u;
     memcpy(&u, &f, sizeof u);
-    put32(p, u);
+    vigil_le32_put(p, u);
 }
 
 int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
@@ -421,7 +422,7 @@ int vigil_beacon_decode(const uint8_t *payload, size_t n,
     }
     float f[BF_N];
     for (unsigned i = 0; i < BF_N; i++) {
-        uint32_t u = get32(payload + 4u * i);
+        uint32_t u = vigil_le32_get(payload + 4u * i);
         memcpy(&f[i], &u, sizeof u);
     }
     /* int8 from the byte without implementation-defined conversions */

@@ -96,12 +96,32 @@ static void tracking_passes_the_tip_of_a_spur(void **state)
     assert_near(vigil_path_track(&path, q, 5.0f, 4.0f, 30.0f), 20.0f, 0.0f);
 }
 
+static void next_vertex_in_both_directions_and_on_long_paths(void **state)
+{
+    (void)state;
+    struct vigil_pt pts[4] = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    assert_int_equal(vigil_path_init(&path, pts, 4), 0);
+    assert_near(vigil_path_vertex_after(&path, 3.0f, 1), 10.0f, 0.0f);
+    assert_near(vigil_path_vertex_after(&path, 10.0f, 1), 20.0f, 0.0f); /* at a vertex: the next */
+    assert_near(vigil_path_vertex_after(&path, 25.0f, 1), 30.0f, 0.0f);
+    assert_near(vigil_path_vertex_after(&path, 30.0f, 1), 30.0f, 0.0f); /* past the last: L */
+    assert_near(vigil_path_vertex_after(&path, 15.0f, -1), 10.0f, 0.0f);
+    assert_near(vigil_path_vertex_after(&path, 10.0f, -1), 0.0f, 0.0f);
+    assert_near(vigil_path_vertex_after(&path, 0.0f, -1), 0.0f, 0.0f);
+    /* 40 km legs: float spacing there is ~4 mm, larger than the 1 mm step */
+    struct vigil_pt far[3] = {{0, 0}, {40000, 0}, {40000, 40000}};
+    assert_int_equal(vigil_path_init(&path, far, 3), 0);
+    assert_near(vigil_path_vertex_after(&path, 40000.0f, 1), 80000.0f, 0.0f);
+    assert_near(vigil_path_vertex_after(&path, 40000.0f, -1), 0.0f, 0.0f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(init_rejects_bad_input_and_keeps_state),
         cmocka_unit_test(windowed_search_matches_brute_force),
         cmocka_unit_test(tracking_passes_the_tip_of_a_spur),
+        cmocka_unit_test(next_vertex_in_both_directions_and_on_long_paths),
     };
     return cmocka_run_group_tests_name("path", tests, NULL, NULL);
 }

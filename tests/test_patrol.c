@@ -2,6 +2,7 @@
  * rules, the fast mode, and whole-team behaviour in the 1-D model. */
 #include "vt.h"
 #include "swarm1d.h"
+#include "vigil/wire.h"
 
 static struct vigil_patrol_view view(uint16_t id, float s, float a, float b,
                                      float v, int8_t dir)
@@ -203,6 +204,31 @@ static void invalid_views_are_rejected_without_state_change(void **state)
     assert_memory_equal(&p, &before, sizeof p);
 }
 
+static void forged_sums_cannot_silence_the_receiver(void **state)
+{
+    (void)state;
+    /* the largest sums a valid beacon may carry, from a neighbour that
+     * claims to know both sides: our own beacon must stay encodable */
+    struct vigil_patrol p;
+    mk(&p, 1, 300.0f, 0.4f, 100.0f, 1, 50.0f, 100.0f, VIGIL_DIV_FAST);
+    p.me.flags = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
+    struct vigil_patrol_view v = view(2, 101.0f, 100.0f, 200.0f, 100.0f, -1);
+    v.nl = 0;
+    v.nr = (uint16_t)(VIGIL_TEAM_MAX - 2u);
+    v.vr = (float)v.nr * VIGIL_SPEED_MAX;
+    v.flags = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
+    assert_int_equal(vigil_patrol_contact(&p, &v), 1);
+    assert_true((unsigned)p.me.nl + p.me.nr < VIGIL_TEAM_MAX);
+    assert_true(p.me.vr <= (float)p.me.nr * VIGIL_SPEED_MAX);
+    struct vigil_beacon b = {0.0f, 0.0f, 5.0f, p.me.s, p.me.a, p.me.b, 300.0f, p.me.vmax,
+                             p.me.vl, p.me.vr, p.me.nl, p.me.nr, p.me.dir, p.me.flags};
+    uint8_t buf[VIGIL_BEACON_LEN];
+    assert_int_equal(vigil_beacon_encode(&b, buf, sizeof buf), VIGIL_BEACON_LEN);
+    /* and a view claiming a team larger than VIGIL_TEAM_MAX is refused */
+    v.nl = 2;
+    assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
+}
+
 static void path_ends_claim_and_reverse(void **state)
 {
     (void)state;
@@ -378,6 +404,7 @@ int main(void)
         cmocka_unit_test(slow_end_robot_reaches_the_end_despite_a_fast_follower),
         cmocka_unit_test(folded_lane_contact_only_shares_information),
         cmocka_unit_test(invalid_views_are_rejected_without_state_change),
+        cmocka_unit_test(forged_sums_cannot_silence_the_receiver),
         cmocka_unit_test(path_ends_claim_and_reverse),
         cmocka_unit_test(initial_segment_is_the_start_point),
         cmocka_unit_test(bunched_start_spreads_out_and_visits_everything),

@@ -425,6 +425,7 @@ static void beacon_nonfinite_and_range(void **state)
     /* a sum of speeds larger than its count allows */
     b.vr = (float)b.nr * VIGIL_BEACON_VMAX + 1.0f; cases[nc++] = b; b = gold_b;
     b.nl = 0; b.vl = 0.5f; cases[nc++] = b; b = gold_b;
+    b.nl = VIGIL_TEAM_MAX / 2u; b.nr = VIGIL_TEAM_MAX / 2u; cases[nc++] = b; b = gold_b; /* too many */
     b.path_len = 0.0f; b.a = 0; b.b = 0; b.s = 0; cases[nc++] = b; b = gold_b;
     b.a = 21.0f; cases[nc++] = b; b = gold_b;          /* a > b */
     b.b = 301.0f; cases[nc++] = b; b = gold_b;         /* b > L */
@@ -499,8 +500,10 @@ static void beacon_random_round_trip(void **state)
         b.vmax = 100.0f * (1.0f - vigil_rng_unit(&r));
         b.vl = 10.0f * vigil_rng_unit(&r);
         b.vr = 10.0f * vigil_rng_unit(&r);
-        b.nl = (uint16_t)vigil_rng_below(&r, 65536u);
-        b.nr = (uint16_t)vigil_rng_below(&r, 65536u);
+        /* counts within a team (n_l + n_r < VIGIL_TEAM_MAX), at least one
+         * robot behind each sum of speeds */
+        b.nl = (uint16_t)(1u + vigil_rng_below(&r, VIGIL_TEAM_MAX / 2u - 1u));
+        b.nr = (uint16_t)(1u + vigil_rng_below(&r, VIGIL_TEAM_MAX / 2u - 1u));
         b.dir = vigil_rng_below(&r, 2) ? 1 : -1;
         b.flags = (uint8_t)vigil_rng_below(&r, 8);
         assert_int_equal(vigil_beacon_encode(&b, pl, sizeof pl), VIGIL_BEACON_LEN);

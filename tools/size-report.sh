@@ -38,8 +38,10 @@ if [ -n "$image" ]; then
   # group of objects defines: what a flight firmware really carries.
   in_image() {
     syms=$(for o in "$@"; do $NM --defined-only "$o" | awk 'NF == 3 && $2 ~ /[TtRr]/ { print $3 }'; done | sort -u)
-    $NM -S "$image" | awk 'NF == 4 { print $4, $2 }' | sort -u |
-      while read -r name hex; do echo "$syms" | grep -qx "$name" && echo $((0x$hex)); done |
+    # one line per symbol instance (address included): static helpers of
+    # the same name in two objects are two copies and both count
+    $NM -S "$image" | awk 'NF == 4 { print $4, $2, $1 }' | sort -u |
+      while read -r name hex addr; do echo "$syms" | grep -qx "$name" && echo $((0x$hex)); done |
       awk '{ t += $1 } END { print t + 0 }'
   }
   core_linked=$(in_image "$objdir/patrol.o" "$objdir/info.o" "$objdir/wire.o" "$patrol_only/agent.o")
@@ -51,7 +53,7 @@ if [ -n "$image" ]; then
   if [ "$core_linked" -le 6144 ]; then
     echo "    patrol core target 6144 B: met ($((6144 - core_linked)) B to spare)"
   else
-    echo "    patrol core target 6144 B: over by $((core_linked - 6144)) B"
+    echo "    FAIL: patrol core target 6144 B: over by $((core_linked - 6144)) B"; status=1
   fi
 fi
 

@@ -27,7 +27,7 @@ function depth(f,   i, d, best) {
 /^node:/ {
     t = field($0, "title"); l = field($0, "label")
     seen[t] = 1
-    bytes[t] = 0
+    if (!(t in bytes)) bytes[t] = 0   # a declaration elsewhere must not erase a frame
     if (match(l, /\\n[0-9]+ bytes/)) {
         bytes[t] = substr(l, RSTART + 2, RLENGTH - 8) + 0
         if (l ~ /dynamic/ && l !~ /bounded/) dynamic = dynamic " " short(t)

@@ -104,8 +104,6 @@ struct vigil_agent {
     uint8_t has_key;
     uint8_t started;     /* patrol state initialised (first step seen) */
     uint8_t leaving;
-    uint8_t sent_beacon;
-    uint8_t sent_info;
     uint32_t seq;        /* next sequence number */
     uint32_t last_step_ms;
     uint32_t last_beacon_ms;

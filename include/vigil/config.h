@@ -20,6 +20,12 @@
 #define VIGIL_SPEED_MAX 100.0f
 #endif
 
+/* Largest team: robots a UAV may count on its two sides plus itself
+ * (coordination variables n_l + n_r + 1). */
+#ifndef VIGIL_TEAM_MAX
+#define VIGIL_TEAM_MAX 16384
+#endif
+
 /* ---- radio frames (wire) ------------------------------------------------ */
 
 /* Largest frame on the radio, header and trailer included (bytes). 255 lets
@@ -145,6 +151,8 @@ VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
 
 VIGIL_STATIC_ASSERT((int)VIGIL_SPEED_MAX >= 1 && (int)VIGIL_SPEED_MAX <= 1000,
                     "VIGIL_SPEED_MAX must be in [1, 1000] m/s");
+VIGIL_STATIC_ASSERT(VIGIL_TEAM_MAX >= 2 && VIGIL_TEAM_MAX <= 65535,
+                    "VIGIL_TEAM_MAX must be in [2, 65535]");
 VIGIL_STATIC_ASSERT(VIGIL_FRAME_MAX >= 64 && VIGIL_FRAME_MAX <= 255,
                     "VIGIL_FRAME_MAX must be in [64, 255]");
 VIGIL_STATIC_ASSERT(VIGIL_REPLAY_PEERS >= 1 && VIGIL_REPLAY_PEERS <= 1024,

@@ -58,7 +58,8 @@ float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q);
 float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
                              float lo, float hi);
 
-/* Arc length of the first vertex strictly beyond s (by more than 1 mm)
+/* Arc length of the first vertex strictly beyond s (by more than 1 mm, or
+ * 1e-6 L on long paths)
  * towards increasing s (dir > 0) or decreasing s (dir < 0); L or 0 past the
  * last one. A setpoint never placed beyond it keeps a UAV on the path
  * through corners instead of cutting them. O(log n). */

@@ -156,6 +156,10 @@ VIGIL_CHECK int vigil_wire_open(const struct vigil_wire_key *key,
                                 struct vigil_frame_hdr *hdr,
                                 const uint8_t **payload);
 
+/* Little-endian 32-bit store and load, shared by the payload codecs. */
+void vigil_le32_put(uint8_t *p, uint32_t x);
+uint32_t vigil_le32_get(const uint8_t *p);
+
 /* CRC-32C of m[0, n) (check value: "123456789" -> 0xE3069283). */
 uint32_t vigil_crc32c(const uint8_t *m, size_t n);
 
