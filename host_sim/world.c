@@ -210,7 +210,14 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     if (radio_init(&w->radio, &rc, sc->seed) != 0)
         return -1;
     double dur = o->duration > 0 ? o->duration : sc->duration;
-    w->nticks = (int32_t)llround(dur * 1000.0 / sc->tick_ms);
+    double ticks = dur * 1000.0 / sc->tick_ms;
+    if (!(ticks >= 1.0) || ticks > 2147483647.0) {
+        snprintf(w->errmsg, sizeof w->errmsg,
+                 "%s: [world] duration: %.0f s at tick %d ms is %.3g ticks (1 .. 2^31 - 1)",
+                 sc->file, dur, (int)sc->tick_ms, ticks);
+        return -1;
+    }
+    w->nticks = (int32_t)llround(ticks);
     w->sample_ticks = (int)llround(sc->sample * 1000.0 / sc->tick_ms);
     if (w->sample_ticks < 1)
         w->sample_ticks = 1;
