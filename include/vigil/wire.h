@@ -54,6 +54,11 @@
  * configuration error that should show up in the rejection counters, not be
  * papered over).
  *
+ * Without a team key anyone in range can send a well-formed frame: the
+ * range checks (speeds, sums of speeds within count x VIGIL_SPEED_MAX,
+ * counts within VIGIL_TEAM_MAX) only bound the damage a forged beacon can
+ * do. Only the key stops forgery.
+ *
  * open() checks the envelope only: the payload is then parsed by
  * vigil_beacon_decode(), vigil_info_chunk_apply() or the grid module, and
  * only when that also succeeds does the caller vigil_replay_commit() the
