@@ -173,11 +173,10 @@ static int in_contact(const struct vigil_agent *ag, uint32_t now)
 }
 
 /* A teammate was heard in a way that counts as contact. */
-static void heard(struct vigil_agent *ag, uint16_t sender, uint32_t now)
+static void heard(struct vigil_agent *ag, uint32_t now)
 {
     ag->stats.contacts++;
     ag->last_contact_ms = now;
-    ag->last_peer = sender;
 }
 
 static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
@@ -193,7 +192,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     }
     float L = vigil_path_length(&ag->m.p.path);
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
-        heard(ag, hdr->sender, now); /* another path (altitude): info only */
+        heard(ag, now); /* another path (altitude): info only */
         return VIGIL_OK;
     }
     struct vigil_patrol_view v = {
@@ -205,7 +204,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
      * which equals ours within the tolerance, and rx refused our own id */
     rc = vigil_patrol_meet(&ag->m.p.patrol, &v);
     ag->stats.divisions += (uint32_t)rc;
-    heard(ag, hdr->sender, now);
+    heard(ag, now);
     return VIGIL_OK;
 }
 
@@ -225,7 +224,7 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         return rc;
     }
     ag->stats.grid_merged += (uint32_t)rc;
-    heard(ag, hdr->sender, now);
+    heard(ag, now);
     return VIGIL_OK;
 }
 

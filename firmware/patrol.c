@@ -279,7 +279,6 @@ int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *pe
     if (!leaving) {
         after_division(p, left);
     }
-    p->divisions++;
     return 1;
 }
 

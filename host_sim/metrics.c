@@ -17,19 +17,28 @@ int area_point_free(const struct sim_scenario *sc, float x, float y)
     return 1;
 }
 
-int area_idle_init(struct area_idle *m, const struct sim_scenario *sc)
+/* Zeroed grid of gw x gh cells of side `cell` from the area's corner. */
+static int area_alloc(struct area_idle *m, const struct sim_scenario *sc, float cell,
+                      int gw, int gh)
 {
     memset(m, 0, sizeof *m);
-    m->cell = sc->idle_cell;
+    m->cell = cell;
     m->x0 = sc->area.x0;
     m->y0 = sc->area.y0;
-    m->gw = (int)ceilf((sc->area.x1 - sc->area.x0) / m->cell);
-    m->gh = (int)ceilf((sc->area.y1 - sc->area.y0) / m->cell);
-    size_t n = (size_t)m->gw * (size_t)m->gh;
+    m->gw = gw;
+    m->gh = gh;
+    size_t n = (size_t)gw * (size_t)gh;
     m->free = calloc(n, 1);
     m->last = calloc(n, sizeof *m->last);
     m->visits = calloc(n, sizeof *m->visits);
-    if (!m->free || !m->last || !m->visits)
+    return (m->free && m->last && m->visits) ? 0 : -1;
+}
+
+int area_idle_init(struct area_idle *m, const struct sim_scenario *sc)
+{
+    float cell = sc->idle_cell;
+    if (area_alloc(m, sc, cell, (int)ceilf((sc->area.x1 - sc->area.x0) / cell),
+                   (int)ceilf((sc->area.y1 - sc->area.y0) / cell)) != 0)
         return -1;
     for (int j = 0; j < m->gh; j++)
         for (int i = 0; i < m->gw; i++) {
@@ -46,17 +55,7 @@ int area_idle_init(struct area_idle *m, const struct sim_scenario *sc)
 int area_idle_init_grid(struct area_idle *m, const struct sim_scenario *sc)
 {
     const struct sim_grid *g = &sc->grid;
-    memset(m, 0, sizeof *m);
-    m->cell = g->cell;
-    m->x0 = sc->area.x0;
-    m->y0 = sc->area.y0;
-    m->gw = g->w;
-    m->gh = g->h;
-    size_t n = (size_t)m->gw * (size_t)m->gh;
-    m->free = calloc(n, 1);
-    m->last = calloc(n, sizeof *m->last);
-    m->visits = calloc(n, sizeof *m->visits);
-    if (!m->free || !m->last || !m->visits)
+    if (area_alloc(m, sc, g->cell, g->w, g->h) != 0)
         return -1;
     for (int j = 0; j < g->h; j++)
         for (int i = 0; i < g->w; i++)

@@ -110,7 +110,6 @@ struct vigil_agent {
     uint32_t last_info_ms;
     uint32_t last_contact_ms;
     uint16_t info_cursor;
-    uint16_t last_peer;
     struct vigil_rng rng;
     union {
         struct {

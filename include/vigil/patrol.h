@@ -151,7 +151,6 @@ struct vigil_patrol {
     float turn_at;   /* common endpoint to turn at, or < 0 when none */
     int8_t turn_dir; /* direction to take at turn_at */
     uint16_t left_id, right_id; /* last neighbour heard on each side, 0 none */
-    uint32_t divisions; /* divisions applied (statistics) */
 };
 
 /* Start a robot at s0 (clamped to [0, L]) moving in dir0 (+1 or -1).
