@@ -69,6 +69,18 @@ MODULES_STAMP := $(BUILD)/modules.list
 $(shell mkdir -p $(BUILD) && echo '$(MODULES)' | cmp -s - $(MODULES_STAMP) || \
   echo '$(MODULES)' > $(MODULES_STAMP))
 
+# The flags that change what an object means: compilers and EXTRA_CFLAGS,
+# which is where limit overrides go (make EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64
+# -DVIGIL_GRID_MAX_H=64"). The stamp is rewritten only when they change, and
+# every object under $(BUILD) that exists then depends on it (see the end of
+# this file), so a build with other limits recompiles everything instead of
+# linking objects made with the old ones. tools/check-rebuild.sh tests this.
+CONFIG_FLAGS := CC=$(CC) ARM_CC=$(ARM_CC) EXTRA_CFLAGS=$(strip $(EXTRA_CFLAGS))
+CONFIG_STAMP := $(BUILD)/config.flags
+ifneq ($(file <$(CONFIG_STAMP)),$(CONFIG_FLAGS))
+$(file >$(CONFIG_STAMP),$(CONFIG_FLAGS))
+endif
+
 # ---- module fragments (may add to *_EXTRA, ALL_EXTRA, EXTRA_PHONY, targets) --
 
 # test_<suite>_EXTRA: extra sources (host and target) a suite links with.
@@ -199,7 +211,7 @@ $(BUILD)/arm/sizeof16.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | d
 # A patrol-only agent (VIGIL_AGENT_GRID=0), for the patrol core's footprint.
 $(BUILD)/arm/patrol-only/agent.o: firmware/agent.c | deps-target
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CORE) $(ARM_MODULE_FLAGS) $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
+	$(ARM_CC) $(ARM_CORE) $(ARM_MODULE_FLAGS) $(INCLUDES) $(EXTRA_CFLAGS) -DVIGIL_AGENT_GRID=0 -c $< -o $@
 $(BUILD)/arm/patrol-only/sizeof.o: tools/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_AGENT_GRID=0 -c $< -o $@
@@ -210,7 +222,7 @@ PATROL_ONLY_OBJ := $(patsubst %,$(BUILD)/arm/core/%.o,patrol info wire path rng 
   $(BUILD)/arm/patrol-only/agent.o
 $(BUILD)/arm/flight-example.elf: firmware/target/flight_example.c $(PATROL_ONLY_OBJ) | deps-target
 	$(ARM_CC) $(ARM_ARCH) -Os -std=c99 -Wall -Wextra -Werror -ffunction-sections -fdata-sections \
-	  -DVIGIL_AGENT_GRID=0 $(INCLUDES) --specs=nano.specs --specs=nosys.specs -nostartfiles \
+	  -DVIGIL_AGENT_GRID=0 $(INCLUDES) $(EXTRA_CFLAGS) --specs=nano.specs --specs=nosys.specs -nostartfiles \
 	  -Tfirmware/target/mps2.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments \
 	  -Wl,--entry=flight_reset $< $(PATROL_ONLY_OBJ) -o $@ -lm
 
@@ -241,3 +253,9 @@ endef
 $(foreach s,$(TARGET_SUITES),$(eval $(call arm_test_rule,$(s))))
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+
+# Objects built before the flags changed are out of date (CONFIG_STAMP above).
+BUILT_OBJ := $(shell find $(BUILD) -name '*.o' 2>/dev/null)
+ifneq ($(BUILT_OBJ),)
+$(BUILT_OBJ): $(CONFIG_STAMP)
+endif

@@ -68,10 +68,12 @@
 #ifndef VIGIL_INFO_CHUNK_EVENTS
 #define VIGIL_INFO_CHUNK_EVENTS 4
 #endif
-VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_BYTES >= 1 && VIGIL_INFO_CHUNK_BYTES <= 255,
-                    "VIGIL_INFO_CHUNK_BYTES must be in [1, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_EVENTS >= 1 && VIGIL_INFO_CHUNK_EVENTS <= 14,
-                    "VIGIL_INFO_CHUNK_EVENTS must be in [1, 14]");
+#if VIGIL_INFO_CHUNK_BYTES < 1 || VIGIL_INFO_CHUNK_BYTES > 255
+#error "VIGIL_INFO_CHUNK_BYTES must be in [1, 255]"
+#endif
+#if VIGIL_INFO_CHUNK_EVENTS < 1 || VIGIL_INFO_CHUNK_EVENTS > 14
+#error "VIGIL_INFO_CHUNK_EVENTS must be in [1, 14]"
+#endif
 
 /* ---- path (patrol, plan) ------------------------------------------------- */
 
@@ -104,15 +106,22 @@ VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_EVENTS >= 1 && VIGIL_INFO_CHUNK_EVENTS <= 1
 #define VIGIL_PLAN_GAP_PPM 100
 #endif
 
-VIGIL_STATIC_ASSERT(VIGIL_PLAN_TOL_PPM >= 1 && VIGIL_PLAN_TOL_PPM <= 1000,
-                    "VIGIL_PLAN_TOL_PPM must be in [1, 1000]");
-VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
-                    VIGIL_PLAN_GAP_PPM <= 10000,
-                    "VIGIL_PLAN_GAP_PPM must be in [2 * VIGIL_PLAN_TOL_PPM, 10000]");
+#if VIGIL_PLAN_TOL_PPM < 1 || VIGIL_PLAN_TOL_PPM > 1000
+#error "VIGIL_PLAN_TOL_PPM must be in [1, 1000]"
+#endif
+#if VIGIL_PLAN_GAP_PPM < 2 * VIGIL_PLAN_TOL_PPM || VIGIL_PLAN_GAP_PPM > 10000
+#error "VIGIL_PLAN_GAP_PPM must be in [2 * VIGIL_PLAN_TOL_PPM, 10000]"
+#endif
 
 /* ---- grid search (grid) -------------------------------------------------- */
 
-/* Largest grid, in cells along x and y. */
+/* Largest grid, in cells along x and y, each 2..255: GRID and INTENT
+ * payloads carry W and H in one byte each, and cell indices are u16 with
+ * 0xFFFE and 0xFFFF reserved, which 255 x 255 = 65025 cells leaves free.
+ * RAM grows with W x H (grid.h gives the formula): about 12.6 KB at 32 x 32,
+ * 780 KB at 255 x 255, plus a workspace of 4 bytes per cell. Raise both
+ * with -DVIGIL_GRID_MAX_W=.. -DVIGIL_GRID_MAX_H=.. on every file that
+ * includes a vigil header (make EXTRA_CFLAGS="..." does that). */
 #ifndef VIGIL_GRID_MAX_W
 #define VIGIL_GRID_MAX_W 32
 #endif
@@ -149,35 +158,58 @@ VIGIL_STATIC_ASSERT(VIGIL_PLAN_GAP_PPM >= 2 * VIGIL_PLAN_TOL_PPM &&
 
 /* ---- checks ------------------------------------------------------------- */
 
+/* Integer limits are checked by the preprocessor, so an out-of-range value
+ * stops the build with "#error VIGIL_X must be in [lo, hi]" naming the limit
+ * (override them with plain integer constants: -DVIGIL_GRID_MAX_W=64). The
+ * speed limit is a float, which the preprocessor cannot compare, so it is a
+ * static assert: a negative array size at the line below means it is out of
+ * range. */
 VIGIL_STATIC_ASSERT((int)VIGIL_SPEED_MAX >= 1 && (int)VIGIL_SPEED_MAX <= 1000,
                     "VIGIL_SPEED_MAX must be in [1, 1000] m/s");
-VIGIL_STATIC_ASSERT(VIGIL_TEAM_MAX >= 2 && VIGIL_TEAM_MAX <= 65535,
-                    "VIGIL_TEAM_MAX must be in [2, 65535]");
-VIGIL_STATIC_ASSERT(VIGIL_FRAME_MAX >= 64 && VIGIL_FRAME_MAX <= 255,
-                    "VIGIL_FRAME_MAX must be in [64, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_REPLAY_PEERS >= 1 && VIGIL_REPLAY_PEERS <= 1024,
-                    "VIGIL_REPLAY_PEERS must be in [1, 1024]");
-VIGIL_STATIC_ASSERT(VIGIL_REPLAY_WINDOW >= 1 && VIGIL_REPLAY_WINDOW <= 32,
-                    "VIGIL_REPLAY_WINDOW must be in [1, 32]");
-VIGIL_STATIC_ASSERT(VIGIL_INFO_LEN >= 1 && VIGIL_INFO_LEN <= 255,
-                    "VIGIL_INFO_LEN must be in [1, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_EVENT_MAX >= 1 && VIGIL_EVENT_MAX <= 255,
-                    "VIGIL_EVENT_MAX must be in [1, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_PATH_MAX_PTS >= 4 && VIGIL_PATH_MAX_PTS <= 65535,
-                    "VIGIL_PATH_MAX_PTS must be in [4, 65535]");
-VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_OBST >= 1 && VIGIL_PLAN_MAX_OBST <= 255,
-                    "VIGIL_PLAN_MAX_OBST must be in [1, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_CELLS >= 1 && VIGIL_PLAN_MAX_CELLS <= 4096,
-                    "VIGIL_PLAN_MAX_CELLS must be in [1, 4096]");
-VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_W >= 2 && VIGIL_GRID_MAX_W <= 255 &&
-                    VIGIL_GRID_MAX_H >= 2 && VIGIL_GRID_MAX_H <= 255,
-                    "VIGIL_GRID_MAX_W/H must be in [2, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_UAVS >= 1 && VIGIL_GRID_MAX_UAVS <= 255,
-                    "VIGIL_GRID_MAX_UAVS must be in [1, 255]");
-VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_D >= 1 && VIGIL_GRID_MAX_D <= 10000,
-                    "VIGIL_GRID_MAX_D must be in [1, 10000]");
-VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX >= 32 &&
-                    VIGIL_GRID_PAYLOAD_MAX <= VIGIL_FRAME_MAX,
-                    "VIGIL_GRID_PAYLOAD_MAX must be in [32, VIGIL_FRAME_MAX]");
+#if VIGIL_TEAM_MAX < 2 || VIGIL_TEAM_MAX > 65535
+#error "VIGIL_TEAM_MAX must be in [2, 65535]"
+#endif
+#if VIGIL_FRAME_MAX < 64 || VIGIL_FRAME_MAX > 255
+#error "VIGIL_FRAME_MAX must be in [64, 255]"
+#endif
+#if VIGIL_REPLAY_PEERS < 1 || VIGIL_REPLAY_PEERS > 1024
+#error "VIGIL_REPLAY_PEERS must be in [1, 1024]"
+#endif
+#if VIGIL_REPLAY_WINDOW < 1 || VIGIL_REPLAY_WINDOW > 32
+#error "VIGIL_REPLAY_WINDOW must be in [1, 32]"
+#endif
+#if VIGIL_INFO_LEN < 1 || VIGIL_INFO_LEN > 255
+#error "VIGIL_INFO_LEN must be in [1, 255]"
+#endif
+#if VIGIL_EVENT_MAX < 1 || VIGIL_EVENT_MAX > 255
+#error "VIGIL_EVENT_MAX must be in [1, 255]"
+#endif
+#if VIGIL_PATH_MAX_PTS < 4 || VIGIL_PATH_MAX_PTS > 65535
+#error "VIGIL_PATH_MAX_PTS must be in [4, 65535]"
+#endif
+#if VIGIL_PLAN_MAX_OBST < 1 || VIGIL_PLAN_MAX_OBST > 255
+#error "VIGIL_PLAN_MAX_OBST must be in [1, 255]"
+#endif
+#if VIGIL_PLAN_MAX_CELLS < 1 || VIGIL_PLAN_MAX_CELLS > 4096
+#error "VIGIL_PLAN_MAX_CELLS must be in [1, 4096]"
+#endif
+#if VIGIL_GRID_MAX_W < 2 || VIGIL_GRID_MAX_W > 255
+#error "VIGIL_GRID_MAX_W must be in [2, 255]"
+#endif
+#if VIGIL_GRID_MAX_H < 2 || VIGIL_GRID_MAX_H > 255
+#error "VIGIL_GRID_MAX_H must be in [2, 255]"
+#endif
+#if VIGIL_GRID_MAX_UAVS < 1 || VIGIL_GRID_MAX_UAVS > 255
+#error "VIGIL_GRID_MAX_UAVS must be in [1, 255]"
+#endif
+#if VIGIL_GRID_MAX_D < 1 || VIGIL_GRID_MAX_D > 10000
+#error "VIGIL_GRID_MAX_D must be in [1, 10000]"
+#endif
+#if VIGIL_GRID_PAYLOAD_MAX < 32 || VIGIL_GRID_PAYLOAD_MAX > VIGIL_FRAME_MAX
+#error "VIGIL_GRID_PAYLOAD_MAX must be in [32, VIGIL_FRAME_MAX]"
+#endif
+#if VIGIL_AGENT_GRID != 0 && VIGIL_AGENT_GRID != 1
+#error "VIGIL_AGENT_GRID must be 0 or 1"
+#endif
 
 #endif

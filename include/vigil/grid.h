@@ -126,7 +126,12 @@
 #include "vigil/rng.h"
 #include "vigil/wire.h"
 
-VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_CELLS <= 65000, "cell indices are u16");
+/* Cell indices are u16 and BFS distances share them with two sentinels
+ * (0xFFFE blocked, 0xFFFF unseen), so cells must stay below 0xFFFE; config.h
+ * keeps W and H within 255, which guarantees it (255 x 255 = 65025). */
+#if VIGIL_GRID_MAX_W * VIGIL_GRID_MAX_H > 65533
+#error "VIGIL_GRID_MAX_W * VIGIL_GRID_MAX_H must be at most 65533 (u16 cell indices)"
+#endif
 
 #define VIGIL_GRID_NONE 0xFFFFu /* "no cell" */
 #define VIGIL_GRID_P_ONE 32768u /* p_ij fixed point: 32768 = 1.0 */

@@ -38,3 +38,17 @@ grid-sizeof: deps-host ## sizeof(grid state / workspace) at 32x32 and 16x16
 	    tools/grid_sizeof.c -o $(BUILD)/grid-sizeof/grid_sizeof_$$n && \
 	  $(BUILD)/grid-sizeof/grid_sizeof_$$n; \
 	done
+
+# The limits a build really has (header and linked library), for
+# tools/check-rebuild.sh.
+GRID_PROBE := $(BUILD)/rel/limits_probe
+$(GRID_PROBE): $(BUILD)/rel/obj/tools/limits_probe.o $(BUILD)/rel/libvigil.a
+	$(CC) $(HOST_REL) $^ -o $@ -lm
+
+EXTRA_PHONY += check-limits
+check-limits: deps-host ## rebuild with other limits (64x64, 255x255, out of range): no stale objects
+	@MAKE="$(MAKE)" CHECK_BUILD=$(BUILD)/check-rebuild tools/check-rebuild.sh
+
+EXTRA_PHONY += bench-grid-check
+bench-grid-check: deps-host $(GRID_BENCH) $(GRID_PGOPT) ## bench-grid on broken maps: one message each, the rest run, non-zero exit
+	@MAKE="$(MAKE)" BUILD=$(BUILD) tools/check-bench-grid.sh
