@@ -5,8 +5,18 @@
  * radio range. Prints tables; timing-free, deterministic for given seeds.
  *
  * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]
+ *
+ * Every UAV of a run starts on the same cell: the first free cell in
+ * row-major order (top row first, then left to right), printed per layout
+ * and per map. Every *.map file of maps_dir is read, in name order; a file
+ * that cannot be read or parsed, or a map without a search on it (every cell
+ * blocked, a single free cell, free cells not all connected) is refused with
+ * one line naming the file and the reason, and the other maps still run.
+ * Exit status: 0 every target met; bit 0 (1) a target missed or a run
+ * failed; bit 1 (2) a map file was refused or the directory held none.
  */
 #include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,6 +26,7 @@
 #include "gridsim.h"
 #include "mapload.h"
 #include "pgopt.h"
+#include "vigil/err.h"
 #include "vigil/grid.h"
 
 #define PG_FLOOR 0.02
@@ -37,15 +48,28 @@ struct stats {
     double max_l, sum_l, sigma, cover, end, home;
     double max_l_sd; /* standard deviation of max l_i over seeds */
     int runs, completed;
+    int failed; /* runs the simulator refused (reported as they happen) */
     double log_lb_ratio; /* sum of log(max_l / LB) */
 };
 
-static int load_text(struct map *m, const char *name, const char *text, size_t len)
+/* Targets missed or runs failed; main exits with bit 0 set if any. */
+static int misses;
+
+/* Parse and check one map; on failure, the reason is in why (no output). */
+static int load_text(struct map *m, const char *name, const char *text, size_t len,
+                     char *why, size_t cap)
 {
     char msg[160];
-    if (mapload_parse(text, len, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H, &m->w, &m->h,
-                      m->blocked, msg, sizeof msg) != 0) {
-        fprintf(stderr, "%s: %s\n", name, msg);
+    int rc = mapload_parse(text, len, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H, &m->w, &m->h,
+                           m->blocked, msg, sizeof msg);
+    if (rc != 0) {
+        snprintf(why, cap, "%s%s", msg,
+                 rc == VIGIL_ERR_LIMIT ? " (raise the grid limits: see README, 'Raising"
+                                         " the limits')" : "");
+        return -1;
+    }
+    if (pgopt_check(m->w, m->h, m->blocked, msg, sizeof msg) != 0) {
+        snprintf(why, cap, "%s", msg);
         return -1;
     }
     snprintf(m->name, sizeof m->name, "%s", name);
@@ -60,6 +84,7 @@ static int load_text(struct map *m, const char *name, const char *text, size_t l
         }
     }
     if (pgopt_solve(m->w, m->h, m->blocked, PG_FLOOR, PG_ITERS, m->p, &m->prep) != 0) {
+        snprintf(why, cap, "PatrolGRAPH* optimiser out of memory");
         return -1;
     }
     return 0;
@@ -68,8 +93,11 @@ static int load_text(struct map *m, const char *name, const char *text, size_t l
 static long lower_bound(const struct map *m, int nuav, int d)
 {
     static uint16_t dist[VIGIL_GRID_MAX_CELLS], q[VIGIL_GRID_MAX_CELLS];
-    long cnt[VIGIL_GRID_MAX_CELLS + 1];
+    static long cnt[VIGIL_GRID_MAX_CELLS + 1];
     int n = m->w * m->h, head = 0, tail = 0, maxd = 0;
+    if (m->start >= n) { /* load_text refuses maps without a free cell */
+        return 0;
+    }
     for (int c = 0; c < n; c++) {
         dist[c] = 0xFFFF;
     }
@@ -112,9 +140,15 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
         struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, (uint16_t)d,
                                 alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0};
         struct gridsim_result r;
-        if (gridsim_run(&c, &r) != 0) {
-            fprintf(stderr, "simulation failed: %s %s\n", m->name, alg_name[alg]);
-            exit(1);
+        int rc = gridsim_run(&c, &r);
+        if (rc != 0) {
+            fflush(stdout);
+            fprintf(stderr, "bench-grid: run failed: %s, %s, M = %d, D = %d, seed %d: gridsim"
+                    " error %d (%s)\n", m->name, alg_name[alg], nuav, d, 1000 + k, rc,
+                    vigil_strerror(rc));
+            s.failed++;
+            misses++;
+            continue;
         }
         s.max_l += r.max_l;
         s.max_l_sd += (double)r.max_l * r.max_l;
@@ -131,6 +165,8 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
         }
         s.runs++;
     }
+    s.runs += s.failed; /* shown as not ok */
+    seeds = seeds - s.failed > 0 ? seeds - s.failed : 1;
     s.max_l /= seeds;
     s.max_l_sd = sqrt(fmax(0.0, s.max_l_sd / seeds - s.max_l * s.max_l));
     s.sum_l /= seeds;
@@ -174,8 +210,13 @@ static const struct map *layout(const char *name)
         }
     }
     const struct grid_layout *l = grid_layout_find(name);
-    if (l == NULL || n == 16 || load_text(&maps[n], name, l->text, strlen(l->text)) != 0) {
-        fprintf(stderr, "no layout %s\n", name);
+    char why[256] = "no such layout";
+    if (n == 16) {
+        snprintf(why, sizeof why, "more than 16 layouts");
+    }
+    if (l == NULL || n == 16 ||
+        load_text(&maps[n], name, l->text, strlen(l->text), why, sizeof why) != 0) {
+        fprintf(stderr, "bench-grid: layout %s: %s\n", name, why);
         exit(1);
     }
     return &maps[n++];
@@ -271,9 +312,6 @@ struct prow {
     double paper[4][3]; /* NC, LRTA*, EC, PG*: max l_i, sum l_i, sigma; -1 unknown */
 };
 
-/* Targets missed; main exits non-zero if any. */
-static int misses;
-
 /* check15: Node Count must land within 15 % of the paper's max l_i. */
 static void set_table(const char *title, const struct prow *rows, int nrows, int seeds,
                       int check15)
@@ -327,7 +365,8 @@ static void table2(int seeds)
         {"D=2", "m1-6-6", 3, 2, {{-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}, {-1, -1, -1}}},
         {"D=1", "m1-6-6", 3, 1, {{20, 58, .605}, {23, 68, .762}, {59, 175, 1.04}, {61, 182, .836}}},
     };
-    printf("\nTable II: start cell (0,0) for every UAV; layouts are ours (Fig. 1 was\n"
+    printf("\nTable II: every UAV starts on the first free cell in row-major order, listed\n"
+           "above per layout ((0,0), except (1,0) on m1-4-4); layouts are ours (Fig. 1 was\n"
            "lost): m1-4-4 two corners blocked, m1-6-6 / m1-8-8 a central 2x2 hole,\n"
            "m2-6-6 four holes one cell from the border, m3-6-6 the same plus a blocked\n"
            "corner (two degree-1 cells). Paper sigma printed as given, not judged.\n");
@@ -345,43 +384,89 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-static int load_dir(const char *dir, struct map **out)
+/* Whole file into buf (cap bytes); the length, or -1 with the reason. */
+static long read_file(const char *path, char *buf, size_t cap, char *why, size_t wcap)
 {
-    DIR *d = opendir(dir);
-    if (d == NULL) {
-        fprintf(stderr, "bench_grid: cannot open maps directory %s\n", dir);
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        snprintf(why, wcap, "cannot open: %s", strerror(errno));
         return -1;
     }
-    char *names[64];
-    int n = 0;
+    errno = 0;
+    size_t len = fread(buf, 1, cap, f);
+    int err = ferror(f) ? (errno ? errno : EIO) : 0, more = len == cap && fgetc(f) != EOF;
+    fclose(f);
+    if (err) {
+        snprintf(why, wcap, "read error: %s", strerror(err));
+        return -1;
+    }
+    if (more) {
+        snprintf(why, wcap, "larger than %zu bytes, more than any %ux%u map", cap,
+                 VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H);
+        return -1;
+    }
+    if (len == 0) {
+        snprintf(why, wcap, "empty file, not a Moving AI map");
+        return -1;
+    }
+    return (long)len;
+}
+
+/* Every *.map of dir, in name order. Returns the maps loaded (>= 0) and
+ * *refused, or -1 if dir cannot be read. */
+static int load_dir(const char *dir, struct map **out, int *refused)
+{
+    DIR *d = opendir(dir);
+    *refused = 0;
+    if (d == NULL) {
+        fprintf(stderr, "bench-grid: cannot open maps directory %s: %s\n", dir,
+                strerror(errno));
+        return -1;
+    }
+    char **names = NULL;
+    size_t n = 0, cap = 0;
     struct dirent *e;
-    while ((e = readdir(d)) != NULL && n < 64) {
+    while ((e = readdir(d)) != NULL) {
         size_t l = strlen(e->d_name);
         if (l > 4 && strcmp(e->d_name + l - 4, ".map") == 0) {
+            if (n == cap) {
+                cap = cap ? 2 * cap : 64;
+                char **nn = realloc(names, cap * sizeof *names);
+                if (nn == NULL) {
+                    fprintf(stderr, "bench-grid: out of memory listing %s\n", dir);
+                    exit(1);
+                }
+                names = nn;
+            }
             names[n++] = strdup(e->d_name);
         }
     }
     closedir(d);
-    qsort(names, (size_t)n, sizeof names[0], cmp_str);
-    struct map *maps = calloc((size_t)n, sizeof *maps);
+    qsort(names, n, sizeof names[0], cmp_str);
+    struct map *maps = calloc(n ? n : 1, sizeof *maps);
+    static char text[1 << 17]; /* a 255 x 255 map with CRLF is 66 KB */
+    if (maps == NULL) {
+        fprintf(stderr, "bench-grid: out of memory for %zu maps\n", n);
+        exit(1);
+    }
     int k = 0;
-    for (int i = 0; i < n; i++) {
-        char path[1024];
+    for (size_t i = 0; i < n; i++) {
+        char path[4096], why[320];
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        FILE *f = fopen(path, "rb");
-        static char text[1 << 17];
-        size_t len = f ? fread(text, 1, sizeof text, f) : 0;
-        if (f) {
-            fclose(f);
-        }
+        long len = read_file(path, text, sizeof text, why, sizeof why);
         names[i][strlen(names[i]) - 4] = '\0';
-        if (len > 0 && load_text(&maps[k], names[i], text, len) == 0) {
+        if (len > 0 && load_text(&maps[k], names[i], text, (size_t)len, why, sizeof why) == 0) {
             k++;
         } else {
-            printf("  (skipped %s: see message above)\n", names[i]);
+            fflush(stdout);
+            fprintf(stderr, "bench-grid: skipped %s: %s\n", path, why);
+            (*refused)++;
         }
         free(names[i]);
     }
+    free(names);
+    printf("\n== Maps from %s: %d of %zu .map file(s) loaded, %d refused%s\n", dir, k, n,
+           *refused, *refused ? " (reasons above)" : "");
     *out = maps;
     return k;
 }
@@ -389,13 +474,15 @@ static int load_dir(const char *dir, struct map **out)
 static void maps_section(struct map *maps, int n, int seeds)
 {
     static const int teams[4] = {1, 3, 6, 10}, dv[2] = {1, 3};
-    printf("\n== Maps: every chooser, UAVs start together at the first free cell\n"
-           "   (row-major); %d seeds; moves exclude the trip home; LB = max(ceil((F D - 1)/M),\n"
+    printf("\n== Maps: every chooser, UAVs start together at the first free cell in\n"
+           "   row-major order; %d seeds; moves exclude the trip home; LB = max(ceil((F D - 1)/M),\n"
            "   max_r r - 1 + ceil(D N_r / M)); 'cover' = ticks until every cell truly had D\n"
            "   visits; 'ok' = runs where every UAV finished at home\n", seeds);
     for (int i = 0; i < n; i++) {
-        printf("   %-18s %2ux%-2u F = %4d  PG* p: LS rms %.2e, stationary max |N pi - 1| %.3f\n",
-               maps[i].name, maps[i].w, maps[i].h, maps[i].free_cells, maps[i].prep.ls_rms,
+        printf("   %-18s %2ux%-2u F = %4d  start (%d,%d)  PG* p: LS rms %.2e, stationary max"
+               " |N pi - 1| %.3f\n",
+               maps[i].name, maps[i].w, maps[i].h, maps[i].free_cells,
+               maps[i].start % maps[i].w, maps[i].start / maps[i].w, maps[i].prep.ls_rms,
                maps[i].prep.stat_maxdev);
     }
     printf("%-18s %3s %2s %5s %-6s %8s %9s %8s %7s %5s\n", "map", "M", "D", "LB", "alg",
@@ -426,6 +513,9 @@ static void maps_section(struct map *maps, int n, int seeds)
             }
         }
     }
+    if (logn == 0) {
+        printf("\nTargets on 32x32 maps: not checked (no 32x32 map among these)\n");
+    }
     if (logn > 0) {
         double gm = exp(logsum / logn);
         printf("\nTargets on 32x32 maps, M >= 3, D = 1 (%d runs): worst FRONT/NC = %.3f"
@@ -444,6 +534,14 @@ static void radio_section(struct map *maps, int n, int seeds)
     printf("\n== Radio range: INTENT to teammates within Rcomm cells at once, one GRID\n"
            "   chunk per UAV per tick; D = 1; %d seeds; 'end' = ticks until the last UAV\n"
            "   is home\n", seeds);
+    int any = 0;
+    for (int i = 0; i < n; i++) {
+        any += maps[i].w == 32 && maps[i].h == 32;
+    }
+    if (any == 0) {
+        printf("   (run on 32x32 maps only; there is none among these)\n");
+        return;
+    }
     printf("%-18s %3s %-6s %6s %8s %9s %8s %8s %5s\n", "map", "M", "alg", "Rcomm", "max l_i",
            "sum l_i", "cover", "end", "ok");
     for (int i = 0; i < n; i++) {
@@ -477,11 +575,24 @@ int main(int argc, char **argv)
     int seeds_tab = 50, seeds_maps = 20;
     const char *dir = NULL;
     for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "-s") == 0 && i + 1 < argc) {
-            seeds_tab = atoi(argv[++i]);
-        } else if (strcmp(argv[i], "-S") == 0 && i + 1 < argc) {
-            seeds_maps = atoi(argv[++i]);
+        if ((strcmp(argv[i], "-s") == 0 || strcmp(argv[i], "-S") == 0) && i + 1 < argc) {
+            char *end;
+            long v = strtol(argv[i + 1], &end, 10);
+            if (*end != '\0' || v < 1 || v > 100000) {
+                fprintf(stderr, "bench-grid: %s %s: seeds must be a number in [1, 100000]\n",
+                        argv[i], argv[i + 1]);
+                return 2;
+            }
+            *(argv[i][1] == 's' ? &seeds_tab : &seeds_maps) = (int)v;
+            i++;
+        } else if (argv[i][0] == '-') {
+            fprintf(stderr, "usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]\n");
+            return 2;
         } else if (argv[i][0] != '\0') {
+            if (dir != NULL) {
+                fprintf(stderr, "bench-grid: one maps directory only (%s, %s)\n", dir, argv[i]);
+                return 2;
+            }
             dir = argv[i];
         }
     }
@@ -496,9 +607,9 @@ int main(int argc, char **argv)
         uniform_p(m, pu);
         pgopt_evaluate(m->w, m->h, m->blocked, pu, &u);
         free(pu);
-        printf("   %-7s F = %2d  optimised: LS rms %.2e, stationary max |N pi - 1| = %.3f;"
-               " uniform p: %.2e, %.3f\n",
-               m->name, m->free_cells, m->prep.ls_rms, m->prep.stat_maxdev, u.ls_rms,
+        printf("   %-7s F = %2d  start (%d,%d)  optimised: LS rms %.2e, stationary max"
+               " |N pi - 1| = %.3f; uniform p: %.2e, %.3f\n",
+               m->name, m->free_cells, m->start % m->w, m->start / m->w, m->prep.ls_rms, m->prep.stat_maxdev, u.ls_rms,
                u.stat_maxdev);
     }
     table1(seeds_tab);
@@ -509,16 +620,24 @@ int main(int argc, char **argv)
         return misses != 0;
     }
     struct map *maps = NULL;
-    int n = load_dir(dir, &maps);
-    if (n <= 0) {
-        printf("\n== Maps: none loaded from the given directory\n");
-        return n < 0 ? 1 : 0;
+    int refused = 0;
+    int n = load_dir(dir, &maps, &refused);
+    if (n > 0) {
+        maps_section(maps, n, seeds_maps);
+        radio_section(maps, n, seeds_maps);
     }
-    maps_section(maps, n, seeds_maps);
-    radio_section(maps, n, seeds_maps);
     free(maps);
+    int rc = misses != 0 ? 1 : 0;
     if (misses != 0) {
-        printf("\nbench-grid: %d target(s) MISSED\n", misses);
+        printf("\nbench-grid: %d target(s) MISSED or run(s) failed\n", misses);
     }
-    return misses != 0;
+    if (n <= 0) {
+        printf("\nbench-grid: no map loaded from %s\n", dir);
+        rc |= 2;
+    }
+    if (refused > 0) {
+        printf("\nbench-grid: %d map file(s) of %s refused (reasons above)\n", refused, dir);
+        rc |= 2;
+    }
+    return rc;
 }

@@ -4,7 +4,11 @@
  * prints a C table of p_ij (the firmware grid config's `p`, units of 1/32768,
  * order N, E, S, W per cell) with the least-squares and stationary
  * residuals in its comment. Layout names are those of tools/grid_layouts.c.
+ * Refuses (exit 1, with the reason) a file it cannot read, an empty or
+ * malformed map, and a grid without a search: every cell blocked, a single
+ * free cell, or free cells that are not all connected.
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,7 +35,7 @@ int main(int argc, char **argv)
     }
     const char *src = argv[ai];
     const char *ident = ai + 1 < argc ? argv[ai + 1] : "grid_p";
-    static char text[1 << 17];
+    static char text[1 << 17]; /* a 255 x 255 map with CRLF is 66 KB */
     size_t len;
     const struct grid_layout *l = grid_layout_find(src);
     if (l != NULL) {
@@ -40,11 +44,26 @@ int main(int argc, char **argv)
     } else {
         FILE *f = fopen(src, "rb");
         if (f == NULL) {
-            fprintf(stderr, "pg_opt: no layout or file %s\n", src);
+            fprintf(stderr, "pg_opt: %s: no such layout, and cannot open it as a file: %s\n",
+                    src, strerror(errno));
             return 1;
         }
         len = fread(text, 1, sizeof text, f);
+        int err = ferror(f), more = fgetc(f) != EOF;
         fclose(f);
+        if (err) {
+            fprintf(stderr, "pg_opt: %s: read error\n", src);
+            return 1;
+        }
+        if (more) {
+            fprintf(stderr, "pg_opt: %s: larger than %zu bytes, more than any %ux%u map\n", src,
+                    sizeof text, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H);
+            return 1;
+        }
+        if (len == 0) {
+            fprintf(stderr, "pg_opt: %s: empty file, not a Moving AI map\n", src);
+            return 1;
+        }
     }
     static uint8_t blocked[VIGIL_GRID_MAX_CELLS];
     static uint16_t p[4 * VIGIL_GRID_MAX_CELLS];
@@ -52,6 +71,10 @@ int main(int argc, char **argv)
     char msg[160];
     if (mapload_parse(text, len, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H, &w, &h, blocked, msg,
                       sizeof msg) != 0) {
+        fprintf(stderr, "pg_opt: %s: %s\n", src, msg);
+        return 1;
+    }
+    if (pgopt_check(w, h, blocked, msg, sizeof msg) != 0) {
         fprintf(stderr, "pg_opt: %s: %s\n", src, msg);
         return 1;
     }

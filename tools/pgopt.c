@@ -2,6 +2,7 @@
 #include "pgopt.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,6 +14,66 @@ static int nb(uint16_t w, uint16_t h, const uint8_t *b, int c, int k)
         return -1;
     }
     return ny * w + nx;
+}
+
+int pgopt_check(uint16_t w, uint16_t h, const uint8_t *b, char *msg, size_t cap)
+{
+    int N = w * h, free_cells = 0, first = -1;
+    for (int c = 0; c < N; c++) {
+        if (!b[c]) {
+            free_cells++;
+            first = first < 0 ? c : first;
+        }
+    }
+    if (free_cells == 0) {
+        snprintf(msg, cap, "every cell of the %ux%u map is blocked: nothing to search", w, h);
+        return -1;
+    }
+    if (free_cells == 1) {
+        snprintf(msg, cap, "the %ux%u map has a single free cell (%d,%d): no edge to move along",
+                 w, h, first % w, first / w);
+        return -1;
+    }
+    /* label components by BFS; comp[c] = 0 unvisited */
+    int *comp = calloc((size_t)N, sizeof(int)), *q = calloc((size_t)N, sizeof(int));
+    if (comp == NULL || q == NULL) {
+        free(comp), free(q);
+        snprintf(msg, cap, "out of memory");
+        return -1;
+    }
+    int ncomp = 0, stray = -1;
+    for (int s = 0; s < N; s++) {
+        if (b[s] || comp[s] != 0) {
+            continue;
+        }
+        ncomp++;
+        stray = ncomp == 2 ? s : stray;
+        int head = 0, tail = 0;
+        comp[s] = ncomp;
+        q[tail++] = s;
+        while (head < tail) {
+            int c = q[head++];
+            for (int k = 0; k < 4; k++) {
+                int n = nb(w, h, b, c, k);
+                if (n >= 0 && comp[n] == 0) {
+                    comp[n] = ncomp;
+                    q[tail++] = n;
+                }
+            }
+        }
+    }
+    free(comp), free(q);
+    if (ncomp > 1) {
+        snprintf(msg, cap,
+                 "free cells are not connected: %d components; cell (%d,%d) cannot be reached"
+                 " from cell (%d,%d)",
+                 ncomp, stray % w, stray / w, first % w, first / w);
+        return -1;
+    }
+    if (cap > 0) {
+        msg[0] = '\0';
+    }
+    return 0;
 }
 
 /* Project v[0..n) onto {v >= lo, sum v = 1} (sort-free for n <= 4). */
@@ -175,6 +236,10 @@ int pgopt_solve(uint16_t w, uint16_t h, const uint8_t *b, double floor_p,
                 int max_iters, uint16_t *out, struct pgopt_report *rep)
 {
     int N = w * h, F = 0;
+    char why[160];
+    if (pgopt_check(w, h, b, why, sizeof why) != 0) {
+        return -1;
+    }
     double *p = calloc((size_t)N * 4, sizeof(double));
     double *y = calloc((size_t)N * 4, sizeof(double));
     double *prev = calloc((size_t)N * 4, sizeof(double));

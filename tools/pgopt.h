@@ -17,6 +17,7 @@
 #ifndef VIGIL_TOOLS_PGOPT_H
 #define VIGIL_TOOLS_PGOPT_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 struct pgopt_report {
@@ -26,10 +27,20 @@ struct pgopt_report {
     int iters;
 };
 
+/* Is the grid one PatrolGRAPH* (and a grid search) can run on? Needs at
+ * least two free cells and every free cell 4-connected to every other one:
+ * an all-blocked map has no vertex, a single free cell (a 1 x 1 map) no edge,
+ * and a cell outside the start's component can never be visited. Returns 0,
+ * or -1 with "what is wrong" in msg (NUL-terminated, truncated to cap), e.g.
+ * "free cells are not connected: 2 components; cell (3,0) cannot be
+ * reached from cell (0,0)". */
+int pgopt_check(uint16_t w, uint16_t h, const uint8_t *blocked, char *msg, size_t cap);
+
 /* Optimise p for a w x h grid (blocked[y*w+x] != 0 = blocked) and write it
  * in the firmware's form: p[4c + k] (dir k = N, E, S, W) in units of
  * 1/32768, 0 on closed directions, each free cell summing to exactly 32768.
- * Returns 0, or -1 (no memory / bad grid). rep may be NULL. */
+ * Returns 0, or -1 (no memory, or a grid pgopt_check refuses). rep may be
+ * NULL. */
 int pgopt_solve(uint16_t w, uint16_t h, const uint8_t *blocked, double floor_p,
                 int max_iters, uint16_t *p, struct pgopt_report *rep);
 
