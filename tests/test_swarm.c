@@ -31,7 +31,8 @@ struct sw {
     int nq;
     float last[SW_BINS];
     float max_gap, gap_from;
-    uint32_t rejected;
+    uint32_t rejected; /* frames an agent refused */
+    uint32_t full;     /* ticks the frame queue filled up (frames left unsent) */
 };
 
 static void sw_init(struct sw *w, float L)
@@ -110,8 +111,20 @@ static void sw_tick(struct sw *w)
             w->q[w->nq].len = (uint8_t)len;
             w->nq++;
         }
+        w->full += w->nq == SW_QUEUE;
     }
     w->now += SW_DT_MS;
+}
+
+/* Worst idleness since gap_from, open gaps included: a stretch not revisited
+ * since then counts for the whole time, not only gaps that were closed. */
+static float sw_max_idleness(const struct sw *w)
+{
+    float m = w->max_gap;
+    for (int k = 0; k < SW_BINS; k++) {
+        m = fmaxf(m, sw_t(w) - fmaxf(w->last[k], w->gap_from));
+    }
+    return m;
 }
 
 static float sw_speed_sum(const struct sw *w)
@@ -221,14 +234,18 @@ static void paper_mode_team_converges_and_meets_eq15(void **state)
         while (sw_t(&world) < t_end) {
             sw_tick(&world);
         }
-        float ratio = world.max_gap / bound;
+        /* Before, only closed gaps counted (world.max_gap), so a stretch
+         * never revisited in the window could not fail this check. */
+        float idle = sw_max_idleness(&world);
+        float ratio = idle / bound;
         worst_ratio = fmaxf(worst_ratio, ratio);
         lo_ratio = fminf(lo_ratio, ratio);
         if (fabsf(ratio - 1.0f) > 0.04f) {
             fail_msg("seed %u: max idleness %.1f s vs 2L/sum v %.1f s", (unsigned)seed,
-                     (double)world.max_gap, (double)bound);
+                     (double)idle, (double)bound);
         }
         assert_int_equal(world.rejected, 0);
+        assert_int_equal(world.full, 0);
     }
     print_message("agents, paper mode: worst convergence %.0f s; idleness / (2L/sum v) in [%.3f, %.3f]\n",
                   (double)worst_t, (double)lo_ratio, (double)worst_ratio);
@@ -244,6 +261,15 @@ static float after(struct sw *w, float t_max)
     }
     return (t - t0) / ((float)sw_live(w) * w->L / sw_speed_sum(w));
 }
+
+/* Paper mode has no finite bound (one-to-one division converges
+ * asymptotically); its limits are the measured worst (join 3.74, failure
+ * 3.16 x N L / sum v over these 20 seeds) plus a third, so a regression that
+ * slows recovery by a third fails. Fast mode: 2 x N L / sum v. Before, the
+ * paper-mode ratios were printed only, and `rejected` never checked. */
+#define SW_PAPER_JOIN_MAX 5.0f
+#define SW_PAPER_FAIL_MAX 4.2f
+#define SW_FAST_MAX 2.0f
 
 static void join_failure_and_event_spread(void **state)
 {
@@ -296,9 +322,17 @@ static void join_failure_and_event_spread(void **state)
                 fail_msg("mode %u seed %u: no convergence after failure", mode, (unsigned)seed);
             }
             wf = fmaxf(wf, q);
-            if (mode == VIGIL_DIV_FAST && (wj > 2.0f || wf > 2.0f)) {
-                fail_msg("fast mode seed %u: join %.2f, failure %.2f x N L / sum v",
-                         (unsigned)seed, (double)wj, (double)wf);
+            float jmax = mode == VIGIL_DIV_FAST ? SW_FAST_MAX : SW_PAPER_JOIN_MAX;
+            float fmax = mode == VIGIL_DIV_FAST ? SW_FAST_MAX : SW_PAPER_FAIL_MAX;
+            if (wj > jmax || wf > fmax) {
+                fail_msg("%s mode seed %u: join %.2f (limit %.1f), failure %.2f (limit %.1f)"
+                         " x N L / sum v", mode ? "fast" : "paper", (unsigned)seed, (double)wj,
+                         (double)jmax, (double)wf, (double)fmax);
+            }
+            /* every frame sent was accepted: honest agents, no corruption */
+            if (world.rejected != 0 || world.full != 0) {
+                fail_msg("mode %u seed %u: %u frames rejected, %u ticks with a full queue", mode,
+                         (unsigned)seed, (unsigned)world.rejected, (unsigned)world.full);
             }
         }
         print_message("agents, %s mode: worst convergence / (N L / sum v): join %.2f, failure %.2f;"
