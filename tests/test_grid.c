@@ -352,24 +352,43 @@ static void d_visits_then_home(void **state)
             init_grid(&ga, 4, 4, b, 0, d, alg, 0, 100u + d, NULL);
             uint32_t sum_before_home = 0;
             int home_dist = -1, rc = 0;
+            uint32_t home_steps = 0;
             uint16_t n;
+            /* Before, this loop checked `under > 0 || moves > 0` (true after
+             * the first move whatever the code does) and never used
+             * home_dist. Now: a search move is made only while some cell
+             * has u < D, the search never stops while one has, and the trip
+             * home is exactly the BFS distance from where the search ended. */
             for (int i = 0; i < 20000; i++) {
                 uint16_t under = vigil_grid_under(&ga);
+                int phase = vigil_grid_phase(&ga);
+                uint16_t from = vigil_grid_cell(&ga);
                 rc = vigil_grid_next(&ga, &ws, &n);
                 assert_true(rc >= 0);
+                if (phase == VIGIL_GRID_SEARCH && under > 0) {
+                    /* Algorithm 1 keeps searching while min u < D */
+                    assert_int_equal(rc, 0);
+                    assert_int_equal(vigil_grid_phase(&ga), VIGIL_GRID_SEARCH);
+                }
+                if (vigil_grid_phase(&ga) == VIGIL_GRID_SEARCH) {
+                    assert_true(under > 0); /* and only then */
+                }
+                if (phase == VIGIL_GRID_SEARCH && vigil_grid_phase(&ga) != VIGIL_GRID_SEARCH) {
+                    /* the loop ends exactly when min u >= D */
+                    assert_int_equal(under, 0);
+                    home_dist = vigil_grid_distance(&ga, &ws, from, 0);
+                    assert_true(home_dist >= 0);
+                }
                 if (rc == 1) {
                     break;
                 }
-                if (vigil_grid_phase(&ga) == VIGIL_GRID_HOME && home_dist < 0) {
-                    /* the loop ends exactly when min u >= D */
-                    assert_int_equal(under, 0);
-                    home_dist = vigil_grid_home_moves(&ga);
-                }
-                if (vigil_grid_phase(&ga) == VIGIL_GRID_SEARCH) {
-                    assert_true(vigil_grid_under(&ga) > 0 || vigil_grid_moves(&ga) > 0);
-                }
+                home_steps += vigil_grid_phase(&ga) == VIGIL_GRID_HOME;
             }
             assert_int_equal(rc, 1);
+            assert_int_equal(vigil_grid_phase(&ga), VIGIL_GRID_DONE);
+            assert_true(home_dist >= 0);
+            assert_int_equal(home_steps, (uint32_t)home_dist);
+            assert_int_equal(vigil_grid_home_moves(&ga), (uint32_t)home_dist);
             for (uint16_t c = 0; c < 16; c++) {
                 if (!b[c]) {
                     assert_true(vigil_grid_visits(&ga, c) >= d);

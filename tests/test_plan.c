@@ -680,8 +680,12 @@ static void random_layouts(void **state)
     }
     print_message("random layouts: %u planned, %u infeasible, merged better on %u\n", ok,
                   infeasible, better);
-    assert_true(ok >= N_RANDOM * 3u / 4u);
-    assert_true(better >= ok / 2u);
+    /* The README's figures: 177 of the 200 layouts have a connected free
+     * space (a property of the generator, checked against the flood fill
+     * above), and the merged plan is strictly better on every one of them.
+     * Before, `better >= ok / 2` let 88 of them be no better. */
+    assert_int_equal(ok, 177u);
+    assert_int_equal(better, ok);
 }
 
 int main(void)
