@@ -350,8 +350,8 @@ static void setpoint_follows_the_path_and_leave_holds(void **state)
  * frames to all (optionally dropping some), flying 1 m cells at 1 m/s. */
 struct grid_run {
     uint32_t done_ms;      /* all three DONE, at home */
-    uint32_t sent, lost;   /* frames sent to a teammate / of those, dropped */
-    uint32_t moves;        /* search moves of the team (sum over copies) */
+    unsigned sent, lost;   /* frames sent to a teammate / of those, dropped */
+    unsigned moves;        /* search moves of the team (sum over copies) */
     unsigned dup_visits;   /* cell entries beyond the first, from the poses */
 };
 
@@ -449,7 +449,7 @@ static int grid_team(uint8_t alg, unsigned drop_percent, struct grid_run *out)
                 assert_int_equal(vigil_grid_cell(g), 0); /* home */
                 assert_near(pose[i].x, 0.5f, 1e-4f);
                 assert_near(pose[i].y, 0.5f, 1e-4f);
-                out->moves += vigil_grid_moves(g);
+                out->moves += (unsigned)vigil_grid_moves(g);
             }
             /* every free cell was really flown over by someone */
             for (uint16_t c = 0; c < 36; c++) {
