@@ -4,8 +4,9 @@
 # library accepts) in its own build directory three times: default limits,
 # 64 x 64, then the default again; each time the probe must report the
 # limits asked for and a library that agrees (stale objects would not).
-# Then 255 x 255, the documented maximum, must build and agree, and an
-# out-of-range limit must stop the build with an #error naming it.
+# Then 255 x 255, the documented maximum, must build and agree and pass the
+# grid suites, and an out-of-range limit must stop the build with an #error
+# naming it.
 # Run by `make check-limits`; exits non-zero on the first failure.
 set -u
 MAKE=${MAKE:-make}
@@ -28,6 +29,15 @@ probe 32x32 ""
 probe 64x64 "-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64"
 probe 32x32 ""
 probe 255x255 "-DVIGIL_GRID_MAX_W=255 -DVIGIL_GRID_MAX_H=255"
+
+# The grid suites pass at the largest grid too (host, ASan/UBSan).
+big="-DVIGIL_GRID_MAX_W=255 -DVIGIL_GRID_MAX_H=255"
+for t in grid grid_map; do
+  "$MAKE" --no-print-directory -s BUILD="$B" EXTRA_CFLAGS="$big" "$B/host/test_$t" \
+    >"$B.log" 2>&1 || { cat "$B.log"; fail "build of test_$t at 255x255"; }
+  "$B/host/test_$t" >"$B.log" 2>&1 || { cat "$B.log"; fail "test_$t at 255x255"; }
+  echo "check-rebuild: test_$t passes with $big"
+done
 
 # Out of range: the build must stop and name the limit and its range.
 for bad in "VIGIL_GRID_MAX_W=256:VIGIL_GRID_MAX_W must be in \[2, 255\]" \
