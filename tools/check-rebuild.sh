@@ -40,16 +40,17 @@ for t in grid grid_map; do
 done
 
 # Out of range: the build must stop and name the limit and its range.
-for bad in "VIGIL_GRID_MAX_W=256:VIGIL_GRID_MAX_W must be in \[2, 255\]" \
-           "VIGIL_GRID_MAX_H=1:VIGIL_GRID_MAX_H must be in \[2, 255\]" \
-           "VIGIL_TEAM_MAX=1:VIGIL_TEAM_MAX must be in \[2, 65535\]"; do
+for bad in "VIGIL_GRID_MAX_W=256:#error \"VIGIL_GRID_MAX_W must be in \[2, 255\]\"" \
+           "VIGIL_GRID_MAX_H=1:#error \"VIGIL_GRID_MAX_H must be in \[2, 255\]\"" \
+           "VIGIL_TEAM_MAX=1:#error \"VIGIL_TEAM_MAX must be in \[2, 65535\]\"" \
+           "VIGIL_SPEED_MAX=2000.0f:VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s. is negative"; do
   def=${bad%%:*}; msg=${bad#*:}
   if "$MAKE" --no-print-directory -s BUILD="$B" EXTRA_CFLAGS="-D$def" "$PROBE" \
       >"$B.log" 2>&1; then
     fail "-D$def built; it must be refused"
   fi
-  grep -q "#error \"$msg\"" "$B.log" || { cat "$B.log"; fail "-D$def: no #error naming the limit"; }
-  echo "check-rebuild: -D$def refused: $(grep -m1 -o "#error \"$msg\"" "$B.log")"
+  grep -q "$msg" "$B.log" || { cat "$B.log"; fail "-D$def: no error naming the limit"; }
+  echo "check-rebuild: -D$def refused: $(grep -m1 -o "$msg" "$B.log")"
 done
 rm -f "$B.log"
 echo "check-rebuild: every build with changed limits rebuilt; out-of-range limits refused"

@@ -161,11 +161,11 @@
 /* Integer limits are checked by the preprocessor, so an out-of-range value
  * stops the build with "#error VIGIL_X must be in [lo, hi]" naming the limit
  * (override them with plain integer constants: -DVIGIL_GRID_MAX_W=64). The
- * speed limit is a float, which the preprocessor cannot compare, so it is a
- * static assert: a negative array size at the line below means it is out of
- * range. */
-VIGIL_STATIC_ASSERT((int)VIGIL_SPEED_MAX >= 1 && (int)VIGIL_SPEED_MAX <= 1000,
-                    "VIGIL_SPEED_MAX must be in [1, 1000] m/s");
+ * speed limit is a float, which the preprocessor cannot compare: out of
+ * range, the compiler reports that the size of the array named
+ * VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s is negative. */
+typedef char VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s
+    [((int)VIGIL_SPEED_MAX >= 1 && (int)VIGIL_SPEED_MAX <= 1000) ? 1 : -1];
 #if VIGIL_TEAM_MAX < 2 || VIGIL_TEAM_MAX > 65535
 #error "VIGIL_TEAM_MAX must be in [2, 65535]"
 #endif

@@ -281,7 +281,8 @@ VIGIL_CHECK int vigil_grid_intent_encode(const struct vigil_grid *g,
 VIGIL_CHECK int vigil_grid_intent_decode(struct vigil_grid *g,
                                          const uint8_t *buf, size_t len);
 
-VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX <= VIGIL_WIRE_PAYLOAD_MAX,
-                    "VIGIL_GRID_PAYLOAD_MAX must fit one frame: lower it or raise VIGIL_FRAME_MAX");
+#if VIGIL_GRID_PAYLOAD_MAX > VIGIL_WIRE_PAYLOAD_MAX
+#error "VIGIL_GRID_PAYLOAD_MAX must fit one frame (<= VIGIL_FRAME_MAX - 22): lower it or raise VIGIL_FRAME_MAX"
+#endif
 
 #endif
