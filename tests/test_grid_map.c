@@ -1,5 +1,6 @@
-/* Tests for tools/mapload.c (Moving AI .map parser) and tools/grid_layouts.c
- * (the M0-M3 layouts and their property checker), host and target. */
+/* Tests for tools/mapload.c (Moving AI .map parser), tools/grid_layouts.c
+ * (the M0-M3 layouts and their property checker) and the map check of
+ * tools/pgopt.c that bench_grid and pg_opt apply, host and target. */
 #include "vt.h"
 
 #include "vigil/config.h"
@@ -8,6 +9,7 @@
 
 #include "../tools/grid_layouts.h"
 #include "../tools/mapload.h"
+#include "../tools/pgopt.h"
 
 static uint8_t blocked[VIGIL_GRID_MAX_CELLS], before[VIGIL_GRID_MAX_CELLS];
 static char msg[160];
@@ -142,6 +144,44 @@ static void property_checker_by_hand(void **state)
     assert_int_equal(p.blocked_cells, 0);
 }
 
+/* A map with no search on it is refused with a reason; before pgopt_check
+ * existed, pg_opt printed a table for each of these and exited 0, and
+ * bench_grid indexed cell 65535 of an all-blocked map. */
+static void maps_without_a_search_are_refused(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *text, *why;
+    } bad[] = {
+        {"type octile\nheight 2\nwidth 2\nmap\n@@\n@@\n", "every cell of the 2x2 map is blocked"},
+        {"type octile\nheight 1\nwidth 1\nmap\n.\n", "single free cell (0,0)"},
+        {"type octile\nheight 2\nwidth 3\nmap\n@@.\n@@@\n", "single free cell (2,0)"},
+        {"type octile\nheight 2\nwidth 3\nmap\n.@.\n.@.\n",
+         "not connected: 2 components; cell (2,0) cannot be reached from cell (0,0)"},
+        {"type octile\nheight 3\nwidth 3\nmap\n.@.\n@.@\n.@.\n", "5 components"},
+    };
+    char why[160];
+    uint16_t w, h;
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        assert_int_equal(parse(bad[i].text, &w, &h), 0);
+        why[0] = '\0';
+        assert_int_equal(pgopt_check(w, h, blocked, why, sizeof why), -1);
+        if (strstr(why, bad[i].why) == NULL) {
+            fail_msg("map %u: '%s' does not say '%s'", (unsigned)i, why, bad[i].why);
+        }
+    }
+    /* connected maps pass, with an empty message */
+    static const char *good[] = {"type octile\nheight 1\nwidth 2\nmap\n..\n",
+                                 "type octile\nheight 2\nwidth 3\nmap\n.@.\n...\n"};
+    for (size_t i = 0; i < 2; i++) {
+        assert_int_equal(parse(good[i], &w, &h), 0);
+        assert_int_equal(pgopt_check(w, h, blocked, why, sizeof why), 0);
+        assert_string_equal(why, "");
+    }
+    assert_int_equal(parse(grid_layout_find("m3-6-6")->text, &w, &h), 0);
+    assert_int_equal(pgopt_check(w, h, blocked, why, sizeof why), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -149,6 +189,7 @@ int main(void)
         cmocka_unit_test(malformed_maps_are_rejected_with_line_and_column),
         cmocka_unit_test(layouts_have_their_properties),
         cmocka_unit_test(property_checker_by_hand),
+        cmocka_unit_test(maps_without_a_search_are_refused),
     };
     return cmocka_run_group_tests_name("grid_map", tests, NULL, NULL);
 }

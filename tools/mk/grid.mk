@@ -1,6 +1,6 @@
 # grid module: host tools, benchmark and per-suite extra sources.
 
-test_grid_map_EXTRA := tools/mapload.c tools/grid_layouts.c
+test_grid_map_EXTRA := tools/mapload.c tools/grid_layouts.c tools/pgopt.c
 
 GRID_BENCH_SRC := tools/bench_grid.c tools/gridsim.c tools/pgopt.c tools/mapload.c \
   tools/grid_layouts.c
