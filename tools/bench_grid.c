@@ -8,7 +8,8 @@
  *
  * Every UAV of a run starts on the same cell: the first free cell in
  * row-major order (top row first, then left to right), printed per layout
- * and per map. Every *.map file of maps_dir is read, in name order; a file
+ * and per map. Every *.map file of maps_dir is read, in name order (other
+ * entries are listed once as ignored, with their count); a file
  * that cannot be read or parsed, or a map without a search on it (every cell
  * blocked, a single free cell, free cells not all connected) is refused with
  * one line naming the file and the reason, and the other maps still run.
@@ -424,11 +425,30 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         return -1;
     }
     char **names = NULL;
-    size_t n = 0, cap = 0;
+    size_t n = 0, cap = 0, ignored = 0;
+    char ignored_list[200] = "";
+    int truncated = 0;
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
         size_t l = strlen(e->d_name);
-        if (l > 4 && strcmp(e->d_name + l - 4, ".map") == 0) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) {
+            continue;
+        }
+        if (l <= 4 || strcmp(e->d_name + l - 4, ".map") != 0) {
+            size_t used = strlen(ignored_list);
+            if (truncated) {
+                /* names while they fit; the count is always complete */
+            } else if (used + l + 8 < sizeof ignored_list) {
+                snprintf(ignored_list + used, sizeof ignored_list - used, "%s%s",
+                         ignored ? ", " : "", e->d_name);
+            } else {
+                snprintf(ignored_list + used, sizeof ignored_list - used, ", ...");
+                truncated = 1;
+            }
+            ignored++;
+            continue;
+        }
+        {
             if (n == cap) {
                 cap = cap ? 2 * cap : 64;
                 char **nn = realloc(names, cap * sizeof *names);
@@ -442,6 +462,11 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         }
     }
     closedir(d);
+    if (ignored > 0) {
+        fflush(stdout);
+        fprintf(stderr, "bench-grid: ignored %zu entr%s of %s without the .map suffix: %s\n",
+                ignored, ignored == 1 ? "y" : "ies", dir, ignored_list);
+    }
     qsort(names, n, sizeof names[0], cmp_str);
     struct map *maps = calloc(n ? n : 1, sizeof *maps);
     static char text[1 << 17]; /* a 255 x 255 map with CRLF is 66 KB */

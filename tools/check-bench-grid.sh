@@ -5,6 +5,7 @@
 #     (every cell blocked, disconnected, a single free cell, empty,
 #     malformed, a directory named *.map, and unreadable when not run as
 #     root);
+#   - a file without the .map suffix is reported as ignored, once;
 #   - every good map still runs (its rows are in the Maps table);
 #   - the exit status is non-zero, with bit 1 (maps refused) set;
 #   - a target miss alone (few seeds, good maps only) exits with status 1;
@@ -27,6 +28,7 @@ hdr() { printf 'type octile\nheight %s\nwidth %s\nmap\n' "$1" "$2"; }
 { hdr 2 3; printf '...\n.x.\n'; } >"$D/maps/malformed.map"
 : >"$D/maps/empty.map"
 mkdir "$D/maps/a-directory.map"
+echo "not a map" >"$D/maps/notes.txt"
 expect="all-blocked:every cell of the 3x3 map is blocked
 disconnected:free cells are not connected: 2 components
 one-cell:single free cell
@@ -51,6 +53,8 @@ echo "$expect" | while IFS=: read -r name why; do
   grep "skipped $D/maps/$name.map: " "$D/err.txt" | grep -qF "$why" ||
     fail "$name.map: the message does not say '$why'"
 done || exit 1
+grep -q "^bench-grid: ignored 1 entry of $D/maps without the .map suffix: notes.txt$" \
+  "$D/err.txt" || fail "notes.txt not reported as ignored"
 grep -q "see message above" "$D/out.txt" "$D/err.txt" && fail "a message points at nothing"
 for m in m0-4-4 m1-6-6; do
   grep -q "^$m  " "$D/out.txt" || fail "good map $m did not run"
