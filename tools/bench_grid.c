@@ -144,12 +144,12 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
         int rc = gridsim_run(&c, &r);
         if (rc != 0) {
             fflush(stdout);
-            /* gridsim: -1 bad team size or no memory, -2 a teammate's payload
-             * refused, else the code vigil_grid_init or _next returned */
+            /* gridsim returns vigil_grid_init's and _next's codes, and -1 / -2
+             * of its own, which share their values with INVAL / RANGE */
             fprintf(stderr, "bench-grid: run failed: %s, %s, M = %d, D = %d, seed %d: gridsim"
                     " error %d (%s)\n", m->name, alg_name[alg], nuav, d, 1000 + k, rc,
-                    rc == -1   ? "bad team size or out of memory"
-                    : rc == -2 ? "a teammate's payload was refused"
+                    rc == -1   ? "bad configuration or out of memory"
+                    : rc == -2 ? "a field out of range, or a teammate's payload refused"
                                : vigil_strerror(rc));
             s.failed++;
             misses++;
