@@ -150,13 +150,17 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 last->phmax, last->seg, last->part, last->nlive);
     }
     if (!c->grid)
-        fprintf(f, "\nConvergence (segment and partition error < %.3f, held >= %.0f s):\n",
-                (double)sc->converge_eps, (double)sc->converge_hold);
+        fprintf(f, "\nConvergence (segment and partition error < %.3f / N, N live UAVs: "
+                   "%.3f of the expected segment L / N; held >= %.0f s):\n",
+                (double)sc->converge_eps, (double)sc->converge_eps,
+                (double)sc->converge_hold);
     for (int d = 0; d < c->n_dist && !c->grid; d++) {
         const struct disturbance *ds = &c->dist[d];
         char who[32] = "";
         if (ds->uav)
-            snprintf(who, sizeof who, " of UAV %d", ds->uav);
+            snprintf(who, sizeof who, " of UAV %d%s", ds->uav, ds->lost ? " (node lost)" : "");
+        if (ds->n_more)
+            snprintf(who + strlen(who), sizeof who - strlen(who), " + %d more", ds->n_more);
         if (ds->conv >= 0)
             fprintf(f, "  t = %6.0f s  %s%s: converged after %.0f s\n", ds->t,
                     kind_name(ds->kind), who, ds->conv);
@@ -167,6 +171,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 ds->t, d, ds->conv);
     }
     fprintf(r, "n_conv = %d\n", c->n_dist);
+    world_report(c, f, r);
     int stalls = 0;
     for (int i = 0; i < c->n && !c->grid; i++)
         if (c->u[i].stall_max >= 60.0) {

@@ -459,7 +459,7 @@ static void defaults(struct sim_scenario *sc, const char *name)
     sc->contact_ms = 1500;
     sc->radio.rcomm = 2.0f;
     sc->radio.reorder_max = 3;
-    sc->converge_eps = 0.05f;
+    sc->converge_eps = 0.25f; /* of the expected segment L / N */
     sc->converge_hold = 60.0f;
     sc->grid.d = 1;
     sc->grid.cell = 1.0f;
@@ -537,6 +537,82 @@ static int load_map(struct pctx *c)
 }
 
 /* Cross-field checks, reported at the line of the block at fault. */
+/* ---- event timeline -------------------------------------------------------
+ * Replays every UAV's events in the order the world applies them (tick,
+ * then file order; the [uav] join key first in its tick) and refuses the
+ * first impossible one. Sets absent0. */
+
+enum { TL_ABSENT, TL_LIVE, TL_FAILED, TL_LEFT };
+
+static int32_t ev_tick(const struct sim_scenario *sc, double at)
+{
+    return (int32_t)llround(at * 1000.0 / sc->tick_ms);
+}
+
+static int check_timeline(struct pctx *c)
+{
+    struct sim_scenario *sc = c->sc;
+    int ord[SIM_MAX_EVENTS], n = 0;
+    for (int i = 0; i < sc->n_ev; i++) {
+        if (sc->ev[i].kind == SIM_EV_INTRUDER)
+            continue;
+        int32_t t = ev_tick(sc, sc->ev[i].at);
+        int k = n++;
+        while (k > 0 && ev_tick(sc, sc->ev[ord[k - 1]].at) > t) {
+            ord[k] = ord[k - 1];
+            k--;
+        }
+        ord[k] = i;
+    }
+    for (int i = 0; i < sc->n_uav; i++) {
+        struct sim_uav *u = &sc->uav[i];
+        u->absent0 = u->join > 0.0;
+        if (u->absent0)
+            continue;
+        for (int k = 0; k < n; k++)
+            if (sc->ev[ord[k]].uav == u->id) {
+                u->absent0 = sc->ev[ord[k]].kind == SIM_EV_JOIN;
+                break;
+            }
+    }
+    static const char *const kname[] = { "", "join", "fail", "leave", "speed" };
+    for (int k = 0; k < n; k++) {
+        const struct sim_event *e = &sc->ev[ord[k]];
+        const struct sim_uav *u = &sc->uav[sim_scenario_slot(sc, e->uav)];
+        /* the UAV's state just before e: replay its earlier events */
+        int st = u->absent0 ? TL_ABSENT : TL_LIVE, prev = u->line;
+        int uj = u->join > 0.0 ? 1 : 0; /* [uav] join still pending */
+        for (int j = 0; j <= k; j++) {
+            const struct sim_event *p = &sc->ev[ord[j]];
+            if (uj && ev_tick(sc, u->join) <= ev_tick(sc, p->at)) {
+                uj = 0;
+                st = TL_LIVE;
+                prev = u->line;
+            }
+            if (j == k)
+                break;
+            if (p->uav != u->id)
+                continue;
+            st = p->kind == SIM_EV_JOIN ? TL_LIVE : p->kind == SIM_EV_FAIL ? TL_FAILED
+                 : p->kind == SIM_EV_LEAVE ? TL_LEFT : st;
+            prev = p->line;
+        }
+        c->line = e->line;
+        c->sec = SEC_EVENT;
+        c->key = "kind";
+        if (e->kind == SIM_EV_JOIN && st == TL_LIVE)
+            return fail(c, "join of UAV %d at %g s: it is already flying (since line %d)",
+                        e->uav, e->at, prev);
+        if (e->kind != SIM_EV_JOIN && st != TL_LIVE)
+            return fail(c, "%s of UAV %d at %g s: it is not flying (%s, line %d)",
+                        kname[e->kind], e->uav, e->at,
+                        st == TL_ABSENT ? "it has not joined yet"
+                        : st == TL_FAILED ? "it failed" : "it left",
+                        prev);
+    }
+    return 0;
+}
+
 static int finish(struct pctx *c)
 {
     struct sim_scenario *sc = c->sc;
@@ -606,10 +682,9 @@ static int finish(struct pctx *c)
             c->key = "speed";
             return fail(c, "missing");
         }
-        if (e->kind == SIM_EV_JOIN) {
-            sc->uav[sim_scenario_slot(sc, e->uav)].join = e->at;
-        }
     }
+    if (check_timeline(c) != 0)
+        return -1;
     if (sc->mission == 2) {
         struct sim_grid *g = &sc->grid;
         if (!g->present) {

@@ -42,9 +42,15 @@ struct sim_uav {
     float s;         /* start along the path, m; < 0: from (x, y) */
     int has_xy;
     double join;     /* s; 0 = from the start */
+    int absent0;     /* 1: not flying at t = 0 (join > 0, or its first
+                        event in time order is a join) */
     int line;        /* line of its [uav] header */
 };
 
+/* Events of one UAV run in time order (ties: file order), after the [uav]
+ * join of the same tick. Allowed: join of an absent, failed or departed
+ * UAV (a rejoin reboots it with lost state), fail / leave / speed of a
+ * flying UAV; anything else is refused at parse time naming its line. */
 struct sim_event {
     double at;       /* s */
     int kind;        /* enum sim_ev_kind */

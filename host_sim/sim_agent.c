@@ -142,3 +142,80 @@ int32_t sim_known_mask(const struct vigil_agent *ag)
             m |= (int32_t)(1u << e);
     return m;
 }
+
+int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+                   const struct vigil_path *path, struct vigil_wire_key *key,
+                   uint32_t boot)
+{
+    struct vigil_agent_cfg cfg;
+    sim_agent_cfg(sc, slot, path, key, &cfg);
+    cfg.seq0 = boot << SIM_BOOT_SEQ_SHIFT;
+    memset(ag, 0, sizeof *ag);
+    return vigil_agent_init(ag, &cfg);
+}
+
+int sim_agent_cmds(struct vigil_agent *ag, int leave, float speed)
+{
+    if (leave)
+        vigil_agent_leave(ag);
+    if (speed > 0.0f)
+        return vigil_agent_set_speed(ag, speed);
+    return 0;
+}
+
+int sim_agent_step(struct vigil_agent *ag, uint32_t now_ms,
+                   const struct vigil_pose *pose, int det_id, float det_x,
+                   float det_y, sim_emit_fn emit, void *user,
+                   struct sim_view *out, const char **what)
+{
+    int rc;
+    if (det_id > 0) {
+        rc = vigil_agent_detect(ag, (uint16_t)det_id, det_x, det_y, now_ms);
+        if (rc < 0) {
+            *what = "vigil_agent_detect";
+            return rc;
+        }
+    }
+    rc = vigil_agent_step(ag, now_ms, pose, &out->cmd);
+    if (rc != 0) {
+        *what = "vigil_agent_step";
+        return rc < 0 ? rc : VIGIL_ERR_STATE;
+    }
+    uint8_t buf[VIGIL_FRAME_MAX];
+    int guard;
+    for (guard = 0; guard < 64; guard++) {
+        int n = vigil_agent_tx(ag, buf, sizeof buf, now_ms);
+        if (n < 0) {
+            *what = "vigil_agent_tx";
+            return n;
+        }
+        if (n == 0)
+            break;
+        if (emit(user, buf, n) != 0) {
+            *what = "sending a frame";
+            return VIGIL_ERR_STATE;
+        }
+    }
+    if (guard == 64) {
+        *what = "vigil_agent_tx (more than 64 frames in one tick)";
+        return VIGIL_ERR_STATE;
+    }
+    const struct vigil_patrol_view *v = vigil_agent_view(ag);
+    if (v) {
+        out->s = v->s;
+        out->a = v->a;
+        out->b = v->b;
+        out->dir = v->dir;
+        out->vmax = v->vmax;
+    }
+    const struct vigil_grid *g = vigil_agent_grid(ag);
+    if (g) {
+        out->moves = vigil_grid_moves(g);
+        out->home_moves = vigil_grid_home_moves(g);
+    }
+    out->known = sim_known_mask(ag);
+    const struct vigil_agent_stats *st = vigil_agent_stats(ag);
+    out->rx_ok = st->rx_ok;
+    out->rx_rej = st->rx_rejected;
+    return 0;
+}

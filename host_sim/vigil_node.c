@@ -3,7 +3,9 @@
  * firmware agent as its own process, stepped by the world (vigil-sim
  * --distributed) through the lockstep protocol of world.h. It builds its
  * agent exactly as the in-process world does (sim_agent.h), so the
- * distributed run computes the same thing.
+ * distributed run computes the same thing. Its seed comes from the world's
+ * clock. It exits 0 when the world says quit, 1 with a message when the
+ * world goes silent for NODE_WORLD_GONE_S or never shows up.
  */
 #include <poll.h>
 #include <stdio.h>
@@ -17,23 +19,36 @@
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
 #include "vigil_frame_t.h"
+#include "vigil_hello_t.h"
+#include "world.h" /* sim_up_url, sim_file_hash */
 
-#define RX_MAX 4096
+#define RX_MAX 4096            /* frames waiting for their tick */
+#define NODE_WORLD_GONE_S 5    /* no clock this long after one: the world is gone */
+#define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
+#define NODE_HELLO_MS 250      /* hello period until the world steps us */
 
 struct node {
-    const struct sim_scenario *sc;
+    struct sim_scenario *sc;
     int slot, id;
     struct vigil_path path;
     struct vigil_agent ag;
     struct vigil_wire_key key;
     int started;
-    lcm_t *lcm;
+    uint32_t boot;
+    int stepped;         /* the world has stepped this node at least once */
+    lcm_t *lcm;          /* world -> nodes */
+    lcm_t *up;           /* nodes -> world */
+    int64_t cfg_hash;
     vigil_frame_t *rx;   /* frames received, waiting for their tick */
     int nrx;
     vigil_clock_t clk;   /* the clock being waited on */
     int have_clk;
+    int any_clk;
     int quit;
     int err;
+    vigil_done_t done;   /* the answer being built */
+    vigil_frame_t f;     /* a frame beyond the inline ones */
+    float last_vmax;     /* vmax without a patrol view (grid search) */
 };
 
 static void on_rx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_t *m,
@@ -42,8 +57,14 @@ static void on_rx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_
     (void)rb;
     (void)chan;
     struct node *n = user;
-    if (m->dst != n->id || n->nrx >= RX_MAX)
+    if (m->dst != n->id)
         return;
+    if (n->nrx >= RX_MAX) {
+        fprintf(stderr, "vigil-node %d: more than %d frames waiting for their tick\n",
+                n->id, RX_MAX);
+        n->err = 1;
+        return;
+    }
     n->rx[n->nrx++] = *m;
 }
 
@@ -53,14 +74,45 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, const vigil_clo
     (void)rb;
     (void)chan;
     struct node *n = user;
+    n->any_clk = 1;
     if (m->quit) {
         n->quit = 1;
+        return;
+    }
+    if (m->cfg_hash != n->cfg_hash) {
+        fprintf(stderr, "vigil-node %d: %s is not the scenario file the world loaded "
+                "(hash %016llx, the world's %016llx)\n", n->id, n->sc->file,
+                (unsigned long long)n->cfg_hash, (unsigned long long)m->cfg_hash);
+        n->err = 1;
         return;
     }
     if (n->slot >= m->n || !m->active[n->slot])
         return;
     n->clk = *m;
     n->have_clk = 1;
+}
+
+static int emit(void *user, const uint8_t *frame, int len)
+{
+    struct node *n = user;
+    vigil_done_t *d = &n->done;
+    if (d->nin < 4) {
+        memcpy(d->in[d->nin], frame, (size_t)len);
+        d->inlen[d->nin++] = (int16_t)len;
+    } else {
+        vigil_frame_t *f = &n->f;
+        memset(f, 0, sizeof *f);
+        f->sim_us = n->clk.sim_us;
+        f->tick = n->clk.tick;
+        f->src = n->id;
+        f->dst = d->ntx; /* index of the frame in its tick */
+        f->len = len;
+        memcpy(f->data, frame, (size_t)len);
+        if (vigil_frame_t_publish(n->up, "VIGIL_TX", f) != 0)
+            return -1;
+    }
+    d->ntx++;
+    return 0;
 }
 
 /* Step once the clock and all its frames are in. Returns 1 if stepped. */
@@ -73,10 +125,11 @@ static int try_step(struct node *n)
     if (have < c->nrx[s])
         return 0;
     uint32_t now = (uint32_t)(c->sim_us / 1000);
-    if (!n->started) {
-        struct vigil_agent_cfg cfg;
-        sim_agent_cfg(n->sc, s, &n->path, &n->key, &cfg);
-        int rc = vigil_agent_init(&n->ag, &cfg);
+    if (!n->started || (uint32_t)c->boot[s] != n->boot) {
+        /* the world is the one source of configuration: its seed */
+        n->sc->seed = (uint64_t)c->seed;
+        n->boot = (uint32_t)c->boot[s];
+        int rc = sim_agent_boot(&n->ag, n->sc, s, &n->path, &n->key, n->boot);
         if (rc != 0) {
             fprintf(stderr, "vigil-node %d: init: %s\n", n->id, vigil_strerror(rc));
             n->err = 1;
@@ -84,69 +137,65 @@ static int try_step(struct node *n)
         }
         n->started = 1;
     }
-    if (c->leave[s])
-        vigil_agent_leave(&n->ag);
-    if (c->speed[s] > 0.0f && vigil_agent_set_speed(&n->ag, c->speed[s]) != 0)
+    if (sim_agent_cmds(&n->ag, c->leave[s], c->speed[s]) != 0) {
+        fprintf(stderr, "vigil-node %d: speed %g refused\n", n->id, (double)c->speed[s]);
         n->err = 1;
+        return 1;
+    }
     int keep = 0;
     for (int i = 0; i < n->nrx; i++) {
         if (n->rx[i].tick == c->tick && n->rx[i].len >= 0 && n->rx[i].len <= 255) {
             int rrc = vigil_agent_rx(&n->ag, n->rx[i].data, (size_t)n->rx[i].len, now);
             (void)rrc; /* rejections are counted in the agent's stats */
-        }
-        else if (n->rx[i].tick > c->tick)
+        } else if (n->rx[i].tick > c->tick) {
             n->rx[keep++] = n->rx[i];
+        }
     }
     n->nrx = keep;
-    if (c->det_id[s] > 0 &&
-        vigil_agent_detect(&n->ag, (uint16_t)c->det_id[s], c->det_x[s], c->det_y[s], now) < 0)
-        n->err = 1;
+    vigil_done_t *d = &n->done;
+    memset(d, 0, sizeof *d);
+    d->tick = c->tick;
+    d->id = n->id;
+    d->boot = (int32_t)n->boot;
     struct vigil_pose pose = { c->x[s], c->y[s], c->z[s] };
-    struct vigil_cmd cmd;
-    int rc = vigil_agent_step(&n->ag, now, &pose, &cmd);
+    struct sim_view v = { .vmax = c->speed[s] > 0.0f ? c->speed[s] : n->last_vmax };
+    const char *what = "";
+    int rc = sim_agent_step(&n->ag, now, &pose, c->det_id[s], c->det_x[s], c->det_y[s],
+                            emit, n, &v, &what);
     if (rc != 0) {
-        fprintf(stderr, "vigil-node %d: step: %s\n", n->id, vigil_strerror(rc));
+        fprintf(stderr, "vigil-node %d: %s: %s\n", n->id, what, vigil_strerror(rc));
         n->err = 1;
         return 1;
     }
-    uint8_t buf[VIGIL_FRAME_MAX];
-    int ntx = 0;
-    for (int guard = 0; guard < 64; guard++) {
-        int len = vigil_agent_tx(&n->ag, buf, sizeof buf, now);
-        if (len <= 0)
-            break;
-        vigil_frame_t f;
-        memset(&f, 0, sizeof f);
-        f.sim_us = c->sim_us;
-        f.tick = c->tick;
-        f.src = n->id;
-        f.len = len;
-        memcpy(f.data, buf, (size_t)len);
-        vigil_frame_t_publish(n->lcm, "VIGIL_TX", &f);
-        ntx++;
+    n->last_vmax = v.vmax;
+    d->cx = v.cmd.x;
+    d->cy = v.cmd.y;
+    d->cz = v.cmd.z;
+    d->speed = v.cmd.speed;
+    d->mode = (int8_t)v.cmd.mode;
+    d->s = v.s;
+    d->a = v.a;
+    d->b = v.b;
+    d->vmax = v.vmax;
+    d->dir = v.dir;
+    d->known = v.known;
+    d->rx_ok = (int32_t)v.rx_ok;
+    d->rx_rejected = (int32_t)v.rx_rej;
+    d->moves = (int32_t)v.moves;
+    d->home_moves = (int32_t)v.home_moves;
+    if (vigil_done_t_publish(n->up, "VIGIL_DONE", d) != 0) {
+        fprintf(stderr, "vigil-node %d: publish VIGIL_DONE failed\n", n->id);
+        n->err = 1;
     }
-    const struct vigil_patrol_view *v = vigil_agent_view(&n->ag);
-    const struct vigil_grid *g = vigil_agent_grid(&n->ag);
-    const struct vigil_agent_stats *st = vigil_agent_stats(&n->ag);
-    vigil_done_t d = { .tick = c->tick, .id = n->id, .ntx = ntx, .cx = cmd.x, .cy = cmd.y,
-                       .cz = cmd.z, .speed = cmd.speed, .mode = (int8_t)cmd.mode,
-                       .known = sim_known_mask(&n->ag), .rx_ok = (int32_t)st->rx_ok,
-                       .rx_rejected = (int32_t)st->rx_rejected };
-    if (v) {
-        d.s = v->s;
-        d.a = v->a;
-        d.b = v->b;
-        d.vmax = v->vmax;
-        d.dir = v->dir;
-    } else {
-        d.vmax = n->sc->uav[n->slot].vmax;
-    }
-    if (g) {
-        d.moves = (int32_t)vigil_grid_moves(g);
-        d.home_moves = (int32_t)vigil_grid_home_moves(g);
-    }
-    vigil_done_t_publish(n->lcm, "VIGIL_DONE", &d);
+    n->stepped = 1;
     return 1;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 int main(int argc, char **argv)
@@ -161,12 +210,12 @@ int main(int argc, char **argv)
         else if (!file && argv[i][0] != '-')
             file = argv[i];
         else {
-            fprintf(stderr, "usage: vigil-node SCENARIO --id N [--lcm URL]\n");
+            fprintf(stderr, "usage: vigil-node SCENARIO --id N --lcm URL\n");
             return 2;
         }
     }
-    if (!file || id <= 0) {
-        fprintf(stderr, "usage: vigil-node SCENARIO --id N [--lcm URL]\n");
+    if (!file || id <= 0 || !url) {
+        fprintf(stderr, "usage: vigil-node SCENARIO --id N --lcm URL\n");
         return 2;
     }
     static struct sim_scenario sc;
@@ -183,15 +232,28 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-node: %s: no [uav] with id %d\n", file, id);
         return 1;
     }
+    if (n.slot >= SIM_MAX_NODES) {
+        fprintf(stderr, "vigil-node: %s: UAV %d is slot %d; a distributed run takes the "
+                "first %d\n", file, id, n.slot, SIM_MAX_NODES);
+        return 1;
+    }
+    n.last_vmax = sc.uav[n.slot].vmax;
     float q;
     if (sim_build_path(&sc, &n.path, &q, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-node: %s\n", err);
         return 1;
     }
+    n.cfg_hash = sim_file_hash(file);
+    char upurl[512];
+    if (sim_up_url(url, upurl, sizeof upurl) != 0) {
+        fprintf(stderr, "vigil-node %d: --lcm %s: expected udpm://ADDR:PORT...\n", id, url);
+        return 2;
+    }
     n.rx = calloc(RX_MAX, sizeof *n.rx);
     n.lcm = lcm_create(url);
-    if (!n.rx || !n.lcm) {
-        fprintf(stderr, "vigil-node %d: lcm_create(%s) failed\n", id, url ? url : "(default)");
+    n.up = lcm_create(upurl);
+    if (!n.rx || !n.lcm || !n.up) {
+        fprintf(stderr, "vigil-node %d: lcm_create(%s) failed\n", id, n.lcm ? upurl : url);
         return 1;
     }
     char chan[32];
@@ -201,19 +263,32 @@ int main(int argc, char **argv)
     vigil_clock_t_subscription_set_queue_capacity(
         vigil_clock_t_subscribe(n.lcm, "VIGIL_CLOCK", on_clock, &n), 0);
     int fd = lcm_get_fileno(n.lcm);
-    time_t last = time(NULL);
+    double start = now_s(), last = start, hello = 0;
+    vigil_hello_t h = { .id = id, .cfg_hash = n.cfg_hash };
     while (!n.quit && !n.err) {
-        struct pollfd p = { fd, POLLIN, 0 };
-        if (poll(&p, 1, 500) > 0) {
-            lcm_handle(n.lcm);
-            last = time(NULL);
-        } else if (time(NULL) - last > 60) {
-            fprintf(stderr, "vigil-node %d: no clock for 60 s, exiting\n", id);
-            break;
+        double t = now_s();
+        if (!n.stepped && t - hello >= NODE_HELLO_MS / 1000.0) {
+            vigil_hello_t_publish(n.up, "VIGIL_HELLO", &h);
+            hello = t;
         }
-        if (n.have_clk && try_step(&n))
+        struct pollfd p = { fd, POLLIN, 0 };
+        if (poll(&p, 1, n.stepped ? 500 : NODE_HELLO_MS) > 0) {
+            lcm_handle(n.lcm);
+            if (n.any_clk)
+                last = now_s();
+        } else if (n.any_clk && t - last > NODE_WORLD_GONE_S) {
+            fprintf(stderr, "vigil-node %d: no clock from the world for %d s: the world "
+                    "has stopped; exiting\n", id, NODE_WORLD_GONE_S);
+            n.err = 1;
+        } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
+            fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
+                    "--distributed running on %s?); exiting\n", id, NODE_FIRST_CLOCK_S, url);
+            n.err = 1;
+        }
+        if (n.have_clk && !n.err && try_step(&n))
             n.have_clk = 0;
     }
+    lcm_destroy(n.up);
     lcm_destroy(n.lcm);
     free(n.rx);
     return n.err ? 1 : 0;

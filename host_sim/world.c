@@ -15,9 +15,13 @@
 #include "vigil_done_t.h"
 #include "vigil_event_t.h"
 #include "vigil_frame_t.h"
+#include "vigil_hello_t.h"
 #include "vigil_pose_t.h"
 
-#define REMOTE_TIMEOUT_MS 10000
+#define REMOTE_TIMEOUT_MS 10000 /* --lcm in-process: own messages must come back */
+
+static int is_live(const struct wuav *u);
+static void add_dist(struct world *w, int kind, int uav);
 
 static int wfail(struct world *w, const char *msg, int code)
 {
@@ -71,20 +75,32 @@ static void log_event(struct world *w, int kind, int uav, int eid, float x, floa
 
 /* ---- LCM: frames sent (memq in-process, or from nodes) ------------------- */
 
-static void stage_tx(struct world *w, int slot, const uint8_t *data, int len)
+static void stage_tx_at(struct world *w, int slot, int k, const uint8_t *data, int len)
 {
     struct wuav *u = &w->u[slot];
-    if (u->nstx >= u->capstx) {
-        u->capstx = u->capstx ? 2 * u->capstx : 8;
-        u->stx = realloc(u->stx, (size_t)u->capstx * sizeof *u->stx);
+    if (k >= u->capstx) {
+        int cap = u->capstx ? 2 * u->capstx : 8;
+        while (cap <= k)
+            cap *= 2;
+        u->stx = realloc(u->stx, (size_t)cap * sizeof *u->stx);
         if (!u->stx)
             abort();
+        memset(u->stx + u->capstx, 0, (size_t)(cap - u->capstx) * sizeof *u->stx);
+        u->capstx = cap;
     }
-    u->stx[u->nstx][0] = (uint8_t)len;
-    memcpy(&u->stx[u->nstx][1], data, (size_t)len);
-    u->nstx++;
+    u->stx[k][0] = (uint8_t)len;
+    memcpy(&u->stx[k][1], data, (size_t)len);
+    if (k >= u->nstx)
+        u->nstx = k + 1;
+    u->gotstx++;
 }
 
+static void stage_tx(struct world *w, int slot, const uint8_t *data, int len)
+{
+    stage_tx_at(w, slot, w->u[slot].nstx, data, len);
+}
+
+/* VIGIL_TX (distributed: frames beyond those inline in done_t). */
 static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_t *m,
                   void *user)
 {
@@ -93,13 +109,12 @@ static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_
     struct world *w = user;
     w->memq_handled++;
     if (m->tick != w->tick || m->src < 1 || m->src > 65534 || m->len < 0 ||
-        m->len > RADIO_FRAME_MAX)
+        m->len > RADIO_FRAME_MAX || m->dst < 0 || m->dst >= 64)
         return;
     int slot = w->slot_of[m->src];
-    if (slot < 0)
+    if (slot < 0 || !w->o.remote)
         return;
-    stage_tx(w, slot, m->data, m->len);
-    log_msg(w, "VIGIL_TX", m->sim_us, rb->data, (int)rb->data_size);
+    stage_tx_at(w, slot, m->dst, m->data, m->len);
 }
 
 static void on_batch(const lcm_recv_buf_t *rb, const char *chan, const vigil_batch_t *m,
@@ -116,20 +131,6 @@ static void on_batch(const lcm_recv_buf_t *rb, const char *chan, const vigil_bat
             m->len[k] > RADIO_FRAME_MAX || w->slot_of[m->src[k]] < 0)
             continue;
         stage_tx(w, w->slot_of[m->src[k]], m->data[k], m->len[k]);
-        if (w->log) { /* the log keeps one frame_t per frame, like a node run */
-            static vigil_frame_t f;
-            f.sim_us = m->sim_us;
-            f.tick = m->tick;
-            f.src = m->src[k];
-            f.dst = 0;
-            f.len = m->len[k];
-            memset(f.data, 0, sizeof f.data);
-            memcpy(f.data, m->data[k], (size_t)m->len[k]);
-            uint8_t buf[320];
-            int n = vigil_frame_t_encode(buf, 0, sizeof buf, &f);
-            if (n > 0)
-                log_msg(w, "VIGIL_TX", f.sim_us, buf, n);
-        }
     }
 }
 
@@ -141,9 +142,15 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     struct world *w = user;
     if (m->tick != w->tick || m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0)
         return;
-    struct wuav *u = &w->u[w->slot_of[m->id]];
+    int slot = w->slot_of[m->id];
+    struct wuav *u = &w->u[slot];
+    if (u->got_done || m->boot != (int32_t)u->boot || m->nin < 0 || m->nin > 4)
+        return;
     u->got_done = 1;
     u->want_tx = m->ntx;
+    for (int k = 0; k < m->nin; k++)
+        if (m->inlen[k] >= 0 && m->inlen[k] <= RADIO_FRAME_MAX)
+            stage_tx_at(w, slot, k, m->in[k], m->inlen[k]);
     u->cmd = (struct vigil_cmd){ m->cx, m->cy, m->cz, m->speed, (uint8_t)m->mode };
     u->s = m->s;
     u->a = m->a;
@@ -156,6 +163,45 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     u->moves = (uint32_t)m->moves;
     u->home_moves = (uint32_t)m->home_moves;
     u->has_view = 1;
+}
+
+static void on_hello(const lcm_recv_buf_t *rb, const char *chan, const vigil_hello_t *m,
+                     void *user)
+{
+    (void)rb;
+    (void)chan;
+    struct world *w = user;
+    if (m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0)
+        return;
+    struct wuav *u = &w->u[w->slot_of[m->id]];
+    u->has_hello = 1;
+    /* a node process started for a UAV that is down: it rejoins */
+    if (u->joined && (u->failed || u->left) && m->cfg_hash == w->cfg_hash)
+        u->rejoin = 1;
+}
+
+/* The frames a UAV sent this tick, one frame_t each, into the log: the same
+ * bytes in both modes, in slot order. */
+static void log_tx(struct world *w)
+{
+    if (!w->log)
+        return;
+    for (int i = 0; i < w->n; i++) {
+        struct wuav *u = &w->u[i];
+        for (int k = 0; k < u->nstx; k++) {
+            vigil_frame_t *f = &w->logf;
+            memset(f, 0, sizeof *f);
+            f->sim_us = tick_us(w, w->tick);
+            f->tick = w->tick;
+            f->src = w->sc->uav[i].id;
+            f->len = u->stx[k][0];
+            memcpy(f->data, &u->stx[k][1], (size_t)f->len);
+            uint8_t buf[320];
+            int n = vigil_frame_t_encode(buf, 0, sizeof buf, f);
+            if (n > 0)
+                log_msg(w, "VIGIL_TX", f->sim_us, buf, n);
+        }
+    }
 }
 
 /* ---- init ---------------------------------------------------------------- */
@@ -244,27 +290,50 @@ int world_init(struct world *w, const struct sim_scenario *sc,
             in->t_detect = -1;
             in->t_all = -1;
         }
-    w->dist[w->n_dist++] = (struct disturbance){ 0.0, 0, 0, -1.0 };
+    add_dist(w, 0, 0); /* the start */
     const char *url = o->lcm_url ? o->lcm_url : "memq://";
     w->memq = strncmp(url, "memq://", 7) == 0;
-    w->lcm = lcm_create(url);
-    if (!w->lcm) {
+    if (o->remote && w->memq) {
         snprintf(w->errmsg, sizeof w->errmsg,
-                 "lcm_create(%s) failed (udpm needs a multicast route: run it in "
-                 "a network namespace, see host_sim/netns.sh)", url);
+                 "a distributed run needs a network provider (--lcm udpm://...)");
         return -1;
     }
-    vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(w->lcm, "VIGIL_TX", on_tx, w);
-    vigil_frame_t_subscription_set_queue_capacity(s, 0);
-    w->sub_tx = s;
-    vigil_batch_t_subscription_t *sb = vigil_batch_t_subscribe(w->lcm, "VIGIL_TXB", on_batch, w);
-    vigil_batch_t_subscription_set_queue_capacity(sb, 0);
-    w->sub_txb = sb;
+    w->lcm = lcm_create(url);
+    char up[512];
+    if (w->lcm && o->remote) {
+        if (sim_up_url(url, up, sizeof up) != 0) {
+            snprintf(w->errmsg, sizeof w->errmsg, "--lcm %s: cannot derive the nodes' URL "
+                     "(expected udpm://ADDR:PORT...)", url);
+            return -1;
+        }
+        w->lcm_up = lcm_create(up);
+    }
+    if (!w->lcm || (o->remote && !w->lcm_up)) {
+        snprintf(w->errmsg, sizeof w->errmsg,
+                 "lcm_create(%s) failed (udpm needs a multicast route: run it in "
+                 "a network namespace, see host_sim/netns.sh)", w->lcm ? up : url);
+        return -1;
+    }
     if (o->remote) {
-        vigil_done_t_subscription_t *d = vigil_done_t_subscribe(w->lcm, "VIGIL_DONE", on_done, w);
+        w->cfg_hash = sim_file_hash(sc->file);
+        vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(w->lcm_up, "VIGIL_TX", on_tx, w);
+        vigil_frame_t_subscription_set_queue_capacity(s, 0);
+        w->sub_tx = s;
+        vigil_done_t_subscription_t *d = vigil_done_t_subscribe(w->lcm_up, "VIGIL_DONE", on_done, w);
         vigil_done_t_subscription_set_queue_capacity(d, 0);
         w->sub_done = d;
+        vigil_hello_t_subscription_t *h = vigil_hello_t_subscribe(w->lcm_up, "VIGIL_HELLO", on_hello, w);
+        vigil_hello_t_subscription_set_queue_capacity(h, 0);
+        w->sub_hello = h;
+    } else {
+        vigil_batch_t_subscription_t *sb = vigil_batch_t_subscribe(w->lcm, "VIGIL_TXB", on_batch, w);
+        vigil_batch_t_subscription_set_queue_capacity(sb, 0);
+        w->sub_txb = sb;
     }
+    w->sv = calloc((size_t)w->n, sizeof *w->sv);
+    w->nb = calloc((size_t)w->n, sizeof *w->nb);
+    if (!w->sv || !w->nb)
+        return -1;
     if (o->outdir) {
         char p[512];
         snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
@@ -297,15 +366,22 @@ void world_free(struct world *w)
         fclose(w->f_idle);
     if (w->log)
         lcm_eventlog_destroy(w->log);
-    if (w->lcm) {
+    if (w->lcm_up) {
         if (w->sub_tx)
-            vigil_frame_t_unsubscribe(w->lcm, w->sub_tx);
+            vigil_frame_t_unsubscribe(w->lcm_up, w->sub_tx);
+        if (w->sub_done)
+            vigil_done_t_unsubscribe(w->lcm_up, w->sub_done);
+        if (w->sub_hello)
+            vigil_hello_t_unsubscribe(w->lcm_up, w->sub_hello);
+        lcm_destroy(w->lcm_up);
+    }
+    if (w->lcm) {
         if (w->sub_txb)
             vigil_batch_t_unsubscribe(w->lcm, w->sub_txb);
-        if (w->sub_done)
-            vigil_done_t_unsubscribe(w->lcm, w->sub_done);
         lcm_destroy(w->lcm);
     }
+    free(w->sv);
+    free(w->nb);
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);
@@ -316,6 +392,7 @@ void world_free(struct world *w)
     free(w->node_last);
     free(w->gvisits);
     free(w->smp);
+    free(w->dist);
     radio_free(&w->radio);
     area_idle_free(&w->area);
     path_idle_free(&w->pidle);
@@ -329,16 +406,50 @@ static int is_live(const struct wuav *u)
     return u->joined && !u->failed && !u->left;
 }
 
+static void add_dist(struct world *w, int kind, int uav)
+{
+    double t = tick_s(w, w->tick);
+    struct disturbance *last = w->n_dist ? &w->dist[w->n_dist - 1] : NULL;
+    if (last && last->t == t) { /* the same tick: one disturbance */
+        last->n_more++;
+        return;
+    }
+    if (w->n_dist >= w->cap_dist) {
+        w->cap_dist = w->cap_dist ? 2 * w->cap_dist : 64;
+        w->dist = realloc(w->dist, (size_t)w->cap_dist * sizeof *w->dist);
+        if (!w->dist)
+            abort();
+    }
+    w->dist[w->n_dist++] = (struct disturbance){ t, kind, uav, 0, 0, -1.0 };
+}
+
+/* Join, or rejoin after a failure or a departure: a reboot with lost
+ * state and the boot count + 1. */
 static int uav_join(struct world *w, int i)
 {
     struct wuav *u = &w->u[i];
-    if (u->joined)
-        return 0;
+    int rejoin = u->joined;
+    if (rejoin) {
+        u->rx_ok_base += u->rx_ok; /* the agent's counters restart at 0 */
+        u->rx_rej_base += u->rx_rej;
+        u->rx_ok = u->rx_rej = 0;
+        u->boot++;
+        u->failed = u->left = u->leaving = u->lost = 0;
+        u->rejoin = 0;
+        u->has_view = 0;
+        u->known = 0;
+        memset(u->reported, 0, sizeof u->reported);
+        u->cmd = (struct vigil_cmd){ 0 };
+        u->gcell = -1;
+        u->stall_from = 0;
+        u->det_id = 0;
+        u->set_speed = 0;
+        u->do_leave = 0;
+        u->vmax = w->sc->uav[i].vmax;
+    }
     sim_start_pose(w->sc, i, &w->path, u->pos);
     if (!w->o.remote) {
-        struct vigil_agent_cfg cfg;
-        sim_agent_cfg(w->sc, i, &w->path, &u->key, &cfg);
-        int rc = vigil_agent_init(u->ag, &cfg);
+        int rc = sim_agent_boot(u->ag, w->sc, i, &w->path, &u->key, u->boot);
         if (rc != 0)
             return wfail(w, "vigil_agent_init", rc);
     }
@@ -347,31 +458,14 @@ static int uav_join(struct world *w, int i)
     return 0;
 }
 
-static void read_view(struct wuav *u)
-{
-    const struct vigil_patrol_view *v = vigil_agent_view(u->ag);
-    if (v) {
-        u->s = v->s;
-        u->a = v->a;
-        u->b = v->b;
-        u->dir = v->dir;
-        u->vmax = v->vmax;
-    }
-    const struct vigil_grid *g = vigil_agent_grid(u->ag);
-    if (g) {
-        u->moves = vigil_grid_moves(g);
-        u->home_moves = vigil_grid_home_moves(g);
-    }
-    u->known = sim_known_mask(u->ag);
-    u->has_view = 1;
-}
-
 /* ---- steps of a tick ----------------------------------------------------- */
 
-static void add_dist(struct world *w, int kind, int uav)
+static int ev_fail(struct world *w, const struct sim_event *ev, const char *why)
 {
-    if (w->n_dist < SIM_MAX_EVENTS + 1)
-        w->dist[w->n_dist++] = (struct disturbance){ tick_s(w, w->tick), kind, uav, -1.0 };
+    char msg[400];
+    snprintf(msg, sizeof msg, "%s:%d: [event] at %g s: UAV %d %s", w->sc->file, ev->line,
+             ev->at, ev->uav, why);
+    return wfail(w, msg, 0);
 }
 
 static int apply_events(struct world *w)
@@ -379,11 +473,17 @@ static int apply_events(struct world *w)
     const struct sim_scenario *sc = w->sc;
     if (w->tick == 0)
         for (int i = 0; i < w->n; i++)
-            if (sc->uav[i].join <= 0.0 && uav_join(w, i) != 0)
+            if (!sc->uav[i].absent0 && uav_join(w, i) != 0)
                 return -1;
     for (int i = 0; i < w->n; i++) {
         int32_t jt = (int32_t)llround(sc->uav[i].join * 1000.0 / sc->tick_ms);
         if (sc->uav[i].join > 0.0 && jt == w->tick && !w->u[i].joined) {
+            if (uav_join(w, i) != 0)
+                return -1;
+            log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
+            add_dist(w, SIM_EV_JOIN, sc->uav[i].id);
+        }
+        if (w->u[i].rejoin) { /* distributed: a node started again */
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
@@ -397,38 +497,51 @@ static int apply_events(struct world *w)
         w->ev_done[e] = 1;
         int slot = ev->kind == SIM_EV_INTRUDER ? -1 : w->slot_of[ev->uav];
         struct wuav *u = slot >= 0 ? &w->u[slot] : NULL;
-        switch (ev->kind) {
-        case SIM_EV_FAIL:
-            if (u && is_live(u)) {
-                u->failed = 1;
-                log_event(w, VIGIL_EVENT_T_FAIL, ev->uav, 0, 0, 0);
-                add_dist(w, SIM_EV_FAIL, ev->uav);
+        /* The parser refused impossible timelines; what is left is a UAV
+         * lost in a distributed run (counted and reported) or a defect. */
+        if (u && ev->kind != SIM_EV_JOIN && !is_live(u)) {
+            if (u->lost) {
+                w->ev_not_applied++;
+                continue;
             }
+            return ev_fail(w, ev, "is not flying");
+        }
+        switch (ev->kind) {
+        case SIM_EV_JOIN:
+            if (is_live(u))
+                return ev_fail(w, ev, "is already flying");
+            if (uav_join(w, slot) != 0)
+                return -1;
+            log_event(w, VIGIL_EVENT_T_JOIN, ev->uav, 0, 0, 0);
+            add_dist(w, SIM_EV_JOIN, ev->uav);
+            break;
+        case SIM_EV_FAIL:
+            u->failed = 1;
+            log_event(w, VIGIL_EVENT_T_FAIL, ev->uav, 0, 0, 0);
+            add_dist(w, SIM_EV_FAIL, ev->uav);
             break;
         case SIM_EV_LEAVE:
-            if (u && is_live(u) && !u->leaving) {
-                u->leaving = 1;
-                if (w->o.remote)
-                    u->do_leave = 1;
-                else
-                    vigil_agent_leave(u->ag);
-                log_event(w, VIGIL_EVENT_T_LEAVE, ev->uav, 0, 0, 0);
-                add_dist(w, SIM_EV_LEAVE, ev->uav);
-            }
+            if (u->leaving)
+                return ev_fail(w, ev, "has already announced its leave");
+            u->leaving = 1;
+            if (w->o.remote)
+                u->do_leave = 1;
+            else
+                (void)sim_agent_cmds(u->ag, 1, 0.0f);
+            log_event(w, VIGIL_EVENT_T_LEAVE, ev->uav, 0, 0, 0);
+            add_dist(w, SIM_EV_LEAVE, ev->uav);
             break;
         case SIM_EV_SPEED:
-            if (u && is_live(u)) {
-                if (w->o.remote) {
-                    u->set_speed = ev->speed;
-                } else {
-                    int rc = vigil_agent_set_speed(u->ag, ev->speed);
-                    if (rc != 0)
-                        return wfail(w, "vigil_agent_set_speed", rc);
-                }
-                u->vmax = ev->speed;
-                log_event(w, VIGIL_EVENT_T_SPEED, ev->uav, 0, ev->speed, 0);
-                add_dist(w, SIM_EV_SPEED, ev->uav);
+            if (w->o.remote) {
+                u->set_speed = ev->speed;
+            } else {
+                int rc = sim_agent_cmds(u->ag, 0, ev->speed);
+                if (rc != 0)
+                    return wfail(w, "vigil_agent_set_speed", rc);
             }
+            u->vmax = ev->speed;
+            log_event(w, VIGIL_EVENT_T_SPEED, ev->uav, 0, ev->speed, 0);
+            add_dist(w, SIM_EV_SPEED, ev->uav);
             break;
         case SIM_EV_INTRUDER:
             for (int k = 0; k < w->n_in; k++)
@@ -495,7 +608,6 @@ static int deliver(struct world *w)
 
 static int detect(struct world *w)
 {
-    uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
@@ -522,23 +634,18 @@ static int detect(struct world *w)
                 in->bound = nl * w->L / sumv;
             }
             log_event(w, VIGIL_EVENT_T_DETECT, w->sc->uav[i].id, in->id, in->x, in->y);
-            if (w->o.remote) {
-                u->det_id = (int16_t)in->id;
-                u->det_x = in->x;
-                u->det_y = in->y;
-            } else {
-                int rc = vigil_agent_detect(u->ag, (uint16_t)in->id, in->x, in->y, now);
-                if (rc < 0)
-                    return wfail(w, "vigil_agent_detect", rc);
-            }
+            u->det_id = (int16_t)in->id; /* handed to the agent with its step */
+            u->det_x = in->x;
+            u->det_y = in->y;
             break; /* one detection per UAV per tick */
         }
     }
     return 0;
 }
 
-static int flush_batch(struct world *w, vigil_batch_t *b)
+static int flush_batch(struct world *w)
 {
+    vigil_batch_t *b = &w->batch;
     if (b->n == 0)
         return 0;
     if (vigil_batch_t_publish(w->lcm, "VIGIL_TXB", b) != 0)
@@ -548,39 +655,64 @@ static int flush_batch(struct world *w, vigil_batch_t *b)
     return 0;
 }
 
+struct emit_local { struct world *w; int slot; };
+
+static int emit_local(void *user, const uint8_t *frame, int len)
+{
+    struct emit_local *e = user;
+    vigil_batch_t *b = &e->w->batch;
+    if (b->n == 32 && flush_batch(e->w) != 0)
+        return -1;
+    memcpy(b->data[b->n], frame, (size_t)len);
+    /* unused bytes zero: the log and the wire carry no stale data */
+    memset(b->data[b->n] + len, 0, sizeof b->data[b->n] - (size_t)len);
+    b->src[b->n] = e->w->sc->uav[e->slot].id;
+    b->len[b->n] = (int16_t)len;
+    b->n++;
+    e->w->frames_out++;
+    return 0;
+}
+
+static void take_view(struct wuav *u, const struct sim_view *v)
+{
+    u->cmd = v->cmd;
+    u->s = v->s;
+    u->a = v->a;
+    u->b = v->b;
+    u->dir = v->dir;
+    u->vmax = v->vmax;
+    u->known = v->known;
+    u->moves = v->moves;
+    u->home_moves = v->home_moves;
+    u->rx_ok = v->rx_ok;
+    u->rx_rej = v->rx_rej;
+    u->has_view = 1;
+}
+
 static int step_local(struct world *w)
 {
     uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
-    static vigil_batch_t b;
-    b.sim_us = tick_us(w, w->tick);
-    b.tick = w->tick;
-    b.n = 0;
+    vigil_batch_t *b = &w->batch;
+    b->sim_us = tick_us(w, w->tick);
+    b->tick = w->tick;
+    b->n = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
             continue;
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
-        int rc = vigil_agent_step(u->ag, now, &pose, &u->cmd);
+        struct emit_local e = { w, i };
+        struct sim_view v = { .s = u->s, .a = u->a, .b = u->b, .dir = u->dir,
+                              .vmax = u->vmax };
+        const char *what = "";
+        int rc = sim_agent_step(u->ag, now, &pose, u->det_id, u->det_x, u->det_y,
+                                emit_local, &e, &v, &what);
+        u->det_id = 0;
         if (rc != 0)
-            return wfail(w, "vigil_agent_step", rc);
-        for (int guard = 0; guard < 64; guard++) {
-            if (b.n == 32 && flush_batch(w, &b) != 0)
-                return -1;
-            int n = vigil_agent_tx(u->ag, b.data[b.n], sizeof b.data[b.n], now);
-            if (n < 0)
-                return wfail(w, "vigil_agent_tx", n);
-            if (n == 0)
-                break;
-            /* unused bytes zero: the log and the wire carry no stale data */
-            memset(b.data[b.n] + n, 0, sizeof b.data[b.n] - (size_t)n);
-            b.src[b.n] = w->sc->uav[i].id;
-            b.len[b.n] = (int16_t)n;
-            b.n++;
-            w->frames_out++;
-        }
-        read_view(u);
+            return w->err ? -1 : wfail(w, what, rc);
+        take_view(u, &v);
     }
-    if (flush_batch(w, &b) != 0)
+    if (flush_batch(w) != 0)
         return -1;
     /* memq delivers one message per handle, in publish order; handling
      * exactly what was published avoids a select() per call */
@@ -600,66 +732,120 @@ static int step_local(struct world *w)
     return 0;
 }
 
+static int64_t ms_since(const struct timespec *t0)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (int64_t)(t1.tv_sec - t0->tv_sec) * 1000 + (t1.tv_nsec - t0->tv_nsec) / 1000000;
+}
+
+/* Every node must be listening before the first clock. */
+static int wait_hello(struct world *w)
+{
+    int fd = lcm_get_fileno(w->lcm_up);
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    for (;;) {
+        int missing = -1;
+        for (int i = 0; i < w->n && missing < 0; i++)
+            if (!w->u[i].has_hello)
+                missing = i;
+        if (missing < 0)
+            return 0;
+        if (ms_since(&t0) > WORLD_HELLO_WAIT_MS) {
+            char msg[160];
+            snprintf(msg, sizeof msg, "vigil-node %d did not start (no hello in %d ms)",
+                     w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS);
+            return wfail(w, msg, 0);
+        }
+        struct pollfd pfd = { fd, POLLIN, 0 };
+        if (poll(&pfd, 1, 100) > 0)
+            lcm_handle(w->lcm_up);
+    }
+}
+
+/* A node that did not answer in time: its UAV fails silently now. */
+static void node_lost(struct world *w, int i)
+{
+    struct wuav *u = &w->u[i];
+    u->failed = 1;
+    u->lost = 1;
+    u->t_lost = tick_s(w, w->tick);
+    u->nstx = u->gotstx = 0;
+    w->n_lost++;
+    log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
+    add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
+    w->dist[w->n_dist - 1].lost = 1;
+    if (w->o.progress)
+        fprintf(stderr, "vigil-sim: t = %.1f s: vigil-node %d did not answer in %d ms: "
+                "UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
+                WORLD_NODE_WAIT_MS, w->sc->uav[i].id);
+}
+
 static int step_remote(struct world *w)
 {
-    vigil_clock_t m;
-    memset(&m, 0, sizeof m);
-    m.sim_us = tick_us(w, w->tick);
-    m.tick = w->tick;
-    m.n = w->n;
+    if (w->tick == 0 && wait_hello(w) != 0)
+        return -1;
+    vigil_clock_t *m = &w->clk;
+    memset(m, 0, sizeof *m);
+    m->sim_us = tick_us(w, w->tick);
+    m->tick = w->tick;
+    m->n = w->n;
+    m->seed = (int64_t)w->sc->seed;
+    m->cfg_hash = w->cfg_hash;
     int want = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         u->got_done = 0;
         u->want_tx = -1;
+        u->nstx = u->gotstx = 0;
+        m->boot[i] = (int32_t)u->boot;
         if (!is_live(u))
             continue;
-        m.active[i] = 1;
-        m.nrx[i] = u->nrx;
-        m.x[i] = u->pos[0];
-        m.y[i] = u->pos[1];
-        m.z[i] = u->pos[2];
-        m.det_id[i] = u->det_id;
-        m.det_x[i] = u->det_x;
-        m.det_y[i] = u->det_y;
-        m.speed[i] = u->set_speed;
-        m.leave[i] = u->do_leave;
+        m->active[i] = 1;
+        m->nrx[i] = u->nrx;
+        m->x[i] = u->pos[0];
+        m->y[i] = u->pos[1];
+        m->z[i] = u->pos[2];
+        m->det_id[i] = u->det_id;
+        m->det_x[i] = u->det_x;
+        m->det_y[i] = u->det_y;
+        m->speed[i] = u->set_speed;
+        m->leave[i] = u->do_leave;
         u->nrx = 0;
         u->det_id = 0;
         u->set_speed = 0;
         u->do_leave = 0;
         want++;
     }
-    if (vigil_clock_t_publish(w->lcm, "VIGIL_CLOCK", &m) != 0)
+    if (vigil_clock_t_publish(w->lcm, "VIGIL_CLOCK", m) != 0)
         return wfail(w, "publish VIGIL_CLOCK", 0);
-    int fd = lcm_get_fileno(w->lcm);
+    int fd = lcm_get_fileno(w->lcm_up);
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     for (;;) {
         int ready = 0;
         for (int i = 0; i < w->n; i++)
-            if (is_live(&w->u[i]) && w->u[i].got_done && w->u[i].nstx >= w->u[i].want_tx)
+            if (is_live(&w->u[i]) && w->u[i].got_done && w->u[i].gotstx >= w->u[i].want_tx)
                 ready++;
         if (ready == want)
             break;
-        struct pollfd pfd = { fd, POLLIN, 0 };
-        int pr = poll(&pfd, 1, 200);
-        if (pr > 0)
-            lcm_handle(w->lcm);
-        struct timespec t1;
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        if ((t1.tv_sec - t0.tv_sec) * 1000 + (t1.tv_nsec - t0.tv_nsec) / 1000000 >
-            REMOTE_TIMEOUT_MS) {
-            char msg[128];
-            for (int i = 0; i < w->n; i++)
-                if (is_live(&w->u[i]) && !w->u[i].got_done) {
-                    snprintf(msg, sizeof msg, "vigil-node %d did not answer",
-                             w->sc->uav[i].id);
-                    return wfail(w, msg, 0);
-                }
-            return wfail(w, "frames from a node went missing", 0);
+        int64_t left = WORLD_NODE_WAIT_MS - ms_since(&t0);
+        if (left <= 0) {
+            for (int i = 0; i < w->n; i++) {
+                struct wuav *u = &w->u[i];
+                if (is_live(u) && !(u->got_done && u->gotstx >= u->want_tx))
+                    node_lost(w, i);
+            }
+            break;
         }
+        struct pollfd pfd = { fd, POLLIN, 0 };
+        if (poll(&pfd, 1, (int)left) > 0)
+            lcm_handle(w->lcm_up);
     }
+    for (int i = 0; i < w->n; i++)
+        if (is_live(&w->u[i]))
+            w->frames_out += (uint64_t)w->u[i].nstx;
     return 0;
 }
 
@@ -737,10 +923,30 @@ static void grid_arrival(struct world *w, struct wuav *u, double t)
     w->t_cover = t;
 }
 
-static void measure(struct world *w)
+/* patrolling_sim-style visits of the nodes every c metres, as u moved
+ * from s0 to s1 during the tick (idleness.csv). Reads the radio's index
+ * but leaves its counters as they were. */
+static void write_idleness(struct world *w, int i, float s0, float s1, double t)
 {
-    double t = tick_s(w, w->tick + 1);
-    static int nb[SIM_MAX_UAV];
+    struct wuav *u = &w->u[i];
+    float lo = s0 < s1 ? s0 : s1, hi = s0 < s1 ? s1 : s0;
+    float step = w->L / (float)(w->n_nodes - 1);
+    int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
+    if (u->prev_s < 0 || !w->f_idle || !(hi > lo))
+        return;
+    uint64_t pairs = w->radio.st.pairs;
+    for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
+        int k = radio_neighbours(&w->radio, i, w->nb, w->n);
+        fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%d\n", t, w->sc->uav[i].id, nd,
+                t - w->node_last[nd], k);
+        w->node_last[nd] = t;
+    }
+    w->radio.st.pairs = pairs;
+}
+
+/* Per tick: footprints, grid arrivals, path visits, intruder knowledge. */
+static void measure_visits(struct world *w, double t)
+{
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view)
@@ -750,17 +956,7 @@ static void measure(struct world *w)
             grid_arrival(w, u, t);
         float s0 = u->prev_s < 0 ? u->s : u->prev_s;
         path_idle_visit(&w->pidle, s0, u->s, t);
-        /* patrolling_sim-style visits of the nodes every c metres */
-        float lo = s0 < u->s ? s0 : u->s, hi = s0 < u->s ? u->s : s0;
-        float step = w->L / (float)(w->n_nodes - 1);
-        int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
-        if (u->prev_s >= 0 && w->f_idle && hi > lo)
-            for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
-                int k = radio_neighbours(&w->radio, i, nb, SIM_MAX_UAV);
-                fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%d\n", t, w->sc->uav[i].id, nd,
-                        t - w->node_last[nd], k);
-                w->node_last[nd] = t;
-            }
+        write_idleness(w, i, s0, u->s, t);
         u->prev_s = u->s;
         for (int k = 0; k < w->n_in; k++)
             if (u->t_know[k] < 0 && (u->known & (1 << w->in[k].id)))
@@ -782,27 +978,29 @@ static void measure(struct world *w)
             in->n_live_at_all = nl;
         }
     }
-    if ((w->tick + 1) % w->sample_ticks != 0)
-        return;
+}
+
+/* One sample of the time series: idleness, segment and partition error. */
+static void measure_sample(struct world *w, double t)
+{
     struct sample sm;
     memset(&sm, 0, sizeof sm);
     sm.t = t;
     area_idle_stat(&w->area, t, &sm.hmax, &sm.hmean);
     sm.phmax = path_idle_max(&w->pidle, t);
-    static struct seg_view sv[SIM_MAX_UAV];
     int n = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view || u->leaving)
             continue;
-        sv[n++] = (struct seg_view){ u->a, u->b, u->vmax };
+        w->sv[n++] = (struct seg_view){ u->a, u->b, u->vmax };
         sm.sumv += u->vmax;
     }
     sm.nlive = n;
     if (w->grid)
         sm.seg = sm.part = 0.0; /* no path to divide */
     else
-        sm.seg = n ? segment_error(sv, n, w->L, &sm.part) : 1.0;
+        sm.seg = n ? segment_error(w->sv, n, w->L, &sm.part) : 1.0;
     if (!n && !w->grid)
         sm.part = 1.0;
     if (w->n_smp >= w->cap_smp) {
@@ -812,37 +1010,57 @@ static void measure(struct world *w)
             abort();
     }
     w->smp[w->n_smp++] = sm;
+}
+
+/* A live patrolling UAV whose s does not change is stuck: a finding to
+ * report, not a state the algorithms allow. */
+static void check_stall(struct world *w, struct wuav *u, double t)
+{
+    if (w->grid || !is_live(u) || !u->has_view || u->leaving)
+        return;
+    if (u->s != u->stall_s || u->stall_from <= 0) {
+        u->stall_s = u->s;
+        u->stall_from = t;
+    } else if (t - u->stall_from > u->stall_max) {
+        u->stall_max = t - u->stall_from;
+        u->stall_at = u->stall_from;
+        u->stall_pos = u->s;
+    }
+}
+
+/* tracks.csv row and VIGIL_POSE log record of a UAV at sample time t. */
+static void write_track(struct world *w, int i, double t)
+{
+    struct wuav *u = &w->u[i];
+    if (w->f_tracks)
+        fprintf(w->f_tracks, "%.1f;%d;%d;%.3f;%.3f;%.3f;%.3f;%.3f;%.3f;%d;%d\n", t,
+                w->sc->uav[i].id, is_live(u), u->pos[0], u->pos[1], u->pos[2],
+                u->s, u->a, u->b, u->dir, u->known);
+    if (w->log) {
+        vigil_pose_t p = { .sim_us = tick_us(w, w->tick + 1), .tick = w->tick + 1,
+                           .id = w->sc->uav[i].id, .alive = (int8_t)is_live(u),
+                           .x = u->pos[0], .y = u->pos[1], .z = u->pos[2],
+                           .s = u->s, .a = u->a, .b = u->b, .vmax = u->vmax,
+                           .dir = u->dir, .known = u->known };
+        uint8_t buf[128];
+        int len = vigil_pose_t_encode(buf, 0, sizeof buf, &p);
+        if (len > 0)
+            log_msg(w, "VIGIL_POSE", p.sim_us, buf, len);
+    }
+}
+
+static void measure(struct world *w)
+{
+    double t = tick_s(w, w->tick + 1);
+    measure_visits(w, t);
+    if ((w->tick + 1) % w->sample_ticks != 0)
+        return;
+    measure_sample(w, t);
     for (int i = 0; i < w->n; i++) {
-        struct wuav *u = &w->u[i];
-        if (!u->joined)
+        if (!w->u[i].joined)
             continue;
-        /* a live patrolling UAV whose s does not change is stuck: that is a
-         * finding to report, not a state the algorithms allow */
-        if (!w->grid && is_live(u) && u->has_view && !u->leaving) {
-            if (u->s != u->stall_s || u->stall_from <= 0) {
-                u->stall_s = u->s;
-                u->stall_from = t;
-            } else if (t - u->stall_from > u->stall_max) {
-                u->stall_max = t - u->stall_from;
-                u->stall_at = u->stall_from;
-                u->stall_pos = u->s;
-            }
-        }
-        if (w->f_tracks)
-            fprintf(w->f_tracks, "%.1f;%d;%d;%.3f;%.3f;%.3f;%.3f;%.3f;%.3f;%d;%d\n", t,
-                    w->sc->uav[i].id, is_live(u), u->pos[0], u->pos[1], u->pos[2],
-                    u->s, u->a, u->b, u->dir, u->known);
-        if (w->log) {
-            vigil_pose_t p = { .sim_us = tick_us(w, w->tick + 1), .tick = w->tick + 1,
-                               .id = w->sc->uav[i].id, .alive = (int8_t)is_live(u),
-                               .x = u->pos[0], .y = u->pos[1], .z = u->pos[2],
-                               .s = u->s, .a = u->a, .b = u->b, .vmax = u->vmax,
-                               .dir = u->dir, .known = u->known };
-            uint8_t buf[128];
-            int len = vigil_pose_t_encode(buf, 0, sizeof buf, &p);
-            if (len > 0)
-                log_msg(w, "VIGIL_POSE", p.sim_us, buf, len);
-        }
+        check_stall(w, &w->u[i], t);
+        write_track(w, i, t);
     }
 }
 
@@ -852,6 +1070,7 @@ int world_tick(struct world *w)
         return -1;
     if ((w->o.remote ? step_remote(w) : step_local(w)) != 0)
         return -1;
+    log_tx(w);
     if (w->o.time_gate) {
         struct timespec a, b;
         clock_gettime(CLOCK_MONOTONIC, &a);
@@ -903,11 +1122,11 @@ void world_finish(struct world *w)
     if (w->o.remote) { /* acceptance counts come from the nodes' agent stats */
         w->rx_ok = w->rx_rej = 0;
         for (int i = 0; i < w->n; i++) {
-            w->rx_ok += w->u[i].rx_ok;
-            w->rx_rej += w->u[i].rx_rej;
+            w->rx_ok += w->u[i].rx_ok + w->u[i].rx_ok_base;
+            w->rx_rej += w->u[i].rx_rej + w->u[i].rx_rej_base;
         }
     }
-    double eps = w->sc->converge_eps, hold = w->sc->converge_hold;
+    double hold = w->sc->converge_hold;
     for (int d = 0; d < w->n_dist; d++) {
         double t0 = w->dist[d].t;
         double t1 = d + 1 < w->n_dist ? w->dist[d + 1].t : 1e300;
@@ -918,15 +1137,22 @@ void world_finish(struct world *w)
             if (sm->t < t0 || sm->t >= t1)
                 continue;
             tend = sm->t;
-            int ok = sm->seg < eps && sm->part < eps;
+            double thr = world_seg_threshold(w, sm->nlive);
+            int ok = sm->seg < thr && sm->part < thr;
             if (ok && cand < 0)
                 cand = sm->t;
             else if (!ok)
                 cand = -1.0;
         }
-        /* converged: below eps from cand to the next disturbance, held >= hold */
+        /* converged: below the threshold from cand to the next disturbance,
+         * held >= hold */
         w->dist[d].conv = (cand >= 0 && tend - cand >= hold) ? cand - t0 : -1.0;
     }
+}
+
+double world_seg_threshold(const struct world *w, int n)
+{
+    return (double)w->sc->converge_eps / (n > 1 ? n : 1);
 }
 
 void world_idle_window(const struct world *w, double from, double *peak, double *avg,
@@ -946,4 +1172,71 @@ void world_idle_window(const struct world *w, double from, double *peak, double 
     *peak = pk;
     *avg = n ? sum / n : 0;
     *mean_avg = n ? msum / n : 0;
+}
+
+int sim_up_url(const char *url, char *out, size_t cap)
+{
+    const char *h = strstr(url, "://");
+    if (!h || strncmp(url, "udpm", 4) != 0)
+        return -1;
+    h += 3;
+    const char *q = strchr(h, '?'), *c = strchr(h, ':');
+    size_t hl = q ? (size_t)(q - h) : strlen(h);
+    long port = 7667;
+    const char *hend = h + hl;
+    if (c && c < hend) {
+        char *e;
+        port = strtol(c + 1, &e, 10);
+        if (e != hend || port < 1 || port > 65534)
+            return -1;
+        hend = c;
+    }
+    int n = snprintf(out, cap, "%.*s%.*s:%ld%s", (int)(h - url), url, (int)(hend - h), h,
+                     port + 1, q ? q : "");
+    return n > 0 && (size_t)n < cap ? 0 : -1;
+}
+
+int64_t sim_file_hash(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    uint64_t hsh = 0xcbf29ce484222325ull;
+    int ch;
+    while ((ch = getc(f)) != EOF)
+        hsh = (hsh ^ (uint64_t)(unsigned char)ch) * 0x100000001b3ull;
+    fclose(f);
+    return (int64_t)hsh;
+}
+
+void world_report(const struct world *w, FILE *f, FILE *r)
+{
+    if (w->o.remote) {
+        fprintf(f, "\nDistributed run: %d vigil-node(s) lost (silent after %d ms), "
+                   "%llu scenario event(s) aimed at a lost UAV\n",
+                w->n_lost, WORLD_NODE_WAIT_MS, (unsigned long long)w->ev_not_applied);
+        for (int d = 0; d < w->n_dist; d++) {
+            const struct disturbance *ds = &w->dist[d];
+            if (!ds->lost)
+                continue;
+            if (ds->conv >= 0)
+                fprintf(f, "  UAV %d lost at t = %.1f s: the team converged %.0f s after\n",
+                        ds->uav, ds->t, ds->conv);
+            else
+                fprintf(f, "  UAV %d lost at t = %.1f s: the team did NOT converge after\n",
+                        ds->uav, ds->t);
+            fprintf(r, "lost_%d_t = %.1f\nlost_%d_conv = %.1f\n", ds->uav, ds->t, ds->uav,
+                    ds->conv);
+        }
+        for (int i = 0; i < w->n; i++)
+            if (w->u[i].boot > 0)
+                fprintf(f, "  UAV %d booted %u time(s) more (rejoined)\n", w->sc->uav[i].id,
+                        (unsigned)w->u[i].boot);
+        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\n", w->n_lost,
+                (unsigned long long)w->ev_not_applied);
+    }
+    int reboots = 0;
+    for (int i = 0; i < w->n; i++)
+        reboots += (int)w->u[i].boot;
+    fprintf(r, "reboots = %d\n", reboots);
 }

@@ -15,13 +15,24 @@
  *   6. vehicles fly one dt towards their setpoints (first-order kinematics,
  *      speed min(cmd.speed, vmax)); footprints mark the area; metrics
  *
- * Distributed protocol (channels): world -> VIGIL_RX_<id> (frame_t, one per
- * delivery), then VIGIL_CLOCK (clock_t: active slots, poses, frames to
- * expect, detections, speed / leave commands); node -> VIGIL_TX (frame_t,
- * the frames it sent) then VIGIL_DONE (done_t: setpoint, state, frame
- * count). The world waits for every active node's DONE and frames before
- * step 5, so the distributed run computes exactly what the in-process run
- * computes.
+ * Distributed protocol. Two LCM instances, so no process hears traffic it
+ * does not need: "down" (the --lcm URL) world -> nodes: VIGIL_RX_<id>
+ * (frame_t, one per delivery) then VIGIL_CLOCK (clock_t: active slots,
+ * poses, frames to expect, detections, speed / leave commands, boot
+ * counts, the seed and the scenario file's hash); "up" (the same URL with
+ * port + 1, sim_up_url) nodes -> world: VIGIL_DONE (done_t: setpoint,
+ * state, up to 4 of its frames inline, the frame count), VIGIL_TX (frame_t,
+ * the 5th frame of a tick and later, dst = index in the tick) and
+ * VIGIL_HELLO (a node process started). The world waits for every active
+ * node's DONE and frames before step 5, so a distributed run computes
+ * exactly what the in-process run computes, and logs frames in slot order.
+ *
+ * A node that has not answered WORLD_NODE_WAIT_MS after a clock is lost:
+ * that UAV fails silently at that tick (a disturbance, reported as lost in
+ * the summary) and the run goes on. A node process started later says
+ * hello and rejoins at the next tick with a fresh agent (boot count + 1).
+ * A node that hears no clock for NODE_WORLD_GONE_S (5 s, vigil_node.c)
+ * exits 1 with a message: the world has gone.
  */
 #ifndef HOST_SIM_WORLD_H
 #define HOST_SIM_WORLD_H
@@ -32,9 +43,13 @@
 #include <lcm/eventlog.h>
 
 #include "metrics.h"
+#include "sim_agent.h"
 #include "radio.h"
 #include "scenario.h"
 #include "vigil/agent.h"
+#include "vigil_batch_t.h"
+#include "vigil_clock_t.h"
+#include "vigil_frame_t.h"
 
 struct wuav {
     struct vigil_agent *ag;  /* in-process mode only (w->agents[slot]) */
@@ -42,6 +57,11 @@ struct wuav {
     float pos[3];
     float vmax;
     uint8_t joined, failed, left, leaving;
+    uint8_t lost;            /* distributed: its node stopped answering */
+    uint8_t rejoin;          /* distributed: a new node said hello */
+    uint8_t has_hello;       /* distributed: its node has said hello */
+    uint32_t boot;           /* persisted boot count (reboots so far) */
+    double t_lost;           /* s, when it was lost; < 0 never */
     uint8_t has_view;
     struct vigil_cmd cmd;
     float s, a, b, prev_s;
@@ -55,9 +75,11 @@ struct wuav {
     int8_t do_leave;
     int16_t nrx;
     uint8_t (*stx)[RADIO_FRAME_MAX + 2];
-    int nstx, capstx;
+    int nstx, capstx, gotstx;
     int got_done, want_tx;
-    uint32_t rx_ok, rx_rej;
+    float set_speed_local;   /* in-process: speed command of this tick */
+    uint32_t rx_ok, rx_rej;       /* this boot's agent counters */
+    uint64_t rx_ok_base, rx_rej_base; /* earlier boots' */
     /* grid search */
     int gcell;               /* last cell reached, -1 none */
     double t_done;           /* reported VIGIL_CMD_DONE; < 0 not yet */
@@ -84,10 +106,15 @@ struct sample {
     int nlive;
 };
 
+/* A disturbance of the team. Several in one tick are one disturbance
+ * (the first one's kind and UAV, n_more others): each would otherwise get
+ * an empty window up to the next and could never converge. */
 struct disturbance {
     double t;
     int kind;          /* 0 start, SIM_EV_JOIN, _FAIL, _LEAVE, _SPEED */
     int uav;
+    int n_more;        /* further disturbances in the same tick */
+    int lost;          /* 1: a distributed node stopped answering */
     double conv;       /* s to converge; < 0: did not converge */
 };
 
@@ -103,6 +130,9 @@ struct world_opts {
     int time_gate;          /* 1: measure the wall time of radio gating */
 };
 
+#define WORLD_NODE_WAIT_MS 2000   /* a node silent this long after a clock is lost */
+#define WORLD_HELLO_WAIT_MS 10000 /* every node must say hello before tick 0 */
+
 struct world {
     const struct sim_scenario *sc;
     struct world_opts o;
@@ -115,9 +145,16 @@ struct world {
     struct radio radio;
     float (*pos)[3];
     uint8_t *live;
-    lcm_t *lcm;
+    lcm_t *lcm;              /* in-process frames; distributed: world -> nodes */
+    lcm_t *lcm_up;           /* distributed: nodes -> world */
+    int64_t cfg_hash;        /* distributed: hash of the scenario file */
     int memq;                /* the provider is memq:// */
-    void *sub_tx, *sub_txb, *sub_done; /* generated subscriptions */
+    void *sub_tx, *sub_txb, *sub_done, *sub_hello; /* generated subscriptions */
+    vigil_batch_t batch;     /* in-process frames of this tick, 32 a message */
+    vigil_frame_t logf;      /* VIGIL_TX log record being encoded */
+    vigil_clock_t clk;       /* distributed: the clock being sent */
+    struct seg_view *sv;     /* n: the segments of a sample */
+    int *nb;                 /* n: neighbours of a UAV (idleness.csv) */
     int32_t tick, nticks;
     int sample_ticks;
     uint8_t ev_done[SIM_MAX_EVENTS];
@@ -132,8 +169,8 @@ struct world {
     int n_nodes;
     struct sample *smp;
     int n_smp, cap_smp;
-    struct disturbance dist[SIM_MAX_EVENTS + 1];
-    int n_dist;
+    struct disturbance *dist;
+    int n_dist, cap_dist;
     FILE *f_tracks, *f_idle;
     lcm_eventlog_t *log;
     /* counters */
@@ -142,6 +179,8 @@ struct world {
     uint64_t memq_pub, memq_handled; /* LCM messages of this process */
     uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
+    uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
+    int n_lost;              /* distributed: nodes lost */
     double gate_s;           /* wall time in radio gating (time_gate) */
     int err;                 /* first fatal error */
     char errmsg[1024];
@@ -153,8 +192,25 @@ int world_init(struct world *w, const struct sim_scenario *sc,
 int world_run(struct world *w);
 /* One tick; returns 0 or -1. */
 int world_tick(struct world *w);
-/* Compute convergence times (after the run). */
+/* Compute convergence times (after the run). A disturbance has converged
+ * after d s when, from d s after it until the next disturbance (at least
+ * converge_hold s), the segment error stays below converge_eps / N and the
+ * partition error below converge_eps, N being the live UAVs of each
+ * sample: the segment error is relative to L while each UAV's expected
+ * segment is about L / N, so a fixed threshold would accept a whole
+ * missing UAV once N >= 1 / eps (30 UAVs at eps 0.05). */
 void world_finish(struct world *w);
+/* Threshold of the segment error for a sample with n live UAVs. */
+double world_seg_threshold(const struct world *w, int n);
+
+/* Distributed: the "up" URL (nodes -> world) for a --lcm URL: the same
+ * with port + 1 (7668 when none is given). Returns 0 or -1. */
+int sim_up_url(const char *url, char *out, size_t cap);
+/* FNV-1a 64 of a file's bytes (the scenario both sides loaded); 0 on error. */
+int64_t sim_file_hash(const char *path);
+/* Summary lines of the world's own (tamper, lost nodes, events): to f
+ * (summary.txt) and r (results.txt). */
+void world_report(const struct world *w, FILE *f, FILE *r);
 void world_free(struct world *w);
 
 /* Maximum of h_max and the mean of h_max over samples with t >= from. */

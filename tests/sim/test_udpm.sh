@@ -11,14 +11,16 @@ fi
 sc=tests/sim/udpm6.ini
 host_sim/netns.sh "$BUILD/sim" "$sc" "$TMP/udpm" --quiet || bad "distributed run failed"
 $SIM "$sc" --out "$TMP/mem" --quiet || bad "in-process run failed"
-for f in tracks.csv timeseries.csv idleness.csv info.csv; do
+for f in tracks.csv timeseries.csv idleness.csv info.csv vigil.lcmlog; do
   if cmp -s "$TMP/udpm/udpm6/$f" "$TMP/mem/udpm6/$f"; then ok "$f identical (udpm vs memq)"
   else bad "$f differs between udpm and memq"; fi
 done
 # every value but those only the in-process world can see (which frames
-# an agent accepted after corruption, rejection reasons)
-grep -Ev '^rx_(corrupt_ok|rej_)' "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
-grep -Ev '^rx_(corrupt_ok|rej_)' "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
+# an agent accepted after corruption, rejection reasons) and the
+# distributed run's own (nodes lost)
+drop='^(rx_(corrupt_ok|rej_)|n_lost|events_not_applied)'
+grep -Ev "$drop" "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
+grep -Ev "$drop" "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
 echo "in-process agents, frames over udpm (--lcm)"
