@@ -301,6 +301,12 @@ static int kv_radio(struct pctx *c, const char *k, const char *v)
         return numf(c, v, 0, 1, &r->corrupt);
     if (!strcmp(k, "delay"))
         return numi(c, v, 0, 16, &r->delay);
+    if (!strcmp(k, "tamper")) /* tamper.h */
+        return numf(c, v, 0, 1, &r->tamper);
+    if (!strcmp(k, "forge"))
+        return numf(c, v, 0, 1, &r->forge);
+    if (!strcmp(k, "replay"))
+        return numf(c, v, 0, 1, &r->replay);
     if (!strcmp(k, "key")) {
         if (!strcmp(v, "none")) {
             r->use_key = 0;

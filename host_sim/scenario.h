@@ -69,6 +69,9 @@ struct sim_radio {
     int reorder_max; /* ticks */
     float corrupt;   /* probability a delivery gets 1..3 bits flipped */
     int delay;       /* extra ticks beyond the next tick */
+    float tamper;    /* tamper.h: probability a delivery is rewritten (CRC fixed) */
+    float forge;     /* probability a forged frame follows a delivery */
+    float replay;    /* probability a replayed frame follows a delivery */
     int use_key;     /* 1: team key (MAC) in every frame */
     uint8_t key[16];
 };

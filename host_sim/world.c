@@ -255,6 +255,24 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     };
     if (radio_init(&w->radio, &rc, sc->seed) != 0)
         return -1;
+    w->ids = calloc((size_t)w->n, sizeof *w->ids);
+    if (!w->ids)
+        return -1;
+    for (int i = 0; i < w->n; i++)
+        w->ids[i] = sc->uav[i].id;
+    struct tamper_cfg tc = {
+        .tamper = o->coop ? sc->radio.tamper : 0.0f, .forge = o->coop ? sc->radio.forge : 0.0f,
+        .replay = o->coop ? sc->radio.replay : 0.0f, .L = w->L,
+        .x0 = sc->area.x0, .y0 = sc->area.y0, .x1 = sc->area.x1, .y1 = sc->area.y1,
+        .ids = w->ids, .n = w->n,
+    };
+    if (tamper_init(&w->tamper, &tc, sc->seed ^ 0x5441u) != 0)
+        return -1;
+    if (o->remote && tamper_on(&w->tamper)) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: [radio] tamper / forge / replay: only "
+                 "in-process runs (the world must see each frame's verdict)", sc->file);
+        return -1;
+    }
     double dur = o->duration > 0 ? o->duration : sc->duration;
     double ticks = dur * 1000.0 / sc->tick_ms;
     if (!(ticks >= 1.0) || ticks > 2147483647.0) {
@@ -394,6 +412,8 @@ void world_free(struct world *w)
     free(w->smp);
     free(w->dist);
     radio_free(&w->radio);
+    tamper_free(&w->tamper);
+    free(w->ids);
     area_idle_free(&w->area);
     path_idle_free(&w->pidle);
     memset(w, 0, sizeof *w);
@@ -557,6 +577,27 @@ static int apply_events(struct world *w)
     return 0;
 }
 
+/* The tampering medium's verdicts, and what it injects after a delivery
+ * (counted with the radio's rejections too: the agent saw them). */
+static void inject(struct world *w, int dst, const uint8_t *p, size_t len, int kind,
+                   int rc, uint32_t now)
+{
+    tamper_result(&w->tamper, dst, kind, p, len, rc);
+    const uint8_t *x;
+    size_t n = tamper_inject(&w->tamper, dst, &x, &kind);
+    if (!n)
+        return;
+    rc = vigil_agent_rx(w->u[dst].ag, x, n, now);
+    if (rc == 0) {
+        w->rx_ok++;
+    } else {
+        w->rx_rej++;
+        if (-rc > 0 && -rc < 32)
+            w->rej_code[-rc]++;
+    }
+    tamper_result(&w->tamper, dst, kind, x, n, rc);
+}
+
 static int deliver(struct world *w)
 {
     const struct radio_delivery *d;
@@ -589,6 +630,9 @@ static int deliver(struct world *w)
                 w->rx_corrupt++; /* whether it was accepted only the node knows */
             continue;
         }
+        int kind = TAMPER_NONE;
+        if (w->tamper.cfg.tamper > 0.0f)
+            p = tamper_rewrite(&w->tamper, p, len, &len, &kind);
         int rc = vigil_agent_rx(u->ag, p, len, now);
         if (rc == 0) {
             w->rx_ok++;
@@ -601,6 +645,8 @@ static int deliver(struct world *w)
         }
         if (d[i].nflip)
             w->rx_corrupt++;
+        if (tamper_on(&w->tamper))
+            inject(w, d[i].dst, p, len, kind, rc, now);
     }
     radio_done(&w->radio, w->tick);
     return 0;
@@ -1234,6 +1280,32 @@ void world_report(const struct world *w, FILE *f, FILE *r)
                         (unsigned)w->u[i].boot);
         fprintf(r, "n_lost = %d\nevents_not_applied = %llu\n", w->n_lost,
                 (unsigned long long)w->ev_not_applied);
+    }
+    if (tamper_on(&w->tamper)) {
+        const struct tamper_stats *t = &w->tamper.st;
+        uint64_t made = t->made[1] + t->made[2] + t->made[3];
+        uint64_t acc = t->accepted[1] + t->accepted[2] + t->accepted[3];
+        fprintf(f, "\nTampering (valid CRC, %s team): %llu rewritten, %llu forged, %llu "
+                   "replayed; accepted %llu (%llu rewritten, %llu forged, %llu replayed), "
+                   "rejected %llu (%llu tag, %llu replay, %llu other)\n",
+                w->sc->radio.use_key ? "keyed" : "keyless",
+                (unsigned long long)t->made[1], (unsigned long long)t->made[2],
+                (unsigned long long)t->made[3], (unsigned long long)acc,
+                (unsigned long long)t->accepted[1], (unsigned long long)t->accepted[2],
+                (unsigned long long)t->accepted[3], (unsigned long long)(made - acc),
+                (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
+                (unsigned long long)t->rej_other);
+        fprintf(r, "tamper_made = %llu\ntamper_rewritten = %llu\ntamper_forged = %llu\n"
+                   "tamper_replayed = %llu\ntamper_accepted = %llu\n"
+                   "tamper_accepted_rewritten = %llu\ntamper_accepted_forged = %llu\n"
+                   "tamper_accepted_replayed = %llu\ntamper_rej_auth = %llu\n"
+                   "tamper_rej_replay = %llu\ntamper_rej_other = %llu\n",
+                (unsigned long long)made, (unsigned long long)t->made[1],
+                (unsigned long long)t->made[2], (unsigned long long)t->made[3],
+                (unsigned long long)acc, (unsigned long long)t->accepted[1],
+                (unsigned long long)t->accepted[2], (unsigned long long)t->accepted[3],
+                (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
+                (unsigned long long)t->rej_other);
     }
     int reboots = 0;
     for (int i = 0; i < w->n; i++)

@@ -44,6 +44,7 @@
 
 #include "metrics.h"
 #include "sim_agent.h"
+#include "tamper.h"
 #include "radio.h"
 #include "scenario.h"
 #include "vigil/agent.h"
@@ -143,6 +144,8 @@ struct world {
     struct vigil_agent *agents; /* apart from u[], which stays small and dense */
     int16_t *slot_of;        /* id -> slot, -1 */
     struct radio radio;
+    struct tamper tamper;    /* hostile medium on top of the radio */
+    int *ids;                /* n: UAV ids by slot (forged senders) */
     float (*pos)[3];
     uint8_t *live;
     lcm_t *lcm;              /* in-process frames; distributed: world -> nodes */

@@ -13,6 +13,10 @@ SIM_GEN_C := $(patsubst host_sim/lcmtypes/%.lcm,$(SIM_GEN)/%.c,$(SIM_TYPES))
 SIM_GEN_O := $(SIM_GEN_C:$(SIM_GEN)/%.c=$(SIM_DIR)/gen/%.o)
 SIM_CORE  := scenario radio metrics sim_agent world output
 SIM_OBJ   := $(SIM_CORE:%=$(SIM_DIR)/obj/%.o)
+# -- world: the tampering medium (tamper.c), called by world.c at delivery
+SIM_CORE  += tamper
+SIM_OBJ   += $(SIM_DIR)/obj/tamper.o
+# -- end world
 SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CFLAGS)
 # lcm-gen's C does not pass the strict flags; it gets its own.
 SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)

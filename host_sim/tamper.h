@@ -1,0 +1,77 @@
+/*
+ * host_sim/tamper.h - a hostile medium on top of the radio: someone in
+ * range who rewrites frames, forges them and replays them. Unlike the
+ * radio's bit-flip corruption (which CRC-32C always detects), every frame
+ * this module hands out has a valid CRC, so only the team key (SipHash tag)
+ * and the replay filter stand between it and the agent.
+ *
+ * Per delivery, from its own seeded stream (the radio's draws are not
+ * disturbed, so a run with every probability 0 is the run without it):
+ *   rewrite (p = tamper): one payload field changed to another value the
+ *       decoder accepts (BEACON: s, [a, b], vmax, a side's speed sum and
+ *       count, or dir; other kinds: one payload byte), CRC recomputed, the
+ *       tag left as it was;
+ *   forge (p = forge): one more frame to the same receiver, a BEACON in a
+ *       teammate's name with plausible in-range values, sealed without the
+ *       team key (the attacker does not have it), random seq;
+ *   replay (p = replay): one more frame to the same receiver, a copy of an
+ *       earlier frame that receiver accepted untouched.
+ * The world counts, per kind, how many the agents accepted and rejected.
+ */
+#ifndef HOST_SIM_TAMPER_H
+#define HOST_SIM_TAMPER_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "radio.h"
+#include "vigil/rng.h"
+
+enum { TAMPER_NONE = 0, TAMPER_REWRITE = 1, TAMPER_FORGE = 2, TAMPER_REPLAY = 3,
+       TAMPER_KINDS = 4 };
+
+struct tamper_cfg {
+    float tamper, forge, replay; /* probabilities per delivery */
+    float L;                     /* path length, m (forged beacons) */
+    float x0, y0, x1, y1;        /* area, m (forged poses) */
+    const int *ids;              /* team ids, n of them (forged senders) */
+    int n;
+};
+
+struct tamper_stats {
+    uint64_t made[TAMPER_KINDS];     /* frames handed out, per kind */
+    uint64_t accepted[TAMPER_KINDS]; /* of those, accepted by the agent */
+    uint64_t rej_auth, rej_replay, rej_other; /* rejected, by reason */
+};
+
+struct tamper {
+    /* internal; do not touch fields */
+    struct tamper_cfg cfg;
+    struct vigil_rng rng;
+    uint8_t (*last)[RADIO_FRAME_MAX + 1]; /* per receiver: its last clean
+                                             accepted frame, [0] = length */
+    uint8_t buf[RADIO_FRAME_MAX];
+    struct tamper_stats st;
+};
+
+/* 0, or -1 (no memory). ids must outlive t. Nothing is allocated when every
+ * probability is 0. */
+int tamper_init(struct tamper *t, const struct tamper_cfg *cfg, uint64_t seed);
+void tamper_free(struct tamper *t);
+/* 1 if any probability is above 0. */
+int tamper_on(const struct tamper *t);
+
+/* The bytes to deliver instead of frame[0, len) (maybe frame itself):
+ * *kind is TAMPER_NONE or TAMPER_REWRITE. Valid until the next call. */
+const uint8_t *tamper_rewrite(struct tamper *t, const uint8_t *frame, size_t len,
+                              size_t *olen, int *kind);
+/* An extra frame for receiver dst, after its delivery: returns its length
+ * (0: none) and *kind TAMPER_FORGE or TAMPER_REPLAY. Valid until the next
+ * call. */
+size_t tamper_inject(struct tamper *t, int dst, const uint8_t **out, int *kind);
+/* What the agent of dst said (rc of vigil_agent_rx) about a frame of
+ * `kind` (frame[0, len) as delivered): counted; a clean accepted frame is
+ * kept for replays. */
+void tamper_result(struct tamper *t, int dst, int kind, const uint8_t *frame,
+                   size_t len, int rc);
+
+#endif
