@@ -33,7 +33,10 @@ static void good_scenario(void **state)
     assert_int_equal(sc.radio.key[15], 15);
     assert_int_equal(sc.n_uav, 2);
     assert_true(sc.uav[0].has_xy);
-    assert_near(sc.uav[1].join, 50.0, 1e-9); /* join event sets the join time */
+    /* a join event stays an event; its UAV starts absent (no join-time rewrite) */
+    assert_near(sc.uav[1].join, 0.0, 1e-9);
+    assert_int_equal(sc.uav[1].absent0, 1);
+    assert_int_equal(sc.ev[0].kind, SIM_EV_JOIN);
     assert_int_equal(sc.n_ev, 2);
     assert_int_equal(sc.ev[1].kind, SIM_EV_INTRUDER);
     assert_int_equal(sc.grid.w, 4);
