@@ -182,3 +182,29 @@ double segment_error(const struct seg_view *v, int n, float length, double *part
     *part = p / length;
     return e;
 }
+
+/* ---- convergence --------------------------------------------------------- */
+
+double converge_threshold(float eps, int n)
+{
+    return (double)eps / (n > 1 ? n : 1);
+}
+
+double converge_after(const struct sample *smp, int n_smp, double t0, double t1,
+                      float eps, float hold)
+{
+    double cand = -1.0, tend = -1.0;
+    for (int s = 0; s < n_smp; s++) {
+        const struct sample *sm = &smp[s];
+        if (sm->t < t0 || sm->t >= t1)
+            continue;
+        tend = sm->t;
+        double thr = converge_threshold(eps, sm->nlive);
+        int ok = sm->seg < thr && sm->part < thr;
+        if (ok && cand < 0)
+            cand = sm->t;
+        else if (!ok)
+            cand = -1.0;
+    }
+    return (cand >= 0 && tend - cand >= (double)hold) ? cand - t0 : -1.0;
+}

@@ -50,4 +50,23 @@ struct seg_view { float a, b, vmax; };
 /* Returns segment error; *part gets the partition error. n >= 1. */
 double segment_error(const struct seg_view *v, int n, float length, double *part);
 
+/* ---- convergence ----------------------------------------------------------
+ * One sample of the time series (the world takes one every `sample` s). */
+struct sample {
+    double t, hmax, hmean, phmax, seg, part, sumv;
+    int nlive;       /* live UAVs counted in seg and part */
+};
+
+/* Threshold on the segment and partition errors of a sample with n live
+ * UAVs: eps / n, i.e. eps of the expected segment L / n as a fraction of
+ * L. Both errors are fractions of L, so a fixed eps is blind when
+ * n >= 1 / eps: one missing UAV leaves a gap of about 1 / n. */
+double converge_threshold(float eps, int n);
+
+/* Seconds from t0 until the samples with t0 <= t < t1 stay below
+ * converge_threshold up to t1 (the next disturbance), provided they do so
+ * for at least hold s; -1 when they do not (an empty window included). */
+double converge_after(const struct sample *smp, int n_smp, double t0, double t1,
+                      float eps, float hold);
+
 #endif

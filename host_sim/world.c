@@ -1172,33 +1172,16 @@ void world_finish(struct world *w)
             w->rx_rej += w->u[i].rx_rej + w->u[i].rx_rej_base;
         }
     }
-    double hold = w->sc->converge_hold;
     for (int d = 0; d < w->n_dist; d++) {
-        double t0 = w->dist[d].t;
         double t1 = d + 1 < w->n_dist ? w->dist[d + 1].t : 1e300;
-        double cand = -1.0;
-        double tend = -1.0;
-        for (int s = 0; s < w->n_smp; s++) {
-            const struct sample *sm = &w->smp[s];
-            if (sm->t < t0 || sm->t >= t1)
-                continue;
-            tend = sm->t;
-            double thr = world_seg_threshold(w, sm->nlive);
-            int ok = sm->seg < thr && sm->part < thr;
-            if (ok && cand < 0)
-                cand = sm->t;
-            else if (!ok)
-                cand = -1.0;
-        }
-        /* converged: below the threshold from cand to the next disturbance,
-         * held >= hold */
-        w->dist[d].conv = (cand >= 0 && tend - cand >= hold) ? cand - t0 : -1.0;
+        w->dist[d].conv = converge_after(w->smp, w->n_smp, w->dist[d].t, t1,
+                                         w->sc->converge_eps, w->sc->converge_hold);
     }
 }
 
 double world_seg_threshold(const struct world *w, int n)
 {
-    return (double)w->sc->converge_eps / (n > 1 ? n : 1);
+    return converge_threshold(w->sc->converge_eps, n);
 }
 
 void world_idle_window(const struct world *w, double from, double *peak, double *avg,

@@ -102,11 +102,6 @@ struct intruder {
     double bound;      /* eq. (18): N L / sum v at detection */
 };
 
-struct sample {
-    double t, hmax, hmean, phmax, seg, part, sumv;
-    int nlive;
-};
-
 /* A disturbance of the team. Several in one tick are one disturbance
  * (the first one's kind and UAV, n_more others): each would otherwise get
  * an empty window up to the next and could never converge. */

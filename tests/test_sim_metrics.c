@@ -1,5 +1,5 @@
 /* Tests for host_sim/metrics.c: idleness on a grid, segment and partition
- * errors. */
+ * errors, convergence after a disturbance. */
 #include "vt.h"
 #include "../host_sim/metrics.h"
 
@@ -39,11 +39,53 @@ static void area_idleness(void **state)
     area_idle_free(&m);
 }
 
+/* n samples, 1 s apart from t = 0, all with the same errors. */
+static void fill(struct sample *s, int n, double seg, double part, int nlive)
+{
+    for (int i = 0; i < n; i++)
+        s[i] = (struct sample){ .t = i, .seg = seg, .part = part, .nlive = nlive };
+}
+
+/* 30 UAVs, one failed: a gap of one segment is a partition error of about
+ * 1/30 = 0.033. With the fixed threshold eps = 0.05 (before) this sample
+ * passed and the run said "converged after 0 s"; relative to L / N it
+ * does not. */
+static void threshold_sees_one_missing_segment(void **state)
+{
+    (void)state;
+    static struct sample s[200];
+    fill(s, 200, 0.0, 1.0 / 29.0, 29);
+    assert_true(converge_threshold(0.25f, 29) < 1.0 / 29.0);
+    assert_true(converge_after(s, 200, 0.0, 1e300, 0.25f, 60.0f) < 0);
+    assert_near(converge_threshold(0.25f, 6), 0.25 / 6, 1e-9);
+    assert_near(converge_threshold(0.25f, 0), 0.25, 1e-9); /* no UAV: no division by 0 */
+    for (int i = 50; i < 200; i++) /* the gap closes at t = 50 s */
+        s[i].part = 0.001;
+    assert_near(converge_after(s, 200, 10.0, 1e300, 0.25f, 60.0f), 40.0, 1e-9);
+    s[120].seg = 0.2; /* a relapse restarts the clock */
+    assert_near(converge_after(s, 200, 10.0, 1e300, 0.25f, 60.0f), 111.0, 1e-9);
+}
+
+/* A window with no sample (the next disturbance in the same tick) cannot
+ * converge: the world merges such disturbances (world.c add_dist). */
+static void empty_window_never_converges(void **state)
+{
+    (void)state;
+    static struct sample s[100];
+    fill(s, 100, 0.0, 0.0, 4);
+    assert_true(converge_after(s, 100, 20.0, 20.0, 0.25f, 0.0f) < 0);
+    assert_near(converge_after(s, 100, 20.0, 1e300, 0.25f, 60.0f), 0.0, 1e-9);
+    /* held for less than converge_hold before the next disturbance */
+    assert_true(converge_after(s, 100, 20.0, 50.0, 0.25f, 60.0f) < 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(segment_and_partition),
         cmocka_unit_test(area_idleness),
+        cmocka_unit_test(threshold_sees_one_missing_segment),
+        cmocka_unit_test(empty_window_never_converges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
