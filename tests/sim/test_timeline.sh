@@ -49,19 +49,18 @@ vmax = 0.3
 id = 2
 vmax = 0.3
 s = 40'
-expect() { # expect NAME MESSAGE (the scenario is on stdin)
-  cat > "$TMP/$1.ini"
+expect() { # expect NAME MESSAGE: $TMP/NAME.ini is refused with MESSAGE
   msg=$($SIM "$TMP/$1.ini" --out "$TMP/o" --quiet --no-log 2>&1) && { bad "$1: accepted"; return; }
   if [ "$msg" = "vigil-sim: $TMP/$1.ini:$2" ]; then ok "$1: $2"; else bad "$1: got '$msg'"; fi
 }
-printf '%s\njoin = 30\n[event]\nat = 10\nkind = fail\nuav = 2\n' "$base" |
-  expect failfirst "15: [event] kind: fail of UAV 2 at 10 s: it is not flying (it has not joined yet, line 10)"
-printf '%s\n[event]\nat = 10\nkind = join\nuav = 1\n[event]\nat = 20\nkind = join\nuav = 1\n' "$base" |
-  expect twojoins "18: [event] kind: join of UAV 1 at 20 s: it is already flying (since line 14)"
-printf '%s\n[event]\nat = 10\nkind = fail\nuav = 1\n[event]\nat = 20\nkind = leave\nuav = 1\n' "$base" |
-  expect leavefailed "18: [event] kind: leave of UAV 1 at 20 s: it is not flying (it failed, line 14)"
-printf '%s\n[event]\nat = 50\nkind = speed\nspeed = 1\nuav = 1\n[event]\nat = 20\nkind = leave\nuav = 1\n' "$base" |
-  expect speedleft "14: [event] kind: speed of UAV 1 at 50 s: it is not flying (it left, line 19)"
-printf '%s\n[event]\nat = 10\nkind = fail\nuav = 1\n[event]\nat = 10.04\nkind = fail\nuav = 1\n' "$base" |
-  expect twofails "18: [event] kind: fail of UAV 1 at 10.04 s: it is not flying (it failed, line 14)"
+printf '%s\njoin = 30\n[event]\nat = 10\nkind = fail\nuav = 2\n' "$base" > "$TMP/failfirst.ini"
+expect failfirst "15: [event] kind: fail of UAV 2 at 10 s: it is not flying (it has not joined yet, line 10)"
+printf '%s\n[event]\nat = 10\nkind = join\nuav = 1\n[event]\nat = 20\nkind = join\nuav = 1\n' "$base" > "$TMP/twojoins.ini"
+expect twojoins "18: [event] kind: join of UAV 1 at 20 s: it is already flying (since line 14)"
+printf '%s\n[event]\nat = 10\nkind = fail\nuav = 1\n[event]\nat = 20\nkind = leave\nuav = 1\n' "$base" > "$TMP/leavefailed.ini"
+expect leavefailed "18: [event] kind: leave of UAV 1 at 20 s: it is not flying (it failed, line 14)"
+printf '%s\n[event]\nat = 50\nkind = speed\nspeed = 1\nuav = 1\n[event]\nat = 20\nkind = leave\nuav = 1\n' "$base" > "$TMP/speedleft.ini"
+expect speedleft "14: [event] kind: speed of UAV 1 at 50 s: it is not flying (it left, line 19)"
+printf '%s\n[event]\nat = 10\nkind = fail\nuav = 1\n[event]\nat = 10.04\nkind = fail\nuav = 1\n' "$base" > "$TMP/twofails.ini"
+expect twofails "18: [event] kind: fail of UAV 1 at 10.04 s: it is not flying (it failed, line 14)"
 finish
