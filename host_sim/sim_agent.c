@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "vigil/err.h"
 #include "vigil/info.h"
@@ -17,7 +18,7 @@ int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
         return 0;
     }
     if (sc->path_src == SIM_PATH_INLINE) {
-        static struct vigil_pt pts[SIM_MAX_POINTS];
+        struct vigil_pt pts[SIM_MAX_POINTS];
         for (int i = 0; i < sc->n_pts; i++)
             pts[i] = (struct vigil_pt){ sc->pts[i][0], sc->pts[i][1] };
         int rc = vigil_path_init(path, pts, (uint16_t)sc->n_pts);
@@ -28,7 +29,11 @@ int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
         }
         return 0;
     }
-    static struct vigil_plan_ws ws;
+    struct vigil_plan_ws *ws = malloc(sizeof *ws); /* large: not on the stack */
+    if (!ws) {
+        snprintf(err, errcap, "%s: [area]: no memory for the planner", sc->file);
+        return -1;
+    }
     struct vigil_rect ob[SIM_MAX_OBST];
     for (int i = 0; i < sc->n_obst; i++)
         ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
@@ -45,14 +50,14 @@ int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
                                                              : VIGIL_PLAN_AREA),
     };
     struct vigil_plan_stats st;
-    int rc = vigil_plan(&pc, &ws, path, &st);
-    if (rc != 0) {
+    int rc = vigil_plan(&pc, ws, path, &st);
+    if (rc != 0)
         snprintf(err, errcap, "%s: [area]: the planner failed: %s (%s)", sc->file,
-                 vigil_strerror(rc), vigil_plan_why(&ws));
-        return -1;
-    }
-    *q = st.q;
-    return 0;
+                 vigil_strerror(rc), vigil_plan_why(ws));
+    else
+        *q = st.q;
+    free(ws);
+    return rc != 0 ? -1 : 0;
 }
 
 float sim_radius(const struct sim_scenario *sc, float z)
@@ -60,36 +65,42 @@ float sim_radius(const struct sim_scenario *sc, float z)
     return vigil_plan_radius(z, sc->theta, sc->a_max);
 }
 
-void sim_agent_cfg(const struct sim_scenario *sc, int slot,
-                   const struct vigil_path *path, struct vigil_wire_key *key,
-                   struct vigil_agent_cfg *cfg)
+/* What a grid agent's configuration points at until vigil_agent_init has
+ * copied it. */
+struct grid_scratch {
+    struct vigil_agent_grid ag;
+    uint8_t blocked[64 * 64];
+};
+
+static void agent_cfg(const struct sim_scenario *sc, int slot,
+                      const struct vigil_path *path, struct vigil_wire_key *key,
+                      struct grid_scratch *gs, struct vigil_agent_cfg *cfg)
 {
     const struct sim_uav *u = &sc->uav[slot];
     memset(cfg, 0, sizeof *cfg);
     cfg->id = (uint16_t)u->id;
     cfg->mission = VIGIL_MISSION_PATROL;
     if (sc->mission == 2) {
-        /* read by vigil_agent_init only (copied), so one buffer serves all */
-        static struct vigil_agent_grid ag;
-        static uint8_t blocked[64 * 64];
+        struct vigil_agent_grid *ag = &gs->ag;
+        uint8_t *blocked = gs->blocked;
         const struct sim_grid *g = &sc->grid;
         for (int r = 0; r < g->h; r++)
             for (int col = 0; col < g->w; col++)
                 blocked[r * g->w + col] = (uint8_t)(g->rows[r][col] != '.');
-        memset(&ag, 0, sizeof ag);
-        ag.grid.w = (uint16_t)g->w;
-        ag.grid.h = (uint16_t)g->h;
-        ag.grid.blocked = blocked;
-        ag.grid.start = (uint16_t)(g->start_y * g->w + g->start_x);
-        ag.grid.d = (uint16_t)g->d;
-        ag.grid.alg = (uint8_t)g->alg;
-        ag.grid.seed = sc->seed;
-        ag.grid.p = NULL;
-        ag.cell = g->cell;
-        ag.x0 = sc->area.x0;
-        ag.y0 = sc->area.y0;
+        memset(ag, 0, sizeof *ag);
+        ag->grid.w = (uint16_t)g->w;
+        ag->grid.h = (uint16_t)g->h;
+        ag->grid.blocked = blocked;
+        ag->grid.start = (uint16_t)(g->start_y * g->w + g->start_x);
+        ag->grid.d = (uint16_t)g->d;
+        ag->grid.alg = (uint8_t)g->alg;
+        ag->grid.seed = sc->seed;
+        ag->grid.p = NULL;
+        ag->cell = g->cell;
+        ag->x0 = sc->area.x0;
+        ag->y0 = sc->area.y0;
         cfg->mission = VIGIL_MISSION_GRID;
-        cfg->grid = &ag;
+        cfg->grid = ag;
         path = NULL;
     }
     cfg->division = (uint8_t)(sc->division ? VIGIL_DIV_FAST : VIGIL_DIV_PAPER);
@@ -148,10 +159,15 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
                    uint32_t boot)
 {
     struct vigil_agent_cfg cfg;
-    sim_agent_cfg(sc, slot, path, key, &cfg);
+    struct grid_scratch *gs = sc->mission == 2 ? malloc(sizeof *gs) : NULL;
+    if (sc->mission == 2 && !gs)
+        return VIGIL_ERR_NOSPC;
+    agent_cfg(sc, slot, path, key, gs, &cfg);
     cfg.seq0 = boot << SIM_BOOT_SEQ_SHIFT;
     memset(ag, 0, sizeof *ag);
-    return vigil_agent_init(ag, &cfg);
+    int rc = vigil_agent_init(ag, &cfg);
+    free(gs); /* copied by the init */
+    return rc;
 }
 
 int sim_agent_cmds(struct vigil_agent *ag, int leave, float speed)

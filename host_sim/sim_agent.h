@@ -22,11 +22,6 @@ int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
 /* Coverage radius c(z) = z tan(theta) (eq. 3). */
 float sim_radius(const struct sim_scenario *sc, float z);
 
-/* Agent configuration for UAV slot `slot` (cfg->path points at path). */
-void sim_agent_cfg(const struct sim_scenario *sc, int slot,
-                   const struct vigil_path *path, struct vigil_wire_key *key,
-                   struct vigil_agent_cfg *cfg);
-
 /* Start pose of a slot (on the path at its s, or its start point). */
 void sim_start_pose(const struct sim_scenario *sc, int slot,
                     const struct vigil_path *path, float pos[3]);
