@@ -26,5 +26,15 @@ done
 sleep 0.3
 rc=0
 "$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed "$@" || rc=$?
-for p in $pids; do wait "$p" || rc=1; done
+# A node killed by a signal is a UAV lost in flight: the world reports it
+# (summary.txt) and the run stands; a node that failed by itself fails it.
+for p in $pids; do
+  st=0
+  wait "$p" || st=$?
+  if [ "$st" -gt 128 ]; then
+    echo "netns.sh: vigil-node (pid $p) was killed by signal $((st - 128))" >&2
+  elif [ "$st" -ne 0 ]; then
+    rc=1
+  fi
+done
 exit $rc
