@@ -78,4 +78,14 @@ grep -Ev "$drop" "$TMP/sd/udpm6/results.txt" > "$TMP/r1"
 grep -Ev "$drop" "$TMP/sm/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
+echo "scenario leave / fail / rejoin over udpm: nodes reboot on the world's boot count"
+host_sim/netns.sh "$BUILD/sim" tests/sim/rejoin.ini "$TMP/rjd" --no-log --quiet ||
+  bad "distributed rejoin run failed"
+$SIM tests/sim/rejoin.ini --out "$TMP/rjm" --no-log --quiet || bad "in-process rejoin run failed"
+for f in tracks.csv timeseries.csv; do
+  if cmp -s "$TMP/rjd/rejoin/$f" "$TMP/rjm/rejoin/$f"; then ok "rejoin $f identical"
+  else bad "rejoin $f differs between udpm and memq"; fi
+done
+check "$(value reboots "$TMP/rjd/rejoin/results.txt") == 2 && $(value rx_rej_replay "$TMP/rjd/rejoin/results.txt") == 0" \
+  "2 reboots, no replay rejections (nodes' own counts)"
 finish
