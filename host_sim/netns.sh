@@ -23,7 +23,7 @@ for id in $ids; do
   "$bin/vigil-node" "$sc" --id "$id" --lcm "$url" &
   pids="$pids $!"
 done
-sleep 0.3
+# no sleep: the world waits for every node's hello before tick 0
 rc=0
 "$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed "$@" || rc=$?
 # A node killed by a signal is a UAV lost in flight: the world reports it

@@ -25,7 +25,7 @@
 #define RX_MAX 4096            /* frames waiting for their tick */
 #define NODE_WORLD_GONE_S 5    /* no clock this long after one: the world is gone */
 #define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
-#define NODE_HELLO_MS 250      /* hello period until the world steps us */
+#define NODE_HELLO_MS 100      /* hello period until the world steps us */
 
 struct node {
     struct sim_scenario *sc;
