@@ -581,6 +581,20 @@ static int check_timeline(struct pctx *c)
                 break;
             }
     }
+    for (int i = 0; i < sc->n_uav; i++) { /* [uav] join: the UAV's first */
+        const struct sim_uav *u = &sc->uav[i];
+        for (int k = 0; k < n && u->join > 0.0; k++) {
+            const struct sim_event *e = &sc->ev[ord[k]];
+            if (e->uav == u->id && e->kind == SIM_EV_JOIN &&
+                ev_tick(sc, e->at) < ev_tick(sc, u->join)) {
+                c->line = e->line;
+                c->sec = SEC_EVENT;
+                c->key = "kind";
+                return fail(c, "join of UAV %d at %g s: before its first join (join = %g "
+                            "at line %d)", u->id, e->at, u->join, u->line);
+            }
+        }
+    }
     static const char *const kname[] = { "", "join", "fail", "leave", "speed" };
     for (int k = 0; k < n; k++) {
         const struct sim_event *e = &sc->ev[ord[k]];

@@ -129,6 +129,7 @@ static int try_step(struct node *n)
         /* the world is the one source of configuration: its seed */
         n->sc->seed = (uint64_t)c->seed;
         n->boot = (uint32_t)c->boot[s];
+        n->last_vmax = n->sc->uav[s].vmax;
         int rc = sim_agent_boot(&n->ag, n->sc, s, &n->path, &n->key, n->boot);
         if (rc != 0) {
             fprintf(stderr, "vigil-node %d: init: %s\n", n->id, vigil_strerror(rc));

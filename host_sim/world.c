@@ -527,8 +527,8 @@ static int apply_events(struct world *w)
             return ev_fail(w, ev, "is not flying");
         }
         switch (ev->kind) {
-        case SIM_EV_JOIN:
-            if (is_live(u))
+        case SIM_EV_JOIN: /* a UAV still landing after its leave reboots too */
+            if (is_live(u) && !u->leaving)
                 return ev_fail(w, ev, "is already flying");
             if (uav_join(w, slot) != 0)
                 return -1;

@@ -63,4 +63,12 @@ printf '%s\n[event]\nat = 50\nkind = speed\nspeed = 1\nuav = 1\n[event]\nat = 20
 expect speedleft "14: [event] kind: speed of UAV 1 at 50 s: it is not flying (it left, line 19)"
 printf '%s\n[event]\nat = 10\nkind = fail\nuav = 1\n[event]\nat = 10.04\nkind = fail\nuav = 1\n' "$base" > "$TMP/twofails.ini"
 expect twofails "18: [event] kind: fail of UAV 1 at 10.04 s: it is not flying (it failed, line 14)"
+printf '%s\njoin = 30\n[event]\nat = 10\nkind = join\nuav = 2\n' "$base" > "$TMP/joinbefore.ini"
+expect joinbefore "15: [event] kind: join of UAV 2 at 10 s: before its first join (join = 30 at line 10)"
+
+echo "a join while the UAV is still landing after its leave reboots it"
+printf '%s\n[event]\nat = 20\nkind = leave\nuav = 1\n[event]\nat = 20.1\nkind = join\nuav = 1\n' "$base" > "$TMP/landing.ini"
+$SIM "$TMP/landing.ini" --out "$TMP" --quiet --no-log || bad "vigil-sim failed (join while landing)"
+check "$(value reboots "$TMP/tl/results.txt") == 1 && $(value n_live_end "$TMP/tl/results.txt") == 2" \
+  "rebooted once, both flying at the end"
 finish
