@@ -822,10 +822,9 @@ static void node_lost(struct world *w, int i)
     log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
     add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
     w->dist[w->n_dist - 1].lost = 1;
-    if (w->o.progress)
-        fprintf(stderr, "vigil-sim: t = %.1f s: vigil-node %d did not answer in %d ms: "
-                "UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
-                WORLD_NODE_WAIT_MS, w->sc->uav[i].id);
+    fprintf(stderr, "vigil-sim: t = %.1f s: vigil-node %d did not answer in %d ms: "
+            "UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
+            WORLD_NODE_WAIT_MS, w->sc->uav[i].id);
 }
 
 static int step_remote(struct world *w)

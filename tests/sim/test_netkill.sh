@@ -26,10 +26,14 @@ run_ns '
     eval "p$id=\$!"
   done
   "$SIM_BIN/vigil-sim" $sc --out "$TMP/kill" --lcm "$URL" --distributed --no-baseline \
-    --no-log --duration 12000 --quiet 2>"$TMP/world.err" &
+    --no-log --duration 16000 --quiet 2>"$TMP/world.err" &
   world=$!
   sleep 2; kill -9 $p3
-  sleep 4
+  # restart once the world has declared it lost, and the team has had time
+  # to converge (5 s wall is over 1000 s simulated even on a loaded machine)
+  k=0
+  while ! grep -q "UAV 3 lost" "$TMP/world.err" && [ $k -lt 300 ]; do sleep 0.1; k=$((k + 1)); done
+  sleep 5
   "$SIM_BIN/vigil-node" $sc --id 3 --lcm "$URL" 2>>"$TMP/nodes.err" &
   wait $world; echo $? > "$TMP/world.rc"
   wait
