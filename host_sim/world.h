@@ -6,11 +6,15 @@
  * protocol below.
  *
  * Tick k (dt = tick_ms), in this order, identically in both modes:
- *   1. scenario events due at k: join, silent failure, leave, speed, intruder
- *   2. frames due at k are handed to their receivers (radio order)
+ *   1. scenario events due at k (join or rejoin, silent failure, leave,
+ *      speed, intruder; see scenario.h for the timelines allowed), then
+ *      distributed rejoins of restarted nodes
+ *   2. frames due at k are handed to their receivers (radio order; the
+ *      tampering medium, tamper.h, may rewrite them or add frames)
  *   3. a live UAV whose footprint covers an intruder it has not reported
- *      calls vigil_agent_detect (one per UAV per tick)
- *   4. every live UAV steps its agent with its pose and sends its frames
+ *      gets one detection (one per UAV per tick)
+ *   4. every live UAV runs sim_agent_step (sim_agent.h: detection, step,
+ *      frames out) with its pose
  *   5. the radio gates those frames on the send-time positions (due k + 1..)
  *   6. vehicles fly one dt towards their setpoints (first-order kinematics,
  *      speed min(cmd.speed, vmax)); footprints mark the area; metrics
