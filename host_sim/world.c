@@ -299,7 +299,12 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->n_nodes = (int)ceilf(w->L / (w->c > 0.1f ? w->c : 0.1f)) + 1;
     w->node_last = calloc((size_t)w->n_nodes, sizeof *w->node_last);
     for (int i = 0; i < sc->n_ev; i++)
-        if (sc->ev[i].kind == SIM_EV_INTRUDER && w->n_in < SIM_MAX_INTRUDERS) {
+        if (sc->ev[i].kind == SIM_EV_INTRUDER) {
+            if (w->n_in == SIM_MAX_INTRUDERS) {
+                snprintf(w->errmsg, sizeof w->errmsg, "%s:%d: [event] kind: more than %d "
+                         "intruder events", sc->file, sc->ev[i].line, SIM_MAX_INTRUDERS);
+                return -1;
+            }
             struct intruder *in = &w->in[w->n_in++];
             in->id = sc->ev[i].intruder;
             in->x = sc->ev[i].x;
