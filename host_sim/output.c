@@ -156,7 +156,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 (double)sc->converge_hold);
     for (int d = 0; d < c->n_dist && !c->grid; d++) {
         const struct disturbance *ds = &c->dist[d];
-        char who[32] = "";
+        char who[64] = "";
         if (ds->uav)
             snprintf(who, sizeof who, " of UAV %d%s", ds->uav, ds->lost ? " (node lost)" : "");
         if (ds->n_more)

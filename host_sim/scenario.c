@@ -542,7 +542,6 @@ static int load_map(struct pctx *c)
     return 0;
 }
 
-/* Cross-field checks, reported at the line of the block at fault. */
 /* ---- event timeline -------------------------------------------------------
  * Replays every UAV's events in the order the world applies them (tick,
  * then file order; the [uav] join key first in its tick) and refuses the
@@ -613,8 +612,10 @@ static int check_timeline(struct pctx *c)
                 break;
             if (p->uav != u->id)
                 continue;
+            if (p->kind == SIM_EV_SPEED)
+                continue;
             st = p->kind == SIM_EV_JOIN ? TL_LIVE : p->kind == SIM_EV_FAIL ? TL_FAILED
-                 : p->kind == SIM_EV_LEAVE ? TL_LEFT : st;
+                                                                            : TL_LEFT;
             prev = p->line;
         }
         c->line = e->line;
@@ -633,6 +634,7 @@ static int check_timeline(struct pctx *c)
     return 0;
 }
 
+/* Cross-field checks, reported at the line of the block at fault. */
 static int finish(struct pctx *c)
 {
     struct sim_scenario *sc = c->sc;
