@@ -16,6 +16,9 @@ SIM_OBJ   := $(SIM_CORE:%=$(SIM_DIR)/obj/%.o)
 # -- world: the tampering medium (tamper.c), called by world.c at delivery
 SIM_CORE  += tamper
 SIM_OBJ   += $(SIM_DIR)/obj/tamper.o
+EXTRA_PHONY += bench-dist
+bench-dist: sim-build ## urban6 in-process vs distributed (vigil-node processes over udpm): wall time, identical outputs
+	@host_sim/bench_dist.sh $(SIM_DIR)
 # -- end world
 SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CFLAGS)
 # lcm-gen's C does not pass the strict flags; it gets its own.
