@@ -8,6 +8,8 @@
  * world goes silent for NODE_WORLD_GONE_S or never shows up.
  */
 #include <poll.h>
+#include <signal.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -192,6 +194,19 @@ static int try_step(struct node *n)
     return 1;
 }
 
+/* The world has gone quiet: say so and exit 1 (async-signal-safe: write
+ * and _exit only; the message is built before any signal can come). */
+static char gone_msg[160];
+static size_t gone_len;
+
+static void on_gone(int sig)
+{
+    (void)sig;
+    if (write(2, gone_msg, gone_len) < 0)
+        _exit(1);
+    _exit(1);
+}
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -264,31 +279,48 @@ int main(int argc, char **argv)
     vigil_clock_t_subscription_set_queue_capacity(
         vigil_clock_t_subscribe(n.lcm, "VIGIL_CLOCK", on_clock, &n), 0);
     int fd = lcm_get_fileno(n.lcm);
-    double start = now_s(), last = start, hello = 0;
+    double start = now_s(), last = start, hello = 0, armed = 0;
     vigil_hello_t h = { .id = id, .cfg_hash = n.cfg_hash };
+    snprintf(gone_msg, sizeof gone_msg, "vigil-node %d: no clock from the world for %d s: "
+             "the world has stopped; exiting\n", id, NODE_WORLD_GONE_S);
+    gone_len = strlen(gone_msg);
+    signal(SIGALRM, on_gone);
     while (!n.quit && !n.err) {
         double t = now_s();
-        if (!n.stepped && t - hello >= NODE_HELLO_MS / 1000.0) {
-            vigil_hello_t_publish(n.up, "VIGIL_HELLO", &h);
-            hello = t;
-        }
-        struct pollfd p = { fd, POLLIN, 0 };
-        if (poll(&p, 1, n.stepped ? 500 : NODE_HELLO_MS) > 0) {
-            lcm_handle(n.lcm);
-            if (n.any_clk)
-                last = now_s();
-        } else if (n.any_clk && t - last > NODE_WORLD_GONE_S) {
-            fprintf(stderr, "vigil-node %d: no clock from the world for %d s: the world "
-                    "has stopped; exiting\n", id, NODE_WORLD_GONE_S);
-            n.err = 1;
-        } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
-            fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
-                    "--distributed running on %s?); exiting\n", id, NODE_FIRST_CLOCK_S, url);
-            n.err = 1;
+        if (n.stepped) {
+            /* lockstep: block in LCM (no poll per tick); a watchdog re-armed
+             * once a second while messages come ends us when they stop */
+            if (t - armed >= 1.0) {
+                alarm(NODE_WORLD_GONE_S);
+                armed = t;
+            }
+            if (lcm_handle(n.lcm) != 0) {
+                fprintf(stderr, "vigil-node %d: lcm_handle failed\n", id);
+                n.err = 1;
+            }
+        } else {
+            if (t - hello >= NODE_HELLO_MS / 1000.0) {
+                vigil_hello_t_publish(n.up, "VIGIL_HELLO", &h);
+                hello = t;
+            }
+            struct pollfd p = { fd, POLLIN, 0 };
+            if (poll(&p, 1, NODE_HELLO_MS) > 0) {
+                lcm_handle(n.lcm);
+                if (n.any_clk)
+                    last = now_s();
+            } else if (n.any_clk && t - last > NODE_WORLD_GONE_S) {
+                on_gone(0);
+            } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
+                fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
+                        "--distributed running on %s?); exiting\n", id, NODE_FIRST_CLOCK_S,
+                        url);
+                n.err = 1;
+            }
         }
         if (n.have_clk && !n.err && try_step(&n))
             n.have_clk = 0;
     }
+    alarm(0);
     lcm_destroy(n.up);
     lcm_destroy(n.lcm);
     free(n.rx);
