@@ -291,7 +291,7 @@ int main(int argc, char **argv)
             /* lockstep: block in LCM (no poll per tick); a watchdog re-armed
              * once a second while messages come ends us when they stop */
             if (t - armed >= 1.0) {
-                alarm(NODE_WORLD_GONE_S);
+                alarm(NODE_WORLD_GONE_S + 1); /* >= 5 s of silence */
                 armed = t;
             }
             if (lcm_handle(n.lcm) != 0) {
