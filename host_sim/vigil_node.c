@@ -230,6 +230,9 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    /* --lcm, or LCM_DEFAULT_URL: a udpm URL (the nodes' replies go to port + 1) */
+    if (!url)
+        url = getenv("LCM_DEFAULT_URL");
     if (!file || id <= 0 || !url) {
         fprintf(stderr, "usage: vigil-node SCENARIO --id N --lcm URL\n");
         return 2;

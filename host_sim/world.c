@@ -174,9 +174,13 @@ static void on_hello(const lcm_recv_buf_t *rb, const char *chan, const vigil_hel
     if (m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0)
         return;
     struct wuav *u = &w->u[w->slot_of[m->id]];
+    if (m->cfg_hash != w->cfg_hash) {
+        w->bad_hello = m->id; /* a node that loaded another scenario file */
+        return;
+    }
     u->has_hello = 1;
     /* a node process started for a UAV that is down: it rejoins */
-    if (u->joined && (u->failed || u->left) && m->cfg_hash == w->cfg_hash)
+    if (u->joined && (u->failed || u->left))
         u->rejoin = 1;
 }
 
@@ -801,6 +805,12 @@ static int wait_hello(struct world *w)
         for (int i = 0; i < w->n && missing < 0; i++)
             if (!w->u[i].has_hello)
                 missing = i;
+        if (w->bad_hello) {
+            char msg[400];
+            snprintf(msg, sizeof msg, "vigil-node %d loaded another scenario file than %s "
+                     "(its hash differs)", w->bad_hello, w->sc->file);
+            return wfail(w, msg, 0);
+        }
         if (missing < 0)
             return 0;
         if (ms_since(&t0) > WORLD_HELLO_WAIT_MS) {

@@ -183,6 +183,7 @@ struct world {
     uint64_t log_events;
     uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
     int n_lost;              /* distributed: nodes lost */
+    int bad_hello;           /* distributed: id of a node with another file */
     double gate_s;           /* wall time in radio gating (time_gate) */
     int err;                 /* first fatal error */
     char errmsg[1024];

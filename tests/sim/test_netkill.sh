@@ -68,6 +68,21 @@ nmsg=$(grep -c "no clock from the world for 5 s" "$TMP/orphans.err")
 check "$nmsg == 6" "6 nodes said: $(head -1 "$TMP/orphans.err")"
 check "$(grep -c '^1$' "$TMP/orphans.rc") == 6" "6 nodes exited 1"
 
+echo "a node with another scenario file is refused before tick 0"
+cp tests/sim/udpm6.ini "$TMP/other.ini"
+echo "; another file" >> "$TMP/other.ini"
+run_ns '
+  for id in 1 2 3 4 5; do
+    "$SIM_BIN/vigil-node" tests/sim/udpm6.ini --id $id --lcm "$URL" 2>/dev/null &
+  done
+  "$SIM_BIN/vigil-node" "$TMP/other.ini" --id 6 --lcm "$URL" 2>/dev/null &
+  "$SIM_BIN/vigil-sim" tests/sim/udpm6.ini --out "$TMP/bad" --lcm "$URL" --distributed \
+    --no-baseline --no-log --quiet 2>"$TMP/bad.err"
+  echo $? > "$TMP/bad.rc"
+  wait
+'
+check "$(cat "$TMP/bad.rc") == 1" "the world refuses it: $(cat "$TMP/bad.err")"
+
 echo "--seed reaches the nodes"
 host_sim/netns.sh "$BUILD/sim" tests/sim/udpm6.ini "$TMP/sd" --seed 7 --no-log --quiet ||
   bad "distributed --seed run failed"
