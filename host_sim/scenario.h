@@ -42,9 +42,15 @@ struct sim_uav {
     float s;         /* start along the path, m; < 0: from (x, y) */
     int has_xy;
     double join;     /* s; 0 = from the start */
+    int absent0;     /* 1: not flying at t = 0 (join > 0, or its first
+                        event in time order is a join) */
     int line;        /* line of its [uav] header */
 };
 
+/* Events of one UAV run in time order (ties: file order), after the [uav]
+ * join of the same tick. Allowed: join of an absent, failed or departed
+ * UAV (a rejoin reboots it with lost state), fail / leave / speed of a
+ * flying UAV; anything else is refused at parse time naming its line. */
 struct sim_event {
     double at;       /* s */
     int kind;        /* enum sim_ev_kind */
@@ -63,6 +69,9 @@ struct sim_radio {
     int reorder_max; /* ticks */
     float corrupt;   /* probability a delivery gets 1..3 bits flipped */
     int delay;       /* extra ticks beyond the next tick */
+    float tamper;    /* tamper.h: probability a delivery is rewritten (CRC fixed) */
+    float forge;     /* probability a forged frame follows a delivery */
+    float replay;    /* probability a replayed frame follows a delivery */
     int use_key;     /* 1: team key (MAC) in every frame */
     uint8_t key[16];
 };
