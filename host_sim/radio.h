@@ -13,6 +13,15 @@
  *     radio_index(r, pos, live, n)         positions at send time
  *     radio_send(r, k, slot, buf, len)     for every frame sent at tick k
  *     radio_due(r, k+1, &list, &count)     deliveries of tick k+1, in order
+ *
+ * Limits: at most RADIO_MAX_SLOTS slots (the wire's id space; slots are
+ * stored in 16 bits). There is no other cap: every receiver in range gets
+ * its delivery, whatever the density. The storage (frames, deliveries, the
+ * index, the neighbour list) belongs to struct radio and grows as needed; a
+ * growth that fails (or would overflow size_t) is refused with
+ * RADIO_ERR_NOMEM and counted in st.refused, never dropped in silence.
+ * Any finite positions are indexed: a swarm spread over 1e30 m gets bigger
+ * cells, not a bigger grid. A non-finite position is refused.
  */
 #ifndef HOST_SIM_RADIO_H
 #define HOST_SIM_RADIO_H
@@ -22,6 +31,13 @@
 #include "vigil/rng.h"
 
 #define RADIO_FRAME_MAX 255
+#define RADIO_MAX_SLOTS 65535
+
+/* Errors (negative, apart from the core's vigil_err codes). */
+#define RADIO_ERR_ARG (-1)       /* bad argument: slot, length, n */
+#define RADIO_ERR_NOMEM (-2)     /* storage could not grow; counted in st.refused */
+#define RADIO_ERR_NONFINITE (-3) /* a live slot's position is NaN or infinite */
+#define RADIO_ERR_NOSPC (-4)     /* radio_neighbours: more neighbours than cap */
 
 struct radio_cfg {
     float rcomm;
@@ -53,7 +69,8 @@ struct radio_stats {
     uint64_t duplicated;
     uint64_t reordered;
     uint64_t corrupted;  /* deliveries with flipped bits */
-    uint64_t pairs;      /* distance checks made */
+    uint64_t pairs;      /* distance checks made by radio_send */
+    uint64_t refused;    /* deliveries refused because storage could not grow */
 };
 
 struct radio_bucket {
@@ -74,24 +91,37 @@ struct radio {
     const float (*pos)[3];
     const uint8_t *live;
     float cx0, cy0, inv;
+    int wide;                   /* 1: cells from double arithmetic (huge extent) */
+    double dx0, dy0, dinv;
     int gw, gh;
     int *cell_start;            /* gw * gh + 1 */
     int *cell_items;            /* n */
     size_t cells_cap;
     int *cell_of;               /* n */
     size_t n_cap;
+    int *nb;                    /* neighbours of the sender (n entries) */
+    size_t nb_cap;
     struct radio_stats st;
     uint8_t scratch[RADIO_FRAME_MAX];
 };
 
+/* r is caller-owned; the radio allocates what it needs until radio_free.
+ * Returns 0, or RADIO_ERR_ARG (rcomm <= 0, negative delay) or
+ * RADIO_ERR_NOMEM. */
 int radio_init(struct radio *r, const struct radio_cfg *cfg, uint64_t seed);
 void radio_free(struct radio *r);
 
 /* Positions (pos[i] = x, y, z, metres) and liveness of the n slots, as the
- * senders of this tick stand; pointers are kept until the next call. */
+ * senders of this tick stand; pointers are kept until the next call.
+ * Returns 0, RADIO_ERR_ARG (n outside 0 .. RADIO_MAX_SLOTS),
+ * RADIO_ERR_NONFINITE or RADIO_ERR_NOMEM; on an error no frame can be sent
+ * until a call succeeds. */
 int radio_index(struct radio *r, const float (*pos)[3], const uint8_t *live, int n);
 
-/* A frame sent by `slot` at `tick`: gated, faulted and scheduled. */
+/* A frame sent by `slot` at `tick`: gated, faulted and scheduled. Returns
+ * the number of receivers in range (>= 0), or RADIO_ERR_ARG (slot outside
+ * the index, len > RADIO_FRAME_MAX, no valid index) or RADIO_ERR_NOMEM
+ * (the deliveries not scheduled are counted in st.refused). */
 int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf,
                size_t len);
 
@@ -105,8 +135,10 @@ const uint8_t *radio_payload(struct radio *r, const struct radio_delivery *d,
 /* Forget what was delivered at `tick` (call after consuming radio_due). */
 void radio_done(struct radio *r, int32_t tick);
 
-/* Slots within range of slot i (i excluded) written to out (cap entries);
- * returns their number (capped). */
-int radio_neighbours(struct radio *r, int i, int *out, int cap);
+/* Slots within range of slot i (i excluded), in index order, written to
+ * out (cap entries). Returns their number, or RADIO_ERR_NOSPC when there
+ * are more than cap (out then holds the first cap). A query: it changes no
+ * counter and no random draw. */
+int radio_neighbours(const struct radio *r, int i, int *out, int cap);
 
 #endif

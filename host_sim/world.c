@@ -695,7 +695,7 @@ static void fly(struct world *w)
     }
 }
 
-static void radio_gate(struct world *w)
+static int radio_gate(struct world *w)
 {
     for (int i = 0; i < w->n; i++) {
         w->pos[i][0] = w->u[i].pos[0];
@@ -703,13 +703,16 @@ static void radio_gate(struct world *w)
         w->pos[i][2] = w->u[i].pos[2];
         w->live[i] = (uint8_t)is_live(&w->u[i]);
     }
-    radio_index(&w->radio, (const float(*)[3])w->pos, w->live, w->n);
+    if (radio_index(&w->radio, (const float(*)[3])w->pos, w->live, w->n) != 0)
+        return wfail(w, "radio index: a position is not finite, or out of memory", 0);
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         for (int k = 0; k < u->nstx; k++)
-            radio_send(&w->radio, w->tick, i, &u->stx[k][1], u->stx[k][0]);
+            if (radio_send(&w->radio, w->tick, i, &u->stx[k][1], u->stx[k][0]) < 0)
+                return wfail(w, "radio: out of memory for deliveries", 0);
         u->nstx = 0;
     }
+    return 0;
 }
 
 /* A UAV near a cell centre has reached that cell. */
@@ -855,11 +858,13 @@ int world_tick(struct world *w)
     if (w->o.time_gate) {
         struct timespec a, b;
         clock_gettime(CLOCK_MONOTONIC, &a);
-        radio_gate(w);
+        int rc = radio_gate(w);
         clock_gettime(CLOCK_MONOTONIC, &b);
         w->gate_s += (double)(b.tv_sec - a.tv_sec) + (double)(b.tv_nsec - a.tv_nsec) * 1e-9;
-    } else {
-        radio_gate(w);
+        if (rc != 0)
+            return -1;
+    } else if (radio_gate(w) != 0) {
+        return -1;
     }
     fly(w);
     measure(w);

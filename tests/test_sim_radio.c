@@ -1,5 +1,10 @@
 /* Tests for host_sim/radio.c: range gating in 3-D, next-tick delivery,
- * delay, loss and corruption accounting, spatial index against brute force. */
+ * delay, loss and corruption accounting, spatial index against brute force,
+ * no cap on receivers, any finite extent. */
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
 #include "vt.h"
 #include "../host_sim/radio.h"
 
@@ -95,12 +100,119 @@ static void index_matches_brute_force(void **state)
     radio_free(&r);
 }
 
+/* 5000 UAVs at one point: every frame reaches the 4999 others. Fails on
+ * the code before the fix, where radio_send kept its receivers in a
+ * function-level int nb[4096]: 4096 deliveries, lost = 0, the other 903
+ * vanished uncounted. */
+static void no_cap_on_receivers(void **state)
+{
+    (void)state;
+    enum { N = 5000 };
+    struct radio r;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1 };
+    assert_int_equal(radio_init(&r, &c, 9), 0);
+    static float pos[N][3];
+    static uint8_t live[N];
+    for (int i = 0; i < N; i++) {
+        pos[i][0] = pos[i][1] = 3.0f;
+        pos[i][2] = 5.0f;
+        live[i] = 1;
+    }
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, N), 0);
+    uint8_t f[8] = { 0 };
+    assert_int_equal(radio_send(&r, 0, 17, f, sizeof f), N - 1);
+    assert_int_equal(radio_send(&r, 0, 4321, f, sizeof f), N - 1);
+    const struct radio_delivery *d;
+    assert_int_equal(radio_due(&r, 1, &d), 2 * (N - 1));
+    assert_int_equal(r.st.delivered + r.st.lost + r.st.refused, 2 * (N - 1));
+    /* every other slot exactly once per frame */
+    static uint8_t seen[N];
+    for (size_t k = 0; k < N - 1; k++)
+        seen[d[k].dst]++;
+    for (int i = 0; i < N; i++)
+        assert_int_equal(seen[i], i == 17 ? 0 : 1);
+    radio_done(&r, 1);
+    /* the query is bounded by its caller's cap, and says so */
+    static int nb[N];
+    assert_int_equal(radio_neighbours(&r, 5, nb, N), N - 1);
+    assert_int_equal(radio_neighbours(&r, 5, nb, 100), RADIO_ERR_NOSPC);
+    radio_free(&r);
+}
+
+static void on_alarm(int sig)
+{
+    (void)sig;
+    static const char m[] = "radio_index hung\n";
+    ssize_t n = write(2, m, sizeof m - 1);
+    (void)n;
+    _exit(1);
+}
+
+/* A UAV at x = 1e30 m and others near the origin: the index must neither
+ * hang nor overflow, and range gating stays exact. Fails on the code before
+ * the fix: the grid width (1e30 / cell) overflowed int, so the index
+ * memset a negative size (ASan stops there) or grow() looped forever once
+ * its doubling capacity wrapped to 0 (the alarm ends that). */
+static void huge_extent(void **state)
+{
+    (void)state;
+    signal(SIGALRM, on_alarm);
+    alarm(20);
+    struct radio r;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1 };
+    assert_int_equal(radio_init(&r, &c, 2), 0);
+    float pos[5][3] = { { 1e30f, 0, 5 }, { 0, 0, 5 }, { 1, 0, 5 }, { 1e30f, 1, 5 },
+                        { -1e30f, -1e30f, 5 } };
+    uint8_t live[5] = { 1, 1, 1, 1, 1 };
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, 5), 0);
+    assert_true((size_t)r.gw * (size_t)r.gh <= 4 * 5 + 16 + 2 * 7 + 1);
+    uint8_t f[4] = { 1, 2, 3, 4 };
+    assert_int_equal(radio_send(&r, 0, 1, f, 4), 1); /* slot 2 only */
+    assert_int_equal(radio_send(&r, 0, 0, f, 4), 1); /* slot 3 only */
+    assert_int_equal(radio_send(&r, 0, 4, f, 4), 0);
+    /* the float range overflows: x1 - x0 = inf in float */
+    float pos2[3][3] = { { 3e38f, 0, 5 }, { -3e38f, 0, 5 }, { -3e38f, 1.5f, 5 } };
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos2, live, 3), 0);
+    assert_int_equal(radio_send(&r, 1, 1, f, 4), 1);
+    assert_int_equal(radio_send(&r, 1, 0, f, 4), 0);
+    alarm(0);
+    radio_free(&r);
+}
+
+/* Non-finite positions and slot counts beyond the 16-bit slot field are
+ * refused, and nothing is sent from a refused index. */
+static void bad_index_refused(void **state)
+{
+    (void)state;
+    struct radio r;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1 };
+    assert_int_equal(radio_init(&r, &c, 2), 0);
+    float pos[2][3] = { { 0, 0, 5 }, { NAN, 0, 5 } };
+    uint8_t live[2] = { 1, 1 };
+    uint8_t f[4] = { 0 };
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, 2), RADIO_ERR_NONFINITE);
+    assert_int_equal(radio_send(&r, 0, 0, f, 4), RADIO_ERR_ARG);
+    live[1] = 0; /* a dead slot's position is not read */
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, 2), 0);
+    assert_int_equal(radio_send(&r, 0, 0, f, 4), 0);
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, RADIO_MAX_SLOTS + 1),
+                     RADIO_ERR_ARG);
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, -1), RADIO_ERR_ARG);
+    radio_free(&r);
+    struct radio_cfg bad = { .rcomm = INFINITY, .enabled = 1 };
+    assert_int_equal(radio_init(&r, &bad, 1), RADIO_ERR_ARG);
+    radio_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(gating_and_timing),
         cmocka_unit_test(faults_counted),
         cmocka_unit_test(index_matches_brute_force),
+        cmocka_unit_test(no_cap_on_receivers),
+        cmocka_unit_test(huge_extent),
+        cmocka_unit_test(bad_index_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
