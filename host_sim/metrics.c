@@ -159,7 +159,7 @@ static int cmp_a(const void *x, const void *y)
     return (a->b > b->b) - (a->b < b->b);
 }
 
-double segment_error(const struct seg_view *v, int n, float length, double *part)
+double segment_error(struct seg_view *v, int n, float length, double *part)
 {
     double sumv = 0;
     for (int i = 0; i < n; i++)
@@ -171,14 +171,182 @@ double segment_error(const struct seg_view *v, int n, float length, double *part
         if (d > e)
             e = d;
     }
-    static struct seg_view s[SIM_MAX_UAV];
-    int m = n < SIM_MAX_UAV ? n : SIM_MAX_UAV;
-    memcpy(s, v, (size_t)m * sizeof *s);
-    qsort(s, (size_t)m, sizeof *s, cmp_a);
-    double p = fabs((double)s[0].a);
-    for (int i = 0; i + 1 < m; i++)
-        p += fabs((double)s[i + 1].a - (double)s[i].b);
-    p += fabs((double)length - (double)s[m - 1].b);
+    qsort(v, (size_t)n, sizeof *v, cmp_a);
+    double p = fabs((double)v[0].a);
+    for (int i = 0; i + 1 < n; i++)
+        p += fabs((double)v[i + 1].a - (double)v[i].b);
+    p += fabs((double)length - (double)v[n - 1].b);
     *part = p / length;
     return e;
+}
+
+/* ---- node idleness ---- */
+
+int node_idle_init(struct node_idle *m, float length, int n)
+{
+    memset(m, 0, sizeof *m);
+    if (n < 1)
+        return -1;
+    m->n = n;
+    m->step = n > 1 ? length / (float)(n - 1) : 0.0f;
+    m->last = malloc((size_t)n * sizeof *m->last);
+    m->visits = calloc((size_t)n, sizeof *m->visits);
+    m->sum = calloc((size_t)n, sizeof *m->sum);
+    m->sq = calloc((size_t)n, sizeof *m->sq);
+    if (!m->last || !m->visits || !m->sum || !m->sq)
+        return -1;
+    for (int k = 0; k < n; k++)
+        m->last[k] = -1.0;
+    return 0;
+}
+
+void node_idle_free(struct node_idle *m)
+{
+    free(m->last);
+    free(m->visits);
+    free(m->sum);
+    free(m->sq);
+    memset(m, 0, sizeof *m);
+}
+
+/* s in node units, snapped onto a node within 1e-4 of a step (float
+ * rounding must not make a UAV standing on a node miss it). */
+static double node_units(const struct node_idle *m, float s)
+{
+    double x = (double)s / (double)m->step, r = floor(x + 0.5);
+    return fabs(x - r) < 1e-4 ? r : x;
+}
+
+int node_idle_span(const struct node_idle *m, float s0, float s1, int *first, int *dir)
+{
+    if (m->n < 2 || !(m->step > 0.0f) || s0 == s1)
+        return 0;
+    double x0 = node_units(m, s0), x1 = node_units(m, s1), top = (double)(m->n - 1);
+    double lo, hi;
+    if (x1 > x0) { /* nodes k with x0 < k <= x1 */
+        lo = floor(x0) + 1.0;
+        hi = floor(x1);
+        *dir = 1;
+    } else {       /* nodes k with x1 <= k < x0 */
+        lo = ceil(x1);
+        hi = ceil(x0) - 1.0;
+        *dir = -1;
+    }
+    if (lo < 0.0) lo = 0.0;
+    if (hi > top) hi = top;
+    if (hi < lo)
+        return 0;
+    *first = (int)(*dir > 0 ? lo : hi);
+    return (int)(hi - lo) + 1;
+}
+
+double node_idle_visit(struct node_idle *m, int k, double t)
+{
+    m->visits[k]++;
+    m->visits_all++;
+    double prev = m->last[k];
+    m->last[k] = t;
+    if (prev < 0.0)
+        return -1.0;
+    double h = t - prev;
+    m->sum[k] += h;
+    m->sq[k] += h * h;
+    if (m->intervals == 0 || h < m->gmin)
+        m->gmin = h;
+    if (m->intervals == 0 || h > m->gmax)
+        m->gmax = h;
+    m->gsum += h;
+    m->gsq += h * h;
+    m->intervals++;
+    return h;
+}
+
+static int cmp_double(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* population standard deviation from count, sum and sum of squares */
+static double pop_std(double n, double sum, double sq)
+{
+    if (n <= 0.0)
+        return 0.0;
+    double v = sq / n - (sum / n) * (sum / n);
+    return v > 0.0 ? sqrt(v) : 0.0;
+}
+
+void node_idle_stats(const struct node_idle *m, struct node_stats *st, double *ws)
+{
+    memset(st, 0, sizeof *st);
+    st->visits = m->visits_all;
+    st->intervals = m->intervals;
+    st->nodes = m->n;
+    st->worst_node = -1;
+    double ni = (double)m->intervals;
+    if (m->intervals) {
+        st->gmin = m->gmin;
+        st->gmax = m->gmax;
+        st->gavg = m->gsum / ni;
+        st->gstd = pop_std(ni, m->gsum, m->gsq);
+    }
+    int k = 0;
+    double sa = 0, sqa = 0, ss = 0;
+    uint32_t cycles = UINT32_MAX;
+    for (int i = 0; i < m->n; i++) {
+        uint32_t iv = m->visits[i] ? m->visits[i] - 1u : 0u;
+        if (iv < cycles)
+            cycles = iv;
+        if (iv == 0) {
+            st->nodes_no_interval++;
+            continue;
+        }
+        double avg = m->sum[i] / iv, sd = pop_std((double)iv, m->sum[i], m->sq[i]);
+        if (st->worst_node < 0 || avg > st->worst_avg) {
+            st->worst_avg = avg;
+            st->worst_node = i;
+        }
+        ws[k++] = avg;
+        sa += avg;
+        sqa += avg * avg;
+        ss += sd;
+    }
+    st->cycles = m->n ? cycles : 0;
+    if (k) {
+        st->avg_avg = sa / k;
+        st->std_avg = pop_std((double)k, sa, sqa);
+        st->avg_std = ss / k;
+        qsort(ws, (size_t)k, sizeof *ws, cmp_double);
+        st->median_avg = k % 2 ? ws[k / 2] : 0.5 * (ws[k / 2 - 1] + ws[k / 2]);
+    }
+}
+
+/* ---- interferences ---- */
+
+int interf_init(struct interf *m, int n)
+{
+    memset(m, 0, sizeof *m);
+    m->n = n;
+    m->next = calloc(n > 0 ? (size_t)n : 1u, sizeof *m->next);
+    return m->next ? 0 : -1;
+}
+
+void interf_free(struct interf *m)
+{
+    free(m->next);
+    memset(m, 0, sizeof *m);
+}
+
+int interf_open(const struct interf *m, int i, double t)
+{
+    return t >= m->next[i];
+}
+
+int interf_update(struct interf *m, int i, int near, double t)
+{
+    if (!near || t < m->next[i])
+        return 0;
+    m->next[i] = t + INTERF_WINDOW_S;
+    m->count++;
+    return 1;
 }

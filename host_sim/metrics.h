@@ -11,11 +11,35 @@
  * with L_i = b_i - a_i; partition error: (|a_(1)| + sum |a_(k+1) - b_(k)|
  * + |L - b_(N)|) / L with segments sorted by a: 0 iff the segments tile
  * [0, L] without gaps or overlaps.
+ *
+ * Node idleness (the metric set of patrolling_sim, Portugal and Iocchi):
+ * nodes every ~c metres of [0, L], node 0 at s = 0 and the last at s = L.
+ * A UAV moving from s0 to s1 visits the nodes it reaches, s0 excluded and
+ * s1 included. As in patrolling_sim, the first visit of a node opens its
+ * first interval; every later visit closes one, of length t - previous
+ * visit. Global idleness: min, average, standard deviation and max over all
+ * intervals of all nodes; per node: average and standard deviation of its
+ * intervals, then over the nodes the worst average (and its node), the
+ * average, the median and the standard deviation of the node averages and
+ * the average of the node standard deviations (nodes without an interval
+ * are left out and counted); visits (every arrival); complete patrol
+ * cycles = the fewest intervals of any node. Standard deviations are of the
+ * population (divide by the count).
+ *
+ * Interferences (as in patrolling_sim, where a robot reports one when
+ * another robot is within 2 m, at most once per 10 s): a UAV counts one
+ * when another live UAV is within INTERF_DIST_M (3-D, send-time positions
+ * of the tick), at most once per INTERF_WINDOW_S of simulated time per
+ * UAV. The count is cumulative over the run.
  */
 #ifndef HOST_SIM_METRICS_H
 #define HOST_SIM_METRICS_H
 
+#include <stdint.h>
 #include "scenario.h"
+
+#define INTERF_DIST_M 1.0f    /* m: two UAVs closer than this interfere */
+#define INTERF_WINDOW_S 10.0  /* s: at most one interference per UAV per window */
 
 struct area_idle {
     float x0, y0, cell;
@@ -47,7 +71,56 @@ void path_idle_visit(struct path_idle *m, float s0, float s1, double t);
 double path_idle_max(const struct path_idle *m, double t);
 
 struct seg_view { float a, b, vmax; };
-/* Returns segment error; *part gets the partition error. n >= 1. */
-double segment_error(const struct seg_view *v, int n, float length, double *part);
+/* Returns segment error; *part gets the partition error. n >= 1. Sorts v
+ * by a (in place: no copy, no limit on n). */
+double segment_error(struct seg_view *v, int n, float length, double *part);
+
+/* ---- node idleness (patrolling_sim) ---- */
+struct node_idle {
+    int n;            /* nodes */
+    float step;       /* m between nodes */
+    double *last;     /* s, last visit; < 0 never */
+    uint32_t *visits; /* arrivals */
+    double *sum, *sq; /* of the node's intervals */
+    uint64_t visits_all, intervals;
+    double gsum, gsq, gmin, gmax; /* over all intervals */
+};
+
+/* n >= 1 nodes over a path of `length` m (step = length / (n - 1)). Returns
+ * 0 or -1 (no memory). */
+int node_idle_init(struct node_idle *m, float length, int n);
+void node_idle_free(struct node_idle *m);
+/* The nodes a UAV moving from s0 to s1 reaches (s0 excluded, s1
+ * included): *first .. *last in visiting order, *dir = +1 or -1. Returns
+ * their number (0: none). */
+int node_idle_span(const struct node_idle *m, float s0, float s1, int *first, int *dir);
+/* A visit of node k at t. Returns the interval it closes (s), or -1 for a
+ * first visit. */
+double node_idle_visit(struct node_idle *m, int k, double t);
+
+struct node_stats {
+    uint64_t visits, intervals;
+    double gmin, gavg, gstd, gmax;  /* global, over all intervals */
+    double worst_avg; int worst_node;
+    double avg_avg, median_avg, std_avg, avg_std; /* over nodes with an interval */
+    int nodes, nodes_no_interval;
+    uint32_t cycles;                /* complete patrol cycles */
+};
+/* ws: m->n doubles of scratch (caller-owned). */
+void node_idle_stats(const struct node_idle *m, struct node_stats *st, double *ws);
+
+/* ---- interferences ---- */
+struct interf {
+    int n;
+    double *next;    /* s: slot i may count again from next[i] */
+    uint64_t count;  /* cumulative */
+};
+int interf_init(struct interf *m, int n);
+void interf_free(struct interf *m);
+/* 1 when slot i may count an interference at t (ask for `near` only then). */
+int interf_open(const struct interf *m, int i, double t);
+/* Slot i at t; near: another live UAV is within INTERF_DIST_M. Returns 1
+ * if an interference was counted. */
+int interf_update(struct interf *m, int i, int near, double t);
 
 #endif

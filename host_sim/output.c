@@ -2,7 +2,13 @@
 #include "output.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "vigil/err.h"
+
+/* world.rej_code[] is indexed by the negated vigil_err of a rejection. */
+#define REJ(w, e) ((w)->rej_code[-(e)])
 
 static FILE *open_in(const char *dir, const char *name)
 {
@@ -98,6 +104,38 @@ static void grid_summary(const struct world *c, FILE *f, FILE *r)
             c->area.nfree, all_done);
 }
 
+/* patrolling_sim's metric set over the path nodes (metrics.h), one line
+ * group in the summary and keys prefixed `pre` in results.txt. */
+static void node_summary(const struct world *w, const char *who, const char *pre, FILE *f,
+                         FILE *r)
+{
+    struct node_stats st;
+    double *ws = malloc((size_t)w->nodes.n * sizeof *ws);
+    if (!ws)
+        return;
+    node_idle_stats(&w->nodes, &st, ws);
+    free(ws);
+    fprintf(f, "  %-16s global over %llu intervals: min %.1f s, avg %.1f s, std %.1f s, "
+               "max %.1f s\n", who, (unsigned long long)st.intervals, st.gmin, st.gavg,
+            st.gstd, st.gmax);
+    fprintf(f, "  %-16s per node: worst avg %.1f s (node %d), avg %.1f s, median %.1f s, "
+               "std %.1f s; avg std %.1f s; %d of %d nodes without an interval\n", "",
+            st.worst_avg, st.worst_node, st.avg_avg, st.median_avg, st.std_avg, st.avg_std,
+            st.nodes_no_interval, st.nodes);
+    fprintf(f, "  %-16s visits %llu, complete patrol cycles %u, interferences %llu\n", "",
+            (unsigned long long)st.visits, st.cycles, (unsigned long long)w->itf.count);
+    fprintf(r, "%snode_count = %d\n%snode_no_interval = %d\n%snode_intervals = %llu\n"
+               "%snode_gmin = %.3f\n%snode_gavg = %.3f\n%snode_gstd = %.3f\n%snode_gmax = %.3f\n"
+               "%snode_worst_avg = %.3f\n%snode_worst = %d\n%snode_avg_avg = %.3f\n"
+               "%snode_median_avg = %.3f\n%snode_std_avg = %.3f\n%snode_avg_std = %.3f\n"
+               "%snode_visits = %llu\n%snode_cycles = %u\n%sinterferences = %llu\n",
+            pre, st.nodes, pre, st.nodes_no_interval, pre, (unsigned long long)st.intervals,
+            pre, st.gmin, pre, st.gavg, pre, st.gstd, pre, st.gmax, pre, st.worst_avg, pre,
+            st.worst_node, pre, st.avg_avg, pre, st.median_avg, pre, st.std_avg, pre,
+            st.avg_std, pre, (unsigned long long)st.visits, pre, st.cycles, pre,
+            (unsigned long long)w->itf.count);
+}
+
 static void summary(const struct world *c, const struct world *nc, FILE *f,
                     FILE *r)
 {
@@ -148,6 +186,15 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(r, "path_hmax_end = %.3f\nseg_err_end = %.6f\npart_err_end = %.6f\n"
                    "n_live_end = %d\n",
                 last->phmax, last->seg, last->part, last->nlive);
+    }
+    if (!c->grid && c->nodes.n > 1) {
+        fprintf(f, "\nNode idleness (patrolling_sim metric set: %d nodes every %.2f m of the "
+                   "path, whole run;\n  interferences: UAVs closer than %.1f m, at most one "
+                   "per UAV per %.0f s):\n", c->nodes.n, (double)c->nodes.step,
+                (double)INTERF_DIST_M, INTERF_WINDOW_S);
+        node_summary(c, "cooperative:", "", f, r);
+        if (nc)
+            node_summary(nc, "non-cooperative:", "nc_", f, r);
     }
     if (!c->grid)
         fprintf(f, "\nConvergence (segment and partition error < %.3f, held >= %.0f s):\n",
@@ -222,8 +269,10 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(f, "Agents: %llu frames accepted, %llu rejected (%llu CRC, %llu replay, "
                    "%llu other); corrupted frames accepted: %llu of %llu\n",
                 (unsigned long long)c->rx_ok, (unsigned long long)c->rx_rej,
-                (unsigned long long)c->rej_code[9], (unsigned long long)c->rej_code[11],
-                (unsigned long long)(c->rx_rej - c->rej_code[9] - c->rej_code[11]),
+                (unsigned long long)REJ(c, VIGIL_ERR_CRC),
+                (unsigned long long)REJ(c, VIGIL_ERR_REPLAY),
+                (unsigned long long)(c->rx_rej - REJ(c, VIGIL_ERR_CRC) -
+                                     REJ(c, VIGIL_ERR_REPLAY)),
                 (unsigned long long)c->rx_corrupt_ok, (unsigned long long)c->rx_corrupt);
     fprintf(r, "frames_sent = %llu\nframes_delivered = %llu\nframes_corrupted = %llu\n"
                "rx_ok = %llu\nrx_rejected = %llu\nrx_corrupt = %llu\nrx_corrupt_ok = %llu\n"
@@ -232,8 +281,8 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             (unsigned long long)rs->corrupted, (unsigned long long)c->rx_ok,
             (unsigned long long)c->rx_rej, (unsigned long long)c->rx_corrupt,
             (unsigned long long)c->rx_corrupt_ok, count_live(c),
-            (unsigned long long)c->rej_code[9], (unsigned long long)c->rej_code[11],
-            (unsigned long long)c->rej_code[10]);
+            (unsigned long long)REJ(c, VIGIL_ERR_CRC), (unsigned long long)REJ(c, VIGIL_ERR_REPLAY),
+            (unsigned long long)REJ(c, VIGIL_ERR_AUTH));
 }
 
 static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)

@@ -328,3 +328,34 @@ void radio_done(struct radio *r, int32_t tick)
 {
     r->b[bucket_of(r, tick)].nd = 0;
 }
+
+int radio_any_within(const struct radio *r, int i, float d)
+{
+    if (i < 0 || i >= r->n || r->cell_of[i] < 0 || !(d >= 0.0f))
+        return 0;
+    double span = r->wide ? (double)d * r->dinv : (double)d * (double)r->inv;
+    int ring = span < 1.0 ? 1 : (span > (double)(r->gw + r->gh) ? r->gw + r->gh
+                                                                 : (int)ceil(span));
+    int c = r->cell_of[i], cx = c % r->gw, cy = c / r->gw;
+    float dd = d * d;
+    const float *p = r->pos[i];
+    for (int y = cy - ring; y <= cy + ring; y++) {
+        if (y < 0 || y >= r->gh)
+            continue;
+        for (int x = cx - ring; x <= cx + ring; x++) {
+            if (x < 0 || x >= r->gw)
+                continue;
+            int cc = y * r->gw + x;
+            for (int t = r->cell_start[cc]; t < r->cell_start[cc + 1]; t++) {
+                int j = r->cell_items[t];
+                if (j == i)
+                    continue;
+                float dx = r->pos[j][0] - p[0], dy = r->pos[j][1] - p[1],
+                      dz = r->pos[j][2] - p[2];
+                if (dx * dx + dy * dy + dz * dz <= dd)
+                    return 1;
+            }
+        }
+    }
+    return 0;
+}

@@ -141,4 +141,9 @@ void radio_done(struct radio *r, int32_t tick);
  * counter and no random draw. */
 int radio_neighbours(const struct radio *r, int i, int *out, int cap);
 
+/* 1 if another live slot is within d metres (3-D) of slot i, at the
+ * positions of the last radio_index; 0 otherwise. Any d >= 0. A query: it
+ * changes no counter and no random draw. */
+int radio_any_within(const struct radio *r, int i, float d);
+
 #endif

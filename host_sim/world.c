@@ -233,7 +233,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
             return -1;
     }
     w->n_nodes = (int)ceilf(w->L / (w->c > 0.1f ? w->c : 0.1f)) + 1;
-    w->node_last = calloc((size_t)w->n_nodes, sizeof *w->node_last);
+    if (node_idle_init(&w->nodes, w->L, w->n_nodes) != 0 || interf_init(&w->itf, w->n) != 0)
+        return -1;
     for (int i = 0; i < sc->n_ev; i++)
         if (sc->ev[i].kind == SIM_EV_INTRUDER && w->n_in < SIM_MAX_INTRUDERS) {
             struct intruder *in = &w->in[w->n_in++];
@@ -313,7 +314,8 @@ void world_free(struct world *w)
     free(w->pos);
     free(w->live);
     free(w->slot_of);
-    free(w->node_last);
+    node_idle_free(&w->nodes);
+    interf_free(&w->itf);
     free(w->gvisits);
     free(w->smp);
     radio_free(&w->radio);
@@ -743,7 +745,6 @@ static void grid_arrival(struct world *w, struct wuav *u, double t)
 static void measure(struct world *w)
 {
     double t = tick_s(w, w->tick + 1);
-    static int nb[SIM_MAX_UAV];
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view)
@@ -754,16 +755,15 @@ static void measure(struct world *w)
         float s0 = u->prev_s < 0 ? u->s : u->prev_s;
         path_idle_visit(&w->pidle, s0, u->s, t);
         /* patrolling_sim-style visits of the nodes every c metres */
-        float lo = s0 < u->s ? s0 : u->s, hi = s0 < u->s ? u->s : s0;
-        float step = w->L / (float)(w->n_nodes - 1);
-        int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
-        if (u->prev_s >= 0 && w->f_idle && hi > lo)
-            for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
-                int k = radio_neighbours(&w->radio, i, nb, SIM_MAX_UAV);
-                fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%d\n", t, w->sc->uav[i].id, nd,
-                        t - w->node_last[nd], k);
-                w->node_last[nd] = t;
-            }
+        if (interf_open(&w->itf, i, t))
+            interf_update(&w->itf, i, radio_any_within(&w->radio, i, INTERF_DIST_M), t);
+        int nd, dir, nv = u->prev_s >= 0 ? node_idle_span(&w->nodes, s0, u->s, &nd, &dir) : 0;
+        for (int v = 0; v < nv; v++, nd += dir) {
+            double h = node_idle_visit(&w->nodes, nd, t);
+            if (h >= 0 && w->f_idle)
+                fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%llu\n", t, w->sc->uav[i].id, nd, h,
+                        (unsigned long long)w->itf.count);
+        }
         u->prev_s = u->s;
         for (int k = 0; k < w->n_in; k++)
             if (u->t_know[k] < 0 && (u->known & (1 << w->in[k].id)))

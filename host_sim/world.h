@@ -128,8 +128,9 @@ struct world {
     unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
     double t_cover;          /* every free cell reached D times; < 0 not yet */
     struct path_idle pidle;
-    double *node_last;       /* idleness CSV nodes, every c metres */
+    struct node_idle nodes;  /* patrolling_sim node idleness, nodes every c metres */
     int n_nodes;
+    struct interf itf;       /* interferences (metrics.h) */
     struct sample *smp;
     int n_smp, cap_smp;
     struct disturbance dist[SIM_MAX_EVENTS + 1];

@@ -1,5 +1,6 @@
 /* Tests for host_sim/metrics.c: idleness on a grid, segment and partition
- * errors. */
+ * errors, patrolling_sim node idleness and interferences (hand-computed). */
+#include <math.h>
 #include "vt.h"
 #include "../host_sim/metrics.h"
 
@@ -10,7 +11,9 @@ static void segment_and_partition(void **state)
     double part;
     assert_near(segment_error(v, 3, 100.0f, &part), 0.0, 1e-6);
     assert_near(part, 0.0, 1e-9);
-    v[2].b = 40; /* gap [40, 50] */
+    /* sorted in place by a */
+    assert_true(v[0].a == 0 && v[1].a == 20 && v[2].a == 50);
+    v[1].b = 40; /* gap [40, 50] */
     assert_near(segment_error(v, 3, 100.0f, &part), 0.1, 1e-6);
     assert_near(part, 0.1, 1e-6);
 }
@@ -39,11 +42,115 @@ static void area_idleness(void **state)
     area_idle_free(&m);
 }
 
+/* Nodes every 2 m of a 10 m path (0, 2, .., 10): which nodes a move
+ * reaches, start excluded, end included, the path ends (s = 0, s = L) too. */
+static void node_span(void **state)
+{
+    (void)state;
+    struct node_idle m;
+    assert_int_equal(node_idle_init(&m, 10.0f, 6), 0);
+    int first = -1, dir = 0;
+    assert_int_equal(node_idle_span(&m, 3.0f, 3.0f, &first, &dir), 0);
+    assert_int_equal(node_idle_span(&m, 0.5f, 4.0f, &first, &dir), 2);
+    assert_int_equal(first, 1);
+    assert_int_equal(dir, 1);
+    assert_int_equal(node_idle_span(&m, 4.0f, 1.9f, &first, &dir), 1); /* 4 itself excluded */
+    assert_int_equal(first, 1);
+    assert_int_equal(dir, -1);
+    assert_int_equal(node_idle_span(&m, 0.3f, 0.0f, &first, &dir), 1); /* the path start */
+    assert_int_equal(first, 0);
+    assert_int_equal(node_idle_span(&m, 9.9f, 10.0f, &first, &dir), 1); /* the path end */
+    assert_int_equal(first, 5);
+    /* float rounding: 5.99999 is node 3 (s = 6) */
+    assert_int_equal(node_idle_span(&m, 5.5f, 5.99999f, &first, &dir), 1);
+    assert_int_equal(first, 3);
+    assert_int_equal(node_idle_span(&m, 10.0f, 0.0f, &first, &dir), 5);
+    assert_int_equal(first, 4);
+    node_idle_free(&m);
+}
+
+/* Three nodes; visits (t): node 0 at 1, 3, 7; node 1 at 2, 7; node 2 at
+ * 4, 10. Intervals: node 0: 2, 4; node 1: 5; node 2: 6. By hand: global
+ * min 2, max 6, avg 17/4, std sqrt(81/4 - (17/4)^2); node averages 3, 5, 6:
+ * worst 6 (node 2), avg 14/3, median 5, std sqrt(70/3 - (14/3)^2); node
+ * stds 1, 0, 0: avg 1/3; 7 visits, 4 intervals, 1 complete cycle. */
+static void node_stats_by_hand(void **state)
+{
+    (void)state;
+    struct node_idle m;
+    assert_int_equal(node_idle_init(&m, 4.0f, 3), 0);
+    struct node_stats st;
+    double ws[3];
+    assert_true(node_idle_visit(&m, 0, 1.0) < 0); /* a first visit closes nothing */
+    node_idle_stats(&m, &st, ws);
+    assert_int_equal(st.cycles, 0);
+    assert_int_equal(st.intervals, 0);
+    assert_int_equal(st.nodes_no_interval, 3);
+    assert_true(node_idle_visit(&m, 1, 2.0) < 0);
+    assert_near(node_idle_visit(&m, 0, 3.0), 2.0, 1e-12);
+    assert_true(node_idle_visit(&m, 2, 4.0) < 0);
+    assert_near(node_idle_visit(&m, 0, 7.0), 4.0, 1e-12);
+    assert_near(node_idle_visit(&m, 1, 7.0), 5.0, 1e-12);
+    node_idle_stats(&m, &st, ws);
+    assert_int_equal(st.cycles, 0); /* node 2 has no interval yet */
+    assert_int_equal(st.nodes_no_interval, 1);
+    assert_near(node_idle_visit(&m, 2, 10.0), 6.0, 1e-12);
+    node_idle_stats(&m, &st, ws);
+    assert_int_equal(st.visits, 7);
+    assert_int_equal(st.intervals, 4);
+    assert_int_equal(st.cycles, 1);
+    assert_int_equal(st.nodes_no_interval, 0);
+    assert_near(st.gmin, 2.0, 1e-12);
+    assert_near(st.gmax, 6.0, 1e-12);
+    assert_near(st.gavg, 17.0 / 4.0, 1e-12);
+    assert_near(st.gstd, sqrt(81.0 / 4.0 - (17.0 / 4.0) * (17.0 / 4.0)), 1e-9);
+    assert_near(st.worst_avg, 6.0, 1e-12);
+    assert_int_equal(st.worst_node, 2);
+    assert_near(st.avg_avg, 14.0 / 3.0, 1e-12);
+    assert_near(st.median_avg, 5.0, 1e-12);
+    assert_near(st.std_avg, sqrt(70.0 / 3.0 - (14.0 / 3.0) * (14.0 / 3.0)), 1e-9);
+    assert_near(st.avg_std, 1.0 / 3.0, 1e-12);
+    /* an even number of node averages: the median is the mean of the middle two */
+    struct node_idle m4;
+    assert_int_equal(node_idle_init(&m4, 3.0f, 4), 0);
+    double t[4] = { 1, 2, 4, 8 };
+    for (int k = 0; k < 4; k++) {
+        node_idle_visit(&m4, k, 0.0);
+        node_idle_visit(&m4, k, t[k]);
+    }
+    double ws4[4];
+    node_idle_stats(&m4, &st, ws4);
+    assert_near(st.median_avg, 3.0, 1e-12);
+    assert_int_equal(st.cycles, 1);
+    node_idle_free(&m4);
+    node_idle_free(&m);
+}
+
+/* Interferences are cumulative and counted at most once per
+ * INTERF_WINDOW_S per UAV. */
+static void interferences_windowed(void **state)
+{
+    (void)state;
+    struct interf m;
+    assert_int_equal(interf_init(&m, 2), 0);
+    assert_int_equal(interf_update(&m, 0, 0, 0.0), 0);            /* nobody near */
+    assert_int_equal(interf_update(&m, 0, 1, 0.5), 1);
+    assert_int_equal(interf_open(&m, 0, 0.5 + INTERF_WINDOW_S - 0.1), 0);
+    assert_int_equal(interf_update(&m, 0, 1, 5.0), 0);            /* same window */
+    assert_int_equal(interf_update(&m, 1, 1, 5.0), 1);            /* the other UAV */
+    assert_int_equal(interf_update(&m, 0, 1, 0.5 + INTERF_WINDOW_S), 1);
+    assert_int_equal(m.count, 3);
+    interf_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(segment_and_partition),
         cmocka_unit_test(area_idleness),
+        cmocka_unit_test(node_span),
+        cmocka_unit_test(node_stats_by_hand),
+        cmocka_unit_test(interferences_windowed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -96,7 +96,21 @@ static void index_matches_brute_force(void **state)
             want += j != i && live[j] && dx * dx + dy * dy + dz * dz <= 4.0f;
         }
         assert_int_equal(k, want);
+        /* any-within queries, smaller and larger than a cell */
+        static const float ds[] = { 0.3f, 1.0f, 2.0f, 5.5f };
+        for (int q = 0; q < 4; q++) {
+            int near = 0;
+            for (int j = 0; j < N && !near; j++) {
+                float dx = pos[j][0] - pos[i][0], dy = pos[j][1] - pos[i][1],
+                      dz = pos[j][2] - pos[i][2];
+                near = j != i && live[j] && dx * dx + dy * dy + dz * dz <= ds[q] * ds[q];
+            }
+            assert_int_equal(radio_any_within(&r, i, ds[q]), near);
+        }
     }
+    uint64_t pairs = r.st.pairs;
+    assert_int_equal(radio_neighbours(&r, 0, nb, N) >= 0, 1);
+    assert_true(r.st.pairs == pairs); /* queries change no counter */
     radio_free(&r);
 }
 
