@@ -19,7 +19,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define SIM_MAX_UAV 16384   /* slots of a scenario (bench-sim swarms) */
+#define SIM_MAX_UAV 65534   /* slots of a scenario: the wire's id space (1 .. 65534) */
 #define SIM_MAX_NODES 64    /* slots of a distributed run (clock_t arrays) */
 #define SIM_MAX_EVENTS 64
 #define SIM_MAX_OBST 16

@@ -193,7 +193,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     for (int i = 0; i < 65536; i++)
         w->slot_of[i] = -1;
     for (int i = 0; i < w->n; i++) {
-        w->slot_of[sc->uav[i].id] = (int16_t)i;
+        w->slot_of[sc->uav[i].id] = (int32_t)i;
         w->u[i].vmax = sc->uav[i].vmax;
         w->u[i].ag = w->agents ? &w->agents[i] : NULL;
         w->u[i].gcell = -1;
@@ -886,14 +886,16 @@ int world_run(struct world *w)
     while (w->tick < w->nticks) {
         if (world_tick(w) != 0)
             return -1;
-        if (tty && (w->tick & 255) == 0) {
+        /* time-based: a clock read per tick (vDSO, tens of ns), so a slow
+         * dense run reports as often as a fast one */
+        if (tty) {
             double now = wall_now();
             if (now - last > 0.25) {
                 last = now;
                 shown = 1;
                 double sim = tick_s(w, w->tick), total = tick_s(w, w->nticks);
                 double x = sim / (now - t0);
-                fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.0fx real time, ETA %.0f s   ",
+                fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.3gx real time, ETA %.0f s   ",
                         w->sc->name, w->o.suffix, sim, total, x, (total - sim) / x);
             }
         }

@@ -111,7 +111,7 @@ struct world {
     int n;
     struct wuav *u;
     struct vigil_agent *agents; /* apart from u[], which stays small and dense */
-    int16_t *slot_of;        /* id -> slot, -1 */
+    int32_t *slot_of;        /* id -> slot, -1 */
     struct radio radio;
     float (*pos)[3];
     uint8_t *live;
