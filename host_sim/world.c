@@ -1,6 +1,7 @@
 /* host_sim/world.c - clock, events, vehicles, radio and metrics; see world.h. */
 #include "world.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -164,6 +165,13 @@ int world_init(struct world *w, const struct sim_scenario *sc,
                const struct world_opts *o)
 {
     memset(w, 0, sizeof *w);
+#ifdef M_TRIM_THRESHOLD
+    /* glibc: lcm_handle frees each decoded message; with the default trim
+     * threshold that free gave memory back (brk, TLB flush) and the next
+     * message faulted it in again, every tick. Keep 64 MiB of free heap. */
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    mallopt(M_TOP_PAD, 1 << 20);
+#endif
     w->sc = sc;
     w->o = *o;
     char err[256];
