@@ -1,16 +1,37 @@
 /*
- * host_sim/bench_sim.c - `bench-sim`: swarm throughput in-process at 10 Hz
- * for N = 10, 100, 1000, 10000 UAVs at a fixed density (one UAV per 1.5 m of
- * a back-and-forth path whose lanes are 2 c apart, Rcomm 2 m), against the
- * raw LCM memq publish + handle rate for the same number of messages.
+ * host_sim/bench_sim.c - `bench-sim`: the cost of the in-process swarm at
+ * 10 Hz for N = 10 .. 65534 UAVs at a fixed density (one UAV per 1.5 m of a
+ * back-and-forth path whose lanes are 2 c apart, Rcomm 2 m, beacons every
+ * 500 ms), every N over the same steady-state window: WARM simulated
+ * seconds of start-up are run and not measured, then REPS windows of WIN
+ * simulated seconds each are measured, each twice in a row: once plain for
+ * the wall time, once with the cycle counters for the time split.
  *
- * Columns: simulated seconds per wall second; frames sent (each is one
- * memq message) and delivered per wall second; raw memq rate for the same
- * message count; ratio of the harness's message rate to the raw rate;
- * radio gating cost per UAV and tick (flat in N means linear per tick).
+ * Columns (median over the windows, spread = slowest .. fastest window):
+ *   x real      simulated seconds per wall second
+ *   ns/UAV-tick wall time per UAV and tick
+ *   core %      inside the firmware core: vigil_agent_rx, _step, _tx, _detect
+ *   LCM %       memq publish + handle of the frame batches
+ *   radio %     spatial index, range gating, fault draws, delivery queues
+ *   metrics %   idleness, node visits, interferences, errors (measure())
+ *   other %     the rest of a tick: events, delivery loop, vehicles, reading
+ *               the agents' views
+ *   KiB/UAV     heap in use (malloc) after the warm-up, per UAV
+ *   fr/UAV-tick frames sent per UAV and tick; dl: deliveries
+ *   LCM ns/fr   LCM time per frame in the harness; raw ns/fr: bare memq
+ *               publish + handle of the same number of frames, with the same
+ *               frames per message, in the same run, right after the window
  *
- *   bench-sim [--quick] [--only N] [--no-raw]
+ * Time split: cycle counter reads around each core call and each phase
+ * (host_sim/prof.h); the cost of a read is measured first and taken off
+ * (one read per interval off the interval, two per interval off the total).
+ *
+ * Targets (exit 1 on a miss): core share >= 60 % at N = 1000; N = 65534 at
+ * 1x real time or faster (median window).
+ *
+ *   bench-sim [--quick] [--only N] [--no-raw] [--no-check]
  */
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,11 +39,13 @@
 #include <time.h>
 #include <lcm/lcm.h>
 
+#include "prof.h"
 #include "scenario.h"
 #include "world.h"
-#include "vigil_frame_t.h"
+#include "vigil_batch_t.h"
 
 #define SPACING 1.5 /* m of path per UAV: two neighbours in range at the start */
+#define MAX_REPS 5
 
 static double wall(void)
 {
@@ -31,38 +54,82 @@ static double wall(void)
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+static size_t heap_in_use(void)
+{
+    struct mallinfo2 mi = mallinfo2();
+    return mi.uordblks + mi.hblkhd;
+}
+
+/* Seconds per prof_now() unit and the cost of one read, in units. */
+static double prof_unit, prof_read;
+
+static void prof_calibrate(void)
+{
+    double w0 = wall();
+    uint64_t p0 = prof_now();
+    while (wall() - w0 < 0.05)
+        ;
+    uint64_t p1 = prof_now();
+    prof_unit = (wall() - w0) / (double)(p1 - p0);
+    static volatile uint64_t sink;
+    prof_read = 1e300; /* the cheapest of 20 rounds: others builds share the CPU */
+    for (int r = 0; r < 20; r++) {
+        uint64_t a = prof_now();
+        for (int i = 0; i < 100000; i++)
+            sink = prof_now();
+        double c = (double)(prof_now() - a) / 1e5 + (double)(sink & 0u);
+        if (c < prof_read)
+            prof_read = c;
+    }
+}
+
 static long raw_count;
-static void on_raw(const lcm_recv_buf_t *rb, const char *c, const vigil_frame_t *m, void *u)
+static void on_raw(const lcm_recv_buf_t *rb, const char *c, const vigil_batch_t *m, void *u)
 {
     (void)rb;
     (void)c;
     (void)u;
-    raw_count += m->len > 0;
+    raw_count += m->n;
 }
 
-/* Raw memq: publish `n` frame messages (55-byte payload, like a beacon) and
- * handle each, in batches like the harness does per tick. Returns msgs/s. */
-static double raw_memq(long n, int batch)
+/* Bare memq: `frames` frames of 60 bytes, `per` to a vigil_batch_t message,
+ * published then handled as the harness does each tick. Returns s / frame. */
+static double raw_memq(long frames, int per, int per_tick)
 {
     lcm_t *l = lcm_create("memq://");
-    vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(l, "VIGIL_TX", on_raw, NULL);
-    vigil_frame_t_subscription_set_queue_capacity(s, 0);
-    vigil_frame_t m;
+    vigil_batch_t_subscription_t *s = vigil_batch_t_subscribe(l, "VIGIL_TXB", on_raw, NULL);
+    vigil_batch_t_subscription_set_queue_capacity(s, 0);
+    static vigil_batch_t m;
     memset(&m, 0, sizeof m);
-    m.len = 60;
+    for (int k = 0; k < 32; k++)
+        m.len[k] = 60;
+    if (per < 1)
+        per = 1;
+    if (per > 32)
+        per = 32;
+    if (per_tick < 1)
+        per_tick = 1;
     raw_count = 0;
+    long sent = 0, msgs = 0;
     double t0 = wall();
-    for (long k = 0; k < n;) {
-        for (int b = 0; b < batch && k < n; b++, k++) {
-            m.tick = (int32_t)k;
-            vigil_frame_t_publish(l, "VIGIL_TX", &m);
+    while (sent < frames) {
+        /* one tick: per_tick frames in messages of `per` */
+        long tick_end = sent + per_tick;
+        long pub = 0;
+        while (sent < tick_end && sent < frames) {
+            m.n = (int16_t)(tick_end - sent < per ? tick_end - sent : per);
+            vigil_batch_t_publish(l, "VIGIL_TXB", &m);
+            sent += m.n;
+            pub++;
         }
-        while (raw_count < k)
+        for (long k = 0; k < pub; k++)
             lcm_handle(l);
+        msgs += pub;
     }
     double dt = wall() - t0;
+    (void)msgs;
     lcm_destroy(l);
-    return raw_count / dt;
+    return raw_count > 0 ? dt / (double)raw_count : 0.0;
 }
 
 static void make_scenario(struct sim_scenario *sc, int n, double duration)
@@ -108,9 +175,21 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
     }
 }
 
+struct win {
+    double wall;                  /* s */
+    struct world_prof p;          /* counter deltas */
+    uint64_t frames, delivered, msgs;
+};
+
+static int cmp_d(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 int main(int argc, char **argv)
 {
-    int quick = 0, only = 0, noraw = 0;
+    int quick = 0, only = 0, noraw = 0, check = 1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
@@ -118,48 +197,141 @@ int main(int argc, char **argv)
             only = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--no-raw"))
             noraw = 1;
+        else if (!strcmp(argv[i], "--no-check"))
+            check = 0;
+        else {
+            fprintf(stderr, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check]\n");
+            return 2;
+        }
     }
-    static const int ns[] = { 10, 100, 1000, 10000 };
-    static const double durs[] = { 1200, 600, 120, 20 };
-    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m "
-           "of path, Rcomm 2 m), beacons every 500 ms\n\n");
-    printf("%6s %7s %9s %10s %12s %11s %10s %12s %6s %9s %8s\n", "N", "sim s", "sim s/s",
-           "frames/s", "delivered/s", "frames", "memq msgs", "raw memq/s", "ratio",
-           "gate ns", "wall s");
-    for (int t = 0; t < 4; t++) {
+    static const int ns[] = { 10, 100, 1000, 10000, 65534 };
+    const int nns = (int)(sizeof ns / sizeof ns[0]);
+    const double warm = quick ? 10.0 : 20.0, win = quick ? 3.0 : 10.0;
+    const int reps = 3;
+    prof_calibrate();
+    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m of "
+           "path, Rcomm 2 m), beacons every 500 ms;\nevery N: %.0f s simulated warm-up, then "
+           "%d x 2 windows of %.0f s simulated (median, spread = slowest..fastest window).\n"
+           "cycle counter: %.2f ns per unit, %.1f ns per read (taken off)\n\n",
+           warm, reps, win, prof_unit * 1e9, prof_read * prof_unit * 1e9);
+    printf("%6s %7s %19s %6s %6s %7s %9s %7s %8s %6s %6s %9s %9s\n", "N", "x real",
+           "ns/UAV-tick", "core%", "LCM%", "radio%", "metrics%", "other%", "KiB/UAV",
+           "fr/UT", "dl/UT", "LCM ns/fr", "raw ns/fr");
+    int fail = 0;
+    double core1000 = -1, x65534 = -1;
+    for (int t = 0; t < nns; t++) {
         int n = ns[t];
         if (only && n != only)
             continue;
-        double dur = quick ? durs[t] / 10 : durs[t];
         static struct sim_scenario sc;
-        make_scenario(&sc, n, dur);
+        make_scenario(&sc, n, warm + 2 * reps * win + 1.0);
         static struct world w;
-        struct world_opts o = { .coop = 1, .suffix = "", .time_gate = 1 };
+        struct world_opts o = { .coop = 1, .suffix = "", .prof = 1 };
+        size_t heap0 = heap_in_use();
         if (world_init(&w, &sc, &o) != 0) {
             fprintf(stderr, "bench-sim: %s\n", w.errmsg);
             return 1;
         }
-        double t0 = wall();
-        if (world_run(&w) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w.errmsg);
-            return 1;
+        int32_t wt = (int32_t)llround(warm * 1000.0 / sc.tick_ms);
+        int32_t wn = (int32_t)llround(win * 1000.0 / sc.tick_ms);
+        while (w.tick < wt)
+            if (world_tick(&w) != 0) {
+                fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                return 1;
+            }
+        double kib = (double)(heap_in_use() - heap0) / 1024.0 / n;
+        struct win wv[MAX_REPS];
+        double wall_off[MAX_REPS];
+        for (int r = 0; r < reps; r++) {
+            /* a window without the counters for the wall time, then one
+             * with them for the split */
+            w.o.prof = 0;
+            double tw = wall();
+            for (int32_t k = 0; k < wn; k++)
+                if (world_tick(&w) != 0) {
+                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    return 1;
+                }
+            wall_off[r] = wall() - tw;
+            w.o.prof = 1;
+            struct world_prof p0 = w.prof;
+            uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
+            double t0 = wall();
+            for (int32_t k = 0; k < wn; k++)
+                if (world_tick(&w) != 0) {
+                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    return 1;
+                }
+            wv[r].wall = wall() - t0;
+            wv[r].p.core = w.prof.core - p0.core;
+            wv[r].p.n_core = w.prof.n_core - p0.n_core;
+            wv[r].p.lcm = w.prof.lcm - p0.lcm;
+            wv[r].p.n_lcm = w.prof.n_lcm - p0.n_lcm;
+            wv[r].p.radio = w.prof.radio - p0.radio;
+            wv[r].p.metrics = w.prof.metrics - p0.metrics;
+            wv[r].p.tick = w.prof.tick - p0.tick;
+            wv[r].p.n_tick = w.prof.n_tick - p0.n_tick;
+            wv[r].frames = w.frames_out - f0;
+            wv[r].delivered = w.radio.st.delivered - d0;
+            wv[r].msgs = w.memq_pub - m0;
         }
-        double dt = wall() - t0;
-        long frames = (long)w.frames_out;
-        int batch = (int)(frames / (w.nticks > 0 ? w.nticks : 1)) + 1;
-        /* the same number of frames, one memq message each */
-        double raw = noraw ? 1.0 : raw_memq(frames > 1000 ? frames : 1000, batch);
-        double rate = (double)frames / dt;
-        printf("%6d %7.0f %9.1f %10.0f %12.0f %11ld %10ld %12.0f %6.2f %9.1f %8.2f\n", n,
-               dur, dur / dt, rate, (double)w.radio.st.delivered / dt, frames,
-               (long)w.memq_pub, raw, rate / raw, w.gate_s * 1e9 / ((double)w.nticks * n), dt);
+        /* per window: wall less the reads; shares over all windows */
+        double nsut[MAX_REPS], xr[MAX_REPS];
+        double core = 0, lcm = 0, radio = 0, metrics = 0, total = 0;
+        uint64_t frames = 0, deliv = 0, msgs = 0;
+        for (int r = 0; r < reps; r++) {
+            const struct world_prof *p = &wv[r].p;
+            double reads = 2.0 * (double)(p->n_core + p->n_lcm) + 4.0 * (double)p->n_tick;
+            nsut[r] = wall_off[r] * 1e9 / ((double)wn * n);
+            xr[r] = win / wall_off[r];
+            core += ((double)p->core - (double)p->n_core * prof_read) * prof_unit;
+            lcm += ((double)p->lcm - (double)p->n_lcm * prof_read) * prof_unit;
+            radio += ((double)p->radio - prof_read) * prof_unit;
+            metrics += ((double)p->metrics - prof_read) * prof_unit;
+            total += ((double)p->tick - reads * prof_read) * prof_unit;
+            frames += wv[r].frames;
+            deliv += wv[r].delivered;
+            msgs += wv[r].msgs;
+        }
+        double other = total - core - lcm - radio - metrics;
+        double sn[MAX_REPS], sx[MAX_REPS];
+        memcpy(sn, nsut, sizeof sn);
+        memcpy(sx, xr, sizeof sx);
+        qsort(sn, (size_t)reps, sizeof *sn, cmp_d);
+        qsort(sx, (size_t)reps, sizeof *sx, cmp_d);
+        double raw = 0;
+        if (!noraw && frames > 0) {
+            long per_tick = (long)(frames / ((uint64_t)reps * (uint64_t)wn));
+            int per = msgs ? (int)((frames + msgs - 1) / msgs) : 1;
+            raw = raw_memq((long)(frames / (uint64_t)reps), per, (int)per_tick);
+        }
+        char spread[40];
+        snprintf(spread, sizeof spread, "%.0f (%.0f..%.0f)", sn[reps / 2], sn[reps - 1], sn[0]);
+        double ut = (double)reps * wn * n;
+        printf("%6d %7.2f %19s %6.1f %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f\n", n,
+               sx[reps / 2], spread, 100 * core / total, 100 * lcm / total, 100 * radio / total,
+               100 * metrics / total, 100 * other / total, kib, frames / ut, deliv / ut,
+               frames ? lcm * 1e9 / frames : 0.0, raw * 1e9);
         fflush(stdout);
+        if (n == 1000)
+            core1000 = core / total;
+        if (n == 65534)
+            x65534 = sx[reps / 2];
         world_free(&w);
     }
-    printf("\nsim s/s: simulated seconds per wall second (targets: N = 1000 >= 100, "
-           "N = 10000 >= 5).\nframes/s: frames the agents sent, through memq (32 per "
-           "message) and the radio.\nraw memq/s: bare memq publish+handle of the same number of "
-           "frames, one message each;\nratio: frames/s over raw memq/s.\ngate ns: radio gating (index + range checks + fault "
-           "draws) per UAV per tick; flat in N = linear per tick.\n");
-    return 0;
+    printf("\nsizeof(struct vigil_agent) = %zu bytes; fr/UT, dl/UT: frames sent and deliveries "
+           "per UAV-tick.\n", sizeof(struct vigil_agent));
+    if (check) {
+        if (core1000 >= 0) {
+            printf("target: core share at N = 1000 >= 60 %%: %.1f %% %s\n", 100 * core1000,
+                   core1000 >= 0.6 ? "ok" : "MISSED");
+            fail |= core1000 < 0.6;
+        }
+        if (x65534 >= 0) {
+            printf("target: N = 65534 at >= 1x real time: %.2fx %s\n", x65534,
+                   x65534 >= 1.0 ? "ok" : "MISSED");
+            fail |= x65534 < 1.0;
+        }
+    }
+    return fail ? 1 : 0;
 }

@@ -486,7 +486,12 @@ static int deliver(struct world *w)
                 w->rx_corrupt++; /* whether it was accepted only the node knows */
             continue;
         }
+        uint64_t p0 = w->o.prof ? prof_now() : 0;
         int rc = vigil_agent_rx(u->ag, p, len, now);
+        if (w->o.prof) {
+            w->prof.core += prof_now() - p0;
+            w->prof.n_core++;
+        }
         if (rc == 0) {
             w->rx_ok++;
             if (d[i].nflip)
@@ -537,7 +542,12 @@ static int detect(struct world *w)
                 u->det_x = in->x;
                 u->det_y = in->y;
             } else {
+                uint64_t p0 = w->o.prof ? prof_now() : 0;
                 int rc = vigil_agent_detect(u->ag, (uint16_t)in->id, in->x, in->y, now);
+                if (w->o.prof) {
+                    w->prof.core += prof_now() - p0;
+                    w->prof.n_core++;
+                }
                 if (rc < 0)
                     return wfail(w, "vigil_agent_detect", rc);
             }
@@ -551,8 +561,13 @@ static int flush_batch(struct world *w, vigil_batch_t *b)
 {
     if (b->n == 0)
         return 0;
+    uint64_t p0 = w->o.prof ? prof_now() : 0;
     if (vigil_batch_t_publish(w->lcm, "VIGIL_TXB", b) != 0)
         return wfail(w, "publish VIGIL_TXB", 0);
+    if (w->o.prof) {
+        w->prof.lcm += prof_now() - p0;
+        w->prof.n_lcm++;
+    }
     w->memq_pub++;
     b->n = 0;
     return 0;
@@ -570,6 +585,7 @@ static int step_local(struct world *w)
         if (!is_live(u))
             continue;
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+        uint64_t p0 = w->o.prof ? prof_now() : 0, lcm0 = w->prof.lcm;
         int rc = vigil_agent_step(u->ag, now, &pose, &u->cmd);
         if (rc != 0)
             return wfail(w, "vigil_agent_step", rc);
@@ -588,6 +604,10 @@ static int step_local(struct world *w)
             b.n++;
             w->frames_out++;
         }
+        if (w->o.prof) { /* step and tx, less the publishes made in between */
+            w->prof.core += prof_now() - p0 - (w->prof.lcm - lcm0);
+            w->prof.n_core++;
+        }
         read_view(u);
     }
     if (flush_batch(w, &b) != 0)
@@ -595,9 +615,14 @@ static int step_local(struct world *w)
     /* memq delivers one message per handle, in publish order; handling
      * exactly what was published avoids a select() per call */
     if (w->memq) {
+        uint64_t p0 = w->o.prof ? prof_now() : 0;
         for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)
             if (lcm_handle(w->lcm) != 0)
                 return wfail(w, "lcm_handle", 0);
+        if (w->o.prof) {
+            w->prof.lcm += prof_now() - p0;
+            w->prof.n_lcm++;
+        }
         return 0;
     }
     /* another provider (--lcm udpm://...): our own messages come back
@@ -859,24 +884,26 @@ static void measure(struct world *w)
 
 int world_tick(struct world *w)
 {
+    uint64_t p0 = w->o.prof ? prof_now() : 0;
     if (apply_events(w) != 0 || deliver(w) != 0 || detect(w) != 0)
         return -1;
     if ((w->o.remote ? step_remote(w) : step_local(w)) != 0)
         return -1;
-    if (w->o.time_gate) {
-        struct timespec a, b;
-        clock_gettime(CLOCK_MONOTONIC, &a);
-        int rc = radio_gate(w);
-        clock_gettime(CLOCK_MONOTONIC, &b);
-        w->gate_s += (double)(b.tv_sec - a.tv_sec) + (double)(b.tv_nsec - a.tv_nsec) * 1e-9;
-        if (rc != 0)
-            return -1;
-    } else if (radio_gate(w) != 0) {
+    uint64_t p1 = w->o.prof ? prof_now() : 0;
+    if (radio_gate(w) != 0)
         return -1;
-    }
+    if (w->o.prof)
+        w->prof.radio += prof_now() - p1;
     fly(w);
+    uint64_t p2 = w->o.prof ? prof_now() : 0;
     measure(w);
     w->tick++;
+    if (w->o.prof) {
+        uint64_t p3 = prof_now();
+        w->prof.metrics += p3 - p2;
+        w->prof.tick += p3 - p0;
+        w->prof.n_tick++;
+    }
     return 0;
 }
 

@@ -32,6 +32,7 @@
 #include <lcm/eventlog.h>
 
 #include "metrics.h"
+#include "prof.h"
 #include "radio.h"
 #include "scenario.h"
 #include "vigil/agent.h"
@@ -100,7 +101,7 @@ struct world_opts {
     int write_log;          /* LCM event log */
     int progress;           /* progress line on stderr */
     double duration;        /* > 0: override the scenario's */
-    int time_gate;          /* 1: measure the wall time of radio gating */
+    int prof;               /* 1: count core / harness time in w->prof (prof.h) */
 };
 
 struct world {
@@ -143,7 +144,7 @@ struct world {
     uint64_t memq_pub, memq_handled; /* LCM messages of this process */
     uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
-    double gate_s;           /* wall time in radio gating (time_gate) */
+    struct world_prof prof;  /* o.prof */
     int err;                 /* first fatal error */
     char errmsg[1024];
 };
