@@ -221,6 +221,11 @@ int node_idle_span(const struct node_idle *m, float s0, float s1, int *first, in
 {
     if (m->n < 2 || !(m->step > 0.0f) || s0 == s1)
         return 0;
+    /* most ticks reach no node: no integer within 1e-4 of [s0, s1] / step */
+    double a = (double)(s0 < s1 ? s0 : s1) / (double)m->step - 1e-4,
+           b = (double)(s0 < s1 ? s1 : s0) / (double)m->step + 1e-4;
+    if (a >= 0.0 && b < 2147483647.0 && (long)a == (long)b)
+        return 0;
     double x0 = node_units(m, s0), x1 = node_units(m, s1), top = (double)(m->n - 1);
     double lo, hi;
     if (x1 > x0) { /* nodes k with x0 < k <= x1 */

@@ -11,6 +11,7 @@
 
 #include "sim_agent.h"
 #include "vigil/err.h"
+#include "vigil/info.h"
 #include "vigil_batch_t.h"
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
@@ -372,7 +373,8 @@ static void read_view(struct wuav *u)
         u->moves = vigil_grid_moves(g);
         u->home_moves = vigil_grid_home_moves(g);
     }
-    u->known = sim_known_mask(u->ag);
+    /* an empty event table knows nothing: skip the 15 look-ups */
+    u->known = vigil_agent_info(u->ag)->n_ev ? sim_known_mask(u->ag) : 0;
     u->has_view = 1;
 }
 
@@ -510,6 +512,8 @@ static int deliver(struct world *w)
 
 static int detect(struct world *w)
 {
+    if (w->n_in == 0) /* no intruder in the scenario: skip the footprints */
+        return 0;
     uint32_t now = (uint32_t)(tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
@@ -782,7 +786,9 @@ static void measure(struct world *w)
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view)
             continue;
-        area_idle_cover(&w->area, u->pos[0], u->pos[1], sim_radius(w->sc, u->pos[2]), t);
+        /* c(z) of the scenario's altitude is w->c: no tanf per UAV and tick */
+        float cz = u->pos[2] == w->sc->z ? w->c : sim_radius(w->sc, u->pos[2]);
+        area_idle_cover(&w->area, u->pos[0], u->pos[1], cz, t);
         if (w->grid)
             grid_arrival(w, u, t);
         float s0 = u->prev_s < 0 ? u->s : u->prev_s;
