@@ -64,6 +64,13 @@ static double cpu(void)
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 static size_t heap_in_use(void)
 {
     struct mallinfo2 mi = mallinfo2();
@@ -189,6 +196,7 @@ struct win {
     double wall;                  /* s */
     struct world_prof p;          /* counter deltas */
     uint64_t frames, delivered, msgs;
+    int dirty;                    /* ticks left out of the split (preempted) */
 };
 
 static int cmp_d(const void *a, const void *b)
@@ -224,9 +232,9 @@ int main(int argc, char **argv)
            "%d x 2 windows of %.0f s simulated (median, spread = slowest..fastest window).\n"
            "cycle counter: %.2f ns per unit, %.1f ns per read (taken off)\n\n",
            warm, reps, win, prof_unit * 1e9, prof_read * prof_unit * 1e9);
-    printf("%6s %7s %7s %19s %6s %6s %7s %9s %7s %8s %6s %6s %9s %9s\n", "N", "x real", "x CPU",
+    printf("%6s %7s %7s %19s %16s %6s %7s %9s %7s %8s %6s %6s %9s %9s %6s\n", "N", "x real", "x CPU",
            "ns/UAV-tick", "core%", "LCM%", "radio%", "metrics%", "other%", "KiB/UAV",
-           "fr/UT", "dl/UT", "LCM ns/fr", "raw ns/fr");
+           "fr/UT", "dl/UT", "LCM ns/fr", "raw ns/fr", "clean%");
     int fail = 0;
     double core1000 = -1, x65534 = -1, x65534w = -1;
     for (int t = 0; t < nns; t++) {
@@ -265,47 +273,73 @@ int main(int argc, char **argv)
             wall_off[r] = wall() - tw;
             cpu_off[r] = cpu() - tc;
             w.o.prof = 1;
-            struct world_prof p0 = w.prof;
             uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
+            memset(&wv[r].p, 0, sizeof wv[r].p);
+            wv[r].dirty = 0;
             double t0 = wall();
-            for (int32_t k = 0; k < wn; k++)
+            for (int32_t k = 0; k < wn; k++) {
+                /* a tick counts only if this thread ran all of it: its CPU
+                 * time matches its cycle count (no other job got the CPU) */
+                struct world_prof q = w.prof;
+                double c0 = thread_cpu();
                 if (world_tick(&w) != 0) {
                     fprintf(stderr, "bench-sim: %s\n", w.errmsg);
                     return 1;
                 }
+                double dc = thread_cpu() - c0, dw = (double)(w.prof.tick - q.tick) * prof_unit;
+                if (dw - dc > 0.02 * dw + 5e-6) {
+                    wv[r].dirty++;
+                    continue;
+                }
+                wv[r].p.core += w.prof.core - q.core;
+                wv[r].p.n_core += w.prof.n_core - q.n_core;
+                wv[r].p.lcm += w.prof.lcm - q.lcm;
+                wv[r].p.n_lcm += w.prof.n_lcm - q.n_lcm;
+                wv[r].p.radio += w.prof.radio - q.radio;
+                wv[r].p.metrics += w.prof.metrics - q.metrics;
+                wv[r].p.tick += w.prof.tick - q.tick;
+                wv[r].p.n_tick += w.prof.n_tick - q.n_tick;
+            }
             wv[r].wall = wall() - t0;
-            wv[r].p.core = w.prof.core - p0.core;
-            wv[r].p.n_core = w.prof.n_core - p0.n_core;
-            wv[r].p.lcm = w.prof.lcm - p0.lcm;
-            wv[r].p.n_lcm = w.prof.n_lcm - p0.n_lcm;
-            wv[r].p.radio = w.prof.radio - p0.radio;
-            wv[r].p.metrics = w.prof.metrics - p0.metrics;
-            wv[r].p.tick = w.prof.tick - p0.tick;
-            wv[r].p.n_tick = w.prof.n_tick - p0.n_tick;
             wv[r].frames = w.frames_out - f0;
             wv[r].delivered = w.radio.st.delivered - d0;
             wv[r].msgs = w.memq_pub - m0;
         }
-        /* per window: wall less the reads; shares over all windows */
+        /* wall figures from the plain windows; the split from the clean
+         * ticks of the counted windows (core share's range over windows) */
         double nsut[MAX_REPS], xr[MAX_REPS], xc[MAX_REPS];
-        double core = 0, lcm = 0, radio = 0, metrics = 0, total = 0;
-        uint64_t frames = 0, deliv = 0, msgs = 0;
+        double sh[5] = { 0 }, total = 0, cmin = 1, cmax = 0;
+        uint64_t frames = 0, deliv = 0, msgs = 0, clean = 0, lcm_n = 0;
+        int dirty = 0;
         for (int r = 0; r < reps; r++) {
             const struct world_prof *p = &wv[r].p;
-            double reads = 2.0 * (double)(p->n_core + p->n_lcm) + 4.0 * (double)p->n_tick;
+            double nt = (double)p->n_tick;
+            double reads = 2.0 * (double)(p->n_core + p->n_lcm) + 4.0 * nt;
             nsut[r] = wall_off[r] * 1e9 / ((double)wn * n);
             xr[r] = win / wall_off[r];
             xc[r] = win / cpu_off[r];
-            core += ((double)p->core - (double)p->n_core * prof_read) * prof_unit;
-            lcm += ((double)p->lcm - (double)p->n_lcm * prof_read) * prof_unit;
-            radio += ((double)p->radio - prof_read) * prof_unit;
-            metrics += ((double)p->metrics - prof_read) * prof_unit;
-            total += ((double)p->tick - reads * prof_read) * prof_unit;
+            double t = (double)p->tick - reads * prof_read;
+            double c = (double)p->core - (double)p->n_core * prof_read;
+            sh[0] += c;
+            sh[1] += (double)p->lcm - (double)p->n_lcm * prof_read;
+            sh[2] += (double)p->radio - nt * prof_read;
+            sh[3] += (double)p->metrics - nt * prof_read;
+            total += t;
+            if (t > 0) {
+                cmin = c / t < cmin ? c / t : cmin;
+                cmax = c / t > cmax ? c / t : cmax;
+            }
+            clean += p->n_tick;
+            dirty += wv[r].dirty;
             frames += wv[r].frames;
             deliv += wv[r].delivered;
             msgs += wv[r].msgs;
         }
-        double other = total - core - lcm - radio - metrics;
+        (void)lcm_n;
+        if (total <= 0)
+            total = 1;
+        sh[4] = total - sh[0] - sh[1] - sh[2] - sh[3];
+        double lcm_s = sh[1] * prof_unit * (double)(clean + dirty) / (double)(clean ? clean : 1);
         double sn[MAX_REPS], sx[MAX_REPS];
         memcpy(sn, nsut, sizeof sn);
         memcpy(sx, xr, sizeof sx);
@@ -326,13 +360,16 @@ int main(int argc, char **argv)
         char spread[40];
         snprintf(spread, sizeof spread, "%.0f (%.0f..%.0f)", sn[reps / 2], sn[reps - 1], sn[0]);
         double ut = (double)reps * wn * n;
-        printf("%6d %7.2f %7.2f %19s %6.1f %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f\n", n,
-               sx[reps / 2], xc[reps / 2], spread, 100 * core / total, 100 * lcm / total, 100 * radio / total,
-               100 * metrics / total, 100 * other / total, kib, frames / ut, deliv / ut,
-               frames ? lcm * 1e9 / frames : 0.0, raw * 1e9);
+        char cs[24];
+        snprintf(cs, sizeof cs, "%.1f (%.0f..%.0f)", 100 * sh[0] / total, 100 * cmin, 100 * cmax);
+        printf("%6d %7.2f %7.2f %19s %16s %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f %5.0f\n",
+               n, sx[reps / 2], xc[reps / 2], spread, cs, 100 * sh[1] / total,
+               100 * sh[2] / total, 100 * sh[3] / total, 100 * sh[4] / total, kib,
+               frames / ut, deliv / ut, frames ? lcm_s * 1e9 / (double)frames : 0.0, raw * 1e9,
+               100.0 * (double)clean / (double)(clean + (uint64_t)dirty));
         fflush(stdout);
         if (n == 1000)
-            core1000 = core / total;
+            core1000 = sh[0] / total;
         if (n == 65534) {
             x65534 = xc[reps / 2];
             x65534w = sx[reps / 2];
