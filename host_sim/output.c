@@ -154,6 +154,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         grid_summary(c, f, r);
     fprintf(r, "L = %.3f\nc = %.4f\nn_uav = %d\n", (double)c->L, (double)c->c, c->n);
     double w0 = warmup(c);
+    fprintf(r, "warmup = %.1f\nconverge_eps = %.6f\n", w0, (double)sc->converge_eps);
     double pk, avg, mavg;
     world_idle_window(c, w0, &pk, &avg, &mavg);
     fprintf(f, "\nArea idleness h(r,t) over the free cells, t >= %.0f s:\n", w0);

@@ -27,19 +27,32 @@ plot for [i=1:nu] u(i) using 1:($3==1 ? $7 : 1/0) with lines lw 1.5 lc i title s
 set output d.'/area_idleness.png'
 set title 'Area idleness h(r,t) over the free cells'
 set ylabel 'idleness (s)'
+# the warm-up the summary leaves out of its averages (results.txt: warmup)
+if (warmup > 0) {
+  set object 1 rect from 0, graph 0 to warmup, graph 1 fc rgb 'gray88' fs solid 0.5 noborder behind
+  set label 1 sprintf('warm-up (%.0f s): left out of the summary', warmup) at graph 0.01, graph 0.97 left font ',9'
+}
 plot d.'/timeseries.csv' using 1:2 with lines lw 2 title 'max, cooperative', \
      '' using 1:3 with lines lw 2 title 'mean, cooperative', \
      '' using 1:4 with lines lw 1.5 dt 2 title 'max, non-cooperative', \
      '' using 1:5 with lines lw 1.5 dt 2 title 'mean, non-cooperative'
 
 if (!grid) {
+unset object 1
+unset label 1
 set output d.'/segment_error.png'
-set title 'Segment error max_i |L_i - L v_i / sum v| / L and partition error'
+set title 'Segment error max_i |L_i - L v_i / sum v| / L and partition error (exact 0 not drawn: log scale)'
 set ylabel 'fraction of L'
 set logscale y
-plot d.'/timeseries.csv' using 1:($7 > 1e-6 ? $7 : 1e-6) with lines title 'segment error', \
-     '' using 1:($8 > 1e-6 ? $8 : 1e-6) with lines title 'partition error'
+# disturbances (join, failure, leave, speed change) as dotted verticals:
+# made by plot_sim.sh from results.txt
+load p.'/events.gp'
+plot d.'/timeseries.csv' using 1:($7 > 0 ? $7 : 1/0) with lines title 'segment error', \
+     '' using 1:($8 > 0 ? $8 : 1/0) with lines title 'partition error', \
+     eps with lines dt 2 lw 1.5 lc 'black' title sprintf('convergence threshold %.3g', eps)
 unset logscale y
+unset arrow
+unset label
 
 }
 
@@ -48,8 +61,9 @@ set output d.'/info_flags.png'
 set title 'Intruder info in each UAV''s info vector (cooperative: solid, non-cooperative: dashed)'
 set ylabel 'UAV (flag raised = knows)'
 set yrange [0:nu+1]
-plot for [i=1:nu] u(i) using 1:(i + 0.6*(int($11) != 0)) with steps lw 2 lc i title sprintf('UAV %d', i), \
-     for [i=1:nu] n(i) using 1:(i + 0.3*(int($11) != 0)) with steps lw 1 dt 2 lc i notitle
+# a UAV's line ends where it stops being live (failure, leave): column 3
+plot for [i=1:nu] u(i) using 1:($3 == 1 ? i + 0.6*(int($11) != 0) : 1/0) with steps lw 2 lc i title sprintf('UAV %d', i), \
+     for [i=1:nu] n(i) using 1:($3 == 1 ? i + 0.3*(int($11) != 0) : 1/0) with steps lw 1 dt 2 lc i notitle
 unset yrange
 
 # Area map: obstacles, coverage path, tracks

@@ -17,7 +17,24 @@ for i in $(seq 1 "$nu"); do
 done
 grid=0
 grep -q '^grid_lmax' "$d/results.txt" 2>/dev/null && grid=1
-gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
+val() { v=$(sed -n "s/^$1 = //p" "$d/results.txt" 2>/dev/null); echo "${v:-$2}"; }
+warmup=$(val warmup 0)
+eps=$(val converge_eps 0.05)
+# disturbances after the start (conv_<k>_kind: 1 join, 2 failure, 3 leave,
+# 4 speed change) as dotted vertical lines on segment_error.png
+n=$(val n_conv 0)
+k=1
+: > "$p/events.gp"
+while [ "$k" -lt "$n" ]; do
+  t=$(val "conv_${k}_t" 0)
+  case $(val "conv_${k}_kind" 0) in
+    1) what=join ;; 2) what=failure ;; 3) what=leave ;; 4) what=speed ;; *) what=event ;;
+  esac
+  echo "set arrow from $t, graph 0 to $t, graph 1 nohead dt 3 lw 1.5 lc 'gray30'" >> "$p/events.gp"
+  echo "set label '$what' at $t, graph 0.05 rotate by 90 offset -0.8, 0 font ',9' tc 'gray30'" >> "$p/events.gp"
+  k=$((k + 1))
+done
+gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
 if [ $grid -eq 1 ]; then
   echo "figures: $d/area_idleness.png info_flags.png map.png heatmap.png"
 else
