@@ -166,7 +166,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
                const struct world_opts *o)
 {
     memset(w, 0, sizeof *w);
-#ifdef M_TRIM_THRESHOLD
+#if defined(M_TRIM_THRESHOLD) && !defined(SIM_NO_MALLOPT) /* -DSIM_NO_MALLOPT: to measure without */
     /* glibc: lcm_handle frees each decoded message; with the default trim
      * threshold that free gave memory back (brk, TLB flush) and the next
      * message faulted it in again, every tick. Keep 64 MiB of free heap. */
