@@ -394,8 +394,10 @@ static int apply_events(struct world *w)
             if (sc->uav[i].join <= 0.0 && uav_join(w, i) != 0)
                 return -1;
     for (int i = 0; i < w->n; i++) {
+        if (!(sc->uav[i].join > 0.0) || w->u[i].joined) /* before the llround: per UAV, per tick */
+            continue;
         int32_t jt = (int32_t)llround(sc->uav[i].join * 1000.0 / sc->tick_ms);
-        if (sc->uav[i].join > 0.0 && jt == w->tick && !w->u[i].joined) {
+        if (jt == w->tick) {
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);

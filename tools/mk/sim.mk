@@ -3,7 +3,7 @@
 #
 #   make sim          run host_sim/scenarios/urban6.ini (+ baseline), figures in out/urban6/
 #   make test-sim     every harness test (units, determinism, faults, udpm, log replay)
-#   make bench-sim    throughput table, N = 10 .. 10000 UAVs
+#   make bench-sim    cost table, N = 10 .. 65534 UAVs; exit 1 on a missed target
 #   make sim-netns2   two hosts (ip netns + veth), frames crossing between them
 
 SIM_DIR   := $(BUILD)/sim
@@ -84,7 +84,8 @@ test-sim: sim-build deps-host $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan ## har
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
 
-bench-sim: sim-build ## swarm throughput, N = 10 .. 10000 UAVs in-process, vs raw LCM memq
+# ---- bench-sim: same window for every N, core / harness split, targets ----
+bench-sim: sim-build ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
 	@$(SIM_DIR)/bench-sim
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
