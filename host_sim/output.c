@@ -261,6 +261,10 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
             (unsigned long long)rs->lost, (unsigned long long)rs->duplicated,
             (unsigned long long)rs->reordered, (unsigned long long)rs->corrupted);
+    if (rs->refused)
+        fprintf(f, "Radio: %llu deliveries REFUSED (no memory to queue them)\n",
+                (unsigned long long)rs->refused);
+    fprintf(r, "frames_refused = %llu\n", (unsigned long long)rs->refused);
     if (c->o.remote)
         fprintf(f, "Agents (vigil-node stats): %llu frames accepted, %llu rejected; %llu "
                    "deliveries were corrupted\n",
