@@ -32,7 +32,10 @@
  * 1x real time or faster (median window, in process CPU time, so that other
  * jobs on a shared machine do not decide it; wall time is printed too).
  *
- *   bench-sim [--quick] [--only N] [--no-raw] [--no-check]
+ *   bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain]
+ *
+ * --plain: no cycle counter reads anywhere (the split columns are then 0
+ * and the core target is not checked): for a cross-check under perf.
  */
 #include <malloc.h>
 #include <math.h>
@@ -207,7 +210,7 @@ static int cmp_d(const void *a, const void *b)
 
 int main(int argc, char **argv)
 {
-    int quick = 0, only = 0, noraw = 0, check = 1;
+    int quick = 0, only = 0, noraw = 0, check = 1, plain = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
@@ -217,8 +220,10 @@ int main(int argc, char **argv)
             noraw = 1;
         else if (!strcmp(argv[i], "--no-check"))
             check = 0;
+        else if (!strcmp(argv[i], "--plain"))
+            plain = 1; /* no cycle counters at all (to profile with perf) */
         else {
-            fprintf(stderr, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check]\n");
+            fprintf(stderr, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain]\n");
             return 2;
         }
     }
@@ -244,7 +249,7 @@ int main(int argc, char **argv)
         static struct sim_scenario sc;
         make_scenario(&sc, n, warm + 2 * reps * win + 1.0);
         static struct world w;
-        struct world_opts o = { .coop = 1, .suffix = "", .prof = 1 };
+        struct world_opts o = { .coop = 1, .suffix = "", .prof = !plain };
         size_t heap0 = heap_in_use();
         if (world_init(&w, &sc, &o) != 0) {
             fprintf(stderr, "bench-sim: %s\n", w.errmsg);
@@ -272,7 +277,7 @@ int main(int argc, char **argv)
                 }
             wall_off[r] = wall() - tw;
             cpu_off[r] = cpu() - tc;
-            w.o.prof = 1;
+            w.o.prof = !plain;
             uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
             memset(&wv[r].p, 0, sizeof wv[r].p);
             wv[r].dirty = 0;
@@ -366,9 +371,10 @@ int main(int argc, char **argv)
                n, sx[reps / 2], xc[reps / 2], spread, cs, 100 * sh[1] / total,
                100 * sh[2] / total, 100 * sh[3] / total, 100 * sh[4] / total, kib,
                frames / ut, deliv / ut, frames ? lcm_s * 1e9 / (double)frames : 0.0, raw * 1e9,
-               100.0 * (double)clean / (double)(clean + (uint64_t)dirty));
+               clean + (uint64_t)dirty ? 100.0 * (double)clean / (double)(clean + (uint64_t)dirty)
+                                       : 0.0);
         fflush(stdout);
-        if (n == 1000)
+        if (n == 1000 && !plain)
             core1000 = sh[0] / total;
         if (n == 65534) {
             x65534 = xc[reps / 2];
