@@ -52,6 +52,7 @@
 
 #define SPACING 1.5 /* m of path per UAV: two neighbours in range at the start */
 #define MAX_REPS 5
+#define MIN_CLEAN 10 /* clean ticks the split needs; fewer: all ticks, marked * */
 
 static double wall(void)
 {
@@ -197,7 +198,8 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
 
 struct win {
     double wall;                  /* s */
-    struct world_prof p;          /* counter deltas */
+    struct world_prof p;          /* counter deltas, clean ticks */
+    struct world_prof all;        /* counter deltas, every tick */
     uint64_t frames, delivered, msgs;
     int dirty;                    /* ticks left out of the split (preempted) */
 };
@@ -281,6 +283,7 @@ int main(int argc, char **argv)
             uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
             memset(&wv[r].p, 0, sizeof wv[r].p);
             wv[r].dirty = 0;
+            struct world_prof a0 = w.prof;
             double t0 = wall();
             for (int32_t k = 0; k < wn; k++) {
                 /* a tick counts only if this thread ran all of it: its CPU
@@ -306,6 +309,14 @@ int main(int argc, char **argv)
                 wv[r].p.n_tick += w.prof.n_tick - q.n_tick;
             }
             wv[r].wall = wall() - t0;
+            wv[r].all.core = w.prof.core - a0.core;
+            wv[r].all.n_core = w.prof.n_core - a0.n_core;
+            wv[r].all.lcm = w.prof.lcm - a0.lcm;
+            wv[r].all.n_lcm = w.prof.n_lcm - a0.n_lcm;
+            wv[r].all.radio = w.prof.radio - a0.radio;
+            wv[r].all.metrics = w.prof.metrics - a0.metrics;
+            wv[r].all.tick = w.prof.tick - a0.tick;
+            wv[r].all.n_tick = w.prof.n_tick - a0.n_tick;
             wv[r].frames = w.frames_out - f0;
             wv[r].delivered = w.radio.st.delivered - d0;
             wv[r].msgs = w.memq_pub - m0;
@@ -316,8 +327,15 @@ int main(int argc, char **argv)
         double sh[5] = { 0 }, total = 0, cmin = 1, cmax = 0;
         uint64_t frames = 0, deliv = 0, msgs = 0, clean = 0, lcm_n = 0;
         int dirty = 0;
+        /* too few clean ticks (a heavily shared machine): every tick, the
+         * preempted time then spread over the phases in proportion (in
+         * expectation), so the split is noisier but not biased; marked * */
+        uint64_t nclean = 0;
+        for (int r = 0; r < reps; r++)
+            nclean += wv[r].p.n_tick;
+        int use_all = nclean < MIN_CLEAN;
         for (int r = 0; r < reps; r++) {
-            const struct world_prof *p = &wv[r].p;
+            const struct world_prof *p = use_all ? &wv[r].all : &wv[r].p;
             double nt = (double)p->n_tick;
             double reads = 2.0 * (double)(p->n_core + p->n_lcm) + 4.0 * nt;
             nsut[r] = wall_off[r] * 1e9 / ((double)wn * n);
@@ -334,7 +352,7 @@ int main(int argc, char **argv)
                 cmin = c / t < cmin ? c / t : cmin;
                 cmax = c / t > cmax ? c / t : cmax;
             }
-            clean += p->n_tick;
+            clean += wv[r].p.n_tick;
             dirty += wv[r].dirty;
             frames += wv[r].frames;
             deliv += wv[r].delivered;
@@ -344,7 +362,8 @@ int main(int argc, char **argv)
         if (total <= 0)
             total = 1;
         sh[4] = total - sh[0] - sh[1] - sh[2] - sh[3];
-        double lcm_s = sh[1] * prof_unit * (double)(clean + dirty) / (double)(clean ? clean : 1);
+        double lcm_s = use_all ? sh[1] * prof_unit
+                               : sh[1] * prof_unit * (double)(clean + dirty) / (double)(clean ? clean : 1);
         double sn[MAX_REPS], sx[MAX_REPS];
         memcpy(sn, nsut, sizeof sn);
         memcpy(sx, xr, sizeof sx);
@@ -367,12 +386,15 @@ int main(int argc, char **argv)
         double ut = (double)reps * wn * n;
         char cs[24];
         snprintf(cs, sizeof cs, "%.1f (%.0f..%.0f)", 100 * sh[0] / total, 100 * cmin, 100 * cmax);
-        printf("%6d %7.2f %7.2f %19s %16s %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f %5.0f\n",
+        char cl[16];
+        snprintf(cl, sizeof cl, "%.0f%s",
+                 clean + (uint64_t)dirty ? 100.0 * (double)clean / (double)(clean + (uint64_t)dirty)
+                                         : 0.0, use_all ? "*" : "");
+        printf("%6d %7.2f %7.2f %19s %16s %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f %6s\n",
                n, sx[reps / 2], xc[reps / 2], spread, cs, 100 * sh[1] / total,
                100 * sh[2] / total, 100 * sh[3] / total, 100 * sh[4] / total, kib,
                frames / ut, deliv / ut, frames ? lcm_s * 1e9 / (double)frames : 0.0, raw * 1e9,
-               clean + (uint64_t)dirty ? 100.0 * (double)clean / (double)(clean + (uint64_t)dirty)
-                                       : 0.0);
+               cl);
         fflush(stdout);
         if (n == 1000 && !plain)
             core1000 = sh[0] / total;
@@ -383,7 +405,8 @@ int main(int argc, char **argv)
         world_free(&w);
     }
     printf("\nsizeof(struct vigil_agent) = %zu bytes; fr/UT, dl/UT: frames sent and deliveries "
-           "per UAV-tick.\n", sizeof(struct vigil_agent));
+           "per UAV-tick;\nclean%%: counted ticks this thread ran whole, the split's sample (*: "
+           "fewer than %d, so every tick).\n", sizeof(struct vigil_agent), MIN_CLEAN);
     if (check) {
         if (core1000 >= 0) {
             printf("target: core share at N = 1000 >= 60 %%: %.1f %% %s\n", 100 * core1000,
