@@ -1,16 +1,43 @@
 /*
- * host_sim/bench_sim.c - `bench-sim`: swarm throughput in-process at 10 Hz
- * for N = 10, 100, 1000, 10000 UAVs at a fixed density (one UAV per 1.5 m of
- * a back-and-forth path whose lanes are 2 c apart, Rcomm 2 m), against the
- * raw LCM memq publish + handle rate for the same number of messages.
+ * host_sim/bench_sim.c - `bench-sim`: the cost of the in-process swarm at
+ * 10 Hz for N = 10 .. 65534 UAVs at a fixed density (one UAV per 1.5 m of a
+ * back-and-forth path whose lanes are 2 c apart, Rcomm 2 m, beacons every
+ * 500 ms), every N over the same steady-state window: WARM simulated
+ * seconds of start-up are run and not measured, then REPS windows of WIN
+ * simulated seconds each are measured, each twice in a row: once plain for
+ * the wall time, once with the cycle counters for the time split.
  *
- * Columns: simulated seconds per wall second; frames sent (each is one
- * memq message) and delivered per wall second; raw memq rate for the same
- * message count; ratio of the harness's message rate to the raw rate;
- * radio gating cost per UAV and tick (flat in N means linear per tick).
+ * Columns (median over the windows, spread = slowest .. fastest window):
+ *   x real      simulated seconds per wall second
+ *   x CPU       simulated seconds per second of this process's CPU time
+ *               (the machine may be shared: wall time then counts others)
+ *   ns/UAV-tick wall time per UAV and tick
+ *   core %      inside the firmware core: vigil_agent_rx, _step, _tx, _detect
+ *   LCM %       memq publish + handle of the frame batches
+ *   radio %     spatial index, range gating, fault draws, delivery queues
+ *   metrics %   idleness, node visits, interferences, errors (measure())
+ *   other %     the rest of a tick: events, delivery loop, vehicles, reading
+ *               the agents' views
+ *   KiB/UAV     heap in use (malloc) after the warm-up, per UAV
+ *   fr/UAV-tick frames sent per UAV and tick; dl: deliveries
+ *   LCM ns/fr   LCM time per frame in the harness; raw ns/fr: bare memq
+ *               publish + handle of the same number of frames, with the same
+ *               frames per message, in the same run, right after the window
  *
- *   bench-sim [--quick] [--only N] [--no-raw]
+ * Time split: cycle counter reads around each core call and each phase
+ * (host_sim/prof.h); the cost of a read is measured first and taken off
+ * (one read per interval off the interval, two per interval off the total).
+ *
+ * Targets (exit 1 on a miss): core share >= 60 % at N = 1000; N = 65534 at
+ * 1x real time or faster (median window, in process CPU time, so that other
+ * jobs on a shared machine do not decide it; wall time is printed too).
+ *
+ *   bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain]
+ *
+ * --plain: no cycle counter reads anywhere (the split columns are then 0
+ * and the core target is not checked): for a cross-check under perf.
  */
+#include <malloc.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,11 +45,14 @@
 #include <time.h>
 #include <lcm/lcm.h>
 
+#include "prof.h"
 #include "scenario.h"
 #include "world.h"
-#include "vigil_frame_t.h"
+#include "vigil_batch_t.h"
 
 #define SPACING 1.5 /* m of path per UAV: two neighbours in range at the start */
+#define MAX_REPS 5
+#define MIN_CLEAN 10 /* clean ticks the split needs; fewer: all ticks, marked * */
 
 static double wall(void)
 {
@@ -31,38 +61,96 @@ static double wall(void)
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+static double cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static size_t heap_in_use(void)
+{
+    struct mallinfo2 mi = mallinfo2();
+    return mi.uordblks + mi.hblkhd;
+}
+
+/* Seconds per prof_now() unit and the cost of one read, in units. */
+static double prof_unit, prof_read;
+
+static void prof_calibrate(void)
+{
+    double w0 = wall();
+    uint64_t p0 = prof_now();
+    while (wall() - w0 < 0.05)
+        ;
+    uint64_t p1 = prof_now();
+    prof_unit = (wall() - w0) / (double)(p1 - p0);
+    static volatile uint64_t sink;
+    prof_read = 1e300; /* the cheapest of 20 rounds: others builds share the CPU */
+    for (int r = 0; r < 20; r++) {
+        uint64_t a = prof_now();
+        for (int i = 0; i < 100000; i++)
+            sink = prof_now();
+        double c = (double)(prof_now() - a) / 1e5 + (double)(sink & 0u);
+        if (c < prof_read)
+            prof_read = c;
+    }
+}
+
 static long raw_count;
-static void on_raw(const lcm_recv_buf_t *rb, const char *c, const vigil_frame_t *m, void *u)
+static void on_raw(const lcm_recv_buf_t *rb, const char *c, const vigil_batch_t *m, void *u)
 {
     (void)rb;
     (void)c;
     (void)u;
-    raw_count += m->len > 0;
+    raw_count += m->n;
 }
 
-/* Raw memq: publish `n` frame messages (55-byte payload, like a beacon) and
- * handle each, in batches like the harness does per tick. Returns msgs/s. */
-static double raw_memq(long n, int batch)
+/* Bare memq: `frames` frames of 60 bytes, `per` to a vigil_batch_t message,
+ * published then handled as the harness does each tick. Returns s / frame. */
+static double raw_memq(long frames, int per, int per_tick)
 {
     lcm_t *l = lcm_create("memq://");
-    vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(l, "VIGIL_TX", on_raw, NULL);
-    vigil_frame_t_subscription_set_queue_capacity(s, 0);
-    vigil_frame_t m;
+    vigil_batch_t_subscription_t *s = vigil_batch_t_subscribe(l, "VIGIL_TXB", on_raw, NULL);
+    vigil_batch_t_subscription_set_queue_capacity(s, 0);
+    static vigil_batch_t m;
     memset(&m, 0, sizeof m);
-    m.len = 60;
+    for (int k = 0; k < 32; k++)
+        m.len[k] = 60;
+    if (per < 1)
+        per = 1;
+    if (per > 32)
+        per = 32;
+    if (per_tick < 1)
+        per_tick = 1;
     raw_count = 0;
+    long sent = 0, msgs = 0;
     double t0 = wall();
-    for (long k = 0; k < n;) {
-        for (int b = 0; b < batch && k < n; b++, k++) {
-            m.tick = (int32_t)k;
-            vigil_frame_t_publish(l, "VIGIL_TX", &m);
+    while (sent < frames) {
+        /* one tick: per_tick frames in messages of `per` */
+        long tick_end = sent + per_tick;
+        long pub = 0;
+        while (sent < tick_end && sent < frames) {
+            m.n = (int16_t)(tick_end - sent < per ? tick_end - sent : per);
+            vigil_batch_t_publish(l, "VIGIL_TXB", &m);
+            sent += m.n;
+            pub++;
         }
-        while (raw_count < k)
+        for (long k = 0; k < pub; k++)
             lcm_handle(l);
+        msgs += pub;
     }
     double dt = wall() - t0;
+    (void)msgs;
     lcm_destroy(l);
-    return raw_count / dt;
+    return raw_count > 0 ? dt / (double)raw_count : 0.0;
 }
 
 static void make_scenario(struct sim_scenario *sc, int n, double duration)
@@ -108,9 +196,23 @@ static void make_scenario(struct sim_scenario *sc, int n, double duration)
     }
 }
 
+struct win {
+    double wall;                  /* s */
+    struct world_prof p;          /* counter deltas, clean ticks */
+    struct world_prof all;        /* counter deltas, every tick */
+    uint64_t frames, delivered, msgs;
+    int dirty;                    /* ticks left out of the split (preempted) */
+};
+
+static int cmp_d(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 int main(int argc, char **argv)
 {
-    int quick = 0, only = 0, noraw = 0;
+    int quick = 0, only = 0, noraw = 0, check = 1, plain = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
@@ -118,48 +220,204 @@ int main(int argc, char **argv)
             only = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--no-raw"))
             noraw = 1;
+        else if (!strcmp(argv[i], "--no-check"))
+            check = 0;
+        else if (!strcmp(argv[i], "--plain"))
+            plain = 1; /* no cycle counters at all (to profile with perf) */
+        else {
+            fprintf(stderr, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain]\n");
+            return 2;
+        }
     }
-    static const int ns[] = { 10, 100, 1000, 10000 };
-    static const double durs[] = { 1200, 600, 120, 20 };
-    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m "
-           "of path, Rcomm 2 m), beacons every 500 ms\n\n");
-    printf("%6s %7s %9s %10s %12s %11s %10s %12s %6s %9s %8s\n", "N", "sim s", "sim s/s",
-           "frames/s", "delivered/s", "frames", "memq msgs", "raw memq/s", "ratio",
-           "gate ns", "wall s");
-    for (int t = 0; t < 4; t++) {
+    static const int ns[] = { 10, 100, 1000, 10000, 65534 };
+    const int nns = (int)(sizeof ns / sizeof ns[0]);
+    const double warm = quick ? 10.0 : 20.0, win = quick ? 3.0 : 10.0;
+    const int reps = 3;
+    prof_calibrate();
+    printf("bench-sim: in-process swarm at 10 Hz over memq, fixed density (1 UAV per 1.5 m of "
+           "path, Rcomm 2 m), beacons every 500 ms;\nevery N: %.0f s simulated warm-up, then "
+           "%d x 2 windows of %.0f s simulated (median, spread = slowest..fastest window).\n"
+           "cycle counter: %.2f ns per unit, %.1f ns per read (taken off)\n\n",
+           warm, reps, win, prof_unit * 1e9, prof_read * prof_unit * 1e9);
+    printf("%6s %7s %7s %19s %16s %6s %7s %9s %7s %8s %6s %6s %9s %9s %6s\n", "N", "x real", "x CPU",
+           "ns/UAV-tick", "core%", "LCM%", "radio%", "metrics%", "other%", "KiB/UAV",
+           "fr/UT", "dl/UT", "LCM ns/fr", "raw ns/fr", "clean%");
+    int fail = 0;
+    double core1000 = -1, x65534 = -1, x65534w = -1;
+    for (int t = 0; t < nns; t++) {
         int n = ns[t];
         if (only && n != only)
             continue;
-        double dur = quick ? durs[t] / 10 : durs[t];
         static struct sim_scenario sc;
-        make_scenario(&sc, n, dur);
+        make_scenario(&sc, n, warm + 2 * reps * win + 1.0);
         static struct world w;
-        struct world_opts o = { .coop = 1, .suffix = "", .time_gate = 1 };
+        struct world_opts o = { .coop = 1, .suffix = "", .prof = !plain };
+        size_t heap0 = heap_in_use();
         if (world_init(&w, &sc, &o) != 0) {
             fprintf(stderr, "bench-sim: %s\n", w.errmsg);
             return 1;
         }
-        double t0 = wall();
-        if (world_run(&w) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w.errmsg);
-            return 1;
+        int32_t wt = (int32_t)llround(warm * 1000.0 / sc.tick_ms);
+        int32_t wn = (int32_t)llround(win * 1000.0 / sc.tick_ms);
+        while (w.tick < wt)
+            if (world_tick(&w) != 0) {
+                fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                return 1;
+            }
+        double kib = (double)(heap_in_use() - heap0) / 1024.0 / n;
+        struct win wv[MAX_REPS];
+        double wall_off[MAX_REPS], cpu_off[MAX_REPS];
+        for (int r = 0; r < reps; r++) {
+            /* a window without the counters for the wall time, then one
+             * with them for the split */
+            w.o.prof = 0;
+            double tw = wall(), tc = cpu();
+            for (int32_t k = 0; k < wn; k++)
+                if (world_tick(&w) != 0) {
+                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    return 1;
+                }
+            wall_off[r] = wall() - tw;
+            cpu_off[r] = cpu() - tc;
+            w.o.prof = !plain;
+            uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
+            memset(&wv[r].p, 0, sizeof wv[r].p);
+            wv[r].dirty = 0;
+            struct world_prof a0 = w.prof;
+            double t0 = wall();
+            for (int32_t k = 0; k < wn; k++) {
+                /* a tick counts only if this thread ran all of it: its CPU
+                 * time matches its cycle count (no other job got the CPU) */
+                struct world_prof q = w.prof;
+                double c0 = thread_cpu();
+                if (world_tick(&w) != 0) {
+                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    return 1;
+                }
+                double dc = thread_cpu() - c0, dw = (double)(w.prof.tick - q.tick) * prof_unit;
+                if (dw - dc > 0.02 * dw + 5e-6) {
+                    wv[r].dirty++;
+                    continue;
+                }
+                wv[r].p.core += w.prof.core - q.core;
+                wv[r].p.n_core += w.prof.n_core - q.n_core;
+                wv[r].p.lcm += w.prof.lcm - q.lcm;
+                wv[r].p.n_lcm += w.prof.n_lcm - q.n_lcm;
+                wv[r].p.radio += w.prof.radio - q.radio;
+                wv[r].p.metrics += w.prof.metrics - q.metrics;
+                wv[r].p.tick += w.prof.tick - q.tick;
+                wv[r].p.n_tick += w.prof.n_tick - q.n_tick;
+            }
+            wv[r].wall = wall() - t0;
+            wv[r].all.core = w.prof.core - a0.core;
+            wv[r].all.n_core = w.prof.n_core - a0.n_core;
+            wv[r].all.lcm = w.prof.lcm - a0.lcm;
+            wv[r].all.n_lcm = w.prof.n_lcm - a0.n_lcm;
+            wv[r].all.radio = w.prof.radio - a0.radio;
+            wv[r].all.metrics = w.prof.metrics - a0.metrics;
+            wv[r].all.tick = w.prof.tick - a0.tick;
+            wv[r].all.n_tick = w.prof.n_tick - a0.n_tick;
+            wv[r].frames = w.frames_out - f0;
+            wv[r].delivered = w.radio.st.delivered - d0;
+            wv[r].msgs = w.memq_pub - m0;
         }
-        double dt = wall() - t0;
-        long frames = (long)w.frames_out;
-        int batch = (int)(frames / (w.nticks > 0 ? w.nticks : 1)) + 1;
-        /* the same number of frames, one memq message each */
-        double raw = noraw ? 1.0 : raw_memq(frames > 1000 ? frames : 1000, batch);
-        double rate = (double)frames / dt;
-        printf("%6d %7.0f %9.1f %10.0f %12.0f %11ld %10ld %12.0f %6.2f %9.1f %8.2f\n", n,
-               dur, dur / dt, rate, (double)w.radio.st.delivered / dt, frames,
-               (long)w.memq_pub, raw, rate / raw, w.gate_s * 1e9 / ((double)w.nticks * n), dt);
+        /* wall figures from the plain windows; the split from the clean
+         * ticks of the counted windows (core share's range over windows) */
+        double nsut[MAX_REPS], xr[MAX_REPS], xc[MAX_REPS];
+        double sh[5] = { 0 }, total = 0, cmin = 1, cmax = 0;
+        uint64_t frames = 0, deliv = 0, msgs = 0, clean = 0, lcm_n = 0;
+        int dirty = 0;
+        /* too few clean ticks (a heavily shared machine): every tick, the
+         * preempted time then spread over the phases in proportion (in
+         * expectation), so the split is noisier but not biased; marked * */
+        uint64_t nclean = 0;
+        for (int r = 0; r < reps; r++)
+            nclean += wv[r].p.n_tick;
+        int use_all = nclean < MIN_CLEAN;
+        for (int r = 0; r < reps; r++) {
+            const struct world_prof *p = use_all ? &wv[r].all : &wv[r].p;
+            double nt = (double)p->n_tick;
+            double reads = 2.0 * (double)(p->n_core + p->n_lcm) + 4.0 * nt;
+            nsut[r] = wall_off[r] * 1e9 / ((double)wn * n);
+            xr[r] = win / wall_off[r];
+            xc[r] = win / cpu_off[r];
+            double t = (double)p->tick - reads * prof_read;
+            double c = (double)p->core - (double)p->n_core * prof_read;
+            sh[0] += c;
+            sh[1] += (double)p->lcm - (double)p->n_lcm * prof_read;
+            sh[2] += (double)p->radio - nt * prof_read;
+            sh[3] += (double)p->metrics - nt * prof_read;
+            total += t;
+            if (t > 0) {
+                cmin = c / t < cmin ? c / t : cmin;
+                cmax = c / t > cmax ? c / t : cmax;
+            }
+            clean += wv[r].p.n_tick;
+            dirty += wv[r].dirty;
+            frames += wv[r].frames;
+            deliv += wv[r].delivered;
+            msgs += wv[r].msgs;
+        }
+        (void)lcm_n;
+        if (total <= 0)
+            total = 1;
+        sh[4] = total - sh[0] - sh[1] - sh[2] - sh[3];
+        double lcm_s = use_all ? sh[1] * prof_unit
+                               : sh[1] * prof_unit * (double)(clean + dirty) / (double)(clean ? clean : 1);
+        double sn[MAX_REPS], sx[MAX_REPS];
+        memcpy(sn, nsut, sizeof sn);
+        memcpy(sx, xr, sizeof sx);
+        qsort(sn, (size_t)reps, sizeof *sn, cmp_d);
+        qsort(sx, (size_t)reps, sizeof *sx, cmp_d);
+        qsort(xc, (size_t)reps, sizeof *xc, cmp_d);
+        double raw = 0;
+        if (!noraw && frames > 0) {
+            long per_tick = (long)(frames / ((uint64_t)reps * (uint64_t)wn));
+            int per = msgs ? (int)((frames + msgs - 1) / msgs) : 1;
+            /* best of 3: the first run also pays LCM's and malloc's warm-up */
+            for (int k = 0; k < 3; k++) {
+                double x = raw_memq((long)(frames / (uint64_t)reps), per, (int)per_tick);
+                if (k == 0 || x < raw)
+                    raw = x;
+            }
+        }
+        char spread[40];
+        snprintf(spread, sizeof spread, "%.0f (%.0f..%.0f)", sn[reps / 2], sn[reps - 1], sn[0]);
+        double ut = (double)reps * wn * n;
+        char cs[24];
+        snprintf(cs, sizeof cs, "%.1f (%.0f..%.0f)", 100 * sh[0] / total, 100 * cmin, 100 * cmax);
+        char cl[16];
+        snprintf(cl, sizeof cl, "%.0f%s",
+                 clean + (uint64_t)dirty ? 100.0 * (double)clean / (double)(clean + (uint64_t)dirty)
+                                         : 0.0, use_all ? "*" : "");
+        printf("%6d %7.2f %7.2f %19s %16s %6.1f %7.1f %9.1f %7.1f %8.1f %6.3f %6.3f %9.0f %9.0f %6s\n",
+               n, sx[reps / 2], xc[reps / 2], spread, cs, 100 * sh[1] / total,
+               100 * sh[2] / total, 100 * sh[3] / total, 100 * sh[4] / total, kib,
+               frames / ut, deliv / ut, frames ? lcm_s * 1e9 / (double)frames : 0.0, raw * 1e9,
+               cl);
         fflush(stdout);
+        if (n == 1000 && !plain)
+            core1000 = sh[0] / total;
+        if (n == 65534) {
+            x65534 = xc[reps / 2];
+            x65534w = sx[reps / 2];
+        }
         world_free(&w);
     }
-    printf("\nsim s/s: simulated seconds per wall second (targets: N = 1000 >= 100, "
-           "N = 10000 >= 5).\nframes/s: frames the agents sent, through memq (32 per "
-           "message) and the radio.\nraw memq/s: bare memq publish+handle of the same number of "
-           "frames, one message each;\nratio: frames/s over raw memq/s.\ngate ns: radio gating (index + range checks + fault "
-           "draws) per UAV per tick; flat in N = linear per tick.\n");
-    return 0;
+    printf("\nsizeof(struct vigil_agent) = %zu bytes; fr/UT, dl/UT: frames sent and deliveries "
+           "per UAV-tick;\nclean%%: counted ticks this thread ran whole, the split's sample (*: "
+           "fewer than %d, so every tick).\n", sizeof(struct vigil_agent), MIN_CLEAN);
+    if (check) {
+        if (core1000 >= 0) {
+            printf("target: core share at N = 1000 >= 60 %%: %.1f %% %s\n", 100 * core1000,
+                   core1000 >= 0.6 ? "ok" : "MISSED");
+            fail |= core1000 < 0.6;
+        }
+        if (x65534 >= 0) {
+            printf("target: N = 65534 at >= 1x real time (process CPU time; wall clock "
+                   "%.2fx): %.2fx %s\n", x65534w, x65534, x65534 >= 1.0 ? "ok" : "MISSED");
+            fail |= x65534 < 1.0;
+        }
+    }
+    return fail ? 1 : 0;
 }

@@ -229,7 +229,8 @@ int sim_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         out->moves = vigil_grid_moves(g);
         out->home_moves = vigil_grid_home_moves(g);
     }
-    out->known = sim_known_mask(ag);
+    /* an empty event table knows nothing: skip the look-ups */
+    out->known = vigil_agent_info(ag)->n_ev ? sim_known_mask(ag) : 0;
     const struct vigil_agent_stats *st = vigil_agent_stats(ag);
     out->rx_ok = st->rx_ok;
     out->rx_rej = st->rx_rejected;

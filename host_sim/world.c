@@ -1,6 +1,7 @@
 /* host_sim/world.c - clock, events, vehicles, radio and metrics; see world.h. */
 #include "world.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -10,6 +11,7 @@
 
 #include "sim_agent.h"
 #include "vigil/err.h"
+#include "vigil/info.h"
 #include "vigil_batch_t.h"
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
@@ -214,6 +216,13 @@ int world_init(struct world *w, const struct sim_scenario *sc,
                const struct world_opts *o)
 {
     memset(w, 0, sizeof *w);
+#if defined(M_TRIM_THRESHOLD) && !defined(SIM_NO_MALLOPT) /* -DSIM_NO_MALLOPT: to measure without */
+    /* glibc: lcm_handle frees each decoded message; with the default trim
+     * threshold that free gave memory back (brk, TLB flush) and the next
+     * message faulted it in again, every tick. Keep 64 MiB of free heap. */
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    mallopt(M_TOP_PAD, 1 << 20);
+#endif
     w->sc = sc;
     w->o = *o;
     char err[256];
@@ -243,7 +252,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     for (int i = 0; i < 65536; i++)
         w->slot_of[i] = -1;
     for (int i = 0; i < w->n; i++) {
-        w->slot_of[sc->uav[i].id] = (int16_t)i;
+        w->slot_of[sc->uav[i].id] = (int32_t)i;
         w->u[i].vmax = sc->uav[i].vmax;
         w->u[i].ag = w->agents ? &w->agents[i] : NULL;
         w->u[i].gcell = -1;
@@ -301,7 +310,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
             return -1;
     }
     w->n_nodes = (int)ceilf(w->L / (w->c > 0.1f ? w->c : 0.1f)) + 1;
-    w->node_last = calloc((size_t)w->n_nodes, sizeof *w->node_last);
+    if (node_idle_init(&w->nodes, w->L, w->n_nodes) != 0 || interf_init(&w->itf, w->n) != 0)
+        return -1;
     for (int i = 0; i < sc->n_ev; i++)
         if (sc->ev[i].kind == SIM_EV_INTRUDER) {
             if (w->n_in == SIM_MAX_INTRUDERS) {
@@ -358,8 +368,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         w->sub_txb = sb;
     }
     w->sv = calloc((size_t)w->n, sizeof *w->sv);
-    w->nb = calloc((size_t)w->n, sizeof *w->nb);
-    if (!w->sv || !w->nb)
+    if (!w->sv)
         return -1;
     if (o->outdir) {
         char p[512];
@@ -408,7 +417,6 @@ void world_free(struct world *w)
         lcm_destroy(w->lcm);
     }
     free(w->sv);
-    free(w->nb);
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);
@@ -416,7 +424,8 @@ void world_free(struct world *w)
     free(w->pos);
     free(w->live);
     free(w->slot_of);
-    free(w->node_last);
+    node_idle_free(&w->nodes);
+    interf_free(&w->itf);
     free(w->gvisits);
     free(w->smp);
     free(w->dist);
@@ -505,8 +514,10 @@ static int apply_events(struct world *w)
             if (!sc->uav[i].absent0 && uav_join(w, i) != 0)
                 return -1;
     for (int i = 0; i < w->n; i++) {
+        if (!(sc->uav[i].join > 0.0) || w->u[i].joined) /* before the llround: per UAV, per tick */
+            continue;
         int32_t jt = (int32_t)llround(sc->uav[i].join * 1000.0 / sc->tick_ms);
-        if (sc->uav[i].join > 0.0 && jt == w->tick && !w->u[i].joined) {
+        if (jt == w->tick) {
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
@@ -642,7 +653,12 @@ static int deliver(struct world *w)
         int kind = TAMPER_NONE;
         if (w->tamper.cfg.tamper > 0.0f)
             p = tamper_rewrite(&w->tamper, p, len, &len, &kind);
+        uint64_t p0 = w->o.prof ? prof_now() : 0;
         int rc = vigil_agent_rx(u->ag, p, len, now);
+        if (w->o.prof) {
+            w->prof.core += prof_now() - p0;
+            w->prof.n_core++;
+        }
         if (rc == 0) {
             w->rx_ok++;
             if (d[i].nflip)
@@ -663,6 +679,8 @@ static int deliver(struct world *w)
 
 static int detect(struct world *w)
 {
+    if (w->n_in == 0) /* no intruder in the scenario: skip the footprints */
+        return 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
@@ -703,8 +721,13 @@ static int flush_batch(struct world *w)
     vigil_batch_t *b = &w->batch;
     if (b->n == 0)
         return 0;
+    uint64_t p0 = w->o.prof ? prof_now() : 0;
     if (vigil_batch_t_publish(w->lcm, "VIGIL_TXB", b) != 0)
         return wfail(w, "publish VIGIL_TXB", 0);
+    if (w->o.prof) {
+        w->prof.lcm += prof_now() - p0;
+        w->prof.n_lcm++;
+    }
     w->memq_pub++;
     b->n = 0;
     return 0;
@@ -756,6 +779,7 @@ static int step_local(struct world *w)
         if (!is_live(u))
             continue;
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+        uint64_t p0 = w->o.prof ? prof_now() : 0, lcm0 = w->prof.lcm;
         struct emit_local e = { w, i };
         struct sim_view v = { .s = u->s, .a = u->a, .b = u->b, .dir = u->dir,
                               .vmax = u->vmax };
@@ -765,6 +789,10 @@ static int step_local(struct world *w)
         u->det_id = 0;
         if (rc != 0)
             return w->err ? -1 : wfail(w, what, rc);
+        if (w->o.prof) { /* step and tx, less the publishes made in between */
+            w->prof.core += prof_now() - p0 - (w->prof.lcm - lcm0);
+            w->prof.n_core++;
+        }
         take_view(u, &v);
     }
     if (flush_batch(w) != 0)
@@ -772,9 +800,14 @@ static int step_local(struct world *w)
     /* memq delivers one message per handle, in publish order; handling
      * exactly what was published avoids a select() per call */
     if (w->memq) {
+        uint64_t p0 = w->o.prof ? prof_now() : 0;
         for (uint64_t k = w->memq_handled; k < w->memq_pub; k++)
             if (lcm_handle(w->lcm) != 0)
                 return wfail(w, "lcm_handle", 0);
+        if (w->o.prof) {
+            w->prof.lcm += prof_now() - p0;
+            w->prof.n_lcm++;
+        }
         return 0;
     }
     /* another provider (--lcm udpm://...): our own messages come back
@@ -941,7 +974,7 @@ static void fly(struct world *w)
     }
 }
 
-static void radio_gate(struct world *w)
+static int radio_gate(struct world *w)
 {
     for (int i = 0; i < w->n; i++) {
         w->pos[i][0] = w->u[i].pos[0];
@@ -949,13 +982,16 @@ static void radio_gate(struct world *w)
         w->pos[i][2] = w->u[i].pos[2];
         w->live[i] = (uint8_t)is_live(&w->u[i]);
     }
-    radio_index(&w->radio, (const float(*)[3])w->pos, w->live, w->n);
+    if (radio_index(&w->radio, (const float(*)[3])w->pos, w->live, w->n) != 0)
+        return wfail(w, "radio index: a position is not finite, or out of memory", 0);
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         for (int k = 0; k < u->nstx; k++)
-            radio_send(&w->radio, w->tick, i, &u->stx[k][1], u->stx[k][0]);
+            if (radio_send(&w->radio, w->tick, i, &u->stx[k][1], u->stx[k][0]) < 0)
+                return wfail(w, "radio: out of memory for deliveries", 0);
         u->nstx = 0;
     }
+    return 0;
 }
 
 /* A UAV near a cell centre has reached that cell. */
@@ -984,24 +1020,20 @@ static void grid_arrival(struct world *w, struct wuav *u, double t)
 }
 
 /* patrolling_sim-style visits of the nodes every c metres, as u moved
- * from s0 to s1 during the tick (idleness.csv). Reads the radio's index
- * but leaves its counters as they were. */
+ * from s0 to s1 during the tick (idleness.csv), and the interference
+ * count. Queries the radio's index without touching its counters. */
 static void write_idleness(struct world *w, int i, float s0, float s1, double t)
 {
     struct wuav *u = &w->u[i];
-    float lo = s0 < s1 ? s0 : s1, hi = s0 < s1 ? s1 : s0;
-    float step = w->L / (float)(w->n_nodes - 1);
-    int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
-    if (u->prev_s < 0 || !w->f_idle || !(hi > lo))
-        return;
-    uint64_t pairs = w->radio.st.pairs;
-    for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
-        int k = radio_neighbours(&w->radio, i, w->nb, w->n);
-        fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%d\n", t, w->sc->uav[i].id, nd,
-                t - w->node_last[nd], k);
-        w->node_last[nd] = t;
+    if (interf_open(&w->itf, i, t))
+        interf_update(&w->itf, i, radio_any_within(&w->radio, i, INTERF_DIST_M), t);
+    int nd, dir, nv = u->prev_s >= 0 ? node_idle_span(&w->nodes, s0, s1, &nd, &dir) : 0;
+    for (int v = 0; v < nv; v++, nd += dir) {
+        double h = node_idle_visit(&w->nodes, nd, t);
+        if (h >= 0 && w->f_idle)
+            fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%llu\n", t, w->sc->uav[i].id, nd, h,
+                    (unsigned long long)w->itf.count);
     }
-    w->radio.st.pairs = pairs;
 }
 
 /* Per tick: footprints, grid arrivals, path visits, intruder knowledge. */
@@ -1011,7 +1043,9 @@ static void measure_visits(struct world *w, double t)
         struct wuav *u = &w->u[i];
         if (!is_live(u) || !u->has_view)
             continue;
-        area_idle_cover(&w->area, u->pos[0], u->pos[1], sim_radius(w->sc, u->pos[2]), t);
+        /* c(z) of the scenario's altitude is w->c: no tanf per UAV and tick */
+        float cz = u->pos[2] == w->sc->z ? w->c : sim_radius(w->sc, u->pos[2]);
+        area_idle_cover(&w->area, u->pos[0], u->pos[1], cz, t);
         if (w->grid)
             grid_arrival(w, u, t);
         float s0 = u->prev_s < 0 ? u->s : u->prev_s;
@@ -1126,23 +1160,27 @@ static void measure(struct world *w)
 
 int world_tick(struct world *w)
 {
+    uint64_t p0 = w->o.prof ? prof_now() : 0;
     if (apply_events(w) != 0 || deliver(w) != 0 || detect(w) != 0)
         return -1;
     if ((w->o.remote ? step_remote(w) : step_local(w)) != 0)
         return -1;
     log_tx(w);
-    if (w->o.time_gate) {
-        struct timespec a, b;
-        clock_gettime(CLOCK_MONOTONIC, &a);
-        radio_gate(w);
-        clock_gettime(CLOCK_MONOTONIC, &b);
-        w->gate_s += (double)(b.tv_sec - a.tv_sec) + (double)(b.tv_nsec - a.tv_nsec) * 1e-9;
-    } else {
-        radio_gate(w);
-    }
+    uint64_t p1 = w->o.prof ? prof_now() : 0;
+    if (radio_gate(w) != 0)
+        return -1;
+    if (w->o.prof)
+        w->prof.radio += prof_now() - p1;
     fly(w);
+    uint64_t p2 = w->o.prof ? prof_now() : 0;
     measure(w);
     w->tick++;
+    if (w->o.prof) {
+        uint64_t p3 = prof_now();
+        w->prof.metrics += p3 - p2;
+        w->prof.tick += p3 - p0;
+        w->prof.n_tick++;
+    }
     return 0;
 }
 
@@ -1160,14 +1198,16 @@ int world_run(struct world *w)
     while (w->tick < w->nticks) {
         if (world_tick(w) != 0)
             return -1;
-        if (tty && (w->tick & 255) == 0) {
+        /* time-based: a clock read per tick (vDSO, tens of ns), so a slow
+         * dense run reports as often as a fast one */
+        if (tty) {
             double now = wall_now();
             if (now - last > 0.25) {
                 last = now;
                 shown = 1;
                 double sim = tick_s(w, w->tick), total = tick_s(w, w->nticks);
                 double x = sim / (now - t0);
-                fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.0fx real time, ETA %.0f s   ",
+                fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.3gx real time, ETA %.0f s   ",
                         w->sc->name, w->o.suffix, sim, total, x, (total - sim) / x);
             }
         }

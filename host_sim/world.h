@@ -49,6 +49,7 @@
 #include "metrics.h"
 #include "sim_agent.h"
 #include "tamper.h"
+#include "prof.h"
 #include "radio.h"
 #include "scenario.h"
 #include "vigil/agent.h"
@@ -127,7 +128,7 @@ struct world_opts {
     int write_log;          /* LCM event log */
     int progress;           /* progress line on stderr */
     double duration;        /* > 0: override the scenario's */
-    int time_gate;          /* 1: measure the wall time of radio gating */
+    int prof;               /* 1: count core / harness time in w->prof (prof.h) */
 };
 
 #define WORLD_NODE_WAIT_MS 2000   /* a node silent this long after a clock is lost */
@@ -141,7 +142,7 @@ struct world {
     int n;
     struct wuav *u;
     struct vigil_agent *agents; /* apart from u[], which stays small and dense */
-    int16_t *slot_of;        /* id -> slot, -1 */
+    int32_t *slot_of;        /* id -> slot, -1 */
     struct radio radio;
     struct tamper tamper;    /* hostile medium on top of the radio */
     int *ids;                /* n: UAV ids by slot (forged senders) */
@@ -156,7 +157,6 @@ struct world {
     vigil_frame_t logf;      /* VIGIL_TX log record being encoded */
     vigil_clock_t clk;       /* distributed: the clock being sent */
     struct seg_view *sv;     /* n: the segments of a sample */
-    int *nb;                 /* n: neighbours of a UAV (idleness.csv) */
     int32_t tick, nticks;
     int sample_ticks;
     uint8_t ev_done[SIM_MAX_EVENTS];
@@ -167,8 +167,9 @@ struct world {
     unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
     double t_cover;          /* every free cell reached D times; < 0 not yet */
     struct path_idle pidle;
-    double *node_last;       /* idleness CSV nodes, every c metres */
+    struct node_idle nodes;  /* patrolling_sim node idleness, nodes every c metres */
     int n_nodes;
+    struct interf itf;       /* interferences (metrics.h) */
     struct sample *smp;
     int n_smp, cap_smp;
     struct disturbance *dist;
@@ -184,7 +185,7 @@ struct world {
     uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
     int n_lost;              /* distributed: nodes lost */
     int bad_hello;           /* distributed: id of a node with another file */
-    double gate_s;           /* wall time in radio gating (time_gate) */
+    struct world_prof prof;  /* o.prof */
     int err;                 /* first fatal error */
     char errmsg[1024];
 };
