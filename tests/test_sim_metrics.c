@@ -81,6 +81,8 @@ static void empty_window_never_converges(void **state)
     assert_near(converge_after(s, 100, 20.0, 1e300, 0.25f, 60.0f), 0.0, 1e-9);
     /* held for less than converge_hold before the next disturbance */
     assert_true(converge_after(s, 100, 20.0, 50.0, 0.25f, 60.0f) < 0);
+}
+
 /* Nodes every 2 m of a 10 m path (0, 2, .., 10): which nodes a move
  * reaches, start excluded, end included, the path ends (s = 0, s = L) too. */
 static void node_span(void **state)
