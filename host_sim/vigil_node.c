@@ -25,7 +25,13 @@
 #include "world.h" /* sim_up_url, sim_file_hash */
 
 #define RX_MAX 4096            /* frames waiting for their tick */
-#define NODE_WORLD_GONE_S 5    /* no clock this long after one: the world is gone */
+/* No clock this long after one: the world is gone. Well above the world's
+ * WORLD_NODE_WAIT_MS (world.h): while the world waits out a lost node, the
+ * others hear no clock, and must not take that for the world's death. */
+#define NODE_WORLD_GONE_S 10
+#include "world.h"
+_Static_assert(NODE_WORLD_GONE_S * 1000 >= 2 * WORLD_NODE_WAIT_MS,
+               "nodes must outwait the world's wait for a lost node");
 #define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
 #define NODE_HELLO_MS 100      /* hello period until the world steps us */
 
@@ -294,7 +300,7 @@ int main(int argc, char **argv)
             /* lockstep: block in LCM (no poll per tick); a watchdog re-armed
              * once a second while messages come ends us when they stop */
             if (t - armed >= 1.0) {
-                alarm(NODE_WORLD_GONE_S + 1); /* >= 5 s of silence */
+                alarm(NODE_WORLD_GONE_S + 1); /* >= NODE_WORLD_GONE_S of silence */
                 armed = t;
             }
             if (lcm_handle(n.lcm) != 0) {

@@ -514,16 +514,18 @@ static int apply_events(struct world *w)
             if (!sc->uav[i].absent0 && uav_join(w, i) != 0)
                 return -1;
     for (int i = 0; i < w->n; i++) {
-        if (!(sc->uav[i].join > 0.0) || w->u[i].joined) /* before the llround: per UAV, per tick */
-            continue;
-        int32_t jt = (int32_t)llround(sc->uav[i].join * 1000.0 / sc->tick_ms);
-        if (jt == w->tick) {
+        if (w->u[i].rejoin) { /* distributed: a node started again */
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
             add_dist(w, SIM_EV_JOIN, sc->uav[i].id);
+            continue;
         }
-        if (w->u[i].rejoin) { /* distributed: a node started again */
+        /* the [uav] join time: only for a UAV not yet joined (no llround
+         * per UAV per tick otherwise) */
+        if (!(sc->uav[i].join > 0.0) || w->u[i].joined)
+            continue;
+        if ((int32_t)llround(sc->uav[i].join * 1000.0 / sc->tick_ms) == w->tick) {
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
@@ -1194,21 +1196,25 @@ static double wall_now(void)
 int world_run(struct world *w)
 {
     double t0 = wall_now(), last = t0;
-    int tty = w->o.progress && isatty(2), shown = 0;
+    /* A terminal gets one line redrawn every 0.25 s; a pipe or a file gets
+     * a line every WORLD_PROGRESS_S s (tests follow a run's simulated time
+     * through it). Time-based: one clock read per tick (vDSO, tens of ns),
+     * so a slow dense run reports as often as a fast one. */
+    int tty = isatty(2), shown = 0;
+    double every = tty ? 0.25 : WORLD_PROGRESS_S;
     while (w->tick < w->nticks) {
         if (world_tick(w) != 0)
             return -1;
-        /* time-based: a clock read per tick (vDSO, tens of ns), so a slow
-         * dense run reports as often as a fast one */
-        if (tty) {
+        if (w->o.progress) {
             double now = wall_now();
-            if (now - last > 0.25) {
+            if (now - last > every) {
                 last = now;
-                shown = 1;
+                shown = tty;
                 double sim = tick_s(w, w->tick), total = tick_s(w, w->nticks);
                 double x = sim / (now - t0);
-                fprintf(stderr, "\r  %s%s: t = %.0f / %.0f s, %.3gx real time, ETA %.0f s   ",
-                        w->sc->name, w->o.suffix, sim, total, x, (total - sim) / x);
+                fprintf(stderr, "%s%s%s: t = %.0f / %.0f s, %.3gx real time, ETA %.0f s%s",
+                        tty ? "\r  " : "vigil-sim: ", w->sc->name, w->o.suffix, sim, total, x,
+                        (total - sim) / x, tty ? "   " : "\n");
             }
         }
     }

@@ -131,7 +131,8 @@ struct world_opts {
     int prof;               /* 1: count core / harness time in w->prof (prof.h) */
 };
 
-#define WORLD_NODE_WAIT_MS 2000   /* a node silent this long after a clock is lost */
+#define WORLD_NODE_WAIT_MS 4000   /* a node silent this long after a clock is lost */
+#define WORLD_PROGRESS_S 1.0      /* progress line period (wall s) when stderr is not a terminal */
 #define WORLD_HELLO_WAIT_MS 10000 /* every node must say hello before tick 0 */
 
 struct world {

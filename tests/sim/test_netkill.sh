@@ -26,14 +26,21 @@ run_ns '
     eval "p$id=\$!"
   done
   "$SIM_BIN/vigil-sim" $sc --out "$TMP/kill" --lcm "$URL" --distributed --no-baseline \
-    --no-log --duration 16000 --quiet 2>"$TMP/world.err" &
+    --no-log --duration 16000 >/dev/null 2>"$TMP/world.err" &
   world=$!
-  sleep 2; kill -9 $p3
-  # restart once the world has declared it lost, and the team has had time
-  # to converge (5 s wall is over 1000 s simulated even on a loaded machine)
+  # follow the simulated time on the world'"'"'s progress lines (one per wall
+  # second), not wall-clock sleeps: a loaded machine only slows the run
+  simt() { sed -n "s/^vigil-sim: urban6: t = \([0-9]*\) .*/\1/p" "$TMP/world.err" | tail -1; }
+  until_t() { k=0; while [ "$(simt)" -lt "$1" ] 2>/dev/null || [ -z "$(simt)" ]; do
+    sleep 0.1; k=$((k + 1)); [ $k -lt 3000 ] || break; done; }
+  # after the join of UAV 6 at 1200 s, so that the loss has its own window
+  until_t 1500; kill -9 $p3
+  # restart once the world has declared it lost and the team has had
+  # 3000 s of simulated time to converge without it
   k=0
-  while ! grep -q "UAV 3 lost" "$TMP/world.err" && [ $k -lt 300 ]; do sleep 0.1; k=$((k + 1)); done
-  sleep 5
+  while ! grep -q "UAV 3 lost" "$TMP/world.err" && [ $k -lt 600 ]; do sleep 0.1; k=$((k + 1)); done
+  lost=$(sed -n "s/^vigil-sim: t = \([0-9]*\).*UAV 3 lost.*/\1/p" "$TMP/world.err")
+  until_t $(( ${lost:-1000} + 3000 ))
   "$SIM_BIN/vigil-node" $sc --id 3 --lcm "$URL" 2>>"$TMP/nodes.err" &
   wait $world; echo $? > "$TMP/world.rc"
   wait
@@ -64,7 +71,7 @@ run_ns '
   sleep 1.5; kill -9 $world
   for p in $pids; do wait $p; echo $? >> "$TMP/orphans.rc"; done
 '
-nmsg=$(grep -c "no clock from the world for 5 s" "$TMP/orphans.err")
+nmsg=$(grep -c "no clock from the world for 10 s" "$TMP/orphans.err")
 check "$nmsg == 6" "6 nodes said: $(head -1 "$TMP/orphans.err")"
 check "$(grep -c '^1$' "$TMP/orphans.rc") == 6" "6 nodes exited 1"
 
