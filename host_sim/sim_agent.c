@@ -170,6 +170,16 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
     return rc;
 }
 
+int sim_agent_patrol_cfg(const struct sim_scenario *sc, int slot,
+                         const struct vigil_path *path, struct vigil_wire_key *key,
+                         struct vigil_agent_cfg *cfg)
+{
+    if (sc->mission == 2)
+        return VIGIL_ERR_INVAL;
+    agent_cfg(sc, slot, path, key, NULL, cfg);
+    return 0;
+}
+
 int sim_agent_cmds(struct vigil_agent *ag, int leave, float speed)
 {
     if (leave)

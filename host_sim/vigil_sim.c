@@ -19,6 +19,7 @@
 #include <time.h>
 
 #include "output.h"
+#include "qemu_bridge.h"
 #include "scenario.h"
 #include "world.h"
 #include "vigil_clock_t.h"
@@ -27,7 +28,9 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
-            "                 [--no-baseline] [--no-log] [--duration S] [--seed N] [--quiet]\n");
+            "                 [--no-baseline] [--no-log] [--duration S] [--seed N] [--quiet]\n"
+            "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
+            "                  [--target-icount SHIFT] [--target-fault kill|flip:ID@S]...]\n");
     exit(2);
 }
 
@@ -58,6 +61,9 @@ int main(int argc, char **argv)
     int distributed = 0, baseline = 1, log = 1, quiet = 0;
     double duration = 0;
     long long seed = -1;
+    static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf" };
+    const char *tgt_spec = NULL, *faults[QB_MAX_FAULTS + 1];
+    int n_faults = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
@@ -75,6 +81,16 @@ int main(int argc, char **argv)
             duration = atof(argv[++i]);
         else if (!strcmp(argv[i], "--seed") && i + 1 < argc)
             seed = atoll(argv[++i]);
+        else if (!strcmp(argv[i], "--target") && i + 1 < argc)
+            tgt_spec = argv[++i];
+        else if (!strcmp(argv[i], "--target-image") && i + 1 < argc)
+            tgt.image = argv[++i];
+        else if (!strcmp(argv[i], "--qemu") && i + 1 < argc)
+            tgt.qemu = argv[++i];
+        else if (!strcmp(argv[i], "--target-icount") && i + 1 < argc)
+            tgt.icount = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--target-fault") && i + 1 < argc && n_faults <= QB_MAX_FAULTS)
+            faults[n_faults++] = argv[++i];
         else if (argv[i][0] == '-' || file)
             usage();
         else
@@ -90,6 +106,19 @@ int main(int argc, char **argv)
     }
     if (seed >= 0)
         sc.seed = (uint64_t)seed;
+    if (tgt_spec && qb_parse_target(&tgt, tgt_spec, err, sizeof err) != 0) {
+        fprintf(stderr, "vigil-sim: %s\n", err);
+        return 1;
+    }
+    for (int k = 0; k < n_faults; k++)
+        if (qb_parse_fault(&tgt, faults[k], (int)sc.tick_ms, err, sizeof err) != 0) {
+            fprintf(stderr, "vigil-sim: %s\n", err);
+            return 1;
+        }
+    if (!tgt_spec && (n_faults || tgt.icount)) {
+        fprintf(stderr, "vigil-sim: --target-fault and --target-icount need --target\n");
+        return 1;
+    }
     char dir[512];
     snprintf(dir, sizeof dir, "%s/%s", out, sc.name);
     if (mkdirs(dir) != 0) {
@@ -99,7 +128,8 @@ int main(int argc, char **argv)
     static struct world coop, nc;
     struct world_opts o = { .coop = 1, .lcm_url = url, .remote = distributed,
                             .outdir = dir, .suffix = "", .write_log = log,
-                            .progress = !quiet, .duration = duration };
+                            .progress = !quiet, .duration = duration,
+                            .target = tgt_spec ? &tgt : NULL };
     double t0 = wall();
     if (world_init(&coop, &sc, &o) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", coop.errmsg);
@@ -128,6 +158,7 @@ int main(int argc, char **argv)
         on.remote = 0;
         on.suffix = "_noncoop";
         on.write_log = 0;
+        on.target = NULL;
         if (world_init(&nc, &sc, &on) != 0 || world_run(&nc) != 0) {
             fprintf(stderr, "vigil-sim: baseline: %s\n", nc.errmsg);
             return 1;

@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "qemu_bridge.h"
 #include "sim_agent.h"
 #include "vigil/err.h"
 #include "vigil_batch_t.h"
@@ -22,6 +23,7 @@
 
 static int is_live(const struct wuav *u);
 static void add_dist(struct world *w, int kind, int uav);
+static void target_lost(struct world *w, int i);
 
 static int wfail(struct world *w, const char *msg, int code)
 {
@@ -247,6 +249,22 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;
     }
+    if (o->target && (o->remote || sc->mission == 2 || sc->radio.tamper > 0.0f ||
+                      sc->radio.forge > 0.0f || sc->radio.replay > 0.0f)) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process "
+                 "patrol missions without [radio] tamper / forge / replay", sc->file);
+        return -1;
+    }
+    for (int i = 0; o->target && o->coop && i < w->n; i++)
+        if (qb_selected(o->target, sc->uav[i].id) &&
+            !(w->u[i].qb = qb_new(o->target, sc->uav[i].id, o->outdir)))
+            return -1;
+    for (int k = 0; o->target && k < o->target->n_ids; k++)
+        if (o->target->ids[k] > 65534 || w->slot_of[o->target->ids[k]] < 0) {
+            snprintf(w->errmsg, sizeof w->errmsg, "--target: %s has no UAV %d", sc->file,
+                     o->target->ids[k]);
+            return -1;
+        }
     struct radio_cfg rc = {
         .rcomm = sc->radio.rcomm, .loss = sc->radio.loss, .dup = sc->radio.dup,
         .reorder = sc->radio.reorder, .corrupt = sc->radio.corrupt,
@@ -405,6 +423,19 @@ void world_free(struct world *w)
     }
     free(w->sv);
     free(w->nb);
+    FILE *tf = NULL;
+    for (int i = 0; w->u && i < w->n; i++)
+        if (w->u[i].qb) {
+            if (!tf && w->o.outdir) {
+                char p[512];
+                snprintf(p, sizeof p, "%s/target.txt", w->o.outdir);
+                tf = fopen(p, "w");
+            }
+            qb_close(w->u[i].qb, tf, w->sc->tick_ms);
+            w->u[i].qb = NULL;
+        }
+    if (tf)
+        fclose(tf);
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);
@@ -473,6 +504,16 @@ static int uav_join(struct world *w, int i)
         u->vmax = w->sc->uav[i].vmax;
     }
     sim_start_pose(w->sc, i, &w->path, u->pos);
+    if (u->qb) {
+        u->joined = 1;
+        u->prev_s = -1.0f;
+        int rc = qb_boot(u->qb, w->sc, i, &w->path, u->boot);
+        if (rc == QB_LOST)
+            target_lost(w, i);
+        else if (rc != 0)
+            return wfail(w, qb_error(u->qb)[0] ? qb_error(u->qb) : "qb_boot", rc);
+        return 0;
+    }
     if (!w->o.remote) {
         int rc = sim_agent_boot(u->ag, w->sc, i, &w->path, &u->key, u->boot);
         if (rc != 0)
@@ -551,6 +592,8 @@ static int apply_events(struct world *w)
             u->leaving = 1;
             if (w->o.remote)
                 u->do_leave = 1;
+            else if (u->qb)
+                qb_cmds(u->qb, 1, 0.0f);
             else
                 (void)sim_agent_cmds(u->ag, 1, 0.0f);
             log_event(w, VIGIL_EVENT_T_LEAVE, ev->uav, 0, 0, 0);
@@ -559,6 +602,8 @@ static int apply_events(struct world *w)
         case SIM_EV_SPEED:
             if (w->o.remote) {
                 u->set_speed = ev->speed;
+            } else if (u->qb) {
+                qb_cmds(u->qb, 0, ev->speed);
             } else {
                 int rc = sim_agent_cmds(u->ag, 0, ev->speed);
                 if (rc != 0)
@@ -633,6 +678,13 @@ static int deliver(struct world *w)
             u->nrx++;
             if (d[i].nflip)
                 w->rx_corrupt++; /* whether it was accepted only the node knows */
+            continue;
+        }
+        if (u->qb) { /* verdicts come with the tick's reply */
+            if (qb_rx(u->qb, p, (int)len, d[i].nflip != 0) != 0)
+                return wfail(w, qb_error(u->qb), 0);
+            if (d[i].nflip)
+                w->rx_corrupt++;
             continue;
         }
         int kind = TAMPER_NONE;
@@ -747,6 +799,16 @@ static int step_local(struct world *w)
     b->sim_us = tick_us(w, w->tick);
     b->tick = w->tick;
     b->n = 0;
+    /* emulated UAVs: every tick request goes out first, so that the
+     * emulators run in parallel; the replies are taken in slot order */
+    for (int i = 0; i < w->n; i++) {
+        struct wuav *u = &w->u[i];
+        struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+        if (u->qb && is_live(u) &&
+            qb_send_tick(u->qb, w->tick, now, &pose, u->det_id, u->det_x, u->det_y) != 0)
+            target_lost(w, i);
+    }
+    struct qb_counts qc = { &w->rx_ok, &w->rx_rej, &w->rx_corrupt_ok, w->rej_code };
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         if (!is_live(u))
@@ -756,9 +818,14 @@ static int step_local(struct world *w)
         struct sim_view v = { .s = u->s, .a = u->a, .b = u->b, .dir = u->dir,
                               .vmax = u->vmax };
         const char *what = "";
-        int rc = sim_agent_step(u->ag, now, &pose, u->det_id, u->det_x, u->det_y,
-                                emit_local, &e, &v, &what);
+        int rc = u->qb ? qb_finish_tick(u->qb, emit_local, &e, &v, &qc, &what)
+                       : sim_agent_step(u->ag, now, &pose, u->det_id, u->det_x, u->det_y,
+                                        emit_local, &e, &v, &what);
         u->det_id = 0;
+        if (rc == QB_LOST && u->qb) {
+            target_lost(w, i);
+            continue;
+        }
         if (rc != 0)
             return w->err ? -1 : wfail(w, what, rc);
         take_view(u, &v);
@@ -830,6 +897,24 @@ static void node_lost(struct world *w, int i)
     fprintf(stderr, "vigil-sim: t = %.1f s: vigil-node %d did not answer in %d ms: "
             "UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
             WORLD_NODE_WAIT_MS, w->sc->uav[i].id);
+}
+
+/* An emulated UAV whose emulator died or went silent: its UAV fails
+ * silently now, as a lost node does. */
+static void target_lost(struct world *w, int i)
+{
+    struct wuav *u = &w->u[i];
+    if (u->lost)
+        return;
+    u->failed = 1;
+    u->lost = 1;
+    u->t_lost = tick_s(w, w->tick);
+    w->n_lost++;
+    log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
+    add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
+    w->dist[w->n_dist - 1].lost = 1;
+    fprintf(stderr, "vigil-sim: t = %.1f s: emulated UAV %d: %s: UAV %d lost (silent "
+            "failure)\n", u->t_lost, w->sc->uav[i].id, qb_error(u->qb), w->sc->uav[i].id);
 }
 
 static int step_remote(struct world *w)
@@ -1244,10 +1329,15 @@ int64_t sim_file_hash(const char *path)
 
 void world_report(const struct world *w, FILE *f, FILE *r)
 {
-    if (w->o.remote) {
-        fprintf(f, "\nDistributed run: %d vigil-node(s) lost (silent after %d ms), "
-                   "%llu scenario event(s) aimed at a lost UAV\n",
-                w->n_lost, WORLD_NODE_WAIT_MS, (unsigned long long)w->ev_not_applied);
+    if (w->o.remote || w->n_lost > 0) {
+        if (w->o.remote)
+            fprintf(f, "\nDistributed run: %d vigil-node(s) lost (silent after %d ms), "
+                       "%llu scenario event(s) aimed at a lost UAV\n",
+                    w->n_lost, WORLD_NODE_WAIT_MS, (unsigned long long)w->ev_not_applied);
+        else
+            fprintf(f, "\nEmulated UAVs: %d emulator(s) lost (exited, or silent after %d "
+                       "ms), %llu scenario event(s) aimed at a lost UAV\n",
+                    w->n_lost, QB_WAIT_MS, (unsigned long long)w->ev_not_applied);
         for (int d = 0; d < w->n_dist; d++) {
             const struct disturbance *ds = &w->dist[d];
             if (!ds->lost)

@@ -56,8 +56,12 @@
 #include "vigil_clock_t.h"
 #include "vigil_frame_t.h"
 
+struct qb;
+struct qb_opts;
+
 struct wuav {
     struct vigil_agent *ag;  /* in-process mode only (w->agents[slot]) */
+    struct qb *qb;           /* in-process: an emulated UAV (qemu_bridge.h), or NULL */
     struct vigil_wire_key key;
     float pos[3];
     float vmax;
@@ -128,6 +132,7 @@ struct world_opts {
     int progress;           /* progress line on stderr */
     double duration;        /* > 0: override the scenario's */
     int time_gate;          /* 1: measure the wall time of radio gating */
+    const struct qb_opts *target; /* in-process: UAVs on emulated MCUs, or NULL */
 };
 
 #define WORLD_NODE_WAIT_MS 2000   /* a node silent this long after a clock is lost */

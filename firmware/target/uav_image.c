@@ -1,0 +1,539 @@
+/*
+ * firmware/target/uav_image.c - the flight image: one UAV's firmware for
+ * the mps2-an386 board (Cortex-M4F), the reference port of the core.
+ *
+ * Everything a flight controller must give the agent comes in over UART0
+ * (CMSDK APB UART at 0x40004000) as framed messages (vigil/link.h,
+ * firmware/target/uav_proto.h): a boot message with the mission
+ * configuration and the path, then one tick message per control period
+ * with the time, the vehicle's pose and the frames the radio heard. Each
+ * tick is answered with the setpoint and the frames to send. On a real
+ * board the UART link becomes the flight controller's serial port or the
+ * radio driver, and the tick a timer interrupt or an RTOS task; the
+ * handling of a tick (tick() below) stays as it is.
+ *
+ * State: one static object (struct uav) in .bss holds the agent, the path
+ * and the link buffers; a boot count lives in .noinit RAM, which a reset
+ * leaves as it was, so that a rebooted UAV starts its frame sequence
+ * numbers past the ones it used before (seq0 = boot << 20) and a keyed
+ * team accepts it again. No heap, no C runtime beyond memcpy / memset and
+ * the float maths the core calls, no interrupts taken: the UART's receive
+ * interrupt only wakes the core from WFI.
+ *
+ * Measured in the running image: the FPGAIO 25 MHz counter around each
+ * tick's work (instructions when QEMU runs with -icount), and the stack
+ * high-water mark from painting the stack at reset.
+ */
+#include <stdint.h>
+#include <string.h>
+
+#include "uav_proto.h"
+#include "vigil/agent.h"
+#include "vigil/err.h"
+#include "vigil/link.h"
+
+/* ---- the board ------------------------------------------------------------ */
+
+#define REG(a) (*(volatile uint32_t *)(a))
+#define UART0 0x40004000u
+#define UART_DATA REG(UART0 + 0x00u)
+#define UART_STATE REG(UART0 + 0x04u)     /* bit 0 TX full, bit 1 RX full */
+#define UART_CTRL REG(UART0 + 0x08u)      /* TX en, RX en, TX int, RX int */
+#define UART_INTSTATUS REG(UART0 + 0x0Cu) /* write 1 to clear */
+#define UART_BAUDDIV REG(UART0 + 0x10u)
+#define FPGAIO_COUNTER REG(0x40028018u)   /* free-running, 25 MHz */
+#define NVIC_ISER0 REG(0xE000E100u)
+#define NVIC_ICPR0 REG(0xE000E280u)
+#define SCB_AIRCR REG(0xE000ED0Cu)
+#define SCB_CPACR REG(0xE000ED88u)
+
+#define STACK_PAINT 0xA5A5A5A5u
+#define PERSIST_MAGIC 0x56474C42u
+
+extern uint32_t __etext, __data_start__, __data_end__, __bss_start__, __bss_end__;
+extern uint32_t __stack, __StackLimit;
+
+/* Survives a reset (not loaded, not cleared). */
+struct persist {
+    uint32_t magic;
+    uint32_t boot;
+    uint32_t check; /* ~magic ^ boot */
+};
+__attribute__((section(".noinit"))) static struct persist persist;
+
+struct uav {
+    struct vigil_agent agent;
+    struct vigil_path path;
+    struct vigil_wire_key key;
+    struct vigil_pt pts[VIGIL_PATH_MAX_PTS];
+    struct vigil_link_rx rx;
+    uint8_t booted;
+    uint32_t boot;
+    uint32_t link_bad;
+    uint32_t ticks;
+    uint64_t work_sum;
+    uint32_t work_max;
+    uint16_t last_seq;   /* number of the last request executed */
+    uint8_t have_last;
+    uint16_t reply_len;  /* stored reply to last_seq */
+    uint8_t rxbuf[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
+    uint8_t reply[UAV_MSG_MAX];
+    uint8_t wire[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
+    uint8_t frame[VIGIL_FRAME_MAX];
+};
+static struct uav uav;
+
+/* ---- UART ------------------------------------------------------------------ */
+
+static void uart_init(void)
+{
+    UART_BAUDDIV = 16u;
+    UART_CTRL = 0x1u | 0x2u | 0x8u; /* TX, RX, RX interrupt (wakes WFI) */
+    NVIC_ICPR0 = 0x3u;
+    NVIC_ISER0 = 0x1u;              /* UART0 RX; PRIMASK keeps it from being taken */
+}
+
+static uint8_t uart_getc(void)
+{
+    for (;;) {
+        if ((UART_STATE & 0x2u) != 0u) {
+            uint8_t b = (uint8_t)UART_DATA;
+            UART_INTSTATUS = 0x2u;
+            NVIC_ICPR0 = 0x1u;
+            return b;
+        }
+        __asm volatile("wfi" ::: "memory");
+    }
+}
+
+static void uart_write(const uint8_t *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        while ((UART_STATE & 0x1u) != 0u) {
+        }
+        UART_DATA = p[i];
+    }
+}
+
+static void send(const uint8_t *p, size_t n)
+{
+    int w = vigil_link_encode(p, n, uav.wire, sizeof uav.wire);
+    if (w > 0) {
+        uart_write(uav.wire, (size_t)w);
+    }
+}
+
+/* ---- message fields ---------------------------------------------------------- */
+
+struct rd {
+    const uint8_t *p;
+    size_t n, at;
+    uint8_t bad;
+};
+
+static const uint8_t *rd_take(struct rd *r, size_t k)
+{
+    if (r->bad != 0u || r->n - r->at < k) {
+        r->bad = 1u;
+        return NULL;
+    }
+    const uint8_t *q = r->p + r->at;
+    r->at += k;
+    return q;
+}
+
+static uint32_t rd_u(struct rd *r, size_t k)
+{
+    const uint8_t *q = rd_take(r, k);
+    uint32_t v = 0u;
+    for (size_t i = 0; q != NULL && i < k; i++) {
+        v |= (uint32_t)q[i] << (8u * i);
+    }
+    return v;
+}
+
+static float rd_f(struct rd *r)
+{
+    uint32_t u = rd_u(r, 4u);
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+struct wr {
+    uint8_t *p;
+    size_t cap, n;
+    uint8_t full;
+};
+
+static void wr_bytes(struct wr *w, const uint8_t *q, size_t k)
+{
+    if (w->full != 0u || w->cap - w->n < k) {
+        w->full = 1u;
+        return;
+    }
+    memcpy(w->p + w->n, q, k);
+    w->n += k;
+}
+
+static void wr_u(struct wr *w, uint32_t v, size_t k)
+{
+    uint8_t b[4];
+    for (size_t i = 0; i < k; i++) {
+        b[i] = (uint8_t)(v >> (8u * i));
+    }
+    wr_bytes(w, b, k);
+}
+
+static void wr_f(struct wr *w, float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    wr_u(w, u, 4u);
+}
+
+static void wr_head(struct wr *w, uint8_t type, uint16_t seq)
+{
+    w->p = uav.reply;
+    w->cap = sizeof uav.reply;
+    w->n = 0u;
+    w->full = 0u;
+    wr_u(w, type, 1u);
+    wr_u(w, seq, 2u);
+}
+
+/* ---- requests ------------------------------------------------------------------ */
+
+static void do_boot(struct rd *r, struct wr *w)
+{
+    struct vigil_agent_cfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.id = (uint16_t)rd_u(r, 2u);
+    cfg.mission = VIGIL_MISSION_PATROL;
+    cfg.division = (uint8_t)rd_u(r, 1u);
+    cfg.vmax = rd_f(r);
+    cfg.z = rd_f(r);
+    cfg.rcomm = rd_f(r);
+    cfg.s0 = rd_f(r);
+    cfg.beacon_ms = rd_u(r, 4u);
+    cfg.info_ms = rd_u(r, 4u);
+    cfg.contact_ms = rd_u(r, 4u);
+    uint32_t has_key = rd_u(r, 1u);
+    const uint8_t *k = rd_take(r, 16u);
+    uint64_t lo = rd_u(r, 4u), hi = rd_u(r, 4u);
+    cfg.seed = lo | (hi << 32);
+    uint32_t npts = rd_u(r, 2u);
+    int rc = VIGIL_ERR_LENGTH;
+    if (r->bad == 0u && npts <= VIGIL_PATH_MAX_PTS && r->n - r->at == 8u * npts) {
+        for (uint32_t i = 0; i < npts; i++) {
+            uav.pts[i].x = rd_f(r);
+            uav.pts[i].y = rd_f(r);
+        }
+        rc = vigil_path_init(&uav.path, uav.pts, (uint16_t)npts);
+    }
+    if (rc == 0) {
+        if (has_key != 0u && k != NULL) {
+            memcpy(uav.key.k, k, 16u);
+            cfg.key = &uav.key;
+        }
+        cfg.path = &uav.path;
+        cfg.seq0 = uav.boot << UAV_SEQ_SHIFT;
+        memset(&uav.agent, 0, sizeof uav.agent);
+        rc = vigil_agent_init(&uav.agent, &cfg);
+    }
+    uav.booted = rc == 0 ? 1u : 0u;
+    wr_u(w, (uint32_t)(int32_t)rc, 2u);
+    wr_u(w, uav.boot, 4u);
+}
+
+/* Frames heard: each to the agent, its verdict into the reply. */
+static void rx_frames(struct rd *r, struct wr *w, uint32_t now)
+{
+    uint32_t n = rd_u(r, 1u);
+    wr_u(w, n, 1u);
+    for (uint32_t i = 0; i < n && r->bad == 0u; i++) {
+        uint32_t len = rd_u(r, 1u);
+        const uint8_t *f = rd_take(r, len);
+        int rc = VIGIL_ERR_TRUNC;
+        if (f != NULL) {
+            rc = vigil_agent_rx(&uav.agent, f, len, now);
+        }
+        wr_u(w, (uint32_t)(int32_t)rc, 1u);
+    }
+}
+
+static void do_frames(struct rd *r, struct wr *w)
+{
+    uint32_t now = rd_u(r, 4u);
+    rx_frames(r, w, now);
+}
+
+/* One control period: commands, frames heard, detection, step, frames out. */
+static void do_tick(struct rd *r, struct wr *w)
+{
+    uint32_t now = rd_u(r, 4u);
+    struct vigil_pose pose;
+    pose.x = rd_f(r);
+    pose.y = rd_f(r);
+    pose.z = rd_f(r);
+    uint32_t leave = rd_u(r, 1u);
+    float speed = rd_f(r);
+    int16_t det_id = (int16_t)rd_u(r, 2u);
+    float det_x = rd_f(r), det_y = rd_f(r);
+    if (r->bad != 0u) {
+        return;
+    }
+    int rc = 0;
+    uint8_t what = UAV_WHAT_NONE;
+    if (leave != 0u) {
+        vigil_agent_leave(&uav.agent);
+    }
+    if (speed > 0.0f) {
+        rc = vigil_agent_set_speed(&uav.agent, speed);
+        what = UAV_WHAT_CMDS;
+    }
+    rx_frames(r, w, now);
+    struct vigil_cmd cmd;
+    memset(&cmd, 0, sizeof cmd);
+    if (rc == 0 && det_id > 0) {
+        rc = vigil_agent_detect(&uav.agent, (uint16_t)det_id, det_x, det_y, now);
+        what = UAV_WHAT_DETECT;
+        rc = rc < 0 ? rc : 0;
+    }
+    if (rc == 0) {
+        rc = vigil_agent_step(&uav.agent, now, &pose, &cmd);
+        what = UAV_WHAT_STEP;
+        if (rc > 0) {
+            rc = VIGIL_ERR_STATE;
+        }
+    }
+    /* frames out go straight into the reply, after their count */
+    size_t nf_at = w->n;
+    uint32_t nf = 0u;
+    wr_u(w, 0u, 1u);
+    if (rc == 0) {
+        what = UAV_WHAT_TX;
+        for (;;) {
+            int n = vigil_agent_tx(&uav.agent, uav.frame, sizeof uav.frame, now);
+            if (n <= 0) {
+                rc = n;
+                break;
+            }
+            if (nf == UAV_MAX_FRAMES) {
+                rc = VIGIL_ERR_LIMIT;
+                what = UAV_WHAT_TOO_MANY;
+                break;
+            }
+            wr_u(w, (uint32_t)n, 1u);
+            wr_bytes(w, uav.frame, (size_t)n);
+            nf++;
+        }
+    }
+    if (w->full == 0u) {
+        w->p[nf_at] = (uint8_t)nf;
+    }
+    if (rc == 0) {
+        what = UAV_WHAT_NONE;
+    }
+    wr_u(w, (uint32_t)(int32_t)rc, 2u);
+    wr_u(w, what, 1u);
+    wr_f(w, cmd.x);
+    wr_f(w, cmd.y);
+    wr_f(w, cmd.z);
+    wr_f(w, cmd.speed);
+    wr_u(w, cmd.mode, 1u);
+    const struct vigil_patrol_view *v = vigil_agent_view(&uav.agent);
+    wr_u(w, v != NULL ? 1u : 0u, 1u);
+    wr_f(w, v != NULL ? v->s : 0.0f);
+    wr_f(w, v != NULL ? v->a : 0.0f);
+    wr_f(w, v != NULL ? v->b : 0.0f);
+    wr_f(w, v != NULL ? v->vmax : 0.0f);
+    wr_u(w, v != NULL ? (uint32_t)(int32_t)v->dir : 0u, 1u);
+    const struct vigil_info *info = vigil_agent_info(&uav.agent);
+    uint32_t known = 0u;
+    for (uint16_t e = 1u; e < 16u; e++) {
+        if (vigil_info_knows(info, e)) {
+            known |= 1u << e;
+        }
+    }
+    wr_u(w, known, 4u);
+    const struct vigil_agent_stats *st = vigil_agent_stats(&uav.agent);
+    wr_u(w, st->rx_ok, 4u);
+    wr_u(w, st->rx_rejected, 4u);
+    wr_u(w, 0u, 4u); /* work: the last field, filled in by the caller */
+}
+
+static void do_stats(struct wr *w)
+{
+    const uint32_t *lo = &__StackLimit;
+    const uint32_t *p = lo;
+    while (p < &__stack && *p == STACK_PAINT) {
+        p++;
+    }
+    uint32_t size = (uint32_t)((uintptr_t)&__stack - (uintptr_t)lo);
+    uint32_t used = (uint32_t)((uintptr_t)&__stack - (uintptr_t)p);
+    wr_u(w, uav.boot, 4u);
+    wr_u(w, uav.link_bad, 4u);
+    wr_u(w, used, 4u);
+    wr_u(w, size, 4u);
+    wr_u(w, uav.ticks, 4u);
+    wr_u(w, (uint32_t)uav.work_sum, 4u);
+    wr_u(w, (uint32_t)(uav.work_sum >> 32), 4u);
+    wr_u(w, uav.work_max, 4u);
+}
+
+static void handle(const uint8_t *p, size_t n)
+{
+    if (n < 3u) {
+        return;
+    }
+    uint8_t type = p[0];
+    uint16_t seq = (uint16_t)(p[1] | (p[2] << 8));
+    if (uav.have_last != 0u && seq == uav.last_seq) {
+        send(uav.reply, uav.reply_len); /* a repeat: the reply was lost */
+        return;
+    }
+    struct rd r = {p, n, 3u, 0u};
+    struct wr w;
+    uint32_t t0 = FPGAIO_COUNTER;
+    int reset = 0;
+    switch (type) {
+    case 'B':
+        wr_head(&w, 'b', seq);
+        do_boot(&r, &w);
+        break;
+    case 'R':
+        wr_head(&w, 'r', seq);
+        do_frames(&r, &w);
+        break;
+    case 'T':
+        wr_head(&w, 't', seq);
+        if (uav.booted == 0u) {
+            wr_u(&w, 0u, 1u);
+            wr_u(&w, (uint32_t)(int32_t)VIGIL_ERR_STATE, 2u);
+            wr_u(&w, UAV_WHAT_NOBOOT, 1u);
+            break;
+        }
+        do_tick(&r, &w);
+        if (r.bad == 0u && w.full == 0u) {
+            uint32_t work = FPGAIO_COUNTER - t0;
+            uav.ticks++;
+            uav.work_sum += work;
+            if (work > uav.work_max) {
+                uav.work_max = work;
+            }
+            for (size_t i = 0; i < 4u; i++) { /* the last field */
+                uav.reply[w.n - 4u + i] = (uint8_t)(work >> (8u * i));
+            }
+        }
+        break;
+    case 'S':
+        wr_head(&w, 's', seq);
+        do_stats(&w);
+        break;
+    case 'X':
+        wr_head(&w, 'x', seq);
+        reset = 1;
+        break;
+    default:
+        wr_head(&w, '?', seq);
+        break;
+    }
+    if (r.bad != 0u || w.full != 0u) {
+        wr_head(&w, '!', seq); /* a request that does not parse, a reply too big */
+        wr_u(&w, r.bad != 0u ? 1u : 2u, 1u);
+    }
+    uav.last_seq = seq;
+    uav.have_last = 1u;
+    uav.reply_len = (uint16_t)w.n;
+    send(uav.reply, w.n);
+    if (reset != 0) {
+        while ((UART_STATE & 0x1u) != 0u) {
+        }
+        __asm volatile("dsb" ::: "memory");
+        SCB_AIRCR = 0x05FA0004u; /* VECTKEY | SYSRESETREQ */
+        for (;;) {
+            __asm volatile("wfi");
+        }
+    }
+}
+
+int main(void);
+int main(void)
+{
+    if (persist.magic == PERSIST_MAGIC && persist.check == (~PERSIST_MAGIC ^ persist.boot)) {
+        persist.boot++;
+    } else {
+        persist.magic = PERSIST_MAGIC;
+        persist.boot = 0u;
+    }
+    persist.check = ~PERSIST_MAGIC ^ persist.boot;
+    uav.boot = persist.boot;
+    if (vigil_link_rx_init(&uav.rx, uav.rxbuf, sizeof uav.rxbuf) != 0) {
+        return 1;
+    }
+    uart_init();
+    uint8_t hello[7] = {'H', 0u, 0u, (uint8_t)uav.boot, (uint8_t)(uav.boot >> 8),
+                        (uint8_t)(uav.boot >> 16), (uint8_t)(uav.boot >> 24)};
+    send(hello, sizeof hello);
+    for (;;) {
+        const uint8_t *p = NULL;
+        int n = vigil_link_rx_byte(&uav.rx, uart_getc(), &p);
+        if (n > 0) {
+            handle(p, (size_t)n);
+        } else if (n < 0) {
+            uav.link_bad++;
+            uint8_t nak[9] = {'N', 0u, 0u, (uint8_t)uav.link_bad, (uint8_t)(uav.link_bad >> 8),
+                              (uint8_t)(uav.link_bad >> 16), (uint8_t)(uav.link_bad >> 24),
+                              (uint8_t)(int8_t)n, 0xFFu};
+            send(nak, sizeof nak);
+        }
+    }
+}
+
+/* ---- reset and faults --------------------------------------------------------- */
+
+void uav_reset(void);
+void uav_fault(void);
+
+void uav_reset(void)
+{
+    __asm volatile("cpsid i" ::: "memory");
+    const uint32_t *src = &__etext;
+    for (uint32_t *dst = &__data_start__; dst < &__data_end__;) {
+        *dst++ = *src++;
+    }
+    for (uint32_t *dst = &__bss_start__; dst < &__bss_end__;) {
+        *dst++ = 0u;
+    }
+    SCB_CPACR |= 0xFu << 20;
+    __asm volatile("dsb\n\tisb" ::: "memory");
+    uint32_t sp;
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    for (uint32_t *s = &__StackLimit; (uintptr_t)s < sp - 64u; s++) {
+        *s = STACK_PAINT;
+    }
+    (void)main();
+    for (;;) {
+        __asm volatile("wfi");
+    }
+}
+
+/* A fault stops the UAV answering: the host sees a silent failure, as a
+ * watchdog-less board would give. */
+void uav_fault(void)
+{
+    for (;;) {
+        __asm volatile("wfi");
+    }
+}
+
+typedef void (*uav_vector)(void);
+
+__attribute__((section(".vectors"), used))
+static const uav_vector uav_vectors[16] = {
+    (uav_vector)(uintptr_t)&__stack, uav_reset,
+    uav_fault, uav_fault, uav_fault, uav_fault, uav_fault,
+    0, 0, 0, 0,
+    uav_fault, uav_fault, 0, uav_fault, uav_fault,
+};

@@ -1,0 +1,693 @@
+/* host_sim/qemu_bridge.c - emulated UAVs on qemu-system-arm; see qemu_bridge.h. */
+#define _GNU_SOURCE
+#include "qemu_bridge.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "../firmware/target/uav_proto.h"
+#include "vigil/err.h"
+#include "vigil/link.h"
+
+#define QB_FRAMES_MAX 256 /* frames heard in one tick (one 'R' batch each 40) */
+
+struct qb {
+    struct qb_opts o;
+    int id;
+    char log[512];
+    pid_t pid;
+    int fd;
+    int lost;
+    int ran;              /* the emulator has booted an agent before */
+    char err[256];
+    uint16_t seq;
+    struct vigil_link_rx rx;
+    uint8_t rxbuf[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
+    uint8_t req[UAV_MSG_MAX];
+    size_t req_len;
+    uint8_t wire[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
+    uint8_t reply[UAV_MSG_MAX];
+    size_t reply_len;
+    /* the next tick */
+    int leave;
+    float speed;
+    uint8_t rxf[QB_FRAMES_MAX][VIGIL_FRAME_MAX];
+    uint8_t rxl[QB_FRAMES_MAX];
+    uint8_t rxflip[QB_FRAMES_MAX];
+    int nrx, nsent;       /* frames queued; of them sent in 'R' batches */
+    int8_t verd[QB_FRAMES_MAX]; /* verdicts of the frames heard */
+    int flip_next;        /* flip one bit of the next request on the wire */
+    int pending;          /* a tick request is out */
+    uint64_t ticks, work_sum;
+    uint32_t work_max;
+    /* counters */
+    uint64_t requests, resent, naks_seen, host_bad;
+    uint32_t image_bad;
+};
+
+/* ---- options ---------------------------------------------------------------- */
+
+int qb_parse_target(struct qb_opts *o, const char *spec, char *err, size_t cap)
+{
+    if (!strcmp(spec, "all")) {
+        o->all = 1;
+        return 0;
+    }
+    const char *p = spec;
+    while (*p) {
+        char *e;
+        long id = strtol(p, &e, 10);
+        if (e == p || id < 1 || id > 65534 || (*e != ',' && *e != '\0') ||
+            o->n_ids == SIM_MAX_NODES) {
+            snprintf(err, cap, "--target %s: expected all or UAV ids like 1,3,5", spec);
+            return -1;
+        }
+        o->ids[o->n_ids++] = (int)id;
+        p = *e ? e + 1 : e;
+    }
+    if (o->n_ids == 0) {
+        snprintf(err, cap, "--target: no UAV named");
+        return -1;
+    }
+    return 0;
+}
+
+int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
+                   size_t cap)
+{
+    int kind = 0, id = 0;
+    double at = -1;
+    char k[8];
+    if (sscanf(spec, "%7[a-z]:%d@%lf", k, &id, &at) == 3) {
+        if (!strcmp(k, "kill"))
+            kind = QB_FAULT_KILL;
+        else if (!strcmp(k, "flip"))
+            kind = QB_FAULT_FLIP;
+    }
+    if (!kind || id < 1 || id > 65534 || !(at >= 0) || o->n_fault == QB_MAX_FAULTS) {
+        snprintf(err, cap, "--target-fault %s: expected kill:ID@SECONDS or flip:ID@SECONDS"
+                 " (at most %d)", spec, QB_MAX_FAULTS);
+        return -1;
+    }
+    o->fault[o->n_fault++] = (struct qb_fault){ id, (int32_t)(at * 1000.0 / tick_ms + 0.5),
+                                               kind };
+    return 0;
+}
+
+int qb_selected(const struct qb_opts *o, int id)
+{
+    if (o->all)
+        return 1;
+    for (int i = 0; i < o->n_ids; i++)
+        if (o->ids[i] == id)
+            return 1;
+    return 0;
+}
+
+/* ---- the emulator ------------------------------------------------------------- */
+
+static int lose(struct qb *b, const char *fmt, ...)
+{
+    if (!b->lost) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(b->err, sizeof b->err, fmt, ap);
+        va_end(ap);
+        b->lost = 1;
+    }
+    if (b->pid > 0) {
+        kill(b->pid, SIGKILL);
+        waitpid(b->pid, NULL, 0);
+        b->pid = -1;
+    }
+    if (b->fd >= 0) {
+        close(b->fd);
+        b->fd = -1;
+    }
+    return QB_LOST;
+}
+
+struct qb *qb_new(const struct qb_opts *o, int id, const char *outdir)
+{
+    struct qb *b = calloc(1, sizeof *b);
+    if (!b)
+        return NULL;
+    b->o = *o;
+    b->id = id;
+    b->pid = -1;
+    b->fd = -1;
+    if (outdir)
+        snprintf(b->log, sizeof b->log, "%s/qemu_%d.log", outdir, id);
+    return b;
+}
+
+static int64_t now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (int64_t)t.tv_sec * 1000 + t.tv_nsec / 1000000;
+}
+
+static int launch(struct qb *b)
+{
+    int sv[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+        return lose(b, "socketpair: %s", strerror(errno));
+    char icount[64];
+    snprintf(icount, sizeof icount, "shift=%d,sleep=off", b->o.icount);
+    const char *argv[24];
+    int a = 0;
+    argv[a++] = b->o.qemu;
+    argv[a++] = "-M";
+    argv[a++] = "mps2-an386";
+    argv[a++] = "-cpu";
+    argv[a++] = "cortex-m4";
+    argv[a++] = "-display";
+    argv[a++] = "none";
+    argv[a++] = "-monitor";
+    argv[a++] = "none";
+    argv[a++] = "-chardev";
+    argv[a++] = "stdio,id=uart0,signal=off";
+    argv[a++] = "-serial";
+    argv[a++] = "chardev:uart0";
+    if (b->o.icount > 0) {
+        argv[a++] = "-icount";
+        argv[a++] = icount;
+    }
+    argv[a++] = "-kernel";
+    argv[a++] = b->o.image;
+    argv[a] = NULL;
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(sv[0]);
+        close(sv[1]);
+        return lose(b, "fork: %s", strerror(errno));
+    }
+    if (pid == 0) {
+        dup2(sv[1], 0);
+        dup2(sv[1], 1);
+        int lg = open(b->log[0] ? b->log : "/dev/null", O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (lg >= 0)
+            dup2(lg, 2);
+        execvp(argv[0], (char *const *)argv);
+        fprintf(stderr, "cannot run %s: %s\n", argv[0], strerror(errno));
+        _exit(127);
+    }
+    close(sv[1]);
+    b->fd = sv[0];
+    b->pid = pid;
+    fcntl(b->fd, F_SETFL, fcntl(b->fd, F_GETFL) | O_NONBLOCK);
+    if (vigil_link_rx_init(&b->rx, b->rxbuf, sizeof b->rxbuf) != 0)
+        return lose(b, "link init");
+    return 0;
+}
+
+static const char *exit_why(struct qb *b)
+{
+    static char why[96];
+    int st;
+    if (b->pid > 0 && waitpid(b->pid, &st, WNOHANG) == b->pid) {
+        b->pid = -1;
+        if (WIFSIGNALED(st))
+            snprintf(why, sizeof why, "the emulator was killed (signal %d)", WTERMSIG(st));
+        else
+            snprintf(why, sizeof why, "the emulator exited with status %d", WEXITSTATUS(st));
+        return why;
+    }
+    return "the emulator closed its UART";
+}
+
+static int write_all(struct qb *b, const uint8_t *p, size_t n)
+{
+    int64_t t0 = now_ms();
+    while (n > 0) {
+        ssize_t w = write(b->fd, p, n);
+        if (w > 0) {
+            p += w;
+            n -= (size_t)w;
+            continue;
+        }
+        if (w < 0 && errno != EAGAIN && errno != EINTR)
+            return lose(b, "%s (write: %s)", exit_why(b), strerror(errno));
+        int left = (int)(QB_WAIT_MS - (now_ms() - t0));
+        if (left <= 0)
+            return lose(b, "the emulator took no input for %d ms", QB_WAIT_MS);
+        struct pollfd pfd = { b->fd, POLLOUT, 0 };
+        poll(&pfd, 1, left);
+    }
+    return 0;
+}
+
+/* Frame the request and send it; flip one bit in the body when asked. */
+static int send_req(struct qb *b)
+{
+    int w = vigil_link_encode(b->req, b->req_len, b->wire, sizeof b->wire);
+    if (w < 0)
+        return lose(b, "request of %zu bytes does not fit a frame", b->req_len);
+    if (b->flip_next) {
+        b->flip_next = 0;
+        b->wire[w / 2] ^= 0x10; /* a byte inside the body: never a delimiter */
+        if (b->wire[w / 2] == 0)
+            b->wire[w / 2] ^= 0x30;
+    }
+    b->requests++;
+    return write_all(b, b->wire, (size_t)w);
+}
+
+/* Read until a valid message arrives. A refusal ('N') from the image or a
+ * bad frame seen here makes the request go out again. Stale replies
+ * (another number) are dropped. want: the reply type; 'H' for a hello. */
+static int wait_msg(struct qb *b, uint8_t want)
+{
+    int64_t t0 = now_ms();
+    int retries = 0;
+    uint8_t buf[4096];
+    for (;;) {
+        ssize_t n = read(b->fd, buf, sizeof buf);
+        if (n == 0)
+            return lose(b, "%s", exit_why(b));
+        if (n < 0) {
+            if (errno != EAGAIN && errno != EINTR)
+                return lose(b, "%s (read: %s)", exit_why(b), strerror(errno));
+            int left = (int)(QB_WAIT_MS - (now_ms() - t0));
+            if (left <= 0)
+                return lose(b, "the emulator did not answer in %d ms", QB_WAIT_MS);
+            struct pollfd pfd = { b->fd, POLLIN, 0 };
+            poll(&pfd, 1, left);
+            continue;
+        }
+        for (ssize_t i = 0; i < n; i++) {
+            const uint8_t *p = NULL;
+            int r = vigil_link_rx_byte(&b->rx, buf[i], &p);
+            int resend = 0;
+            if (r < 0) {
+                b->host_bad++;
+                resend = want != 'H';
+            } else if (r >= 3) {
+                uint16_t seq = (uint16_t)(p[1] | (p[2] << 8));
+                if (p[0] == 'N') {
+                    b->naks_seen++;
+                    if (r >= 7)
+                        b->image_bad = (uint32_t)(p[3] | (p[4] << 8) | (p[5] << 16) |
+                                                  ((uint32_t)p[6] << 24));
+                    resend = want != 'H';
+                } else if (p[0] == want && (want == 'H' || seq == b->seq)) {
+                    memcpy(b->reply, p, (size_t)r);
+                    b->reply_len = (size_t)r;
+                    /* bytes after it belong to nothing we asked for */
+                    return 0;
+                } else if (p[0] == '!' && seq == b->seq) {
+                    return lose(b, "the image refused request %u (%s)", seq,
+                                r > 3 && p[3] == 2 ? "reply too big" : "malformed");
+                }
+            }
+            if (resend) {
+                if (++retries > QB_RETRIES)
+                    return lose(b, "the link refused request %u %d times", b->seq, retries);
+                b->resent++;
+                if (send_req(b) != 0)
+                    return -1;
+                t0 = now_ms();
+            }
+        }
+    }
+}
+
+/* Send the request in b->req and wait for its reply. */
+static int transact(struct qb *b, uint8_t want)
+{
+    if (send_req(b) != 0)
+        return -1;
+    return wait_msg(b, want);
+}
+
+/* ---- message fields ------------------------------------------------------------- */
+
+static void put(struct qb *b, const void *p, size_t n)
+{
+    if (b->req_len + n <= sizeof b->req)
+        memcpy(b->req + b->req_len, p, n);
+    b->req_len += n;
+}
+static void put_u(struct qb *b, uint64_t v, int k)
+{
+    uint8_t t[8];
+    for (int i = 0; i < k; i++)
+        t[i] = (uint8_t)(v >> (8 * i));
+    put(b, t, (size_t)k);
+}
+static void put_f(struct qb *b, float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, 4);
+    put_u(b, u, 4);
+}
+static void begin(struct qb *b, uint8_t type)
+{
+    b->seq = (uint16_t)(b->seq + 1 ? b->seq + 1 : 1); /* 0 is the image's own */
+    if (b->seq == 0)
+        b->seq = 1;
+    b->req_len = 0;
+    put_u(b, type, 1);
+    put_u(b, b->seq, 2);
+}
+
+struct get { const uint8_t *p; size_t n, at; int bad; };
+static uint64_t get_u(struct get *g, int k)
+{
+    if (g->at + (size_t)k > g->n) {
+        g->bad = 1;
+        return 0;
+    }
+    uint64_t v = 0;
+    for (int i = 0; i < k; i++)
+        v |= (uint64_t)g->p[g->at + (size_t)i] << (8 * i);
+    g->at += (size_t)k;
+    return v;
+}
+static float get_f(struct get *g)
+{
+    uint32_t u = (uint32_t)get_u(g, 4);
+    float f;
+    memcpy(&f, &u, 4);
+    return f;
+}
+
+/* ---- boot ------------------------------------------------------------------------ */
+
+int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
+            const struct vigil_path *path, uint32_t boot)
+{
+    if (b->lost) { /* a lost emulator is started again; its RAM is new */
+        b->lost = 0;
+        b->ran = 0;
+        b->err[0] = '\0';
+    }
+    if (b->pid <= 0 && launch(b) != 0)
+        return QB_LOST;
+    if (b->ran) { /* a rejoin: reset the MCU */
+        begin(b, 'X');
+        if (transact(b, 'x') != 0)
+            return QB_LOST;
+    }
+    if (wait_msg(b, 'H') != 0)
+        return QB_LOST;
+    struct get g = { b->reply, b->reply_len, 3, 0 };
+    uint32_t img_boot = (uint32_t)get_u(&g, 4);
+    if (img_boot != boot) {
+        lose(b, "the image's boot count is %u, the world's %u", img_boot, boot);
+        return VIGIL_ERR_STATE;
+    }
+    struct vigil_wire_key key;
+    struct vigil_agent_cfg cfg;
+    int rc = sim_agent_patrol_cfg(sc, slot, path, &key, &cfg);
+    if (rc != 0) {
+        lose(b, "an emulated UAV flies patrol missions only");
+        return rc;
+    }
+    begin(b, 'B');
+    put_u(b, cfg.id, 2);
+    put_u(b, cfg.division, 1);
+    put_f(b, cfg.vmax);
+    put_f(b, cfg.z);
+    put_f(b, cfg.rcomm);
+    put_f(b, cfg.s0);
+    put_u(b, cfg.beacon_ms, 4);
+    put_u(b, cfg.info_ms, 4);
+    put_u(b, cfg.contact_ms, 4);
+    put_u(b, cfg.key != NULL, 1);
+    uint8_t k[16] = { 0 };
+    if (cfg.key)
+        memcpy(k, cfg.key->k, 16);
+    put(b, k, 16);
+    put_u(b, cfg.seed, 8);
+    put_u(b, path->n, 2);
+    for (int i = 0; i < path->n; i++) {
+        put_f(b, path->pt[i].x);
+        put_f(b, path->pt[i].y);
+    }
+    if (b->req_len > sizeof b->req) {
+        lose(b, "the boot message does not fit %u bytes", UAV_MSG_MAX);
+        return VIGIL_ERR_NOSPC;
+    }
+    if (transact(b, 'b') != 0)
+        return QB_LOST;
+    g = (struct get){ b->reply, b->reply_len, 3, 0 };
+    rc = (int16_t)get_u(&g, 2);
+    if (g.bad)
+        return lose(b, "short boot reply");
+    b->ran = 1;
+    b->nrx = b->nsent = 0;
+    b->leave = 0;
+    b->speed = 0;
+    return rc;
+}
+
+/* ---- ticks ----------------------------------------------------------------------- */
+
+void qb_cmds(struct qb *b, int leave, float speed)
+{
+    if (leave)
+        b->leave = 1;
+    if (speed > 0.0f)
+        b->speed = speed;
+}
+
+int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped)
+{
+    if (b->nrx == QB_FRAMES_MAX || len < 0 || len > VIGIL_FRAME_MAX) {
+        snprintf(b->err, sizeof b->err, "more than %d frames heard in one tick", QB_FRAMES_MAX);
+        return -1;
+    }
+    memcpy(b->rxf[b->nrx], frame, (size_t)len);
+    b->rxl[b->nrx] = (uint8_t)len;
+    b->rxflip[b->nrx] = (uint8_t)flipped;
+    b->nrx++;
+    return 0;
+}
+
+/* Frames [from, to) into the request. */
+static void put_frames(struct qb *b, int from, int to)
+{
+    put_u(b, (uint64_t)(to - from), 1);
+    for (int i = from; i < to; i++) {
+        put_u(b, b->rxl[i], 1);
+        put(b, b->rxf[i], b->rxl[i]);
+    }
+}
+
+/* Verdicts of frames [from, to) from a reply into b->verd. */
+static void take_verdicts(struct qb *b, struct get *g, int from, int to)
+{
+    int n = (int)get_u(g, 1);
+    if (n != to - from) {
+        g->bad = 1;
+        return;
+    }
+    for (int i = from; i < to; i++)
+        b->verd[i] = (int8_t)get_u(g, 1);
+}
+
+/* Bytes frames [from, to) take in a request. */
+static size_t frames_size(const struct qb *b, int from, int to)
+{
+    size_t n = 1;
+    for (int i = from; i < to; i++)
+        n += 1u + b->rxl[i];
+    return n;
+}
+
+#define QB_TICK_HEAD 38 /* 'T' request without its frames */
+
+int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
+                 const struct vigil_pose *pose, int det_id, float det_x, float det_y)
+{
+    if (b->lost)
+        return QB_LOST;
+    for (int f = 0; f < b->o.n_fault; f++) {
+        const struct qb_fault *ft = &b->o.fault[f];
+        if (ft->id != b->id || ft->tick != tick)
+            continue;
+        if (ft->kind == QB_FAULT_KILL && b->pid > 0)
+            kill(b->pid, SIGKILL); /* found out by the wait for its reply */
+        if (ft->kind == QB_FAULT_FLIP)
+            b->flip_next = 1;
+    }
+    /* frames beyond what one request holds go ahead in 'R' batches, each
+     * answered at once; all verdicts are counted with the tick's */
+    b->nsent = 0;
+    while (QB_TICK_HEAD + frames_size(b, b->nsent, b->nrx) > UAV_MSG_MAX) {
+        int to = b->nsent;
+        while (to < b->nrx && 8 + frames_size(b, b->nsent, to + 1) <= UAV_MSG_MAX)
+            to++;
+        begin(b, 'R');
+        put_u(b, now, 4);
+        put_frames(b, b->nsent, to);
+        if (transact(b, 'r') != 0)
+            return QB_LOST;
+        struct get g = { b->reply, b->reply_len, 3, 0 };
+        take_verdicts(b, &g, b->nsent, to);
+        if (g.bad)
+            return lose(b, "bad reply to a frames request");
+        b->nsent = to;
+    }
+    begin(b, 'T');
+    put_u(b, now, 4);
+    put_f(b, pose->x);
+    put_f(b, pose->y);
+    put_f(b, pose->z);
+    put_u(b, (uint64_t)b->leave, 1);
+    put_f(b, b->speed);
+    put_u(b, (uint64_t)(uint16_t)det_id, 2);
+    put_f(b, det_x);
+    put_f(b, det_y);
+    put_frames(b, b->nsent, b->nrx);
+    b->leave = 0;
+    b->speed = 0;
+    b->pending = 1;
+    return send_req(b);
+}
+
+int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *out,
+                   const struct qb_counts *c, const char **what)
+{
+    static const char *whats[] = { "", "vigil_agent_detect", "vigil_agent_step",
+                                   "vigil_agent_tx", "vigil_agent_tx (more than 64 frames "
+                                   "in one tick)", "the tick reply (too big)",
+                                   "vigil_agent_set_speed", "a tick before the boot" };
+    *what = "the emulated UAV";
+    if (b->lost || !b->pending)
+        return QB_LOST;
+    b->pending = 0;
+    if (wait_msg(b, 't') != 0)
+        return QB_LOST;
+    struct get g = { b->reply, b->reply_len, 3, 0 };
+    take_verdicts(b, &g, b->nsent, b->nrx);
+    int nf = (int)get_u(&g, 1);
+    for (int k = 0; k < nf && !g.bad; k++) {
+        int len = (int)get_u(&g, 1);
+        if (g.at + (size_t)len > g.n) {
+            g.bad = 1;
+            break;
+        }
+        if (emit(user, g.p + g.at, len) != 0) {
+            *what = "sending a frame";
+            return VIGIL_ERR_STATE;
+        }
+        g.at += (size_t)len;
+    }
+    int rc = (int16_t)get_u(&g, 2);
+    unsigned wh = (unsigned)get_u(&g, 1);
+    struct vigil_cmd cmd;
+    cmd.x = get_f(&g);
+    cmd.y = get_f(&g);
+    cmd.z = get_f(&g);
+    cmd.speed = get_f(&g);
+    cmd.mode = (uint8_t)get_u(&g, 1);
+    int has_view = (int)get_u(&g, 1);
+    float s = get_f(&g), a = get_f(&g), bb = get_f(&g), vmax = get_f(&g);
+    int8_t dir = (int8_t)get_u(&g, 1);
+    int32_t known = (int32_t)get_u(&g, 4);
+    uint32_t rx_ok = (uint32_t)get_u(&g, 4), rx_rej = (uint32_t)get_u(&g, 4);
+    uint32_t work = (uint32_t)get_u(&g, 4);
+    if (rc != 0) { /* the agent's own error: fatal, like in-process */
+        *what = wh < sizeof whats / sizeof whats[0] ? whats[wh] : "the image";
+        return rc;
+    }
+    if (g.bad || g.at != g.n)
+        return lose(b, "malformed tick reply (%zu bytes)", b->reply_len);
+    for (int i = 0; i < b->nrx; i++) {
+        int v = b->verd[i];
+        if (v == 0) {
+            (*c->ok)++;
+            if (b->rxflip[i])
+                (*c->corrupt_ok)++;
+        } else {
+            (*c->rej)++;
+            if (-v > 0 && -v < 32)
+                c->code[-v]++;
+        }
+    }
+    b->nrx = b->nsent = 0;
+    out->cmd = cmd;
+    if (has_view) {
+        out->s = s;
+        out->a = a;
+        out->b = bb;
+        out->dir = dir;
+        out->vmax = vmax;
+    }
+    out->known = known;
+    out->rx_ok = rx_ok;
+    out->rx_rej = rx_rej;
+    b->ticks++;
+    b->work_sum += work;
+    if (work > b->work_max)
+        b->work_max = work;
+    return 0;
+}
+
+const char *qb_error(const struct qb *b)
+{
+    return b->err;
+}
+
+int qb_lost(const struct qb *b)
+{
+    return b->lost;
+}
+
+void qb_close(struct qb *b, FILE *f, int tick_ms)
+{
+    (void)tick_ms;
+    if (!b)
+        return;
+    if (f) {
+        fprintf(f, "[uav %d]\n", b->id);
+        if (b->lost)
+            fprintf(f, "lost = %s\n", b->err);
+        if (!b->lost && b->pid > 0) {
+            begin(b, 'S');
+            if (transact(b, 's') == 0) {
+                struct get g = { b->reply, b->reply_len, 3, 0 };
+                uint32_t boot = (uint32_t)get_u(&g, 4), bad = (uint32_t)get_u(&g, 4);
+                uint32_t used = (uint32_t)get_u(&g, 4), size = (uint32_t)get_u(&g, 4);
+                uint32_t ticks = (uint32_t)get_u(&g, 4);
+                uint64_t sum = get_u(&g, 8);
+                uint32_t mx = (uint32_t)get_u(&g, 4);
+                fprintf(f, "boot = %u\nlink_refused_by_image = %u\nstack_used = %u\n"
+                           "stack_size = %u\nimage_ticks = %u\n", boot, bad, used, size, ticks);
+                /* FPGAIO counter: 25 MHz, 40 ns a count; with -icount shift=S
+                 * an instruction takes 2^S ns of virtual time */
+                if (b->o.icount > 0 && ticks > 0) {
+                    double per = 40.0 / (double)(1 << b->o.icount);
+                    fprintf(f, "icount_shift = %d\ninstr_per_tick_mean = %.0f\n"
+                               "instr_per_tick_max = %.0f\n", b->o.icount,
+                            (double)sum / ticks * per, mx * per);
+                }
+            } else {
+                fprintf(f, "stats = %s\n", b->err);
+            }
+        }
+        fprintf(f, "requests = %llu\nresent = %llu\nrefusals_from_image = %llu\n"
+                   "bad_frames_from_image = %llu\n\n",
+                (unsigned long long)b->requests, (unsigned long long)b->resent,
+                (unsigned long long)b->naks_seen, (unsigned long long)b->host_bad);
+    }
+    if (b->pid > 0) {
+        kill(b->pid, SIGKILL);
+        waitpid(b->pid, NULL, 0);
+    }
+    if (b->fd >= 0)
+        close(b->fd);
+    free(b);
+}
