@@ -545,12 +545,19 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
     put_f(b, pose->x);
     put_f(b, pose->y);
     put_f(b, pose->z);
-    put_u(b, (uint64_t)b->leave, 1);
-    put_f(b, b->speed);
-    put_u(b, (uint64_t)(uint16_t)det_id, 2);
-    put_f(b, det_x);
-    put_f(b, det_y);
-    put_frames(b, b->nsent, b->nrx);
+    unsigned flags = (b->leave ? UAV_TICK_LEAVE : 0u) | (b->speed > 0.0f ? UAV_TICK_SPEED : 0u) |
+                     (det_id > 0 ? UAV_TICK_DETECT : 0u) |
+                     (b->nrx > b->nsent ? UAV_TICK_FRAMES : 0u);
+    put_u(b, flags, 1);
+    if (flags & UAV_TICK_SPEED)
+        put_f(b, b->speed);
+    if (flags & UAV_TICK_DETECT) {
+        put_u(b, (uint64_t)(uint16_t)det_id, 2);
+        put_f(b, det_x);
+        put_f(b, det_y);
+    }
+    if (flags & UAV_TICK_FRAMES)
+        put_frames(b, b->nsent, b->nrx);
     b->leave = 0;
     b->speed = 0;
     b->pending = 1;

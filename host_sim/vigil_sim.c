@@ -30,7 +30,7 @@ static void usage(void)
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
             "                 [--no-baseline] [--no-log] [--duration S] [--seed N] [--quiet]\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
-            "                  [--target-icount SHIFT] [--target-fault kill|flip:ID@S]...]\n");
+            "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|flip:ID@S]...]\n");
     exit(2);
 }
 
@@ -61,9 +61,10 @@ int main(int argc, char **argv)
     int distributed = 0, baseline = 1, log = 1, quiet = 0;
     double duration = 0;
     long long seed = -1;
-    static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf" };
+    static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
+                                  .icount = 6 };
     const char *tgt_spec = NULL, *faults[QB_MAX_FAULTS + 1];
-    int n_faults = 0;
+    int n_faults = 0, icount_set = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
@@ -88,7 +89,7 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--qemu") && i + 1 < argc)
             tgt.qemu = argv[++i];
         else if (!strcmp(argv[i], "--target-icount") && i + 1 < argc)
-            tgt.icount = atoi(argv[++i]);
+            tgt.icount = atoi(argv[++i]), icount_set = 1;
         else if (!strcmp(argv[i], "--target-fault") && i + 1 < argc && n_faults <= QB_MAX_FAULTS)
             faults[n_faults++] = argv[++i];
         else if (argv[i][0] == '-' || file)
@@ -115,7 +116,11 @@ int main(int argc, char **argv)
             fprintf(stderr, "vigil-sim: %s\n", err);
             return 1;
         }
-    if (!tgt_spec && (n_faults || tgt.icount)) {
+    if (tgt.icount < 0 || tgt.icount > 10) {
+        fprintf(stderr, "vigil-sim: --target-icount %d: expected 0 (off) .. 10\n", tgt.icount);
+        return 1;
+    }
+    if (!tgt_spec && (n_faults || icount_set)) {
         fprintf(stderr, "vigil-sim: --target-fault and --target-icount need --target\n");
         return 1;
     }

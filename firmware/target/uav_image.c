@@ -276,23 +276,32 @@ static void do_tick(struct rd *r, struct wr *w)
     pose.x = rd_f(r);
     pose.y = rd_f(r);
     pose.z = rd_f(r);
-    uint32_t leave = rd_u(r, 1u);
-    float speed = rd_f(r);
-    int16_t det_id = (int16_t)rd_u(r, 2u);
-    float det_x = rd_f(r), det_y = rd_f(r);
+    uint32_t flags = rd_u(r, 1u);
+    float speed = (flags & UAV_TICK_SPEED) != 0u ? rd_f(r) : 0.0f;
+    int16_t det_id = 0;
+    float det_x = 0.0f, det_y = 0.0f;
+    if ((flags & UAV_TICK_DETECT) != 0u) {
+        det_id = (int16_t)rd_u(r, 2u);
+        det_x = rd_f(r);
+        det_y = rd_f(r);
+    }
     if (r->bad != 0u) {
         return;
     }
     int rc = 0;
     uint8_t what = UAV_WHAT_NONE;
-    if (leave != 0u) {
+    if ((flags & UAV_TICK_LEAVE) != 0u) {
         vigil_agent_leave(&uav.agent);
     }
     if (speed > 0.0f) {
         rc = vigil_agent_set_speed(&uav.agent, speed);
         what = UAV_WHAT_CMDS;
     }
-    rx_frames(r, w, now);
+    if ((flags & UAV_TICK_FRAMES) != 0u) {
+        rx_frames(r, w, now);
+    } else {
+        wr_u(w, 0u, 1u);
+    }
     struct vigil_cmd cmd;
     memset(&cmd, 0, sizeof cmd);
     if (rc == 0 && det_id > 0) {

@@ -18,8 +18,11 @@
  *               -> 'b' rc i16, boot u32 (the agent starts with
  *               seq0 = boot << UAV_SEQ_SHIFT)
  *   'R' frames  now u32, n u8, n x (len u8, bytes)         -> 'r' n u8, n x rc i8
- *   'T' tick    now u32, x y z f32, leave u8, speed f32, det_id i16,
- *               det_x det_y f32, n u8, n x (len u8, bytes) (frames heard)
+ *   'T' tick    now u32, x y z f32, flags u8 (UAV_TICK_*), then only the
+ *               parts the flags name: speed f32; det_id i16, det_x det_y
+ *               f32; n u8, n x (len u8, bytes) (frames heard). The usual
+ *               tick is 20 bytes, 29 on the wire: the UART's byte rate is
+ *               what an emulated UAV's tick costs.
  *               -> 't' n u8, n x rc i8 (verdicts, in order), ntx u8,
  *               ntx x (len u8, bytes) (frames to send), rc i16 (step),
  *               what u8 (UAV_WHAT_*), cmd x y z speed f32, mode u8,
@@ -41,6 +44,11 @@
 #define UAV_MSG_MAX 6144u     /* largest message either way (the boot message
                                  with VIGIL_PATH_MAX_PTS points is 4.1 KB) */
 #define UAV_MAX_FRAMES 64     /* frames per tick either way */
+
+#define UAV_TICK_LEAVE 0x1u   /* announce the leave */
+#define UAV_TICK_SPEED 0x2u   /* a new vmax follows */
+#define UAV_TICK_DETECT 0x4u  /* a detection follows */
+#define UAV_TICK_FRAMES 0x8u  /* frames heard follow */
 
 #define UAV_WHAT_NONE 0u
 #define UAV_WHAT_DETECT 1u
