@@ -4,6 +4,7 @@
 # (library functions count 0: their frames are the toolchain's). Prints the
 # deepest entry points with their chains; fails on recursion (a cycle in
 # the call graph) or an indirect call the graph cannot follow.
+# -v entry=NAME: that function only (an image's reset handler, say).
 function field(s, key,   i, rest) {
     i = index(s, key ": \"")
     if (i == 0) return ""
@@ -39,7 +40,7 @@ function depth(f,   i, d, best) {
     out[s, ++nout[s]] = d
 }
 END {
-    for (f in seen) if (f !~ /:/ && f ~ /^vigil_/) { depth(f); pub[++np] = f }
+    for (f in seen) if (f !~ /:/ && (entry != "" ? f == entry : f ~ /^vigil_/)) { depth(f); pub[++np] = f }
     # sort entry points by depth, deepest first
     for (i = 1; i <= np; i++) for (j = i + 1; j <= np; j++)
         if (memo[pub[j]] > memo[pub[i]]) { t = pub[i]; pub[i] = pub[j]; pub[j] = t }

@@ -26,3 +26,36 @@ $(SIM_DIR)/obj/world.o $(SIM_DIR)/asan/world.o: host_sim/qemu_bridge.h
 # (it calls the core's link framing: the library once more after it)
 $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim: SIM_LIBS := $(SIM_CORE_LIB) $(SIM_LIBS)
 $(SIM_DIR)/vigil-sim-asan: SIM_LIBS := $(BUILD)/host/libvigil.a $(SIM_LIBS)
+
+# make test-sim: the framing's suite and the emulated-UAV tests too
+# (tests/sim/test_target*.sh, picked up by its glob) need the image.
+SIM_UNIT_TESTS += $(BUILD)/host/test_link
+test-sim: deps-target $(UAV_ELF) $(BUILD)/host/test_link
+
+EXTRA_PHONY += sim-target size-image
+
+sim-target: sim-build deps-target $(UAV_ELF) ## urban6 with all six UAVs on emulated Cortex-M4s (the flight image on QEMU), cmp against the host run
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/host --quiet
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/target --target all \
+	  --target-image $(UAV_ELF) --quiet
+	@n=$(basename $(notdir $(SIM_SCENARIO))); fail=0; \
+	for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt info.csv \
+	    tracks_noncoop.csv vigil.lcmlog; do \
+	  if cmp -s out/host/$$n/$$f out/target/$$n/$$f; then echo "  $$f: byte-identical"; \
+	  else echo "  $$f: DIFFERS"; fail=1; fi; \
+	done; \
+	sed 's/^/  /' out/target/$$n/wallclock.txt; \
+	awk '/^\[uav/ { u = $$2 } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
+	  /^stack_used/ { s[u] = $$3 } END { for (k in m) printf "  UAV %s instructions per tick: mean %s, worst %s; stack %s B\n", k, m[k], x[k], s[k] }' \
+	  out/target/$$n/target.txt | sort; \
+	echo "  per-UAV counters: out/target/$$n/target.txt"; exit $$fail
+
+size-image: deps-target $(UAV_ELF) ## the flight image: sections, memory map, static stack bound
+	@echo "== $(UAV_ELF): sections (bytes)"
+	@$(ARM_SIZE) -A $(UAV_ELF) | awk '$$1 ~ /^\.(vectors|text|ARM\.exidx|data|bss|noinit)$$/ { printf "  %-10s %7d  at 0x%08x\n", $$1, $$2, $$3 }'
+	@lo=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__StackLimit" { print $$1 }'); \
+	hi=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__stack" { print $$1 }'); \
+	printf '  %-10s %7d  at 0x%s (grows down from 0x%s)\n' stack $$((0x$$hi - 0x$$lo)) $$lo $$hi
+	@$(ARM_SIZE) -B $(UAV_ELF) | awk 'NR == 2 { printf "  flash %d B (.text + .data), RAM %d B (.data + .bss) + .noinit + stack\n", $$1 + $$2, $$2 + $$3 }'
+	@echo "== static stack bound of the image (frames + deepest callee chain; libc/libm frames count 0)"
+	@awk -v entry=uav_reset -f tools/stack-depth.awk $(BUILD)/arm/core/*.ci $(BUILD)/arm/uav/uav_image.ci

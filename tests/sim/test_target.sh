@@ -1,0 +1,40 @@
+#!/bin/sh
+# Emulated UAVs give the host run's results, bit for bit: urban6 with all
+# six UAVs running the flight image on emulated Cortex-M4s (qemu-system-arm,
+# mps2-an386), then a mixed team (UAVs 1, 3 and 5 emulated), against the
+# in-process run. The run is cut to TARGET_DURATION s (400 by default) to
+# keep make test-sim short; make sim-target compares the full 6000 s.
+. tests/sim/lib.sh
+D=${TARGET_DURATION:-400}
+IMG=$BUILD/arm/uav.elf
+[ -f "$IMG" ] || { bad "no flight image $IMG (make firmware)"; finish; }
+sc=host_sim/scenarios/urban6.ini
+"$SIM" $sc --out "$TMP/host" --duration "$D" --no-baseline --quiet 2>"$TMP/host.err" ||
+  { bad "host run failed: $(cat "$TMP/host.err")"; finish; }
+for t in all 1,3,5; do
+  echo "urban6, $D s, --target $t"
+  start=$(date +%s)
+  if ! "$SIM" $sc --out "$TMP/t$t" --duration "$D" --no-baseline --quiet --target "$t" \
+      --target-image "$IMG" 2>"$TMP/t.err"; then
+    bad "--target $t run failed: $(cat "$TMP/t.err")"; continue
+  fi
+  ok "ran in $(( $(date +%s) - start )) s wall"
+  for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt info.csv vigil.lcmlog; do
+    if cmp -s "$TMP/host/urban6/$f" "$TMP/t$t/urban6/$f"; then ok "$f byte-identical"
+    else bad "$f differs from the host run"; fi
+  done
+  n=$(grep -c '^\[uav' "$TMP/t$t/urban6/target.txt")
+  want=$([ "$t" = all ] && echo 5 || echo 3) # UAV 6 joins at 1200 s
+  [ "$D" -gt 1200 ] && [ "$t" = all ] && want=6
+  check "$n == $want" "$n emulated UAV(s) reported in target.txt"
+  check "$(grep -c '^boot = 0' "$TMP/t$t/urban6/target.txt") == $want" "each booted once (boot count 0)"
+  grep -q '^lost' "$TMP/t$t/urban6/target.txt" && bad "an emulator was lost" || ok "no emulator lost"
+done
+# the check above must be able to fail: a different seed is not identical
+"$SIM" $sc --out "$TMP/seed" --duration 100 --no-baseline --quiet --seed 2 --target 1 \
+  --target-image "$IMG" 2>/dev/null
+"$SIM" $sc --out "$TMP/host100" --duration 100 --no-baseline --quiet 2>/dev/null
+cmp -s "$TMP/seed/urban6/tracks.csv" "$TMP/host100/urban6/tracks.csv" &&
+  bad "another seed gave identical tracks: the comparison sees nothing" ||
+  ok "another seed gives other tracks (the comparison can fail)"
+finish
