@@ -660,6 +660,8 @@ void qb_close(struct qb *b, FILE *f, int tick_ms)
         return;
     if (f) {
         fprintf(f, "[uav %d]\n", b->id);
+        if (!b->ran && !b->lost)
+            fprintf(f, "started = 0\n");
         if (b->lost)
             fprintf(f, "lost = %s\n", b->err);
         if (!b->lost && b->pid > 0) {

@@ -24,10 +24,10 @@ for t in all 1,3,5; do
     else bad "$f differs from the host run"; fi
   done
   n=$(grep -c '^\[uav' "$TMP/t$t/urban6/target.txt")
+  check "$n == $([ "$t" = all ] && echo 6 || echo 3)" "$n emulated UAV(s) reported in target.txt"
   want=$([ "$t" = all ] && echo 5 || echo 3) # UAV 6 joins at 1200 s
   [ "$D" -gt 1200 ] && [ "$t" = all ] && want=6
-  check "$n == $want" "$n emulated UAV(s) reported in target.txt"
-  check "$(grep -c '^boot = 0' "$TMP/t$t/urban6/target.txt") == $want" "each booted once (boot count 0)"
+  check "$(grep -c '^boot = 0' "$TMP/t$t/urban6/target.txt") == $want" "$want booted once (boot count 0)"
   grep -q '^lost' "$TMP/t$t/urban6/target.txt" && bad "an emulator was lost" || ok "no emulator lost"
 done
 # the check above must be able to fail: a different seed is not identical
