@@ -29,6 +29,7 @@ struct qb {
     int lost;
     int ran;              /* the emulator has booted an agent before */
     char err[256];
+    char ram[64];         /* the board's PSRAM (.noinit), a file: outlives the emulator */
     uint16_t seq;
     struct vigil_link_rx rx;
     uint8_t rxbuf[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
@@ -45,6 +46,8 @@ struct qb {
     uint8_t rxflip[QB_FRAMES_MAX];
     int nrx, nsent;       /* frames queued; of them sent in 'R' batches */
     int8_t verd[QB_FRAMES_MAX]; /* verdicts of the frames heard */
+    uint8_t inbuf[4096];  /* bytes read from the UART, not yet decoded */
+    size_t in_at, in_n;
     int flip_next;        /* flip one bit of the next request on the wire */
     int pending;          /* a tick request is out */
     uint64_t ticks, work_sum;
@@ -92,9 +95,11 @@ int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
             kind = QB_FAULT_KILL;
         else if (!strcmp(k, "flip"))
             kind = QB_FAULT_FLIP;
+        else if (!strcmp(k, "restart"))
+            kind = QB_FAULT_RESTART;
     }
     if (!kind || id < 1 || id > 65534 || !(at >= 0) || o->n_fault == QB_MAX_FAULTS) {
-        snprintf(err, cap, "--target-fault %s: expected kill:ID@SECONDS or flip:ID@SECONDS"
+        snprintf(err, cap, "--target-fault %s: expected kill|flip|restart:ID@SECONDS"
                  " (at most %d)", spec, QB_MAX_FAULTS);
         return -1;
     }
@@ -147,6 +152,17 @@ struct qb *qb_new(const struct qb_opts *o, int id, const char *outdir)
     b->fd = -1;
     if (outdir)
         snprintf(b->log, sizeof b->log, "%s/qemu_%d.log", outdir, id);
+    /* a fresh file per run: the first boot finds no boot count */
+    const char *tmp = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
+    snprintf(b->ram, sizeof b->ram, "%.40s/vigil-psram.XXXXXX", tmp);
+    int fd = mkstemp(b->ram);
+    if (fd < 0 || ftruncate(fd, 16 << 20) != 0) {
+        if (fd >= 0)
+            close(fd);
+        free(b);
+        return NULL;
+    }
+    close(fd);
     return b;
 }
 
@@ -162,9 +178,11 @@ static int launch(struct qb *b)
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
         return lose(b, "socketpair: %s", strerror(errno));
-    char icount[64];
+    char icount[64], ram[128];
     snprintf(icount, sizeof icount, "shift=%d,sleep=off", b->o.icount);
-    const char *argv[24];
+    snprintf(ram, sizeof ram, "memory-backend-file,id=psram,size=16M,share=on,mem-path=%s",
+             b->ram);
+    const char *argv[28];
     int a = 0;
     argv[a++] = b->o.qemu;
     argv[a++] = "-M";
@@ -179,6 +197,10 @@ static int launch(struct qb *b)
     argv[a++] = "stdio,id=uart0,signal=off";
     argv[a++] = "-serial";
     argv[a++] = "chardev:uart0";
+    argv[a++] = "-object";
+    argv[a++] = ram;
+    argv[a++] = "-machine";
+    argv[a++] = "memory-backend=psram";
     if (b->o.icount > 0) {
         argv[a++] = "-icount";
         argv[a++] = icount;
@@ -206,6 +228,7 @@ static int launch(struct qb *b)
     b->fd = sv[0];
     b->pid = pid;
     fcntl(b->fd, F_SETFL, fcntl(b->fd, F_GETFL) | O_NONBLOCK);
+    b->in_at = b->in_n = 0; /* nothing of a previous emulator is kept */
     if (vigil_link_rx_init(&b->rx, b->rxbuf, sizeof b->rxbuf) != 0)
         return lose(b, "link init");
     return 0;
@@ -215,7 +238,11 @@ static const char *exit_why(struct qb *b)
 {
     static char why[96];
     int st;
-    if (b->pid > 0 && waitpid(b->pid, &st, WNOHANG) == b->pid) {
+    pid_t r = 0;
+    /* its UART closed: the process is exiting, give it a second to finish */
+    for (int k = 0; b->pid > 0 && k < 100 && (r = waitpid(b->pid, &st, WNOHANG)) == 0; k++)
+        usleep(10000);
+    if (b->pid > 0 && r == b->pid) {
         b->pid = -1;
         if (WIFSIGNALED(st))
             snprintf(why, sizeof why, "the emulator was killed (signal %d)", WTERMSIG(st));
@@ -230,7 +257,7 @@ static int write_all(struct qb *b, const uint8_t *p, size_t n)
 {
     int64_t t0 = now_ms();
     while (n > 0) {
-        ssize_t w = write(b->fd, p, n);
+        ssize_t w = send(b->fd, p, n, MSG_NOSIGNAL); /* a dead emulator: EPIPE, not SIGPIPE */
         if (w > 0) {
             p += w;
             n -= (size_t)w;
@@ -270,9 +297,18 @@ static int wait_msg(struct qb *b, uint8_t want)
 {
     int64_t t0 = now_ms();
     int retries = 0;
-    uint8_t buf[4096];
     for (;;) {
-        ssize_t n = read(b->fd, buf, sizeof buf);
+        /* bytes left over from the last read first: a reply and the next
+         * message (the hello after a reset) often come in one read */
+        ssize_t n = 0;
+        if (b->in_at < b->in_n) {
+            n = (ssize_t)(b->in_n - b->in_at);
+        } else {
+            b->in_at = b->in_n = 0;
+            n = read(b->fd, b->inbuf, sizeof b->inbuf);
+            if (n > 0)
+                b->in_n = (size_t)n;
+        }
         if (n == 0)
             return lose(b, "%s", exit_why(b));
         if (n < 0) {
@@ -280,14 +316,15 @@ static int wait_msg(struct qb *b, uint8_t want)
                 return lose(b, "%s (read: %s)", exit_why(b), strerror(errno));
             int left = (int)(QB_WAIT_MS - (now_ms() - t0));
             if (left <= 0)
-                return lose(b, "the emulator did not answer in %d ms", QB_WAIT_MS);
+                return lose(b, "the emulator did not answer in %d ms (request '%c' %u)",
+                            QB_WAIT_MS, b->req_len ? b->req[0] : '-', b->seq);
             struct pollfd pfd = { b->fd, POLLIN, 0 };
             poll(&pfd, 1, left);
             continue;
         }
-        for (ssize_t i = 0; i < n; i++) {
+        while (b->in_at < b->in_n) {
             const uint8_t *p = NULL;
-            int r = vigil_link_rx_byte(&b->rx, buf[i], &p);
+            int r = vigil_link_rx_byte(&b->rx, b->inbuf[b->in_at++], &p);
             int resend = 0;
             if (r < 0) {
                 b->host_bad++;
@@ -303,8 +340,7 @@ static int wait_msg(struct qb *b, uint8_t want)
                 } else if (p[0] == want && (want == 'H' || seq == b->seq)) {
                     memcpy(b->reply, p, (size_t)r);
                     b->reply_len = (size_t)r;
-                    /* bytes after it belong to nothing we asked for */
-                    return 0;
+                    return 0; /* the bytes after it wait for the next call */
                 } else if (p[0] == '!' && seq == b->seq) {
                     return lose(b, "the image refused request %u (%s)", seq,
                                 r > 3 && p[3] == 2 ? "reply too big" : "malformed");
@@ -698,5 +734,15 @@ void qb_close(struct qb *b, FILE *f, int tick_ms)
     }
     if (b->fd >= 0)
         close(b->fd);
+    unlink(b->ram);
     free(b);
+}
+
+int qb_restart_due(const struct qb *b, int32_t tick)
+{
+    for (int f = 0; f < b->o.n_fault; f++)
+        if (b->o.fault[f].id == b->id && b->o.fault[f].tick == tick &&
+            b->o.fault[f].kind == QB_FAULT_RESTART)
+            return 1;
+    return 0;
 }

@@ -14,8 +14,9 @@
  * UAV's silent failure.
  *
  * A rejoin (the world reboots the agent) resets the emulated MCU
- * (SYSRESETREQ); the image's boot count in .noinit RAM must then equal the
- * world's, which the bridge checks.
+ * (SYSRESETREQ), or starts a lost emulator again; the image's boot count
+ * in .noinit RAM (the board's PSRAM, a file that outlives the emulator)
+ * must then equal the world's, which the bridge checks.
  */
 #ifndef HOST_SIM_QEMU_BRIDGE_H
 #define HOST_SIM_QEMU_BRIDGE_H
@@ -34,7 +35,10 @@
 #define QB_LOST (-1000)    /* returned when the emulator is lost */
 
 /* A fault to inject, for tests: at tick `tick`, UAV `id`'s emulator is
- * killed (SIGKILL) or one bit of the tick request on its UART is flipped. */
+ * killed (SIGKILL), or one bit of the tick request on its UART is flipped,
+ * or (restart) a lost emulator is started again: a new process, but the
+ * board's PSRAM (a file, where the image keeps its boot count) is the
+ * same, as a battery-backed RAM would be; the UAV rejoins. */
 struct qb_fault {
     int id;
     int32_t tick;
@@ -42,6 +46,7 @@ struct qb_fault {
 };
 #define QB_FAULT_KILL 1
 #define QB_FAULT_FLIP 2
+#define QB_FAULT_RESTART 3
 
 struct qb_opts {
     uint8_t all;                /* every UAV emulated */
@@ -56,7 +61,7 @@ struct qb_opts {
 };
 
 /* --target SPEC ("all" or "1,3,5"), --target-fault SPEC ("kill:3@1500",
- * "flip:2@100": UAV @ seconds, ticks of tick_ms). Return 0 or -1 with a
+ * "flip:2@100", "restart:3@1600": UAV @ seconds, ticks of tick_ms). Return 0 or -1 with a
  * message in err. */
 int qb_parse_target(struct qb_opts *o, const char *spec, char *err, size_t cap);
 int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
@@ -99,6 +104,9 @@ struct qb_counts {
  * agent (fatal) with *what naming the call. */
 int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *out,
                    const struct qb_counts *cnt, const char **what);
+
+/* A restart of this lost emulator is due at `tick`. */
+int qb_restart_due(const struct qb *b, int32_t tick);
 
 const char *qb_error(const struct qb *b);
 int qb_lost(const struct qb *b);

@@ -549,7 +549,8 @@ static int apply_events(struct world *w)
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);
             add_dist(w, SIM_EV_JOIN, sc->uav[i].id);
         }
-        if (w->u[i].rejoin) { /* distributed: a node started again */
+        if (w->u[i].rejoin || /* distributed: a node started again; or an emulator */
+            (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick))) {
             if (uav_join(w, i) != 0)
                 return -1;
             log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);

@@ -13,8 +13,8 @@
  * handling of a tick (tick() below) stays as it is.
  *
  * State: one static object (struct uav) in .bss holds the agent, the path
- * and the link buffers; a boot count lives in .noinit RAM, which a reset
- * leaves as it was, so that a rebooted UAV starts its frame sequence
+ * and the link buffers; a boot count lives in no-init RAM (the PSRAM, which
+ * a reset leaves as it was), so that a rebooted UAV starts its frame sequence
  * numbers past the ones it used before (seq0 = boot << 20) and a keyed
  * team accepts it again. No heap, no C runtime beyond memcpy / memset and
  * the float maths the core calls, no interrupts taken: the UART's receive
@@ -53,13 +53,15 @@
 extern uint32_t __etext, __data_start__, __data_end__, __bss_start__, __bss_end__;
 extern uint32_t __stack, __StackLimit;
 
-/* Survives a reset (not loaded, not cleared). */
+/* Survives a reset: neither loaded nor cleared (uav.ld places it at the
+ * start of the PSRAM, outside every program header). */
 struct persist {
     uint32_t magic;
     uint32_t boot;
     uint32_t check; /* ~magic ^ boot */
 };
-__attribute__((section(".noinit"))) static struct persist persist;
+extern struct persist uav_persist;
+#define persist uav_persist
 
 struct uav {
     struct vigil_agent agent;

@@ -12,9 +12,9 @@ IMG=$BUILD/arm/uav.elf
 [ -f "$IMG" ] || { bad "no flight image $IMG (make firmware)"; finish; }
 T="--target-image $IMG"
 
-echo "SIGKILL of UAV 2's emulator at 50 s (tests/sim/target4.ini, all emulated)"
-"$SIM" tests/sim/target4.ini --out "$TMP/kill" --duration 420 --no-log --quiet --target all \
-  $T --target-fault kill:2@50 2>"$TMP/kill.err"
+echo "SIGKILL of UAV 2's emulator at 50 s, a new one at 250 s (tests/sim/target4.ini, all emulated)"
+"$SIM" tests/sim/target4.ini --out "$TMP/kill" --duration 520 --no-log --quiet --target all \
+  $T --target-fault kill:2@50 --target-fault restart:2@250 2>"$TMP/kill.err"
 rc=$?
 r=$TMP/kill/target4/results.txt
 check "$rc == 0" "the run completed (exit $rc)"
@@ -27,9 +27,16 @@ check "$(value lost_2_conv "$r") >= 0" "the team converged $(value lost_2_conv "
 grep -q "UAV 2 lost at t = 50.0 s: the team converged" "$TMP/kill/target4/summary.txt" &&
   ok "summary: $(grep 'UAV 2 lost' "$TMP/kill/target4/summary.txt" | sed 's/^ *//')" ||
   bad "summary does not report the loss and the convergence"
-check "$(value n_live_end "$r") == 3" "3 live UAVs at the end: $(value n_live_end "$r")"
-grep -q "^lost = the emulator was killed" "$TMP/kill/target4/target.txt" &&
-  ok "target.txt: UAV 2 lost" || bad "target.txt does not say UAV 2 was lost"
+# the new emulator: a new process, the same PSRAM file, so boot count 1,
+# seq0 = 1 << 20, and the keyed team takes its frames
+check "$(value reboots "$r") == 1" "UAV 2 rejoined (reboots $(value reboots "$r"))"
+check "$(awk '/^\[uav 2\]/ { u = 1; next } /^\[/ { u = 0 } u && /^boot = / { print $3 }' \
+  "$TMP/kill/target4/target.txt") == 1" "the new emulator's image counted boot 1 (from its PSRAM)"
+check "$(value rx_rej_replay "$r") == 0" "no frame refused as a replay: $(value rx_rej_replay "$r")"
+check "$(value n_live_end "$r") == 4" "4 live UAVs at the end: $(value n_live_end "$r")"
+grep -q "t = *250 s  join of UAV 2: converged after" "$TMP/kill/target4/summary.txt" &&
+  ok "summary: $(grep 'join of UAV 2' "$TMP/kill/target4/summary.txt" | sed 's/^ *//')" ||
+  bad "the team did not converge after UAV 2 rejoined"
 
 echo "reboots in a keyed team (tests/sim/target4r.ini, UAVs 2 and 3 emulated)"
 "$SIM" tests/sim/target4r.ini --out "$TMP/rh" --quiet 2>"$TMP/rh.err" || bad "host run failed"
