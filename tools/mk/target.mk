@@ -45,7 +45,7 @@ sim-target: sim-build deps-target $(UAV_ELF) ## urban6 with all six UAVs on emul
 	  else echo "  $$f: DIFFERS"; fail=1; fi; \
 	done; \
 	sed 's/^/  /' out/target/$$n/wallclock.txt; \
-	awk '/^\[uav/ { u = $$2 } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
+	awk '/^\[uav/ { u = $$2; sub(/\]/, "", u) } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
 	  /^stack_used/ { s[u] = $$3 } END { for (k in m) printf "  UAV %s instructions per tick: mean %s, worst %s; stack %s B\n", k, m[k], x[k], s[k] }' \
 	  out/target/$$n/target.txt | sort; \
 	echo "  per-UAV counters: out/target/$$n/target.txt"; exit $$fail
