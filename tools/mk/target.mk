@@ -55,7 +55,13 @@ size-image: deps-target $(UAV_ELF) ## the flight image: sections, memory map, st
 	@$(ARM_SIZE) -A $(UAV_ELF) | awk '$$1 ~ /^\.(vectors|text|ARM\.exidx|data|bss|noinit)$$/ { printf "  %-10s %7d  at 0x%08x\n", $$1, $$2, $$3 }'
 	@lo=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__StackLimit" { print $$1 }'); \
 	hi=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__stack" { print $$1 }'); \
-	printf '  %-10s %7d  at 0x%s (grows down from 0x%s)\n' stack $$((0x$$hi - 0x$$lo)) $$lo $$hi
-	@$(ARM_SIZE) -B $(UAV_ELF) | awk 'NR == 2 { printf "  flash %d B (.text + .data), RAM %d B (.data + .bss) + .noinit + stack\n", $$1 + $$2, $$2 + $$3 }'
+	printf '  %-10s %7d  at 0x%s (grows down from 0x%s)\n' stack $$((0x$$hi - 0x$$lo)) $$lo $$hi; \
+	$(ARM_NM) -S $(UAV_ELF) >/dev/null; printf '  %-10s %7d  at 0x%s (PSRAM: the boot count, kept across resets)\n' persist 12 \
+	  $$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "uav_persist" { print $$1 }')
+	@$(ARM_SIZE) -B $(UAV_ELF) | awk 'NR == 2 { printf "  flash %d B (.text + .data), RAM %d B (.data + .bss) + stack\n", $$1 + $$2, $$2 + $$3 }'
 	@echo "== static stack bound of the image (frames + deepest callee chain; libc/libm frames count 0)"
 	@awk -v entry=uav_reset -f tools/stack-depth.awk $(BUILD)/arm/core/*.ci $(BUILD)/arm/uav/uav_image.ci
+
+# make size also reports the flight image (its static stack bound is what
+# the painted high-water mark in target.txt is held against).
+size: size-image
