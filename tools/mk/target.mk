@@ -56,7 +56,7 @@ size-image: deps-target $(UAV_ELF) ## the flight image: sections, memory map, st
 	@lo=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__StackLimit" { print $$1 }'); \
 	hi=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__stack" { print $$1 }'); \
 	printf '  %-10s %7d  at 0x%s (grows down from 0x%s)\n' stack $$((0x$$hi - 0x$$lo)) $$lo $$hi; \
-	$(ARM_NM) -S $(UAV_ELF) >/dev/null; printf '  %-10s %7d  at 0x%s (PSRAM: the boot count, kept across resets)\n' persist 12 \
+	printf '  %-10s %7d  at 0x%s (PSRAM: the boot count, kept across resets)\n' persist 12 \
 	  $$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "uav_persist" { print $$1 }')
 	@$(ARM_SIZE) -B $(UAV_ELF) | awk 'NR == 2 { printf "  flash %d B (.text + .data), RAM %d B (.data + .bss) + stack\n", $$1 + $$2, $$2 + $$3 }'
 	@echo "== static stack bound of the image (frames + deepest callee chain; libc/libm frames count 0)"
