@@ -49,6 +49,7 @@ struct qb {
     uint8_t inbuf[4096];  /* bytes read from the UART, not yet decoded */
     size_t in_at, in_n;
     int flip_next;        /* flip one bit of the next request on the wire */
+    int flip_in;          /* flip one bit of the next bytes read */
     int pending;          /* a tick request is out */
     uint64_t ticks, work_sum;
     uint32_t work_max;
@@ -97,9 +98,11 @@ int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
             kind = QB_FAULT_FLIP;
         else if (!strcmp(k, "restart"))
             kind = QB_FAULT_RESTART;
+        else if (!strcmp(k, "flipin"))
+            kind = QB_FAULT_FLIPIN;
     }
     if (!kind || id < 1 || id > 65534 || !(at >= 0) || o->n_fault == QB_MAX_FAULTS) {
-        snprintf(err, cap, "--target-fault %s: expected kill|flip|restart:ID@SECONDS"
+        snprintf(err, cap, "--target-fault %s: expected kill|flip|flipin|restart:ID@SECONDS"
                  " (at most %d)", spec, QB_MAX_FAULTS);
         return -1;
     }
@@ -308,6 +311,11 @@ static int wait_msg(struct qb *b, uint8_t want)
             n = read(b->fd, b->inbuf, sizeof b->inbuf);
             if (n > 0)
                 b->in_n = (size_t)n;
+            for (ssize_t k = n / 2; b->flip_in && k < n; k++)
+                if (b->inbuf[k] != 0) { /* a body byte: a delimiter flip would only delay */
+                    b->inbuf[k] ^= 0x04;
+                    b->flip_in = b->inbuf[k] == 0; /* made a delimiter: flip another */
+                }
         }
         if (n == 0)
             return lose(b, "%s", exit_why(b));
@@ -557,6 +565,8 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
             kill(b->pid, SIGKILL); /* found out by the wait for its reply */
         if (ft->kind == QB_FAULT_FLIP)
             b->flip_next = 1;
+        if (ft->kind == QB_FAULT_FLIPIN)
+            b->flip_in = 1;
     }
     /* frames beyond what one request holds go ahead in 'R' batches, each
      * answered at once; all verdicts are counted with the tick's */

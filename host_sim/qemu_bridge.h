@@ -35,7 +35,9 @@
 #define QB_LOST (-1000)    /* returned when the emulator is lost */
 
 /* A fault to inject, for tests: at tick `tick`, UAV `id`'s emulator is
- * killed (SIGKILL), or one bit of the tick request on its UART is flipped,
+ * killed (SIGKILL), or one bit of the tick request on its UART is flipped
+ * (flip: the image refuses the frame; flipin: the reply, the bridge refuses
+ * it and asks again, and the image answers from its stored reply),
  * or (restart) a lost emulator is started again: a new process, but the
  * board's PSRAM (a file, where the image keeps its boot count) is the
  * same, as a battery-backed RAM would be; the UAV rejoins. */
@@ -47,6 +49,7 @@ struct qb_fault {
 #define QB_FAULT_KILL 1
 #define QB_FAULT_FLIP 2
 #define QB_FAULT_RESTART 3
+#define QB_FAULT_FLIPIN 4  /* one bit of the reply, as the host reads it */
 
 struct qb_opts {
     uint8_t all;                /* every UAV emulated */

@@ -6,7 +6,9 @@
 #    RAM goes into its first sequence number and its teammates accept it
 #    again; results byte-identical to the host run;
 #  - bits flipped on the UART link: the image's framing refuses the frame,
-#    the bridge sends it again, the results do not change.
+#    the bridge sends it again; a reply flipped on its way back is refused
+#    by the bridge, which asks again, and the image answers from its stored
+#    reply without running the tick twice; the results do not change.
 . tests/sim/lib.sh
 IMG=$BUILD/arm/uav.elf
 [ -f "$IMG" ] || { bad "no flight image $IMG (make firmware)"; finish; }
@@ -61,7 +63,8 @@ check "$after > 100" "UAVs 2 and 3 fly after their rejoin ($after track rows fro
 echo "bits flipped on the UART link (tests/sim/target4.ini, 60 s, UAVs 1 and 3 emulated)"
 "$SIM" tests/sim/target4.ini --out "$TMP/fh" --duration 60 --quiet 2>/dev/null
 "$SIM" tests/sim/target4.ini --out "$TMP/ft" --duration 60 --quiet --target 1,3 $T \
-  --target-fault flip:1@10 --target-fault flip:3@20 --target-fault flip:3@30 2>"$TMP/ft.err" ||
+  --target-fault flip:1@10 --target-fault flip:3@20 --target-fault flip:3@30 \
+  --target-fault flipin:1@15 --target-fault flipin:3@25 2>"$TMP/ft.err" ||
   bad "run with flips failed: $(cat "$TMP/ft.err")"
 for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt; do
   cmp -s "$TMP/fh/target4/$f" "$TMP/ft/target4/$f" && ok "$f byte-identical" ||
@@ -71,5 +74,8 @@ tt=$TMP/ft/target4/target.txt
 u1=$(awk '/^\[uav 1\]/ { u = 1 } /^\[uav 3\]/ { u = 3 } /^link_refused_by_image/ { print u, $3 }' "$tt")
 check "$(echo "$u1" | awk '$1 == 1 { print $2 }') == 1" "UAV 1's image refused 1 frame"
 check "$(echo "$u1" | awk '$1 == 3 { print $2 }') == 2" "UAV 3's image refused 2 frames"
-check "$(awk '/^resent/ { s += $3 } END { print s }' "$tt") == 3" "the bridge sent 3 requests again"
+check "$(awk '/^bad_frames_from_image/ { s += $3 } END { print s }' "$tt") == 2" \
+  "the bridge refused 2 replies"
+check "$(awk '/^resent/ { s += $3 } END { print s }' "$tt") == 5" "the bridge sent 5 requests again"
+check "$(grep -c '^image_ticks = 600$' "$tt") == 2" "each image ran each of the 600 ticks once"
 finish
