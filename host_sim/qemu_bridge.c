@@ -9,6 +9,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -100,9 +101,11 @@ int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
             kind = QB_FAULT_RESTART;
         else if (!strcmp(k, "flipin"))
             kind = QB_FAULT_FLIPIN;
+        else if (!strcmp(k, "stop"))
+            kind = QB_FAULT_STOP;
     }
     if (!kind || id < 1 || id > 65534 || !(at >= 0) || o->n_fault == QB_MAX_FAULTS) {
-        snprintf(err, cap, "--target-fault %s: expected kill|flip|flipin|restart:ID@SECONDS"
+        snprintf(err, cap, "--target-fault %s: expected kill|stop|flip|flipin|restart:ID@SECONDS"
                  " (at most %d)", spec, QB_MAX_FAULTS);
         return -1;
     }
@@ -218,6 +221,10 @@ static int launch(struct qb *b)
         return lose(b, "fork: %s", strerror(errno));
     }
     if (pid == 0) {
+        /* the emulator never outlives the run, whatever ends it */
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() == 1)
+            _exit(127);
         dup2(sv[1], 0);
         dup2(sv[1], 1);
         int lg = open(b->log[0] ? b->log : "/dev/null", O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -567,6 +574,8 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
             b->flip_next = 1;
         if (ft->kind == QB_FAULT_FLIPIN)
             b->flip_in = 1;
+        if (ft->kind == QB_FAULT_STOP && b->pid > 0)
+            kill(b->pid, SIGSTOP); /* hung: found out by the timeout */
     }
     /* frames beyond what one request holds go ahead in 'R' batches, each
      * answered at once; all verdicts are counted with the tick's */

@@ -50,6 +50,7 @@ struct qb_fault {
 #define QB_FAULT_FLIP 2
 #define QB_FAULT_RESTART 3
 #define QB_FAULT_FLIPIN 4  /* one bit of the reply, as the host reads it */
+#define QB_FAULT_STOP 5    /* SIGSTOP: a hung emulator, found by the timeout */
 
 struct qb_opts {
     uint8_t all;                /* every UAV emulated */

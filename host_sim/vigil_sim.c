@@ -30,7 +30,7 @@ static void usage(void)
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
             "                 [--no-baseline] [--no-log] [--duration S] [--seed N] [--quiet]\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
-            "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|flip|flipin|restart:ID@S]...]\n");
+            "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n");
     exit(2);
 }
 

@@ -40,6 +40,15 @@ grep -q "t = *250 s  join of UAV 2: converged after" "$TMP/kill/target4/summary.
   ok "summary: $(grep 'join of UAV 2' "$TMP/kill/target4/summary.txt" | sed 's/^ *//')" ||
   bad "the team did not converge after UAV 2 rejoined"
 
+echo "UAV 1's emulator hangs (SIGSTOP) at 10 s: lost after the timeout"
+"$SIM" tests/sim/target4.ini --out "$TMP/stop" --duration 30 --no-log --quiet --target 1 \
+  $T --target-fault stop:1@10 2>"$TMP/stop.err"
+check "$? == 0" "the run completed"
+grep -q "emulated UAV 1: the emulator did not answer in 2000 ms.*UAV 1 lost" "$TMP/stop.err" &&
+  ok "stderr: the emulator did not answer in 2000 ms" || bad "no timeout reported: $(cat "$TMP/stop.err")"
+check "$(value lost_1_t "$TMP/stop/target4/results.txt") == 10" \
+  "UAV 1 lost at t = $(value lost_1_t "$TMP/stop/target4/results.txt") s"
+
 echo "reboots in a keyed team (tests/sim/target4r.ini, UAVs 2 and 3 emulated)"
 "$SIM" tests/sim/target4r.ini --out "$TMP/rh" --quiet 2>"$TMP/rh.err" || bad "host run failed"
 "$SIM" tests/sim/target4r.ini --out "$TMP/rt" --quiet --target 2,3 $T 2>"$TMP/rt.err" ||
