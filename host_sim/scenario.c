@@ -9,6 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vigil/err.h"
+#include "vigil/plan.h"
+#include "../tools/mapload.h"
+
 enum { SEC_NONE, SEC_WORLD, SEC_AREA, SEC_AGENT, SEC_RADIO, SEC_METRICS,
        SEC_UAV, SEC_EVENT, SEC_GRID };
 
@@ -73,19 +77,22 @@ static int parse_num(const char *v, double *out)
                 *pi = '\0';
             errno = 0;
             k = strtod(buf, &end);
-            if (errno || *end != '\0' || end == buf)
+            if (errno || *end != '\0' || end == buf || !isfinite(k))
                 return -1;
         }
         const char *rest = pi + 2;
         if (*rest == '/') {
             errno = 0;
             d = strtod(rest + 1, &end);
-            if (errno || *end != '\0' || end == rest + 1 || d == 0.0)
+            if (errno || *end != '\0' || end == rest + 1 || d == 0.0 || !isfinite(d))
                 return -1;
         } else if (*rest != '\0') {
             return -1;
         }
-        *out = k * 3.14159265358979323846 / d;
+        double x = k * 3.14159265358979323846 / d;
+        if (!isfinite(x))
+            return -1;
+        *out = x;
         return 0;
     }
     char *end;
@@ -130,10 +137,11 @@ static int numi(struct pctx *c, const char *v, long lo, long hi, int *out)
     return 0;
 }
 
-/* Up to n numbers separated by spaces or commas; exactly n required. */
-static int nums(struct pctx *c, const char *v, int n, float *out)
+/* Exactly n numbers in [lo, hi], separated by spaces or commas. */
+static int nums_in(struct pctx *c, const char *v, int n, double lo, double hi, float *out)
 {
-    char buf[256];
+    char buf[SIM_MAX_LINE + 1];
+    float tmp[4];
     if (strlen(v) >= sizeof buf)
         return fail(c, "value too long");
     strcpy(buf, v);
@@ -145,10 +153,47 @@ static int nums(struct pctx *c, const char *v, int n, float *out)
             return fail(c, "expected %d numbers, got more", n);
         if (parse_num(t, &x) != 0)
             return fail(c, "'%s' is not a number", t);
-        out[k++] = (float)x;
+        if (!(x >= lo && x <= hi))
+            return fail(c, "%g outside [%g, %g]", x, lo, hi);
+        tmp[k++] = (float)x;
     }
     if (k != n)
         return fail(c, "expected %d numbers, got %d", n, k);
+    memcpy(out, tmp, (size_t)n * sizeof *out);
+    return 0;
+}
+
+/* Coordinates: exactly n numbers within +-SIM_COORD_MAX metres. */
+static int nums(struct pctx *c, const char *v, int n, float *out)
+{
+    return nums_in(c, v, n, -SIM_COORD_MAX, SIM_COORD_MAX, out);
+}
+
+/* Exactly n integers in [lo, hi], separated by spaces or commas. */
+static int ints(struct pctx *c, const char *v, int n, long lo, long hi, int *out)
+{
+    char buf[SIM_MAX_LINE + 1];
+    int tmp[4];
+    if (strlen(v) >= sizeof buf)
+        return fail(c, "value too long");
+    strcpy(buf, v);
+    int k = 0;
+    char *save = NULL;
+    for (char *t = strtok_r(buf, " ,\t", &save); t; t = strtok_r(NULL, " ,\t", &save)) {
+        char *end;
+        if (k >= n)
+            return fail(c, "expected %d integers, got more", n);
+        errno = 0;
+        long x = strtol(t, &end, 10);
+        if (errno || *end != '\0' || end == t)
+            return fail(c, "'%s' is not an integer", t);
+        if (x < lo || x > hi)
+            return fail(c, "%ld outside [%ld, %ld]", x, lo, hi);
+        tmp[k++] = (int)x;
+    }
+    if (k != n)
+        return fail(c, "expected %d integers, got %d", n, k);
+    memcpy(out, tmp, (size_t)n * sizeof *out);
     return 0;
 }
 
@@ -203,17 +248,25 @@ static int kv_world(struct pctx *c, const char *k, const char *v)
         sc->seed = (uint64_t)x;
         return 0;
     }
-    if (!strcmp(k, "duration"))
+    if (!strcmp(k, "duration")) {
+        sc->line_duration = c->line;
         return num(c, v, 0.1, 1e7, &sc->duration);
+    }
     if (!strcmp(k, "tick_ms"))
         return numi(c, v, 1, 10000, &sc->tick_ms);
-    if (!strcmp(k, "sample"))
-        return num(c, v, 0.01, 1e5, &sc->sample);
+    if (!strcmp(k, "sample")) {
+        sc->line_sample = c->line;
+        return num(c, v, 0.001, 1e5, &sc->sample);
+    }
     if (!strcmp(k, "baseline"))
         return numi(c, v, 0, 1, &sc->baseline);
     if (!strcmp(k, "mission")) {
-        static const char *const m[] = { "none", "patrol", "grid" };
-        return choice(c, v, m, 3, &sc->mission);
+        static const char *const m[] = { "patrol", "grid" };
+        int idx;
+        if (choice(c, v, m, 2, &idx) != 0)
+            return -1;
+        sc->mission = idx + 1;
+        return 0;
     }
     return fail(c, "unknown key");
 }
@@ -228,6 +281,7 @@ static int kv_area(struct pctx *c, const char *k, const char *v)
         if (!(r[2] > r[0] && r[3] > r[1]))
             return fail(c, "need x0 < x1 and y0 < y1");
         sc->area = (struct sim_rect){ r[0], r[1], r[2], r[3] };
+        sc->line_rect = c->line;
         return 0;
     }
     if (!strcmp(k, "obstacle")) {
@@ -241,14 +295,18 @@ static int kv_area(struct pctx *c, const char *k, const char *v)
         sc->obst[sc->n_obst++] = (struct sim_rect){ r[0], r[1], r[2], r[3] };
         return 0;
     }
-    if (!strcmp(k, "z"))
+    if (!strcmp(k, "z")) {
+        sc->line_z = c->line;
         return numf(c, v, 0.01, 1e4, &sc->z);
+    }
     if (!strcmp(k, "theta"))
         return numf(c, v, 1e-4, 1.5707, &sc->theta);
     if (!strcmp(k, "a_max"))
         return numf(c, v, 0.01, 1e4, &sc->a_max);
-    if (!strcmp(k, "idle_cell"))
+    if (!strcmp(k, "idle_cell")) {
+        sc->line_idle = c->line;
         return numf(c, v, 0.05, 100, &sc->idle_cell);
+    }
     if (!strcmp(k, "path")) {
         static const char *const m[] = { "plan", "perimeter", "inline" };
         return choice(c, v, m, 3, &sc->path_src);
@@ -262,6 +320,8 @@ static int kv_area(struct pctx *c, const char *k, const char *v)
             return fail(c, "more than %d points", SIM_MAX_POINTS);
         if (nums(c, v, 2, sc->pts[sc->n_pts]) != 0)
             return -1;
+        if (sc->n_pts == 0)
+            sc->line_point = c->line;
         sc->n_pts++;
         return 0;
     }
@@ -338,12 +398,17 @@ static int kv_uav(struct pctx *c, const char *k, const char *v)
         u->x = p[0];
         u->y = p[1];
         u->has_xy = 1;
+        u->line_start = c->line;
         return 0;
     }
-    if (!strcmp(k, "s"))
-        return numf(c, v, 0, 1e7, &u->s);
-    if (!strcmp(k, "z"))
+    if (!strcmp(k, "s")) {
+        u->line_s = c->line;
+        return numf(c, v, 0, SIM_MAX_PATH_M, &u->s);
+    }
+    if (!strcmp(k, "z")) {
+        u->line_z = c->line;
         return numf(c, v, 0.01, 1e4, &u->z);
+    }
     if (!strcmp(k, "join"))
         return num(c, v, 0, 1e7, &u->join);
     return fail(c, "unknown key");
@@ -393,10 +458,11 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
     }
     if (!strcmp(k, "row")) {
         size_t n = strlen(v);
-        if (g->nrows >= 64)
-            return fail(c, "more than 64 rows");
-        if (n < 2 || n > 64)
-            return fail(c, "row width must be 2..64");
+        if (g->nrows >= VIGIL_GRID_MAX_H)
+            return fail(c, "more than %d rows (VIGIL_GRID_MAX_H)", VIGIL_GRID_MAX_H);
+        if (n > VIGIL_GRID_MAX_W)
+            return fail(c, "row of %zu cells, more than %d (VIGIL_GRID_MAX_W)", n,
+                        VIGIL_GRID_MAX_W);
         if (g->nrows > 0 && (int)n != g->w)
             return fail(c, "row width %zu differs from %d", n, g->w);
         for (size_t i = 0; i < n; i++)
@@ -405,6 +471,8 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
         for (size_t i = 0; i < n; i++)
             g->rows[g->nrows][i] = strchr(".G", v[i]) ? '.' : '@';
         g->rows[g->nrows][n] = '\0';
+        if (g->nrows == 0)
+            g->line_row = c->line;
         g->nrows++;
         g->w = (int)n;
         g->h = g->nrows;
@@ -420,17 +488,20 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
         return 0;
     }
     if (!strcmp(k, "D"))
-        return numi(c, v, 1, 1000, &g->d);
-    if (!strcmp(k, "cell"))
+        return numi(c, v, 1, VIGIL_GRID_MAX_D, &g->d);
+    if (!strcmp(k, "cell")) {
+        g->line_cell = c->line;
         return numf(c, v, 0.01, 1000, &g->cell);
+    }
     if (!strcmp(k, "start")) {
-        float p[2];
-        if (nums(c, v, 2, p) != 0)
+        int p[2];
+        if (ints(c, v, 2, 0, VIGIL_GRID_MAX_W > VIGIL_GRID_MAX_H ? VIGIL_GRID_MAX_W - 1
+                                                                  : VIGIL_GRID_MAX_H - 1,
+                 p) != 0)
             return -1;
-        if (p[0] != floorf(p[0]) || p[1] != floorf(p[1]) || p[0] < 0 || p[1] < 0)
-            return fail(c, "start cell must be two non-negative integers");
-        g->start_x = (int)p[0];
-        g->start_y = (int)p[1];
+        g->start_x = p[0];
+        g->start_y = p[1];
+        g->line_start = c->line;
         return 0;
     }
     return fail(c, "unknown key");
@@ -466,8 +537,30 @@ static void defaults(struct sim_scenario *sc, const char *name)
     strcpy(sc->grid.algorithm, "nc");
 }
 
-/* Moving AI map: "type octile", "height H", "width W", "map", H rows;
- * '.', 'G', 'S' passable, '@', 'O', 'T', 'W' blocked. */
+/* Read a whole file of at most cap - 1 bytes into buf (NUL-terminated).
+ * Returns its length, -1 (errno) if it cannot be read, -2 if too large. */
+static long read_file(const char *path, char *buf, size_t cap)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    size_t n = fread(buf, 1, cap - 1, f);
+    int bad = ferror(f);
+    int big = !bad && n == cap - 1 && fgetc(f) != EOF;
+    int e = errno;
+    fclose(f);
+    if (bad) {
+        errno = e ? e : EIO;
+        return -1;
+    }
+    if (big)
+        return -2;
+    buf[n] = '\0';
+    return (long)n;
+}
+
+/* The [grid] map file, through the one Moving AI loader (tools/mapload.c),
+ * within the firmware's grid limits. */
 static int load_map(struct pctx *c)
 {
     struct sim_grid *g = &c->sc->grid;
@@ -480,60 +573,321 @@ static int load_map(struct pctx *c)
     c->line = g->map_line;
     c->sec = SEC_GRID;
     c->key = "map";
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return fail(c, "cannot open %s: %s", path, strerror(errno));
-    char line[256];
-    int w = -1, h = -1, in_map = 0, row = 0, rc = 0;
-    int ln = 0;
-    while (fgets(line, sizeof line, f)) {
-        ln++;
-        char *t = trim(line);
-        if (!in_map) {
-            if (!strncmp(t, "height ", 7))
-                h = atoi(t + 7);
-            else if (!strncmp(t, "width ", 6))
-                w = atoi(t + 6);
-            else if (!strcmp(t, "map"))
-                in_map = 1;
-            continue;
-        }
-        if (*t == '\0')
-            continue;
-        if (w < 2 || h < 2 || w > 64 || h > 64) {
-            rc = fail(c, "%s: width and height must be 2..64 (got %d x %d)", path, w, h);
-            break;
-        }
-        if ((int)strlen(t) != w || row >= h) {
-            rc = fail(c, "%s:%d: row of %zu cells, expected %d (%d rows)", path, ln,
-                      strlen(t), w, h);
-            break;
-        }
-        for (int i = 0; i < w; i++) {
-            char ch = t[i];
-            if (strchr(".GS", ch))
-                g->rows[row][i] = '.';
-            else if (strchr("@OTW", ch))
-                g->rows[row][i] = '@';
-            else {
-                rc = fail(c, "%s:%d: unknown map cell '%c'", path, ln, ch);
-                break;
-            }
-        }
-        if (rc)
-            break;
-        g->rows[row][w] = '\0';
-        row++;
+    char *buf = malloc(SIM_MAX_MAP_FILE);
+    if (!buf)
+        return fail(c, "out of memory");
+    long n = read_file(path, buf, SIM_MAX_MAP_FILE);
+    if (n == -1) {
+        int e = errno;
+        free(buf);
+        return fail(c, "cannot read %s: %s", path, strerror(e));
     }
-    fclose(f);
-    if (rc)
-        return rc;
-    if (!in_map || row != h)
-        return fail(c, "%s: not a Moving AI map (%d of %d rows)", path, row, h);
+    if (n == -2) {
+        free(buf);
+        return fail(c, "%s: larger than %d bytes", path, SIM_MAX_MAP_FILE - 1);
+    }
+    uint8_t blocked[VIGIL_GRID_MAX_CELLS];
+    uint16_t w = 0, h = 0;
+    char msg[160];
+    int rc = mapload_parse(buf, (size_t)n, VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H, &w, &h,
+                           blocked, msg, sizeof msg);
+    free(buf);
+    if (rc == VIGIL_ERR_LIMIT)
+        return fail(c, "%s: %s (VIGIL_GRID_MAX_W x VIGIL_GRID_MAX_H = %d x %d)", path, msg,
+                    VIGIL_GRID_MAX_W, VIGIL_GRID_MAX_H);
+    if (rc != 0)
+        return fail(c, "%s: %s", path, msg);
+    for (int y = 0; y < h; y++) {
+        for (int x = 0; x < w; x++)
+            g->rows[y][x] = blocked[y * w + x] ? '@' : '.';
+        g->rows[y][w] = '\0';
+    }
     g->w = w;
     g->h = h;
     g->nrows = h;
     return 0;
+}
+
+/* Set the position of a message: section, key and line (the key's own
+ * line when it was given, else the fallback, e.g. the section header). */
+static void at(struct pctx *c, int sec, const char *key, int line, int fallback)
+{
+    c->sec = sec;
+    c->key = key;
+    c->line = line > 0 ? line : fallback;
+}
+
+/* The grid of a grid mission, as vigil_grid_init will see it: size within
+ * the firmware limits, start cell inside and free, every free cell
+ * reachable from it, the grid inside the area. */
+static int check_grid(struct pctx *c)
+{
+    struct sim_scenario *sc = c->sc;
+    struct sim_grid *g = &sc->grid;
+    if (sc->mission != 2) {
+        if (g->present) {
+            at(c, SEC_GRID, "mission", g->line, g->line);
+            c->key = NULL;
+            return fail(c, "[grid] section in a patrol mission (set [world] mission = grid)");
+        }
+        return 0;
+    }
+    if (!g->present) {
+        at(c, SEC_WORLD, "mission", 0, c->seen_once[SEC_WORLD]);
+        return fail(c, "grid mission needs a [grid] section");
+    }
+    if (g->map[0] && g->nrows) {
+        at(c, SEC_GRID, "map", g->map_line, g->line);
+        return fail(c, "give either map or row lines, not both");
+    }
+    if (g->map[0] && load_map(c) != 0)
+        return -1;
+    at(c, SEC_GRID, "row", g->line_row, g->line);
+    if (g->nrows < 1)
+        return fail(c, "missing (give row lines or a map file)");
+    at(c, SEC_GRID, "start", g->line_start, g->line);
+    if (g->start_x >= g->w || g->start_y >= g->h)
+        return fail(c, "start cell (%d, %d) is outside the %d x %d grid", g->start_x,
+                    g->start_y, g->w, g->h);
+    if (g->rows[g->start_y][g->start_x] != '.')
+        return fail(c, "start cell (%d, %d) is blocked", g->start_x, g->start_y);
+    /* breadth-first search over the 4-neighbourhood, as the firmware does */
+    static const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
+    uint16_t queue[VIGIL_GRID_MAX_CELLS];
+    uint8_t seen[VIGIL_GRID_MAX_CELLS];
+    memset(seen, 0, sizeof seen);
+    int head = 0, tail = 0;
+    queue[tail++] = (uint16_t)(g->start_y * g->w + g->start_x);
+    seen[queue[0]] = 1;
+    while (head < tail) {
+        int cell = queue[head++], x = cell % g->w, y = cell / g->w;
+        for (int k = 0; k < 4; k++) {
+            int nx = x + dx[k], ny = y + dy[k];
+            if (nx < 0 || ny < 0 || nx >= g->w || ny >= g->h)
+                continue;
+            int nc = ny * g->w + nx;
+            if (!seen[nc] && g->rows[ny][nx] == '.') {
+                seen[nc] = 1;
+                queue[tail++] = (uint16_t)nc;
+            }
+        }
+    }
+    for (int y = 0; y < g->h; y++)
+        for (int x = 0; x < g->w; x++)
+            if (g->rows[y][x] == '.' && !seen[y * g->w + x])
+                return fail(c, "free cell (%d, %d) cannot be reached from the start cell "
+                            "(%d, %d)", x, y, g->start_x, g->start_y);
+    float ex = sc->area.x0 + (float)g->w * g->cell, ey = sc->area.y0 + (float)g->h * g->cell;
+    if (ex > sc->area.x1 + 1e-3f || ey > sc->area.y1 + 1e-3f) {
+        at(c, SEC_GRID, "cell", g->line_cell, g->line);
+        return fail(c, "a %d x %d grid of %g m cells does not fit the area", g->w, g->h,
+                    (double)g->cell);
+    }
+    for (int i = 0; i < sc->n_uav; i++)
+        if (sc->uav[i].id > VIGIL_GRID_MAX_UAVS) {
+            at(c, SEC_UAV, "id", sc->uav[i].line, sc->uav[i].line);
+            return fail(c, "%d: a grid mission takes UAV ids 1..%d (VIGIL_GRID_MAX_UAVS)",
+                        sc->uav[i].id, VIGIL_GRID_MAX_UAVS);
+        }
+    return 0;
+}
+
+static double gb(double bytes)
+{
+    return bytes / 1e9;
+}
+
+/* Whatever the core, the planner and the harness's own storage would refuse
+ * at run time, refused here with its line. */
+static int check_values(struct pctx *c)
+{
+    struct sim_scenario *sc = c->sc;
+    /* the clock: a whole number of ticks, 1 .. 2^31 - 1 of them */
+    double ticks = sc->duration * 1000.0 / sc->tick_ms;
+    at(c, SEC_WORLD, "duration", sc->line_duration, c->seen_once[SEC_WORLD]);
+    if (ticks > 2147483647.0)
+        return fail(c, "%g s at tick %d ms is %.3g ticks, more than 2^31 - 1", sc->duration,
+                    sc->tick_ms, ticks);
+    double st = sc->sample * 1000.0 / sc->tick_ms;
+    at(c, SEC_WORLD, "sample", sc->line_sample, c->seen_once[SEC_WORLD]);
+    if (st < 1.0 - 1e-9 || fabs(st - floor(st + 0.5)) > 1e-6 * st)
+        return fail(c, "%g s is not a whole number of ticks (tick_ms = %d)", sc->sample,
+                    sc->tick_ms);
+    /* the camera: a footprint needs z <= a_max (vigil_plan_radius) */
+    if (sc->z > sc->a_max) {
+        at(c, SEC_AREA, "z", sc->line_z, c->seen_once[SEC_AREA]);
+        return fail(c, "%g m is above a_max (%g m): the footprint would be empty",
+                    (double)sc->z, (double)sc->a_max);
+    }
+    for (int i = 0; i < sc->n_uav; i++) {
+        const struct sim_uav *u = &sc->uav[i];
+        if (u->z > sc->a_max) {
+            at(c, SEC_UAV, "z", u->line_z, u->line);
+            return fail(c, "%g m is above [area] a_max (%g m): the footprint would be empty",
+                        (double)u->z, (double)sc->a_max);
+        }
+        if (u->has_xy && sc->mission != 2 &&
+            !(u->x >= sc->area.x0 && u->x <= sc->area.x1 && u->y >= sc->area.y0 &&
+              u->y <= sc->area.y1)) {
+            at(c, SEC_UAV, "start", u->line_start, u->line);
+            return fail(c, "(%g, %g) is outside the area [%g, %g] x [%g, %g]", (double)u->x,
+                        (double)u->y, (double)sc->area.x0, (double)sc->area.x1,
+                        (double)sc->area.y0, (double)sc->area.y1);
+        }
+    }
+    /* the area idleness grid */
+    double cell = sc->mission == 2 ? sc->grid.cell : sc->idle_cell;
+    double gw = sc->mission == 2 ? sc->grid.w : ceil(((double)sc->area.x1 - sc->area.x0) / cell);
+    double gh = sc->mission == 2 ? sc->grid.h : ceil(((double)sc->area.y1 - sc->area.y0) / cell);
+    at(c, SEC_AREA, "idle_cell", sc->line_idle, sc->line_rect);
+    if (gw * gh > (double)SIM_MAX_IDLE_CELLS)
+        return fail(c, "%g m cells over the area make %.3g cells, more than %ld "
+                    "(SIM_MAX_IDLE_CELLS)", cell, gw * gh, (long)SIM_MAX_IDLE_CELLS);
+    if (sc->mission != 2) {
+        int any = 0;
+        for (long j = 0; j < (long)gh && !any; j++)
+            for (long i = 0; i < (long)gw && !any; i++) {
+                float x = sc->area.x0 + ((float)i + 0.5f) * sc->idle_cell;
+                float y = sc->area.y0 + ((float)j + 0.5f) * sc->idle_cell;
+                int free_ = x <= sc->area.x1 && y <= sc->area.y1;
+                for (int k = 0; k < sc->n_obst && free_; k++) {
+                    const struct sim_rect *o = &sc->obst[k];
+                    if (x > o->x0 && x < o->x1 && y > o->y0 && y < o->y1)
+                        free_ = 0;
+                }
+                any = free_;
+            }
+        if (!any)
+            return fail(c, "no cell centre of the idleness grid is free of obstacles");
+    }
+    /* the path: planned (or given) as the world will, then every UAV on it */
+    struct vigil_path *path = malloc(sizeof *path);
+    if (!path)
+        return fail(c, "out of memory");
+    float q;
+    char why[160];
+    int rc = sim_scenario_path(sc, path, &q, why, sizeof why);
+    if (rc != 0) {
+        free(path);
+        if (sc->path_src == SIM_PATH_INLINE) {
+            at(c, SEC_AREA, "point", sc->line_point, sc->line_rect);
+            return fail(c, "the inline path is refused: %s", why);
+        }
+        at(c, SEC_AREA, "rect", sc->line_rect, sc->line_rect);
+        return fail(c, "the planner refused the area: %s", why);
+    }
+    float L = vigil_path_length(path);
+    if (sc->mission != 2) {
+        if (L > SIM_MAX_PATH_M) {
+            free(path);
+            at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point" : "rect",
+               sc->path_src == SIM_PATH_INLINE ? sc->line_point : sc->line_rect,
+               sc->line_rect);
+            return fail(c, "the path is %g m long, more than %g m (SIM_MAX_PATH_M)",
+                        (double)L, SIM_MAX_PATH_M);
+        }
+        for (int i = 0; i < sc->n_uav; i++) {
+            const struct sim_uav *u = &sc->uav[i];
+            if (u->s > L) {
+                free(path);
+                at(c, SEC_UAV, "s", u->line_s, u->line);
+                return fail(c, "%g m is beyond the end of the path (L = %g m)", (double)u->s,
+                            (double)L);
+            }
+        }
+    }
+    /* what the run would hold in memory and write */
+    struct sim_estimate e;
+    sim_scenario_estimate(sc, path, 0.0, 1, &e);
+    free(path);
+    double files = e.tracks + e.idle;
+    if (e.ram > SIM_MAX_SAMPLE_BYTES || files > SIM_MAX_OUTPUT_BYTES) {
+        at(c, SEC_WORLD, "sample", sc->line_sample, sc->line_duration);
+        if (c->line == 0)
+            c->line = c->seen_once[SEC_WORLD];
+        return fail(c, "%.3g samples would take about %.3g GB of memory (limit %g GB, "
+                    "SIM_MAX_SAMPLE_BYTES) and write about %.3g GB of tracks.csv and "
+                    "idleness.csv (limit %g GB, SIM_MAX_OUTPUT_BYTES): raise sample or "
+                    "shorten the run", e.samples, gb(e.ram), gb(SIM_MAX_SAMPLE_BYTES),
+                    gb(files), gb(SIM_MAX_OUTPUT_BYTES));
+    }
+    return 0;
+}
+
+int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
+                      char *why, size_t whycap)
+{
+    *q = 1.0f;
+    snprintf(why, whycap, "ok");
+    if (sc->mission == 2) { /* grid search: no path */
+        vigil_path_clear(path);
+        return 0;
+    }
+    if (sc->path_src == SIM_PATH_INLINE) {
+        struct vigil_pt pts[SIM_MAX_POINTS];
+        for (int i = 0; i < sc->n_pts; i++)
+            pts[i] = (struct vigil_pt){ sc->pts[i][0], sc->pts[i][1] };
+        int rc = vigil_path_init(path, pts, (uint16_t)sc->n_pts);
+        if (rc != 0)
+            snprintf(why, whycap, "%s", rc == VIGIL_ERR_INVAL ? "the path has zero length"
+                                                              : vigil_strerror(rc));
+        return rc;
+    }
+    struct vigil_plan_ws *ws = malloc(sizeof *ws);
+    if (!ws) {
+        snprintf(why, whycap, "out of memory");
+        return VIGIL_ERR_LIMIT;
+    }
+    struct vigil_rect ob[SIM_MAX_OBST];
+    for (int i = 0; i < sc->n_obst; i++)
+        ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
+                                     sc->obst[i].y1 };
+    struct vigil_plan_cfg pc = {
+        .area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 },
+        .obst = ob,
+        .n_obst = (uint16_t)sc->n_obst,
+        .z = sc->z,
+        .theta = sc->theta,
+        .a_max = sc->a_max,
+        .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
+        .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
+                                                             : VIGIL_PLAN_AREA),
+    };
+    struct vigil_plan_stats st;
+    int rc = vigil_plan(&pc, ws, path, &st);
+    if (rc != 0)
+        snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_plan_why(ws));
+    else
+        *q = st.q;
+    free(ws);
+    return rc;
+}
+
+void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
+                           double duration, int with_log, struct sim_estimate *e)
+{
+    double dur = duration > 0 ? duration : sc->duration;
+    double ticks = floor(dur * 1000.0 / sc->tick_ms + 0.5);
+    double st = floor(sc->sample * 1000.0 / sc->tick_ms + 0.5);
+    if (st < 1.0)
+        st = 1.0;
+    double n = (double)sc->n_uav, sumv = 0.0;
+    for (int i = 0; i < sc->n_uav; i++)
+        sumv += sc->uav[i].vmax;
+    memset(e, 0, sizeof *e);
+    e->samples = floor(ticks / st);
+    e->ram = e->samples * SIM_SAMPLE_BYTES;
+    e->tracks = e->samples * n * SIM_TRACK_BYTES;
+    /* idleness.csv: one line per node passed, nodes every c(z) >= 0.1 m */
+    double cz = vigil_plan_radius(sc->z, sc->theta, sc->a_max);
+    if (sc->mission != 2 && vigil_path_length(path) > 0.0f)
+        e->idle = dur * sumv / (cz > 0.1 ? cz : 0.1) * SIM_IDLE_BYTES;
+    if (with_log) {
+        /* one pose per UAV and sample, at most a beacon and an info frame
+         * per period and UAV */
+        double fps = 1000.0 / sc->beacon_ms + 1000.0 / sc->info_ms;
+        e->log = e->samples * n * SIM_LOG_POSE_BYTES + dur * n * fps * SIM_LOG_FRAME_BYTES;
+    }
 }
 
 /* Cross-field checks, reported at the line of the block at fault. */
@@ -610,66 +964,60 @@ static int finish(struct pctx *c)
             sc->uav[sim_scenario_slot(sc, e->uav)].join = e->at;
         }
     }
-    if (sc->mission == 2) {
-        struct sim_grid *g = &sc->grid;
-        if (!g->present) {
-            c->sec = SEC_WORLD;
-            c->key = "mission";
-            return fail(c, "grid mission needs a [grid] section");
-        }
-        if (g->map[0] && g->nrows) {
-            c->sec = SEC_GRID;
-            c->key = "map";
-            c->line = g->map_line;
-            return fail(c, "give either map or row lines, not both");
-        }
-        if (g->map[0] && load_map(c) != 0)
-            return -1;
-        c->sec = SEC_GRID;
-        c->line = g->line;
-        c->key = "row";
-        if (g->nrows < 2)
-            return fail(c, "the grid needs at least 2 rows (or a map file)");
-        c->key = "start";
-        if (g->start_x >= g->w || g->start_y >= g->h ||
-            g->rows[g->start_y][g->start_x] != '.')
-            return fail(c, "start cell (%d, %d) is outside the grid or blocked", g->start_x,
-                        g->start_y);
-        float ex = sc->area.x0 + (float)g->w * g->cell, ey = sc->area.y0 + (float)g->h * g->cell;
-        if (ex > sc->area.x1 + 1e-3f || ey > sc->area.y1 + 1e-3f) {
-            c->key = "cell";
-            return fail(c, "a %d x %d grid of %g m cells does not fit the area", g->w, g->h,
-                        (double)g->cell);
-        }
-    }
+    if (check_grid(c) != 0 || check_values(c) != 0)
+        return -1;
     return 0;
 }
+
+static int parse_text(struct pctx *pc, const char *text, size_t len);
 
 int sim_scenario_parse(struct sim_scenario *out, const char *name,
                        const char *text, size_t len, char *err, size_t errcap)
 {
-    static struct sim_scenario tmp_storage;
-    struct sim_scenario *sc = &tmp_storage;
-    defaults(sc, name);
-    struct pctx c = { .sc = sc, .file = name, .err = err, .errcap = errcap };
+    struct pctx c = { .file = name, .err = err, .errcap = errcap };
+    struct sim_scenario *sc = malloc(sizeof *sc);
+    if (!sc)
+        return fail(&c, "out of memory");
+    c.sc = sc;
+    int rc = parse_text(&c, text, len);
+    if (rc == 0)
+        rc = finish(&c);
+    if (rc == 0)
+        *out = *sc;
+    free(sc);
+    return rc;
+}
+
+static int parse_text(struct pctx *pc, const char *text, size_t len)
+{
+    struct pctx c = *pc;
+    struct sim_scenario *sc = c.sc;
+    defaults(sc, c.file);
     size_t pos = 0;
+    /* a UTF-8 byte order mark is not part of the first line */
+    if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+        pos = 3;
     while (pos < len) {
-        size_t end = pos;
-        while (end < len && text[end] != '\n')
-            end++;
-        char line[512];
+        size_t end = pos, cut = (size_t)-1;
         c.line++;
         c.key = NULL;
-        if (end - pos >= sizeof line)
-            return fail(&c, "line longer than %zu characters", sizeof line - 1);
-        memcpy(line, text + pos, end - pos);
-        line[end - pos] = '\0';
+        for (; end < len && text[end] != '\n'; end++) {
+            unsigned char ch = (unsigned char)text[end];
+            if (ch == '\0')
+                return fail(&c, "NUL byte at column %zu", end - pos + 1);
+            if ((ch < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f)
+                return fail(&c, "control character 0x%02x at column %zu", ch, end - pos + 1);
+            if ((ch == ';' || ch == '#') && cut == (size_t)-1)
+                cut = end;
+        }
+        size_t n = (cut == (size_t)-1 ? end : cut) - pos;
+        char line[SIM_MAX_LINE + 1];
+        if (n > SIM_MAX_LINE)
+            return fail(&c, "line longer than %d characters (comments excluded)",
+                        SIM_MAX_LINE);
+        memcpy(line, text + pos, n);
+        line[n] = '\0';
         pos = end + 1;
-        for (char *p = line; *p; p++)
-            if (*p == ';' || *p == '#') {
-                *p = '\0';
-                break;
-            }
         char *s = trim(line);
         if (*s == '\0')
             continue;
@@ -729,29 +1077,28 @@ int sim_scenario_parse(struct sim_scenario *out, const char *name,
         if (rc != 0)
             return -1;
     }
-    if (finish(&c) != 0)
-        return -1;
-    *out = *sc;
+    *pc = c;
     return 0;
 }
 
 int sim_scenario_load(struct sim_scenario *sc, const char *path, char *err,
                       size_t errcap)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errcap, "%s: cannot open: %s", path, strerror(errno));
+    char *buf = malloc(SIM_MAX_FILE);
+    if (!buf) {
+        snprintf(err, errcap, "%s: out of memory", path);
         return -1;
     }
-    static char buf[1 << 20];
-    size_t n = fread(buf, 1, sizeof buf, f);
-    int big = !feof(f);
-    fclose(f);
-    if (big) {
-        snprintf(err, errcap, "%s: larger than %zu bytes", path, sizeof buf);
-        return -1;
-    }
-    return sim_scenario_parse(sc, path, buf, n, err, errcap);
+    long n = read_file(path, buf, SIM_MAX_FILE);
+    int rc = -1;
+    if (n == -1)
+        snprintf(err, errcap, "%s: cannot read: %s", path, strerror(errno));
+    else if (n == -2)
+        snprintf(err, errcap, "%s: larger than %d bytes", path, SIM_MAX_FILE - 1);
+    else
+        rc = sim_scenario_parse(sc, path, buf, (size_t)n, err, errcap);
+    free(buf);
+    return rc;
 }
 
 int sim_scenario_slot(const struct sim_scenario *sc, int id)

@@ -19,6 +19,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "vigil/config.h"
+#include "vigil/path.h"
+
 #define SIM_MAX_UAV 16384   /* slots of a scenario (bench-sim swarms) */
 #define SIM_MAX_NODES 64    /* slots of a distributed run (clock_t arrays) */
 #define SIM_MAX_EVENTS 64
@@ -26,6 +29,23 @@
 #define SIM_MAX_POINTS 512
 #define SIM_MAX_INTRUDERS 8
 #define SIM_ERR_LEN 512
+
+/* Parse-time bounds of the harness (not of the core, whose limits live in
+ * include/vigil/config.h and are mirrored by the parser). A value past one
+ * of them is refused with file, line and field, never clamped. */
+#define SIM_COORD_MAX 1e5          /* |x|, |y| of any point, metres */
+#define SIM_MAX_FILE (1 << 20)     /* bytes of a scenario file */
+#define SIM_MAX_MAP_FILE (1 << 16) /* bytes of a Moving AI map file */
+#define SIM_MAX_LINE 511           /* characters of a line, comment excluded */
+#define SIM_MAX_IDLE_CELLS (1L << 24) /* cells of the area idleness grid */
+#define SIM_MAX_PATH_M 1e6         /* patrol path length (path metrics, m) */
+#define SIM_MAX_SAMPLE_BYTES 1e9   /* metric samples held in memory */
+#define SIM_MAX_OUTPUT_BYTES 4e9   /* tracks.csv + idleness.csv + event log */
+#define SIM_SAMPLE_BYTES 64        /* one metric sample in memory */
+#define SIM_TRACK_BYTES 64         /* one tracks.csv line (upper estimate) */
+#define SIM_IDLE_BYTES 32          /* one idleness.csv line */
+#define SIM_LOG_POSE_BYTES 96      /* one VIGIL_POSE event in the log */
+#define SIM_LOG_FRAME_BYTES 320    /* one VIGIL_TX event in the log */
 
 enum sim_path_src { SIM_PATH_PLAN = 0, SIM_PATH_PERIMETER = 1, SIM_PATH_INLINE = 2 };
 enum sim_ev_kind {
@@ -43,6 +63,7 @@ struct sim_uav {
     int has_xy;
     double join;     /* s; 0 = from the start */
     int line;        /* line of its [uav] header */
+    int line_start, line_s, line_z; /* lines of those keys, 0 if absent */
 };
 
 struct sim_event {
@@ -72,14 +93,15 @@ struct sim_grid {
     char map[256];           /* Moving AI .map file (relative to the scenario) */
     int map_line;            /* line of the map key, for errors */
     int line;                /* line of the [grid] header */
-    int w, h;                /* inline grid size */
-    char rows[64][65];       /* inline grid rows ('.' free, '@' / 'T' blocked) */
+    int w, h;                /* grid size, 1..VIGIL_GRID_MAX_W / _H */
+    char rows[VIGIL_GRID_MAX_H][VIGIL_GRID_MAX_W + 1]; /* '.' free, '@' blocked */
     int nrows;
     char algorithm[16];      /* nc, lrta, ec, pg, rw, frontier */
     int alg;                 /* index of algorithm in that list */
     int d;                   /* visits per vertex D */
     int start_x, start_y;    /* start cell */
     float cell;              /* metres per grid cell */
+    int line_start, line_cell, line_row; /* lines of those keys, 0 if absent */
 };
 
 struct sim_scenario {
@@ -90,7 +112,8 @@ struct sim_scenario {
     int tick_ms;             /* 100 */
     double sample;           /* metrics / CSV sample period, s */
     int baseline;            /* 1: also run the non-cooperative baseline */
-    int mission;             /* 1 patrol (grid: see [grid]) */
+    int mission;             /* 1 patrol, 2 grid search (see [grid]) */
+    int line_duration, line_sample, line_rect, line_point, line_idle, line_z;
 
     struct sim_rect area;
     struct sim_rect obst[SIM_MAX_OBST];
@@ -125,6 +148,22 @@ int sim_scenario_parse(struct sim_scenario *sc, const char *name,
 /* Read and parse a file. Same contract. */
 int sim_scenario_load(struct sim_scenario *sc, const char *path, char *err,
                       size_t errcap);
+
+/* The patrol path of a scenario (planner, perimeter or inline points; empty
+ * for a grid mission). Returns 0, or a negative vigil_err with a short
+ * reason in why. The parser calls it, so a scenario it accepted plans. */
+int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path,
+                      float *q, char *why, size_t whycap);
+
+/* Estimated memory and output of a run of `duration` seconds (the
+ * scenario's when <= 0), with or without the LCM event log. */
+struct sim_estimate {
+    double samples;          /* metric samples */
+    double ram;              /* bytes of samples held in memory */
+    double tracks, idle, log; /* bytes of tracks.csv, idleness.csv, log */
+};
+void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
+                           double duration, int with_log, struct sim_estimate *e);
 
 /* Index of UAV `id` in sc->uav, or -1. */
 int sim_scenario_slot(const struct sim_scenario *sc, int id);

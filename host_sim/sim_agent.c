@@ -11,47 +11,11 @@
 int sim_build_path(const struct sim_scenario *sc, struct vigil_path *path,
                    float *q, char *err, size_t errcap)
 {
-    *q = 1.0f;
-    if (sc->mission == 2) { /* grid search: no path */
-        vigil_path_clear(path);
-        return 0;
-    }
-    if (sc->path_src == SIM_PATH_INLINE) {
-        static struct vigil_pt pts[SIM_MAX_POINTS];
-        for (int i = 0; i < sc->n_pts; i++)
-            pts[i] = (struct vigil_pt){ sc->pts[i][0], sc->pts[i][1] };
-        int rc = vigil_path_init(path, pts, (uint16_t)sc->n_pts);
-        if (rc != 0) {
-            snprintf(err, errcap, "%s: [area] point: bad inline path: %s", sc->file,
-                     vigil_strerror(rc));
-            return -1;
-        }
-        return 0;
-    }
-    static struct vigil_plan_ws ws;
-    struct vigil_rect ob[SIM_MAX_OBST];
-    for (int i = 0; i < sc->n_obst; i++)
-        ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
-                                     sc->obst[i].y1 };
-    struct vigil_plan_cfg pc = {
-        .area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 },
-        .obst = ob,
-        .n_obst = (uint16_t)sc->n_obst,
-        .z = sc->z,
-        .theta = sc->theta,
-        .a_max = sc->a_max,
-        .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
-        .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
-                                                             : VIGIL_PLAN_AREA),
-    };
-    struct vigil_plan_stats st;
-    int rc = vigil_plan(&pc, &ws, path, &st);
-    if (rc != 0) {
-        snprintf(err, errcap, "%s: [area]: the planner failed: %s (%s)", sc->file,
-                 vigil_strerror(rc), vigil_plan_why(&ws));
+    char why[160];
+    if (sim_scenario_path(sc, path, q, why, sizeof why) != 0) {
+        snprintf(err, errcap, "%s: [area]: no patrol path: %s", sc->file, why);
         return -1;
     }
-    *q = st.q;
     return 0;
 }
 

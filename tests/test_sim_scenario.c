@@ -15,7 +15,7 @@ static int parse(const char *text)
 static void good_scenario(void **state)
 {
     (void)state;
-    assert_int_equal(parse("[world]\nname = a\nseed = 9\nduration = 100\n"
+    assert_int_equal(parse("[world]\nname = a\nseed = 9\nduration = 100\nmission = grid\n"
                            "[area]\nrect = 0 0 10 5\nobstacle = 1 1 2 2\ntheta = pi/8\n"
                            "[radio]\nloss = 0.3\nkey = 000102030405060708090a0b0c0d0e0f\n"
                            "[uav]\nid = 4\nvmax = 0.5\nstart = 1 2\n"

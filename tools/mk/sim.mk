@@ -11,7 +11,7 @@ SIM_GEN   := $(BUILD)/lcmgen
 SIM_TYPES := $(sort $(wildcard host_sim/lcmtypes/*.lcm))
 SIM_GEN_C := $(patsubst host_sim/lcmtypes/%.lcm,$(SIM_GEN)/%.c,$(SIM_TYPES))
 SIM_GEN_O := $(SIM_GEN_C:$(SIM_GEN)/%.c=$(SIM_DIR)/gen/%.o)
-SIM_CORE  := scenario radio metrics sim_agent world output
+SIM_CORE  := scenario radio metrics sim_agent world output mapload
 SIM_OBJ   := $(SIM_CORE:%=$(SIM_DIR)/obj/%.o)
 SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CFLAGS)
 # lcm-gen's C does not pass the strict flags; it gets its own.
@@ -25,7 +25,7 @@ SIM_BINS  := $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim \
   $(SIM_DIR)/vigil-logcheck
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
 
-test_sim_scenario_EXTRA := host_sim/scenario.c
+test_sim_scenario_EXTRA := host_sim/scenario.c tools/mapload.c
 test_sim_scenario_HOSTONLY := 1
 test_sim_radio_EXTRA := host_sim/radio.c
 test_sim_radio_HOSTONLY := 1
@@ -89,3 +89,12 @@ bench-sim: sim-build ## swarm throughput, N = 10 .. 10000 UAVs in-process, vs ra
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
 	@host_sim/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
+
+# ---- scenario parser: the shared Moving AI loader, the scenario fuzzer ----
+# tools/mapload.c is the one .map loader of tools/ and host_sim/.
+$(SIM_DIR)/obj/%.o: tools/%.c
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
+$(SIM_DIR)/asan/%.o: tools/%.c
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) $(HOST_DBG) -MMD -MP -c $< -o $@
