@@ -697,6 +697,38 @@ static double gb(double bytes)
     return bytes / 1e9;
 }
 
+/* The area idleness grid (metrics.c): bounded, and with a free cell. */
+static int check_idle(struct pctx *c)
+{
+    struct sim_scenario *sc = c->sc;
+    /* the area idleness grid */
+    double cell = sc->mission == 2 ? sc->grid.cell : sc->idle_cell;
+    double gw = sc->mission == 2 ? sc->grid.w : ceil(((double)sc->area.x1 - sc->area.x0) / cell);
+    double gh = sc->mission == 2 ? sc->grid.h : ceil(((double)sc->area.y1 - sc->area.y0) / cell);
+    at(c, SEC_AREA, sc->line_idle ? "idle_cell" : "rect", sc->line_idle, sc->line_rect);
+    if (gw * gh > (double)SIM_MAX_IDLE_CELLS)
+        return fail(c, "%g m cells over the area make %.3g cells, more than %ld "
+                    "(SIM_MAX_IDLE_CELLS)", cell, gw * gh, (long)SIM_MAX_IDLE_CELLS);
+    if (sc->mission != 2) {
+        int any = 0;
+        for (long j = 0; j < (long)gh && !any; j++)
+            for (long i = 0; i < (long)gw && !any; i++) {
+                float x = sc->area.x0 + ((float)i + 0.5f) * sc->idle_cell;
+                float y = sc->area.y0 + ((float)j + 0.5f) * sc->idle_cell;
+                int free_ = x <= sc->area.x1 && y <= sc->area.y1;
+                for (int k = 0; k < sc->n_obst && free_; k++) {
+                    const struct sim_rect *o = &sc->obst[k];
+                    if (x > o->x0 && x < o->x1 && y > o->y0 && y < o->y1)
+                        free_ = 0;
+                }
+                any = free_;
+            }
+        if (!any)
+            return fail(c, "no cell centre of the idleness grid is free of obstacles");
+    }
+    return 0;
+}
+
 /* Whatever the core, the planner and the harness's own storage would refuse
  * at run time, refused here with its line. */
 static int check_values(struct pctx *c)
@@ -735,31 +767,6 @@ static int check_values(struct pctx *c)
                         (double)sc->area.y0, (double)sc->area.y1);
         }
     }
-    /* the area idleness grid */
-    double cell = sc->mission == 2 ? sc->grid.cell : sc->idle_cell;
-    double gw = sc->mission == 2 ? sc->grid.w : ceil(((double)sc->area.x1 - sc->area.x0) / cell);
-    double gh = sc->mission == 2 ? sc->grid.h : ceil(((double)sc->area.y1 - sc->area.y0) / cell);
-    at(c, SEC_AREA, "idle_cell", sc->line_idle, sc->line_rect);
-    if (gw * gh > (double)SIM_MAX_IDLE_CELLS)
-        return fail(c, "%g m cells over the area make %.3g cells, more than %ld "
-                    "(SIM_MAX_IDLE_CELLS)", cell, gw * gh, (long)SIM_MAX_IDLE_CELLS);
-    if (sc->mission != 2) {
-        int any = 0;
-        for (long j = 0; j < (long)gh && !any; j++)
-            for (long i = 0; i < (long)gw && !any; i++) {
-                float x = sc->area.x0 + ((float)i + 0.5f) * sc->idle_cell;
-                float y = sc->area.y0 + ((float)j + 0.5f) * sc->idle_cell;
-                int free_ = x <= sc->area.x1 && y <= sc->area.y1;
-                for (int k = 0; k < sc->n_obst && free_; k++) {
-                    const struct sim_rect *o = &sc->obst[k];
-                    if (x > o->x0 && x < o->x1 && y > o->y0 && y < o->y1)
-                        free_ = 0;
-                }
-                any = free_;
-            }
-        if (!any)
-            return fail(c, "no cell centre of the idleness grid is free of obstacles");
-    }
     /* the path: planned (or given) as the world will, then every UAV on it */
     struct vigil_path *path = malloc(sizeof *path);
     if (!path)
@@ -795,6 +802,10 @@ static int check_values(struct pctx *c)
                             (double)L);
             }
         }
+    }
+    if (check_idle(c) != 0) {
+        free(path);
+        return -1;
     }
     /* what the run would hold in memory and write */
     struct sim_estimate e;

@@ -10,8 +10,17 @@
  * (one per UAV, started by host_sim/netns.sh) and this process is the
  * world and radio; use it with --lcm udpm://... inside a network namespace.
  * The non-cooperative baseline always runs in this process.
+ *
+ * Every number on the command line is parsed strictly (no trailing text, no
+ * silent 0). The outputs are written into a fresh directory next to
+ * DIR/<name> (DIR/.<name>.tmp-XXXXXX) that replaces DIR/<name> only when
+ * the run and every output succeeded: a failed or killed run leaves the
+ * previous outputs as they were.
  */
+#define _XOPEN_SOURCE 700
 #include <errno.h>
+#include <ftw.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,6 +54,76 @@ static int mkdirs(const char *p)
     return (mkdir(b, 0777) == 0 || errno == EEXIST) ? 0 : -1;
 }
 
+static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st;
+    (void)flag;
+    (void)ftw;
+    return remove(p);
+}
+
+/* Remove a directory tree (no symbolic link is followed). */
+static int rm_tree(const char *p)
+{
+    return nftw(p, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+/* Put the finished tmp directory in the place of dir; the old dir, if any,
+ * is removed only once the new one is in place. */
+static int publish(const char *tmp, const char *dir, const char *parent, const char *name)
+{
+    char old[600];
+    snprintf(old, sizeof old, "%s/.%s.old-XXXXXX", parent, name);
+    struct stat st;
+    int had = stat(dir, &st) == 0;
+    if (had) {
+        /* rename() replaces the empty directory mkdtemp() made */
+        if (!mkdtemp(old) || rename(dir, old) != 0)
+            return -1;
+    }
+    if (rename(tmp, dir) != 0) {
+        int e = errno;
+        if (had)
+            rename(old, dir);
+        errno = e;
+        return -1;
+    }
+    if (had)
+        rm_tree(old);
+    return 0;
+}
+
+/* Strict numbers: the whole argument, nothing else. */
+static int arg_u64(const char *s, uint64_t *out)
+{
+    char *end;
+    if (!*s || *s == '-' || *s == '+' || *s == ' ')
+        return -1;
+    errno = 0;
+    unsigned long long x = strtoull(s, &end, 0);
+    if (errno || *end != '\0' || end == s)
+        return -1;
+    *out = (uint64_t)x;
+    return 0;
+}
+
+static int arg_num(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    if (!*s || *s == ' ')
+        return -1;
+    errno = 0;
+    double x = strtod(s, &end);
+    if (errno || *end != '\0' || end == s || !isfinite(x) || x < lo || x > hi)
+        return -1;
+    *out = x;
+    return 0;
+}
+
+static int run(const struct sim_scenario *sc, const char *dir, const char *url,
+               int distributed, int baseline, int log, int quiet, double duration,
+               double *wall_s);
+
 static double wall(void)
 {
     struct timespec ts;
@@ -55,9 +134,9 @@ static double wall(void)
 int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
-    int distributed = 0, baseline = 1, log = 1, quiet = 0;
+    int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
     double duration = 0;
-    long long seed = -1;
+    uint64_t seed = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
@@ -71,11 +150,20 @@ int main(int argc, char **argv)
             log = 0;
         else if (!strcmp(argv[i], "--quiet"))
             quiet = 1;
-        else if (!strcmp(argv[i], "--duration") && i + 1 < argc)
-            duration = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = atoll(argv[++i]);
-        else if (argv[i][0] == '-' || file)
+        else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
+            if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
+                fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
+                        "[0.1, 1e7]\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(argv[i], "--seed") && i + 1 < argc) {
+            if (arg_u64(argv[++i], &seed) != 0) {
+                fprintf(stderr, "vigil-sim: --seed '%s': not an unsigned 64-bit integer\n",
+                        argv[i]);
+                return 2;
+            }
+            has_seed = 1;
+        } else if (argv[i][0] == '-' || file)
             usage();
         else
             file = argv[i];
@@ -88,20 +176,64 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
     }
-    if (seed >= 0)
-        sc.seed = (uint64_t)seed;
-    char dir[512];
-    snprintf(dir, sizeof dir, "%s/%s", out, sc.name);
-    if (mkdirs(dir) != 0) {
-        fprintf(stderr, "vigil-sim: cannot create %s: %s\n", dir, strerror(errno));
+    if (has_seed)
+        sc.seed = seed;
+    /* what this run (its duration, with or without the log) would write */
+    static struct vigil_path path;
+    float q;
+    char why[160];
+    if (sim_scenario_path(&sc, &path, &q, why, sizeof why) != 0) {
+        fprintf(stderr, "vigil-sim: %s: %s\n", file, why);
         return 1;
     }
+    struct sim_estimate est;
+    sim_scenario_estimate(&sc, &path, duration, log, &est);
+    double files = est.tracks + est.idle + est.log;
+    if (est.ram > SIM_MAX_SAMPLE_BYTES || files > SIM_MAX_OUTPUT_BYTES) {
+        fprintf(stderr,
+                "vigil-sim: %s: the run would hold about %.3g GB of samples (limit %g GB, "
+                "SIM_MAX_SAMPLE_BYTES) and write about %.3g GB (tracks.csv %.3g, "
+                "idleness.csv %.3g, event log %.3g; limit %g GB, SIM_MAX_OUTPUT_BYTES): "
+                "raise [world] sample, shorten the run or pass --no-log\n",
+                file, est.ram / 1e9, SIM_MAX_SAMPLE_BYTES / 1e9, files / 1e9,
+                est.tracks / 1e9, est.idle / 1e9, est.log / 1e9, SIM_MAX_OUTPUT_BYTES / 1e9);
+        return 1;
+    }
+    char dir[512], tmp[600];
+    snprintf(dir, sizeof dir, "%s/%s", out, sc.name);
+    snprintf(tmp, sizeof tmp, "%s/.%s.tmp-XXXXXX", out, sc.name);
+    if (mkdirs(out) != 0 || !mkdtemp(tmp)) {
+        fprintf(stderr, "vigil-sim: cannot create a directory in %s: %s\n", out,
+                strerror(errno));
+        return 1;
+    }
+    double wall_s = 0;
+    int rc = run(&sc, tmp, url, distributed, baseline, log, quiet, duration, &wall_s);
+    if (rc == 0 && publish(tmp, dir, out, sc.name) != 0) {
+        fprintf(stderr, "vigil-sim: cannot move %s to %s: %s\n", tmp, dir, strerror(errno));
+        rc = 1;
+    }
+    if (rc != 0) {
+        rm_tree(tmp);
+        fprintf(stderr, "vigil-sim: the run failed; %s is left as it was\n", dir);
+        return 1;
+    }
+    if (!quiet)
+        printf("\nOutputs in %s/ (wall clock: %.1f s, see wallclock.txt)\n", dir, wall_s);
+    return 0;
+}
+
+/* The runs of a scenario with every output in dir. Returns 0 or 1. */
+static int run(const struct sim_scenario *sc, const char *dir, const char *url,
+               int distributed, int baseline, int log, int quiet, double duration,
+               double *wall_s)
+{
     static struct world coop, nc;
     struct world_opts o = { .coop = 1, .lcm_url = url, .remote = distributed,
                             .outdir = dir, .suffix = "", .write_log = log,
                             .progress = !quiet, .duration = duration };
     double t0 = wall();
-    if (world_init(&coop, &sc, &o) != 0) {
+    if (world_init(&coop, sc, &o) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", coop.errmsg);
         return 1;
     }
@@ -120,7 +252,7 @@ int main(int argc, char **argv)
     }
     world_finish(&coop);
     double t1 = wall();
-    int with_nc = baseline && sc.baseline;
+    int with_nc = baseline && sc->baseline;
     if (with_nc) {
         struct world_opts on = o;
         on.coop = 0;
@@ -128,7 +260,7 @@ int main(int argc, char **argv)
         on.remote = 0;
         on.suffix = "_noncoop";
         on.write_log = 0;
-        if (world_init(&nc, &sc, &on) != 0 || world_run(&nc) != 0) {
+        if (world_init(&nc, sc, &on) != 0 || world_run(&nc) != 0) {
             fprintf(stderr, "vigil-sim: baseline: %s\n", nc.errmsg);
             return 1;
         }
@@ -139,11 +271,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: cannot write the outputs in %s\n", dir);
         return 1;
     }
-    char p[600];
+    char p[700];
     snprintf(p, sizeof p, "%s/wallclock.txt", dir);
     FILE *f = fopen(p, "w");
     if (f) {
-        double simt = (double)coop.nticks * sc.tick_ms / 1000.0;
+        double simt = (double)coop.nticks * sc->tick_ms / 1000.0;
         fprintf(f, "cooperative run: %.2f s wall, %.0fx real time\n", t1 - t0,
                 simt / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9));
         if (with_nc)
@@ -153,8 +285,7 @@ int main(int argc, char **argv)
                 (unsigned long long)coop.log_events);
         fclose(f);
     }
-    if (!quiet)
-        printf("\nOutputs in %s/ (wall clock: %.1f s, see wallclock.txt)\n", dir, t2 - t0);
+    *wall_s = t2 - t0;
     world_free(&coop);
     if (with_nc)
         world_free(&nc);

@@ -1,6 +1,8 @@
 /* Tests for host_sim/scenario.c: a full scenario parses; every error names
  * file, line and field; a failed parse leaves the output untouched. */
 #include "vt.h"
+#include <dirent.h>
+#include <stdio.h>
 #include "../host_sim/scenario.h"
 #include "vigil/rng.h"
 
@@ -101,12 +103,101 @@ static void mutations_never_crash(void **state)
     assert_true(rejected > 1000);
 }
 
+/* Every tests/scenarios/bad/NAME.ini names, on its line "; expect: MSG",
+ * the exact message it must be refused with; its first line says what the
+ * code before the fix did with it (crash, hang, silent acceptance, a
+ * run-time error without a line, or another message): each of those fails
+ * this test. Run from the top of the tree, as make does. */
+static void bad_files_give_their_exact_message(void **state)
+{
+    (void)state;
+    DIR *d = opendir("tests/scenarios/bad");
+    assert_non_null(d);
+    int n = 0;
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+        size_t len = strlen(e->d_name);
+        if (len < 5 || strcmp(e->d_name + len - 4, ".ini") != 0)
+            continue;
+        char path[300], line[1024], want[1024] = "";
+        snprintf(path, sizeof path, "tests/scenarios/bad/%s", e->d_name);
+        FILE *f = fopen(path, "rb");
+        assert_non_null(f);
+        while (fgets(line, sizeof line, f))
+            if (strncmp(line, "; expect: ", 10) == 0) {
+                snprintf(want, sizeof want, "%s", line + 10);
+                want[strcspn(want, "\n")] = '\0';
+                break;
+            }
+        fclose(f);
+        if (!want[0])
+            fail_msg("%s: no '; expect: ' line", path);
+        memset(&sc, 0x5a, sizeof sc);
+        if (sim_scenario_load(&sc, path, err, sizeof err) == 0)
+            fail_msg("%s: accepted, expected '%s'", path, want);
+        if (strcmp(err, want) != 0)
+            fail_msg("%s:\n  got  '%s'\n  want '%s'", path, err, want);
+        assert_int_equal(((unsigned char *)&sc)[0], 0x5a); /* untouched */
+        n++;
+    }
+    closedir(d);
+    assert_true(n >= 30);
+}
+
+/* tests/scenarios/good/: a UTF-8 BOM, a 600-character comment line (both
+ * refused before the fix), CRLF endings and a map file all parse. */
+static void good_files_parse(void **state)
+{
+    (void)state;
+    static const char *const files[] = { "bom", "long_comment", "crlf", "grid_map" };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        char path[128];
+        snprintf(path, sizeof path, "tests/scenarios/good/%s.ini", files[i]);
+        if (sim_scenario_load(&sc, path, err, sizeof err) != 0)
+            fail_msg("%s: %s", path, err);
+        assert_string_equal(sc.name, "good");
+        assert_int_equal(sc.n_uav, 1);
+    }
+    /* the map: 4 x 3, '@' and 'T' blocked, CRLF */
+    assert_int_equal(sc.mission, 2);
+    assert_int_equal(sc.grid.w, 4);
+    assert_int_equal(sc.grid.h, 3);
+    assert_string_equal(sc.grid.rows[0], "@...");
+    assert_string_equal(sc.grid.rows[1], ".@..");
+}
+
+/* Numbers: the pi syntax yields finite values only, every list is range
+ * checked, integers have no trailing garbage. Each line here was accepted
+ * (or crashed) before the fix. */
+static void numbers_are_finite_and_in_range(void **state)
+{
+    (void)state;
+    static const struct { const char *text, *want; } cases[] = {
+        { "[area]\ntheta = nanpi\n", "t.ini:2: [area] theta: 'nanpi' is not a number" },
+        { "[area]\ntheta = pi/1e-320\n", "t.ini:2: [area] theta: 'pi/1e-320' is not a number" },
+        { "[area]\ntheta = infpi/8\n", "t.ini:2: [area] theta: 'infpi/8' is not a number" },
+        { "[area]\npoint = 1e39 0\n", "t.ini:2: [area] point: 1e+39 outside [-100000, 100000]" },
+        { "[area]\nobstacle = 0 0 1 3e38\n",
+          "t.ini:2: [area] obstacle: 3e+38 outside [-100000, 100000]" },
+        { "[grid]\nstart = -1 0\n", "t.ini:2: [grid] start: -1 outside [0, 31]" },
+        { "[grid]\nstart = 1.5 0\n", "t.ini:2: [grid] start: '1.5' is not an integer" },
+        { "[world]\nmission = Patrol\n", "t.ini:2: [world] mission: 'Patrol' is not one of" },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        assert_int_equal(parse(cases[i].text), -1);
+        if (strstr(err, cases[i].want) == NULL)
+            fail_msg("case %zu: got '%s', want '%s'", i, err, cases[i].want);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(good_scenario),
         cmocka_unit_test(errors_name_file_line_field),
         cmocka_unit_test(mutations_never_crash),
+        cmocka_unit_test(bad_files_give_their_exact_message),
+        cmocka_unit_test(good_files_parse),
+        cmocka_unit_test(numbers_are_finite_and_in_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
