@@ -4,10 +4,12 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "vigil/err.h"
 #include "vigil/plan.h"
@@ -507,9 +509,24 @@ static int kv_grid(struct pctx *c, const char *k, const char *v)
     return fail(c, "unknown key");
 }
 
+/* Everything of a scenario but the UAV slots beyond n_uav: each [uav] block
+ * initialises its own slot, so the unused ones (most of the struct) are
+ * neither cleared nor copied. */
+static void copy_used(struct sim_scenario *dst, const struct sim_scenario *src)
+{
+    size_t a = offsetof(struct sim_scenario, uav);
+    size_t b = offsetof(struct sim_scenario, n_uav);
+    memcpy(dst, src, a);
+    memcpy(dst->uav, src->uav, (size_t)src->n_uav * sizeof src->uav[0]);
+    memcpy((char *)dst + b, (const char *)src + b, sizeof *dst - b);
+}
+
 static void defaults(struct sim_scenario *sc, const char *name)
 {
-    memset(sc, 0, sizeof *sc);
+    size_t a = offsetof(struct sim_scenario, uav);
+    size_t b = offsetof(struct sim_scenario, n_uav);
+    memset(sc, 0, a);
+    memset((char *)sc + b, 0, sizeof *sc - b);
     snprintf(sc->file, sizeof sc->file, "%s", name);
     strcpy(sc->name, "scenario");
     sc->seed = 1;
@@ -537,10 +554,17 @@ static void defaults(struct sim_scenario *sc, const char *name)
     strcpy(sc->grid.algorithm, "nc");
 }
 
-/* Read a whole file of at most cap - 1 bytes into buf (NUL-terminated).
- * Returns its length, -1 (errno) if it cannot be read, -2 if too large. */
+/* Read a whole regular file of at most cap - 1 bytes into buf
+ * (NUL-terminated). Returns its length, -1 (errno) if it cannot be read,
+ * -2 if too large, -3 if not a regular file (a FIFO or a device would block
+ * or never end). */
 static long read_file(const char *path, char *buf, size_t cap)
 {
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return -1;
+    if (!S_ISREG(st.st_mode))
+        return -3;
     FILE *f = fopen(path, "rb");
     if (!f)
         return -1;
@@ -582,8 +606,10 @@ static int load_map(struct pctx *c)
         free(buf);
         return fail(c, "cannot read %s: %s", path, strerror(e));
     }
-    if (n == -2) {
+    if (n == -2 || n == -3) {
         free(buf);
+        if (n == -3)
+            return fail(c, "%s: not a regular file", path);
         return fail(c, "%s: larger than %d bytes", path, SIM_MAX_MAP_FILE - 1);
     }
     uint8_t blocked[VIGIL_GRID_MAX_CELLS];
@@ -614,7 +640,7 @@ static void at(struct pctx *c, int sec, const char *key, int line, int fallback)
 {
     c->sec = sec;
     c->key = key;
-    c->line = line > 0 ? line : fallback;
+    c->line = line > 0 ? line : fallback > 0 ? fallback : 1;
 }
 
 /* The grid of a grid mission, as vigil_grid_init will see it: size within
@@ -907,6 +933,8 @@ static int finish(struct pctx *c)
     struct sim_scenario *sc = c->sc;
     c->key = NULL;
     c->sec = SEC_NONE;
+    if (c->line < 1) /* an empty file: its errors are on line 1 */
+        c->line = 1;
     if (!(sc->area.x1 > sc->area.x0)) {
         c->sec = SEC_AREA;
         c->key = "rect";
@@ -994,7 +1022,7 @@ int sim_scenario_parse(struct sim_scenario *out, const char *name,
     if (rc == 0)
         rc = finish(&c);
     if (rc == 0)
-        *out = *sc;
+        copy_used(out, sc);
     free(sc);
     return rc;
 }
@@ -1106,6 +1134,8 @@ int sim_scenario_load(struct sim_scenario *sc, const char *path, char *err,
         snprintf(err, errcap, "%s: cannot read: %s", path, strerror(errno));
     else if (n == -2)
         snprintf(err, errcap, "%s: larger than %d bytes", path, SIM_MAX_FILE - 1);
+    else if (n == -3)
+        snprintf(err, errcap, "%s: not a regular file", path);
     else
         rc = sim_scenario_parse(sc, path, buf, (size_t)n, err, errcap);
     free(buf);

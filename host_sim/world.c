@@ -752,8 +752,10 @@ static void measure(struct world *w)
         path_idle_visit(&w->pidle, s0, u->s, t);
         /* patrolling_sim-style visits of the nodes every c metres */
         float lo = s0 < u->s ? s0 : u->s, hi = s0 < u->s ? u->s : s0;
-        float step = w->L / (float)(w->n_nodes - 1);
-        int n0 = (int)floorf(lo / step) + 1, n1 = (int)floorf(hi / step);
+        /* a grid mission has no path (L = 0, one node): no 0 / 0 cast to int */
+        float step = w->n_nodes > 1 ? w->L / (float)(w->n_nodes - 1) : 0.0f;
+        int n0 = step > 0.0f ? (int)floorf(lo / step) + 1 : 0;
+        int n1 = step > 0.0f ? (int)floorf(hi / step) : -1;
         if (u->prev_s >= 0 && w->f_idle && hi > lo)
             for (int nd = n0; nd <= n1 && nd < w->n_nodes; nd++) {
                 int k = radio_neighbours(&w->radio, i, nb, SIM_MAX_UAV);

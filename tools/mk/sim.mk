@@ -98,3 +98,44 @@ $(SIM_DIR)/obj/%.o: tools/%.c
 $(SIM_DIR)/asan/%.o: tools/%.c
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) $(HOST_DBG) -MMD -MP -c $< -o $@
+
+# The scenario fuzzer: parser, planner and world init (+ 50 ticks) under
+# libFuzzer with ASan, UBSan and float-cast-overflow. Seeds: the shipped
+# scenarios and the test scenario files. `make fuzz` runs it through
+# FUZZ_EXTRA; `make fuzz-scenario FUZZ_SECONDS=600` on its own.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_SC_DIR  := $(BUILD)/fuzz-scenario
+FUZZ_SC_SRC  := tests/fuzz_scenario.c $(addprefix host_sim/,scenario.c radio.c metrics.c \
+  sim_agent.c world.c) tools/mapload.c $(sort $(wildcard firmware/*.c))
+FUZZ_SC_FLAGS := -std=gnu99 -g -O1 -fno-omit-frame-pointer -ffp-contract=off $(INCLUDES) \
+  -Ihost_sim -I$(SIM_GEN) -fsanitize=address,undefined,float-cast-overflow \
+  -fno-sanitize-recover=all
+FUZZ_SC_MAXLEN ?= 4096
+EXTRA_PHONY += fuzz-scenario fuzz-scenario-replay
+FUZZ_EXTRA += fuzz-scenario
+
+$(FUZZ_SC_DIR)/fuzz_scenario: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -fsanitize=fuzzer $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
+$(FUZZ_SC_DIR)/fuzz_scenario_standalone: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -DVIGIL_FUZZ_STANDALONE $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
+
+FUZZ_SC_SEEDS = $(wildcard host_sim/scenarios/*.ini tests/sim/*.ini tests/scenarios/*/*.ini)
+
+fuzz-scenario: deps-all deps-sim $(FUZZ_SC_DIR)/fuzz_scenario $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## fuzz the scenario parser, planner and world init for FUZZ_SECONDS
+	@mkdir -p $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes
+	@rm -rf $(FUZZ_SC_DIR)/seeds && mkdir -p $(FUZZ_SC_DIR)/seeds && \
+	  for f in $(FUZZ_SC_SEEDS); do cp "$$f" $(FUZZ_SC_DIR)/seeds/$$(echo "$$f" | tr / _); done
+	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $(FUZZ_SC_DIR)/seeds/*
+	$(FUZZ_SC_DIR)/fuzz_scenario -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  -max_len=$(FUZZ_SC_MAXLEN) -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_SC_DIR)/crashes/ \
+	  -dict=tests/fuzz_scenario.dict $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/seeds 2>&1 | \
+	  tee $(FUZZ_SC_DIR)/last.log | grep -E '^#[0-9]+ *(DONE|pulse)|stat::|ERROR|SUMMARY' ; \
+	  if grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed' $(FUZZ_SC_DIR)/last.log; then \
+	    echo "fuzz-scenario: FAILED (see $(FUZZ_SC_DIR)/last.log and $(FUZZ_SC_DIR)/crashes/)"; exit 1; fi; \
+	  echo "fuzz-scenario: no crash in $(FUZZ_SECONDS) s"
+
+fuzz-scenario-replay: $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## re-run the scenario corpus and crashes without libFuzzer
+	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $$(find $(FUZZ_SC_DIR)/seeds $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes -type f 2>/dev/null)
