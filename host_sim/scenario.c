@@ -411,8 +411,10 @@ static int kv_uav(struct pctx *c, const char *k, const char *v)
         u->line_z = c->line;
         return numf(c, v, 0.01, 1e4, &u->z);
     }
-    if (!strcmp(k, "join"))
+    if (!strcmp(k, "join")) {
+        u->line_join = c->line;
         return num(c, v, 0, 1e7, &u->join);
+    }
     return fail(c, "unknown key");
 }
 
@@ -783,6 +785,11 @@ static int check_values(struct pctx *c)
             at(c, SEC_UAV, "z", u->line_z, u->line);
             return fail(c, "%g m is above [area] a_max (%g m): the footprint would be empty",
                         (double)u->z, (double)sc->a_max);
+        }
+        if (u->line_join && u->join >= sc->duration) {
+            at(c, SEC_UAV, "join", u->line_join, u->line);
+            return fail(c, "%g s is not before the end of the run (%g s)", u->join,
+                        sc->duration);
         }
         if (u->has_xy && sc->mission != 2 &&
             !(u->x >= sc->area.x0 && u->x <= sc->area.x1 && u->y >= sc->area.y0 &&

@@ -63,7 +63,7 @@ struct sim_uav {
     int has_xy;
     double join;     /* s; 0 = from the start */
     int line;        /* line of its [uav] header */
-    int line_start, line_s, line_z; /* lines of those keys, 0 if absent */
+    int line_start, line_s, line_z, line_join; /* lines of those keys, 0 if absent */
 };
 
 struct sim_event {
