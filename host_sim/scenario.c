@@ -779,6 +779,13 @@ static int check_values(struct pctx *c)
         return fail(c, "%g m is above a_max (%g m): the footprint would be empty",
                     (double)sc->z, (double)sc->a_max);
     }
+#if SIM_MAX_UAV > VIGIL_TEAM_MAX
+    if (sc->n_uav > VIGIL_TEAM_MAX) {
+        at(c, SEC_UAV, NULL, sc->uav[VIGIL_TEAM_MAX].line, 1);
+        return fail(c, "[uav] block %d: more UAVs than the core's team size "
+                    "VIGIL_TEAM_MAX (%d)", VIGIL_TEAM_MAX + 1, VIGIL_TEAM_MAX);
+    }
+#endif
     for (int i = 0; i < sc->n_uav; i++) {
         const struct sim_uav *u = &sc->uav[i];
         if (u->z > sc->a_max) {
@@ -953,8 +960,7 @@ static int finish(struct pctx *c)
         return fail(c, "path = inline needs at least 2 points");
     }
     if (sc->n_uav == 0) {
-        c->key = "[uav]";
-        return fail(c, "no UAV defined");
+        return fail(c, "no [uav] block: at least one UAV is required");
     }
     for (int i = 0; i < sc->n_uav; i++) {
         struct sim_uav *u = &sc->uav[i];
