@@ -8,8 +8,10 @@
  * seconds, angles in radians (`pi/8` and `0.125pi` are accepted).
  *
  * Every error names the file, the line and the field, e.g.
- *     host_sim/scenarios/x.ini:12: [radio] loss: must be in [0, 1]
- * and nothing of the half-parsed scenario is used.
+ *     host_sim/scenarios/x.ini:12: [radio] loss: 2 outside [0, 1]
+ * and nothing of the half-parsed scenario is used. A UTF-8 byte order mark
+ * is skipped; a NUL or other control byte (but tab and CR) is an error;
+ * comments do not count towards the SIM_MAX_LINE limit.
  *
  * See host_sim/scenarios/urban6.ini for a commented example of every key.
  */
@@ -141,7 +143,12 @@ struct sim_scenario {
 };
 
 /* Parse `text` (len bytes) as if read from file `name`. Returns 0, or -1
- * with "file:line: [section] field: message" in err. */
+ * with "file:line: [section] field: message" in err and *sc untouched.
+ * Beyond the syntax it checks what the core and the harness would refuse
+ * later (it plans the path, loads and checks the grid map, estimates the
+ * run's memory and files): a scenario it accepts initialises every agent
+ * and the world. On success the UAV slots from n_uav on are left as they
+ * were. Needs the core library (vigil_plan) and tools/mapload.c. */
 int sim_scenario_parse(struct sim_scenario *sc, const char *name,
                        const char *text, size_t len, char *err, size_t errcap);
 
