@@ -4,6 +4,7 @@
 #include <dirent.h>
 #include <stdio.h>
 #include "../host_sim/scenario.h"
+#include "../host_sim/sim_agent.h"
 #include "vigil/rng.h"
 
 static struct sim_scenario sc;
@@ -189,6 +190,56 @@ static void numbers_are_finite_and_in_range(void **state)
     }
 }
 
+/* What the parser accepts, the core accepts: every UAV of every shipped
+ * and test scenario initialises its agent on the parser's path. */
+static void accepted_scenarios_initialise_every_agent(void **state)
+{
+    (void)state;
+    static const char *const files[] = {
+        "host_sim/scenarios/urban6.ini", "host_sim/scenarios/perimeter6.ini",
+        "host_sim/scenarios/grid12.ini", "tests/sim/faults.ini", "tests/sim/joinfail.ini",
+        "tests/sim/leavespeed.ini", "tests/sim/udpm6.ini", "tests/scenarios/good/grid_map.ini",
+    };
+    static struct vigil_path path;
+    static struct vigil_agent ag;
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        if (sim_scenario_load(&sc, files[i], err, sizeof err) != 0)
+            fail_msg("%s: %s", files[i], err);
+        float q;
+        char why[160];
+        assert_int_equal(sim_scenario_path(&sc, &path, &q, why, sizeof why), 0);
+        for (int k = 0; k < sc.n_uav; k++) {
+            struct vigil_agent_cfg cfg;
+            struct vigil_wire_key key;
+            sim_agent_cfg(&sc, k, &path, &key, &cfg);
+            int rc = vigil_agent_init(&ag, &cfg);
+            if (rc != 0)
+                fail_msg("%s: UAV %d: %d", files[i], sc.uav[k].id, rc);
+        }
+    }
+}
+
+/* The output estimate of urban6 (6000 s, samples every 1 s, 6 UAVs). */
+static void estimate_counts_samples_and_lines(void **state)
+{
+    (void)state;
+    static struct vigil_path path;
+    assert_int_equal(sim_scenario_load(&sc, "host_sim/scenarios/urban6.ini", err, sizeof err), 0);
+    float q;
+    char why[160];
+    assert_int_equal(sim_scenario_path(&sc, &path, &q, why, sizeof why), 0);
+    struct sim_estimate e;
+    sim_scenario_estimate(&sc, &path, 0.0, 0, &e);
+    assert_near(e.samples, 6000.0, 0.5);
+    assert_near(e.ram, 6000.0 * SIM_SAMPLE_BYTES, 0.5);
+    assert_near(e.tracks, 6000.0 * 6 * SIM_TRACK_BYTES, 0.5);
+    assert_true(e.idle > 0.0);
+    assert_near(e.log, 0.0, 0.0);
+    sim_scenario_estimate(&sc, &path, 1e7, 1, &e); /* --duration 1e7 */
+    assert_near(e.samples, 1e7, 0.5);
+    assert_true(e.log > SIM_MAX_OUTPUT_BYTES);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -198,6 +249,8 @@ int main(void)
         cmocka_unit_test(bad_files_give_their_exact_message),
         cmocka_unit_test(good_files_parse),
         cmocka_unit_test(numbers_are_finite_and_in_range),
+        cmocka_unit_test(accepted_scenarios_initialise_every_agent),
+        cmocka_unit_test(estimate_counts_samples_and_lines),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

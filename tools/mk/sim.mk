@@ -25,7 +25,7 @@ SIM_BINS  := $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim \
   $(SIM_DIR)/vigil-logcheck
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
 
-test_sim_scenario_EXTRA := host_sim/scenario.c tools/mapload.c
+test_sim_scenario_EXTRA := host_sim/scenario.c host_sim/sim_agent.c tools/mapload.c
 test_sim_scenario_HOSTONLY := 1
 test_sim_radio_EXTRA := host_sim/radio.c
 test_sim_radio_HOSTONLY := 1
