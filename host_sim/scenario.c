@@ -144,6 +144,8 @@ static int nums_in(struct pctx *c, const char *v, int n, double lo, double hi, f
 {
     char buf[SIM_MAX_LINE + 1];
     float tmp[4];
+    if (n < 1 || n > 4)
+        return fail(c, "internal: %d numbers", n);
     if (strlen(v) >= sizeof buf)
         return fail(c, "value too long");
     strcpy(buf, v);
@@ -176,6 +178,8 @@ static int ints(struct pctx *c, const char *v, int n, long lo, long hi, int *out
 {
     char buf[SIM_MAX_LINE + 1];
     int tmp[4];
+    if (n < 1 || n > 4)
+        return fail(c, "internal: %d integers", n);
     if (strlen(v) >= sizeof buf)
         return fail(c, "value too long");
     strcpy(buf, v);
