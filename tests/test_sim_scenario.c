@@ -212,10 +212,8 @@ static void accepted_scenarios_initialise_every_agent(void **state)
         char why[160];
         assert_int_equal(sim_scenario_path(&sc, &path, &q, why, sizeof why), 0);
         for (int k = 0; k < sc.n_uav; k++) {
-            struct vigil_agent_cfg cfg;
             struct vigil_wire_key key;
-            sim_agent_cfg(&sc, k, &path, &key, &cfg);
-            int rc = vigil_agent_init(&ag, &cfg);
+            int rc = sim_agent_boot(&ag, &sc, k, &path, &key, 0);
             if (rc != 0)
                 fail_msg("%s: UAV %d: %d", files[i], sc.uav[k].id, rc);
         }
