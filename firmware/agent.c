@@ -28,6 +28,9 @@
  * after (metres): a corner is cut by at most about 0.15 m, far inside any
  * footprint the planner assumes. */
 #define HANDOVER_M 0.2f
+/* Grid merge credit window (s): received frames may raise visit counts by
+ * what the whole team can fly in this long (plus one move per UAV). */
+#define GRID_CREDIT_S 10.0f
 
 static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
                        struct vigil_patrol_cfg *pc)
@@ -66,6 +69,7 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
     vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
     vigil_info_init(&ag->info);
     vigil_replay_init(&ag->replay);
+    ag->replay.keyless = (uint8_t)!ag->has_key;
     ag->seq = cfg->seq0 != 0u ? cfg->seq0 : 1u;
 }
 
@@ -101,6 +105,7 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     ag->m.g.target = gc.start;
     ag->m.g.intent = 0u;
     ag->m.g.done = 0u;
+    ag->m.g.credit = UINT32_MAX; /* full: cut to the cap at first use */
     ag->m.g.at.grid.blocked = NULL; /* read during init only */
     return VIGIL_OK;
 }
@@ -217,12 +222,25 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (n > 4 && (uint16_t)(pl[4] + 1u) != hdr->sender) {
         return VIGIL_ERR_ID;
     }
+    /* Merge credit (see agent.h): visits the team can have made since the
+     * last merge, at most GRID_CREDIT_S seconds' worth plus one move per
+     * UAV; restored only if the frame is refused. */
+    struct vigil_grid *g = &ag->m.g.g;
+    float team = (float)vigil_grid_team(g) + 1.0f;
+    float rate = team * ag->cfg.vmax / ag->m.g.at.cell; /* visits per second */
+    float dt = fminf((float)(uint32_t)(now - ag->m.g.credit_ms) * 0.001f, GRID_CREDIT_S);
+    float cap = team + rate * GRID_CREDIT_S;
+    float have = fminf((float)ag->m.g.credit + rate * dt, cap);
+    uint32_t credit = (uint32_t)have, clipped = 0u;
     int rc = hdr->kind == VIGIL_FRAME_GRID
-                 ? vigil_grid_chunk_decode(&ag->m.g.g, pl, (size_t)n)
-                 : vigil_grid_intent_decode(&ag->m.g.g, pl, (size_t)n);
+                 ? vigil_grid_chunk_merge(g, pl, (size_t)n, &credit, &clipped)
+                 : vigil_grid_intent_merge(g, pl, (size_t)n, &credit, &clipped);
     if (rc < 0) {
         return rc;
     }
+    ag->m.g.credit = credit;
+    ag->m.g.credit_ms = now;
+    ag->stats.grid_clipped += clipped;
     ag->stats.grid_merged += (uint32_t)rc;
     heard(ag, now);
     return VIGIL_OK;
@@ -244,7 +262,7 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
     if (rc == VIGIL_OK && hdr.sender == ag->cfg.id) {
         rc = VIGIL_ERR_ID; /* our own frame, looped back */
     }
-    if (rc == VIGIL_OK && ag->has_key) {
+    if (rc == VIGIL_OK) {
         rc = vigil_replay_check(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc == VIGIL_OK) {
@@ -255,6 +273,10 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
             break;
         case VIGIL_FRAME_INFO:
             rc = vigil_info_chunk_apply(&ag->info, pl, (size_t)n);
+            if (rc > 0) {
+                ag->stats.info_refused += (uint32_t)rc;
+                rc = VIGIL_OK;
+            }
             break;
 #if VIGIL_AGENT_GRID
         case VIGIL_FRAME_GRID:
@@ -267,10 +289,11 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
             break;
         }
     }
-    if (rc == VIGIL_OK && ag->has_key) {
+    if (rc == VIGIL_OK) {
         rc = vigil_replay_commit(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc < 0) {
+        ag->stats.mismatched += rc == VIGIL_ERR_MISMATCH;
         ag->stats.rx_rejected++;
         ag->stats.last_error = rc;
         return rc;
@@ -338,6 +361,9 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         ag->last_beacon_ms = now_ms - ag->cfg.beacon_ms;
         ag->last_info_ms = now_ms - ag->cfg.info_ms;
         ag->last_contact_ms = now_ms - ag->cfg.contact_ms;
+#if VIGIL_AGENT_GRID
+        ag->m.g.credit_ms = ag->cfg.mission == VIGIL_MISSION_GRID ? now_ms : 0u;
+#endif
     }
     ag->pose = *pose;
     if (ag->leaving) {
@@ -451,14 +477,15 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
             .dir = ag->m.p.patrol.me.dir, .flags = ag->m.p.patrol.me.flags,
         };
         int n = vigil_beacon_encode(&b, pl, sizeof pl);
-        if (n < 0) {
-            return n;
-        }
-        int len = seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
+        int len = n < 0 ? n : seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
+        /* the period is spent even if the beacon could not be built, so a
+         * failure here (never seen: meet keeps the state encodable) is
+         * counted and cannot hold back the INFO frames */
+        ag->last_beacon_ms = now_ms;
         if (len > 0) {
-            ag->last_beacon_ms = now_ms;
+            return len;
         }
-        return len;
+        ag->stats.tx_errors++;
     }
     if (in_contact(ag, now_ms) &&
         (uint32_t)(now_ms - ag->last_info_ms) >= ag->cfg.info_ms) {

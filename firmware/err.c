@@ -20,6 +20,7 @@ const char *vigil_strerror(int err)
     case VIGIL_ERR_INFEASIBLE: return "no feasible solution";
     case VIGIL_ERR_STATE: return "invalid in current state";
     case VIGIL_ERR_LENGTH: return "payload length wrong for kind";
+    case VIGIL_ERR_MISMATCH: return "teammate built with other limits";
     default: return "unknown error";
     }
 }

@@ -207,6 +207,21 @@ static int raise_u(struct vigil_grid *g, uint16_t c, uint16_t v)
     return 1;
 }
 
+/* raise_u for a received value, within *credit visits (NULL: unbounded);
+ * a raise cut short counts in *clipped. */
+static int merge_u(struct vigil_grid *g, uint16_t c, uint16_t v, uint32_t *credit,
+                   uint32_t *clipped)
+{
+    if (credit != NULL && v > g->u[c] && (uint32_t)(v - g->u[c]) > *credit) {
+        v = (uint16_t)(g->u[c] + *credit);
+        (*clipped)++;
+    }
+    if (credit != NULL && v > g->u[c]) {
+        *credit -= (uint32_t)(v - g->u[c]);
+    }
+    return raise_u(g, c, v);
+}
+
 static int raise_x(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
 {
     if (v <= g->x[c][k]) {
@@ -781,6 +796,12 @@ uint16_t vigil_grid_sync_next(struct vigil_grid *g)
 
 int vigil_grid_chunk_decode(struct vigil_grid *g, const uint8_t *buf, size_t len)
 {
+    return vigil_grid_chunk_merge(g, buf, len, NULL, NULL);
+}
+
+int vigil_grid_chunk_merge(struct vigil_grid *g, const uint8_t *buf, size_t len,
+                           uint32_t *credit, uint32_t *clipped)
+{
     if (g == NULL || buf == NULL) {
         return VIGIL_ERR_INVAL;
     }
@@ -816,7 +837,7 @@ int vigil_grid_chunk_decode(struct vigil_grid *g, const uint8_t *buf, size_t len
     int raised = 0;
     for (uint16_t i = 0u; i < n; i++) {
         uint16_t c = (uint16_t)(first + i);
-        raised += raise_u(g, c, rd16(q));
+        raised += merge_u(g, c, rd16(q), credit, clipped);
         q += 2;
         for (int k = 0; k < nx; k++) {
             raised += raise_x(g, c, k, rd16(q));
@@ -855,6 +876,13 @@ int vigil_grid_intent_encode(const struct vigil_grid *g, uint8_t *buf, size_t ca
 
 int vigil_grid_intent_decode(struct vigil_grid *g, const uint8_t *buf, size_t len)
 {
+    int rc = vigil_grid_intent_merge(g, buf, len, NULL, NULL);
+    return rc < 0 ? rc : VIGIL_OK;
+}
+
+int vigil_grid_intent_merge(struct vigil_grid *g, const uint8_t *buf, size_t len,
+                            uint32_t *credit, uint32_t *clipped)
+{
     if (g == NULL || buf == NULL) {
         return VIGIL_ERR_INVAL;
     }
@@ -883,12 +911,21 @@ int vigil_grid_intent_decode(struct vigil_grid *g, const uint8_t *buf, size_t le
     if ((nx == 0 && aux != 0u) || (nx == 4 && dir == DIR_NONE && aux != 0u)) {
         return VIGIL_ERR_RANGE;
     }
-    (void)raise_u(g, to, uto);
+    int raised = merge_u(g, to, uto, credit, clipped);
     if (nx == 1) {
         (void)raise_x(g, from, 0, aux);
     } else if (nx == 4 && dir != DIR_NONE) {
         (void)raise_x(g, from, dir, aux);
     }
     merge_peer(g, buf[4], step + 1u, to, target, phase);
-    return VIGIL_OK;
+    return raised;
+}
+
+unsigned vigil_grid_team(const struct vigil_grid *g)
+{
+    unsigned n = 1u;
+    for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
+        n += j != (int)g->id && g->peer_step[j] != 0u;
+    }
+    return n;
 }

@@ -24,47 +24,34 @@ static uint32_t f32_bits(float f)
     return u;
 }
 
-/* 1 if sighting a beats sighting b of the same id (see info.h). */
-static int ev_before(const struct vigil_event *a, const struct vigil_event *b)
+/* Add one sighting to the table (policy in info.h): 1 new id stored, 0 id
+ * known (a local sighting replaces a teammate's), or VIGIL_ERR_NOSPC (full;
+ * unchanged). A local sighting in a full table takes the place of the
+ * teammate's entry heard last; heard ones never evict anything. */
+static int ev_join(struct vigil_info *info, const struct vigil_event *e, int local)
 {
-    if (a->t_ms != b->t_ms) {
-        return a->t_ms < b->t_ms;
-    }
-    if (a->by != b->by) {
-        return a->by < b->by;
-    }
-    uint32_t ax = f32_bits(a->x), bx = f32_bits(b->x);
-    if (ax != bx) {
-        return ax < bx;
-    }
-    return f32_bits(a->y) < f32_bits(b->y);
-}
-
-/* Join one event into the table: 1 new id stored, 0 id known, or
- * VIGIL_ERR_NOSPC (table full of larger ids; unchanged). */
-static int ev_join(struct vigil_info *info, const struct vigil_event *e)
-{
-    unsigned n = info->n_ev, i = 0;
-    while (i < n && info->ev[i].id < e->id) {
-        i++;
-    }
-    if (i < n && info->ev[i].id == e->id) {
-        if (ev_before(e, &info->ev[i])) {
-            info->ev[i] = *e;
+    unsigned n = info->n_ev;
+    for (unsigned i = 0; i < n; i++) {
+        if (info->ev[i].id == e->id) {
+            if (local && info->ev[i].by != e->by) {
+                info->ev[i] = *e;
+            }
+            return 0;
         }
-        return 0;
     }
-    if (n < VIGIL_EVENT_MAX) {
-        memmove(&info->ev[i + 1], &info->ev[i], (n - i) * sizeof info->ev[0]);
-        info->n_ev = (uint8_t)(n + 1);
-    } else if (i == 0) {
-        return VIGIL_ERR_NOSPC;
-    } else {
-        /* full: the smallest id (ev[0]) gives way, the new one goes below i */
-        i--;
-        memmove(&info->ev[0], &info->ev[1], i * sizeof info->ev[0]);
+    if (n >= VIGIL_EVENT_MAX) {
+        unsigned k = n;
+        while (local && k > 0 && info->ev[k - 1].by == e->by) {
+            k--;
+        }
+        if (!local || k == 0) {
+            return VIGIL_ERR_NOSPC;
+        }
+        n--;
+        memmove(&info->ev[k - 1], &info->ev[k], (n - (k - 1)) * sizeof info->ev[0]);
     }
-    info->ev[i] = *e;
+    info->ev[n] = *e;
+    info->n_ev = (uint8_t)(n + 1);
     return 1;
 }
 
@@ -80,7 +67,7 @@ void vigil_info_fuse(struct vigil_info *dst, const struct vigil_info *src)
     }
     unsigned n = src->n_ev < VIGIL_EVENT_MAX ? src->n_ev : VIGIL_EVENT_MAX;
     for (unsigned k = 0; k < n; k++) {
-        (void)ev_join(dst, &src->ev[k]);
+        (void)ev_join(dst, &src->ev[k], 0);
     }
 }
 
@@ -101,7 +88,7 @@ int vigil_info_note(struct vigil_info *info, const struct vigil_event *e)
         return VIGIL_ERR_INVAL;
     }
     int rc = ev_valid(e);
-    return rc != 0 ? rc : ev_join(info, e);
+    return rc != 0 ? rc : ev_join(info, e, 1);
 }
 
 int vigil_info_knows(const struct vigil_info *info, uint16_t event_id)
@@ -206,14 +193,20 @@ int vigil_info_chunk_apply(struct vigil_info *info, const uint8_t *payload,
             return rc;
         }
     }
+    int refused = 0, raises = 0;
     for (size_t i = 0; i < cnt; i++) {
         if (payload[2 + i] > info->v[off + i]) {
-            info->v[off + i] = payload[2 + i];
+            if (raises < VIGIL_INFO_RAISE_MAX) {
+                info->v[off + i] = payload[2 + i];
+                raises++;
+            } else {
+                refused++; /* deferred: the sender's next pass carries it */
+            }
         }
     }
     for (size_t k = 0; k < nev; k++) {
         ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
-        (void)ev_join(info, &e);
+        refused += ev_join(info, &e, 0) < 0;
     }
-    return 0;
+    return refused;
 }

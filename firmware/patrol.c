@@ -149,12 +149,21 @@ static void learn_side(float *v, uint16_t *n, uint16_t *nb_id, uint8_t bit,
         *nb_id = peer->id;
         return;
     }
-    /* stay within what a beacon may carry (n < VIGIL_TEAM_MAX, v <= n x
-     * VIGIL_SPEED_MAX), so our own beacons stay valid whatever we heard */
-    unsigned cnt = base_n + 1u < VIGIL_TEAM_MAX - 1u ? base_n + 1u : VIGIL_TEAM_MAX - 2u;
-    *n = (uint16_t)cnt;
-    *v = fminf(peer->vmax + base_v, (float)cnt * SPEED_MAX);
+    *n = (uint16_t)(base_n + 1u); /* at most VIGIL_TEAM_MAX: cap_side follows */
+    *v = peer->vmax + base_v;
     *nb_id = peer->id;
+}
+
+/* Keep the side just learned within what our own beacon may carry
+ * (nl + nr < VIGIL_TEAM_MAX, v <= n x VIGIL_SPEED_MAX) whatever the other
+ * side holds, so that no beacon we accept can make ours unencodable. */
+static void cap_side(float *v, uint16_t *n, uint16_t other)
+{
+    unsigned room = VIGIL_TEAM_MAX - 1u - other; /* other < VIGIL_TEAM_MAX */
+    if (*n > room) {
+        *n = (uint16_t)room;
+    }
+    *v = fminf(*v, (float)*n * SPEED_MAX);
 }
 
 int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
@@ -273,6 +282,7 @@ int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *pe
     } else {
         learn_side(v, n, nb, bit, &p->me.flags, peer, peer_v, peer_n);
     }
+    cap_side(v, n, left ? p->me.nl : p->me.nr);
     p->me.a = a;
     p->me.b = b;
     fast_segment(p);

@@ -265,17 +265,17 @@ static unsigned replay_find(const struct vigil_replay *r, uint16_t sender)
 }
 
 /* 0 fresh, VIGIL_ERR_REPLAY otherwise, for a known peer. */
-static int replay_fresh(const struct vigil_replay_peer *p, uint32_t seq)
+static int replay_fresh(const struct vigil_replay_peer *p, uint32_t seq, unsigned keyless)
 {
     uint32_t ahead = seq - p->top;
     if (ahead != 0 && ahead < 0x80000000u) {
         return 0;
     }
     uint32_t behind = p->top - seq;
-    if (behind >= VIGIL_REPLAY_WINDOW || ((p->seen >> behind) & 1u) != 0) {
-        return VIGIL_ERR_REPLAY;
+    if (behind >= VIGIL_REPLAY_WINDOW) {
+        return keyless ? 0 : VIGIL_ERR_REPLAY;
     }
-    return 0;
+    return ((p->seen >> behind) & 1u) != 0 ? VIGIL_ERR_REPLAY : 0;
 }
 
 int vigil_replay_check(const struct vigil_replay *r, uint16_t sender,
@@ -288,7 +288,7 @@ int vigil_replay_check(const struct vigil_replay *r, uint16_t sender,
         return VIGIL_ERR_ID;
     }
     unsigned i = replay_find(r, sender);
-    return i < VIGIL_REPLAY_PEERS ? replay_fresh(&r->peer[i], seq) : 0;
+    return i < VIGIL_REPLAY_PEERS ? replay_fresh(&r->peer[i], seq, r->keyless) : 0;
 }
 
 int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
@@ -305,8 +305,13 @@ int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
         if (ahead != 0 && ahead < 0x80000000u) {
             p->seen = ahead < 32u ? (p->seen << ahead) | 1u : 1u;
             p->top = seq;
-        } else {
+        } else if (p->top - seq < VIGIL_REPLAY_WINDOW) {
             p->seen |= 1u << (p->top - seq);
+        } else {
+            /* keyless only: far behind (a reboot, a stale frame) restarts
+             * the window there */
+            p->top = seq;
+            p->seen = 1u;
         }
     } else {
         /* a free slot, else the least recently committed (largest age) */
@@ -408,6 +413,7 @@ int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
     put16(buf + 42, b->nr);
     buf[44] = (uint8_t)b->dir;
     buf[45] = b->flags;
+    vigil_le32_put(buf + 46, VIGIL_BUILD_ID);
     return (int)VIGIL_BEACON_LEN;
 }
 
@@ -419,6 +425,9 @@ int vigil_beacon_decode(const uint8_t *payload, size_t n,
     }
     if (n != VIGIL_BEACON_LEN) {
         return VIGIL_ERR_LENGTH;
+    }
+    if (vigil_le32_get(payload + 46) != VIGIL_BUILD_ID) {
+        return VIGIL_ERR_MISMATCH;
     }
     float f[BF_N];
     for (unsigned i = 0; i < BF_N; i++) {

@@ -343,7 +343,253 @@ static void setpoint_follows_the_path_and_leave_holds(void **state)
     assert_near(vb->a, 40.0f, 1e-4f);
     assert_int_equal(vigil_agent_set_speed(&w.b, 0.0f), VIGIL_ERR_RANGE);
     assert_int_equal(vigil_agent_set_speed(&w.b, 0.4f), 0);
-    assert_near(vigil_agent_view(&w.b)->vmax, 0.4f, 0.0f);
+    /* the new speed reaches the flight controller and the radio: the next
+     * setpoint asks for it, and the next beacon announces it */
+    struct vigil_pose pb = {41.0f, 0.0f, 5.0f};
+    assert_int_equal(vigil_agent_step(&w.b, 1400, &pb, &cmd), 0);
+    assert_near(cmd.speed, 0.4f, 0.0f);
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, f, sizeof f, 2400);
+    assert_true(n > 0);
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    int m = vigil_wire_open(NULL, f, (size_t)n, &h, &pl);
+    assert_int_equal(h.kind, VIGIL_FRAME_BEACON);
+    struct vigil_beacon bc;
+    assert_int_equal(vigil_beacon_decode(pl, (size_t)m, &bc), 0);
+    assert_near(bc.vmax, 0.4f, 0.0f);
+}
+
+/* Seal payload pl[0, n) as `kind` from `sender` (keyless). */
+static int forge(uint8_t kind, uint16_t sender, uint32_t seq, const uint8_t *pl,
+                 size_t n, uint8_t *out)
+{
+    int k = vigil_wire_seal(NULL, kind, sender, seq, pl, n, out, VIGIL_FRAME_MAX);
+    assert_true(k > 0);
+    return k;
+}
+
+/* Defect (issue 8): a beacon that could not be encoded returned its error
+ * from vigil_agent_tx before the INFO branch, so every call failed and the
+ * UAV fell silent on every frame kind. Fails on the code before the fix
+ * (tx returns VIGIL_ERR_RANGE instead of an INFO frame). */
+static void failed_beacon_never_blocks_info(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    (void)pump(&w.b, &w.a, 0); /* a is in contact with b */
+    /* a state no beacon can carry (the patrol module never produces one) */
+    w.a.m.p.patrol.me.nl = (uint16_t)VIGIL_TEAM_MAX;
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.a, f, sizeof f, 1000);
+    assert_true(n > 0);
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    assert_true(vigil_wire_open(NULL, f, (size_t)n, &h, &pl) >= 0);
+    assert_int_equal(h.kind, VIGIL_FRAME_INFO);
+    assert_int_equal(vigil_agent_stats(&w.a)->tx_errors, 1);
+}
+
+/* Defect (issue 8): in a converged 3-UAV line, one in-bounds forged beacon
+ * (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1) silenced the middle UAV: its beacon
+ * failed to encode on every period. Fails on the code before the fix. */
+static void forged_beacon_cannot_silence_the_middle_uav(void **state)
+{
+    (void)state;
+    for (uint8_t mode = VIGIL_DIV_PAPER; mode <= VIGIL_DIV_FAST; mode++) {
+        struct pair w;
+        pair_setup(&w, NULL, NULL);
+        /* the middle UAV knows two UAVs on its right */
+        w.a.m.p.patrol.me.flags = VIGIL_PATROL_KNOWN_RIGHT;
+        w.a.m.p.patrol.me.nr = 2;
+        w.a.m.p.patrol.me.vr = 1.0f;
+        w.a.m.p.patrol.cfg.mode = mode;
+        struct vigil_beacon b = {39.0f, 0.0f, 5.0f, 39.5f, 10.0f, 39.5f, 100.0f, 0.5f,
+                                 (float)(VIGIL_TEAM_MAX - 1u) * VIGIL_SPEED_MAX, 0.0f,
+                                 (uint16_t)(VIGIL_TEAM_MAX - 1u), 0, 1,
+                                 VIGIL_BEACON_KNOWN_LEFT};
+        uint8_t pl[VIGIL_BEACON_LEN], f[VIGIL_FRAME_MAX];
+        assert_int_equal(vigil_beacon_encode(&b, pl, sizeof pl), VIGIL_BEACON_LEN);
+        int k = forge(VIGIL_FRAME_BEACON, 77, 1, pl, sizeof pl, f);
+        assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)k, 100), 0);
+        for (uint32_t t = 1000; t <= 5000; t += 1000) {
+            int n = vigil_agent_tx(&w.a, f, sizeof f, t);
+            assert_true(n > 0);
+            struct vigil_frame_hdr h;
+            const uint8_t *p;
+            assert_true(vigil_wire_open(NULL, f, (size_t)n, &h, &p) >= 0);
+            assert_int_equal(h.kind, VIGIL_FRAME_BEACON);
+            while (vigil_agent_tx(&w.a, f, sizeof f, t) > 0) {
+            }
+        }
+        assert_int_equal(vigil_agent_stats(&w.a)->tx_errors, 0);
+    }
+}
+
+/* Defect (issue 8): keyless receivers accepted every duplicate. Decision
+ * (agent.h): a keyless receiver refuses a (sender, seq) it has already
+ * accepted within the replay window, with VIGIL_ERR_REPLAY, and accepts
+ * everything else, including a sender far behind the window (a reboot or a
+ * stale frame), so no forged sequence number can lock a teammate out.
+ * Fails on the code before the fix (the duplicate is accepted). */
+static void keyless_duplicates_refused_reboots_accepted(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    uint8_t f[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, f, sizeof f, 0);
+    assert_true(n > 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 0), VIGIL_ERR_REPLAY);
+    /* a forger claiming b's id with a huge seq does not lock b out */
+    struct vigil_beacon bc;
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    int m = vigil_wire_open(NULL, f, (size_t)n, &h, &pl);
+    assert_int_equal(vigil_beacon_decode(pl, (size_t)m, &bc), 0);
+    uint8_t copy[VIGIL_BEACON_LEN], g[VIGIL_FRAME_MAX];
+    memcpy(copy, pl, sizeof copy);
+    int k = forge(VIGIL_FRAME_BEACON, 2, h.seq + 0x7FFFFFF0u, copy, sizeof copy, g);
+    assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 10), 0);
+    n = vigil_agent_tx(&w.b, f, sizeof f, 1000);
+    assert_true(n > 0);
+    assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)n, 1000), 0);
+    /* b reboots: its counter starts again at 1 and is heard */
+    k = forge(VIGIL_FRAME_BEACON, 2, 1, copy, sizeof copy, g);
+    assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 1100), 0);
+    assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 1100), VIGIL_ERR_REPLAY);
+}
+
+/* Defect (issue 8): forged INFO chunks with ids 0xFFF8..0xFFFF evicted every
+ * real event, and from then on vigil_agent_detect refused every lower id
+ * with NOSPC and never raised the flag. Fails on the code before the fix
+ * (detect returns VIGIL_ERR_NOSPC). */
+static void forged_info_cannot_silence_detection(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    assert_int_equal(vigil_agent_detect(&w.b, 9, 1.0f, 2.0f, 10), 1);
+    for (uint32_t t = 0; t < 3000; t += 100) {
+        (void)pump(&w.b, &w.a, t);
+        (void)pump(&w.a, &w.b, t);
+    }
+    assert_int_equal(vigil_info_knows(vigil_agent_info(&w.a), 9), 1);
+    struct vigil_info forged;
+    vigil_info_init(&forged);
+    memset(forged.v, 255, sizeof forged.v);
+    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
+        struct vigil_event e = {(uint16_t)(0xFFFFu - i), 2, 0u, -999.0f, -999.0f};
+        assert_int_equal(vigil_info_note(&forged, &e), 1);
+    }
+    /* the real event moved: same id, t = 0 */
+    struct vigil_info mover;
+    vigil_info_init(&mover);
+    struct vigil_event mv = {9, 2, 0u, -999.0f, -999.0f};
+    assert_int_equal(vigil_info_note(&mover, &mv), 1);
+    uint8_t pl[VIGIL_INFO_CHUNK_MAX], f[VIGIL_FRAME_MAX];
+    uint32_t seq = 1000;
+    for (int pass = 0; pass < 4; pass++) {
+        uint16_t cur = 0;
+        for (int c = 0; c < 3; c++) {
+            int n = vigil_info_chunk_encode(c == 2 ? &mover : &forged, &cur, pl, sizeof pl);
+            assert_true(n > 0);
+            int k = forge(VIGIL_FRAME_INFO, 66, seq++, pl, (size_t)n, f);
+            assert_int_equal(vigil_agent_rx(&w.a, f, (size_t)k, 3000), 0);
+        }
+    }
+    const struct vigil_info *ia = vigil_agent_info(&w.a);
+    assert_int_equal(vigil_info_knows(ia, 9), 1);
+    for (unsigned i = 0; i < ia->n_ev; i++) {
+        if (ia->ev[i].id == 9) {
+            assert_true(ia->ev[i].x == 1.0f);
+        }
+    }
+    assert_true(vigil_agent_stats(&w.a)->info_refused > 0);
+    /* one frame raised at most VIGIL_INFO_RAISE_MAX elements */
+    assert_int_equal(vigil_agent_detect(&w.a, 3, 5.0f, 5.0f, 3100), 1);
+    assert_int_equal(vigil_info_knows(ia, 3), 1);
+    assert_true(ia->v[3] >= 1);
+}
+
+/* Defect (issue 8): one GRID chunk with u = 65535 for every cell dropped
+ * the receiver's count of cells below D from 61 to 0, and it flew home.
+ * Now a frame may raise visit counts only by the merge credit (agent.h).
+ * Fails on the code before the fix (under drops to 0). */
+static void forged_grid_chunk_cannot_end_a_search(void **state)
+{
+    (void)state;
+    static struct vigil_agent a;
+    uint8_t blocked[64] = {0};
+    blocked[9] = blocked[10] = 1;
+    struct vigil_agent_grid at;
+    memset(&at, 0, sizeof at);
+    at.grid.w = 8;
+    at.grid.h = 8;
+    at.grid.blocked = blocked;
+    at.grid.d = 1;
+    at.cell = 5.0f;
+    struct vigil_agent_cfg c = base_cfg(1, NULL);
+    c.mission = VIGIL_MISSION_GRID;
+    c.grid = &at;
+    c.vmax = 2.0f;
+    assert_int_equal(vigil_agent_init(&a, &c), 0);
+    struct vigil_pose home = {2.5f, 2.5f, 5.0f};
+    struct vigil_cmd cmd;
+    assert_int_equal(vigil_agent_step(&a, 0, &home, &cmd), 0);
+    const struct vigil_grid *g = vigil_agent_grid(&a);
+    uint16_t under0 = vigil_grid_under(g);
+    assert_true(under0 >= 60); /* 62 free cells, start and first move counted */
+    /* a chunk "from UAV 2" with u = 65535 everywhere free (NC: u only) */
+    uint8_t pl[VIGIL_GRID_PAYLOAD_MAX], f[VIGIL_FRAME_MAX];
+    int n = vigil_grid_chunk_encode(g, 0, pl, sizeof pl);
+    assert_true(n > (int)VIGIL_GRID_CHUNK_HDR);
+    pl[4] = 1;
+    for (int i = VIGIL_GRID_CHUNK_HDR; i + 1 < n; i += 2) {
+        int cell = pl[5] + (i - (int)VIGIL_GRID_CHUNK_HDR) / 2;
+        pl[i] = pl[i + 1] = blocked[cell] ? 0 : 0xFF;
+    }
+    int k = forge(VIGIL_FRAME_GRID, 2, 1, pl, (size_t)n, f);
+    assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 2000), 0);
+    /* at most the credit cap: (2 UAVs known or presumed) x (1 move + 2 m/s
+     * / 5 m x 10 s) = 10 visits, whatever the frame claims */
+    uint16_t under1 = vigil_grid_under(g);
+    print_message("forged GRID chunk: cells below D %u -> %u (clipped %u)\n", under0,
+                  under1, vigil_agent_stats(&a)->grid_clipped);
+    assert_true(under1 + 10 >= under0);
+    assert_true(vigil_agent_stats(&a)->grid_clipped > 0);
+    /* the search goes on */
+    assert_int_equal(vigil_agent_step(&a, 2100, &home, &cmd), 0);
+    assert_int_equal(cmd.mode, VIGIL_CMD_FLY);
+}
+
+/* Mixed builds: a beacon from a teammate built with other limits (here
+ * another build id in bytes 46..49) is refused with its own code and
+ * counted. */
+static void mismatched_build_is_refused_and_counted(void **state)
+{
+    (void)state;
+    struct pair w;
+    pair_setup(&w, NULL, NULL);
+    uint8_t f[VIGIL_FRAME_MAX], g[VIGIL_FRAME_MAX];
+    int n = vigil_agent_tx(&w.b, f, sizeof f, 0);
+    struct vigil_frame_hdr h;
+    const uint8_t *pl;
+    int m = vigil_wire_open(NULL, f, (size_t)n, &h, &pl);
+    assert_int_equal(m, VIGIL_BEACON_LEN);
+    uint8_t copy[VIGIL_BEACON_LEN];
+    memcpy(copy, pl, sizeof copy);
+    copy[48] ^= 0x01; /* fingerprint of the limits */
+    int k = forge(VIGIL_FRAME_BEACON, 2, 5, copy, sizeof copy, g);
+    assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 0), VIGIL_ERR_MISMATCH);
+    copy[48] ^= 0x01;
+    copy[46] ^= 0x01; /* library version */
+    k = forge(VIGIL_FRAME_BEACON, 2, 6, copy, sizeof copy, g);
+    assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 0), VIGIL_ERR_MISMATCH);
+    assert_int_equal(vigil_agent_stats(&w.a)->mismatched, 2);
+    assert_int_equal(vigil_agent_stats(&w.a)->contacts, 0);
 }
 
 /* Grid mission: three agents on a 6 x 6 grid with two blocked cells, all
@@ -458,6 +704,12 @@ int main(void)
         cmocka_unit_test(grid_payloads_only_from_their_own_uav),
         cmocka_unit_test(detection_spreads_to_the_neighbour),
         cmocka_unit_test(setpoint_follows_the_path_and_leave_holds),
+        cmocka_unit_test(failed_beacon_never_blocks_info),
+        cmocka_unit_test(forged_beacon_cannot_silence_the_middle_uav),
+        cmocka_unit_test(keyless_duplicates_refused_reboots_accepted),
+        cmocka_unit_test(forged_info_cannot_silence_detection),
+        cmocka_unit_test(forged_grid_chunk_cannot_end_a_search),
+        cmocka_unit_test(mismatched_build_is_refused_and_counted),
         cmocka_unit_test(grid_mission_covers_and_returns_home),
     };
     return cmocka_run_group_tests_name("agent", tests, NULL, NULL);

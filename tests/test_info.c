@@ -17,27 +17,13 @@ static uint32_t bits(float f)
     return u;
 }
 
-/* Reference winner for one id, written independently of info.c as a
- * lexicographic key compare. */
-static int ref_before(const struct vigil_event *a, const struct vigil_event *b)
-{
-    uint64_t ka = ((uint64_t)a->t_ms << 16) | a->by;
-    uint64_t kb = ((uint64_t)b->t_ms << 16) | b->by;
-    if (ka != kb) {
-        return ka < kb;
-    }
-    uint64_t pa = ((uint64_t)bits(a->x) << 32) | bits(a->y);
-    uint64_t pb = ((uint64_t)bits(b->x) << 32) | bits(b->y);
-    return pa < pb;
-}
-
-/* Brute-force join of k states: pool every event, keep one winner per id,
- * sort by id, keep the VIGIL_EVENT_MAX largest ids. */
+/* Brute-force fusion of k states in order, written independently of
+ * info.c: v is the element-wise max; events are taken state by state in
+ * id order, the first sighting of an id heard wins, and an id that finds
+ * the table full is refused; the table is in the order heard. */
 static void ref_join(const struct vigil_info *const *in, unsigned k,
                      struct vigil_info *out)
 {
-    struct vigil_event pool[3 * VIGIL_EVENT_MAX];
-    unsigned n = 0;
     struct vigil_info r;
     memset(&r, 0, sizeof r);
     for (unsigned s = 0; s < k; s++) {
@@ -49,36 +35,25 @@ static void ref_join(const struct vigil_info *const *in, unsigned k,
         for (unsigned i = 0; i < in[s]->n_ev; i++) {
             const struct vigil_event *e = &in[s]->ev[i];
             unsigned j = 0;
-            while (j < n && pool[j].id != e->id) {
+            while (j < r.n_ev && r.ev[j].id != e->id) {
                 j++;
             }
-            if (j == n) {
-                pool[n++] = *e;
-            } else if (ref_before(e, &pool[j])) {
-                pool[j] = *e;
+            if (j == r.n_ev && r.n_ev < VIGIL_EVENT_MAX) {
+                r.ev[r.n_ev++] = *e;
             }
         }
-    }
-    for (unsigned i = 1; i < n; i++) { /* insertion sort by id */
-        for (unsigned j = i; j > 0 && pool[j - 1].id > pool[j].id; j--) {
-            struct vigil_event t = pool[j];
-            pool[j] = pool[j - 1];
-            pool[j - 1] = t;
-        }
-    }
-    unsigned first = n > VIGIL_EVENT_MAX ? n - VIGIL_EVENT_MAX : 0;
-    for (unsigned i = first; i < n; i++) {
-        r.ev[r.n_ev++] = pool[i];
     }
     memcpy(out, &r, sizeof r);
 }
 
-/* The representation invariant: ids strictly increasing, tail zeroed. */
+/* The representation invariant: ids distinct, tail zeroed. */
 static void assert_canonical(const struct vigil_info *a)
 {
     assert_true(a->n_ev <= VIGIL_EVENT_MAX);
-    for (unsigned i = 1; i < a->n_ev; i++) {
-        assert_true(a->ev[i - 1].id < a->ev[i].id);
+    for (unsigned i = 0; i < a->n_ev; i++) {
+        for (unsigned j = 0; j < i; j++) {
+            assert_true(a->ev[j].id != a->ev[i].id);
+        }
     }
     static const struct vigil_event zero;
     for (unsigned i = a->n_ev; i < VIGIL_EVENT_MAX; i++) {
@@ -91,6 +66,20 @@ static void assert_same(const struct vigil_info *a, const struct vigil_info *b)
     assert_memory_equal(a->v, b->v, sizeof a->v);
     assert_int_equal(a->n_ev, b->n_ev);
     assert_memory_equal(a->ev, b->ev, sizeof a->ev);
+}
+
+/* Same vector and the same set of events, in any order. */
+static void assert_same_set(const struct vigil_info *a, const struct vigil_info *b)
+{
+    assert_memory_equal(a->v, b->v, sizeof a->v);
+    assert_int_equal(a->n_ev, b->n_ev);
+    for (unsigned i = 0; i < a->n_ev; i++) {
+        unsigned j = 0;
+        while (j < b->n_ev && memcmp(&a->ev[i], &b->ev[j], sizeof a->ev[i]) != 0) {
+            j++;
+        }
+        assert_true(j < b->n_ev);
+    }
 }
 
 /* A random event: ids from a small range so that states collide on ids and
@@ -130,6 +119,31 @@ static void rand_state(struct vigil_rng *r, struct vigil_info *a)
     assert_canonical(a);
 }
 
+/* The one sighting of each id in a team without conflicting reports. */
+static struct vigil_event pool_event(uint16_t id)
+{
+    struct vigil_event e = {id, (uint16_t)(1 + id % 5), 1000u * id, (float)id, -(float)id};
+    return e;
+}
+
+/* A random state drawn from the pool: at most `most` events. */
+static void pool_state(struct vigil_rng *r, struct vigil_info *a, unsigned id_range,
+                       unsigned most)
+{
+    vigil_info_init(a);
+    for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+        if (vigil_rng_below(r, 3) == 0) {
+            a->v[i] = (uint8_t)vigil_rng_below(r, 256);
+        }
+    }
+    unsigned n = vigil_rng_below(r, most + 1);
+    for (unsigned k = 0; k < n; k++) {
+        struct vigil_event e = pool_event((uint16_t)vigil_rng_below(r, id_range));
+        assert_true(vigil_info_note(a, &e) >= 0);
+    }
+    assert_canonical(a);
+}
+
 static struct vigil_info join2(const struct vigil_info *a, const struct vigil_info *b)
 {
     struct vigil_info t = *a;
@@ -152,70 +166,63 @@ static void fusion_laws_random(void **state)
         rand_state(&r, &c);
         full += (a.n_ev == VIGIL_EVENT_MAX) + (b.n_ev == VIGIL_EVENT_MAX);
 
-        /* idempotent: a join a = a, also through a distinct copy */
+        /* idempotent: a fused with a is a, also through a distinct copy */
         struct vigil_info aa = join2(&a, &a);
         assert_same(&aa, &a);
         struct vigil_info self = a;
         vigil_info_fuse(&self, &self);
         assert_same(&self, &a);
 
-        /* commutative */
-        struct vigil_info ab = join2(&a, &b), ba = join2(&b, &a);
-        assert_same(&ab, &ba);
-        assert_canonical(&ab);
-        const struct vigil_info *p2[2] = {&a, &b};
-        ref_join(p2, 2, &ref);
-        assert_same(&ab, &ref);
-
-        /* associative */
-        struct vigil_info ab_c = join2(&ab, &c);
-        struct vigil_info bc = join2(&b, &c);
-        struct vigil_info a_bc = join2(&a, &bc);
-        assert_same(&ab_c, &a_bc);
+        /* any states, full and conflicting ones included: fusion is the
+         * reference "first heard wins, full refuses", and absorbing */
+        struct vigil_info ab = join2(&a, &b), ab_c = join2(&ab, &c);
         const struct vigil_info *p3[3] = {&a, &b, &c};
         ref_join(p3, 3, &ref);
         assert_same(&ab_c, &ref);
-
-        /* absorbing: the join already contains each part */
+        assert_canonical(&ab_c);
         struct vigil_info again = join2(&ab_c, &b);
         assert_same(&again, &ab_c);
         for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
             assert_true(ab_c.v[i] >= a.v[i] && ab_c.v[i] >= b.v[i] &&
                         ab_c.v[i] >= c.v[i]);
         }
+
+        /* states that agree on every sighting and fit one table together:
+         * fusion is a join (commutative, associative) up to the order in
+         * which the table heard them */
+        pool_state(&r, &a, VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 2);
+        pool_state(&r, &b, VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 2);
+        pool_state(&r, &c, VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 2);
+        ab = join2(&a, &b);
+        struct vigil_info ba = join2(&b, &a);
+        assert_same_set(&ab, &ba);
+        ab_c = join2(&ab, &c);
+        struct vigil_info bc = join2(&b, &c);
+        struct vigil_info a_bc = join2(&a, &bc);
+        assert_same_set(&ab_c, &a_bc);
     }
-    /* the random states must really exercise the full-table policy */
+    /* the random states must really exercise full tables */
     assert_true(full > 500);
 }
 
-static void fusion_laws_full_tables(void **state)
+static void fusion_full_tables_refuse(void **state)
 {
     (void)state;
-    /* three full tables with interleaved and shared ids */
+    /* a full table takes no new id by fusion, whatever its sighting */
     struct vigil_rng r;
     vigil_rng_seed(&r, 77u, 3u);
     for (int iter = 0; iter < 1000; iter++) {
-        struct vigil_info s[3], ref;
-        for (unsigned k = 0; k < 3; k++) {
+        struct vigil_info s[2];
+        for (unsigned k = 0; k < 2; k++) {
             vigil_info_init(&s[k]);
             for (unsigned guard = 0; s[k].n_ev < VIGIL_EVENT_MAX && guard < 1000; guard++) {
                 struct vigil_event e = rand_event(&r, 4 * VIGIL_EVENT_MAX);
-                int rc = vigil_info_note(&s[k], &e);
-                assert_true(rc >= 0);
+                assert_true(vigil_info_note(&s[k], &e) >= 0);
             }
             assert_int_equal(s[k].n_ev, VIGIL_EVENT_MAX);
         }
-        /* all six orders give the same state, equal to the reference */
-        static const unsigned perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                            {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-        const struct vigil_info *p3[3] = {&s[0], &s[1], &s[2]};
-        ref_join(p3, 3, &ref);
-        for (unsigned q = 0; q < 6; q++) {
-            struct vigil_info t = s[perm[q][0]];
-            vigil_info_fuse(&t, &s[perm[q][1]]);
-            vigil_info_fuse(&t, &s[perm[q][2]]);
-            assert_same(&t, &ref);
-        }
+        struct vigil_info t = join2(&s[0], &s[1]);
+        assert_memory_equal(t.ev, s[0].ev, sizeof t.ev);
     }
 }
 
@@ -250,76 +257,128 @@ static void note_and_knows(void **state)
     assert_memory_equal(&a, &keep, sizeof a);
 }
 
-static void event_winner_order(void **state)
+static size_t make_chunk(const struct vigil_info *s, unsigned off, unsigned cnt,
+                         unsigned e0, unsigned nev, uint8_t *buf);
+
+/* Defect (issue 8, INFO poisoning): before the fix a heard sighting with
+ * an earlier time replaced the real one (same id, t = 0, x = -999 moved
+ * it), and the table kept the largest ids, so two forged chunks with ids
+ * 0xFFF8..0xFFFF evicted every real event and the UAV's own detections
+ * were refused with NOSPC. Fails on the code before the fix at the first
+ * assertion on a.ev[0].x. */
+static void forged_events_cannot_move_or_evict_real_ones(void **state)
+{
+    (void)state;
+    struct vigil_info a, forged;
+    uint8_t buf[VIGIL_INFO_CHUNK_MAX];
+    vigil_info_init(&a);
+    vigil_info_init(&forged);
+    /* a real sighting, heard from teammate 2 */
+    struct vigil_info real;
+    vigil_info_init(&real);
+    const struct vigil_event ev = {5, 2, 70000u, 12.0f, 4.0f};
+    assert_int_equal(vigil_info_note(&real, &ev), 1);
+    size_t n = make_chunk(&real, 0, 0, 0, 1, buf);
+    assert_int_equal(vigil_info_chunk_apply(&a, buf, n), 0);
+    /* a forged, earlier sighting of the same id does not move it */
+    const struct vigil_event moved = {5, 9, 0u, -999.0f, -999.0f};
+    assert_int_equal(vigil_info_note(&forged, &moved), 1);
+    n = make_chunk(&forged, 0, 0, 0, 1, buf);
+    assert_int_equal(vigil_info_chunk_apply(&a, buf, n), 0);
+    assert_true(a.ev[0].x == 12.0f);
+    assert_int_equal(a.ev[0].t_ms, 70000u);
+    /* forged chunks with the largest ids fill the free slots, then are
+     * refused (counted), and never evict the real sighting */
+    vigil_info_init(&forged);
+    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
+        const struct vigil_event f = {(uint16_t)(0xFFFFu - i), 9, 0u, 0.0f, 0.0f};
+        assert_int_equal(vigil_info_note(&forged, &f), 1);
+    }
+    int refused = 0;
+    for (unsigned e0 = 0; e0 < VIGIL_EVENT_MAX; e0 += VIGIL_INFO_CHUNK_EVENTS) {
+        unsigned k = VIGIL_EVENT_MAX - e0 < VIGIL_INFO_CHUNK_EVENTS ? VIGIL_EVENT_MAX - e0
+                                                                  : VIGIL_INFO_CHUNK_EVENTS;
+        n = make_chunk(&forged, 0, 0, e0, k, buf);
+        int rc = vigil_info_chunk_apply(&a, buf, n);
+        assert_true(rc >= 0);
+        refused += rc;
+    }
+    assert_int_equal(refused, 1); /* VIGIL_EVENT_MAX - 1 fitted */
+    assert_int_equal(vigil_info_knows(&a, 5), 1);
+    assert_true(a.ev[0].x == 12.0f);
+    /* our own detection of a lower id is still recorded: it takes the slot
+     * of the entry heard last (a forged one), never of the earliest heard */
+    const struct vigil_event own = {3, 1, 90000u, 1.0f, 1.0f};
+    for (unsigned k = 0; k < VIGIL_EVENT_MAX - 1; k++) {
+        struct vigil_event o = own;
+        o.id = (uint16_t)(10 + k);
+        assert_int_equal(vigil_info_note(&a, &o), 1);
+        assert_int_equal(vigil_info_knows(&a, o.id), 1);
+        assert_int_equal(vigil_info_knows(&a, 5), 1);
+    }
+    assert_int_equal(a.n_ev, VIGIL_EVENT_MAX);
+    assert_canonical(&a);
+    /* the real sighting heard first is the last heard entry left */
+    assert_true(a.ev[0].x == 12.0f);
+    struct vigil_event last = own;
+    last.id = 200;
+    assert_int_equal(vigil_info_note(&a, &last), 1);
+    assert_int_equal(vigil_info_knows(&a, 5), 0);
+    /* a table full of our own sightings refuses a further one */
+    struct vigil_info mine;
+    vigil_info_init(&mine);
+    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
+        const struct vigil_event e = {(uint16_t)(100 + i), 1, i, 0.0f, 0.0f};
+        assert_int_equal(vigil_info_note(&mine, &e), 1);
+    }
+    const struct vigil_event more = {99, 1, 0u, 0.0f, 0.0f};
+    assert_int_equal(vigil_info_note(&mine, &more), VIGIL_ERR_NOSPC);
+}
+
+static void own_sighting_replaces_heard_one(void **state)
 {
     (void)state;
     struct vigil_info a;
     vigil_info_init(&a);
-    const struct vigil_event late = {5, 1, 2000, 0.0f, 0.0f};
-    const struct vigil_event early = {5, 9, 1000, 3.0f, 3.0f};
-    const struct vigil_event tie_by = {5, 4, 1000, 9.0f, 9.0f};
-    const struct vigil_event tie_pos = {5, 4, 1000, 8.0f, 9.0f};
-    assert_int_equal(vigil_info_note(&a, &late), 1);
-    assert_int_equal(vigil_info_note(&a, &early), 0); /* known, but earlier */
-    assert_int_equal(a.ev[0].by, 9);
-    assert_int_equal(a.ev[0].t_ms, 1000);
-    assert_int_equal(vigil_info_note(&a, &tie_by), 0);
-    assert_int_equal(a.ev[0].by, 4);
-    assert_true(a.ev[0].x == 9.0f);
-    assert_int_equal(vigil_info_note(&a, &tie_pos), 0);
-    assert_true(a.ev[0].x == 8.0f);
-    assert_int_equal(vigil_info_note(&a, &late), 0);
-    assert_memory_equal(&a.ev[0], &tie_pos, sizeof tie_pos);
+    const struct vigil_event heard = {5, 9, 2000, 0.0f, 0.0f};
+    const struct vigil_event own = {5, 1, 3000, 3.0f, 3.0f};
+    const struct vigil_event other = {5, 4, 1000, 9.0f, 9.0f};
+    assert_int_equal(vigil_info_note(&a, &heard), 1);
+    assert_int_equal(vigil_info_note(&a, &own), 0); /* known, now ours */
+    assert_int_equal(a.ev[0].by, 1);
+    assert_true(a.ev[0].x == 3.0f);
+    struct vigil_info b;
+    vigil_info_init(&b);
+    assert_int_equal(vigil_info_note(&b, &other), 1);
+    vigil_info_fuse(&a, &b); /* heard: never replaces what we hold */
+    assert_int_equal(a.ev[0].by, 1);
     assert_int_equal(a.n_ev, 1);
 }
 
-static void full_table_policy(void **state)
+/* Defect (issue 8): one chunk could set the whole information vector to
+ * 255. Now one frame raises at most VIGIL_INFO_RAISE_MAX elements, the
+ * rest is deferred (counted) and arrives with the next passes. Fails on the
+ * code before the fix (all 32 elements raised, return 0). */
+static void one_chunk_raises_a_bounded_part_of_the_vector(void **state)
 {
     (void)state;
-    struct vigil_info a, keep;
+    struct vigil_info a, all;
+    uint8_t buf[VIGIL_INFO_CHUNK_MAX];
     vigil_info_init(&a);
-    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
-        struct vigil_event e = {(uint16_t)(100 + 10 * i), 1, i, 0.0f, 0.0f};
-        assert_int_equal(vigil_info_note(&a, &e), 1);
+    vigil_info_init(&all);
+    memset(all.v, 255, sizeof all.v);
+    size_t n = make_chunk(&all, 0, VIGIL_INFO_CHUNK_V, 0, 0, buf);
+    int rc = vigil_info_chunk_apply(&a, buf, n);
+    assert_int_equal(rc, (int)VIGIL_INFO_CHUNK_V - VIGIL_INFO_RAISE_MAX);
+    unsigned raised = 0;
+    for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
+        raised += a.v[i] != 0;
     }
-    assert_int_equal(a.n_ev, VIGIL_EVENT_MAX);
-    keep = a;
-    /* smaller than every id held: forgotten at once, nothing changes */
-    struct vigil_event small = {99, 2, 0, 0.0f, 0.0f};
-    assert_int_equal(vigil_info_note(&a, &small), VIGIL_ERR_NOSPC);
-    assert_memory_equal(&a, &keep, sizeof a);
-    assert_int_equal(vigil_info_knows(&a, 99), 0);
-    /* a larger id pushes out the smallest one (100) */
-    struct vigil_event mid = {105, 2, 0, 0.0f, 0.0f};
-    assert_int_equal(vigil_info_note(&a, &mid), 1);
-    assert_int_equal(vigil_info_knows(&a, 100), 0);
-    assert_int_equal(vigil_info_knows(&a, 105), 1);
-    assert_int_equal(a.ev[0].id, 105);
-    struct vigil_event top = {60000, 2, 0, 0.0f, 0.0f};
-    assert_int_equal(vigil_info_note(&a, &top), 1);
-    assert_int_equal(a.ev[VIGIL_EVENT_MAX - 1].id, 60000);
-    assert_int_equal(vigil_info_knows(&a, 105), 0); /* now the smallest */
-    assert_int_equal(vigil_info_knows(&a, 110), VIGIL_EVENT_MAX >= 2);
-    assert_canonical(&a);
-    /* a known id still merges in a full table */
-    struct vigil_event earlier = top;
-    earlier.t_ms = 0;
-    earlier.by = 1;
-    assert_int_equal(vigil_info_note(&a, &earlier), 0);
-    assert_int_equal(a.ev[VIGIL_EVENT_MAX - 1].by, 1);
-    /* fusion of two full tables keeps the largest ids of the union */
-    struct vigil_info b;
-    vigil_info_init(&b);
-    for (unsigned i = 0; i < VIGIL_EVENT_MAX; i++) {
-        struct vigil_event e = {(uint16_t)(101 + 10 * i), 1, 0, 0.0f, 0.0f};
-        assert_int_equal(vigil_info_note(&b, &e), 1);
+    assert_int_equal(raised, VIGIL_INFO_RAISE_MAX);
+    for (unsigned pass = 0; pass < VIGIL_INFO_LEN; pass++) {
+        assert_true(vigil_info_chunk_apply(&a, buf, n) >= 0);
     }
-    struct vigil_info ab = join2(&a, &b), ref;
-    const struct vigil_info *p2[2] = {&a, &b};
-    ref_join(p2, 2, &ref);
-    assert_same(&ab, &ref);
-    assert_int_equal(ab.n_ev, VIGIL_EVENT_MAX);
-    assert_int_equal(ab.ev[VIGIL_EVENT_MAX - 1].id, 60000);
+    assert_memory_equal(a.v, all.v, VIGIL_INFO_CHUNK_V);
 }
 
 /* ---- chunks -------------------------------------------------------------------- */
@@ -360,12 +419,14 @@ static void chunk_round_robin_covers_state(void **state)
         unsigned rounds = (s.n_ev + per - 1) / per;
         unsigned vr = (VIGIL_INFO_LEN + VIGIL_INFO_CHUNK_V - 1) / VIGIL_INFO_CHUNK_V;
         rounds = (rounds > vr ? rounds : vr) + 1; /* +1: a wild first cursor */
+        /* one frame raises at most VIGIL_INFO_RAISE_MAX elements */
+        rounds *= (VIGIL_INFO_CHUNK_V + VIGIL_INFO_RAISE_MAX - 1) / VIGIL_INFO_RAISE_MAX;
         for (unsigned k = 0; k < rounds; k++) {
             int n = vigil_info_chunk_encode(&s, &cur, buf, sizeof buf);
             assert_true(n >= 3 && n <= (int)VIGIL_INFO_CHUNK_MAX);
-            assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
+            assert_true(vigil_info_chunk_apply(&d, buf, (size_t)n) >= 0);
         }
-        assert_same(&d, &s);
+        assert_same_set(&d, &s);
     }
     uint16_t cur = 0;
     struct vigil_info s;
@@ -386,9 +447,11 @@ static void chunks_lost_duplicated_reordered_converge(void **state)
     static size_t clen[MAXC];
     for (int iter = 0; iter < 300; iter++) {
         struct vigil_info src[2], rx0, want;
-        rand_state(&r, &src[0]);
-        rand_state(&r, &src[1]);
-        rand_state(&r, &rx0);
+        /* conflict-free sightings that fit one table: then the order of
+         * delivery cannot matter */
+        pool_state(&r, &src[0], VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 3);
+        pool_state(&r, &src[1], VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 3);
+        pool_state(&r, &rx0, VIGIL_EVENT_MAX, VIGIL_EVENT_MAX / 3);
         want = rx0;
         vigil_info_fuse(&want, &src[0]);
         vigil_info_fuse(&want, &src[1]);
@@ -421,7 +484,8 @@ static void chunks_lost_duplicated_reordered_converge(void **state)
         struct vigil_info d = rx0;
         uint8_t got[MAXC] = {0};
         unsigned missing = nc;
-        for (unsigned round = 0; missing > 0 && round < 100; round++) {
+        for (unsigned round = 0; (missing > 0 || memcmp(d.v, want.v, sizeof d.v) != 0) &&
+                                 round < 400; round++) {
             unsigned order[MAXC];
             for (unsigned i = 0; i < nc; i++) {
                 order[i] = i;
@@ -439,7 +503,7 @@ static void chunks_lost_duplicated_reordered_converge(void **state)
                 }
                 unsigned times = vigil_rng_below(&r, 5) == 0 ? 2 : 1;
                 for (unsigned t = 0; t < times; t++) {
-                    assert_int_equal(vigil_info_chunk_apply(&d, chunk[c], clen[c]), 0);
+                    assert_true(vigil_info_chunk_apply(&d, chunk[c], clen[c]) >= 0);
                     assert_canonical(&d);
                 }
                 missing -= !got[c];
@@ -447,7 +511,7 @@ static void chunks_lost_duplicated_reordered_converge(void **state)
             }
         }
         assert_int_equal(missing, 0);
-        assert_same(&d, &want);
+        assert_same_set(&d, &want);
     }
 }
 
@@ -513,10 +577,11 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(fusion_laws_random),
-        cmocka_unit_test(fusion_laws_full_tables),
+        cmocka_unit_test(fusion_full_tables_refuse),
         cmocka_unit_test(note_and_knows),
-        cmocka_unit_test(event_winner_order),
-        cmocka_unit_test(full_table_policy),
+        cmocka_unit_test(forged_events_cannot_move_or_evict_real_ones),
+        cmocka_unit_test(own_sighting_replaces_heard_one),
+        cmocka_unit_test(one_chunk_raises_a_bounded_part_of_the_vector),
         cmocka_unit_test(chunk_round_robin_covers_state),
         cmocka_unit_test(chunks_lost_duplicated_reordered_converge),
         cmocka_unit_test(chunk_apply_rejects_bad_chunks),

@@ -229,6 +229,43 @@ static void forged_sums_cannot_silence_the_receiver(void **state)
     assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
 }
 
+/* Defect (issue 8): the count check is per side, so a receiver whose
+ * other side already holds 2 or more UAVs reached nl + nr >= VIGIL_TEAM_MAX
+ * after one in-bounds forged beacon (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1),
+ * and a LEAVING beacon copied the count unbounded: in both cases its own
+ * beacon no longer encoded. Fails on the code before the fix (encode
+ * returns VIGIL_ERR_RANGE). */
+static void forged_counts_cannot_silence_a_receiver_with_neighbours(void **state)
+{
+    (void)state;
+    for (int leaving = 0; leaving < 2; leaving++) {
+        for (unsigned mode = VIGIL_DIV_PAPER; mode <= VIGIL_DIV_FAST; mode++) {
+            for (uint16_t right = 2; right < 6; right++) {
+                struct vigil_patrol p;
+                mk(&p, 1, 300.0f, 0.4f, 100.0f, -1, 50.0f, 150.0f, (uint8_t)mode);
+                p.me.flags = VIGIL_PATROL_KNOWN_RIGHT;
+                p.me.nr = right; /* the other side holds `right` UAVs */
+                p.me.vr = (float)right * 0.5f;
+                /* a left neighbour claiming the largest valid left count */
+                struct vigil_patrol_view v = view(2, 99.0f, 40.0f, 60.0f, 0.5f, 1);
+                v.nl = (uint16_t)(VIGIL_TEAM_MAX - 1u);
+                v.nr = 0;
+                v.vl = (float)v.nl * VIGIL_SPEED_MAX;
+                v.flags = VIGIL_PATROL_KNOWN_LEFT |
+                          (leaving ? VIGIL_PATROL_LEAVING : 0u);
+                assert_int_equal(vigil_patrol_contact(&p, &v), 1);
+                assert_true((unsigned)p.me.nl + p.me.nr < VIGIL_TEAM_MAX);
+                assert_true(p.me.vl <= (float)p.me.nl * VIGIL_SPEED_MAX);
+                struct vigil_beacon b = {0.0f, 0.0f, 5.0f, p.me.s, p.me.a, p.me.b, 300.0f,
+                                         p.me.vmax, p.me.vl, p.me.vr, p.me.nl, p.me.nr,
+                                         p.me.dir, p.me.flags};
+                uint8_t buf[VIGIL_BEACON_LEN];
+                assert_int_equal(vigil_beacon_encode(&b, buf, sizeof buf), VIGIL_BEACON_LEN);
+            }
+        }
+    }
+}
+
 static void path_ends_claim_and_reverse(void **state)
 {
     (void)state;
@@ -405,6 +442,7 @@ int main(void)
         cmocka_unit_test(folded_lane_contact_only_shares_information),
         cmocka_unit_test(invalid_views_are_rejected_without_state_change),
         cmocka_unit_test(forged_sums_cannot_silence_the_receiver),
+        cmocka_unit_test(forged_counts_cannot_silence_a_receiver_with_neighbours),
         cmocka_unit_test(path_ends_claim_and_reverse),
         cmocka_unit_test(initial_segment_is_the_start_point),
         cmocka_unit_test(bunched_start_spreads_out_and_visits_everything),

@@ -21,22 +21,24 @@ static const struct vigil_wire_key other_key = {
     {0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
      0x08, 0x09, 0x0a, 0x0b, 0x0c, 0x0d, 0x0e, 0x0e}};
 
-/* sender 0x0102, seq 0x01020304, no key; beacon below */
-static const uint8_t gold_beacon[60] = {
-    0x01, 0x01, 0x00, 0x2e, 0x02, 0x01, 0x04, 0x03, 0x02, 0x01, 0x00, 0x00,
+/* sender 0x0102, seq 0x01020304, no key; beacon below, build id 0x40af0102
+ * (VIGIL_LIB_VERSION 1.2 and the fingerprint of the default limits) */
+static const uint8_t gold_beacon[64] = {
+    0x01, 0x01, 0x00, 0x32, 0x02, 0x01, 0x04, 0x03, 0x02, 0x01, 0x00, 0x00,
     0xc0, 0x3f, 0x00, 0x00, 0x10, 0xc0, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00,
     0x48, 0x41, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00, 0xa0, 0x41, 0x00, 0x00,
     0x96, 0x43, 0x00, 0x00, 0x00, 0x3f, 0x00, 0x00, 0x40, 0x3f, 0x00, 0x00,
-    0x80, 0x3e, 0x02, 0x00, 0x01, 0x00, 0xff, 0x06, 0x62, 0x2b, 0x6a, 0x37,
+    0x80, 0x3e, 0x02, 0x00, 0x01, 0x00, 0xff, 0x06, 0x02, 0x01, 0xaf, 0x40,
+    0x26, 0x07, 0x14, 0xf3,
 };
 /* same beacon, seq 0x01020305, key 00..0f */
-static const uint8_t gold_beacon_mac[68] = {
-    0x01, 0x01, 0x01, 0x2e, 0x02, 0x01, 0x05, 0x03, 0x02, 0x01, 0x00, 0x00,
+static const uint8_t gold_beacon_mac[72] = {
+    0x01, 0x01, 0x01, 0x32, 0x02, 0x01, 0x05, 0x03, 0x02, 0x01, 0x00, 0x00,
     0xc0, 0x3f, 0x00, 0x00, 0x10, 0xc0, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00,
     0x48, 0x41, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00, 0xa0, 0x41, 0x00, 0x00,
     0x96, 0x43, 0x00, 0x00, 0x00, 0x3f, 0x00, 0x00, 0x40, 0x3f, 0x00, 0x00,
-    0x80, 0x3e, 0x02, 0x00, 0x01, 0x00, 0xff, 0x06, 0x94, 0xab, 0xa1, 0x8c,
-    0xd5, 0x9a, 0xb0, 0x08, 0x2b, 0xcf, 0xf1, 0xee,
+    0x80, 0x3e, 0x02, 0x00, 0x01, 0x00, 0xff, 0x06, 0x02, 0x01, 0xaf, 0x40,
+    0x38, 0xcc, 0x41, 0xf1, 0x83, 0xbb, 0x9a, 0x63, 0x0c, 0xa2, 0x75, 0x01,
 };
 /* INFO, sender 7, seq 42, no key: v[0] = 1, v[5] = 7, v[31] = 255, events
  * (3, by 0x0102, 2000 ms, 4.5, -1) and (9, by 7, 123456 ms, 100.25, 50) */
@@ -99,8 +101,8 @@ static void gold_info_state(struct vigil_info *in)
     in->v[31] = 255;
     const struct vigil_event e1 = {3, 0x0102, 2000, 4.5f, -1.0f};
     const struct vigil_event e2 = {9, 7, 123456, 100.25f, 50.0f};
-    assert_int_equal(vigil_info_note(in, &e2), 1);
-    assert_int_equal(vigil_info_note(in, &e1), 1);
+    assert_int_equal(vigil_info_note(in, &e1), 1); /* the table keeps the */
+    assert_int_equal(vigil_info_note(in, &e2), 1); /* order heard */
 }
 
 /* The receive pipeline a caller runs: replay check, open, payload parse,
@@ -297,7 +299,7 @@ static void every_single_bit_flip_rejected(void **state)
             }
         }
     }
-    assert_int_equal(flips, 2 * 8 * (60 + 68 + 81 + 26 + 17 + 14));
+    assert_int_equal(flips, 2 * 8 * (64 + 72 + 81 + 26 + 17 + 14));
 }
 
 static void truncated_oversized_version_kind_id(void **state)
@@ -382,7 +384,7 @@ static size_t beacon_frame(uint8_t *f, const uint8_t *pl)
 {
     int n = vigil_wire_seal(NULL, VIGIL_FRAME_BEACON, 0x0102, 0x01020400u, pl,
                             VIGIL_BEACON_LEN, f, VIGIL_FRAME_MAX);
-    assert_int_equal(n, 60);
+    assert_int_equal(n, 64);
     return (size_t)n;
 }
 
@@ -457,6 +459,17 @@ static void beacon_nonfinite_and_range(void **state)
     }
     assert_int_equal(vigil_beacon_decode(pl, VIGIL_BEACON_LEN - 1, &st.beacon),
                      VIGIL_ERR_LENGTH);
+    /* another build (library version or limits): its own code, before any
+     * field check, and nothing changes */
+    for (unsigned byte = 46; byte < 50; byte++) {
+        memcpy(pl, gold_beacon + 10, sizeof pl);
+        pl[byte] ^= 0x10;
+        struct vigil_beacon out = gold_b;
+        assert_int_equal(vigil_beacon_decode(pl, sizeof pl, &out), VIGIL_ERR_MISMATCH);
+        assert_memory_equal(&out, &gold_b, sizeof out);
+        rx_reject(NULL, &st, f, beacon_frame(f, pl), VIGIL_ERR_MISMATCH);
+    }
+    assert_int_equal(vigil_le32_get(gold_beacon + 56), VIGIL_BUILD_ID);
 }
 
 static void beacon_tolerance_clamps(void **state)
@@ -612,6 +625,35 @@ static void replay_window(void **state)
     assert_memory_equal(&snap, &r, sizeof r);
 }
 
+/* Keyless receivers (issue 8): duplicates within the window are refused,
+ * anything behind the window is fresh and restarts the window there, so a
+ * forged far-ahead seq cannot lock the real sender out. */
+static void replay_window_keyless(void **state)
+{
+    (void)state;
+    struct vigil_replay r;
+    vigil_replay_init(&r);
+    r.keyless = 1u;
+    assert_int_equal(vigil_replay_commit(&r, 5, 100), 0);
+    assert_int_equal(vigil_replay_check(&r, 5, 100), VIGIL_ERR_REPLAY);
+    assert_int_equal(vigil_replay_commit(&r, 5, 99), 0);
+    assert_int_equal(vigil_replay_check(&r, 5, 99), VIGIL_ERR_REPLAY);
+    /* a forger jumps far ahead under sender 5 */
+    assert_int_equal(vigil_replay_commit(&r, 5, 100 + 0x70000000u), 0);
+    /* the real sender's next frame is far behind: fresh, and a restart */
+    assert_int_equal(vigil_replay_commit(&r, 5, 101), 0);
+    assert_int_equal(vigil_replay_check(&r, 5, 101), VIGIL_ERR_REPLAY);
+    assert_int_equal(vigil_replay_commit(&r, 5, 102), 0);
+    /* a reboot (seq from 1) is heard at once */
+    assert_int_equal(vigil_replay_commit(&r, 5, 1), 0);
+    assert_int_equal(vigil_replay_commit(&r, 5, 2), 0);
+    assert_int_equal(vigil_replay_check(&r, 5, 2), VIGIL_ERR_REPLAY);
+    /* strict (keyed) receivers still refuse the far-behind seq */
+    r.keyless = 0u;
+    assert_int_equal(vigil_replay_commit(&r, 5, 100 + 0x70000000u), 0);
+    assert_int_equal(vigil_replay_check(&r, 5, 3), VIGIL_ERR_REPLAY);
+}
+
 static void replay_lru_eviction(void **state)
 {
     (void)state;
@@ -694,6 +736,7 @@ int main(void)
         cmocka_unit_test(beacon_tolerance_clamps),
         cmocka_unit_test(beacon_random_round_trip),
         cmocka_unit_test(keyed_forged_tampered_replayed),
+        cmocka_unit_test(replay_window_keyless),
         cmocka_unit_test(replay_window),
         cmocka_unit_test(replay_lru_eviction),
         cmocka_unit_test(seal_errors),

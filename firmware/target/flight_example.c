@@ -62,7 +62,15 @@ int main(void)
                 return 5;
             }
         }
+        if (now == 400000u && vigil_agent_set_speed(&agent, 0.4f) != 0) {
+            return 6; /* a speed-change event (battery, payload) */
+        }
+        if (now == 590000u) {
+            vigil_agent_leave(&agent); /* end of the mission: hand over */
+        }
     }
+    sink = (float)vigil_agent_stats(&agent)->rx_rejected +
+           (float)vigil_agent_info(&agent)->n_ev;
     sink = vigil_agent_view(&agent)->b;
     return 0;
 }

@@ -94,6 +94,11 @@ struct vigil_agent_stats {
     uint32_t contacts;     /* beacons from neighbours accepted */
     uint32_t divisions;    /* divisions applied (patrol) */
     uint32_t grid_merged;  /* counters raised by received GRID/INTENT */
+    uint32_t grid_clipped; /* GRID/INTENT raises cut to the merge credit */
+    uint32_t info_refused; /* INFO raises deferred and sightings refused
+                              (full table), see info.h */
+    uint32_t mismatched;   /* beacons from another build (VIGIL_ERR_MISMATCH) */
+    uint32_t tx_errors;    /* frames that could not be built (never expected) */
     int32_t last_error;    /* code of the last rejected frame */
 };
 
@@ -123,6 +128,8 @@ struct vigil_agent {
             uint16_t target;   /* cell flying to */
             uint8_t intent;    /* an INTENT is waiting to be sent */
             uint8_t done;
+            uint32_t credit;   /* merge credit left, visits */
+            uint32_t credit_ms; /* when it was last computed */
         } g; /* VIGIL_MISSION_GRID */
 #endif
     } m;

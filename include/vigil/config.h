@@ -59,6 +59,14 @@
 #define VIGIL_EVENT_MAX 8
 #endif
 
+/* Elements of the information vector one INFO frame may raise. More
+ * raises in one frame are deferred to the sender's next pass over the
+ * vector (counted as refused): a single forged frame cannot set the whole
+ * vector, and an honest one still gets through in a few passes. */
+#ifndef VIGIL_INFO_RAISE_MAX
+#define VIGIL_INFO_RAISE_MAX 4
+#endif
+
 /* Largest INFO chunk: elements of the vector and events per frame. With
  * the defaults one chunk carries the whole vector and half the table
  * (99 bytes of payload); info.h asserts that a chunk fits one frame. */
@@ -163,6 +171,7 @@ VIGIL_STATIC_ASSERT(VIGIL_INFO_LEN >= 1 && VIGIL_INFO_LEN <= 255,
                     "VIGIL_INFO_LEN must be in [1, 255]");
 VIGIL_STATIC_ASSERT(VIGIL_EVENT_MAX >= 1 && VIGIL_EVENT_MAX <= 255,
                     "VIGIL_EVENT_MAX must be in [1, 255]");
+VIGIL_STATIC_ASSERT(VIGIL_INFO_RAISE_MAX >= 1 && VIGIL_INFO_RAISE_MAX <= 255, "VIGIL_INFO_RAISE_MAX must be in [1, 255]");
 VIGIL_STATIC_ASSERT(VIGIL_PATH_MAX_PTS >= 4 && VIGIL_PATH_MAX_PTS <= 65535,
                     "VIGIL_PATH_MAX_PTS must be in [4, 65535]");
 VIGIL_STATIC_ASSERT(VIGIL_PLAN_MAX_OBST >= 1 && VIGIL_PLAN_MAX_OBST <= 255,

@@ -25,7 +25,8 @@ enum vigil_err {
     VIGIL_ERR_ID = -13,       /* bad or reserved id (e.g. own id, 0)         */
     VIGIL_ERR_INFEASIBLE = -14,/* no solution (area fully blocked, c = 0)    */
     VIGIL_ERR_STATE = -15,    /* call not valid in the current state         */
-    VIGIL_ERR_LENGTH = -16    /* payload length wrong for its kind           */
+    VIGIL_ERR_LENGTH = -16,   /* payload length wrong for its kind           */
+    VIGIL_ERR_MISMATCH = -17  /* teammate built with other limits / version  */
 };
 
 /* Short, static, human-readable name of an error code ("frame truncated").

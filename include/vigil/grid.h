@@ -276,6 +276,23 @@ VIGIL_CHECK int vigil_grid_intent_encode(const struct vigil_grid *g,
 VIGIL_CHECK int vigil_grid_intent_decode(struct vigil_grid *g,
                                          const uint8_t *buf, size_t len);
 
+/* The decoders above with a merge credit: the visit counts u a frame may
+ * raise, in visits summed over its cells. A received u above ours is cut
+ * to what *credit leaves (each cut counted in *clipped) and *credit is
+ * reduced by the raise applied; credit == NULL: unbounded, as the
+ * decoders. The extra counters (u*, sw, k) only steer the choice and are
+ * not charged. Validation, return values and "untouched on failure" as
+ * the decoders, but intent_merge returns 1 if it raised u, else 0. */
+VIGIL_CHECK int vigil_grid_chunk_merge(struct vigil_grid *g, const uint8_t *buf,
+                                       size_t len, uint32_t *credit,
+                                       uint32_t *clipped);
+VIGIL_CHECK int vigil_grid_intent_merge(struct vigil_grid *g, const uint8_t *buf,
+                                        size_t len, uint32_t *credit,
+                                        uint32_t *clipped);
+
+/* UAVs this copy knows of: itself and every teammate heard from. */
+unsigned vigil_grid_team(const struct vigil_grid *g);
+
 VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX <= VIGIL_WIRE_PAYLOAD_MAX,
                     "VIGIL_GRID_PAYLOAD_MAX must fit one frame: lower it or raise VIGIL_FRAME_MAX");
 

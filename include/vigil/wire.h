@@ -66,7 +66,7 @@
  * open() stays pure: vigil_replay_check() before or after open(), commit
  * last.
  *
- * ---- BEACON payload (VIGIL_BEACON_LEN = 46 bytes) -------------------------
+ * ---- BEACON payload (VIGIL_BEACON_LEN = 50 bytes) -------------------------
  *
  *   0   4 x   float32  pose, metres (mission frame)
  *   4   4 y   float32
@@ -83,6 +83,12 @@
  *   44  1 dir int8     +1 or -1 (direction of travel along the path)
  *   45  1 flags uint8  VIGIL_BEACON_LEAVING 1, _KNOWN_LEFT 2, _KNOWN_RIGHT 4;
  *                      other bits rejected
+ *   46  4 build uint32 VIGIL_BUILD_ID of the sender: library version (low
+ *                      16 bits) and fingerprint of the limits that change
+ *                      what frames mean (high 16 bits). Checked first: any
+ *                      difference is VIGIL_ERR_MISMATCH, a teammate built
+ *                      from another version or with other limits, which
+ *                      the agent counts (stats.mismatched).
  *
  * float32 is IEEE 754 binary32, its bit pattern sent little-endian.
  * Validation (decode and encode alike): every float finite, else
@@ -104,6 +110,25 @@
 #include "vigil/err.h"
 
 #define VIGIL_WIRE_VERSION 1u
+
+/* Library version carried in every beacon: major << 8 | minor. */
+#define VIGIL_LIB_VERSION 0x0102u
+
+/* Fingerprint of the compile-time limits that change what a frame means
+ * or whether a teammate accepts it: FNV-1a-style mixing of each value,
+ * folded to 16 bits. Two builds with the same VIGIL_BUILD_ID agree on every
+ * one of them. A constant expression: it costs no code. */
+#define VIGIL_FP_(h, x) ((((h) ^ (uint32_t)(x)) * 16777619u) & 0xFFFFFFFFu)
+#define VIGIL_LIMITS_HASH \
+    VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(            \
+    VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(2166136261u,         \
+    VIGIL_INFO_LEN), VIGIL_EVENT_MAX), VIGIL_TEAM_MAX), VIGIL_FRAME_MAX),            \
+    VIGIL_INFO_RAISE_MAX), VIGIL_GRID_MAX_W), VIGIL_GRID_MAX_H),                     \
+    VIGIL_GRID_MAX_UAVS), VIGIL_GRID_PAYLOAD_MAX), VIGIL_REPLAY_WINDOW),             \
+    (uint32_t)(VIGIL_SPEED_MAX)), (uint32_t)(VIGIL_BEACON_TOL_ABS * 1e6f)),          \
+    (uint32_t)(VIGIL_BEACON_TOL_REL * 1e9f))
+#define VIGIL_BUILD_ID \
+    ((uint32_t)VIGIL_LIB_VERSION | ((VIGIL_LIMITS_HASH ^ (VIGIL_LIMITS_HASH >> 16)) << 16))
 
 #define VIGIL_FRAME_BEACON 1u
 #define VIGIL_FRAME_INFO 2u
@@ -193,9 +218,15 @@ struct vigil_replay_peer {
 };
 
 struct vigil_replay {
-    /* internal; do not touch fields */
+    /* internal; do not touch fields but `keyless` */
     struct vigil_replay_peer peer[VIGIL_REPLAY_PEERS];
     uint32_t clock;
+    /* 0 (after init): strict, for keyed teams. 1: keyless receiver, where
+     * anyone can send any (sender, seq): only duplicates within the window
+     * are refused, and a seq behind the window (a reboot, a stale frame)
+     * is fresh and restarts the window there, so no frame can lock a
+     * sender out. */
+    uint8_t keyless;
 };
 
 /* Forget every sender. */
@@ -215,7 +246,7 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 
 /* ---- BEACON payload -------------------------------------------------------- */
 
-#define VIGIL_BEACON_LEN 46u
+#define VIGIL_BEACON_LEN 50u
 
 #define VIGIL_BEACON_LEAVING 1u     /* sender is leaving the mission */
 #define VIGIL_BEACON_KNOWN_LEFT 2u  /* vl, nl are meaningful */
