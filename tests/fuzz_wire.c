@@ -17,9 +17,10 @@
  *     lies inside the frame, and a decoded beacon re-encodes to a payload
  *     that decodes to the same beacon (and to the same bytes unless a
  *     tolerance clamp applied, which touches only s, a and b);
- *   - applying a valid chunk twice equals applying it once, equals fusing
- *     with the state the chunk alone builds, and never lowers an element
- *     of v; the result re-chunks into a state equal to it;
+ *   - a valid chunk never lowers an element of v and raises at most
+ *     VIGIL_INFO_RAISE_MAX of them, never changes an event already held,
+ *     converges when applied again and is then idempotent; the result
+ *     re-chunks into a state equal to it;
  *   - whatever seal() accepts, open() accepts and returns unchanged, and
  *     open() rejects the same frame cut short by one byte;
  *   - replay_check is pure; commit succeeds exactly when check says 0, and
@@ -96,40 +97,50 @@ static void check_info_payload(const uint8_t *p, size_t n)
     base_info(&in);
     keep = in;
     int rc = vigil_info_chunk_apply(&in, p, n);
-    if (rc != 0) {
-        CHECK(rc < 0);
+    if (rc < 0) {
         CHECK(memcmp(&in, &keep, sizeof in) == 0);
         return;
     }
+    /* a valid chunk: v only rises, by at most VIGIL_INFO_RAISE_MAX
+     * elements; events already held are untouched (first heard wins, a
+     * full table refuses), ids stay distinct; rc counts what was refused */
+    unsigned raised = 0;
     for (unsigned i = 0; i < VIGIL_INFO_LEN; i++) {
         CHECK(in.v[i] >= keep.v[i]);
+        raised += in.v[i] != keep.v[i];
     }
-    CHECK(in.n_ev <= VIGIL_EVENT_MAX);
-    for (unsigned i = 1; i < in.n_ev; i++) {
-        CHECK(in.ev[i - 1].id < in.ev[i].id);
+    CHECK(raised <= VIGIL_INFO_RAISE_MAX);
+    CHECK(in.n_ev <= VIGIL_EVENT_MAX && in.n_ev >= keep.n_ev);
+    CHECK(memcmp(in.ev, keep.ev, keep.n_ev * sizeof in.ev[0]) == 0);
+    for (unsigned i = 0; i < in.n_ev; i++) {
+        for (unsigned j = 0; j < i; j++) {
+            CHECK(in.ev[i].id != in.ev[j].id);
+        }
     }
-    /* applying a chunk is joining with the state the chunk describes */
-    struct vigil_info alone, via_fuse = keep;
-    vigil_info_init(&alone);
-    CHECK(vigil_info_chunk_apply(&alone, p, n) == 0);
-    vigil_info_fuse(&via_fuse, &alone);
-    CHECK(memcmp(&via_fuse, &in, sizeof in) == 0);
+    /* applied again and again it converges to the join of v, and then is
+     * idempotent */
+    for (unsigned k = 0; k < VIGIL_INFO_LEN; k++) {
+        CHECK(vigil_info_chunk_apply(&in, p, n) >= 0);
+    }
     struct vigil_info once = in;
-    CHECK(vigil_info_chunk_apply(&in, p, n) == 0);
+    CHECK(vigil_info_chunk_apply(&in, p, n) >= 0);
     CHECK(memcmp(&in, &once, sizeof in) == 0);
-    /* and the result re-encodes into chunks that rebuild it */
+    /* and the result re-encodes into chunks that rebuild it (empty table:
+     * everything fits) */
     struct vigil_info rebuilt;
     vigil_info_init(&rebuilt);
     uint16_t cur = 0;
     uint8_t buf[VIGIL_INFO_CHUNK_MAX];
-    for (unsigned k = 0; k < VIGIL_EVENT_MAX + VIGIL_INFO_LEN + 1; k++) {
+    for (unsigned k = 0; k < 4 * (VIGIL_EVENT_MAX + VIGIL_INFO_LEN + 1); k++) {
         int m = vigil_info_chunk_encode(&in, &cur, buf, sizeof buf);
         CHECK(m >= 3 && m <= (int)VIGIL_INFO_CHUNK_MAX);
-        CHECK(vigil_info_chunk_apply(&rebuilt, buf, (size_t)m) == 0);
+        CHECK(vigil_info_chunk_apply(&rebuilt, buf, (size_t)m) >= 0);
     }
     CHECK(memcmp(rebuilt.v, in.v, sizeof in.v) == 0);
     CHECK(rebuilt.n_ev == in.n_ev);
-    CHECK(memcmp(rebuilt.ev, in.ev, sizeof in.ev) == 0);
+    for (unsigned i = 0; i < in.n_ev; i++) {
+        CHECK(vigil_info_knows(&rebuilt, in.ev[i].id));
+    }
 }
 
 static void check_frame(const struct vigil_wire_key *key, const uint8_t *f,

@@ -1,43 +1,76 @@
-# wire + info: the frame-decoder fuzz target and the wire/info benchmark.
+# Fuzzing and the wire/info benchmark.
 #
-#   make fuzz [FUZZ_SECONDS=60]   libFuzzer (clang, ASan+UBSan) on tests/fuzz_wire.c,
-#                                 seeded with the golden frames, corpus in $(BUILD)/fuzz/
+#   make fuzz [FUZZ_SECONDS=60]   every fuzzer for FUZZ_SECONDS each (libFuzzer,
+#                                 clang, ASan+UBSan), each seeded by its own
+#                                 standalone build, corpus in $(BUILD)/fuzz/<name>/:
+#                                   wire   the frame and payload decoders (tests/fuzz_wire.c)
+#                                   agent  the whole agent under hostile frame
+#                                          sequences, invariants of firmware/SECURITY.md
+#                                          (tests/fuzz_agent.c)
+#                                 plus every target other fragments add to FUZZ_EXTRA
+#   make fuzz-<name>              one of them
+#   make fuzz-replay              re-run every corpus and crash without libFuzzer
 #   make bench-wire               instruction counts: callgrind (host), QEMU -icount (target)
 
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
 FUZZ_DIR     := $(BUILD)/fuzz
-FUZZ_SRC     := tests/fuzz_wire.c firmware/wire.c firmware/info.c firmware/err.c
 FUZZ_FLAGS   := -g -O1 -fno-omit-frame-pointer $(INCLUDES) -ffp-contract=off
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all
+FUZZERS      := wire agent
+FUZZ_HDRS    := $(wildcard include/vigil/*.h)
 
-EXTRA_PHONY += fuzz fuzz-replay bench-wire
-
-$(FUZZ_DIR)/fuzz_wire: $(FUZZ_SRC) include/vigil/wire.h include/vigil/info.h include/vigil/config.h
-	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer $(FUZZ_SAN) $(FUZZ_SRC) -o $@ -lm
-
-$(FUZZ_DIR)/fuzz_wire_standalone: $(FUZZ_SRC) include/vigil/wire.h include/vigil/info.h include/vigil/config.h
-	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DVIGIL_FUZZ_STANDALONE $(FUZZ_SAN) $(FUZZ_SRC) -o $@ -lm
-
-fuzz: deps-all $(FUZZ_DIR)/fuzz_wire $(FUZZ_DIR)/fuzz_wire_standalone ## fuzz the frame decoders for FUZZ_SECONDS (libFuzzer, ASan+UBSan)
-	@rm -rf $(FUZZ_DIR)/seeds && mkdir -p $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes
-	@$(FUZZ_DIR)/fuzz_wire_standalone --seeds $(FUZZ_DIR)/seeds
-	@$(FUZZ_DIR)/fuzz_wire_standalone $(FUZZ_DIR)/seeds/*
-	$(FUZZ_DIR)/fuzz_wire -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
-	  -max_len=$(VIGIL_FUZZ_MAXLEN) -artifact_prefix=$(FUZZ_DIR)/crashes/ \
-	  $(FUZZ_DIR)/corpus $(FUZZ_DIR)/seeds 2>&1 | tee $(FUZZ_DIR)/last.log | \
-	  grep -E '^(Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)'; \
-	  if grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed' $(FUZZ_DIR)/last.log; then \
-	    echo "fuzz: FAILED (see $(FUZZ_DIR)/last.log and $(FUZZ_DIR)/crashes/)"; exit 1; fi; \
-	  echo "fuzz: no crash in $(FUZZ_SECONDS) s"
-
-fuzz-replay: $(FUZZ_DIR)/fuzz_wire_standalone ## re-run the fuzz corpus and crashes without libFuzzer
-	@$(FUZZ_DIR)/fuzz_wire_standalone $$(find $(FUZZ_DIR)/seeds $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes -type f 2>/dev/null)
-
-# Longest input worth trying: a full frame plus slack.
+fuzz_wire_SRC   := tests/fuzz_wire.c $(patsubst %,firmware/%.c,wire info err)
+fuzz_agent_SRC  := tests/fuzz_agent.c $(patsubst %,firmware/%.c,agent patrol info wire grid path rng err)
+# Longest input worth trying: a full frame plus slack; an agent script of
+# a few dozen operations.
 VIGIL_FUZZ_MAXLEN ?= 300
+fuzz_wire_MAXLEN  ?= $(VIGIL_FUZZ_MAXLEN)
+fuzz_agent_MAXLEN ?= 256
+# The agent fuzzer's time goes to frames' CRC and MAC loops; keeping them
+# out of the comparison tracing triples its speed (coverage elsewhere is
+# unchanged, and fuzz_wire covers them).
+fuzz_agent_COV  := -fsanitize-coverage-ignorelist=$(FUZZ_DIR)/agent-ignore.txt
+fuzz_agent_DEPS := $(FUZZ_DIR)/agent-ignore.txt
+
+$(FUZZ_DIR)/agent-ignore.txt:
+	@mkdir -p $(@D)
+	@printf 'fun:vigil_crc32c\nfun:vigil_siphash24\nfun:sipround\nfun:same_bytes\n' > $@
+
+FUZZ_EXTRA ?=
+EXTRA_PHONY += fuzz fuzz-replay bench-wire $(FUZZERS:%=fuzz-%)
+
+# $(call fuzz_rules,NAME): libFuzzer and standalone builds, and fuzz-NAME.
+define fuzz_rules
+$(FUZZ_DIR)/fuzz_$(1): $$(fuzz_$(1)_SRC) $(FUZZ_HDRS) $$(fuzz_$(1)_DEPS)
+	@mkdir -p $$(@D)
+	$$(FUZZ_CC) $$(FUZZ_FLAGS) -fsanitize=fuzzer $$(FUZZ_SAN) $$(fuzz_$(1)_COV) $$(fuzz_$(1)_SRC) -o $$@ -lm
+
+$(FUZZ_DIR)/fuzz_$(1)_standalone: $$(fuzz_$(1)_SRC) $(FUZZ_HDRS)
+	@mkdir -p $$(@D)
+	$$(FUZZ_CC) $$(FUZZ_FLAGS) -DVIGIL_FUZZ_STANDALONE $$(FUZZ_SAN) $$(fuzz_$(1)_SRC) -o $$@ -lm
+
+fuzz-$(1): deps-all $(FUZZ_DIR)/fuzz_$(1) $(FUZZ_DIR)/fuzz_$(1)_standalone
+	@d=$(FUZZ_DIR)/$(1); rm -rf $$$$d/seeds && mkdir -p $$$$d/seeds $$$$d/corpus $$$$d/crashes && \
+	  $(FUZZ_DIR)/fuzz_$(1)_standalone --seeds $$$$d/seeds && \
+	  $(FUZZ_DIR)/fuzz_$(1)_standalone $$$$d/seeds/* && \
+	  $(FUZZ_DIR)/fuzz_$(1) -max_total_time=$$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -max_len=$$(fuzz_$(1)_MAXLEN) -artifact_prefix=$$$$d/crashes/ \
+	    $$$$d/corpus $$$$d/seeds > $$$$d/last.log 2>&1; \
+	  grep -E '^(Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)' $$$$d/last.log | sed 's/^/fuzz-$(1): /'; \
+	  if grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed' $$$$d/last.log; then \
+	    echo "fuzz-$(1): FAILED (see $$$$d/last.log and $$$$d/crashes/)"; exit 1; fi; \
+	  echo "fuzz-$(1): no crash, no invariant violation in $$(FUZZ_SECONDS) s"
+endef
+$(foreach f,$(FUZZERS),$(eval $(call fuzz_rules,$(f))))
+
+fuzz: $(FUZZERS:%=fuzz-%) $(FUZZ_EXTRA) ## every fuzzer (frames, whole agent, ...) for FUZZ_SECONDS each (libFuzzer, ASan+UBSan)
+
+fuzz-replay: $(FUZZERS:%=$(FUZZ_DIR)/fuzz_%_standalone) ## re-run the fuzz corpora and crashes without libFuzzer
+	@for f in $(FUZZERS); do \
+	  files=$$(find $(FUZZ_DIR)/$$f/seeds $(FUZZ_DIR)/$$f/corpus $(FUZZ_DIR)/$$f/crashes -type f 2>/dev/null); \
+	  $(FUZZ_DIR)/fuzz_$${f}_standalone $$files || exit 1; \
+	done
 
 # ---- bench-wire ---------------------------------------------------------------
 # (The Makefile defines REL_LIB / ARM_LIB after including this file, so the
