@@ -32,6 +32,26 @@
  * what the whole team can fly in this long (plus one move per UAV). */
 #define GRID_CREDIT_S 10.0f
 
+/* Beacon fields s .. nr and patrol view fields s .. nr share one layout,
+ * so they are copied as one block. */
+#define VIEW_SPAN (offsetof(struct vigil_patrol_view, nr) + sizeof(uint16_t) - \
+                   offsetof(struct vigil_patrol_view, s))
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, nr) - offsetof(struct vigil_beacon, s) ==
+                            offsetof(struct vigil_patrol_view, nr) -
+                                offsetof(struct vigil_patrol_view, s) &&
+                        offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, s) ==
+                            offsetof(struct vigil_patrol_view, vr) -
+                                offsetof(struct vigil_patrol_view, s) &&
+                        offsetof(struct vigil_beacon, y) - offsetof(struct vigil_beacon, x) ==
+                            offsetof(struct vigil_pose, y) &&
+                        offsetof(struct vigil_beacon, path_len) -
+                                offsetof(struct vigil_beacon, x) == sizeof(struct vigil_pose),
+                    "beacon and view layouts differ");
+
+/* A grid mission; constant 0 in a patrol-only build, so the grid branches
+ * cost no flash there. */
+#define IS_GRID(ag) (VIGIL_AGENT_GRID && (ag)->cfg.mission == VIGIL_MISSION_GRID)
+
 static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
                        struct vigil_patrol_cfg *pc)
 {
@@ -153,7 +173,7 @@ int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
 /* Start patrolling at the first pose: the patrol state needs s0. */
 static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
 {
-    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+    if (IS_GRID(ag)) {
         ag->started = 1u;
         return VIGIL_OK;
     }
@@ -200,11 +220,14 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         heard(ag, now); /* another path (altitude): info only */
         return VIGIL_OK;
     }
-    struct vigil_patrol_view v = {
-        .s = fminf(b.s, L), .a = fminf(b.a, L), .b = fminf(b.b, L),
-        .vmax = b.vmax, .vl = b.vl, .vr = b.vr, .nl = b.nl, .nr = b.nr,
-        .id = hdr->sender, .dir = b.dir, .flags = b.flags,
-    };
+    struct vigil_patrol_view v;
+    memcpy(&v.s, &b.s, VIEW_SPAN);
+    v.id = hdr->sender;
+    v.dir = b.dir;
+    v.flags = b.flags;
+    v.s = fminf(v.s, L);
+    v.a = fminf(v.a, L);
+    v.b = fminf(v.b, L);
     /* vigil_beacon_decode has checked every field against the sender's L,
      * which equals ours within the tolerance, and rx refused our own id */
     rc = vigil_patrol_meet(&ag->m.p.patrol, &v);
@@ -266,7 +289,7 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
         rc = vigil_replay_check(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc == VIGIL_OK) {
-        int grid = ag->cfg.mission == VIGIL_MISSION_GRID;
+        int grid = IS_GRID(ag);
         switch (hdr.kind) {
         case VIGIL_FRAME_BEACON:
             rc = grid ? VIGIL_ERR_KIND : on_beacon(ag, &hdr, pl, n, now_ms);
@@ -468,14 +491,13 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
     } else
 #endif
     if ((uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
-        struct vigil_beacon b = {
-            .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
-            .s = ag->m.p.patrol.me.s, .a = ag->m.p.patrol.me.a, .b = ag->m.p.patrol.me.b,
-            .path_len = vigil_path_length(&ag->m.p.path), .vmax = ag->m.p.patrol.me.vmax,
-            .vl = ag->m.p.patrol.me.vl, .vr = ag->m.p.patrol.me.vr,
-            .nl = ag->m.p.patrol.me.nl, .nr = ag->m.p.patrol.me.nr,
-            .dir = ag->m.p.patrol.me.dir, .flags = ag->m.p.patrol.me.flags,
-        };
+        const struct vigil_patrol_view *me = &ag->m.p.patrol.me;
+        struct vigil_beacon b;
+        memcpy(&b.x, &ag->pose, sizeof ag->pose);
+        b.path_len = vigil_path_length(&ag->m.p.path);
+        memcpy(&b.s, &me->s, VIEW_SPAN);
+        b.dir = me->dir;
+        b.flags = me->flags;
         int n = vigil_beacon_encode(&b, pl, sizeof pl);
         int len = n < 0 ? n : seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
         /* the period is spent even if the beacon could not be built, so a
@@ -529,7 +551,7 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
     if (ag == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+    if (IS_GRID(ag)) {
         if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_BEACON_VMAX) {
             return VIGIL_ERR_RANGE;
         }

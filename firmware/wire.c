@@ -59,25 +59,28 @@ static void sipround(uint64_t v[4], unsigned rounds)
     }
 }
 
+/* A 64-bit little-endian word. */
+static uint64_t le64(const uint8_t *p)
+{
+    return (uint64_t)vigil_le32_get(p) | ((uint64_t)vigil_le32_get(p + 4) << 32);
+}
+
 uint64_t vigil_siphash24(const struct vigil_wire_key *key, const uint8_t *m,
                          size_t n)
 {
-    uint64_t k[2] = {0, 0};
-    for (unsigned i = 16; i-- > 0;) {
-        k[i >> 3] = (k[i >> 3] << 8) | key->k[i];
-    }
-    uint64_t v[4] = {k[0] ^ 0x736f6d6570736575u, k[1] ^ 0x646f72616e646f6du,
-                     k[0] ^ 0x6c7967656e657261u, k[1] ^ 0x7465646279746573u};
-    /* Bytes are shifted in from the top, so after eight of them w holds a
-     * little-endian word; the message is padded with zeros to the last
-     * byte of a word, which carries n mod 256. One loop, constant shifts:
-     * smaller on a 32-bit core than separate full-word and tail paths. */
+    uint64_t k0 = le64(key->k), k1 = le64(key->k + 8);
+    uint64_t v[4] = {k0 ^ 0x736f6d6570736575u, k1 ^ 0x646f72616e646f6du,
+                     k0 ^ 0x6c7967656e657261u, k1 ^ 0x7465646279746573u};
+    /* The message goes through an 8-byte block, padded with zeros to the
+     * last byte of a word, which carries n mod 256. One loop over the
+     * padded length: smaller on a 32-bit core than separate full-word and
+     * tail paths. */
     size_t total = (n | 7u) + 1u;
-    uint64_t w = 0;
+    uint8_t blk[8];
     for (size_t i = 0; i < total; i++) {
-        uint8_t c = i < n ? m[i] : i + 1u == total ? (uint8_t)n : 0u;
-        w = (w >> 8) | ((uint64_t)c << 56);
+        blk[i & 7u] = i < n ? m[i] : i + 1u == total ? (uint8_t)n : 0u;
         if ((i & 7u) == 7u) {
+            uint64_t w = le64(blk);
             v[3] ^= w;
             sipround(v, 2);
             v[0] ^= w;
@@ -146,7 +149,7 @@ int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
     if (out == NULL || (payload == NULL && n > 0)) {
         return VIGIL_ERR_INVAL;
     }
-    int rc = kind_len(kind, 0);
+    int rc = kind_len(kind, n); /* KIND first, LENGTH after TOOBIG */
     if (rc == VIGIL_ERR_KIND) {
         return rc;
     }
@@ -157,7 +160,6 @@ int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
     if (n > VIGIL_FRAME_MAX - VIGIL_WIRE_HDR - VIGIL_WIRE_CRC - tag) {
         return VIGIL_ERR_TOOBIG;
     }
-    rc = kind_len(kind, n);
     if (rc != 0) {
         return rc;
     }
@@ -212,7 +214,7 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
     if (vigil_le32_get(frame + end) != vigil_crc32c(frame, end)) {
         return VIGIL_ERR_CRC;
     }
-    int rc = kind_len(frame[1], 0);
+    int rc = kind_len(frame[1], n); /* KIND here, LENGTH last */
     if (rc == VIGIL_ERR_KIND) {
         return rc;
     }
@@ -232,7 +234,6 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
             return VIGIL_ERR_AUTH;
         }
     }
-    rc = kind_len(frame[1], n);
     if (rc != 0) {
         return rc;
     }
@@ -278,8 +279,8 @@ static int replay_fresh(const struct vigil_replay_peer *p, uint32_t seq, unsigne
     return ((p->seen >> behind) & 1u) != 0 ? VIGIL_ERR_REPLAY : 0;
 }
 
-int vigil_replay_check(const struct vigil_replay *r, uint16_t sender,
-                       uint32_t seq)
+/* Check (commit = 0) or check and record (commit = 1) one pair. */
+static int replay_op(struct vigil_replay *r, uint16_t sender, uint32_t seq, int commit)
 {
     if (r == NULL) {
         return VIGIL_ERR_INVAL;
@@ -288,25 +289,18 @@ int vigil_replay_check(const struct vigil_replay *r, uint16_t sender,
         return VIGIL_ERR_ID;
     }
     unsigned i = replay_find(r, sender);
-    return i < VIGIL_REPLAY_PEERS ? replay_fresh(&r->peer[i], seq, r->keyless) : 0;
-}
-
-int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
-{
-    int rc = vigil_replay_check(r, sender, seq);
-    if (rc != 0) {
-        return rc;
-    }
-    unsigned i = replay_find(r, sender);
-    struct vigil_replay_peer *p;
+    struct vigil_replay_peer *p = &r->peer[i < VIGIL_REPLAY_PEERS ? i : 0];
     if (i < VIGIL_REPLAY_PEERS) {
-        p = &r->peer[i];
-        uint32_t ahead = seq - p->top;
+        int rc = replay_fresh(p, seq, r->keyless);
+        if (rc != 0 || !commit) {
+            return rc;
+        }
+        uint32_t ahead = seq - p->top, behind = p->top - seq;
         if (ahead != 0 && ahead < 0x80000000u) {
             p->seen = ahead < 32u ? (p->seen << ahead) | 1u : 1u;
             p->top = seq;
-        } else if (p->top - seq < VIGIL_REPLAY_WINDOW) {
-            p->seen |= 1u << (p->top - seq);
+        } else if (behind < VIGIL_REPLAY_WINDOW) {
+            p->seen |= 1u << behind;
         } else {
             /* keyless only: far behind (a reboot, a stale frame) restarts
              * the window there */
@@ -314,8 +308,10 @@ int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
             p->seen = 1u;
         }
     } else {
+        if (!commit) {
+            return 0;
+        }
         /* a free slot, else the least recently committed (largest age) */
-        p = &r->peer[0];
         for (i = 1; i < VIGIL_REPLAY_PEERS && p->sender != 0; i++) {
             struct vigil_replay_peer *q = &r->peer[i];
             if (q->sender == 0 || r->clock - q->stamp > r->clock - p->stamp) {
@@ -330,24 +326,23 @@ int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
     return 0;
 }
 
+int vigil_replay_check(const struct vigil_replay *r, uint16_t sender, uint32_t seq)
+{
+    /* commit = 0 never writes through the pointer */
+    return replay_op((struct vigil_replay *)(uintptr_t)r, sender, seq, 0);
+}
+
+int vigil_replay_commit(struct vigil_replay *r, uint16_t sender, uint32_t seq)
+{
+    return replay_op(r, sender, seq, 1);
+}
+
 /* ---- beacon ---------------------------------------------------------------- */
 
-/* The ten floats of a beacon in wire order. */
-enum { BF_X, BF_Y, BF_Z, BF_S, BF_A, BF_B, BF_L, BF_VMAX, BF_VL, BF_VR, BF_N };
-
-static void beacon_floats(const struct vigil_beacon *b, float f[BF_N])
-{
-    f[BF_X] = b->x;
-    f[BF_Y] = b->y;
-    f[BF_Z] = b->z;
-    f[BF_S] = b->s;
-    f[BF_A] = b->a;
-    f[BF_B] = b->b;
-    f[BF_L] = b->path_len;
-    f[BF_VMAX] = b->vmax;
-    f[BF_VL] = b->vl;
-    f[BF_VR] = b->vr;
-}
+/* The ten floats of a beacon in wire order: struct vigil_beacon holds them
+ * in that order from x to vr (asserted in wire.h), so they move as one
+ * block. */
+enum { BF_X, BF_Y, BF_Z, BF_L, BF_S, BF_A, BF_B, BF_VMAX, BF_VL, BF_VR, BF_N };
 
 static float clamp(float x, float lo, float hi)
 {
@@ -398,7 +393,7 @@ int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
         return VIGIL_ERR_INVAL;
     }
     float f[BF_N];
-    beacon_floats(b, f);
+    memcpy(f, &b->x, sizeof f);
     int rc = beacon_check(f, b->dir, b->flags, b->nl, b->nr);
     if (rc != 0) {
         return rc;
@@ -440,16 +435,7 @@ int vigil_beacon_decode(const uint8_t *payload, size_t n,
     if (rc != 0) {
         return rc;
     }
-    out->x = f[BF_X];
-    out->y = f[BF_Y];
-    out->z = f[BF_Z];
-    out->s = f[BF_S];
-    out->a = f[BF_A];
-    out->b = f[BF_B];
-    out->path_len = f[BF_L];
-    out->vmax = f[BF_VMAX];
-    out->vl = f[BF_VL];
-    out->vr = f[BF_VR];
+    memcpy(&out->x, f, sizeof f);
     out->nl = get16(payload + 40);
     out->nr = get16(payload + 42);
     out->dir = (int8_t)dir;

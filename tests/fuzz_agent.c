@@ -203,8 +203,9 @@ static void check_view(const struct world *w)
     float L = path_len(w);
     CHECK(v->a >= 0.0f && v->a <= v->b && v->b <= L);        /* I2 */
     CHECK(v->s >= 0.0f && v->s <= L);
-    struct vigil_beacon b = {0, 0, 0, v->s, v->a, v->b, L, v->vmax,
-                             v->vl, v->vr, v->nl, v->nr, v->dir, v->flags};
+    struct vigil_beacon b = {.s = v->s, .a = v->a, .b = v->b, .path_len = L,
+                             .vmax = v->vmax, .vl = v->vl, .vr = v->vr, .nl = v->nl,
+                             .nr = v->nr, .dir = v->dir, .flags = v->flags};
     uint8_t pl[VIGIL_BEACON_LEN];
     CHECK(vigil_beacon_encode(&b, pl, sizeof pl) == (int)VIGIL_BEACON_LEN);
 }

@@ -86,9 +86,9 @@ static void check_beacon_payload(const uint8_t *p, size_t n)
           again.flags == out.flags);
     CHECK(out.path_len > 0.0f && out.a >= 0.0f && out.a <= out.b &&
           out.b <= out.path_len && out.s >= 0.0f && out.s <= out.path_len);
-    /* bytes differ only where a clamp may apply: s, a, b (bytes 12..23) */
-    CHECK(memcmp(re, p, 12) == 0);
-    CHECK(memcmp(re + 24, p + 24, VIGIL_BEACON_LEN - 24) == 0);
+    /* bytes differ only where a clamp may apply: s, a, b (bytes 16..27) */
+    CHECK(memcmp(re, p, 16) == 0);
+    CHECK(memcmp(re + 28, p + 28, VIGIL_BEACON_LEN - 28) == 0);
 }
 
 static void check_info_payload(const uint8_t *p, size_t n)
@@ -288,8 +288,10 @@ static void put_seed(const char *dir, const char *name, const uint8_t *b, size_t
 static void write_seeds(const char *dir)
 {
     uint8_t pl[VIGIL_FRAME_MAX], f[VIGIL_FRAME_MAX];
-    const struct vigil_beacon b = {1.5f, -2.25f, 10.0f, 12.5f, 10.0f, 20.0f,
-                                   300.0f, 0.5f, 0.75f, 0.25f, 2, 1, -1, 6};
+    const struct vigil_beacon b = {.x = 1.5f, .y = -2.25f, .z = 10.0f, .s = 12.5f,
+                                   .a = 10.0f, .b = 20.0f, .path_len = 300.0f,
+                                   .vmax = 0.5f, .vl = 0.75f, .vr = 0.25f, .nl = 2,
+                                   .nr = 1, .dir = -1, .flags = 6};
     CHECK(vigil_beacon_encode(&b, pl, sizeof pl) == (int)VIGIL_BEACON_LEN);
     put_seed(dir, "beacon-payload", pl, VIGIL_BEACON_LEN);
     int n = vigil_wire_seal(NULL, VIGIL_FRAME_BEACON, 0x0102, 0x01020304u, pl,

@@ -405,10 +405,11 @@ static void forged_beacon_cannot_silence_the_middle_uav(void **state)
         w.a.m.p.patrol.me.nr = 2;
         w.a.m.p.patrol.me.vr = 1.0f;
         w.a.m.p.patrol.cfg.mode = mode;
-        struct vigil_beacon b = {39.0f, 0.0f, 5.0f, 39.5f, 10.0f, 39.5f, 100.0f, 0.5f,
-                                 (float)(VIGIL_TEAM_MAX - 1u) * VIGIL_SPEED_MAX, 0.0f,
-                                 (uint16_t)(VIGIL_TEAM_MAX - 1u), 0, 1,
-                                 VIGIL_BEACON_KNOWN_LEFT};
+        struct vigil_beacon b = {.x = 39.0f, .z = 5.0f, .s = 39.5f, .a = 10.0f,
+                                 .b = 39.5f, .path_len = 100.0f, .vmax = 0.5f,
+                                 .vl = (float)(VIGIL_TEAM_MAX - 1u) * VIGIL_SPEED_MAX,
+                                 .nl = (uint16_t)(VIGIL_TEAM_MAX - 1u), .dir = 1,
+                                 .flags = VIGIL_BEACON_KNOWN_LEFT};
         uint8_t pl[VIGIL_BEACON_LEN], f[VIGIL_FRAME_MAX];
         assert_int_equal(vigil_beacon_encode(&b, pl, sizeof pl), VIGIL_BEACON_LEN);
         int k = forge(VIGIL_FRAME_BEACON, 77, 1, pl, sizeof pl, f);

@@ -220,8 +220,10 @@ static void forged_sums_cannot_silence_the_receiver(void **state)
     assert_int_equal(vigil_patrol_contact(&p, &v), 1);
     assert_true((unsigned)p.me.nl + p.me.nr < VIGIL_TEAM_MAX);
     assert_true(p.me.vr <= (float)p.me.nr * VIGIL_SPEED_MAX);
-    struct vigil_beacon b = {0.0f, 0.0f, 5.0f, p.me.s, p.me.a, p.me.b, 300.0f, p.me.vmax,
-                             p.me.vl, p.me.vr, p.me.nl, p.me.nr, p.me.dir, p.me.flags};
+    struct vigil_beacon b = {.z = 5.0f, .s = p.me.s, .a = p.me.a, .b = p.me.b,
+                             .path_len = 300.0f, .vmax = p.me.vmax, .vl = p.me.vl,
+                             .vr = p.me.vr, .nl = p.me.nl, .nr = p.me.nr, .dir = p.me.dir,
+                             .flags = p.me.flags};
     uint8_t buf[VIGIL_BEACON_LEN];
     assert_int_equal(vigil_beacon_encode(&b, buf, sizeof buf), VIGIL_BEACON_LEN);
     /* and a view claiming a team larger than VIGIL_TEAM_MAX is refused */
@@ -256,9 +258,11 @@ static void forged_counts_cannot_silence_a_receiver_with_neighbours(void **state
                 assert_int_equal(vigil_patrol_contact(&p, &v), 1);
                 assert_true((unsigned)p.me.nl + p.me.nr < VIGIL_TEAM_MAX);
                 assert_true(p.me.vl <= (float)p.me.nl * VIGIL_SPEED_MAX);
-                struct vigil_beacon b = {0.0f, 0.0f, 5.0f, p.me.s, p.me.a, p.me.b, 300.0f,
-                                         p.me.vmax, p.me.vl, p.me.vr, p.me.nl, p.me.nr,
-                                         p.me.dir, p.me.flags};
+                struct vigil_beacon b = {.z = 5.0f, .s = p.me.s, .a = p.me.a,
+                                         .b = p.me.b, .path_len = 300.0f,
+                                         .vmax = p.me.vmax, .vl = p.me.vl, .vr = p.me.vr,
+                                         .nl = p.me.nl, .nr = p.me.nr, .dir = p.me.dir,
+                                         .flags = p.me.flags};
                 uint8_t buf[VIGIL_BEACON_LEN];
                 assert_int_equal(vigil_beacon_encode(&b, buf, sizeof buf), VIGIL_BEACON_LEN);
             }

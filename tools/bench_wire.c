@@ -14,9 +14,11 @@
 static const struct vigil_wire_key bkey = {
     {0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07,
      0x08, 0x09, 0x0a, 0x0b, 0x0c, 0x0d, 0x0e, 0x0f}};
-static const struct vigil_beacon bbeacon = {1.5f, -2.25f, 10.0f, 12.5f, 10.0f,
-                                            20.0f, 300.0f, 0.5f, 0.75f, 0.25f,
-                                            2, 1, -1, 6};
+static const struct vigil_beacon bbeacon = {.x = 1.5f, .y = -2.25f, .z = 10.0f,
+                                            .s = 12.5f, .a = 10.0f, .b = 20.0f,
+                                            .path_len = 300.0f, .vmax = 0.5f,
+                                            .vl = 0.75f, .vr = 0.25f, .nl = 2,
+                                            .nr = 1, .dir = -1, .flags = 6};
 
 static struct vigil_info info_a, info_b, info_tmp;
 static uint8_t pl[VIGIL_FRAME_MAX], frame[VIGIL_FRAME_MAX];

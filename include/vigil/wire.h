@@ -71,11 +71,11 @@
  *   0   4 x   float32  pose, metres (mission frame)
  *   4   4 y   float32
  *   8   4 z   float32
- *   12  4 s   float32  position along the path, metres
- *   16  4 a   float32  own segment [a, b] on the path, metres
- *   20  4 b   float32
- *   24  4 L   float32  sender's path length, metres (> 0)
- *   28  4 vmax float32 sender's max speed, m/s, (0, 100]
+ *   12  4 L   float32  sender's path length, metres (> 0)
+ *   16  4 s   float32  position along the path, metres
+ *   20  4 a   float32  own segment [a, b] on the path, metres
+ *   24  4 b   float32
+ *   28  4 vmax float32 sender's max speed, m/s, (0, VIGIL_SPEED_MAX]
  *   32  4 vl  float32  sum of max speeds known left of the sender, m/s
  *   36  4 vr  float32  same, right of the sender
  *   40  2 nl  uint16   robots known left of the sender
@@ -261,17 +261,22 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 #endif
 #define VIGIL_BEACON_VMAX VIGIL_SPEED_MAX /* m/s, largest accepted vmax */
 
+/* Fields in wire order; s .. nr have the layout of the same fields of
+ * struct vigil_patrol_view (asserted where both are used). */
 struct vigil_beacon {
     float x, y, z;  /* pose, m */
+    float path_len; /* sender's path length L, m */
     float s;        /* position along the path, m */
     float a, b;     /* own segment, m */
-    float path_len; /* sender's path length L, m */
     float vmax;     /* sender's max speed, m/s */
     float vl, vr;   /* sums of max speeds known left / right, m/s */
     uint16_t nl, nr; /* robot counts known left / right */
     int8_t dir;     /* +1 / -1 */
     uint8_t flags;  /* VIGIL_BEACON_* */
 };
+
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, x) ==
+                        9 * sizeof(float), "beacon floats x .. vr must be contiguous");
 
 /* Write b as VIGIL_BEACON_LEN bytes into buf. Returns VIGIL_BEACON_LEN, or
  * VIGIL_ERR_INVAL, _NOSPC, _NONFINITE, _RANGE (b fails the checks decode
