@@ -14,6 +14,7 @@
 #include <string.h>
 #include "vigil/agent.h"
 #include "vigil/err.h"
+#include "patrol_meet.h"
 
 /* How far ahead along the path the setpoint is placed, in seconds of
  * flight at max speed (at least LOOKAHEAD_MIN metres, and never past the
@@ -32,21 +33,11 @@
  * what the whole team can fly in this long (plus one move per UAV). */
 #define GRID_CREDIT_S 10.0f
 
-/* Beacon fields s .. nr and patrol view fields s .. nr share one layout,
- * so they are copied as one block. */
-#define VIEW_SPAN (offsetof(struct vigil_patrol_view, nr) + sizeof(uint16_t) - \
-                   offsetof(struct vigil_patrol_view, s))
-VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, nr) - offsetof(struct vigil_beacon, s) ==
-                            offsetof(struct vigil_patrol_view, nr) -
-                                offsetof(struct vigil_patrol_view, s) &&
-                        offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, s) ==
-                            offsetof(struct vigil_patrol_view, vr) -
-                                offsetof(struct vigil_patrol_view, s) &&
-                        offsetof(struct vigil_beacon, y) - offsetof(struct vigil_beacon, x) ==
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, y) - offsetof(struct vigil_beacon, x) ==
                             offsetof(struct vigil_pose, y) &&
                         offsetof(struct vigil_beacon, path_len) -
                                 offsetof(struct vigil_beacon, x) == sizeof(struct vigil_pose),
-                    "beacon and view layouts differ");
+                    "beacon pose and struct vigil_pose layouts differ");
 
 /* A grid mission; constant 0 in a patrol-only build, so the grid branches
  * cost no flash there. */
@@ -66,7 +57,9 @@ static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
 static int check_common(const struct vigil_agent_cfg *cfg)
 {
     /* vmax is checked by the mission (vigil_patrol_init, init_grid) */
-    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0)) {
+    /* x * 0 is 0 for a finite x and NaN for an infinite or NaN one, so a
+     * sum of such products tests all at once */
+    if (!isfinite(cfg->z * 0.0f + cfg->rcomm * 0.0f + cfg->s0 * 0.0f)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!(cfg->rcomm > 0.0f) || cfg->z < 0.0f || cfg->dir0 < -1 || cfg->dir0 > 1 ||
@@ -101,7 +94,7 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
         !isfinite(cfg->vmax)) {
         return VIGIL_ERR_NONFINITE;
     }
-    if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX) {
+    if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_SPEED_MAX) {
         return VIGIL_ERR_RANGE;
     }
     if (cfg->id == VIGIL_SENDER_NONE || cfg->id > VIGIL_GRID_MAX_UAVS) {
@@ -115,11 +108,9 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     if (rc < 0) {
         return rc;
     }
-    /* clear everything around the grid state, which stays as initialised
+    /* clear everything before the grid state, which stays as initialised
      * (the scratch after it needs no clearing) */
-    memset(ag, 0, offsetof(struct vigil_agent, m));
-    size_t tail = offsetof(struct vigil_agent, info);
-    memset((char *)ag + tail, 0, offsetof(struct vigil_agent, ws) - tail);
+    memset(ag, 0, offsetof(struct vigil_agent, m.g.g));
     common_init(ag, cfg);
     ag->m.g.at = *at;
     ag->m.g.target = gc.start;
@@ -166,8 +157,7 @@ int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     memset(ag, 0, sizeof *ag);
     common_init(ag, cfg);
     ag->m.p.path = *path;
-    ag->m.p.patrol = trial;
-    return VIGIL_OK;
+    return vigil_patrol_init(&ag->m.p.patrol, &pc, 0.0f, 1); /* as the trial: 0 */
 }
 
 /* Start patrolling at the first pose: the patrol state needs s0. */
@@ -215,13 +205,13 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (!ag->started) {
         return VIGIL_OK; /* heard before our first step: nothing to divide */
     }
-    float L = vigil_path_length(&ag->m.p.path);
+    heard(ag, now);
+    float L = ag->m.p.patrol.cfg.length;
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
-        heard(ag, now); /* another path (altitude): info only */
-        return VIGIL_OK;
+        return VIGIL_OK; /* another path (altitude): info only */
     }
     struct vigil_patrol_view v;
-    memcpy(&v.s, &b.s, VIEW_SPAN);
+    memcpy(&v.s, &b.s, VIGIL_PATROL_VIEW_SPAN);
     v.id = hdr->sender;
     v.dir = b.dir;
     v.flags = b.flags;
@@ -230,9 +220,7 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     v.b = fminf(v.b, L);
     /* vigil_beacon_decode has checked every field against the sender's L,
      * which equals ours within the tolerance, and rx refused our own id */
-    rc = vigil_patrol_meet(&ag->m.p.patrol, &v);
-    ag->stats.divisions += (uint32_t)rc;
-    heard(ag, now);
+    ag->stats.divisions += (uint32_t)vigil_patrol_meet(&ag->m.p.patrol, &v);
     return VIGIL_OK;
 }
 
@@ -370,7 +358,7 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
     if (ag == NULL || pose == NULL || cmd == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (!isfinite(pose->x) || !isfinite(pose->y) || !isfinite(pose->z)) {
+    if (!isfinite(pose->x * 0.0f + pose->y * 0.0f + pose->z * 0.0f)) { /* see check_common */
         return VIGIL_ERR_NONFINITE;
     }
     if (!ag->started) {
@@ -385,7 +373,9 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         ag->last_info_ms = now_ms - ag->cfg.info_ms;
         ag->last_contact_ms = now_ms - ag->cfg.contact_ms;
 #if VIGIL_AGENT_GRID
-        ag->m.g.credit_ms = ag->cfg.mission == VIGIL_MISSION_GRID ? now_ms : 0u;
+        if (IS_GRID(ag)) {
+            ag->m.g.credit_ms = now_ms;
+        }
 #endif
     }
     ag->pose = *pose;
@@ -494,8 +484,8 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
         const struct vigil_patrol_view *me = &ag->m.p.patrol.me;
         struct vigil_beacon b;
         memcpy(&b.x, &ag->pose, sizeof ag->pose);
-        b.path_len = vigil_path_length(&ag->m.p.path);
-        memcpy(&b.s, &me->s, VIEW_SPAN);
+        b.path_len = ag->m.p.patrol.cfg.length;
+        memcpy(&b.s, &me->s, VIGIL_PATROL_VIEW_SPAN);
         b.dir = me->dir;
         b.flags = me->flags;
         int n = vigil_beacon_encode(&b, pl, sizeof pl);
@@ -552,7 +542,7 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
         return VIGIL_ERR_INVAL;
     }
     if (IS_GRID(ag)) {
-        if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_BEACON_VMAX) {
+        if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_SPEED_MAX) {
             return VIGIL_ERR_RANGE;
         }
         ag->cfg.vmax = vmax;
@@ -563,6 +553,7 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
 
 void vigil_agent_leave(struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     ag->leaving = 1u;
     if (ag->cfg.mission == VIGIL_MISSION_PATROL) {
         vigil_patrol_leave(&ag->m.p.patrol);
@@ -571,6 +562,7 @@ void vigil_agent_leave(struct vigil_agent *ag)
 
 const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     if (ag->cfg.mission != VIGIL_MISSION_PATROL || !ag->started) {
         return NULL;
     }
@@ -579,6 +571,7 @@ const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 
 const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
 #if VIGIL_AGENT_GRID
     return ag->cfg.mission == VIGIL_MISSION_GRID ? &ag->m.g.g : NULL;
 #else
@@ -589,10 +582,12 @@ const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
 
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     return &ag->info;
 }
 
 const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     return &ag->stats;
 }

@@ -14,6 +14,7 @@
 
 void vigil_info_init(struct vigil_info *info)
 {
+    VIGIL_ASSERT(info != NULL);
     memset(info, 0, sizeof *info);
 }
 
@@ -57,6 +58,7 @@ static int ev_join(struct vigil_info *info, const struct vigil_event *e, int loc
 
 void vigil_info_fuse(struct vigil_info *dst, const struct vigil_info *src)
 {
+    VIGIL_ASSERT(dst != NULL && src != NULL);
     if (dst == src) {
         return;
     }
@@ -76,7 +78,7 @@ static int ev_valid(const struct vigil_event *e)
     if (e->by == VIGIL_SENDER_NONE || e->by == VIGIL_SENDER_BROADCAST) {
         return VIGIL_ERR_ID;
     }
-    if (!isfinite(e->x) || !isfinite(e->y)) {
+    if (!isfinite(e->x * 0.0f + e->y * 0.0f)) { /* x * 0: 0 if finite, else NaN */
         return VIGIL_ERR_NONFINITE;
     }
     return 0;
@@ -93,6 +95,7 @@ int vigil_info_note(struct vigil_info *info, const struct vigil_event *e)
 
 int vigil_info_knows(const struct vigil_info *info, uint16_t event_id)
 {
+    VIGIL_ASSERT(info != NULL);
     for (unsigned i = 0; i < info->n_ev && i < VIGIL_EVENT_MAX; i++) {
         if (info->ev[i].id == event_id) {
             return 1;

@@ -8,37 +8,11 @@
 #include <string.h>
 #include "vigil/patrol.h"
 #include "vigil/err.h"
-
-#define SPEED_MAX VIGIL_SPEED_MAX
+#include "patrol_meet.h"
 
 static float clampf(float x, float lo, float hi)
 {
     return fminf(fmaxf(x, lo), hi);
-}
-
-static int check_view(float length, const struct vigil_patrol_view *v)
-{
-    const float f[6] = {v->s, v->a, v->b, v->vmax, v->vl, v->vr};
-    for (unsigned i = 0; i < 6u; i++) {
-        if (!isfinite(f[i])) {
-            return VIGIL_ERR_NONFINITE;
-        }
-    }
-    if (v->id == 0u || v->id == 0xFFFFu) {
-        return VIGIL_ERR_ID;
-    }
-    /* A small tolerance absorbs float rounding of L between senders. */
-    float top = length * (1.0f + 1e-5f);
-    if (v->a < 0.0f || v->a > v->b || v->b > top || v->s < 0.0f || v->s > top ||
-        !(v->vmax > 0.0f) || v->vmax > SPEED_MAX || v->vl < 0.0f || v->vr < 0.0f ||
-        v->vl > (float)v->nl * SPEED_MAX || v->vr > (float)v->nr * SPEED_MAX ||
-        (unsigned)v->nl + v->nr >= VIGIL_TEAM_MAX ||
-        v->dir * v->dir != 1 ||
-        (v->flags & ~(VIGIL_PATROL_LEAVING | VIGIL_PATROL_KNOWN_LEFT |
-                      VIGIL_PATROL_KNOWN_RIGHT)) != 0u) {
-        return VIGIL_ERR_RANGE;
-    }
-    return VIGIL_OK;
 }
 
 /* Left/right order of a pair, evaluated identically by both sides: segment
@@ -58,6 +32,7 @@ static int is_left(const struct vigil_patrol_view *x, const struct vigil_patrol_
 int vigil_patrol_divide(const struct vigil_patrol_view *self,
                         const struct vigil_patrol_view *peer, float *a, float *b)
 {
+    VIGIL_ASSERT(self != NULL && peer != NULL && a != NULL && b != NULL);
     int left = is_left(self, peer);
     const struct vigil_patrol_view *l = left ? self : peer;
     const struct vigil_patrol_view *r = left ? peer : self;
@@ -82,16 +57,15 @@ int vigil_patrol_init(struct vigil_patrol *p, const struct vigil_patrol_cfg *cfg
     if (p == NULL || cfg == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    const float f[5] = {cfg->length, cfg->vmax, cfg->contact_span, cfg->end_tol, s0};
-    for (unsigned i = 0; i < 5u; i++) {
-        if (!isfinite(f[i])) {
-            return VIGIL_ERR_NONFINITE;
-        }
+    /* x * 0 is 0 for a finite x, NaN otherwise: one test for all five */
+    if (!isfinite(cfg->length * 0.0f + cfg->vmax * 0.0f + cfg->contact_span * 0.0f +
+                  cfg->end_tol * 0.0f + s0 * 0.0f)) {
+        return VIGIL_ERR_NONFINITE;
     }
     if (cfg->id == 0u || cfg->id == 0xFFFFu) {
         return VIGIL_ERR_ID;
     }
-    if (!(cfg->length > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > SPEED_MAX ||
+    if (!(cfg->length > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_SPEED_MAX ||
         !(cfg->contact_span > 0.0f) || cfg->end_tol < 0.0f ||
         cfg->end_tol > 0.25f * cfg->length ||
         (cfg->mode != VIGIL_DIV_PAPER && cfg->mode != VIGIL_DIV_FAST) ||
@@ -121,10 +95,17 @@ static void fast_bounds(const struct vigil_patrol *p, float *a, float *b)
     *b = clampf(L * (p->me.vl + p->me.vmax) / total, *a, L);
 }
 
-static void fast_segment(struct vigil_patrol *p)
+/* Fast mode with both sides known: the segment follows from the
+ * coordination variables alone. */
+static int exact(const struct vigil_patrol *p)
 {
     const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
-    if (p->cfg.mode == VIGIL_DIV_FAST && (p->me.flags & both) == both) {
+    return p->cfg.mode == VIGIL_DIV_FAST && (p->me.flags & both) == both;
+}
+
+static void fast_segment(struct vigil_patrol *p)
+{
+    if (exact(p)) {
         fast_bounds(p, &p->me.a, &p->me.b);
     }
 }
@@ -163,11 +144,12 @@ static void cap_side(float *v, uint16_t *n, uint16_t other)
     if (*n > room) {
         *n = (uint16_t)room;
     }
-    *v = fminf(*v, (float)*n * SPEED_MAX);
+    *v = fminf(*v, (float)*n * VIGIL_SPEED_MAX);
 }
 
 int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
 {
+    VIGIL_ASSERT(p != NULL);
     if (!isfinite(s)) {
         return p->me.dir;
     }
@@ -178,12 +160,12 @@ int8_t vigil_patrol_advance(struct vigil_patrol *p, float s)
      * flown (the path-end rule a = 0 / b = L, applied everywhere): without
      * it a robot exploring towards a path end is "outside its segment" at
      * the next contact and gets turned back before it gets there. */
-    const uint8_t both = VIGIL_PATROL_KNOWN_LEFT | VIGIL_PATROL_KNOWN_RIGHT;
-    int exact = p->cfg.mode == VIGIL_DIV_FAST && (p->me.flags & both) == both;
-    if (!exact && p->me.dir > 0 && s > p->me.b) {
-        p->me.b = s;
-    } else if (!exact && p->me.dir < 0 && s < p->me.a) {
-        p->me.a = s;
+    if (!exact(p)) {
+        if (p->me.dir > 0 && s > p->me.b) {
+            p->me.b = s;
+        } else if (p->me.dir < 0 && s < p->me.a) {
+            p->me.a = s;
+        }
     }
     int at_start = s <= p->cfg.end_tol && p->me.dir < 0;
     if (at_start || (s >= L - p->cfg.end_tol && p->me.dir > 0)) {
@@ -238,14 +220,30 @@ int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view 
     if (p == NULL || peer == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    int rc = check_view(p->cfg.length, peer);
+    /* The one validator of a neighbour's view is the beacon's (wire.h):
+     * the view goes through it as the beacon it would arrive in, on our
+     * path length, and comes back clamped within the tolerance. */
+    struct vigil_beacon b;
+    memset(&b, 0, sizeof b);
+    b.path_len = p->cfg.length;
+    memcpy(&b.s, &peer->s, VIGIL_PATROL_VIEW_SPAN);
+    b.dir = peer->dir;
+    b.flags = peer->flags;
+    uint8_t pl[VIGIL_BEACON_LEN];
+    int rc = vigil_beacon_encode(&b, pl, sizeof pl);
+    if (rc >= 0) {
+        rc = vigil_beacon_decode(pl, sizeof pl, &b);
+    }
     if (rc < 0) {
         return rc;
     }
-    if (peer->id == p->me.id) {
+    if (peer->id == VIGIL_SENDER_NONE || peer->id == VIGIL_SENDER_BROADCAST ||
+        peer->id == p->me.id) {
         return VIGIL_ERR_ID;
     }
-    return vigil_patrol_meet(p, peer);
+    struct vigil_patrol_view v = *peer;
+    memcpy(&v.s, &b.s, VIGIL_PATROL_VIEW_SPAN);
+    return vigil_patrol_meet(p, &v);
 }
 
 int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *peer)
@@ -294,12 +292,14 @@ int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *pe
 
 void vigil_patrol_view(const struct vigil_patrol *p, struct vigil_patrol_view *out)
 {
+    VIGIL_ASSERT(p != NULL && out != NULL);
     *out = p->me;
 }
 
 int vigil_patrol_set_speed(struct vigil_patrol *p, float vmax)
 {
-    if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > SPEED_MAX) {
+    VIGIL_ASSERT(p != NULL);
+    if (!(vmax > 0.0f && vmax <= VIGIL_SPEED_MAX)) { /* NaN fails both */
         return VIGIL_ERR_RANGE;
     }
     p->cfg.vmax = vmax;
@@ -309,5 +309,6 @@ int vigil_patrol_set_speed(struct vigil_patrol *p, float vmax)
 
 void vigil_patrol_leave(struct vigil_patrol *p)
 {
+    VIGIL_ASSERT(p != NULL);
     p->me.flags |= VIGIL_PATROL_LEAVING;
 }

@@ -129,17 +129,14 @@ static int sender_ok(uint16_t id)
 /* Payload length rule per kind; 0 or VIGIL_ERR_KIND / _LENGTH. */
 static int kind_len(unsigned kind, size_t n)
 {
-    switch (kind) {
-    case VIGIL_FRAME_BEACON:
+    if (kind == VIGIL_FRAME_BEACON) {
         return n == VIGIL_BEACON_LEN ? 0 : VIGIL_ERR_LENGTH;
-    case VIGIL_FRAME_INFO:
-        return n >= 3u ? 0 : VIGIL_ERR_LENGTH;
-    case VIGIL_FRAME_GRID:
-    case VIGIL_FRAME_INTENT:
-        return 0;
-    default:
-        return VIGIL_ERR_KIND;
     }
+    if (kind == VIGIL_FRAME_INFO) {
+        return n >= 3u ? 0 : VIGIL_ERR_LENGTH;
+    }
+    /* GRID and INTENT: any length that fits */
+    return kind == VIGIL_FRAME_GRID || kind == VIGIL_FRAME_INTENT ? 0 : VIGIL_ERR_KIND;
 }
 
 int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
@@ -251,6 +248,7 @@ int vigil_wire_open(const struct vigil_wire_key *key, const uint8_t *frame,
 
 void vigil_replay_init(struct vigil_replay *r)
 {
+    VIGIL_ASSERT(r != NULL);
     memset(r, 0, sizeof *r);
 }
 
@@ -350,7 +348,7 @@ static float clamp(float x, float lo, float hi)
 }
 
 /* Validate f, dir, flags and the counts; clamps s, a, b within tolerance.
- * A sum of speeds is at most count x VIGIL_BEACON_VMAX: anything larger is
+ * A sum of speeds is at most count x VIGIL_SPEED_MAX: anything larger is
  * garbage that would squeeze the receiver's fast-mode segment to nothing. */
 static int beacon_check(float f[BF_N], int dir, unsigned flags, unsigned nl, unsigned nr)
 {
@@ -362,8 +360,8 @@ static int beacon_check(float f[BF_N], int dir, unsigned flags, unsigned nl, uns
     float L = f[BF_L];
     float tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L;
     if (!(L > 0.0f) || f[BF_A] > f[BF_B] + tol || !(f[BF_VMAX] > 0.0f) ||
-        f[BF_VMAX] > VIGIL_BEACON_VMAX || f[BF_VL] < 0.0f || f[BF_VR] < 0.0f ||
-        f[BF_VL] > (float)nl * VIGIL_BEACON_VMAX || f[BF_VR] > (float)nr * VIGIL_BEACON_VMAX ||
+        f[BF_VMAX] > VIGIL_SPEED_MAX || f[BF_VL] < 0.0f || f[BF_VR] < 0.0f ||
+        f[BF_VL] > (float)nl * VIGIL_SPEED_MAX || f[BF_VR] > (float)nr * VIGIL_SPEED_MAX ||
         nl + nr >= VIGIL_TEAM_MAX ||
         (dir != 1 && dir != -1) || (flags & ~VIGIL_BEACON_FLAGS_ALL) != 0) {
         return VIGIL_ERR_RANGE;

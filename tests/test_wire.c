@@ -426,7 +426,7 @@ static void beacon_nonfinite_and_range(void **state)
     b.vl = -0.01f; cases[nc++] = b; b = gold_b;
     b.vr = -1.0f; cases[nc++] = b; b = gold_b;
     /* a sum of speeds larger than its count allows */
-    b.vr = (float)b.nr * VIGIL_BEACON_VMAX + 1.0f; cases[nc++] = b; b = gold_b;
+    b.vr = (float)b.nr * VIGIL_SPEED_MAX + 1.0f; cases[nc++] = b; b = gold_b;
     b.nl = 0; b.vl = 0.5f; cases[nc++] = b; b = gold_b;
     b.nl = VIGIL_TEAM_MAX / 2u; b.nr = VIGIL_TEAM_MAX / 2u; cases[nc++] = b; b = gold_b; /* too many */
     b.path_len = 0.0f; b.a = 0; b.b = 0; b.s = 0; cases[nc++] = b; b = gold_b;

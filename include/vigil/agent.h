@@ -33,6 +33,10 @@
 #include "vigil/rng.h"
 #include "vigil/wire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VIGIL_MISSION_PATROL 1u /* patrol a closed path (coverage/perimeter) */
 #define VIGIL_MISSION_GRID 2u   /* real-time grid search, then home */
 
@@ -103,7 +107,9 @@ struct vigil_agent_stats {
 };
 
 struct vigil_agent {
-    /* internal; do not touch fields, use the accessors */
+    /* internal; do not touch fields, use the accessors. Small, often used
+     * fields first and the large path and grid tables last, so that the
+     * code reaches every hot field with short offsets. */
     struct vigil_agent_cfg cfg;
     struct vigil_wire_key key;
     uint8_t has_key;
@@ -116,27 +122,27 @@ struct vigil_agent {
     uint32_t last_contact_ms;
     uint16_t info_cursor;
     struct vigil_rng rng;
+    struct vigil_pose pose;
+    struct vigil_agent_stats stats;
+    struct vigil_info info;
+    struct vigil_replay replay;
     union {
         struct {
-            struct vigil_path path;
             struct vigil_patrol patrol;
+            struct vigil_path path;
         } p; /* VIGIL_MISSION_PATROL */
 #if VIGIL_AGENT_GRID
         struct {
-            struct vigil_grid g;
             struct vigil_agent_grid at;
             uint16_t target;   /* cell flying to */
             uint8_t intent;    /* an INTENT is waiting to be sent */
             uint8_t done;
             uint32_t credit;   /* merge credit left, visits */
             uint32_t credit_ms; /* when it was last computed */
+            struct vigil_grid g;
         } g; /* VIGIL_MISSION_GRID */
 #endif
     } m;
-    struct vigil_info info;
-    struct vigil_replay replay;
-    struct vigil_pose pose;
-    struct vigil_agent_stats stats;
 #if VIGIL_AGENT_GRID
     /* BFS scratch of the grid mission, outside the union so that a grid
      * init that fails (it uses this as scratch) leaves a live patrol
@@ -186,5 +192,9 @@ const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag);
 const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag);
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag);
 const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,6 +12,10 @@
 
 #include "vigil/port.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- vehicles ------------------------------------------------------------ */
 
 /* Largest max speed a UAV may have or announce (m/s); also bounds the sums
@@ -188,5 +192,9 @@ VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_D >= 1 && VIGIL_GRID_MAX_D <= 10000,
 VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX >= 32 &&
                     VIGIL_GRID_PAYLOAD_MAX <= VIGIL_FRAME_MAX,
                     "VIGIL_GRID_PAYLOAD_MAX must be in [32, VIGIL_FRAME_MAX]");
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,6 +8,10 @@
 #ifndef VIGIL_ERR_H
 #define VIGIL_ERR_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 enum vigil_err {
     VIGIL_OK = 0,
     VIGIL_ERR_INVAL = -1,     /* bad argument (NULL, out of domain)          */
@@ -32,5 +36,9 @@ enum vigil_err {
 /* Short, static, human-readable name of an error code ("frame truncated").
  * Never NULL; unknown codes give "unknown error". */
 const char *vigil_strerror(int err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

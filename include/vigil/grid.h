@@ -126,6 +126,10 @@
 #include "vigil/rng.h"
 #include "vigil/wire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 VIGIL_STATIC_ASSERT(VIGIL_GRID_MAX_CELLS <= 65000, "cell indices are u16");
 
 #define VIGIL_GRID_NONE 0xFFFFu /* "no cell" */
@@ -295,5 +299,9 @@ unsigned vigil_grid_team(const struct vigil_grid *g);
 
 VIGIL_STATIC_ASSERT(VIGIL_GRID_PAYLOAD_MAX <= VIGIL_WIRE_PAYLOAD_MAX,
                     "VIGIL_GRID_PAYLOAD_MAX must fit one frame: lower it or raise VIGIL_FRAME_MAX");
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -59,6 +59,10 @@
 #include "vigil/err.h"
 #include "vigil/wire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct vigil_event {
     uint16_t id;   /* event id from the monitoring module */
     uint16_t by;   /* who first saw it (sender id, 1 .. 0xFFFE) */
@@ -114,5 +118,9 @@ VIGIL_CHECK int vigil_info_chunk_encode(const struct vigil_info *info,
  * Returns 0, or a negative code with info untouched. */
 VIGIL_CHECK int vigil_info_chunk_apply(struct vigil_info *info,
                                        const uint8_t *payload, size_t len);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -15,6 +15,10 @@
 #include <stdint.h>
 #include "vigil/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct vigil_pt {
     float x; /* metres */
     float y; /* metres */
@@ -72,5 +76,9 @@ float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir);
  * pulled back to the outgoing leg. O(log n + edges in [lo, hi]). */
 float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
                        float hi, float pref);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

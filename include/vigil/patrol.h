@@ -107,8 +107,14 @@
 #ifndef VIGIL_PATROL_H
 #define VIGIL_PATROL_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include "vigil/config.h"
+#include "vigil/wire.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Division modes. */
 #define VIGIL_DIV_PAPER 0u /* one-to-one division, Algorithm 2 (default) */
@@ -144,6 +150,19 @@ struct vigil_patrol_view {
     uint8_t flags; /* VIGIL_PATROL_* */
 };
 
+/* Fields s .. nr of a view have the layout of the same fields of struct
+ * vigil_beacon, so they move between the two as one block. */
+#define VIGIL_PATROL_VIEW_SPAN \
+    (offsetof(struct vigil_patrol_view, nr) + sizeof(uint16_t) - \
+     offsetof(struct vigil_patrol_view, s))
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, nr) - offsetof(struct vigil_beacon, s) ==
+                            offsetof(struct vigil_patrol_view, nr) -
+                                offsetof(struct vigil_patrol_view, s) &&
+                        offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, s) ==
+                            offsetof(struct vigil_patrol_view, vr) -
+                                offsetof(struct vigil_patrol_view, s),
+                    "beacon and patrol view layouts differ");
+
 /* State of one robot (internal; read through the accessors). */
 struct vigil_patrol {
     struct vigil_patrol_cfg cfg;
@@ -165,20 +184,13 @@ VIGIL_CHECK int vigil_patrol_init(struct vigil_patrol *p,
  * (+1 or -1). Non-finite s is ignored (direction unchanged). */
 int8_t vigil_patrol_advance(struct vigil_patrol *p, float s);
 
-/* A neighbour's view arrived (from its beacon). Validates it, then
- * divides if it is a path contact. Returns 1 if the segment was divided,
+/* A neighbour's view arrived (from its beacon). Validates it with the
+ * beacon's checks (wire.h, tolerance 1 mm + 10 ppm of our L; in-tolerance
+ * values are clamped), then divides if it is a path contact. Returns 1 if the segment was divided,
  * 0 for an information-only contact (folded lane, other path length),
  * or VIGIL_ERR_* (state untouched) for an invalid view or the own id. */
 VIGIL_CHECK int vigil_patrol_contact(struct vigil_patrol *p,
                                      const struct vigil_patrol_view *peer);
-
-/* vigil_patrol_contact without the validation, for a caller that has
- * already checked the view at its boundary (the agent: vigil_beacon_decode
- * checks every field, the agent checks the path length, clamps to its own
- * L and refuses its own id). Precondition: peer passes every check
- * vigil_patrol_contact makes; otherwise the behaviour is undefined. Lets
- * a firmware link the checks once. Returns 1 or 0 as vigil_patrol_contact. */
-int vigil_patrol_meet(struct vigil_patrol *p, const struct vigil_patrol_view *peer);
 
 /* Own view, for the next beacon. */
 void vigil_patrol_view(const struct vigil_patrol *p, struct vigil_patrol_view *out);
@@ -196,5 +208,9 @@ void vigil_patrol_leave(struct vigil_patrol *p);
 int vigil_patrol_divide(const struct vigil_patrol_view *self,
                         const struct vigil_patrol_view *peer, float *a,
                         float *b);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -129,6 +129,10 @@
 #include "vigil/config.h"
 #include "vigil/path.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Axis-aligned rectangle [x0, x1] x [y0, y1], metres, x0 < x1, y0 < y1. */
 struct vigil_rect {
     float x0, y0, x1, y1;
@@ -282,5 +286,9 @@ bool vigil_plan_seg_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
  * (the planner's paths pass it with margin = gap). */
 bool vigil_plan_seg_clear(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
                           struct vigil_pt b, float margin);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -5,9 +5,21 @@
  * before the core (for example, route VIGIL_ASSERT_FAIL to your flight
  * firmware's fault handler). Asserts guard programming errors only: every
  * input from outside (frames, configs) is validated and gets an error code.
+ *
+ * The rule for pointer arguments, the same in every module: a pointer a
+ * function needs is never dereferenced unchecked. A function that returns
+ * an error code returns VIGIL_ERR_INVAL for a NULL one (and changes
+ * nothing); a function that has no error to return (an accessor, a void
+ * function, a pure computation) stops at VIGIL_ASSERT, as littlefs does
+ * with LFS_ASSERT. Pointers documented as optional (a key, a table) may be
+ * NULL and say what NULL means.
  */
 #ifndef VIGIL_PORT_H
 #define VIGIL_PORT_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #ifndef VIGIL_ASSERT_FAIL
 #define VIGIL_ASSERT_FAIL() __builtin_trap()
@@ -27,6 +39,10 @@
 #define VIGIL_CHECK __attribute__((warn_unused_result))
 #else
 #define VIGIL_CHECK
+#endif
+
+#ifdef __cplusplus
+}
 #endif
 
 #endif

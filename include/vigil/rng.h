@@ -11,6 +11,10 @@
 
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct vigil_rng {
     uint64_t state; /* internal; do not touch */
     uint64_t inc;   /* internal; odd stream selector */
@@ -27,5 +31,9 @@ uint32_t vigil_rng_below(struct vigil_rng *r, uint32_t n);
 
 /* Uniform float in [0, 1). */
 float vigil_rng_unit(struct vigil_rng *r);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -95,7 +95,8 @@
  * VIGIL_ERR_NONFINITE; then L > 0, 0 <= a <= b <= L and 0 <= s <= L each up
  * to a tolerance tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L
  * (1 mm + 10 ppm of L: float rounding of path arithmetic on the sender),
- * vmax in (0, 100], 0 <= vl <= nl x 100, 0 <= vr <= nr x 100 (a sum of
+ * vmax in (0, VIGIL_SPEED_MAX], 0 <= vl <= nl x VIGIL_SPEED_MAX, 0 <= vr <= nr x
+ * VIGIL_SPEED_MAX (a sum of
  * speeds cannot exceed its count times the largest speed), dir in {-1, +1}, no unknown flag
  * bits, else VIGIL_ERR_RANGE. Values within tolerance are clamped on decode
  * (to [0, L], then a = min(a, b)), so a consumer sees exact ranges; a
@@ -108,6 +109,10 @@
 #include <stdint.h>
 #include "vigil/config.h"
 #include "vigil/err.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define VIGIL_WIRE_VERSION 1u
 
@@ -259,7 +264,6 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 #ifndef VIGIL_BEACON_TOL_REL
 #define VIGIL_BEACON_TOL_REL 1e-5f /* of the path length */
 #endif
-#define VIGIL_BEACON_VMAX VIGIL_SPEED_MAX /* m/s, largest accepted vmax */
 
 /* Fields in wire order; s .. nr have the layout of the same fields of
  * struct vigil_patrol_view (asserted where both are used). */
@@ -292,5 +296,9 @@ VIGIL_CHECK int vigil_beacon_decode(const uint8_t *payload, size_t n,
 
 VIGIL_STATIC_ASSERT(VIGIL_WIRE_PAYLOAD_MAX >= VIGIL_BEACON_LEN,
                     "VIGIL_FRAME_MAX too small for a beacon");
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
