@@ -229,11 +229,7 @@ int vigil_patrol_contact(struct vigil_patrol *p, const struct vigil_patrol_view 
     memcpy(&b.s, &peer->s, VIGIL_PATROL_VIEW_SPAN);
     b.dir = peer->dir;
     b.flags = peer->flags;
-    uint8_t pl[VIGIL_BEACON_LEN];
-    int rc = vigil_beacon_encode(&b, pl, sizeof pl);
-    if (rc >= 0) {
-        rc = vigil_beacon_decode(pl, sizeof pl, &b);
-    }
+    int rc = vigil_beacon_validate(&b);
     if (rc < 0) {
         return rc;
     }

@@ -385,6 +385,20 @@ static void put_f32(uint8_t *p, float f)
     vigil_le32_put(p, u);
 }
 
+int vigil_beacon_validate(struct vigil_beacon *b)
+{
+    if (b == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    float f[BF_N];
+    memcpy(f, &b->x, sizeof f);
+    int rc = beacon_check(f, b->dir, b->flags, b->nl, b->nr);
+    if (rc == 0) {
+        memcpy(&b->x, f, sizeof f);
+    }
+    return rc;
+}
+
 int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf, size_t cap)
 {
     if (b == NULL || buf == NULL) {

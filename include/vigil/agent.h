@@ -19,6 +19,32 @@
  * a grid mission's PatrolGRAPH* table (vigil_agent_grid.grid.p), which must
  * outlive the agent.
  * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
+ *
+ * Trust (the threat model and every guarantee with its test are in
+ * firmware/SECURITY.md):
+ *   - Duplicates and replays. A keyed agent refuses any (sender, seq) it
+ *     has accepted and anything older than its replay window
+ *     (VIGIL_ERR_REPLAY). A keyless agent refuses exact duplicates within
+ *     the window too, but accepts a sender far behind it (a reboot, a stale
+ *     frame) and restarts that sender's window there: without a key anyone
+ *     can pick any seq, so a strict filter would let one forged frame with
+ *     a high seq lock a teammate out. A stale keyless replay therefore acts
+ *     like a late frame; the next fresh beacon corrects what it changed.
+ *   - Whatever frames it accepts, the agent keeps its own beacon
+ *     encodable (counts and sums saturate), so it is never silenced, and a
+ *     frame kind that cannot be built never holds back the others
+ *     (stats.tx_errors counts such failures; none are expected).
+ *   - A beacon from a build with another library version or other limits
+ *     (VIGIL_BUILD_ID, wire.h) is refused with VIGIL_ERR_MISMATCH and
+ *     counted in stats.mismatched.
+ *   - Grid missions: received GRID and INTENT frames may raise visit
+ *     counts only by a merge credit that grows with time at the rate the
+ *     team can visit cells, (teammates heard + 2) x vmax / cell visits per
+ *     second, capped at 10 s of that plus one move per UAV; vmax is this
+ *     UAV's speed, taken as the team's top speed. A faithful team in
+ *     contact never runs out (the counts it sends grow no faster); after a
+ *     separation longer than 10 s a larger catch-up is cut, counted in
+ *     stats.grid_clipped, and completed by later chunks.
  */
 #ifndef VIGIL_AGENT_H
 #define VIGIL_AGENT_H

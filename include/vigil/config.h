@@ -58,7 +58,8 @@ extern "C" {
 #endif
 
 /* Entries in the bounded event table (event id, where, when, by whom).
- * When more ids are known, the largest ids are kept (see info.h). */
+ * When it is full, heard sightings are refused (counted) and own ones take
+ * the place of the heard entry that came last (see info.h). */
 #ifndef VIGIL_EVENT_MAX
 #define VIGIL_EVENT_MAX 8
 #endif

@@ -4,35 +4,40 @@
  * variable initialised to 0, set when a robot sees something, and fused on
  * contact by keeping the maximum), plus a bounded table of events.
  *
- * ---- State and its join ----------------------------------------------------
+ * ---- State and fusion ----------------------------------------------------
  *
- * The state is an element of a join-semilattice, so fusion can be applied
- * to any copies in any order, any number of times:
+ *   v[i]  (VIGIL_INFO_LEN bytes): fused by element-wise max, a join
+ *         (idempotent, commutative, associative). One INFO frame raises at
+ *         most VIGIL_INFO_RAISE_MAX elements; further raises in the same
+ *         frame are deferred (counted) and arrive with the sender's next
+ *         pass over the vector, so a single forged frame cannot set the
+ *         whole vector and an honest one still converges to the max.
+ *   ev    at most VIGIL_EVENT_MAX sightings, distinct ids, in the order
+ *         they entered the table, unused slots zeroed.
  *
- *   v[i]  (VIGIL_INFO_LEN bytes): join is the element-wise max.
- *   ev    a map id -> event with at most VIGIL_EVENT_MAX ids, kept sorted
- *         by id ascending, unused slots zeroed (so equal states are equal
- *         byte for byte). Join:
- *         1. per id, the winner of all sightings under the total order
- *            "earliest t_ms, then smallest by, then smallest bit pattern of
- *            x, then of y" (t_ms compared as a plain uint32: a wrap-safe
- *            comparison is not transitive, so it cannot pick a winner);
- *         2. if more than VIGIL_EVENT_MAX ids remain, keep the
- *            VIGIL_EVENT_MAX largest ids and forget the others.
- *
- * Why this is a join (idempotent, commutative, associative): per id, step 1
- * is the min of a total order. Step 2 ranks ids by the id alone, which no
- * merge can change, and the ids kept from A u B u C are the largest of the
- * union, hence also among the largest of any part, so an intermediate
- * truncation never drops an id (or a sighting of one) the final result
- * keeps. Ranking by time would break this: the winner's time of an id
- * changes as sightings merge. tests/test_info.c checks the three laws on
- * random states, including full tables.
- *
- * Policy when full, in words: the table holds the VIGIL_EVENT_MAX largest
- * event ids anyone has seen; with ids allocated in increasing order by the
- * monitoring module, the oldest events are the ones forgotten, and every
- * UAV forgets the same ones.
+ * Event policy (chosen against forgers, issue 8): the attacker controls
+ * every field of a keyless sighting (id, by, time, place), so no ranking
+ * by those fields can protect real events: "largest ids" let two forged
+ * chunks evict every real event, "earliest time" would let a forged t = 0
+ * move a real one. What a forger cannot choose is when we heard it, and
+ * who we are. So:
+ *   1. first heard wins: a sighting of an id we hold never replaces it (a
+ *      real event cannot be moved), except
+ *   2. a local sighting (vigil_info_note, i.e. vigil_agent_detect: the
+ *      UAV's own camera) replaces a heard one of the same id;
+ *   3. a heard sighting of a new id enters only if there is room; a full
+ *      table refuses it, and the refusal is counted (chunk_apply returns
+ *      the count; the agent adds it to stats.info_refused). Heard sightings
+ *      never evict anything, so the earliest real sightings stay;
+ *   4. a local sighting always enters: in a full table it takes the place
+ *      of the heard entry that came last (never of an own one); only a
+ *      table full of own sightings refuses it (VIGIL_ERR_NOSPC).
+ * The price: fusion of event tables is a join (order-free) only while the
+ * union fits and teammates agree on each id's sighting, which is the case
+ * of an honest team with fewer than VIGIL_EVENT_MAX live events; beyond
+ * that, UAVs may keep different subsets (each a true one). The paper's
+ * information, the flag v[id mod VIGIL_INFO_LEN], still spreads by max.
+ * tests/test_info.c checks these rules and the laws where they hold.
  *
  * ---- INFO payload (chunk) -------------------------------------------------
  *
@@ -43,9 +48,8 @@
  *   3+cnt    16 * nev   events, each: id u16, by u16, t_ms u32, x f32, y f32
  *                       (little-endian, floats as binary32 bit patterns)
  *
- * A chunk is itself a (partial) state, and applying it is a join, so lost,
- * duplicated or reordered chunks never corrupt a state: they only delay
- * it. Validation of a chunk (all before any change): length exactly
+ * Lost, duplicated or reordered chunks never corrupt a state: v only
+ * rises towards the max, and events follow the rules above. Validation of a chunk (all before any change): length exactly
  * 3 + cnt + 16 nev (VIGIL_ERR_LENGTH), off + cnt <= VIGIL_INFO_LEN
  * (VIGIL_ERR_RANGE), every event's `by` a valid sender id, 1 .. 0xFFFE
  * (VIGIL_ERR_ID), every x, y finite (VIGIL_ERR_NONFINITE).
@@ -91,14 +95,15 @@ VIGIL_STATIC_ASSERT(VIGIL_INFO_CHUNK_MAX <= VIGIL_WIRE_PAYLOAD_MAX,
 /* Empty state: v all zero, no events. */
 void vigil_info_init(struct vigil_info *info);
 
-/* dst := dst join src (see above). dst == src is allowed (no change). */
+/* Fuse src into dst (see above: v by max, unbounded; events heard from
+ * src under rules 1 and 3). dst == src is allowed (no change). */
 void vigil_info_fuse(struct vigil_info *dst, const struct vigil_info *src);
 
-/* Join one local sighting into the table. Returns 1 if the id was not in
- * the table and now is, 0 if it was already known (its entry may still
- * change to the earlier sighting), VIGIL_ERR_NOSPC if the table is full of
- * larger ids (the policy forgets this one at once; info unchanged),
- * VIGIL_ERR_INVAL (NULL), _ID (bad `by`), _NONFINITE (x or y). */
+/* Add one local sighting (rules 2 and 4; e->by is this UAV). Returns 1 if
+ * the id was not in the table and now is, 0 if it was already known (a
+ * heard entry of that id is replaced by this one), VIGIL_ERR_NOSPC if the
+ * table holds only own sightings (info unchanged), VIGIL_ERR_INVAL (NULL),
+ * _ID (bad `by`), _NONFINITE (x or y). */
 VIGIL_CHECK int vigil_info_note(struct vigil_info *info,
                                 const struct vigil_event *e);
 
@@ -114,8 +119,10 @@ VIGIL_CHECK int vigil_info_chunk_encode(const struct vigil_info *info,
                                         uint16_t *cursor, uint8_t *buf,
                                         size_t cap);
 
-/* Validate the chunk payload[0, len) completely, then join it into info.
- * Returns 0, or a negative code with info untouched. */
+/* Validate the chunk payload[0, len) completely, then fuse it into info
+ * (rules above). Returns the number of raises deferred and sightings
+ * refused (>= 0; 0 when everything was taken), or a negative code with
+ * info untouched. */
 VIGIL_CHECK int vigil_info_chunk_apply(struct vigil_info *info,
                                        const uint8_t *payload, size_t len);
 

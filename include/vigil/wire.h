@@ -282,6 +282,12 @@ struct vigil_beacon {
 VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, x) ==
                         9 * sizeof(float), "beacon floats x .. vr must be contiguous");
 
+/* The beacon checks alone, on a struct: 0 with s, a, b clamped in place
+ * (as decode would), or VIGIL_ERR_INVAL / _NONFINITE / _RANGE with *b
+ * untouched. The one validator of a teammate's view: encode, decode and
+ * vigil_patrol_contact() all use it. */
+VIGIL_CHECK int vigil_beacon_validate(struct vigil_beacon *b);
+
 /* Write b as VIGIL_BEACON_LEN bytes into buf. Returns VIGIL_BEACON_LEN, or
  * VIGIL_ERR_INVAL, _NOSPC, _NONFINITE, _RANGE (b fails the checks decode
  * makes; buf untouched). */
