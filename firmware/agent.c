@@ -31,7 +31,9 @@
 #define HANDOVER_M 0.2f
 /* Grid merge credit window (s): received frames may raise visit counts by
  * what the whole team can fly in this long (plus one move per UAV). */
-#define GRID_CREDIT_S 10.0f
+/* Grid merge credit: teammates are taken to fly at most this many times
+ * our own speed (see agent.h). */
+#define GRID_SPEED_RATIO 2.0f
 
 VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, y) - offsetof(struct vigil_beacon, x) ==
                             offsetof(struct vigil_pose, y) &&
@@ -116,7 +118,6 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     ag->m.g.target = gc.start;
     ag->m.g.intent = 0u;
     ag->m.g.done = 0u;
-    ag->m.g.credit = UINT32_MAX; /* full: cut to the cap at first use */
     ag->m.g.at.grid.blocked = NULL; /* read during init only */
     return VIGIL_OK;
 }
@@ -233,24 +234,27 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (n > 4 && (uint16_t)(pl[4] + 1u) != hdr->sender) {
         return VIGIL_ERR_ID;
     }
-    /* Merge credit (see agent.h): visits the team can have made since the
-     * last merge, at most GRID_CREDIT_S seconds' worth plus one move per
-     * UAV; restored only if the frame is refused. */
+    /* Merge credit (see agent.h): the visit counts of a faithful team sum
+     * to at most one per move made, and a team of n UAVs at most
+     * GRID_SPEED_RATIO times our speed makes at most n (1 + t v / cell)
+     * moves in t seconds of mission; a frame may raise counts up to that
+     * sum, never beyond. */
     struct vigil_grid *g = &ag->m.g.g;
     float team = (float)vigil_grid_team(g) + 1.0f;
-    float rate = team * ag->cfg.vmax / ag->m.g.at.cell; /* visits per second */
-    float dt = fminf((float)(uint32_t)(now - ag->m.g.credit_ms) * 0.001f, GRID_CREDIT_S);
-    float cap = team + rate * GRID_CREDIT_S;
-    float have = fminf((float)ag->m.g.credit + rate * dt, cap);
-    uint32_t credit = (uint32_t)have, clipped = 0u;
+    float t = ag->started ? (float)(uint32_t)(now - ag->m.g.credit_ms) * 0.001f : 0.0f;
+    float bound = 1.0f + team * (1.0f + t * GRID_SPEED_RATIO * ag->cfg.vmax / ag->m.g.at.cell);
+    uint32_t sum = 0u;
+    for (uint16_t c = 0u; c < g->ncells; c++) {
+        sum += g->u[c];
+    }
+    uint32_t credit = bound > (float)sum ? (uint32_t)(bound - (float)sum) : 0u;
+    uint32_t clipped = 0u;
     int rc = hdr->kind == VIGIL_FRAME_GRID
                  ? vigil_grid_chunk_merge(g, pl, (size_t)n, &credit, &clipped)
                  : vigil_grid_intent_merge(g, pl, (size_t)n, &credit, &clipped);
     if (rc < 0) {
         return rc;
     }
-    ag->m.g.credit = credit;
-    ag->m.g.credit_ms = now;
     ag->stats.grid_clipped += clipped;
     ag->stats.grid_merged += (uint32_t)rc;
     heard(ag, now);

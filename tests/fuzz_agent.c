@@ -27,8 +27,8 @@
  *      cell (grid);
  *   I5 an own detection is recorded (unless the table is full of own
  *      sightings), raises its flag, and stays in the table;
- *   I6 grid: one accepted frame lowers the count of cells below D by at
- *      most the documented merge credit cap;
+ *   I6 grid: an accepted frame never lifts the sum of the visit counts
+ *      above the documented merge bound (agent.h);
  *   I7 at the end, the honest teammate placed next to the victim divides
  *      with it at their next meeting (both ways), within
  *      VIGIL_REPLAY_WINDOW + 1 beacons.
@@ -231,25 +231,38 @@ static void check_cmd(const struct world *w, const struct vigil_cmd *cmd)
     }
 }
 
-/* The grid merge credit cap (agent.h), for the largest team. */
-static float credit_cap(void)
+/* Sum of the victim's visit counts. */
+static uint32_t visit_sum(const struct world *w)
 {
-    float team = (float)VIGIL_GRID_MAX_UAVS + 1.0f;
-    return team + team * VMAX / CELL * 10.0f;
+    const struct vigil_grid *g = vigil_agent_grid(&w->a);
+    uint32_t sum = 0;
+    for (uint16_t c = 0; c < GRID_W * GRID_H; c++) {
+        sum += vigil_grid_visits(g, c);
+    }
+    return sum;
+}
+
+/* The merge bound of agent.h for the largest team: counts summed over the
+ * cells never exceed 1 + n (1 + t x 2 vmax / cell) through merges, t the
+ * time since the victim's first step (at 100 ms). */
+static float merge_bound(const struct world *w)
+{
+    float t = (float)(w->now - 100u) * 0.001f;
+    return 1.0f + ((float)VIGIL_GRID_MAX_UAVS + 1.0f) * (1.0f + t * 2.0f * VMAX / CELL);
 }
 
 static int victim_rx(struct world *w, const uint8_t *f, size_t n)
 {
     static struct vigil_agent before;
     before = w->a;
-    uint16_t under = w->grid ? vigil_grid_under(vigil_agent_grid(&w->a)) : 0;
+    uint32_t sum = w->grid ? visit_sum(w) : 0u;
     int rc = vigil_agent_rx(&w->a, f, n, w->now);
     if (rc < 0) {
         CHECK(same_state(&w->a, &before));                       /* I1 */
         CHECK(w->a.stats.rx_rejected == before.stats.rx_rejected + 1u);
     } else if (w->grid) {
-        uint16_t after = vigil_grid_under(vigil_agent_grid(&w->a));
-        CHECK((float)under - (float)after <= credit_cap());      /* I6 */
+        float after = (float)visit_sum(w);                       /* I6 */
+        CHECK(after <= (float)sum || after <= merge_bound(w) + 1.0f);
     }
     check_view(w);
     return rc;

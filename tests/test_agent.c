@@ -517,7 +517,8 @@ static void forged_info_cannot_silence_detection(void **state)
 
 /* Defect (issue 8): one GRID chunk with u = 65535 for every cell dropped
  * the receiver's count of cells below D from 61 to 0, and it flew home.
- * Now a frame may raise visit counts only by the merge credit (agent.h).
+ * Now merges may lift the sum of visit counts only to the merge bound
+ * (agent.h), which grows with time as fast as a team can fly.
  * Fails on the code before the fix (under drops to 0). */
 static void forged_grid_chunk_cannot_end_a_search(void **state)
 {
@@ -554,12 +555,13 @@ static void forged_grid_chunk_cannot_end_a_search(void **state)
     }
     int k = forge(VIGIL_FRAME_GRID, 2, 1, pl, (size_t)n, f);
     assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 2000), 0);
-    /* at most the credit cap: (2 UAVs known or presumed) x (1 move + 2 m/s
-     * / 5 m x 10 s) = 10 visits, whatever the frame claims */
+    /* at most the merge bound: 1 + (2 UAVs known or presumed) x (1 + 2 s x
+     * 2 x 2 m/s / 5 m) = 6.2 visits in all, 2 of them already counted,
+     * whatever the frame claims */
     uint16_t under1 = vigil_grid_under(g);
     print_message("forged GRID chunk: cells below D %u -> %u (clipped %u)\n", under0,
                   under1, (unsigned)vigil_agent_stats(&a)->grid_clipped);
-    assert_true(under1 + 10 >= under0);
+    assert_true(under1 + 4 >= under0);
     assert_true(vigil_agent_stats(&a)->grid_clipped > 0);
     /* Guarantee G6 (grid): the search goes on at once and completes; the
      * cells the forgery marked done without a visit are at most the credit
@@ -596,10 +598,10 @@ static void forged_grid_chunk_cannot_end_a_search(void **state)
         missed += !blocked[c] && !visited[c];
     }
     print_message("after the forged chunk: next search move %.1f s later, search done at "
-                  "%.1f s, %u free cells never visited (credit cap 10)\n",
+                  "%.1f s, %u free cells never visited\n",
                   (double)(first_move - 2000u) * 1e-3, (double)now * 1e-3, missed);
     assert_true(first_move > 0u && first_move - 2000u <= 10000u);
-    assert_true(missed <= 10u);
+    assert_true(missed <= 4u);
 }
 
 /* Mixed builds: a beacon from a teammate built with other limits (here

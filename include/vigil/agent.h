@@ -37,14 +37,18 @@
  *   - A beacon from a build with another library version or other limits
  *     (VIGIL_BUILD_ID, wire.h) is refused with VIGIL_ERR_MISMATCH and
  *     counted in stats.mismatched.
- *   - Grid missions: received GRID and INTENT frames may raise visit
- *     counts only by a merge credit that grows with time at the rate the
- *     team can visit cells, (teammates heard + 2) x vmax / cell visits per
- *     second, capped at 10 s of that plus one move per UAV; vmax is this
- *     UAV's speed, taken as the team's top speed. A faithful team in
- *     contact never runs out (the counts it sends grow no faster); after a
- *     separation longer than 10 s a larger catch-up is cut, counted in
- *     stats.grid_clipped, and completed by later chunks.
+ *   - Grid missions: a visit count rises by one per move a UAV decides,
+ *     and merges keep the maximum, so the visit counts of a faithful team,
+ *     summed over the cells, never exceed 1 + the moves the team has made.
+ *     A team of n UAVs, each at most 2 x this UAV's vmax, makes at most
+ *     n (1 + t x 2 vmax / cell) moves in the first t seconds of the
+ *     mission. Received GRID and INTENT frames may therefore lift the sum
+ *     up to 1 + n (1 + t x 2 vmax / cell), n = teammates heard + 2, and
+ *     never beyond: a raise over that is cut and counted in
+ *     stats.grid_clipped. A faithful team that started together never
+ *     reaches it, however long its members were apart; one forged frame
+ *     early in a search can claim only a few visits, and later at most the
+ *     moves the team could have made but did not.
  */
 #ifndef VIGIL_AGENT_H
 #define VIGIL_AGENT_H
@@ -163,8 +167,7 @@ struct vigil_agent {
             uint16_t target;   /* cell flying to */
             uint8_t intent;    /* an INTENT is waiting to be sent */
             uint8_t done;
-            uint32_t credit;   /* merge credit left, visits */
-            uint32_t credit_ms; /* when it was last computed */
+            uint32_t credit_ms; /* mission start (first step), for the merge credit */
             struct vigil_grid g;
         } g; /* VIGIL_MISSION_GRID */
 #endif
