@@ -128,7 +128,7 @@ struct vigil_agent_stats {
     uint32_t contacts;     /* beacons from neighbours accepted */
     uint32_t divisions;    /* divisions applied (patrol) */
     uint32_t grid_merged;  /* counters raised by received GRID/INTENT */
-    uint32_t grid_clipped; /* GRID/INTENT raises cut to the merge credit */
+    uint32_t grid_clipped; /* GRID/INTENT raises cut by the merge bound */
     uint32_t info_refused; /* INFO raises deferred and sightings refused
                               (full table), see info.h */
     uint32_t mismatched;   /* beacons from another build (VIGIL_ERR_MISMATCH) */
