@@ -13,6 +13,7 @@ static float seg_len(struct vigil_pt a, struct vigil_pt b)
 
 void vigil_path_clear(struct vigil_path *p)
 {
+    VIGIL_ASSERT(p != NULL);
     p->n = 0u;
     p->length = 0.0f;
 }
@@ -77,11 +78,13 @@ int vigil_path_init(struct vigil_path *p, const struct vigil_pt *pts, uint16_t n
 
 float vigil_path_length(const struct vigil_path *p)
 {
+    VIGIL_ASSERT(p != NULL);
     return p->length;
 }
 
 struct vigil_pt vigil_path_at(const struct vigil_path *p, float s)
 {
+    VIGIL_ASSERT(p != NULL);
     struct vigil_pt r = {0.0f, 0.0f};
     if (p->n == 0u) {
         return r;
@@ -127,6 +130,7 @@ static uint16_t edge_at(const struct vigil_path *p, float s)
 float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
                        float hi, float pref)
 {
+    VIGIL_ASSERT(p != NULL);
     if (p->n < 2u) {
         return 0.0f;
     }
@@ -162,6 +166,7 @@ float vigil_path_track(const struct vigil_path *p, struct vigil_pt q, float lo,
 
 float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir)
 {
+    VIGIL_ASSERT(p != NULL);
     if (p->n < 2u) {
         return 0.0f;
     }
@@ -179,10 +184,12 @@ float vigil_path_vertex_after(const struct vigil_path *p, float s, int8_t dir)
 float vigil_path_locate_near(const struct vigil_path *p, struct vigil_pt q,
                              float lo, float hi)
 {
+    VIGIL_ASSERT(p != NULL);
     return vigil_path_track(p, q, lo, hi, lo);
 }
 
 float vigil_path_locate(const struct vigil_path *p, struct vigil_pt q)
 {
+    VIGIL_ASSERT(p != NULL);
     return vigil_path_locate_near(p, q, 0.0f, p->length);
 }

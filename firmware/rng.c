@@ -1,12 +1,15 @@
 /* PCG32 (XSH-RR), after M. E. O'Neill, "PCG: A Family of Simple Fast
  * Space-Efficient Statistically Good Algorithms for Random Number
  * Generation", 2014. Constants are the reference LCG multiplier. */
+#include <stddef.h>
+#include "vigil/port.h"
 #include "vigil/rng.h"
 
 #define PCG_MULT 6364136223846793005ULL
 
 void vigil_rng_seed(struct vigil_rng *r, uint64_t seed, uint64_t stream)
 {
+    VIGIL_ASSERT(r != NULL);
     r->state = 0u;
     r->inc = (stream << 1u) | 1u;
     (void)vigil_rng_next(r);
@@ -16,6 +19,7 @@ void vigil_rng_seed(struct vigil_rng *r, uint64_t seed, uint64_t stream)
 
 uint32_t vigil_rng_next(struct vigil_rng *r)
 {
+    VIGIL_ASSERT(r != NULL);
     uint64_t old = r->state;
     r->state = old * PCG_MULT + r->inc;
     uint32_t xorshifted = (uint32_t)(((old >> 18u) ^ old) >> 27u);
@@ -25,6 +29,7 @@ uint32_t vigil_rng_next(struct vigil_rng *r)
 
 uint32_t vigil_rng_below(struct vigil_rng *r, uint32_t n)
 {
+    VIGIL_ASSERT(r != NULL);
     if (n == 0u) {
         return 0u;
     }
@@ -42,5 +47,6 @@ uint32_t vigil_rng_below(struct vigil_rng *r, uint32_t n)
 
 float vigil_rng_unit(struct vigil_rng *r)
 {
+    VIGIL_ASSERT(r != NULL);
     return (float)(vigil_rng_next(r) >> 8u) * (1.0f / 16777216.0f);
 }
