@@ -14,6 +14,7 @@
 #include <string.h>
 #include "vigil/agent.h"
 #include "vigil/err.h"
+#include "patrol_meet.h"
 
 /* How far ahead along the path the setpoint is placed, in seconds of
  * flight at max speed (at least LOOKAHEAD_MIN metres, and never past the
@@ -28,6 +29,21 @@
  * after (metres): a corner is cut by at most about 0.15 m, far inside any
  * footprint the planner assumes. */
 #define HANDOVER_M 0.2f
+/* Grid merge credit window (s): received frames may raise visit counts by
+ * what the whole team can fly in this long (plus one move per UAV). */
+/* Grid merge credit: teammates are taken to fly at most this many times
+ * our own speed (see agent.h). */
+#define GRID_SPEED_RATIO 2.0f
+
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, y) - offsetof(struct vigil_beacon, x) ==
+                            offsetof(struct vigil_pose, y) &&
+                        offsetof(struct vigil_beacon, path_len) -
+                                offsetof(struct vigil_beacon, x) == sizeof(struct vigil_pose),
+                    "beacon pose and struct vigil_pose layouts differ");
+
+/* A grid mission; constant 0 in a patrol-only build, so the grid branches
+ * cost no flash there. */
+#define IS_GRID(ag) (VIGIL_AGENT_GRID && (ag)->cfg.mission == VIGIL_MISSION_GRID)
 
 static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
                        struct vigil_patrol_cfg *pc)
@@ -43,7 +59,9 @@ static void patrol_cfg(const struct vigil_agent_cfg *cfg, float length,
 static int check_common(const struct vigil_agent_cfg *cfg)
 {
     /* vmax is checked by the mission (vigil_patrol_init, init_grid) */
-    if (!isfinite(cfg->z) || !isfinite(cfg->rcomm) || !isfinite(cfg->s0)) {
+    /* x * 0 is 0 for a finite x and NaN for an infinite or NaN one, so a
+     * sum of such products tests all at once */
+    if (!isfinite(cfg->z * 0.0f + cfg->rcomm * 0.0f + cfg->s0 * 0.0f)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!(cfg->rcomm > 0.0f) || cfg->z < 0.0f || cfg->dir0 < -1 || cfg->dir0 > 1 ||
@@ -66,6 +84,7 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
     vigil_rng_seed(&ag->rng, cfg->seed, cfg->id);
     vigil_info_init(&ag->info);
     vigil_replay_init(&ag->replay);
+    ag->replay.keyless = (uint8_t)!ag->has_key;
     ag->seq = cfg->seq0 != 0u ? cfg->seq0 : 1u;
 }
 
@@ -77,7 +96,7 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
         !isfinite(cfg->vmax)) {
         return VIGIL_ERR_NONFINITE;
     }
-    if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_BEACON_VMAX) {
+    if (!(at->cell > 0.0f) || !(cfg->vmax > 0.0f) || cfg->vmax > VIGIL_SPEED_MAX) {
         return VIGIL_ERR_RANGE;
     }
     if (cfg->id == VIGIL_SENDER_NONE || cfg->id > VIGIL_GRID_MAX_UAVS) {
@@ -91,11 +110,9 @@ static int init_grid(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     if (rc < 0) {
         return rc;
     }
-    /* clear everything around the grid state, which stays as initialised
+    /* clear everything before the grid state, which stays as initialised
      * (the scratch after it needs no clearing) */
-    memset(ag, 0, offsetof(struct vigil_agent, m));
-    size_t tail = offsetof(struct vigil_agent, info);
-    memset((char *)ag + tail, 0, offsetof(struct vigil_agent, ws) - tail);
+    memset(ag, 0, offsetof(struct vigil_agent, m.g.g));
     common_init(ag, cfg);
     ag->m.g.at = *at;
     ag->m.g.target = gc.start;
@@ -141,14 +158,13 @@ int vigil_agent_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cfg)
     memset(ag, 0, sizeof *ag);
     common_init(ag, cfg);
     ag->m.p.path = *path;
-    ag->m.p.patrol = trial;
-    return VIGIL_OK;
+    return vigil_patrol_init(&ag->m.p.patrol, &pc, 0.0f, 1); /* as the trial: 0 */
 }
 
 /* Start patrolling at the first pose: the patrol state needs s0. */
 static int start(struct vigil_agent *ag, const struct vigil_pose *pose)
 {
-    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
+    if (IS_GRID(ag)) {
         ag->started = 1u;
         return VIGIL_OK;
     }
@@ -190,21 +206,22 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (!ag->started) {
         return VIGIL_OK; /* heard before our first step: nothing to divide */
     }
-    float L = vigil_path_length(&ag->m.p.path);
+    heard(ag, now);
+    float L = ag->m.p.patrol.cfg.length;
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
-        heard(ag, now); /* another path (altitude): info only */
-        return VIGIL_OK;
+        return VIGIL_OK; /* another path (altitude): info only */
     }
-    struct vigil_patrol_view v = {
-        .s = fminf(b.s, L), .a = fminf(b.a, L), .b = fminf(b.b, L),
-        .vmax = b.vmax, .vl = b.vl, .vr = b.vr, .nl = b.nl, .nr = b.nr,
-        .id = hdr->sender, .dir = b.dir, .flags = b.flags,
-    };
+    struct vigil_patrol_view v;
+    memcpy(&v.s, &b.s, VIGIL_PATROL_VIEW_SPAN);
+    v.id = hdr->sender;
+    v.dir = b.dir;
+    v.flags = b.flags;
+    v.s = fminf(v.s, L);
+    v.a = fminf(v.a, L);
+    v.b = fminf(v.b, L);
     /* vigil_beacon_decode has checked every field against the sender's L,
      * which equals ours within the tolerance, and rx refused our own id */
-    rc = vigil_patrol_meet(&ag->m.p.patrol, &v);
-    ag->stats.divisions += (uint32_t)rc;
-    heard(ag, now);
+    ag->stats.divisions += (uint32_t)vigil_patrol_meet(&ag->m.p.patrol, &v);
     return VIGIL_OK;
 }
 
@@ -217,12 +234,28 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
     if (n > 4 && (uint16_t)(pl[4] + 1u) != hdr->sender) {
         return VIGIL_ERR_ID;
     }
+    /* Merge credit (see agent.h): the visit counts of a faithful team sum
+     * to at most one per move made, and a team of n UAVs at most
+     * GRID_SPEED_RATIO times our speed makes at most n (1 + t v / cell)
+     * moves in t seconds of mission; a frame may raise counts up to that
+     * sum, never beyond. */
+    struct vigil_grid *g = &ag->m.g.g;
+    float team = (float)vigil_grid_team(g) + 1.0f;
+    float t = ag->started ? (float)(uint32_t)(now - ag->m.g.credit_ms) * 0.001f : 0.0f;
+    float bound = 1.0f + team * (1.0f + t * GRID_SPEED_RATIO * ag->cfg.vmax / ag->m.g.at.cell);
+    uint32_t sum = 0u;
+    for (uint16_t c = 0u; c < g->ncells; c++) {
+        sum += g->u[c];
+    }
+    uint32_t credit = bound > (float)sum ? (uint32_t)(bound - (float)sum) : 0u;
+    uint32_t clipped = 0u;
     int rc = hdr->kind == VIGIL_FRAME_GRID
-                 ? vigil_grid_chunk_decode(&ag->m.g.g, pl, (size_t)n)
-                 : vigil_grid_intent_decode(&ag->m.g.g, pl, (size_t)n);
+                 ? vigil_grid_chunk_merge(g, pl, (size_t)n, &credit, &clipped)
+                 : vigil_grid_intent_merge(g, pl, (size_t)n, &credit, &clipped);
     if (rc < 0) {
         return rc;
     }
+    ag->stats.grid_clipped += clipped;
     ag->stats.grid_merged += (uint32_t)rc;
     heard(ag, now);
     return VIGIL_OK;
@@ -244,17 +277,21 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
     if (rc == VIGIL_OK && hdr.sender == ag->cfg.id) {
         rc = VIGIL_ERR_ID; /* our own frame, looped back */
     }
-    if (rc == VIGIL_OK && ag->has_key) {
+    if (rc == VIGIL_OK) {
         rc = vigil_replay_check(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc == VIGIL_OK) {
-        int grid = ag->cfg.mission == VIGIL_MISSION_GRID;
+        int grid = IS_GRID(ag);
         switch (hdr.kind) {
         case VIGIL_FRAME_BEACON:
             rc = grid ? VIGIL_ERR_KIND : on_beacon(ag, &hdr, pl, n, now_ms);
             break;
         case VIGIL_FRAME_INFO:
             rc = vigil_info_chunk_apply(&ag->info, pl, (size_t)n);
+            if (rc > 0) {
+                ag->stats.info_refused += (uint32_t)rc;
+                rc = VIGIL_OK;
+            }
             break;
 #if VIGIL_AGENT_GRID
         case VIGIL_FRAME_GRID:
@@ -267,10 +304,11 @@ int vigil_agent_rx(struct vigil_agent *ag, const uint8_t *frame, size_t len,
             break;
         }
     }
-    if (rc == VIGIL_OK && ag->has_key) {
+    if (rc == VIGIL_OK) {
         rc = vigil_replay_commit(&ag->replay, hdr.sender, hdr.seq);
     }
     if (rc < 0) {
+        ag->stats.mismatched += rc == VIGIL_ERR_MISMATCH;
         ag->stats.rx_rejected++;
         ag->stats.last_error = rc;
         return rc;
@@ -324,7 +362,7 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
     if (ag == NULL || pose == NULL || cmd == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (!isfinite(pose->x) || !isfinite(pose->y) || !isfinite(pose->z)) {
+    if (!isfinite(pose->x * 0.0f + pose->y * 0.0f + pose->z * 0.0f)) { /* see check_common */
         return VIGIL_ERR_NONFINITE;
     }
     if (!ag->started) {
@@ -338,6 +376,11 @@ int vigil_agent_step(struct vigil_agent *ag, uint32_t now_ms,
         ag->last_beacon_ms = now_ms - ag->cfg.beacon_ms;
         ag->last_info_ms = now_ms - ag->cfg.info_ms;
         ag->last_contact_ms = now_ms - ag->cfg.contact_ms;
+#if VIGIL_AGENT_GRID
+        if (IS_GRID(ag)) {
+            ag->m.g.credit_ms = now_ms;
+        }
+#endif
     }
     ag->pose = *pose;
     if (ag->leaving) {
@@ -442,23 +485,23 @@ int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap, uint32_t no
     } else
 #endif
     if ((uint32_t)(now_ms - ag->last_beacon_ms) >= ag->cfg.beacon_ms) {
-        struct vigil_beacon b = {
-            .x = ag->pose.x, .y = ag->pose.y, .z = ag->pose.z,
-            .s = ag->m.p.patrol.me.s, .a = ag->m.p.patrol.me.a, .b = ag->m.p.patrol.me.b,
-            .path_len = vigil_path_length(&ag->m.p.path), .vmax = ag->m.p.patrol.me.vmax,
-            .vl = ag->m.p.patrol.me.vl, .vr = ag->m.p.patrol.me.vr,
-            .nl = ag->m.p.patrol.me.nl, .nr = ag->m.p.patrol.me.nr,
-            .dir = ag->m.p.patrol.me.dir, .flags = ag->m.p.patrol.me.flags,
-        };
+        const struct vigil_patrol_view *me = &ag->m.p.patrol.me;
+        struct vigil_beacon b;
+        memcpy(&b.x, &ag->pose, sizeof ag->pose);
+        b.path_len = ag->m.p.patrol.cfg.length;
+        memcpy(&b.s, &me->s, VIGIL_PATROL_VIEW_SPAN);
+        b.dir = me->dir;
+        b.flags = me->flags;
         int n = vigil_beacon_encode(&b, pl, sizeof pl);
-        if (n < 0) {
-            return n;
-        }
-        int len = seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
+        int len = n < 0 ? n : seal(ag, VIGIL_FRAME_BEACON, pl, n, buf, cap);
+        /* the period is spent even if the beacon could not be built, so a
+         * failure here (never seen: meet keeps the state encodable) is
+         * counted and cannot hold back the INFO frames */
+        ag->last_beacon_ms = now_ms;
         if (len > 0) {
-            ag->last_beacon_ms = now_ms;
+            return len;
         }
-        return len;
+        ag->stats.tx_errors++;
     }
     if (in_contact(ag, now_ms) &&
         (uint32_t)(now_ms - ag->last_info_ms) >= ag->cfg.info_ms) {
@@ -502,8 +545,8 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
     if (ag == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (ag->cfg.mission == VIGIL_MISSION_GRID) {
-        if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_BEACON_VMAX) {
+    if (IS_GRID(ag)) {
+        if (!isfinite(vmax) || !(vmax > 0.0f) || vmax > VIGIL_SPEED_MAX) {
             return VIGIL_ERR_RANGE;
         }
         ag->cfg.vmax = vmax;
@@ -514,6 +557,7 @@ int vigil_agent_set_speed(struct vigil_agent *ag, float vmax)
 
 void vigil_agent_leave(struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     ag->leaving = 1u;
     if (ag->cfg.mission == VIGIL_MISSION_PATROL) {
         vigil_patrol_leave(&ag->m.p.patrol);
@@ -522,6 +566,7 @@ void vigil_agent_leave(struct vigil_agent *ag)
 
 const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     if (ag->cfg.mission != VIGIL_MISSION_PATROL || !ag->started) {
         return NULL;
     }
@@ -530,6 +575,7 @@ const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag)
 
 const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
 #if VIGIL_AGENT_GRID
     return ag->cfg.mission == VIGIL_MISSION_GRID ? &ag->m.g.g : NULL;
 #else
@@ -540,10 +586,12 @@ const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag)
 
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     return &ag->info;
 }
 
 const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag)
 {
+    VIGIL_ASSERT(ag != NULL);
     return &ag->stats;
 }

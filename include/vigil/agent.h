@@ -19,6 +19,36 @@
  * a grid mission's PatrolGRAPH* table (vigil_agent_grid.grid.p), which must
  * outlive the agent.
  * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
+ *
+ * Trust (the threat model and every guarantee with its test are in
+ * firmware/SECURITY.md):
+ *   - Duplicates and replays. A keyed agent refuses any (sender, seq) it
+ *     has accepted and anything older than its replay window
+ *     (VIGIL_ERR_REPLAY). A keyless agent refuses exact duplicates within
+ *     the window too, but accepts a sender far behind it (a reboot, a stale
+ *     frame) and restarts that sender's window there: without a key anyone
+ *     can pick any seq, so a strict filter would let one forged frame with
+ *     a high seq lock a teammate out. A stale keyless replay therefore acts
+ *     like a late frame; the next fresh beacon corrects what it changed.
+ *   - Whatever frames it accepts, the agent keeps its own beacon
+ *     encodable (counts and sums saturate), so it is never silenced, and a
+ *     frame kind that cannot be built never holds back the others
+ *     (stats.tx_errors counts such failures; none are expected).
+ *   - A beacon from a build with another library version or other limits
+ *     (VIGIL_BUILD_ID, wire.h) is refused with VIGIL_ERR_MISMATCH and
+ *     counted in stats.mismatched.
+ *   - Grid missions: a visit count rises by one per move a UAV decides,
+ *     and merges keep the maximum, so the visit counts of a faithful team,
+ *     summed over the cells, never exceed 1 + the moves the team has made.
+ *     A team of n UAVs, each at most 2 x this UAV's vmax, makes at most
+ *     n (1 + t x 2 vmax / cell) moves in the first t seconds of the
+ *     mission. Received GRID and INTENT frames may therefore lift the sum
+ *     up to 1 + n (1 + t x 2 vmax / cell), n = teammates heard + 2, and
+ *     never beyond: a raise over that is cut and counted in
+ *     stats.grid_clipped. A faithful team that started together never
+ *     reaches it, however long its members were apart; one forged frame
+ *     early in a search can claim only a few visits, and later at most the
+ *     moves the team could have made but did not.
  */
 #ifndef VIGIL_AGENT_H
 #define VIGIL_AGENT_H
@@ -32,6 +62,10 @@
 #include "vigil/patrol.h"
 #include "vigil/rng.h"
 #include "vigil/wire.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define VIGIL_MISSION_PATROL 1u /* patrol a closed path (coverage/perimeter) */
 #define VIGIL_MISSION_GRID 2u   /* real-time grid search, then home */
@@ -94,11 +128,18 @@ struct vigil_agent_stats {
     uint32_t contacts;     /* beacons from neighbours accepted */
     uint32_t divisions;    /* divisions applied (patrol) */
     uint32_t grid_merged;  /* counters raised by received GRID/INTENT */
+    uint32_t grid_clipped; /* GRID/INTENT raises cut by the merge bound */
+    uint32_t info_refused; /* INFO raises deferred and sightings refused
+                              (full table), see info.h */
+    uint32_t mismatched;   /* beacons from another build (VIGIL_ERR_MISMATCH) */
+    uint32_t tx_errors;    /* frames that could not be built (never expected) */
     int32_t last_error;    /* code of the last rejected frame */
 };
 
 struct vigil_agent {
-    /* internal; do not touch fields, use the accessors */
+    /* internal; do not touch fields, use the accessors. Small, often used
+     * fields first and the large path and grid tables last, so that the
+     * code reaches every hot field with short offsets. */
     struct vigil_agent_cfg cfg;
     struct vigil_wire_key key;
     uint8_t has_key;
@@ -111,25 +152,26 @@ struct vigil_agent {
     uint32_t last_contact_ms;
     uint16_t info_cursor;
     struct vigil_rng rng;
+    struct vigil_pose pose;
+    struct vigil_agent_stats stats;
+    struct vigil_info info;
+    struct vigil_replay replay;
     union {
         struct {
-            struct vigil_path path;
             struct vigil_patrol patrol;
+            struct vigil_path path;
         } p; /* VIGIL_MISSION_PATROL */
 #if VIGIL_AGENT_GRID
         struct {
-            struct vigil_grid g;
             struct vigil_agent_grid at;
             uint16_t target;   /* cell flying to */
             uint8_t intent;    /* an INTENT is waiting to be sent */
             uint8_t done;
+            uint32_t credit_ms; /* mission start (first step), for the merge credit */
+            struct vigil_grid g;
         } g; /* VIGIL_MISSION_GRID */
 #endif
     } m;
-    struct vigil_info info;
-    struct vigil_replay replay;
-    struct vigil_pose pose;
-    struct vigil_agent_stats stats;
 #if VIGIL_AGENT_GRID
     /* BFS scratch of the grid mission, outside the union so that a grid
      * init that fails (it uses this as scratch) leaves a live patrol
@@ -179,5 +221,9 @@ const struct vigil_patrol_view *vigil_agent_view(const struct vigil_agent *ag);
 const struct vigil_grid *vigil_agent_grid(const struct vigil_agent *ag);
 const struct vigil_info *vigil_agent_info(const struct vigil_agent *ag);
 const struct vigil_agent_stats *vigil_agent_stats(const struct vigil_agent *ag);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

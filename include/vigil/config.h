@@ -12,6 +12,10 @@
 
 #include "vigil/port.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- vehicles ------------------------------------------------------------ */
 
 /* Largest max speed a UAV may have or announce (m/s); also bounds the sums
@@ -54,9 +58,18 @@
 #endif
 
 /* Entries in the bounded event table (event id, where, when, by whom).
- * When more ids are known, the largest ids are kept (see info.h). */
+ * When it is full, heard sightings are refused (counted) and own ones take
+ * the place of the heard entry that came last (see info.h). */
 #ifndef VIGIL_EVENT_MAX
 #define VIGIL_EVENT_MAX 8
+#endif
+
+/* Elements of the information vector one INFO frame may raise. More
+ * raises in one frame are deferred to the sender's next pass over the
+ * vector (counted as refused): a single forged frame cannot set the whole
+ * vector, and an honest one still gets through in a few passes. */
+#ifndef VIGIL_INFO_RAISE_MAX
+#define VIGIL_INFO_RAISE_MAX 4
 #endif
 
 /* Largest INFO chunk: elements of the vector and events per frame. With
@@ -184,6 +197,9 @@ typedef char VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s
 #if VIGIL_EVENT_MAX < 1 || VIGIL_EVENT_MAX > 255
 #error "VIGIL_EVENT_MAX must be in [1, 255]"
 #endif
+#if VIGIL_INFO_RAISE_MAX < 1 || VIGIL_INFO_RAISE_MAX > 255
+#error "VIGIL_INFO_RAISE_MAX must be in [1, 255]"
+#endif
 #if VIGIL_PATH_MAX_PTS < 4 || VIGIL_PATH_MAX_PTS > 65535
 #error "VIGIL_PATH_MAX_PTS must be in [4, 65535]"
 #endif
@@ -210,6 +226,10 @@ typedef char VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s
 #endif
 #if VIGIL_AGENT_GRID != 0 && VIGIL_AGENT_GRID != 1
 #error "VIGIL_AGENT_GRID must be 0 or 1"
+#endif
+
+#ifdef __cplusplus
+}
 #endif
 
 #endif

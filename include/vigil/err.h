@@ -8,6 +8,10 @@
 #ifndef VIGIL_ERR_H
 #define VIGIL_ERR_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 enum vigil_err {
     VIGIL_OK = 0,
     VIGIL_ERR_INVAL = -1,     /* bad argument (NULL, out of domain)          */
@@ -25,11 +29,16 @@ enum vigil_err {
     VIGIL_ERR_ID = -13,       /* bad or reserved id (e.g. own id, 0)         */
     VIGIL_ERR_INFEASIBLE = -14,/* no solution (area fully blocked, c = 0)    */
     VIGIL_ERR_STATE = -15,    /* call not valid in the current state         */
-    VIGIL_ERR_LENGTH = -16    /* payload length wrong for its kind           */
+    VIGIL_ERR_LENGTH = -16,   /* payload length wrong for its kind           */
+    VIGIL_ERR_MISMATCH = -17  /* teammate built with other limits / version  */
 };
 
 /* Short, static, human-readable name of an error code ("frame truncated").
  * Never NULL; unknown codes give "unknown error". */
 const char *vigil_strerror(int err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

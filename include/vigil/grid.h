@@ -126,6 +126,10 @@
 #include "vigil/rng.h"
 #include "vigil/wire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Cell indices are u16 and BFS distances share them with two sentinels
  * (0xFFFE blocked, 0xFFFF unseen), so cells must stay below 0xFFFE; config.h
  * keeps W and H within 255, which guarantees it (255 x 255 = 65025). */
@@ -281,8 +285,29 @@ VIGIL_CHECK int vigil_grid_intent_encode(const struct vigil_grid *g,
 VIGIL_CHECK int vigil_grid_intent_decode(struct vigil_grid *g,
                                          const uint8_t *buf, size_t len);
 
+/* The decoders above with a merge credit: the visit counts u a frame may
+ * raise, in visits summed over its cells. A received u above ours is cut
+ * to what *credit leaves (each cut counted in *clipped) and *credit is
+ * reduced by the raise applied; credit == NULL: unbounded, as the
+ * decoders. The extra counters (u*, sw, k) only steer the choice and are
+ * not charged. Validation, return values and "untouched on failure" as
+ * the decoders, but intent_merge returns 1 if it raised u, else 0. */
+VIGIL_CHECK int vigil_grid_chunk_merge(struct vigil_grid *g, const uint8_t *buf,
+                                       size_t len, uint32_t *credit,
+                                       uint32_t *clipped);
+VIGIL_CHECK int vigil_grid_intent_merge(struct vigil_grid *g, const uint8_t *buf,
+                                        size_t len, uint32_t *credit,
+                                        uint32_t *clipped);
+
+/* UAVs this copy knows of: itself and every teammate heard from. */
+unsigned vigil_grid_team(const struct vigil_grid *g);
+
 #if VIGIL_GRID_PAYLOAD_MAX > VIGIL_WIRE_PAYLOAD_MAX
 #error "VIGIL_GRID_PAYLOAD_MAX must fit one frame (<= VIGIL_FRAME_MAX - 22): lower it or raise VIGIL_FRAME_MAX"
+#endif
+
+#ifdef __cplusplus
+}
 #endif
 
 #endif

@@ -66,16 +66,16 @@
  * open() stays pure: vigil_replay_check() before or after open(), commit
  * last.
  *
- * ---- BEACON payload (VIGIL_BEACON_LEN = 46 bytes) -------------------------
+ * ---- BEACON payload (VIGIL_BEACON_LEN = 50 bytes) -------------------------
  *
  *   0   4 x   float32  pose, metres (mission frame)
  *   4   4 y   float32
  *   8   4 z   float32
- *   12  4 s   float32  position along the path, metres
- *   16  4 a   float32  own segment [a, b] on the path, metres
- *   20  4 b   float32
- *   24  4 L   float32  sender's path length, metres (> 0)
- *   28  4 vmax float32 sender's max speed, m/s, (0, 100]
+ *   12  4 L   float32  sender's path length, metres (> 0)
+ *   16  4 s   float32  position along the path, metres
+ *   20  4 a   float32  own segment [a, b] on the path, metres
+ *   24  4 b   float32
+ *   28  4 vmax float32 sender's max speed, m/s, (0, VIGIL_SPEED_MAX]
  *   32  4 vl  float32  sum of max speeds known left of the sender, m/s
  *   36  4 vr  float32  same, right of the sender
  *   40  2 nl  uint16   robots known left of the sender
@@ -83,13 +83,20 @@
  *   44  1 dir int8     +1 or -1 (direction of travel along the path)
  *   45  1 flags uint8  VIGIL_BEACON_LEAVING 1, _KNOWN_LEFT 2, _KNOWN_RIGHT 4;
  *                      other bits rejected
+ *   46  4 build uint32 VIGIL_BUILD_ID of the sender: library version (low
+ *                      16 bits) and fingerprint of the limits that change
+ *                      what frames mean (high 16 bits). Checked first: any
+ *                      difference is VIGIL_ERR_MISMATCH, a teammate built
+ *                      from another version or with other limits, which
+ *                      the agent counts (stats.mismatched).
  *
  * float32 is IEEE 754 binary32, its bit pattern sent little-endian.
  * Validation (decode and encode alike): every float finite, else
  * VIGIL_ERR_NONFINITE; then L > 0, 0 <= a <= b <= L and 0 <= s <= L each up
  * to a tolerance tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L
  * (1 mm + 10 ppm of L: float rounding of path arithmetic on the sender),
- * vmax in (0, 100], 0 <= vl <= nl x 100, 0 <= vr <= nr x 100 (a sum of
+ * vmax in (0, VIGIL_SPEED_MAX], 0 <= vl <= nl x VIGIL_SPEED_MAX, 0 <= vr <= nr x
+ * VIGIL_SPEED_MAX (a sum of
  * speeds cannot exceed its count times the largest speed), dir in {-1, +1}, no unknown flag
  * bits, else VIGIL_ERR_RANGE. Values within tolerance are clamped on decode
  * (to [0, L], then a = min(a, b)), so a consumer sees exact ranges; a
@@ -103,7 +110,30 @@
 #include "vigil/config.h"
 #include "vigil/err.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VIGIL_WIRE_VERSION 1u
+
+/* Library version carried in every beacon: major << 8 | minor. */
+#define VIGIL_LIB_VERSION 0x0102u
+
+/* Fingerprint of the compile-time limits that change what a frame means
+ * or whether a teammate accepts it: FNV-1a-style mixing of each value,
+ * folded to 16 bits. Two builds with the same VIGIL_BUILD_ID agree on every
+ * one of them. A constant expression: it costs no code. */
+#define VIGIL_FP_(h, x) ((((h) ^ (uint32_t)(x)) * 16777619u) & 0xFFFFFFFFu)
+#define VIGIL_LIMITS_HASH \
+    VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(            \
+    VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(VIGIL_FP_(2166136261u,         \
+    VIGIL_INFO_LEN), VIGIL_EVENT_MAX), VIGIL_TEAM_MAX), VIGIL_FRAME_MAX),            \
+    VIGIL_INFO_RAISE_MAX), VIGIL_GRID_MAX_W), VIGIL_GRID_MAX_H),                     \
+    VIGIL_GRID_MAX_UAVS), VIGIL_GRID_PAYLOAD_MAX), VIGIL_REPLAY_WINDOW),             \
+    (uint32_t)(VIGIL_SPEED_MAX)), (uint32_t)(VIGIL_BEACON_TOL_ABS * 1e6f)),          \
+    (uint32_t)(VIGIL_BEACON_TOL_REL * 1e9f))
+#define VIGIL_BUILD_ID \
+    ((uint32_t)VIGIL_LIB_VERSION | ((VIGIL_LIMITS_HASH ^ (VIGIL_LIMITS_HASH >> 16)) << 16))
 
 #define VIGIL_FRAME_BEACON 1u
 #define VIGIL_FRAME_INFO 2u
@@ -193,9 +223,15 @@ struct vigil_replay_peer {
 };
 
 struct vigil_replay {
-    /* internal; do not touch fields */
+    /* internal; do not touch fields but `keyless` */
     struct vigil_replay_peer peer[VIGIL_REPLAY_PEERS];
     uint32_t clock;
+    /* 0 (after init): strict, for keyed teams. 1: keyless receiver, where
+     * anyone can send any (sender, seq): only duplicates within the window
+     * are refused, and a seq behind the window (a reboot, a stale frame)
+     * is fresh and restarts the window there, so no frame can lock a
+     * sender out. */
+    uint8_t keyless;
 };
 
 /* Forget every sender. */
@@ -215,7 +251,7 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 
 /* ---- BEACON payload -------------------------------------------------------- */
 
-#define VIGIL_BEACON_LEN 46u
+#define VIGIL_BEACON_LEN 50u
 
 #define VIGIL_BEACON_LEAVING 1u     /* sender is leaving the mission */
 #define VIGIL_BEACON_KNOWN_LEFT 2u  /* vl, nl are meaningful */
@@ -228,19 +264,29 @@ VIGIL_CHECK int vigil_replay_commit(struct vigil_replay *r, uint16_t sender,
 #ifndef VIGIL_BEACON_TOL_REL
 #define VIGIL_BEACON_TOL_REL 1e-5f /* of the path length */
 #endif
-#define VIGIL_BEACON_VMAX VIGIL_SPEED_MAX /* m/s, largest accepted vmax */
 
+/* Fields in wire order; s .. nr have the layout of the same fields of
+ * struct vigil_patrol_view (asserted where both are used). */
 struct vigil_beacon {
     float x, y, z;  /* pose, m */
+    float path_len; /* sender's path length L, m */
     float s;        /* position along the path, m */
     float a, b;     /* own segment, m */
-    float path_len; /* sender's path length L, m */
     float vmax;     /* sender's max speed, m/s */
     float vl, vr;   /* sums of max speeds known left / right, m/s */
     uint16_t nl, nr; /* robot counts known left / right */
     int8_t dir;     /* +1 / -1 */
     uint8_t flags;  /* VIGIL_BEACON_* */
 };
+
+VIGIL_STATIC_ASSERT(offsetof(struct vigil_beacon, vr) - offsetof(struct vigil_beacon, x) ==
+                        9 * sizeof(float), "beacon floats x .. vr must be contiguous");
+
+/* The beacon checks alone, on a struct: 0 with s, a, b clamped in place
+ * (as decode would), or VIGIL_ERR_INVAL / _NONFINITE / _RANGE with *b
+ * untouched. The one validator of a teammate's view: encode, decode and
+ * vigil_patrol_contact() all use it. */
+VIGIL_CHECK int vigil_beacon_validate(struct vigil_beacon *b);
 
 /* Write b as VIGIL_BEACON_LEN bytes into buf. Returns VIGIL_BEACON_LEN, or
  * VIGIL_ERR_INVAL, _NOSPC, _NONFINITE, _RANGE (b fails the checks decode
@@ -256,5 +302,9 @@ VIGIL_CHECK int vigil_beacon_decode(const uint8_t *payload, size_t n,
 
 VIGIL_STATIC_ASSERT(VIGIL_WIRE_PAYLOAD_MAX >= VIGIL_BEACON_LEN,
                     "VIGIL_FRAME_MAX too small for a beacon");
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
