@@ -67,12 +67,10 @@ static void check_accepted(void)
     CHECK(sim_scenario_path(&sc, &path, &q, why, sizeof why) == 0);
     CHECK(sc.n_uav >= 1 && sc.n_uav <= SIM_MAX_UAV);
     for (int i = 0; i < sc.n_uav; i++) {
-        struct vigil_agent_cfg cfg;
         struct vigil_wire_key key;
-        sim_agent_cfg(&sc, i, &path, &key, &cfg);
-        int rc = vigil_agent_init(&agent, &cfg);
+        int rc = sim_agent_boot(&agent, &sc, i, &path, &key, 0);
         if (rc != 0)
-            fprintf(stderr, "vigil_agent_init(UAV %d): %s\n", sc.uav[i].id,
+            fprintf(stderr, "sim_agent_boot(UAV %d): %s\n", sc.uav[i].id,
                     vigil_strerror(rc));
         CHECK(rc == 0);
     }

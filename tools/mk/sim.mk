@@ -114,8 +114,10 @@ $(SIM_DIR)/asan/%.o: tools/%.c
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
 FUZZ_SC_DIR  := $(BUILD)/fuzz-scenario
+# every module world.c links with (the emulated-UAV bridge included: it is
+# never started here, but world.c calls it)
 FUZZ_SC_SRC  := tests/fuzz_scenario.c $(addprefix host_sim/,scenario.c radio.c metrics.c \
-  sim_agent.c world.c) tools/mapload.c $(sort $(wildcard firmware/*.c))
+  sim_agent.c world.c tamper.c qemu_bridge.c) tools/mapload.c $(sort $(wildcard firmware/*.c))
 FUZZ_SC_FLAGS := -std=gnu99 -g -O1 -fno-omit-frame-pointer -ffp-contract=off $(INCLUDES) \
   -Ihost_sim -I$(SIM_GEN) -fsanitize=address,undefined,float-cast-overflow \
   -fno-sanitize-recover=all
