@@ -138,6 +138,22 @@ static void on_batch(const lcm_recv_buf_t *rb, const char *chan, const vigil_bat
     }
 }
 
+static void take_view(struct wuav *u, const struct sim_view *v)
+{
+    u->cmd = v->cmd;
+    u->s = v->s;
+    u->a = v->a;
+    u->b = v->b;
+    u->dir = v->dir;
+    u->vmax = v->vmax;
+    u->known = v->known;
+    u->moves = v->moves;
+    u->home_moves = v->home_moves;
+    u->rx_ok = v->rx_ok;
+    u->rx_rej = v->rx_rej;
+    u->has_view = 1;
+}
+
 static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done_t *m,
                     void *user)
 {
@@ -155,18 +171,13 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     for (int k = 0; k < m->nin; k++)
         if (m->inlen[k] >= 0 && m->inlen[k] <= RADIO_FRAME_MAX)
             stage_tx_at(w, slot, k, m->in[k], m->inlen[k]);
-    u->cmd = (struct vigil_cmd){ m->cx, m->cy, m->cz, m->speed, (uint8_t)m->mode };
-    u->s = m->s;
-    u->a = m->a;
-    u->b = m->b;
-    u->vmax = m->vmax;
-    u->dir = m->dir;
-    u->known = m->known;
-    u->rx_ok = (uint32_t)m->rx_ok;
-    u->rx_rej = (uint32_t)m->rx_rejected;
-    u->moves = (uint32_t)m->moves;
-    u->home_moves = (uint32_t)m->home_moves;
-    u->has_view = 1;
+    struct sim_view v = {
+        .cmd = { m->cx, m->cy, m->cz, m->speed, (uint8_t)m->mode },
+        .s = m->s, .a = m->a, .b = m->b, .vmax = m->vmax, .dir = m->dir, .known = m->known,
+        .moves = (uint32_t)m->moves, .home_moves = (uint32_t)m->home_moves,
+        .rx_ok = (uint32_t)m->rx_ok, .rx_rej = (uint32_t)m->rx_rejected,
+    };
+    take_view(u, &v);
 }
 
 static void on_hello(const lcm_recv_buf_t *rb, const char *chan, const vigil_hello_t *m,
@@ -804,22 +815,6 @@ static int emit_local(void *user, const uint8_t *frame, int len)
     b->n++;
     e->w->frames_out++;
     return 0;
-}
-
-static void take_view(struct wuav *u, const struct sim_view *v)
-{
-    u->cmd = v->cmd;
-    u->s = v->s;
-    u->a = v->a;
-    u->b = v->b;
-    u->dir = v->dir;
-    u->vmax = v->vmax;
-    u->known = v->known;
-    u->moves = v->moves;
-    u->home_moves = v->home_moves;
-    u->rx_ok = v->rx_ok;
-    u->rx_rej = v->rx_rej;
-    u->has_view = 1;
 }
 
 static int step_local(struct world *w)
