@@ -160,17 +160,28 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     (void)rb;
     (void)chan;
     struct world *w = user;
-    if (m->tick != w->tick || m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0)
+    /* not for this tick, from no UAV of ours, from an earlier boot, a
+     * second one, or malformed: refused and counted (a late DONE of a node
+     * declared lost lands here too) */
+    if (m->tick != w->tick || m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0) {
+        w->node_refused++;
         return;
+    }
     int slot = w->slot_of[m->id];
     struct wuav *u = &w->u[slot];
-    if (u->got_done || m->boot != (int32_t)u->boot || m->nin < 0 || m->nin > 4)
+    if (u->got_done || m->boot != (int32_t)u->boot || m->nin < 0 || m->nin > 4) {
+        w->node_refused++;
         return;
+    }
+    for (int k = 0; k < m->nin; k++)
+        if (m->inlen[k] < 0 || m->inlen[k] > RADIO_FRAME_MAX) {
+            w->node_refused++;
+            return;
+        }
     u->got_done = 1;
     u->want_tx = m->ntx;
     for (int k = 0; k < m->nin; k++)
-        if (m->inlen[k] >= 0 && m->inlen[k] <= RADIO_FRAME_MAX)
-            stage_tx_at(w, slot, k, m->in[k], m->inlen[k]);
+        stage_tx_at(w, slot, k, m->in[k], m->inlen[k]);
     struct sim_view v = {
         .cmd = { m->cx, m->cy, m->cz, m->speed, (uint8_t)m->mode },
         .s = m->s, .a = m->a, .b = m->b, .vmax = m->vmax, .dir = m->dir, .known = m->known,
@@ -1407,8 +1418,12 @@ void world_report(const struct world *w, FILE *f, FILE *r)
             if (w->u[i].boot > 0)
                 fprintf(f, "  UAV %d booted %u time(s) more (rejoined)\n", w->sc->uav[i].id,
                         (unsigned)w->u[i].boot);
-        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\n", w->n_lost,
-                (unsigned long long)w->ev_not_applied);
+        if (w->node_refused)
+            fprintf(f, "  %llu message(s) from nodes refused (another tick or boot, a "
+                       "duplicate, or malformed)\n", (unsigned long long)w->node_refused);
+        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\nnode_refused = %llu\n",
+                w->n_lost, (unsigned long long)w->ev_not_applied,
+                (unsigned long long)w->node_refused);
     }
     if (tamper_on(&w->tamper)) {
         const struct tamper_stats *t = &w->tamper.st;

@@ -189,6 +189,7 @@ struct world {
     uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
     uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
+    uint64_t node_refused;   /* distributed: DONE messages refused (world.c on_done) */
     int n_lost;              /* distributed: nodes lost */
     int bad_hello;           /* distributed: id of a node with another file */
     struct world_prof prof;  /* o.prof */

@@ -99,7 +99,7 @@ if cmp -s "$TMP/sd/udpm6/tracks.csv" "$TMP/sm/udpm6/tracks.csv"; then ok "tracks
 else bad "tracks differ between distributed and in-process with --seed 7"; fi
 if cmp -s "$TMP/s0/udpm6/tracks.csv" "$TMP/sm/udpm6/tracks.csv"; then bad "--seed 7 changed nothing"
 else ok "--seed 7 gives another run than the file's seed"; fi
-drop='^(rx_(corrupt_ok|rej_)|n_lost|events_not_applied)'
+drop='^(rx_(corrupt_ok|rej_)|n_lost|events_not_applied|node_refused)'
 grep -Ev "$drop" "$TMP/sd/udpm6/results.txt" > "$TMP/r1"
 grep -Ev "$drop" "$TMP/sm/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"

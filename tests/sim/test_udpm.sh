@@ -18,7 +18,7 @@ done
 # every value but those only the in-process world can see (which frames
 # an agent accepted after corruption, rejection reasons) and the
 # distributed run's own (nodes lost)
-drop='^(rx_(corrupt_ok|rej_)|n_lost|events_not_applied)'
+drop='^(rx_(corrupt_ok|rej_)|n_lost|events_not_applied|node_refused)'
 grep -Ev "$drop" "$TMP/udpm/udpm6/results.txt" > "$TMP/r1"
 grep -Ev "$drop" "$TMP/mem/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
