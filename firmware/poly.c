@@ -161,7 +161,7 @@ static int check_poly(const struct vigil_pt *q, uint16_t n, struct vigil_pt o,
         per += sqrtf(sq(b.x - a.x) + sq(b.y - a.y));
     }
     if (fabsf(0.5f * a2) <= tol * 0.5f * per) {
-        *why = "zero area (thinner than the tolerance)";
+        *why = "area below tolerance x half the perimeter";
         return VIGIL_ERR_POLY_AREA;
     }
     for (uint16_t i = 0; i < n; i++) {
