@@ -86,7 +86,12 @@ static bool seg_free_r(const struct vigil_poly_ws *ws, struct vigil_pt a,
         uint16_t lo = ws->first[p], hi = ws->first[p + 1];
         uint16_t j = (uint16_t)(hi - 1u);
         for (uint16_t i = lo; i < hi; j = i++) {
-            if (seg_d2(a, b, ws->v[j], ws->v[i]) < r2) {
+            struct vigil_pt e0 = ws->v[j], e1 = ws->v[i];
+            if ((e0.x < e1.x ? e0.x : e1.x) - r > hx || (e0.x > e1.x ? e0.x : e1.x) + r < lx ||
+                (e0.y < e1.y ? e0.y : e1.y) - r > hy || (e0.y > e1.y ? e0.y : e1.y) + r < ly) {
+                continue; /* boxes r apart: farther than r */
+            }
+            if (seg_d2(a, b, e0, e1) < r2) {
                 return false;
             }
         }
@@ -1065,7 +1070,29 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     ws->best_time = INFINITY;
     int err = 0;
     const char *err_why = "ok";
+    /* every direction from the first cell; then the other start cells on
+     * the VIGIL_POLY_REFINE directions that came out best */
     for (uint16_t a = 0; a < na; a++) {
+        ws->ang_t[a] = INFINITY;
+    }
+    for (uint32_t pass = 0; pass < (uint32_t)na + VIGIL_POLY_REFINE; pass++) {
+        uint16_t a = (uint16_t)pass, s0 = 0, s1 = 1;
+        if (pass >= na) { /* refine: the best direction not refined yet */
+            float bt = INFINITY;
+            a = NONE;
+            for (uint16_t k = 0; k < na; k++) {
+                if (ws->ang_t[k] < bt) {
+                    bt = ws->ang_t[k];
+                    a = k;
+                }
+            }
+            if (a == NONE) {
+                break;
+            }
+            ws->ang_t[a] = INFINITY;
+            s0 = 1;
+            s1 = VIGIL_POLY_STARTS;
+        }
         rc = sweep(ws, ws->ang[a]);
         if (rc == 0 && ws->n_cell == 0) {
             ws->why = "no lane: no point of the area is clearance from every edge";
@@ -1073,7 +1100,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         }
         uint16_t starts[VIGIL_POLY_STARTS] = {0, (uint16_t)(ws->n_cell / 2u),
                                               (uint16_t)(ws->n_cell - 1u)};
-        for (uint16_t s = 0; rc == 0 && s < VIGIL_POLY_STARTS; s++) {
+        for (uint16_t s = s0; rc == 0 && s < s1; s++) {
             if (s > 0 && starts[s] == starts[s - 1u]) {
                 continue;
             }
@@ -1083,6 +1110,9 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
                 uint16_t turns;
                 measure(ws->t, ws->n_t, &len, &turns);
                 float tc = len / cfg->speed + cfg->turn_s * (float)turns;
+                if (pass < na) {
+                    ws->ang_t[a] = tc;
+                }
                 if (tc < ws->best_time) {
                     ws->best_time = tc;
                     ws->best_angle = ws->ang[a];

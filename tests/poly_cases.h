@@ -62,8 +62,9 @@ static inline void pc_set_area(struct poly_case *c, const float *xy, uint16_t n)
     c->n_area = n;
 }
 
-/* The named cases: 0 city block, 1 L-field with pond, 2 star. */
-#define PC_NAMED 3
+/* The named cases: 0 city block, 1 L-field with pond, 2 star, 3 the
+ * polygon urban block of host_sim/scenarios/urban6-poly.ini. */
+#define PC_NAMED 4
 static inline void pc_named(int k, struct poly_case *c)
 {
     memset(c, 0, sizeof *c);
@@ -96,6 +97,25 @@ static inline void pc_named(int k, struct poly_case *c)
             p[2 * i + 1] = 80.0f + 18.0f * sinf(t);
         }
         pc_add_poly(c, p, 8);
+    } else if (k == 3) {
+        /* urban6-poly: 40 m block with a cut corner, six turned buildings;
+         * z = 5 m, theta = pi/8 (c = 2.07 m), clearance 0 (the scenario's) */
+        static const float a[] = {0, 0, 40, 0, 40, 32, 34, 40, 0, 40};
+        static const float b[6][8] = {
+            {6.69f, 4.70f, 12.71f, 6.56f, 10.31f, 14.30f, 4.29f, 12.44f},
+            {17.37f, 5.83f, 23.17f, 3.37f, 25.63f, 9.17f, 19.83f, 11.63f},
+            {32.79f, 5.76f, 37.53f, 8.35f, 33.21f, 16.24f, 28.47f, 13.65f},
+            {6.28f, 20.82f, 13.33f, 22.25f, 11.72f, 30.18f, 4.67f, 28.75f},
+            {18.45f, 19.36f, 24.55f, 17.80f, 26.55f, 25.64f, 20.45f, 27.20f},
+            {32.70f, 23.64f, 37.89f, 27.19f, 32.30f, 35.36f, 27.11f, 31.81f}};
+        pc_set_area(c, a, 5);
+        c->name = "urban6poly";
+        for (int i = 0; i < 6; i++) {
+            pc_add_poly(c, b[i], 4);
+        }
+        c->z = 5.0f;
+        c->theta = 0.39269908f;
+        c->clearance = 0.0f;
     } else {
         /* a five-pointed star, 120 m tip radius */
         float a[20];

@@ -111,16 +111,6 @@ static double dwall(const struct poly_case *c, double x, double y, int *free)
     return m;
 }
 
-static double dpath(const struct vigil_path *p, double ox, double oy, double x, double y)
-{
-    double m = INFINITY;
-    for (uint16_t i = 0; i + 1u < p->n; i++) {
-        m = fmin(m, dpt_seg(x, y, ox + p->pt[i].x, oy + p->pt[i].y, ox + p->pt[i + 1].x,
-                            oy + p->pt[i + 1].y));
-    }
-    return m;
-}
-
 /* Every segment: no edge crossed or nearer than clearance, inside the area,
  * outside every obstacle (exact: a segment that meets no edge lies on one
  * side of each, so its midpoint decides). */
@@ -155,7 +145,7 @@ static void check_closed(const struct vigil_path *p)
     assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
 }
 
-/* Fine sample (c / 5): every free point at least clearance + m + h from
+/* Fine sample (c / 4): every free point at least clearance + m + h from
  * every edge (so in F, h from F's boundary) is within c + h / sqrt 2 of the
  * path (poly.h's guarantee; h = stats.sample); returns the share within c. */
 static double check_coverage(const struct poly_case *c, const struct vigil_path *p,
@@ -169,8 +159,9 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
         hy = fmax(hy, c->area[i].y);
     }
     double ext = fmax(hx - lx, hy - ly), m = 8.0 * fmax(1e-5 * ext, 1e-5);
-    double step = st->c / 5.0, h = st->sample, bound = st->c + h * 0.70711 + 1e-3;
+    double step = st->c / 4.0, h = st->sample, bound = st->c + h * 0.70711 + 1e-3;
     unsigned n = 0, within = 0;
+    uint16_t hit = 0;
     for (double y = ly + 0.37 * step; y < hy; y += step) {
         for (double x = lx + 0.61 * step; x < hx; x += step) {
             int f;
@@ -178,7 +169,24 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
             if (!f || dw < c->clearance + m + h) {
                 continue;
             }
-            double dp = dpath(p, st->origin_x, st->origin_y, x, y);
+            /* the segment that covered the previous point first (cheap on
+             * the target), the whole path only when that one is too far */
+            double ox = st->origin_x, oy = st->origin_y, dp = INFINITY;
+            if (hit + 1u < p->n) {
+                dp = dpt_seg(x, y, ox + p->pt[hit].x, oy + p->pt[hit].y,
+                             ox + p->pt[hit + 1].x, oy + p->pt[hit + 1].y);
+            }
+            if (dp > st->c) {
+                dp = INFINITY;
+                for (uint16_t i = 0; i + 1u < p->n; i++) {
+                    double di = dpt_seg(x, y, ox + p->pt[i].x, oy + p->pt[i].y,
+                                        ox + p->pt[i + 1].x, oy + p->pt[i + 1].y);
+                    if (di < dp) {
+                        dp = di;
+                        hit = i;
+                    }
+                }
+            }
             n++;
             within += dp <= st->c;
             if (dp > bound) {

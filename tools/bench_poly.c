@@ -60,7 +60,8 @@ static struct vigil_poly_cfg cfg_of(const struct poly_case *c)
 #define N_CASES (PC_NAMED + 1)
 static const char *case_name(int k)
 {
-    static const char *const n[N_CASES] = {"cityblock", "lfield", "star", "random"};
+    static const char *const n[N_CASES] = {"cityblock", "lfield", "star", "urban6poly",
+                                           "random"};
     return n[k];
 }
 
@@ -207,13 +208,16 @@ static int table(const char *host, const char *tgt)
             printf("(random: means over the %u of %u layouts both planned)\n", a.n, layouts);
         }
     }
-    double city = lookup(tgt, "cityblock");
-    if (!(city > 0 && city <= 50e6)) {
-        printf("MISS: cityblock on the M4 %.1f M instructions (budget 50 M)\n", city / 1e6);
-        miss++;
+    for (int k = 0; k < PC_NAMED; k++) { /* the M4 budget: 50 M per plan */
+        double ti = lookup(tgt, case_name(k));
+        if (!(ti > 0 && ti <= 50e6)) {
+            printf("MISS: %s on the M4 %.1f M instructions (budget 50 M)\n", case_name(k),
+                   ti / 1e6);
+            miss++;
+        }
     }
     printf("bench-poly: %u target(s) missed (core Q >= baseline Q and core T <= baseline T on "
-           "every case and layout; cityblock <= 50 M instructions on the M4)\n", miss);
+           "every case and layout; every named case <= 50 M instructions on the M4)\n", miss);
     return miss ? 1 : 0;
 }
 

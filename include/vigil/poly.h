@@ -45,7 +45,8 @@
  *        corner along the bisector; visibility graph, Dijkstra);
  *        finally return to the start.
  *   Candidates: every distinct edge direction of the polygons plus
- *   VIGIL_POLY_FIXED_ANGLES evenly spaced directions, each with up to
+ *   VIGIL_POLY_FIXED_ANGLES evenly spaced directions, each toured from its
+ *   first cell, and the VIGIL_POLY_REFINE best of them from
  *   VIGIL_POLY_STARTS start cells. The candidate with the least time cost
  *     T = L / v + k x turns                                 (multirotor)
  *   is kept (v = cfg.speed m/s, k = cfg.turn_s s per turn: a multirotor
@@ -88,8 +89,11 @@
 extern "C" {
 #endif
 
-/* Start cells tried per sweep direction. */
+/* Start cells tried (the first, middle and last cell of the sweep) on the
+ * VIGIL_POLY_REFINE directions whose first-cell tour came out best; every
+ * other direction is toured from the first cell only. */
 #define VIGIL_POLY_STARTS 3
+#define VIGIL_POLY_REFINE 3
 /* Samples of the coverage repair grid, at most. */
 #define VIGIL_POLY_SAMPLES 20000
 /* Largest extent of the area (metres, in the local frame). */
@@ -180,6 +184,7 @@ struct vigil_poly_ws {
     uint8_t vis[VIGIL_POLY_MAX_NODES][(VIGIL_POLY_MAX_NODES + 7) / 8];
     uint16_t n_node;
     float ang[VIGIL_POLY_MAX_ANGLES];
+    float ang_t[VIGIL_POLY_MAX_ANGLES];          /* time cost per direction */
     const char *why;
 };
 

@@ -50,7 +50,7 @@ bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs 
 
 poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
 	@mkdir -p $(or $(PLAN_OUT),out/plan)
-	@for c in cityblock lfield star; do \
+	@for c in cityblock lfield star urban6poly; do \
 	  $(POLY_BENCH_HOST) plot $$c $(or $(PLAN_OUT),out/plan) || exit 1; \
 	  (cd $(or $(PLAN_OUT),out/plan) && gnuplot $$c.gp) || exit 1; \
 	  echo "poly-figure: $(or $(PLAN_OUT),out/plan)/$$c.png"; \
