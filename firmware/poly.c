@@ -866,6 +866,17 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             float t = e2 > 0.0f ? ((g.x - a.x) * ex + (g.y - a.y) * ey) / e2 : 0.0f;
             t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
             struct vigil_pt q = {a.x + t * ex, a.y + t * ey};
+            /* a spur from q costs 2 |qg| and three turns; from an end of
+             * the edge (already a turn) 2 |vg| and two: the cheaper in time */
+            float tq = 2.0f * sqrtf(sq(g.x - q.x) + sq(g.y - q.y)) / ws->spd + 3.0f * ws->tk;
+            for (uint16_t e = 0; e < 2u; e++) {
+                struct vigil_pt vv = e ? b : a;
+                float tv = 2.0f * sqrtf(sq(g.x - vv.x) + sq(g.y - vv.y)) / ws->spd + 2.0f * ws->tk;
+                if (tv < tq && seg_free(ws, vv, g)) {
+                    tq = tv;
+                    q = vv;
+                }
+            }
             int rc = spur(ws, hit, q, g);
             if (rc < 0) {
                 return rc;
@@ -1009,6 +1020,8 @@ static int prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws)
     }
     ws->c = c;
     ws->s = 2.0f * c * (1.0f - cfg->overlap); /* lanes 2c(1 - overlap) apart */
+    ws->spd = cfg->speed;
+    ws->tk = cfg->turn_s;
     return build_graph(ws);
 }
 

@@ -55,9 +55,12 @@
  *   ties keep the earlier candidate.
  *   4. coverage repair: on a grid of spacing h = c / 4 (local frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
- *      sample in F farther than c from the path gets an out-and-back spur
- *      from the nearest point of the path (straight or routed). Samples the
- *      path cannot reach (F not connected there) are counted as uncovered.
+ *      sample g in F farther than c from the path gets an out-and-back
+ *      spur (straight or routed) from the nearest point q of the path
+ *      (2 |qg| and three turns) or from an end v of that edge (2 |vg| and
+ *      two turns: v already is one), whichever adds less time. Spurs only
+ *      add to the path, so what was covered stays covered. Samples the
+ *      path cannot reach (F not connected there) count as uncovered.
  *   Q = L_opt / L with L_opt = A_free / (2 c) (eqs. 16-17), A_free the area
  *   of the area minus the obstacles (scanline integration between vertex
  *   levels, 4 points per level pair: exact when obstacle edges do not
@@ -156,7 +159,7 @@ struct vigil_poly_ws {
                                                     .. first[p + 1] - 1]    */
     float bb[VIGIL_POLY_MAX_OBST + 1][4];        /* bounding boxes + d     */
     uint16_t n_poly;
-    float tol, d, dpred, c, s, a_free, ext;
+    float tol, d, dpred, c, s, a_free, ext, spd, tk; /* spd, tk: cfg speed, turn_s */
     /* per-lane scratch */
     float ix[VIGIL_POLY_MAX_VERTS + 1], ix2[VIGIL_POLY_MAX_VERTS + 1];
     float ys[VIGIL_POLY_MAX_TOTAL];
