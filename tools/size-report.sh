@@ -85,6 +85,25 @@ if [ -n "$szobj16" ]; then
   show_sizes "$szobj16" | grep -E '^  grid'
 fi
 
+# ---- polygon planner (poly): flash and workspace against issue 11's budgets
+if [ -f "$objdir/poly.o" ]; then
+  echo "== polygon planner (poly): flash and workspace (budgets of issue 11)"
+  p_text=$($SIZE -B "$objdir/poly.o" | awk 'NR == 2 { print $1 + $2 }')
+  r_text=$($SIZE -B "$objdir/plan.o" 2>/dev/null | awk 'NR == 2 { print $1 + $2 }')
+  p_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_poly_ws" { print $2 }')
+  p_ws=$((0x${p_ws:-0}))
+  printf '  poly.o %d B flash (module aim 5120 B); with plan.o (%d B) %d B (budget 20480 B)\n' \
+    "$p_text" "${r_text:-0}" "$((p_text + ${r_text:-0}))"
+  if [ "$((p_text + ${r_text:-0}))" -le 20480 ]; then
+    echo "  planner flash budget 20480 B: met"
+  else
+    echo "  FAIL: planner flash budget 20480 B: over by $((p_text + ${r_text:-0} - 20480)) B"; status=1
+  fi
+  printf '  struct vigil_poly_ws %d B at the default limits (budget 32768 B)\n' "$p_ws"
+  if [ "$p_ws" -gt 32768 ]; then echo "  FAIL: poly workspace over 32768 B"; status=1; fi
+  awk -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci 2>/dev/null | grep 'vigil_poly' | sed 's/^/  deepest stack (B): /' || true
+fi
+
 echo "== heap and stdio references in $(basename "$lib")"
 defined=$($NM --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u)
 external=$($NM -u "$lib" | awk '$1 == "U" { print $2 }' | sort -u |

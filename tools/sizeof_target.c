@@ -7,6 +7,7 @@
 #include "vigil/path.h"
 #include "vigil/patrol.h"
 #include "vigil/plan.h"
+#include "vigil/poly.h" /* polygon planner */
 #include "vigil/wire.h"
 
 #define SZ(name, type) char vigil_sizeof_##name[sizeof(type)]
@@ -16,5 +17,6 @@ SZ(path, struct vigil_path);
 SZ(info, struct vigil_info);
 SZ(replay, struct vigil_replay);
 SZ(plan_ws, struct vigil_plan_ws);
+SZ(poly_ws, struct vigil_poly_ws); /* polygon planner */
 SZ(grid, struct vigil_grid);
 SZ(grid_ws, struct vigil_grid_ws);
