@@ -118,13 +118,13 @@ int main(void)
 static double lookup(const char *file, const char *c)
 {
     FILE *f = fopen(file, "r");
-    char name[64];
+    char line[256], name[64];
     double v, out = -1.0;
     if (f == NULL) {
         return -1.0;
     }
-    while (fscanf(f, "%63s %lf", name, &v) == 2) {
-        if (strcmp(name, c) == 0) {
+    while (fgets(line, sizeof line, f) != NULL) {
+        if (line[0] != '#' && sscanf(line, "%63s %lf", name, &v) == 2 && strcmp(name, c) == 0) {
             out = v;
         }
     }
@@ -132,9 +132,72 @@ static double lookup(const char *file, const char *c)
     return out;
 }
 
+static double dseg(double px, double py, double ax, double ay, double bx, double by)
+{
+    double ex = bx - ax, ey = by - ay, e2 = ex * ex + ey * ey;
+    double t = e2 > 0 ? ((px - ax) * ex + (py - ay) * ey) / e2 : 0;
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    return hypot(ax + t * ex - px, ay + t * ey - py);
+}
+
+static int din(const struct vigil_pt *v, int n, double x, double y)
+{
+    int in = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+        if ((v[j].y <= y) != (v[i].y <= y) &&
+            v[j].x + (y - v[j].y) * ((double)v[i].x - v[j].x) / ((double)v[i].y - v[j].y) > x) {
+            in = !in;
+        }
+    }
+    return in;
+}
+
+/* Share of the open area (inside the area, outside every obstacle) farther
+ * than c from a path (local frame, n points), on a grid of c / 4: the same
+ * measure for the core's and the baseline's path. */
+static double uncovered(const struct poly_case *c, double cc, const double *px,
+                        const double *py, int n)
+{
+    double ox = c->area[0].x, oy = c->area[0].y, lx = 1e30, hx = -1e30, ly = 1e30, hy = -1e30;
+    for (int i = 0; i < c->n_area; i++) {
+        lx = fmin(lx, c->area[i].x);
+        hx = fmax(hx, c->area[i].x);
+        ly = fmin(ly, c->area[i].y);
+        hy = fmax(hy, c->area[i].y);
+    }
+    double h = cc / 4;
+    long open = 0, unc = 0;
+    int hit = 0;
+    for (double y = ly + h / 2; y < hy; y += h) {
+        for (double x = lx + h / 2; x < hx; x += h) {
+            int f = din(c->area, c->n_area, x, y);
+            for (int k = 0, at = 0; f && k < c->n_obst; at += c->obst_n[k++]) {
+                f = !din(c->obst + at, c->obst_n[k], x, y);
+            }
+            if (!f) {
+                continue;
+            }
+            open++;
+            double qx = x - ox, qy = y - oy;
+            if (hit + 1 < n && dseg(qx, qy, px[hit], py[hit], px[hit + 1], py[hit + 1]) <= cc) {
+                continue;
+            }
+            int ok = 0;
+            for (int i = 0; i + 1 < n && !ok; i++) {
+                if (dseg(qx, qy, px[i], py[i], px[i + 1], py[i + 1]) <= cc) {
+                    ok = 1;
+                    hit = i;
+                }
+            }
+            unc += !ok;
+        }
+    }
+    return open ? (double)unc / open : 0;
+}
+
 struct agg {
     unsigned n;
-    double q, t, cells, turns, spurs, uncov, bq, bt, bcells, bturns;
+    double q, t, cells, turns, spurs, uncov, bq, bt, bcells, bturns, buncov;
 };
 
 static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int verbose)
@@ -167,7 +230,13 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int
     a->cells += st.cells;
     a->turns += st.turns;
     a->spurs += st.spurs;
-    a->uncov += st.a_free > 0 ? st.a_uncov / st.a_free : 0;
+    static double cx[VIGIL_PATH_MAX_PTS], cy[VIGIL_PATH_MAX_PTS];
+    for (uint16_t i = 0; i < path.n; i++) {
+        cx[i] = path.pt[i].x;
+        cy[i] = path.pt[i].y;
+    }
+    a->uncov += uncovered(c, st.c, cx, cy, path.n);
+    a->buncov += uncovered(c, st.c, br.pts_x, br.pts_y, br.points);
     a->bq += bq;
     a->bt += bt;
     a->bcells += br.cells;
@@ -178,9 +247,9 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int
 static int table(const char *host, const char *tgt)
 {
     unsigned miss = 0;
-    printf("%-10s | %6s %8s %5s %5s %5s %7s %7s %7s | %6s %8s %5s %5s\n", "case", "Q", "T (s)",
-           "cells", "turns", "spurs", "uncov%", "host Mi", "M4 Mi", "base Q", "base T", "cells",
-           "turns");
+    printf("%-10s | %6s %8s %5s %5s %5s %7s %7s %7s | %6s %8s %5s %5s %7s\n", "case", "Q",
+           "T (s)", "cells", "turns", "spurs", "uncov%", "host Mi", "M4 Mi", "base Q", "base T",
+           "cells", "turns", "uncov%");
     for (int k = 0; k < N_CASES; k++) {
         struct agg a;
         memset(&a, 0, sizeof a);
@@ -200,10 +269,10 @@ static int table(const char *host, const char *tgt)
         }
         double n = a.n ? a.n : 1;
         double hi = lookup(host, case_name(k)), ti = lookup(tgt, case_name(k));
-        printf("%-10s | %6.3f %8.1f %5.1f %5.1f %5.1f %7.2f %7.2f %7.2f | %6.3f %8.1f %5.1f %5.1f\n",
-               case_name(k), a.q / n, a.t / n, a.cells / n, a.turns / n, a.spurs / n,
+        printf("%-10s | %6.3f %8.1f %5.1f %5.1f %5.1f %7.2f %7.2f %7.2f | %6.3f %8.1f %5.1f %5.1f "
+               "%7.2f\n", case_name(k), a.q / n, a.t / n, a.cells / n, a.turns / n, a.spurs / n,
                100.0 * a.uncov / n, hi / 1e6, ti / 1e6, a.bq / n, a.bt / n, a.bcells / n,
-               a.bturns / n);
+               a.bturns / n, 100.0 * a.buncov / n);
         if (k == PC_NAMED) {
             printf("(random: means over the %u of %u layouts both planned)\n", a.n, layouts);
         }

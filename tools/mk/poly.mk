@@ -45,7 +45,7 @@ bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs 
 	@echo
 	@$(POLY_BENCH_HOST) table $(POLY_BENCH_DIR)/host.txt $(POLY_BENCH_DIR)/target.txt
 	@echo "(T = L / 5 m/s + 3 s x turns; base Q = the core's L_opt / the baseline's L;"
-	@echo " uncov% = open area farther than c from the path, on the repair grid;"
+	@echo " uncov% = share of the open area farther than c from the path, grid c/4, same for both;"
 	@echo " $$(grep '^#' $(POLY_BENCH_DIR)/target.txt | sed 's/^# //'))"
 
 poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
