@@ -186,9 +186,39 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path,
  * A grid mission without map or row lines rasterises the same polygons: a
  * cell is free when its centre is inside the area and outside every
  * obstacle. */
-int sim_scenario_is_poly(const struct sim_scenario *sc);
-/* Inside the area polygon and outside every obstacle (polygon or rect). */
-int sim_poly_point_free(const struct sim_scenario *sc, float x, float y);
+static inline int sim_scenario_is_poly(const struct sim_scenario *sc)
+{
+    return sc->n_apoly > 0 || sc->n_opoly > 0;
+}
+
+static inline int sim_poly_inside(const float (*v)[2], int n, float x, float y)
+{
+    int in = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++)
+        if ((v[j][1] <= y) != (v[i][1] <= y) &&
+            v[j][0] + (y - v[j][1]) * (v[i][0] - v[j][0]) / (v[i][1] - v[j][1]) > x)
+            in = !in;
+    return in;
+}
+
+/* Inside the area polygon (or rect) and outside every obstacle (polygon or
+ * rect). Header-only, so metrics.c needs nothing else. */
+static inline int sim_poly_point_free(const struct sim_scenario *sc, float x, float y)
+{
+    if (sc->n_apoly > 0 ? !sim_poly_inside((const float (*)[2])sc->apoly, sc->n_apoly, x, y)
+                        : (x < sc->area.x0 || x > sc->area.x1 || y < sc->area.y0 ||
+                           y > sc->area.y1))
+        return 0;
+    for (int i = 0; i < sc->n_obst; i++) {
+        const struct sim_rect *o = &sc->obst[i];
+        if (x > o->x0 && x < o->x1 && y > o->y0 && y < o->y1)
+            return 0;
+    }
+    for (int i = 0, at = 0; i < sc->n_opoly; at += sc->opoly_n[i++])
+        if (sim_poly_inside((const float (*)[2])(sc->opoly + at), sc->opoly_n[i], x, y))
+            return 0;
+    return 1;
+}
 
 /* Estimated memory and output of a run of `duration` seconds (the
  * scenario's when <= 0), with or without the LCM event log. */
