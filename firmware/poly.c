@@ -78,7 +78,7 @@ static bool seg_free_r(const struct vigil_poly_ws *ws, struct vigil_pt a,
     float r2 = r * r;
     float lx = a.x < b.x ? a.x : b.x, hx = a.x < b.x ? b.x : a.x;
     float ly = a.y < b.y ? a.y : b.y, hy = a.y < b.y ? b.y : a.y;
-    for (uint16_t p = 0; p < ws->n_poly; p++) {
+    for (uint16_t p = 0; r > 0.0f && p < ws->n_poly; p++) {
         const float *bb = ws->bb[p];
         if (p > 0 && (hx < bb[0] || lx > bb[2] || hy < bb[1] || ly > bb[3])) {
             continue; /* out of reach of this obstacle */
@@ -437,7 +437,7 @@ done:
 /* Open pieces of lane line Y (rotated frame): appended to ws->ln. With
  * d <= 0 nothing is appended and the open length (no clearance) returned. */
 static int lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d,
-                       float *len)
+                       bool emit, float *len)
 {
     uint16_t na = crossings(ws, 0, Y, ws->ix), nb = 0;
     float total = 0.0f;
@@ -484,9 +484,8 @@ static int lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d
             }
             b0 = b0 > end ? end : b0;
             if (b0 > cur) {
-                if (d <= 0.0f) {
-                    total += b0 - cur;
-                } else if (b0 - cur > ws->tol) {
+                total += b0 - cur;
+                if (emit && (d <= 0.0f || b0 - cur > ws->tol)) {
                     if (ws->n_ln >= VIGIL_POLY_MAX_LANES) {
                         ws->why = "more lane pieces than VIGIL_POLY_MAX_LANES";
                         return VIGIL_ERR_LIMIT;
@@ -559,7 +558,7 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
         float Y = k + 1u == n && n > 1u ? yhi - e : y0 + (float)k * step;
         uint16_t c0 = ws->n_ln;
         ws->ln_y[k] = Y;
-        int rc = lane_pieces(ws, Y, (uint16_t)k, ws->d, &len);
+        int rc = lane_pieces(ws, Y, (uint16_t)k, ws->d, true, &len);
         if (rc != 0) {
             return rc;
         }
@@ -826,10 +825,33 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     return 0;
 }
 
+/* Path segments whose band (in the sweep frame) reaches row Y +- c. */
+static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
+{
+    uint16_t n = 0;
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        float y0 = -ws->t[i].x * ws->sa + ws->t[i].y * ws->ca;
+        float y1 = -ws->t[i + 1u].x * ws->sa + ws->t[i + 1u].y * ws->ca;
+        float lo = y0 < y1 ? y0 : y1, hi = y0 < y1 ? y1 : y0;
+        if (lo - ws->c <= Y && hi + ws->c >= Y) {
+            ws->row[n++] = i;
+        }
+    }
+    return n;
+}
+
+/* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
+ * sweep() (rows along the lanes, so a row meets few segments). */
 static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, float *hs)
 {
-    const float *bb = ws->bb[0];
-    float w = bb[2] - bb[0], hgt = bb[3] - bb[1], h = 0.25f * ws->c;
+    float lx = INFINITY, hx = -INFINITY, ly = INFINITY, hy = -INFINITY;
+    for (uint16_t i = ws->first[0]; i < ws->first[1]; i++) {
+        lx = ws->r[i].x < lx ? ws->r[i].x : lx;
+        hx = ws->r[i].x > hx ? ws->r[i].x : hx;
+        ly = ws->r[i].y < ly ? ws->r[i].y : ly;
+        hy = ws->r[i].y > hy ? ws->r[i].y : hy;
+    }
+    float w = hx - lx, hgt = hy - ly, h = 0.25f * ws->c;
     if (w / h * (hgt / h) > (float)VIGIL_POLY_SAMPLES) {
         h = sqrtf(w * hgt / (float)VIGIL_POLY_SAMPLES) * 1.01f;
     }
@@ -838,16 +860,30 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
     uint16_t hit = 0, ns = 0;
     uint32_t unc = 0;
     for (uint32_t iy = 0; iy < ny; iy++) {
+        float Y = ly + ((float)iy + 0.5f) * h, len;
+        uint16_t nr = row_list(ws, Y), op = ws->n_ln;
+        /* the row's open pieces (lanes are no longer needed) */
+        ws->n_ln = 0;
+        int rc = lane_pieces(ws, Y, 0, 0.0f, true, &len);
+        if (rc != 0) {
+            return rc;
+        }
+        op = 0;
         for (uint32_t ix = 0; ix < nx; ix++) {
-            struct vigil_pt g = {bb[0] + ((float)ix + 0.5f) * h, bb[1] + ((float)iy + 0.5f) * h};
-            if (!seg_free_r(ws, g, g, 0.0f)) {
+            float X = lx + ((float)ix + 0.5f) * h;
+            while (op < ws->n_ln && ws->ln[op].x1 < X) {
+                op++;
+            }
+            if (op >= ws->n_ln || !(ws->ln[op].x0 < X)) {
                 continue; /* not open space at all */
             }
+            struct vigil_pt g = unrot(ws, X, Y);
             if (hit + 1u < ws->n_t && pt_seg_d2(g, ws->t[hit], ws->t[hit + 1u]) <= c2) {
                 continue;
             }
             float best = INFINITY;
-            for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+            for (uint16_t k = 0; k < nr && best > c2; k++) {
+                uint16_t i = ws->row[k];
                 float d2 = pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
                 if (d2 < best) {
                     best = d2;
@@ -860,6 +896,14 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             if (!seg_free_r(ws, g, g, ws->d)) {
                 unc++; /* clearance forbids reaching it */
                 continue;
+            }
+            /* the nearest point q of the whole path */
+            for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+                float d2 = pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
+                if (d2 < best) {
+                    best = d2;
+                    hit = i;
+                }
             }
             struct vigil_pt a = ws->t[hit], b = ws->t[hit + 1u];
             float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
@@ -877,7 +921,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                     q = vv;
                 }
             }
-            int rc = spur(ws, hit, q, g);
+            rc = spur(ws, hit, q, g);
             if (rc < 0) {
                 return rc;
             }
@@ -885,6 +929,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                 unc++;
             } else {
                 ns++;
+                nr = row_list(ws, Y);
             }
         }
     }
@@ -913,8 +958,8 @@ static float free_area(struct vigil_poly_ws *ws)
         if (!(y1 > y0) || y1 < ws->bb[0][1] || y0 > ws->bb[0][3]) {
             continue;
         }
-        (void)lane_pieces(ws, y0 + g * (y1 - y0), 0, 0.0f, &l0);
-        (void)lane_pieces(ws, y1 - g * (y1 - y0), 0, 0.0f, &l1);
+        (void)lane_pieces(ws, y0 + g * (y1 - y0), 0, 0.0f, false, &l0);
+        (void)lane_pieces(ws, y1 - g * (y1 - y0), 0, 0.0f, false, &l1);
         a += 0.5f * (l0 + l1) * (y1 - y0);
     }
     return a;
@@ -1045,6 +1090,40 @@ static void add_angle(struct vigil_poly_ws *ws, float a, uint16_t *n, uint16_t *
     ws->ang[(*n)++] = a;
 }
 
+/* Keep (direction a, start cell) among the VIGIL_POLY_REPAIRS least time
+ * costs before repair, one entry per direction. */
+static void keep_candidate(struct vigil_poly_ws *ws, float tc, uint16_t a, uint16_t start)
+{
+    uint16_t at = ws->n_cand;
+    for (uint16_t k = 0; k < ws->n_cand; k++) {
+        if (ws->cand_a[k] == a) {
+            if (!(tc < ws->cand_t[k])) {
+                return;
+            }
+            at = k;
+            break;
+        }
+    }
+    if (at == ws->n_cand) {
+        if (ws->n_cand < VIGIL_POLY_REPAIRS) {
+            ws->n_cand++;
+        } else if (tc < ws->cand_t[VIGIL_POLY_REPAIRS - 1u]) {
+            at = VIGIL_POLY_REPAIRS - 1u;
+        } else {
+            return;
+        }
+    }
+    /* move it up to its place, keeping the list sorted by cost */
+    for (; at > 0 && ws->cand_t[at - 1u] > tc; at--) {
+        ws->cand_t[at] = ws->cand_t[at - 1u];
+        ws->cand_a[at] = ws->cand_a[at - 1u];
+        ws->cand_s[at] = ws->cand_s[at - 1u];
+    }
+    ws->cand_t[at] = tc;
+    ws->cand_a[at] = a;
+    ws->cand_s[at] = start;
+}
+
 int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
                     struct vigil_path *out, struct vigil_poly_stats *stats)
 {
@@ -1088,6 +1167,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     for (uint16_t a = 0; a < na; a++) {
         ws->ang_t[a] = INFINITY;
     }
+    ws->n_cand = 0;
     for (uint32_t pass = 0; pass < (uint32_t)na + VIGIL_POLY_REFINE; pass++) {
         uint16_t a = (uint16_t)pass, s0 = 0, s1 = 1;
         if (pass >= na) { /* refine: the best direction not refined yet */
@@ -1126,15 +1206,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
                 if (pass < na) {
                     ws->ang_t[a] = tc;
                 }
-                if (tc < ws->best_time) {
-                    ws->best_time = tc;
-                    ws->best_angle = ws->ang[a];
-                    ws->best_cells = ws->n_cell;
-                    ws->n_best = ws->n_t;
-                    for (uint16_t i = 0; i < ws->n_t; i++) {
-                        ws->best[i] = ws->t[i];
-                    }
-                }
+                keep_candidate(ws, tc, a, starts[s]);
             } else if (err == 0) {
                 err = r2;
                 err_why = ws->why;
@@ -1145,6 +1217,42 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
             err_why = ws->why;
         }
     }
+    /* the VIGIL_POLY_REPAIRS best tours again, repaired: the least time
+     * cost after repair wins (ties: the earlier candidate) */
+    uint16_t spurs = 0;
+    float a_uncov = 0.0f, hs = 0.0f;
+    ws->n_best = 0;
+    ws->best_time = INFINITY;
+    for (uint16_t k = 0; k < ws->n_cand; k++) {
+        uint16_t sp = 0;
+        float au = 0.0f, hh = 0.0f;
+        rc = sweep(ws, ws->ang[ws->cand_a[k]]);
+        rc = rc != 0 ? rc : tour(ws, ws->cand_s[k]);
+        rc = rc != 0 ? rc : repair(ws, &sp, &au, &hh);
+        if (rc != 0) {
+            if (err == 0) {
+                err = rc;
+                err_why = ws->why;
+            }
+            continue;
+        }
+        float len;
+        uint16_t turns;
+        measure(ws->t, ws->n_t, &len, &turns);
+        float tc = len / cfg->speed + cfg->turn_s * (float)turns;
+        if (tc < ws->best_time) {
+            ws->best_time = tc;
+            ws->best_angle = ws->ang[ws->cand_a[k]];
+            ws->best_cells = ws->n_cell;
+            ws->n_best = ws->n_t;
+            for (uint16_t i = 0; i < ws->n_t; i++) {
+                ws->best[i] = ws->t[i];
+            }
+            spurs = sp;
+            a_uncov = au;
+            hs = hh;
+        }
+    }
     if (ws->n_best == 0) {
         ws->why = err_why;
         return err != 0 ? err : VIGIL_ERR_INFEASIBLE;
@@ -1152,12 +1260,6 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     ws->n_t = ws->n_best;
     for (uint16_t i = 0; i < ws->n_t; i++) {
         ws->t[i] = ws->best[i];
-    }
-    uint16_t spurs = 0;
-    float a_uncov = 0.0f, hs = 0.0f;
-    rc = repair(ws, &spurs, &a_uncov, &hs);
-    if (rc != 0) {
-        return rc;
     }
     float a_free = free_area(ws);
     rc = vigil_path_init(out, ws->t, ws->n_t);

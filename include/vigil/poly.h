@@ -53,7 +53,7 @@
  *   slows down and stops at each turn; a turn is a path vertex where the
  *   heading changes by more than 0.01 rad, the closing vertex included);
  *   ties keep the earlier candidate.
- *   4. coverage repair: on a grid of spacing h = c / 4 (local frame, grown
+ *   4. coverage repair: on a grid of spacing h = c / 4 (sweep frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
  *      sample g in F farther than c from the path gets an out-and-back
  *      spur (straight or routed) from the nearest point q of the path
@@ -97,6 +97,8 @@ extern "C" {
  * other direction is toured from the first cell only. */
 #define VIGIL_POLY_STARTS 3
 #define VIGIL_POLY_REFINE 3
+/* Tours (best before repair, one per direction) repaired and compared. */
+#define VIGIL_POLY_REPAIRS 8
 /* Samples of the coverage repair grid, at most. */
 #define VIGIL_POLY_SAMPLES 20000
 /* Largest extent of the area (metres, in the local frame). */
@@ -188,6 +190,9 @@ struct vigil_poly_ws {
     uint16_t n_node;
     float ang[VIGIL_POLY_MAX_ANGLES];
     float ang_t[VIGIL_POLY_MAX_ANGLES];          /* time cost per direction */
+    float cand_t[VIGIL_POLY_REPAIRS];            /* candidates to repair   */
+    uint16_t cand_a[VIGIL_POLY_REPAIRS], cand_s[VIGIL_POLY_REPAIRS], n_cand;
+    uint16_t row[VIGIL_POLY_MAX_PTS];            /* repair: a row's segments */
     const char *why;
 };
 
