@@ -47,12 +47,13 @@
  *   Candidates: every distinct edge direction of the polygons plus
  *   VIGIL_POLY_FIXED_ANGLES evenly spaced directions, each toured from its
  *   first cell, and the VIGIL_POLY_REFINE best of them from
- *   VIGIL_POLY_STARTS start cells. The candidate with the least time cost
+ *   VIGIL_POLY_STARTS start cells. Tours are ranked by the time cost
  *     T = L / v + k x turns                                 (multirotor)
- *   is kept (v = cfg.speed m/s, k = cfg.turn_s s per turn: a multirotor
- *   slows down and stops at each turn; a turn is a path vertex where the
- *   heading changes by more than 0.01 rad, the closing vertex included);
- *   ties keep the earlier candidate.
+ *   (v = cfg.speed m/s, k = cfg.turn_s s per turn: a multirotor slows
+ *   down and stops at each turn; a turn is a path vertex where the heading
+ *   changes by more than 0.01 rad, the closing vertex included). The
+ *   VIGIL_POLY_REPAIRS best, one per direction, are repaired (step 4) and
+ *   the least T after repair is kept; ties keep the earlier candidate.
  *   4. coverage repair: on a grid of spacing h = c / 4 (sweep frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
  *      sample g in F farther than c from the path gets an out-and-back
