@@ -92,6 +92,40 @@ static double dseg_poly(const double *s, const struct vigil_pt *v, uint16_t n)
     return m;
 }
 
+/* polygon v's bounding box grown by r: does it hold (x, y)? */
+static int dnear(const struct vigil_pt *v, uint16_t n, double x, double y, double r)
+{
+    double lx = v[0].x, hx = lx, ly = v[0].y, hy = ly;
+    for (uint16_t i = 1; i < n; i++) {
+        lx = fmin(lx, v[i].x);
+        hx = fmax(hx, v[i].x);
+        ly = fmin(ly, v[i].y);
+        hy = fmax(hy, v[i].y);
+    }
+    return x >= lx - r && x <= hx + r && y >= ly - r && y <= hy + r;
+}
+
+/* Is (x, y) open (inside the area, outside every obstacle) and at least r
+ * from every edge? (cheap on the target: far polygons are skipped) */
+static int dopen_far(const struct poly_case *c, double x, double y, double r)
+{
+    double s[4] = {x, y, x, y};
+    if (!dinside(c->area, c->n_area, x, y) || dseg_poly(s, c->area, c->n_area) < r) {
+        return 0;
+    }
+    uint16_t at = 0;
+    for (uint16_t k = 0; k < c->n_obst; at = (uint16_t)(at + c->obst_n[k++])) {
+        if (!dnear(c->obst + at, c->obst_n[k], x, y, r)) {
+            continue;
+        }
+        if (dinside(c->obst + at, c->obst_n[k], x, y) ||
+            dseg_poly(s, c->obst + at, c->obst_n[k]) < r) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 /* distance from (x, y) to the nearest edge of any polygon; *free = inside
  * the area and outside every obstacle */
 static double dwall(const struct poly_case *c, double x, double y, int *free)
@@ -162,11 +196,18 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
     double step = st->c / 4.0, h = st->sample, bound = st->c + h * 0.70711 + 1e-3;
     unsigned n = 0, within = 0;
     uint16_t hit = 0;
+    static uint16_t rowseg[VIGIL_PATH_MAX_PTS];
     for (double y = ly + 0.37 * step; y < hy; y += step) {
+        /* the segments within bound of this row in y (no other can be) */
+        uint16_t nrow = 0;
+        for (uint16_t i = 0; i + 1u < p->n; i++) {
+            double y0 = st->origin_y + p->pt[i].y, y1 = st->origin_y + p->pt[i + 1].y;
+            if (fmin(y0, y1) - bound <= y && fmax(y0, y1) + bound >= y) {
+                rowseg[nrow++] = i;
+            }
+        }
         for (double x = lx + 0.61 * step; x < hx; x += step) {
-            int f;
-            double dw = dwall(c, x, y, &f);
-            if (!f || dw < c->clearance + m + h) {
+            if (!dopen_far(c, x, y, c->clearance + m + h)) {
                 continue;
             }
             /* the segment that covered the previous point first (cheap on
@@ -178,7 +219,8 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
             }
             if (dp > st->c) {
                 dp = INFINITY;
-                for (uint16_t i = 0; i + 1u < p->n; i++) {
+                for (uint16_t k = 0; k < nrow; k++) {
+                    uint16_t i = rowseg[k];
                     double di = dpt_seg(x, y, ox + p->pt[i].x, oy + p->pt[i].y,
                                         ox + p->pt[i + 1].x, oy + p->pt[i + 1].y);
                     if (di < dp) {
