@@ -793,7 +793,15 @@ static void measure(const struct vigil_pt *t, uint16_t n, float *len, uint16_t *
 
 /* ---- coverage repair ------------------------------------------------------- */
 
-/* Insert an out-and-back spur to g from the nearest point of tour t. */
+/* Insert a coverage spur to g after vertex k of the tour, from q on edge
+ * k: q (-> route) -> g1 -> g2 (-> route back) -> q. The tip g1 g2 crosses
+ * the spur's last leg f -> g at g, |g1 g2| = 2 w, so that the spur never
+ * doubles back on itself: a path whose segment retraces the one before it
+ * (a 180-degree fold) stalls a vehicle that tracks its progress by
+ * projection onto the path (vigil_path_track) and aims past each vertex
+ * it reaches (agent.c). g1, g2 = g -+ w n (n the leg's normal), or one
+ * of them g itself; w = c / 4, else c / 8: the first tip in F. Returns 1
+ * when no such spur fits in F. */
 static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct vigil_pt g)
 {
     int nr = 0;
@@ -803,7 +811,27 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
             return 1; /* not reachable */
         }
     }
-    uint32_t add = 3u + 2u * (uint32_t)nr;
+    struct vigil_pt f = nr > 0 ? ws->node[ws->prv[ws->n_node + 1u]] : q;
+    float ux = g.x - f.x, uy = g.y - f.y, ul = sqrtf(ux * ux + uy * uy);
+    if (!(ul > 0.0f)) {
+        return 1;
+    }
+    struct vigil_pt g1 = g, g2 = g;
+    bool ok = false;
+    for (uint16_t m = 0; m < 6u && !ok; m++) {
+        /* w = c/4 then c/8; tip across g, from g, to g */
+        float w = ws->c * (m < 3u ? 0.25f : 0.125f) / ul;
+        float s1 = (m % 3u) == 2u ? 0.0f : 1.0f, s2 = (m % 3u) == 1u ? 0.0f : 1.0f;
+        g1.x = g.x - s1 * w * uy;
+        g1.y = g.y + s1 * w * ux;
+        g2.x = g.x + s2 * w * uy;
+        g2.y = g.y - s2 * w * ux;
+        ok = seg_free(ws, f, g1) && seg_free(ws, g1, g2) && seg_free(ws, g2, f);
+    }
+    if (!ok) {
+        return 1;
+    }
+    uint32_t add = 4u + 2u * (uint32_t)nr;
     if ((uint32_t)ws->n_t + add > VIGIL_POLY_MAX_PTS) {
         ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices (with coverage spurs)";
         return VIGIL_ERR_LIMIT;
@@ -813,13 +841,14 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     }
     uint16_t at = (uint16_t)(k + 1u);
     ws->t[at] = q;
-    ws->t[at + 1u + (uint16_t)nr] = g;
-    ws->t[at + 2u + 2u * (uint16_t)nr] = q;
+    ws->t[at + 1u + (uint16_t)nr] = g1;
+    ws->t[at + 2u + (uint16_t)nr] = g2;
+    ws->t[at + 3u + 2u * (uint16_t)nr] = q;
     uint16_t j = 0;
     for (uint16_t i = ws->prv[ws->n_node + 1u]; nr > 0 && i != ws->n_node && j < (uint16_t)nr;
          i = ws->prv[i], j++) {
         ws->t[at + (uint16_t)nr - j] = ws->node[i];
-        ws->t[at + 2u + (uint16_t)nr + j] = ws->node[i];
+        ws->t[at + 3u + (uint16_t)nr + j] = ws->node[i];
     }
     ws->n_t = (uint16_t)(ws->n_t + add);
     return 0;
@@ -910,12 +939,12 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             float t = e2 > 0.0f ? ((g.x - a.x) * ex + (g.y - a.y) * ey) / e2 : 0.0f;
             t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
             struct vigil_pt q = {a.x + t * ex, a.y + t * ey};
-            /* a spur from q costs 2 |qg| and three turns; from an end of
-             * the edge (already a turn) 2 |vg| and two: the cheaper in time */
-            float tq = 2.0f * sqrtf(sq(g.x - q.x) + sq(g.y - q.y)) / ws->spd + 3.0f * ws->tk;
+            /* a spur from q costs about 2 |qg| and four turns; from an end
+             * of the edge (already a turn) 2 |vg| and three: the cheaper */
+            float tq = 2.0f * sqrtf(sq(g.x - q.x) + sq(g.y - q.y)) / ws->spd + 4.0f * ws->tk;
             for (uint16_t e = 0; e < 2u; e++) {
                 struct vigil_pt vv = e ? b : a;
-                float tv = 2.0f * sqrtf(sq(g.x - vv.x) + sq(g.y - vv.y)) / ws->spd + 2.0f * ws->tk;
+                float tv = 2.0f * sqrtf(sq(g.x - vv.x) + sq(g.y - vv.y)) / ws->spd + 3.0f * ws->tk;
                 if (tv < tq && seg_free(ws, vv, g)) {
                     tq = tv;
                     q = vv;
@@ -933,6 +962,15 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             }
         }
     }
+    /* a spur from an edge's end repeats that vertex: drop the copy, which
+     * would count as two turns */
+    uint16_t n = 1;
+    for (uint16_t i = 1; i < ws->n_t; i++) {
+        if (ws->t[i].x != ws->t[n - 1u].x || ws->t[i].y != ws->t[n - 1u].y) {
+            ws->t[n++] = ws->t[i];
+        }
+    }
+    ws->n_t = n;
     *spurs = ns;
     *a_uncov = (float)unc * h * h;
     *hs = h;

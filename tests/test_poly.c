@@ -179,6 +179,23 @@ static void check_closed(const struct vigil_path *p)
     assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
 }
 
+/* The path contract of poly.h: no segment retraces the one before it (a
+ * heading change within about 1 degree of 180), closing vertex included.
+ * Such a fold stalls a UAV that aims past the vertex it reaches. */
+static void check_no_fold(const char *name, const struct vigil_path *p)
+{
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        struct vigil_pt a = p->pt[i == 0 ? p->n - 2u : i - 1u], v = p->pt[i], b = p->pt[i + 1u];
+        double ux = (double)v.x - a.x, uy = (double)v.y - a.y;
+        double wx = (double)b.x - v.x, wy = (double)b.y - v.y;
+        double dot = ux * wx + uy * wy, cr = ux * wy - uy * wx;
+        if (dot < 0.0 && fabs(cr) <= 0.02 * -dot) {
+            fail_msg("%s: the path folds back on itself at vertex %u (%.3f, %.3f)", name,
+                     (unsigned)i, (double)v.x, (double)v.y);
+        }
+    }
+}
+
 /* Fine sample (c / 4): every free point at least clearance + m + h from
  * every edge (so in F, h from F's boundary) is within c + h / sqrt 2 of the
  * path (poly.h's guarantee; h = stats.sample); returns the share within c. */
@@ -250,6 +267,7 @@ static void plan_and_check(const struct poly_case *c)
         fail_msg("%s: rc %d (%s)", c->name, rc, vigil_poly_why(&ws));
     }
     check_closed(&path);
+    check_no_fold(c->name, &path);
     check_segments(c, &path, &st);
     double share = check_coverage(c, &path, &st);
     assert_true(share > 0.99);
@@ -285,6 +303,7 @@ static void random_layouts(void **state)
         }
         planned++;
         check_closed(&path);
+        check_no_fold("random", &path);
         check_segments(&pc, &path, &st);
         (void)check_coverage(&pc, &path, &st);
     }

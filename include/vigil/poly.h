@@ -56,12 +56,20 @@
  *   the least T after repair is kept; ties keep the earlier candidate.
  *   4. coverage repair: on a grid of spacing h = c / 4 (sweep frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
- *      sample g in F farther than c from the path gets an out-and-back
- *      spur (straight or routed) from the nearest point q of the path
- *      (2 |qg| and three turns) or from an end v of that edge (2 |vg| and
- *      two turns: v already is one), whichever adds less time. Spurs only
- *      add to the path, so what was covered stays covered. Samples the
- *      path cannot reach (F not connected there) count as uncovered.
+ *      sample g in F farther than c from the path gets a spur (straight
+ *      or routed) from the nearest point q of the path (about 2 |qg| and
+ *      four turns) or from an end v of that edge (2 |vg| and three turns:
+ *      v already is one), whichever adds less time. The spur's tip is a
+ *      short crossing g1 g2 at g, perpendicular to its last leg (centred
+ *      on g with |g1 g2| = c / 2, or from or to g with c / 4; then c / 4
+ *      and c / 8: the first that lies in F), so the spur is a thin
+ *      triangle and never an out-and-back. Spurs only add to the path, so
+ *      what was covered stays covered. Samples the path cannot reach (F
+ *      not connected there, or no tip fits) count as uncovered.
+ *   Path contract: no segment retraces the one before it (no heading
+ *   change of 180 degrees, closing vertex included). A UAV that tracks
+ *   its arc length by projection and aims past each vertex it reaches
+ *   (agent.c) stalls at such a fold, where "past the vertex" lies behind.
  *   Q = L_opt / L with L_opt = A_free / (2 c) (eqs. 16-17), A_free the area
  *   of the area minus the obstacles (scanline integration between vertex
  *   levels, 4 points per level pair: exact when obstacle edges do not
