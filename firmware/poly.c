@@ -922,8 +922,8 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             if (best <= c2) {
                 continue;
             }
-            if (!seg_free_r(ws, g, g, ws->d)) {
-                unc++; /* clearance forbids reaching it */
+            if (ws->no_repair || !seg_free_r(ws, g, g, ws->d)) {
+                unc++; /* not repaired, or clearance forbids reaching it */
                 continue;
             }
             /* the nearest point q of the whole path */
@@ -1105,6 +1105,7 @@ static int prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws)
     ws->s = 2.0f * c * (1.0f - cfg->overlap); /* lanes 2c(1 - overlap) apart */
     ws->spd = cfg->speed;
     ws->tk = cfg->turn_s;
+    ws->no_repair = cfg->no_repair != 0u;
     return build_graph(ws);
 }
 

@@ -275,6 +275,15 @@ static void plan_and_check(const struct poly_case *c)
     assert_true(st.turns >= 2u && st.points == path.n);
     assert_true(fabsf(st.length - vigil_path_length(&path)) < 1e-3f * st.length);
     assert_true(st.time > st.length / cfg.speed);
+    /* without repair: no spur, and at least the repaired plan's uncovered
+     * area (the samples a spur would have fixed count instead) */
+    struct vigil_poly_stats sn;
+    cfg.no_repair = 1u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    check_closed(&path2);
+    check_no_fold(c->name, &path2);
+    assert_int_equal(sn.spurs, 0);
+    assert_true(sn.a_uncov >= st.a_uncov);
 }
 
 static void named_cases(void **state)

@@ -198,9 +198,25 @@ static double uncovered(const struct poly_case *c, double cc, const double *px,
 struct agg {
     unsigned n;
     double q, t, cells, turns, spurs, uncov, bq, bt, bcells, bturns, buncov;
+    double nq, nt, nturns, nuncov; /* the core without coverage repair */
 };
 
-static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int verbose)
+/* Path points in double, for uncovered() */
+static double cx[VIGIL_PATH_MAX_PTS], cy[VIGIL_PATH_MAX_PTS];
+static double path_uncovered(const struct poly_case *c, float cc)
+{
+    for (uint16_t i = 0; i < path.n; i++) {
+        cx[i] = path.pt[i].x;
+        cy[i] = path.pt[i].y;
+    }
+    return uncovered(c, cc, cx, cy, path.n);
+}
+
+/* The issue's comparison (core as planned, repaired, against the
+ * baseline, which is not) counts in *miss; the one at equal coverage (both
+ * without repair: the core with cfg.no_repair) in *miss_eq. */
+static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
+                   unsigned *miss_eq, int verbose)
 {
     struct vigil_poly_cfg cfg = cfg_of(c);
     struct vigil_poly_stats st;
@@ -230,13 +246,26 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int
     a->cells += st.cells;
     a->turns += st.turns;
     a->spurs += st.spurs;
-    static double cx[VIGIL_PATH_MAX_PTS], cy[VIGIL_PATH_MAX_PTS];
-    for (uint16_t i = 0; i < path.n; i++) {
-        cx[i] = path.pt[i].x;
-        cy[i] = path.pt[i].y;
-    }
-    a->uncov += uncovered(c, st.c, cx, cy, path.n);
+    a->uncov += path_uncovered(c, st.c);
     a->buncov += uncovered(c, st.c, br.pts_x, br.pts_y, br.points);
+    cfg.no_repair = 1u;
+    struct vigil_poly_stats sn;
+    rc = vigil_poly_plan(&cfg, &ws, &path, &sn);
+    if (rc != 0) {
+        (*miss_eq)++;
+        printf("  MISS (equal coverage) %s: core without repair rc %d (%s)\n", c->name, rc,
+               vigil_poly_why(&ws));
+    } else {
+        if (sn.q + 1e-6 < bq || sn.time > bt + 1e-3) {
+            (*miss_eq)++;
+            printf("  MISS (equal coverage) %s: core without repair Q %.4f T %.1f s, baseline "
+                   "Q %.4f T %.1f s\n", c->name, sn.q, sn.time, bq, bt);
+        }
+        a->nq += sn.q;
+        a->nt += sn.time;
+        a->nturns += sn.turns;
+        a->nuncov += path_uncovered(c, sn.c);
+    }
     a->bq += bq;
     a->bt += bt;
     a->bcells += br.cells;
@@ -246,7 +275,8 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss, int
 
 static int table(const char *host, const char *tgt)
 {
-    unsigned miss = 0;
+    unsigned miss = 0, miss_eq = 0;
+    struct agg all[N_CASES];
     printf("%-10s | %6s %8s %5s %5s %5s %7s %7s %7s | %6s %8s %5s %5s %7s\n", "case", "Q",
            "T (s)", "cells", "turns", "spurs", "uncov%", "host Mi", "M4 Mi", "base Q", "base T",
            "cells", "turns", "uncov%");
@@ -265,7 +295,7 @@ static int table(const char *host, const char *tgt)
                 snprintf(nm, sizeof nm, "random%u", i);
                 pc.name = nm;
             }
-            (void)compare(&pc, &a, &miss, k < PC_NAMED);
+            (void)compare(&pc, &a, &miss, &miss_eq, k < PC_NAMED);
         }
         double n = a.n ? a.n : 1;
         double hi = lookup(host, case_name(k)), ti = lookup(tgt, case_name(k));
@@ -276,6 +306,17 @@ static int table(const char *host, const char *tgt)
         if (k == PC_NAMED) {
             printf("(random: means over the %u of %u layouts both planned)\n", a.n, layouts);
         }
+        all[k] = a;
+    }
+    printf("\nat equal coverage: the core without coverage repair (cfg.no_repair) beside the "
+           "baseline\n%-10s | %6s %8s %5s %7s | %6s %8s %5s %7s\n", "case", "Q", "T (s)",
+           "turns", "uncov%", "base Q", "base T", "turns", "uncov%");
+    for (int k = 0; k < N_CASES; k++) {
+        const struct agg *a = &all[k];
+        double n = a->n ? a->n : 1;
+        printf("%-10s | %6.3f %8.1f %5.1f %7.2f | %6.3f %8.1f %5.1f %7.2f\n", case_name(k),
+               a->nq / n, a->nt / n, a->nturns / n, 100.0 * a->nuncov / n, a->bq / n, a->bt / n,
+               a->bturns / n, 100.0 * a->buncov / n);
     }
     for (int k = 0; k < PC_NAMED; k++) { /* the M4 budget: 50 M per plan */
         double ti = lookup(tgt, case_name(k));
@@ -285,9 +326,12 @@ static int table(const char *host, const char *tgt)
             miss++;
         }
     }
-    printf("bench-poly: %u target(s) missed (core Q >= baseline Q and core T <= baseline T on "
-           "every case and layout; every named case <= 50 M instructions on the M4)\n", miss);
-    return miss ? 1 : 0;
+    printf("bench-poly: %u target(s) missed (issue 11: core Q >= baseline Q and core T <= "
+           "baseline T on every case and layout, the core repaired and the baseline not; every "
+           "named case <= 50 M instructions on the M4)\n", miss);
+    printf("bench-poly: %u missed at equal coverage (the core without repair: Q >= baseline Q "
+           "and T <= baseline T on every case and layout)\n", miss_eq);
+    return (miss || miss_eq) ? 1 : 0;
 }
 
 static int find_case(const char *s)

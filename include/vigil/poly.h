@@ -131,6 +131,10 @@ struct vigil_poly_cfg {
     float clearance;              /* vehicle radius + margin, metres, >= 0  */
     float speed;                  /* v of the time cost, m/s, > 0           */
     float turn_s;                 /* k of the time cost, s per turn, >= 0   */
+    uint8_t no_repair;            /* 0: coverage repair (step 4); 1: none,
+                                     the samples it would repair count in
+                                     stats.a_uncov (comparisons at the
+                                     sweep's own coverage)                 */
 };
 
 struct vigil_poly_stats {
@@ -171,6 +175,7 @@ struct vigil_poly_ws {
     float bb[VIGIL_POLY_MAX_OBST + 1][4];        /* bounding boxes + d     */
     uint16_t n_poly;
     float tol, d, dpred, c, s, a_free, ext, spd, tk; /* spd, tk: cfg speed, turn_s */
+    uint8_t no_repair;                           /* cfg.no_repair          */
     /* per-lane scratch */
     float ix[VIGIL_POLY_MAX_VERTS + 1], ix2[VIGIL_POLY_MAX_VERTS + 1];
     float ys[VIGIL_POLY_MAX_TOTAL];
