@@ -233,31 +233,34 @@ int vigil_poly_check(const struct vigil_pt *p, uint16_t n, const char **why)
 
 /* ---- input preparation --------------------------------------------------- */
 
-/* Copy polygon p (n vertices) into ws->v in the local frame, CCW. */
+/* The reason a polygon is refused, with which polygon it is: [obstacle]
+ * [VIGIL_ERR_POLY_FEW - code] (the four codes are consecutive). */
+static const char *const poly_why[2][4] = {
+    {"area: fewer than 3 vertices", "area: two vertices coincide",
+     "area: self-intersecting (edges cross or touch)",
+     "area: zero area (thinner than the tolerance)"},
+    {"obstacle: fewer than 3 vertices", "obstacle: two vertices coincide",
+     "obstacle: self-intersecting (edges cross or touch)",
+     "obstacle: zero area (thinner than the tolerance)"}};
+VIGIL_STATIC_ASSERT(VIGIL_ERR_POLY_DUP == VIGIL_ERR_POLY_FEW - 1 &&
+                        VIGIL_ERR_POLY_SELF == VIGIL_ERR_POLY_FEW - 2 &&
+                        VIGIL_ERR_POLY_AREA == VIGIL_ERR_POLY_FEW - 3,
+                    "polygon codes consecutive");
+
+/* Copy polygon p (n vertices, 3 .. VIGIL_POLY_MAX_VERTS, finite, room in
+ * ws->v: prepare() checked) into ws->v in the local frame, CCW; obst: 0
+ * for the area, 1 for an obstacle. */
 static int add_poly(struct vigil_poly_ws *ws, const struct vigil_pt *p,
-                    uint16_t n, struct vigil_pt o, const char *what)
+                    uint16_t n, struct vigil_pt o, int obst)
 {
     uint16_t at = ws->first[ws->n_poly];
-    if (n < 3) {
-        ws->why = what[0] == 'a' ? "area: fewer than 3 vertices"
-                                 : "obstacle: fewer than 3 vertices";
-        return VIGIL_ERR_POLY_FEW;
-    }
-    if (n > VIGIL_POLY_MAX_VERTS) {
-        ws->why = "a polygon has more vertices than VIGIL_POLY_MAX_VERTS";
-        return VIGIL_ERR_LIMIT;
-    }
-    if ((uint32_t)at + n > VIGIL_POLY_MAX_TOTAL) {
-        ws->why = "more vertices in all than VIGIL_POLY_MAX_TOTAL";
-        return VIGIL_ERR_LIMIT;
-    }
     struct vigil_pt *q = &ws->v[at];
     for (uint16_t i = 0; i < n; i++) {
         q[i].x = p[i].x - o.x;
         q[i].y = p[i].y - o.y;
-        if (!isfinite(q[i].x) || !isfinite(q[i].y) ||
-            fabsf(q[i].x) > 10.0f * VIGIL_POLY_MAX_EXTENT ||
-            fabsf(q[i].y) > 10.0f * VIGIL_POLY_MAX_EXTENT) {
+        /* finite - finite may overflow to inf, which fails too */
+        if (!(fabsf(q[i].x) <= 10.0f * VIGIL_POLY_MAX_EXTENT &&
+              fabsf(q[i].y) <= 10.0f * VIGIL_POLY_MAX_EXTENT)) {
             ws->why = "obstacle vertex more than 10 VIGIL_POLY_MAX_EXTENT from the origin";
             return VIGIL_ERR_RANGE;
         }
@@ -267,24 +270,8 @@ static int add_poly(struct vigil_poly_ws *ws, const struct vigil_pt *p,
     struct vigil_pt zero = {0.0f, 0.0f};
     int rc = check_poly(q, n, zero, ws->tol, &a2, &w);
     if (rc != 0) {
-        /* the reason, with which polygon it is */
-        switch (rc) {
-        case VIGIL_ERR_POLY_DUP:
-            ws->why = what[0] == 'a' ? "area: two vertices coincide"
-                                     : "obstacle: two vertices coincide";
-            break;
-        case VIGIL_ERR_POLY_SELF:
-            ws->why = what[0] == 'a' ? "area: self-intersecting (edges cross or touch)"
-                                     : "obstacle: self-intersecting (edges cross or touch)";
-            break;
-        case VIGIL_ERR_POLY_AREA:
-            ws->why = what[0] == 'a' ? "area: zero area (thinner than the tolerance)"
-                                     : "obstacle: zero area (thinner than the tolerance)";
-            break;
-        default:
-            ws->why = w;
-            break;
-        }
+        int k = VIGIL_ERR_POLY_FEW - rc;
+        ws->why = k >= 0 && k < 4 ? poly_why[obst][k] : w;
         return rc;
     }
     if (a2 < 0.0f) { /* make it counter-clockwise */
@@ -774,7 +761,8 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
     return rc;
 }
 
-static void measure(const struct vigil_pt *t, uint16_t n, float *len, uint16_t *turns)
+static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
+                     float *len, uint16_t *turns)
 {
     float l = 0.0f;
     uint16_t k = 0;
@@ -789,6 +777,7 @@ static void measure(const struct vigil_pt *t, uint16_t n, float *len, uint16_t *
     }
     *len = l;
     *turns = k;
+    return l / ws->spd + ws->tk * (float)k; /* T = L / v + k x turns */
 }
 
 /* ---- coverage repair ------------------------------------------------------- */
@@ -1076,10 +1065,10 @@ static int prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws)
     ws->dpred = cfg->clearance + 0.5f * m;
     ws->n_poly = 0;
     ws->first[0] = 0;
-    int rc = add_poly(ws, cfg->area, cfg->n_area, o, "area");
+    int rc = add_poly(ws, cfg->area, cfg->n_area, o, 0);
     uint16_t at = 0;
     for (uint16_t i = 0; rc == 0 && i < cfg->n_obst; i++) {
-        rc = add_poly(ws, cfg->obst + at, cfg->obst_n[i], o, "obstacle");
+        rc = add_poly(ws, cfg->obst + at, cfg->obst_n[i], o, 1);
         at = (uint16_t)(at + cfg->obst_n[i]);
     }
     if (rc != 0) {
@@ -1240,8 +1229,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
             if (r2 == 0) {
                 float len;
                 uint16_t turns;
-                measure(ws->t, ws->n_t, &len, &turns);
-                float tc = len / cfg->speed + cfg->turn_s * (float)turns;
+                float tc = measure(ws, ws->t, ws->n_t, &len, &turns);
                 if (pass < na) {
                     ws->ang_t[a] = tc;
                 }
@@ -1277,8 +1265,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         }
         float len;
         uint16_t turns;
-        measure(ws->t, ws->n_t, &len, &turns);
-        float tc = len / cfg->speed + cfg->turn_s * (float)turns;
+        float tc = measure(ws, ws->t, ws->n_t, &len, &turns);
         if (tc < ws->best_time) {
             ws->best_time = tc;
             ws->best_angle = ws->ang[ws->cand_a[k]];
@@ -1309,7 +1296,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     if (stats != NULL) {
         float len;
         uint16_t turns;
-        measure(out->pt, out->n, &len, &turns);
+        float tc = measure(ws, out->pt, out->n, &len, &turns);
         stats->cells = ws->best_cells;
         stats->turns = turns;
         stats->points = out->n;
@@ -1325,7 +1312,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         stats->length = len;
         stats->l_opt = a_free / (2.0f * ws->c); /* eq. 16 */
         stats->q = len > 0.0f ? stats->l_opt / len : 0.0f; /* eq. 17 */
-        stats->time = len / cfg->speed + cfg->turn_s * (float)turns;
+        stats->time = tc;
         stats->origin_x = cfg->area[0].x;
         stats->origin_y = cfg->area[0].y;
     }
