@@ -9,9 +9,11 @@
  *                               cells, turns, spurs, instructions on host and
  *                               M4 (files HOST, TGT: "case count" lines), and
  *                               the baseline's (tools/poly_baseline.c) Q,
- *                               time cost, cells, turns beside it; exit 1 when
- *                               the core's Q is below the baseline's or its
- *                               time cost above it on any case or layout
+ *                               time cost, cells, turns beside it; then the
+ *                               same comparison with the core unrepaired
+ *                               (cfg.no_repair); exit 1 when the core's Q is
+ *                               below the baseline's or its time cost above
+ *                               it on any case or layout, in either table
  *   bench_poly plot CASE DIR    DIR/CASE.gp and data files: the polygons, the
  *                               core's path and the baseline's (gnuplot)
  *   bench_poly.elf (target)     plans every case on the Cortex-M4, prints
@@ -213,8 +215,8 @@ static double path_uncovered(const struct poly_case *c, float cc)
 }
 
 /* The issue's comparison (core as planned, repaired, against the
- * baseline, which is not) counts in *miss; the one at equal coverage (both
- * without repair: the core with cfg.no_repair) in *miss_eq. */
+ * baseline, which is not) counts in *miss; the one with neither repaired
+ * (the core with cfg.no_repair) in *miss_eq. */
 static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
                    unsigned *miss_eq, int verbose)
 {
@@ -253,12 +255,12 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
     rc = vigil_poly_plan(&cfg, &ws, &path, &sn);
     if (rc != 0) {
         (*miss_eq)++;
-        printf("  MISS (equal coverage) %s: core without repair rc %d (%s)\n", c->name, rc,
+        printf("  MISS (no repair) %s: core without repair rc %d (%s)\n", c->name, rc,
                vigil_poly_why(&ws));
     } else {
         if (sn.q + 1e-6 < bq || sn.time > bt + 1e-3) {
             (*miss_eq)++;
-            printf("  MISS (equal coverage) %s: core without repair Q %.4f T %.1f s, baseline "
+            printf("  MISS (no repair) %s: core without repair Q %.4f T %.1f s, baseline "
                    "Q %.4f T %.1f s\n", c->name, sn.q, sn.time, bq, bt);
         }
         a->nq += sn.q;
@@ -308,7 +310,7 @@ static int table(const char *host, const char *tgt)
         }
         all[k] = a;
     }
-    printf("\nat equal coverage: the core without coverage repair (cfg.no_repair) beside the "
+    printf("\nboth without coverage repair: the core with cfg.no_repair beside the "
            "baseline\n%-10s | %6s %8s %5s %7s | %6s %8s %5s %7s\n", "case", "Q", "T (s)",
            "turns", "uncov%", "base Q", "base T", "turns", "uncov%");
     for (int k = 0; k < N_CASES; k++) {
@@ -329,7 +331,7 @@ static int table(const char *host, const char *tgt)
     printf("bench-poly: %u target(s) missed (issue 11: core Q >= baseline Q and core T <= "
            "baseline T on every case and layout, the core repaired and the baseline not; every "
            "named case <= 50 M instructions on the M4)\n", miss);
-    printf("bench-poly: %u missed at equal coverage (the core without repair: Q >= baseline Q "
+    printf("bench-poly: %u missed without repair (the core with cfg.no_repair: Q >= baseline Q "
            "and T <= baseline T on every case and layout)\n", miss_eq);
     return (miss || miss_eq) ? 1 : 0;
 }

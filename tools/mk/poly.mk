@@ -3,8 +3,9 @@
 #
 #   make bench-poly    per polygon case: Q, time cost, cells, turns, spurs,
 #                      instructions (host: callgrind; M4: QEMU -icount) and
-#                      the baseline's Q, time cost, cells, turns beside them;
-#                      exits 1 when a target is missed
+#                      the baseline's Q, time cost, cells, turns beside them,
+#                      then the same with the core unrepaired
+#                      (cfg.no_repair); exits 1 when a target is missed
 #   make poly-figure   out/plan/<case>.png: polygons, core and baseline paths
 
 POLY_BENCH_HOST := $(BUILD)/rel/bench_poly
