@@ -690,6 +690,49 @@ static struct vigil_pt lane_end(const struct vigil_poly_ws *ws, uint16_t i, int 
     return unrot(ws, side ? l->x1 : l->x0, ws->ln_y[l->lane]);
 }
 
+/* Take the folds out of tour ws->t (closed): where the path turns back
+ * onto the line it came along (heading change within 3 degrees of 180:
+ * |u x w| <= 0.05 (-u . w)), a UAV that aims past the vertex it reaches
+ * would aim behind itself and stall (see spur()). After such a vertex v,
+ * a point v' = v + w n is inserted, n normal to the incoming edge, on the
+ * side the outgoing edge leans to, w = c / 4, c / 8, c / 16, c / 32, then
+ * the same on the other side: the first with both new legs in F (narrow
+ * dead ends need the small ones): two turns of about 90 degrees
+ * instead. What the moved leg no longer covers, repair (step 4) adds. */
+static int unfold(struct vigil_poly_ws *ws)
+{
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        struct vigil_pt a = ws->t[i == 0 ? ws->n_t - 2u : i - 1u], v = ws->t[i], b = ws->t[i + 1u];
+        float ux = v.x - a.x, uy = v.y - a.y, wx = b.x - v.x, wy = b.y - v.y;
+        float cr = ux * wy - uy * wx, dt = ux * wx + uy * wy, ul = sqrtf(ux * ux + uy * uy);
+        if (!(dt < 0.0f && fabsf(cr) <= -0.05f * dt) || !(ul > 0.0f)) {
+            continue;
+        }
+        struct vigil_pt q = v;
+        bool ok = false;
+        for (uint16_t m = 0; m < 8u && !ok; m++) {
+            float k = ws->c * 0.25f / (float)(1u << (m & 3u)) / ul;
+            k = ((cr < 0.0f) != (m >= 4u)) ? -k : k; /* n = (-uy, ux) / ul */
+            q.x = v.x - k * uy;
+            q.y = v.y + k * ux;
+            ok = seg_free(ws, v, q) && seg_free(ws, q, b);
+        }
+        if (!ok) {
+            continue; /* left as it is: test_poly's contract check finds it */
+        }
+        if (ws->n_t >= VIGIL_POLY_MAX_PTS) {
+            ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices";
+            return VIGIL_ERR_LIMIT;
+        }
+        for (uint16_t j = ws->n_t; j > i + 1u; j--) {
+            ws->t[j] = ws->t[j - 1u];
+        }
+        ws->t[i + 1u] = q;
+        ws->n_t++;
+    }
+    return 0;
+}
+
 /* One candidate tour of the current sweep from start cell s0. */
 static int tour(struct vigil_poly_ws *ws, uint16_t s0)
 {
@@ -755,10 +798,10 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
         return VIGIL_ERR_INFEASIBLE;
     }
     int rc = join(ws, ws->t[0]);
-    if (rc == 0 && ws->n_t < 3u) { /* one lane: out and back */
+    if (rc == 0 && ws->n_t < 3u) { /* one lane: out and back (unfolded) */
         rc = push(ws, ws->t[0]);
     }
-    return rc;
+    return rc != 0 ? rc : unfold(ws);
 }
 
 static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
@@ -960,6 +1003,15 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
         }
     }
     ws->n_t = n;
+    /* a routed spur from an edge's end may leave along that edge and
+     * return along it, and so fold there: the same side steps again. On
+     * an exact out-and-back the moved leg retraced the incoming one, so
+     * no sample loses its cover; on a fold up to 3 degrees off, a sliver
+     * beside the moved leg can (not rechecked). */
+    int rc = unfold(ws);
+    if (rc != 0) {
+        return rc;
+    }
     *spurs = ns;
     *a_uncov = (float)unc * h * h;
     *hs = h;

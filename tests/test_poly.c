@@ -190,8 +190,10 @@ static void check_no_fold(const char *name, const struct vigil_path *p)
         double wx = (double)b.x - v.x, wy = (double)b.y - v.y;
         double dot = ux * wx + uy * wy, cr = ux * wy - uy * wx;
         if (dot < 0.0 && fabs(cr) <= 0.02 * -dot) {
-            fail_msg("%s: the path folds back on itself at vertex %u (%.3f, %.3f)", name,
-                     (unsigned)i, (double)v.x, (double)v.y);
+            fail_msg("%s: the path folds back on itself at vertex %u of %u: (%.3f, %.3f) "
+                     "(%.3f, %.3f) (%.3f, %.3f)", name, (unsigned)i, (unsigned)p->n,
+                     (double)a.x, (double)a.y, (double)v.x, (double)v.y, (double)b.x,
+                     (double)b.y);
         }
     }
 }
@@ -312,7 +314,11 @@ static void random_layouts(void **state)
         }
         planned++;
         check_closed(&path);
-        check_no_fold("random", &path);
+        char nm[24] = "random";
+        nm[6] = (char)('0' + k / 10u % 10u);
+        nm[7] = (char)('0' + k % 10u);
+        nm[8] = '\0';
+        check_no_fold(nm, &path);
         check_segments(&pc, &path, &st);
         (void)check_coverage(&pc, &path, &st);
     }

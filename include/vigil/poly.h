@@ -43,7 +43,12 @@
  *        it lies in F, else with the shortest route through the corner
  *        nodes (the bulging corners of F, offset d + m off the polygon's
  *        corner along the bisector; visibility graph, Dijkstra);
- *        finally return to the start.
+ *        finally return to the start. Where the tour turns back onto
+ *        the line it came along (heading change within 3 degrees of
+ *        180), a side step of c / 4 (else c / 8, c / 16, c / 32; on
+ *        either side: the first that lies in F) normal to the incoming
+ *        edge is inserted: two turns of about 90 degrees (see the path
+ *        contract below).
  *   Candidates: every distinct edge direction of the polygons plus
  *   VIGIL_POLY_FIXED_ANGLES evenly spaced directions, each toured from its
  *   first cell, and the VIGIL_POLY_REFINE best of them from
@@ -67,9 +72,11 @@
  *      what was covered stays covered. Samples the path cannot reach (F
  *      not connected there, or no tip fits) count as uncovered.
  *   Path contract: no segment retraces the one before it (no heading
- *   change of 180 degrees, closing vertex included). A UAV that tracks
- *   its arc length by projection and aims past each vertex it reaches
- *   (agent.c) stalls at such a fold, where "past the vertex" lies behind.
+ *   change within 3 degrees of 180, closing vertex included; a fold no
+ *   side step fits is left, and tests/test_poly.c fails on it). A UAV
+ *   that tracks its arc length by projection and aims past each vertex
+ *   it reaches (agent.c) stalls at such a fold, where "past the vertex"
+ *   lies behind.
  *   Q = L_opt / L with L_opt = A_free / (2 c) (eqs. 16-17), A_free the area
  *   of the area minus the obstacles (scanline integration between vertex
  *   levels, 4 points per level pair: exact when obstacle edges do not
