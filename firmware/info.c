@@ -9,6 +9,7 @@
  * moves per event.
  */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "vigil/info.h"
 
@@ -18,25 +19,48 @@ void vigil_info_init(struct vigil_info *info)
     memset(info, 0, sizeof *info);
 }
 
-static uint32_t f32_bits(float f)
+/* Slot of event_id, or VIGIL_EVENT_MAX. */
+static unsigned ev_slot(const struct vigil_info *info, uint16_t event_id)
 {
-    uint32_t u;
-    memcpy(&u, &f, sizeof u);
-    return u;
+    VIGIL_ASSERT(info != NULL);
+    unsigned i = 0;
+    while (i < info->n_ev && i < VIGIL_EVENT_MAX && info->ev[i].id != event_id) {
+        i++;
+    }
+    return i < info->n_ev ? i : VIGIL_EVENT_MAX;
+}
+
+/* Join the life cycle l into d's (info.h: the larger word). step (a heard
+ * chunk): move at most one phase, so a resolution over a seen entry
+ * becomes the claim it implies (same generation and holder). */
+static void life_join(struct vigil_event *d, uint32_t l, int step)
+{
+    if (l > d->life) {
+        if (step && VIGIL_EV_PHASE(l) > VIGIL_EV_PHASE(d->life) + 1u) {
+            l -= (uint32_t)1 << 22; /* resolved -> claimed */
+        }
+        d->life = l;
+    }
 }
 
 /* Add one sighting to the table (policy in info.h): 1 new id stored, 0 id
  * known (a local sighting replaces a teammate's), or VIGIL_ERR_NOSPC (full;
  * unchanged). A local sighting in a full table takes the place of the
- * teammate's entry heard last; heard ones never evict anything. */
-static int ev_join(struct vigil_info *info, const struct vigil_event *e, int local)
+ * teammate's entry heard last; heard ones never evict anything. The life
+ * cycle is joined in every case (step: see life_join). */
+static int ev_join(struct vigil_info *info, const struct vigil_event *e, int local,
+                   int step)
 {
     unsigned n = info->n_ev;
     for (unsigned i = 0; i < n; i++) {
-        if (info->ev[i].id == e->id) {
-            if (local && info->ev[i].by != e->by) {
-                info->ev[i] = *e;
+        struct vigil_event *d = &info->ev[i];
+        if (d->id == e->id) {
+            uint32_t l = d->life;
+            if (local && d->by != e->by) {
+                *d = *e;
+                d->life = l;
             }
+            life_join(d, e->life, step);
             return 0;
         }
     }
@@ -51,7 +75,10 @@ static int ev_join(struct vigil_info *info, const struct vigil_event *e, int loc
         n--;
         memmove(&info->ev[k - 1], &info->ev[k], (n - (k - 1)) * sizeof info->ev[0]);
     }
-    info->ev[n] = *e;
+    struct vigil_event *d = &info->ev[n];
+    *d = *e;
+    d->life = 0u;
+    life_join(d, e->life, step);
     info->n_ev = (uint8_t)(n + 1);
     return 1;
 }
@@ -69,14 +96,31 @@ void vigil_info_fuse(struct vigil_info *dst, const struct vigil_info *src)
     }
     unsigned n = src->n_ev < VIGIL_EVENT_MAX ? src->n_ev : VIGIL_EVENT_MAX;
     for (unsigned k = 0; k < n; k++) {
-        (void)ev_join(dst, &src->ev[k], 0);
+        (void)ev_join(dst, &src->ev[k], 0, 0);
     }
+}
+
+static int id_bad(uint16_t id)
+{
+    return id == VIGIL_SENDER_NONE || id == VIGIL_SENDER_BROADCAST;
+}
+
+/* A well-formed life cycle (info.h): 0, or phase 1 or 2 with a valid
+ * holder. life - (1 << 22) wraps for 0, so one unsigned test checks the
+ * phase; id_bad the holder. */
+static int life_bad(uint32_t life)
+{
+    return life != 0u && ((life - ((uint32_t)1 << 22)) >= ((uint32_t)2 << 22) ||
+                          id_bad(VIGIL_EV_HOLDER(life)));
 }
 
 static int ev_valid(const struct vigil_event *e)
 {
-    if (e->by == VIGIL_SENDER_NONE || e->by == VIGIL_SENDER_BROADCAST) {
+    if (id_bad(e->by)) {
         return VIGIL_ERR_ID;
+    }
+    if (life_bad(e->life)) {
+        return VIGIL_ERR_RANGE;
     }
     if (!isfinite(e->x * 0.0f + e->y * 0.0f)) { /* x * 0: 0 if finite, else NaN */
         return VIGIL_ERR_NONFINITE;
@@ -90,21 +134,65 @@ int vigil_info_note(struct vigil_info *info, const struct vigil_event *e)
         return VIGIL_ERR_INVAL;
     }
     int rc = ev_valid(e);
-    return rc != 0 ? rc : ev_join(info, e, 1);
+    return rc != 0 ? rc : ev_join(info, e, 1, 0);
+}
+
+const struct vigil_event *vigil_info_find(const struct vigil_info *info,
+                                          uint16_t event_id)
+{
+    unsigned i = ev_slot(info, event_id);
+    return i < VIGIL_EVENT_MAX ? &info->ev[i] : NULL;
 }
 
 int vigil_info_knows(const struct vigil_info *info, uint16_t event_id)
 {
+    return vigil_info_find(info, event_id) != NULL;
+}
+
+int vigil_info_life(struct vigil_info *info, uint16_t event_id, uint32_t life)
+{
     VIGIL_ASSERT(info != NULL);
-    for (unsigned i = 0; i < info->n_ev && i < VIGIL_EVENT_MAX; i++) {
-        if (info->ev[i].id == event_id) {
-            return 1;
-        }
+    unsigned i = ev_slot(info, event_id);
+    if (i >= VIGIL_EVENT_MAX || life_bad(life)) {
+        return VIGIL_ERR_RANGE;
     }
-    return 0;
+    struct vigil_event *d = &info->ev[i];
+    uint32_t was = d->life;
+    life_join(d, life, 0);
+    return d->life != was;
 }
 
 /* ---- chunks ---------------------------------------------------------------- */
+
+/* An event on the wire is its five 32-bit words in little-endian order
+ * (info.h). On a little-endian machine whose struct has exactly that
+ * layout (checked below) that is a plain copy, which saves the flash of
+ * the word-by-word codec; elsewhere the portable codec runs. */
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+VIGIL_STATIC_ASSERT(sizeof(struct vigil_event) == VIGIL_INFO_EVENT_BYTES &&
+                        offsetof(struct vigil_event, by) == 2 &&
+                        offsetof(struct vigil_event, t_ms) == 4 &&
+                        offsetof(struct vigil_event, x) == 8 &&
+                        offsetof(struct vigil_event, y) == 12 &&
+                        offsetof(struct vigil_event, life) == 16,
+                    "struct vigil_event must have the wire layout");
+static void ev_put(uint8_t *p, const struct vigil_event *e)
+{
+    memcpy(p, e, VIGIL_INFO_EVENT_BYTES);
+}
+
+static void ev_get(const uint8_t *p, struct vigil_event *e)
+{
+    memcpy(e, p, VIGIL_INFO_EVENT_BYTES);
+}
+#else
+static uint32_t f32_bits(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
 
 static void ev_put(uint8_t *p, const struct vigil_event *e)
 {
@@ -112,6 +200,7 @@ static void ev_put(uint8_t *p, const struct vigil_event *e)
     vigil_le32_put(p + 4, e->t_ms);
     vigil_le32_put(p + 8, f32_bits(e->x));
     vigil_le32_put(p + 12, f32_bits(e->y));
+    vigil_le32_put(p + 16, e->life);
 }
 
 static void ev_get(const uint8_t *p, struct vigil_event *e)
@@ -124,7 +213,9 @@ static void ev_get(const uint8_t *p, struct vigil_event *e)
     memcpy(&e->x, &w, sizeof w);
     w = vigil_le32_get(p + 12);
     memcpy(&e->y, &w, sizeof w);
+    e->life = vigil_le32_get(p + 16);
 }
+#endif
 
 int vigil_info_chunk_encode(const struct vigil_info *info, uint16_t *cursor,
                             uint8_t *buf, size_t cap)
@@ -189,14 +280,22 @@ int vigil_info_chunk_apply(struct vigil_info *info, const uint8_t *payload,
     }
     const uint8_t *evp = payload + 3 + cnt;
     struct vigil_event e;
-    for (size_t k = 0; k < nev; k++) {
-        ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
-        int rc = ev_valid(&e);
-        if (rc != 0) {
-            return rc;
+    int refused = 0, raises = 0;
+    /* pass 0 validates every event (nothing changes if one is bad), pass 1
+     * joins them */
+    for (unsigned pass = 0; pass < 2; pass++) {
+        for (size_t k = 0; k < nev; k++) {
+            ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
+            if (pass) {
+                refused += ev_join(info, &e, 0, 1) < 0;
+                continue;
+            }
+            int rc = ev_valid(&e);
+            if (rc != 0) {
+                return rc;
+            }
         }
     }
-    int refused = 0, raises = 0;
     for (size_t i = 0; i < cnt; i++) {
         if (payload[2 + i] > info->v[off + i]) {
             if (raises < VIGIL_INFO_RAISE_MAX) {
@@ -206,10 +305,6 @@ int vigil_info_chunk_apply(struct vigil_info *info, const uint8_t *payload,
                 refused++; /* deferred: the sender's next pass carries it */
             }
         }
-    }
-    for (size_t k = 0; k < nev; k++) {
-        ev_get(evp + VIGIL_INFO_EVENT_BYTES * k, &e);
-        refused += ev_join(info, &e, 0) < 0;
     }
     return refused;
 }

@@ -188,6 +188,34 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                    "n_live_end = %d\n",
                 last->phmax, last->seg, last->part, last->nlive);
     }
+    /* -- sweep: steady path idleness, two ways (the end-of-run value above
+     * is one instant: some UAV between L_i / v_i and 2 L_i / v_i):
+     *   path_hmax_conv: the largest max path idleness of the samples while
+     *     the team is converged, from the convergence after each
+     *     disturbance (start, join, failure, ...) to the next one; -1 if it
+     *     never converged;
+     *   path_hmax_late: the same over the second half of the run (after
+     *     the warm-up), converged or not.
+     * And the eq. (15) bound 2 L / sum v of the live team at the end. */
+    if (c->n_smp > 0 && !c->grid) {
+        double ph = -1.0, late = -1.0, half = 0.5 * dur > w0 ? 0.5 * dur : w0;
+        for (int d = 0; d < c->n_dist; d++) {
+            if (c->dist[d].conv < 0)
+                continue;
+            double t0 = c->dist[d].t + c->dist[d].conv;
+            double t1 = d + 1 < c->n_dist ? c->dist[d + 1].t : 1e300;
+            for (int k = 0; k < c->n_smp; k++)
+                if (c->smp[k].t >= t0 && c->smp[k].t < t1 && c->smp[k].phmax > ph)
+                    ph = c->smp[k].phmax;
+        }
+        for (int k = 0; k < c->n_smp; k++)
+            if (c->smp[k].t >= half && c->smp[k].phmax > late)
+                late = c->smp[k].phmax;
+        const struct sample *last = &c->smp[c->n_smp - 1];
+        fprintf(r, "path_hmax_conv = %.3f\npath_hmax_late = %.3f\npath_eq15_end = %.3f\n", ph,
+                late, last->sumv > 0 ? 2.0 * c->L / last->sumv : -1.0);
+    }
+    /* -- end sweep */
     if (!c->grid && c->nodes.n > 1) {
         fprintf(f, "\nNode idleness (patrolling_sim metric set: %d nodes every %.2f m of the "
                    "path, whole run;\n  interferences: UAVs closer than %.1f m, at most one "
@@ -270,6 +298,40 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(f, "Radio: %llu deliveries REFUSED (no memory to queue them)\n",
                 (unsigned long long)rs->refused);
     fprintf(r, "frames_refused = %llu\n", (unsigned long long)rs->refused);
+    /* -- radio models (radio.h): only when one is on, so disk runs keep
+     * their outputs byte for byte -- */
+    if (radio_models_on(&c->radio)) {
+        char desc[600];
+        radio_describe(&c->radio, desc, sizeof desc);
+        fprintf(f, "Radio model: %s\n", desc);
+        fprintf(f, "Radio models: %llu occluded (disk), %llu through walls (path loss), %llu lost "
+                   "to path loss, %llu to bursts, %llu collided, %llu half-duplex; carrier sense "
+                   "%llu deferred, %llu skipped; %llu frames dropped (tick full)\n",
+                (unsigned long long)rs->occluded, (unsigned long long)rs->walled,
+                (unsigned long long)rs->pl_lost,
+                (unsigned long long)rs->burst_lost, (unsigned long long)rs->collided,
+                (unsigned long long)rs->halfduplex, (unsigned long long)rs->csma_defer,
+                (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop);
+        fprintf(r, "radio_model = %s\nradio_occlusion = %d\nradio_burst = %d\n"
+                   "radio_bitrate = %.0f\nradio_csma = %d\n",
+                c->radio.cfg.model ? "pathloss" : "disk", c->radio.cfg.occlusion,
+                c->radio.cfg.burst, c->radio.cfg.bitrate, c->radio.cfg.csma);
+        if (c->radio.cfg.model) {
+            int l;
+            fprintf(r, "radio_range50_32 = %.3f\nradio_range50_255 = %.3f\n",
+                    radio_pl_range50(&c->radio.cfg, 32, &l), radio_pl_range50(&c->radio.cfg, 255, &l));
+        }
+        fprintf(r, "frames_walled = %llu\n", (unsigned long long)rs->walled);
+        fprintf(r, "frames_occluded = %llu\nframes_pl_lost = %llu\nframes_burst_lost = %llu\n"
+                   "frames_collided = %llu\nframes_halfduplex = %llu\ncsma_deferred = %llu\n"
+                   "csma_skipped = %llu\nframes_air_dropped = %llu\nframes_lost = %llu\n",
+                (unsigned long long)rs->occluded, (unsigned long long)rs->pl_lost,
+                (unsigned long long)rs->burst_lost, (unsigned long long)rs->collided,
+                (unsigned long long)rs->halfduplex, (unsigned long long)rs->csma_defer,
+                (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop,
+                (unsigned long long)rs->lost);
+    }
+    /* -- end radio models -- */
     if (c->o.remote)
         fprintf(f, "Agents (vigil-node stats): %llu frames accepted, %llu rejected; %llu "
                    "deliveries were corrupted\n",
@@ -293,6 +355,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             (unsigned long long)c->rx_corrupt_ok, count_live(c),
             (unsigned long long)REJ(c, VIGIL_ERR_CRC), (unsigned long long)REJ(c, VIGIL_ERR_REPLAY),
             (unsigned long long)REJ(c, VIGIL_ERR_AUTH));
+    respond_report(c, nc, c->twin, f, r); /* responding (respond.c) */
 }
 
 static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)
@@ -319,6 +382,51 @@ static void write_info(const struct world *w, const char *mode, FILE *f)
                     w->in[k].t_detect, w->u[i].t_know[k]);
 }
 
+/* -- swarm.gif: swarm.txt and intruders.csv for tools/plot_swarm.sh, and
+ * one summary line saying how the animation is sampled (output.h). */
+static int write_anim(const struct world *c, const char *dir, FILE *f)
+{
+    const struct sim_scenario *sc = c->sc;
+    double dur = (double)c->nticks * sc->tick_ms / 1000.0;
+    double smp = (double)c->sample_ticks * sc->tick_ms / 1000.0;
+    /* smallest k with dur / (k smp) <= SIM_GIF_MAX_FRAMES */
+    double k = ceil(dur / (smp * SIM_GIF_MAX_FRAMES) - 1e-9);
+    if (k < 1)
+        k = 1;
+    double every = k * smp;
+    long frames = (long)floor(dur / every + 1e-9);
+    if (sc->gif)
+        fprintf(f, "\nAnimation: swarm.gif, %ld frames, one every %.1f s of simulated time "
+                   "(%.0f x the %.1f s sample period; at most %d frames, SIM_GIF_MAX_FRAMES)\n",
+                frames, every, k, smp, SIM_GIF_MAX_FRAMES);
+    else
+        fprintf(f, "\nAnimation: off ([output] gif = 0 or --no-gif)\n");
+    FILE *a = open_in(dir, "swarm.txt"), *in = open_in(dir, "intruders.csv");
+    int rc = (a && in) ? 0 : -1;
+    if (rc == 0) {
+        fprintf(a, "gif = %d\nframes = %ld\nframe_every = %.3f\nmax_frames = %d\n"
+                   "duration = %.3f\nsample = %.3f\nrcomm = %.4f\nc = %.4f\nz = %.3f\n"
+                   "n_uav = %d\ngrid = %d\narea = %.3f %.3f %.3f %.3f\n",
+                sc->gif, frames, every, SIM_GIF_MAX_FRAMES, dur, smp, (double)sc->radio.rcomm,
+                (double)c->c, (double)sc->z, c->n, c->grid, (double)sc->area.x0,
+                (double)sc->area.y0, (double)sc->area.x1, (double)sc->area.y1);
+        if (c->grid)
+            fprintf(a, "grid_w = %d\ngrid_h = %d\ngrid_cell = %.4f\ngrid_d = %d\n",
+                    sc->grid.w, sc->grid.h, (double)sc->grid.cell, sc->grid.d);
+        fprintf(in, "id;x;y;t_appear;t_detect;by;t_all\n");
+        for (int i = 0; i < c->n_in; i++)
+            fprintf(in, "%d;%.3f;%.3f;%.1f;%.1f;%d;%.1f\n", c->in[i].id, (double)c->in[i].x,
+                    (double)c->in[i].y, c->in[i].t_appear, c->in[i].t_detect, c->in[i].by,
+                    c->in[i].t_all);
+    }
+    if (a && fclose(a) != 0)
+        rc = -1;
+    if (in && fclose(in) != 0)
+        rc = -1;
+    return rc;
+}
+/* -- end swarm.gif */
+
 int sim_write_outputs(const struct world *c, const struct world *nc, const char *dir,
                       FILE *to)
 {
@@ -326,9 +434,12 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     FILE *ts = open_in(dir, "timeseries.csv"), *inf = open_in(dir, "info.csv");
     FILE *pa = open_in(dir, "path.csv"), *ob = open_in(dir, "obstacles.csv");
     FILE *hm = open_in(dir, "heatmap.csv");
-    int rc = (f && r && ts && inf && pa && ob && hm) ? 0 : -1;
+    FILE *rt = c->resp.on ? open_in(dir, "respond.csv") : NULL; /* responding */
+    int rc = (f && r && ts && inf && pa && ob && hm && (rt || !c->resp.on)) ? 0 : -1;
     if (rc == 0) {
         summary(c, nc, f, r);
+        if (write_anim(c, dir, f) != 0) /* -- swarm.gif */
+            rc = -1;
         write_timeseries(c, nc, ts);
         fprintf(inf, "mode;intruder;uav;t_detect;t_know\n");
         write_info(c, "coop", inf);
@@ -406,6 +517,11 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     if (pa) fclose(pa);
     if (ob) fclose(ob);
     if (hm) fclose(hm);
+    if (rt) {
+        if (rc == 0)
+            respond_write_timeline(c, nc, rt);
+        fclose(rt);
+    }
     if (rc == 0 && to) {
         char p[512];
         snprintf(p, sizeof p, "%s/summary.txt", dir);

@@ -14,13 +14,18 @@
 #include "vigil/err.h"
 #include "vigil/plan.h"
 #include "vigil/poly.h"
+#include "vigil/rng.h" /* -- sweep: [team] */
+#include "radio.h" /* the radio models' defaults (macros only) */
 #include "../tools/mapload.h"
 
 enum { SEC_NONE, SEC_WORLD, SEC_AREA, SEC_AGENT, SEC_RADIO, SEC_METRICS,
-       SEC_UAV, SEC_EVENT, SEC_GRID };
+       SEC_UAV, SEC_EVENT, SEC_GRID,
+       SEC_OUTPUT /* -- [output] (swarm.gif switch) */,
+       SEC_TEAM /* -- sweep */ };
 
 static const char *const sec_names[] = { "", "world", "area", "agent", "radio",
-                                         "metrics", "uav", "event", "grid" };
+                                         "metrics", "uav", "event", "grid",
+                                         "output", "team" /* -- sweep */ };
 
 struct pctx {
     struct sim_scenario *sc;
@@ -144,8 +149,8 @@ static int numi(struct pctx *c, const char *v, long lo, long hi, int *out)
 static int nums_in(struct pctx *c, const char *v, int n, double lo, double hi, float *out)
 {
     char buf[SIM_MAX_LINE + 1];
-    float tmp[4];
-    if (n < 1 || n > 4)
+    float tmp[5];
+    if (n < 1 || n > 5)
         return fail(c, "internal: %d numbers", n);
     if (strlen(v) >= sizeof buf)
         return fail(c, "value too long");
@@ -364,7 +369,7 @@ static int poly_kv_area(struct pctx *c, const char *k, const char *v)
 
 /* The polygon plan (vigil_poly_plan), back in the scenario's frame. The
  * time cost uses v = the mean vmax of the UAVs and k = 2 s per turn;
- * clearance and overlap are 0 (the UAVs are points in this harness). */
+ * clearance and overlap are [area] clearance and overlap, as for rect. */
 static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
                          char *why, size_t whycap)
 {
@@ -405,7 +410,7 @@ static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path,
     struct vigil_poly_cfg cfg = {
         .area = area, .n_area = (uint16_t)na, .obst = ob, .obst_n = obn,
         .n_obst = (uint16_t)no, .z = sc->z, .theta = sc->theta, .a_max = sc->a_max,
-        .overlap = 0.0f, .clearance = 0.0f,
+        .overlap = sc->overlap, .clearance = sc->clearance,
         .speed = sc->n_uav > 0 ? (float)(v / sc->n_uav) : 1.0f, .turn_s = 2.0f,
     };
     struct vigil_poly_ws *ws = malloc(sizeof *ws);
@@ -480,13 +485,31 @@ static int kv_area(struct pctx *c, const char *k, const char *v)
         return 0;
     }
     if (!strcmp(k, "obstacle")) {
-        float r[4];
+        float r[5];
         if (sc->n_obst >= SIM_MAX_OBST)
             return fail(c, "more than %d obstacles", SIM_MAX_OBST);
-        if (nums(c, v, 4, r) != 0)
+        /* -- radio models: an optional fifth number, the height -- */
+        int nn = 0;
+        for (const char *q = v; *q;) {
+            while (*q == ' ' || *q == ',' || *q == '\t')
+                q++;
+            if (!*q)
+                break;
+            nn++;
+            while (*q && *q != ' ' && *q != ',' && *q != '\t')
+                q++;
+        }
+        if (nn == 5) {
+            if (nums(c, v, 5, r) != 0)
+                return -1;
+            if (!(r[4] >= 0.01f && r[4] <= 1e4f))
+                return fail(c, "height %g outside [0.01, 10000]", (double)r[4]);
+        } else if (nums(c, v, 4, r) != 0) {
             return -1;
+        }
         if (!(r[2] > r[0] && r[3] > r[1]))
             return fail(c, "need x0 < x1 and y0 < y1");
+        sc->obst_h[sc->n_obst] = nn == 5 ? r[4] : INFINITY;
         sc->obst[sc->n_obst++] = (struct sim_rect){ r[0], r[1], r[2], r[3] };
         return 0;
     }
@@ -510,6 +533,12 @@ static int kv_area(struct pctx *c, const char *k, const char *v)
         static const char *const m[] = { "paper", "merged" };
         return choice(c, v, m, 2, &sc->plan_method);
     }
+    /* -- plan: sensing and safety parameters of the planner (vigil/plan.h) */
+    if (!strcmp(k, "overlap"))
+        return numf(c, v, 0.0, 0.9, &sc->overlap);
+    if (!strcmp(k, "clearance"))
+        return numf(c, v, 0.0, 1e4, &sc->clearance);
+    /* -- end plan */
     if (!strcmp(k, "point")) {
         if (sc->n_pts >= SIM_MAX_POINTS)
             return fail(c, "more than %d points", SIM_MAX_POINTS);
@@ -538,6 +567,11 @@ static int kv_agent(struct pctx *c, const char *k, const char *v)
         return numi(c, v, 1, 600000, &sc->info_ms);
     if (!strcmp(k, "contact_ms"))
         return numi(c, v, 1, 600000, &sc->contact_ms);
+    /* ---- responding (issue 13) ---- */
+    if (!strcmp(k, "dwell"))
+        return num(c, v, 0, 86400, &sc->dwell);
+    if (!strcmp(k, "lease"))
+        return num(c, v, 1, 86400, &sc->lease);
     return fail(c, "unknown key");
 }
 
@@ -574,6 +608,59 @@ static int kv_radio(struct pctx *c, const char *k, const char *v)
         r->use_key = 1;
         return 0;
     }
+    /* -- radio models (radio.h) -- */
+    if (!strcmp(k, "model")) {
+        static const char *const m[] = { "disk", "pathloss" };
+        return choice(c, v, m, 2, &r->model);
+    }
+    if (!strcmp(k, "occlusion"))
+        return numi(c, v, 0, 1, &r->occlusion);
+    static const struct { const char *k; double lo, hi; size_t off; } pl[] = {
+        { "tx_power", -100, 60, offsetof(struct sim_radio, tx_dbm) },
+        { "l0", 0, 200, offsetof(struct sim_radio, l0_db) },
+        { "exponent", 1, 8, offsetof(struct sim_radio, exponent) },
+        { "sigma", 0, 30, offsetof(struct sim_radio, sigma_db) },
+        { "noise_floor", -200, 0, offsetof(struct sim_radio, noise_dbm) },
+        { "sensitivity", -200, 0, offsetof(struct sim_radio, sens_dbm) },
+        { "max_range", 0.01, 1e5, offsetof(struct sim_radio, max_range) },
+        { "shadow_tau", 0, 1e6, offsetof(struct sim_radio, tau_s) },
+        { "wall_loss", 0, 200, offsetof(struct sim_radio, wall_db) },
+    };
+    for (size_t i = 0; i < sizeof pl / sizeof pl[0]; i++)
+        if (!strcmp(k, pl[i].k)) {
+            if (!strcmp(k, "wall_loss"))
+                r->line_wall = c->line;
+            else if (!r->line_pl) {
+                r->line_pl = c->line;
+                r->key_pl = pl[i].k;
+            }
+            return numf(c, v, pl[i].lo, pl[i].hi, (float *)(void *)((char *)r + pl[i].off));
+        }
+    if (!strcmp(k, "burst")) {
+        if (!strcmp(v, "none")) {
+            r->burst = 0;
+            return 0;
+        }
+        float b[4];
+        if (nums_in(c, v, 4, 0, 1, b) != 0)
+            return -1;
+        if (!(b[0] + b[1] > 0.0f))
+            return fail(c, "p_gb + p_bg must be > 0 (p_gb p_bg loss_good loss_bad)");
+        r->p_gb = b[0];
+        r->p_bg = b[1];
+        r->loss_good = b[2];
+        r->loss_bad = b[3];
+        r->burst = 1;
+        return 0;
+    }
+    if (!strcmp(k, "bitrate")) {
+        r->line_bitrate = c->line;
+        return num(c, v, 0, 1e10, &r->bitrate);
+    }
+    if (!strcmp(k, "csma")) {
+        r->line_csma = c->line;
+        return numi(c, v, 0, 1, &r->csma);
+    }
     return fail(c, "unknown key");
 }
 
@@ -586,6 +673,15 @@ static int kv_metrics(struct pctx *c, const char *k, const char *v)
         return numf(c, v, 0, 1e6, &sc->converge_hold);
     return fail(c, "unknown key");
 }
+
+/* -- [output]: which optional products a run leaves (output.h) */
+static int kv_output(struct pctx *c, const char *k, const char *v)
+{
+    if (!strcmp(k, "gif"))
+        return numi(c, v, 0, 1, &c->sc->gif);
+    return fail(c, "unknown key");
+}
+/* -- end [output] */
 
 static int kv_uav(struct pctx *c, const char *k, const char *v)
 {
@@ -615,6 +711,10 @@ static int kv_uav(struct pctx *c, const char *k, const char *v)
     if (!strcmp(k, "join")) {
         u->line_join = c->line;
         return num(c, v, 0, 1e7, &u->join);
+    }
+    if (!strcmp(k, "respond")) { /* issue 13 */
+        u->line_respond = c->line;
+        return numi(c, v, 0, 1, &u->respond);
     }
     return fail(c, "unknown key");
 }
@@ -750,11 +850,22 @@ static void defaults(struct sim_scenario *sc, const char *name)
     sc->contact_ms = 1500;
     sc->radio.rcomm = 2.0f;
     sc->radio.reorder_max = 3;
+    /* -- radio models: path-loss defaults (radio.h) -- */
+    sc->radio.tx_dbm = RADIO_PL_TX_DBM;
+    sc->radio.l0_db = RADIO_PL_L0_DB;
+    sc->radio.exponent = RADIO_PL_EXPONENT;
+    sc->radio.sigma_db = RADIO_PL_SIGMA_DB;
+    sc->radio.noise_dbm = RADIO_PL_NOISE_DBM;
+    sc->radio.sens_dbm = RADIO_PL_SENS_DBM;
+    sc->radio.max_range = RADIO_PL_MAX_RANGE;
+    sc->radio.wall_db = RADIO_PL_WALL_DB;
+    sc->radio.tau_s = RADIO_PL_TAU_S;
     sc->converge_eps = 0.25f; /* of the expected segment L / N */
     sc->converge_hold = 60.0f;
     sc->grid.d = 1;
     sc->grid.cell = 1.0f;
     strcpy(sc->grid.algorithm, "nc");
+    sc->gif = 1; /* -- [output] */
 }
 
 /* Read a whole regular file of at most cap - 1 bytes into buf
@@ -1052,6 +1163,32 @@ static int check_idle(struct pctx *c)
     return 0;
 }
 
+/* -- radio models: what the keys mean together -- */
+static int check_radio(struct pctx *c)
+{
+    const struct sim_radio *r = &c->sc->radio;
+    int sec = c->seen_once[SEC_RADIO];
+    if (r->model == 0 && r->line_pl) {
+        at(c, SEC_RADIO, r->key_pl, r->line_pl, sec);
+        return fail(c, "needs model = pathloss");
+    }
+    if (r->line_wall && !(r->model == 1 && r->occlusion)) {
+        at(c, SEC_RADIO, "wall_loss", r->line_wall, sec);
+        return fail(c, "needs model = pathloss and occlusion = 1");
+    }
+    if (r->bitrate > 0.0) {
+        double ms = RADIO_FRAME_MAX * 8.0 / r->bitrate * 1000.0;
+        at(c, SEC_RADIO, "bitrate", r->line_bitrate, sec);
+        if (ms > c->sc->tick_ms)
+            return fail(c, "a %d-byte frame takes %.1f ms, longer than the %d ms tick",
+                        RADIO_FRAME_MAX, ms, c->sc->tick_ms);
+    } else if (r->csma) {
+        at(c, SEC_RADIO, "csma", r->line_csma, sec);
+        return fail(c, "needs bitrate > 0 (carrier sense needs airtime)");
+    }
+    return 0;
+}
+
 /* Whatever the core, the planner and the harness's own storage would refuse
  * at run time, refused here with its line. */
 static int check_values(struct pctx *c)
@@ -1088,6 +1225,10 @@ static int check_values(struct pctx *c)
             return fail(c, "%g m is above [area] a_max (%g m): the footprint would be empty",
                         (double)u->z, (double)sc->a_max);
         }
+        if (u->respond && sc->mission == 2) { /* responders patrol (vigil/agent.h) */
+            at(c, SEC_UAV, "respond", u->line_respond, u->line);
+            return fail(c, "responders patrol: a grid search mission cannot respond");
+        }
         if (u->line_join && u->join >= sc->duration) {
             at(c, SEC_UAV, "join", u->line_join, u->line);
             return fail(c, "%g s is not before the end of the run (%g s)", u->join,
@@ -1122,7 +1263,8 @@ static int check_values(struct pctx *c)
     if (sc->mission != 2) {
         if (L > SIM_MAX_PATH_M) {
             free(path);
-            at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point" : "rect",
+            at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point"
+                            : sc->n_apoly ? "area_poly" : "rect", /* polygon areas */
                sc->path_src == SIM_PATH_INLINE ? sc->line_point : sc->line_rect,
                sc->line_rect);
             return fail(c, "the path is %g m long, more than %g m (SIM_MAX_PATH_M)",
@@ -1200,6 +1342,8 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
         .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
         .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
                                                              : VIGIL_PLAN_AREA),
+        .overlap = sc->overlap,     /* -- plan: [area] overlap, clearance */
+        .clearance = sc->clearance,
     };
     struct vigil_plan_stats st;
     int rc = vigil_plan(&pc, ws, path, &st);
@@ -1238,6 +1382,95 @@ void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_pat
     }
 }
 
+/* -- sweep: [team], a generated team ------------------------------------
+ * [team] n = N, vmin, vmax, speeds = even | random, spread = even | random
+ * stands for N [uav] blocks with ids 1 .. N at the scenario's z:
+ *   speeds even:   v_i = vmin + (vmax - vmin) i / (N - 1), i = 0 .. N - 1
+ *                  (v_0 = vmin when N = 1), so sum v = N (vmin + vmax) / 2;
+ *   speeds random: v_i uniform on [vmin, vmax];
+ *   spread even:   s_i = i L / N along the path of length L;
+ *   spread random: s_i uniform on [0, L).
+ * Random draws come from PCG32 seeded with the scenario seed (stream
+ * "team"), so --seed gives another team and the same seed the same one. */
+static int kv_team(struct pctx *c, const char *k, const char *v)
+{
+    struct sim_team *t = &c->sc->team;
+    if (!t->present) {
+        t->present = 1;
+        t->line = c->line;
+        t->vmin = 0.25f;
+        t->vmax = 0.5f;
+    }
+    static const char *const m[] = { "even", "random" };
+    if (!strcmp(k, "n"))
+        return numi(c, v, 1, SIM_MAX_UAV, &t->n);
+    if (!strcmp(k, "vmin"))
+        return numf(c, v, 0.001, 100, &t->vmin);
+    if (!strcmp(k, "vmax"))
+        return numf(c, v, 0.001, 100, &t->vmax);
+    if (!strcmp(k, "speeds"))
+        return choice(c, v, m, 2, &t->speeds);
+    if (!strcmp(k, "spread"))
+        return choice(c, v, m, 2, &t->spread);
+    return fail(c, "unknown key");
+}
+
+static int team_expand(struct pctx *c)
+{
+    struct sim_scenario *sc = c->sc;
+    struct sim_team *t = &sc->team;
+    if (!t->present)
+        return 0;
+    at(c, SEC_TEAM, "n", t->line, t->line);
+    c->line = t->line; /* negative for a --set: set_msg names the option */
+    if (sc->n_uav > 0)
+        return fail(c, "[team] and [uav] blocks exclude each other (first [uav] at line %d)",
+                    sc->uav[0].line);
+    if (t->n < 1)
+        return fail(c, "missing (the number of UAVs of the team)");
+    if (t->vmax < t->vmin) {
+        c->key = "vmax";
+        return fail(c, "%g m/s is below vmin (%g m/s)", (double)t->vmax, (double)t->vmin);
+    }
+    /* The speeds first (the same draws, in the same order, as one pass):
+     * a polygon plan's time cost uses the UAVs' mean speed (sim_poly_path),
+     * so the path the team spreads along must be planned with the team. */
+    struct vigil_rng rng;
+    vigil_rng_seed(&rng, sc->seed, 0x7465616dULL); /* "team" */
+    for (int i = 0; i < t->n; i++) {
+        float f = t->n > 1 ? (float)i / (float)(t->n - 1) : 0.0f;
+        if (t->speeds == 1)
+            f = vigil_rng_unit(&rng);
+        float u = t->spread == 1 ? vigil_rng_unit(&rng) : 0.0f;
+        sc->uav[i] = (struct sim_uav){ .id = i + 1, .vmax = t->vmin + (t->vmax - t->vmin) * f,
+                                       .s = u, .line = t->line };
+    }
+    sc->n_uav = t->n;
+    float L = 0.0f;
+    if (sc->mission != 2) {
+        struct vigil_path *path = malloc(sizeof *path);
+        if (!path)
+            return fail(c, "out of memory");
+        float q;
+        char why[160];
+        int rc = sim_scenario_path(sc, path, &q, why, sizeof why);
+        L = rc == 0 ? vigil_path_length(path) : 0.0f;
+        free(path);
+        if (rc != 0) {
+            at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point"
+                            : sc->n_apoly ? "area_poly" : "rect", /* polygon areas */
+               sc->path_src == SIM_PATH_INLINE ? sc->line_point : sc->line_rect,
+               sc->line_rect);
+            return fail(c, "no path for the [team] to spread along: %s", why);
+        }
+    }
+    for (int i = 0; i < t->n; i++) /* even: s_i = i L / n; random: u L */
+        sc->uav[i].s = sc->mission == 2 ? -1.0f
+                     : t->spread == 1 ? sc->uav[i].s * L : (float)i * L / (float)t->n;
+    return 0;
+}
+/* -- end sweep */
+
 /* Cross-field checks, reported at the line of the block at fault. */
 static int finish(struct pctx *c)
 {
@@ -1256,6 +1489,8 @@ static int finish(struct pctx *c)
         c->key = "point";
         return fail(c, "path = inline needs at least 2 points");
     }
+    if (team_expand(c) != 0) /* -- sweep */
+        return -1;
     if (sc->n_uav == 0) {
         return fail(c, "no [uav] block: at least one UAV is required");
     }
@@ -1310,7 +1545,8 @@ static int finish(struct pctx *c)
             return fail(c, "missing");
         }
     }
-    if (check_timeline(c) != 0 || check_grid(c) != 0 || check_values(c) != 0)
+    if (check_timeline(c) != 0 || check_grid(c) != 0 || check_values(c) != 0 ||
+        check_radio(c) != 0)
         return -1;
     return 0;
 }
@@ -1418,6 +1654,8 @@ static int parse_text(struct pctx *pc, const char *text, size_t len)
         case SEC_METRICS: rc = kv_metrics(&c, k, v); break;
         case SEC_UAV: rc = kv_uav(&c, k, v); break;
         case SEC_EVENT: rc = kv_event(&c, k, v); break;
+        case SEC_OUTPUT: rc = kv_output(&c, k, v); break; /* -- [output] */
+        case SEC_TEAM: rc = kv_team(&c, k, v); break; /* -- sweep */
         default: rc = kv_grid(&c, k, v); break;
         }
         if (rc != 0)
@@ -1456,3 +1694,123 @@ int sim_scenario_slot(const struct sim_scenario *sc, int id)
             return i;
     return -1;
 }
+
+/* -- sweep: command-line overrides (scenario.h) --------------------------
+ * Each "section.key=value" goes through the section's own key parser, as a
+ * line of the file would, after the file. An override's messages carry the
+ * line number -(k + 1); sim_scenario_load_set rewrites "FILE:-K: " into
+ * "FILE: --set ARG: ". */
+static void set_msg(const char *file, const char *const *sets, int nsets, char *err,
+                    size_t errcap)
+{
+    size_t fl = strlen(file);
+    if (strncmp(err, file, fl) != 0 || err[fl] != ':' || err[fl + 1] != '-')
+        return;
+    char *end;
+    long k = strtol(err + fl + 2, &end, 10);
+    if (k < 1 || k > nsets || strncmp(end, ": ", 2) != 0)
+        return;
+    char rest[SIM_ERR_LEN];
+    snprintf(rest, sizeof rest, "%s", end + 2);
+    snprintf(err, errcap, "%s: --set %s: %s", file, sets[k - 1], rest);
+}
+
+static int apply_set(struct pctx *c, int k, const char *arg)
+{
+    char buf[SIM_MAX_LINE + 1];
+    c->line = -(k + 1);
+    c->key = NULL;
+    c->sec = SEC_NONE;
+    if (strlen(arg) > SIM_MAX_LINE)
+        return fail(c, "longer than %d characters", SIM_MAX_LINE);
+    strcpy(buf, arg);
+    char *eq = strchr(buf, '=');
+    char *dot = strchr(buf, '.');
+    if (!eq || !dot || dot > eq)
+        return fail(c, "expected section.key=value");
+    *eq = '\0';
+    *dot = '\0';
+    char *key = trim(dot + 1), *v = trim(eq + 1), *secname = trim(buf);
+    int sec = SEC_NONE;
+    for (int i = 1; i < (int)(sizeof sec_names / sizeof sec_names[0]); i++)
+        if (!strcmp(secname, sec_names[i]))
+            sec = i;
+    if (sec == SEC_NONE || sec == SEC_EVENT)
+        return fail(c, "unknown section '%s' (world, area, agent, radio, metrics, grid, "
+                    "team, uav.ID)", secname);
+    if (sec == SEC_UAV) {
+        char *dot2 = strchr(key, '.'), *end;
+        if (!dot2)
+            return fail(c, "expected uav.ID.key=value");
+        *dot2 = '\0';
+        errno = 0;
+        long id = strtol(key, &end, 10);
+        int slot = (errno || *end || end == key) ? -1 : sim_scenario_slot(c->sc, (int)id);
+        if (slot < 0)
+            return fail(c, "no [uav] block with id '%s'", key);
+        /* kv_uav edits the last block: bring this one there and back */
+        struct sim_uav tmp = c->sc->uav[c->sc->n_uav - 1];
+        c->sc->uav[c->sc->n_uav - 1] = c->sc->uav[slot];
+        c->sc->uav[slot] = tmp;
+        c->sec = SEC_UAV;
+        c->key = key = trim(dot2 + 1);
+        int rc = *v ? kv_uav(c, key, v) : fail(c, "empty value");
+        tmp = c->sc->uav[c->sc->n_uav - 1];
+        c->sc->uav[c->sc->n_uav - 1] = c->sc->uav[slot];
+        c->sc->uav[slot] = tmp;
+        return rc;
+    }
+    c->sec = sec;
+    c->key = key;
+    if (*v == '\0')
+        return fail(c, "empty value");
+    switch (sec) {
+    case SEC_WORLD: return kv_world(c, key, v);
+    case SEC_AREA: return kv_area(c, key, v);
+    case SEC_AGENT: return kv_agent(c, key, v);
+    case SEC_RADIO: return kv_radio(c, key, v);
+    case SEC_METRICS: return kv_metrics(c, key, v);
+    case SEC_TEAM: return kv_team(c, key, v);
+    case SEC_OUTPUT: return kv_output(c, key, v);
+    default: return kv_grid(c, key, v);
+    }
+}
+
+int sim_scenario_load_set(struct sim_scenario *out, const char *path,
+                          const char *const *sets, int nsets, char *err, size_t errcap)
+{
+    if (nsets == 0)
+        return sim_scenario_load(out, path, err, errcap);
+    char *buf = malloc(SIM_MAX_FILE);
+    struct sim_scenario *sc = malloc(sizeof *sc);
+    struct pctx c = { .file = path, .err = err, .errcap = errcap, .sc = sc };
+    int rc = -1;
+    long n = buf ? read_file(path, buf, SIM_MAX_FILE) : -1;
+    if (!buf || !sc)
+        snprintf(err, errcap, "%s: out of memory", path);
+    else if (n == -1)
+        snprintf(err, errcap, "%s: cannot read: %s", path, strerror(errno));
+    else if (n == -2)
+        snprintf(err, errcap, "%s: larger than %d bytes", path, SIM_MAX_FILE - 1);
+    else if (n == -3)
+        snprintf(err, errcap, "%s: not a regular file", path);
+    else if (parse_text(&c, buf, (size_t)n) == 0) {
+        int last = c.line;
+        rc = 0;
+        for (int k = 0; k < nsets && rc == 0; k++)
+            rc = apply_set(&c, k, sets[k]);
+        if (rc == 0) {
+            c.line = last;
+            c.key = NULL;
+            rc = finish(&c);
+        }
+        if (rc == 0)
+            copy_used(out, sc);
+        else
+            set_msg(path, sets, nsets, err, errcap);
+    }
+    free(sc);
+    free(buf);
+    return rc;
+}
+/* -- end sweep */

@@ -3,7 +3,7 @@
  * summary, write out/<scenario>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
- *             [--no-log] [--duration S] [--seed N] [--quiet]
+ *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
  * deterministic. --distributed: the agents run in vigil-node processes
@@ -37,7 +37,8 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
-            "                 [--no-baseline] [--no-log] [--duration S] [--seed N] [--quiet]\n"
+            "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
+            "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
             "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n");
     exit(2);
@@ -138,12 +139,19 @@ int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
     int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
+    int no_gif = 0; /* -- [output] */
     double duration = 0;
     uint64_t seed = 0;
     static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
                                   .icount = 6 };
     const char *tgt_spec = NULL, *faults[QB_MAX_FAULTS + 1];
     int n_faults = 0, icount_set = 0;
+    /* -- sweep: --set section.key=value overrides (scenario.h), --seed last */
+    enum { MAX_SETS = 64 };
+    const char *sets[MAX_SETS + 1];
+    char seed_set[48];
+    int n_sets = 0;
+    /* -- end sweep */
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
@@ -157,6 +165,8 @@ int main(int argc, char **argv)
             log = 0;
         else if (!strcmp(argv[i], "--quiet"))
             quiet = 1;
+        else if (!strcmp(argv[i], "--no-gif")) /* -- [output] gif = 0 */
+            no_gif = 1;
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
                 fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
@@ -170,6 +180,12 @@ int main(int argc, char **argv)
                 return 2;
             }
             has_seed = 1;
+        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) { /* -- sweep */
+            if (n_sets == MAX_SETS) {
+                fprintf(stderr, "vigil-sim: more than %d --set options\n", MAX_SETS);
+                return 2;
+            }
+            sets[n_sets++] = argv[++i];
         } else if (!strcmp(argv[i], "--target") && i + 1 < argc)
             tgt_spec = argv[++i];
         else if (!strcmp(argv[i], "--target-image") && i + 1 < argc)
@@ -201,12 +217,28 @@ int main(int argc, char **argv)
         usage();
     static struct sim_scenario sc;
     char err[SIM_ERR_LEN];
-    if (sim_scenario_load(&sc, file, err, sizeof err) != 0) {
+    /* -- sweep: overrides go through the parser; --seed too, so that a
+     * generated [team] is drawn from the seed of the run (not with
+     * --distributed: each vigil-node draws its [team] from the file's seed,
+     * so the world does the same and --seed reaches the run as before) */
+    if (n_sets && distributed) {
+        fprintf(stderr, "vigil-sim: --set is not available with --distributed (each "
+                "vigil-node reads the scenario file itself)\n");
+        return 1;
+    }
+    if (has_seed && !distributed) {
+        snprintf(seed_set, sizeof seed_set, "world.seed=%llu", (unsigned long long)seed);
+        sets[n_sets++] = seed_set;
+    }
+    /* -- end sweep */
+    if (sim_scenario_load_set(&sc, file, sets, n_sets, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
     }
     if (has_seed)
         sc.seed = seed;
+    if (no_gif) /* -- [output]: swarm.txt says gif = 0, plot_sim.sh draws none */
+        sc.gif = 0;
     if (tgt_spec && qb_parse_target(&tgt, tgt_spec, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
@@ -281,6 +313,11 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         fprintf(stderr, "vigil-sim: %s\n", coop.errmsg);
         return 1;
     }
+    if (!quiet && radio_models_on(&coop.radio)) { /* -- radio models -- */
+        char desc[600];
+        radio_describe(&coop.radio, desc, sizeof desc);
+        printf("radio: %s\n", desc);
+    }
     int rc = world_run(&coop);
     if (distributed) {
         vigil_clock_t q;
@@ -311,6 +348,24 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         }
         world_finish(&nc);
     }
+    /* ---- responding (respond.h): the same run without responders ---- */
+    static struct world twin;
+    static struct sim_scenario sc_twin;
+    int with_twin = respond_wanted(sc);
+    if (with_twin) {
+        respond_strip(sc, &sc_twin);
+        struct world_opts ot = o;
+        ot.outdir = NULL;
+        ot.suffix = "_norespond";
+        ot.write_log = 0;
+        ot.progress = 0;
+        if (world_init(&twin, &sc_twin, &ot) != 0 || world_run(&twin) != 0) {
+            fprintf(stderr, "vigil-sim: run without responders: %s\n", twin.errmsg);
+            return 1;
+        }
+        world_finish(&twin);
+        coop.twin = &twin;
+    }
     double t2 = wall();
     if (sim_write_outputs(&coop, with_nc ? &nc : NULL, dir, quiet ? NULL : stdout) != 0) {
         fprintf(stderr, "vigil-sim: cannot write the outputs in %s\n", dir);
@@ -334,5 +389,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
     world_free(&coop);
     if (with_nc)
         world_free(&nc);
+    if (with_twin)
+        world_free(&twin);
     return 0;
 }

@@ -522,21 +522,24 @@ static void sort_into(float *out, const float *v, unsigned n)
 
 /* The documented snapping along one axis: low edge i moves down to the
  * lowest facing edge (another's high edge, the area's low edge) within gap
- * below it, its high edge up to the highest facing edge within gap above,
- * all edges at once, until nothing moves. */
+ * below where it started, its high edge up to the highest facing edge
+ * within gap above, all edges at once, until nothing moves. */
 static void snap_edges(float *lo, float *hi, unsigned n, float alo, float ahi, float gap)
 {
     float nlo[VIGIL_PLAN_MAX_OBST], nhi[VIGIL_PLAN_MAX_OBST];
+    float lo0[VIGIL_PLAN_MAX_OBST], hi0[VIGIL_PLAN_MAX_OBST];
+    memcpy(lo0, lo, n * sizeof lo[0]);
+    memcpy(hi0, hi, n * sizeof hi[0]);
     for (unsigned pass = 0; pass < 2 * n + 2; pass++) {
         bool moved = false;
         for (unsigned i = 0; i < n; i++) {
-            nlo[i] = (lo[i] > alo && lo[i] - alo <= gap) ? alo : lo[i];
-            nhi[i] = (hi[i] < ahi && ahi - hi[i] <= gap) ? ahi : hi[i];
+            nlo[i] = (lo[i] > alo && lo0[i] - alo <= gap) ? alo : lo[i];
+            nhi[i] = (hi[i] < ahi && ahi - hi0[i] <= gap) ? ahi : hi[i];
             for (unsigned j = 0; j < n; j++) {
-                if (j != i && hi[j] < nlo[i] && lo[i] - hi[j] <= gap) {
+                if (j != i && hi[j] < nlo[i] && lo0[i] - hi[j] <= gap) {
                     nlo[i] = hi[j];
                 }
-                if (j != i && lo[j] > nhi[i] && lo[j] - hi[i] <= gap) {
+                if (j != i && lo[j] > nhi[i] && lo[j] - hi0[i] <= gap) {
                     nhi[i] = lo[j];
                 }
             }
@@ -550,6 +553,17 @@ static void snap_edges(float *lo, float *hi, unsigned n, float alo, float ahi, f
     }
 }
 
+/* A side of an obstacle no thicker than 2 tol becomes 4 tol thick,
+ * centred (vigil/plan.h). */
+static void thicken_side(float *lo, float *hi, float tol)
+{
+    if (*hi - *lo <= 2.0f * tol) {
+        float m = 0.5f * (*lo + *hi);
+        *lo = m - 2.0f * tol;
+        *hi = m + 2.0f * tol;
+    }
+}
+
 /* Exact connectivity of the free space as the header defines it (gaps
  * narrower than gap closed, corner contacts closed): obstacles snapped as
  * documented, then a flood fill over the grid of all their coordinates,
@@ -559,18 +573,28 @@ static bool free_space_connected(const struct vigil_plan_cfg *cfg)
 {
     enum { M = 2 * VIGIL_PLAN_MAX_OBST + 2 };
     float gap = gap_of(cfg), tol = tol_of(cfg);
-    unsigned n = cfg->n_obst;
+    unsigned n = 0;
     struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];
     float lo[2][VIGIL_PLAN_MAX_OBST], hi[2][VIGIL_PLAN_MAX_OBST];
     float xs[M], ys[M];
-    for (unsigned i = 0; i < n; i++) {
-        lo[0][i] = cfg->obst[i].x0;
-        hi[0][i] = cfg->obst[i].x1;
-        lo[1][i] = cfg->obst[i].y0;
-        hi[1][i] = cfg->obst[i].y1;
+    const struct vigil_rect *a = &cfg->area;
+    for (unsigned i = 0; i < cfg->n_obst; i++) { /* thickened, clipped */
+        struct vigil_rect o = cfg->obst[i];
+        thicken_side(&o.x0, &o.x1, tol);
+        thicken_side(&o.y0, &o.y1, tol);
+        float x0 = fmaxf(o.x0, a->x0), x1 = fminf(o.x1, a->x1);
+        float y0 = fmaxf(o.y0, a->y0), y1 = fminf(o.y1, a->y1);
+        if (!(x1 > x0) || !(y1 > y0)) {
+            continue;
+        }
+        lo[0][n] = x0;
+        hi[0][n] = x1;
+        lo[1][n] = y0;
+        hi[1][n] = y1;
+        n++;
     }
-    snap_edges(lo[0], hi[0], n, cfg->area.x0, cfg->area.x1, gap);
-    snap_edges(lo[1], hi[1], n, cfg->area.y0, cfg->area.y1, gap);
+    snap_edges(lo[0], hi[0], n, a->x0, a->x1, gap);
+    snap_edges(lo[1], hi[1], n, a->y0, a->y1, gap);
     unsigned k = 0, nx = 0, ny = 0;
     xs[nx++] = cfg->area.x0;
     xs[nx++] = cfg->area.x1;
@@ -688,6 +712,349 @@ static void random_layouts(void **state)
     assert_int_equal(better, ok);
 }
 
+
+/* ---- issue 11: defects and the sensing and safety parameters ---------------
+ * Each defect test below failed before its fix (noted per test). */
+
+static struct vigil_plan_cfg layout_cfg(struct vigil_rect area, const struct vigil_rect *ob,
+                                        uint16_t n, float z, float theta, float a_max)
+{
+    struct vigil_plan_cfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.area = area;
+    cfg.obst = ob;
+    cfg.n_obst = n;
+    cfg.z = z;
+    cfg.theta = theta;
+    cfg.a_max = a_max;
+    cfg.method = VIGIL_PLAN_MERGED;
+    return cfg;
+}
+
+/* Does segment a-b cross the vertical line x = lx at a height within
+ * [ylo, yhi]? */
+static bool crosses_wall(struct vigil_pt a, struct vigil_pt b, float lx, float ylo, float yhi)
+{
+    if (!((a.x - lx) * (b.x - lx) < 0.0f)) {
+        return false;
+    }
+    float t = (lx - a.x) / (b.x - a.x), y = a.y + t * (b.y - a.y);
+    return y >= ylo && y <= yhi;
+}
+
+/* Before: the 5 mm wall was thinner than 2 tol (6 mm), dropped, and the
+ * plan (rc 0) had two segments through it. Now it is thickened to 4 tol. */
+static void thin_walls_are_kept(void **state)
+{
+    (void)state;
+    struct vigil_rect area = {0.0f, 0.0f, 300.0f, 200.0f};
+    struct vigil_rect wall = {150.0f, -1.0f, 150.005f, 201.0f};
+    struct vigil_plan_cfg cfg = layout_cfg(area, &wall, 1, 10.0f, 0.5f, 20.0f);
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "not connected");
+    }
+    /* with an opening above y = 120 the plan goes round, never through */
+    wall.y1 = 120.0f;
+    struct vigil_plan_stats st;
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+        for (uint16_t i = 0; i + 1u < path.n; i++) {
+            if (crosses_wall(path.pt[i], path.pt[i + 1u], 150.0025f, -1.0f, 120.0f)) {
+                fail_msg("segment %u crosses the wall", (unsigned)i);
+            }
+        }
+        check_plan(&cfg, &path, &st, 60u);
+    }
+}
+
+/* Before: shifted by 5e6 m the layout planned (rc 0) with coverage holes of
+ * 0.13 to 0.56 m (float spacing 0.5 m). Now such magnitudes are refused;
+ * a shift where the spacing is within the tolerance still plans. */
+static void far_coordinates_are_refused(void **state)
+{
+    (void)state;
+    struct vigil_rect wall = {150.0f, -1.0f, 150.005f, 120.0f};
+    struct vigil_rect obst[2] = {{40.0f, 30.0f, 90.0f, 80.0f}, wall};
+    static const float shift[2] = {5e6f, 2e4f};
+    for (unsigned k = 0; k < 2u; k++) {
+        float d = shift[k];
+        struct vigil_rect area = {d, d, d + 300.0f, d + 200.0f};
+        struct vigil_rect ob[2];
+        for (unsigned i = 0; i < 2u; i++) {
+            ob[i] = obst[i];
+            ob[i].x0 += d;
+            ob[i].x1 += d;
+            ob[i].y0 += d;
+            ob[i].y1 += d;
+        }
+        struct vigil_plan_cfg cfg = layout_cfg(area, ob, 2, 10.0f, 0.5f, 20.0f);
+        if (k == 0u) {
+            expect_error(&cfg, VIGIL_ERR_RANGE, "far from the origin");
+        } else {
+            struct vigil_plan_stats st;
+            assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+            check_plan(&cfg, &path, &st, 60u);
+        }
+    }
+}
+
+/* Before: z = 3e38, theta = 1 was accepted with c = inf and Q = 0; an
+ * area 1e30 m wide was refused as "obstacles cover the whole area"
+ * (a_free and gap^2 overflowed). */
+static void huge_numbers_are_refused_clearly(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    cfg.z = 3e38f;
+    cfg.theta = 1.0f;
+    cfg.a_max = 3.4e38f;
+    expect_error(&cfg, VIGIL_ERR_RANGE, "c(z)");
+    cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
+    cfg.area.x1 = 1e30f;
+    expect_error(&cfg, VIGIL_ERR_RANGE, "VIGIL_PLAN_MAX_KM");
+    cfg.area.x0 = -3e38f;
+    cfg.area.x1 = 3e38f;
+    expect_error(&cfg, VIGIL_ERR_RANGE, "VIGIL_PLAN_MAX_KM");
+    /* large but sane: a 1000 km square with c = 100 km plans */
+    cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
+    cfg.area.x1 = cfg.area.y1 = 1e6f;
+    cfg.z = 1e5f;
+    cfg.theta = PLAN_PI_4;
+    cfg.a_max = 1e6f;
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    assert_true(st.q > 0.5f && st.q <= 1.05f);
+    assert_near(st.a_free, 1e12f, 1e6f);
+}
+
+/* Before: snap_axis grew the first obstacle's x1 from 50 to 50.072 along a
+ * chain of slabs 9 mm apart (50 m away in y), and the worst coverage gap
+ * beside it was c + 41.8 mm here (c + 17.2 mm in the issue's variant), over
+ * c + gap + tol = c + 11 mm. Now an edge moves at most gap from where it
+ * started. */
+static void snapping_grows_at_most_gap(void **state)
+{
+    (void)state;
+    struct vigil_rect area = {0.0f, 0.0f, 100.0f, 100.0f};
+    struct vigil_rect ob[9] = {{40.0f, 0.0f, 50.0f, 10.0f}};
+    for (unsigned k = 1; k <= 8u; k++) {
+        float x = 50.0f + 0.009f * (float)k;
+        struct vigil_rect s = {x, 60.0f, x + 0.0025f, 70.0f};
+        ob[k] = s;
+    }
+    struct vigil_plan_cfg cfg = layout_cfg(area, ob, 9, 4.0f, 0.46364761f, 10.0f);
+    float c = vigil_plan_radius(cfg.z, cfg.theta, cfg.a_max);
+    assert_near(c, 2.0f, 1e-5f);
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        struct vigil_plan_stats st;
+        assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+        check_plan(&cfg, &path, &st, 50u);
+        /* the free strip right of the first obstacle, 3 gap off it */
+        float worst = 0.0f;
+        for (unsigned i = 0; i <= 40u; i++) {
+            for (unsigned j = 0; j <= 100u; j++) {
+                struct vigil_pt q = {50.031f + 0.01f * (float)i, 0.1f * (float)j};
+                worst = fmaxf(worst, path_dist(&path, q));
+            }
+        }
+        if (!(worst <= c + gap_of(&cfg) + tol_of(&cfg))) {
+            fail_msg("method %u: worst gap c + %g mm", (unsigned)m,
+                     (double)(1e3f * (worst - c)));
+        }
+    }
+}
+
+/* ---- overlap and clearance ------------------------------------------------ */
+
+/* Distance from segment a-b to the closed rectangle r (0 when they meet). */
+static float seg_rect_dist(struct vigil_pt a, struct vigil_pt b, const struct vigil_rect *r)
+{
+    float p[2] = {a.x, a.y}, d[2] = {b.x - a.x, b.y - a.y};
+    float lo[2] = {r->x0, r->y0}, hi[2] = {r->x1, r->y1}, t0 = 0.0f, t1 = 1.0f;
+    bool meets = true;
+    for (int k = 0; k < 2 && meets; k++) {
+        if (d[k] == 0.0f) {
+            meets = p[k] >= lo[k] && p[k] <= hi[k];
+            continue;
+        }
+        float ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
+        t0 = fmaxf(t0, fminf(ta, tb));
+        t1 = fminf(t1, fmaxf(ta, tb));
+        meets = t0 <= t1;
+    }
+    if (meets) {
+        return 0.0f;
+    }
+    struct vigil_plan_cfg one;
+    memset(&one, 0, sizeof one);
+    one.obst = r;
+    one.n_obst = 1;
+    float best = fminf(obst_dist(&one, a), obst_dist(&one, b));
+    const struct vigil_pt c[4] = {{r->x0, r->y0}, {r->x1, r->y0}, {r->x0, r->y1}, {r->x1, r->y1}};
+    for (int k = 0; k < 4; k++) {
+        best = fminf(best, sqrtf(pt_seg_dist2(c[k], a, b)));
+    }
+    return best;
+}
+
+/* No point of the path closer than clearance to an obstacle or the area's
+ * edge (float rounding aside), and every point farther than
+ * clearance + tol + 3 gap from both (L-infinity distance: obstacles grow
+ * with square corners) within c + gap + tol of the path. */
+static void check_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+                            float c_cov, unsigned grid)
+{
+    const struct vigil_rect *a = &cfg->area;
+    float tol = tol_of(cfg), gap = gap_of(cfg), clr = cfg->clearance;
+    float eps = 1e-6f * fmaxf(a->x1 - a->x0, a->y1 - a->y0) + 1e-6f;
+    for (uint16_t i = 0; i < p->n; i++) {
+        struct vigil_pt v = p->pt[i];
+        float e = fminf(fminf(v.x - a->x0, a->x1 - v.x), fminf(v.y - a->y0, a->y1 - v.y));
+        if (!(e >= clr - eps)) {
+            fail_msg("vertex %u is %g m from the edge, clearance %g", (unsigned)i, (double)e,
+                     (double)clr);
+        }
+    }
+    for (uint16_t i = 0; i + 1u < p->n; i++) {
+        for (uint16_t k = 0; k < cfg->n_obst; k++) {
+            float d = seg_rect_dist(p->pt[i], p->pt[i + 1u], &cfg->obst[k]);
+            if (!(d >= clr - eps)) {
+                fail_msg("segment %u is %g m from obstacle %u, clearance %g", (unsigned)i,
+                         (double)d, (unsigned)k, (double)clr);
+            }
+        }
+    }
+    float keep = clr + tol + 3.0f * gap;
+    float w = a->x1 - a->x0, h = a->y1 - a->y0;
+    for (unsigned i = 0; i <= grid; i++) {
+        for (unsigned j = 0; j <= grid; j++) {
+            struct vigil_pt q = {a->x0 + w * (float)i / (float)grid,
+                                 a->y0 + h * (float)j / (float)grid};
+            bool far = fminf(fminf(q.x - a->x0, a->x1 - q.x), fminf(q.y - a->y0, a->y1 - q.y)) > keep;
+            for (uint16_t k = 0; k < cfg->n_obst && far; k++) {
+                const struct vigil_rect *o = &cfg->obst[k];
+                float dx = fmaxf(o->x0 - q.x, q.x - o->x1), dy = fmaxf(o->y0 - q.y, q.y - o->y1);
+                far = fmaxf(dx, dy) > keep;
+            }
+            if (far && !(path_dist(p, q) <= c_cov + gap + tol)) {
+                fail_msg("point (%g,%g) is %g m from the path, c = %g", (double)q.x, (double)q.y,
+                         (double)path_dist(p, q), (double)c_cov);
+            }
+        }
+    }
+}
+
+static void overlap_brings_lanes_closer(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct vigil_plan_stats s0, s1;
+    assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
+    cfg.overlap = 0.5f;
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        assert_int_equal(plan(&cfg, &s1), VIGIL_OK);
+        /* lanes 2c(1 - overlap) apart: everything within c(1 - overlap) */
+        check_clearance(&cfg, &path, 0.5f * s1.c, 80u);
+        assert_near(s1.c, s0.c, 1e-6f);
+        assert_near(s1.l_opt, s1.a_free / (2.0f * s1.c * 0.5f), 1e-2f);
+        assert_near(s1.q, s1.l_opt / s1.length, 1e-5f);
+    }
+    assert_true(s1.length > 1.6f * s0.length);
+    cfg.overlap = 0.9f;
+    assert_int_equal(plan(&cfg, &s1), VIGIL_OK);
+}
+
+static void clearance_keeps_the_path_off_walls(void **state)
+{
+    (void)state;
+    static const char *const names[] = {"urban6", "holes160", "touch", "cross", "overlap"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+        struct vigil_plan_cfg cfg = plan_case_cfg(find_case(names[k]), VIGIL_PLAN_MERGED);
+        struct vigil_plan_stats s0, st;
+        assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
+        assert_true(s0.a_uncovered == 0.0f);
+        cfg.clearance = 0.5f;
+        for (uint8_t m = 0; m < 2u; m++) {
+            cfg.method = m;
+            int rc = plan(&cfg, &st);
+            if (rc != VIGIL_OK) {
+                fail_msg("%s/%u: %s", names[k], (unsigned)m, vigil_plan_why(&ws));
+            }
+            check_clearance(&cfg, &path, st.c, 80u);
+            /* what clearance takes out of the guarantee is reported */
+            assert_true(st.a_uncovered > 0.0f);
+            assert_near(st.a_free + st.a_uncovered, s0.a_free, 1e-4f * s0.a_free);
+        }
+    }
+    /* the urban block's band: perimeter 160 m and six buildings' outlines,
+     * 0.5 m + tol deep, square corners */
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    cfg.clearance = 0.5f;
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+    assert_true(st.a_uncovered > 0.5f * 160.0f);
+    assert_true(st.a_uncovered < 0.51f * 160.0f + 0.51f * 2.0f * 94.0f + 6.0f * 4.0f * 0.27f);
+}
+
+/* Before (no clearance): a connector threaded a 4.5 cm gap 12 mm from a
+ * wall. With clearance 5 cm the gap (narrower than 2 x clearance) is not
+ * flown: refused with the cause when it is the only way, flown around when
+ * there is another. */
+static void passages_narrower_than_twice_clearance_are_not_flown(void **state)
+{
+    (void)state;
+    struct vigil_rect ob[2] = {{0.0f, 10.0f, 19.9775f, 30.0f}, {20.0225f, 10.0f, 40.0f, 30.0f}};
+    struct vigil_plan_cfg cfg = layout_cfg(find_case("urban6")->area, ob, 2, 5.0f, PLAN_PI_8,
+                                           10.0f);
+    struct vigil_plan_stats st;
+    assert_int_equal(plan(&cfg, &st), VIGIL_OK); /* clearance 0: through the gap */
+    bool through = false;
+    for (uint16_t i = 0; i + 1u < path.n; i++) {
+        through = through || crosses_wall(path.pt[i], path.pt[i + 1u], 20.0f, 10.0f, 30.0f) ||
+                  (path.pt[i].x > 19.9f && path.pt[i].x < 20.1f && path.pt[i].y > 10.0f &&
+                   path.pt[i].y < 30.0f);
+    }
+    assert_true(through);
+    cfg.clearance = 0.05f;
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "clearance");
+    }
+    ob[0].x0 = 1.0f; /* a 1 m passage along the west edge */
+    for (uint8_t m = 0; m < 2u; m++) {
+        cfg.method = m;
+        assert_int_equal(plan(&cfg, &st), VIGIL_OK);
+        check_clearance(&cfg, &path, st.c, 80u);
+    }
+    /* nothing is far enough from the edge */
+    cfg.clearance = 20.0f;
+    expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "2 x clearance");
+}
+
+static void bad_overlap_and_clearance(void **state)
+{
+    (void)state;
+    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    static const float bad_ov[] = {-0.01f, 0.91f, 1.0f};
+    for (size_t k = 0; k < sizeof bad_ov / sizeof bad_ov[0]; k++) {
+        cfg.overlap = bad_ov[k];
+        expect_error(&cfg, VIGIL_ERR_RANGE, "overlap");
+    }
+    cfg.overlap = NAN;
+    expect_error(&cfg, VIGIL_ERR_NONFINITE, "overlap");
+    cfg.overlap = 0.0f;
+    cfg.clearance = -0.1f;
+    expect_error(&cfg, VIGIL_ERR_RANGE, "clearance");
+    cfg.clearance = INFINITY;
+    expect_error(&cfg, VIGIL_ERR_NONFINITE, "clearance");
+    cfg.clearance = 2e9f;
+    expect_error(&cfg, VIGIL_ERR_RANGE, "clearance");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -702,6 +1069,14 @@ int main(void)
         cmocka_unit_test(perimeter_mode_is_the_boundary),
         cmocka_unit_test(errors_name_their_cause),
         cmocka_unit_test(random_layouts),
+        cmocka_unit_test(thin_walls_are_kept),
+        cmocka_unit_test(far_coordinates_are_refused),
+        cmocka_unit_test(huge_numbers_are_refused_clearly),
+        cmocka_unit_test(snapping_grows_at_most_gap),
+        cmocka_unit_test(overlap_brings_lanes_closer),
+        cmocka_unit_test(clearance_keeps_the_path_off_walls),
+        cmocka_unit_test(passages_narrower_than_twice_clearance_are_not_flown),
+        cmocka_unit_test(bad_overlap_and_clearance),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -38,8 +38,16 @@ done
 npoly=-1
 [ -f "$d/polygons.csv" ] && npoly=$(($(grep -c '^# polygon' "$d/polygons.csv") - 1))
 gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps; npoly=$npoly" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
+# -- swarm.gif: the run animated (tools/plot_swarm.sh; off when the run's
+# swarm.txt says gif = 0: [output] gif = 0 or vigil-sim --no-gif)
+if [ -f "$d/swarm.txt" ]; then
+  "$here/plot_swarm.sh" "$d"
+fi
+# -- end swarm.gif
 if [ $grid -eq 1 ]; then
   echo "figures: $d/area_idleness.png info_flags.png map.png heatmap.png"
 else
   echo "figures: $d/positions.png area_idleness.png segment_error.png info_flags.png map.png heatmap.png"
 fi
+# responders (issue 13): their tracks and the event time line
+"$here/plot_respond.sh" "$d"
