@@ -19,12 +19,33 @@ VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_CELLS_ <= 255, "cell count fits");
 
 static float sq(float a) { return a * a; }
 
-static float pt_seg_d2(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b)
+/* The point of segment a-b nearest to p. */
+static struct vigil_pt closest(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b)
 {
     float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
     float t = e2 > 0.0f ? ((p.x - a.x) * ex + (p.y - a.y) * ey) / e2 : 0.0f;
     t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-    return sq(a.x + t * ex - p.x) + sq(a.y + t * ey - p.y);
+    struct vigil_pt q = {a.x + t * ex, a.y + t * ey};
+    return q;
+}
+
+static float pt_seg_d2(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b)
+{
+    struct vigil_pt q = closest(p, a, b);
+    return sq(q.x - p.x) + sq(q.y - p.y);
+}
+
+/* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
+static void bbox(const struct vigil_pt *p, uint16_t n, float *b)
+{
+    b[0] = b[2] = p[0].x;
+    b[1] = b[3] = p[0].y;
+    for (uint16_t i = 1; i < n; i++) {
+        b[0] = p[i].x < b[0] ? p[i].x : b[0];
+        b[1] = p[i].y < b[1] ? p[i].y : b[1];
+        b[2] = p[i].x > b[2] ? p[i].x : b[2];
+        b[3] = p[i].y > b[3] ? p[i].y : b[3];
+    }
 }
 
 static float orient(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c)
@@ -209,14 +230,9 @@ int vigil_poly_check(const struct vigil_pt *p, uint16_t n, const char **why)
         w = "more vertices than VIGIL_POLY_MAX_VERTS";
         rc = VIGIL_ERR_LIMIT;
     } else {
-        float lx = p[0].x, hx = p[0].x, ly = p[0].y, hy = p[0].y;
-        for (uint16_t i = 0; i < n; i++) {
-            lx = p[i].x < lx ? p[i].x : lx;
-            hx = p[i].x > hx ? p[i].x : hx;
-            ly = p[i].y < ly ? p[i].y : ly;
-            hy = p[i].y > hy ? p[i].y : hy;
-        }
-        float ext = hx - lx > hy - ly ? hx - lx : hy - ly;
+        float b[4];
+        bbox(p, n > 0 ? n : 1u, b); /* n = 0: check_poly refuses it */
+        float ext = b[2] - b[0] > b[3] - b[1] ? b[2] - b[0] : b[3] - b[1];
         float tol = 1e-5f * ext > 1e-5f ? 1e-5f * ext : 1e-5f;
         if (!isfinite(ext)) {
             w = "coordinates too large";
@@ -281,15 +297,7 @@ static int add_poly(struct vigil_poly_ws *ws, const struct vigil_pt *p,
             q[j] = t;
         }
     }
-    float *bb = ws->bb[ws->n_poly];
-    bb[0] = bb[2] = q[0].x;
-    bb[1] = bb[3] = q[0].y;
-    for (uint16_t i = 1; i < n; i++) {
-        bb[0] = q[i].x < bb[0] ? q[i].x : bb[0];
-        bb[1] = q[i].y < bb[1] ? q[i].y : bb[1];
-        bb[2] = q[i].x > bb[2] ? q[i].x : bb[2];
-        bb[3] = q[i].y > bb[3] ? q[i].y : bb[3];
-    }
+    bbox(q, n, ws->bb[ws->n_poly]);
     ws->n_poly++;
     ws->first[ws->n_poly] = (uint16_t)(at + n);
     return 0;
@@ -517,11 +525,9 @@ static bool overlaps(const struct vigil_poly_lane *a, const struct vigil_poly_la
 static int sweep(struct vigil_poly_ws *ws, float ang)
 {
     rotate(ws, ang);
-    float ylo = ws->r[0].y, yhi = ws->r[0].y;
-    for (uint16_t i = ws->first[0]; i < ws->first[1]; i++) {
-        ylo = ws->r[i].y < ylo ? ws->r[i].y : ylo;
-        yhi = ws->r[i].y > yhi ? ws->r[i].y : yhi;
-    }
+    float bx[4];
+    bbox(ws->r, ws->first[1], bx); /* the area is polygon 0 */
+    float ylo = bx[1], yhi = bx[3];
     float hgt = yhi - ylo, e = 0.5f * ws->s;
     float dm = ws->d + (ws->d - ws->dpred);
     e = dm > e ? dm : e;
@@ -589,17 +595,26 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
 
 /* ---- routing and tours ----------------------------------------------------- */
 
+/* Room for add more vertices in the tour? 0, or VIGIL_ERR_LIMIT. */
+static int room(struct vigil_poly_ws *ws, uint32_t add)
+{
+    if ((uint32_t)ws->n_t + add > VIGIL_POLY_MAX_PTS) {
+        ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices";
+        return VIGIL_ERR_LIMIT;
+    }
+    return 0;
+}
+
 static int push(struct vigil_poly_ws *ws, struct vigil_pt p)
 {
     if (ws->n_t > 0 && ws->t[ws->n_t - 1u].x == p.x && ws->t[ws->n_t - 1u].y == p.y) {
         return 0;
     }
-    if (ws->n_t >= VIGIL_POLY_MAX_PTS) {
-        ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices";
-        return VIGIL_ERR_LIMIT;
+    int rc = room(ws, 1u);
+    if (rc == 0) {
+        ws->t[ws->n_t++] = p;
     }
-    ws->t[ws->n_t++] = p;
-    return 0;
+    return rc;
 }
 
 /* Shortest route p -> q through the corner nodes; the inner nodes are left
@@ -672,8 +687,7 @@ static int join(struct vigil_poly_ws *ws, struct vigil_pt q)
         ws->why = "open space split by a passage narrower than 2 clearance";
         return VIGIL_ERR_INFEASIBLE;
     }
-    if ((uint32_t)ws->n_t + (uint32_t)k + 1u > VIGIL_POLY_MAX_PTS) {
-        ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices";
+    if (room(ws, (uint32_t)k + 1u) != 0) {
         return VIGIL_ERR_LIMIT;
     }
     uint16_t at = (uint16_t)(ws->n_t + (uint16_t)k);
@@ -720,8 +734,7 @@ static int unfold(struct vigil_poly_ws *ws)
         if (!ok) {
             continue; /* left as it is: test_poly's contract check finds it */
         }
-        if (ws->n_t >= VIGIL_POLY_MAX_PTS) {
-            ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices";
+        if (room(ws, 1u) != 0) {
             return VIGIL_ERR_LIMIT;
         }
         for (uint16_t j = ws->n_t; j > i + 1u; j--) {
@@ -864,8 +877,7 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
         return 1;
     }
     uint32_t add = 4u + 2u * (uint32_t)nr;
-    if ((uint32_t)ws->n_t + add > VIGIL_POLY_MAX_PTS) {
-        ws->why = "path longer than VIGIL_POLY_MAX_PTS vertices (with coverage spurs)";
+    if (room(ws, add) != 0) {
         return VIGIL_ERR_LIMIT;
     }
     for (uint16_t i = (uint16_t)(ws->n_t - 1u); i > k; i--) {
@@ -905,14 +917,9 @@ static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
  * sweep() (rows along the lanes, so a row meets few segments). */
 static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, float *hs)
 {
-    float lx = INFINITY, hx = -INFINITY, ly = INFINITY, hy = -INFINITY;
-    for (uint16_t i = ws->first[0]; i < ws->first[1]; i++) {
-        lx = ws->r[i].x < lx ? ws->r[i].x : lx;
-        hx = ws->r[i].x > hx ? ws->r[i].x : hx;
-        ly = ws->r[i].y < ly ? ws->r[i].y : ly;
-        hy = ws->r[i].y > hy ? ws->r[i].y : hy;
-    }
-    float w = hx - lx, hgt = hy - ly, h = 0.25f * ws->c;
+    float bx[4];
+    bbox(ws->r, ws->first[1], bx);
+    float lx = bx[0], ly = bx[1], w = bx[2] - lx, hgt = bx[3] - ly, h = 0.25f * ws->c;
     if (w / h * (hgt / h) > (float)VIGIL_POLY_SAMPLES) {
         h = sqrtf(w * hgt / (float)VIGIL_POLY_SAMPLES) * 1.01f;
     }
@@ -967,10 +974,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                 }
             }
             struct vigil_pt a = ws->t[hit], b = ws->t[hit + 1u];
-            float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
-            float t = e2 > 0.0f ? ((g.x - a.x) * ex + (g.y - a.y) * ey) / e2 : 0.0f;
-            t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-            struct vigil_pt q = {a.x + t * ex, a.y + t * ey};
+            struct vigil_pt q = closest(g, a, b);
             /* a spur from q costs about 2 |qg| and four turns; from an end
              * of the edge (already a turn) 2 |vg| and three: the cheaper */
             float tq = 2.0f * sqrtf(sq(g.x - q.x) + sq(g.y - q.y)) / ws->spd + 4.0f * ws->tk;
@@ -1221,22 +1225,18 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     }
     /* candidate directions: area edges, fixed ones, obstacle edges */
     uint16_t na = 0, dropped = 0;
-    uint16_t nv = ws->first[ws->n_poly];
-    for (uint16_t k = 0; k < VIGIL_POLY_FIXED_ANGLES + nv; k++) {
-        uint16_t i = k < ws->first[1] ? k
-                   : (k < ws->first[1] + VIGIL_POLY_FIXED_ANGLES ? NONE
-                                                                : (uint16_t)(k - VIGIL_POLY_FIXED_ANGLES));
-        if (i == NONE) {
-            add_angle(ws, 3.14159265f * (float)(k - ws->first[1]) / (float)VIGIL_POLY_FIXED_ANGLES,
-                      &na, &dropped);
-            continue;
+    for (uint16_t p = 0; p <= ws->n_poly; p++) {
+        if (p == 1u) { /* after the area's edges */
+            for (uint16_t f = 0; f < VIGIL_POLY_FIXED_ANGLES; f++) {
+                add_angle(ws, 3.14159265f * (float)f / (float)VIGIL_POLY_FIXED_ANGLES, &na,
+                          &dropped);
+            }
         }
-        uint16_t p = 0;
-        while (p + 1u < ws->n_poly && ws->first[p + 1u] <= i) {
-            p++;
+        for (uint16_t i = ws->first[p]; p < ws->n_poly && i < ws->first[p + 1u]; i++) {
+            uint16_t j = (uint16_t)(i + 1u == ws->first[p + 1u] ? ws->first[p] : i + 1u);
+            add_angle(ws, atan2f(ws->v[j].y - ws->v[i].y, ws->v[j].x - ws->v[i].x), &na,
+                      &dropped);
         }
-        uint16_t j = (uint16_t)(i + 1u == ws->first[p + 1u] ? ws->first[p] : i + 1u);
-        add_angle(ws, atan2f(ws->v[j].y - ws->v[i].y, ws->v[j].x - ws->v[i].x), &na, &dropped);
     }
     ws->n_best = 0;
     ws->best_time = INFINITY;
