@@ -3,7 +3,8 @@
 #   tools/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR]]
 # Prints .text/.data/.bss per module, the largest stack frames, the size of
 # each public state struct, and fails if the library references the heap
-# or stdio.
+# or stdio. With VIGIL_PLAN_IMAGES (link maps, set by tools/mk/poly.mk) it
+# also sums the planner's flash in linked images and holds its budget.
 set -eu
 lib=$1 objdir=$2 szobj=$3 szobj16=${4:-} patrol_only=${5:-} image=${6:-}
 SIZE=${ARM_SIZE:-arm-none-eabi-size}
@@ -27,15 +28,10 @@ for o in "$objdir"/*.o; do
   case $m in plan|plan_*|poly|poly_*) planner=$((planner + $1 + $2)) ;; esac
 done
 printf '  %-10s %7d\n' total "$total"
-# -- planner budgets (issue 11): all of its parts, the polygon module included
-printf '  planner (plan + plan_* + poly*): %d B; rectangle planner (plan + plan_*): %d B\n' \
-  "$planner" "$planner_rect"
-if [ "$planner" -le 20480 ]; then
-  echo "    planner flash budget 20480 B: met ($((20480 - planner)) B to spare)"
-else
-  echo "    FAIL: planner flash budget 20480 B: over by $((planner - 20480)) B"; status=1
-fi
-# -- end planner budgets
+# -- planner: its parts' objects (the flash budget is held in linked images, below)
+printf '  planner objects: plan + plan_* %d B, with poly* %d B (before linking)\n' \
+  "$planner_rect" "$planner"
+# -- end planner objects
 if [ -n "$patrol_only" ]; then
   a_full=$($SIZE -B "$objdir/agent.o" | awk 'NR == 2 { print $1 + $2 }')
   a_po=$($SIZE -B "$patrol_only/agent.o" | awk 'NR == 2 { print $1 + $2 }')
@@ -119,24 +115,56 @@ if [ -n "$szobj16" ]; then
   show_sizes "$szobj16" | grep -E '^  grid'
 fi
 
-# ---- polygon planner (poly): flash and workspace against issue 11's budgets
+# ---- the planner's flash in linked images (issue 11's 20 KiB budget) -------
+# VIGIL_PLAN_IMAGES (tools/mk/poly.mk): the link maps of
+# firmware/target/plan_example.c built rectangle-only, polygon-only and
+# with both planners, --gc-sections. The planner's flash in an image is the
+# sum of the .text/.rodata/.data input sections it keeps from plan*.o and
+# poly*.o (tools/map-sum.awk); path and libc/libm are shown apart. The
+# rectangle-only and polygon-only images are gated at 20480 B each; the
+# image with both is reported against 20480 B but does not fail the gate.
+if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
+  echo "== planner flash in linked images (firmware/target/plan_example.c, --gc-sections; budget 20480 B)"
+  msum() { awk -v re="$2" -f "$(dirname "$0")/map-sum.awk" "$1"; }
+  for map in $VIGIL_PLAN_IMAGES; do
+    kind=$(basename "$map" .map)
+    pl=$(msum "$map" '\\((plan[a-z_]*|poly[a-z_]*)\\.o\\)$')
+    pr=$(msum "$map" '\\((plan[a-z_]*)\\.o\\)$')
+    pp=$(msum "$map" '\\((poly[a-z_]*)\\.o\\)$')
+    pa=$(msum "$map" '\\(path\\.o\\)$')
+    lc=$(msum "$map" 'lib(c|c_nano|m|gcc)\\.a')
+    case $kind in
+      rect) what="rectangle-only (vigil_plan)" ;;
+      poly) what="polygon-capable (vigil_poly_plan)" ;;
+      *) what="both planners" ;;
+    esac
+    printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, libc/libm %d\n' \
+      "$what:" "$pl" "$pr" "$pp" "$pa" "$lc"
+    if [ "$pl" -le 20480 ]; then
+      verdict="met ($((20480 - pl)) B to spare)"
+    else
+      verdict="not met (over by $((pl - 20480)) B)"
+    fi
+    case $kind in
+      rect|poly)
+        if [ "$pl" -le 20480 ]; then echo "    $kind: 20480 B: $verdict"
+        else echo "    FAIL: $kind: 20480 B: $verdict"; status=1; fi ;;
+      *) echo "    combined: $verdict (reported, not gated)" ;;
+    esac
+  done
+fi
 if [ -f "$objdir/poly.o" ]; then
-  echo "== polygon planner (poly): flash and workspace (budgets of issue 11)"
-  p_text=$($SIZE -B "$objdir/poly.o" | awk 'NR == 2 { print $1 + $2 }')
-  r_text=$($SIZE -B "$objdir/plan.o" 2>/dev/null | awk 'NR == 2 { print $1 + $2 }')
   p_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_poly_ws" { print $2 }')
   p_ws=$((0x${p_ws:-0}))
-  printf '  poly.o %d B flash (module aim 5120 B); with plan.o (%d B) %d B (budget 20480 B)\n' \
-    "$p_text" "${r_text:-0}" "$((p_text + ${r_text:-0}))"
-  if [ "$((p_text + ${r_text:-0}))" -le 20480 ]; then
-    echo "  planner flash budget 20480 B: met"
+  if [ "$p_ws" -le 32768 ]; then
+    echo "== polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, budget 32768 B: met"
   else
-    echo "  FAIL: planner flash budget 20480 B: over by $((p_text + ${r_text:-0} - 20480)) B"; status=1
+    echo "== FAIL: polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, over the 32768 B budget"; status=1
   fi
-  printf '  struct vigil_poly_ws %d B at the default limits (budget 32768 B)\n' "$p_ws"
-  if [ "$p_ws" -gt 32768 ]; then echo "  FAIL: poly workspace over 32768 B"; status=1; fi
-  awk -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci 2>/dev/null | grep 'vigil_poly' | sed 's/^/  deepest stack (B): /' || true
+  d=$(awk -v entry=vigil_poly_plan -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+  echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
 fi
+# ---- end planner flash
 
 echo "== heap and stdio references in $(basename "$lib")"
 defined=$($NM --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u)

@@ -59,3 +59,23 @@ poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline)
 
 # make plan-figure draws the polygon cases too
 plan-figure: poly-figure
+
+# ---- the planner's flash in linked images (make size) ----------------------
+# firmware/target/plan_example.c linked with --gc-sections three ways: a
+# rectangle-only image, a polygon-capable one and one with both planners.
+# tools/size-report.sh sums the planner objects' input sections in each
+# image's link map (VIGIL_PLAN_IMAGES names the maps).
+PLAN_IMG_DIR := $(BUILD)/arm/plan-image
+PLAN_IMAGES  := $(PLAN_IMG_DIR)/rect.elf $(PLAN_IMG_DIR)/poly.elf $(PLAN_IMG_DIR)/both.elf
+$(PLAN_IMG_DIR)/rect.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=0
+$(PLAN_IMG_DIR)/poly.elf: PLAN_IMG_DEFS := -DPLAN_RECT=0 -DPLAN_POLY=1
+$(PLAN_IMG_DIR)/both.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=1
+$(PLAN_IMAGES): $(PLAN_IMG_DIR)/%.elf: firmware/target/plan_example.c $(ARM_LIB) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -Os -std=c99 -Wall -Wextra -Werror -ffunction-sections -fdata-sections \
+	  $(PLAN_IMG_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) --specs=nano.specs --specs=nosys.specs -nostartfiles \
+	  -Tfirmware/target/mps2.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments \
+	  -Wl,--entry=plan_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
+
+size: $(PLAN_IMAGES)
+size: export VIGIL_PLAN_IMAGES := $(PLAN_IMAGES:.elf=.map)
