@@ -8,7 +8,20 @@
 #include "vigil/poly.h"
 #include "poly_cases.h"
 
-#define N_RANDOM 24u
+/* Random layouts planned and checked per run: every TEST_POLY_STRIDE-th
+ * of the 24 from TEST_POLY_FIRST, all of them by default on the host and
+ * on the Cortex-M4 (make test-target). On the M4 every double of the
+ * checks below is emulated in software and the suite runs against
+ * QEMU_TIMEOUT: EXTRA_CFLAGS="-DTEST_POLY_FIRST=2 -DTEST_POLY_STRIDE=5"
+ * (layouts 2, 7, 12, 17, 22; 17 and 22 once folded on the M4 only) makes
+ * it lighter there without changing what each layout is checked for. */
+#define TEST_POLY_RANDOM 24u
+#ifndef TEST_POLY_FIRST
+#define TEST_POLY_FIRST 0u
+#endif
+#ifndef TEST_POLY_STRIDE
+#define TEST_POLY_STRIDE 1u
+#endif
 
 static struct vigil_poly_ws ws;
 static struct vigil_path path, path2;
@@ -92,6 +105,26 @@ static double dseg_poly(const double *s, const struct vigil_pt *v, uint16_t n)
     return m;
 }
 
+/* Is some edge of polygon v nearer than r to the point (x, y)? The same
+ * answer as dseg_poly(point) < r, without the double-precision distance
+ * for edges whose bounding box is already r away (cheap on the target). */
+static int dnear_edge(const struct vigil_pt *v, uint16_t n, double x, double y, double r)
+{
+    double s[4] = {x, y, x, y};
+    for (uint16_t i = 0, j = (uint16_t)(n - 1u); i < n; j = i++) {
+        double lx = fmin(v[i].x, v[j].x), hx = fmax(v[i].x, v[j].x);
+        double ly = fmin(v[i].y, v[j].y), hy = fmax(v[i].y, v[j].y);
+        if (x < lx - r || x > hx + r || y < ly - r || y > hy + r) {
+            continue; /* farther than r */
+        }
+        double e[4] = {v[j].x, v[j].y, v[i].x, v[i].y};
+        if (dseg_seg(s, e) < r) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* polygon v's bounding box grown by r: does it hold (x, y)? */
 static int dnear(const struct vigil_pt *v, uint16_t n, double x, double y, double r)
 {
@@ -109,8 +142,7 @@ static int dnear(const struct vigil_pt *v, uint16_t n, double x, double y, doubl
  * from every edge? (cheap on the target: far polygons are skipped) */
 static int dopen_far(const struct poly_case *c, double x, double y, double r)
 {
-    double s[4] = {x, y, x, y};
-    if (!dinside(c->area, c->n_area, x, y) || dseg_poly(s, c->area, c->n_area) < r) {
+    if (!dinside(c->area, c->n_area, x, y) || dnear_edge(c->area, c->n_area, x, y, r)) {
         return 0;
     }
     uint16_t at = 0;
@@ -119,30 +151,25 @@ static int dopen_far(const struct poly_case *c, double x, double y, double r)
             continue;
         }
         if (dinside(c->obst + at, c->obst_n[k], x, y) ||
-            dseg_poly(s, c->obst + at, c->obst_n[k]) < r) {
+            dnear_edge(c->obst + at, c->obst_n[k], x, y, r)) {
             return 0;
         }
     }
     return 1;
 }
 
-/* distance from (x, y) to the nearest edge of any polygon; *free = inside
- * the area and outside every obstacle */
-static double dwall(const struct poly_case *c, double x, double y, int *free)
+/* Is (x, y) inside the area and outside every obstacle? */
+static int dfree(const struct poly_case *c, double x, double y)
 {
-    double s[4] = {x, y, x, y};
-    double m = dseg_poly(s, c->area, c->n_area);
     int f = dinside(c->area, c->n_area, x, y);
     uint16_t at = 0;
     for (uint16_t k = 0; k < c->n_obst; k++) {
-        m = fmin(m, dseg_poly(s, c->obst + at, c->obst_n[k]));
         if (dinside(c->obst + at, c->obst_n[k], x, y)) {
             f = 0;
         }
         at = (uint16_t)(at + c->obst_n[k]);
     }
-    *free = f;
-    return m;
+    return f;
 }
 
 /* Every segment: no edge crossed or nearer than clearance, inside the area,
@@ -165,9 +192,7 @@ static void check_segments(const struct poly_case *c, const struct vigil_path *p
             fail_msg("%s: segment %u (%.3f %.3f)-(%.3f %.3f) is %.4f m from an edge "
                      "(clearance %.3f)", c->name, (unsigned)i, s[0], s[1], s[2], s[3], m, c->clearance);
         }
-        int f;
-        (void)dwall(c, 0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3]), &f);
-        if (!f) {
+        if (!dfree(c, 0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3]))) {
             fail_msg("%s: segment %u lies outside the area or inside an obstacle", c->name, (unsigned)i);
         }
     }
@@ -301,7 +326,9 @@ static void random_layouts(void **state)
 {
     (void)state;
     unsigned planned = 0;
-    for (uint32_t k = 0; k < N_RANDOM; k++) {
+    unsigned tried = 0;
+    for (uint32_t k = TEST_POLY_FIRST; k < TEST_POLY_RANDOM; k += TEST_POLY_STRIDE) {
+        tried++;
         pc_random(k, &pc);
         struct vigil_poly_cfg cfg = cfg_of(&pc);
         struct vigil_poly_stats st;
@@ -322,7 +349,7 @@ static void random_layouts(void **state)
         check_segments(&pc, &path, &st);
         (void)check_coverage(&pc, &path, &st);
     }
-    assert_true(planned >= N_RANDOM / 2u);
+    assert_true(tried > 0 && planned >= (tried + 1u) / 2u);
 }
 
 static void clearance_kept(void **state)
