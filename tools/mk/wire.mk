@@ -74,6 +74,34 @@ fuzz-replay: $(FUZZERS:%=$(FUZZ_DIR)/fuzz_%_standalone) ## re-run the fuzz corpo
 	  $(FUZZ_DIR)/fuzz_$${f}_standalone $$files || exit 1; \
 	done
 
+# ---- fuzz-agent-long: the long whole-agent run ------------------------------
+#   make fuzz-agent-long [FUZZ_RUNS=10500000]
+# One process, a fixed number of inputs, the same harness, invariants and
+# comparison tracing as fuzz-agent, but UBSan without ASan: ASan's checks
+# cost about 2.5x per input here, and the harness and the core keep all
+# state in fixed arrays that make fuzz's short ASan runs already watch.
+# Corpus in $(FUZZ_DIR)/long/corpus (kept between runs), log in run.log.
+FUZZ_RUNS ?= 10500000
+FUZZ_LONG := $(FUZZ_DIR)/long
+EXTRA_PHONY += fuzz-agent-long
+
+$(FUZZ_LONG)/fuzz_agent: $(fuzz_agent_SRC) $(FUZZ_HDRS) $(fuzz_agent_DEPS)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer -fsanitize=undefined -fno-sanitize-recover=all \
+	  $(fuzz_agent_COV) $(fuzz_agent_SRC) -o $@ -lm
+
+fuzz-agent-long: deps-all $(FUZZ_LONG)/fuzz_agent $(FUZZ_DIR)/fuzz_agent_standalone ## the long agent run: FUZZ_RUNS inputs (10.5 M), UBSan, one core
+	@d=$(FUZZ_LONG); mkdir -p $$d/corpus $$d/crashes && \
+	  $(FUZZ_DIR)/fuzz_agent_standalone --seeds $$d/corpus && \
+	  start=$$(date +%s); \
+	  $$d/fuzz_agent -runs=$(FUZZ_RUNS) -max_len=$(fuzz_agent_MAXLEN) -print_final_stats=1 \
+	    -artifact_prefix=$$d/crashes/ $$d/corpus > $$d/run.log 2>&1; \
+	  rc=$$?; end=$$(date +%s); \
+	  grep -E '^(Done |stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)' $$d/run.log | sed 's/^/fuzz-agent-long: /'; \
+	  if [ $$rc -ne 0 ] || grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed|runtime error' $$d/run.log; then \
+	    echo "fuzz-agent-long: FAILED (see $$d/run.log and $$d/crashes/)"; exit 1; fi; \
+	  echo "fuzz-agent-long: $(FUZZ_RUNS) inputs in $$((end - start)) s, no crash, no invariant violation"
+
 # ---- bench-wire ---------------------------------------------------------------
 # (The Makefile defines REL_LIB / ARM_LIB after including this file, so the
 # prerequisites spell the paths out.)
