@@ -194,30 +194,47 @@ static void numbers_are_finite_and_in_range(void **state)
 }
 
 /* What the parser accepts, the core accepts: every UAV of every shipped
- * and test scenario initialises its agent on the parser's path. */
+ * and test scenario (every *.ini of the directories below, so a new
+ * scenario is checked the day it is added) initialises its agent on the
+ * parser's path. */
 static void accepted_scenarios_initialise_every_agent(void **state)
 {
     (void)state;
-    static const char *const files[] = {
-        "host_sim/scenarios/urban6.ini", "host_sim/scenarios/perimeter6.ini",
-        "host_sim/scenarios/grid12.ini", "tests/sim/faults.ini", "tests/sim/joinfail.ini",
-        "tests/sim/leavespeed.ini", "tests/sim/udpm6.ini", "tests/scenarios/good/grid_map.ini",
+    static const char *const dirs[] = {
+        "host_sim/scenarios", "tests/sim", "tests/scenarios/good",
     };
     static struct vigil_path path;
     static struct vigil_agent ag;
-    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-        if (sim_scenario_load(&sc, files[i], err, sizeof err) != 0)
-            fail_msg("%s: %s", files[i], err);
-        float q;
-        char why[160];
-        assert_int_equal(sim_scenario_path(&sc, &path, &q, why, sizeof why), 0);
-        for (int k = 0; k < sc.n_uav; k++) {
-            struct vigil_wire_key key;
-            int rc = sim_agent_boot(&ag, &sc, k, &path, &key, 0);
-            if (rc != 0)
-                fail_msg("%s: UAV %d: %d", files[i], sc.uav[k].id, rc);
+    int booted = 0;
+    for (size_t di = 0; di < sizeof dirs / sizeof dirs[0]; di++) {
+        DIR *d = opendir(dirs[di]);
+        assert_non_null(d);
+        struct dirent *e;
+        while ((e = readdir(d)) != NULL) {
+            size_t len = strlen(e->d_name);
+            if (len < 5 || strcmp(e->d_name + len - 4, ".ini") != 0)
+                continue;
+            char file[512];
+            snprintf(file, sizeof file, "%s/%s", dirs[di], e->d_name);
+            if (sim_scenario_load(&sc, file, err, sizeof err) != 0)
+                fail_msg("%s: %s", file, err);
+            float q;
+            char why[160];
+            if (sim_scenario_path(&sc, &path, &q, why, sizeof why) != 0)
+                fail_msg("%s: no path: %s", file, why);
+            for (int k = 0; k < sc.n_uav; k++) {
+                struct vigil_wire_key key;
+                int rc = sim_agent_boot(&ag, &sc, k, &path, &key, 0);
+                if (rc != 0)
+                    fail_msg("%s: UAV %d: %d", file, sc.uav[k].id, rc);
+            }
+            booted++;
         }
+        closedir(d);
     }
+    /* urban6, perimeter6, grid12, the three responder files, the harness
+     * tests' and the good files: far more than this, but never none */
+    assert_true(booted >= 20);
 }
 
 /* The output estimate of urban6 (6000 s, samples every 1 s, 6 UAVs). */
