@@ -76,10 +76,16 @@ fuzz-replay: $(FUZZERS:%=$(FUZZ_DIR)/fuzz_%_standalone) ## re-run the fuzz corpo
 
 # ---- fuzz-agent-long: the long whole-agent run ------------------------------
 #   make fuzz-agent-long [FUZZ_RUNS=10500000]
-# One process, a fixed number of inputs, the same harness, invariants and
-# comparison tracing as fuzz-agent, but UBSan without ASan: ASan's checks
-# cost about 2.5x per input here, and the harness and the core keep all
-# state in fixed arrays that make fuzz's short ASan runs already watch.
+# One process, a fixed number of inputs, the same harness and invariants
+# as fuzz-agent, UBSan, edge coverage, but neither ASan nor libFuzzer's
+# comparison tracing: a profile of the traced build showed 62 % of the
+# time in the trace-cmp hooks of the core's per-cell and per-peer loops
+# (grid merge, raise, neighbour search), spread over twenty functions.
+# The harness builds every frame from fields and seals it itself, so few
+# of its branches wait for a magic value; the traced runs of make fuzz,
+# whose corpus this run starts from when it exists, find those. The core
+# and the harness keep all state in fixed arrays that the short ASan runs
+# of make fuzz watch.
 # Corpus in $(FUZZ_DIR)/long/corpus (kept between runs), log in run.log.
 FUZZ_RUNS ?= 10500000
 FUZZ_LONG := $(FUZZ_DIR)/long
@@ -87,12 +93,13 @@ EXTRA_PHONY += fuzz-agent-long
 
 $(FUZZ_LONG)/fuzz_agent: $(fuzz_agent_SRC) $(FUZZ_HDRS) $(fuzz_agent_DEPS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer -fsanitize=undefined -fno-sanitize-recover=all \
-	  $(fuzz_agent_COV) $(fuzz_agent_SRC) -o $@ -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fsanitize=fuzzer -fno-sanitize-coverage=trace-cmp \
+	  -fsanitize=undefined -fno-sanitize-recover=all $(fuzz_agent_COV) $(fuzz_agent_SRC) -o $@ -lm
 
 fuzz-agent-long: deps-all $(FUZZ_LONG)/fuzz_agent $(FUZZ_DIR)/fuzz_agent_standalone ## the long agent run: FUZZ_RUNS inputs (10.5 M), UBSan, one core
 	@d=$(FUZZ_LONG); mkdir -p $$d/corpus $$d/crashes && \
 	  $(FUZZ_DIR)/fuzz_agent_standalone --seeds $$d/corpus && \
+	  if [ -d $(FUZZ_DIR)/agent/corpus ]; then cp -n $(FUZZ_DIR)/agent/corpus/* $$d/corpus/ 2>/dev/null; true; fi && \
 	  start=$$(date +%s); \
 	  $$d/fuzz_agent -runs=$(FUZZ_RUNS) -max_len=$(fuzz_agent_MAXLEN) -print_final_stats=1 \
 	    -artifact_prefix=$$d/crashes/ $$d/corpus > $$d/run.log 2>&1; \
