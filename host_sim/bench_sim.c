@@ -230,9 +230,31 @@ struct model_case {
     double bitrate;
 };
 
+/* One turn of `ticks` ticks of world w, its wall and process CPU time
+ * (and radio counter units) added to *tw, *tc (*tr). */
+static int model_turn(struct world *w, int32_t ticks, int prof, double *tw, double *tc, double *tr)
+{
+    w->o.prof = prof;
+    uint64_t r0 = w->prof.radio, t0 = w->prof.n_tick;
+    double a = wall(), c = cpu();
+    for (int32_t k = 0; k < ticks; k++)
+        if (world_tick(w) != 0) {
+            fprintf(stderr, "bench-sim: %s\n", w->errmsg);
+            return 1;
+        }
+    *tc += cpu() - c;
+    *tw += wall() - a;
+    if (tr)
+        *tr += (double)(w->prof.radio - r0) - (double)(w->prof.n_tick - t0) * prof_read;
+    return 0;
+}
+
+#define NMC 7
+#define TURN 10 /* ticks a model runs before the next one takes its turn */
+
 static int models_bench(int quick, int check, int plain, int only_model)
 {
-    static const struct model_case mc[] = {
+    static const struct model_case mc[NMC] = {
         { "disk", 0, 0, 0, 0, 0 },
         { "disk + occlusion", 0, 1, 0, 0, 0 },
         { "path loss", 1, 0, 0, 0, 0 },
@@ -241,95 +263,106 @@ static int models_bench(int quick, int check, int plain, int only_model)
         { "  + airtime (ALOHA)", 1, 1, 1, 0, 250000.0 },
         { "  + carrier sense", 1, 1, 1, 1, 250000.0 },
     };
-    const int nmc = (int)(sizeof mc / sizeof mc[0]);
     const int n = 1000, reps = 3;
     const double warm = quick ? 5.0 : 10.0, win = quick ? 3.0 : 10.0;
-    double base_cpu = 0, base_radio = 0, plocc = -1;
-    printf("\nradio models at N = %d (16 buildings between lanes; path loss: tx -36 dBm, a beacon's "
-           "50 %% range = Rcomm 2 m):\n%-24s %12s %12s %10s %8s %8s %8s %9s %8s\n", n, "model",
-           "ns/UAV-tick", "CPU ns/UT", "radio ns/UT", "dl/UT", "x disk", "radio x", "pairs/UT",
-           "walls/UT");
-    for (int m = 0; m < nmc; m++) {
+    static struct sim_scenario sc[NMC];
+    static struct world w[NMC];
+    int act[NMC], na = 0;
+    for (int m = 0; m < NMC; m++) {
         if (only_model >= 0 && m != only_model && m != 0)
             continue;
-        static struct sim_scenario sc;
-        make_scenario(&sc, n, warm + reps * win + 1.0);
+        make_scenario(&sc[m], n, warm + reps * win + 1.0);
         float c = 5.0f * tanf(0.39269908f), lane = 2.0f * c;
-        float len = sc.area.y1 - c;
-        sc.n_obst = 0;
-        for (int k = 0; k < SIM_MAX_OBST && (float)(k + 1) * lane < sc.area.x1 - c; k++) {
+        float len = sc[m].area.y1 - c;
+        sc[m].n_obst = 0;
+        for (int k = 0; k < SIM_MAX_OBST && (float)(k + 1) * lane < sc[m].area.x1 - c; k++) {
             float x = ((float)k + 0.5f) * lane;
-            sc.obst[sc.n_obst] = (struct sim_rect){ x - 0.5f, 0.1f * len, x + 0.5f, 0.9f * len };
-            sc.obst_h[sc.n_obst++] = INFINITY;
+            sc[m].obst[sc[m].n_obst] = (struct sim_rect){ x - 0.5f, 0.1f * len, x + 0.5f, 0.9f * len };
+            sc[m].obst_h[sc[m].n_obst++] = INFINITY;
         }
-        sc.radio.model = mc[m].model;
-        sc.radio.occlusion = mc[m].occl;
-        sc.radio.tx_dbm = -36.0f;
-        sc.radio.burst = mc[m].burst;
-        sc.radio.p_gb = 0.01f;
-        sc.radio.p_bg = 0.1f;
-        sc.radio.loss_good = 0.0f;
-        sc.radio.loss_bad = 1.0f;
-        sc.radio.bitrate = mc[m].bitrate;
-        sc.radio.csma = mc[m].csma;
-        static struct world w;
+        sc[m].radio.model = mc[m].model;
+        sc[m].radio.occlusion = mc[m].occl;
+        sc[m].radio.tx_dbm = -36.0f;
+        sc[m].radio.burst = mc[m].burst;
+        sc[m].radio.p_gb = 0.01f;
+        sc[m].radio.p_bg = 0.1f;
+        sc[m].radio.loss_good = 0.0f;
+        sc[m].radio.loss_bad = 1.0f;
+        sc[m].radio.bitrate = mc[m].bitrate;
+        sc[m].radio.csma = mc[m].csma;
         struct world_opts o = { .coop = 1, .suffix = "", .prof = 0 };
-        if (world_init(&w, &sc, &o) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+        if (world_init(&w[m], &sc[m], &o) != 0) {
+            fprintf(stderr, "bench-sim: %s\n", w[m].errmsg);
             return 1;
         }
-        int32_t wt = (int32_t)llround(warm * 1000.0 / sc.tick_ms);
-        int32_t wn = (int32_t)llround(win * 1000.0 / sc.tick_ms);
-        while (w.tick < wt)
-            if (world_tick(&w) != 0) {
-                fprintf(stderr, "bench-sim: %s\n", w.errmsg);
-                return 1;
-            }
-        double ws[MAX_REPS], cs[MAX_REPS], rs[MAX_REPS];
-        uint64_t d0 = w.radio.st.delivered;
-        for (int r = 0; r < reps; r++) {
-            w.o.prof = 0;
-            double tw = wall(), tc = cpu();
-            for (int32_t k = 0; k < wn; k++)
-                if (world_tick(&w) != 0) {
-                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
-                    return 1;
-                }
-            ws[r] = (wall() - tw) * 1e9 / ((double)wn * n);
-            cs[r] = (cpu() - tc) * 1e9 / ((double)wn * n);
-            w.o.prof = !plain;
-            uint64_t r0 = w.prof.radio, t0 = w.prof.n_tick;
-            for (int32_t k = 0; k < wn; k++)
-                if (world_tick(&w) != 0) {
-                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
-                    return 1;
-                }
-            rs[r] = ((double)(w.prof.radio - r0) - (double)(w.prof.n_tick - t0) * prof_read) *
-                    prof_unit * 1e9 / ((double)wn * n);
-        }
-        double dl = (double)(w.radio.st.delivered - d0) / (2.0 * reps * wn * n);
-        qsort(ws, (size_t)reps, sizeof *ws, cmp_d);
-        qsort(cs, (size_t)reps, sizeof *cs, cmp_d);
-        qsort(rs, (size_t)reps, sizeof *rs, cmp_d);
-        double cm = cs[reps / 2], rm = rs[reps / 2];
-        if (m == 0) {
-            base_cpu = cm;
-            base_radio = rm;
-        }
-        if (mc[m].model == 1 && mc[m].occl && !mc[m].burst && mc[m].bitrate == 0.0)
-            plocc = cm / base_cpu;
-        double ut = (double)w.tick * n;
-        printf("%-24s %12.0f %12.0f %10.0f %8.3f %8.2f %8.2f %9.1f %8.2f\n", mc[m].name, ws[reps / 2],
-               cm, plain ? 0.0 : rm, dl, cm / base_cpu,
-               plain || base_radio <= 0 ? 0.0 : rm / base_radio, (double)w.radio.st.pairs / ut,
-               (double)w.radio.st.occl_tests / ut);
-        fflush(stdout);
-        world_free(&w);
+        act[na++] = m;
     }
+    int32_t wt = (int32_t)llround(warm * 1000.0 / sc[0].tick_ms);
+    int32_t wn = (int32_t)llround(win * 1000.0 / sc[0].tick_ms);
+    printf("\nradio models at N = %d (16 buildings between lanes; path loss: tx -36 dBm, a beacon's "
+           "50 %% range = Rcomm 2 m);\nthe models take turns of %d ticks over the same windows "
+           "(x disk: median over the %d windows of each window's CPU-time ratio):\n"
+           "%-24s %12s %12s %10s %8s %8s %8s %9s %8s\n", n, TURN, reps, "model",
+           "ns/UAV-tick", "CPU ns/UT", "radio ns/UT", "dl/UT", "x disk", "radio x", "pairs/UT",
+           "walls/UT");
+    /* Every model runs the same simulated windows, in turns of TURN ticks
+     * (disk, model 1, ..., disk, ...): a change of the machine's load
+     * then reaches all of them alike, instead of whichever model happened
+     * to run at that time; the ratio to the disk is taken per window. */
+    double sink = 0;
+    for (int32_t k0 = 0; k0 < wt; k0 += TURN)
+        for (int a = 0; a < na; a++)
+            if (model_turn(&w[act[a]], wt - k0 < TURN ? wt - k0 : TURN, 0, &sink, &sink, NULL))
+                return 1;
+    double ws[NMC][MAX_REPS] = { { 0 } }, cs[NMC][MAX_REPS] = { { 0 } }, rs[NMC][MAX_REPS] = { { 0 } };
+    uint64_t d0[NMC];
+    for (int a = 0; a < na; a++)
+        d0[act[a]] = w[act[a]].radio.st.delivered;
+    for (int r = 0; r < reps; r++) {
+        /* a window without the cycle counters for the times, then one
+         * with them for the radio's share */
+        for (int pass = 0; pass < 2; pass++)
+            for (int32_t k0 = 0; k0 < wn; k0 += TURN)
+                for (int a = 0; a < na; a++) {
+                    int m = act[a];
+                    int32_t t = wn - k0 < TURN ? wn - k0 : TURN;
+                    if (pass == 0 ? model_turn(&w[m], t, 0, &ws[m][r], &cs[m][r], NULL)
+                                  : model_turn(&w[m], t, !plain, &sink, &sink, &rs[m][r]))
+                        return 1;
+                }
+    }
+    double plocc = -1, unit = 1e9 / ((double)wn * n);
+    for (int a = 0; a < na; a++) {
+        int m = act[a];
+        double wv[MAX_REPS], cv[MAX_REPS], rv[MAX_REPS], xv[MAX_REPS], xr[MAX_REPS];
+        for (int r = 0; r < reps; r++) {
+            wv[r] = ws[m][r] * unit;
+            cv[r] = cs[m][r] * unit;
+            rv[r] = rs[m][r] * prof_unit * unit;
+            xv[r] = cs[0][r] > 0 ? cs[m][r] / cs[0][r] : 0.0;
+            xr[r] = rs[0][r] > 0 ? rs[m][r] / rs[0][r] : 0.0;
+        }
+        qsort(wv, (size_t)reps, sizeof *wv, cmp_d);
+        qsort(cv, (size_t)reps, sizeof *cv, cmp_d);
+        qsort(rv, (size_t)reps, sizeof *rv, cmp_d);
+        qsort(xv, (size_t)reps, sizeof *xv, cmp_d);
+        qsort(xr, (size_t)reps, sizeof *xr, cmp_d);
+        double dl = (double)(w[m].radio.st.delivered - d0[m]) / (2.0 * reps * wn * n);
+        double ut = (double)w[m].tick * n;
+        if (mc[m].model == 1 && mc[m].occl && !mc[m].burst && mc[m].bitrate == 0.0)
+            plocc = xv[reps / 2];
+        printf("%-24s %12.0f %12.0f %10.0f %8.3f %8.2f %8.2f %9.1f %8.2f\n", mc[m].name,
+               wv[reps / 2], cv[reps / 2], plain ? 0.0 : rv[reps / 2], dl, xv[reps / 2],
+               plain ? 0.0 : xr[reps / 2], (double)w[m].radio.st.pairs / ut,
+               (double)w[m].radio.st.occl_tests / ut);
+        fflush(stdout);
+    }
+    for (int a = 0; a < na; a++)
+        world_free(&w[act[a]]);
     int fail = 0;
     if (check && plocc >= 0) {
         printf("target: path loss + occlusion within 2x the disk's cost per UAV-tick at N = %d "
-               "(process CPU time): %.2fx %s\n", n, plocc, plocc <= 2.0 ? "ok" : "MISSED");
+               "(process CPU time, median window): %.2fx %s\n", n, plocc, plocc <= 2.0 ? "ok" : "MISSED");
         fail = plocc > 2.0;
     }
     return fail;

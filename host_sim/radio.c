@@ -160,39 +160,6 @@ static int build_ztab(struct radio *r)
     return 0;
 }
 
-/* A conservative first test of stage 3 without a logarithm: d2tab[k] is
- * the d^2 at which P_tx - L0 - 10 n log10 d + sigma z = floor for
- * z = -4 + k / 400 (k = 0 .. 4000, z up to 6); a pair whose d^2 exceeds
- * the entry at the grid point at or above its bound on z is lost. */
-#define D2TAB_N 4000
-static int build_d2tab(struct radio *r)
-{
-    r->d2tab = malloc((D2TAB_N + 1) * sizeof *r->d2tab);
-    if (!r->d2tab)
-        return RADIO_ERR_NOMEM;
-    const struct radio_cfg *c = &r->cfg;
-    for (int k = 0; k <= D2TAB_N; k++) {
-        double z = -4.0 + k / 400.0;
-        double e = (r->pl_a - pl_floor(c) + (double)c->sigma_db * z) / (5.0 * (double)c->exponent);
-        r->d2tab[k] = e > 300.0 ? 1e300 : pow(10.0, e);
-    }
-    return 0;
-}
-
-/* 1 if d^2 is beyond reach even with shadowing sigma zb (conservative) */
-static inline int d2_out(const struct radio *r, double d2, double zb)
-{
-    double x = (zb + 4.0) * 400.0;
-    if (x >= D2TAB_N)
-        return 0;
-    int k = x <= 0.0 ? 0 : (int)x; /* the grid point at or above: ceil without libm */
-    if ((double)k < x)
-        k++;
-    if (k > D2TAB_N)
-        return 0;
-    return d2 > r->d2tab[k] * (1.0 + 1e-12) && d2 > 1.0;
-}
-
 /* ln(1 - BER) at SNR = k / 100 dB, k = 0 .. 2000 */
 static int build_lbtab(struct radio *r)
 {
@@ -331,7 +298,12 @@ int radio_walls(struct radio *r, const float *a, const float *b)
                     continue;
                 r->bstamp[k] = r->bstamp_now;
                 r->st.occl_tests++;
-                walls += seg_prism(&r->bld[k], a, b);
+                const struct radio_building *q = &r->bld[k];
+                /* bounding boxes that do not overlap (touching is grazing):
+                 * no piece of the segment inside, as seg_prism would find */
+                if (q->x1 <= x0 || q->x0 >= x1 || q->y1 <= y0 || q->y0 >= y1)
+                    continue;
+                walls += seg_prism(q, a, b);
             }
         }
     return walls;
@@ -396,6 +368,11 @@ static int build_bgrid(struct radio *r)
     return 0;
 }
 
+static double clamp700(double x)
+{
+    return x > 700.0 ? 700.0 : x < -700.0 ? -700.0 : x;
+}
+
 static int models_init(struct radio *r, uint64_t seed)
 {
     const struct radio_cfg *c = &r->cfg;
@@ -412,9 +389,20 @@ static int models_init(struct radio *r, uint64_t seed)
         r->range = (float)radio_pl_candidate_range(c);
         r->ring_n = 3; /* a wide range in cells of a third: a third fewer pairs scanned */
         r->pl_a = (double)c->tx_dbm - (double)c->l0_db;
+        /* the factors of the per-UAV shadowing's range test (stage 3):
+         * T = 10^((P_tx - L0 - floor + S) / (5 n)) = K B_i B_j, exponents
+         * clamped to +-700 so that no product is 0 * inf */
+        double e5 = 5.0 * (double)c->exponent, ln10 = 2.302585092994046;
+        double lk = (r->pl_a - pl_floor(c)) * ln10 / e5, l4 = 4.0 * (double)c->sigma_db * ln10 / e5;
+        r->pl_K = exp(clamp700(lk));
+        r->pl_Kmin = exp(clamp700(lk - l4));
+        r->pl_Kmax = exp(clamp700(lk + l4));
+        r->pl_c = (double)c->sigma_db * 0.7071067811865476 * ln10 / e5;
+        r->nd_valid = 0;
+        r->nz_n = 0;
         r->seed_mix = mix64(seed ^ 0x73686164ull);
         r->sh_tick = INT32_MIN;
-        if (build_ztab(r) != 0 || build_lbtab(r) != 0 || build_d2tab(r) != 0)
+        if (build_ztab(r) != 0 || build_lbtab(r) != 0)
             return RADIO_ERR_NOMEM;
     }
     if (c->burst && !(c->p_gb >= 0.0f && c->p_gb <= 1.0f && c->p_bg >= 0.0f && c->p_bg <= 1.0f &&
@@ -451,6 +439,13 @@ static int models_on(const struct radio *r)
 {
     return r->cfg.model != RADIO_MODEL_DISK || r->cfg.occlusion || r->cfg.burst ||
            r->cfg.bitrate > 0.0;
+}
+
+/* 1: the shadowing is the per-UAV one with a correlation time (stage 3),
+ * whose per-sender reach bounds the neighbour search */
+static int node_shadow(const struct radio *r)
+{
+    return r->cfg.model == RADIO_MODEL_PATHLOSS && r->cfg.sigma_db > 0.0f && r->cfg.tau_s > 0.0f;
 }
 
 int radio_models_on(const struct radio *r)
@@ -541,7 +536,8 @@ void radio_free(struct radio *r)
     free(r->busy);
     free(r->ztab);
     free(r->lbtab);
-    free(r->d2tab);
+    free(r->nd);
+    free(r->cellB);
     free(r->pc_p);
     free(r->pc_fl);
     memset(r, 0, sizeof *r);
@@ -631,6 +627,10 @@ int radio_index(struct radio *r, const float (*pos)[3], const uint8_t *live, int
         GROW(r->nb, r->nb_cap, (size_t)n + 1) != 0)
         return RADIO_ERR_NOMEM;
     r->n_cap = ncap;
+    if (node_shadow(r) && (GROW(r->nd, r->nd_cap, (size_t)n + 1) != 0 ||
+                           GROW(r->cellB, r->cellB_cap, ncell + 1) != 0))
+        return RADIO_ERR_NOMEM;
+    r->nd_valid = 0; /* new cells: the per-cell maxima are recomputed */
     memset(r->cell_start, 0, (ncell + 1) * sizeof(int));
     for (int i = 0; i < n; i++) {
         if (!live[i]) {
@@ -693,28 +693,113 @@ static int scan(const struct radio *r, int i, int *out, int cap, uint64_t *pairs
     return k;
 }
 
-/* scan for a path-loss sender with shadowing per link: a pair that even
- * the bound w0 z_e + 4 w1 on its shadowing cannot lift to the receiver
- * floor (d2_out, exact and conservative) is counted in *rej and left out
- * here, before any call; link_eval decides the rest. */
-static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint64_t *pairs,
-                   uint64_t *rej)
+/* The per-UAV shadowing terms at `tick` (stage 3): u_j = w0 z_j,e +
+ * w1 z_j,e+1 clamped to +-4, B_j = 10^(sigma u_j / (sqrt 2 5 n)), and
+ * the largest B_j of the live slots in each cell of the index and over
+ * all of them. z_j,e is drawn (hashed) once per slot and epoch; the
+ * rest costs one exp per slot and tick. Storage is grown by
+ * radio_index, so this cannot fail. */
+static void nodes_update(struct radio *r, int32_t tick)
 {
     if (tick != r->sh_tick)
         sh_weights(r, tick);
+    int n = r->n;
+    struct radio_node *nd = r->nd;
+    if (r->nz_n < n || r->nz_e != r->sh_e) {
+        int shift = r->nz_n >= n && r->nz_e + 1 == r->sh_e; /* the next epoch: one draw a slot */
+        for (int j = 0; j < n; j++) {
+            nd[j].z0 = shift ? nd[j].z1 : hash_normal(r, (uint32_t)j, r->sh_e);
+            nd[j].z1 = hash_normal(r, (uint32_t)j, r->sh_e + 1);
+        }
+        r->nz_e = r->sh_e;
+        r->nz_n = n;
+    }
+    double w0 = r->sh_w0, w1 = r->sh_w1;
+    for (int j = 0; j < n; j++) {
+        double u = w0 * nd[j].z0 + w1 * nd[j].z1;
+        u = u > 4.0 ? 4.0 : u < -4.0 ? -4.0 : u;
+        nd[j].u = u;
+        nd[j].B = exp(clamp700(r->pl_c * u));
+    }
+    double bmax = 0.0;
+    int ncell = r->gw * r->gh;
+    for (int c = 0; c < ncell; c++) {
+        double m = 0.0;
+        for (int t = r->cell_start[c]; t < r->cell_start[c + 1]; t++) {
+            double b = nd[r->cell_items[t]].B;
+            m = b > m ? b : m;
+        }
+        r->cellB[c] = m;
+        bmax = m > bmax ? m : bmax;
+    }
+    r->nBmax = bmax;
+    r->nd_tick = tick;
+    r->nd_valid = 1;
+}
+
+static void nodes_ensure(struct radio *r, int32_t tick)
+{
+    if (!r->nd_valid || r->nd_tick != tick)
+        nodes_update(r, tick);
+}
+
+/* The range test of stage 3 with per-UAV shadowing: T_ij = K B_i B_j,
+ * clamped to the +-4 sigma values of S; j is above the floor iff
+ * max(d^2, 1 m^2) <= T_ij (d < 1 m counts as the reference 1 m). */
+static inline double node_thr(const struct radio *r, double bi, double bj)
+{
+    double t = r->pl_K * bi * bj;
+    return t > r->pl_Kmax ? r->pl_Kmax : t < r->pl_Kmin ? r->pl_Kmin : t;
+}
+
+/* scan for a path-loss sender with per-UAV shadowing. Exact and without a
+ * logarithm, a hash or a call per pair:
+ *  - the sender's reach: no receiver is above the floor beyond
+ *    R_i^2 = K B_i max_j B_j (and R_c), so only the cells within R_i are
+ *    visited;
+ *  - a cell is skipped when even its nearest point (2-D, so never farther
+ *    than the 3-D distance) is beyond K B_i times the largest B_j in it;
+ *  - a receiver is a candidate iff max(d^2, 1) <= T_ij = K B_i B_j
+ *    (node_thr), the test link_eval applies again.
+ * The cells' edges are widened by 1 % of a cell against rounding in the
+ * cell lookup, and the last column and row (where cell_xy clamps) are
+ * open-ended. */
+static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint64_t *pairs)
+{
+    nodes_ensure(r, tick);
     int c = r->cell_of[i], cx = c % r->gw, cy = c / r->gw, k = 0;
-    float rr = r->range * r->range;
     const float *p = r->pos[i];
-    uint64_t np = 0, nr = 0;
-    int R = r->ring_n;
-    double w0 = r->sh_w0, w4 = 4.0 * r->sh_w1;
+    uint64_t np = 0;
+    const struct radio_node *nd = r->nd;
+    double bi = nd[i].B, rr = (double)r->range * (double)r->range;
+    double reach = node_thr(r, bi, r->nBmax);
+    if (reach > rr)
+        reach = rr;
+    if (!(reach >= 1.0)) { /* below the floor even at the reference distance */
+        *pairs = 0;
+        return 0;
+    }
+    double cw = r->wide ? 1.0 / r->dinv : 1.0 / (double)r->inv;
+    double ox = r->wide ? r->dx0 : (double)r->cx0, oy = r->wide ? r->dy0 : (double)r->cy0;
+    double span = sqrt(reach) / cw;
+    int R = span >= (double)r->ring_n ? r->ring_n : (int)span + 1;
+    double px = p[0], py = p[1], m = 0.01 * cw;
     for (int y = cy - R; y <= cy + R; y++) {
         if (y < 0 || y >= r->gh)
             continue;
+        double ylo = oy + y * cw - m, yhi = y == r->gh - 1 ? INFINITY : oy + (y + 1) * cw + m;
+        double ey = py < ylo ? ylo - py : py > yhi ? py - yhi : 0.0;
         for (int x = cx - R; x <= cx + R; x++) {
             if (x < 0 || x >= r->gw)
                 continue;
             int cc = y * r->gw + x;
+            if (r->cell_start[cc] == r->cell_start[cc + 1])
+                continue;
+            double xlo = ox + x * cw - m, xhi = x == r->gw - 1 ? INFINITY : ox + (x + 1) * cw + m;
+            double ex = px < xlo ? xlo - px : px > xhi ? px - xhi : 0.0;
+            double e2 = ex * ex + ey * ey;
+            if (e2 > 1.0 && e2 > node_thr(r, bi, r->cellB[cc]))
+                continue;
             for (int t = r->cell_start[cc]; t < r->cell_start[cc + 1]; t++) {
                 int j = r->cell_items[t];
                 if (j == i)
@@ -722,23 +807,13 @@ static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint
                 np++;
                 float dx = r->pos[j][0] - p[0], dy = r->pos[j][1] - p[1],
                       dz = r->pos[j][2] - p[2];
-                float d2 = dx * dx + dy * dy + dz * dz;
+                double d2 = (double)(dx * dx + dy * dy + dz * dz);
                 if (!(d2 <= rr))
                     continue;
-                uint32_t lo = (uint32_t)(i < j ? i : j), hi = (uint32_t)(i < j ? j : i);
-                double z0 = w0 * hash_normal(r, lo << 16 | hi, r->sh_e);
-                double zb = z0 + w4;
-                if (d2_out(r, (double)d2, zb > 4.0 ? 4.0 : zb)) {
-                    nr++;
+                if (d2 < 1.0)
+                    d2 = 1.0;
+                if (!(d2 <= node_thr(r, bi, nd[j].B)))
                     continue;
-                }
-                if (w4 != 0.0) { /* the exact value (as link_eval computes it) */
-                    double z = z0 + 0.25 * w4 * hash_normal(r, lo << 16 | hi, r->sh_e + 1);
-                    if (d2_out(r, (double)d2, z > 4.0 ? 4.0 : z < -4.0 ? -4.0 : z)) {
-                        nr++;
-                        continue;
-                    }
-                }
                 if (k < cap)
                     out[k] = j;
                 k++;
@@ -746,7 +821,6 @@ static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint
         }
     }
     *pairs = np;
-    *rej = nr;
     return k;
 }
 
@@ -844,36 +918,38 @@ static unsigned link_eval(struct radio *r, int32_t tick, int i, int j, double *p
     /* P_tx - L0 - 10 n log10(max(d, 1)) = pl_a - 5 n log10(d^2) */
     double fl = pl_floor(&r->cfg);
     double S;
-    if (r->cfg.sigma_db > 0.0f && r->cfg.tau_s > 0.0f) {
-        /* the first epoch's value bounds S: z <= w0 z0 + 4 w1 */
-        uint32_t lo = (uint32_t)(i < j ? i : j), hi = (uint32_t)(i < j ? j : i);
-        if (tick != r->sh_tick) /* the blend weights are the same for every link */
-            sh_weights(r, tick);
-        /* S = sigma ((1 - f) z_e + f z_e+1) / sqrt((1 - f)^2 + f^2) = sigma (w0 z_e + w1 z_e+1) */
-        double z0 = r->sh_w0 * hash_normal(r, lo << 16 | hi, r->sh_e);
-        double zb = z0 + 4.0 * r->sh_w1;
-        if (d2_out(r, d2, zb > 4.0 ? 4.0 : zb))
-            return LF_FLOOR;
-        double z = z0;
-        if (r->sh_w1 != 0.0)
-            z += r->sh_w1 * hash_normal(r, lo << 16 | hi, r->sh_e + 1);
+    int in = 0; /* 1: above the floor before walls by the product test */
+    if (node_shadow(r)) {
+        /* S = sigma (u_i + u_j) / sqrt 2, clamped to +-4 sigma (stage 3);
+         * out of range (not a loss, as the disk's pairs beyond Rcomm)
+         * unless max(d^2, 1) <= T_ij, the same test as scan_pl's */
+        nodes_ensure(r, tick);
+        const struct radio_node *ni = &r->nd[i], *nj = &r->nd[j];
+        if (!((d2 < 1.0 ? 1.0 : d2) <= node_thr(r, ni->B, nj->B)))
+            return 0;
+        double z = (ni->u + nj->u) * 0.7071067811865476;
         if (z > 4.0) z = 4.0;
         if (z < -4.0) z = -4.0;
         S = (double)r->cfg.sigma_db * z;
+        in = 1;
     } else {
         S = shadow_frame(r);
     }
     /* 5 n log10(d^2) = (5 n / ln 10) ln(d^2) */
     double q = r->pl_a + S - (d2 > 1.0 ? 5.0 * (double)r->cfg.exponent * 0.43429448190325176 * log(d2)
                                        : 0.0);
+    if (!in && !(q >= fl))
+        return 0; /* out of range: below the floor before any wall */
     unsigned f = 0;
-    if (q >= fl && r->cfg.occlusion) {
+    if (r->cfg.occlusion) {
         int w = radio_walls(r, a, b);
         q -= w * (double)r->cfg.wall_db;
         if (w > 0)
             f |= LF_WALLED;
     }
     *p = q;
+    /* in range but below the floor: only through walls (in = 1 with the
+     * rounding of the log next to the product test apart) */
     return f | (q >= fl ? LF_HEARD : LF_FLOOR);
 }
 
@@ -987,15 +1063,13 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
                      r->cfg.tau_s > 0.0f);
     int hit = cacheable && r->pc_valid && r->pc_tick == tick && r->pc_src == slot;
     int k;
-    uint64_t rej = 0;
-    int pre = r->cfg.model == RADIO_MODEL_PATHLOSS && r->cfg.sigma_db > 0.0f && r->cfg.tau_s > 0.0f;
+    int pre = node_shadow(r);
     if (hit) {
         k = r->pc_k;
         np = r->pc_np;
-        rej = r->pc_rej;
     } else {
         if (pre) /* nb_cap > n: all of them */
-            k = scan_pl(r, tick, slot, r->nb, (int)r->nb_cap, &np, &rej);
+            k = scan_pl(r, tick, slot, r->nb, (int)r->nb_cap, &np);
         else
             k = scan(r, slot, r->nb, (int)r->nb_cap, &np);
         r->pc_valid = 0;
@@ -1008,11 +1082,9 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
             r->pc_src = slot;
             r->pc_k = k;
             r->pc_np = np;
-            r->pc_rej = rej;
         }
     }
     r->st.pairs += np;
-    r->st.pl_lost += rej;
     int ring = bucket_of(r, tick);
     struct radio_bucket *b = &r->b[ring];
     if (b->ftick != tick) {

@@ -232,6 +232,7 @@ struct radio_stats {
     uint64_t walled;     /* path loss: pairs attenuated by at least one wall */
 };
 
+struct radio_node { double z0, z1, u, B; };
 struct radio_ge { uint32_t key; int32_t tick; uint8_t bad, used; };
 struct radio_tx { double t0, t1; uint32_t fi; uint16_t src, len; int32_t rx0, nrx; uint8_t sent; };
 struct radio_rx { uint16_t dst; uint8_t lost; float per; uint32_t tx; };
@@ -293,7 +294,17 @@ struct radio {
     float *ztab;                /* RADIO_ZTAB + 1 quantile edges of N(0,1) on [-4, 4] */
     double *lbtab;              /* ln(1 - BER) at SNR 0 .. 20 dB, 0.01 dB steps */
     double pl_a;                /* P_tx - L0, dB */
-    double *d2tab;              /* d^2 at which P_rx = floor, for S = sigma z on a z grid */
+    /* per-UAV shadowing (stage 3): the slots' terms, the cells' maxima */
+    struct radio_node *nd;      /* n slots */
+    size_t nd_cap;
+    int nz_n;                   /* slots whose z0, z1 are drawn for epoch nz_e */
+    int64_t nz_e;
+    double *cellB;              /* per index cell: the largest B_j in it */
+    size_t cellB_cap;
+    double nBmax;               /* the largest B_j of all live slots */
+    int32_t nd_tick;            /* u, B, cellB are those of nd_tick ... */
+    int nd_valid;               /* ... and of the current index */
+    double pl_K, pl_Kmin, pl_Kmax, pl_c; /* T = K B_i B_j in [Kmin, Kmax]; B = e^(c u) */
     uint64_t seed_mix;          /* shadowing hash key */
     int32_t sh_tick;            /* tick of the blend weights below */
     int64_t sh_e;
@@ -302,7 +313,7 @@ struct radio {
      * frames in the tick reuse them: the same positions, the same S) */
     int32_t pc_tick;
     int pc_src, pc_k, pc_valid;
-    uint64_t pc_np, pc_rej;
+    uint64_t pc_np;
     double *pc_p;
     uint8_t *pc_fl;
     size_t pc_cap, pc_cap2;

@@ -480,6 +480,158 @@ static void carrier_sense(void **state)
     }
 }
 
+/* Per-UAV shadowing (radio.h stage 3): the bounded neighbour search (the
+ * sender's reach, the cells' maxima, the product test) finds exactly the
+ * receivers the formula puts above the floor, by brute force over every
+ * pair with the formula written out:
+ *   P_rx = P_tx - L0 - 10 n log10(max(d, 1)) + sigma clamp((u_i + u_j) / sqrt 2, +-4)
+ *   heard by stage 3's range test iff P_rx >= max(sensitivity, N0) and d <= R_c
+ * with the terms u of the medium's own draws, a wide sigma (8 dB, R_c at
+ * max_range 50 m) so that the bounds decide, dead slots, moving UAVs and
+ * ticks over several correlation times. Pairs within 1e-6 dB of the floor
+ * may go either way (rounding). The search must also check fewer pairs
+ * than there are. */
+static void node_shadow_search_exact(void **state)
+{
+    (void)state;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1,
+                           .model = RADIO_MODEL_PATHLOSS };
+    radio_pl_defaults(&c);
+    c.tx_dbm = -36.0f;
+    c.sigma_db = 8.0f;
+    c.tau_s = 1.0f;
+    struct radio r;
+    assert_int_equal(radio_init(&r, &c, 5), 0);
+    double rc = radio_pl_candidate_range(&c);
+    assert_true(fabs(rc - 50.0) < 1e-9); /* 10^((-76 + 90 + 32) / 25) = 69 m, capped */
+    enum { N = 300 };
+    static float pos[N][3];
+    uint8_t live[N];
+    struct vigil_rng g;
+    vigil_rng_seed(&g, 11, 1);
+    for (int i = 0; i < N; i++) {
+        pos[i][0] = 150.0f * vigil_rng_unit(&g);
+        pos[i][1] = 150.0f * vigil_rng_unit(&g);
+        pos[i][2] = 3.0f + 4.0f * vigil_rng_unit(&g);
+        live[i] = (uint8_t)(i % 7 != 3);
+    }
+    const double fl = -90.0, a = -36.0 - 40.0;
+    uint64_t brute = 0, heard = 0;
+    uint8_t f[16] = { 0 };
+    int src[1], dst[1];
+    for (int32_t t = 0; t < 45; t += 3) {
+        for (int i = 0; i < N; i++)
+            pos[i][0] += 0.5f * (vigil_rng_unit(&g) - 0.5f);
+        assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, N), 0);
+        for (int i = 0; i < N; i++) {
+            if (!live[i])
+                continue;
+            int k = radio_send(&r, t, i, f, sizeof f);
+            int want = 0, near = 0;
+            for (int j = 0; j < N; j++) {
+                if (j == i || !live[j])
+                    continue;
+                brute++;
+                double dx = (double)pos[j][0] - pos[i][0], dy = (double)pos[j][1] - pos[i][1],
+                       dz = (double)pos[j][2] - pos[i][2];
+                double d = sqrt(dx * dx + dy * dy + dz * dz);
+                if (d > rc)
+                    continue;
+                double z = (r.nd[i].u + r.nd[j].u) / sqrt(2.0);
+                z = z > 4.0 ? 4.0 : z < -4.0 ? -4.0 : z;
+                double p = a - 10.0 * 2.5 * log10(d > 1.0 ? d : 1.0) + 8.0 * z;
+                if (fabs(p - fl) < 1e-6)
+                    near++;
+                else if (p >= fl)
+                    want++;
+            }
+            assert_true(k >= want && k <= want + near);
+            heard += (uint64_t)k;
+        }
+        take(&r, t + 1, src, dst, 0);
+    }
+    assert_true(heard > 1000);
+    assert_true(r.st.pairs < brute / 2);
+    radio_free(&r);
+}
+
+/* The per-UAV terms' statistics (radio.h stage 3), over 4000 UAVs:
+ * u ~ N(0, 1) (mean within 4 standard errors, variance within 10 %), so
+ * S = sigma (u_i + u_j) / sqrt 2 is N(0, sigma^2) on disjoint links; two
+ * links that share a UAV have correlation 1/2 (within 0.1); one tick
+ * apart the terms are nearly the same (correlation > 0.99), ten
+ * correlation times apart unrelated (|correlation| < 0.1). */
+static double corr(const double *x, const double *y, int n)
+{
+    double mx = 0, my = 0, sxy = 0, sxx = 0, syy = 0;
+    for (int i = 0; i < n; i++) {
+        mx += x[i];
+        my += y[i];
+    }
+    mx /= n;
+    my /= n;
+    for (int i = 0; i < n; i++) {
+        sxy += (x[i] - mx) * (y[i] - my);
+        sxx += (x[i] - mx) * (x[i] - mx);
+        syy += (y[i] - my) * (y[i] - my);
+    }
+    return sxy / sqrt(sxx * syy);
+}
+
+static void node_shadow_statistics(void **state)
+{
+    (void)state;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1,
+                           .model = RADIO_MODEL_PATHLOSS };
+    radio_pl_defaults(&c); /* sigma 3.16 dB, tau 10 s, ticks of 100 ms */
+    c.tx_dbm = -36.0f;
+    struct radio r;
+    assert_int_equal(radio_init(&r, &c, 9), 0);
+    enum { N = 4000 };
+    static float pos[N][3];
+    static uint8_t live[N];
+    static double u[3][N];
+    for (int i = 0; i < N; i++) {
+        pos[i][0] = 100.0f * (float)(i % 64);
+        pos[i][1] = 100.0f * (float)(i / 64);
+        pos[i][2] = 5.0f;
+        live[i] = 1;
+    }
+    assert_int_equal(radio_index(&r, (const float(*)[3])pos, live, N), 0);
+    static const int32_t at[3] = { 5, 6, 1005 };
+    uint8_t f[16] = { 0 };
+    int src[1], dst[1];
+    for (int k = 0; k < 3; k++) {
+        assert_int_equal(radio_send(&r, at[k], 0, f, sizeof f), 0); /* nobody within 11.6 m */
+        for (int i = 0; i < N; i++)
+            u[k][i] = r.nd[i].u;
+        take(&r, at[k] + 1, src, dst, 0);
+    }
+    double m = 0, v = 0;
+    for (int i = 0; i < N; i++)
+        m += u[0][i];
+    m /= N;
+    for (int i = 0; i < N; i++)
+        v += (u[0][i] - m) * (u[0][i] - m);
+    v /= N - 1;
+    assert_true(fabs(m) < 4.0 / sqrt((double)N));
+    assert_true(fabs(v - 1.0) < 0.1);
+    /* links (3k, 3k+1) and (3k, 3k+2) share UAV 3k; (3k+1, 3k+2) is a third */
+    enum { T = N / 3 };
+    static double sab[T], sac[T];
+    double vs = 0;
+    for (int k = 0; k < T; k++) {
+        sab[k] = (u[0][3 * k] + u[0][3 * k + 1]) / sqrt(2.0);
+        sac[k] = (u[0][3 * k] + u[0][3 * k + 2]) / sqrt(2.0);
+        vs += sab[k] * sab[k];
+    }
+    assert_true(fabs(vs / T - 1.0) < 0.15);
+    assert_true(fabs(corr(sab, sac, T) - 0.5) < 0.1);
+    assert_true(corr(u[0], u[1], N) > 0.99);
+    assert_true(fabs(corr(u[0], u[2], N)) < 0.1);
+    radio_free(&r);
+}
+
 /* Every model on (path loss with shadowing, occlusion, bursts, airtime,
  * carrier sense, the old faults): two media with the same seed deliver
  * the same frames to the same receivers, a third with another seed does
@@ -578,6 +730,8 @@ int main(void)
         cmocka_unit_test(gilbert_elliott),
         cmocka_unit_test(airtime_collisions),
         cmocka_unit_test(carrier_sense),
+        cmocka_unit_test(node_shadow_search_exact),
+        cmocka_unit_test(node_shadow_statistics),
         cmocka_unit_test(deterministic_all_models),
         cmocka_unit_test(bad_models_refused),
     };
