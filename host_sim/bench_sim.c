@@ -36,13 +36,21 @@
  * buildings (1 m x 60 m walls between lanes, taller than any flight) under
  * each model: disk, disk + occlusion, path loss (tx -36 dBm: a beacon's
  * 50 % range is Rcomm = 2 m), path loss + occlusion, + Gilbert-Elliott,
- * + airtime (250 kbit/s, ALOHA), + carrier sense. Columns: wall ns per
- * UAV-tick (median window; in process CPU time too), the radio's own ns
- * per UAV-tick (cycle counters), deliveries per UAV-tick, and each against
- * the disk, and the pairs whose distance the index checked and the
- * segment-building tests per UAV-tick. Target (exit 1 on a miss): path
- * loss + occlusion within 2x the disk's ns per UAV-tick (process CPU
- * time).
+ * + airtime (250 kbit/s, ALOHA), + carrier sense. All of them live at
+ * once and take turns of TURN ticks through the same windows (disk,
+ * occlusion, ..., disk, ...), so that a change in the machine's load
+ * reaches every model alike rather than whichever ran at the time; each
+ * window's CPU time is set against the disk's in the same window.
+ * Columns: wall ns per UAV-tick (median window; in process CPU time too),
+ * the radio's own ns per UAV-tick (cycle counters), deliveries per
+ * UAV-tick, CPU time and radio time against the disk (median of the
+ * windows' ratios), and the pairs whose distance the index checked and
+ * the segment-building tests per UAV-tick. Target (exit 1 on a miss):
+ * path loss + occlusion within 2x the disk's process CPU time per
+ * UAV-tick (median window ratio). Instruction counts, which load does not
+ * move, for the README: valgrind --tool=callgrind
+ * --toggle-collect=world_tick bench-sim --only 1000 --no-raw --quick
+ * --no-check --plain --model K, less the run with --model 0.
  *
  *   bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain] [--no-models] [--model K]
  *

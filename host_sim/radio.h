@@ -52,8 +52,15 @@
  *
  *  1. Range. disk: |p_i - p_j| <= rcomm (eq. 6, 3-D). pathloss: within the
  *     candidate range R_c (radio_pl_candidate_range), the distance beyond
- *     which even a +4 sigma shadowing draw leaves the received power below
- *     the sensitivity; the spatial index uses R_c as its cell size.
+ *     which even a +4 sigma shadowing value leaves the received power below
+ *     the floor; the spatial index uses R_c / 3 as its cell size. With the
+ *     per-UAV shadowing of stage 3 a sender's reach is bounded before the
+ *     search: no j is above the floor beyond R_i^2 = K B_i max_j B_j (see
+ *     there), so only the cells within R_i are visited, a cell is skipped
+ *     when its nearest point is beyond K B_i times the largest B_j in it,
+ *     and a pair is a candidate iff max(d^2, 1) <= K B_i B_j: one multiply
+ *     and compare, exact. A pair below the floor before walls is out of
+ *     range, as a disk pair beyond rcomm, not a loss.
  *  2. Occlusion (occlusion = 1). A building is a prism: its footprint
  *     (a rectangle today; the test is written for any footprint whose
  *     crossing interval with a 2-D segment can be computed, so polygons
@@ -72,23 +79,43 @@
  *        BER = erfc(sqrt(gamma)) / 2            coherent QPSK
  *        PER = 1 - (1 - BER)^(8 len)            len bytes, independent bits
  *     and a frame with P_rx < sensitivity is lost whatever its BER. S is
- *     the shadowing, N(0, sigma^2) truncated at +-4 sigma, per link
- *     (symmetric: i->j and j->i see the same S) with correlation time tau:
- *     a hash of (seed, link, epoch floor(t / tau)) gives one N(0, 1) value
- *     per epoch, and S(t) blends the two epochs around t,
- *        S = sigma ((1 - f) z_e + f z_e+1) / sqrt((1 - f)^2 + f^2),
- *     f = t / tau - e, so S is continuous in time and exactly N(0, sigma^2)
- *     at every instant (up to the clamp at +-4 sigma). The N(0, 1) values
- *     come from a table of 4097 quantile edges of the normal truncated at
- *     +-4, interpolated linearly at the hashed uniform (so a value costs a
- *     hash, not a logarithm and a cosine). Why per link with a correlation time: shadowing is
- *     the slow part of fading (a building, a tree, the airframe between
- *     the antennas), so a link that is shadowed now is still shadowed
- *     100 ms later; drawing it per frame would make it one more independent
- *     loss, and fixing it per link for the whole run would leave an
- *     unlucky pair unable to talk at any distance while the UAVs move
- *     metres. tau = 0 draws per frame (RFComms' behaviour). Drawn by hash,
- *     the value does not depend on the order of sends or on other links.
+ *     the shadowing, N(0, sigma^2), symmetric (i->j and j->i see the same
+ *     S), the sum of a term per UAV with correlation time tau:
+ *        S_ij = sigma clamp((u_i + u_j) / sqrt 2, -4, 4),
+ *        u_i(t) = clamp(((1 - f) z_i,e + f z_i,e+1) / sqrt((1 - f)^2 + f^2), -4, 4),
+ *     e = floor(t / tau), f = t / tau - e, z_i,e one N(0, 1) value per
+ *     (seed, UAV slot, epoch) from a hash. u_i is continuous in time and
+ *     exactly N(0, 1) at every instant, so S is N(0, sigma^2) (up to the
+ *     clamps, which move 6e-5 of its mass). The N(0, 1) values come from
+ *     a table of 4097 quantile edges of the normal truncated at +-4,
+ *     interpolated linearly at the hashed uniform (a hash, not a
+ *     logarithm and a cosine).
+ *     Why per UAV: shadowing is the slow part of fading, and what it
+ *     models here is what a UAV carries with it: its airframe and
+ *     antenna pattern between it and the others, the clutter around where
+ *     it flies; the buildings between two UAVs, the part that belongs to
+ *     one link, are stage 2's walls. Links that share a UAV are then
+ *     correlated (coefficient 1/2), links without one are independent.
+ *     Measurements agree that shadowing is not independent across links:
+ *     P. Agrawal, N. Patwari, "Correlated link shadow fading in multi-hop
+ *     wireless networks", IEEE Trans. Wireless Commun. 8(8), 2009,
+ *     measured coefficients up to 0.33 between links, so 1/2 for every
+ *     pair of links that share a UAV overstates it. Why a correlation
+ *     time: a link that is shadowed now is still shadowed 100 ms later;
+ *     drawing it per frame would make it one more independent loss, and
+ *     fixing it for the whole run would leave an unlucky UAV deaf while it
+ *     moves metres. Why a sum: log-normal terms in dB add (the received
+ *     power is a product of the two ends' gains), and it bounds a
+ *     sender's reach: in the range test
+ *        P_rx >= floor  <=>  max(d^2, 1) <= T_ij = 10^((P_tx - L0 - floor + S_ij) / (5 n))
+ *     T_ij = K B_i B_j with K = 10^((P_tx - L0 - floor) / (5 n)) and
+ *     B_i = 10^(sigma u_i / (sqrt 2 5 n)) (clamped to S's +-4 sigma), so
+ *     the largest B_j of all UAVs (or of one index cell) bounds every
+ *     receiver's T_ij before any pair is looked at (stage 1). A per-link
+ *     term, as the medium had before, needs a hash for every pair within
+ *     R_c (31 times the disk's pairs at N = 1000 in bench-sim) before it
+ *     can dismiss one. tau = 0 draws S per (frame, receiver) from a stream
+ *     of its own (RFComms' behaviour), with the R_c search.
  *     Differences from RFComms, on purpose: its BER is erfc(sqrt(gamma))
  *     without the 1/2, its PER uses the byte count as the bit count, and
  *     it passes sigma where a variance is expected (it draws with standard
@@ -221,7 +248,7 @@ struct radio_stats {
     uint64_t refused;    /* deliveries refused because storage could not grow */
     /* radio models */
     uint64_t occluded;   /* disk: pairs dropped by a building */
-    uint64_t pl_lost;    /* path loss: pairs lost to the PER draw / sensitivity */
+    uint64_t pl_lost;    /* path loss: pairs in range lost to the PER draw or put below the floor by walls */
     uint64_t burst_lost; /* Gilbert-Elliott losses */
     uint64_t collided;   /* pairs lost to an overlapping frame at the receiver */
     uint64_t halfduplex; /* pairs lost because the receiver was sending */
