@@ -211,7 +211,7 @@ static void sh_weights(struct radio *r, int32_t tick)
 }
 
 /* Shadowing drawn per frame (tau = 0, RFComms' way) or none (sigma = 0),
- * dB; the per-link value with a correlation time is computed in
+ * dB; the per-UAV terms with a correlation time are nodes_update's, summed in
  * link_eval. */
 static double shadow_frame(struct radio *r)
 {
