@@ -761,9 +761,8 @@ static inline double node_thr(const struct radio *r, double bi, double bj)
  *    than the 3-D distance) is beyond K B_i times the largest B_j in it;
  *  - a receiver is a candidate iff max(d^2, 1) <= T_ij = K B_i B_j
  *    (node_thr), the test link_eval applies again.
- * The cells' edges are widened by 1 % of a cell against rounding in the
- * cell lookup, and the last column and row (where cell_xy clamps) are
- * open-ended. */
+ * The cells' edges are widened against rounding in the cell lookup, and
+ * the last column and row (where cell_xy clamps) are open-ended. */
 static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint64_t *pairs)
 {
     nodes_ensure(r, tick);
@@ -783,7 +782,12 @@ static int scan_pl(struct radio *r, int32_t tick, int i, int *out, int cap, uint
     double ox = r->wide ? r->dx0 : (double)r->cx0, oy = r->wide ? r->dy0 : (double)r->cy0;
     double span = sqrt(reach) / cw;
     int R = span >= (double)r->ring_n ? r->ring_n : (int)span + 1;
-    double px = p[0], py = p[1], m = 0.01 * cw;
+    /* margin against the float rounding of cell_xy: 1 % of a cell, and
+     * well over 2^-23 of the coordinates and the extent (a long line of
+     * UAVs has many cells) */
+    double px = p[0], py = p[1];
+    double m = 0.01 * cw + 1e-6 * (fabs(px) + fabs(py) + fabs(ox) + fabs(oy) +
+                                   (double)(r->gw + r->gh) * cw);
     for (int y = cy - R; y <= cy + R; y++) {
         if (y < 0 || y >= r->gh)
             continue;
