@@ -553,6 +553,49 @@ static void node_shadow_search_exact(void **state)
     assert_true(heard > 1000);
     assert_true(r.st.pairs < brute / 2);
     radio_free(&r);
+
+    /* the same on a long line far from the origin (3000 UAVs 2 m apart
+     * from x = 1e5 m, where a float's step is 8 mm; 1500 cells in a row).
+     * With R_c = 11.6 m (sigma 3.16 dB) every receiver is within 6
+     * places, so the brute force looks there only. */
+    radio_pl_defaults(&c);
+    c.tx_dbm = -36.0f;
+    assert_int_equal(radio_init(&r, &c, 6), 0);
+    enum { L = 3000 };
+    static float line[L][3];
+    static uint8_t lv[L];
+    for (int i = 0; i < L; i++) {
+        line[i][0] = 1e5f + 2.0f * (float)i;
+        line[i][1] = 0.3f * vigil_rng_unit(&g);
+        line[i][2] = 5.0f;
+        lv[i] = 1;
+    }
+    rc = radio_pl_candidate_range(&c);
+    for (int32_t t = 0; t < 30; t += 10) {
+        assert_int_equal(radio_index(&r, (const float(*)[3])line, lv, L), 0);
+        for (int i = 0; i < L; i++) {
+            int k = radio_send(&r, t, i, f, sizeof f);
+            int want = 0, near = 0;
+            for (int j = i - 6 < 0 ? 0 : i - 6; j < L && j <= i + 6; j++) {
+                if (j == i)
+                    continue;
+                double dx = (double)line[j][0] - line[i][0], dy = (double)line[j][1] - line[i][1];
+                double d = sqrt(dx * dx + dy * dy);
+                if (d > rc)
+                    continue;
+                double z = (r.nd[i].u + r.nd[j].u) / sqrt(2.0);
+                z = z > 4.0 ? 4.0 : z < -4.0 ? -4.0 : z;
+                double p = a - 25.0 * log10(d > 1.0 ? d : 1.0) + (double)c.sigma_db * z;
+                if (fabs(p - fl) < 1e-6)
+                    near++;
+                else if (p >= fl)
+                    want++;
+            }
+            assert_true(k >= want && k <= want + near);
+        }
+        take(&r, t + 1, src, dst, 0);
+    }
+    radio_free(&r);
 }
 
 /* The per-UAV terms' statistics (radio.h stage 3), over 4000 UAVs:
