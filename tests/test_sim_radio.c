@@ -2,7 +2,8 @@
  * delay, loss and corruption accounting, spatial index against brute force,
  * no cap on receivers, any finite extent; the radio models (radio.h):
  * occlusion, path-loss PER, Gilbert-Elliott statistics, airtime
- * collisions and carrier sense, determinism with every model on. */
+ * collisions and carrier sense, the per-UAV shadowing (the bounded search
+ * against brute force, its statistics), determinism with every model on. */
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
