@@ -75,6 +75,8 @@ do for [k = first:last] {
   } else {
     plot ob every ::0::0 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs empty lc rgb 'black' notitle, \
          ob every ::1 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 1.0 noborder lc rgb 'gray55' title 'building', \
+         for [q = 1:haspoly] w.'/opoly.dat' using 1:2 with filledcurves closed fs solid 1.0 noborder fc rgb 'gray55' title 'building (polygon)', \
+         for [q = 1:haspoly] w.'/apoly.dat' using 1:2 with lines lw 2 lc rgb 'black' title 'area (polygon)', \
          w.'/path.dat' using 1:2 with lines lw 1 lc rgb 'gray70' title 'coverage path', \
          w.'/seg.dat' index b using 1:2:3 with lines lw 4 lc variable title 'segment [a_i, b_i]', \
          w.'/uav.dat' index b using 1:2:(c):3 with circles lw 1.5 lc variable fs empty title sprintf('footprint, r = c = %.2f m', c), \

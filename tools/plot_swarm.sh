@@ -155,6 +155,15 @@ fi
 # blocked cells; the path (patrol)
 awk -F';' 'NR > 1 { print $1, $2, $3, $4 }' "$d/obstacles.csv" > "$w/obst.dat"
 awk -F';' 'NR > 1 && NF == 3 { print $2, $3 }' "$d/path.csv" > "$w/path.dat"
+# polygon areas (poly): polygons.csv holds the area polygon, then the
+# obstacle polygons; one closed ring per block, blank-line separated
+: > "$w/apoly.dat"; : > "$w/opoly.dat"; haspoly=0
+if [ -f "$d/polygons.csv" ]; then
+  awk -F';' -v a="$w/apoly.dat" -v o="$w/opoly.dat" '
+    /^# polygon/ { k = $0; sub(/^# polygon /, "", k); k += 0; if (k > 1) print "" > o; next }
+    NF == 2 { print $1, $2 > (k == 0 ? a : o) }' "$d/polygons.csv"
+  haspoly=1
+fi
 # intruders: appear, detected, known by all (t < 0: never)
 awk -F';' 'NR > 1 { print $1, $2, $3, $4, $5, $6, $7 }' "$d/intruders.csv" > "$w/intruders.dat"
 ni=$(wc -l < "$w/intruders.dat")
@@ -169,7 +178,7 @@ gcell=$(val grid_cell)
 gd=$(val grid_d)
 gnuplot -e "d='$d'; w='$w'; name='$name'; frames=$frames; every=$every; c=$(val c); \
   rcomm=$(val rcomm); grid=$(val grid); gc=${gcell:-1}; nu=$nu; ni=$ni; vmax=$(sed -n 's/^vmax = //p' "$w/stats.txt"); \
-  D=${gd:-0}; one=$frame; png='$png'" "$here/plot_swarm.gp" 2>&1 |
+  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'" "$here/plot_swarm.gp" 2>&1 |
   grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' >&2 || true
 if [ -n "$png" ]; then
   [ -s "$png" ] || { echo "plot_swarm: $png not written" >&2; exit 1; }
