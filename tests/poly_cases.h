@@ -1,5 +1,6 @@
 /* tests/poly_cases.h - named polygon layouts and seeded random ones, shared
- * by tests/test_poly.c, tools/bench_poly.c and tools/poly_baseline.c.
+ * by tests/test_poly.c, tools/bench_poly.c and tools/poly_baseline.c, and
+ * the planner configuration the test and the benchmark plan them with.
  * Header-only (static), float coordinates in metres. */
 #ifndef POLY_CASES_H
 #define POLY_CASES_H
@@ -8,6 +9,7 @@
 #include <stdint.h>
 #include <string.h>
 #include "vigil/path.h"
+#include "vigil/poly.h"
 
 #define PC_MAX_OBST 12
 #define PC_MAX_V 16
@@ -21,6 +23,31 @@ struct poly_case {
     struct vigil_pt obst[PC_MAX_OBST * PC_MAX_V];
     float z, theta, clearance, overlap;
 };
+
+/* The time-cost parameters every case is planned with: T = L / v + k x
+ * turns, v = 5 m/s, k = 3 s per turn (struct vigil_poly_cfg). */
+#define PC_SPEED 5.0f
+#define PC_TURN_S 3.0f
+
+/* The planner configuration of case c (a_max 100 m); c keeps the storage. */
+static inline struct vigil_poly_cfg pc_cfg(const struct poly_case *c)
+{
+    struct vigil_poly_cfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.area = c->area;
+    cfg.n_area = c->n_area;
+    cfg.obst = c->obst;
+    cfg.obst_n = c->obst_n;
+    cfg.n_obst = c->n_obst;
+    cfg.z = c->z;
+    cfg.theta = c->theta;
+    cfg.a_max = 100.0f;
+    cfg.overlap = c->overlap;
+    cfg.clearance = c->clearance;
+    cfg.speed = PC_SPEED;
+    cfg.turn_s = PC_TURN_S;
+    return cfg;
+}
 
 /* Rectangle w x h centred at (cx, cy), turned by a (rad), appended. */
 static inline void pc_add_box(struct poly_case *c, float cx, float cy, float w,

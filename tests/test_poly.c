@@ -27,25 +27,6 @@ static struct vigil_poly_ws ws;
 static struct vigil_path path, path2;
 static struct poly_case pc;
 
-static struct vigil_poly_cfg cfg_of(const struct poly_case *c)
-{
-    struct vigil_poly_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.area = c->area;
-    cfg.n_area = c->n_area;
-    cfg.obst = c->obst;
-    cfg.obst_n = c->obst_n;
-    cfg.n_obst = c->n_obst;
-    cfg.z = c->z;
-    cfg.theta = c->theta;
-    cfg.a_max = 100.0f;
-    cfg.overlap = c->overlap;
-    cfg.clearance = c->clearance;
-    cfg.speed = 5.0f;
-    cfg.turn_s = 3.0f;
-    return cfg;
-}
-
 /* ---- independent geometry, double precision, caller's frame ------------- */
 
 static double dpt_seg(double px, double py, double ax, double ay, double bx, double by)
@@ -287,7 +268,7 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
 
 static void plan_and_check(const struct poly_case *c)
 {
-    struct vigil_poly_cfg cfg = cfg_of(c);
+    struct vigil_poly_cfg cfg = pc_cfg(c);
     struct vigil_poly_stats st;
     int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
     if (rc != 0) {
@@ -330,7 +311,7 @@ static void random_layouts(void **state)
     for (uint32_t k = TEST_POLY_FIRST; k < TEST_POLY_RANDOM; k += TEST_POLY_STRIDE) {
         tried++;
         pc_random(k, &pc);
-        struct vigil_poly_cfg cfg = cfg_of(&pc);
+        struct vigil_poly_cfg cfg = pc_cfg(&pc);
         struct vigil_poly_stats st;
         int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
         if (rc == VIGIL_ERR_INFEASIBLE) {
@@ -364,7 +345,7 @@ static void deterministic_and_local_frame(void **state)
 {
     (void)state;
     pc_named(1, &pc);
-    struct vigil_poly_cfg cfg = cfg_of(&pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats s1, s2;
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &s1), 0);
     memset(&ws, 0xA5, sizeof ws);
@@ -386,9 +367,9 @@ static void deterministic_and_local_frame(void **state)
         pc.obst[i].x = roundf(pc.obst[i].x);
         pc.obst[i].y = roundf(pc.obst[i].y);
     }
-    cfg = cfg_of(&pc);
+    cfg = pc_cfg(&pc);
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &s1), 0);
-    cfg = cfg_of(&far);
+    cfg = pc_cfg(&far);
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &s2), 0);
     assert_true(s2.origin_x == 5.0e6f && s2.origin_y == 5.0e6f);
     assert_int_equal(path.n, path2.n);
@@ -409,7 +390,7 @@ static void thin_wall_is_refused(void **state)
     pc_add_poly(&pc, w, 4);
     pc.z = 10.0f;
     pc.theta = 0.5f;
-    struct vigil_poly_cfg cfg = cfg_of(&pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats st;
     vigil_path_clear(&path);
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
@@ -429,7 +410,7 @@ static void thin_wall_is_refused(void **state)
     static const float w3[] = {150, 123.9f, 150.005f, 123.9f, 150.005f, 201, 150, 201};
     pc_add_poly(&pc, w1, 4);
     pc_add_poly(&pc, w3, 4);
-    cfg = cfg_of(&pc);
+    cfg = pc_cfg(&pc);
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
 }
 
@@ -455,7 +436,7 @@ static void bad_inputs(void **state)
     pc_set_area(&pc, sq4, 4);
     pc.z = 10.0f;
     pc.theta = 0.5f;
-    struct vigil_poly_cfg cfg = cfg_of(&pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     assert_int_equal(vigil_poly_plan(NULL, &ws, &path, NULL), VIGIL_ERR_INVAL);
     assert_int_equal(vigil_poly_plan(&cfg, NULL, &path, NULL), VIGIL_ERR_INVAL);
     struct vigil_poly_cfg b = cfg;

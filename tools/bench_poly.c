@@ -33,31 +33,10 @@
 #include "poly_cases.h"
 
 #define N_RANDOM 100u
-#define SPEED 5.0f
-#define TURN_S 3.0f
 
 static struct vigil_poly_ws ws;
 static struct vigil_path path;
 static struct poly_case pc;
-
-static struct vigil_poly_cfg cfg_of(const struct poly_case *c)
-{
-    struct vigil_poly_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.area = c->area;
-    cfg.n_area = c->n_area;
-    cfg.obst = c->obst;
-    cfg.obst_n = c->obst_n;
-    cfg.n_obst = c->n_obst;
-    cfg.z = c->z;
-    cfg.theta = c->theta;
-    cfg.a_max = 100.0f;
-    cfg.overlap = c->overlap;
-    cfg.clearance = c->clearance;
-    cfg.speed = SPEED;
-    cfg.turn_s = TURN_S;
-    return cfg;
-}
 
 #define N_CASES (PC_NAMED + 1)
 static const char *case_name(int k)
@@ -78,7 +57,7 @@ static unsigned run(int k, struct vigil_poly_stats *st)
         } else {
             pc_random(i, &pc);
         }
-        struct vigil_poly_cfg cfg = cfg_of(&pc);
+        struct vigil_poly_cfg cfg = pc_cfg(&pc);
         if (vigil_poly_plan(&cfg, &ws, &path, st) == 0) {
             planned++;
         }
@@ -220,7 +199,7 @@ static double path_uncovered(const struct poly_case *c, float cc)
 static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
                    unsigned *miss_eq, int verbose)
 {
-    struct vigil_poly_cfg cfg = cfg_of(c);
+    struct vigil_poly_cfg cfg = pc_cfg(c);
     struct vigil_poly_stats st;
     struct pb_result br;
     int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
@@ -236,7 +215,7 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
         }
         return -1;
     }
-    double bq = st.l_opt / br.length, bt = br.length / SPEED + TURN_S * br.turns;
+    double bq = st.l_opt / br.length, bt = br.length / PC_SPEED + PC_TURN_S * br.turns;
     if (st.q + 1e-6 < bq || st.time > bt + 1e-3) {
         (*miss)++;
         printf("  MISS %s: core Q %.4f T %.1f s, baseline Q %.4f T %.1f s\n", c->name, st.q,
@@ -358,7 +337,7 @@ static void write_poly(FILE *f, const struct vigil_pt *v, uint16_t n, double ox,
 static int plot(int k, const char *dir)
 {
     pc_named(k < PC_NAMED ? k : 0, &pc);
-    struct vigil_poly_cfg cfg = cfg_of(&pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats st;
     struct pb_result br;
     int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
@@ -403,7 +382,7 @@ static int plot(int k, const char *dir)
         perror(fn);
         return 1;
     }
-    double bt = br.length / SPEED + TURN_S * br.turns;
+    double bt = br.length / PC_SPEED + PC_TURN_S * br.turns;
     fprintf(f, "set terminal pngcairo size 1400,700\nset output '%s.png'\n", pc.name);
     fprintf(f, "set multiplot layout 1,2\nset size ratio -1\nunset key\n");
     fprintf(f, "set title 'poly (core): Q %.3f, T %.0f s, %u turns, c %.2f m, clearance %.1f m'\n",
