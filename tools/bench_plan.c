@@ -239,22 +239,11 @@ static const char *case_name(size_t k)
 
 #ifdef BENCH_PLAN_TARGET
 
-/* MPS2 FPGAIO free-running counter (25 MHz of virtual time). */
-#define FPGAIO_COUNTER (*(volatile uint32_t *)0x40028018u)
-
-/* ticks of a loop of known length, to turn ticks into instructions */
-static double instr_per_tick(void)
-{
-    uint32_t n = 4000000u;
-    uint32_t t0 = FPGAIO_COUNTER;
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-    uint32_t t1 = FPGAIO_COUNTER;
-    return 8000000.0 / (double)(t1 - t0);
-}
+#include "m4_ticks.h"
 
 int main(void)
 {
-    double k_ipt = instr_per_tick();
+    double k_ipt = m4_instr_per_tick();
     printf("# instructions per counter tick: %.2f\n", k_ipt);
     for (size_t k = 0; k <= K_RANDOM; k++) {
         for (uint8_t m = 0; m < 2u; m++) {

@@ -67,20 +67,11 @@ static unsigned run(int k, struct vigil_poly_stats *st)
 
 #ifdef BENCH_POLY_TARGET
 
-#define FPGAIO_COUNTER (*(volatile uint32_t *)0x40028018u)
-
-static double instr_per_tick(void)
-{
-    uint32_t n = 4000000u;
-    uint32_t t0 = FPGAIO_COUNTER;
-    __asm volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
-    uint32_t t1 = FPGAIO_COUNTER;
-    return 8000000.0 / (double)(t1 - t0);
-}
+#include "m4_ticks.h"
 
 int main(void)
 {
-    double k_ipt = instr_per_tick();
+    double k_ipt = m4_instr_per_tick();
     printf("# instructions per counter tick: %.2f\n", k_ipt);
     for (int k = 0; k < N_CASES; k++) {
         struct vigil_poly_stats st;
