@@ -165,6 +165,7 @@ s/^derive = .*/derive = eq15 = 2 ^ L/|7: [sweep] derive: unexpected "^" in the e
 s/^x = team.n/x = radio.loss/|12: [figure] x: "radio.loss" is not a parameter of the [grid] blocks
 s/^team.n = 2 3/team.n = 5:1:1/|9: [grid] team.n: range "5:1:1": expected a:b:step with a <= b, step > 0
 s/^\[grid\]/[grids]/|8: unknown section [grids] (sweep, grid, figure)
+s/^seeds = 3/seeds = 3\nseed0 = 2147483646/|5: [sweep] seed0: 2147483646 with 3 seeds goes up to 2147483648, above 2147483647 (the largest seed a sweep runs)
 EOF
 rm -rf "$TMP/e"
 finish
