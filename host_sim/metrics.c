@@ -7,16 +7,8 @@
 
 int area_point_free(const struct sim_scenario *sc, float x, float y)
 {
-    if (sim_scenario_is_poly(sc)) /* polygon areas (scenario.h) */
-        return sim_poly_point_free(sc, x, y);
-    if (x < sc->area.x0 || x > sc->area.x1 || y < sc->area.y0 || y > sc->area.y1)
-        return 0;
-    for (int i = 0; i < sc->n_obst; i++) {
-        const struct sim_rect *o = &sc->obst[i];
-        if (x > o->x0 && x < o->x1 && y > o->y0 && y < o->y1)
-            return 0;
-    }
-    return 1;
+    /* scenario.h: the rect and rect obstacles, and the polygons if any */
+    return sim_poly_point_free(sc, x, y);
 }
 
 /* Zeroed grid of gw x gh cells of side `cell` from the area's corner. */

@@ -238,7 +238,8 @@ static inline int sim_poly_inside(const float (*v)[2], int n, float x, float y)
 }
 
 /* Inside the area polygon (or rect) and outside every obstacle (polygon or
- * rect). Header-only, so metrics.c needs nothing else. */
+ * rect); without polygons the rect tests alone. Header-only, so metrics.c
+ * needs nothing else (its area_point_free is this). */
 static inline int sim_poly_point_free(const struct sim_scenario *sc, float x, float y)
 {
     if (sc->n_apoly > 0 ? !sim_poly_inside((const float (*)[2])sc->apoly, sc->n_apoly, x, y)
