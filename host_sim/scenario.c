@@ -145,27 +145,38 @@ static int numi(struct pctx *c, const char *v, long lo, long hi, int *out)
     return 0;
 }
 
-/* Exactly n numbers in [lo, hi], separated by spaces or commas. */
-static int nums_in(struct pctx *c, const char *v, int n, double lo, double hi, float *out)
+/* The values of v separated by spaces, commas or tabs: pointers into buf
+ * (SIM_MAX_LINE + 1 bytes) in tok, at most max + 1 of them, so that a
+ * caller sees one too many; their count, or -1 (v too long). */
+static int split_vals(struct pctx *c, const char *v, char *buf, char **tok, int max)
 {
-    char buf[SIM_MAX_LINE + 1];
-    float tmp[5];
-    if (n < 1 || n > 5)
-        return fail(c, "internal: %d numbers", n);
-    if (strlen(v) >= sizeof buf)
+    if (strlen(v) >= SIM_MAX_LINE + 1)
         return fail(c, "value too long");
     strcpy(buf, v);
     int k = 0;
     char *save = NULL;
-    for (char *t = strtok_r(buf, " ,\t", &save); t; t = strtok_r(NULL, " ,\t", &save)) {
+    for (char *t = strtok_r(buf, " ,\t", &save); t && k <= max; t = strtok_r(NULL, " ,\t", &save))
+        tok[k++] = t;
+    return k;
+}
+
+/* Exactly n numbers in [lo, hi], separated by spaces or commas. */
+static int nums_in(struct pctx *c, const char *v, int n, double lo, double hi, float *out)
+{
+    char buf[SIM_MAX_LINE + 1], *tok[6];
+    float tmp[5];
+    if (n < 1 || n > 5)
+        return fail(c, "internal: %d numbers", n);
+    int k = split_vals(c, v, buf, tok, n);
+    if (k < 0)
+        return -1;
+    for (int i = 0; i < k; i++) {
         double x;
-        if (k >= n)
+        if (i >= n)
             return fail(c, "expected %d numbers, got more", n);
-        if (parse_num(t, &x) != 0)
-            return fail(c, "'%s' is not a number", t);
-        if (!(x >= lo && x <= hi))
-            return fail(c, "%g outside [%g, %g]", x, lo, hi);
-        tmp[k++] = (float)x;
+        if (num(c, tok[i], lo, hi, &x) != 0)
+            return -1;
+        tmp[i] = (float)x;
     }
     if (k != n)
         return fail(c, "expected %d numbers, got %d", n, k);
@@ -182,26 +193,18 @@ static int nums(struct pctx *c, const char *v, int n, float *out)
 /* Exactly n integers in [lo, hi], separated by spaces or commas. */
 static int ints(struct pctx *c, const char *v, int n, long lo, long hi, int *out)
 {
-    char buf[SIM_MAX_LINE + 1];
+    char buf[SIM_MAX_LINE + 1], *tok[5];
     int tmp[4];
     if (n < 1 || n > 4)
         return fail(c, "internal: %d integers", n);
-    if (strlen(v) >= sizeof buf)
-        return fail(c, "value too long");
-    strcpy(buf, v);
-    int k = 0;
-    char *save = NULL;
-    for (char *t = strtok_r(buf, " ,\t", &save); t; t = strtok_r(NULL, " ,\t", &save)) {
-        char *end;
-        if (k >= n)
+    int k = split_vals(c, v, buf, tok, n);
+    if (k < 0)
+        return -1;
+    for (int i = 0; i < k; i++) {
+        if (i >= n)
             return fail(c, "expected %d integers, got more", n);
-        errno = 0;
-        long x = strtol(t, &end, 10);
-        if (errno || *end != '\0' || end == t)
-            return fail(c, "'%s' is not an integer", t);
-        if (x < lo || x > hi)
-            return fail(c, "%ld outside [%ld, %ld]", x, lo, hi);
-        tmp[k++] = (int)x;
+        if (numi(c, tok[i], lo, hi, &tmp[i]) != 0)
+            return -1;
     }
     if (k != n)
         return fail(c, "expected %d integers, got %d", n, k);
@@ -292,23 +295,19 @@ static void at(struct pctx *c, int sec, const char *key, int line, int fallback)
 
 static int poly_pts(struct pctx *c, const char *v, float (*out)[2], int cap, int *n)
 {
-    char buf[SIM_MAX_LINE + 1];
+    char buf[SIM_MAX_LINE + 1], *tok[2 * VIGIL_POLY_MAX_VERTS + 1];
     float tmp[2 * VIGIL_POLY_MAX_VERTS];
-    if (strlen(v) >= sizeof buf)
-        return fail(c, "value too long");
-    strcpy(buf, v);
-    int k = 0;
-    char *save = NULL;
-    for (char *t = strtok_r(buf, " ,\t", &save); t; t = strtok_r(NULL, " ,\t", &save)) {
+    int k = split_vals(c, v, buf, tok, 2 * cap);
+    if (k < 0)
+        return -1;
+    for (int i = 0; i < k; i++) {
         double x;
-        if (k >= 2 * cap)
+        if (i >= 2 * cap)
             return fail(c, "more than %d vertices (VIGIL_POLY_MAX_VERTS, or the vertices "
                         "left of VIGIL_POLY_MAX_TOTAL)", cap);
-        if (parse_num(t, &x) != 0)
-            return fail(c, "'%s' is not a number", t);
-        if (!(x >= -SIM_COORD_MAX && x <= SIM_COORD_MAX))
-            return fail(c, "%g outside [%g, %g]", x, -SIM_COORD_MAX, SIM_COORD_MAX);
-        tmp[k++] = (float)x;
+        if (num(c, tok[i], -SIM_COORD_MAX, SIM_COORD_MAX, &x) != 0)
+            return -1;
+        tmp[i] = (float)x;
     }
     if (k % 2 != 0)
         return fail(c, "%d numbers: give x y pairs", k);
