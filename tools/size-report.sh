@@ -86,6 +86,8 @@ if [ -n "$plan_ws" ]; then
   else
     echo "== FAIL: planner workspace: sizeof(struct vigil_plan_ws) = $plan_ws B, over the 32768 B budget"; status=1
   fi
+else
+  echo "== FAIL: planner workspace: no vigil_sizeof_plan_ws in $(basename "$szobj")"; status=1
 fi
 if ls "$objdir"/plan*.ci >/dev/null 2>&1; then
   for e in $($NM --defined-only "$objdir"/plan*.o "$objdir"/poly*.o 2>/dev/null |
@@ -155,14 +157,23 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
 fi
 if [ -f "$objdir/poly.o" ]; then
   p_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_poly_ws" { print $2 }')
-  p_ws=$((0x${p_ws:-0}))
-  if [ "$p_ws" -le 32768 ]; then
-    echo "== polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, budget 32768 B: met"
+  if [ -z "$p_ws" ]; then
+    # no symbol: read as 0 B, the budget would pass without a measurement
+    echo "== FAIL: polygon planner workspace: no vigil_sizeof_poly_ws in $(basename "$szobj")"; status=1
   else
-    echo "== FAIL: polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, over the 32768 B budget"; status=1
+    p_ws=$((0x$p_ws))
+    if [ "$p_ws" -le 32768 ]; then
+      echo "== polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, budget 32768 B: met"
+    else
+      echo "== FAIL: polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, over the 32768 B budget"; status=1
+    fi
   fi
   d=$(awk -v entry=vigil_poly_plan -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
-  echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
+  if [ -n "$d" ]; then
+    echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
+  else
+    echo "== FAIL: polygon planner stack: no call-graph depth for vigil_poly_plan"; status=1
+  fi
 fi
 # ---- end planner flash
 
