@@ -47,6 +47,7 @@ struct pb {
     int nn;
     double px[PB_MAXP], py[PB_MAXP];
     int n;
+    int over; /* swaths, nodes or points that did not fit: the plan fails */
 };
 static struct pb B;
 
@@ -196,7 +197,9 @@ static void line(double Y)
                 continue;
             }
             b0 = fmin(b0, end);
-            if (b0 - cur > 1e-6 && B.nl < PB_MAXL) {
+            if (b0 - cur > 1e-6 && B.nl >= PB_MAXL) {
+                B.over++;
+            } else if (b0 - cur > 1e-6) {
                 B.l0[B.nl] = cur;
                 B.l1[B.nl] = b0;
                 B.ly[B.nl] = Y;
@@ -269,6 +272,8 @@ static void add(double x, double y)
     if (B.n < PB_MAXP) {
         B.px[B.n] = x;
         B.py[B.n++] = y;
+    } else {
+        B.over++;
     }
 }
 
@@ -330,6 +335,7 @@ static int go(double x, double y)
 int poly_baseline(const struct poly_case *c, struct pb_result *res)
 {
     memset(res, 0, sizeof *res);
+    B.over = 0;
     double ox = c->area[0].x, oy = c->area[0].y;
     B.np = 0;
     B.first[0] = 0;
@@ -359,7 +365,7 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
     B.nn = 0;
     for (int p = 0; p < B.np; p++) {
         int lo = B.first[p], n = B.first[p + 1] - lo;
-        for (int i = 0; i < n && B.nn < PB_MAXN; i++) {
+        for (int i = 0; i < n; i++) {
             int a = lo + (i + n - 1) % n, v = lo + i, b = lo + (i + 1) % n;
             double e1x = B.vx[v] - B.vx[a], e1y = B.vy[v] - B.vy[a];
             double e2x = B.vx[b] - B.vx[v], e2y = B.vy[b] - B.vy[v];
@@ -370,9 +376,13 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
             double dd = B.d + 4e-5 * ext;
             for (int sg = -1; sg <= 1; sg += 2) {
                 double x = B.vx[v] + sg * dd * (n1x + n2x) / k, y = B.vy[v] + sg * dd * (n1y + n2y) / k;
-                if (B.nn < PB_MAXN && clear(x, y, x, y, B.d * 0.999)) {
-                    B.nx[B.nn] = x;
-                    B.ny[B.nn++] = y;
+                if (clear(x, y, x, y, B.d * 0.999)) {
+                    if (B.nn < PB_MAXN) {
+                        B.nx[B.nn] = x;
+                        B.ny[B.nn++] = y;
+                    } else {
+                        B.over++;
+                    }
                 }
             }
         }
@@ -424,6 +434,9 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
     }
     if (B.n < 3) {
         add(B.px[0], B.py[0]);
+    }
+    if (B.over > 0) {
+        return -3; /* a swath, node or point did not fit (PB_MAXL, PB_MAXN, PB_MAXP) */
     }
     double L = 0;
     int turns = 0;

@@ -12,7 +12,9 @@ struct pb_result {
                                     valid until the next call            */
 };
 
-/* Plan case c; 0, -1 (nothing flyable) or -2 (flyable space split). */
+/* Plan case c; 0, -1 (nothing flyable), -2 (flyable space split) or -3 (a
+ * fixed array of tools/poly_baseline.c full: swaths, route nodes or path
+ * points; no truncated plan is returned). */
 int poly_baseline(const struct poly_case *c, struct pb_result *res);
 
 #endif
