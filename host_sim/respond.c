@@ -52,7 +52,6 @@ int respond_init(struct world *w)
     }
     for (int i = 0; i < w->n; i++) {
         R->u[i].ev = -1;
-        R->n_resp += w->sc->uav[i].respond;
         for (int k = 0; k < SIM_MAX_INTRUDERS; k++)
             for (int p = 0; p < 3; p++)
                 R->seen[i * SIM_MAX_INTRUDERS + k].t[p] = -1.0;

@@ -60,7 +60,6 @@ struct resp_uav {
 
 struct respond {
     int on;              /* the scenario has a responder */
-    int n_resp;
     struct resp_event ev[SIM_MAX_INTRUDERS];
     struct resp_uav *u;  /* n */
     struct resp_seen *seen; /* n x SIM_MAX_INTRUDERS */
