@@ -472,9 +472,7 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
         /* polygon areas (poly): polygons.csv, one block per polygon (area
          * first), blocks two blank lines apart; "# polygon k" heads each */
         if (sim_scenario_is_poly(c->sc)) {
-            char pp[512];
-            snprintf(pp, sizeof pp, "%s/polygons.csv", dir);
-            FILE *pf = fopen(pp, "w");
+            FILE *pf = open_in(dir, "polygons.csv");
             if (!pf) {
                 rc = -1;
             } else {
@@ -496,7 +494,8 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
                         fprintf(pf, "%.3f;%.3f\n", (double)sc->opoly[at + i % sc->opoly_n[k]][0],
                                 (double)sc->opoly[at + i % sc->opoly_n[k]][1]);
                 }
-                fclose(pf);
+                if (fclose(pf) != 0) /* a write that failed (disk full) */
+                    rc = -1;
             }
         }
         const struct area_idle *a = &c->area;
