@@ -844,10 +844,21 @@ static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, u
  * doubles back on itself: a path whose segment retraces the one before it
  * (a 180-degree fold) stalls a vehicle that tracks its progress by
  * projection onto the path (vigil_path_track) and aims past each vertex
- * it reaches (agent.c). g1, g2 = g -+ w n (n the leg's normal), or one
- * of them g itself; w = c / 4, else c / 8: the first tip in F. Returns 1
- * when no such spur fits in F. */
-static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct vigil_pt g)
+ * it reaches (agent.c). When ge (the end of the uncovered run along g's
+ * row) differs from g, the tip is g -> ge first (halved twice while it
+ * does not fit or folds); else g1, g2 = g -+ w n (n the leg's normal), or
+ * one of them g itself; w = c / 4, else c / 8: the first tip in F.
+ * Returns 1 when no such spur fits in F. */
+/* Heading change at v on a -> v -> b within 3 degrees of 180 (a fold). */
+static bool folds(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
+{
+    float ux = v.x - a.x, uy = v.y - a.y, wx = b.x - v.x, wy = b.y - v.y;
+    float cr = ux * wy - uy * wx, dt = ux * wx + uy * wy;
+    return dt < 0.0f && fabsf(cr) <= -0.05f * dt;
+}
+
+static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct vigil_pt g,
+                struct vigil_pt ge)
 {
     int nr = 0;
     if (!seg_free(ws, q, g)) {
@@ -863,6 +874,14 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     }
     struct vigil_pt g1 = g, g2 = g;
     bool ok = false;
+    /* a long tip along the row: g -> ge (halved while it does not fit) */
+    for (uint16_t m = 0; m < 3u && !ok && (ge.x != g.x || ge.y != g.y); m++) {
+        g2 = ge;
+        ok = seg_free(ws, f, g) && seg_free(ws, g, g2) && seg_free(ws, g2, f) &&
+             !folds(f, g, g2) && !folds(g, g2, f);
+        ge.x = 0.5f * (g.x + ge.x);
+        ge.y = 0.5f * (g.y + ge.y);
+    }
     for (uint16_t m = 0; m < 6u && !ok; m++) {
         /* w = c/4 then c/8; tip across g, from g, to g */
         float w = ws->c * (m < 3u ? 0.25f : 0.125f) / ul;
@@ -986,7 +1005,26 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                     q = vv;
                 }
             }
-            rc = spur(ws, hit, q, g);
+            /* the run of uncovered open samples after g on this row: a
+             * long tip covers it with one spur */
+            struct vigil_pt ge = g;
+            for (uint32_t jx = ix + 1u; jx < nx; jx++) {
+                float X2 = lx + ((float)jx + 0.5f) * h;
+                if (X2 >= ws->ln[op].x1) {
+                    break;
+                }
+                struct vigil_pt g2 = unrot(ws, X2, Y);
+                float b2 = INFINITY;
+                for (uint16_t k = 0; k < nr && b2 > c2; k++) {
+                    float d2 = pt_seg_d2(g2, ws->t[ws->row[k]], ws->t[ws->row[k] + 1u]);
+                    b2 = d2 < b2 ? d2 : b2;
+                }
+                if (b2 <= c2) {
+                    break;
+                }
+                ge = g2;
+            }
+            rc = spur(ws, hit, q, g, ge);
             if (rc < 0) {
                 return rc;
             }

@@ -65,10 +65,14 @@
  *      or routed) from the nearest point q of the path (about 2 |qg| and
  *      four turns) or from an end v of that edge (2 |vg| and three turns:
  *      v already is one), whichever adds less time. The spur's tip is a
- *      short crossing g1 g2 at g, perpendicular to its last leg (centred
- *      on g with |g1 g2| = c / 2, or from or to g with c / 4; then c / 4
- *      and c / 8: the first that lies in F), so the spur is a thin
- *      triangle and never an out-and-back. Spurs only add to the path, so
+ *      segment along the row from g to ge, the last of the run of
+ *      uncovered open samples that follows g on g's row (halved twice
+ *      while it does not lie in F or would fold), so one spur covers a
+ *      whole wedge; when g is alone, or no such tip fits, a short
+ *      crossing g1 g2 at g, perpendicular to its last leg (centred on g
+ *      with |g1 g2| = c / 2, or from or to g with c / 4; then c / 4 and
+ *      c / 8: the first that lies in F). So the spur is a thin triangle
+ *      and never an out-and-back. Spurs only add to the path, so
  *      what was covered stays covered. Samples the path cannot reach (F
  *      not connected there, or no tip fits) count as uncovered.
  *   Path contract: no segment retraces the one before it (no heading
