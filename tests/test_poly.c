@@ -333,6 +333,35 @@ static void random_layouts(void **state)
     assert_true(tried > 0 && planned >= (tried + 1u) / 2u);
 }
 
+/* A long sliver under an obstacle's sloped underside, along the lanes (the
+ * lane below sees up to c, the one above is cut by the obstacle): one
+ * spur whose tip runs along the sliver covers it. With a short crossing
+ * per spur this plan took 8 spurs (T 386 s against 314 s). */
+static void long_sliver_few_spurs(void **state)
+{
+    (void)state;
+    static const float area[] = {0, 0, 200, 0, 200, 30, 0, 30};
+    static const float slope[] = {40, 22, 160, 16, 160, 26, 40, 26};
+    memset(&pc, 0, sizeof pc);
+    pc.name = "sliver";
+    pc_set_area(&pc, area, 4);
+    pc_add_poly(&pc, slope, 4);
+    pc.z = 5.0f;
+    pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
+    struct vigil_poly_stats st, sn;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
+    check_closed(&path);
+    check_no_fold(pc.name, &path);
+    check_segments(&pc, &path, &st);
+    (void)check_coverage(&pc, &path, &st);
+    cfg.no_repair = 1u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    /* the sweep alone leaves the sliver: more than 20 m^2 */
+    assert_true(sn.a_uncov > 20.0f);
+    assert_true(st.spurs >= 1u && st.spurs <= 2u);
+}
+
 static void clearance_kept(void **state)
 {
     (void)state;
@@ -556,6 +585,7 @@ int main(void)
         cmocka_unit_test(thin_wall_is_refused),
         cmocka_unit_test(deterministic_and_local_frame),
         cmocka_unit_test(named_cases),
+        cmocka_unit_test(long_sliver_few_spurs),
         cmocka_unit_test(clearance_kept),
         cmocka_unit_test(random_layouts),
     };
