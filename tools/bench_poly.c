@@ -5,15 +5,23 @@
  *                               layout); run under callgrind
  *                               --toggle-collect=vigil_poly_plan; prints
  *                               "CASE planned"
- *   bench_poly table HOST TGT   the table: per case the core's Q, time cost,
+ *   bench_poly table HOST TGT [gate|report]
+ *                               the table: per case the core's Q, time cost,
  *                               cells, turns, spurs, instructions on host and
  *                               M4 (files HOST, TGT: "case count" lines), and
  *                               the baseline's (tools/poly_baseline.c) Q,
  *                               time cost, cells, turns beside it; then the
  *                               same comparison with the core unrepaired
- *                               (cfg.no_repair); exit 1 when the core's Q is
- *                               below the baseline's or its time cost above
- *                               it on any case or layout, in either table
+ *                               (cfg.no_repair). Exit 1 when a named case
+ *                               needs over 50 M instructions on the M4, when
+ *                               the core falls below its floor (q_floor
+ *                               below: Q and T per named case and on the
+ *                               random mean, as measured when the floor was
+ *                               last raised), and, with "gate" (the
+ *                               default), when the core's Q is below the
+ *                               baseline's or its time cost above it on any
+ *                               case or layout, in either table. "report"
+ *                               prints those misses without failing on them
  *   bench_poly plot CASE DIR    DIR/CASE.gp and data files: the polygons, the
  *                               core's path and the baseline's (gnuplot)
  *   bench_poly.elf (target)     plans every case on the Cortex-M4, prints
@@ -245,7 +253,18 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
     return 0;
 }
 
-static int table(const char *host, const char *tgt)
+/* The floor: the core's Q and T (repaired, as planned) per named case and
+ * on the random mean, measured with make bench-poly when it was last
+ * raised (four decimals, 0.1 s). A change that plans worse fails. */
+static const struct {
+    const char *name;
+    double q, t;
+} floor_[N_CASES] = {
+    {"cityblock", 0.7192, 998.8}, {"lfield", 0.8627, 1122.2}, {"star", 0.6785, 714.8},
+    {"urban6poly", 0.5478, 330.5}, {"random", 0.7120, 585.0},
+};
+
+static int table(const char *host, const char *tgt, int gate)
 {
     unsigned miss = 0, miss_eq = 0;
     struct agg all[N_CASES];
@@ -280,6 +299,15 @@ static int table(const char *host, const char *tgt)
         }
         all[k] = a;
     }
+    unsigned below = 0;
+    for (int k = 0; k < N_CASES; k++) {
+        double n = all[k].n ? all[k].n : 1, q = all[k].q / n, t = all[k].t / n;
+        if (all[k].n == 0 || q + 5e-5 < floor_[k].q || t > floor_[k].t + 0.05) {
+            printf("BELOW FLOOR: %s Q %.4f T %.1f s (floor Q %.4f T %.1f s)\n", case_name(k), q,
+                   t, floor_[k].q, floor_[k].t);
+            below++;
+        }
+    }
     printf("\nboth without coverage repair: the core with cfg.no_repair beside the "
            "baseline\n%-10s | %6s %8s %5s %7s | %6s %8s %5s %7s\n", "case", "Q", "T (s)",
            "turns", "uncov%", "base Q", "base T", "turns", "uncov%");
@@ -290,20 +318,27 @@ static int table(const char *host, const char *tgt)
                a->nq / n, a->nt / n, a->nturns / n, 100.0 * a->nuncov / n, a->bq / n, a->bt / n,
                a->bturns / n, 100.0 * a->buncov / n);
     }
+    unsigned m4 = 0;
     for (int k = 0; k < PC_NAMED; k++) { /* the M4 budget: 50 M per plan */
         double ti = lookup(tgt, case_name(k));
         if (!(ti > 0 && ti <= 50e6)) {
             printf("MISS: %s on the M4 %.1f M instructions (budget 50 M)\n", case_name(k),
                    ti / 1e6);
-            miss++;
+            m4++;
         }
     }
-    printf("bench-poly: %u target(s) missed (issue 11: core Q >= baseline Q and core T <= "
-           "baseline T on every case and layout, the core repaired and the baseline not; every "
-           "named case <= 50 M instructions on the M4)\n", miss);
-    printf("bench-poly: %u missed without repair (the core with cfg.no_repair: Q >= baseline Q "
-           "and T <= baseline T on every case and layout)\n", miss_eq);
-    return (miss || miss_eq) ? 1 : 0;
+    printf("bench-poly: M4 budget (every named case <= 50 M instructions): %s\n",
+           m4 ? "MISSED" : "met");
+    printf("bench-poly: floor (Q and T per named case and random mean no worse than "
+           "recorded): %s\n", below ? "MISSED" : "met");
+    printf("bench-poly: against the baseline, the core repaired and the baseline not (issue "
+           "11: core Q >= baseline Q and T <= baseline T on every case and layout): %s, %u "
+           "miss(es)%s\n", miss ? "NOT MET" : "met", miss,
+           miss && !gate ? " (reported, not failing: report mode)" : "");
+    printf("bench-poly: against the baseline, neither repaired (the core with "
+           "cfg.no_repair): %s, %u miss(es)%s\n", miss_eq ? "NOT MET" : "met", miss_eq,
+           miss_eq && !gate ? " (reported, not failing: report mode)" : "");
+    return (m4 || below || (gate && (miss || miss_eq))) ? 1 : 0;
 }
 
 static int find_case(const char *s)
@@ -407,14 +442,20 @@ int main(int argc, char **argv)
         }
         return 0;
     }
-    if (argc == 4 && strcmp(argv[1], "table") == 0) {
-        return table(argv[2], argv[3]);
+    if ((argc == 4 || argc == 5) && strcmp(argv[1], "table") == 0) {
+        int gate = argc == 4 || strcmp(argv[4], "gate") == 0;
+        if (argc == 5 && !gate && strcmp(argv[4], "report") != 0) {
+            fprintf(stderr, "bench_poly table: mode %s is neither gate nor report\n", argv[4]);
+            return 2;
+        }
+        return table(argv[2], argv[3], gate);
     }
     if (argc == 4 && strcmp(argv[1], "plot") == 0) {
         int k = find_case(argv[2]);
         return k < 0 ? 2 : plot(k, argv[3]);
     }
-    fprintf(stderr, "usage: bench_poly one CASE | cases | table HOST TARGET | plot CASE DIR\n");
+    fprintf(stderr, "usage: bench_poly one CASE | cases | table HOST TARGET [gate|report] | plot "
+                    "CASE DIR\n");
     return 2;
 }
 

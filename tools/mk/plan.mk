@@ -2,8 +2,11 @@
 #
 #   make bench-plan    table of cells, turns, L, L_opt, Q, time cost, the
 #                      area clearance leaves uncovered and instruction
-#                      counts (host: callgrind; target: QEMU -icount);
-#                      exit 1 when a Q target is missed
+#                      counts (host: callgrind; target: QEMU -icount) for
+#                      the rectangle planner, then the polygon planner's
+#                      tables beside its baseline (make bench-poly, hooked
+#                      in by tools/mk/poly.mk); exit 1 when a target of
+#                      either is missed
 #   make plan-figure   out/plan/urban.png (merged) and urban_paper.png
 #   make plan-plot PLAN_CASE=holes160 PLAN_METHOD=paper   any named case
 
@@ -43,7 +46,7 @@ $(PLAN_BENCH_ARM): $(BUILD)/arm/obj/tools/bench_plan_arm.o $(BUILD)/arm/libvigil
     firmware/target/mps2.ld
 	$(ARM_CC) $(ARM_LDFLAGS) $(filter %.o %.a,$^) -o $@ -lm
 
-bench-plan: deps-all $(PLAN_BENCH_HOST) $(PLAN_BENCH_ARM) ## planner table: cells, turns, L, Q, time cost, instructions host/target; fails on a missed target
+bench-plan: deps-all $(PLAN_BENCH_HOST) $(PLAN_BENCH_ARM) ## planner tables, rectangles then polygons (with the baseline): cells, turns, L, Q, time cost, instructions host/M4; fails on a missed target
 	@mkdir -p $(PLAN_BENCH_DIR); rm -f $(PLAN_BENCH_DIR)/host.txt $(PLAN_BENCH_DIR)/failed
 	@echo "bench-plan: target counts (QEMU mps2-an386 $(PLAN_ICOUNT))"
 	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(PLAN_ICOUNT) -kernel $(PLAN_BENCH_ARM) \

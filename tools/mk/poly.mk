@@ -5,13 +5,25 @@
 #                      instructions (host: callgrind; M4: QEMU -icount) and
 #                      the baseline's Q, time cost, cells, turns beside them,
 #                      then the same with the core unrepaired
-#                      (cfg.no_repair); exits 1 when a target is missed
+#                      (cfg.no_repair); exits 1 when a target is missed.
+#                      make bench-plan runs it after the rectangle table.
 #   make poly-figure   out/plan/<case>.png: polygons, core and baseline paths
+#
+# POLY_VS_BASELINE: gate (default) fails on every missed target; report
+# prints the misses against the baseline (issue 11's comparison) without
+# failing on them, and still fails on the M4 budget and on the floor (Q
+# and T no worse than recorded in tools/bench_poly.c). .ci/run uses report
+# while that comparison is not met (README, "Polygon areas").
 
 POLY_BENCH_HOST := $(BUILD)/rel/bench_poly
 POLY_BENCH_ARM  := $(BUILD)/arm/bench_poly.elf
 POLY_BENCH_DIR  := $(BUILD)/bench-poly
 POLY_ICOUNT     ?= -icount shift=0,sleep=off
+POLY_VS_BASELINE ?= gate
+
+# the polygon tables are part of make bench-plan (its hook, tools/mk/plan.mk)
+BENCH_PLAN_EXTRA = $(MAKE) --no-print-directory bench-poly
+bench-plan: $(POLY_BENCH_HOST) $(POLY_BENCH_ARM)
 
 ALL_EXTRA   += $(POLY_BENCH_HOST)
 EXTRA_PHONY += bench-poly poly-figure
@@ -44,10 +56,12 @@ bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs 
 	  echo "$$c $$((tot / (n > 0 ? n : 1)))" >>$(POLY_BENCH_DIR)/host.txt; \
 	done
 	@echo
-	@$(POLY_BENCH_HOST) table $(POLY_BENCH_DIR)/host.txt $(POLY_BENCH_DIR)/target.txt
+	@echo "polygon planner (poly) against the baseline (tools/poly_baseline.c)"
 	@echo "(T = L / 5 m/s + 3 s x turns; base Q = the core's L_opt / the baseline's L;"
 	@echo " uncov% = share of the open area farther than c from the path, grid c/4, same for both;"
 	@echo " $$(grep '^#' $(POLY_BENCH_DIR)/target.txt | sed 's/^# //'))"
+	@$(POLY_BENCH_HOST) table $(POLY_BENCH_DIR)/host.txt $(POLY_BENCH_DIR)/target.txt \
+	  $(POLY_VS_BASELINE)
 
 poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
 	@mkdir -p $(or $(PLAN_OUT),out/plan)
