@@ -47,6 +47,7 @@
 #include <string.h>
 #include "vigil/err.h"
 #include "vigil/plan.h"
+#include "vigil/poly_rect.h"
 #include "plan_cases.h"
 
 #define N_RANDOM 200u
@@ -165,23 +166,28 @@ static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path 
 
 /* Plan row k (named case, variant, or k == K_RANDOM: every random layout)
  * with method m. */
+static struct vigil_plan_cfg named_cfg(size_t k, uint8_t m)
+{
+    struct vigil_plan_cfg cfg;
+    if (k < PLAN_N_CASES) {
+        return plan_case_cfg(&plan_cases[k], m);
+    }
+    cfg = plan_case_cfg(&plan_cases[0], m);
+    for (size_t i = 0; i < PLAN_N_CASES; i++) {
+        if (strcmp(plan_cases[i].name, "urban6") == 0) {
+            cfg = plan_case_cfg(&plan_cases[i], m);
+        }
+    }
+    cfg.overlap = variants[k - PLAN_N_CASES].overlap;
+    cfg.clearance = variants[k - PLAN_N_CASES].clearance;
+    return cfg;
+}
+
 static int run_case(size_t k, uint8_t m, struct row *r)
 {
     memset(r, 0, sizeof *r);
     if (k < K_RANDOM) {
-        struct vigil_plan_cfg cfg;
-        if (k < PLAN_N_CASES) {
-            cfg = plan_case_cfg(&plan_cases[k], m);
-        } else {
-            cfg = plan_case_cfg(&plan_cases[0], m);
-            for (size_t i = 0; i < PLAN_N_CASES; i++) {
-                if (strcmp(plan_cases[i].name, "urban6") == 0) {
-                    cfg = plan_case_cfg(&plan_cases[i], m);
-                }
-            }
-            cfg.overlap = variants[k - PLAN_N_CASES].overlap;
-            cfg.clearance = variants[k - PLAN_N_CASES].clearance;
-        }
+        struct vigil_plan_cfg cfg = named_cfg(k, m);
         struct vigil_plan_stats st;
         int rc = vigil_plan(&cfg, &ws, &path, &st);
         if (rc != VIGIL_OK) {
@@ -318,6 +324,66 @@ static double before_q(const char *name)
     return -1.0;
 }
 
+/* The rectangle cases planned by the polygon planner (vigil_poly_plan_rects,
+ * how an image with only the polygon planner flies them) beside MERGED:
+ * reported, not a target of the rectangle planner. Issue 11 would have
+ * one planner for both kinds of input with Q >= MERGED's on every case and
+ * layout; this says how far the polygon planner is from that. */
+static struct vigil_poly_ws pws;
+static struct vigil_poly_rects prects;
+static void poly_rects_table(void)
+{
+    printf("\nrectangle cases through the polygon planner (vigil_poly_plan_rects: the "
+           "polygon-only image's planner), beside merged (Q poly = merged's L_opt / poly's L, "
+           "so both Q compare lengths; T with v and k above)\n%-10s %8s %8s %8s %8s %6s %6s\n",
+           "case", "Q merged", "Q poly", "T merged", "T poly", "turns", "spurs");
+    unsigned n_worse = 0;
+    for (size_t k = 0; k < K_RANDOM; k++) {
+        struct vigil_plan_cfg cfg = named_cfg(k, VIGIL_PLAN_MERGED);
+        struct vigil_plan_stats st;
+        struct vigil_poly_stats ps;
+        int rc = vigil_plan(&cfg, &ws, &path, &st);
+        int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
+                                       &ps);
+        if (rc != VIGIL_OK || rp != VIGIL_OK) {
+            printf("%-10s merged %d, poly %d (%s)\n", case_name(k), rc, rp, vigil_poly_why(&pws));
+            n_worse++;
+            continue;
+        }
+        double q = (double)st.l_opt / ps.length; /* merged's L_opt: compares lengths */
+        printf("%-10s %8.4f %8.4f %8.1f %8.1f %6u %6u\n", case_name(k), st.q, q,
+               st.length / BENCH_V + BENCH_K * st.turns, ps.time, ps.turns, ps.spurs);
+        n_worse += q + 5e-5 < st.q;
+    }
+    unsigned both = 0, worse = 0;
+    double qm = 0.0, qp = 0.0;
+    for (uint32_t i = 0; i < N_RANDOM; i++) {
+        struct vigil_plan_cfg cfg;
+        struct vigil_plan_stats st;
+        struct vigil_poly_stats ps;
+        plan_random_layout(i, &cfg, robst);
+        cfg.method = VIGIL_PLAN_MERGED;
+        int rc = vigil_plan(&cfg, &ws, &path, &st);
+        int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
+                                       &ps);
+        if (rc != VIGIL_OK || rp != VIGIL_OK) {
+            worse += rc == VIGIL_OK; /* merged plans it, poly does not */
+            continue;
+        }
+        both++;
+        double q = (double)st.l_opt / ps.length;
+        qm += st.q;
+        qp += q;
+        worse += q + 5e-5 < st.q;
+    }
+    printf("random: %u layouts planned by both, mean Q merged %.4f, poly %.4f; poly below "
+           "merged (or not planning what merged plans) on %u of %u\n", both,
+           both ? qm / both : 0.0, both ? qp / both : 0.0, worse, N_RANDOM);
+    printf("one planner for both kinds of input (Q >= merged on every named case and "
+           "layout): %s, %u named case(s) and %u layout(s) below (reported, not gated)\n",
+           n_worse + worse ? "NOT MET" : "met", n_worse, worse);
+}
+
 static int table(const char *host, const char *target)
 {
     int bad = 0;
@@ -403,6 +469,7 @@ static int table(const char *host, const char *target)
     printf("%s\n", bad ? "bench-plan: FAILED (a Q target missed, see ** above)"
                        : "bench-plan: Q merged >= Q paper on every case and layout, and >= "
                          "Q before issue 11 on every named case and the random mean");
+    poly_rects_table();
     return bad;
 }
 

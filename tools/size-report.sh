@@ -119,8 +119,9 @@ fi
 
 # ---- the planner's flash in linked images (issue 11's 20 KiB budget) -------
 # VIGIL_PLAN_IMAGES (tools/mk/poly.mk): the link maps of
-# firmware/target/plan_example.c built rectangle-only, polygon-only and
-# with both planners, --gc-sections. The planner's flash in an image is the
+# firmware/target/plan_example.c built rectangle-only, polygon-only (which
+# takes rectangles too, through vigil_poly_plan_rects) and with both
+# planners, --gc-sections. The planner's flash in an image is the
 # sum of the .text/.rodata/.data input sections it keeps from plan*.o and
 # poly*.o (tools/map-sum.awk); path and libc/libm are shown apart. The
 # rectangle-only and polygon-only images are gated at 20480 B each; the
@@ -137,7 +138,7 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
     lc=$(msum "$map" 'lib(c|c_nano|m|gcc)\\.a')
     case $kind in
       rect) what="rectangle-only (vigil_plan)" ;;
-      poly) what="polygon-capable (vigil_poly_plan)" ;;
+      poly) what="polygons + rectangles (poly only)" ;;
       *) what="both planners" ;;
     esac
     printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, libc/libm %d\n' \
@@ -173,6 +174,12 @@ if [ -f "$objdir/poly.o" ]; then
     echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
   else
     echo "== FAIL: polygon planner stack: no call-graph depth for vigil_poly_plan"; status=1
+  fi
+  d=$(awk -v entry=vigil_poly_plan_rects -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+  if [ -n "$d" ]; then
+    echo "== rectangles through the polygon planner: vigil_poly_plan_rects needs $d B of stack"
+  else
+    echo "== FAIL: no call-graph depth for vigil_poly_plan_rects"; status=1
   fi
 fi
 # ---- end planner flash

@@ -4,7 +4,8 @@
  * ways, linked with --gc-sections against libvigil (nano newlib, no
  * semihosting), so that only what each shape really calls is kept:
  *   PLAN_RECT=1 PLAN_POLY=0   a rectangle-only image (vigil_plan);
- *   PLAN_RECT=0 PLAN_POLY=1   a polygon-capable image (vigil_poly_plan);
+ *   PLAN_RECT=0 PLAN_POLY=1   a polygon-capable image (vigil_poly_plan, and
+ *                             vigil_poly_plan_rects for rectangle input);
  *   PLAN_RECT=1 PLAN_POLY=1   both planners.
  * tools/size-report.sh sums, in each image, the code of the planner's
  * objects (plan*.o, poly*.o); path and libc/libm are reported apart.
@@ -14,6 +15,7 @@
 #include "vigil/path.h"
 #include "vigil/plan.h"
 #include "vigil/poly.h"
+#include "vigil/poly_rect.h"
 
 #ifndef PLAN_RECT
 #define PLAN_RECT 1
@@ -29,6 +31,7 @@ static struct vigil_plan_ws plan_ws;
 #endif
 #if PLAN_POLY
 static struct vigil_poly_ws poly_ws;
+static struct vigil_poly_rects poly_rects;
 #endif
 
 int main(void)
@@ -63,6 +66,17 @@ int main(void)
         rc |= vigil_poly_check(area, 4u, &why);
         rc |= vigil_poly_plan(&cfg, &poly_ws, &path, &st);
         sink = st.q + (float)vigil_poly_why(&poly_ws)[0] + (float)why[0];
+    }
+    { /* a rectangle mission flown by the polygon planner */
+        struct vigil_rect ob = {40.0f, 40.0f, 60.0f, 60.0f};
+        struct vigil_plan_cfg cfg = {
+            .area = {0.0f, 0.0f, side, side}, .obst = &ob, .n_obst = 1u, .z = 5.0f,
+            .theta = 0.39f, .a_max = 100.0f, .method = VIGIL_PLAN_MERGED,
+            .mode = VIGIL_PLAN_AREA,
+        };
+        struct vigil_poly_stats st;
+        rc |= vigil_poly_plan_rects(&cfg, 5.0f, 3.0f, &poly_rects, &poly_ws, &path, &st);
+        sink = st.q;
     }
 #endif
     sink = vigil_path_length(&path);
