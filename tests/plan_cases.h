@@ -62,6 +62,31 @@ static const struct plan_case plan_cases[] = {
 
 #define PLAN_N_CASES (sizeof plan_cases / sizeof plan_cases[0])
 
+/* Does segment (ax, ay)-(bx, by) meet the box r shrunk by e on every side
+ * (e < 0 grows it)? The closed box, or with open_box the open one (a
+ * segment along or touching its edge does not count). Liang-Barsky
+ * clipping in double: the tests' and tools' own check, apart from the
+ * planner's free-space predicate. */
+static inline int plan_seg_box(double ax, double ay, double bx, double by,
+                               const struct vigil_rect *r, double e, int open_box)
+{
+    double p[2] = {ax, ay}, d[2] = {bx - ax, by - ay};
+    double lo[2] = {r->x0 + e, r->y0 + e}, hi[2] = {r->x1 - e, r->y1 - e};
+    double t0 = 0.0, t1 = 1.0;
+    for (int k = 0; k < 2; k++) {
+        if (d[k] == 0.0) {
+            if (open_box ? (p[k] <= lo[k] || p[k] >= hi[k]) : (p[k] < lo[k] || p[k] > hi[k])) {
+                return 0;
+            }
+            continue;
+        }
+        double ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
+        t0 = fmax(t0, fmin(ta, tb));
+        t1 = fmin(t1, fmax(ta, tb));
+    }
+    return open_box ? t0 < t1 : t0 <= t1;
+}
+
 static inline struct vigil_plan_cfg plan_case_cfg(const struct plan_case *pc,
                                                   uint8_t method)
 {

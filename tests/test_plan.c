@@ -872,19 +872,7 @@ static void snapping_grows_at_most_gap(void **state)
 /* Distance from segment a-b to the closed rectangle r (0 when they meet). */
 static float seg_rect_dist(struct vigil_pt a, struct vigil_pt b, const struct vigil_rect *r)
 {
-    float p[2] = {a.x, a.y}, d[2] = {b.x - a.x, b.y - a.y};
-    float lo[2] = {r->x0, r->y0}, hi[2] = {r->x1, r->y1}, t0 = 0.0f, t1 = 1.0f;
-    bool meets = true;
-    for (int k = 0; k < 2 && meets; k++) {
-        if (d[k] == 0.0f) {
-            meets = p[k] >= lo[k] && p[k] <= hi[k];
-            continue;
-        }
-        float ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
-        t0 = fmaxf(t0, fminf(ta, tb));
-        t1 = fminf(t1, fmaxf(ta, tb));
-        meets = t0 <= t1;
-    }
+    bool meets = plan_seg_box(a.x, a.y, b.x, b.y, r, 0.0, 0) != 0;
     if (meets) {
         return 0.0f;
     }

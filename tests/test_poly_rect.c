@@ -16,35 +16,6 @@ static struct vigil_path path, path2;
 #define V 0.5f /* the rectangle bench's speed, m/s, and s per turn */
 #define K 1.0f
 
-/* Does segment a-b (caller's frame, double) meet the open rectangle r
- * shrunk by e? (Liang-Barsky clipping) */
-static int seg_in_rect(double ax, double ay, double bx, double by, const struct vigil_rect *r,
-                       double e)
-{
-    double p[2] = {ax, ay}, d[2] = {bx - ax, by - ay};
-    double lo[2] = {r->x0 + e, r->y0 + e}, hi[2] = {r->x1 - e, r->y1 - e}, t0 = 0.0, t1 = 1.0;
-    for (int k = 0; k < 2; k++) {
-        if (d[k] == 0.0) {
-            if (p[k] <= lo[k] || p[k] >= hi[k]) {
-                return 0;
-            }
-            continue;
-        }
-        double u = (lo[k] - p[k]) / d[k], w = (hi[k] - p[k]) / d[k];
-        if (u > w) {
-            double t = u;
-            u = w;
-            w = t;
-        }
-        t0 = u > t0 ? u : t0;
-        t1 = w < t1 ? w : t1;
-        if (t0 >= t1) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
 static double d_seg(double px, double py, double ax, double ay, double bx, double by)
 {
     double ex = bx - ax, ey = by - ay, e2 = ex * ex + ey * ey;
@@ -81,7 +52,7 @@ static void check_rect_plan(const struct vigil_plan_cfg *cfg, const struct vigil
         double bx = ox + p->pt[i + 1u].x, by = oy + p->pt[i + 1u].y;
         assert_true(wall(cfg, ax, ay) >= -1e-6);
         for (uint16_t k = 0; k < cfg->n_obst; k++) {
-            if (seg_in_rect(ax, ay, bx, by, &cfg->obst[k], 1e-4)) {
+            if (plan_seg_box(ax, ay, bx, by, &cfg->obst[k], 1e-4, 1)) {
                 fail_msg("segment %u crosses obstacle %u", (unsigned)i, (unsigned)k);
             }
         }

@@ -110,30 +110,6 @@ static double pt_seg(double px, double py, struct vigil_pt a, struct vigil_pt b)
     return sqrt(dx * dx + dy * dy);
 }
 
-/* Does segment a-b meet the closed rectangle r? (clipping, in double) */
-static int seg_meets(struct vigil_pt a, struct vigil_pt b, const struct vigil_rect *r)
-{
-    double p[2] = {a.x, a.y}, d[2] = {(double)b.x - a.x, (double)b.y - a.y};
-    double lo[2] = {r->x0, r->y0}, hi[2] = {r->x1, r->y1}, t0 = 0.0, t1 = 1.0;
-    for (int k = 0; k < 2; k++) {
-        if (d[k] == 0.0) {
-            if (p[k] < lo[k] || p[k] > hi[k]) {
-                return 0;
-            }
-            continue;
-        }
-        double ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
-        if (ta > tb) {
-            double sw = ta;
-            ta = tb;
-            tb = sw;
-        }
-        t0 = ta > t0 ? ta : t0;
-        t1 = tb < t1 ? tb : t1;
-    }
-    return t0 <= t1;
-}
-
 /* Least distance from the path to any obstacle of cfg (as the caller gave
  * them) and to the area's edge, metres. */
 static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
@@ -151,7 +127,9 @@ static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path 
         struct vigil_pt a = p->pt[i], b = p->pt[i + 1u];
         for (uint16_t k = 0; k < cfg->n_obst; k++) {
             const struct vigil_rect *r = &cfg->obst[k];
-            double d = seg_meets(a, b, r) ? 0.0 : fmin(pt_rect(a.x, a.y, r), pt_rect(b.x, b.y, r));
+            double d = plan_seg_box(a.x, a.y, b.x, b.y, r, 0.0, 0)
+                           ? 0.0
+                           : fmin(pt_rect(a.x, a.y, r), pt_rect(b.x, b.y, r));
             d = fmin(d, pt_seg(r->x0, r->y0, a, b));
             d = fmin(d, pt_seg(r->x1, r->y0, a, b));
             d = fmin(d, pt_seg(r->x0, r->y1, a, b));
