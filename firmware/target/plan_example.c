@@ -34,6 +34,19 @@ static struct vigil_poly_ws poly_ws;
 static struct vigil_poly_rects poly_rects;
 #endif
 
+#if PLAN_RECT || PLAN_POLY
+/* the rectangle mission both kinds of image fly */
+static const struct vigil_rect rect_ob = {40.0f, 40.0f, 60.0f, 60.0f};
+static struct vigil_plan_cfg rect_cfg(float side)
+{
+    struct vigil_plan_cfg cfg = {
+        .area = {0.0f, 0.0f, side, side}, .obst = &rect_ob, .n_obst = 1u, .z = 5.0f,
+        .theta = 0.39f, .a_max = 100.0f, .method = VIGIL_PLAN_MERGED, .mode = VIGIL_PLAN_AREA,
+    };
+    return cfg;
+}
+#endif
+
 int main(void)
 {
     int rc = 0;
@@ -41,12 +54,7 @@ int main(void)
     volatile float side = 100.0f;
 #if PLAN_RECT
     {
-        struct vigil_rect ob = {40.0f, 40.0f, 60.0f, 60.0f};
-        struct vigil_plan_cfg cfg = {
-            .area = {0.0f, 0.0f, side, side}, .obst = &ob, .n_obst = 1u, .z = 5.0f,
-            .theta = 0.39f, .a_max = 100.0f, .method = VIGIL_PLAN_MERGED,
-            .mode = VIGIL_PLAN_AREA,
-        };
+        struct vigil_plan_cfg cfg = rect_cfg(side);
         struct vigil_plan_stats st;
         rc |= vigil_plan(&cfg, &plan_ws, &path, &st);
         sink = st.q + (float)vigil_plan_why(&plan_ws)[0];
@@ -68,12 +76,7 @@ int main(void)
         sink = st.q + (float)vigil_poly_why(&poly_ws)[0] + (float)why[0];
     }
     { /* a rectangle mission flown by the polygon planner */
-        struct vigil_rect ob = {40.0f, 40.0f, 60.0f, 60.0f};
-        struct vigil_plan_cfg cfg = {
-            .area = {0.0f, 0.0f, side, side}, .obst = &ob, .n_obst = 1u, .z = 5.0f,
-            .theta = 0.39f, .a_max = 100.0f, .method = VIGIL_PLAN_MERGED,
-            .mode = VIGIL_PLAN_AREA,
-        };
+        struct vigil_plan_cfg cfg = rect_cfg(side);
         struct vigil_poly_stats st;
         rc |= vigil_poly_plan_rects(&cfg, 5.0f, 3.0f, &poly_rects, &poly_ws, &path, &st);
         sink = st.q;
