@@ -1,6 +1,7 @@
 /* host_sim/output.c - summary, results and CSV files; see output.h. */
 #include "output.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,11 +11,25 @@
 /* world.rej_code[] is indexed by the negated vigil_err of a rejection. */
 #define REJ(w, e) ((w)->rej_code[-(e)])
 
+/* Every file written here is opened by open_in() and closed by close_in():
+ * a file that cannot be created, or whose writes failed (a full disk shows
+ * at the flush), is named on stderr and the run fails (rc = -1). */
 static FILE *open_in(const char *dir, const char *name)
 {
     char p[512];
     snprintf(p, sizeof p, "%s/%s", dir, name);
-    return fopen(p, "w");
+    FILE *f = fopen(p, "w");
+    if (!f)
+        fprintf(stderr, "vigil-sim: cannot create %s: %s\n", p, strerror(errno));
+    return f;
+}
+
+static void close_in(FILE *f, const char *dir, const char *name, int *rc)
+{
+    char p[512];
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    if (sim_close_file(f, p) != 0) /* world.h: names p on stderr */
+        *rc = -1;
 }
 
 static const char *kind_name(int k)
@@ -419,10 +434,8 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
                     (double)c->in[i].y, c->in[i].t_appear, c->in[i].t_detect, c->in[i].by,
                     c->in[i].t_all);
     }
-    if (a && fclose(a) != 0)
-        rc = -1;
-    if (in && fclose(in) != 0)
-        rc = -1;
+    close_in(a, dir, "swarm.txt", &rc);
+    close_in(in, dir, "intruders.csv", &rc);
     return rc;
 }
 /* -- end swarm.gif */
@@ -494,8 +507,7 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
                         fprintf(pf, "%.3f;%.3f\n", (double)sc->opoly[at + i % sc->opoly_n[k]][0],
                                 (double)sc->opoly[at + i % sc->opoly_n[k]][1]);
                 }
-                if (fclose(pf) != 0) /* a write that failed (disk full) */
-                    rc = -1;
+                close_in(pf, dir, "polygons.csv", &rc);
             }
         }
         const struct area_idle *a = &c->area;
@@ -509,27 +521,40 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
             fprintf(hm, "\n");
         }
     }
-    if (f) fclose(f);
-    if (r) fclose(r);
-    if (ts) fclose(ts);
-    if (inf) fclose(inf);
-    if (pa) fclose(pa);
-    if (ob) fclose(ob);
-    if (hm) fclose(hm);
+    close_in(f, dir, "summary.txt", &rc);
+    close_in(r, dir, "results.txt", &rc);
+    close_in(ts, dir, "timeseries.csv", &rc);
+    close_in(inf, dir, "info.csv", &rc);
+    close_in(pa, dir, "path.csv", &rc);
+    close_in(ob, dir, "obstacles.csv", &rc);
+    close_in(hm, dir, "heatmap.csv", &rc);
     if (rt) {
         if (rc == 0)
             respond_write_timeline(c, nc, rt);
-        fclose(rt);
+        close_in(rt, dir, "respond.csv", &rc);
     }
-    if (rc == 0 && to) {
+    if (rc == 0 && to) { /* the summary, copied: a failed read or write fails too */
         char p[512];
         snprintf(p, sizeof p, "%s/summary.txt", dir);
         FILE *s = fopen(p, "r");
-        if (s) {
-            char buf[512];
-            while (fgets(buf, sizeof buf, s))
-                fputs(buf, to);
-            fclose(s);
+        if (!s) {
+            fprintf(stderr, "vigil-sim: cannot read %s back: %s\n", p, strerror(errno));
+            return -1;
+        }
+        char buf[512];
+        while (fgets(buf, sizeof buf, s))
+            fputs(buf, to);
+        int bad = ferror(s);
+        fclose(s);
+        if (bad) {
+            fprintf(stderr, "vigil-sim: reading %s back failed\n", p);
+            rc = -1;
+        }
+        errno = 0;
+        if (fflush(to) != 0 || ferror(to)) {
+            fprintf(stderr, "vigil-sim: writing the summary to standard output failed: %s\n",
+                    errno ? strerror(errno) : "write error");
+            rc = -1;
         }
     }
     return rc;

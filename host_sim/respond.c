@@ -4,6 +4,8 @@
  * and the report next to the baseline and the no-responder twin (see
  * respond.h).
  */
+#include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -61,14 +63,14 @@ int respond_init(struct world *w)
         snprintf(p, sizeof p, "%s/respond_track%s.csv", w->o.outdir, w->o.suffix);
         R->f_track = fopen(p, "w");
         if (!R->f_track) {
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot write %s", p);
+            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(R->f_track, "t;uav;x;y;phase;intruder\n");
         snprintf(p, sizeof p, "%s/respond_events%s.csv", w->o.outdir, w->o.suffix);
         FILE *fe = fopen(p, "w");
         if (!fe) {
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot write %s", p);
+            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(fe, "intruder;x;y;t_appear\n");
@@ -76,9 +78,25 @@ int respond_init(struct world *w)
             if (w->sc->ev[k].kind == SIM_EV_INTRUDER)
                 fprintf(fe, "%d;%.3f;%.3f;%.1f\n", w->sc->ev[k].intruder,
                         (double)w->sc->ev[k].x, (double)w->sc->ev[k].y, w->sc->ev[k].at);
-        fclose(fe);
+        if (sim_close_file(fe, p) != 0) { /* named on stderr */
+            snprintf(w->errmsg, sizeof w->errmsg, "writing %s failed", p);
+            return -1;
+        }
     }
     return 0;
+}
+
+int respond_close_outputs(struct world *w)
+{
+    struct respond *R = &w->resp;
+    if (!R->f_track)
+        return 0;
+    char p[700];
+    snprintf(p, sizeof p, "%s/respond_track%s.csv", w->o.outdir ? w->o.outdir : ".",
+             w->o.suffix ? w->o.suffix : "");
+    int rc = sim_close_file(R->f_track, p);
+    R->f_track = NULL;
+    return rc;
 }
 
 void respond_free(struct world *w)

@@ -77,6 +77,9 @@ int respond_init(struct world *w);
 /* After the agents' step of the tick. */
 void respond_tick(struct world *w);
 void respond_free(struct world *w);
+/* Checked close of respond_track*.csv (world_close_outputs, world.h):
+ * 0, or -1 with the file named on stderr. */
+int respond_close_outputs(struct world *w);
 
 /* Summary (f) and results.txt keys (r); twin: the same scenario without
  * responders, or NULL. */

@@ -295,6 +295,12 @@ int main(int argc, char **argv)
     }
     if (!quiet)
         printf("\nOutputs in %s/ (wall clock: %.1f s, see wallclock.txt)\n", dir, wall_s);
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) { /* e.g. > /dev/full */
+        fprintf(stderr, "vigil-sim: writing standard output failed: %s\n",
+                errno ? strerror(errno) : "write error");
+        return 1;
+    }
     return 0;
 }
 
@@ -374,7 +380,11 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
     char p[700];
     snprintf(p, sizeof p, "%s/wallclock.txt", dir);
     FILE *f = fopen(p, "w");
-    if (f) {
+    if (!f) {
+        fprintf(stderr, "vigil-sim: cannot create %s: %s\n", p, strerror(errno));
+        return 1;
+    }
+    {
         double simt = (double)coop.nticks * sc->tick_ms / 1000.0;
         fprintf(f, "cooperative run: %.2f s wall, %.0fx real time\n", t1 - t0,
                 simt / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9));
@@ -383,13 +393,19 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         fprintf(f, "LCM messages: %llu published, %llu handled; log events %llu\n",
                 (unsigned long long)coop.memq_pub, (unsigned long long)coop.memq_handled,
                 (unsigned long long)coop.log_events);
-        fclose(f);
     }
+    /* checked closes (world.h): every failed file is named on stderr */
+    int bad = sim_close_file(f, p) != 0;
+    bad |= world_close_outputs(&coop) != 0;
+    if (with_nc)
+        bad |= world_close_outputs(&nc) != 0;
+    if (with_twin)
+        bad |= world_close_outputs(&twin) != 0;
     *wall_s = t2 - t0;
     world_free(&coop);
     if (with_nc)
         world_free(&nc);
     if (with_twin)
         world_free(&twin);
-    return 0;
+    return bad ? 1 : 0;
 }

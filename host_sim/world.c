@@ -1,6 +1,7 @@
 /* host_sim/world.c - clock, events, vehicles, radio and metrics; see world.h. */
 #include "world.h"
 
+#include <errno.h>
 #include <malloc.h>
 #include <math.h>
 #include <poll.h>
@@ -64,6 +65,8 @@ static void log_msg(struct world *w, const char *chan, int64_t us, const void *b
     ev.data = (void *)buf;
     if (lcm_eventlog_write_event(w->log, &ev) == 0)
         w->log_events++;
+    else
+        w->log_write_err++; /* reported by world_close_outputs() */
 }
 
 static void log_event(struct world *w, int kind, int uav, int eid, float x, float y)
@@ -446,10 +449,12 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         char p[512];
         snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
         w->f_tracks = fopen(p, "w");
-        snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
-        w->f_idle = fopen(p, "w");
-        if (!w->f_tracks || !w->f_idle) {
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot write in %s", o->outdir);
+        if (w->f_tracks) {
+            snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
+            w->f_idle = fopen(p, "w");
+        }
+        if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
+            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
@@ -458,7 +463,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
             snprintf(p, sizeof p, "%s/vigil%s.lcmlog", o->outdir, o->suffix);
             w->log = lcm_eventlog_create(p, "w");
             if (!w->log) {
-                snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s", p);
+                snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
                 return -1;
             }
         }
@@ -469,15 +474,84 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     return 0;
 }
 
+/* -- checked output files (world.h) */
+int sim_close_file(FILE *f, const char *path)
+{
+    if (!f)
+        return 0;
+    errno = 0;
+    int bad = fflush(f) != 0 || ferror(f);
+    int e = errno;
+    if (fclose(f) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad)
+        return 0;
+    fprintf(stderr, "vigil-sim: writing %s failed: %s\n", path,
+            e ? strerror(e) : "write error");
+    return -1;
+}
+
+int world_close_outputs(struct world *w)
+{
+    int rc = 0;
+    char p[700];
+    const char *dir = w->o.outdir ? w->o.outdir : ".", *sfx = w->o.suffix ? w->o.suffix : "";
+    if (respond_close_outputs(w) != 0) /* responding (respond.c) */
+        rc = -1;
+    snprintf(p, sizeof p, "%s/tracks%s.csv", dir, sfx);
+    if (sim_close_file(w->f_tracks, p) != 0)
+        rc = -1;
+    w->f_tracks = NULL;
+    snprintf(p, sizeof p, "%s/idleness%s.csv", dir, sfx);
+    if (sim_close_file(w->f_idle, p) != 0)
+        rc = -1;
+    w->f_idle = NULL;
+    if (w->log) {
+        /* lcm_eventlog_destroy() closes without a result: flush its FILE
+         * (eventlog.h makes it public) and look at the error flag first */
+        snprintf(p, sizeof p, "%s/vigil%s.lcmlog", dir, sfx);
+        errno = 0;
+        int bad = fflush(w->log->f) != 0 || ferror(w->log->f);
+        int e = errno;
+        lcm_eventlog_destroy(w->log);
+        w->log = NULL;
+        if (bad || w->log_write_err) {
+            fprintf(stderr, "vigil-sim: writing %s failed: %s (%llu events not written)\n", p,
+                    e ? strerror(e) : "write error", (unsigned long long)w->log_write_err);
+            rc = -1;
+        }
+    }
+    /* emulated UAVs (qemu_bridge.h): their statistics go to target.txt */
+    FILE *tf = NULL;
+    int tf_bad = 0;
+    snprintf(p, sizeof p, "%s/target.txt", dir);
+    for (int i = 0; w->u && i < w->n; i++)
+        if (w->u[i].qb) {
+            if (!tf && !tf_bad && w->o.outdir) {
+                tf = fopen(p, "w");
+                if (!tf) {
+                    fprintf(stderr, "vigil-sim: cannot create %s: %s\n", p, strerror(errno));
+                    tf_bad = 1;
+                    rc = -1;
+                }
+            }
+            qb_close(w->u[i].qb, tf, w->sc->tick_ms);
+            w->u[i].qb = NULL;
+        }
+    if (sim_close_file(tf, p) != 0)
+        rc = -1;
+    return rc;
+}
+/* -- end checked output files */
+
 void world_free(struct world *w)
 {
+    /* after a successful run they are closed already; on an error path a
+     * failed close is still named, the run has failed anyway */
+    (void)world_close_outputs(w);
     respond_free(w); /* responding (respond.c) */
-    if (w->f_tracks)
-        fclose(w->f_tracks);
-    if (w->f_idle)
-        fclose(w->f_idle);
-    if (w->log)
-        lcm_eventlog_destroy(w->log);
     if (w->lcm_up) {
         if (w->sub_tx)
             vigil_frame_t_unsubscribe(w->lcm_up, w->sub_tx);
@@ -493,19 +567,6 @@ void world_free(struct world *w)
         lcm_destroy(w->lcm);
     }
     free(w->sv);
-    FILE *tf = NULL;
-    for (int i = 0; w->u && i < w->n; i++)
-        if (w->u[i].qb) {
-            if (!tf && w->o.outdir) {
-                char p[512];
-                snprintf(p, sizeof p, "%s/target.txt", w->o.outdir);
-                tf = fopen(p, "w");
-            }
-            qb_close(w->u[i].qb, tf, w->sc->tick_ms);
-            w->u[i].qb = NULL;
-        }
-    if (tf)
-        fclose(tf);
     for (int i = 0; w->u && i < w->n; i++)
         free(w->u[i].stx);
     free(w->u);

@@ -185,6 +185,7 @@ struct world {
     int n_dist, cap_dist;
     FILE *f_tracks, *f_idle;
     lcm_eventlog_t *log;
+    uint64_t log_write_err; /* event-log writes that failed (world_close_outputs) */
     /* counters */
     uint64_t rx_ok, rx_rej, rx_corrupt, rx_corrupt_ok, rx_dead;
     uint64_t rej_code[32];
@@ -229,6 +230,18 @@ int64_t sim_file_hash(const char *path);
  * (summary.txt) and r (results.txt). */
 void world_report(const struct world *w, FILE *f, FILE *r);
 void world_free(struct world *w);
+/* -- checked output files. sim_close_file() flushes and closes f (NULL:
+ * nothing to do) and returns 0, or -1 after naming path and the error on
+ * stderr ("vigil-sim: writing PATH failed: ..."): a disk that fills up
+ * shows only at the flush, and must fail the run, not leave a short file.
+ * world_close_outputs() closes, checked, what the run wrote as it went
+ * (tracks*.csv, idleness*.csv, the event log, respond_track*.csv,
+ * target.txt); call it before reporting success. Returns 0, or -1 with
+ * every failed file named on stderr. world_free() closes whatever is left
+ * open without a check (the error paths). */
+int sim_close_file(FILE *f, const char *path);
+int world_close_outputs(struct world *w);
+/* -- end checked output files */
 /* A disturbance of the team at the current tick (respond.c: a responder's
  * leave and rejoin). */
 void world_disturb(struct world *w, int kind, int uav);

@@ -1,0 +1,108 @@
+#!/bin/sh
+# No output file is lost silently. vigil-sim writes into a fresh directory
+# (DIR/.<name>.tmp-XXXXXX, see host_sim/vigil_sim.c), so a file cannot be
+# pointed at /dev/full from outside by a symbolic link; a small LD_PRELOAD
+# library (built here from the text below) does it instead: the file whose
+# base name is in VIGIL_TEST_FULL is opened as /dev/full (its writes fail
+# with ENOSPC when the buffer is flushed, as on a full disk), the one in
+# VIGIL_TEST_DENY is refused (EACCES). For each file, one at a time, the
+# run must exit non-zero, name that file on stderr and leave the previous
+# outputs as they were. Also: --out under a regular file, and the summary
+# printed into a full stdout. Uses the release binary (ASan refuses to be
+# preloaded after).
+. tests/sim/lib.sh
+cat > "$TMP/full.c" <<'EOF'
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef FILE *open_fn(const char *, const char *);
+
+static FILE *redirect(const char *sym, const char *path, const char *mode)
+{
+    open_fn *real = (open_fn *)dlsym(RTLD_NEXT, sym);
+    const char *full = getenv("VIGIL_TEST_FULL"), *deny = getenv("VIGIL_TEST_DENY");
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    if (mode[0] == 'w' || mode[0] == 'a') {
+        if (full && strcmp(base, full) == 0)
+            return real("/dev/full", mode);
+        if (deny && strcmp(base, deny) == 0) {
+            errno = EACCES;
+            return NULL;
+        }
+    }
+    return real(path, mode);
+}
+
+FILE *fopen(const char *path, const char *mode) { return redirect("fopen", path, mode); }
+FILE *fopen64(const char *path, const char *mode) { return redirect("fopen64", path, mode); }
+EOF
+${CC:-cc} -shared -fPIC -O1 -o "$TMP/full.so" "$TMP/full.c" -ldl || { bad "cannot build the preload library"; finish; }
+
+OUT=$TMP/out
+# run SCENARIO VAR FILE: one short run with VAR=FILE; status in $st, stderr in $TMP/err
+run() {
+  st=0
+  env "$2=$3" LD_PRELOAD="$TMP/full.so" "$SIM" "host_sim/scenarios/$1.ini" --out "$OUT" \
+    --quiet --duration 600 > /dev/null 2> "$TMP/err" || st=$?
+}
+# expect SCENARIO VAR FILE: the run fails and names FILE; the old outputs stay
+expect() {
+  run "$@"
+  if [ "$st" -eq 0 ]; then
+    bad "$1: $3 ($2): exit status 0"
+  elif ! grep -q "$3" "$TMP/err"; then
+    bad "$1: $3 ($2): exit $st but stderr does not name it: $(head -c 300 "$TMP/err")"
+  elif ! cmp -s "$OUT/$1/results.txt" "$TMP/good-$1.txt"; then
+    bad "$1: $3 ($2): the previous $OUT/$1 was changed"
+  else
+    ok "$1: $3 ($2): exit $st, $(grep "$3" "$TMP/err" | head -1)"
+  fi
+}
+
+for s in urban6 urban6-respond urban6-poly; do
+  # a good run first (through the preload library, nothing redirected)
+  run "$s" VIGIL_TEST_FULL none
+  if [ "$st" -ne 0 ] || [ ! -s "$OUT/$s/results.txt" ]; then
+    bad "$s: the run with nothing redirected failed ($st): $(head -c 300 "$TMP/err")"
+    continue
+  fi
+  cp "$OUT/$s/results.txt" "$TMP/good-$s.txt"
+  files=$(cd "$OUT/$s" && ls)
+  check "$(echo "$files" | wc -l) >= 15" "$s: $(echo "$files" | wc -l) output files"
+  for f in $files; do
+    expect "$s" VIGIL_TEST_FULL "$f"
+  done
+done
+# a file that cannot be created (during the run, at the end, in respond.c)
+for f in tracks.csv idleness_noncoop.csv vigil.lcmlog results.txt heatmap.csv wallclock.txt; do
+  expect urban6 VIGIL_TEST_DENY "$f"
+done
+for f in respond_track.csv respond_events.csv respond.csv; do
+  expect urban6-respond VIGIL_TEST_DENY "$f"
+done
+expect urban6-poly VIGIL_TEST_DENY polygons.csv
+
+# --out where no directory can be made: under a regular file
+: > "$TMP/plain"
+st=0
+"$SIM" host_sim/scenarios/urban6.ini --out "$TMP/plain/sub" --quiet --duration 600 \
+  > /dev/null 2> "$TMP/err" || st=$?
+if [ "$st" -ne 0 ] && grep -q "$TMP/plain/sub" "$TMP/err"; then
+  ok "--out under a regular file: exit $st, $(head -1 "$TMP/err")"
+else
+  bad "--out under a regular file: exit $st, stderr: $(head -c 300 "$TMP/err")"
+fi
+# the summary printed into a full standard output
+st=0
+"$SIM" host_sim/scenarios/urban6.ini --out "$OUT" --duration 600 > /dev/full 2> "$TMP/err" || st=$?
+if [ "$st" -ne 0 ] && grep -q "standard output" "$TMP/err"; then
+  ok "stdout on /dev/full: exit $st, $(grep "standard output" "$TMP/err" | head -1)"
+else
+  bad "stdout on /dev/full: exit $st, stderr: $(head -c 300 "$TMP/err")"
+fi
+finish
