@@ -93,6 +93,7 @@ int main(void)
 
 #else
 
+#include <errno.h> /* plot() */
 #include "poly_baseline.h"
 
 static double lookup(const char *file, const char *c)
@@ -359,6 +360,31 @@ static void write_poly(FILE *f, const struct vigil_pt *v, uint16_t n, double ox,
     fprintf(f, "\n");
 }
 
+/* plot()'s files: opened or named, closed checked (a full disk shows at
+ * the flush); 0, or 1 after naming fn on stderr */
+static FILE *plot_open(const char *fn)
+{
+    FILE *f = fopen(fn, "w");
+    if (f == NULL)
+        fprintf(stderr, "bench_poly plot: cannot create %s: %s\n", fn, strerror(errno));
+    return f;
+}
+
+static int plot_close(FILE *f, const char *fn)
+{
+    errno = 0;
+    int bad = fflush(f) != 0 || ferror(f);
+    int e = errno;
+    if (fclose(f) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (bad)
+        fprintf(stderr, "bench_poly plot: writing %s failed: %s\n", fn,
+                e ? strerror(e) : "write error");
+    return bad;
+}
+
 /* the polygons and both paths, in the local frame */
 static int plot(int k, const char *dir)
 {
@@ -374,40 +400,36 @@ static int plot(int k, const char *dir)
     char fn[512];
     double ox = pc.area[0].x, oy = pc.area[0].y;
     snprintf(fn, sizeof fn, "%s/%s_polys.dat", dir, pc.name);
-    FILE *f = fopen(fn, "w");
-    if (f == NULL) {
-        perror(fn);
+    FILE *f = plot_open(fn);
+    if (f == NULL)
         return 1;
-    }
     write_poly(f, pc.area, pc.n_area, ox, oy);
     uint16_t at = 0;
     for (uint16_t i = 0; i < pc.n_obst; i++) {
         write_poly(f, pc.obst + at, pc.obst_n[i], ox, oy);
         at = (uint16_t)(at + pc.obst_n[i]);
     }
-    fclose(f);
+    if (plot_close(f, fn) != 0)
+        return 1;
     snprintf(fn, sizeof fn, "%s/%s_path.dat", dir, pc.name);
-    f = fopen(fn, "w");
-    for (uint16_t i = 0; f != NULL && i < path.n; i++) {
+    if ((f = plot_open(fn)) == NULL)
+        return 1;
+    for (uint16_t i = 0; i < path.n; i++) {
         fprintf(f, "%.3f %.3f\n", path.pt[i].x, path.pt[i].y);
     }
-    if (f != NULL) {
-        fclose(f);
-    }
+    if (plot_close(f, fn) != 0)
+        return 1;
     snprintf(fn, sizeof fn, "%s/%s_base.dat", dir, pc.name);
-    f = fopen(fn, "w");
-    for (int i = 0; f != NULL && i < br.points; i++) {
+    if ((f = plot_open(fn)) == NULL)
+        return 1;
+    for (int i = 0; i < br.points; i++) {
         fprintf(f, "%.3f %.3f\n", br.pts_x[i], br.pts_y[i]);
     }
-    if (f != NULL) {
-        fclose(f);
-    }
-    snprintf(fn, sizeof fn, "%s/%s.gp", dir, pc.name);
-    f = fopen(fn, "w");
-    if (f == NULL) {
-        perror(fn);
+    if (plot_close(f, fn) != 0)
         return 1;
-    }
+    snprintf(fn, sizeof fn, "%s/%s.gp", dir, pc.name);
+    if ((f = plot_open(fn)) == NULL)
+        return 1;
     double bt = br.length / PC_SPEED + PC_TURN_S * br.turns;
     fprintf(f, "set terminal pngcairo size 1400,700\nset output '%s.png'\n", pc.name);
     fprintf(f, "set multiplot layout 1,2\nset size ratio -1\nunset key\n");
@@ -420,8 +442,7 @@ static int plot(int k, const char *dir)
     fprintf(f, "plot '%s_polys.dat' w l lw 2 lc rgb 'black', '%s_base.dat' w l lc rgb 'red'\n",
             pc.name, pc.name);
     fprintf(f, "unset multiplot\n");
-    fclose(f);
-    return 0;
+    return plot_close(f, fn);
 }
 
 int main(int argc, char **argv)

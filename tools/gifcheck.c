@@ -151,7 +151,13 @@ int main(int argc, char **argv)
             b = nb;
         }
     }
+    int rd_err = ferror(f); /* a failed read is not a short GIF */
     fclose(f);
+    if (b && rd_err) {
+        fprintf(stderr, "gifcheck: reading %s failed\n", argv[1]);
+        free(b);
+        return 1;
+    }
     if (!b) {
         fprintf(stderr, "gifcheck: %s: out of memory\n", argv[1]);
         return 1;

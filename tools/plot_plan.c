@@ -12,6 +12,7 @@
  *             [--method paper|merged] [--perimeter] [--obst X0 Y0 X1 Y1]...
  *       any input (what the harness uses for its scenarios)
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -144,9 +145,27 @@ static FILE *open_out(const char *dir, const char *name, const char *ext)
     snprintf(fn, sizeof fn, "%s/%s.%s", dir, name, ext);
     FILE *f = fopen(fn, "w");
     if (f == NULL) {
-        fprintf(stderr, "plot_plan: cannot write %s\n", fn);
+        fprintf(stderr, "plot_plan: cannot create %s: %s\n", fn, strerror(errno));
     }
     return f;
+}
+
+/* Checked close: a failed write (a full disk shows at the flush) names the
+ * file; 0 or 1 (the exit status). */
+static int close_out(FILE *f, const char *dir, const char *name, const char *ext)
+{
+    errno = 0;
+    int bad = fflush(f) != 0 || ferror(f);
+    int e = errno;
+    if (fclose(f) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (bad) {
+        fprintf(stderr, "plot_plan: writing %s/%s.%s failed: %s\n", dir, name, ext,
+                e ? strerror(e) : "write error");
+    }
+    return bad;
 }
 
 int main(int argc, char **argv)
@@ -175,7 +194,9 @@ int main(int argc, char **argv)
     for (uint16_t i = 0; i < path.n; i++) {
         fprintf(d, "%.4f %.4f\n", (double)path.pt[i].x, (double)path.pt[i].y);
     }
-    fclose(d);
+    if (close_out(d, dir, name, "dat") != 0) {
+        return 1;
+    }
 
     FILE *g = open_out(dir, name, "gp");
     if (g == NULL) {
@@ -228,7 +249,9 @@ int main(int argc, char **argv)
             "     NaN with boxes fs solid 1.0 lc rgb '#505050' title 'obstacle', \\\n"
             "     NaN with boxes fs solid 1.0 lc rgb '#eef3ff' title 'cell'\n",
             name);
-    fclose(g);
+    if (close_out(g, dir, name, "gp") != 0) {
+        return 1;
+    }
     printf("plot_plan: %s/%s.gp, %s/%s.dat (L = %.1f m, Q = %.3f)\n", dir, name, dir, name,
            (double)st.length, (double)st.q);
     return 0;

@@ -37,17 +37,27 @@ done
 # polygon areas (poly): polygons.csv holds the area and obstacle polygons
 npoly=-1
 [ -f "$d/polygons.csv" ] && npoly=$(($(grep -c '^# polygon' "$d/polygons.csv") - 1))
-gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps; npoly=$npoly" "$here/plot_sim.gp" 2>&1 | grep -v 'No data\|empty\|warning: Skipping' || true
+gst=0
+gnuplot -e "d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps; npoly=$npoly" "$here/plot_sim.gp" \
+  > "$p/gnuplot.log" 2>&1 || gst=$?
+grep -v 'No data\|empty\|warning: Skipping' "$p/gnuplot.log" || true
+if [ $grid -eq 1 ]; then figs="area_idleness info_flags map heatmap"
+else figs="positions area_idleness segment_error info_flags map heatmap"; fi
+# gnuplot's status covers a figure it cannot open, not a write that failed
+# (a full disk leaves a short PNG and status 0): each figure must end with
+# the PNG IEND chunk (49 45 4e 44 ae 42 60 82)
+[ "$gst" -eq 0 ] || { echo "plot_sim.sh: gnuplot failed (status $gst) drawing the figures of $d" >&2; exit 1; }
+for f in $figs; do
+  [ -f "$d/$f.png" ] &&
+    [ "$(tail -c 8 "$d/$f.png" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ] ||
+    { echo "plot_sim.sh: $d/$f.png: missing or cut short (disk full?)" >&2; exit 1; }
+done
 # -- swarm.gif: the run animated (tools/plot_swarm.sh; off when the run's
 # swarm.txt says gif = 0: [output] gif = 0 or vigil-sim --no-gif)
 if [ -f "$d/swarm.txt" ]; then
   "$here/plot_swarm.sh" "$d"
 fi
 # -- end swarm.gif
-if [ $grid -eq 1 ]; then
-  echo "figures: $d/area_idleness.png info_flags.png map.png heatmap.png"
-else
-  echo "figures: $d/positions.png area_idleness.png segment_error.png info_flags.png map.png heatmap.png"
-fi
+echo "figures: $d/$(echo "$figs" | sed 's/ /.png /g').png"
 # responders (issue 13): their tracks and the event time line
 "$here/plot_respond.sh" "$d"

@@ -8,8 +8,8 @@
 # VIGIL_TEST_DENY is refused (EACCES). For each file, one at a time, the
 # run must exit non-zero, name that file on stderr and leave the previous
 # outputs as they were. Also: --out under a regular file, and the summary
-# printed into a full stdout. Uses the release binary (ASan refuses to be
-# preloaded after).
+# printed into a full stdout; a figure plot_sim.sh cannot write. Uses the
+# release binary (ASan refuses to be preloaded after).
 . tests/sim/lib.sh
 cat > "$TMP/full.c" <<'EOF'
 #define _GNU_SOURCE
@@ -104,5 +104,16 @@ if [ "$st" -ne 0 ] && grep -q "standard output" "$TMP/err"; then
   ok "stdout on /dev/full: exit $st, $(grep "standard output" "$TMP/err" | head -1)"
 else
   bad "stdout on /dev/full: exit $st, stderr: $(head -c 300 "$TMP/err")"
+fi
+# the figures: gnuplot does not report a failed write, plot_sim.sh must
+"$SIM" host_sim/scenarios/urban6.ini --out "$TMP/fig" --quiet --no-gif --duration 600 > /dev/null ||
+  bad "urban6 for the figures: vigil-sim failed"
+ln -s /dev/full "$TMP/fig/urban6/map.png"
+st=0
+sh tools/plot_sim.sh "$TMP/fig/urban6" > /dev/null 2> "$TMP/err" || st=$?
+if [ "$st" -ne 0 ] && grep -q "map.png" "$TMP/err"; then
+  ok "plot_sim.sh, map.png on /dev/full: exit $st, $(grep map.png "$TMP/err" | head -1)"
+else
+  bad "plot_sim.sh, map.png on /dev/full: exit $st, stderr: $(head -c 300 "$TMP/err")"
 fi
 finish
