@@ -87,6 +87,21 @@ for f in respond_track.csv respond_events.csv respond.csv; do
 done
 expect urban6-poly VIGIL_TEST_DENY polygons.csv
 
+# target.txt (the emulated UAVs' statistics, written as they are stopped)
+IMG=$BUILD/arm/uav.elf
+if [ -f "$IMG" ]; then
+  st=0
+  VIGIL_TEST_FULL=target.txt LD_PRELOAD="$TMP/full.so" "$SIM" host_sim/scenarios/urban6.ini \
+    --out "$OUT" --quiet --duration 100 --no-baseline --target 1 --target-image "$IMG" \
+    > /dev/null 2> "$TMP/err" || st=$?
+  if [ "$st" -ne 0 ] && grep -q "target.txt" "$TMP/err"; then
+    ok "urban6 --target 1: target.txt (VIGIL_TEST_FULL): exit $st, $(grep target.txt "$TMP/err" | head -1)"
+  else
+    bad "urban6 --target 1: target.txt (VIGIL_TEST_FULL): exit $st, stderr: $(head -c 300 "$TMP/err")"
+  fi
+else
+  bad "no flight image $IMG (make firmware)"
+fi
 # --out where no directory can be made: under a regular file
 : > "$TMP/plain"
 st=0
