@@ -40,12 +40,14 @@ int main(int argc, char **argv)
             snprintf(path, sizeof path, "%s/%s.map", dir, l->name);
             if (write) {
                 FILE *f = fopen(path, "wb");
-                if (f == NULL || fputs(l->text, f) < 0) {
+                /* a failed write may only show at the close (disk full) */
+                int wrote = f != NULL && fputs(l->text, f) >= 0;
+                if (f != NULL && fclose(f) != 0) {
+                    wrote = 0;
+                }
+                if (!wrote) {
                     printf("%-8s cannot write %s\n", l->name, path);
                     bad = 1;
-                }
-                if (f) {
-                    fclose(f);
                 }
             } else {
                 static char text[1 << 16];

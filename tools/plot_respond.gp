@@ -6,7 +6,9 @@
 #                         event seen, claimed and resolved
 # Called by tools/plot_respond.sh with d (output directory), p (its plot/
 # directory with the per-responder track files r<id>.csv), ids (responder
-# ids, space separated) and tmax (end of the run, s).
+# ids, space separated), tmax (end of the run, s) and umax (the largest
+# UAV id in respond.csv). Both axes have fixed ranges, so a run in which no
+# UAV learnt of any event yet still draws an (empty) time line.
 set datafile separator ';'
 set terminal pngcairo size 1000,900 font ',11'
 set key outside right top
@@ -32,6 +34,7 @@ set xlabel 'time (s)'
 set ylabel 'UAV'
 set ytics 1
 set xrange [0:tmax]
+set yrange [0:umax + 1]
 set offsets 0, 0, 0.5, 0.5
 # column 2 intruder, 3 UAV, 5..7 times (< 0: never); events drawn side by side
 plot d.'/respond.csv' every ::1 using ($5 >= 0 && strcol(1) eq 'coop' ? $5 : 1/0):($3 + 0.15 * ($2 - 1)):($2) with points pt 7 ps 1.2 lc variable title 'seen', \

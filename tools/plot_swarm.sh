@@ -176,14 +176,22 @@ nu=$(awk -F';' 'NR > 1 && $2 > m { m = $2 } END { print m + 0 }' "$d/tracks.csv"
 name=$(basename "$d")
 gcell=$(val grid_cell)
 gd=$(val grid_d)
+gst=0
 gnuplot -e "d='$d'; w='$w'; name='$name'; frames=$frames; every=$every; c=$(val c); \
   rcomm=$(val rcomm); grid=$(val grid); gc=${gcell:-1}; nu=$nu; ni=$ni; vmax=$(sed -n 's/^vmax = //p' "$w/stats.txt"); \
-  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'" "$here/plot_swarm.gp" 2>&1 |
-  grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' >&2 || true
+  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'" "$here/plot_swarm.gp" \
+  > "$w/gnuplot.log" 2>&1 || gst=$?
+grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' "$w/gnuplot.log" >&2 || true
+[ "$gst" -eq 0 ] || { echo "plot_swarm: gnuplot failed (status $gst)" >&2; exit 1; }
+# whole files only (a full disk leaves a short one and gnuplot status 0):
+# a PNG ends with its IEND chunk, a GIF with the trailer byte 0x3b
+tail_hex() { tail -c "$1" "$2" | od -An -tx1 | tr -d ' \n'; }
 if [ -n "$png" ]; then
-  [ -s "$png" ] || { echo "plot_swarm: $png not written" >&2; exit 1; }
+  [ -s "$png" ] && [ "$(tail_hex 8 "$png")" = 49454e44ae426082 ] ||
+    { echo "plot_swarm: $png not written or cut short" >&2; exit 1; }
   echo "frame $frame of $frames (t = $(awk -v k="$frame" '$1 == k { print $2 }' "$w/frames.txt") s): $png"
 else
-  [ -s "$d/swarm.gif" ] || { echo "plot_swarm: $d/swarm.gif not written" >&2; exit 1; }
+  [ -s "$d/swarm.gif" ] && [ "$(tail_hex 1 "$d/swarm.gif")" = 3b ] ||
+    { echo "plot_swarm: $d/swarm.gif not written or cut short" >&2; exit 1; }
   echo "animation: $d/swarm.gif, $frames frames, one every $every s of simulated time, $(wc -c < "$d/swarm.gif") bytes"
 fi

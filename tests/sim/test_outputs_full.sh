@@ -131,4 +131,29 @@ if [ "$st" -ne 0 ] && grep -q "map.png" "$TMP/err"; then
 else
   bad "plot_sim.sh, map.png on /dev/full: exit $st, stderr: $(head -c 300 "$TMP/err")"
 fi
+# the responder figures and the animation, each on /dev/full; a short
+# responder run (nobody has learnt of an event yet) still draws its time
+# line (its empty plot once stopped gnuplot and left a 0-byte PNG)
+"$SIM" host_sim/scenarios/urban6-respond.ini --out "$TMP/fig" --quiet --duration 900 > /dev/null ||
+  bad "urban6-respond for the figures: vigil-sim failed"
+R=$TMP/fig/urban6-respond
+st=0
+sh tools/plot_respond.sh "$R" > /dev/null 2> "$TMP/err" || st=$?
+if [ "$st" -eq 0 ] && [ "$(tail -c 8 "$R/respond_timeline.png" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]; then
+  ok "plot_respond.sh after 900 s: respond_timeline.png whole ($(wc -c < "$R/respond_timeline.png") B)"
+else
+  bad "plot_respond.sh after 900 s: exit $st, stderr: $(head -c 300 "$TMP/err")"
+fi
+for f in respond_timeline.png swarm.gif; do
+  rm -f "$R/$f" && ln -s /dev/full "$R/$f"
+  case $f in swarm.gif) cmd=tools/plot_swarm.sh ;; *) cmd=tools/plot_respond.sh ;; esac
+  st=0
+  sh $cmd "$R" > /dev/null 2> "$TMP/err" || st=$?
+  if [ "$st" -ne 0 ] && grep -q "$f" "$TMP/err"; then
+    ok "$(basename $cmd), $f on /dev/full: exit $st, $(grep "$f" "$TMP/err" | head -1)"
+  else
+    bad "$(basename $cmd), $f on /dev/full: exit $st, stderr: $(head -c 300 "$TMP/err")"
+  fi
+  rm -f "$R/$f"
+done
 finish
