@@ -817,6 +817,14 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
     return rc != 0 ? rc : unfold(ws);
 }
 
+/* Is v a turn of a -> v -> b (heading change over 0.01 rad)? 1 or 0. */
+static uint16_t turn_at(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
+{
+    float ex = v.x - a.x, ey = v.y - a.y, fx = b.x - v.x, fy = b.y - v.y;
+    float cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
+    return (dt <= 0.0f || fabsf(cr) > TURN_TAN * dt) ? 1u : 0u;
+}
+
 static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
                      float *len, uint16_t *turns)
 {
@@ -824,12 +832,7 @@ static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, u
     uint16_t k = 0;
     for (uint16_t i = 0; i + 1u < n; i++) {
         l += sqrtf(sq(t[i + 1u].x - t[i].x) + sq(t[i + 1u].y - t[i].y));
-        struct vigil_pt a = t[i == 0 ? n - 2u : i - 1u], v = t[i], b = t[i + 1u];
-        float ex = v.x - a.x, ey = v.y - a.y, fx = b.x - v.x, fy = b.y - v.y;
-        float cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
-        if (dt <= 0.0f || fabsf(cr) > TURN_TAN * dt) {
-            k++;
-        }
+        k = (uint16_t)(k + turn_at(t[i == 0 ? n - 2u : i - 1u], t[i], t[i + 1u]));
     }
     *len = l;
     *turns = k;
@@ -917,6 +920,151 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     return 0;
 }
 
+/* Is x within c of the tour? */
+static bool covered(const struct vigil_poly_ws *ws, struct vigil_pt x)
+{
+    float c2 = ws->c * ws->c;
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        if (pt_seg_d2(x, ws->t[i], ws->t[i + 1u]) <= c2) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
+{
+    return -p.x * ws->sa + p.y * ws->ca; /* sweep frame */
+}
+
+/* A lane-end bend (step 4 of poly.h) for the uncovered sample g, at an end
+ * v = t[i] of tour edge hit: with a -> v -> b around it, one of v's edges
+ * (from -> v, from = a, or mirrored from = b) is extended past v to
+ * p = v + lambda u (u = (v - from) / |v - from|), and the path rejoins the
+ * other edge (v -> to) at w = v + e o (o = (to - v) / |to - v|):
+ *   a -> p -> w -> b   (from = a)    or    a -> w -> p -> b   (from = b).
+ * lambda = (g - v) . u + j h, j the last of 0 .. VIGIL_POLY_BEND_STEPS with
+ * g + j h u in F and farther than c from the tour (the sliver's run along
+ * u); |g - (v + ((g - v) . u) u)| <= c, so g is covered; e = c / 2, c, 2 c
+ * (the first with p -> w in F, no fold, e < |to - v|). Added time
+ *   dT = (lambda + |p w| - e) / v + k (turn(from, p, w) + turn(p, w, to)
+ *        - turn(from, v, to)),
+ * where the connector arriving at a lane end runs along the boundary, so
+ * from -> p stays straight: usually one turn more, against four for a spur.
+ * The cheapest option below *cost is applied; v -> w (length e) leaves the
+ * path, so the caller rescans the rows within c of it (*y_lo: the lowest
+ * sweep-frame y of v and w, at least y_min). Returns 1 when applied, 0
+ * when none fits. */
+/* One bend option at t[i], extending from -> v (side 0: from = t[i - 1],
+ * side 1: from = t[i + 1]); its added time, or INFINITY when none fits
+ * (*p, *w: the new vertices). */
+static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, int side, struct vigil_pt g,
+                     float h, float y_min, struct vigil_pt *p, struct vigil_pt *w)
+{
+    struct vigil_pt v = ws->t[i], from = ws->t[side ? i + 1u : i - 1u];
+    struct vigil_pt to = ws->t[side ? i - 1u : i + 1u];
+    float ux = v.x - from.x, uy = v.y - from.y, ul = sqrtf(ux * ux + uy * uy);
+    float ox = to.x - v.x, oy = to.y - v.y, ol = sqrtf(ox * ox + oy * oy);
+    if (!(ul > 0.0f) || !(ol > 0.0f)) {
+        return INFINITY;
+    }
+    ux /= ul;
+    uy /= ul;
+    ox /= ol;
+    oy /= ol;
+    float l0 = (g.x - v.x) * ux + (g.y - v.y) * uy;
+    float px = g.x - (v.x + l0 * ux), py = g.y - (v.y + l0 * uy);
+    if (!(l0 > 0.0f) || px * px + py * py > ws->c * ws->c) {
+        return INFINITY; /* g not beside the extension */
+    }
+    int jn = 0;
+    for (int j = 1; j <= VIGIL_POLY_BEND_STEPS; j++) {
+        struct vigil_pt gj = {g.x + (float)j * h * ux, g.y + (float)j * h * uy};
+        if (!seg_free_r(ws, gj, gj, ws->d) || covered(ws, gj)) {
+            break;
+        }
+        jn = j;
+    }
+    bool ok = false;
+    for (int j = jn; j >= 0 && !ok; j -= 2) { /* shorter while it does not fit */
+        p->x = v.x + (l0 + (float)j * h) * ux;
+        p->y = v.y + (l0 + (float)j * h) * uy;
+        ok = seg_free(ws, from, *p);
+    }
+    if (!ok) {
+        return INFINITY;
+    }
+    float lam = (p->x - v.x) * ux + (p->y - v.y) * uy;
+    uint16_t tv = turn_at(from, v, to);
+    for (uint16_t m = 0; m < 3u; m++) {
+        float ew = ws->c * 0.5f * (float)(1u << m);
+        if (!(ew < ol)) {
+            break;
+        }
+        w->x = v.x + ew * ox;
+        w->y = v.y + ew * oy;
+        float yv = y_of(ws, v), yw = y_of(ws, *w);
+        if ((yv < yw ? yv : yw) < y_min || folds(from, *p, *w) || folds(*p, *w, to) ||
+            !seg_free(ws, *p, *w)) {
+            continue;
+        }
+        uint16_t tn = (uint16_t)(turn_at(from, *p, *w) + turn_at(*p, *w, to));
+        if (tn < tv) {
+            return INFINITY; /* keeps the repair's lower bound (repair()) */
+        }
+        return (lam + sqrtf(sq(w->x - p->x) + sq(w->y - p->y)) - ew) / ws->spd +
+               ws->tk * (float)(tn - tv);
+    }
+    return INFINITY;
+}
+
+static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, float h, float y_min,
+                float *cost, float *y_lo)
+{
+    float bc = *cost;
+    uint16_t bi = NONE;
+    struct vigil_pt bp = g, bw = g, p, w;
+    int bs = 0;
+    for (uint16_t e = 0; e < 2u; e++) {
+        uint16_t i = (uint16_t)(hit + e);
+        if (i == 0 || i + 1u >= ws->n_t) {
+            continue;
+        }
+        float t0 = bend_at(ws, i, 0, g, h, y_min, &p, &w);
+        if (t0 < bc) {
+            bc = t0;
+            bi = i;
+            bp = p;
+            bw = w;
+            bs = 0;
+        }
+        float t1 = bend_at(ws, i, 1, g, h, y_min, &p, &w);
+        if (t1 < bc) {
+            bc = t1;
+            bi = i;
+            bp = p;
+            bw = w;
+            bs = 1;
+        }
+    }
+    if (bi == NONE) {
+        return 0;
+    }
+    if (room(ws, 1u) != 0) {
+        return VIGIL_ERR_LIMIT;
+    }
+    float yv = y_of(ws, ws->t[bi]), yw = y_of(ws, bw);
+    for (uint16_t j = ws->n_t; j > bi + 1u; j--) {
+        ws->t[j] = ws->t[j - 1u];
+    }
+    ws->t[bi] = bs ? bw : bp;
+    ws->t[bi + 1u] = bs ? bp : bw;
+    ws->n_t++;
+    *cost = bc;
+    *y_lo = yv < yw ? yv : yw;
+    return 1;
+}
+
 /* Path segments whose band (in the sweep frame) reaches row Y +- c. */
 static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
 {
@@ -934,8 +1082,25 @@ static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
 
 /* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
  * sweep() (rows along the lanes, so a row meets few segments). */
-static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, float *hs)
+static float tour_len(const struct vigil_poly_ws *ws)
 {
+    float l = 0.0f;
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        l += sqrtf(sq(ws->t[i + 1u].x - ws->t[i].x) + sq(ws->t[i + 1u].y - ws->t[i].y));
+    }
+    return l;
+}
+
+/* Returns 0, a code, or 1 when the repaired tour cannot cost less than
+ * limit: L / v + k x the tour's turns before repair is a lower bound of
+ * its time cost (spurs and bends only lengthen it and add turns). */
+static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16_t *bends,
+                  uint16_t *rescans, float *a_uncov, float *hs)
+{
+    float len0;
+    uint16_t turns0;
+    (void)measure(ws, ws->t, ws->n_t, &len0, &turns0);
+    float tk0 = ws->tk * (float)turns0;
     float bx[4];
     bbox(ws->r, ws->first[1], bx);
     float lx = bx[0], ly = bx[1], w = bx[2] - lx, hgt = bx[3] - ly, h = 0.25f * ws->c;
@@ -944,11 +1109,14 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
     }
     uint32_t nx = (uint32_t)ceilf(w / h), ny = (uint32_t)ceilf(hgt / h);
     float c2 = ws->c * ws->c;
-    uint16_t hit = 0, ns = 0;
-    uint32_t unc = 0;
-    for (uint32_t iy = 0; iy < ny; iy++) {
+    uint16_t hit = 0, ns = 0, nb = 0, nrs = 0;
+    uint32_t unc = 0, *ring = ws->ring;
+    uint32_t iy = 0;
+    for (uint32_t guard = 0; iy < ny && guard < ny + 16u * VIGIL_POLY_BENDS; guard++) {
         float Y = ly + ((float)iy + 0.5f) * h, len;
         uint16_t nr = row_list(ws, Y), op = ws->n_ln;
+        uint32_t next = iy + 1u;
+        ring[iy & 15u] = 0;
         /* the row's open pieces (lanes are no longer needed) */
         ws->n_ln = 0;
         int rc = lane_pieces(ws, Y, 0, 0.0f, true, &len);
@@ -956,7 +1124,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             return rc;
         }
         op = 0;
-        for (uint32_t ix = 0; ix < nx; ix++) {
+        for (uint32_t ix = 0; ix < nx && next > iy; ix++) {
             float X = lx + ((float)ix + 0.5f) * h;
             while (op < ws->n_ln && ws->ln[op].x1 < X) {
                 op++;
@@ -982,6 +1150,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             }
             if (ws->no_repair || !seg_free_r(ws, g, g, ws->d)) {
                 unc++; /* not repaired, or clearance forbids reaching it */
+                ring[iy & 15u]++;
                 continue;
             }
             /* the nearest point q of the whole path */
@@ -1004,6 +1173,31 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                     tq = tv;
                     q = vv;
                 }
+            }
+            /* a lane-end bend when it costs less than the spur; the rows
+             * it may have uncovered (within c of the dropped piece, at
+             * most 15 back) are scanned again */
+            float yb = 0.0f;
+            rc = nb < VIGIL_POLY_BENDS
+                     ? bend(ws, hit, g, h, ly + ((float)iy - 14.5f) * h + ws->c, &tq, &yb)
+                     : 0;
+            if (rc < 0) {
+                return rc;
+            }
+            if (rc > 0) {
+                float r = ceilf((yb - ws->c - ly) / h - 0.5f);
+                uint32_t r0 = r > 0.0f ? (uint32_t)r : 0u;
+                r0 = r0 + 15u < iy ? iy - 15u : (r0 > iy ? iy : r0);
+                for (uint32_t k = r0; k <= iy; k++) {
+                    unc -= ring[k & 15u];
+                }
+                nb++;
+                nrs = (uint16_t)(nrs + (iy + 1u - r0));
+                next = r0;
+                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
+                    return 1;
+                }
+                break;
             }
             /* the run of uncovered open samples after g on this row: a
              * long tip covers it with one spur */
@@ -1030,11 +1224,16 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             }
             if (rc > 0) {
                 unc++;
+                ring[iy & 15u]++;
             } else {
                 ns++;
                 nr = row_list(ws, Y);
+                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
+                    return 1;
+                }
             }
         }
+        iy = next;
     }
     /* a spur from an edge's end repeats that vertex: drop the copy, which
      * would count as two turns */
@@ -1055,6 +1254,8 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
         return rc;
     }
     *spurs = ns;
+    *bends = nb;
+    *rescans = nrs;
     *a_uncov = (float)unc * h * h;
     *hs = h;
     return 0;
@@ -1336,16 +1537,25 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     }
     /* the VIGIL_POLY_REPAIRS best tours again, repaired: the least time
      * cost after repair wins (ties: the earlier candidate) */
-    uint16_t spurs = 0;
+    uint16_t spurs = 0, bends = 0, rescans = 0;
     float a_uncov = 0.0f, hs = 0.0f;
     ws->n_best = 0;
     ws->best_time = INFINITY;
     for (uint16_t k = 0; k < ws->n_cand; k++) {
-        uint16_t sp = 0;
+        /* repair only adds to a tour, so its time cost never falls below
+         * the tour's: candidates (sorted by it) from one that already
+         * costs the best repaired time on cannot win */
+        if (!(ws->cand_t[k] < ws->best_time)) {
+            break;
+        }
+        uint16_t sp = 0, bn = 0, rs = 0;
         float au = 0.0f, hh = 0.0f;
         rc = sweep(ws, ws->ang[ws->cand_a[k]]);
         rc = rc != 0 ? rc : tour(ws, ws->cand_s[k]);
-        rc = rc != 0 ? rc : repair(ws, &sp, &au, &hh);
+        rc = rc != 0 ? rc : repair(ws, ws->best_time, &sp, &bn, &rs, &au, &hh);
+        if (rc == 1) {
+            continue; /* cannot beat the best repaired tour */
+        }
         if (rc != 0) {
             if (err == 0) {
                 err = rc;
@@ -1365,6 +1575,8 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
                 ws->best[i] = ws->t[i];
             }
             spurs = sp;
+            bends = bn;
+            rescans = rs;
             a_uncov = au;
             hs = hh;
         }
@@ -1391,6 +1603,8 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         stats->turns = turns;
         stats->points = out->n;
         stats->spurs = spurs;
+        stats->bends = bends;
+        stats->rescans = rescans;
         stats->angles = na;
         stats->angles_dropped = dropped;
         stats->c = ws->c;

@@ -291,6 +291,7 @@ static void plan_and_check(const struct poly_case *c)
     check_closed(&path2);
     check_no_fold(c->name, &path2);
     assert_int_equal(sn.spurs, 0);
+    assert_int_equal(sn.bends, 0);
     assert_true(sn.a_uncov >= st.a_uncov);
 }
 
@@ -360,6 +361,37 @@ static void long_sliver_few_spurs(void **state)
     /* the sweep alone leaves the sliver: more than 20 m^2 */
     assert_true(sn.a_uncov > 20.0f);
     assert_true(st.spurs >= 1u && st.spurs <= 2u);
+}
+
+/* A trapezoid whose slanted sides meet the lanes at 37 degrees: every
+ * second lane gap there has no connector and leaves a sliver beside the
+ * lane end. Lane-end bends (the arriving connector runs on along the edge
+ * and rejoins the lane, about one turn each) close them; with spurs only
+ * this plan took 6 spurs (T 460 s against 428 s). */
+static void oblique_ends_bent(void **state)
+{
+    (void)state;
+    static const float area[] = {0, 0, 200, 0, 120, 60, 80, 60};
+    memset(&pc, 0, sizeof pc);
+    pc.name = "trapezoid";
+    pc_set_area(&pc, area, 4);
+    pc.z = 5.0f;
+    pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
+    struct vigil_poly_stats st, sn;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
+    check_closed(&path);
+    check_no_fold(pc.name, &path);
+    check_segments(&pc, &path, &st);
+    (void)check_coverage(&pc, &path, &st);
+    cfg.no_repair = 1u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    /* the sweep alone leaves the slivers: more than 5 m^2 */
+    assert_true(sn.a_uncov > 5.0f);
+    assert_int_equal(sn.bends, 0);
+    assert_true(st.bends >= 3u && st.spurs <= 2u);
+    /* a bend adds at most two turns, a spur at most four */
+    assert_true(st.turns <= sn.turns + 2u * st.bends + 4u * st.spurs);
 }
 
 static void clearance_kept(void **state)
@@ -586,6 +618,7 @@ int main(void)
         cmocka_unit_test(deterministic_and_local_frame),
         cmocka_unit_test(named_cases),
         cmocka_unit_test(long_sliver_few_spurs),
+        cmocka_unit_test(oblique_ends_bent),
         cmocka_unit_test(clearance_kept),
         cmocka_unit_test(random_layouts),
     };

@@ -57,14 +57,19 @@
  *   (v = cfg.speed m/s, k = cfg.turn_s s per turn: a multirotor slows
  *   down and stops at each turn; a turn is a path vertex where the heading
  *   changes by more than 0.01 rad, the closing vertex included). The
- *   VIGIL_POLY_REPAIRS best, one per direction, are repaired (step 4) and
- *   the least T after repair is kept; ties keep the earlier candidate.
+ *   VIGIL_POLY_REPAIRS best, one per direction, are repaired (step 4) in
+ *   the order of their T before repair, and the least T after repair is
+ *   kept; ties keep the earlier candidate. Repair only lengthens a tour
+ *   and adds turns, so L / v + k x (the tour's turns before repair) bounds
+ *   its repaired T from below: a candidate is dropped as soon as that
+ *   bound (L growing with each spur or bend) reaches the best repaired T.
  *   4. coverage repair: on a grid of spacing h = c / 4 (sweep frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
  *      sample g in F farther than c from the path gets a spur (straight
  *      or routed) from the nearest point q of the path (about 2 |qg| and
  *      four turns) or from an end v of that edge (2 |vg| and three turns:
- *      v already is one), whichever adds less time. The spur's tip is a
+ *      v already is one), whichever adds less time, unless a lane-end
+ *      bend (below) adds less still. The spur's tip is a
  *      segment along the row from g to ge, the last of the run of
  *      uncovered open samples that follows g on g's row (halved twice
  *      while it does not lie in F or would fold), so one spur covers a
@@ -75,6 +80,30 @@
  *      and never an out-and-back. Spurs only add to the path, so
  *      what was covered stays covered. Samples the path cannot reach (F
  *      not connected there, or no tip fits) count as uncovered.
+ *      Lane-end bend (the slivers beside lane ends at an oblique edge:
+ *      lanes s apart and flown back and forth leave every second lane gap
+ *      without a connector, and a sliver where s > c (1 + sin alpha),
+ *      alpha the edge's angle to the lanes): for an end v of g's nearest
+ *      edge, a -> v -> b around it, one of v's edges (from -> v, from = a
+ *      or b) is extended past v to p = v + lambda u, u = (v - from) /
+ *      |v - from|, and the path rejoins the other edge (v -> to) at
+ *      w = v + e o, o = (to - v) / |to - v|:
+ *        a -> p -> w -> b  (from = a)   or   a -> w -> p -> b  (from = b);
+ *      lambda = (g - v) . u + j h with j the last of 0 ..
+ *      VIGIL_POLY_BEND_STEPS for which g + j h u is in F and farther than
+ *      c from the path (the sliver's run along u; j lowered by 2 while
+ *      from -> p is not in F), g at most c from the line of u; e = c / 2,
+ *      c, 2 c (the first below |to - v| with p -> w in F and no fold).
+ *      It adds dT = (lambda + |p w| - e) / v + k (turn(from, p, w) +
+ *      turn(p, w, to) - turn(from, v, to)); a connector that arrives at a
+ *      lane end runs along the edge, so from -> p stays straight and the
+ *      bend usually costs one turn (a spur four). The cheapest of the four
+ *      (two ends, two sides) is taken when it adds less than the spur and
+ *      no fewer turns than it removes. The piece v -> w leaves the path,
+ *      so the rows within c of it are scanned again (at most 15 rows back:
+ *      a bend that would need more is not taken); at most VIGIL_POLY_BENDS
+ *      bends per tour (stats.bends), then spurs only. So every sample the
+ *      repair passed is within c of the final path.
  *   Path contract: no segment retraces the one before it (no heading
  *   change within 3 degrees of 180, closing vertex included; a fold no
  *   side step fits is left, and tests/test_poly.c fails on it). A UAV
@@ -119,6 +148,11 @@ extern "C" {
 #define VIGIL_POLY_REFINE 3
 /* Tours (best before repair, one per direction) repaired and compared. */
 #define VIGIL_POLY_REPAIRS 8
+/* Lane-end bends per repaired tour, at most (stats.bends; past it the
+ * repair adds spurs only), and the steps of h a bend's extension follows
+ * an uncovered run. */
+#define VIGIL_POLY_BENDS 64
+#define VIGIL_POLY_BEND_STEPS 8
 /* Samples of the coverage repair grid, at most. */
 #define VIGIL_POLY_SAMPLES 20000
 /* Largest extent of the area (metres, in the local frame). */
@@ -153,6 +187,8 @@ struct vigil_poly_stats {
     uint16_t turns;      /* vertices where the heading changes (closed)    */
     uint16_t points;     /* vertices of the path, closing one included     */
     uint16_t spurs;      /* coverage-repair spurs added                    */
+    uint16_t bends;      /* coverage-repair lane-end bends added           */
+    uint16_t rescans;    /* repair grid rows scanned again after bends     */
     uint16_t angles;     /* sweep directions tried                         */
     uint16_t angles_dropped; /* distinct directions past the limit         */
     float c;             /* coverage radius c(z), metres                   */
@@ -218,6 +254,8 @@ struct vigil_poly_ws {
     float cand_t[VIGIL_POLY_REPAIRS];            /* candidates to repair   */
     uint16_t cand_a[VIGIL_POLY_REPAIRS], cand_s[VIGIL_POLY_REPAIRS], n_cand;
     uint16_t row[VIGIL_POLY_MAX_PTS];            /* repair: a row's segments */
+    uint32_t ring[16];                           /* repair: uncovered samples
+                                                    of the last 16 rows    */
     const char *why;
 };
 
