@@ -617,9 +617,20 @@ static int push(struct vigil_poly_ws *ws, struct vigil_pt p)
     return rc;
 }
 
+static float dist_pt(struct vigil_pt a, struct vigil_pt b)
+{
+    return sqrtf(sq(a.x - b.x) + sq(a.y - b.y));
+}
+
 /* Shortest route p -> q through the corner nodes; the inner nodes are left
  * in ws->prv chain from q (index N + 1) back to p (index N). Returns the
- * number of inner nodes, or -1 when q cannot be reached. */
+ * number of inner nodes, or -1 when q cannot be reached. A* (the straight
+ * distance to q as the estimate, which never overestimates and obeys the
+ * triangle inequality, so the first time q is taken its route is
+ * shortest), with the edges from p checked only when their far node is
+ * taken (seen = 2 until then): one that is blocked gives that node the
+ * best distance over the nodes already taken instead, as Dijkstra would
+ * have. */
 static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
     uint16_t nn = ws->n_node, src = nn, dst = (uint16_t)(nn + 1u);
@@ -631,41 +642,65 @@ static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
         ws->seen[i] = 0;
     }
     ws->dist[src] = 0.0f;
-    for (uint16_t it = 0; it < nn + 2u; it++) {
+    for (uint16_t it = 0; it < 2u * (nn + 2u); it++) {
         uint16_t u = NONE;
         float best = INFINITY;
         for (uint16_t i = 0; i < nn + 2u; i++) {
-            if (!ws->seen[i] && ws->dist[i] < best) {
-                best = ws->dist[i];
+            float f = ws->dist[i] + dist_pt(ws->node[i], q);
+            if (ws->seen[i] != 1u && f < best) {
+                best = f;
                 u = i;
             }
         }
-        if (u == NONE || u == dst) {
+        if (u == NONE) {
+            break;
+        }
+        if (ws->seen[u] == 2u) { /* its edge from p, unchecked so far */
+            ws->seen[u] = 0;
+            if (!seg_free(ws, p, ws->node[u])) {
+                ws->dist[u] = INFINITY;
+                ws->prv[u] = NONE;
+                for (uint16_t v = 0; v < nn; v++) {
+                    float dv = ws->dist[v] + dist_pt(ws->node[v], ws->node[u]);
+                    if (ws->seen[v] == 1u && dv < ws->dist[u] &&
+                        (((unsigned)ws->vis[v][u >> 3] >> (u & 7u)) & 1u)) {
+                        ws->dist[u] = dv;
+                        ws->prv[u] = v;
+                    }
+                }
+                continue;
+            }
+        }
+        if (u == dst) {
             break;
         }
         ws->seen[u] = 1;
         for (uint16_t w = 0; w < nn + 2u; w++) {
-            if (ws->seen[w] || w == u || w == src) {
+            if (ws->seen[w] == 1u || w == u) {
                 continue;
             }
-            float dw = best + sqrtf(sq(ws->node[w].x - ws->node[u].x) +
-                                    sq(ws->node[w].y - ws->node[u].y));
-            if (!(dw < ws->dist[w])) {
-                continue;
+            float dw = ws->dist[u] + dist_pt(ws->node[w], ws->node[u]);
+            if (!(dw < ws->dist[w]) || !(dw + dist_pt(ws->node[w], q) < ws->dist[dst])) {
+                continue; /* no shorter, or cannot beat the best route to q */
             }
             bool vis;
+            uint8_t tent = 0;
             if (u < nn && w < nn) {
                 vis = ((unsigned)ws->vis[u][w >> 3] >> (w & 7u)) & 1u;
+            } else if (u == src && w < nn) {
+                vis = true; /* checked when w is taken */
+                tent = 2u;
             } else {
                 vis = seg_free(ws, ws->node[u], ws->node[w]);
             }
             if (vis) {
                 ws->dist[w] = dw;
                 ws->prv[w] = u;
+                ws->seen[w] = tent;
             }
         }
     }
-    if (!(ws->dist[dst] < INFINITY)) {
+    if (!(ws->dist[dst] < INFINITY) || ws->seen[dst] == 2u) {
         return -1;
     }
     int k = 0;
@@ -923,9 +958,14 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
 /* Is x within c of the tour? */
 static bool covered(const struct vigil_poly_ws *ws, struct vigil_pt x)
 {
-    float c2 = ws->c * ws->c;
+    float c = ws->c, c2 = c * c;
     for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
-        if (pt_seg_d2(x, ws->t[i], ws->t[i + 1u]) <= c2) {
+        struct vigil_pt a = ws->t[i], b = ws->t[i + 1u];
+        if ((a.x < b.x ? a.x : b.x) - c > x.x || (a.x > b.x ? a.x : b.x) + c < x.x ||
+            (a.y < b.y ? a.y : b.y) - c > x.y || (a.y > b.y ? a.y : b.y) + c < x.y) {
+            continue; /* boxes c apart */
+        }
+        if (pt_seg_d2(x, a, b) <= c2) {
             return true;
         }
     }
@@ -951,19 +991,25 @@ static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
  *        - turn(from, v, to)),
  * where the connector arriving at a lane end runs along the boundary, so
  * from -> p stays straight: usually one turn more, against four for a spur.
- * The cheapest option below *cost is applied; v -> w (length e) leaves the
- * path, so the caller rescans the rows within c of it (*y_lo: the lowest
- * sweep-frame y of v and w, at least y_min). Returns 1 when applied, 0
- * when none fits. */
-/* One bend option at t[i], extending from -> v (side 0: from = t[i - 1],
- * side 1: from = t[i + 1]); its added time, or INFINITY when none fits
+ * A corner bend keeps v and aims u at g (u = (g - v) / |g - v|):
+ *   a -> v -> p -> w -> b    or    a -> w -> p -> v -> b,
+ * usually two turns more. The cheapest option below *cost is applied
+ * (bend()); v -> w (length e) leaves the path, so the caller rescans the
+ * rows within c of it (*y_lo: the lowest sweep-frame y of v and w, at
+ * least y_min). bend() returns 1 when applied, 0 when none fits.
+ *
+ * One bend option at v = t[i] (mode bit 0: from = t[i + 1], else t[i - 1];
+ * bit 1: a corner, v kept); its added time, or INFINITY when none fits
  * (*p, *w: the new vertices). */
-static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, int side, struct vigil_pt g,
+static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, unsigned mode, struct vigil_pt g,
                      float h, float y_min, struct vigil_pt *p, struct vigil_pt *w)
 {
+    unsigned side = mode & 1u, keep = mode >> 1;
     struct vigil_pt v = ws->t[i], from = ws->t[side ? i + 1u : i - 1u];
     struct vigil_pt to = ws->t[side ? i - 1u : i + 1u];
-    float ux = v.x - from.x, uy = v.y - from.y, ul = sqrtf(ux * ux + uy * uy);
+    struct vigil_pt o0 = keep ? v : from; /* the start of the leg to p */
+    float ux = keep ? g.x - v.x : v.x - from.x, uy = keep ? g.y - v.y : v.y - from.y;
+    float ul = sqrtf(ux * ux + uy * uy);
     float ox = to.x - v.x, oy = to.y - v.y, ol = sqrtf(ox * ox + oy * oy);
     if (!(ul > 0.0f) || !(ol > 0.0f)) {
         return INFINITY;
@@ -989,7 +1035,7 @@ static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, int side, struc
     for (int j = jn; j >= 0 && !ok; j -= 2) { /* shorter while it does not fit */
         p->x = v.x + (l0 + (float)j * h) * ux;
         p->y = v.y + (l0 + (float)j * h) * uy;
-        ok = seg_free(ws, from, *p);
+        ok = seg_free(ws, o0, *p) && !folds(from, v, *p);
     }
     if (!ok) {
         return INFINITY;
@@ -1004,11 +1050,12 @@ static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, int side, struc
         w->x = v.x + ew * ox;
         w->y = v.y + ew * oy;
         float yv = y_of(ws, v), yw = y_of(ws, *w);
-        if ((yv < yw ? yv : yw) < y_min || folds(from, *p, *w) || folds(*p, *w, to) ||
+        if ((yv < yw ? yv : yw) < y_min || folds(o0, *p, *w) || folds(*p, *w, to) ||
             !seg_free(ws, *p, *w)) {
             continue;
         }
-        uint16_t tn = (uint16_t)(turn_at(from, *p, *w) + turn_at(*p, *w, to));
+        uint16_t tn = (uint16_t)(turn_at(from, keep ? v : *p, keep ? *p : *w) +
+                                 turn_at(*p, *w, to) + (keep ? turn_at(v, *p, *w) : 0u));
         if (tn < tv) {
             return INFINITY; /* keeps the repair's lower bound (repair()) */
         }
@@ -1024,42 +1071,52 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, float
     float bc = *cost;
     uint16_t bi = NONE;
     struct vigil_pt bp = g, bw = g, p, w;
-    int bs = 0;
+    unsigned bs = 0;
     for (uint16_t e = 0; e < 2u; e++) {
         uint16_t i = (uint16_t)(hit + e);
         if (i == 0 || i + 1u >= ws->n_t) {
             continue;
         }
-        float t0 = bend_at(ws, i, 0, g, h, y_min, &p, &w);
-        if (t0 < bc) {
-            bc = t0;
-            bi = i;
-            bp = p;
-            bw = w;
-            bs = 0;
-        }
-        float t1 = bend_at(ws, i, 1, g, h, y_min, &p, &w);
-        if (t1 < bc) {
-            bc = t1;
-            bi = i;
-            bp = p;
-            bw = w;
-            bs = 1;
+        for (unsigned mode = 0; mode < 4u; mode += 2u) {
+            float tc = bend_at(ws, i, mode, g, h, y_min, &p, &w);
+            if (tc < bc) {
+                bc = tc;
+                bi = i;
+                bp = p;
+                bw = w;
+                bs = mode;
+            }
+            tc = bend_at(ws, i, mode + 1u, g, h, y_min, &p, &w);
+            if (tc < bc) {
+                bc = tc;
+                bi = i;
+                bp = p;
+                bw = w;
+                bs = mode + 1u;
+            }
         }
     }
     if (bi == NONE) {
         return 0;
     }
-    if (room(ws, 1u) != 0) {
+    uint16_t add = bs >> 1 ? 2u : 1u; /* a corner keeps v */
+    if (room(ws, add) != 0) {
         return VIGIL_ERR_LIMIT;
     }
-    float yv = y_of(ws, ws->t[bi]), yw = y_of(ws, bw);
-    for (uint16_t j = ws->n_t; j > bi + 1u; j--) {
-        ws->t[j] = ws->t[j - 1u];
+    struct vigil_pt v = ws->t[bi];
+    float yv = y_of(ws, v), yw = y_of(ws, bw);
+    for (uint16_t j = (uint16_t)(ws->n_t + add - 1u); j > bi + add; j--) {
+        ws->t[j] = ws->t[j - add];
     }
-    ws->t[bi] = bs ? bw : bp;
-    ws->t[bi + 1u] = bs ? bp : bw;
-    ws->n_t++;
+    /* path order: a -> p -> w -> b, a -> w -> p -> b, a -> v -> p -> w -> b
+     * or a -> w -> p -> v -> b */
+    uint16_t at = (uint16_t)(bi + ((bs == 2u) ? 1u : 0u));
+    ws->t[at] = bs & 1u ? bw : bp;
+    ws->t[at + 1u] = bs & 1u ? bp : bw;
+    if (bs == 3u) {
+        ws->t[bi + 2u] = v;
+    }
+    ws->n_t = (uint16_t)(ws->n_t + add);
     *cost = bc;
     *y_lo = yv < yw ? yv : yw;
     return 1;

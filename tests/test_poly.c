@@ -390,8 +390,8 @@ static void oblique_ends_bent(void **state)
     assert_true(sn.a_uncov > 5.0f);
     assert_int_equal(sn.bends, 0);
     assert_true(st.bends >= 3u && st.spurs <= 2u);
-    /* a bend adds at most two turns, a spur at most four */
-    assert_true(st.turns <= sn.turns + 2u * st.bends + 4u * st.spurs);
+    /* a bend adds at most three turns, a spur at most four */
+    assert_true(st.turns <= sn.turns + 3u * st.bends + 4u * st.spurs);
 }
 
 static void clearance_kept(void **state)

@@ -42,7 +42,9 @@
  *        and forth; join lane ends and cells with a straight segment when
  *        it lies in F, else with the shortest route through the corner
  *        nodes (the bulging corners of F, offset d + m off the polygon's
- *        corner along the bisector; visibility graph, Dijkstra);
+ *        corner along the bisector; visibility graph, A* with the
+ *        straight distance to the goal as the estimate, edges from the
+ *        query's start checked only when their node is taken);
  *        finally return to the start. Where the tour turns back onto
  *        the line it came along (heading change within 3 degrees of
  *        180), a side step of c / 4 (else c / 8, c / 16, c / 32; on
@@ -97,9 +99,13 @@
  *      It adds dT = (lambda + |p w| - e) / v + k (turn(from, p, w) +
  *      turn(p, w, to) - turn(from, v, to)); a connector that arrives at a
  *      lane end runs along the edge, so from -> p stays straight and the
- *      bend usually costs one turn (a spur four). The cheapest of the four
- *      (two ends, two sides) is taken when it adds less than the spur and
- *      no fewer turns than it removes. The piece v -> w leaves the path,
+ *      bend usually costs one turn (a spur four). A corner bend keeps v
+ *      and takes u = (g - v) / |g - v| instead: a -> v -> p -> w -> b (or
+ *      a -> w -> p -> v -> b), dT = (lambda + |p w| - e) / v + k
+ *      (turn(from, v, p) + turn(v, p, w) + turn(p, w, to) - turn(from, v,
+ *      to)), usually two turns. The cheapest of the eight (two ends, two
+ *      sides, straight or corner) is taken when it adds less than the spur
+ *      and no fewer turns than it removes. The piece v -> w leaves the path,
  *      so the rows within c of it are scanned again (at most 15 rows back:
  *      a bend that would need more is not taken); at most VIGIL_POLY_BENDS
  *      bends per tour (stats.bends), then spurs only. So every sample the
