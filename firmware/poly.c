@@ -640,13 +640,14 @@ static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
         ws->dist[i] = INFINITY;
         ws->prv[i] = NONE;
         ws->seen[i] = 0;
+        ws->hq[i] = dist_pt(ws->node[i], q);
     }
     ws->dist[src] = 0.0f;
     for (uint16_t it = 0; it < 2u * (nn + 2u); it++) {
         uint16_t u = NONE;
         float best = INFINITY;
         for (uint16_t i = 0; i < nn + 2u; i++) {
-            float f = ws->dist[i] + dist_pt(ws->node[i], q);
+            float f = ws->dist[i] + ws->hq[i];
             if (ws->seen[i] != 1u && f < best) {
                 best = f;
                 u = i;
@@ -680,7 +681,7 @@ static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
                 continue;
             }
             float dw = ws->dist[u] + dist_pt(ws->node[w], ws->node[u]);
-            if (!(dw < ws->dist[w]) || !(dw + dist_pt(ws->node[w], q) < ws->dist[dst])) {
+            if (!(dw < ws->dist[w]) || !(dw + ws->hq[w] < ws->dist[dst])) {
                 continue; /* no shorter, or cannot beat the best route to q */
             }
             bool vis;

@@ -251,6 +251,8 @@ struct vigil_poly_ws {
     /* routing graph; the last two nodes are the query's ends */
     struct vigil_pt node[VIGIL_POLY_MAX_NODES + 2];
     float dist[VIGIL_POLY_MAX_NODES + 2];
+    float hq[VIGIL_POLY_MAX_NODES + 2];          /* straight distance to
+                                                    the query's end (A*)  */
     uint16_t prv[VIGIL_POLY_MAX_NODES + 2];
     uint8_t seen[VIGIL_POLY_MAX_NODES + 2];
     uint8_t vis[VIGIL_POLY_MAX_NODES][(VIGIL_POLY_MAX_NODES + 7) / 8];
