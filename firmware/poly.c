@@ -986,7 +986,7 @@ static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
  *   a -> p -> w -> b   (from = a)    or    a -> w -> p -> b   (from = b).
  * lambda = (g - v) . u + j h, j the last of 0 .. VIGIL_POLY_BEND_STEPS with
  * g + j h u in F and farther than c from the tour (the sliver's run along
- * u); |g - (v + ((g - v) . u) u)| <= c, so g is covered; e = c / 2, c, 2 c
+ * u); |g - (v + ((g - v) . u) u)| <= c, so g is covered; e = c, 2 c, c / 2
  * (the first with p -> w in F, no fold, e < |to - v|). Added time
  *   dT = (lambda + |p w| - e) / v + k (turn(from, p, w) + turn(p, w, to)
  *        - turn(from, v, to)),
@@ -1044,7 +1044,7 @@ static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, unsigned mode, 
     float lam = (p->x - v.x) * ux + (p->y - v.y) * uy;
     uint16_t tv = turn_at(from, v, to);
     for (uint16_t m = 0; m < 3u; m++) {
-        float ew = ws->c * 0.5f * (float)(1u << m);
+        float ew = ws->c * (m == 0u ? 1.0f : (m == 1u ? 2.0f : 0.5f)); /* c, 2c, c/2 */
         if (!(ew < ol)) {
             break;
         }

@@ -94,8 +94,8 @@
  *      lambda = (g - v) . u + j h with j the last of 0 ..
  *      VIGIL_POLY_BEND_STEPS for which g + j h u is in F and farther than
  *      c from the path (the sliver's run along u; j lowered by 2 while
- *      from -> p is not in F), g at most c from the line of u; e = c / 2,
- *      c, 2 c (the first below |to - v| with p -> w in F and no fold).
+ *      from -> p is not in F), g at most c from the line of u; e = c,
+ *      2 c, c / 2 (the first below |to - v| with p -> w in F and no fold).
  *      It adds dT = (lambda + |p w| - e) / v + k (turn(from, p, w) +
  *      turn(p, w, to) - turn(from, v, to)); a connector that arrives at a
  *      lane end runs along the edge, so from -> p stays straight and the
