@@ -979,7 +979,7 @@ static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
 }
 
 /* A lane-end bend (step 4 of poly.h) for the uncovered sample g, at an end
- * v = t[i] of tour edge hit: with a -> v -> b around it, one of v's edges
+ * v = t[i] of tour edge hit or at the tour vertex nearest to g: with a -> v -> b around it, one of v's edges
  * (from -> v, from = a, or mirrored from = b) is extended past v to
  * p = v + lambda u (u = (v - from) / |v - from|), and the path rejoins the
  * other edge (v -> to) at w = v + e o (o = (to - v) / |to - v|):
@@ -1066,21 +1066,42 @@ static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, unsigned mode, 
     return INFINITY;
 }
 
-static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, float h, float y_min,
-                float *cost, float *y_lo)
+/* Is x within c of a bend's new legs (v -> p lies on the leg to p in every
+ * mode, then p -> w)? */
+static bool reaches(const struct vigil_poly_ws *ws, struct vigil_pt v, struct vigil_pt p,
+                    struct vigil_pt w, struct vigil_pt x)
 {
+    float c2 = ws->c * ws->c;
+    return pt_seg_d2(x, v, p) <= c2 || pt_seg_d2(x, p, w) <= c2;
+}
+
+static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struct vigil_pt ge,
+                float h, float y_min, float *cost, float *y_lo)
+{
+    /* a run longer than c along the row: the spur's tip covers all of it,
+     * so a bend must reach its end ge too */
+    bool run = sq(ge.x - g.x) + sq(ge.y - g.y) > ws->c * ws->c;
     float bc = *cost;
     uint16_t bi = NONE;
     struct vigil_pt bp = g, bw = g, p, w;
     unsigned bs = 0;
-    for (uint16_t e = 0; e < 2u; e++) {
-        uint16_t i = (uint16_t)(hit + e);
-        if (i == 0 || i + 1u >= ws->n_t) {
+    uint16_t nv = 0;
+    float bd = INFINITY;
+    for (uint16_t k = 1; k + 1u < ws->n_t; k++) {
+        float d2 = sq(ws->t[k].x - g.x) + sq(ws->t[k].y - g.y);
+        if (d2 < bd) {
+            bd = d2;
+            nv = k;
+        }
+    }
+    for (uint16_t e = 0; e < 3u; e++) {
+        uint16_t i = (uint16_t)(e < 2u ? hit + e : nv);
+        if (i == 0 || i + 1u >= ws->n_t || (e == 2u && (nv == hit || nv == hit + 1u))) {
             continue;
         }
         for (unsigned mode = 0; mode < 4u; mode += 2u) {
             float tc = bend_at(ws, i, mode, g, h, y_min, &p, &w);
-            if (tc < bc) {
+            if (tc < bc && (!run || reaches(ws, ws->t[i], p, w, ge))) {
                 bc = tc;
                 bi = i;
                 bp = p;
@@ -1088,7 +1109,7 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, float
                 bs = mode;
             }
             tc = bend_at(ws, i, mode + 1u, g, h, y_min, &p, &w);
-            if (tc < bc) {
+            if (tc < bc && (!run || reaches(ws, ws->t[i], p, w, ge))) {
                 bc = tc;
                 bi = i;
                 bp = p;
@@ -1232,31 +1253,6 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                     q = vv;
                 }
             }
-            /* a lane-end bend when it costs less than the spur; the rows
-             * it may have uncovered (within c of the dropped piece, at
-             * most 15 back) are scanned again */
-            float yb = 0.0f;
-            rc = nb < VIGIL_POLY_BENDS
-                     ? bend(ws, hit, g, h, ly + ((float)iy - 14.5f) * h + ws->c, &tq, &yb)
-                     : 0;
-            if (rc < 0) {
-                return rc;
-            }
-            if (rc > 0) {
-                float r = ceilf((yb - ws->c - ly) / h - 0.5f);
-                uint32_t r0 = r > 0.0f ? (uint32_t)r : 0u;
-                r0 = r0 + 15u < iy ? iy - 15u : (r0 > iy ? iy : r0);
-                for (uint32_t k = r0; k <= iy; k++) {
-                    unc -= ring[k & 15u];
-                }
-                nb++;
-                nrs = (uint16_t)(nrs + (iy + 1u - r0));
-                next = r0;
-                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
-                    return 1;
-                }
-                break;
-            }
             /* the run of uncovered open samples after g on this row: a
              * long tip covers it with one spur */
             struct vigil_pt ge = g;
@@ -1275,6 +1271,31 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                     break;
                 }
                 ge = g2;
+            }
+            /* a lane-end bend when it costs less than the spur; the rows
+             * it may have uncovered (within c of the dropped piece, at
+             * most 15 back) are scanned again */
+            float yb = 0.0f;
+            rc = nb < VIGIL_POLY_BENDS
+                     ? bend(ws, hit, g, ge, h, ly + ((float)iy - 14.5f) * h + ws->c, &tq, &yb)
+                     : 0;
+            if (rc < 0) {
+                return rc;
+            }
+            if (rc > 0) {
+                float r = ceilf((yb - ws->c - ly) / h - 0.5f);
+                uint32_t r0 = r > 0.0f ? (uint32_t)r : 0u;
+                r0 = r0 + 15u < iy ? iy - 15u : (r0 > iy ? iy : r0);
+                for (uint32_t k = r0; k <= iy; k++) {
+                    unc -= ring[k & 15u];
+                }
+                nb++;
+                nrs = (uint16_t)(nrs + (iy + 1u - r0));
+                next = r0;
+                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
+                    return 1;
+                }
+                break;
             }
             rc = spur(ws, hit, q, g, ge);
             if (rc < 0) {

@@ -86,7 +86,8 @@
  *      lanes s apart and flown back and forth leave every second lane gap
  *      without a connector, and a sliver where s > c (1 + sin alpha),
  *      alpha the edge's angle to the lanes): for an end v of g's nearest
- *      edge, a -> v -> b around it, one of v's edges (from -> v, from = a
+ *      edge, or the path vertex nearest to g, a -> v -> b around it, one
+ *      of v's edges (from -> v, from = a
  *      or b) is extended past v to p = v + lambda u, u = (v - from) /
  *      |v - from|, and the path rejoins the other edge (v -> to) at
  *      w = v + e o, o = (to - v) / |to - v|:
@@ -103,9 +104,11 @@
  *      and takes u = (g - v) / |g - v| instead: a -> v -> p -> w -> b (or
  *      a -> w -> p -> v -> b), dT = (lambda + |p w| - e) / v + k
  *      (turn(from, v, p) + turn(v, p, w) + turn(p, w, to) - turn(from, v,
- *      to)), usually two turns. The cheapest of the eight (two ends, two
- *      sides, straight or corner) is taken when it adds less than the spur
- *      and no fewer turns than it removes. The piece v -> w leaves the path,
+ *      to)), usually two turns. The cheapest of the twelve (three
+ *      vertices, two sides, straight or corner) is taken when it adds less
+ *      than the spur and no fewer turns than it removes; when g's
+ *      uncovered run along the row (g .. ge, the spur's tip) is longer
+ *      than c, only a bend whose new legs come within c of ge as well. The piece v -> w leaves the path,
  *      so the rows within c of it are scanned again (at most 15 rows back:
  *      a bend that would need more is not taken); at most VIGIL_POLY_BENDS
  *      bends per tour (stats.bends), then spurs only. So every sample the
