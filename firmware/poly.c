@@ -896,6 +896,17 @@ static bool folds(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
     return dt < 0.0f && fabsf(cr) <= -0.05f * dt;
 }
 
+/* Does the closed tour fold anywhere (the closing vertex included)? */
+static bool has_fold(const struct vigil_poly_ws *ws)
+{
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        if (folds(ws->t[i == 0 ? ws->n_t - 2u : i - 1u], ws->t[i], ws->t[i + 1u])) {
+            return true;
+        }
+    }
+    return false;
+}
+
 static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct vigil_pt g,
                 struct vigil_pt ge)
 {
@@ -1617,6 +1628,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     /* the VIGIL_POLY_REPAIRS best tours again, repaired: the least time
      * cost after repair wins (ties: the earlier candidate) */
     uint16_t spurs = 0, bends = 0, rescans = 0;
+    bool best_fold = true; /* the best so far folds (or there is none) */
     float a_uncov = 0.0f, hs = 0.0f;
     ws->n_best = 0;
     ws->best_time = INFINITY;
@@ -1624,14 +1636,15 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         /* repair only adds to a tour, so its time cost never falls below
          * the tour's: candidates (sorted by it) from one that already
          * costs the best repaired time on cannot win */
-        if (!(ws->cand_t[k] < ws->best_time)) {
+        float lim = best_fold ? INFINITY : ws->best_time;
+        if (!(ws->cand_t[k] < lim)) {
             break;
         }
         uint16_t sp = 0, bn = 0, rs = 0;
         float au = 0.0f, hh = 0.0f;
         rc = sweep(ws, ws->ang[ws->cand_a[k]]);
         rc = rc != 0 ? rc : tour(ws, ws->cand_s[k]);
-        rc = rc != 0 ? rc : repair(ws, ws->best_time, &sp, &bn, &rs, &au, &hh);
+        rc = rc != 0 ? rc : repair(ws, lim, &sp, &bn, &rs, &au, &hh);
         if (rc == 1) {
             continue; /* cannot beat the best repaired tour */
         }
@@ -1645,7 +1658,9 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         float len;
         uint16_t turns;
         float tc = measure(ws, ws->t, ws->n_t, &len, &turns);
-        if (tc < ws->best_time) {
+        bool fl = has_fold(ws); /* loses to every plan without a fold */
+        if ((best_fold && !fl) || (fl == best_fold && tc < ws->best_time)) {
+            best_fold = fl;
             ws->best_time = tc;
             ws->best_angle = ws->ang[ws->cand_a[k]];
             ws->best_cells = ws->n_cell;

@@ -394,6 +394,22 @@ static void oblique_ends_bent(void **state)
     assert_true(st.turns <= sn.turns + 3u * st.bends + 4u * st.spurs);
 }
 
+/* Random layout 99: the tour of one sweep direction keeps a fold that no
+ * side step fits, and after repair it is the cheapest candidate; the plan
+ * must take the cheapest one without a fold instead. */
+static void folded_candidate_loses(void **state)
+{
+    (void)state;
+    pc_random(99u, &pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
+    struct vigil_poly_stats st;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
+    check_closed(&path);
+    check_no_fold("random99", &path);
+    check_segments(&pc, &path, &st);
+    (void)check_coverage(&pc, &path, &st);
+}
+
 static void clearance_kept(void **state)
 {
     (void)state;
@@ -619,6 +635,7 @@ int main(void)
         cmocka_unit_test(named_cases),
         cmocka_unit_test(long_sliver_few_spurs),
         cmocka_unit_test(oblique_ends_bent),
+        cmocka_unit_test(folded_candidate_loses),
         cmocka_unit_test(clearance_kept),
         cmocka_unit_test(random_layouts),
     };

@@ -61,10 +61,12 @@
  *   changes by more than 0.01 rad, the closing vertex included). The
  *   VIGIL_POLY_REPAIRS best, one per direction, are repaired (step 4) in
  *   the order of their T before repair, and the least T after repair is
- *   kept; ties keep the earlier candidate. Repair only lengthens a tour
- *   and adds turns, so L / v + k x (the tour's turns before repair) bounds
- *   its repaired T from below: a candidate is dropped as soon as that
- *   bound (L growing with each spur or bend) reaches the best repaired T.
+ *   kept (a candidate whose path still folds, where no side step fitted,
+ *   loses to every one that does not); ties keep the earlier candidate.
+ *   Repair only lengthens a tour and adds turns, so L / v + k x (the
+ *   tour's turns before repair) bounds its repaired T from below: a
+ *   candidate is dropped as soon as that bound (L growing with each spur
+ *   or bend) reaches the best repaired T without a fold.
  *   4. coverage repair: on a grid of spacing h = c / 4 (sweep frame, grown
  *      if the area would need more than VIGIL_POLY_SAMPLES samples), every
  *      sample g in F farther than c from the path gets a spur (straight
