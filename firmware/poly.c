@@ -617,9 +617,20 @@ static int push(struct vigil_poly_ws *ws, struct vigil_pt p)
     return rc;
 }
 
+static float dist_pt(struct vigil_pt a, struct vigil_pt b)
+{
+    return sqrtf(sq(a.x - b.x) + sq(a.y - b.y));
+}
+
 /* Shortest route p -> q through the corner nodes; the inner nodes are left
  * in ws->prv chain from q (index N + 1) back to p (index N). Returns the
- * number of inner nodes, or -1 when q cannot be reached. */
+ * number of inner nodes, or -1 when q cannot be reached. A* (the straight
+ * distance to q as the estimate, which never overestimates and obeys the
+ * triangle inequality, so the first time q is taken its route is
+ * shortest), with the edges from p checked only when their far node is
+ * taken (seen = 2 until then): one that is blocked gives that node the
+ * best distance over the nodes already taken instead, as Dijkstra would
+ * have. */
 static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
     uint16_t nn = ws->n_node, src = nn, dst = (uint16_t)(nn + 1u);
@@ -629,43 +640,68 @@ static int route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
         ws->dist[i] = INFINITY;
         ws->prv[i] = NONE;
         ws->seen[i] = 0;
+        ws->hq[i] = dist_pt(ws->node[i], q);
     }
     ws->dist[src] = 0.0f;
-    for (uint16_t it = 0; it < nn + 2u; it++) {
+    for (uint16_t it = 0; it < 2u * (nn + 2u); it++) {
         uint16_t u = NONE;
         float best = INFINITY;
         for (uint16_t i = 0; i < nn + 2u; i++) {
-            if (!ws->seen[i] && ws->dist[i] < best) {
-                best = ws->dist[i];
+            float f = ws->dist[i] + ws->hq[i];
+            if (ws->seen[i] != 1u && f < best) {
+                best = f;
                 u = i;
             }
         }
-        if (u == NONE || u == dst) {
+        if (u == NONE) {
+            break;
+        }
+        if (ws->seen[u] == 2u) { /* its edge from p, unchecked so far */
+            ws->seen[u] = 0;
+            if (!seg_free(ws, p, ws->node[u])) {
+                ws->dist[u] = INFINITY;
+                ws->prv[u] = NONE;
+                for (uint16_t v = 0; v < nn; v++) {
+                    float dv = ws->dist[v] + dist_pt(ws->node[v], ws->node[u]);
+                    if (ws->seen[v] == 1u && dv < ws->dist[u] &&
+                        (((unsigned)ws->vis[v][u >> 3] >> (u & 7u)) & 1u)) {
+                        ws->dist[u] = dv;
+                        ws->prv[u] = v;
+                    }
+                }
+                continue;
+            }
+        }
+        if (u == dst) {
             break;
         }
         ws->seen[u] = 1;
         for (uint16_t w = 0; w < nn + 2u; w++) {
-            if (ws->seen[w] || w == u || w == src) {
+            if (ws->seen[w] == 1u || w == u) {
                 continue;
             }
-            float dw = best + sqrtf(sq(ws->node[w].x - ws->node[u].x) +
-                                    sq(ws->node[w].y - ws->node[u].y));
-            if (!(dw < ws->dist[w])) {
-                continue;
+            float dw = ws->dist[u] + dist_pt(ws->node[w], ws->node[u]);
+            if (!(dw < ws->dist[w]) || !(dw + ws->hq[w] < ws->dist[dst])) {
+                continue; /* no shorter, or cannot beat the best route to q */
             }
             bool vis;
+            uint8_t tent = 0;
             if (u < nn && w < nn) {
                 vis = ((unsigned)ws->vis[u][w >> 3] >> (w & 7u)) & 1u;
+            } else if (u == src && w < nn) {
+                vis = true; /* checked when w is taken */
+                tent = 2u;
             } else {
                 vis = seg_free(ws, ws->node[u], ws->node[w]);
             }
             if (vis) {
                 ws->dist[w] = dw;
                 ws->prv[w] = u;
+                ws->seen[w] = tent;
             }
         }
     }
-    if (!(ws->dist[dst] < INFINITY)) {
+    if (!(ws->dist[dst] < INFINITY) || ws->seen[dst] == 2u) {
         return -1;
     }
     int k = 0;
@@ -817,6 +853,14 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
     return rc != 0 ? rc : unfold(ws);
 }
 
+/* Is v a turn of a -> v -> b (heading change over 0.01 rad)? 1 or 0. */
+static uint16_t turn_at(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
+{
+    float ex = v.x - a.x, ey = v.y - a.y, fx = b.x - v.x, fy = b.y - v.y;
+    float cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
+    return (dt <= 0.0f || fabsf(cr) > TURN_TAN * dt) ? 1u : 0u;
+}
+
 static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
                      float *len, uint16_t *turns)
 {
@@ -824,12 +868,7 @@ static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, u
     uint16_t k = 0;
     for (uint16_t i = 0; i + 1u < n; i++) {
         l += sqrtf(sq(t[i + 1u].x - t[i].x) + sq(t[i + 1u].y - t[i].y));
-        struct vigil_pt a = t[i == 0 ? n - 2u : i - 1u], v = t[i], b = t[i + 1u];
-        float ex = v.x - a.x, ey = v.y - a.y, fx = b.x - v.x, fy = b.y - v.y;
-        float cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
-        if (dt <= 0.0f || fabsf(cr) > TURN_TAN * dt) {
-            k++;
-        }
+        k = (uint16_t)(k + turn_at(t[i == 0 ? n - 2u : i - 1u], t[i], t[i + 1u]));
     }
     *len = l;
     *turns = k;
@@ -855,6 +894,17 @@ static bool folds(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
     float ux = v.x - a.x, uy = v.y - a.y, wx = b.x - v.x, wy = b.y - v.y;
     float cr = ux * wy - uy * wx, dt = ux * wx + uy * wy;
     return dt < 0.0f && fabsf(cr) <= -0.05f * dt;
+}
+
+/* Does the closed tour fold anywhere (the closing vertex included)? */
+static bool has_fold(const struct vigil_poly_ws *ws)
+{
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        if (folds(ws->t[i == 0 ? ws->n_t - 2u : i - 1u], ws->t[i], ws->t[i + 1u])) {
+            return true;
+        }
+    }
+    return false;
 }
 
 static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct vigil_pt g,
@@ -917,6 +967,194 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     return 0;
 }
 
+/* Is x within c of the tour? */
+static bool covered(const struct vigil_poly_ws *ws, struct vigil_pt x)
+{
+    float c = ws->c, c2 = c * c;
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        struct vigil_pt a = ws->t[i], b = ws->t[i + 1u];
+        if ((a.x < b.x ? a.x : b.x) - c > x.x || (a.x > b.x ? a.x : b.x) + c < x.x ||
+            (a.y < b.y ? a.y : b.y) - c > x.y || (a.y > b.y ? a.y : b.y) + c < x.y) {
+            continue; /* boxes c apart */
+        }
+        if (pt_seg_d2(x, a, b) <= c2) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
+{
+    return -p.x * ws->sa + p.y * ws->ca; /* sweep frame */
+}
+
+/* A lane-end bend (step 4 of poly.h) for the uncovered sample g, at an end
+ * v = t[i] of tour edge hit or at the tour vertex nearest to g: with a -> v -> b around it, one of v's edges
+ * (from -> v, from = a, or mirrored from = b) is extended past v to
+ * p = v + lambda u (u = (v - from) / |v - from|), and the path rejoins the
+ * other edge (v -> to) at w = v + e o (o = (to - v) / |to - v|):
+ *   a -> p -> w -> b   (from = a)    or    a -> w -> p -> b   (from = b).
+ * lambda = (g - v) . u + j h, j the last of 0 .. VIGIL_POLY_BEND_STEPS with
+ * g + j h u in F and farther than c from the tour (the sliver's run along
+ * u); |g - (v + ((g - v) . u) u)| <= c, so g is covered; e = c, 2 c, c / 2
+ * (the first with p -> w in F, no fold, e < |to - v|). Added time
+ *   dT = (lambda + |p w| - e) / v + k (turn(from, p, w) + turn(p, w, to)
+ *        - turn(from, v, to)),
+ * where the connector arriving at a lane end runs along the boundary, so
+ * from -> p stays straight: usually one turn more, against four for a spur.
+ * A corner bend keeps v and aims u at g (u = (g - v) / |g - v|):
+ *   a -> v -> p -> w -> b    or    a -> w -> p -> v -> b,
+ * usually two turns more. The cheapest option below *cost is applied
+ * (bend()); v -> w (length e) leaves the path, so the caller rescans the
+ * rows within c of it (*y_lo: the lowest sweep-frame y of v and w, at
+ * least y_min). bend() returns 1 when applied, 0 when none fits.
+ *
+ * One bend option at v = t[i] (mode bit 0: from = t[i + 1], else t[i - 1];
+ * bit 1: a corner, v kept); its added time, or INFINITY when none fits
+ * (*p, *w: the new vertices). */
+static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, unsigned mode, struct vigil_pt g,
+                     float h, float y_min, struct vigil_pt *p, struct vigil_pt *w)
+{
+    unsigned side = mode & 1u, keep = mode >> 1;
+    struct vigil_pt v = ws->t[i], from = ws->t[side ? i + 1u : i - 1u];
+    struct vigil_pt to = ws->t[side ? i - 1u : i + 1u];
+    struct vigil_pt o0 = keep ? v : from; /* the start of the leg to p */
+    float ux = keep ? g.x - v.x : v.x - from.x, uy = keep ? g.y - v.y : v.y - from.y;
+    float ul = sqrtf(ux * ux + uy * uy);
+    float ox = to.x - v.x, oy = to.y - v.y, ol = sqrtf(ox * ox + oy * oy);
+    if (!(ul > 0.0f) || !(ol > 0.0f)) {
+        return INFINITY;
+    }
+    ux /= ul;
+    uy /= ul;
+    ox /= ol;
+    oy /= ol;
+    float l0 = (g.x - v.x) * ux + (g.y - v.y) * uy;
+    float px = g.x - (v.x + l0 * ux), py = g.y - (v.y + l0 * uy);
+    if (!(l0 > 0.0f) || px * px + py * py > ws->c * ws->c) {
+        return INFINITY; /* g not beside the extension */
+    }
+    int jn = 0;
+    for (int j = 1; j <= VIGIL_POLY_BEND_STEPS; j++) {
+        struct vigil_pt gj = {g.x + (float)j * h * ux, g.y + (float)j * h * uy};
+        if (!seg_free_r(ws, gj, gj, ws->d) || covered(ws, gj)) {
+            break;
+        }
+        jn = j;
+    }
+    bool ok = false;
+    for (int j = jn; j >= 0 && !ok; j -= 2) { /* shorter while it does not fit */
+        p->x = v.x + (l0 + (float)j * h) * ux;
+        p->y = v.y + (l0 + (float)j * h) * uy;
+        ok = seg_free(ws, o0, *p) && !folds(from, v, *p);
+    }
+    if (!ok) {
+        return INFINITY;
+    }
+    float lam = (p->x - v.x) * ux + (p->y - v.y) * uy;
+    uint16_t tv = turn_at(from, v, to);
+    for (uint16_t m = 0; m < 3u; m++) {
+        float ew = ws->c * (m == 0u ? 1.0f : (m == 1u ? 2.0f : 0.5f)); /* c, 2c, c/2 */
+        if (!(ew < ol)) {
+            break;
+        }
+        w->x = v.x + ew * ox;
+        w->y = v.y + ew * oy;
+        float yv = y_of(ws, v), yw = y_of(ws, *w);
+        if ((yv < yw ? yv : yw) < y_min || folds(o0, *p, *w) || folds(*p, *w, to) ||
+            !seg_free(ws, *p, *w)) {
+            continue;
+        }
+        uint16_t tn = (uint16_t)(turn_at(from, keep ? v : *p, keep ? *p : *w) +
+                                 turn_at(*p, *w, to) + (keep ? turn_at(v, *p, *w) : 0u));
+        if (tn < tv) {
+            return INFINITY; /* keeps the repair's lower bound (repair()) */
+        }
+        return (lam + sqrtf(sq(w->x - p->x) + sq(w->y - p->y)) - ew) / ws->spd +
+               ws->tk * (float)(tn - tv);
+    }
+    return INFINITY;
+}
+
+/* Is x within c of a bend's new legs (v -> p lies on the leg to p in every
+ * mode, then p -> w)? */
+static bool reaches(const struct vigil_poly_ws *ws, struct vigil_pt v, struct vigil_pt p,
+                    struct vigil_pt w, struct vigil_pt x)
+{
+    float c2 = ws->c * ws->c;
+    return pt_seg_d2(x, v, p) <= c2 || pt_seg_d2(x, p, w) <= c2;
+}
+
+static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struct vigil_pt ge,
+                float h, float y_min, float *cost, float *y_lo)
+{
+    /* a run longer than c along the row: the spur's tip covers all of it,
+     * so a bend must reach its end ge too */
+    bool run = sq(ge.x - g.x) + sq(ge.y - g.y) > ws->c * ws->c;
+    float bc = *cost;
+    uint16_t bi = NONE;
+    struct vigil_pt bp = g, bw = g, p, w;
+    unsigned bs = 0;
+    uint16_t nv = 0;
+    float bd = INFINITY;
+    for (uint16_t k = 1; k + 1u < ws->n_t; k++) {
+        float d2 = sq(ws->t[k].x - g.x) + sq(ws->t[k].y - g.y);
+        if (d2 < bd) {
+            bd = d2;
+            nv = k;
+        }
+    }
+    for (uint16_t e = 0; e < 3u; e++) {
+        uint16_t i = (uint16_t)(e < 2u ? hit + e : nv);
+        if (i == 0 || i + 1u >= ws->n_t || (e == 2u && (nv == hit || nv == hit + 1u))) {
+            continue;
+        }
+        for (unsigned mode = 0; mode < 4u; mode += 2u) {
+            float tc = bend_at(ws, i, mode, g, h, y_min, &p, &w);
+            if (tc < bc && (!run || reaches(ws, ws->t[i], p, w, ge))) {
+                bc = tc;
+                bi = i;
+                bp = p;
+                bw = w;
+                bs = mode;
+            }
+            tc = bend_at(ws, i, mode + 1u, g, h, y_min, &p, &w);
+            if (tc < bc && (!run || reaches(ws, ws->t[i], p, w, ge))) {
+                bc = tc;
+                bi = i;
+                bp = p;
+                bw = w;
+                bs = mode + 1u;
+            }
+        }
+    }
+    if (bi == NONE) {
+        return 0;
+    }
+    uint16_t add = bs >> 1 ? 2u : 1u; /* a corner keeps v */
+    if (room(ws, add) != 0) {
+        return VIGIL_ERR_LIMIT;
+    }
+    struct vigil_pt v = ws->t[bi];
+    float yv = y_of(ws, v), yw = y_of(ws, bw);
+    for (uint16_t j = (uint16_t)(ws->n_t + add - 1u); j > bi + add; j--) {
+        ws->t[j] = ws->t[j - add];
+    }
+    /* path order: a -> p -> w -> b, a -> w -> p -> b, a -> v -> p -> w -> b
+     * or a -> w -> p -> v -> b */
+    uint16_t at = (uint16_t)(bi + ((bs == 2u) ? 1u : 0u));
+    ws->t[at] = bs & 1u ? bw : bp;
+    ws->t[at + 1u] = bs & 1u ? bp : bw;
+    if (bs == 3u) {
+        ws->t[bi + 2u] = v;
+    }
+    ws->n_t = (uint16_t)(ws->n_t + add);
+    *cost = bc;
+    *y_lo = yv < yw ? yv : yw;
+    return 1;
+}
+
 /* Path segments whose band (in the sweep frame) reaches row Y +- c. */
 static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
 {
@@ -934,8 +1172,25 @@ static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
 
 /* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
  * sweep() (rows along the lanes, so a row meets few segments). */
-static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, float *hs)
+static float tour_len(const struct vigil_poly_ws *ws)
 {
+    float l = 0.0f;
+    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
+        l += sqrtf(sq(ws->t[i + 1u].x - ws->t[i].x) + sq(ws->t[i + 1u].y - ws->t[i].y));
+    }
+    return l;
+}
+
+/* Returns 0, a code, or 1 when the repaired tour cannot cost less than
+ * limit: L / v + k x the tour's turns before repair is a lower bound of
+ * its time cost (spurs and bends only lengthen it and add turns). */
+static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16_t *bends,
+                  uint16_t *rescans, float *a_uncov, float *hs)
+{
+    float len0;
+    uint16_t turns0;
+    (void)measure(ws, ws->t, ws->n_t, &len0, &turns0);
+    float tk0 = ws->tk * (float)turns0;
     float bx[4];
     bbox(ws->r, ws->first[1], bx);
     float lx = bx[0], ly = bx[1], w = bx[2] - lx, hgt = bx[3] - ly, h = 0.25f * ws->c;
@@ -944,11 +1199,14 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
     }
     uint32_t nx = (uint32_t)ceilf(w / h), ny = (uint32_t)ceilf(hgt / h);
     float c2 = ws->c * ws->c;
-    uint16_t hit = 0, ns = 0;
-    uint32_t unc = 0;
-    for (uint32_t iy = 0; iy < ny; iy++) {
+    uint16_t hit = 0, ns = 0, nb = 0, nrs = 0;
+    uint32_t unc = 0, *ring = ws->ring;
+    uint32_t iy = 0;
+    for (uint32_t guard = 0; iy < ny && guard < ny + 16u * VIGIL_POLY_BENDS; guard++) {
         float Y = ly + ((float)iy + 0.5f) * h, len;
         uint16_t nr = row_list(ws, Y), op = ws->n_ln;
+        uint32_t next = iy + 1u;
+        ring[iy & 15u] = 0;
         /* the row's open pieces (lanes are no longer needed) */
         ws->n_ln = 0;
         int rc = lane_pieces(ws, Y, 0, 0.0f, true, &len);
@@ -956,7 +1214,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             return rc;
         }
         op = 0;
-        for (uint32_t ix = 0; ix < nx; ix++) {
+        for (uint32_t ix = 0; ix < nx && next > iy; ix++) {
             float X = lx + ((float)ix + 0.5f) * h;
             while (op < ws->n_ln && ws->ln[op].x1 < X) {
                 op++;
@@ -982,6 +1240,7 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
             }
             if (ws->no_repair || !seg_free_r(ws, g, g, ws->d)) {
                 unc++; /* not repaired, or clearance forbids reaching it */
+                ring[iy & 15u]++;
                 continue;
             }
             /* the nearest point q of the whole path */
@@ -1024,17 +1283,47 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
                 }
                 ge = g2;
             }
+            /* a lane-end bend when it costs less than the spur; the rows
+             * it may have uncovered (within c of the dropped piece, at
+             * most 15 back) are scanned again */
+            float yb = 0.0f;
+            rc = nb < VIGIL_POLY_BENDS
+                     ? bend(ws, hit, g, ge, h, ly + ((float)iy - 14.5f) * h + ws->c, &tq, &yb)
+                     : 0;
+            if (rc < 0) {
+                return rc;
+            }
+            if (rc > 0) {
+                float r = ceilf((yb - ws->c - ly) / h - 0.5f);
+                uint32_t r0 = r > 0.0f ? (uint32_t)r : 0u;
+                r0 = r0 + 15u < iy ? iy - 15u : (r0 > iy ? iy : r0);
+                for (uint32_t k = r0; k <= iy; k++) {
+                    unc -= ring[k & 15u];
+                }
+                nb++;
+                nrs = (uint16_t)(nrs + (iy + 1u - r0));
+                next = r0;
+                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
+                    return 1;
+                }
+                break;
+            }
             rc = spur(ws, hit, q, g, ge);
             if (rc < 0) {
                 return rc;
             }
             if (rc > 0) {
                 unc++;
+                ring[iy & 15u]++;
             } else {
                 ns++;
                 nr = row_list(ws, Y);
+                if (!(tour_len(ws) / ws->spd + tk0 < limit)) {
+                    return 1;
+                }
             }
         }
+        iy = next;
     }
     /* a spur from an edge's end repeats that vertex: drop the copy, which
      * would count as two turns */
@@ -1055,6 +1344,8 @@ static int repair(struct vigil_poly_ws *ws, uint16_t *spurs, float *a_uncov, flo
         return rc;
     }
     *spurs = ns;
+    *bends = nb;
+    *rescans = nrs;
     *a_uncov = (float)unc * h * h;
     *hs = h;
     return 0;
@@ -1336,16 +1627,27 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     }
     /* the VIGIL_POLY_REPAIRS best tours again, repaired: the least time
      * cost after repair wins (ties: the earlier candidate) */
-    uint16_t spurs = 0;
+    uint16_t spurs = 0, bends = 0, rescans = 0;
+    bool best_fold = true; /* the best so far folds (or there is none) */
     float a_uncov = 0.0f, hs = 0.0f;
     ws->n_best = 0;
     ws->best_time = INFINITY;
     for (uint16_t k = 0; k < ws->n_cand; k++) {
-        uint16_t sp = 0;
+        /* repair only adds to a tour, so its time cost never falls below
+         * the tour's: candidates (sorted by it) from one that already
+         * costs the best repaired time on cannot win */
+        float lim = best_fold ? INFINITY : ws->best_time;
+        if (!(ws->cand_t[k] < lim)) {
+            break;
+        }
+        uint16_t sp = 0, bn = 0, rs = 0;
         float au = 0.0f, hh = 0.0f;
         rc = sweep(ws, ws->ang[ws->cand_a[k]]);
         rc = rc != 0 ? rc : tour(ws, ws->cand_s[k]);
-        rc = rc != 0 ? rc : repair(ws, &sp, &au, &hh);
+        rc = rc != 0 ? rc : repair(ws, lim, &sp, &bn, &rs, &au, &hh);
+        if (rc == 1) {
+            continue; /* cannot beat the best repaired tour */
+        }
         if (rc != 0) {
             if (err == 0) {
                 err = rc;
@@ -1356,7 +1658,9 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         float len;
         uint16_t turns;
         float tc = measure(ws, ws->t, ws->n_t, &len, &turns);
-        if (tc < ws->best_time) {
+        bool fl = has_fold(ws); /* loses to every plan without a fold */
+        if ((best_fold && !fl) || (fl == best_fold && tc < ws->best_time)) {
+            best_fold = fl;
             ws->best_time = tc;
             ws->best_angle = ws->ang[ws->cand_a[k]];
             ws->best_cells = ws->n_cell;
@@ -1365,6 +1669,8 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
                 ws->best[i] = ws->t[i];
             }
             spurs = sp;
+            bends = bn;
+            rescans = rs;
             a_uncov = au;
             hs = hh;
         }
@@ -1391,6 +1697,8 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         stats->turns = turns;
         stats->points = out->n;
         stats->spurs = spurs;
+        stats->bends = bends;
+        stats->rescans = rescans;
         stats->angles = na;
         stats->angles_dropped = dropped;
         stats->c = ws->c;
