@@ -67,11 +67,19 @@ int vigil_poly_plan_rects(const struct vigil_plan_cfg *rc, float speed, float tu
         }
         buf->obst_n[i] = 4u;
     }
-    struct vigil_poly_cfg cfg = {
-        .area = buf->area, .n_area = 4u, .obst = rc->n_obst > 0u ? buf->obst : NULL,
-        .obst_n = buf->obst_n, .n_obst = rc->n_obst, .z = rc->z, .theta = rc->theta,
-        .a_max = rc->a_max, .overlap = rc->overlap, .clearance = rc->clearance,
-        .speed = speed, .turn_s = turn_s, .no_repair = 0u,
-    };
-    return vigil_poly_plan(&cfg, ws, out, stats);
+    struct vigil_poly_cfg *cfg = &buf->cfg;
+    cfg->area = buf->area;
+    cfg->n_area = 4u;
+    cfg->obst = rc->n_obst > 0u ? buf->obst : NULL;
+    cfg->obst_n = buf->obst_n;
+    cfg->n_obst = rc->n_obst;
+    cfg->z = rc->z;
+    cfg->theta = rc->theta;
+    cfg->a_max = rc->a_max;
+    cfg->overlap = rc->overlap;
+    cfg->clearance = rc->clearance;
+    cfg->speed = speed;
+    cfg->turn_s = turn_s;
+    cfg->no_repair = 0u;
+    return vigil_poly_plan(cfg, ws, out, stats);
 }

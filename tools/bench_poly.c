@@ -256,13 +256,16 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
 
 /* The floor: the core's Q and T (repaired, as planned) per named case and
  * on the random mean, measured with make bench-poly when it was last
- * raised (four decimals, 0.1 s). A change that plans worse fails. */
+ * raised (four decimals, 0.1 s). A change that plans worse fails; one that
+ * trades Q for T records both anew and says so (the repair's bends: city
+ * block Q 0.7192 -> 0.7179 for T 998.8 -> 940.0 s, L-field 0.8627 ->
+ * 0.8613 for 1122.2 -> 1120.7 s). */
 static const struct {
     const char *name;
     double q, t;
 } floor_[N_CASES] = {
-    {"cityblock", 0.7192, 998.8}, {"lfield", 0.8627, 1122.2}, {"star", 0.6785, 714.8},
-    {"urban6poly", 0.5478, 330.5}, {"random", 0.7120, 585.0},
+    {"cityblock", 0.7179, 940.0}, {"lfield", 0.8613, 1120.7}, {"star", 0.6799, 671.9},
+    {"urban6poly", 0.5591, 310.3}, {"random", 0.7161, 568.5},
 };
 
 static int table(const char *host, const char *tgt, int gate)

@@ -26,11 +26,14 @@
 extern "C" {
 #endif
 
-/* Caller-owned storage for the rectangles as polygons (scratch, like ws). */
+/* Caller-owned storage for the rectangles as polygons and the polygon
+ * planner's input built from them (scratch, like ws: off the stack, which
+ * the planner below needs nearly all of). */
 struct vigil_poly_rects {
     struct vigil_pt area[4];
     struct vigil_pt obst[4u * VIGIL_POLY_MAX_OBST];
     uint16_t obst_n[VIGIL_POLY_MAX_OBST];
+    struct vigil_poly_cfg cfg;
 };
 
 /* Plan rc (mode VIGIL_PLAN_AREA, method VIGIL_PLAN_MERGED) with the polygon
