@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../tools/close_checked.h"
 #include "qemu_bridge.h"
 #include "sim_agent.h"
 #include "vigil/err.h"
@@ -477,20 +478,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
 /* -- checked output files (world.h) */
 int sim_close_file(FILE *f, const char *path)
 {
-    if (!f)
-        return 0;
-    errno = 0;
-    int bad = fflush(f) != 0 || ferror(f);
-    int e = errno;
-    if (fclose(f) != 0 && !bad) {
-        bad = 1;
-        e = errno;
-    }
-    if (!bad)
-        return 0;
-    fprintf(stderr, "vigil-sim: writing %s failed: %s\n", path,
-            e ? strerror(e) : "write error");
-    return -1;
+    return close_checked(f, "vigil-sim", path) ? -1 : 0;
 }
 
 int world_close_outputs(struct world *w)

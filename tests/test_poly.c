@@ -334,6 +334,20 @@ static void random_layouts(void **state)
     assert_true(tried > 0 && planned >= (tried + 1u) / 2u);
 }
 
+/* Plan pc, check the plan (closed, no fold, segments, coverage) into *st;
+ * then plan it without repair into *sn. */
+static void plan_checked_and_bare(struct vigil_poly_stats *st, struct vigil_poly_stats *sn)
+{
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, st), 0);
+    check_closed(&path);
+    check_no_fold(pc.name, &path);
+    check_segments(&pc, &path, st);
+    (void)check_coverage(&pc, &path, st);
+    cfg.no_repair = 1u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, sn), 0);
+}
+
 /* A long sliver under an obstacle's sloped underside, along the lanes (the
  * lane below sees up to c, the one above is cut by the obstacle): one
  * spur whose tip runs along the sliver covers it. With a short crossing
@@ -349,15 +363,8 @@ static void long_sliver_few_spurs(void **state)
     pc_add_poly(&pc, slope, 4);
     pc.z = 5.0f;
     pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats st, sn;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
-    check_closed(&path);
-    check_no_fold(pc.name, &path);
-    check_segments(&pc, &path, &st);
-    (void)check_coverage(&pc, &path, &st);
-    cfg.no_repair = 1u;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    plan_checked_and_bare(&st, &sn);
     /* the sweep alone leaves the sliver: more than 20 m^2 */
     assert_true(sn.a_uncov > 20.0f);
     assert_true(st.spurs >= 1u && st.spurs <= 2u);
@@ -377,15 +384,8 @@ static void oblique_ends_bent(void **state)
     pc_set_area(&pc, area, 4);
     pc.z = 5.0f;
     pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats st, sn;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
-    check_closed(&path);
-    check_no_fold(pc.name, &path);
-    check_segments(&pc, &path, &st);
-    (void)check_coverage(&pc, &path, &st);
-    cfg.no_repair = 1u;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    plan_checked_and_bare(&st, &sn);
     /* the sweep alone leaves the slivers: more than 5 m^2 */
     assert_true(sn.a_uncov > 5.0f);
     assert_int_equal(sn.bends, 0);

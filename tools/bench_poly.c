@@ -94,6 +94,7 @@ int main(void)
 #else
 
 #include <errno.h> /* plot() */
+#include "close_checked.h"
 #include "poly_baseline.h"
 
 static double lookup(const char *file, const char *c)
@@ -375,17 +376,7 @@ static FILE *plot_open(const char *fn)
 
 static int plot_close(FILE *f, const char *fn)
 {
-    errno = 0;
-    int bad = fflush(f) != 0 || ferror(f);
-    int e = errno;
-    if (fclose(f) != 0 && !bad) {
-        bad = 1;
-        e = errno;
-    }
-    if (bad)
-        fprintf(stderr, "bench_poly plot: writing %s failed: %s\n", fn,
-                e ? strerror(e) : "write error");
-    return bad;
+    return close_checked(f, "bench_poly plot", fn);
 }
 
 /* the polygons and both paths, in the local frame */

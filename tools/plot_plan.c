@@ -19,6 +19,7 @@
 #include "vigil/err.h"
 #include "vigil/plan.h"
 #include "plan_cases.h"
+#include "close_checked.h"
 
 static struct vigil_plan_ws ws;
 static struct vigil_path path;
@@ -154,18 +155,9 @@ static FILE *open_out(const char *dir, const char *name, const char *ext)
  * file; 0 or 1 (the exit status). */
 static int close_out(FILE *f, const char *dir, const char *name, const char *ext)
 {
-    errno = 0;
-    int bad = fflush(f) != 0 || ferror(f);
-    int e = errno;
-    if (fclose(f) != 0 && !bad) {
-        bad = 1;
-        e = errno;
-    }
-    if (bad) {
-        fprintf(stderr, "plot_plan: writing %s/%s.%s failed: %s\n", dir, name, ext,
-                e ? strerror(e) : "write error");
-    }
-    return bad;
+    char p[600];
+    snprintf(p, sizeof p, "%s/%s.%s", dir, name, ext);
+    return close_checked(f, "plot_plan", p);
 }
 
 int main(int argc, char **argv)
