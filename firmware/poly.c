@@ -1325,6 +1325,10 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
         }
         iy = next;
     }
+    if (iy < ny) { /* unreachable: each bend rescans at most 16 rows */
+        ws->why = "coverage repair: row scan bound hit";
+        return VIGIL_ERR_LIMIT;
+    }
     /* a spur from an edge's end repeats that vertex: drop the copy, which
      * would count as two turns */
     uint16_t n = 1;
