@@ -521,6 +521,106 @@ static bool overlaps(const struct vigil_poly_lane *a, const struct vigil_poly_la
     return a->x0 < b->x1 && b->x0 < a->x1;
 }
 
+/* How far the end xe of a lane piece on line Y (rotated frame; sg = +1 for
+ * its high end x1, -1 for x0) may stay inside F (step 1b of poly.h). The
+ * lane covers the band of F from Y - hd to Y + hu beside it up to its end
+ * E = (xe - sg i, Y); the part of the band past E must lie within
+ * c' = 0.999 c of E. Where exactly one edge comes within 2c + d of the end
+ * (F there is the half-plane n . p >= n . a + d), or two edges meeting at
+ * a corner convex for F (F is the wedge of both half-planes), that part is
+ * the convex polygon band x half-planes, and its farthest point is a
+ * vertex V: i is the largest value with (sg (V.x - xe) + i)^2 +
+ * (V.y - Y)^2 <= c'^2 for every vertex, at most c' (the end point itself).
+ * Anywhere else (a corner F wraps around, more edges near) it is 0. */
+static float end_inset(const struct vigil_poly_ws *ws, float xe, float Y, float sg, float hd,
+                       float hu)
+{
+    float c = ws->c, cc = 0.999f * c, rr = sq(2.0f * c + ws->d);
+    if (!(hd < cc && hu < cc)) {
+        return 0.0f;
+    }
+    struct vigil_pt e0 = {xe, Y}, g = unrot(ws, xe, Y);
+    float hp[2][3]; /* F's side of edge k: hp[k][0] x + hp[k][1] y >= hp[k][2] */
+    uint16_t nh = 0, ea[2] = {0, 0}, eb[2] = {0, 0};
+    for (uint16_t p = 0; p < ws->n_poly; p++) {
+        const float *b = ws->bb[p];
+        float r = 2.0f * c + ws->d;
+        if (g.x < b[0] - r || g.x > b[2] + r || g.y < b[1] - r || g.y > b[3] + r) {
+            continue;
+        }
+        uint16_t lo = ws->first[p], hi = ws->first[p + 1];
+        uint16_t j = (uint16_t)(hi - 1u);
+        for (uint16_t i = lo; i < hi; j = i++) {
+            struct vigil_pt a = ws->r[j], bb = ws->r[i];
+            if (!(pt_seg_d2(e0, a, bb) < rr)) {
+                continue;
+            }
+            if (nh == 2u) {
+                return 0.0f;
+            }
+            float ex = bb.x - a.x, ey = bb.y - a.y, l = sqrtf(ex * ex + ey * ey);
+            float f = p == 0u ? 1.0f / l : -1.0f / l; /* into F: left of the area's
+                                                         edges, right of an obstacle's */
+            hp[nh][0] = -ey * f;
+            hp[nh][1] = ex * f;
+            hp[nh][2] = hp[nh][0] * a.x + hp[nh][1] * a.y + ws->d;
+            ea[nh] = j;
+            eb[nh] = i;
+            nh++;
+        }
+        if (nh == 2u) {
+            /* two edges: consecutive, and the corner convex for F */
+            uint16_t k = eb[0] == ea[1] ? 0u : (eb[1] == ea[0] ? 1u : 2u);
+            if (k == 2u) {
+                return 0.0f;
+            }
+            float o = orient(ws->r[ea[k]], ws->r[eb[k]], ws->r[eb[1u - k]]);
+            if (!(p == 0u ? o > 0.0f : o < 0.0f)) {
+                return 0.0f;
+            }
+        }
+    }
+    if (nh == 0u) {
+        return 0.0f;
+    }
+    /* the band [xe - 2c sg, xe + 3c sg] x [Y - hd, Y + hu] clipped to the
+     * half-planes (Sutherland-Hodgman; a convex clip adds a vertex at
+     * most) */
+    struct vigil_pt q[8], o[8];
+    float xa = xe - 2.0f * c * sg, xb = xe + 3.0f * c * sg;
+    q[0].x = q[3].x = xa;
+    q[1].x = q[2].x = xb;
+    q[0].y = q[1].y = Y - hd;
+    q[2].y = q[3].y = Y + hu;
+    uint16_t n = 4;
+    for (uint16_t k = 0; k < nh; k++) {
+        uint16_t m = 0;
+        for (uint16_t i = 0; i < n; i++) {
+            struct vigil_pt a = q[i], b = q[(i + 1u) % n];
+            float fa = hp[k][0] * a.x + hp[k][1] * a.y - hp[k][2];
+            float fb = hp[k][0] * b.x + hp[k][1] * b.y - hp[k][2];
+            if (fa >= 0.0f) {
+                o[m++] = a;
+            }
+            if ((fa >= 0.0f) != (fb >= 0.0f)) {
+                float t = fa / (fa - fb);
+                o[m].x = a.x + t * (b.x - a.x);
+                o[m++].y = a.y + t * (b.y - a.y);
+            }
+        }
+        for (uint16_t i = 0; i < m; i++) {
+            q[i] = o[i];
+        }
+        n = m;
+    }
+    float u = -cc; /* sg (E.x - xe) >= u */
+    for (uint16_t i = 0; i < n; i++) {
+        float t = sg * (q[i].x - xe) - sqrtf(cc * cc - sq(q[i].y - Y));
+        u = t > u ? t : u;
+    }
+    return u < 0.0f ? -u : 0.0f;
+}
+
 /* Lanes and boustrophedon cells of sweep direction ang. */
 static int sweep(struct vigil_poly_ws *ws, float ang)
 {
@@ -533,7 +633,15 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
     e = dm > e ? dm : e;
     uint32_t n = 1;
     float step = 0.0f, y0 = 0.5f * (ylo + yhi);
-    if (2.0f * e < hgt) {
+    float nu = ceilf(hgt / ws->s), su = hgt / nu;
+    if (nu >= 2.0f && nu < (float)VIGIL_POLY_MAX_LANES && 0.5f * su >= dm) {
+        /* n = ceil(H / s) lanes H / n apart, the outer ones half that
+         * from the edges, as the merged planner spaces them */
+        n = (uint32_t)nu;
+        step = su;
+        e = 0.5f * su;
+        y0 = ylo + e;
+    } else if (2.0f * e < hgt) {
         float k = ceilf((hgt - 2.0f * e) / ws->s);
         if (!(k < (float)VIGIL_POLY_MAX_LANES)) {
             ws->why = "more lane lines than VIGIL_POLY_MAX_LANES (c too small for the area)";
@@ -589,6 +697,19 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
             i = ws->ln[i].next;
         }
         ws->cell_last[c] = i;
+    }
+    /* inset lane ends (step 1b), each from the piece as clipped */
+    for (uint16_t i = 0; i < ws->n_ln; i++) {
+        struct vigil_poly_lane *l = &ws->ln[i];
+        uint16_t k = l->lane;
+        float Y = ws->ln_y[k];
+        float hd = k > 0u ? 0.5f * (Y - ws->ln_y[k - 1u]) : Y - ylo;
+        float hu = k + 1u < n ? 0.5f * (ws->ln_y[k + 1u] - Y) : yhi - Y;
+        float cap = 0.45f * (l->x1 - l->x0);
+        float i0 = end_inset(ws, l->x0, Y, -1.0f, hd, hu);
+        float i1 = end_inset(ws, l->x1, Y, 1.0f, hd, hu);
+        l->x0 += i0 < cap ? i0 : cap;
+        l->x1 -= i1 < cap ? i1 : cap;
     }
     return 0;
 }

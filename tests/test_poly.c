@@ -348,6 +348,53 @@ static void plan_checked_and_bare(struct vigil_poly_stats *st, struct vigil_poly
     assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, sn), 0);
 }
 
+/* Inset lane ends (step 1b of poly.h): on a rectangle, turned or not, with
+ * lateral overlap, each lane stops sqrt(c^2 - (H / 2n)^2) short of F's
+ * edge at the walls it meets (n = ceil(H / s) lanes H / n apart across
+ * the height H), and nothing needs repair: the insets alone keep every
+ * sample of F within c. Before insets the lanes ran to F's edge. */
+static void lane_ends_inset(void **state)
+{
+    (void)state;
+    const float turn[2] = {0.0f, 0.3f};
+    for (int t = 0; t < 2; t++) {
+        memset(&pc, 0, sizeof pc);
+        pc.name = "inset";
+        const float w = 120.0f, hgt = 50.0f, ct = cosf(turn[t]), st = sinf(turn[t]);
+        const float corner[4][2] = {{0, 0}, {w, 0}, {w, hgt}, {0, hgt}};
+        for (uint16_t i = 0; i < 4u; i++) {
+            pc.area[i].x = 10.0f + corner[i][0] * ct - corner[i][1] * st;
+            pc.area[i].y = 20.0f + corner[i][0] * st + corner[i][1] * ct;
+        }
+        pc.n_area = 4;
+        pc.z = 10.0f;
+        pc.theta = 0.5f; /* c = 5.46 m */
+        pc.clearance = 1.0f;
+        pc.overlap = 0.3f;
+        struct vigil_poly_stats sp, sn;
+        plan_checked_and_bare(&sp, &sn);
+        assert_int_equal(sp.spurs, 0);
+        assert_int_equal(sp.bends, 0);
+        /* lanes along the long side or the short one */
+        float da = sp.angle - turn[t];
+        bool along = fabsf(cosf(da)) > 0.999f;
+        assert_true(along || fabsf(sinf(da)) > 0.999f);
+        float len = along ? w : hgt, across = along ? hgt : w;
+        float n = ceilf(across / (2.0f * sp.c * (1.0f - pc.overlap)));
+        float hb = across / (2.0f * n), inset = sqrtf(sp.c * sp.c - hb * hb);
+        float lo = INFINITY, hi = -INFINITY, ca = cosf(sp.angle), sa = sinf(sp.angle);
+        for (uint16_t i = 0; i < path.n; i++) {
+            float x = path.pt[i].x * ca + path.pt[i].y * sa;
+            lo = x < lo ? x : lo;
+            hi = x > hi ? x : hi;
+        }
+        float dm = pc.clearance + 8.0f * 1e-5f * len; /* F's edge: d = clearance + m */
+        assert_true(inset > 1.0f);
+        assert_true(hi - lo <= len - 2.0f * (dm + 0.99f * inset));
+        assert_true(hi - lo >= len - 2.0f * (dm + inset) - 0.01f);
+    }
+}
+
 /* A long sliver under an obstacle's sloped underside, along the lanes (the
  * lane below sees up to c, the one above is cut by the obstacle): one
  * spur whose tip runs along the sliver covers it. With a short crossing
@@ -633,6 +680,7 @@ int main(void)
         cmocka_unit_test(thin_wall_is_refused),
         cmocka_unit_test(deterministic_and_local_frame),
         cmocka_unit_test(named_cases),
+        cmocka_unit_test(lane_ends_inset),
         cmocka_unit_test(long_sliver_few_spurs),
         cmocka_unit_test(oblique_ends_bent),
         cmocka_unit_test(folded_candidate_loses),

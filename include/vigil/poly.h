@@ -32,7 +32,26 @@
  *     1. lanes: lines along phi at spacing <= s across the area, each
  *        clipped exactly to F (on a line, F is the area's inside intervals
  *        minus the obstacles' inside intervals minus, for each edge, the
- *        capsule of radius d around it: a convex set, so one interval);
+ *        capsule of radius d around it: a convex set, so one interval).
+ *        Across the area's height H at phi: n = ceil(H / s) lines H / n
+ *        apart, the outer ones H / 2n from the extremes (as the merged
+ *        rectangle planner spaces them), when H / 2n >= d + m; else the
+ *        outer ones at max(s / 2, d + m) and the rest evenly between.
+ *     1b. inset lane ends (the merged planner's, generalised): a lane piece
+ *        on line Y covers the band of F from Y - hd to Y + hu beside it
+ *        (half the gaps to the next lines; at the outer lines, the gap to
+ *        the extreme), so its end may stop i short of F's edge as long as
+ *        the band's part past the new end E lies within c' = 0.999 c of E.
+ *        Where exactly one edge comes within 2c + d of the end (F there is
+ *        one half-plane) or two edges meeting at a corner convex for F (a
+ *        wedge), that part is a convex polygon (band x half-planes) and its
+ *        farthest point from E a vertex V, so
+ *          i = min over V of  sqrt(c'^2 - (V.y - Y)^2) - (V.x - xe) sg
+ *        (xe the end, sg = +1 at the high end, -1 at the low end), at most
+ *        c' and 0.45 of the piece's length; i = 0 anywhere else (F wraps
+ *        around a corner there, or more edges are near). At a wall
+ *        perpendicular to the lanes i = sqrt(c'^2 - hb^2): the merged
+ *        planner's d for lanes 2 hb apart;
  *     2. boustrophedon cells (after Choset): a lane piece continues the
  *        cell of the piece on the previous lane when each is the other's
  *        only overlapping piece; otherwise a new cell starts (split/merge
