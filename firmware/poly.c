@@ -19,6 +19,11 @@ VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_CELLS_ <= 255, "cell count fits");
 
 static float sq(float a) { return a * a; }
 
+static float dist_pt(struct vigil_pt a, struct vigil_pt b)
+{
+    return sqrtf(sq(a.x - b.x) + sq(a.y - b.y));
+}
+
 /* The point of segment a-b nearest to p. */
 static struct vigil_pt closest(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b)
 {
@@ -526,99 +531,85 @@ static bool overlaps(const struct vigil_poly_lane *a, const struct vigil_poly_la
  * lane covers the band of F from Y - hd to Y + hu beside it up to its end
  * E = (xe - sg i, Y); the part of the band past E must lie within
  * c' = 0.999 c of E. Where exactly one edge comes within 2c + d of the end
- * (F there is the half-plane n . p >= n . a + d), or two edges meeting at
- * a corner convex for F (F is the wedge of both half-planes), that part is
- * the convex polygon band x half-planes, and its farthest point is a
- * vertex V: i is the largest value with (sg (V.x - xe) + i)^2 +
- * (V.y - Y)^2 <= c'^2 for every vertex, at most c' (the end point itself).
- * Anywhere else (a corner F wraps around, more edges near) it is 0. */
+ * (F there is a half-plane) or two edges meeting at a corner convex for F
+ * (a wedge), that part is convex, and its farthest point from E a vertex:
+ * the far end of F on a band line, or the wedge's corner. In x' = sg (x -
+ * xe), y' = y - Y each half-plane is A x' + B y' >= C. */
 static float end_inset(const struct vigil_poly_ws *ws, float xe, float Y, float sg, float hd,
                        float hu)
 {
-    float c = ws->c, cc = 0.999f * c, rr = sq(2.0f * c + ws->d);
+    float c = ws->c, cc = 0.999f * c, r = 2.0f * c + ws->d;
     if (!(hd < cc && hu < cc)) {
         return 0.0f;
     }
     struct vigil_pt e0 = {xe, Y}, g = unrot(ws, xe, Y);
-    float hp[2][3]; /* F's side of edge k: hp[k][0] x + hp[k][1] y >= hp[k][2] */
-    uint16_t nh = 0, ea[2] = {0, 0}, eb[2] = {0, 0};
+    float A[2] = {0.0f, 0.0f}, B[2] = {0.0f, 0.0f}, C[2] = {0.0f, 0.0f};
+    uint16_t nh = 0, at[2] = {0, 0};
     for (uint16_t p = 0; p < ws->n_poly; p++) {
         const float *b = ws->bb[p];
-        float r = 2.0f * c + ws->d;
         if (g.x < b[0] - r || g.x > b[2] + r || g.y < b[1] - r || g.y > b[3] + r) {
             continue;
         }
         uint16_t lo = ws->first[p], hi = ws->first[p + 1];
         uint16_t j = (uint16_t)(hi - 1u);
         for (uint16_t i = lo; i < hi; j = i++) {
-            struct vigil_pt a = ws->r[j], bb = ws->r[i];
-            if (!(pt_seg_d2(e0, a, bb) < rr)) {
+            struct vigil_pt a = ws->r[j], q = ws->r[i];
+            if (!(pt_seg_d2(e0, a, q) < r * r)) {
                 continue;
             }
             if (nh == 2u) {
                 return 0.0f;
             }
-            float ex = bb.x - a.x, ey = bb.y - a.y, l = sqrtf(ex * ex + ey * ey);
-            float f = p == 0u ? 1.0f / l : -1.0f / l; /* into F: left of the area's
-                                                         edges, right of an obstacle's */
-            hp[nh][0] = -ey * f;
-            hp[nh][1] = ex * f;
-            hp[nh][2] = hp[nh][0] * a.x + hp[nh][1] * a.y + ws->d;
-            ea[nh] = j;
-            eb[nh] = i;
-            nh++;
+            /* the side of F: left of the area's edges (CCW), right of an
+             * obstacle's; n . (x - a) >= d with n the unit normal */
+            float f = (p == 0u ? 1.0f : -1.0f) / dist_pt(a, q);
+            float nx = (a.y - q.y) * f, ny = (q.x - a.x) * f;
+            A[nh] = nx * sg;
+            B[nh] = ny;
+            C[nh] = nx * (a.x - xe) + ny * (a.y - Y) + ws->d;
+            at[nh++] = i;
         }
+        /* two edges: consecutive (edge f ends where edge 1 - f starts) and
+         * the corner convex for F: cross(n_f, n_(1-f)) > 0 on the area,
+         * < 0 on an obstacle (F lies on its outside) */
         if (nh == 2u) {
-            /* two edges: consecutive, and the corner convex for F */
-            uint16_t k = eb[0] == ea[1] ? 0u : (eb[1] == ea[0] ? 1u : 2u);
-            if (k == 2u) {
+            int f = at[1] == (at[0] + 1u == hi ? lo : at[0] + 1u)   ? 0
+                    : at[0] == (at[1] + 1u == hi ? lo : at[1] + 1u) ? 1
+                                                                    : -1;
+            float cr = (A[0] * B[1] - B[0] * A[1]) * sg * (f == 0 ? 1.0f : -1.0f);
+            if (f < 0 || !(p == 0u ? cr > 0.0f : cr < 0.0f)) {
                 return 0.0f;
             }
-            float o = orient(ws->r[ea[k]], ws->r[eb[k]], ws->r[eb[1u - k]]);
-            if (!(p == 0u ? o > 0.0f : o < 0.0f)) {
-                return 0.0f;
-            }
         }
     }
-    if (nh == 0u) {
-        return 0.0f;
-    }
-    /* the band [xe - 2c sg, xe + 3c sg] x [Y - hd, Y + hu] clipped to the
-     * half-planes (Sutherland-Hodgman; a convex clip adds a vertex at
-     * most) */
-    struct vigil_pt q[8], o[8];
-    float xa = xe - 2.0f * c * sg, xb = xe + 3.0f * c * sg;
-    q[0].x = q[3].x = xa;
-    q[1].x = q[2].x = xb;
-    q[0].y = q[1].y = Y - hd;
-    q[2].y = q[3].y = Y + hu;
-    uint16_t n = 4;
-    for (uint16_t k = 0; k < nh; k++) {
-        uint16_t m = 0;
-        for (uint16_t i = 0; i < n; i++) {
-            struct vigil_pt a = q[i], b = q[(i + 1u) % n];
-            float fa = hp[k][0] * a.x + hp[k][1] * a.y - hp[k][2];
-            float fb = hp[k][0] * b.x + hp[k][1] * b.y - hp[k][2];
-            if (fa >= 0.0f) {
-                o[m++] = a;
-            }
-            if ((fa >= 0.0f) != (fb >= 0.0f)) {
-                float t = fa / (fa - fb);
-                o[m].x = a.x + t * (b.x - a.x);
-                o[m++].y = a.y + t * (b.y - a.y);
+    float u = -cc; /* the end point itself: sg (E.x - xe) >= -c' */
+    for (uint16_t k = 0; k < 2u && nh > 0u; k++) {
+        float yb = k ? hu : -hd, lo = -INFINITY, hi = INFINITY;
+        for (uint16_t m = 0; m < nh; m++) {
+            float rhs = C[m] - B[m] * yb;
+            if (A[m] < 0.0f) {
+                hi = fminf(hi, rhs / A[m]);
+            } else if (A[m] > 0.0f) {
+                lo = fmaxf(lo, rhs / A[m]);
+            } else if (rhs > 0.0f) {
+                hi = -INFINITY; /* the band line misses F */
             }
         }
-        for (uint16_t i = 0; i < m; i++) {
-            q[i] = o[i];
+        if (!(hi < INFINITY)) {
+            return 0.0f; /* F runs on along the band line */
         }
-        n = m;
+        if (lo <= hi) {
+            u = fmaxf(u, hi - sqrtf(cc * cc - yb * yb));
+        }
     }
-    float u = -cc; /* sg (E.x - xe) >= u */
-    for (uint16_t i = 0; i < n; i++) {
-        float t = sg * (q[i].x - xe) - sqrtf(cc * cc - sq(q[i].y - Y));
-        u = t > u ? t : u;
+    if (nh == 2u) { /* the wedge's corner, when inside the band */
+        float det = A[0] * B[1] - A[1] * B[0];
+        float x = (C[0] * B[1] - C[1] * B[0]) / det, y = (A[0] * C[1] - A[1] * C[0]) / det;
+        if (y >= -hd && y <= hu) {
+            u = fmaxf(u, x - sqrtf(cc * cc - y * y));
+        }
     }
-    return u < 0.0f ? -u : 0.0f;
+    return nh > 0u && u < 0.0f ? -u : 0.0f;
 }
 
 /* Lanes and boustrophedon cells of sweep direction ang. */
@@ -738,10 +729,6 @@ static int push(struct vigil_poly_ws *ws, struct vigil_pt p)
     return rc;
 }
 
-static float dist_pt(struct vigil_pt a, struct vigil_pt b)
-{
-    return sqrtf(sq(a.x - b.x) + sq(a.y - b.y));
-}
 
 /* Shortest route p -> q through the corner nodes; the inner nodes are left
  * in ws->prv chain from q (index N + 1) back to p (index N). Returns the
