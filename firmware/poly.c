@@ -1075,21 +1075,30 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     return 0;
 }
 
+/* The least squared distance from g to tour edges idx[0 .. n) (idx NULL:
+ * every edge), from best on, stopping once it is <= stop; *hit gets the
+ * edge that gave it. */
+static float near_d2(const struct vigil_poly_ws *ws, struct vigil_pt g, const uint16_t *idx,
+                     uint16_t n, float stop, float best, uint16_t *hit)
+{
+    n = idx != NULL ? n : (ws->n_t > 0u ? (uint16_t)(ws->n_t - 1u) : 0u);
+    for (uint16_t k = 0; k < n && best > stop; k++) {
+        uint16_t i = idx != NULL ? idx[k] : k;
+        float d2 = pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
+        if (d2 < best) {
+            best = d2;
+            *hit = i;
+        }
+    }
+    return best;
+}
+
 /* Is x within c of the tour? */
 static bool covered(const struct vigil_poly_ws *ws, struct vigil_pt x)
 {
-    float c = ws->c, c2 = c * c;
-    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
-        struct vigil_pt a = ws->t[i], b = ws->t[i + 1u];
-        if ((a.x < b.x ? a.x : b.x) - c > x.x || (a.x > b.x ? a.x : b.x) + c < x.x ||
-            (a.y < b.y ? a.y : b.y) - c > x.y || (a.y > b.y ? a.y : b.y) + c < x.y) {
-            continue; /* boxes c apart */
-        }
-        if (pt_seg_d2(x, a, b) <= c2) {
-            return true;
-        }
-    }
-    return false;
+    uint16_t k;
+    float c2 = ws->c * ws->c;
+    return near_d2(ws, x, NULL, 0, c2, INFINITY, &k) <= c2;
 }
 
 static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
@@ -1278,18 +1287,18 @@ static uint16_t row_list(struct vigil_poly_ws *ws, float Y)
     return n;
 }
 
-/* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
- * sweep() (rows along the lanes, so a row meets few segments). */
+/* L of the tour ws->t. */
 static float tour_len(const struct vigil_poly_ws *ws)
 {
-    float l = 0.0f;
-    for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
-        l += sqrtf(sq(ws->t[i + 1u].x - ws->t[i].x) + sq(ws->t[i + 1u].y - ws->t[i].y));
-    }
+    float l;
+    uint16_t k;
+    (void)measure(ws, ws->t, ws->n_t, &l, &k);
     return l;
 }
 
-/* Returns 0, a code, or 1 when the repaired tour cannot cost less than
+/* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
+ * sweep() (rows along the lanes, so a row meets few segments).
+ * Returns 0, a code, or 1 when the repaired tour cannot cost less than
  * limit: L / v + k x the tour's turns before repair is a lower bound of
  * its time cost (spurs and bends only lengthen it and add turns). */
 static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16_t *bends,
@@ -1334,15 +1343,7 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
             if (hit + 1u < ws->n_t && pt_seg_d2(g, ws->t[hit], ws->t[hit + 1u]) <= c2) {
                 continue;
             }
-            float best = INFINITY;
-            for (uint16_t k = 0; k < nr && best > c2; k++) {
-                uint16_t i = ws->row[k];
-                float d2 = pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
-                if (d2 < best) {
-                    best = d2;
-                    hit = i;
-                }
-            }
+            float best = near_d2(ws, g, ws->row, nr, c2, INFINITY, &hit);
             if (best <= c2) {
                 continue;
             }
@@ -1352,13 +1353,7 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                 continue;
             }
             /* the nearest point q of the whole path */
-            for (uint16_t i = 0; i + 1u < ws->n_t; i++) {
-                float d2 = pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
-                if (d2 < best) {
-                    best = d2;
-                    hit = i;
-                }
-            }
+            (void)near_d2(ws, g, NULL, 0, -1.0f, best, &hit);
             struct vigil_pt a = ws->t[hit], b = ws->t[hit + 1u];
             struct vigil_pt q = closest(g, a, b);
             /* a spur from q costs about 2 |qg| and four turns; from an end
@@ -1381,12 +1376,8 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                     break;
                 }
                 struct vigil_pt g2 = unrot(ws, X2, Y);
-                float b2 = INFINITY;
-                for (uint16_t k = 0; k < nr && b2 > c2; k++) {
-                    float d2 = pt_seg_d2(g2, ws->t[ws->row[k]], ws->t[ws->row[k] + 1u]);
-                    b2 = d2 < b2 ? d2 : b2;
-                }
-                if (b2 <= c2) {
+                uint16_t k2;
+                if (near_d2(ws, g2, ws->row, nr, c2, INFINITY, &k2) <= c2) {
                     break;
                 }
                 ge = g2;
