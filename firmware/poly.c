@@ -995,7 +995,8 @@ static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, u
  * row) differs from g, the tip is g -> ge first (halved twice while it
  * does not fit or folds); else g1, g2 = g -+ w n (n the leg's normal), or
  * one of them g itself; w = c / 4, else c / 8: the first tip in F.
- * Returns 1 when no such spur fits in F. */
+ * Returns 1 when no such spur fits in F, VIGIL_ERR_INFEASIBLE when no
+ * route reaches g (a part of F apart from the rest: one lane lines miss). */
 /* Heading change at v on a -> v -> b within 3 degrees of 180 (a fold). */
 static bool folds(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
 {
@@ -1022,7 +1023,9 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     if (!seg_free(ws, q, g)) {
         nr = route(ws, q, g);
         if (nr < 0) {
-            return 1; /* not reachable */
+            /* F is split: g lies in a part no lane reaches (poly.h) */
+            ws->why = "open space split by a passage narrower than 2 clearance";
+            return VIGIL_ERR_INFEASIBLE;
         }
     }
     struct vigil_pt f = nr > 0 ? ws->node[ws->prv[ws->n_node + 1u]] : q;

@@ -9,13 +9,16 @@
 #include "poly_cases.h"
 
 /* Random layouts planned and checked per run: every TEST_POLY_STRIDE-th
- * of the 24 from TEST_POLY_FIRST, all of them by default on the host and
+ * of the first TEST_POLY_RANDOM (24; a longer campaign on the host:
+ * EXTRA_CFLAGS=-DTEST_POLY_RANDOM=600u) from TEST_POLY_FIRST, all of them by default on the host and
  * on the Cortex-M4 (make test-target). On the M4 every double of the
  * checks below is emulated in software and the suite runs against
  * QEMU_TIMEOUT: EXTRA_CFLAGS="-DTEST_POLY_FIRST=2 -DTEST_POLY_STRIDE=5"
  * (layouts 2, 7, 12, 17, 22; 17 and 22 once folded on the M4 only) makes
  * it lighter there without changing what each layout is checked for. */
+#ifndef TEST_POLY_RANDOM
 #define TEST_POLY_RANDOM 24u
+#endif
 #ifndef TEST_POLY_FIRST
 #define TEST_POLY_FIRST 0u
 #endif
@@ -324,9 +327,11 @@ static void random_layouts(void **state)
         planned++;
         check_closed(&path);
         char nm[24] = "random";
-        nm[6] = (char)('0' + k / 10u % 10u);
-        nm[7] = (char)('0' + k % 10u);
-        nm[8] = '\0';
+        nm[6] = (char)('0' + k / 100u % 10u);
+        nm[7] = (char)('0' + k / 10u % 10u);
+        nm[8] = (char)('0' + k % 10u);
+        nm[9] = '\0';
+        pc.name = nm; /* every check's message names the layout */
         check_no_fold(nm, &path);
         check_segments(&pc, &path, &st);
         (void)check_coverage(&pc, &path, &st);
@@ -463,6 +468,26 @@ static void clearance_kept(void **state)
     pc_named(0, &pc);
     pc.clearance = 4.0f;
     plan_and_check(&pc);
+}
+
+/* Random layout 141: three obstacles and the area's edge close off a
+ * pocket of F (every gap under 2 clearance) that no lane line crosses.
+ * The repair cannot route to its samples: the plan is refused with the
+ * cause, where it used to come back with some 140 m^2 of F silently
+ * unreached (and the unrepaired plan still counts them as uncovered). */
+static void sealed_pocket_refused(void **state)
+{
+    (void)state;
+    pc_random(141u, &pc);
+    struct vigil_poly_cfg cfg = pc_cfg(&pc);
+    struct vigil_poly_stats st;
+    path.n = 7u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
+    assert_string_equal(vigil_poly_why(&ws), "open space split by a passage narrower than 2 clearance");
+    assert_int_equal(path.n, 7u); /* untouched */
+    cfg.no_repair = 1u;
+    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
+    assert_true(st.a_uncov > 100.0f);
 }
 
 static void deterministic_and_local_frame(void **state)
@@ -685,6 +710,7 @@ int main(void)
         cmocka_unit_test(oblique_ends_bent),
         cmocka_unit_test(folded_candidate_loses),
         cmocka_unit_test(clearance_kept),
+        cmocka_unit_test(sealed_pocket_refused),
         cmocka_unit_test(random_layouts),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -101,8 +101,10 @@
  *      with |g1 g2| = c / 2, or from or to g with c / 4; then c / 4 and
  *      c / 8: the first that lies in F). So the spur is a thin triangle
  *      and never an out-and-back. Spurs only add to the path, so
- *      what was covered stays covered. Samples the path cannot reach (F
- *      not connected there, or no tip fits) count as uncovered.
+ *      what was covered stays covered. A sample no route reaches lies
+ *      in a part of F apart from the rest that no lane line happened to
+ *      cross: the plan is refused (INFEASIBLE, as below). Samples where
+ *      no tip fits count as uncovered.
  *      Lane-end bend (the slivers beside lane ends at an oblique edge:
  *      lanes s apart and flown back and forth leave every second lane gap
  *      without a connector, and a sliver where s > c (1 + sin alpha),
@@ -145,8 +147,9 @@
  *   levels, 4 points per level pair: exact when obstacle edges do not
  *   cross inside the area).
  *
- * Coverage guarantee, with clearance: every sample point of F (grid h) in
- * the part of F the path reaches is within c of the path; so every point
+ * Coverage guarantee, with clearance: every sample point of F (grid h)
+ * is within c of the path, but for those where no spur tip fits (counted
+ * in stats.a_uncov); so every point
  * of F at least h from F's boundary is within c + h / sqrt(2) of it.
  * What clearance forbids: open points (inside the area, outside the
  * obstacles) farther than c from F can never be seen; stats.a_uncov is
@@ -154,7 +157,8 @@
  * (samples x h^2), which includes them, and passages narrower than 2 d.
  * Where open space narrows below 2 d it is not flown; the far side is
  * reached around it when F connects it, otherwise the plan is refused
- * (INFEASIBLE, "open space split by a passage narrower than 2 clearance").
+ * (INFEASIBLE, "open space split by a passage narrower than 2 clearance"),
+ * also when the far side is too small for a lane (found by the repair).
  *
  * Determinism: fixed iteration order, no randomness: equal inputs give
  * bit-identical paths on one build.
