@@ -260,14 +260,15 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
  * raised (four decimals, 0.1 s). A change that plans worse fails; one that
  * trades Q for T records both anew and says so (the repair's bends: city
  * block Q 0.7192 -> 0.7179 for T 998.8 -> 940.0 s, L-field 0.8627 ->
- * 0.8613 for 1122.2 -> 1120.7 s). Raised with inset lane ends and the
- * merged planner's lane spacing: better in both on every row. */
+ * 0.8613 for 1122.2 -> 1120.7 s). Raised with inset lane ends, the
+ * merged planner's lane spacing and 5 refined directions, 10 repaired
+ * candidates: better in both on every row. */
 static const struct {
     const char *name;
     double q, t;
 } floor_[N_CASES] = {
     {"cityblock", 0.7195, 929.6}, {"lfield", 0.8664, 1115.1}, {"star", 0.6829, 669.8},
-    {"urban6poly", 0.5686, 308.4}, {"random", 0.7228, 565.9},
+    {"urban6poly", 0.6037, 293.2}, {"random", 0.7236, 564.2},
 };
 
 static int table(const char *host, const char *tgt, int gate)

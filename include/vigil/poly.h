@@ -179,9 +179,9 @@ extern "C" {
  * VIGIL_POLY_REFINE directions whose first-cell tour came out best; every
  * other direction is toured from the first cell only. */
 #define VIGIL_POLY_STARTS 3
-#define VIGIL_POLY_REFINE 3
+#define VIGIL_POLY_REFINE 5
 /* Tours (best before repair, one per direction) repaired and compared. */
-#define VIGIL_POLY_REPAIRS 8
+#define VIGIL_POLY_REPAIRS 10
 /* Lane-end bends per repaired tour, at most (stats.bends; past it the
  * repair adds spurs only), and the steps of h a bend's extension follows
  * an uncovered run. */
