@@ -254,19 +254,16 @@ int vigil_poly_check(const struct vigil_pt *p, uint16_t n, const char **why)
 
 /* ---- input preparation --------------------------------------------------- */
 
-/* The reason a polygon is refused, with which polygon it is: [obstacle]
- * [VIGIL_ERR_POLY_FEW - code] (the four codes are consecutive). */
-static const char *const poly_why[2][4] = {
-    {"area: fewer than 3 vertices", "area: two vertices coincide",
-     "area: self-intersecting (edges cross or touch)",
-     "area: zero area (thinner than the tolerance)"},
-    {"obstacle: fewer than 3 vertices", "obstacle: two vertices coincide",
-     "obstacle: self-intersecting (edges cross or touch)",
-     "obstacle: zero area (thinner than the tolerance)"}};
-VIGIL_STATIC_ASSERT(VIGIL_ERR_POLY_DUP == VIGIL_ERR_POLY_FEW - 1 &&
-                        VIGIL_ERR_POLY_SELF == VIGIL_ERR_POLY_FEW - 2 &&
-                        VIGIL_ERR_POLY_AREA == VIGIL_ERR_POLY_FEW - 3,
-                    "polygon codes consecutive");
+/* Append text t to ws->msg at m (always terminated, cut at its size);
+ * returns the new length. */
+static uint16_t put(struct vigil_poly_ws *ws, uint16_t m, const char *t)
+{
+    for (; *t != '\0' && m + 1u < sizeof ws->msg; t++) {
+        ws->msg[m++] = *t;
+    }
+    ws->msg[m] = '\0';
+    return m;
+}
 
 /* Copy polygon p (n vertices, 3 .. VIGIL_POLY_MAX_VERTS, finite, room in
  * ws->v: prepare() checked) into ws->v in the local frame, CCW; obst: 0
@@ -290,9 +287,14 @@ static int add_poly(struct vigil_poly_ws *ws, const struct vigil_pt *p,
     float a2 = 0.0f;
     struct vigil_pt zero = {0.0f, 0.0f};
     int rc = check_poly(q, n, zero, ws->tol, &a2, &w);
-    if (rc != 0) {
-        int k = VIGIL_ERR_POLY_FEW - rc;
-        ws->why = k >= 0 && k < 4 ? poly_why[obst][k] : w;
+    if (rc != 0) { /* "area: why" or "obstacle i: why", i as in cfg.obst_n */
+        uint16_t k = (uint16_t)(ws->n_poly - 1u);
+        char num[5] = {(char)('0' + k / 100u), (char)('0' + k / 10u % 10u),
+                       (char)('0' + k % 10u), ':', '\0'};
+        uint16_t m = put(ws, 0, obst ? "obstacle " : "area: ");
+        m = obst ? put(ws, m, num + (k >= 100u ? 0 : (k >= 10u ? 1 : 2))) : m;
+        (void)put(ws, obst ? put(ws, m, " ") : m, w);
+        ws->why = ws->msg;
         return rc;
     }
     if (a2 < 0.0f) { /* make it counter-clockwise */

@@ -604,12 +604,12 @@ static void bad_inputs(void **state)
     static struct vigil_pt bow[4] = {{0, 0}, {100, 100}, {100, 0}, {0, 60}};
     b.area = bow;
     b.n_area = 4;
-    expect(&b, VIGIL_ERR_POLY_SELF, "area: self-intersecting (edges cross or touch)");
+    expect(&b, VIGIL_ERR_POLY_SELF, "area: two edges cross or touch");
     /* collinear: zero area */
     static struct vigil_pt flat[3] = {{0, 0}, {50, 0}, {100, 1e-4f}};
     b.area = flat;
     b.n_area = 3;
-    expect(&b, VIGIL_ERR_POLY_AREA, "area: zero area (thinner than the tolerance)");
+    expect(&b, VIGIL_ERR_POLY_AREA, "area: area below tolerance x half the perimeter");
     /* non-finite */
     static struct vigil_pt nan_a[4] = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
     nan_a[2].x = NAN;
@@ -643,19 +643,35 @@ static void bad_inputs(void **state)
     b.obst = bow;
     b.obst_n = &n4;
     b.n_obst = 1;
-    expect(&b, VIGIL_ERR_POLY_SELF, "obstacle: self-intersecting (edges cross or touch)");
+    expect(&b, VIGIL_ERR_POLY_SELF, "obstacle 0: two edges cross or touch");
     b.obst = dup;
-    expect(&b, VIGIL_ERR_POLY_DUP, "obstacle: two vertices coincide");
+    expect(&b, VIGIL_ERR_POLY_DUP, "obstacle 0: two vertices coincide");
     b.obst = flat;
     b.obst_n = &n3;
-    expect(&b, VIGIL_ERR_POLY_AREA, "obstacle: zero area (thinner than the tolerance)");
+    expect(&b, VIGIL_ERR_POLY_AREA, "obstacle 0: area below tolerance x half the perimeter");
     b.obst_n = &n4;
     b.obst = nan_a;
     expect(&b, VIGIL_ERR_NONFINITE, "obstacle: non-finite vertex");
     static uint16_t n2 = 2;
     b.obst = dup;
     b.obst_n = &n2;
-    expect(&b, VIGIL_ERR_POLY_FEW, "obstacle: fewer than 3 vertices");
+    expect(&b, VIGIL_ERR_POLY_FEW, "obstacle 0: fewer than 3 vertices");
+    /* the text names which obstacle: the twelfth of twelve folds back */
+    static struct vigil_pt row[12 * 4];
+    static uint16_t row_n[12];
+    for (uint16_t i = 0; i < 12u; i++) {
+        const float x = 5.0f + 7.0f * (float)i;
+        const struct vigil_pt box[4] = {{x, 40}, {x + 3, 40}, {x + 3, 45}, {x, 45}};
+        for (uint16_t k = 0; k < 4u; k++) {
+            row[4u * i + k] = box[k];
+        }
+        row_n[i] = 4;
+    }
+    row[4u * 11u + 2u] = row[4u * 11u]; /* (x, 40) twice */
+    b.obst = row;
+    b.obst_n = row_n;
+    b.n_obst = 12;
+    expect(&b, VIGIL_ERR_POLY_DUP, "obstacle 11: two vertices coincide");
     /* ranges */
     b = cfg;
     b.overlap = 0.95f;

@@ -293,6 +293,7 @@ struct vigil_poly_ws {
     uint32_t ring[16];                           /* repair: uncovered samples
                                                     of the last 16 rows    */
     const char *why;
+    char msg[64];                                /* why, when composed      */
 };
 
 /* ---- planning ------------------------------------------------------------ */
@@ -317,7 +318,8 @@ struct vigil_poly_ws {
  *                         path vertices
  *   VIGIL_ERR_INFEASIBLE  c(z) = 0, no point of the area is flyable at
  *                         this clearance, or the flyable set is split
- * vigil_poly_why(ws) names the exact cause, the polygon and the limit. */
+ * vigil_poly_why(ws) names the exact cause, the polygon ("area: ..." or
+ * "obstacle i: ...", i counted from 0 as in cfg.obst_n) and the limit. */
 VIGIL_CHECK int vigil_poly_plan(const struct vigil_poly_cfg *cfg,
                                 struct vigil_poly_ws *ws,
                                 struct vigil_path *out,
