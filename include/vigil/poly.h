@@ -102,9 +102,10 @@
  *      c / 8: the first that lies in F). So the spur is a thin triangle
  *      and never an out-and-back. Spurs only add to the path, so
  *      what was covered stays covered. A sample no route reaches lies
- *      in a part of F apart from the rest that no lane line happened to
- *      cross: the plan is refused (INFEASIBLE, as below). Samples where
- *      no tip fits count as uncovered.
+ *      in a part of F cut off from the rest that no lane line crosses and
+ *      the path does not see all of: that candidate is dropped, and when
+ *      every one is, the plan is refused (INFEASIBLE, as below). Samples
+ *      where no tip fits count as uncovered.
  *      Lane-end bend (the slivers beside lane ends at an oblique edge:
  *      lanes s apart and flown back and forth leave every second lane gap
  *      without a connector, and a sliver where s > c (1 + sin alpha),
