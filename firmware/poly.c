@@ -731,7 +731,6 @@ static int push(struct vigil_poly_ws *ws, struct vigil_pt p)
     return rc;
 }
 
-
 /* Shortest route p -> q through the corner nodes; the inner nodes are left
  * in ws->prv chain from q (index N + 1) back to p (index N). Returns the
  * number of inner nodes, or -1 when q cannot be reached. A* (the straight
@@ -998,7 +997,7 @@ static float measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, u
  * does not fit or folds); else g1, g2 = g -+ w n (n the leg's normal), or
  * one of them g itself; w = c / 4, else c / 8: the first tip in F.
  * Returns 1 when no such spur fits in F, VIGIL_ERR_INFEASIBLE when no
- * route reaches g (a part of F apart from the rest: one lane lines miss). */
+ * route reaches g (g lies in a part of F cut off from the rest). */
 /* Heading change at v on a -> v -> b within 3 degrees of 180 (a fold). */
 static bool folds(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b)
 {
@@ -1025,7 +1024,7 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
     if (!seg_free(ws, q, g)) {
         nr = route(ws, q, g);
         if (nr < 0) {
-            /* F is split: g lies in a part no lane reaches (poly.h) */
+            /* F is split: g lies in a part the path cannot reach */
             ws->why = "open space split by a passage narrower than 2 clearance";
             return VIGIL_ERR_INFEASIBLE;
         }

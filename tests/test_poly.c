@@ -10,10 +10,10 @@
 
 /* Random layouts planned and checked per run: every TEST_POLY_STRIDE-th
  * of the first TEST_POLY_RANDOM (24; a longer campaign on the host:
- * EXTRA_CFLAGS=-DTEST_POLY_RANDOM=600u) from TEST_POLY_FIRST, all of them by default on the host and
- * on the Cortex-M4 (make test-target). On the M4 every double of the
- * checks below is emulated in software and the suite runs against
- * QEMU_TIMEOUT: EXTRA_CFLAGS="-DTEST_POLY_FIRST=2 -DTEST_POLY_STRIDE=5"
+ * EXTRA_CFLAGS=-DTEST_POLY_RANDOM=600u) from TEST_POLY_FIRST, all of them
+ * by default on the host and on the Cortex-M4 (make test-target). On the
+ * M4 every double of the checks below is emulated in software and the
+ * suite runs against QEMU_TIMEOUT: EXTRA_CFLAGS="-DTEST_POLY_FIRST=2 -DTEST_POLY_STRIDE=5"
  * (layouts 2, 7, 12, 17, 22; 17 and 22 once folded on the M4 only) makes
  * it lighter there without changing what each layout is checked for. */
 #ifndef TEST_POLY_RANDOM
