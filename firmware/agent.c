@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * One UAV's mission logic (see vigil/agent.h): path tracking, patrol rules,
  * information fusion and the radio protocol.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 #include "vigil/err.h"
 
 const char *vigil_strerror(int err)

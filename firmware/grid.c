@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Real-time grid search (seed 001, Algorithms 1-5); see vigil/grid.h for the
  * reconstruction, the beyond-paper chooser and the fusion rules. */
 #include "vigil/grid.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* COBS + length + CRC-32 framing; see vigil/link.h. */
 #include "vigil/link.h"
 #include "vigil/err.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Polyline with arc-length parametrisation (see vigil/path.h).
  */

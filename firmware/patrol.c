@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Distributed patrolling with one-to-one segment division.
  * The reconstruction of Algorithms 1 and 2 and every choice the paper

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * patrol_meet.h - internal to the core (not installed): the division step
  * of the patrol module without the validation, for the agent, which has

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * wire.c - frame envelope, CRC-32C, SipHash-2-4, replay window, BEACON.
  *
@@ -16,7 +17,7 @@
  *   v2 += v3; v3 <<<= 16; v3 ^= v2;
  *   v0 += v3; v3 <<<= 21; v3 ^= v0;
  *   v2 += v1; v1 <<<= 17; v1 ^= v2; v2 <<<= 32.
- * Checked against the paper's appendix vector in tests/test_wire.c.
+ * Checked against the paper's appendix vector in tests/core/test_wire.c.
  *
  * CRC-32C is computed four bits at a time from a 16-entry const table
  * (64 bytes of flash, two lookups per byte): a compromise between the

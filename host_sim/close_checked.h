@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/close_checked.h - one checked fclose for the host programs
+ * host_sim/close_checked.h - one checked fclose for the host programs
  * (vigil-sim, bench_poly, plot_plan): a write that failed, which on a full
  * disk often shows only at the flush, is reported with the file's name.
  */

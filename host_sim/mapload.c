@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Moving AI .map parser; see mapload.h. Two passes: validate everything,
  * then write the caller's outputs, so a failure leaves them untouched. */
 #include "mapload.h"

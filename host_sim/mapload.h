@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/mapload.h - Moving AI grid map (.map) parser for host tools and
+ * host_sim/mapload.h - Moving AI grid map (.map) parser for host tools and
  * tests. libc only, parses from a memory buffer (so its tests also run on
  * the target), never allocates.
  *

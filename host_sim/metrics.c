@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/metrics.c - idleness, segment and partition errors; see metrics.h. */
 #include "metrics.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/metrics.h - the measures of DESIGN.md "Metrics".
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/output.c - summary, results and CSV files; see output.h. */
 #include "output.h"
 
@@ -397,7 +398,7 @@ static void write_info(const struct world *w, const char *mode, FILE *f)
                     w->in[k].t_detect, w->u[i].t_know[k]);
 }
 
-/* -- swarm.gif: swarm.txt and intruders.csv for tools/plot_swarm.sh, and
+/* -- swarm.gif: swarm.txt and intruders.csv for tools/plot/plot_swarm.sh, and
  * one summary line saying how the animation is sampled (output.h). */
 static int write_anim(const struct world *c, const char *dir, FILE *f)
 {

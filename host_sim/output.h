@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/output.h - files a run leaves in out/<scenario>/:
  *   summary.txt       the summary (also printed)
@@ -10,7 +11,7 @@
  *   info.csv          per UAV and intruder: when it knew (coop, baseline)
  *   path.csv, obstacles.csv, heatmap.csv   for the map figures
  *   vigil.lcmlog      LCM event log (lcm-logplayer replays it)
- *   swarm.txt, intruders.csv   what tools/plot_swarm.sh needs for swarm.gif
+ *   swarm.txt, intruders.csv   what tools/plot/plot_swarm.sh needs for swarm.gif
  *                     (below)
  * Nothing in them depends on the wall clock; wallclock.txt holds the only
  * wall-clock numbers of a run.
@@ -21,7 +22,7 @@
 #include <stdio.h>
 #include "world.h"
 
-/* -- swarm.gif (tools/plot_swarm.sh): the run animated, one frame every
+/* -- swarm.gif (tools/plot/plot_swarm.sh): the run animated, one frame every
  * frame_every s of simulated time, frame_every the smallest multiple of
  * the sample period that keeps the frames at or under SIM_GIF_MAX_FRAMES
  * (the summary says which period was used). swarm.txt holds that and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/prof.h - a cheap cycle counter for bench-sim's time split (core
  * against harness). On x86-64 it reads the time-stamp counter (constant

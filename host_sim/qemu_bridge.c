@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/qemu_bridge.c - emulated UAVs on qemu-system-arm; see qemu_bridge.h. */
 #define _GNU_SOURCE
 #include "qemu_bridge.h"
@@ -15,7 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../firmware/target/uav_proto.h"
+#include "uav_proto.h"
 #include "vigil/err.h"
 #include "vigil/link.h"
 

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/qemu_bridge.h - emulated UAVs: the flight image
- * (firmware/target/uav_image.c) on qemu-system-arm (mps2-an386), one
+ * (firmware/target/flight/uav_image.c) on qemu-system-arm (mps2-an386), one
  * emulator per UAV, standing where an in-process agent stands.
  *
  * The bridge launches the emulator with its UART0 on a socket pair, speaks
- * the image's messages (firmware/target/uav_proto.h) in link frames
+ * the image's messages (firmware/target/flight/uav_proto.h) in link frames
  * (vigil/link.h) and turns the world's tick into a tick request: the
  * commands, the frames heard, the detection and the pose go in; the
  * verdicts, the setpoint, the view and the frames to send come out. A

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/radio.c - distance-gated radio medium; see radio.h. */
 #include "radio.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/radio.h - the radio medium: distance gating (eq. 6: i hears j
  * iff |p_i - p_j| <= Rcomm, 3-D) with faults, and a uniform-grid spatial

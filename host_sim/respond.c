@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/respond.c - responders in the harness: the record of each
  * event's life cycle, the responders' leave and rejoin as disturbances,

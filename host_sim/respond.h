@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/respond.h - the harness side of responding to events (issue 13;
  * the core side is "Responding to events" in include/vigil/agent.h).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/scenario.c - INI scenario parser; see scenario.h. */
 #include "scenario.h"
 
@@ -16,7 +17,7 @@
 #include "vigil/poly.h"
 #include "vigil/rng.h" /* -- sweep: [team] */
 #include "radio.h" /* the radio models' defaults (macros only) */
-#include "../tools/mapload.h"
+#include "mapload.h"
 
 enum { SEC_NONE, SEC_WORLD, SEC_AREA, SEC_AGENT, SEC_RADIO, SEC_METRICS,
        SEC_UAV, SEC_EVENT, SEC_GRID,
@@ -896,7 +897,7 @@ static long read_file(const char *path, char *buf, size_t cap)
     return (long)n;
 }
 
-/* The [grid] map file, through the one Moving AI loader (tools/mapload.c),
+/* The [grid] map file, through the one Moving AI loader (host_sim/mapload.c),
  * within the firmware's grid limits. */
 static int load_map(struct pctx *c)
 {

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/scenario.h - scenario files of the swarm harness (INI).
  *
@@ -180,7 +181,7 @@ struct sim_scenario {
     int n_opoly, n_opoly_pts, line_opoly;
 
     /* -- [output]: optional products of a run (output.h) */
-    int gif;                 /* 1 (default): tools/plot_sim.sh draws swarm.gif */
+    int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
     /* -- end [output] */
     /* -- sweep: a generated team ([team] section) */
     struct sim_team {
@@ -200,7 +201,7 @@ struct sim_scenario {
  * later (it plans the path, loads and checks the grid map, estimates the
  * run's memory and files): a scenario it accepts initialises every agent
  * and the world. On success the UAV slots from n_uav on are left as they
- * were. Needs the core library (vigil_plan) and tools/mapload.c. */
+ * were. Needs the core library (vigil_plan) and host_sim/mapload.c. */
 int sim_scenario_parse(struct sim_scenario *sc, const char *name,
                        const char *text, size_t len, char *err, size_t errcap);
 

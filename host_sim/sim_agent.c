@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/sim_agent.c - shared agent glue; see sim_agent.h. */
 #include "sim_agent.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/sim_agent.h - the one agent driver of the harness: the world
  * (in-process agents) and vigil-node (one agent per process) both boot,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/tamper.c - rewrite, forge, replay; see tamper.h. */
 #include "tamper.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/tamper.h - a hostile medium on top of the radio: someone in
  * range who rewrites frames, forges them and replays them. Unlike the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* host_sim/world.c - clock, events, vehicles, radio and metrics; see world.h. */
 #include "world.h"
 
@@ -10,7 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../tools/close_checked.h"
+#include "close_checked.h"
 #include "qemu_bridge.h"
 #include "sim_agent.h"
 #include "vigil/err.h"
@@ -424,7 +425,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     if (!w->lcm || (o->remote && !w->lcm_up)) {
         snprintf(w->errmsg, sizeof w->errmsg,
                  "lcm_create(%s) failed (udpm needs a multicast route: run it in "
-                 "a network namespace, see host_sim/netns.sh)", w->lcm ? up : url);
+                 "a network namespace, see host_sim/scripts/netns.sh)", w->lcm ? up : url);
         return -1;
     }
     if (o->remote) {

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/world.h - the world of one run: clock, scenario events, vehicles,
  * radio medium, metrics, logs. It drives one firmware agent per UAV, either

@@ -1,7 +1,8 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 5 of 5: the API and the loop over candidate
  * plans (see vigil/plan.h for the reconstruction of Algorithm 3 and
- * eqs. 3, 16, 17; firmware/plan_int.h for the parts).
+ * eqs. 3, 16, 17; firmware/plan/plan_int.h for the parts).
  */
 #include <math.h>
 #include <stddef.h>

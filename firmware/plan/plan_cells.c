@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 3 of 5: decompositions into cells, lane
  * layout and each cell's closed loop.

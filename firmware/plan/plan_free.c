@@ -1,6 +1,7 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 1 of 5: the free-space predicate (see
- * vigil/plan.h, "Free space and tolerances", and firmware/plan_int.h).
+ * vigil/plan.h, "Free space and tolerances", and firmware/plan/plan_int.h).
  */
 #include <math.h>
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 2 of 5: input preparation (validation,
  * snapping, clipping, the free area).
@@ -109,7 +110,7 @@ static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
  * most gap (which the coverage bound in vigil/plan.h allows for). Before,
  * the distance was measured from where the edge had moved to, so an edge
  * could grow along a chain of close edges, gap per link (see
- * tests/test_plan.c, snapping_grows_at_most_gap). ws->sx keeps the
+ * tests/core/test_plan.c, snapping_grows_at_most_gap). ws->sx keeps the
  * starting edges. */
 static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
 {

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/plan_int.h - internal interface between the parts of the
+ * firmware/plan/plan_int.h - internal interface between the parts of the
  * coverage planner (not installed; callers use vigil/plan.h).
  *
  * The planner (vigil/plan.h) is one logical module in five files, one per

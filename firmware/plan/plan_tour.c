@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 4 of 5: tours, routing around obstacles,
  * joins (connectors and splices) and finishing.

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/poly.c - coverage planning over polygons (see vigil/poly.h for
+ * firmware/plan/poly.c - coverage planning over polygons (see vigil/poly.h for
  * the method, the formulas and the guarantees).
  */
 #include <math.h>

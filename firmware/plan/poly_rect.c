@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/poly_rect.c - rectangles planned by the polygon planner (see
+ * firmware/plan/poly_rect.c - rectangles planned by the polygon planner (see
  * vigil/poly_rect.h).
  */
 #include <math.h>

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * host_sim/bench_sim.c - `bench-sim`: the cost of the in-process swarm at
+ * host_sim/apps/bench_sim.c - `bench-sim`: the cost of the in-process swarm at
  * 10 Hz for N = 10 .. 65534 UAVs at a fixed density (one UAV per 1.5 m of a
  * back-and-forth path whose lanes are 2 c apart, Rcomm 2 m, beacons every
  * 500 ms), every N over the same steady-state window: WARM simulated

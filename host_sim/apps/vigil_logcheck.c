@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * host_sim/vigil_logcheck.c - `vigil-logcheck [--lcm URL] [--expect N]
+ * host_sim/apps/vigil_logcheck.c - `vigil-logcheck [--lcm URL] [--expect N]
  * [--idle S]`: subscribes to every VIGIL_* channel, decodes each message
  * with the generated types and counts them; exits 0 once at least N
  * messages decoded (or after S s without traffic, then 0 only if every

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * host_sim/vigil_node.c - `vigil-node SCENARIO --id N [--lcm URL]`: one UAV's
+ * host_sim/apps/vigil_node.c - `vigil-node SCENARIO --id N [--lcm URL]`: one UAV's
  * firmware agent as its own process, stepped by the world (vigil-sim
  * --distributed) through the lockstep protocol of world.h. It builds its
  * agent exactly as the in-process world does (sim_agent.h), so the

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * host_sim/vigil_sim.c - `vigil-sim SCENARIO`: run a scenario, print the
+ * host_sim/apps/vigil_sim.c - `vigil-sim SCENARIO`: run a scenario, print the
  * summary, write out/<scenario>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
@@ -7,7 +8,7 @@
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
  * deterministic. --distributed: the agents run in vigil-node processes
- * (one per UAV, started by host_sim/netns.sh) and this process is the
+ * (one per UAV, started by host_sim/scripts/netns.sh) and this process is the
  * world and radio; use it with --lcm udpm://... inside a network namespace.
  * The non-cooperative baseline always runs in this process.
  *

@@ -1,5 +1,6 @@
 #!/bin/sh
-# host_sim/netns.sh BINDIR SCENARIO OUTDIR [vigil-sim options...]
+# SPDX-License-Identifier: BSD-3-Clause
+# host_sim/scripts/netns.sh BINDIR SCENARIO OUTDIR [vigil-sim options...]
 #
 # Distributed run over udpm: one vigil-node process per UAV and the world
 # (vigil-sim --distributed), all inside a private network namespace where

@@ -1,5 +1,6 @@
 #!/bin/sh
-# host_sim/netns2.sh BINDIR SCENARIO [OUTDIR]
+# SPDX-License-Identifier: BSD-3-Clause
+# host_sim/scripts/netns2.sh BINDIR SCENARIO [OUTDIR]
 #
 # Two emulated hosts: network namespaces vigil-a-PID and vigil-b-PID joined
 # by a veth pair (10.199.0.1 <-> 10.199.0.2), nothing else. The first half

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/agent.h - one UAV's mission logic: the single object a flight
  * firmware (or the host harness) drives.
@@ -21,7 +22,7 @@
  * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
  *
  * Trust (the threat model and every guarantee with its test are in
- * firmware/SECURITY.md):
+ * docs/security.md):
  *   - Duplicates and replays. A keyed agent refuses any (sender, seq) it
  *     has accepted and anything older than its replay window
  *     (VIGIL_ERR_REPLAY). A keyless agent refuses exact duplicates within

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/err.h - error codes shared by every module of the core.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/grid.h - real-time search coverage of a grid graph (seed 001,
  * Nattero, Recchiuto, Sgorbissa, Wanderlingh): each UAV picks its next cell
@@ -36,7 +37,7 @@
  *                       p_ij: desired share of departures from s_i towards
  *                       s_j (sum_j p_ij = 1), computed off-line so that the
  *                       stationary visit distribution lambda is as uniform as
- *                       the graph allows (tools/pg_opt).  With uniform
+ *                       the graph allows (tools/baselines/pg_opt).  With uniform
  *                       p_ij = 1/|A_i| the argmin is "least used edge, ties at
  *                       random", i.e. exactly a randomised Edge Counting, and
  *                       lambda_i is proportional to |A_i| [Cannata & Sgorbissa

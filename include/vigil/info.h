@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/info.h - the information vector each UAV carries and fuses on
  * contact (seed 000, Acevedo et al. 2013, sections 4 and 8: "info_i", a
@@ -37,7 +38,7 @@
  * of an honest team with fewer than VIGIL_EVENT_MAX live events; beyond
  * that, UAVs may keep different subsets (each a true one). The paper's
  * information, the flag v[id mod VIGIL_INFO_LEN], still spreads by max.
- * tests/test_info.c checks these rules and the laws where they hold.
+ * tests/core/test_info.c checks these rules and the laws where they hold.
  *
  * ---- Event life cycle (issue 13; seed 000, sections 6 and 7.4) -------------
  *

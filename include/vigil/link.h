@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/link.h - framing with integrity for a byte link (a UART, a pipe):
  * how a flight controller and its companion, or the harness and an

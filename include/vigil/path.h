@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/path.h - a polyline in the plane with its arc-length maps.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/patrol.h - distributed patrolling of a path by robots of different
  * speeds: one-to-one segment division (seed 000, Acevedo et al. 2013,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/plan.h - coverage path planning over a rectangle with rectangular
  * obstacles (seed 000, Acevedo et al. 2013, section 5, Algorithm 3).
@@ -12,7 +13,7 @@
  * coordinates must be shifted to an origin near the area first, by the
  * caller, who also shifts the path back).
  *
- * The implementation is one module in five files (firmware/plan_int.h):
+ * The implementation is one module in five files (firmware/plan/plan_int.h):
  * the free-space predicate (plan_free.c), input preparation (plan_input.c),
  * decomposition, lanes and cell loops (plan_cells.c), tours, routing and
  * joins (plan_tour.c), and the API with the loop over candidate plans

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/poly.h - coverage path planning over a polygonal area with polygonal
  * obstacles (seed 000, Acevedo et al. 2013, section 5, extended from
@@ -139,7 +140,7 @@
  *      repair passed is within c of the final path.
  *   Path contract: no segment retraces the one before it (no heading
  *   change within 3 degrees of 180, closing vertex included; a fold no
- *   side step fits is left, and tests/test_poly.c fails on it). A UAV
+ *   side step fits is left, and tests/core/test_poly.c fails on it). A UAV
  *   that tracks its arc length by projection and aims past each vertex
  *   it reaches (agent.c) stalls at such a fold, where "past the vertex"
  *   lies behind.

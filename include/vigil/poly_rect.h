@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/poly_rect.h - rectangles as a convenience input of the polygon
  * planner: a struct vigil_plan_cfg (the rectangle planner's input, area

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/port.h - the few compiler and platform hooks the core uses.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/rng.h - explicit, seeded pseudo-random generator for the core.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/wire.h - radio frames: envelope, integrity, authentication, replay
  * filter and the BEACON payload.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/agent.c: configuration checks, the radio protocol
  * between two agents, rejection of bad frames without state change, keys,
  * detection and information spread. */
@@ -954,7 +955,7 @@ static float team_run(uint8_t mode, uint64_t seed, uint32_t t_on, uint32_t t_off
     return converged ? (float)(last_bad - t_off) * 0.001f : -1.0f;
 }
 
-/* Guarantee (firmware/SECURITY.md, G10): once hostile frames stop, a
+/* Guarantee (docs/security.md, G10): once hostile frames stop, a
  * patrolling team is back within 1 % segment error within a bounded time.
  * A 5-UAV team on a 200 m line (sum of speeds 3.75 m/s, one sweep of the
  * path L / sum v = 53.3 s) converges, then takes a 30 s burst of the worst

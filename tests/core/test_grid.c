@@ -1,14 +1,15 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/grid.c: choosers against hand-computed decisions,
  * Algorithm 1 (D visits, trip home), BFS, fusion laws, payload validation,
  * chunk loss / duplication / reordering, shared-memory equivalence and the
- * PatrolGRAPH* table written by tools/pg_opt. */
+ * PatrolGRAPH* table written by tools/baselines/pg_opt. */
 #include "vt.h"
 
 #include "vigil/err.h"
 #include "vigil/grid.h"
 #include "vigil/rng.h"
 
-#include "../tools/grids/m1-6-6.p.h"
+#include "m1-6-6.p.h"
 
 /* States are large (kB): keep them out of the target's stack. */
 static struct vigil_grid ga, gb, gc, gd, ge;
@@ -233,7 +234,7 @@ static void patrolgraph_uniform_is_randomised_edge_counting(void **state)
 static void pg_opt_table_loads_and_is_used(void **state)
 {
     (void)state;
-    /* tools/pg_opt's table for m1-6-6 (6x6, central 2x2 hole), exact solution:
+    /* tools/baselines/pg_opt's table for m1-6-6 (6x6, central 2x2 hole), exact solution:
      * the firmware accepts it, and after many visits each cell's departure
      * shares track p_ij. */
     static const uint8_t b[36] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 0,

@@ -1,15 +1,16 @@
-/* Tests for tools/mapload.c (Moving AI .map parser), tools/grid_layouts.c
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Tests for host_sim/mapload.c (Moving AI .map parser), tools/bench/grid_layouts.c
  * (the M0-M3 layouts and their property checker) and the map check of
- * tools/pgopt.c that bench_grid and pg_opt apply, host and target. */
+ * tools/baselines/pgopt.c that bench_grid and pg_opt apply, host and target. */
 #include "vt.h"
 
 #include "vigil/config.h"
 #include "vigil/err.h"
 #include "vigil/grid.h"
 
-#include "../tools/grid_layouts.h"
-#include "../tools/mapload.h"
-#include "../tools/pgopt.h"
+#include "grid_layouts.h"
+#include "mapload.h"
+#include "pgopt.h"
 
 static uint8_t blocked[VIGIL_GRID_MAX_CELLS], before[VIGIL_GRID_MAX_CELLS];
 static char msg[160];

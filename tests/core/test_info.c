@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Tests for firmware/info.c: the join laws (idempotent, commutative,
  * associative) over seeded random states, full tables included, against a

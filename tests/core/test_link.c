@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/link.c: COBS + length + CRC-32 framing. */
 #include "vt.h"
 #include "vigil/err.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/path.c: arc-length maps, windowed search against a
  * brute-force reference, and tracking through an out-and-back spur. */
 #include "vt.h"

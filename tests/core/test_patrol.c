@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/patrol.c: Algorithm 2 division, Algorithm 1 motion
  * rules, the fast mode, and whole-team behaviour in the 1-D model. */
 #include "vt.h"

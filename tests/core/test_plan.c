@@ -1,4 +1,5 @@
-/* Tests for firmware/plan.c (and the parts of firmware/path.c it relies on):
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Tests for firmware/plan/plan.c (and the parts of firmware/path.c it relies on):
  * closed paths, free-space-only segments, completeness on a sampling grid,
  * quality of both decompositions, errors, and seeded random layouts. */
 #include "vt.h"

@@ -1,4 +1,5 @@
-/* Tests for firmware/plan_free.c on its own: the planner's free-space
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Tests for firmware/plan/plan_free.c on its own: the planner's free-space
  * predicate (vigil_pl_free_seg) on hand-made, already prepared obstacles,
  * without running the planner. The rule (vigil/plan.h, "Free space and
  * tolerances"): a segment is free when it stays inside the area grown by
@@ -7,7 +8,7 @@
  * no corner contact. */
 #include "vt.h"
 #include "vigil/plan.h"
-#include "../firmware/plan_int.h"
+#include "plan_int.h"
 
 static const struct vigil_rect area = {0.0f, 0.0f, 100.0f, 100.0f};
 #define TOL 1e-3f /* 10 ppm of 100 m */

@@ -1,4 +1,5 @@
-/* Tests for firmware/poly.c: every segment outside every obstacle (exact
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Tests for firmware/plan/poly.c: every segment outside every obstacle (exact
  * segment-polygon tests in double), clearance, coverage on a fine sample,
  * closed paths, determinism, and every bad-input case with its code and
  * text. */

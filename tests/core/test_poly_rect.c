@@ -1,4 +1,5 @@
-/* Tests for firmware/poly_rect.c: rectangle layouts planned by the polygon
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Tests for firmware/plan/poly_rect.c: rectangle layouts planned by the polygon
  * planner. The path equals the polygon planner's on the same polygons bit
  * for bit, stays out of every obstacle (exact segment-rectangle test in
  * double), is closed and covers every free point away from the walls; each

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Tests for responding to events (issue 13): the life cycle of events as a
  * join (info.c), and responder agents (agent.c, VIGIL_AGENT_RESPOND) that

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/rng.c: determinism, range and rough uniformity. */
 #include "vt.h"
 #include "vigil/rng.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Whole-team test through the real agents and frames, no LCM: a 1-D model
  * of a straight 300 m path, where a frame sent at one tick reaches every
  * live agent with |x_i - x_j| <= Rcomm at the next tick. It checks the

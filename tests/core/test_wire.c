@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Tests for firmware/wire.c: CRC-32C and SipHash-2-4 known answers, golden
  * frames of every kind, single-bit flips, distinct error codes with no

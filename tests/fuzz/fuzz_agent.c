@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target for the whole agent (firmware/agent.c and everything it
  * drives): an input is a mission choice and a script of operations on a
@@ -13,10 +14,10 @@
  * Hostile frames are sealed as a key holder would (keyed runs) or as
  * anyone in range (keyless). In a keyed team a compromised key holder can
  * impersonate any id, so keyed hostile frames never use the honest
- * teammate's id (firmware/SECURITY.md says why).
+ * teammate's id (docs/security.md says why).
  *
  * Invariants checked after every operation (abort on violation); each is a
- * guarantee of firmware/SECURITY.md:
+ * guarantee of docs/security.md:
  *   I1 a refused frame changes nothing but the rejection counters;
  *   I2 patrol: 0 <= a <= b <= L, 0 <= s <= L, and the own view is always
  *      encodable as a beacon (counts and sums within what a beacon

@@ -1,6 +1,7 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target for the scenario parser (host_sim/scenario.c, with the Moving
- * AI loader tools/mapload.c behind [grid] map), then the planner and the
+ * AI loader host_sim/mapload.c behind [grid] map), then the planner and the
  * world for whatever it accepts. Every input is parsed as the scenario file
  * host_sim/scenarios/fuzz.ini (so `map = maps/yard12.map` resolves as in
  * the shipped grid12.ini).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Fuzz target for the frame and payload decoders (firmware/wire.c,
  * firmware/info.c). Every input is tried four ways:
@@ -283,7 +284,7 @@ static void put_seed(const char *dir, const char *name, const uint8_t *b, size_t
     fclose(fp);
 }
 
-/* The golden frames of tests/test_wire.c, rebuilt with the encoders (the
+/* The golden frames of tests/core/test_wire.c, rebuilt with the encoders (the
  * test checks that these encoders reproduce the golden bytes). */
 static void write_seeds(const char *dir)
 {

@@ -1,8 +1,9 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Determinism: two runs of the same scenario and seed give byte-identical
 # outputs (every file except wallclock.txt); a different seed differs.
-. tests/sim/lib.sh
-for sc in host_sim/scenarios/urban6.ini tests/sim/faults.ini; do
+. tests/support/lib.sh
+for sc in host_sim/scenarios/urban6.ini tests/fixtures/sim/faults.ini; do
   name=$(sed -n 's/^name *= *//p' "$sc" | head -1)
   $SIM "$sc" --out "$TMP/a" --duration 1500 --quiet || bad "$sc: run 1 failed"
   $SIM "$sc" --out "$TMP/b" --duration 1500 --quiet || bad "$sc: run 2 failed"

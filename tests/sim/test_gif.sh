@@ -1,10 +1,11 @@
 #!/bin/sh
-# swarm.gif (tools/plot_swarm.sh, host_sim/output.h): sampled as the
+# SPDX-License-Identifier: BSD-3-Clause
+# swarm.gif (tools/plot/plot_swarm.sh, host_sim/output.h): sampled as the
 # summary says, a GIF whose every frame decodes (build/rel/gifcheck), one
 # frame renders as a PNG; links and segments of a hand-made run are the
 # ones computed by hand; grid runs animate the arrivals; [output] gif = 0
 # and --no-gif switch it off, and a bad [output] value is an error.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 GIFCHECK=$BUILD/rel/gifcheck
 [ -x "$GIFCHECK" ] || { bad "$GIFCHECK not built (make test-sim builds it)"; finish; }
 sw() { sed -n "s/^$1 = //p" "$2/swarm.txt"; }
@@ -19,7 +20,7 @@ check "$(sw frame_every "$d") == 8 && $(sw frames "$d") == 112" \
   "900 s at most 120 frames: one every $(sw frame_every "$d") s, $(sw frames "$d") frames (by hand: 8 s, 112)"
 grep -q '^Animation: swarm.gif, 112 frames, one every 8.0 s of simulated time' "$d/summary.txt" &&
   ok "the summary says how the animation is sampled" || bad "summary: no 'Animation: swarm.gif, 112 frames' line"
-out=$(tools/plot_sim.sh "$d" 2>&1) || bad "plot_sim.sh failed: $out"
+out=$(tools/plot/plot_sim.sh "$d" 2>&1) || bad "plot_sim.sh failed: $out"
 echo "$out" | grep -q '^animation: .*swarm.gif, 112 frames' && ok "plot_sim.sh draws the animation" ||
   bad "plot_sim.sh did not report swarm.gif: $out"
 if g=$($GIFCHECK "$d/swarm.gif"); then
@@ -30,11 +31,11 @@ else
 fi
 size=$(wc -c < "$d/swarm.gif")
 check "$size < 4000000" "swarm.gif of 112 frames: $size bytes"
-tools/plot_swarm.sh "$d" --frame 56 "$TMP/f56.png" >/dev/null || bad "--frame 56 failed"
+tools/plot/plot_swarm.sh "$d" --frame 56 "$TMP/f56.png" >/dev/null || bad "--frame 56 failed"
 [ "$(od -An -c -N4 "$TMP/f56.png" | tr -d ' ')" = '211PNG' ] && ok "frame 56 renders as a PNG" ||
   bad "frame 56 is not a PNG"
 for k in 0 113 x; do
-  if tools/plot_swarm.sh "$d" --frame $k "$TMP/bad.png" 2>"$TMP/err"; then
+  if tools/plot/plot_swarm.sh "$d" --frame $k "$TMP/bad.png" 2>"$TMP/err"; then
     bad "--frame $k accepted"
   else
     ok "--frame $k refused: $(cat "$TMP/err")"
@@ -48,13 +49,13 @@ $SIM host_sim/scenarios/urban6.ini --out "$TMP" --quiet --no-log --no-baseline -
 check "$(sw gif "$d") == 0" "--no-gif: swarm.txt gif = 0"
 grep -q '^Animation: off' "$d/summary.txt" && ok "--no-gif: the summary says the animation is off" ||
   bad "--no-gif: summary does not say off"
-tools/plot_sim.sh "$d" >/dev/null 2>&1 || bad "plot_sim.sh failed with gif = 0"
+tools/plot/plot_sim.sh "$d" >/dev/null 2>&1 || bad "plot_sim.sh failed with gif = 0"
 [ ! -e "$d/swarm.gif" ] && ok "--no-gif: no swarm.gif" || bad "--no-gif: swarm.gif written"
 rm -rf "$d"
 { cat host_sim/scenarios/urban6.ini; printf '[output]\ngif = 0\n'; } > "$TMP/off.ini"
 $SIM "$TMP/off.ini" --out "$TMP" --quiet --no-log --no-baseline --duration 100 || bad "[output] gif = 0 failed"
 check "$(sw gif "$d") == 0" "[output] gif = 0: swarm.txt gif = 0"
-tools/plot_sim.sh "$d" >/dev/null 2>&1 || bad "plot_sim.sh failed with [output] gif = 0"
+tools/plot/plot_sim.sh "$d" >/dev/null 2>&1 || bad "plot_sim.sh failed with [output] gif = 0"
 [ ! -e "$d/swarm.gif" ] && ok "[output] gif = 0: no swarm.gif" || bad "[output] gif = 0: swarm.gif written"
 for v in "gif = 2" "gif = yes" "colour = 1"; do
   printf '[area]\nrect = 0 0 10 10\n[uav]\nid = 1\nvmax = 0.3\n[output]\n%s\n' "$v" > "$TMP/bad.ini"
@@ -86,7 +87,7 @@ printf 'id;x;y;t_appear;t_detect;by;t_all\n1;3;3;1.0;2.0;1;-1.0\n' > "$h/intrude
   echo '2.0;1;1;1;1;5;2;0;5;1;1'
   echo '2.0;2;1;1;1;7.5;7;5;15;1;0'
   echo '2.0;3;0;8;2;5;17;15;20;1;0'; } > "$h/tracks.csv"
-tools/plot_swarm.sh "$h" >/dev/null 2>"$TMP/err" || bad "hand-made run: plot_swarm.sh failed: $(cat "$TMP/err")"
+tools/plot/plot_swarm.sh "$h" >/dev/null 2>"$TMP/err" || bad "hand-made run: plot_swarm.sh failed: $(cat "$TMP/err")"
 w=$h/plot/swarm
 blk() { awk -v k="$2" 'BEGIN { RS = "\n\n\n" } NR == k' "$w/$1" | awk 'NF && $1 > -1e5'; }
 check "$(blk link.dat 1 | wc -l) == 1" "t = 1: one link"
@@ -105,7 +106,7 @@ check "$(blk uav.dat 2 | wc -l) == 2" "t = 2: two live UAVs"
 # heatmap.csv's, short of at most one arrival per UAV still on its way
 $SIM host_sim/scenarios/grid12.ini --out "$TMP" --quiet --no-log --duration 600 || bad "vigil-sim grid12 failed"
 g=$TMP/grid12
-tools/plot_sim.sh "$g" >/dev/null 2>&1 || bad "plot_sim.sh failed (grid12)"
+tools/plot/plot_sim.sh "$g" >/dev/null 2>&1 || bad "plot_sim.sh failed (grid12)"
 "$GIFCHECK" "$g/swarm.gif" >/dev/null && ok "grid12: $($GIFCHECK "$g/swarm.gif")" || bad "grid12: bad GIF"
 nf=$(sw frames "$g")
 last=$(awk -v k="$nf" 'BEGIN { RS = "\n\n\n" } NR == k' "$g/plot/swarm/visits.dat" |

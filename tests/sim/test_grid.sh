@@ -1,8 +1,9 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Grid search through the harness (seed 001, Algorithm 1): a Moving AI map,
 # D = 2, four UAVs; every free cell reached D times, everyone home; l_i
 # consistent with the arrivals. Then 30% loss: still covered and home.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 sc=host_sim/scenarios/grid12.ini
 $SIM "$sc" --out "$TMP" --quiet || bad "vigil-sim failed"
 r=$TMP/grid12/results.txt

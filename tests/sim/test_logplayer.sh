@@ -1,14 +1,15 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The LCM event log of a run replays with lcm-logplayer into a second
 # process (vigil-logcheck) that decodes every message with the generated
 # types. udpm, so inside a private network namespace.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 if ! can_unshare; then
   echo "  SKIP: cannot create a network namespace (unshare -n needs root or"
   echo "        user namespaces); the log replay test did not run"
   exit 0
 fi
-$SIM tests/sim/udpm6.ini --out "$TMP" --duration 300 --quiet || bad "run failed"
+$SIM tests/fixtures/sim/udpm6.ini --out "$TMP" --duration 300 --quiet || bad "run failed"
 log=$TMP/udpm6/vigil.lcmlog
 n=$("$BUILD/sim/vigil-logcheck" --count "$log")
 check "$n > 1000" "log holds $n events"

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Distributed mode under process faults, inside a private network namespace:
 #  - a vigil-node killed with SIGKILL mid-run is that UAV's silent failure:
 #    the run completes and the summary shows when it was lost and the
@@ -8,7 +9,7 @@
 #  - a distributed --seed run gives the metrics of the in-process one.
 # Before this test was added, the world exited 1 after 10 s without a
 # summary, nodes exited 0 after 60 s, and nodes seeded from the file.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 if ! can_unshare; then
   echo "  SKIP: cannot create a network namespace (unshare -n); not run"
   exit 0
@@ -59,7 +60,7 @@ check "$(value n_live_end "$r") == 6" "6 live UAVs at the end: $(value n_live_en
 
 echo "SIGKILL of the world: nodes exit 1 with a message"
 run_ns '
-  sc=tests/sim/udpm6.ini
+  sc=tests/fixtures/sim/udpm6.ini
   pids=""
   for id in 1 2 3 4 5 6; do
     "$SIM_BIN/vigil-node" $sc --id $id --lcm "$URL" 2>>"$TMP/orphans.err" &
@@ -76,14 +77,14 @@ check "$nmsg == 6" "6 nodes said: $(head -1 "$TMP/orphans.err")"
 check "$(grep -c '^1$' "$TMP/orphans.rc") == 6" "6 nodes exited 1"
 
 echo "a node with another scenario file is refused before tick 0"
-cp tests/sim/udpm6.ini "$TMP/other.ini"
+cp tests/fixtures/sim/udpm6.ini "$TMP/other.ini"
 echo "; another file" >> "$TMP/other.ini"
 run_ns '
   for id in 1 2 3 4 5; do
-    "$SIM_BIN/vigil-node" tests/sim/udpm6.ini --id $id --lcm "$URL" 2>/dev/null &
+    "$SIM_BIN/vigil-node" tests/fixtures/sim/udpm6.ini --id $id --lcm "$URL" 2>/dev/null &
   done
   "$SIM_BIN/vigil-node" "$TMP/other.ini" --id 6 --lcm "$URL" 2>/dev/null &
-  "$SIM_BIN/vigil-sim" tests/sim/udpm6.ini --out "$TMP/bad" --lcm "$URL" --distributed \
+  "$SIM_BIN/vigil-sim" tests/fixtures/sim/udpm6.ini --out "$TMP/bad" --lcm "$URL" --distributed \
     --no-baseline --no-log --quiet 2>"$TMP/bad.err"
   echo $? > "$TMP/bad.rc"
   wait
@@ -91,10 +92,10 @@ run_ns '
 check "$(cat "$TMP/bad.rc") == 1" "the world refuses it: $(cat "$TMP/bad.err")"
 
 echo "--seed reaches the nodes"
-host_sim/netns.sh "$BUILD/sim" tests/sim/udpm6.ini "$TMP/sd" --seed 7 --no-log --quiet ||
+host_sim/scripts/netns.sh "$BUILD/sim" tests/fixtures/sim/udpm6.ini "$TMP/sd" --seed 7 --no-log --quiet ||
   bad "distributed --seed run failed"
-$SIM tests/sim/udpm6.ini --out "$TMP/sm" --seed 7 --no-log --quiet || bad "in-process --seed run failed"
-$SIM tests/sim/udpm6.ini --out "$TMP/s0" --no-log --quiet || bad "in-process run failed"
+$SIM tests/fixtures/sim/udpm6.ini --out "$TMP/sm" --seed 7 --no-log --quiet || bad "in-process --seed run failed"
+$SIM tests/fixtures/sim/udpm6.ini --out "$TMP/s0" --no-log --quiet || bad "in-process run failed"
 if cmp -s "$TMP/sd/udpm6/tracks.csv" "$TMP/sm/udpm6/tracks.csv"; then ok "tracks identical (--seed 7)"
 else bad "tracks differ between distributed and in-process with --seed 7"; fi
 if cmp -s "$TMP/s0/udpm6/tracks.csv" "$TMP/sm/udpm6/tracks.csv"; then bad "--seed 7 changed nothing"
@@ -105,9 +106,9 @@ grep -Ev "$drop" "$TMP/sm/udpm6/results.txt" > "$TMP/r2"
 if cmp -s "$TMP/r1" "$TMP/r2"; then ok "metrics identical: $(grep -c . "$TMP/r1") values"
 else bad "metrics differ"; diff "$TMP/r1" "$TMP/r2" | head; fi
 echo "scenario leave / fail / rejoin over udpm: nodes reboot on the world's boot count"
-host_sim/netns.sh "$BUILD/sim" tests/sim/rejoin.ini "$TMP/rjd" --no-log --quiet ||
+host_sim/scripts/netns.sh "$BUILD/sim" tests/fixtures/sim/rejoin.ini "$TMP/rjd" --no-log --quiet ||
   bad "distributed rejoin run failed"
-$SIM tests/sim/rejoin.ini --out "$TMP/rjm" --no-log --quiet || bad "in-process rejoin run failed"
+$SIM tests/fixtures/sim/rejoin.ini --out "$TMP/rjm" --no-log --quiet || bad "in-process rejoin run failed"
 for f in tracks.csv timeseries.csv; do
   if cmp -s "$TMP/rjd/rejoin/$f" "$TMP/rjm/rejoin/$f"; then ok "rejoin $f identical"
   else bad "rejoin $f differs between udpm and memq"; fi

@@ -1,6 +1,7 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # No output file is lost silently. vigil-sim writes into a fresh directory
-# (DIR/.<name>.tmp-XXXXXX, see host_sim/vigil_sim.c), so a file cannot be
+# (DIR/.<name>.tmp-XXXXXX, see host_sim/apps/vigil_sim.c), so a file cannot be
 # pointed at /dev/full from outside by a symbolic link; a small LD_PRELOAD
 # library (built here from the text below) does it instead: the file whose
 # base name is in VIGIL_TEST_FULL is opened as /dev/full (its writes fail
@@ -10,7 +11,7 @@
 # outputs as they were. Also: --out under a regular file, and the summary
 # printed into a full stdout; a figure plot_sim.sh cannot write. Uses the
 # release binary (ASan refuses to be preloaded after).
-. tests/sim/lib.sh
+. tests/support/lib.sh
 cat > "$TMP/full.c" <<'EOF'
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -125,7 +126,7 @@ fi
   bad "urban6 for the figures: vigil-sim failed"
 ln -s /dev/full "$TMP/fig/urban6/map.png"
 st=0
-sh tools/plot_sim.sh "$TMP/fig/urban6" > /dev/null 2> "$TMP/err" || st=$?
+sh tools/plot/plot_sim.sh "$TMP/fig/urban6" > /dev/null 2> "$TMP/err" || st=$?
 if [ "$st" -ne 0 ] && grep -q "map.png" "$TMP/err"; then
   ok "plot_sim.sh, map.png on /dev/full: exit $st, $(grep map.png "$TMP/err" | head -1)"
 else
@@ -138,7 +139,7 @@ fi
   bad "urban6-respond for the figures: vigil-sim failed"
 R=$TMP/fig/urban6-respond
 st=0
-sh tools/plot_respond.sh "$R" > /dev/null 2> "$TMP/err" || st=$?
+sh tools/plot/plot_respond.sh "$R" > /dev/null 2> "$TMP/err" || st=$?
 if [ "$st" -eq 0 ] && [ "$(tail -c 8 "$R/respond_timeline.png" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ]; then
   ok "plot_respond.sh after 900 s: respond_timeline.png whole ($(wc -c < "$R/respond_timeline.png") B)"
 else
@@ -146,7 +147,7 @@ else
 fi
 for f in respond_timeline.png swarm.gif; do
   rm -f "$R/$f" && ln -s /dev/full "$R/$f"
-  case $f in swarm.gif) cmd=tools/plot_swarm.sh ;; *) cmd=tools/plot_respond.sh ;; esac
+  case $f in swarm.gif) cmd=tools/plot/plot_swarm.sh ;; *) cmd=tools/plot/plot_respond.sh ;; esac
   st=0
   sh $cmd "$R" > /dev/null 2> "$TMP/err" || st=$?
   if [ "$st" -ne 0 ] && grep -q "$f" "$TMP/err"; then

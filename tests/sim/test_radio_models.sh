@@ -1,11 +1,12 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The radio models in whole runs (radio.h): every model on at once is
 # deterministic under the seed (two runs, same bytes) and reports its
 # counters and its 50 % range; `model = disk` written out is today's
 # urban6, byte for byte; occlusion cuts links at a range where buildings
 # stand between UAVs; the ASan build runs every model cleanly.
-. tests/sim/lib.sh
-sc=tests/sim/radio_all.ini
+. tests/support/lib.sh
+sc=tests/fixtures/sim/radio_all.ini
 $SIM $sc --out "$TMP/a" > "$TMP/a.txt" 2>&1 || bad "run 1 failed: $(tail -3 "$TMP/a.txt")"
 $SIM $sc --out "$TMP/b" --quiet || bad "run 2 failed"
 same=1

@@ -1,11 +1,12 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Responders (issue 13): the two-responder and the responder-fails variants
 # of urban6-respond resolve every event exactly once and leave none open;
 # in the failure variant the second responder takes the lapsed claim over;
 # the run is deterministic and clean under the sanitizers; a bad responder
 # key names its file and line, and responders refuse the modes that cannot
 # read their state.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 for name in urban6-respond2 urban6-respond-fail; do
   sc=host_sim/scenarios/$name.ini
   if ! $SIM "$sc" --out "$TMP/a" --quiet; then bad "$name: run failed"; continue; fi

@@ -1,6 +1,7 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Scenario files with errors are rejected with file, line and field.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 t() { # t EXPECTED-MESSAGE-PART < scenario text
   cat > "$TMP/bad.ini"
   if out=$($SIM "$TMP/bad.ini" --out "$TMP/o" --quiet 2>&1); then

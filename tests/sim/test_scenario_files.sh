@@ -1,11 +1,12 @@
 #!/bin/sh
-# Every tests/scenarios/bad/*.ini is refused by vigil-sim, within 20 s, with
+# SPDX-License-Identifier: BSD-3-Clause
+# Every tests/fixtures/scenarios/bad/*.ini is refused by vigil-sim, within 20 s, with
 # exactly the message on its "; expect: " line (before the fix one of them
 # crashed, one hung, several ran). Command-line numbers are strict. A run
 # that fails or is killed leaves the previous outputs as they were.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 n=0
-for f in tests/scenarios/bad/*.ini; do
+for f in tests/fixtures/scenarios/bad/*.ini; do
   want=$(sed -n 's/^; expect: //p' "$f" | head -1)
   got=$(timeout 20 $SIM "$f" --out "$TMP/o" --quiet 2>&1); rc=$?
   n=$((n + 1))
@@ -15,13 +16,13 @@ for f in tests/scenarios/bad/*.ini; do
   fi
 done
 [ "$fails" -eq 0 ] && ok "$n bad scenario files refused with their exact message"
-for f in tests/scenarios/good/*.ini; do
+for f in tests/fixtures/scenarios/good/*.ini; do
   $SIM "$f" --out "$TMP/o" --quiet --no-log || bad "$f: refused"
 done
 [ "$fails" -eq 0 ] && ok "good scenario files (BOM, long comment, CRLF, map file) run"
 
 # strict numbers on the command line (--seed abc meant seed 0 before)
-sc=tests/sim/faults.ini
+sc=tests/fixtures/sim/faults.ini
 for a in "--seed abc" "--seed -1" "--seed 12x" "--seed 99999999999999999999" \
          "--duration ten" "--duration 5s" "--duration nan" "--duration 0"; do
   # shellcheck disable=SC2086

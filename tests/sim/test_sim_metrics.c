@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for host_sim/metrics.c: idleness on a grid, segment and partition
  * errors, convergence after a disturbance, patrolling_sim node idleness and
  * interferences (hand-computed). */
 #include <math.h>
 #include "vt.h"
-#include "../host_sim/metrics.h"
+#include "metrics.h"
 
 static void segment_and_partition(void **state)
 {

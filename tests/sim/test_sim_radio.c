@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for host_sim/radio.c: range gating in 3-D, next-tick delivery,
  * delay, loss and corruption accounting, spatial index against brute force,
  * no cap on receivers, any finite extent; the radio models (radio.h):
@@ -9,7 +10,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 #include "vt.h"
-#include "../host_sim/radio.h"
+#include "radio.h"
 
 static void gating_and_timing(void **state)
 {

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for host_sim/scenario.c: a full scenario parses; every error names
  * file, line and field; a failed parse leaves the output untouched. */
 #include "vt.h"
 #include <dirent.h>
 #include <stdio.h>
-#include "../host_sim/scenario.h"
-#include "../host_sim/sim_agent.h"
+#include "scenario.h"
+#include "sim_agent.h"
 #include "vigil/rng.h"
 
 static struct sim_scenario sc;
@@ -107,7 +108,7 @@ static void mutations_never_crash(void **state)
     assert_true(rejected > 1000);
 }
 
-/* Every tests/scenarios/bad/NAME.ini names, on its line "; expect: MSG",
+/* Every tests/fixtures/scenarios/bad/NAME.ini names, on its line "; expect: MSG",
  * the exact message it must be refused with; its first line says what the
  * code before the fix did with it (crash, hang, silent acceptance, a
  * run-time error without a line, or another message): each of those fails
@@ -115,7 +116,7 @@ static void mutations_never_crash(void **state)
 static void bad_files_give_their_exact_message(void **state)
 {
     (void)state;
-    DIR *d = opendir("tests/scenarios/bad");
+    DIR *d = opendir("tests/fixtures/scenarios/bad");
     assert_non_null(d);
     int n = 0;
     for (struct dirent *e; (e = readdir(d)) != NULL;) {
@@ -123,7 +124,7 @@ static void bad_files_give_their_exact_message(void **state)
         if (len < 5 || strcmp(e->d_name + len - 4, ".ini") != 0)
             continue;
         char path[300], line[1024], want[1024] = "";
-        snprintf(path, sizeof path, "tests/scenarios/bad/%s", e->d_name);
+        snprintf(path, sizeof path, "tests/fixtures/scenarios/bad/%s", e->d_name);
         FILE *f = fopen(path, "rb");
         assert_non_null(f);
         while (fgets(line, sizeof line, f))
@@ -147,7 +148,7 @@ static void bad_files_give_their_exact_message(void **state)
     assert_true(n >= 30);
 }
 
-/* tests/scenarios/good/: a UTF-8 BOM, a 600-character comment line (both
+/* tests/fixtures/scenarios/good/: a UTF-8 BOM, a 600-character comment line (both
  * refused before the fix), CRLF endings and a map file all parse. */
 static void good_files_parse(void **state)
 {
@@ -155,7 +156,7 @@ static void good_files_parse(void **state)
     static const char *const files[] = { "bom", "long_comment", "crlf", "grid_map" };
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
         char path[128];
-        snprintf(path, sizeof path, "tests/scenarios/good/%s.ini", files[i]);
+        snprintf(path, sizeof path, "tests/fixtures/scenarios/good/%s.ini", files[i]);
         if (sim_scenario_load(&sc, path, err, sizeof err) != 0)
             fail_msg("%s: %s", path, err);
         assert_string_equal(sc.name, "good");
@@ -201,7 +202,7 @@ static void accepted_scenarios_initialise_every_agent(void **state)
 {
     (void)state;
     static const char *const dirs[] = {
-        "host_sim/scenarios", "tests/sim", "tests/scenarios/good",
+        "host_sim/scenarios", "tests/fixtures/sim", "tests/fixtures/scenarios/good",
     };
     static struct vigil_path path;
     static struct vigil_agent ag;

@@ -1,5 +1,6 @@
 #!/bin/sh
-# lcm-spy decodes Vigil traffic (tools/spy.sh, make spy): a short urban6
+# SPDX-License-Identifier: BSD-3-Clause
+# lcm-spy decodes Vigil traffic (tools/scripts/spy.sh, make spy): a short urban6
 # log replayed by lcm-logplayer over udpm inside a private namespace, into
 # lcm-spy on a private Xvfb display; the screenshot of its channel table,
 # read by OCR (tesseract), must show the channels with their decoded types.
@@ -8,9 +9,9 @@
 # having decoded vigil_frame_t with the generated jar. The same replay with
 # a jar lacking frame_t is the control: the channel is there, its type is
 # not, so the check cannot pass on the channel name alone. Last, the spy
-# on a distributed run (tests/sim/udpm6.ini) decodes the clock and the
+# on a distributed run (tests/fixtures/sim/udpm6.ini) decodes the clock and the
 # deliveries.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 JAR=${SPY_JAR:-$BUILD/spy/vigil-lcmtypes.jar}
 LCM_JAR=${LCM_JAR:-/usr/share/java/lcm.jar}
 missing=""
@@ -22,10 +23,10 @@ for f in "$JAR" "$LCM_JAR" /usr/share/java/jchart2d.jar; do
 done
 if [ -n "$missing" ]; then
   if [ "${VIGIL_REQUIRE_NETNS:-0}" = 1 ]; then
-    bad "missing:$missing (tools/bootstrap.sh spy installs them; make test-spy builds the jar)"
+    bad "missing:$missing (tools/scripts/bootstrap.sh spy installs them; make test-spy builds the jar)"
     finish
   fi
-  echo "  SKIP: missing:$missing (tools/bootstrap.sh spy); the lcm-spy test did not run"
+  echo "  SKIP: missing:$missing (tools/scripts/bootstrap.sh spy); the lcm-spy test did not run"
   exit 0
 fi
 if ! can_unshare; then
@@ -39,7 +40,7 @@ log=$TMP/urban6/vigil.lcmlog
 # window manager), grey, enlarged three times: what tesseract reads well
 shot() { # shot JAR PNG
   SPY_IMPORT="-crop 910x120+0+0 -colorspace Gray -resize 300%" SPY_SCREENSHOT=$2 \
-    tools/spy.sh "$1" log "$log" 50 2>"$TMP/spy.err" || { bad "spy.sh failed: $(cat "$TMP/spy.err")"; return 1; }
+    tools/scripts/spy.sh "$1" log "$log" 50 2>"$TMP/spy.err" || { bad "spy.sh failed: $(cat "$TMP/spy.err")"; return 1; }
   tesseract "$2" "${2%.png}" --psm 6 >/dev/null 2>&1 || { bad "tesseract failed on $2"; return 1; }
   sed 's/^/    ocr: /' "${2%.png}.txt"
 }
@@ -74,12 +75,12 @@ if shot "$TMP/neg.jar" "$TMP/neg.png"; then
   row VIGIL_POSE pose_t "$TMP/neg.txt" && ok "control: VIGIL_POSE still decoded as pose_t" ||
     bad "control: no 'VIGIL_POSE pose_t' row"
 fi
-# a distributed run (host_sim/netns.sh in the spy's namespace): the spy on
+# a distributed run (host_sim/scripts/netns.sh in the spy's namespace): the spy on
 # the world -> nodes group sees the clock and every delivery (six UAVs:
 # at least four of their VIGIL_RX_<id> rows must read, OCR can blur a
 # digit)
 SPY_IMPORT="-crop 910x200+0+0 -colorspace Gray -resize 300%" SPY_SCREENSHOT=$TMP/run.png \
-  tools/spy.sh "$JAR" run "$BUILD/sim" tests/sim/udpm6.ini "$TMP/run" 2>"$TMP/spy.err" ||
+  tools/scripts/spy.sh "$JAR" run "$BUILD/sim" tests/fixtures/sim/udpm6.ini "$TMP/run" 2>"$TMP/spy.err" ||
   bad "spy.sh run failed: $(cat "$TMP/spy.err")"
 if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
   sed 's/^/    ocr: /' "$TMP/run.txt"

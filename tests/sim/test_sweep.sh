@@ -1,13 +1,14 @@
 #!/bin/sh
-# Parameter sweeps (tools/vigil-sweep) and vigil-sim --set / [team]:
+# SPDX-License-Identifier: BSD-3-Clause
+# Parameter sweeps (host_sim/apps/vigil-sweep) and vigil-sim --set / [team]:
 # a tiny sweep (2 team sizes x 3 seeds, 1500 s runs): the CSVs' rows and
 # columns; the confidence-interval arithmetic on hand-checked values (a
 # stand-in simulator that reports known numbers); resuming does no work;
 # a sweep killed midway and resumed gives the same CSVs as one run
 # straight through; a failed run is reported and counted; bad sweep files
 # and bad overrides get messages naming the file, the line and the field.
-. tests/sim/lib.sh
-SWEEP="sh tools/vigil-sweep"
+. tests/support/lib.sh
+SWEEP="sh host_sim/apps/vigil-sweep"
 cat > "$TMP/tiny.ini" <<'EOF'
 [sweep]
 name = tiny

@@ -1,14 +1,15 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The tampering medium (tamper.h): rewritten frames with a valid CRC,
 # forged beacons and replays. Keyed: every tampered frame is rejected (tag
 # or replay filter). Keyless: the agents cannot tell, and the damage stays
 # bounded (wire.h): nobody is silenced or stuck, the information still
 # reaches every UAV, the run completes. Before tamper.c the only fault was
 # bit flips, which CRC-32C always catches, so no test could fail here.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 echo "keyed team under tampering"
 sed 's/^name = tamper/name = tamperkey/; s/^replay = 0.2/replay = 0.2\nkey = 00112233445566778899aabbccddeeff/' \
-  tests/sim/tamper.ini > "$TMP/tamperkey.ini"
+  tests/fixtures/sim/tamper.ini > "$TMP/tamperkey.ini"
 $SIM "$TMP/tamperkey.ini" --out "$TMP" --quiet --no-log || bad "vigil-sim failed (keyed)"
 r=$TMP/tamperkey/results.txt
 check "$(value tamper_rewritten "$r") > 100 && $(value tamper_forged "$r") > 100 && $(value tamper_replayed "$r") > 100" \
@@ -21,7 +22,7 @@ check "$(value conv_0 "$r") >= 0 && $(value part_err_end "$r") < 0.01" "the team
 grep -q "^Tampering (valid CRC, keyed team): .* accepted 0 " "$TMP/tamperkey/summary.txt" &&
   ok "summary reports it" || bad "summary line missing"
 echo "keyless team under tampering: bounded damage"
-$SIM tests/sim/tamper.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed (keyless)"
+$SIM tests/fixtures/sim/tamper.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed (keyless)"
 r=$TMP/tamper/results.txt
 check "$(value tamper_accepted "$r") > 0" "accepted (keyless cannot tell): $(value tamper_accepted "$r") of $(value tamper_made "$r")"
 check "$(value stalls "$r") == 0" "no UAV stuck on the path"

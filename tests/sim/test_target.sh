@@ -1,10 +1,11 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Emulated UAVs give the host run's results, bit for bit: urban6 with all
 # six UAVs running the flight image on emulated Cortex-M4s (qemu-system-arm,
 # mps2-an386), then a mixed team (UAVs 1, 3 and 5 emulated), against the
 # in-process run. The run is cut to TARGET_DURATION s (400 by default) to
 # keep make test-sim short; make sim-target compares the full 6000 s.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 D=${TARGET_DURATION:-400}
 IMG=$BUILD/arm/uav.elf
 [ -f "$IMG" ] || { bad "no flight image $IMG (make firmware)"; finish; }

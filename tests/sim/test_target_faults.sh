@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Faults with emulated UAVs (the flight image on qemu-system-arm):
 #  - an emulator killed mid-run is that UAV's silent failure: the run
 #    completes, the summary reports the loss and the team's convergence;
@@ -9,13 +10,13 @@
 #    the bridge sends it again; a reply flipped on its way back is refused
 #    by the bridge, which asks again, and the image answers from its stored
 #    reply without running the tick twice; the results do not change.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 IMG=$BUILD/arm/uav.elf
 [ -f "$IMG" ] || { bad "no flight image $IMG (make firmware)"; finish; }
 T="--target-image $IMG"
 
-echo "SIGKILL of UAV 2's emulator at 50 s, a new one at 250 s (tests/sim/target4.ini, all emulated)"
-"$SIM" tests/sim/target4.ini --out "$TMP/kill" --duration 520 --no-log --quiet --target all \
+echo "SIGKILL of UAV 2's emulator at 50 s, a new one at 250 s (tests/fixtures/sim/target4.ini, all emulated)"
+"$SIM" tests/fixtures/sim/target4.ini --out "$TMP/kill" --duration 520 --no-log --quiet --target all \
   $T --target-fault kill:2@50 --target-fault restart:2@250 2>"$TMP/kill.err"
 rc=$?
 r=$TMP/kill/target4/results.txt
@@ -41,7 +42,7 @@ grep -q "t = *250 s  join of UAV 2: converged after" "$TMP/kill/target4/summary.
   bad "the team did not converge after UAV 2 rejoined"
 
 echo "UAV 1's emulator hangs (SIGSTOP) at 10 s: lost after the timeout"
-"$SIM" tests/sim/target4.ini --out "$TMP/stop" --duration 30 --no-log --quiet --target 1 \
+"$SIM" tests/fixtures/sim/target4.ini --out "$TMP/stop" --duration 30 --no-log --quiet --target 1 \
   $T --target-fault stop:1@10 2>"$TMP/stop.err"
 check "$? == 0" "the run completed"
 grep -q "emulated UAV 1: the emulator did not answer in 2000 ms.*UAV 1 lost" "$TMP/stop.err" &&
@@ -49,9 +50,9 @@ grep -q "emulated UAV 1: the emulator did not answer in 2000 ms.*UAV 1 lost" "$T
 check "$(value lost_1_t "$TMP/stop/target4/results.txt") == 10" \
   "UAV 1 lost at t = $(value lost_1_t "$TMP/stop/target4/results.txt") s"
 
-echo "reboots in a keyed team (tests/sim/target4r.ini, UAVs 2 and 3 emulated)"
-"$SIM" tests/sim/target4r.ini --out "$TMP/rh" --quiet 2>"$TMP/rh.err" || bad "host run failed"
-"$SIM" tests/sim/target4r.ini --out "$TMP/rt" --quiet --target 2,3 $T 2>"$TMP/rt.err" ||
+echo "reboots in a keyed team (tests/fixtures/sim/target4r.ini, UAVs 2 and 3 emulated)"
+"$SIM" tests/fixtures/sim/target4r.ini --out "$TMP/rh" --quiet 2>"$TMP/rh.err" || bad "host run failed"
+"$SIM" tests/fixtures/sim/target4r.ini --out "$TMP/rt" --quiet --target 2,3 $T 2>"$TMP/rt.err" ||
   bad "emulated run failed: $(cat "$TMP/rt.err")"
 for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt vigil.lcmlog; do
   cmp -s "$TMP/rh/target4r/$f" "$TMP/rt/target4r/$f" && ok "$f byte-identical" ||
@@ -69,9 +70,9 @@ after=$(awk -F';' '$1 >= 200 && ($2 == 2 || $2 == 3) && $3 == 1 { n++ } END { pr
   "$TMP/rt/target4r/tracks.csv")
 check "$after > 100" "UAVs 2 and 3 fly after their rejoin ($after track rows from 200 s)"
 
-echo "bits flipped on the UART link (tests/sim/target4.ini, 60 s, UAVs 1 and 3 emulated)"
-"$SIM" tests/sim/target4.ini --out "$TMP/fh" --duration 60 --quiet 2>/dev/null
-"$SIM" tests/sim/target4.ini --out "$TMP/ft" --duration 60 --quiet --target 1,3 $T \
+echo "bits flipped on the UART link (tests/fixtures/sim/target4.ini, 60 s, UAVs 1 and 3 emulated)"
+"$SIM" tests/fixtures/sim/target4.ini --out "$TMP/fh" --duration 60 --quiet 2>/dev/null
+"$SIM" tests/fixtures/sim/target4.ini --out "$TMP/ft" --duration 60 --quiet --target 1,3 $T \
   --target-fault flip:1@10 --target-fault flip:3@20 --target-fault flip:3@30 \
   --target-fault flipin:1@15 --target-fault flipin:3@25 2>"$TMP/ft.err" ||
   bad "run with flips failed: $(cat "$TMP/ft.err")"

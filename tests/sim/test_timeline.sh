@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Event timelines: any sequence of join, leave, fail and rejoin per UAV;
 # impossible sequences refused naming their line; disturbances of one tick
 # merged; the convergence threshold relative to the expected segment L / N.
@@ -6,11 +7,11 @@
 # was rewritten into a first join time (UAV 2 absent from 0 to 1600 s),
 # events aimed at a UAV not flying were dropped, two disturbances of one
 # tick both said NOT converged, and fail30 said "converged after 0 s".
-. tests/sim/lib.sh
+. tests/support/lib.sh
 tr() { awk -F';' -v t="$2" -v id="$3" '$1 == t && $2 == id { print $3 }' "$1"; }
 
 echo "leave then rejoin, fail then rejoin (keyed team)"
-$SIM tests/sim/rejoin.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
+$SIM tests/fixtures/sim/rejoin.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/rejoin/results.txt
 t=$TMP/rejoin/tracks.csv
 check "$(tr "$t" 400.0 2) == 1" "UAV 2 flies before its leave (t = 400 s)"
@@ -23,7 +24,7 @@ check "$(value rx_rej_replay "$r") == 0" "rebooted UAVs' frames accepted by keye
 check "$(value n_live_end "$r") == 4" "4 live UAVs at the end"
 
 echo "two disturbances in one tick"
-$SIM tests/sim/sametick.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
+$SIM tests/fixtures/sim/sametick.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/sametick/results.txt
 check "$(value n_conv "$r") == 2" "one disturbance for the failure and the leave of the same tick"
 check "$(value conv_1 "$r") >= 0" "it converged: $(value conv_1 "$r") s"
@@ -31,7 +32,7 @@ grep -q "silent failure of UAV 2 + 1 more: converged" "$TMP/sametick/summary.txt
   ok "summary names it" || bad "summary line missing"
 
 echo "30 UAVs, one silent failure: the gap of one segment is seen"
-$SIM tests/sim/fail30.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
+$SIM tests/fixtures/sim/fail30.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/fail30/results.txt
 check "$(value conv_1_kind "$r") == 2 && $(value conv_1 "$r") > 60" "not converged at once after the failure: $(value conv_1 "$r") s"
 

@@ -1,15 +1,16 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # The udpm multi-process run (6 vigil-node processes + the world, inside a
 # private network namespace) gives the same metrics as the in-process run:
 # tracks, time series, idleness and info files byte-identical.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 if ! can_unshare; then
   echo "  SKIP: cannot create a network namespace (unshare -n needs root or"
   echo "        user namespaces); the udpm test did not run"
   exit 0
 fi
-sc=tests/sim/udpm6.ini
-host_sim/netns.sh "$BUILD/sim" "$sc" "$TMP/udpm" --quiet || bad "distributed run failed"
+sc=tests/fixtures/sim/udpm6.ini
+host_sim/scripts/netns.sh "$BUILD/sim" "$sc" "$TMP/udpm" --quiet || bad "distributed run failed"
 $SIM "$sc" --out "$TMP/mem" --quiet || bad "in-process run failed"
 for f in tracks.csv timeseries.csv idleness.csv info.csv vigil.lcmlog; do
   if cmp -s "$TMP/udpm/udpm6/$f" "$TMP/mem/udpm6/$f"; then ok "$f identical (udpm vs memq)"
@@ -30,7 +31,7 @@ unshare -n sh -c 'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "
 if cmp -s "$TMP/lcm/udpm6/tracks.csv" "$TMP/mem/udpm6/tracks.csv"; then ok "--lcm udpm: tracks identical to memq"
 else bad "--lcm udpm: tracks differ"; fi
 echo "grid search over udpm (4 vigil-node processes)"
-host_sim/netns.sh "$BUILD/sim" host_sim/scenarios/grid12.ini "$TMP/gudpm" --duration 700 --quiet ||
+host_sim/scripts/netns.sh "$BUILD/sim" host_sim/scenarios/grid12.ini "$TMP/gudpm" --duration 700 --quiet ||
   bad "distributed grid run failed"
 $SIM host_sim/scenarios/grid12.ini --out "$TMP/gmem" --duration 700 --quiet || bad "grid run failed"
 for f in tracks.csv timeseries.csv heatmap.csv; do

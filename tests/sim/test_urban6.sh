@@ -1,9 +1,10 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Acceptance of `make sim` (host_sim/scenarios/urban6.ini): cooperative max
 # area idleness below the non-cooperative one; convergence after the join
 # and after the silent failure; intruder info reaching every live UAV within
 # the eq. (18) bound; nobody stuck on the path.
-. tests/sim/lib.sh
+. tests/support/lib.sh
 $SIM host_sim/scenarios/urban6.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/urban6/results.txt
 check "$(value ratio_hmax_peak "$r") < 1" "max area idleness coop / non-coop = $(value ratio_hmax_peak "$r")"

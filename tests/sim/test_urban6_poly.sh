@@ -1,9 +1,10 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Acceptance of `make sim SIM_SCENARIO=host_sim/scenarios/urban6-poly.ini`:
 # the patrol mission on the polygon planner's path converges after the join
 # and after the silent failure, visits every node of the path, and nobody
 # stalls on it (an out-and-back fold in the path used to stall every UAV).
-. tests/sim/lib.sh
+. tests/support/lib.sh
 $SIM host_sim/scenarios/urban6-poly.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/urban6-poly/results.txt
 check "$(value conv_1_kind "$r") == 1 && $(value conv_1 "$r") >= 0" "converged $(value conv_1 "$r") s after the join"

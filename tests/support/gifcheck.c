@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/gifcheck.c - `gifcheck FILE`: is FILE a well-formed GIF, and how
+ * tests/support/gifcheck.c - `gifcheck FILE`: is FILE a well-formed GIF, and how
  * many frames does it hold? Walks the whole block structure (GIF89a
  * specification: header, logical screen, colour tables, extensions, image
  * descriptors, trailer) and decodes every frame's LZW data, checking that

@@ -1,4 +1,5 @@
-# tests/sim/lib.sh - helpers for the harness test scripts (sourced).
+# SPDX-License-Identifier: BSD-3-Clause
+# tests/support/lib.sh - helpers for the harness test scripts (sourced).
 BUILD=${BUILD:-build}
 SIM=$BUILD/sim/vigil-sim
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/vigil-test.XXXXXX")

@@ -1,6 +1,7 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tests/plan_cases.h - the planner's named scenarios, shared by
- * tests/test_plan.c, tools/bench_plan.c and tools/plot_plan.c so that the
+ * tests/support/plan_cases.h - the planner's named scenarios, shared by
+ * tests/core/test_plan.c, tools/bench/bench_plan.c and tools/plot/plot_plan.c so that the
  * tests, the benchmark table and the figures talk about the same inputs.
  *
  * "urban6" is the paper-like urban block (seed 000, section 8: quadrotors

@@ -1,5 +1,6 @@
-/* tests/poly_cases.h - named polygon layouts and seeded random ones, shared
- * by tests/test_poly.c, tools/bench_poly.c and tools/poly_baseline.c, and
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* tests/support/poly_cases.h - named polygon layouts and seeded random ones, shared
+ * by tests/core/test_poly.c, tools/bench/bench_poly.c and tools/baselines/poly_baseline.c, and
  * the planner configuration the test and the benchmark plan them with.
  * Header-only (static), float coordinates in metres. */
 #ifndef POLY_CASES_H

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tests/swarm1d.h - a pure-C 1-D model of a patrolling team, for tests.
+ * tests/support/swarm1d.h - a pure-C 1-D model of a patrolling team, for tests.
  *
  * Robots move along [0, L] at their max speed; a robot's view reaches every
  * other live robot with |s_i - s_j| <= rcomm one tick later (the beacon of

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tests/vt.h - what every Vigil test suite includes first.
+ * tests/support/vt.h - what every Vigil test suite includes first.
  *
  * CMocka needs stdarg/stddef/setjmp before its header. Suites run unchanged
  * on the host and on the Cortex-M4 target, so they use no files, no fork and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* PatrolGRAPH* p_ij optimiser; see pgopt.h. */
 #include "pgopt.h"
 

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/pgopt.h - PatrolGRAPH*'s off-line phase: transition probabilities
+ * tools/baselines/pgopt.h - PatrolGRAPH*'s off-line phase: transition probabilities
  * p_ij on a grid graph whose stationary visit distribution is as uniform as
  * the graph allows (Cannata & Sgorbissa 2011, least squares).
  *

@@ -1,6 +1,7 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/poly_baseline.c - reference coverage planner for polygon layouts,
- * written apart from the core (firmware/poly.c), in double precision, for
+ * tools/baselines/poly_baseline.c - reference coverage planner for polygon layouts,
+ * written apart from the core (firmware/plan/poly.c), in double precision, for
  * make bench-poly.
  *
  * It follows Fields2Cover's default pipeline (Mier et al., "Fields2Cover:

@@ -1,5 +1,6 @@
-/* tools/poly_baseline.h - the reference planner of make bench-poly
- * (tools/poly_baseline.c). */
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* tools/baselines/poly_baseline.h - the reference planner of make bench-poly
+ * (tools/baselines/poly_baseline.c). */
 #ifndef POLY_BASELINE_H
 #define POLY_BASELINE_H
 
@@ -13,7 +14,7 @@ struct pb_result {
 };
 
 /* Plan case c; 0, -1 (nothing flyable), -2 (flyable space split) or -3 (a
- * fixed array of tools/poly_baseline.c full: swaths, route nodes or path
+ * fixed array of tools/baselines/poly_baseline.c full: swaths, route nodes or path
  * points; no truncated plan is returned). */
 int poly_baseline(const struct poly_case *c, struct pb_result *res);
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench_core - instruction counts of the patrol core's hot paths that are
  * not frames (those are in bench_wire): one-to-one division, a contact,

@@ -1,5 +1,6 @@
 #!/bin/sh
-# host_sim/bench_dist.sh BINDIR [SCENARIO] - wall time of one run in-process
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/bench/bench_dist.sh BINDIR [SCENARIO] - wall time of one run in-process
 # and distributed (one vigil-node per UAV over udpm, in a private network
 # namespace: netns.sh), per tick, and whether the outputs are identical.
 # Target (issue "distributed mode"): distributed urban6 in at most 5 s on a
@@ -15,7 +16,7 @@ name=$(sed -n 's/^name *= *//p' "$sc" | head -1)
 t0=$(now)
 "$bin/vigil-sim" "$sc" --out "$tmp/mem" --quiet
 t1=$(now)
-host_sim/netns.sh "$bin" "$sc" "$tmp/dist" --quiet
+host_sim/scripts/netns.sh "$bin" "$sc" "$tmp/dist" --quiet
 t2=$(now)
 ticks=$(awk -F';' 'END { print $1 * 10 }' "$tmp/mem/$name/timeseries.csv")
 same=yes

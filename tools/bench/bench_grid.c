@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench_grid.c - `make bench-grid [MAPS=<dir>]`: reproduces seed 001's
+ * tools/bench/bench_grid.c - `make bench-grid [MAPS=<dir>]`: reproduces seed 001's
  * Tables I and II without LCM, runs every chooser on the Moving AI maps of
  * <dir>, and repeats Node Count and the frontier chooser under a limited
  * radio range. Prints tables; timing-free, deterministic for given seeds.

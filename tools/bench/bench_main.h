@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench_main.h - the measuring main() of the instruction-count
+ * tools/bench/bench_main.h - the measuring main() of the instruction-count
  * benchmarks (see bench_ops.h). Include last, after `ops[]`, N_OPS and
  * bench_setup() are defined.
  */

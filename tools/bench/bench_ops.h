@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench_ops.h - the measuring main() shared by the instruction-count
+ * tools/bench/bench_ops.h - the measuring main() shared by the instruction-count
  * benchmarks. A benchmark defines `static const struct bench_op ops[]`,
  * `N_OPS`, `BENCH_NAME` and `static void bench_setup(void)`, then includes
  * bench_ops.h first and bench_main.h last.

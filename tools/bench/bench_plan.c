@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench_plan.c - benchmark of the coverage planner (make bench-plan).
+ * tools/bench/bench_plan.c - benchmark of the coverage planner (make bench-plan).
  *
  * One source, three uses:
  *   bench_plan one CASE METHOD        plan one named case (or "random": all
@@ -22,7 +23,7 @@
  *                                     run with -icount shift=0,sleep=off so
  *                                     the counter follows instructions
  *
- * METHOD is paper or merged. The cases are those of tests/plan_cases.h,
+ * METHOD is paper or merged. The cases are those of tests/support/plan_cases.h,
  * then two variants of the urban block with the sensing and safety
  * parameters (urban6-ov: 30 % lateral overlap; urban6-clr: 0.5 m
  * clearance), then "random".
@@ -412,7 +413,7 @@ static int table(const char *host, const char *target)
         }
     }
     printf("\nT = L / v + k turns: multirotor time cost, v = %.1f m/s, k = v / a = %.1f s "
-           "(a = %.1f m/s^2; see tools/bench_plan.c)\n"
+           "(a = %.1f m/s^2; see tools/bench/bench_plan.c)\n"
            "unc: free area clearance takes out of the coverage guarantee (stats a_uncovered)\n",
            BENCH_V, BENCH_K, BENCH_A);
     /* the random layouts one by one, not only on average */

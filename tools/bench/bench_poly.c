@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench_poly.c - benchmark of the polygon planner (make bench-poly).
+ * tools/bench/bench_poly.c - benchmark of the polygon planner (make bench-poly).
  *
  *   bench_poly one CASE         plan CASE once (or "random": every seeded
  *                               layout); run under callgrind
@@ -9,7 +10,7 @@
  *                               the table: per case the core's Q, time cost,
  *                               cells, turns, spurs, instructions on host and
  *                               M4 (files HOST, TGT: "case count" lines), and
- *                               the baseline's (tools/poly_baseline.c) Q,
+ *                               the baseline's (tools/baselines/poly_baseline.c) Q,
  *                               time cost, cells, turns beside it; then the
  *                               same comparison with the core unrepaired
  *                               (cfg.no_repair). Exit 1 when a named case

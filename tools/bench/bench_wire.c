@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * bench_wire - instruction counts of the wire and info hot paths.
  *
  * Each operation runs on fixed inputs; its per-call setup (restoring the
  * state it changes) runs outside the measured function. How it is measured
- * on the host and on the target: tools/bench_main.h.
+ * on the host and on the target: tools/bench/bench_main.h.
  */
 #include "vigil/info.h"
 #include "vigil/wire.h"

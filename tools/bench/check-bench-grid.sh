@@ -1,5 +1,6 @@
 #!/bin/sh
-# tools/check-bench-grid.sh - `make bench-grid MAPS=<dir>` on a directory of
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/bench/check-bench-grid.sh - `make bench-grid MAPS=<dir>` on a directory of
 # broken map files next to good ones (run by `make bench-grid-check`):
 #   - each broken file gets exactly one line naming it and the reason
 #     (every cell blocked, disconnected, a single free cell, empty,
@@ -19,8 +20,8 @@ fail() { echo "check-bench-grid: FAILED: $*"; exit 1; }
 
 rm -rf "$D"
 mkdir -p "$D/maps" "$D/good"
-cp tools/grids/m0-4-4.map tools/grids/m1-6-6.map "$D/maps/"
-cp tools/grids/m0-4-4.map tools/grids/m1-6-6.map "$D/good/"
+cp tests/fixtures/grids/m0-4-4.map tests/fixtures/grids/m1-6-6.map "$D/maps/"
+cp tests/fixtures/grids/m0-4-4.map tests/fixtures/grids/m1-6-6.map "$D/good/"
 hdr() { printf 'type octile\nheight %s\nwidth %s\nmap\n' "$1" "$2"; }
 { hdr 3 3; printf '@@@\n@@@\n@@@\n'; } >"$D/maps/all-blocked.map"
 { hdr 3 4; printf '..@.\n..@.\n..@.\n'; } >"$D/maps/disconnected.map"

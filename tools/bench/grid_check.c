@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/grid_check.c - verify that every layout of tools/grid_layouts.c has
+ * tools/bench/grid_check.c - verify that every layout of tools/bench/grid_layouts.c has
  * its M0-M3 property and that <dir>/<name>.map holds the same text.
  *     grid_check [dir]          check (exit 1 on any mismatch)
  *     grid_check -w dir         (re)write the .map files

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Grid layouts M0-M3 and their property checker; see grid_layouts.h. */
 #include "grid_layouts.h"
 

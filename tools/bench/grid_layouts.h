@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/grid_layouts.h - the grid layouts of the benchmark (seed 001's M0-M3
+ * tools/bench/grid_layouts.h - the grid layouts of the benchmark (seed 001's M0-M3
  * typology) as Moving AI map text, and a checker of their properties.
  * libc only: the test suite uses it on the target too.
  *

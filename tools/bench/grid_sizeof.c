@@ -1,4 +1,5 @@
-/* tools/grid_sizeof.c - RAM of the grid state for the limits it is compiled
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* tools/bench/grid_sizeof.c - RAM of the grid state for the limits it is compiled
  * with (make grid-sizeof builds it at 32x32 and 16x16). */
 #include <stdio.h>
 

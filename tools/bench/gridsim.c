@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Team simulation over the grid module; see gridsim.h. */
 #include "gridsim.h"
 

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/gridsim.h - in-process team simulation of the grid module (host):
+ * tools/bench/gridsim.h - in-process team simulation of the grid module (host):
  * M UAVs, each with its own struct vigil_grid copy, moving one edge per
  * tick in a fixed order (UAV 0 first). After each decision the UAV's INTENT
  * payload reaches every teammate within rcomm cells (Euclidean distance

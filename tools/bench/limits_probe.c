@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/limits_probe.c - which grid limits a build really has. Prints the
+ * tools/bench/limits_probe.c - which grid limits a build really has. Prints the
  * limits this file was compiled with, then asks the linked library to set up
  * the largest grid those limits allow: a library compiled with other limits
  * (stale objects) refuses it or disagrees on the distance across it.
- * tools/check-rebuild.sh builds it twice with different limits.
+ * tools/scripts/check-rebuild.sh builds it twice with different limits.
  *
  * Usage: limits_probe     prints one line, exits 0 if header and library agree
  */

@@ -1,7 +1,8 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/m4_ticks.h - the MPS2 FPGAIO free-running counter (25 MHz of
+ * tools/bench/m4_ticks.h - the MPS2 FPGAIO free-running counter (25 MHz of
  * virtual time) and its calibration into instructions, for the target
- * builds of tools/bench_plan.c and tools/bench_poly.c (QEMU mps2-an386
+ * builds of tools/bench/bench_plan.c and tools/bench/bench_poly.c (QEMU mps2-an386
  * with -icount).
  */
 #ifndef VIGIL_TOOLS_M4_TICKS_H

@@ -1,9 +1,10 @@
 #!/bin/sh
-# tools/radio-table.sh - what the radio models change: urban6 and grid12
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/bench/radio-table.sh - what the radio models change: urban6 and grid12
 # under each model against the disk, over SEEDS seeds, as the README's
 # "Radio models" table (markdown on stdout).
 #
-#   tools/radio-table.sh [BUILD_DIR] [SEEDS]     (make radio-table)
+#   tools/bench/radio-table.sh [BUILD_DIR] [SEEDS]     (make radio-table)
 #
 # Each variant is its base scenario with [world] name changed and keys
 # added to [radio] (and, for grid12, the map's blocked blocks as

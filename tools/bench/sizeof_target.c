@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Sizes of the core's public state structs as the target compiler lays
  * them out. Each array below has exactly the size of one struct; the size
  * report reads them back with nm -S. Compiled for Cortex-M4, never run. */

@@ -1,45 +1,52 @@
-# Patrol core benchmark: make bench-core = bench-wire (frames, fusion) plus
-# the ops in tools/bench_core.c (division, contact, agent step/rx/tx).
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/core.mk - the core library, three ways: sanitized host objects for
+# the tests, release host objects for the harness and tools, Cortex-M4F.
+##@ Core
 
-BENCH_CORE_HOST := $(BUILD)/rel/bench_core
-BENCH_CORE_ARM  := $(BUILD)/arm/bench_core.elf
-EXTRA_PHONY += bench-core
+EXTRA_PHONY += firmware
 
-$(BENCH_CORE_HOST): $(BUILD)/rel/obj/tools/bench_core.o $(BUILD)/rel/libvigil.a
-	$(CC) $(HOST_REL) $^ -o $@ -lm
+firmware: deps-target $(ARM_LIB) ## the core for Cortex-M4F (-Os, strict) and the flight image
 
-$(BENCH_CORE_ARM): $(BUILD)/arm/obj/tools/bench_core.o $(BUILD)/arm/libvigil.a \
-    $(BUILD)/arm/startup.o firmware/target/mps2.ld
-	$(ARM_CC) $(ARM_LDFLAGS) $(filter %.o %.a,$^) -o $@ -lm
+$(BUILD)/host/core/%.o: firmware/%.c | deps-host
+	@mkdir -p $(@D)
+	$(CC) $(CORE_WARN) $(HOST_DBG) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 
-# $(call bench_ops,HOST_BIN,TARGET_ELF): instructions per call of every op
-# a tools/bench_main.h benchmark lists; host by callgrind (collecting only
-# inside op_<name>), target by the benchmark itself under QEMU -icount.
-define bench_ops
-	@mkdir -p $(BUILD)/bench
-	@$(1) list | grep -v '	' || true
-	@echo "host (x86-64, -O2 core, callgrind instructions per call):"
-	@$(1) list | grep '	' | while IFS='	' read -r op what; do \
-	  out=$(BUILD)/bench/callgrind.$$op; \
-	  n=$$(valgrind --tool=callgrind --callgrind-out-file=$$out \
-	       --toggle-collect=op_$$op $(1) $$op 2>/dev/null) || exit 1; \
-	  ir=$$(awk '/^summary:/ { print $$2 }' $$out); \
-	  awk -v op="$$op" -v ir="$$ir" -v n="$$n" -v what="$$what" \
-	    'BEGIN { printf "host   %-15s %8.0f  %s\n", op, ir / n, what }'; \
-	done
-	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) -icount shift=0,sleep=off -kernel $(2) </dev/null | \
-	  grep -v '^frames:'
-endef
+$(BUILD)/rel/core/%.o: firmware/%.c | deps-host
+	@mkdir -p $(@D)
+	$(CC) $(CORE_WARN) $(HOST_REL) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 
-bench-core: deps-all bench-wire $(BENCH_CORE_HOST) $(BENCH_CORE_ARM) ## instructions per call: division, fusion, agent step, frames (+/- MAC), host and target
-	$(call bench_ops,$(BENCH_CORE_HOST),$(BENCH_CORE_ARM))
-	@$(MAKE) --no-print-directory size | grep -E 'patrol core|largest|^ +[0-9]+ +static' | head -6
+$(HOST_LIB): $(HOST_OBJ) $(MODULES_STAMP)
+	@rm -f $@
+	$(AR) rcs $@ $(HOST_OBJ)
 
-# A planner case drawn in text (README, terminals): make plan-ascii PLAN_CASE=urban6
-PLAN_ASCII := $(BUILD)/rel/plan_ascii
-ALL_EXTRA += $(PLAN_ASCII)
-EXTRA_PHONY += plan-ascii
-$(PLAN_ASCII): $(BUILD)/rel/obj/tools/plan_ascii.o $(BUILD)/rel/libvigil.a
-	$(CC) $(HOST_REL) $^ -o $@ -lm
-plan-ascii: deps-host $(PLAN_ASCII) ## draw PLAN_CASE (default urban6) with PLAN_METHOD in text
-	@$(PLAN_ASCII) $(or $(PLAN_CASE),urban6) $(or $(PLAN_METHOD),merged)
+$(REL_LIB): $(REL_OBJ) $(MODULES_STAMP)
+	@rm -f $@
+	$(AR) rcs $@ $(REL_OBJ)
+
+# The patrol core (what a patrol-only flight firmware links) is tuned for
+# size: not inlining static functions called once saves about 80 B there,
+# but costs the planner 270 B and stack, so it is applied per module.
+ARM_TUNE := -fno-inline-functions-called-once
+PATROL_CORE := patrol info wire agent
+$(PATROL_CORE:%=$(BUILD)/arm/core/%.o): ARM_MODULE_FLAGS := $(ARM_TUNE)
+
+$(BUILD)/arm/core/%.o: firmware/%.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CORE) $(ARM_MODULE_FLAGS) $(INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+
+$(ARM_LIB): $(ARM_OBJ) $(MODULES_STAMP)
+	@rm -f $@
+	$(ARM_AR) rcs $@ $(ARM_OBJ)
+
+# The agent built without the grid mission and the responder, and with the
+# responder only: the patrol-only flight firmware's core (make size).
+AGENT_PATROL_ONLY := $(BUILD)/arm/patrol-only/agent.o
+AGENT_PATROL_RESPOND := $(BUILD)/arm/patrol-respond/agent.o
+$(AGENT_PATROL_ONLY): AGENT_DEFS := -DVIGIL_AGENT_GRID=0 -DVIGIL_AGENT_RESPOND=0
+$(AGENT_PATROL_RESPOND): AGENT_DEFS := -DVIGIL_AGENT_GRID=0 -DVIGIL_AGENT_RESPOND=1
+$(AGENT_PATROL_ONLY) $(AGENT_PATROL_RESPOND): firmware/agent.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CORE) $(ARM_TUNE) $(INCLUDES) $(EXTRA_CFLAGS) $(AGENT_DEFS) -MMD -MP -c $< -o $@
+# the modules a patrol-only image links beside that agent
+PATROL_ONLY_MODS := patrol info wire path rng err
+PATROL_ONLY_OBJ := $(PATROL_ONLY_MODS:%=$(BUILD)/arm/core/%.o)

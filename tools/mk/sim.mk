@@ -1,45 +1,38 @@
-# tools/mk/sim.mk - the swarm harness (host_sim/): vigil-sim, vigil-node,
-# bench-sim, the LCM types and the harness tests.
-#
-#   make sim          run host_sim/scenarios/urban6.ini (+ baseline), figures in out/urban6/
-#   make test-sim     every harness test (units, determinism, faults, udpm, log replay)
-#   make bench-sim    cost table, N = 10 .. 65534 UAVs; exit 1 on a missed target
-#   make sim-netns2   two hosts (ip netns + veth), frames crossing between them
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/sim.mk - the swarm harness (host_sim/): its library, the LCM
+# types, the programs (host_sim/apps/), runs and the harness tests.
+##@ Swarm harness
 
 SIM_DIR   := $(BUILD)/sim
 SIM_GEN   := $(BUILD)/lcmgen
 SIM_TYPES := $(sort $(wildcard host_sim/lcmtypes/*.lcm))
 SIM_GEN_C := $(patsubst host_sim/lcmtypes/%.lcm,$(SIM_GEN)/%.c,$(SIM_TYPES))
 SIM_GEN_O := $(SIM_GEN_C:$(SIM_GEN)/%.c=$(SIM_DIR)/gen/%.o)
-SIM_CORE  := scenario radio metrics sim_agent world output mapload
-SIM_OBJ   := $(SIM_CORE:%=$(SIM_DIR)/obj/%.o)
-# -- world: the tampering medium (tamper.c), called by world.c at delivery
-SIM_CORE  += tamper
-SIM_OBJ   += $(SIM_DIR)/obj/tamper.o
-EXTRA_PHONY += bench-dist
-bench-dist: sim-build ## urban6 in-process vs distributed (vigil-node processes over udpm): wall time, identical outputs
-	@host_sim/bench_dist.sh $(SIM_DIR)
-# -- end world
-SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -I$(SIM_GEN) $(EXTRA_CFLAGS)
+# The harness library: every host_sim/*.c (the programs are in apps/).
+SIM_LIB_SRC := $(sort $(wildcard host_sim/*.c))
+SIM_LIB_OBJ := $(SIM_LIB_SRC:host_sim/%.c=$(SIM_DIR)/obj/%.o)
+SIM_LIB     := $(SIM_DIR)/libvigil-sim.a
+SIM_ASAN_LIB_OBJ := $(SIM_LIB_SRC:host_sim/%.c=$(SIM_DIR)/asan/%.o)
+SIM_ASAN_LIB := $(SIM_DIR)/libvigil-sim-asan.a
+SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -Ifirmware/target/flight \
+  -I$(SIM_GEN) $(EXTRA_CFLAGS)
 # lcm-gen's C does not pass the strict flags; it gets its own.
 SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)
 SIM_LIBS  := -llcm -lm
-# The Makefile defines REL_LIB after including this file: spell it out.
-SIM_CORE_LIB := $(BUILD)/rel/libvigil.a
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
-  $(BUILD)/host/test_sim_metrics
-SIM_BINS  := $(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim \
-  $(SIM_DIR)/vigil-logcheck
+  $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
+SIM_PROGS := vigil-sim vigil-node vigil-logcheck
+SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
+SPY_DIR   := $(BUILD)/spy
+SPY_JAR   := $(SPY_DIR)/vigil-lcmtypes.jar
+LCM_JAR   ?= /usr/share/java/lcm.jar
+SPY_LOG_DEFAULT := out/$(basename $(notdir $(SIM_SCENARIO)))/vigil.lcmlog
+SPY_LOG   ?= $(SPY_LOG_DEFAULT)
+SPY_SPEED ?= 1
+SPY_MODE  ?= log
 
-test_sim_scenario_EXTRA := host_sim/scenario.c host_sim/sim_agent.c tools/mapload.c
-test_sim_scenario_HOSTONLY := 1
-test_sim_radio_EXTRA := host_sim/radio.c
-test_sim_radio_HOSTONLY := 1
-test_sim_metrics_EXTRA := host_sim/metrics.c
-test_sim_metrics_HOSTONLY := 1
-
-EXTRA_PHONY += sim sim-build test-sim bench-sim sim-netns2 deps-sim
+EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy
 
 deps-sim:
 	@$(BOOTSTRAP) sim
@@ -60,30 +53,37 @@ $(SIM_DIR)/obj/%.o: host_sim/%.c $(SIM_GEN)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
 
-$(SIM_DIR)/vigil-sim: $(SIM_DIR)/obj/vigil_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
-	$(CC) $^ -o $@ $(SIM_LIBS)
-$(SIM_DIR)/vigil-node: $(SIM_DIR)/obj/vigil_node.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
-	$(CC) $^ -o $@ $(SIM_LIBS)
-$(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/bench_sim.o $(SIM_OBJ) $(SIM_GEN_O) $(SIM_CORE_LIB)
-	$(CC) $^ -o $@ $(SIM_LIBS)
-$(SIM_DIR)/vigil-logcheck: $(SIM_DIR)/obj/vigil_logcheck.o $(SIM_GEN_O)
-	$(CC) $^ -o $@ $(SIM_LIBS)
-
 # The same harness with ASan + UBSan over the sanitized core, for test-sim.
-SIM_ASAN_OBJ := $(patsubst %,$(SIM_DIR)/asan/%.o,$(SIM_CORE) vigil_sim)
 $(SIM_DIR)/asan/%.o: host_sim/%.c $(SIM_GEN)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) $(HOST_DBG) -MMD -MP -c $< -o $@
-$(SIM_DIR)/vigil-sim-asan: $(SIM_ASAN_OBJ) $(SIM_GEN_O) $(BUILD)/host/libvigil.a
-	$(CC) $(HOST_DBG) $^ -o $@ $(SIM_LIBS)
+
+$(SIM_LIB): $(SIM_LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+$(SIM_ASAN_LIB): $(SIM_ASAN_LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+# A harness program: its main in host_sim/apps/, the harness library, the
+# LCM types and the core. $(call sim_prog,BIN,MAIN_OBJ,HARNESS_LIB,CORE_LIB[,FLAGS])
+define sim_prog
+$(1): $(2) $(3) $(SIM_GEN_O) $(4)
+	$$(CC) $(5) $$^ -o $$@ $(SIM_LIBS)
+endef
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o,$(SIM_LIB),$(REL_LIB)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-node,$(SIM_DIR)/obj/apps/vigil_node.o,$(SIM_LIB),$(REL_LIB)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-logcheck,$(SIM_DIR)/obj/apps/vigil_logcheck.o,,))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o,$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
 
 sim-build: deps-sim $(SIM_BINS)
 
 sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): summary and figures in out/
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
-	@tools/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
+	@tools/plot/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
-test-sim: sim-build deps-host $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay
+test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
+test-sim: $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
 	@fail=0; for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \
 	for t in tests/sim/test_*.sh; do \
@@ -91,61 +91,62 @@ test-sim: sim-build deps-host $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan ## har
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
 
-# ---- bench-sim: same window for every N, core / harness split, targets ----
-bench-sim: sim-build ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
-	@$(SIM_DIR)/bench-sim
-
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
-	@host_sim/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
+	@host_sim/scripts/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
 
-# ---- scenario parser: the shared Moving AI loader, the scenario fuzzer ----
-# tools/mapload.c is the one .map loader of tools/ and host_sim/.
-$(SIM_DIR)/obj/%.o: tools/%.c
-	@mkdir -p $(@D)
-	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
-$(SIM_DIR)/asan/%.o: tools/%.c
-	@mkdir -p $(@D)
-	$(CC) $(SIM_CFLAGS) $(HOST_DBG) -MMD -MP -c $< -o $@
+sim-target: sim-build deps-target $(UAV_ELF) ## urban6 with all six UAVs on emulated Cortex-M4s (the flight image on QEMU), cmp against the host run
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/host --quiet
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/target --target all \
+	  --target-image $(UAV_ELF) --quiet
+	@n=$(basename $(notdir $(SIM_SCENARIO))); fail=0; \
+	for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt info.csv \
+	    tracks_noncoop.csv vigil.lcmlog; do \
+	  if cmp -s out/host/$$n/$$f out/target/$$n/$$f; then echo "  $$f: byte-identical"; \
+	  else echo "  $$f: DIFFERS"; fail=1; fi; \
+	done; \
+	sed 's/^/  /' out/target/$$n/wallclock.txt; \
+	awk '/^\[uav/ { u = $$2; sub(/\]/, "", u) } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
+	  /^stack_used/ { s[u] = $$3 } END { for (k in m) printf "  UAV %s instructions per tick: mean %s, worst %s; stack %s B\n", k, m[k], x[k], s[k] }' \
+	  out/target/$$n/target.txt | sort; \
+	echo "  per-UAV counters: out/target/$$n/target.txt"; exit $$fail
 
-# The scenario fuzzer: parser, planner and world init (+ 50 ticks) under
-# libFuzzer with ASan, UBSan and float-cast-overflow. Seeds: the shipped
-# scenarios and the test scenario files. `make fuzz` runs it through
-# FUZZ_EXTRA; `make fuzz-scenario FUZZ_SECONDS=600` on its own.
-FUZZ_CC      ?= clang
-FUZZ_SECONDS ?= 60
-FUZZ_SC_DIR  := $(BUILD)/fuzz-scenario
-# every module world.c links with (the emulated-UAV bridge included: it is
-# never started here, but world.c calls it)
-FUZZ_SC_SRC  := tests/fuzz_scenario.c $(addprefix host_sim/,scenario.c radio.c metrics.c \
-  sim_agent.c world.c tamper.c qemu_bridge.c) tools/mapload.c $(sort $(wildcard firmware/*.c))
-FUZZ_SC_FLAGS := -std=gnu99 -g -O1 -fno-omit-frame-pointer -ffp-contract=off $(INCLUDES) \
-  -Ihost_sim -I$(SIM_GEN) -fsanitize=address,undefined,float-cast-overflow \
-  -fno-sanitize-recover=all
-FUZZ_SC_MAXLEN ?= 4096
-EXTRA_PHONY += fuzz-scenario fuzz-scenario-replay
-FUZZ_EXTRA += fuzz-scenario
+# ---- parameter sweeps (host_sim/apps/vigil-sweep) ----------------------------
+# A sweep resumes: run it again after an interruption and only the runs
+# that had not finished are done; a finished sweep does no work.
+SWEEP ?=
+SWEEP_JOBS ?=
+SWEEP_OUT ?= out/sweeps
+sweep: sim-build ## parameter sweep SWEEP=host_sim/sweeps/NAME.ini: parallel, resumable; runs.csv, summary.csv (95 % t intervals), PNGs in out/sweeps/NAME/
+	@if [ -z "$(SWEEP)" ]; then echo "make sweep: give SWEEP=host_sim/sweeps/NAME.ini (one of: $(notdir $(filter-out %_base.ini,$(wildcard host_sim/sweeps/*.ini))))" >&2; exit 2; fi
+	@host_sim/apps/vigil-sweep $(SWEEP) --sim $(SIM_DIR)/vigil-sim --out $(SWEEP_OUT) $(if $(SWEEP_JOBS),--jobs $(SWEEP_JOBS))
 
-$(FUZZ_SC_DIR)/fuzz_scenario: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h)
-	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -fsanitize=fuzzer $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
-$(FUZZ_SC_DIR)/fuzz_scenario_standalone: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h)
-	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -DVIGIL_FUZZ_STANDALONE $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
+# ---- lcm-spy with the Vigil types ---------------------------------------------
+#   make spy                 replay SPY_LOG (default: the last make sim's
+#                            out/<scenario>/vigil.lcmlog, run first if missing)
+#                            at SPY_SPEED x real time into lcm-spy
+#   make spy SPY_MODE=run    lcm-spy on a distributed run of SIM_SCENARIO
+#   make test-spy            headless: Xvfb, a replayed log, OCR of the screenshot
+# Both in a private network namespace (tools/scripts/spy.sh). Java types from
+# host_sim/lcmtypes/*.lcm by lcm-gen -j, in one jar; the Debian packages
+# come from tools/scripts/bootstrap.sh spy.
 
-FUZZ_SC_SEEDS = $(wildcard host_sim/scenarios/*.ini tests/sim/*.ini tests/scenarios/*/*.ini)
+deps-spy:
+	@$(BOOTSTRAP) spy
 
-fuzz-scenario: deps-all deps-sim $(FUZZ_SC_DIR)/fuzz_scenario $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## fuzz the scenario parser, planner and world init for FUZZ_SECONDS
-	@mkdir -p $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes
-	@rm -rf $(FUZZ_SC_DIR)/seeds && mkdir -p $(FUZZ_SC_DIR)/seeds && \
-	  for f in $(FUZZ_SC_SEEDS); do cp "$$f" $(FUZZ_SC_DIR)/seeds/$$(echo "$$f" | tr / _); done
-	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $(FUZZ_SC_DIR)/seeds/*
-	$(FUZZ_SC_DIR)/fuzz_scenario -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
-	  -max_len=$(FUZZ_SC_MAXLEN) -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_SC_DIR)/crashes/ \
-	  -dict=tests/fuzz_scenario.dict $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/seeds 2>&1 | \
-	  tee $(FUZZ_SC_DIR)/last.log | grep -E '^#[0-9]+ *(DONE|pulse)|stat::|ERROR|SUMMARY' ; \
-	  if grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed' $(FUZZ_SC_DIR)/last.log; then \
-	    echo "fuzz-scenario: FAILED (see $(FUZZ_SC_DIR)/last.log and $(FUZZ_SC_DIR)/crashes/)"; exit 1; fi; \
-	  echo "fuzz-scenario: no crash in $(FUZZ_SECONDS) s"
+$(SPY_JAR): $(SIM_TYPES) | deps-spy
+	@rm -rf $(SPY_DIR)/java $(SPY_DIR)/classes && mkdir -p $(SPY_DIR)/java $(SPY_DIR)/classes
+	lcm-gen -j --jpath $(SPY_DIR)/java $(SIM_TYPES)
+	javac -nowarn -d $(SPY_DIR)/classes -cp $(LCM_JAR) $$(find $(SPY_DIR)/java -name '*.java' | sort)
+	jar cf $@ -C $(SPY_DIR)/classes .
 
-fuzz-scenario-replay: $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## re-run the scenario corpus and crashes without libFuzzer
-	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $$(find $(FUZZ_SC_DIR)/seeds $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes -type f 2>/dev/null)
+spy: deps-spy sim-build $(SPY_JAR) ## lcm-spy with the Vigil types: a replayed log (SPY_LOG, SPY_SPEED) or a distributed run (SPY_MODE=run), in a private namespace
+	@if [ "$(SPY_MODE)" = run ]; then \
+	  LCM_JAR=$(LCM_JAR) tools/scripts/spy.sh $(SPY_JAR) run $(SIM_DIR) $(SIM_SCENARIO) out/spy; \
+	else \
+	  if [ ! -f "$(SPY_LOG)" ] && [ "$(SPY_LOG)" = "$(SPY_LOG_DEFAULT)" ]; then \
+	    $(MAKE) --no-print-directory sim || exit 1; fi; \
+	  LCM_JAR=$(LCM_JAR) tools/scripts/spy.sh $(SPY_JAR) log $(SPY_LOG) $(SPY_SPEED); \
+	fi
+
+test-spy: deps-spy sim-build $(SPY_JAR) ## lcm-spy headless (Xvfb, a replayed log): OCR of the screenshot finds the decoded Vigil types
+	@echo "== tests/sim/test_spy.sh"; BUILD=$(BUILD) SPY_JAR=$(SPY_JAR) sh tests/sim/test_spy.sh

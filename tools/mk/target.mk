@@ -1,67 +1,98 @@
-# tools/mk/target.mk - the flight image (firmware/target/uav_image.c) and
-# the swarm with emulated UAVs (host_sim/qemu_bridge.c).
-#
-#   make firmware     also builds build/arm/uav.elf, the flight image
-#   make sim-target   urban6 with all six UAVs on emulated Cortex-M4s
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/target.mk - what runs on the Cortex-M4F: the CMocka runner on
+# QEMU mps2-an386 (firmware/target/runner/), the flight image
+# (firmware/target/flight/) and the examples (firmware/target/examples/).
+##@ Target
 
-UAV_ELF := $(BUILD)/arm/uav.elf
+TARGET_SUITES := $(foreach s,$(SUITES),$(if $(test_$(s)_HOSTONLY),,$(s)))
+ARM_TESTS  := $(TARGET_SUITES:%=$(BUILD)/arm/test_%.elf)
+CMOCKA_SRC := $(BUILD)/cmocka-src
+ARM_CMOCKA := $(BUILD)/arm/cmocka.o
+ARM_START  := $(BUILD)/arm/startup.o
+UAV_ELF    := $(BUILD)/arm/uav.elf
+EXTRA_PHONY += test-target
+
+test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F)
+	@fail=0; for t in $(ARM_TESTS); do \
+	  echo "== $$t (qemu mps2-an386)"; \
+	  timeout $(QEMU_TIMEOUT) $(QEMU_RUN) -kernel $$t </dev/null; rc=$$?; \
+	  if [ $$rc -eq 124 ]; then echo "$$t: emulator hung (timeout $(QEMU_TIMEOUT) s)"; fi; \
+	  if [ $$rc -ne 0 ]; then echo "$$t: exit status $$rc"; fail=1; fi; \
+	done; \
+	if [ $$fail -ne 0 ]; then echo "target tests: FAILED"; exit 1; fi; \
+	echo "target tests: all $(words $(ARM_TESTS)) suites passed on Cortex-M4"
+
+# ---- the runner: CMocka built from source, startup, semihosting --------------
+
+$(CMOCKA_SRC)/src/cmocka.c:
+	@tools/scripts/fetch-cmocka-src.sh $(CMOCKA_SRC)
+
+$(ARM_CMOCKA): $(CMOCKA_SRC)/src/cmocka.c firmware/target/runner/cmocka_config.h | deps-target
+	@mkdir -p $(@D)
+	cp firmware/target/runner/cmocka_config.h $(BUILD)/arm/config.h
+	$(ARM_CC) $(ARM_ARCH) -O2 -g -std=gnu99 -D_POSIX_C_SOURCE=200809L -DHAVE_CONFIG_H \
+	  -I$(BUILD)/arm -I$(CMOCKA_SRC)/include -w -c $< -o $@
+
+$(ARM_START): firmware/target/runner/startup.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -O2 -g -std=c99 -Wall -Wextra -Werror -c $< -o $@
+
+# Test and benchmark objects for the target (tests/, tools/).
+$(BUILD)/arm/obj/%.o: %.c $(CMOCKA_SRC)/src/cmocka.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_TEST) $(TOOL_INCLUDES) -I$(CMOCKA_SRC)/include $(EXTRA_CFLAGS) \
+	  -MMD -MP -c $< -o $@
+
+# $(call arm_runner_elf,ELF,OBJECTS): link objects with the core, startup
+# and the MPS2 script into a semihosting image.
+define arm_runner_elf
+$(1): $(2) $(ARM_LIB) $(ARM_START) $(ARM_LD_MPS2)
+	$$(ARM_CC) $$(ARM_LDFLAGS) $$(filter %.o %.a,$$^) -o $$@ -lm
+endef
+
+# ---- the flight image ---------------------------------------------------------
+
 UAV_CFLAGS := $(ARM_ARCH) -Os -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion \
   -Wdouble-promotion -Wshadow -Wvla -Wstack-usage=1024 -fstack-usage -fcallgraph-info=su \
   -ffunction-sections -fdata-sections -fno-common -ffp-contract=off -fno-math-errno
-$(BUILD)/arm/uav/uav_image.o: firmware/target/uav_image.c firmware/target/uav_proto.h \
-    $(wildcard include/vigil/*.h) | deps-target
+$(BUILD)/arm/uav/uav_image.o: firmware/target/flight/uav_image.c \
+    firmware/target/flight/uav_proto.h $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(UAV_CFLAGS) $(INCLUDES) -c $< -o $@
-$(UAV_ELF): $(BUILD)/arm/uav/uav_image.o $(ARM_LIB) firmware/target/uav.ld
-	$(ARM_CC) $(ARM_ARCH) --specs=nano.specs --specs=nosys.specs -nostartfiles \
-	  -Tfirmware/target/uav.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments \
+$(UAV_ELF): $(BUILD)/arm/uav/uav_image.o $(ARM_LIB) firmware/target/flight/uav.ld
+	$(ARM_CC) $(ARM_ARCH) $(ARM_IMAGE_LD) -Tfirmware/target/flight/uav.ld \
 	  -Wl,--print-memory-usage $(BUILD)/arm/uav/uav_image.o $(ARM_LIB) -o $@ -lm
 
 firmware: $(UAV_ELF)
 
-# The bridge is part of the harness (world.c drives it).
-$(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim: $(SIM_DIR)/obj/qemu_bridge.o
-$(SIM_DIR)/vigil-sim-asan: $(SIM_DIR)/asan/qemu_bridge.o
-$(SIM_DIR)/obj/world.o $(SIM_DIR)/asan/world.o: host_sim/qemu_bridge.h
-# (it calls the core's link framing: the library once more after it)
-$(SIM_DIR)/vigil-sim $(SIM_DIR)/vigil-node $(SIM_DIR)/bench-sim: SIM_LIBS := $(SIM_CORE_LIB) $(SIM_LIBS)
-$(SIM_DIR)/vigil-sim-asan: SIM_LIBS := $(BUILD)/host/libvigil.a $(SIM_LIBS)
+# ---- the examples: minimal linked images, for what the core costs in flash ---
 
-# make test-sim: the framing's suite and the emulated-UAV tests too
-# (tests/sim/test_target*.sh, picked up by its glob) need the image.
-SIM_UNIT_TESTS += $(BUILD)/host/test_link
-test-sim: deps-target $(UAV_ELF) $(BUILD)/host/test_link
+# The patrol-only agent in a linked image, and the same with the responder.
+FLIGHT_EXAMPLE := $(BUILD)/arm/flight-example.elf
+FLIGHT_EXAMPLE_RESPOND := $(BUILD)/arm/flight-example-respond.elf
+$(FLIGHT_EXAMPLE): EXAMPLE_AGENT := $(AGENT_PATROL_ONLY)
+$(FLIGHT_EXAMPLE): EXAMPLE_DEFS := -DVIGIL_AGENT_GRID=0 -DVIGIL_AGENT_RESPOND=0
+$(FLIGHT_EXAMPLE): $(AGENT_PATROL_ONLY)
+$(FLIGHT_EXAMPLE_RESPOND): EXAMPLE_AGENT := $(AGENT_PATROL_RESPOND)
+$(FLIGHT_EXAMPLE_RESPOND): EXAMPLE_DEFS := -DVIGIL_AGENT_GRID=0 -DVIGIL_AGENT_RESPOND=1
+$(FLIGHT_EXAMPLE_RESPOND): $(AGENT_PATROL_RESPOND)
+$(FLIGHT_EXAMPLE) $(FLIGHT_EXAMPLE_RESPOND): firmware/target/examples/flight_example.c \
+    $(PATROL_ONLY_OBJ) | deps-target
+	$(ARM_CC) $(ARM_IMAGE) $(EXAMPLE_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
+	  -T$(ARM_LD_MPS2) -Wl,--entry=flight_reset $< $(EXAMPLE_AGENT) $(PATROL_ONLY_OBJ) -o $@ -lm
 
-EXTRA_PHONY += sim-target size-image
+# firmware/target/examples/plan_example.c three ways: a rectangle-only
+# image, a polygon-capable one and one with both planners (link maps kept).
+PLAN_IMG_DIR := $(BUILD)/arm/plan-image
+PLAN_IMAGES  := $(PLAN_IMG_DIR)/rect.elf $(PLAN_IMG_DIR)/poly.elf $(PLAN_IMG_DIR)/both.elf
+$(PLAN_IMG_DIR)/rect.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=0
+$(PLAN_IMG_DIR)/poly.elf: PLAN_IMG_DEFS := -DPLAN_RECT=0 -DPLAN_POLY=1
+$(PLAN_IMG_DIR)/both.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=1
+$(PLAN_IMAGES): $(PLAN_IMG_DIR)/%.elf: firmware/target/examples/plan_example.c $(ARM_LIB) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_IMAGE) $(PLAN_IMG_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
+	  -T$(ARM_LD_MPS2) -Wl,--entry=plan_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
 
-sim-target: sim-build deps-target $(UAV_ELF) ## urban6 with all six UAVs on emulated Cortex-M4s (the flight image on QEMU), cmp against the host run
-	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/host --quiet
-	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/target --target all \
-	  --target-image $(UAV_ELF) --quiet
-	@n=$(basename $(notdir $(SIM_SCENARIO))); fail=0; \
-	for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt info.csv \
-	    tracks_noncoop.csv vigil.lcmlog; do \
-	  if cmp -s out/host/$$n/$$f out/target/$$n/$$f; then echo "  $$f: byte-identical"; \
-	  else echo "  $$f: DIFFERS"; fail=1; fi; \
-	done; \
-	sed 's/^/  /' out/target/$$n/wallclock.txt; \
-	awk '/^\[uav/ { u = $$2; sub(/\]/, "", u) } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
-	  /^stack_used/ { s[u] = $$3 } END { for (k in m) printf "  UAV %s instructions per tick: mean %s, worst %s; stack %s B\n", k, m[k], x[k], s[k] }' \
-	  out/target/$$n/target.txt | sort; \
-	echo "  per-UAV counters: out/target/$$n/target.txt"; exit $$fail
-
-size-image: deps-target $(UAV_ELF) ## the flight image: sections, memory map, static stack bound
-	@echo "== $(UAV_ELF): sections (bytes)"
-	@$(ARM_SIZE) -A $(UAV_ELF) | awk '$$1 ~ /^\.(vectors|text|ARM\.exidx|data|bss|noinit)$$/ { printf "  %-10s %7d  at 0x%08x\n", $$1, $$2, $$3 }'
-	@lo=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__StackLimit" { print $$1 }'); \
-	hi=$$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "__stack" { print $$1 }'); \
-	printf '  %-10s %7d  at 0x%s (grows down from 0x%s)\n' stack $$((0x$$hi - 0x$$lo)) $$lo $$hi; \
-	printf '  %-10s %7d  at 0x%s (PSRAM: the boot count, kept across resets)\n' persist 12 \
-	  $$($(ARM_NM) $(UAV_ELF) | awk '$$3 == "uav_persist" { print $$1 }')
-	@$(ARM_SIZE) -B $(UAV_ELF) | awk 'NR == 2 { printf "  flash %d B (.text + .data), RAM %d B (.data + .bss) + stack\n", $$1 + $$2, $$2 + $$3 }'
-	@echo "== static stack bound of the image (frames + deepest callee chain; libc/libm frames count 0)"
-	@awk -v entry=uav_reset -f tools/stack-depth.awk $(BUILD)/arm/core/*.ci $(BUILD)/arm/uav/uav_image.ci
-
-# make size also reports the flight image (its static stack bound is what
-# the painted high-water mark in target.txt is held against).
-size: size-image
+# ---- the suites on the target (tests.mk declares them) -----------------------
+$(foreach s,$(TARGET_SUITES),$(eval $(call arm_runner_elf,$(BUILD)/arm/test_$(s).elf,\
+  $(patsubst %.c,$(BUILD)/arm/obj/%.o,$(call suite_src,$(s)) $(test_$(s)_EXTRA)) $(ARM_CMOCKA))))

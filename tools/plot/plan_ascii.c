@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * plan_ascii - a planner case drawn in text, for places a PNG cannot go
  * (the README, a terminal on the bench): '#' obstacle, '*' path, ' ' free,

@@ -1,12 +1,13 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/plot_plan.c - render a coverage plan with gnuplot.
+ * tools/plot/plot_plan.c - render a coverage plan with gnuplot.
  *
  * Writes DIR/NAME.gp (a gnuplot script) and DIR/NAME.dat (the path); run
  * `cd DIR && gnuplot NAME.gp` to get DIR/NAME.png: area, obstacles (dark),
  * decomposition cells (dashed), the closed path and its start point.
  *
  *   plot_plan DIR NAME CASE METHOD
- *       CASE from tests/plan_cases.h (urban6, holes160, ...), METHOD paper
+ *       CASE from tests/support/plan_cases.h (urban6, holes160, ...), METHOD paper
  *       or merged
  *   plot_plan DIR NAME --area X0 Y0 X1 Y1 --z Z --theta T --amax A
  *             [--method paper|merged] [--perimeter] [--obst X0 Y0 X1 Y1]...

@@ -1,10 +1,11 @@
-# tools/plot_respond.gp - figures of a run with responders (issue 13):
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_respond.gp - figures of a run with responders (issue 13):
 #   respond_map.png       the responders' tracks while away from the patrol
 #                         (on the way: dots, at the event: crosses) on the
 #                         map, with the events
 #   respond_timeline.png  per UAV and event, when its table first showed the
 #                         event seen, claimed and resolved
-# Called by tools/plot_respond.sh with d (output directory), p (its plot/
+# Called by tools/plot/plot_respond.sh with d (output directory), p (its plot/
 # directory with the per-responder track files r<id>.csv), ids (responder
 # ids, space separated), tmax (end of the run, s) and umax (the largest
 # UAV id in respond.csv). Both axes have fixed ranges, so a run in which no

@@ -1,6 +1,7 @@
 #!/bin/sh
-# tools/plot_respond.sh OUTDIR - the responder figures of a vigil-sim run
-# (tools/plot_respond.gp); nothing to do for a run without responders.
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_respond.sh OUTDIR - the responder figures of a vigil-sim run
+# (tools/plot/plot_respond.gp); nothing to do for a run without responders.
 set -eu
 d=${1:?usage: plot_respond.sh OUTDIR}
 [ -f "$d/respond.csv" ] || exit 0

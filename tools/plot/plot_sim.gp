@@ -1,6 +1,7 @@
-# tools/plot_sim.gp - figures of a vigil-sim run. Call with
-#   gnuplot -e "d='out/urban6'" tools/plot_sim.gp
-# (tools/plot_sim.sh does, after splitting the tracks per UAV). Inputs: the CSV files of host_sim/output.h.
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_sim.gp - figures of a vigil-sim run. Call with
+#   gnuplot -e "d='out/urban6'" tools/plot/plot_sim.gp
+# (tools/plot/plot_sim.sh does, after splitting the tracks per UAV). Inputs: the CSV files of host_sim/output.h.
 set datafile separator ';'
 set terminal pngcairo size 1200,700 font ',11'
 set key outside right top

@@ -1,5 +1,6 @@
 #!/bin/sh
-# tools/plot_sim.sh OUTDIR - draw the figures of a vigil-sim run (gnuplot).
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_sim.sh OUTDIR - draw the figures of a vigil-sim run (gnuplot).
 # The tracks are split per UAV first (gnuplot joins lines only within one
 # series) into OUTDIR/plot/.
 set -eu
@@ -52,7 +53,7 @@ for f in $figs; do
     [ "$(tail -c 8 "$d/$f.png" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ] ||
     { echo "plot_sim.sh: $d/$f.png: missing or cut short (disk full?)" >&2; exit 1; }
 done
-# -- swarm.gif: the run animated (tools/plot_swarm.sh; off when the run's
+# -- swarm.gif: the run animated (tools/plot/plot_swarm.sh; off when the run's
 # swarm.txt says gif = 0: [output] gif = 0 or vigil-sim --no-gif)
 if [ -f "$d/swarm.txt" ]; then
   "$here/plot_swarm.sh" "$d"

@@ -1,5 +1,6 @@
-# tools/plot_swarm.gp - swarm.gif of a vigil-sim run, or one frame of it as
-# a PNG. Called by tools/plot_swarm.sh, which prepares the per-frame data
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_swarm.gp - swarm.gif of a vigil-sim run, or one frame of it as
+# a PNG. Called by tools/plot/plot_swarm.sh, which prepares the per-frame data
 # in w (uav.dat, dead.dat, seg.dat, link.dat, visits.dat: one block per
 # frame) and defines: d (run directory), name, frames, every (s between
 # frames), c (footprint radius), rcomm, grid, gc (grid cell), nu, ni, vmax,

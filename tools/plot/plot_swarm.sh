@@ -1,5 +1,6 @@
 #!/bin/sh
-# tools/plot_swarm.sh OUTDIR [--frame K PNG]
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/plot/plot_swarm.sh OUTDIR [--frame K PNG]
 #
 # OUTDIR/swarm.gif: a vigil-sim run animated with gnuplot (gif terminal,
 # animate), one frame every frame_every s of simulated time as the run's

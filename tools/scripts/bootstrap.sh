@@ -1,9 +1,10 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Install the Debian packages Vigil needs, only those that are missing.
 # Quiet and fast (one dpkg query per package) when everything is present.
-#   tools/bootstrap.sh            everything (host, target, harness, plots)
-#   tools/bootstrap.sh host       only what `make test` on the host needs
-#   tools/bootstrap.sh spy        lcm-spy with the Vigil types (make spy, test-spy):
+#   tools/scripts/bootstrap.sh            everything (host, target, harness, plots)
+#   tools/scripts/bootstrap.sh host       only what `make test` on the host needs
+#   tools/scripts/bootstrap.sh spy        lcm-spy with the Vigil types (make spy, test-spy):
 #                                 Java LCM, a JDK, Xvfb and the screenshot/OCR check
 set -eu
 
@@ -23,11 +24,22 @@ case "${1:-all}" in
   *) echo "bootstrap: unknown set '$1' (host, target, sim, all, spy)" >&2; exit 2 ;;
 esac
 
-missing=""
-for p in $want; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
-done
+find_missing() {
+  missing=""
+  for p in $want; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+  done
+}
+find_missing
 [ -z "$missing" ] && exit 0
+# make -j runs several of these at once: one installs, the others wait for
+# it and then look again (apt refuses a second concurrent run).
+if command -v flock >/dev/null 2>&1; then
+  exec 9>"${TMPDIR:-/tmp}/vigil-bootstrap.lock"
+  flock 9
+  find_missing
+  [ -z "$missing" ] && exit 0
+fi
 
 echo "bootstrap: installing$missing" >&2
 sudo=""

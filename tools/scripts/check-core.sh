@@ -1,10 +1,11 @@
 #!/bin/sh
-# Source-level rules of the core (firmware/*.[ch], include/vigil/*.h): libc
-# only, no heap, no stdio, no double, no recursion into host headers.
-# firmware/target/ is the test-image glue and is exempt.
+# SPDX-License-Identifier: BSD-3-Clause
+# Source-level rules of the core (every .c and .h under firmware/ and
+# include/, subfolders included): libc only, no heap, no stdio, no double.
+# firmware/target/ (the runner, the flight image, the examples) is exempt.
 set -eu
 status=0
-files=$(ls firmware/*.c firmware/*.h include/vigil/*.h)
+files=$(find firmware include -name '*.[ch]' -not -path 'firmware/target/*' | sort)
 check() {
   what=$1 pattern=$2
   hits=$(grep -nE "$pattern" $files | grep -vE '^[^:]+:[0-9]+:\s*(/\*|\*|//)' || true)

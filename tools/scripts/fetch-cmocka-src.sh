@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Fetch CMocka's source from Debian's archive into DIR (default
 # build/cmocka-src) without touching the system's apt configuration: apt gets
 # a private deb-src list, state and cache under DIR. Prints nothing when the

@@ -1,4 +1,5 @@
-# tools/map-sum.awk - used by tools/size-report.sh: in a GNU ld link map (-Map),
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/scripts/map-sum.awk - used by tools/scripts/size-report.sh: in a GNU ld link map (-Map),
 # the bytes of flash input sections (.text*, .rodata*, .data*) kept from the
 # objects whose name matches the regular expression re (awk -v re=...).
 /^Linker script and memory map/ { on = 1; next }

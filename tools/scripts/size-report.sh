@@ -1,6 +1,7 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # make size: footprint of the core on Cortex-M4 (arm-none-eabi, -Os).
-#   tools/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR]]
+#   tools/scripts/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR]]
 # Prints .text/.data/.bss per module, the largest stack frames, the size of
 # each public state struct, and fails if the library references the heap
 # or stdio. With VIGIL_PLAN_IMAGES (link maps, set by tools/mk/poly.mk) it
@@ -12,22 +13,24 @@ NM=${ARM_NM:-arm-none-eabi-nm}
 status=0
 
 echo "== flash and RAM per module (Cortex-M4F, -Os, bytes)"
-printf '  %-10s %7s %7s %7s\n' module .text .data .bss
+printf '  %-16s %7s %7s %7s\n' module .text .data .bss
 patrol_core=0 total=0 path_size=0 planner=0 planner_rect=0
-for o in "$objdir"/*.o; do
-  m=$(basename "$o" .o)
+# every object under objdir, the planner's in plan/ too: a module in a
+# subfolder is named by its path (plan/poly)
+for o in $(find "$objdir" -name '*.o' | sort); do
+  m=${o#"$objdir"/}; m=${m%.o}
   set -- $($SIZE -B "$o" | awk 'NR == 2 { print $1, $2, $3 }')
-  printf '  %-10s %7d %7d %7d\n' "$m" "$1" "$2" "$3"
+  printf '  %-16s %7d %7d %7d\n' "$m" "$1" "$2" "$3"
   total=$((total + $1 + $2))
   if [ "$2" -ne 0 ] || [ "$3" -ne 0 ]; then
     echo "  FAIL: $m has .data/.bss: the core keeps no state in globals"; status=1
   fi
   case $m in patrol|info|wire|agent) patrol_core=$((patrol_core + $1 + $2)) ;; esac
   case $m in path) path_size=$1 ;; esac
-  case $m in plan|plan_*) planner_rect=$((planner_rect + $1 + $2)) ;; esac
-  case $m in plan|plan_*|poly|poly_*) planner=$((planner + $1 + $2)) ;; esac
+  case $m in plan/plan|plan/plan_*) planner_rect=$((planner_rect + $1 + $2)) ;; esac
+  case $m in plan/*) planner=$((planner + $1 + $2)) ;; esac
 done
-printf '  %-10s %7d\n' total "$total"
+printf '  %-16s %7d\n' total "$total"
 # -- planner: its parts' objects (the flash budget is held in linked images, below)
 printf '  planner objects: plan + plan_* %d B, with poly* %d B (before linking)\n' \
   "$planner_rect" "$planner"
@@ -54,7 +57,7 @@ if [ -n "$image" ]; then
   core_linked=$(in_image "$objdir/patrol.o" "$objdir/info.o" "$objdir/wire.o" "$patrol_only/agent.o")
   path_linked=$(in_image "$objdir/path.o")
   img_text=$($SIZE -B "$image" | awk 'NR == 2 { print $1 }')
-  echo "  in a linked patrol-only image (firmware/target/flight_example.c, --gc-sections):"
+  echo "  in a linked patrol-only image (firmware/target/examples/flight_example.c, --gc-sections):"
   printf '    patrol core %d bytes, path %d bytes, whole image .text %d (with libc/libm parts)\n' \
     "$core_linked" "$path_linked" "$img_text"
   if [ "$core_linked" -le 6144 ]; then
@@ -65,14 +68,15 @@ if [ -n "$image" ]; then
 fi
 
 echo "== largest stack frames (-fstack-usage; budget 512 B per function)"
-cat "$objdir"/*.su 2>/dev/null | awk -F'\t' '{ n = split($1, a, ":"); printf "%7d  %-8s %s\n", $2, $3, a[n] }' |
+find "$objdir" -name "*.su" | sort | xargs cat 2>/dev/null | awk -F'\t' '{ n = split($1, a, ":"); printf "%7d  %-8s %s\n", $2, $3, a[n] }' |
   sort -rn | head -12 | sed 's/^/  /'
-over=$(cat "$objdir"/*.su | awk -F'\t' '$2 > 512 || $3 !~ /static/' | head -5)
+over=$(find "$objdir" -name "*.su" | sort | xargs cat | awk -F'\t' '$2 > 512 || $3 !~ /static/' | head -5)
 if [ -n "$over" ]; then echo "  FAIL: frames over 512 B or not static:"; echo "$over"; status=1; fi
 
 echo "== worst-case stack depth per entry point (frame + deepest callee chain; -fcallgraph-info)"
-if ls "$objdir"/*.ci >/dev/null 2>&1; then
-  awk -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci || status=1
+cis=$(find "$objdir" -name '*.ci' | sort)
+if [ -n "$cis" ]; then
+  awk -f "$(dirname "$0")/stack-depth.awk" $cis || status=1
 else
   echo "  (no call-graph files: rebuild the target objects)"
 fi
@@ -89,15 +93,15 @@ if [ -n "$plan_ws" ]; then
 else
   echo "== FAIL: planner workspace: no vigil_sizeof_plan_ws in $(basename "$szobj")"; status=1
 fi
-if ls "$objdir"/plan*.ci >/dev/null 2>&1; then
-  for e in $($NM --defined-only "$objdir"/plan*.o "$objdir"/poly*.o 2>/dev/null |
+if ls "$objdir"/plan/plan*.ci >/dev/null 2>&1; then
+  for e in $($NM --defined-only "$objdir"/plan/*.o 2>/dev/null |
              awk '$2 == "T" && ($3 ~ /^vigil_plan/ || $3 ~ /^vigil_poly/) { print $3 }' | sort -u); do
-    d=$(awk -v entry="$e" -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+    d=$(awk -v entry="$e" -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
     if [ -n "$d" ] && [ "$d" -gt 1024 ]; then
       echo "  FAIL: planner stack: $e needs $d B, over the 1024 B budget"; status=1
     fi
   done
-  d=$(awk -v entry=vigil_plan -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+  d=$(awk -v entry=vigil_plan -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
   echo "== planner stack: vigil_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
 fi
 # -- end planner budgets
@@ -119,15 +123,15 @@ fi
 
 # ---- the planner's flash in linked images (issue 11's 20 KiB budget) -------
 # VIGIL_PLAN_IMAGES (tools/mk/poly.mk): the link maps of
-# firmware/target/plan_example.c built rectangle-only, polygon-only (which
+# firmware/target/examples/plan_example.c built rectangle-only, polygon-only (which
 # takes rectangles too, through vigil_poly_plan_rects) and with both
 # planners, --gc-sections. The planner's flash in an image is the
 # sum of the .text/.rodata/.data input sections it keeps from plan*.o and
-# poly*.o (tools/map-sum.awk); path and libc/libm are shown apart. The
+# poly*.o (tools/scripts/map-sum.awk); path and libc/libm are shown apart. The
 # rectangle-only and polygon-only images are gated at 20480 B each; the
 # image with both is reported against 20480 B but does not fail the gate.
 if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
-  echo "== planner flash in linked images (firmware/target/plan_example.c, --gc-sections; budget 20480 B)"
+  echo "== planner flash in linked images (firmware/target/examples/plan_example.c, --gc-sections; budget 20480 B)"
   msum() { awk -v re="$2" -f "$(dirname "$0")/map-sum.awk" "$1"; }
   for map in $VIGIL_PLAN_IMAGES; do
     kind=$(basename "$map" .map)
@@ -156,7 +160,7 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
     esac
   done
 fi
-if [ -f "$objdir/poly.o" ]; then
+if [ -f "$objdir/plan/poly.o" ]; then
   p_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_poly_ws" { print $2 }')
   if [ -z "$p_ws" ]; then
     # no symbol: read as 0 B, the budget would pass without a measurement
@@ -169,13 +173,13 @@ if [ -f "$objdir/poly.o" ]; then
       echo "== FAIL: polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, over the 32768 B budget"; status=1
     fi
   fi
-  d=$(awk -v entry=vigil_poly_plan -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+  d=$(awk -v entry=vigil_poly_plan -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
   if [ -n "$d" ]; then
     echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
   else
     echo "== FAIL: polygon planner stack: no call-graph depth for vigil_poly_plan"; status=1
   fi
-  d=$(awk -v entry=vigil_poly_plan_rects -f "$(dirname "$0")/stack-depth.awk" "$objdir"/*.ci | awk 'NR == 1 { print $1 }')
+  d=$(awk -v entry=vigil_poly_plan_rects -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
   if [ -n "$d" ]; then
     echo "== rectangles through the polygon planner: vigil_poly_plan_rects needs $d B of stack"
   else

@@ -1,8 +1,9 @@
 #!/bin/sh
-# tools/size-respond.sh OBJDIR PO_AGENT PO_IMAGE RESP_AGENT RESP_IMAGE
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/scripts/size-respond.sh OBJDIR PO_AGENT PO_IMAGE RESP_AGENT RESP_IMAGE
 # The patrol core (patrol + info + wire + agent) as linked in the flight
 # image without and with the responder (VIGIL_AGENT_RESPOND), summed over
-# the core's symbols as tools/size-report.sh does.
+# the core's symbols as tools/scripts/size-report.sh does.
 set -eu
 objdir=$1 po_agent=$2 po_image=$3 r_agent=$4 r_image=$5
 NM=${ARM_NM:-arm-none-eabi-nm}

@@ -1,15 +1,16 @@
 #!/bin/sh
-# tools/spy.sh JAR log LOGFILE [SPEED]
-# tools/spy.sh JAR run BINDIR SCENARIO OUTDIR
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/scripts/spy.sh JAR log LOGFILE [SPEED]
+# tools/scripts/spy.sh JAR run BINDIR SCENARIO OUTDIR
 #
 # lcm-spy with the Vigil types (JAR: lcm-gen -j of host_sim/lcmtypes, built
 # by make spy) on multicast traffic inside a private network namespace
-# (loopback only, as host_sim/netns.sh: udpm never reaches a real
+# (loopback only, as host_sim/scripts/netns.sh: udpm never reaches a real
 # interface):
 #   log   lcm-logplayer replays LOGFILE (a run's vigil.lcmlog) at SPEED
 #         times real time (default 1): VIGIL_TX (frame_t), VIGIL_POSE,
 #         VIGIL_EVENT
-#   run   a distributed run (host_sim/netns.sh: one vigil-node per UAV);
+#   run   a distributed run (host_sim/scripts/netns.sh: one vigil-node per UAV);
 #         the spy listens on the world -> nodes group: VIGIL_CLOCK
 #         (clock_t), VIGIL_RX_<id> (frame_t, each delivery)
 # The spy needs an X display: $DISPLAY, a local one (its Unix socket
@@ -28,7 +29,7 @@ url=${VIGIL_LCM_URL:-udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304}
 LCM_JAR=${LCM_JAR:-/usr/share/java/lcm.jar}
 JCHART_JAR=${JCHART_JAR:-/usr/share/java/jchart2d.jar}
 for f in "$jar" "$LCM_JAR" "$JCHART_JAR"; do
-  [ -f "$f" ] || { echo "spy.sh: $f: missing (make spy builds the types; tools/bootstrap.sh spy installs the rest)" >&2; exit 1; }
+  [ -f "$f" ] || { echo "spy.sh: $f: missing (make spy builds the types; tools/scripts/bootstrap.sh spy installs the rest)" >&2; exit 1; }
 done
 case $mode in
   log) [ -f "${1:-}" ] || { echo "spy.sh: log file '${1:-}' not found (make sim writes out/<scenario>/vigil.lcmlog)" >&2; exit 1; } ;;
@@ -95,7 +96,7 @@ rc=0
 if [ "$mode" = log ]; then
   lcm-logplayer -s "${2:-1}" -l "$url" "$1" >/dev/null 2>&1 || rc=$?
 else
-  "$(dirname "$0")/../host_sim/netns.sh" "$1" "$2" "$3" --quiet || rc=$?
+  "$(dirname "$0")/../../host_sim/scripts/netns.sh" "$1" "$2" "$3" --quiet || rc=$?
 fi
 if [ -n "$shot" ]; then
   sleep 1.5 # the spy's table refreshes about every second

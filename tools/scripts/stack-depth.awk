@@ -1,5 +1,6 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Worst-case stack depth of the core from gcc's -fcallgraph-info=su files:
-#   awk -f tools/stack-depth.awk build/arm/core/*.ci
+#   awk -f tools/scripts/stack-depth.awk build/arm/core/*.ci
 # For every function, its own frame plus the deepest chain of callees
 # (library functions count 0: their frames are the toolchain's). Prints the
 # deepest entry points with their chains; fails on recursion (a cycle in

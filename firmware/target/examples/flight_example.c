@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The smallest flight-firmware shape that uses the patrol core: one agent
  * in .bss, a 10 Hz loop feeding pose and frames in and taking setpoints and

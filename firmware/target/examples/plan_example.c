@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The planner in a minimal linked image, for `make size` (tools/mk/poly.mk):
  * a flight firmware that plans its own coverage path on board. Built three
@@ -7,7 +8,7 @@
  *   PLAN_RECT=0 PLAN_POLY=1   a polygon-capable image (vigil_poly_plan, and
  *                             vigil_poly_plan_rects for rectangle input);
  *   PLAN_RECT=1 PLAN_POLY=1   both planners.
- * tools/size-report.sh sums, in each image, the code of the planner's
+ * tools/scripts/size-report.sh sums, in each image, the code of the planner's
  * objects (plan*.o, poly*.o); path and libc/libm are reported apart.
  */
 #include <stdint.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Linker script of the flight image (uav_image.c) on QEMU's mps2-an386.
  * Code at 0x00000000 (vector table first), RAM at 0x20000000: .data,
  * .bss, then the stack at the top. No heap. The persistent block (neither loaded nor

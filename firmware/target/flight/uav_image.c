@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/target/uav_image.c - the flight image: one UAV's firmware for
+ * firmware/target/flight/uav_image.c - the flight image: one UAV's firmware for
  * the mps2-an386 board (Cortex-M4F), the reference port of the core.
  *
  * Everything a flight controller must give the agent comes in over UART0
  * (CMSDK APB UART at 0x40004000) as framed messages (vigil/link.h,
- * firmware/target/uav_proto.h): a boot message with the mission
+ * firmware/target/flight/uav_proto.h): a boot message with the mission
  * configuration and the path, then one tick message per control period
  * with the time, the vehicle's pose and the frames the radio heard. Each
  * tick is answered with the setpoint and the frames to send. On a real

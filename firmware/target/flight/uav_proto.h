@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/target/uav_proto.h - the messages between the flight image
+ * firmware/target/flight/uav_proto.h - the messages between the flight image
  * (uav_image.c) and whoever drives it over the UART: the harness's bridge
  * (host_sim/qemu_bridge.c) on the emulated board, the flight controller or
  * a companion computer on a real one.

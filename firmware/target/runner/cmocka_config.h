@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Hand-written config.h for building CMocka 1.1.5 with arm-none-eabi newlib.
  * newlib has setjmp/longjmp but not sigsetjmp; no clock_gettime, no TLS. */
 #ifndef VIGIL_CMOCKA_CONFIG_H

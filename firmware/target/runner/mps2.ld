@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /* Linker script for the test images on QEMU's mps2-an386 (Cortex-M4F).
  * Code at 0x00000000 (vector table first: the core reads SP and PC there),
  * RAM at 0x20000000. Symbols at the end are the ones newlib's crt0 wants. */

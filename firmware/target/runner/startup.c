@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Reset and fault handling for the test images on QEMU mps2-an386.
  *

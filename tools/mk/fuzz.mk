@@ -1,16 +1,18 @@
-# Fuzzing and the wire/info benchmark.
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/fuzz.mk - one libFuzzer harness per parser (tests/fuzz/), each
+# also built standalone to seed and replay its corpus (clang, ASan+UBSan).
 #
-#   make fuzz [FUZZ_SECONDS=60]   every fuzzer for FUZZ_SECONDS each (libFuzzer,
-#                                 clang, ASan+UBSan), each seeded by its own
-#                                 standalone build, corpus in $(BUILD)/fuzz/<name>/:
-#                                   wire   the frame and payload decoders (tests/fuzz_wire.c)
-#                                   agent  the whole agent under hostile frame
-#                                          sequences, invariants of firmware/SECURITY.md
-#                                          (tests/fuzz_agent.c)
-#                                 plus every target other fragments add to FUZZ_EXTRA
+#   make fuzz [FUZZ_SECONDS=60]   every fuzzer for FUZZ_SECONDS each, corpus
+#                                 in $(BUILD)/fuzz/<name>/:
+#                                   wire      the frame and payload decoders
+#                                   agent     the whole agent under hostile frame
+#                                             sequences, the invariants of
+#                                             docs/security.md
+#                                   scenario  the scenario parser, planner and
+#                                             world start
 #   make fuzz-<name>              one of them
 #   make fuzz-replay              re-run every corpus and crash without libFuzzer
-#   make bench-wire               instruction counts: callgrind (host), QEMU -icount (target)
+##@ Fuzzing
 
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 60
@@ -20,8 +22,8 @@ FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZERS      := wire agent
 FUZZ_HDRS    := $(wildcard include/vigil/*.h)
 
-fuzz_wire_SRC   := tests/fuzz_wire.c $(patsubst %,firmware/%.c,wire info err)
-fuzz_agent_SRC  := tests/fuzz_agent.c $(patsubst %,firmware/%.c,agent patrol info wire grid path rng err)
+fuzz_wire_SRC   := tests/fuzz/fuzz_wire.c $(patsubst %,firmware/%.c,wire info err)
+fuzz_agent_SRC  := tests/fuzz/fuzz_agent.c $(patsubst %,firmware/%.c,agent patrol info wire grid path rng err)
 # Longest input worth trying: a full frame plus slack; an agent script of
 # a few dozen operations.
 VIGIL_FUZZ_MAXLEN ?= 300
@@ -31,7 +33,7 @@ fuzz_agent_MAXLEN ?= 256
 # out of the comparison tracing triples its speed (coverage elsewhere is
 # unchanged, and fuzz_wire covers them).
 # -O2 (after FUZZ_FLAGS' -O1) halves the time per input again, sanitizers
-# and tracing unchanged (tests/fuzz_agent.c says where the rest goes).
+# and tracing unchanged (tests/fuzz/fuzz_agent.c says where the rest goes).
 fuzz_agent_COV  := -fsanitize-coverage-ignorelist=$(FUZZ_DIR)/agent-ignore.txt -O2
 fuzz_agent_DEPS := $(FUZZ_DIR)/agent-ignore.txt
 
@@ -40,7 +42,7 @@ $(FUZZ_DIR)/agent-ignore.txt:
 	@printf 'fun:vigil_crc32c\nfun:vigil_siphash24\nfun:sipround\nfun:same_bytes\n' > $@
 
 FUZZ_EXTRA ?=
-EXTRA_PHONY += fuzz fuzz-replay bench-wire $(FUZZERS:%=fuzz-%)
+EXTRA_PHONY += fuzz fuzz-replay $(FUZZERS:%=fuzz-%)
 
 # $(call fuzz_rules,NAME): libFuzzer and standalone builds, and fuzz-NAME.
 define fuzz_rules
@@ -109,19 +111,42 @@ fuzz-agent-long: deps-all $(FUZZ_LONG)/fuzz_agent $(FUZZ_DIR)/fuzz_agent_standal
 	    echo "fuzz-agent-long: FAILED (see $$d/run.log and $$d/crashes/)"; exit 1; fi; \
 	  echo "fuzz-agent-long: $(FUZZ_RUNS) inputs in $$((end - start)) s, no crash, no invariant violation"
 
-# ---- bench-wire ---------------------------------------------------------------
-# (The Makefile defines REL_LIB / ARM_LIB after including this file, so the
-# prerequisites spell the paths out.)
+# The scenario fuzzer: parser, planner and world init (+ 50 ticks) under
+# libFuzzer with ASan, UBSan and float-cast-overflow. Seeds: the shipped
+# scenarios and the test scenario files. `make fuzz` runs it through
+# FUZZ_EXTRA; `make fuzz-scenario FUZZ_SECONDS=600` on its own.
+FUZZ_SC_DIR  := $(BUILD)/fuzz-scenario
+# the whole harness library (the emulated-UAV bridge included: it is never
+# started here, but the world calls it) and the whole core
+FUZZ_SC_SRC  := tests/fuzz/fuzz_scenario.c $(SIM_LIB_SRC) $(CORE_SRC)
+FUZZ_SC_FLAGS := -std=gnu99 -g -O1 -fno-omit-frame-pointer -ffp-contract=off $(INCLUDES) \
+  -Ihost_sim -Ifirmware/target/flight -I$(SIM_GEN) -fsanitize=address,undefined,float-cast-overflow \
+  -fno-sanitize-recover=all
+FUZZ_SC_MAXLEN ?= 4096
+EXTRA_PHONY += fuzz-scenario fuzz-scenario-replay
+FUZZ_EXTRA += fuzz-scenario
 
-BENCH_WIRE_HOST := $(BUILD)/rel/bench_wire
-BENCH_WIRE_ARM  := $(BUILD)/arm/bench_wire.elf
+$(FUZZ_SC_DIR)/fuzz_scenario: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h firmware/*/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -fsanitize=fuzzer $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
+$(FUZZ_SC_DIR)/fuzz_scenario_standalone: $(FUZZ_SC_SRC) $(SIM_GEN)/.stamp $(wildcard host_sim/*.h include/vigil/*.h firmware/*/*.h)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_SC_FLAGS) -DVIGIL_FUZZ_STANDALONE $(FUZZ_SC_SRC) $(SIM_GEN_C) -o $@ -llcm -lm
 
-$(BENCH_WIRE_HOST): $(BUILD)/rel/obj/tools/bench_wire.o $(BUILD)/rel/libvigil.a
-	$(CC) $(HOST_REL) $^ -o $@ -lm
+FUZZ_SC_SEEDS = $(wildcard host_sim/scenarios/*.ini tests/fixtures/sim/*.ini tests/fixtures/scenarios/*/*.ini)
 
-$(BENCH_WIRE_ARM): $(BUILD)/arm/obj/tools/bench_wire.o $(BUILD)/arm/libvigil.a \
-    $(BUILD)/arm/startup.o firmware/target/mps2.ld
-	$(ARM_CC) $(ARM_LDFLAGS) $(filter %.o %.a,$^) -o $@ -lm
+fuzz-scenario: deps-all deps-sim $(FUZZ_SC_DIR)/fuzz_scenario $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## fuzz the scenario parser, planner and world init for FUZZ_SECONDS
+	@mkdir -p $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes
+	@rm -rf $(FUZZ_SC_DIR)/seeds && mkdir -p $(FUZZ_SC_DIR)/seeds && \
+	  for f in $(FUZZ_SC_SEEDS); do cp "$$f" $(FUZZ_SC_DIR)/seeds/$$(echo "$$f" | tr / _); done
+	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $(FUZZ_SC_DIR)/seeds/*
+	$(FUZZ_SC_DIR)/fuzz_scenario -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  -max_len=$(FUZZ_SC_MAXLEN) -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_SC_DIR)/crashes/ \
+	  -dict=tests/fuzz/fuzz_scenario.dict $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/seeds 2>&1 | \
+	  tee $(FUZZ_SC_DIR)/last.log | grep -E '^#[0-9]+ *(DONE|pulse)|stat::|ERROR|SUMMARY' ; \
+	  if grep -qE 'ERROR|SUMMARY: |deadly signal|invariant failed' $(FUZZ_SC_DIR)/last.log; then \
+	    echo "fuzz-scenario: FAILED (see $(FUZZ_SC_DIR)/last.log and $(FUZZ_SC_DIR)/crashes/)"; exit 1; fi; \
+	  echo "fuzz-scenario: no crash in $(FUZZ_SECONDS) s"
 
-bench-wire: deps-all $(BENCH_WIRE_HOST) $(BENCH_WIRE_ARM) ## instructions per call of fusion and frame encode/decode (callgrind, QEMU -icount)
-	$(call bench_ops,$(BENCH_WIRE_HOST),$(BENCH_WIRE_ARM))
+fuzz-scenario-replay: $(FUZZ_SC_DIR)/fuzz_scenario_standalone ## re-run the scenario corpus and crashes without libFuzzer
+	@$(FUZZ_SC_DIR)/fuzz_scenario_standalone $$(find $(FUZZ_SC_DIR)/seeds $(FUZZ_SC_DIR)/corpus $(FUZZ_SC_DIR)/crashes -type f 2>/dev/null)

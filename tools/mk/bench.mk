@@ -1,0 +1,170 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/bench.mk - benchmarks (tools/bench/). Each prints its table and
+# exits non-zero when a target it holds is missed. Instruction counts:
+# callgrind on the host, QEMU -icount on the target.
+##@ Benchmarks
+
+ICOUNT ?= -icount shift=0,sleep=off
+PLAN_ICOUNT ?= $(ICOUNT)
+POLY_ICOUNT ?= $(ICOUNT)
+EXTRA_PHONY += bench-core bench-wire bench-plan bench-poly bench-grid bench-grid-check \
+  grid-check check-limits bench-sim bench-dist radio-table
+
+# ---- the patrol core: frames, fusion, division, agent step -------------------
+
+BENCH_CORE_HOST := $(BUILD)/rel/bench_core
+BENCH_CORE_ARM  := $(BUILD)/arm/bench_core.elf
+BENCH_WIRE_HOST := $(BUILD)/rel/bench_wire
+BENCH_WIRE_ARM  := $(BUILD)/arm/bench_wire.elf
+$(eval $(call rel_tool,$(BENCH_CORE_HOST),tools/bench/bench_core.c))
+$(eval $(call rel_tool,$(BENCH_WIRE_HOST),tools/bench/bench_wire.c))
+$(eval $(call arm_runner_elf,$(BENCH_CORE_ARM),$(BUILD)/arm/obj/tools/bench/bench_core.o))
+$(eval $(call arm_runner_elf,$(BENCH_WIRE_ARM),$(BUILD)/arm/obj/tools/bench/bench_wire.o))
+
+# $(call bench_ops,HOST_BIN,TARGET_ELF): instructions per call of every op
+# a tools/bench/bench_main.h benchmark lists; host by callgrind (collecting
+# only inside op_<name>), target by the benchmark itself under QEMU -icount.
+define bench_ops
+	@mkdir -p $(BUILD)/bench
+	@$(1) list | grep -v '	' || true
+	@echo "host (x86-64, -O2 core, callgrind instructions per call):"
+	@$(1) list | grep '	' | while IFS='	' read -r op what; do \
+	  out=$(BUILD)/bench/callgrind.$$op; \
+	  n=$$(valgrind --tool=callgrind --callgrind-out-file=$$out \
+	       --toggle-collect=op_$$op $(1) $$op 2>/dev/null) || exit 1; \
+	  ir=$$(awk '/^summary:/ { print $$2 }' $$out); \
+	  awk -v op="$$op" -v ir="$$ir" -v n="$$n" -v what="$$what" \
+	    'BEGIN { printf "host   %-15s %8.0f  %s\n", op, ir / n, what }'; \
+	done
+	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(ICOUNT) -kernel $(2) </dev/null | \
+	  grep -v '^frames:'
+endef
+
+bench-wire: deps-all $(BENCH_WIRE_HOST) $(BENCH_WIRE_ARM) ## instructions per call of fusion and frame encode/decode (callgrind, QEMU -icount)
+	$(call bench_ops,$(BENCH_WIRE_HOST),$(BENCH_WIRE_ARM))
+
+bench-core: deps-all bench-wire $(BENCH_CORE_HOST) $(BENCH_CORE_ARM) ## instructions per call: division, fusion, agent step, frames (+/- MAC), host and target
+	$(call bench_ops,$(BENCH_CORE_HOST),$(BENCH_CORE_ARM))
+	@$(MAKE) --no-print-directory size | grep -E 'patrol core|largest|^ +[0-9]+ +static' | head -6
+
+# ---- the coverage planners: rectangles, then polygons against the baseline ---
+#
+# bench-plan: cells, turns, L, L_opt, Q, time cost, the area clearance leaves
+# uncovered, instruction counts for the rectangle planner, then bench-poly:
+# per polygon case Q, time cost, cells, turns, spurs, instructions, with the
+# baseline's (tools/baselines/poly_baseline.c) beside them, then the same
+# with the core unrepaired. POLY_VS_BASELINE: gate (default) fails on every
+# missed target; report prints the misses against the baseline without
+# failing on them, and still fails on the M4 budget and on the floor (Q and
+# T no worse than recorded in tools/bench/bench_poly.c).
+
+PLAN_BENCH_HOST := $(BUILD)/rel/bench_plan
+PLAN_BENCH_ARM  := $(BUILD)/arm/bench_plan.elf
+PLAN_BENCH_DIR  := $(BUILD)/bench-plan
+POLY_BENCH_HOST := $(BUILD)/rel/bench_poly
+POLY_BENCH_ARM  := $(BUILD)/arm/bench_poly.elf
+POLY_BENCH_DIR  := $(BUILD)/bench-poly
+POLY_VS_BASELINE ?= gate
+ALL_EXTRA += $(POLY_BENCH_HOST)
+
+$(eval $(call rel_tool,$(PLAN_BENCH_HOST),tools/bench/bench_plan.c))
+$(eval $(call rel_tool,$(POLY_BENCH_HOST),tools/bench/bench_poly.c tools/baselines/poly_baseline.c))
+
+$(BUILD)/arm/obj/tools/bench/bench_plan_arm.o: tools/bench/bench_plan.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_TEST) -DBENCH_PLAN_TARGET $(TOOL_INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/arm/obj/tools/bench/bench_poly_arm.o: tools/bench/bench_poly.c | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_TEST) -DBENCH_POLY_TARGET $(TOOL_INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+$(eval $(call arm_runner_elf,$(PLAN_BENCH_ARM),$(BUILD)/arm/obj/tools/bench/bench_plan_arm.o))
+$(eval $(call arm_runner_elf,$(POLY_BENCH_ARM),$(BUILD)/arm/obj/tools/bench/bench_poly_arm.o))
+
+bench-plan: deps-all $(PLAN_BENCH_HOST) $(PLAN_BENCH_ARM) $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## planner tables, rectangles then polygons (with the baseline): cells, turns, L, Q, time cost, instructions host/M4; fails on a missed target
+	@mkdir -p $(PLAN_BENCH_DIR); rm -f $(PLAN_BENCH_DIR)/host.txt $(PLAN_BENCH_DIR)/failed
+	@echo "bench-plan: target counts (QEMU mps2-an386 $(PLAN_ICOUNT))"
+	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(PLAN_ICOUNT) -kernel $(PLAN_BENCH_ARM) \
+	  </dev/null >$(PLAN_BENCH_DIR)/target.txt || \
+	  { echo "bench-plan: target run failed"; cat $(PLAN_BENCH_DIR)/target.txt; exit 1; }
+	@echo "bench-plan: host counts (callgrind, instructions inside vigil_plan)"
+	@for c in $$($(PLAN_BENCH_HOST) cases); do for m in paper merged; do \
+	  valgrind --tool=callgrind --toggle-collect=vigil_plan \
+	    --callgrind-out-file=$(PLAN_BENCH_DIR)/cg.$$c.$$m \
+	    $(PLAN_BENCH_HOST) one $$c $$m >$(PLAN_BENCH_DIR)/one.$$c.$$m 2>/dev/null || exit 1; \
+	  tot=$$(awk '/^(summary|totals):/ { print $$2; exit }' $(PLAN_BENCH_DIR)/cg.$$c.$$m); \
+	  n=$$(awk '{ print $$4 }' $(PLAN_BENCH_DIR)/one.$$c.$$m); \
+	  echo "$$c $$m $$((tot / n))" >>$(PLAN_BENCH_DIR)/host.txt; \
+	done; done
+	@echo
+	@$(PLAN_BENCH_HOST) table $(PLAN_BENCH_DIR)/host.txt $(PLAN_BENCH_DIR)/target.txt || \
+	  touch $(PLAN_BENCH_DIR)/failed
+	@echo "(random: means per planned layout; instructions include the cost of the"
+	@echo " disconnected layouts' failed attempts; $$(grep '^#' $(PLAN_BENCH_DIR)/target.txt | sed 's/^# //'))"
+	@$(MAKE) --no-print-directory bench-poly || touch $(PLAN_BENCH_DIR)/failed
+	@if [ -e $(PLAN_BENCH_DIR)/failed ]; then echo "bench-plan: FAILED"; exit 1; fi
+
+bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs the Fields2Cover-style baseline: Q, time cost, cells, turns, instructions host/M4
+	@mkdir -p $(POLY_BENCH_DIR); rm -f $(POLY_BENCH_DIR)/host.txt
+	@echo "bench-poly: target counts (QEMU mps2-an386 $(POLY_ICOUNT))"
+	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(POLY_ICOUNT) -kernel $(POLY_BENCH_ARM) \
+	  </dev/null >$(POLY_BENCH_DIR)/target.txt || \
+	  { echo "bench-poly: target run failed"; cat $(POLY_BENCH_DIR)/target.txt; exit 1; }
+	@echo "bench-poly: host counts (callgrind, instructions inside vigil_poly_plan)"
+	@for c in $$($(POLY_BENCH_HOST) cases); do \
+	  valgrind --tool=callgrind --toggle-collect=vigil_poly_plan \
+	    --callgrind-out-file=$(POLY_BENCH_DIR)/cg.$$c \
+	    $(POLY_BENCH_HOST) one $$c >$(POLY_BENCH_DIR)/one.$$c 2>/dev/null || exit 1; \
+	  tot=$$(awk '/^(summary|totals):/ { print $$2; exit }' $(POLY_BENCH_DIR)/cg.$$c); \
+	  n=$$(awk '{ print $$2 }' $(POLY_BENCH_DIR)/one.$$c); \
+	  echo "$$c $$((tot / (n > 0 ? n : 1)))" >>$(POLY_BENCH_DIR)/host.txt; \
+	done
+	@echo
+	@echo "polygon planner (poly) against the baseline (tools/baselines/poly_baseline.c)"
+	@echo "(T = L / 5 m/s + 3 s x turns; base Q = the core's L_opt / the baseline's L;"
+	@echo " uncov% = share of the open area farther than c from the path, grid c/4, same for both;"
+	@echo " $$(grep '^#' $(POLY_BENCH_DIR)/target.txt | sed 's/^# //'))"
+	@$(POLY_BENCH_HOST) table $(POLY_BENCH_DIR)/host.txt $(POLY_BENCH_DIR)/target.txt \
+	  $(POLY_VS_BASELINE)
+
+# ---- the grid search ----------------------------------------------------------
+
+GRID_LAYOUTS_SRC := tools/bench/grid_layouts.c host_sim/mapload.c
+GRID_BENCH := $(BUILD)/rel/bench_grid
+GRID_PGOPT := $(BUILD)/rel/pg_opt
+GRID_CHECK := $(BUILD)/rel/grid_check
+GRID_PROBE := $(BUILD)/rel/limits_probe
+ALL_EXTRA += $(GRID_BENCH) $(GRID_PGOPT) $(GRID_CHECK)
+$(eval $(call rel_tool,$(GRID_BENCH),tools/bench/bench_grid.c tools/bench/gridsim.c \
+  tools/baselines/pgopt.c $(GRID_LAYOUTS_SRC)))
+$(eval $(call rel_tool,$(GRID_PGOPT),tools/baselines/pg_opt.c tools/baselines/pgopt.c $(GRID_LAYOUTS_SRC)))
+$(eval $(call rel_tool,$(GRID_CHECK),tools/bench/grid_check.c $(GRID_LAYOUTS_SRC)))
+$(eval $(call rel_tool,$(GRID_PROBE),tools/bench/limits_probe.c))
+
+bench-grid: deps-host $(GRID_BENCH) ## seed 001 Tables I-II, maps (MAPS=<dir>), radio range
+	$(GRID_BENCH) $(MAPS)
+
+grid-check: deps-host $(GRID_CHECK) $(GRID_PGOPT) ## check the M0-M3 layouts and the committed p_ij table
+	$(GRID_CHECK) tests/fixtures/grids
+	$(GRID_PGOPT) m1-6-6 grid_p_m1_6x6 | cmp - tests/fixtures/grids/m1-6-6.p.h && \
+	  echo "tests/fixtures/grids/m1-6-6.p.h: matches tools/baselines/pg_opt output"
+
+bench-grid-check: deps-host $(GRID_BENCH) $(GRID_PGOPT) ## bench-grid on broken maps: one message each, the rest run, non-zero exit
+	@MAKE="$(MAKE)" BUILD=$(BUILD) tools/bench/check-bench-grid.sh
+
+check-limits: deps-host ## rebuild with other limits (64x64, 255x255, out of range): no stale objects
+	@MAKE="$(MAKE)" CHECK_BUILD=$(BUILD)/check-rebuild tools/scripts/check-rebuild.sh
+
+# ---- the swarm harness ----------------------------------------------------------
+
+BENCH_SIM := $(SIM_DIR)/bench-sim
+$(eval $(call sim_prog,$(BENCH_SIM),$(SIM_DIR)/obj/apps/bench_sim.o,$(SIM_LIB),$(REL_LIB)))
+ALL_EXTRA += $(BENCH_SIM)
+
+bench-sim: sim-build $(BENCH_SIM) ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
+	@$(BENCH_SIM)
+
+bench-dist: sim-build ## urban6 in-process vs distributed (vigil-node processes over udpm): wall time, identical outputs
+	@tools/bench/bench_dist.sh $(SIM_DIR)
+
+RADIO_SEEDS ?= 5
+radio-table: sim-build ## urban6 and grid12 under each radio model vs the disk (RADIO_SEEDS seeds)
+	@tools/bench/radio-table.sh $(BUILD) $(RADIO_SEEDS)

@@ -1,0 +1,51 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/figures.mk - plans and runs drawn (tools/plot/): gnuplot for the
+# figures, text for places a PNG cannot go.
+#
+#   make plan-figure            out/plan/urban.png (merged), urban_paper.png
+#                               and the polygon cases beside the baseline
+#   make plan-plot PLAN_CASE=holes160 PLAN_METHOD=paper   any named case
+#   make plan-ascii PLAN_CASE=urban6                      the same in text
+#   make sim-frame FRAME=K      frame K of the last make sim's swarm.gif
+##@ Figures
+
+PLAN_PLOT   := $(BUILD)/rel/plot_plan
+PLAN_ASCII  := $(BUILD)/rel/plan_ascii
+PLAN_OUT    ?= out/plan
+PLAN_CASE   ?= urban6
+PLAN_METHOD ?= merged
+FRAME       ?= 1
+ALL_EXTRA   += $(PLAN_PLOT) $(PLAN_ASCII)
+EXTRA_PHONY += plan-figure plan-plot poly-figure plan-ascii sim-frame
+
+$(eval $(call rel_tool,$(PLAN_PLOT),tools/plot/plot_plan.c))
+$(eval $(call rel_tool,$(PLAN_ASCII),tools/plot/plan_ascii.c))
+
+plan-figure: deps-all $(PLAN_PLOT) poly-figure ## render the urban block's plans and the polygon cases to out/plan/ (gnuplot)
+	@mkdir -p $(PLAN_OUT)
+	$(PLAN_PLOT) $(PLAN_OUT) urban urban6 merged
+	$(PLAN_PLOT) $(PLAN_OUT) urban_paper urban6 paper
+	cd $(PLAN_OUT) && gnuplot urban.gp && gnuplot urban_paper.gp
+	@echo "plan-figure: $(PLAN_OUT)/urban.png $(PLAN_OUT)/urban_paper.png"
+
+plan-plot: deps-all $(PLAN_PLOT) ## render PLAN_CASE with PLAN_METHOD to out/plan/<case>_<method>.png
+	@mkdir -p $(PLAN_OUT)
+	$(PLAN_PLOT) $(PLAN_OUT) $(PLAN_CASE)_$(PLAN_METHOD) $(PLAN_CASE) $(PLAN_METHOD)
+	cd $(PLAN_OUT) && gnuplot $(PLAN_CASE)_$(PLAN_METHOD).gp
+	@echo "plan-plot: $(PLAN_OUT)/$(PLAN_CASE)_$(PLAN_METHOD).png"
+
+poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
+	@mkdir -p $(PLAN_OUT)
+	@for c in cityblock lfield star urban6poly; do \
+	  $(POLY_BENCH_HOST) plot $$c $(PLAN_OUT) || exit 1; \
+	  (cd $(PLAN_OUT) && gnuplot $$c.gp) || exit 1; \
+	  echo "poly-figure: $(PLAN_OUT)/$$c.png"; \
+	done
+
+plan-ascii: deps-host $(PLAN_ASCII) ## draw PLAN_CASE (default urban6) with PLAN_METHOD in text
+	@$(PLAN_ASCII) $(PLAN_CASE) $(PLAN_METHOD)
+
+sim-frame: deps-sim ## frame FRAME of the last make sim's swarm.gif as out/<scenario>/swarm_FRAME.png
+	@n=out/$(basename $(notdir $(SIM_SCENARIO))); \
+	  [ -f $$n/swarm.txt ] || { echo "sim-frame: no $$n/swarm.txt: run make sim first"; exit 1; }; \
+	  tools/plot/plot_swarm.sh $$n --frame $(FRAME) $$n/swarm_$(FRAME).png

@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# tools/mk/tests.mk - the CMocka suites on the host (ASan + UBSan, -Werror)
+# and the checks on the sources themselves: make test.
+#
+# test_<suite>_EXTRA: extra sources (host and target) a suite links with.
+# test_<suite>_HOSTONLY = 1: the suite does not run on the target.
+##@ Tests
+
+test_grid_map_EXTRA := host_sim/mapload.c tools/bench/grid_layouts.c tools/baselines/pgopt.c
+SIM_SCENARIO_SRC := $(sort $(wildcard host_sim/scenario*.c)) host_sim/sim_agent.c host_sim/mapload.c
+test_sim_scenario_EXTRA := $(SIM_SCENARIO_SRC)
+test_sim_scenario_HOSTONLY := 1
+test_sim_radio_EXTRA := $(sort $(wildcard host_sim/radio*.c))
+test_sim_radio_HOSTONLY := 1
+test_sim_metrics_EXTRA := host_sim/metrics.c
+test_sim_metrics_HOSTONLY := 1
+
+HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
+EXTRA_PHONY += test test-host check-core check-spdx
+
+test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
+
+test-host: deps-host check-core check-spdx $(HOST_TESTS)
+	@fail=0; for t in $(HOST_TESTS); do \
+	  echo "== $$t"; $$t || fail=1; \
+	done; \
+	if [ $$fail -ne 0 ]; then echo "host tests: FAILED"; exit 1; fi; \
+	echo "host tests: all $(words $(HOST_TESTS)) suites passed"
+
+check-core: ## the core's sources: libc only, no heap, no stdio, no double
+	@tools/scripts/check-core.sh
+
+check-spdx: ## every tracked source carries its SPDX licence line
+	@tools/scripts/check-spdx.sh
+
+# Host objects of tests, tools and their extra sources.
+$(BUILD)/host/obj/%.o: %.c | deps-host
+	@mkdir -p $(@D)
+	$(CC) $(TEST_WARN) $(HOST_DBG) $(TOOL_INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/rel/obj/%.o: %.c | deps-host
+	@mkdir -p $(@D)
+	$(CC) $(TEST_WARN) $(HOST_REL) $(TOOL_INCLUDES) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+
+define host_test_rule
+$(BUILD)/host/test_$(1): $(patsubst %.c,$(BUILD)/host/obj/%.o,$(call suite_src,$(1)) $(test_$(1)_EXTRA)) $(HOST_LIB)
+	$$(CC) $(HOST_DBG) $$^ -o $$@ -lcmocka -lm
+endef
+$(foreach s,$(SUITES),$(eval $(call host_test_rule,$(s))))
+
+# A host tool that links only the release core: $(call rel_tool,BIN,SOURCES).
+define rel_tool
+$(1): $(patsubst %.c,$(BUILD)/rel/obj/%.o,$(2)) $(REL_LIB)
+	$$(CC) $(HOST_REL) $$^ -o $$@ -lm
+endef
+
+# The GIF checker that test-sim runs on swarm.gif (tests/support/gifcheck.c).
+GIFCHECK := $(BUILD)/rel/gifcheck
+ALL_EXTRA += $(GIFCHECK)
+$(GIFCHECK): $(BUILD)/rel/obj/tests/support/gifcheck.o
+	$(CC) $(HOST_REL) $^ -o $@
