@@ -107,11 +107,11 @@ static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
  * narrower than gap close exactly instead of leaving slivers that only a
  * tolerance could tell open or shut. "Facing" is along this axis only: an
  * edge may grow towards one that is beside it, not across from it, by at
- * most gap (which the coverage bound in vigil/plan.h allows for). Before,
- * the distance was measured from where the edge had moved to, so an edge
- * could grow along a chain of close edges, gap per link (see
- * tests/core/test_plan.c, snapping_grows_at_most_gap). ws->sx keeps the
- * starting edges. */
+ * most gap (which the coverage bound in vigil/plan.h allows for). The
+ * distance is measured from where the edge started, not from where it has
+ * moved to, so an edge cannot grow along a chain of close edges, gap per
+ * link (tests/core/test_plan.c, snapping_grows_at_most_gap). ws->sx keeps
+ * the starting edges. */
 static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
 {
     float g = ws->gap;
@@ -191,7 +191,7 @@ static int plug_contacts(struct vigil_plan_ws *ws)
  * flown through), so it is thickened to 4 tol, centred on it. (A side that
  * is thin only because the obstacle is clipped at the area's edge lies
  * within 2 tol of that edge, where a path may pass anyway; it is dropped
- * after clipping, as before.) */
+ * after clipping.) */
 static void thicken(float *lo, float *hi, float tol)
 {
     if (*hi - *lo <= 2.0f * tol) {
