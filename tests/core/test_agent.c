@@ -294,10 +294,9 @@ static void setpoint_follows_the_path_and_leave_holds(void **state)
     assert_near(bc.vmax, 0.4f, 0.0f);
 }
 
-/* Defect (issue 8): a beacon that could not be encoded returned its error
- * from vigil_agent_tx before the INFO branch, so every call failed and the
- * UAV fell silent on every frame kind. Fails on the code before the fix
- * (tx returns VIGIL_ERR_RANGE instead of an INFO frame). */
+/* A beacon that cannot be encoded is counted as a tx error and holds back
+ * no other frame kind: the INFO chunk that is due still goes out, so one
+ * unencodable state cannot silence the UAV (G2). */
 static void failed_beacon_never_blocks_info(void **state)
 {
     (void)state;
@@ -316,9 +315,9 @@ static void failed_beacon_never_blocks_info(void **state)
     assert_int_equal(vigil_agent_stats(&w.a)->tx_errors, 1);
 }
 
-/* Defect (issue 8): in a converged 3-UAV line, one in-bounds forged beacon
- * (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1) silenced the middle UAV: its beacon
- * failed to encode on every period. Fails on the code before the fix. */
+/* In a converged 3-UAV line, one in-bounds forged beacon (KNOWN_LEFT,
+ * nl = VIGIL_TEAM_MAX - 1) must not leave the middle UAV with counts its
+ * own beacon cannot carry: it still sends a valid beacon every period. */
 static void forged_beacon_cannot_silence_the_middle_uav(void **state)
 {
     (void)state;
@@ -353,12 +352,11 @@ static void forged_beacon_cannot_silence_the_middle_uav(void **state)
     }
 }
 
-/* Defect (issue 8): keyless receivers accepted every duplicate. Decision
- * (agent.h): a keyless receiver refuses a (sender, seq) it has already
- * accepted within the replay window, with VIGIL_ERR_REPLAY, and accepts
- * everything else, including a sender far behind the window (a reboot or a
- * stale frame), so no forged sequence number can lock a teammate out.
- * Fails on the code before the fix (the duplicate is accepted). */
+/* The keyless rule (agent.h): a receiver refuses a (sender, seq) it has
+ * already accepted within the replay window, with VIGIL_ERR_REPLAY, and
+ * accepts everything else, including a sender far behind the window (a
+ * reboot or a stale frame), so no forged sequence number can lock a
+ * teammate out. */
 static void keyless_duplicates_refused_reboots_accepted(void **state)
 {
     (void)state;
@@ -388,10 +386,9 @@ static void keyless_duplicates_refused_reboots_accepted(void **state)
     assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 1100), VIGIL_ERR_REPLAY);
 }
 
-/* Defect (issue 8): forged INFO chunks with ids 0xFFF8..0xFFFF evicted every
- * real event, and from then on vigil_agent_detect refused every lower id
- * with NOSPC and never raised the flag. Fails on the code before the fix
- * (detect returns VIGIL_ERR_NOSPC). */
+/* Forged INFO chunks with ids 0xFFF8..0xFFFF fill the event table: they
+ * must neither evict nor move the real event, and vigil_agent_detect must
+ * still record a lower id and raise its flag (not refuse it with NOSPC). */
 static void forged_info_cannot_silence_detection(void **state)
 {
     (void)state;
@@ -440,11 +437,10 @@ static void forged_info_cannot_silence_detection(void **state)
     assert_true(ia->v[3] >= 1);
 }
 
-/* Defect (issue 8): one GRID chunk with u = 65535 for every cell dropped
- * the receiver's count of cells below D from 61 to 0, and it flew home.
- * Now merges may lift the sum of visit counts only to the merge bound
- * (agent.h), which grows with time as fast as a team can fly.
- * Fails on the code before the fix (under drops to 0). */
+/* One GRID chunk claiming u = 65535 for every cell must not end the
+ * search (the count of cells below D falling to 0 would send the UAV
+ * home): merges lift the sum of visit counts only to the merge bound
+ * (agent.h), which grows with time as fast as a team can fly. */
 static void forged_grid_chunk_cannot_end_a_search(void **state)
 {
     (void)state;

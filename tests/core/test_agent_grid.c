@@ -124,14 +124,13 @@ static int grid_team(uint8_t alg, unsigned drop_percent, struct grid_run *out)
 }
 
 /* The same search without loss, with 30 % loss, and with no radio at all.
- * Before this version the 30 % run used a 0.5 s GRID period, so the full
- * state reached every teammate twice per cell flown and the lossy runs were
- * identical to the clean ones for all six choosers (same done time, same
- * frames): the loss never bit. Now it must: the lossy run loses frames and
- * differs from the clean one (done time or moves), and still completes,
- * home, with every cell flown; and the team must still beat three UAVs that
- * hear nothing (fusion survives loss), which fails if GRID or INTENT
- * payloads are not merged. */
+ * The loss must bite (with a GRID period shorter than a cell's flight the
+ * full state would reach every teammate twice per cell and a lossy run
+ * would match the clean one): the lossy run loses frames and differs from
+ * the clean one (done time or moves), and still completes, home, with
+ * every cell flown; and the team must still beat three UAVs that hear
+ * nothing (fusion survives loss), which fails if GRID or INTENT payloads
+ * are not merged. */
 static void grid_mission_covers_and_returns_home(void **state)
 {
     (void)state;

@@ -65,9 +65,9 @@ static float team_error(const struct team *t)
     return err;
 }
 
-/* One hostile frame, drawn from the forgeries that did the most damage
- * before the hardening: extreme counts and sums, whole-path segments at
- * top speed, LEAVING hand-overs, spoofed teammate ids. */
+/* One hostile frame, drawn from the forgeries that do the most damage to a
+ * patrol: extreme counts and sums, whole-path segments at top speed,
+ * LEAVING hand-overs, spoofed teammate ids. */
 static int hostile_frame(struct vigil_rng *r, float at_s, uint32_t seq, int spoof, uint8_t *f)
 {
     struct vigil_beacon b;
@@ -174,13 +174,14 @@ static float team_run(uint8_t mode, uint64_t seed, uint32_t t_on, uint32_t t_off
  * forgeries known (one per UAV per 100 ms, heard by everyone, keyless).
  * The recovery time is from the end of the burst to the last moment the
  * error was above 1 %, over 2500 s; worst over RECOVERY_SEEDS seeds. The
- * bounds held here are those of SECURITY.md: paper mode 1200 s (22.5
+ * bounds held here are those of docs/security.md: paper mode 1200 s (22.5
  * sweeps) even when the forger uses the teammates' own ids; fast mode
  * 1500 s (28 sweeps) under outsider ids and 2400 s (45 sweeps) under the
- * teammates' own ids. The last row failed before fast-mode sides lapsed
- * (patrol.c, vigil_patrol_advance): one seed of four stayed above 1 % for
- * the whole window, counts forged under a teammate's id being taught back
- * and forth between two UAVs squeezed against a path end. */
+ * teammates' own ids. The last row relies on fast-mode sides lapsing
+ * (patrol.c, vigil_patrol_advance): without that, counts forged under a
+ * teammate's id are taught back and forth between two UAVs squeezed
+ * against a path end, and the error can stay above 1 % for the whole
+ * window. */
 #ifndef RECOVERY_SEEDS
 #define RECOVERY_SEEDS 8
 #endif

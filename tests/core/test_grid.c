@@ -355,11 +355,9 @@ static void d_visits_then_home(void **state)
             int home_dist = -1, rc = 0;
             uint32_t home_steps = 0;
             uint16_t n;
-            /* Before, this loop checked `under > 0 || moves > 0` (true after
-             * the first move whatever the code does) and never used
-             * home_dist. Now: a search move is made only while some cell
-             * has u < D, the search never stops while one has, and the trip
-             * home is exactly the BFS distance from where the search ended. */
+            /* A search move is made only while some cell has u < D, the
+             * search never stops while one has, and the trip home is
+             * exactly the BFS distance from where the search ended. */
             for (int i = 0; i < 20000; i++) {
                 uint16_t under = vigil_grid_under(&ga);
                 int phase = vigil_grid_phase(&ga);

@@ -145,9 +145,9 @@ static void property_checker_by_hand(void **state)
     assert_int_equal(p.blocked_cells, 0);
 }
 
-/* A map with no search on it is refused with a reason; before pgopt_check
- * existed, pg_opt printed a table for each of these and exited 0, and
- * bench_grid indexed cell 65535 of an all-blocked map. */
+/* A map with no search on it (all blocked, one free cell, free cells not
+ * connected) is refused by pgopt_check with a reason; pg_opt and bench_grid
+ * call it before they use a map. */
 static void maps_without_a_search_are_refused(void **state)
 {
     (void)state;

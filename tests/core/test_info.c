@@ -262,12 +262,10 @@ static void note_and_knows(void **state)
 static size_t make_chunk(const struct vigil_info *s, unsigned off, unsigned cnt,
                          unsigned e0, unsigned nev, uint8_t *buf);
 
-/* Defect (issue 8, INFO poisoning): before the fix a heard sighting with
- * an earlier time replaced the real one (same id, t = 0, x = -999 moved
- * it), and the table kept the largest ids, so two forged chunks with ids
- * 0xFFF8..0xFFFF evicted every real event and the UAV's own detections
- * were refused with NOSPC. Fails on the code before the fix at the first
- * assertion on a.ev[0].x. */
+/* INFO poisoning: a heard sighting with an earlier time must not replace
+ * the real one (same id, t = 0, x = -999 would move it), and forged chunks
+ * with ids 0xFFF8..0xFFFF must neither evict real events nor make the
+ * UAV's own detections fail with NOSPC. */
 static void forged_events_cannot_move_or_evict_real_ones(void **state)
 {
     (void)state;
@@ -357,10 +355,9 @@ static void own_sighting_replaces_heard_one(void **state)
     assert_int_equal(a.n_ev, 1);
 }
 
-/* Defect (issue 8): one chunk could set the whole information vector to
- * 255. Now one frame raises at most VIGIL_INFO_RAISE_MAX elements, the
- * rest is deferred (counted) and arrives with the next passes. Fails on the
- * code before the fix (all 32 elements raised, return 0). */
+/* One chunk claiming 255 for the whole information vector raises at most
+ * VIGIL_INFO_RAISE_MAX elements; the rest is deferred (counted) and
+ * arrives with the next passes. */
 static void one_chunk_raises_a_bounded_part_of_the_vector(void **state)
 {
     (void)state;

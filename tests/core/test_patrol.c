@@ -232,12 +232,11 @@ static void forged_sums_cannot_silence_the_receiver(void **state)
     assert_int_equal(vigil_patrol_contact(&p, &v), VIGIL_ERR_RANGE);
 }
 
-/* Defect (issue 8): the count check is per side, so a receiver whose
- * other side already holds 2 or more UAVs reached nl + nr >= VIGIL_TEAM_MAX
- * after one in-bounds forged beacon (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1),
- * and a LEAVING beacon copied the count unbounded: in both cases its own
- * beacon no longer encoded. Fails on the code before the fix (encode
- * returns VIGIL_ERR_RANGE). */
+/* Counts are bounded over both sides, not per side: a receiver whose other
+ * side already holds 2 or more UAVs, given one in-bounds forged beacon
+ * (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1) or a LEAVING beacon carrying a
+ * large count, must keep nl + nr < VIGIL_TEAM_MAX so that its own beacon
+ * still encodes. */
 static void forged_counts_cannot_silence_a_receiver_with_neighbours(void **state)
 {
     (void)state;

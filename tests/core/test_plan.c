@@ -349,8 +349,8 @@ static void path_maps_on_a_square(void **state)
 
 /* ---- inputs refused or repaired ------------------------------------------ */
 
-/* Before: the 5 mm wall was thinner than 2 tol (6 mm), dropped, and the
- * plan (rc 0) had two segments through it. Now it is thickened to 4 tol. */
+/* A 5 mm wall is thinner than 2 tol (6 mm): it is thickened to 4 tol, not
+ * dropped, so no plan flies through it. */
 static void thin_walls_are_kept(void **state)
 {
     (void)state;
@@ -376,9 +376,9 @@ static void thin_walls_are_kept(void **state)
     }
 }
 
-/* Before: shifted by 5e6 m the layout planned (rc 0) with coverage holes of
- * 0.13 to 0.56 m (float spacing 0.5 m). Now such magnitudes are refused;
- * a shift where the spacing is within the tolerance still plans. */
+/* Shifted by 5e6 m, float spacing (0.5 m) would leave coverage holes of
+ * 0.13 to 0.56 m: such magnitudes are refused; a shift where the spacing is
+ * within the tolerance still plans. */
 static void far_coordinates_are_refused(void **state)
 {
     (void)state;
@@ -407,9 +407,9 @@ static void far_coordinates_are_refused(void **state)
     }
 }
 
-/* Before: z = 3e38, theta = 1 was accepted with c = inf and Q = 0; an
- * area 1e30 m wide was refused as "obstacles cover the whole area"
- * (a_free and gap^2 overflowed). */
+/* Numbers that overflow are refused with their own cause: z = 3e38,
+ * theta = 1 (c = inf, Q would be 0) and an area 1e30 m wide (a_free and
+ * gap^2 overflow; not "obstacles cover the whole area"). */
 static void huge_numbers_are_refused_clearly(void **state)
 {
     (void)state;
@@ -436,11 +436,11 @@ static void huge_numbers_are_refused_clearly(void **state)
     assert_near(st.a_free, 1e12f, 1e6f);
 }
 
-/* Before: snap_axis grew the first obstacle's x1 from 50 to 50.072 along a
- * chain of slabs 9 mm apart (50 m away in y), and the worst coverage gap
- * beside it was c + 41.8 mm here (c + 17.2 mm in the issue's variant), over
- * c + gap + tol = c + 11 mm. Now an edge moves at most gap from where it
- * started. */
+/* Snapping moves an edge at most gap from where it started: along a chain
+ * of slabs 9 mm apart (50 m away in y), an edge that followed the chain
+ * link by link would grow the first obstacle's x1 from 50 to 50.072 and
+ * leave a coverage gap of c + 41.8 mm beside it, over the bound
+ * c + gap + tol = c + 11 mm. */
 static void snapping_grows_at_most_gap(void **state)
 {
     (void)state;

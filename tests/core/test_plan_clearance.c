@@ -124,10 +124,10 @@ static void clearance_keeps_the_path_off_walls(void **state)
     assert_true(st.a_uncovered < 0.51f * 160.0f + 0.51f * 2.0f * 94.0f + 6.0f * 4.0f * 0.27f);
 }
 
-/* Before (no clearance): a connector threaded a 4.5 cm gap 12 mm from a
- * wall. With clearance 5 cm the gap (narrower than 2 x clearance) is not
- * flown: refused with the cause when it is the only way, flown around when
- * there is another. */
+/* Without clearance a connector threads a 4.5 cm gap 12 mm from a wall.
+ * With clearance 5 cm the gap (narrower than 2 x clearance) is not flown:
+ * refused with the cause when it is the only way, flown around when there
+ * is another. */
 static void passages_narrower_than_twice_clearance_are_not_flown(void **state)
 {
     (void)state;

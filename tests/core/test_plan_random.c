@@ -210,8 +210,7 @@ static void random_layouts(void **state)
                   infeasible, better);
     /* The README's figures: 177 of the 200 layouts have a connected free
      * space (a property of the generator, checked against the flood fill
-     * above), and the merged plan is strictly better on every one of them.
-     * Before, `better >= ok / 2` let 88 of them be no better. */
+     * above), and the merged plan is strictly better on every one of them. */
     assert_int_equal(ok, 177u);
     assert_int_equal(better, ok);
 }

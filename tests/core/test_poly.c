@@ -358,7 +358,7 @@ static void plan_checked_and_bare(struct vigil_poly_stats *st, struct vigil_poly
  * lateral overlap, each lane stops sqrt(c^2 - (H / 2n)^2) short of F's
  * edge at the walls it meets (n = ceil(H / s) lanes H / n apart across
  * the height H), and nothing needs repair: the insets alone keep every
- * sample of F within c. Before insets the lanes ran to F's edge. */
+ * sample of F within c. */
 static void lane_ends_inset(void **state)
 {
     (void)state;
@@ -474,9 +474,8 @@ static void clearance_kept(void **state)
 /* Random layout 141: three obstacles and the area's edge close off a
  * pocket of F (37 m^2; every gap under 2 clearance). On the host no
  * repaired candidate's path comes within c of all of it and no route
- * reaches the rest: the plan is refused with the cause, where it used to
- * come back with the pocket silently unreached (a point 25 m from the
- * path). On the M4, whose libm turns the lanes a few ulp differently,
+ * reaches the rest: the plan is refused with the cause, not returned with
+ * the pocket silently unreached (a point 25 m from the path). On the M4, whose libm turns the lanes a few ulp differently,
  * another candidate sees all of the pocket from outside: then the plan
  * must pass every check. Unrepaired, the pocket counts as uncovered, or
  * the tour cannot join a lane crossing it: both name the split. */
@@ -544,7 +543,7 @@ static void deterministic_and_local_frame(void **state)
     check_segments(&far, &path2, &s2);
 }
 
-/* A wall 5 mm thick right across the area (issue 11's thin-wall defect in
+/* A wall 5 mm thick right across the area (test_plan.c's thin wall in
  * polygon form): never dropped, so the two halves are refused as split. */
 static void thin_wall_is_refused(void **state)
 {

@@ -235,8 +235,8 @@ static void paper_mode_team_converges_and_meets_eq15(void **state)
         while (sw_t(&world) < t_end) {
             sw_tick(&world);
         }
-        /* Before, only closed gaps counted (world.max_gap), so a stretch
-         * never revisited in the window could not fail this check. */
+        /* open gaps count too (not only world.max_gap), so a stretch
+         * never revisited in the window fails this check */
         float idle = sw_max_idleness(&world);
         float ratio = idle / bound;
         worst_ratio = fmaxf(worst_ratio, ratio);
@@ -266,8 +266,7 @@ static float after(struct sw *w, float t_max)
 /* Paper mode has no finite bound (one-to-one division converges
  * asymptotically); its limits are the measured worst (join 3.74, failure
  * 3.16 x N L / sum v over these 20 seeds) plus a third, so a regression that
- * slows recovery by a third fails. Fast mode: 2 x N L / sum v. Before, the
- * paper-mode ratios were printed only, and `rejected` never checked. */
+ * slows recovery by a third fails. Fast mode: 2 x N L / sum v. */
 #define SW_PAPER_JOIN_MAX 5.0f
 #define SW_PAPER_FAIL_MAX 4.2f
 #define SW_FAST_MAX 2.0f

@@ -630,7 +630,7 @@ static void replay_window(void **state)
     assert_memory_equal(&snap, &r, sizeof r);
 }
 
-/* Keyless receivers (issue 8): duplicates within the window are refused,
+/* Keyless receivers: duplicates within the window are refused,
  * anything behind the window is fresh and restarts the window there, so a
  * forged far-ahead seq cannot lock the real sender out. */
 static void replay_window_keyless(void **state)
