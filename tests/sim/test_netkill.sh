@@ -6,9 +6,8 @@
 #    convergence after it; the node started again rejoins (fresh agent,
 #    boot count 1);
 #  - nodes exit non-zero with a message when the world is killed;
-#  - a distributed --seed run gives the metrics of the in-process one.
-# Before this test was added, the world exited 1 after 10 s without a
-# summary, nodes exited 0 after 60 s, and nodes seeded from the file.
+#  - a distributed --seed run gives the metrics of the in-process one
+#    (nodes take the seed of the command line, not the file's).
 . tests/support/lib.sh
 if ! can_unshare; then
   echo "  SKIP: cannot create a network namespace (unshare -n); not run"

@@ -1,11 +1,11 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # Outputs in patrolling_sim's terms (host_sim/metrics.h "Node idleness"):
-# idleness.csv writes both path ends (node 0 at s = 0 was never written
-# before), its Interferences column is a cumulative count (it was "UAVs in
-# range now", which can go down), and results.txt holds the metric set
+# idleness.csv writes both path ends (node 0 at s = 0 included), its
+# Interferences column is a cumulative count (never goes down, unlike a
+# count of the UAVs in range), and results.txt holds the metric set
 # (global min/avg/std/max, per node worst/avg/median/std, visits, complete
-# patrol cycles), consistent with the CSV. Fails on the code before.
+# patrol cycles), consistent with the CSV.
 . tests/support/lib.sh
 $SIM host_sim/scenarios/urban6.ini --out "$TMP" --quiet --no-log --duration 1500 ||
   bad "vigil-sim failed"

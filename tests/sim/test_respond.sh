@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
-# Responders (issue 13): the two-responder and the responder-fails variants
+# Responders: the two-responder and the responder-fails variants
 # of urban6-respond resolve every event exactly once and leave none open;
 # in the failure variant the second responder takes the lapsed claim over;
 # the run is deterministic and clean under the sanitizers; a bad responder

@@ -1,9 +1,9 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # Every tests/fixtures/scenarios/bad/*.ini is refused by vigil-sim, within 20 s, with
-# exactly the message on its "; expect: " line (before the fix one of them
-# crashed, one hung, several ran). Command-line numbers are strict. A run
-# that fails or is killed leaves the previous outputs as they were.
+# exactly the message on its "; expect: " line: none crashes, hangs or
+# runs. Command-line numbers are strict. A run that fails or is killed
+# leaves the previous outputs as they were.
 . tests/support/lib.sh
 n=0
 for f in tests/fixtures/scenarios/bad/*.ini; do
@@ -21,7 +21,7 @@ for f in tests/fixtures/scenarios/good/*.ini; do
 done
 [ "$fails" -eq 0 ] && ok "good scenario files (BOM, long comment, CRLF, map file) run"
 
-# strict numbers on the command line (--seed abc meant seed 0 before)
+# strict numbers on the command line (--seed abc is not seed 0)
 sc=tests/fixtures/sim/faults.ini
 for a in "--seed abc" "--seed -1" "--seed 12x" "--seed 99999999999999999999" \
          "--duration ten" "--duration 5s" "--duration nan" "--duration 0"; do
@@ -38,8 +38,8 @@ out=$(timeout 30 $SIM $sc --out "$TMP/o" --duration 1e7 --quiet 2>&1) && bad "ac
 echo "$out" | grep -q "the run would hold about .* GB of samples .* pass --no-log" &&
   ok "output estimate refused: $(echo "$out" | cut -c1-100)..." || bad "estimate: $out"
 
-# a run killed midway keeps the previous outputs (before the fix it left
-# fresh, truncated CSVs next to the old summary.txt)
+# a run killed midway keeps the previous outputs (no fresh, truncated CSVs
+# next to the old summary.txt)
 $SIM $sc --out "$TMP/k" --duration 50 --quiet || bad "short run failed"
 d=$TMP/k/faults
 before=$(cat "$d"/*.csv "$d"/summary.txt | cksum)

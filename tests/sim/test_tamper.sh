@@ -4,8 +4,8 @@
 # forged beacons and replays. Keyed: every tampered frame is rejected (tag
 # or replay filter). Keyless: the agents cannot tell, and the damage stays
 # bounded (wire.h): nobody is silenced or stuck, the information still
-# reaches every UAV, the run completes. Before tamper.c the only fault was
-# bit flips, which CRC-32C always catches, so no test could fail here.
+# reaches every UAV, the run completes. (Bit flips alone would prove
+# nothing here: CRC-32C catches them all.)
 . tests/support/lib.sh
 echo "keyed team under tampering"
 sed 's/^name = tamper/name = tamperkey/; s/^replay = 0.2/replay = 0.2\nkey = 00112233445566778899aabbccddeeff/' \

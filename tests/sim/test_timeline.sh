@@ -3,10 +3,9 @@
 # Event timelines: any sequence of join, leave, fail and rejoin per UAV;
 # impossible sequences refused naming their line; disturbances of one tick
 # merged; the convergence threshold relative to the expected segment L / N.
-# Each check failed on the code before this test was added: the join event
-# was rewritten into a first join time (UAV 2 absent from 0 to 1600 s),
-# events aimed at a UAV not flying were dropped, two disturbances of one
-# tick both said NOT converged, and fail30 said "converged after 0 s".
+# So a join stays an event (UAV 2 absent from 0 to 1600 s), events aimed
+# at a UAV not flying are kept, two disturbances of one tick are one and it
+# converges, and one failure among 30 UAVs is not "converged after 0 s".
 . tests/support/lib.sh
 tr() { awk -F';' -v t="$2" -v id="$3" '$1 == t && $2 == id { print $3 }' "$1"; }
 

@@ -3,7 +3,7 @@
 # Acceptance of `make sim SIM_SCENARIO=host_sim/scenarios/urban6-poly.ini`:
 # the patrol mission on the polygon planner's path converges after the join
 # and after the silent failure, visits every node of the path, and nobody
-# stalls on it (an out-and-back fold in the path used to stall every UAV).
+# stalls on it (an out-and-back fold in the path would stall every UAV).
 . tests/support/lib.sh
 $SIM host_sim/scenarios/urban6-poly.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed"
 r=$TMP/urban6-poly/results.txt
