@@ -3,7 +3,7 @@
 # tools/bench/bench_dist.sh BINDIR [SCENARIO] - wall time of one run in-process
 # and distributed (one vigil-node per UAV over udpm, in a private network
 # namespace: netns.sh), per tick, and whether the outputs are identical.
-# Target (issue "distributed mode"): distributed urban6 in at most 5 s on a
+# Target: distributed urban6 in at most 5 s on a
 # 2-core machine; exits 1 when over it or when the outputs differ.
 set -eu
 bin=${1:?usage: bench_dist.sh BINDIR [SCENARIO]}

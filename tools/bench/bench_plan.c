@@ -38,8 +38,7 @@
  * parameters (BENCH_V, BENCH_A below).
  *
  * Targets (exit 1 when missed): merged Q >= paper Q on every case and
- * layout, and merged Q >= the value measured before issue 11 (the plan.c
- * split, the defect fixes, overlap and clearance) on every named case and
+ * layout, and merged Q >= its floor (q_floor below) on every named case and
  * on the mean of the random layouts.
  */
 #include <math.h>
@@ -70,12 +69,12 @@ static const struct variant variants[] = {
 #define K_RANDOM (PLAN_N_CASES + N_VARIANTS)
 
 #ifndef BENCH_PLAN_TARGET
-/* merged Q before issue 11 (make bench-plan at the commit before the
- * split, four decimals): the targets */
+/* the floor of merged Q, measured with make bench-plan (four decimals): a
+ * change that plans worse on a named case or the random mean fails */
 static const struct {
     const char *name;
     double q;
-} q_before[] = {
+} q_floor[] = {
     {"empty", 0.8511},  {"urban6", 0.5629}, {"holes160", 0.7696}, {"touch", 0.7603},
     {"cross", 0.7866},  {"overlap", 0.6992}, {"narrow", 0.6597},  {"random", 0.6311},
 };
@@ -293,11 +292,11 @@ static void count_str(char *buf, size_t n, double v)
     }
 }
 
-static double before_q(const char *name)
+static double floor_q(const char *name)
 {
-    for (size_t i = 0; i < sizeof q_before / sizeof q_before[0]; i++) {
-        if (strcmp(q_before[i].name, name) == 0) {
-            return q_before[i].q;
+    for (size_t i = 0; i < sizeof q_floor / sizeof q_floor[0]; i++) {
+        if (strcmp(q_floor[i].name, name) == 0) {
+            return q_floor[i].q;
         }
     }
     return -1.0;
@@ -305,9 +304,9 @@ static double before_q(const char *name)
 
 /* The rectangle cases planned by the polygon planner (vigil_poly_plan_rects,
  * how an image with only the polygon planner flies them) beside MERGED:
- * reported, not a target of the rectangle planner. Issue 11 would have
- * one planner for both kinds of input with Q >= MERGED's on every case and
- * layout; this says how far the polygon planner is from that. */
+ * reported, not a target of the rectangle planner. One planner for both
+ * kinds of input would need Q >= MERGED's on every case and layout; this
+ * says how far the polygon planner is from that. */
 static struct vigil_poly_ws pws;
 static struct vigil_poly_rects prects;
 static void poly_rects_table(void)
@@ -367,7 +366,7 @@ static int table(const char *host, const char *target)
 {
     int bad = 0;
     printf("%-10s %-6s %6s %6s %8s %8s %7s %7s %7s %8s %8s %8s %10s %10s\n", "case", "method",
-           "cells", "turns", "L [m]", "L_opt[m]", "Q", "Q_bef", "T [s]", "unc[m2]", "clr_o[m]",
+           "cells", "turns", "L [m]", "L_opt[m]", "Q", "Q_min", "T [s]", "unc[m2]", "clr_o[m]",
            "clr_e[m]", "instr host", "instr M4");
     for (size_t k = 0; k <= K_RANDOM; k++) {
         double q[2] = {0.0, 0.0};
@@ -389,7 +388,7 @@ static int table(const char *host, const char *target)
             } else {
                 snprintf(cb, sizeof cb, "%.3f", r.clr_obst);
             }
-            double qb4 = m == 1u ? before_q(case_name(k)) : -1.0;
+            double qb4 = m == 1u ? floor_q(case_name(k)) : -1.0;
             if (qb4 < 0.0) {
                 snprintf(qb, sizeof qb, "-");
             } else {
@@ -402,7 +401,7 @@ static int table(const char *host, const char *target)
             q[m] = r.q;
             /* the stored values have four decimals */
             if (qb4 >= 0.0 && r.q < qb4 - 5e-5) {
-                printf("  ** %s: Q merged %.4f below %.4f before issue 11\n", case_name(k), r.q,
+                printf("  ** %s: Q merged %.4f below its floor %.4f\n", case_name(k), r.q,
                        qb4);
                 bad = 1;
             }
@@ -447,7 +446,7 @@ static int table(const char *host, const char *target)
     }
     printf("%s\n", bad ? "bench-plan: FAILED (a Q target missed, see ** above)"
                        : "bench-plan: Q merged >= Q paper on every case and layout, and >= "
-                         "Q before issue 11 on every named case and the random mean");
+                         "the Q floor on every named case and the random mean");
     poly_rects_table();
     return bad;
 }

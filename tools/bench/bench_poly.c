@@ -195,7 +195,7 @@ static double path_uncovered(const struct poly_case *c, float cc)
     return uncovered(c, cc, cx, cy, path.n);
 }
 
-/* The issue's comparison (core as planned, repaired, against the
+/* The main comparison (core as planned, repaired, against the
  * baseline, which is not) counts in *miss; the one with neither repaired
  * (the core with cfg.no_repair) in *miss_eq. */
 static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
@@ -257,13 +257,9 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
 }
 
 /* The floor: the core's Q and T (repaired, as planned) per named case and
- * on the random mean, measured with make bench-poly when it was last
- * raised (four decimals, 0.1 s). A change that plans worse fails; one that
- * trades Q for T records both anew and says so (the repair's bends: city
- * block Q 0.7192 -> 0.7179 for T 998.8 -> 940.0 s, L-field 0.8627 ->
- * 0.8613 for 1122.2 -> 1120.7 s). Raised with inset lane ends, the
- * merged planner's lane spacing and 5 refined directions, 10 repaired
- * candidates: better in both on every row. */
+ * on the random mean, measured with make bench-poly (four decimals, 0.1 s).
+ * A change that plans worse fails; one that trades Q for T records both
+ * anew and says why in its commit. */
 static const struct {
     const char *name;
     double q, t;
@@ -339,8 +335,8 @@ static int table(const char *host, const char *tgt, int gate)
            m4 ? "MISSED" : "met");
     printf("bench-poly: floor (Q and T per named case and random mean no worse than "
            "recorded): %s\n", below ? "MISSED" : "met");
-    printf("bench-poly: against the baseline, the core repaired and the baseline not (issue "
-           "11: core Q >= baseline Q and T <= baseline T on every case and layout): %s, %u "
+    printf("bench-poly: against the baseline, the core repaired and the baseline not (core "
+           "Q >= baseline Q and T <= baseline T on every case and layout): %s, %u "
            "miss(es)%s\n", miss ? "NOT MET" : "met", miss,
            miss && !gate ? " (reported, not failing: report mode)" : "");
     printf("bench-poly: against the baseline, neither repaired (the core with "

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# tools/plot/plot_respond.gp - figures of a run with responders (issue 13):
+# tools/plot/plot_respond.gp - figures of a run with responders:
 #   respond_map.png       the responders' tracks while away from the patrol
 #                         (on the way: dots, at the event: crosses) on the
 #                         map, with the events

@@ -53,12 +53,11 @@ for f in $figs; do
     [ "$(tail -c 8 "$d/$f.png" | od -An -tx1 | tr -d ' \n')" = 49454e44ae426082 ] ||
     { echo "plot_sim.sh: $d/$f.png: missing or cut short (disk full?)" >&2; exit 1; }
 done
-# -- swarm.gif: the run animated (tools/plot/plot_swarm.sh; off when the run's
+# swarm.gif: the run animated (tools/plot/plot_swarm.sh; off when the run's
 # swarm.txt says gif = 0: [output] gif = 0 or vigil-sim --no-gif)
 if [ -f "$d/swarm.txt" ]; then
   "$here/plot_swarm.sh" "$d"
 fi
-# -- end swarm.gif
 echo "figures: $d/$(echo "$figs" | sed 's/ /.png /g').png"
-# responders (issue 13): their tracks and the event time line
+# responders: their tracks and the event time line
 "$here/plot_respond.sh" "$d"

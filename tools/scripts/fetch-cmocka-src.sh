@@ -3,8 +3,8 @@
 # Fetch CMocka's source from Debian's archive into DIR (default
 # build/cmocka-src) without touching the system's apt configuration: apt gets
 # a private deb-src list, state and cache under DIR. Prints nothing when the
-# source is already there. Used to build CMocka for the Cortex-M target,
-# which Debian does not package.
+# source is already there. The Cortex-M target's CMocka is built from it:
+# Debian packages none for that target.
 set -eu
 dir=${1:-build/cmocka-src}
 [ -f "$dir/src/cmocka.c" ] && exit 0

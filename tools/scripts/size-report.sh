@@ -31,10 +31,9 @@ for o in $(find "$objdir" -name '*.o' | sort); do
   case $m in plan/*) planner=$((planner + $1 + $2)) ;; esac
 done
 printf '  %-16s %7d\n' total "$total"
-# -- planner: its parts' objects (the flash budget is held in linked images, below)
+# the planner: its parts' objects (the flash budget is held in linked images, below)
 printf '  planner objects: plan + plan_* %d B, with poly* %d B (before linking)\n' \
   "$planner_rect" "$planner"
-# -- end planner objects
 if [ -n "$patrol_only" ]; then
   a_full=$($SIZE -B "$objdir/agent.o" | awk 'NR == 2 { print $1 + $2 }')
   a_po=$($SIZE -B "$patrol_only/agent.o" | awk 'NR == 2 { print $1 + $2 }')
@@ -81,7 +80,7 @@ else
   echo "  (no call-graph files: rebuild the target objects)"
 fi
 
-# -- planner budgets: workspace and stack
+# the planner's budgets: workspace and stack
 plan_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_plan_ws" { print $2 }')
 if [ -n "$plan_ws" ]; then
   plan_ws=$((0x$plan_ws))
@@ -104,7 +103,6 @@ if ls "$objdir"/plan/plan*.ci >/dev/null 2>&1; then
   d=$(awk -v entry=vigil_plan -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
   echo "== planner stack: vigil_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
 fi
-# -- end planner budgets
 
 show_sizes() {
   $NM -S "$1" | awk '/vigil_sizeof_/ { sub("vigil_sizeof_", "", $4); print $4, $2 }' |
@@ -121,8 +119,8 @@ if [ -n "$szobj16" ]; then
   show_sizes "$szobj16" | grep -E '^  grid'
 fi
 
-# ---- the planner's flash in linked images (issue 11's 20 KiB budget) -------
-# VIGIL_PLAN_IMAGES (tools/mk/poly.mk): the link maps of
+# The planner's flash in linked images (budget 20 KiB).
+# VIGIL_PLAN_IMAGES (tools/mk/target.mk): the link maps of
 # firmware/target/examples/plan_example.c built rectangle-only, polygon-only (which
 # takes rectangles too, through vigil_poly_plan_rects) and with both
 # planners, --gc-sections. The planner's flash in an image is the
@@ -186,7 +184,6 @@ if [ -f "$objdir/plan/poly.o" ]; then
     echo "== FAIL: no call-graph depth for vigil_poly_plan_rects"; status=1
   fi
 fi
-# ---- end planner flash
 
 echo "== heap and stdio references in $(basename "$lib")"
 defined=$($NM --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u)
