@@ -1,38 +1,10 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/agent.c: configuration checks, the radio protocol
  * between two agents, rejection of bad frames without state change, keys,
- * detection and information spread. */
-#include "vt.h"
-#include "vigil/agent.h"
-#include "vigil/err.h"
-
-static struct vigil_path line_path(float L)
-{
-    struct vigil_path p;
-    struct vigil_pt pts[2] = {{0.0f, 0.0f}, {L, 0.0f}};
-    assert_int_equal(vigil_path_init(&p, pts, 2), 0);
-    return p;
-}
-
-static struct vigil_agent_cfg base_cfg(uint16_t id, const struct vigil_path *path)
-{
-    struct vigil_agent_cfg c;
-    memset(&c, 0, sizeof c);
-    c.id = id;
-    c.mission = VIGIL_MISSION_PATROL;
-    c.division = VIGIL_DIV_PAPER;
-    c.vmax = 0.5f;
-    c.z = 5.0f;
-    c.rcomm = 2.0f;
-    c.path = path;
-    c.s0 = -1.0f;
-    c.dir0 = 1;
-    c.beacon_ms = 1000u;
-    c.info_ms = 500u;
-    c.contact_ms = 3000u;
-    c.seed = 1u;
-    return c;
-}
+ * detection and information spread, and single forged frames that must not
+ * silence or mislead a UAV. The grid mission: test_agent_grid.c; recovery
+ * after a hostile burst: test_agent_recovery.c. */
+#include "agent_pair.h"
 
 static void config_is_validated_and_state_untouched(void **state)
 {
@@ -85,45 +57,6 @@ static void config_is_validated_and_state_untouched(void **state)
     assert_int_equal(vigil_agent_init(&ag, &g), VIGIL_ERR_ID);
     g.id = 1;
     assert_int_equal(vigil_agent_init(&ag, &g), 0);
-}
-
-/* Two agents 1 m apart on a 100 m line, facing each other. */
-struct pair {
-    struct vigil_path path;
-    struct vigil_agent a, b;
-    struct vigil_pose pa, pb;
-};
-
-static void pair_setup(struct pair *w, const struct vigil_wire_key *ka,
-                       const struct vigil_wire_key *kb)
-{
-    w->path = line_path(100.0f);
-    struct vigil_agent_cfg ca = base_cfg(1, &w->path), cb = base_cfg(2, &w->path);
-    ca.key = ka;
-    cb.key = kb;
-    cb.dir0 = -1;
-    cb.vmax = 0.25f;
-    assert_int_equal(vigil_agent_init(&w->a, &ca), 0);
-    assert_int_equal(vigil_agent_init(&w->b, &cb), 0);
-    w->pa = (struct vigil_pose){40.0f, 0.0f, 5.0f};
-    w->pb = (struct vigil_pose){41.0f, 0.0f, 5.0f};
-    struct vigil_cmd cmd;
-    assert_int_equal(vigil_agent_step(&w->a, 0, &w->pa, &cmd), 0);
-    assert_int_equal(vigil_agent_step(&w->b, 0, &w->pb, &cmd), 0);
-}
-
-/* Deliver every frame x has to y; returns frames delivered. */
-static int pump(struct vigil_agent *x, struct vigil_agent *y, uint32_t now)
-{
-    uint8_t buf[VIGIL_FRAME_MAX];
-    int n, count = 0;
-    while ((n = vigil_agent_tx(x, buf, sizeof buf, now)) > 0) {
-        assert_int_equal(vigil_agent_rx(y, buf, (size_t)n, now), 0);
-        count++;
-        assert_true(count < 10);
-    }
-    assert_true(n == 0);
-    return count;
 }
 
 static void two_agents_divide_their_union_by_speed(void **state)
@@ -361,19 +294,9 @@ static void setpoint_follows_the_path_and_leave_holds(void **state)
     assert_near(bc.vmax, 0.4f, 0.0f);
 }
 
-/* Seal payload pl[0, n) as `kind` from `sender` (keyless). */
-static int forge(uint8_t kind, uint16_t sender, uint32_t seq, const uint8_t *pl,
-                 size_t n, uint8_t *out)
-{
-    int k = vigil_wire_seal(NULL, kind, sender, seq, pl, n, out, VIGIL_FRAME_MAX);
-    assert_true(k > 0);
-    return k;
-}
-
-/* Defect (issue 8): a beacon that could not be encoded returned its error
- * from vigil_agent_tx before the INFO branch, so every call failed and the
- * UAV fell silent on every frame kind. Fails on the code before the fix
- * (tx returns VIGIL_ERR_RANGE instead of an INFO frame). */
+/* A beacon that cannot be encoded is counted as a tx error and holds back
+ * no other frame kind: the INFO chunk that is due still goes out, so one
+ * unencodable state cannot silence the UAV (G2). */
 static void failed_beacon_never_blocks_info(void **state)
 {
     (void)state;
@@ -392,9 +315,9 @@ static void failed_beacon_never_blocks_info(void **state)
     assert_int_equal(vigil_agent_stats(&w.a)->tx_errors, 1);
 }
 
-/* Defect (issue 8): in a converged 3-UAV line, one in-bounds forged beacon
- * (KNOWN_LEFT, nl = VIGIL_TEAM_MAX - 1) silenced the middle UAV: its beacon
- * failed to encode on every period. Fails on the code before the fix. */
+/* In a converged 3-UAV line, one in-bounds forged beacon (KNOWN_LEFT,
+ * nl = VIGIL_TEAM_MAX - 1) must not leave the middle UAV with counts its
+ * own beacon cannot carry: it still sends a valid beacon every period. */
 static void forged_beacon_cannot_silence_the_middle_uav(void **state)
 {
     (void)state;
@@ -429,12 +352,11 @@ static void forged_beacon_cannot_silence_the_middle_uav(void **state)
     }
 }
 
-/* Defect (issue 8): keyless receivers accepted every duplicate. Decision
- * (agent.h): a keyless receiver refuses a (sender, seq) it has already
- * accepted within the replay window, with VIGIL_ERR_REPLAY, and accepts
- * everything else, including a sender far behind the window (a reboot or a
- * stale frame), so no forged sequence number can lock a teammate out.
- * Fails on the code before the fix (the duplicate is accepted). */
+/* The keyless rule (agent.h): a receiver refuses a (sender, seq) it has
+ * already accepted within the replay window, with VIGIL_ERR_REPLAY, and
+ * accepts everything else, including a sender far behind the window (a
+ * reboot or a stale frame), so no forged sequence number can lock a
+ * teammate out. */
 static void keyless_duplicates_refused_reboots_accepted(void **state)
 {
     (void)state;
@@ -464,10 +386,9 @@ static void keyless_duplicates_refused_reboots_accepted(void **state)
     assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 1100), VIGIL_ERR_REPLAY);
 }
 
-/* Defect (issue 8): forged INFO chunks with ids 0xFFF8..0xFFFF evicted every
- * real event, and from then on vigil_agent_detect refused every lower id
- * with NOSPC and never raised the flag. Fails on the code before the fix
- * (detect returns VIGIL_ERR_NOSPC). */
+/* Forged INFO chunks with ids 0xFFF8..0xFFFF fill the event table: they
+ * must neither evict nor move the real event, and vigil_agent_detect must
+ * still record a lower id and raise its flag (not refuse it with NOSPC). */
 static void forged_info_cannot_silence_detection(void **state)
 {
     (void)state;
@@ -516,11 +437,10 @@ static void forged_info_cannot_silence_detection(void **state)
     assert_true(ia->v[3] >= 1);
 }
 
-/* Defect (issue 8): one GRID chunk with u = 65535 for every cell dropped
- * the receiver's count of cells below D from 61 to 0, and it flew home.
- * Now merges may lift the sum of visit counts only to the merge bound
- * (agent.h), which grows with time as fast as a team can fly.
- * Fails on the code before the fix (under drops to 0). */
+/* One GRID chunk claiming u = 65535 for every cell must not end the
+ * search (the count of cells below D falling to 0 would send the UAV
+ * home): merges lift the sum of visit counts only to the merge bound
+ * (agent.h), which grows with time as fast as a team can fly. */
 static void forged_grid_chunk_cannot_end_a_search(void **state)
 {
     (void)state;
@@ -632,381 +552,6 @@ static void mismatched_build_is_refused_and_counted(void **state)
     assert_int_equal(vigil_agent_stats(&w.a)->contacts, 0);
 }
 
-/* Grid mission: three agents on a 6 x 6 grid with two blocked cells, all
- * frames to all (optionally dropping some), flying 1 m cells at 1 m/s. */
-struct grid_run {
-    uint32_t done_ms;      /* all three DONE, at home */
-    unsigned sent, lost;   /* frames sent to a teammate / of those, dropped */
-    unsigned moves;        /* search moves of the team (sum over copies) */
-    unsigned dup_visits;   /* cell entries beyond the first, from the poses */
-};
-
-/* Three agents search a 6x6 grid with a 2-cell hole (1 m cells, 1 m/s)
- * over a radio that drops drop_percent % of the frames to each teammate.
- * The GRID chunk period (beacon_ms, 3 s) is longer than a cell's flight
- * (1 s), so a lost INTENT leaves teammates deciding on stale counters for
- * up to three decisions. Returns 1 when all three are home and DONE, with
- * every free cell really flown over (from the poses, not the counters). */
-static int grid_team(uint8_t alg, unsigned drop_percent, struct grid_run *out)
-{
-    static struct vigil_agent ag[3];
-    uint8_t blocked[36] = {0};
-    blocked[14] = blocked[21] = 1;
-    struct vigil_agent_grid at;
-    memset(&at, 0, sizeof at);
-    memset(out, 0, sizeof *out);
-    at.grid.w = 6;
-    at.grid.h = 6;
-    at.grid.blocked = blocked;
-    at.grid.start = 0;
-    at.grid.d = 1;
-    at.grid.alg = alg;
-    at.grid.seed = 5;
-    at.cell = 1.0f;
-    struct vigil_pose pose[3];
-    int last_cell[3];
-    unsigned entries[36] = {0};
-    for (int i = 0; i < 3; i++) {
-        struct vigil_agent_cfg c;
-        memset(&c, 0, sizeof c);
-        c.id = (uint16_t)(i + 1);
-        c.mission = VIGIL_MISSION_GRID;
-        c.vmax = 1.0f;
-        c.z = 5.0f;
-        c.rcomm = 100.0f;
-        c.grid = &at;
-        c.s0 = -1.0f;
-        c.beacon_ms = 3000u;
-        c.info_ms = 1000u;
-        c.contact_ms = 9000u;
-        assert_int_equal(vigil_agent_init(&ag[i], &c), 0);
-        pose[i] = (struct vigil_pose){0.5f, 0.5f, 5.0f};
-        last_cell[i] = 0;
-    }
-    entries[0] = 1; /* the start, where all three stand */
-    struct vigil_rng r;
-    vigil_rng_seed(&r, 99u, drop_percent);
-    for (uint32_t now = 0; now < 600000u; now += 100u) {
-        int finished = 0;
-        for (int i = 0; i < 3; i++) {
-            struct vigil_cmd cmd;
-            assert_int_equal(vigil_agent_step(&ag[i], now, &pose[i], &cmd), 0);
-            finished += cmd.mode == VIGIL_CMD_DONE;
-            float dx = cmd.x - pose[i].x, dy = cmd.y - pose[i].y, d = hypotf(dx, dy);
-            float step = cmd.speed * 0.1f;
-            if (d <= step) {
-                pose[i].x = cmd.x;
-                pose[i].y = cmd.y;
-            } else {
-                pose[i].x += dx / d * step;
-                pose[i].y += dy / d * step;
-            }
-            int cx = (int)floorf(pose[i].x), cy = (int)floorf(pose[i].y);
-            assert_true(cx >= 0 && cx < 6 && cy >= 0 && cy < 6);
-            int cell = cy * 6 + cx;
-            assert_false(blocked[cell]); /* never over the hole */
-            if (cell != last_cell[i]) {
-                out->dup_visits += entries[cell] > 0;
-                entries[cell]++;
-                last_cell[i] = cell;
-            }
-            uint8_t buf[VIGIL_FRAME_MAX];
-            int n;
-            while ((n = vigil_agent_tx(&ag[i], buf, sizeof buf, now)) > 0) {
-                for (int j = 0; j < 3; j++) {
-                    if (j == i) {
-                        continue;
-                    }
-                    out->sent++;
-                    if (vigil_rng_below(&r, 100u) >= drop_percent) {
-                        assert_int_equal(vigil_agent_rx(&ag[j], buf, (size_t)n, now), 0);
-                    } else {
-                        out->lost++;
-                    }
-                }
-            }
-            assert_int_equal(n, 0);
-        }
-        if (finished == 3) {
-            out->done_ms = now;
-            for (int i = 0; i < 3; i++) {
-                const struct vigil_grid *g = vigil_agent_grid(&ag[i]);
-                assert_non_null(g);
-                assert_int_equal(vigil_grid_cell(g), 0); /* home */
-                assert_near(pose[i].x, 0.5f, 1e-4f);
-                assert_near(pose[i].y, 0.5f, 1e-4f);
-                out->moves += (unsigned)vigil_grid_moves(g);
-            }
-            /* every free cell was really flown over by someone */
-            for (uint16_t c = 0; c < 36; c++) {
-                if (!blocked[c]) {
-                    assert_true(entries[c] >= 1);
-                }
-            }
-            return 1;
-        }
-    }
-    return 0;
-}
-
-/* The same search without loss, with 30 % loss, and with no radio at all.
- * Before this version the 30 % run used a 0.5 s GRID period, so the full
- * state reached every teammate twice per cell flown and the lossy runs were
- * identical to the clean ones for all six choosers (same done time, same
- * frames): the loss never bit. Now it must: the lossy run loses frames and
- * differs from the clean one (done time or moves), and still completes,
- * home, with every cell flown; and the team must still beat three UAVs that
- * hear nothing (fusion survives loss), which fails if GRID or INTENT
- * payloads are not merged. */
-static void grid_mission_covers_and_returns_home(void **state)
-{
-    (void)state;
-    int differs = 0;
-    for (uint8_t alg = VIGIL_GRID_NC; alg < VIGIL_GRID_ALG_COUNT; alg++) {
-        struct grid_run clean, lossy, deaf;
-        assert_int_equal(grid_team(alg, 0, &clean), 1);
-        assert_int_equal(grid_team(alg, 30, &lossy), 1);
-        /* a deaf random walk may outlast the 600 s budget; it proves nothing */
-        if (alg != VIGIL_GRID_RW) {
-            assert_int_equal(grid_team(alg, 100, &deaf), 1);
-        } else {
-            memset(&deaf, 0, sizeof deaf);
-        }
-        print_message("grid alg %u: done %.1f s / moves %u / repeat visits %u clean; %.1f s /"
-                      " %u / %u with 30%% loss (%u of %u frames lost); %.1f s / %u / %u deaf\n",
-                      alg, (double)clean.done_ms * 1e-3, clean.moves, clean.dup_visits,
-                      (double)lossy.done_ms * 1e-3, lossy.moves, lossy.dup_visits, lossy.lost,
-                      lossy.sent, (double)deaf.done_ms * 1e-3, deaf.moves, deaf.dup_visits);
-        assert_int_equal(clean.lost, 0);
-        assert_true(lossy.lost * 100u >= lossy.sent * 25u && lossy.lost * 100u <= lossy.sent * 35u);
-        differs += lossy.done_ms != clean.done_ms || lossy.moves != clean.moves;
-        if (alg != VIGIL_GRID_RW) {
-            /* sharing counters pays even at 30 % loss (RW ignores them) */
-            assert_int_equal(deaf.lost, deaf.sent);
-            assert_true(lossy.moves < deaf.moves);
-            assert_true(clean.moves < deaf.moves);
-        }
-    }
-    assert_true(differs >= 4); /* the loss bites */
-}
-
-/* ---- recovery after hostile frames -------------------------------------- */
-
-/* A 1-D team: NT agents on a 200 m line, radio range RC along the line,
- * frames delivered one tick (100 ms) later to every agent in range; an
- * attacker heard by everyone. */
-#define NT 5
-#define RC 8.0f
-struct team {
-    struct vigil_path path;
-    struct vigil_agent ag[NT];
-    struct vigil_pose pose[NT];
-    float vmax[NT];
-};
-
-static void team_init(struct team *t, uint8_t mode)
-{
-    t->path = line_path(200.0f);
-    static const float v[NT] = {0.5f, 1.0f, 0.75f, 1.0f, 0.5f};
-    for (int i = 0; i < NT; i++) {
-        struct vigil_agent_cfg c = base_cfg((uint16_t)(i + 1), &t->path);
-        c.division = mode;
-        c.vmax = v[i];
-        c.rcomm = RC;
-        c.dir0 = (i & 1) ? -1 : 1;
-        c.seed = 11u + (uint64_t)i;
-        t->vmax[i] = v[i];
-        assert_int_equal(vigil_agent_init(&t->ag[i], &c), 0);
-        t->pose[i] = (struct vigil_pose){20.0f + 40.0f * (float)i, 0.0f, 5.0f};
-    }
-}
-
-/* Segment error as in the metrics: max_i |L_i - L v_i / sum v| / L, and
- * the worst gap or overlap between neighbouring segments. */
-static float team_error(const struct team *t)
-{
-    float sum = 0.0f, err = 0.0f, L = 200.0f;
-    for (int i = 0; i < NT; i++) {
-        sum += t->vmax[i];
-    }
-    float a[NT], b[NT];
-    for (int i = 0; i < NT; i++) {
-        const struct vigil_patrol_view *v = vigil_agent_view(&t->ag[i]);
-        assert_non_null(v);
-        a[i] = v->a;
-        b[i] = v->b;
-        err = fmaxf(err, fabsf((v->b - v->a) - L * t->vmax[i] / sum) / L);
-    }
-    for (int i = 0; i < NT; i++) { /* sort by a */
-        for (int j = i + 1; j < NT; j++) {
-            if (a[j] < a[i]) {
-                float x = a[i]; a[i] = a[j]; a[j] = x;
-                x = b[i]; b[i] = b[j]; b[j] = x;
-            }
-        }
-    }
-    err = fmaxf(err, a[0] / L);
-    err = fmaxf(err, (L - b[NT - 1]) / L);
-    for (int i = 1; i < NT; i++) {
-        err = fmaxf(err, fabsf(a[i] - b[i - 1]) / L);
-    }
-    return err;
-}
-
-/* One hostile frame, drawn from the forgeries that did the most damage
- * before the hardening: extreme counts and sums, whole-path segments at
- * top speed, LEAVING hand-overs, spoofed teammate ids. */
-static int hostile_frame(struct vigil_rng *r, float at_s, uint32_t seq, int spoof, uint8_t *f)
-{
-    struct vigil_beacon b;
-    memset(&b, 0, sizeof b);
-    b.z = 5.0f;
-    b.path_len = 200.0f;
-    b.s = fminf(fmaxf(at_s + 2.0f * (vigil_rng_unit(r) - 0.5f), 0.0f), 200.0f);
-    b.x = b.s;
-    unsigned kind = vigil_rng_below(r, 4);
-    b.a = kind == 1 ? 0.0f : b.s;
-    b.b = kind == 1 ? 200.0f : b.s;
-    b.vmax = kind == 2 ? VIGIL_SPEED_MAX : 0.01f + 2.0f * vigil_rng_unit(r);
-    b.nl = (uint16_t)(VIGIL_TEAM_MAX - 1u - vigil_rng_below(r, 3));
-    b.nr = (uint16_t)(VIGIL_TEAM_MAX - 1u - b.nl);
-    b.vl = (float)b.nl * VIGIL_SPEED_MAX * vigil_rng_unit(r);
-    b.vr = (float)b.nr * VIGIL_SPEED_MAX * vigil_rng_unit(r);
-    b.dir = vigil_rng_below(r, 2) ? 1 : -1;
-    b.flags = (uint8_t)(vigil_rng_below(r, 8));
-    uint8_t pl[VIGIL_BEACON_LEN];
-    assert_int_equal(vigil_beacon_encode(&b, pl, sizeof pl), VIGIL_BEACON_LEN);
-    /* spoof: also under the teammates' own ids */
-    uint16_t sender = (uint16_t)(spoof ? 1u + vigil_rng_below(r, NT + 3u)
-                                       : NT + 1u + vigil_rng_below(r, 3u));
-    return vigil_wire_seal(NULL, VIGIL_FRAME_BEACON, sender, seq, pl, sizeof pl, f,
-                           VIGIL_FRAME_MAX);
-}
-
-/* Run the team; from t_on to t_off (ms) the attacker sends one frame per
- * tick to every UAV. Returns the recovery time (s): from t_off to the last
- * moment the segment error was above 1 %, over a window of `after_s`; a
- * negative value if it never got below 1 % before t_on. */
-static float team_run(uint8_t mode, uint64_t seed, uint32_t t_on, uint32_t t_off,
-                      float after_s, int spoof, float *err_peak)
-{
-    static struct team t;
-    team_init(&t, mode);
-    static uint8_t q[2][NT * 8][VIGIL_FRAME_MAX];
-    static int qn[2][NT * 8], qs[2][NT * 8], qc[2];
-    memset(qc, 0, sizeof qc);
-    struct vigil_rng r;
-    vigil_rng_seed(&r, seed, mode);
-    uint32_t end = t_off + (uint32_t)(after_s * 1000.0f), last_bad = t_off;
-    int converged = 0;
-    *err_peak = 0.0f;
-    for (uint32_t now = 0, k = 0; now <= end; now += 100u, k ^= 1u) {
-        /* deliver last tick's frames */
-        for (int m = 0; m < qc[k ^ 1u]; m++) {
-            int from = qs[k ^ 1u][m];
-            for (int j = 0; j < NT; j++) {
-                if (j != from && fabsf(t.pose[j].x - t.pose[from].x) <= RC) {
-                    int rc = vigil_agent_rx(&t.ag[j], q[k ^ 1u][m], (size_t)qn[k ^ 1u][m], now);
-                    (void)rc; /* a teammate's frame may be refused after a spoof */
-                }
-            }
-        }
-        qc[k ^ 1u] = 0;
-        if (now >= t_on && now < t_off) {
-            for (int j = 0; j < NT; j++) {
-                uint8_t f[VIGIL_FRAME_MAX];
-                int n = hostile_frame(&r, t.pose[j].x, 1000000u + now / 10u + (uint32_t)j,
-                                      spoof, f);
-                assert_true(n > 0);
-                int rc = vigil_agent_rx(&t.ag[j], f, (size_t)n, now);
-                (void)rc;
-            }
-        }
-        for (int i = 0; i < NT; i++) {
-            struct vigil_cmd cmd;
-            assert_int_equal(vigil_agent_step(&t.ag[i], now, &t.pose[i], &cmd), 0);
-            float dx = cmd.x - t.pose[i].x, step = cmd.speed * 0.1f;
-            t.pose[i].x += fabsf(dx) <= step ? dx : (dx > 0.0f ? step : -step);
-            int n;
-            uint8_t buf[VIGIL_FRAME_MAX];
-            while ((n = vigil_agent_tx(&t.ag[i], buf, sizeof buf, now)) > 0) {
-                assert_true(qc[k] < NT * 8);
-                memcpy(q[k][qc[k]], buf, (size_t)n);
-                qn[k][qc[k]] = n;
-                qs[k][qc[k]++] = i;
-            }
-            assert_int_equal(n, 0); /* never silent, never an error */
-        }
-        if (now > 1000u) {
-            float e = team_error(&t);
-            if (now < t_on) {
-                converged |= e <= 0.01f;
-            } else if (now >= t_off && e > 0.01f) {
-                last_bad = now;
-            }
-            if (now >= t_on) {
-                *err_peak = fmaxf(*err_peak, e);
-            }
-        }
-    }
-    if (last_bad + 1000u >= end) {
-        return 1e9f; /* not recovered within the window */
-    }
-    return converged ? (float)(last_bad - t_off) * 0.001f : -1.0f;
-}
-
-/* Guarantee (docs/security.md, G10): once hostile frames stop, a
- * patrolling team is back within 1 % segment error within a bounded time.
- * A 5-UAV team on a 200 m line (sum of speeds 3.75 m/s, one sweep of the
- * path L / sum v = 53.3 s) converges, then takes a 30 s burst of the worst
- * forgeries known (one per UAV per 100 ms, heard by everyone, keyless).
- * The recovery time is from the end of the burst to the last moment the
- * error was above 1 %, over 2500 s; worst over RECOVERY_SEEDS seeds. The
- * bounds held here are those of SECURITY.md: paper mode 1200 s (22.5
- * sweeps) even when the forger uses the teammates' own ids; fast mode
- * 1500 s (28 sweeps) under outsider ids and 2400 s (45 sweeps) under the
- * teammates' own ids. The last row failed before fast-mode sides lapsed
- * (patrol.c, vigil_patrol_advance): one seed of four stayed above 1 % for
- * the whole window, counts forged under a teammate's id being taught back
- * and forth between two UAVs squeezed against a path end. */
-#ifndef RECOVERY_SEEDS
-#define RECOVERY_SEEDS 8
-#endif
-static void patrol_team_recovers_after_hostile_burst(void **state)
-{
-    (void)state;
-    static const struct {
-        uint8_t mode;
-        int spoof;
-        float bound;
-        const char *name;
-    } runs[3] = {{VIGIL_DIV_PAPER, 1, 1200.0f, "paper, teammate ids forged"},
-                 {VIGIL_DIV_FAST, 0, 1500.0f, "fast, outsider ids"},
-                 {VIGIL_DIV_FAST, 1, 2400.0f, "fast, teammate ids forged"}};
-    for (int k = 0; k < 3; k++) {
-        float worst = 0.0f, peak_max = 0.0f;
-        for (uint64_t seed = 1; seed <= RECOVERY_SEEDS; seed++) {
-            float peak;
-            float rec = team_run(runs[k].mode, seed, 400000u, 430000u, 2500.0f,
-                                 runs[k].spoof, &peak);
-            assert_true(rec >= 0.0f); /* converged before the burst */
-            worst = fmaxf(worst, rec);
-            peak_max = fmaxf(peak_max, peak);
-        }
-        if (worst > 1e8f) {
-            print_message("recovery after a 30 s hostile burst, %s: not within 2500 s "
-                          "(peak segment error %.1f %%)\n", runs[k].name,
-                          100.0 * (double)peak_max);
-        } else {
-            print_message("recovery after a 30 s hostile burst, %s: worst of %d seeds "
-                          "%.1f s (%.1f sweeps), peak segment error %.1f %%\n",
-                          runs[k].name, RECOVERY_SEEDS, (double)worst,
-                          (double)(worst * 3.75f / 200.0f), 100.0 * (double)peak_max);
-        }
-        assert_true(worst <= runs[k].bound);
-    }
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1024,8 +569,6 @@ int main(void)
         cmocka_unit_test(forged_info_cannot_silence_detection),
         cmocka_unit_test(forged_grid_chunk_cannot_end_a_search),
         cmocka_unit_test(mismatched_build_is_refused_and_counted),
-        cmocka_unit_test(patrol_team_recovers_after_hostile_burst),
-        cmocka_unit_test(grid_mission_covers_and_returns_home),
     };
     return cmocka_run_group_tests_name("agent", tests, NULL, NULL);
 }

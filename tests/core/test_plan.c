@@ -1,144 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/plan/plan.c (and the parts of firmware/path.c it relies on):
  * closed paths, free-space-only segments, completeness on a sampling grid,
- * quality of both decompositions, errors, and seeded random layouts. */
-#include "vt.h"
-#include "vigil/err.h"
-#include "vigil/path.h"
-#include "vigil/plan.h"
+ * quality of both decompositions, errors, and the inputs it refuses or
+ * repairs (thin walls, far coordinates, huge numbers, snapping). Random
+ * layouts: test_plan_random.c; overlap and clearance: test_plan_clearance.c. */
+#include "plan_check.h"
 #include "vigil/rng.h"
-#include "plan_cases.h"
-
-#define N_RANDOM 200u
-
-/* big structs live here rather than on the target's stack */
-static struct vigil_plan_ws ws;
-static struct vigil_path path, path2;
-#define FLOOD_MAX ((2 * VIGIL_PLAN_MAX_OBST + 1) * (2 * VIGIL_PLAN_MAX_OBST + 1))
-static uint8_t flood_grid[FLOOD_MAX];
-static uint32_t flood_stack[FLOOD_MAX];
-
-static float tol_of(const struct vigil_plan_cfg *cfg)
-{
-    return (float)VIGIL_PLAN_TOL_PPM * 1e-6f *
-           fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
-}
-
-static float gap_of(const struct vigil_plan_cfg *cfg)
-{
-    return (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
-           fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
-}
-
-static float pt_seg_dist2(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
-{
-    float ex = b.x - a.x, ey = b.y - a.y, e2 = ex * ex + ey * ey;
-    float t = e2 > 0.0f ? ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2 : 0.0f;
-    t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
-    float dx = a.x + t * ex - q.x, dy = a.y + t * ey - q.y;
-    return dx * dx + dy * dy;
-}
-
-/* distance from q to the path (square roots are slow on the target) */
-static float path_dist(const struct vigil_path *p, struct vigil_pt q)
-{
-    float best = INFINITY;
-    for (uint16_t i = 0; i + 1u < p->n; i++) {
-        float d2 = pt_seg_dist2(q, p->pt[i], p->pt[i + 1u]);
-        best = d2 < best ? d2 : best;
-    }
-    return sqrtf(best);
-}
-
-/* Distance from q to the nearest obstacle (0 inside one). */
-static float obst_dist(const struct vigil_plan_cfg *cfg, struct vigil_pt q)
-{
-    float best = INFINITY;
-    for (uint16_t i = 0; i < cfg->n_obst; i++) {
-        const struct vigil_rect *o = &cfg->obst[i];
-        float dx = fmaxf(0.0f, fmaxf(o->x0 - q.x, q.x - o->x1));
-        float dy = fmaxf(0.0f, fmaxf(o->y0 - q.y, q.y - o->y1));
-        best = fminf(best, dx * dx + dy * dy);
-    }
-    return sqrtf(best);
-}
-
-/* Everything a plan must satisfy; grid = samples per axis for coverage. */
-static void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
-                       const struct vigil_plan_stats *st, unsigned grid)
-{
-    float tol = tol_of(cfg), gap = gap_of(cfg);
-    float c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
-    assert_true(p->n >= 3u);
-    /* closed */
-    assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
-    /* free space only */
-    for (uint16_t i = 0; i + 1u < p->n; i++) {
-        if (!vigil_plan_seg_free(&ws, p->pt[i], p->pt[i + 1u]) ||
-            !vigil_plan_seg_clear(cfg, p->pt[i], p->pt[i + 1u], gap)) {
-            fail_msg("segment %u (%g,%g)-(%g,%g) is not free", (unsigned)i,
-                     (double)p->pt[i].x, (double)p->pt[i].y,
-                     (double)p->pt[i + 1u].x, (double)p->pt[i + 1u].y);
-        }
-    }
-    /* complete: every free sample point away from walls is within c */
-    float w = cfg->area.x1 - cfg->area.x0, h = cfg->area.y1 - cfg->area.y0;
-    for (unsigned i = 0; i <= grid; i++) {
-        for (unsigned j = 0; j <= grid; j++) {
-            struct vigil_pt q = {cfg->area.x0 + w * (float)i / (float)grid,
-                                 cfg->area.y0 + h * (float)j / (float)grid};
-            if (obst_dist(cfg, q) <= 3.0f * gap) {
-                continue;
-            }
-            float d = path_dist(p, q);
-            if (!(d <= c + gap + tol)) {
-                fail_msg("free point (%g,%g) is %g m from the path, c = %g",
-                         (double)q.x, (double)q.y, (double)d, (double)c);
-            }
-        }
-    }
-    /* stats agree with the path */
-    assert_near(st->length, vigil_path_length(p), 1e-3f);
-    assert_int_equal(st->points, p->n);
-    assert_near(st->c, c, 1e-6f);
-    assert_near(st->l_opt, vigil_plan_lopt(st->a_free, c), 1e-3f);
-    assert_near(st->q, st->l_opt / st->length, 1e-6f);
-    assert_true(st->q > 0.0f && st->q <= 1.05f);
-    assert_true(st->turns >= 2u && st->turns <= p->n);
-    /* cells: inside the area, obstacle-free, their area is the free area */
-    const struct vigil_rect *cells;
-    uint16_t nc = vigil_plan_cells(&ws, &cells);
-    assert_int_equal(nc, st->cells);
-    assert_true(nc >= 1u);
-    float sum = 0.0f;
-    for (uint16_t k = 0; k < nc; k++) {
-        const struct vigil_rect *r = &cells[k];
-        assert_true(r->x0 >= cfg->area.x0 && r->x1 <= cfg->area.x1);
-        assert_true(r->y0 >= cfg->area.y0 && r->y1 <= cfg->area.y1);
-        assert_true(r->x1 > r->x0 && r->y1 > r->y0);
-        struct vigil_pt d0 = {r->x0, r->y0}, d1 = {r->x1, r->y1};
-        struct vigil_pt e0 = {r->x0, r->y1}, e1 = {r->x1, r->y0};
-        assert_true(vigil_plan_seg_free(&ws, d0, d1));
-        assert_true(vigil_plan_seg_free(&ws, e0, e1));
-        assert_true(vigil_plan_seg_clear(cfg, d0, d1, gap));
-        sum += (r->x1 - r->x0) * (r->y1 - r->y0);
-    }
-    assert_true(sum <= st->a_free * 1.0001f + 1e-3f);
-    assert_true(sum >= st->a_free * 0.999f - 1e-3f);
-    /* arc-length maps round-trip on the path */
-    for (unsigned k = 0; k <= 16u; k++) {
-        float s = vigil_path_length(p) * (float)k / 16.0f;
-        struct vigil_pt a = vigil_path_at(p, s);
-        struct vigil_pt b = vigil_path_at(p, vigil_path_locate(p, a));
-        assert_near(a.x, b.x, 1e-3f);
-        assert_near(a.y, b.y, 1e-3f);
-    }
-}
-
-static int plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_stats *st)
-{
-    return vigil_plan(cfg, &ws, &path, st);
-}
 
 /* ---- named cases -------------------------------------------------------- */
 
@@ -163,17 +30,6 @@ static void named_cases_both_methods(void **state)
             fail_msg("%s: Q merged %g < Q paper %g", pc->name, (double)q[1], (double)q[0]);
         }
     }
-}
-
-static const struct plan_case *find_case(const char *name)
-{
-    for (size_t k = 0; k < PLAN_N_CASES; k++) {
-        if (strcmp(plan_cases[k].name, name) == 0) {
-            return &plan_cases[k];
-        }
-    }
-    fail_msg("no case %s", name);
-    return NULL;
 }
 
 static void free_areas_are_exact(void **state)
@@ -297,21 +153,6 @@ static void perimeter_mode_is_the_boundary(void **state)
 }
 
 /* ---- errors --------------------------------------------------------------- */
-
-static void expect_error(const struct vigil_plan_cfg *cfg, int rc, const char *why)
-{
-    struct vigil_plan_stats st;
-    memset(&path, 0xA5, sizeof path);
-    memset(&st, 0x5A, sizeof st);
-    memcpy(&path2, &path, sizeof path);
-    struct vigil_plan_stats st2 = st;
-    assert_int_equal(vigil_plan(cfg, &ws, &path, &st), rc);
-    assert_memory_equal(&path, &path2, sizeof path);
-    assert_memory_equal(&st, &st2, sizeof st);
-    if (strstr(vigil_plan_why(&ws), why) == NULL) {
-        fail_msg("why = \"%s\", expected it to mention \"%s\"", vigil_plan_why(&ws), why);
-    }
-}
 
 static void errors_name_their_cause(void **state)
 {
@@ -506,245 +347,10 @@ static void path_maps_on_a_square(void **state)
     assert_near(p.x, 0.0f, 1e-6f);
 }
 
-/* ---- seeded random layouts ----------------------------------------------------- */
+/* ---- inputs refused or repaired ------------------------------------------ */
 
-/* Sorted copy of the n values v[] into out[]. */
-static void sort_into(float *out, const float *v, unsigned n)
-{
-    for (unsigned i = 0; i < n; i++) {
-        unsigned j = i;
-        while (j > 0 && out[j - 1] > v[i]) {
-            out[j] = out[j - 1];
-            j--;
-        }
-        out[j] = v[i];
-    }
-}
-
-/* The documented snapping along one axis: low edge i moves down to the
- * lowest facing edge (another's high edge, the area's low edge) within gap
- * below where it started, its high edge up to the highest facing edge
- * within gap above, all edges at once, until nothing moves. */
-static void snap_edges(float *lo, float *hi, unsigned n, float alo, float ahi, float gap)
-{
-    float nlo[VIGIL_PLAN_MAX_OBST], nhi[VIGIL_PLAN_MAX_OBST];
-    float lo0[VIGIL_PLAN_MAX_OBST], hi0[VIGIL_PLAN_MAX_OBST];
-    memcpy(lo0, lo, n * sizeof lo[0]);
-    memcpy(hi0, hi, n * sizeof hi[0]);
-    for (unsigned pass = 0; pass < 2 * n + 2; pass++) {
-        bool moved = false;
-        for (unsigned i = 0; i < n; i++) {
-            nlo[i] = (lo[i] > alo && lo0[i] - alo <= gap) ? alo : lo[i];
-            nhi[i] = (hi[i] < ahi && ahi - hi0[i] <= gap) ? ahi : hi[i];
-            for (unsigned j = 0; j < n; j++) {
-                if (j != i && hi[j] < nlo[i] && lo0[i] - hi[j] <= gap) {
-                    nlo[i] = hi[j];
-                }
-                if (j != i && lo[j] > nhi[i] && lo[j] - hi0[i] <= gap) {
-                    nhi[i] = lo[j];
-                }
-            }
-            moved = moved || nlo[i] != lo[i] || nhi[i] != hi[i];
-        }
-        memcpy(lo, nlo, n * sizeof lo[0]);
-        memcpy(hi, nhi, n * sizeof hi[0]);
-        if (!moved) {
-            break;
-        }
-    }
-}
-
-/* A side of an obstacle no thicker than 2 tol becomes 4 tol thick,
- * centred (vigil/plan.h). */
-static void thicken_side(float *lo, float *hi, float tol)
-{
-    if (*hi - *lo <= 2.0f * tol) {
-        float m = 0.5f * (*lo + *hi);
-        *lo = m - 2.0f * tol;
-        *hi = m + 2.0f * tol;
-    }
-}
-
-/* Exact connectivity of the free space as the header defines it (gaps
- * narrower than gap closed, corner contacts closed): obstacles snapped as
- * documented, then a flood fill over the grid of all their coordinates,
- * whose cells are each wholly free or wholly blocked; connected when every
- * free cell wider and taller than gap is reached. */
-static bool free_space_connected(const struct vigil_plan_cfg *cfg)
-{
-    enum { M = 2 * VIGIL_PLAN_MAX_OBST + 2 };
-    float gap = gap_of(cfg), tol = tol_of(cfg);
-    unsigned n = 0;
-    struct vigil_rect ob[VIGIL_PLAN_MAX_OBST];
-    float lo[2][VIGIL_PLAN_MAX_OBST], hi[2][VIGIL_PLAN_MAX_OBST];
-    float xs[M], ys[M];
-    const struct vigil_rect *a = &cfg->area;
-    for (unsigned i = 0; i < cfg->n_obst; i++) { /* thickened, clipped */
-        struct vigil_rect o = cfg->obst[i];
-        thicken_side(&o.x0, &o.x1, tol);
-        thicken_side(&o.y0, &o.y1, tol);
-        float x0 = fmaxf(o.x0, a->x0), x1 = fminf(o.x1, a->x1);
-        float y0 = fmaxf(o.y0, a->y0), y1 = fminf(o.y1, a->y1);
-        if (!(x1 > x0) || !(y1 > y0)) {
-            continue;
-        }
-        lo[0][n] = x0;
-        hi[0][n] = x1;
-        lo[1][n] = y0;
-        hi[1][n] = y1;
-        n++;
-    }
-    snap_edges(lo[0], hi[0], n, a->x0, a->x1, gap);
-    snap_edges(lo[1], hi[1], n, a->y0, a->y1, gap);
-    unsigned k = 0, nx = 0, ny = 0;
-    xs[nx++] = cfg->area.x0;
-    xs[nx++] = cfg->area.x1;
-    ys[ny++] = cfg->area.y0;
-    ys[ny++] = cfg->area.y1;
-    for (unsigned i = 0; i < n; i++) {
-        struct vigil_rect r = {fmaxf(lo[0][i], cfg->area.x0), fmaxf(lo[1][i], cfg->area.y0),
-                               fminf(hi[0][i], cfg->area.x1), fminf(hi[1][i], cfg->area.y1)};
-        if (r.x1 - r.x0 > 2.0f * tol && r.y1 - r.y0 > 2.0f * tol) {
-            ob[k++] = r;
-            xs[nx++] = r.x0;
-            xs[nx++] = r.x1;
-            ys[ny++] = r.y0;
-            ys[ny++] = r.y1;
-        }
-    }
-    float sx[M], sy[M];
-    sort_into(sx, xs, nx);
-    sort_into(sy, ys, ny);
-    unsigned ux = 1, uy = 1;
-    for (unsigned i = 1; i < nx; i++) {
-        if (sx[i] != sx[ux - 1]) {
-            sx[ux++] = sx[i];
-        }
-    }
-    for (unsigned i = 1; i < ny; i++) {
-        if (sy[i] != sy[uy - 1]) {
-            sy[uy++] = sy[i];
-        }
-    }
-    const unsigned W = ux - 1, H = uy - 1;
-    uint32_t nfree = 0, start = W * H;
-    for (unsigned j = 0; j < H; j++) {
-        for (unsigned i = 0; i < W; i++) {
-            /* in double: neighbouring coordinates may be adjacent floats */
-            double cx = 0.5 * ((double)sx[i] + sx[i + 1]), cy = 0.5 * ((double)sy[j] + sy[j + 1]);
-            bool f = true;
-            for (unsigned o = 0; o < k && f; o++) {
-                f = !(cx > ob[o].x0 && cx < ob[o].x1 && cy > ob[o].y0 && cy < ob[o].y1);
-            }
-            flood_grid[j * W + i] = f ? 1u : 0u;
-            /* a free strip thinner than gap is a gap, not a place to reach */
-            bool big = sx[i + 1] - sx[i] > gap && sy[j + 1] - sy[j] > gap;
-            if (f && big) {
-                nfree++;
-                start = start == W * H ? j * W + i : start;
-            }
-        }
-    }
-    if (nfree == 0u) {
-        return false;
-    }
-    uint32_t top = 0, seen = 0;
-    flood_stack[top++] = start;
-    flood_grid[start] = 2u;
-    while (top > 0u) {
-        uint32_t v = flood_stack[--top];
-        unsigned i = v % W, j = v / W;
-        seen += sx[i + 1] - sx[i] > gap && sy[j + 1] - sy[j] > gap;
-        uint32_t nb[4] = {i > 0 ? v - 1 : v, i + 1 < W ? v + 1 : v,
-                          j > 0 ? v - W : v, j + 1 < H ? v + W : v};
-        for (unsigned q = 0; q < 4; q++) {
-            if (flood_grid[nb[q]] == 1u) {
-                flood_grid[nb[q]] = 2u;
-                flood_stack[top++] = nb[q];
-            }
-        }
-    }
-    return seen == nfree;
-}
-
-static void random_layouts(void **state)
-{
-    (void)state;
-    static struct vigil_rect obst[VIGIL_PLAN_MAX_OBST];
-    unsigned ok = 0, infeasible = 0, better = 0;
-    for (uint32_t k = 0; k < N_RANDOM; k++) {
-        struct vigil_plan_cfg cfg;
-        plan_random_layout(k, &cfg, obst);
-        float q[2];
-        int rc[2];
-        for (uint8_t m = 0; m < 2u; m++) {
-            cfg.method = m;
-            struct vigil_plan_stats st;
-            rc[m] = plan(&cfg, &st);
-            if (rc[m] == VIGIL_OK) {
-                check_plan(&cfg, &path, &st, 24u);
-                q[m] = st.q;
-            } else if (rc[m] != VIGIL_ERR_INFEASIBLE) {
-                fail_msg("layout %u method %u: %s (%s)", (unsigned)k, (unsigned)m,
-                         vigil_strerror(rc[m]), vigil_plan_why(&ws));
-            }
-        }
-        assert_int_equal(rc[0], rc[1]);
-        if (rc[0] == VIGIL_OK) {
-            assert_true(free_space_connected(&cfg));
-            ok++;
-            if (!(q[1] >= q[0])) {
-                fail_msg("layout %u: Q merged %g < Q paper %g", (unsigned)k,
-                         (double)q[1], (double)q[0]);
-            }
-            better += q[1] > q[0] * 1.001f;
-        } else {
-            infeasible++;
-            assert_false(free_space_connected(&cfg));
-        }
-    }
-    print_message("random layouts: %u planned, %u infeasible, merged better on %u\n", ok,
-                  infeasible, better);
-    /* The README's figures: 177 of the 200 layouts have a connected free
-     * space (a property of the generator, checked against the flood fill
-     * above), and the merged plan is strictly better on every one of them.
-     * Before, `better >= ok / 2` let 88 of them be no better. */
-    assert_int_equal(ok, 177u);
-    assert_int_equal(better, ok);
-}
-
-
-/* ---- issue 11: defects and the sensing and safety parameters ---------------
- * Each defect test below failed before its fix (noted per test). */
-
-static struct vigil_plan_cfg layout_cfg(struct vigil_rect area, const struct vigil_rect *ob,
-                                        uint16_t n, float z, float theta, float a_max)
-{
-    struct vigil_plan_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.area = area;
-    cfg.obst = ob;
-    cfg.n_obst = n;
-    cfg.z = z;
-    cfg.theta = theta;
-    cfg.a_max = a_max;
-    cfg.method = VIGIL_PLAN_MERGED;
-    return cfg;
-}
-
-/* Does segment a-b cross the vertical line x = lx at a height within
- * [ylo, yhi]? */
-static bool crosses_wall(struct vigil_pt a, struct vigil_pt b, float lx, float ylo, float yhi)
-{
-    if (!((a.x - lx) * (b.x - lx) < 0.0f)) {
-        return false;
-    }
-    float t = (lx - a.x) / (b.x - a.x), y = a.y + t * (b.y - a.y);
-    return y >= ylo && y <= yhi;
-}
-
-/* Before: the 5 mm wall was thinner than 2 tol (6 mm), dropped, and the
- * plan (rc 0) had two segments through it. Now it is thickened to 4 tol. */
+/* A 5 mm wall is thinner than 2 tol (6 mm): it is thickened to 4 tol, not
+ * dropped, so no plan flies through it. */
 static void thin_walls_are_kept(void **state)
 {
     (void)state;
@@ -770,9 +376,9 @@ static void thin_walls_are_kept(void **state)
     }
 }
 
-/* Before: shifted by 5e6 m the layout planned (rc 0) with coverage holes of
- * 0.13 to 0.56 m (float spacing 0.5 m). Now such magnitudes are refused;
- * a shift where the spacing is within the tolerance still plans. */
+/* Shifted by 5e6 m, float spacing (0.5 m) would leave coverage holes of
+ * 0.13 to 0.56 m: such magnitudes are refused; a shift where the spacing is
+ * within the tolerance still plans. */
 static void far_coordinates_are_refused(void **state)
 {
     (void)state;
@@ -801,9 +407,9 @@ static void far_coordinates_are_refused(void **state)
     }
 }
 
-/* Before: z = 3e38, theta = 1 was accepted with c = inf and Q = 0; an
- * area 1e30 m wide was refused as "obstacles cover the whole area"
- * (a_free and gap^2 overflowed). */
+/* Numbers that overflow are refused with their own cause: z = 3e38,
+ * theta = 1 (c = inf, Q would be 0) and an area 1e30 m wide (a_free and
+ * gap^2 overflow; not "obstacles cover the whole area"). */
 static void huge_numbers_are_refused_clearly(void **state)
 {
     (void)state;
@@ -830,11 +436,11 @@ static void huge_numbers_are_refused_clearly(void **state)
     assert_near(st.a_free, 1e12f, 1e6f);
 }
 
-/* Before: snap_axis grew the first obstacle's x1 from 50 to 50.072 along a
- * chain of slabs 9 mm apart (50 m away in y), and the worst coverage gap
- * beside it was c + 41.8 mm here (c + 17.2 mm in the issue's variant), over
- * c + gap + tol = c + 11 mm. Now an edge moves at most gap from where it
- * started. */
+/* Snapping moves an edge at most gap from where it started: along a chain
+ * of slabs 9 mm apart (50 m away in y), an edge that followed the chain
+ * link by link would grow the first obstacle's x1 from 50 to 50.072 and
+ * leave a coverage gap of c + 41.8 mm beside it, over the bound
+ * c + gap + tol = c + 11 mm. */
 static void snapping_grows_at_most_gap(void **state)
 {
     (void)state;
@@ -868,182 +474,6 @@ static void snapping_grows_at_most_gap(void **state)
     }
 }
 
-/* ---- overlap and clearance ------------------------------------------------ */
-
-/* Distance from segment a-b to the closed rectangle r (0 when they meet). */
-static float seg_rect_dist(struct vigil_pt a, struct vigil_pt b, const struct vigil_rect *r)
-{
-    bool meets = plan_seg_box(a.x, a.y, b.x, b.y, r, 0.0, 0) != 0;
-    if (meets) {
-        return 0.0f;
-    }
-    struct vigil_plan_cfg one;
-    memset(&one, 0, sizeof one);
-    one.obst = r;
-    one.n_obst = 1;
-    float best = fminf(obst_dist(&one, a), obst_dist(&one, b));
-    const struct vigil_pt c[4] = {{r->x0, r->y0}, {r->x1, r->y0}, {r->x0, r->y1}, {r->x1, r->y1}};
-    for (int k = 0; k < 4; k++) {
-        best = fminf(best, sqrtf(pt_seg_dist2(c[k], a, b)));
-    }
-    return best;
-}
-
-/* No point of the path closer than clearance to an obstacle or the area's
- * edge (float rounding aside), and every point farther than
- * clearance + tol + 3 gap from both (L-infinity distance: obstacles grow
- * with square corners) within c + gap + tol of the path. */
-static void check_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
-                            float c_cov, unsigned grid)
-{
-    const struct vigil_rect *a = &cfg->area;
-    float tol = tol_of(cfg), gap = gap_of(cfg), clr = cfg->clearance;
-    float eps = 1e-6f * fmaxf(a->x1 - a->x0, a->y1 - a->y0) + 1e-6f;
-    for (uint16_t i = 0; i < p->n; i++) {
-        struct vigil_pt v = p->pt[i];
-        float e = fminf(fminf(v.x - a->x0, a->x1 - v.x), fminf(v.y - a->y0, a->y1 - v.y));
-        if (!(e >= clr - eps)) {
-            fail_msg("vertex %u is %g m from the edge, clearance %g", (unsigned)i, (double)e,
-                     (double)clr);
-        }
-    }
-    for (uint16_t i = 0; i + 1u < p->n; i++) {
-        for (uint16_t k = 0; k < cfg->n_obst; k++) {
-            float d = seg_rect_dist(p->pt[i], p->pt[i + 1u], &cfg->obst[k]);
-            if (!(d >= clr - eps)) {
-                fail_msg("segment %u is %g m from obstacle %u, clearance %g", (unsigned)i,
-                         (double)d, (unsigned)k, (double)clr);
-            }
-        }
-    }
-    float keep = clr + tol + 3.0f * gap;
-    float w = a->x1 - a->x0, h = a->y1 - a->y0;
-    for (unsigned i = 0; i <= grid; i++) {
-        for (unsigned j = 0; j <= grid; j++) {
-            struct vigil_pt q = {a->x0 + w * (float)i / (float)grid,
-                                 a->y0 + h * (float)j / (float)grid};
-            bool far = fminf(fminf(q.x - a->x0, a->x1 - q.x), fminf(q.y - a->y0, a->y1 - q.y)) > keep;
-            for (uint16_t k = 0; k < cfg->n_obst && far; k++) {
-                const struct vigil_rect *o = &cfg->obst[k];
-                float dx = fmaxf(o->x0 - q.x, q.x - o->x1), dy = fmaxf(o->y0 - q.y, q.y - o->y1);
-                far = fmaxf(dx, dy) > keep;
-            }
-            if (far && !(path_dist(p, q) <= c_cov + gap + tol)) {
-                fail_msg("point (%g,%g) is %g m from the path, c = %g", (double)q.x, (double)q.y,
-                         (double)path_dist(p, q), (double)c_cov);
-            }
-        }
-    }
-}
-
-static void overlap_brings_lanes_closer(void **state)
-{
-    (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
-    struct vigil_plan_stats s0, s1;
-    assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
-    cfg.overlap = 0.5f;
-    for (uint8_t m = 0; m < 2u; m++) {
-        cfg.method = m;
-        assert_int_equal(plan(&cfg, &s1), VIGIL_OK);
-        /* lanes 2c(1 - overlap) apart: everything within c(1 - overlap) */
-        check_clearance(&cfg, &path, 0.5f * s1.c, 80u);
-        assert_near(s1.c, s0.c, 1e-6f);
-        assert_near(s1.l_opt, s1.a_free / (2.0f * s1.c * 0.5f), 1e-2f);
-        assert_near(s1.q, s1.l_opt / s1.length, 1e-5f);
-    }
-    assert_true(s1.length > 1.6f * s0.length);
-    cfg.overlap = 0.9f;
-    assert_int_equal(plan(&cfg, &s1), VIGIL_OK);
-}
-
-static void clearance_keeps_the_path_off_walls(void **state)
-{
-    (void)state;
-    static const char *const names[] = {"urban6", "holes160", "touch", "cross", "overlap"};
-    for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        struct vigil_plan_cfg cfg = plan_case_cfg(find_case(names[k]), VIGIL_PLAN_MERGED);
-        struct vigil_plan_stats s0, st;
-        assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
-        assert_true(s0.a_uncovered == 0.0f);
-        cfg.clearance = 0.5f;
-        for (uint8_t m = 0; m < 2u; m++) {
-            cfg.method = m;
-            int rc = plan(&cfg, &st);
-            if (rc != VIGIL_OK) {
-                fail_msg("%s/%u: %s", names[k], (unsigned)m, vigil_plan_why(&ws));
-            }
-            check_clearance(&cfg, &path, st.c, 80u);
-            /* what clearance takes out of the guarantee is reported */
-            assert_true(st.a_uncovered > 0.0f);
-            assert_near(st.a_free + st.a_uncovered, s0.a_free, 1e-4f * s0.a_free);
-        }
-    }
-    /* the urban block's band: perimeter 160 m and six buildings' outlines,
-     * 0.5 m + tol deep, square corners */
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
-    cfg.clearance = 0.5f;
-    struct vigil_plan_stats st;
-    assert_int_equal(plan(&cfg, &st), VIGIL_OK);
-    assert_true(st.a_uncovered > 0.5f * 160.0f);
-    assert_true(st.a_uncovered < 0.51f * 160.0f + 0.51f * 2.0f * 94.0f + 6.0f * 4.0f * 0.27f);
-}
-
-/* Before (no clearance): a connector threaded a 4.5 cm gap 12 mm from a
- * wall. With clearance 5 cm the gap (narrower than 2 x clearance) is not
- * flown: refused with the cause when it is the only way, flown around when
- * there is another. */
-static void passages_narrower_than_twice_clearance_are_not_flown(void **state)
-{
-    (void)state;
-    struct vigil_rect ob[2] = {{0.0f, 10.0f, 19.9775f, 30.0f}, {20.0225f, 10.0f, 40.0f, 30.0f}};
-    struct vigil_plan_cfg cfg = layout_cfg(find_case("urban6")->area, ob, 2, 5.0f, PLAN_PI_8,
-                                           10.0f);
-    struct vigil_plan_stats st;
-    assert_int_equal(plan(&cfg, &st), VIGIL_OK); /* clearance 0: through the gap */
-    bool through = false;
-    for (uint16_t i = 0; i + 1u < path.n; i++) {
-        through = through || crosses_wall(path.pt[i], path.pt[i + 1u], 20.0f, 10.0f, 30.0f) ||
-                  (path.pt[i].x > 19.9f && path.pt[i].x < 20.1f && path.pt[i].y > 10.0f &&
-                   path.pt[i].y < 30.0f);
-    }
-    assert_true(through);
-    cfg.clearance = 0.05f;
-    for (uint8_t m = 0; m < 2u; m++) {
-        cfg.method = m;
-        expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "clearance");
-    }
-    ob[0].x0 = 1.0f; /* a 1 m passage along the west edge */
-    for (uint8_t m = 0; m < 2u; m++) {
-        cfg.method = m;
-        assert_int_equal(plan(&cfg, &st), VIGIL_OK);
-        check_clearance(&cfg, &path, st.c, 80u);
-    }
-    /* nothing is far enough from the edge */
-    cfg.clearance = 20.0f;
-    expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "2 x clearance");
-}
-
-static void bad_overlap_and_clearance(void **state)
-{
-    (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
-    static const float bad_ov[] = {-0.01f, 0.91f, 1.0f};
-    for (size_t k = 0; k < sizeof bad_ov / sizeof bad_ov[0]; k++) {
-        cfg.overlap = bad_ov[k];
-        expect_error(&cfg, VIGIL_ERR_RANGE, "overlap");
-    }
-    cfg.overlap = NAN;
-    expect_error(&cfg, VIGIL_ERR_NONFINITE, "overlap");
-    cfg.overlap = 0.0f;
-    cfg.clearance = -0.1f;
-    expect_error(&cfg, VIGIL_ERR_RANGE, "clearance");
-    cfg.clearance = INFINITY;
-    expect_error(&cfg, VIGIL_ERR_NONFINITE, "clearance");
-    cfg.clearance = 2e9f;
-    expect_error(&cfg, VIGIL_ERR_RANGE, "clearance");
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1057,15 +487,10 @@ int main(void)
         cmocka_unit_test(plans_are_deterministic),
         cmocka_unit_test(perimeter_mode_is_the_boundary),
         cmocka_unit_test(errors_name_their_cause),
-        cmocka_unit_test(random_layouts),
         cmocka_unit_test(thin_walls_are_kept),
         cmocka_unit_test(far_coordinates_are_refused),
         cmocka_unit_test(huge_numbers_are_refused_clearly),
         cmocka_unit_test(snapping_grows_at_most_gap),
-        cmocka_unit_test(overlap_brings_lanes_closer),
-        cmocka_unit_test(clearance_keeps_the_path_off_walls),
-        cmocka_unit_test(passages_narrower_than_twice_clearance_are_not_flown),
-        cmocka_unit_test(bad_overlap_and_clearance),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
