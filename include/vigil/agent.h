@@ -7,7 +7,7 @@
  * missions, grid). It never reads a clock, a radio or a sensor itself: the
  * caller feeds time, the vehicle's pose and received frames in, and takes
  * setpoints and frames out. It never learns a teammate's position except
- * from frames: radio range is physics, and the caller plays physics.
+ * from frames.
  *
  * Typical loop (10 Hz):
  *     for each frame heard:   vigil_agent_rx(ag, buf, len, now)
@@ -20,41 +20,12 @@
  * a grid mission's PatrolGRAPH* table (vigil_agent_grid.grid.p), which must
  * outlive the agent.
  * Time: uint32_t milliseconds from any origin; comparisons are wrap-safe.
+ * Units: metres in the mission frame, m/s, radians.
+ * Trust: a refused frame changes nothing but the counters; accepted frames
+ * are bounded in what they can change (docs/security.md).
  *
- * Trust (the threat model and every guarantee with its test are in
- * docs/security.md):
- *   - Duplicates and replays. A keyed agent refuses any (sender, seq) it
- *     has accepted and anything older than its replay window
- *     (VIGIL_ERR_REPLAY). A keyless agent refuses exact duplicates within
- *     the window too, but accepts a sender far behind it (a reboot, a stale
- *     frame) and restarts that sender's window there: without a key anyone
- *     can pick any seq, so a strict filter would let one forged frame with
- *     a high seq lock a teammate out. A stale keyless replay therefore acts
- *     like a late frame; the next fresh beacon corrects what it changed.
- *   - Whatever frames it accepts, the agent keeps its own beacon
- *     encodable (counts and sums saturate), so it is never silenced, and a
- *     frame kind that cannot be built never holds back the others
- *     (stats.tx_errors counts such failures; none are expected).
- *   - A beacon from a build with another library version or other limits
- *     (VIGIL_BUILD_ID, wire.h) is refused with VIGIL_ERR_MISMATCH and
- *     counted in stats.mismatched.
- *   - Responding (issue 13, below): claims and resolutions travel as the
- *     events' life cycle (info.h), one phase per heard frame; a claim
- *     that is not refreshed lapses after its lease (VIGIL_CLAIM_LEASE_MS),
- *     so a forged or orphaned claim delays a response by at most one lease
- *     per generation; the first sighting keeps the position.
- *   - Grid missions: a visit count rises by one per move a UAV decides,
- *     and merges keep the maximum, so the visit counts of a faithful team,
- *     summed over the cells, never exceed 1 + the moves the team has made.
- *     A team of n UAVs, each at most 2 x this UAV's vmax, makes at most
- *     n (1 + t x 2 vmax / cell) moves in the first t seconds of the
- *     mission. Received GRID and INTENT frames may therefore lift the sum
- *     up to 1 + n (1 + t x 2 vmax / cell), n = teammates heard + 2, and
- *     never beyond: a raise over that is cut and counted in
- *     stats.grid_clipped. A faithful team that started together never
- *     reaches it, however long its members were apart; one forged frame
- *     early in a search can claim only a few visits, and later at most the
- *     moves the team could have made but did not.
+ * Method (trust, bounded grid merges, responding to events):
+ * docs/design/agent.md; integration into a firmware: docs/integration.md.
  */
 #ifndef VIGIL_AGENT_H
 #define VIGIL_AGENT_H
@@ -92,37 +63,12 @@ struct vigil_agent_grid {
  * (VIGIL_BEACON_RESPONDER). */
 #define VIGIL_CAP_RESPOND 1u
 
-/*
- * ---- Responding to events (issue 13; seed 000, sections 6 and 7.4) -------
- *
- * "Only some of them can go to the intrusion position": a UAV with
- * VIGIL_CAP_RESPOND (in a VIGIL_AGENT_RESPOND build, patrol missions)
- * acts on the open events it knows, by its own detection or by fusion.
- *   Claim rule: the first to learn. At each step an idle responder takes
- *     the first event of its table that is seen and unclaimed, or whose
- *     claim by another has lapsed (no forward move and no frame from its
- *     holder for the lease, cfg.lease_ms or VIGIL_CLAIM_LEASE_MS), and
- *     claims it (generation 0, or the lapsed one + 1, at most 63). Of two
- *     claims of one generation the higher id wins (info.h); the loser
- *     returns to the patrol as soon as it learns the winner's claim. The
- *     first to learn is usually the nearest in the team's information
- *     graph, and the rule needs no estimate of a teammate's position.
- *   Leave: announced (VIGIL_BEACON_LEAVING), so the neighbour it meets
- *     takes its segment whole; once it has heard a neighbour within the
- *     contact span it advertises the empty segment [s, s], so later
- *     neighbours take nothing twice.
- *   Route: along the coverage path, in the direction of the event, to the
- *     point of the path nearest to the event (vigil_path_locate). The path
- *     never enters an obstacle (plan.h), so the route does not either; it
- *     is at most L long and needs no storage. The event was seen from the
- *     path, so that point is within the footprint of the event.
- *   Dwell: hover there for cfg.dwell_ms, then resolve (holder = self).
- *   Return and rejoin: the UAV is on the path, so it rejoins there as a
- *     joining UAV would: empty segment [s, s], no side known.
- *   A responder that learns another holds (or resolved) its event rejoins
- *     at once. A holder that fails silently stops refreshing its claim; after
- *     the lease another responder takes it over.
- */
+/* Responding (VIGIL_CAP_RESPOND, in a VIGIL_AGENT_RESPOND build, patrol
+ * missions): the first responder to learn of an open event claims it,
+ * leaves the patrol announced, flies along the path to the point nearest
+ * the event, dwells dwell_ms, resolves it and rejoins where it is. A claim
+ * neither moved forward nor refreshed by its holder for lease_ms lapses
+ * and may be taken over. Rules: docs/design/agent.md. */
 struct vigil_agent_cfg {
     uint16_t id;          /* 1..65534, unique in the team */
     uint8_t mission;      /* VIGIL_MISSION_* */
@@ -275,7 +221,7 @@ VIGIL_CHECK int vigil_agent_tx(struct vigil_agent *ag, uint8_t *buf, size_t cap,
 VIGIL_CHECK int vigil_agent_detect(struct vigil_agent *ag, uint16_t event_id,
                                    float x, float y, uint32_t now_ms);
 
-/* Responding (see above): VIGIL_RESP_IDLE (patrolling), _GOING (on the
+/* Responding (VIGIL_CAP_RESPOND): VIGIL_RESP_IDLE (patrolling), _GOING (on the
  * way to event *ev), _DWELL (at it). */
 #define VIGIL_RESP_IDLE 0
 #define VIGIL_RESP_GOING 1

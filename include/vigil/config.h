@@ -53,7 +53,7 @@ extern "C" {
 
 /* ---- information vector (info) ----------------------------------------- */
 
-/* Elements of the information vector (seed 000, "info_i"), one byte each. */
+/* Elements of the information vector (Acevedo et al., "info_i"), one byte each. */
 #ifndef VIGIL_INFO_LEN
 #define VIGIL_INFO_LEN 32
 #endif
@@ -253,7 +253,7 @@ extern "C" {
 #endif
 
 /* 1: a UAV configured with VIGIL_CAP_RESPOND leaves the patrol to reach,
- * dwell at and resolve the events the team sees (issue 13, agent.h); 0:
+ * dwell at and resolve the events the team sees (agent.h); 0:
  * detect and relay only (the life cycle of events is fused and relayed in
  * every build), which keeps the responder code out of a patrol-only
  * firmware's flash (`make size` prints both). */

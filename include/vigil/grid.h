@@ -1,120 +1,23 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * vigil/grid.h - real-time search coverage of a grid graph (seed 001,
- * Nattero, Recchiuto, Sgorbissa, Wanderlingh): each UAV picks its next cell
- * from counters it shares with its team until every free cell has been
- * visited D times, then flies home.
+ * vigil/grid.h - real-time search coverage of a grid graph (Nattero,
+ * Recchiuto, Sgorbissa, Wanderlingh): each UAV picks its next cell from
+ * counters it shares with its team until every free cell has been visited
+ * D times, then flies home. Choosers: Node Count, LRTA*, Edge Counting,
+ * PatrolGRAPH*, Random Walk, and a frontier chooser beyond the paper.
  *
- * ---- Reconstruction of the paper (formulas were garbled in extraction) ----
- *
- * Graph. A W x H grid, row-major cell index c = y * W + x, row 0 on top.
- * Free cells are vertices; two free cells sharing a side are joined by two
- * opposite directed edges (footnote 3). A_i = edges leaving s_i, |A_i| in
- * 1..4. Edges are listed per vertex in the fixed order N, E, S, W
- * (dir 0..3) skipping closed ones; Edge Counting depends on this order.
- *
- * Algorithm 1 (per UAV):  s := s_start;  while min_i u(s_i) < D:
- *   a := choose(s, Alg);  s := succ(s, a);  u(s) := u(s) + 1;  move along a.
- *   Then go back to s_start.  Remark 1: u(s) is raised when the move is
- *   decided, before the UAV flies, so a teammate deciding meanwhile already
- *   sees it.  Here the start cell counts as visited: u(s_start) = 1 at t = 0
- *   (the UAVs stand on it), and the path lengths l_i of the tables count the
- *   search moves only, not the trip home (both are reported).
- *
- * Node Count (Alg. 2):  a := oneof(argmin_{a in A_i} u(succ(s_i, a))).
- * LRTA* (Alg. 3):       a := oneof(argmin_{a in A_i} u*(succ(s_i, a)));
- *                       u*(s_i) := 1 + u*(succ(s_i, a))   (before leaving s_i).
- * Edge Counting (Alg. 4): a := get(A_i, switch(s_i));
- *                       switch(s_i) := (switch(s_i) + 1) mod |A_i|.
- *                       get() takes edge (switch(s_i) + o(s_i)) mod |A_i| of
- *                       the N, E, S, W list, where the offset o(s_i) is a hash
- *                       of the team seed and the cell: the result depends a
- *                       lot on this per-vertex order (from corner (0,0) of a
- *                       4x4, D = 1: 81 moves with o = 0, 47 with o = 1), so
- *                       it is a seeded choice and the tables average over it.
- * PatrolGRAPH* (Alg. 5): a := oneof(argmin_{a in A_i} dp(s_i, a)),
- *                       dp(s_i, a_ij) = k(a_ij) / u(s_i) - p_ij;  k(a) := k(a) + 1.
- *                       p_ij: desired share of departures from s_i towards
- *                       s_j (sum_j p_ij = 1), computed off-line so that the
- *                       stationary visit distribution lambda is as uniform as
- *                       the graph allows (tools/baselines/pg_opt).  With uniform
- *                       p_ij = 1/|A_i| the argmin is "least used edge, ties at
- *                       random", i.e. exactly a randomised Edge Counting, and
- *                       lambda_i is proportional to |A_i| [Cannata & Sgorbissa
- *                       2011]; the paper's numbers need the optimised p.
- * Random Walk:          a uniform among A_i.
- * oneof(...) draws uniformly among the tied edges with the state's own PCG32
- * stream (seed, id): runs are deterministic functions of their seeds.
- *
- * Beyond the paper: VIGIL_GRID_FRONTIER. Local step: if a neighbour has
- * u < D and is not a teammate's claimed target, step to one, choosing by
- * (fewest visits, dead end first - a cell with no under-visited neighbour of
- * its own, farthest from the start, fewest under-visited neighbours,
- * straight on, then at random). Dead ends first leaves no isolated holes;
- * outward first makes the UAV finish far away instead of leaving pockets
- * near the start it must come back for (single UAV on the 32x32 maze: 1.13x
- * the lower bound instead of 1.47x with the wall-following key alone).
- * Escape, when no neighbour qualifies: keep the claimed target while it is
- * still under-visited and no lower-id teammate claims it; otherwise one BFS
- * from the current cell and one pass over the cells it reached pick the
- * unclaimed under-visited cell c minimising 10 d(c) - 15 e(c) - h(c), with
- * d our BFS distance, h the distance from the start and e an estimate of
- * the nearest teammate's distance (to its cell or its claimed target): the
- * larger of the Manhattan distance and |d(c) - d(p)| (triangle inequality),
- * both lower bounds. The cell becomes our claimed target, announced in every
- * INTENT, and we take the first step of a shortest path to it. If every
- * under-visited cell is claimed (e.g. by a teammate that went silent), the
- * nearest one is taken anyway, so the search always completes.
- * Work per decision: at most one BFS over the free cells plus one pass over
- * them, each tested against 2 points per teammate: O(F (4 + 2 M)) for F
- * free cells and M = VIGIL_GRID_MAX_UAVS; a local step costs O(1).
- *
- * Home: after the loop, each step follows a shortest path to s_start: the
- * BFS layers from s_start, computed at init with the fixed-size queue of the
- * caller's workspace and kept in the state, give the neighbour one layer
- * closer (first in N, E, S, W order): O(1) per step.
- *
- * ---- Distributed state and fusion ----
- *
- * Each UAV holds its own copy. All counters are grow-only and fuse by
- * element-wise maximum (a join semilattice: idempotent, commutative,
- * associative), so lost, repeated or reordered chunks never corrupt a copy:
- *   u(s)       visits                               join = max
- *   u*(s)      LRTA* value; non-decreasing in the   join = max (a local update
- *              shared-memory algorithm, by          writes max(old, 1 + min))
- *              induction from u* = 0
- *   sw(s)      Edge Counting departures from s;     join = max
- *              switch(s) = sw(s) mod |A_i|
- *   k(a)       PatrolGRAPH* departures along a      join = max
- *   teammate j: (step, cell, target), last-writer-wins on step (a join too).
- * Cost of the choice: two UAVs that raise the same counter without having
- * heard from each other count one increment, not two (a max register, not a
- * G-counter). Counts never exceed the true ones, so "min u >= D" still
- * implies every cell was really visited D times; the price is occasional
- * extra visits under delay. A G-counter (one vector per UAV) would count
- * exactly but cost M times the RAM and radio. With all-to-all immediate
- * delivery every increment is made on the current value, the maximum equals
- * the shared-memory count, and the behaviour is the paper's (tested). The
- * shared start is counted once (every copy holds u(start) = 1).
- *
- * ---- Payloads (inside a wire frame, kinds VIGIL_FRAME_GRID / _INTENT) ----
- *
- * Little-endian, no floats. GRID chunk: version 1, alg, W, H, sender id,
- * first cell (u16), count n (u8), then n records of u (u16) followed by the
- * algorithm's extra counters (u16 each: LRTA* u*, EC sw, PG* k[N,E,S,W]).
- * INTENT (21 bytes): version, alg, W, H, sender id, phase, step (u32), from
- * (u16), to (u16), u(to) (u16), dir (u8, 255 = none), the extra counter
- * written at `from` (u16: u*, sw or k(from, dir)), claimed target (u16,
- * 0xFFFF = none). Decoders validate everything before merging and change
- * nothing on failure.
+ * Grid: W x H cells, row-major index c = y * W + x, row 0 on top, edges
+ * listed per cell in the order N, E, S, W. Counters are grow-only and fuse
+ * by element-wise maximum, so lost, repeated or reordered GRID and INTENT
+ * payloads (little-endian, no floats) never corrupt a copy; decoders
+ * validate everything and change nothing on failure.
  *
  * Storage: struct vigil_grid and struct vigil_grid_ws are caller-owned,
- * sized by VIGIL_GRID_MAX_W/H and VIGIL_GRID_MAX_UAVS (config.h):
- *   sizeof(struct vigil_grid) ~= 12 * MAX_CELLS + MAX_CELLS / 8
- *                                + 9 * MAX_UAVS + 64 bytes,
- *   sizeof(struct vigil_grid_ws) = 4 * MAX_CELLS bytes;
- * at 32 x 32 with 16 UAVs 12624 + 4096 bytes, at 16 x 16 3312 + 1024 bytes
- * (Cortex-M4; `make size` and `make grid-sizeof` print them).
+ * sized by VIGIL_GRID_MAX_W/H and VIGIL_GRID_MAX_UAVS (config.h);
+ * `make size` and `make grid-sizeof` print their sizes.
+ *
+ * Method (the algorithms reconstructed, the frontier chooser, fusion, the
+ * payload layouts): docs/design/grid.md.
  */
 #ifndef VIGIL_GRID_H
 #define VIGIL_GRID_H
@@ -149,7 +52,7 @@ enum vigil_grid_alg {
     VIGIL_GRID_EC = 2,       /* Edge Counting, Alg. 4 */
     VIGIL_GRID_PG = 3,       /* PatrolGRAPH*, Alg. 5 */
     VIGIL_GRID_RW = 4,       /* Random Walk */
-    VIGIL_GRID_FRONTIER = 5, /* beyond the paper, see above */
+    VIGIL_GRID_FRONTIER = 5, /* beyond the paper (grid.md) */
     VIGIL_GRID_ALG_COUNT = 6
 };
 

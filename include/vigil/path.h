@@ -3,9 +3,9 @@
  * vigil/path.h - a polyline in the plane with its arc-length maps.
  *
  * The patrol mission runs on a path parametrised by arc length s in [0, L]
- * (seed 000, eq. 4). A coverage path from the planner is closed (its last
- * vertex equals its first), but patrolling treats it as the interval [0, L]
- * whose two ends are where robots turn back (Algorithm 1).
+ * (Acevedo et al. 2013, eq. 4). A coverage path from the planner is closed
+ * (its last vertex equals its first), but patrolling treats it as the
+ * interval [0, L] whose two ends are where robots turn back (Algorithm 1).
  *
  * Storage is the struct itself (VIGIL_PATH_MAX_PTS vertices); the caller owns
  * it. Coordinates are metres in the mission frame.

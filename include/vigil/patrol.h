@@ -1,109 +1,16 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * vigil/patrol.h - distributed patrolling of a path by robots of different
- * speeds: one-to-one segment division (seed 000, Acevedo et al. 2013,
- * Algorithms 1 and 2) and a finite-time variant.
+ * speeds: the one-to-one segment division of Acevedo et al. 2013
+ * (Algorithms 1 and 2) and a finite-time variant (VIGIL_DIV_FAST).
  *
- * ---------------------------------------------------------------------------
- * Reconstruction of the paper (the extracted text garbles the formulas)
- * ---------------------------------------------------------------------------
- * Path P of length L, arc length s in [0, L]. Robot i has max speed v_i, a
- * direction d_i in {-1, +1} and a segment P_i = [a_i, b_i].
+ * One robot's state, driven with its position along the path (arc length
+ * s, metres, [0, L]) and its neighbours' views from their beacons. Pure:
+ * no clock, no radio, no storage outside struct vigil_patrol. Speeds in
+ * m/s, directions +1 (towards L) or -1 (towards 0).
  *
- * Target partition, eq. (13):   L_i = L v_i / sum_j v_j
- * Segment sweep time, eq. (14): T   = L_i / v_i = L / sum_j v_j
- * Max idleness on the path, eq. (15): h_max = 2 L / sum_j v_j  (each point of
- *   P_i is visited at least once every two sweeps of P_i)
- * Info spread bound, eq. (18): T_share = T + (N - 1) T = N T = N L / sum v
- *
- * Algorithm 2 (divide), for robot i meeting robot j, written for the robot
- * on the left of the pair (the one moving towards increasing s in the
- * paper):
- *     a_i' = a_i
- *     b_i' = a_i + v_i / (v_i + v_j) * (b_j - a_i)
- * and for the robot on the right:
- *     b_i' = b_i
- *     a_i' = b_i - v_i / (v_i + v_j) * (b_i - a_j)
- * i.e. the union [A, B] = [a_left, b_right] (any gap between the two
- * segments included) is split at
- *     m = A + (B - A) v_left / (v_left + v_right)
- * so that both robots need the same time (m - A) / v_left = (B - m) / v_right
- * to sweep their part.
- *
- * Algorithm 1 (patrol), every control tick:
- *     v_i = v_i^max
- *     on contact with j: exchange ([a, b], v^max, info); fuse info;
- *         P_i = divide(...); then both go to the common endpoint and turn,
- *         so that neighbours part and meet again
- *     if s_i reaches 0:  a_i = 0, d_i = +1
- *     if s_i reaches L:  b_i = L, d_i = -1
- *     move; keep moving past b_i (or a_i) until a contact or a path end
- *
- * ---------------------------------------------------------------------------
- * Choices the text leaves open, settled here (each one is tested)
- * ---------------------------------------------------------------------------
- * Who is left. Decided from path coordinates both sides share, never from
- * the direction of travel alone (two robots moving the same way would both
- * take the left part): the robot whose segment midpoint (a + b) / 2 is
- * smaller is on the left; equal midpoints fall back to the position s, then
- * to the smaller id. Both sides evaluate the same expression on the same
- * pair of segments, so they compute the same m.
- *
- * Initial segment. A robot starts with the empty segment [s0, s0] at its
- * start position, not with [0, L]: starting everyone with the whole path
- * makes every union [0, L], so robots pile up into convoys and stretches of
- * the path between the convoys are never visited again. A lone robot grows
- * its segment only at the path ends (a = 0 or b = L), as in Algorithm 1;
- * everything else is claimed through unions at contacts.
- *
- * Gap. The union [A, B] includes whatever lies between the two segments, so
- * the segment of a robot that failed silently between two others is
- * absorbed the first time they meet (they both keep moving past their
- * segment ends until they do).
- *
- * After a division. A robot outside its new segment heads into it. A robot
- * inside it and moving towards the common endpoint m keeps going, turns at
- * m and so parts from its neighbour. A robot inside its new segment and
- * moving away from m keeps its direction: it is never turned back. That is
- * what breaks the livelock in which a fast robot catching a slow end robot
- * from behind drags it back every time, so the slow one never reaches the
- * path end again and the stretch next to the end is never visited.
- *
- * Same-direction contact (a fast robot catches up with a slower one): the
- * rule above applies unchanged. The robot ahead keeps going; the one behind
- * either continues to m and turns there, or, if it is already past m, turns
- * at once.
- *
- * Folded lanes. A back-and-forth coverage path passes close to itself: two
- * robots can be within radio range while far apart along the path. A
- * contact divides only when the two positions along the path are within
- * contact_span (config) of each other; otherwise it only fuses information.
- *
- * Announced leave. A robot that leaves says so (flag in its beacon); the
- * neighbour it is in contact with takes the union of both segments and,
- * in the fast mode, drops it from its coordination variables.
- *
- * ---------------------------------------------------------------------------
- * Fast mode (VIGIL_DIV_FAST): finite-time convergence
- * ---------------------------------------------------------------------------
- * In the spirit of the coordination variables of Kingston, Beard and
- * Holt (2008), extended to heterogeneous speeds: each robot keeps the sum of
- * max speeds V_l and the count n_l of the robots on its left, and V_r, n_r on
- * its right. A robot at s = 0 knows V_l = 0 exactly (likewise V_r = 0 at
- * s = L); at a contact the left robot i learns V_r = v_j + V_r(j) and the
- * right robot j learns V_l = v_i + V_l(i). Each robot then computes its
- * final segment directly:
- *     a_i = L V_l / (V_l + v_i + V_r),   b_i = L (V_l + v_i) / (V_l + v_i + V_r)
- * Exact values enter at the path ends and travel one neighbour per meeting,
- * so after a disturbance the partition is exact within a bounded number of
- * sweeps (tests check <= 2 N L / sum v). A neighbour that does not know its
- * far side yet (it has just joined) is taken to sit between us and the
- * chain we knew, so a join updates both of its neighbours at once. Until
- * both sides are known a robot uses the one-to-one division; the two modes
- * share all motion rules.
- *
- * The module is pure: it holds one robot's state and is driven with the
- * robot's position along the path and the neighbours' views (from beacons).
+ * Method, the paper's formulas reconstructed and the choices it leaves
+ * open: docs/design/patrol.md.
  */
 #ifndef VIGIL_PATROL_H
 #define VIGIL_PATROL_H

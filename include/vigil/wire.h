@@ -1,108 +1,20 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * vigil/wire.h - radio frames: envelope, integrity, authentication, replay
- * filter and the BEACON payload.
+ * vigil/wire.h - radio frames: envelope, integrity (CRC-32C),
+ * authentication (SipHash-2-4 tag under a 128-bit team key), replay filter
+ * and the BEACON payload.
  *
+ * A frame is version, kind, flags, payload length n, sender id (1 ..
+ * 0xFFFE), a 32-bit sequence number, the payload, an optional 8-byte tag
+ * and a CRC-32C: 14 + n bytes (+ 8 with a tag), at most VIGIL_FRAME_MAX,
+ * little-endian, floats as IEEE 754 binary32 bit patterns. A keyed
+ * receiver accepts only tagged frames, a keyless one only untagged frames.
  * Everything is encoded into and decoded from caller buffers; nothing here
- * keeps a pointer after it returns, allocates, or holds global state.
+ * keeps a pointer after it returns, allocates, or holds global state; a
+ * decoder that fails changes nothing.
  *
- * ---- Frame layout (all multi-byte fields little-endian) -------------------
- *
- *   offset  size  field
- *   0       1     version   VIGIL_WIRE_VERSION (1)
- *   1       1     kind      VIGIL_FRAME_BEACON 1, _INFO 2, _GRID 3, _INTENT 4
- *   2       1     flags     bit 0 VIGIL_WIRE_F_MAC: a tag follows the payload;
- *                           bits 1..7 reserved, must be 0
- *   3       1     n         payload length in bytes
- *   4       2     sender    sender id, 1 .. 0xFFFE (0 and 0xFFFF reserved)
- *   6       4     seq       sender's sequence number (never reused per key)
- *   10      n     payload   kind-specific (below; GRID/INTENT: grid.h)
- *   10+n    8     tag       only if flags bit 0: SipHash-2-4 of bytes
- *                           [0, 10+n) under the 128-bit team key, as the
- *                           64-bit result in little-endian order
- *   end-4   4     crc       CRC-32C (Castagnoli, reflected 0x82F63B78,
- *                           init and final xor 0xFFFFFFFF) of every byte
- *                           before it, tag included
- *
- * Total = 14 + n (+ 8 with a tag) <= VIGIL_FRAME_MAX. The CRC catches
- * radio noise (every single-bit error and every burst up to 32 bits, at any
- * length; CRC-32C keeps Hamming distance 6 well past 255 bytes, Castagnoli
- * 1993); the tag catches anyone without the key. The tag is inside
- * the CRC so a noisy tag is reported as noise, not as an attack.
- *
- * ---- What open() checks, in this order (first failure wins) ---------------
- *
- *   len < 14                                   VIGIL_ERR_TRUNC
- *   len > VIGIL_FRAME_MAX                      VIGIL_ERR_TOOBIG
- *   version != VIGIL_WIRE_VERSION, or any
- *   reserved flag bit set (a newer format)     VIGIL_ERR_VERSION
- *   len < 14 + n (+ 8)                         VIGIL_ERR_TRUNC
- *   len > 14 + n (+ 8) (trailing bytes)        VIGIL_ERR_TOOBIG
- *   CRC mismatch                               VIGIL_ERR_CRC
- *   kind unknown                               VIGIL_ERR_KIND
- *   sender 0 or 0xFFFF                         VIGIL_ERR_ID
- *   key given, frame untagged or tag wrong;
- *   no key given, frame tagged                 VIGIL_ERR_AUTH
- *   n wrong for the kind (BEACON: exactly
- *   VIGIL_BEACON_LEN; INFO: >= 3; GRID and
- *   INTENT: opaque, any n that fits)           VIGIL_ERR_LENGTH
- *
- * Authentication policy: a receiver is either in a keyed team or not, and
- * accepts only frames of its own mode. A keyed receiver rejects untagged
- * frames (anyone could have sent them). A keyless receiver rejects tagged
- * frames too: it cannot check them, and a tagged frame belongs to a secured
- * team whose state an open team must not absorb (mixed modes are a
- * configuration error that should show up in the rejection counters, not be
- * papered over).
- *
- * Without a team key anyone in range can send a well-formed frame: the
- * range checks (speeds, sums of speeds within count x VIGIL_SPEED_MAX,
- * counts within VIGIL_TEAM_MAX) only bound the damage a forged beacon can
- * do. Only the key stops forgery.
- *
- * open() checks the envelope only: the payload is then parsed by
- * vigil_beacon_decode(), vigil_info_chunk_apply() or the grid module, and
- * only when that also succeeds does the caller vigil_replay_commit() the
- * (sender, seq) pair. Replays are a property of the receiver's history, so
- * open() stays pure: vigil_replay_check() before or after open(), commit
- * last.
- *
- * ---- BEACON payload (VIGIL_BEACON_LEN = 50 bytes) -------------------------
- *
- *   0   4 x   float32  pose, metres (mission frame)
- *   4   4 y   float32
- *   8   4 z   float32
- *   12  4 L   float32  sender's path length, metres (> 0)
- *   16  4 s   float32  position along the path, metres
- *   20  4 a   float32  own segment [a, b] on the path, metres
- *   24  4 b   float32
- *   28  4 vmax float32 sender's max speed, m/s, (0, VIGIL_SPEED_MAX]
- *   32  4 vl  float32  sum of max speeds known left of the sender, m/s
- *   36  4 vr  float32  same, right of the sender
- *   40  2 nl  uint16   robots known left of the sender
- *   42  2 nr  uint16   robots known right of the sender
- *   44  1 dir int8     +1 or -1 (direction of travel along the path)
- *   45  1 flags uint8  VIGIL_BEACON_LEAVING 1, _KNOWN_LEFT 2, _KNOWN_RIGHT 4,
- *                      _RESPONDER 8 (the sender can respond to events,
- *                      VIGIL_CAP_RESPOND); other bits rejected
- *   46  4 build uint32 VIGIL_BUILD_ID of the sender: library version (low
- *                      16 bits) and fingerprint of the limits that change
- *                      what frames mean (high 16 bits). Checked first: any
- *                      difference is VIGIL_ERR_MISMATCH, a teammate built
- *                      from another version or with other limits, which
- *                      the agent counts (stats.mismatched).
- *
- * float32 is IEEE 754 binary32, its bit pattern sent little-endian.
- * Validation (decode and encode alike): every float finite, else
- * VIGIL_ERR_NONFINITE; then L > 0, 0 <= a <= b <= L and 0 <= s <= L each up
- * to a tolerance tol = VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L
- * (1 mm + 10 ppm of L: float rounding of path arithmetic on the sender),
- * vmax in (0, VIGIL_SPEED_MAX], 0 <= vl <= nl x VIGIL_SPEED_MAX, 0 <= vr <= nr x
- * VIGIL_SPEED_MAX (a sum of
- * speeds cannot exceed its count times the largest speed), dir in {-1, +1}, no unknown flag
- * bits, else VIGIL_ERR_RANGE. Values within tolerance are clamped on decode
- * (to [0, L], then a = min(a, b)), so a consumer sees exact ranges; a
- * payload needing no clamp re-encodes to the same bytes.
+ * Byte layouts, the order of the checks and their error codes, the
+ * authentication and replay policies: docs/design/wire.md.
  */
 #ifndef VIGIL_WIRE_H
 #define VIGIL_WIRE_H
@@ -185,7 +97,9 @@ VIGIL_CHECK int vigil_wire_seal(const struct vigil_wire_key *key, uint8_t kind,
                                 const uint8_t *payload, size_t n, uint8_t *out,
                                 size_t cap);
 
-/* Check a received frame[0, len) (see the order above). On success writes
+/* Check a received frame[0, len) (checks in the order of docs/design/
+ * wire.md: TRUNC, TOOBIG, VERSION, CRC, KIND, ID, AUTH, LENGTH; the first
+ * failure wins). On success writes
  * *hdr, points *payload into frame (valid as long as frame is) and returns
  * the payload length (>= 0); on failure returns the negative code and
  * leaves *hdr and *payload untouched. Reads only frame[0, len). key: the
@@ -300,8 +214,9 @@ VIGIL_CHECK int vigil_beacon_encode(const struct vigil_beacon *b, uint8_t *buf,
                                     size_t cap);
 
 /* Parse and validate payload[0, n). Returns 0 and writes *out on success;
- * VIGIL_ERR_INVAL, _LENGTH (n != VIGIL_BEACON_LEN), _NONFINITE or _RANGE
- * otherwise, with *out untouched. */
+ * VIGIL_ERR_INVAL, _LENGTH (n != VIGIL_BEACON_LEN), _MISMATCH (another
+ * VIGIL_BUILD_ID, checked first), _NONFINITE or _RANGE otherwise, with
+ * *out untouched. */
 VIGIL_CHECK int vigil_beacon_decode(const uint8_t *payload, size_t n,
                                     struct vigil_beacon *out);
 
