@@ -16,6 +16,8 @@
  * Each rectangle [x0, x1] x [y0, y1] becomes the polygon (x0, y0), (x1, y0),
  * (x1, y1), (x0, y1); the path comes back in the polygon planner's local
  * frame, whose origin is the area's (x0, y0) (stats.origin_x/y).
+ *
+ * Method: docs/design/plan.md.
  */
 #ifndef VIGIL_POLY_RECT_H
 #define VIGIL_POLY_RECT_H
