@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* Real-time grid search (seed 001, Algorithms 1-5); see vigil/grid.h for the
- * reconstruction, the beyond-paper chooser and the fusion rules. */
+/* Real-time grid search (Nattero et al., Algorithms 1-5); docs/design/grid.md
+ * holds the reconstruction, the beyond-paper chooser and the fusion rules. */
 #include "vigil/grid.h"
 
 #include <string.h>

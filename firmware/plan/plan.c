@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * Coverage planner, part 5 of 5: the API and the loop over candidate
- * plans (see vigil/plan.h for the reconstruction of Algorithm 3 and
- * eqs. 3, 16, 17; firmware/plan/plan_int.h for the parts).
+ * plans (docs/design/plan.md holds the reconstruction of Algorithm 3 and
+ * eqs. 3, 16, 17; firmware/plan/plan_int.h lists the parts).
  */
 #include <math.h>
 #include <stddef.h>

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * firmware/plan/poly.c - coverage planning over polygons (see vigil/poly.h for
- * the method, the formulas and the guarantees).
+ * firmware/plan/poly.c - coverage planning over polygons (docs/design/plan.md
+ * holds the method, the formulas and the guarantees).
  */
 #include <math.h>
 #include <stddef.h>

@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
-# Grid search through the harness (seed 001, Algorithm 1): a Moving AI map,
+# Grid search through the harness (Nattero et al., Algorithm 1): a Moving AI map,
 # D = 2, four UAVs; every free cell reached D times, everyone home; l_i
 # consistent with the arrivals. Then 30% loss: still covered and home.
 . tests/support/lib.sh

@@ -4,7 +4,7 @@
  * tests/core/test_plan.c, tools/bench/bench_plan.c and tools/plot/plot_plan.c so that the
  * tests, the benchmark table and the figures talk about the same inputs.
  *
- * "urban6" is the paper-like urban block (seed 000, section 8: quadrotors
+ * "urban6" is the paper-like urban block (Acevedo et al., section 8: quadrotors
  * at z = 5 m, half field of view pi/8, buildings as obstacles):
  * a 40 m x 40 m area, six buildings, c = 5 tan(pi/8) = 2.071 m. The
  * harness scenario host_sim/scenarios/urban6.ini uses the same numbers.

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench/bench_grid.c - `make bench-grid [MAPS=<dir>]`: reproduces seed 001's
+ * tools/bench/bench_grid.c - `make bench-grid [MAPS=<dir>]`: reproduces Nattero et al.'s
  * Tables I and II without LCM, runs every chooser on the Moving AI maps of
  * <dir>, and repeats Node Count and the frontier chooser under a limited
  * radio range. Prints tables; timing-free, deterministic for given seeds.
@@ -626,7 +626,7 @@ int main(int argc, char **argv)
             dir = argv[i];
         }
     }
-    printf("bench-grid: seed 001 (Nattero et al.) Tables I and II, maps, radio range\n");
+    printf("bench-grid: Nattero et al., Tables I and II, maps, radio range\n");
     printf("PG* uses p_ij from tools/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
     static const char *lay[] = {"m0-4-4", "m1-4-4", "m0-6-6", "m1-6-6", "m2-6-6", "m3-6-6",
                                 "m1-8-8"};

@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * tools/bench/grid_layouts.h - the grid layouts of the benchmark (seed 001's M0-M3
+ * tools/bench/grid_layouts.h - the grid layouts of the benchmark (Nattero et al.'s M0-M3
  * typology) as Moving AI map text, and a checker of their properties.
  * libc only: the test suite uses it on the target too.
  *
- * Typology (seed 001, Set 2): M0 no holes; M1 holes but no local cut
+ * Typology (Nattero et al., Set 2): M0 no holes; M1 holes but no local cut
  * vertices; M2 local cut vertices, minimum degree 2; M3 minimum degree 1.
  * A free cell v is a local cut vertex when the free cells of its 3x3 block
  * that are 4-connected to v inside the block fall apart into more than one

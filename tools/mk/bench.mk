@@ -139,7 +139,7 @@ $(eval $(call rel_tool,$(GRID_PGOPT),tools/baselines/pg_opt.c tools/baselines/pg
 $(eval $(call rel_tool,$(GRID_CHECK),tools/bench/grid_check.c $(GRID_LAYOUTS_SRC)))
 $(eval $(call rel_tool,$(GRID_PROBE),tools/bench/limits_probe.c))
 
-bench-grid: deps-host $(GRID_BENCH) ## seed 001 Tables I-II, maps (MAPS=<dir>), radio range
+bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range
 	$(GRID_BENCH) $(MAPS)
 
 grid-check: deps-host $(GRID_CHECK) $(GRID_PGOPT) ## check the M0-M3 layouts and the committed p_ij table

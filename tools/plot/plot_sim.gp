@@ -13,7 +13,7 @@ u(i) = sprintf('%s/u%d.csv', p, i)
 n(i) = sprintf('%s/n%d.csv', p, i)
 
 if (!grid) {
-# Fig. 11 of seed 000: positions along the path over time, with segments
+# Fig. 11 of Acevedo et al.: positions along the path over time, with segments
 set output d.'/positions.png'
 set title 'Positions along the path s_i(t) (lines) and segments [a_i, b_i] (dots), cooperative'
 set xlabel 'time (s)'
