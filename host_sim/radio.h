@@ -27,8 +27,8 @@
  * Radio models (see "Radio models" below): the disk of eq. (6) is the
  * default; occlusion by buildings, log-distance path loss with log-normal
  * shadowing, Gilbert-Elliott bursty loss and airtime with collisions can
- * be switched on. With every one of them off the medium draws exactly the
- * random numbers it drew before they existed, so disk runs are unchanged.
+ * be switched on. Each model draws from a stream of its own, so with all
+ * of them off the medium draws only the disk's numbers.
  */
 #ifndef HOST_SIM_RADIO_H
 #define HOST_SIM_RADIO_H
@@ -63,7 +63,7 @@
  *     and compare, exact. A pair below the floor before walls is out of
  *     range, as a disk pair beyond rcomm, not a loss.
  *  2. Occlusion (occlusion = 1). A building is a prism: its footprint
- *     (a rectangle today; the test is written for any footprint whose
+ *     (a rectangle; the test is written for any footprint whose
  *     crossing interval with a 2-D segment can be computed, so polygons
  *     fit the same call) from the ground to its height h (INFINITY: taller
  *     than any flight). The 3-D segment between the antennas is clipped
@@ -113,7 +113,7 @@
  *     B_i = 10^(sigma u_i / (sqrt 2 5 n)) (clamped to S's +-4 sigma), so
  *     the largest B_j of all UAVs (or of one index cell) bounds every
  *     receiver's T_ij before any pair is looked at (stage 1). A per-link
- *     term, as the medium had before, needs a hash for every pair within
+ *     term would need a hash for every pair within
  *     R_c (31 times the disk's pairs at N = 1000 in bench-sim) before it
  *     can dismiss one. tau = 0 draws S per (frame, receiver) from a stream
  *     of its own (RFComms' behaviour), with the R_c search.
@@ -145,7 +145,8 @@
  *     defers to that frame's end (csma_defer); if the deferred frame would
  *     end after the tick, it is not sent (csma_skip). Frames are confined
  *     to their tick, so ticks never collide with each other.
- *  6. Independent loss, duplication, reordering, corruption (as before).
+ *  6. Independent loss, duplication, reordering, corruption (the first
+ *     stream, in a fixed order).
  */
 enum radio_model { RADIO_MODEL_DISK = 0, RADIO_MODEL_PATHLOSS = 1 };
 
@@ -182,7 +183,7 @@ struct radio_cfg {
     int reorder_max;
     int delay;
     int enabled;  /* 0: nothing is ever delivered (non-cooperative baseline) */
-    /* -- radio models (all zero: the disk, as before) -- */
+    /* radio models (all zero: the disk) */
     int model;                 /* enum radio_model */
     int occlusion;             /* 1: buildings block (disk) or attenuate (pathloss) */
     const struct radio_building *bld; /* copied by radio_init */
@@ -296,7 +297,7 @@ struct radio {
     size_t nb_cap;
     struct radio_stats st;
     uint8_t scratch[RADIO_FRAME_MAX];
-    /* -- radio models -- */
+    /* radio models */
     float range;                /* stage 1 range: rcomm, or R_c */
     int ring_n;                 /* index cells are range / ring_n; scans +-ring_n cells */
     uint64_t seed;
