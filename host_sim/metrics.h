@@ -131,6 +131,19 @@ struct sample {
     int nlive;       /* live UAVs counted in seg and part */
 };
 
+/* A disturbance of the team, and how long the samples after it took to
+ * converge. Several in one tick are one disturbance (the first one's kind
+ * and UAV, n_more others): each would otherwise get an empty window up to
+ * the next and could never converge. */
+struct disturbance {
+    double t;
+    int kind;          /* 0 start, SIM_EV_JOIN, _FAIL, _LEAVE, _SPEED */
+    int uav;
+    int n_more;        /* further disturbances in the same tick */
+    int lost;          /* 1: a distributed node or an emulator stopped answering */
+    double conv;       /* s to converge; < 0: did not converge */
+};
+
 /* Threshold on the segment and partition errors of a sample with n live
  * UAVs: eps / n, i.e. eps of the expected segment L / n as a fraction of
  * L. Both errors are fractions of L, so a fixed eps is blind when

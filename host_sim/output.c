@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "outfile.h"
 #include "vigil/err.h"
 
 /* world.rej_code[] is indexed by the negated vigil_err of a rejection. */
@@ -29,7 +30,7 @@ static void close_in(FILE *f, const char *dir, const char *name, int *rc)
 {
     char p[512];
     snprintf(p, sizeof p, "%s/%s", dir, name);
-    if (sim_close_file(f, p) != 0) /* world.h: names p on stderr */
+    if (sim_close_file(f, p) != 0) /* names p on stderr */
         *rc = -1;
 }
 
@@ -204,7 +205,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                    "n_live_end = %d\n",
                 last->phmax, last->seg, last->part, last->nlive);
     }
-    /* -- sweep: steady path idleness, two ways (the end-of-run value above
+    /* Steady path idleness, two ways (the end-of-run value above
      * is one instant: some UAV between L_i / v_i and 2 L_i / v_i):
      *   path_hmax_conv: the largest max path idleness of the samples while
      *     the team is converged, from the convergence after each
@@ -231,7 +232,6 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(r, "path_hmax_conv = %.3f\npath_hmax_late = %.3f\npath_eq15_end = %.3f\n", ph,
                 late, last->sumv > 0 ? 2.0 * c->L / last->sumv : -1.0);
     }
-    /* -- end sweep */
     if (!c->grid && c->nodes.n > 1) {
         fprintf(f, "\nNode idleness (patrolling_sim metric set: %d nodes every %.2f m of the "
                    "path, whole run;\n  interferences: UAVs closer than %.1f m, at most one "
@@ -314,8 +314,8 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(f, "Radio: %llu deliveries REFUSED (no memory to queue them)\n",
                 (unsigned long long)rs->refused);
     fprintf(r, "frames_refused = %llu\n", (unsigned long long)rs->refused);
-    /* -- radio models (radio.h): only when one is on, so disk runs keep
-     * their outputs byte for byte -- */
+    /* the radio models (radio.h): only when one is on, so a disk run's
+     * summary and results carry no model lines */
     if (radio_models_on(&c->radio)) {
         char desc[600];
         radio_describe(&c->radio, desc, sizeof desc);
@@ -347,7 +347,6 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop,
                 (unsigned long long)rs->lost);
     }
-    /* -- end radio models -- */
     if (c->o.remote)
         fprintf(f, "Agents (vigil-node stats): %llu frames accepted, %llu rejected; %llu "
                    "deliveries were corrupted\n",
@@ -371,7 +370,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             (unsigned long long)c->rx_corrupt_ok, count_live(c),
             (unsigned long long)REJ(c, VIGIL_ERR_CRC), (unsigned long long)REJ(c, VIGIL_ERR_REPLAY),
             (unsigned long long)REJ(c, VIGIL_ERR_AUTH));
-    respond_report(c, nc, c->twin, f, r); /* responding (respond.c) */
+    world_respond_report(c, nc, f, r);
 }
 
 static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)
@@ -398,7 +397,7 @@ static void write_info(const struct world *w, const char *mode, FILE *f)
                     w->in[k].t_detect, w->u[i].t_know[k]);
 }
 
-/* -- swarm.gif: swarm.txt and intruders.csv for tools/plot/plot_swarm.sh, and
+/* swarm.gif: swarm.txt and intruders.csv for tools/plot/plot_swarm.sh, and
  * one summary line saying how the animation is sampled (output.h). */
 static int write_anim(const struct world *c, const char *dir, FILE *f)
 {
@@ -439,7 +438,6 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
     close_in(in, dir, "intruders.csv", &rc);
     return rc;
 }
-/* -- end swarm.gif */
 
 int sim_write_outputs(const struct world *c, const struct world *nc, const char *dir,
                       FILE *to)
@@ -448,11 +446,11 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     FILE *ts = open_in(dir, "timeseries.csv"), *inf = open_in(dir, "info.csv");
     FILE *pa = open_in(dir, "path.csv"), *ob = open_in(dir, "obstacles.csv");
     FILE *hm = open_in(dir, "heatmap.csv");
-    FILE *rt = c->resp.on ? open_in(dir, "respond.csv") : NULL; /* responding */
+    FILE *rt = c->resp.on ? open_in(dir, "respond.csv") : NULL; /* responders */
     int rc = (f && r && ts && inf && pa && ob && hm && (rt || !c->resp.on)) ? 0 : -1;
     if (rc == 0) {
         summary(c, nc, f, r);
-        if (write_anim(c, dir, f) != 0) /* -- swarm.gif */
+        if (write_anim(c, dir, f) != 0)
             rc = -1;
         write_timeseries(c, nc, ts);
         fprintf(inf, "mode;intruder;uav;t_detect;t_know\n");
@@ -531,7 +529,7 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     close_in(hm, dir, "heatmap.csv", &rc);
     if (rt) {
         if (rc == 0)
-            respond_write_timeline(c, nc, rt);
+            world_respond_timeline(c, nc, rt);
         close_in(rt, dir, "respond.csv", &rc);
     }
     if (rc == 0 && to) { /* the summary, copied: a failed read or write fails too */

@@ -20,9 +20,10 @@
 #define HOST_SIM_OUTPUT_H
 
 #include <stdio.h>
+#include "outfile.h" /* sim_close_file, for the caller's own files */
 #include "world.h"
 
-/* -- swarm.gif (tools/plot/plot_swarm.sh): the run animated, one frame every
+/* swarm.gif (tools/plot/plot_swarm.sh): the run animated, one frame every
  * frame_every s of simulated time, frame_every the smallest multiple of
  * the sample period that keeps the frames at or under SIM_GIF_MAX_FRAMES
  * (the summary says which period was used). swarm.txt holds that and the
@@ -35,7 +36,6 @@
 #if SIM_GIF_MAX_FRAMES < 2 || SIM_GIF_MAX_FRAMES > 10000
 #error "SIM_GIF_MAX_FRAMES (frames of swarm.gif at most) must be in 2..10000"
 #endif
-/* -- end swarm.gif */
 
 /* nc may be NULL (no baseline). Writes the files and prints the summary to
  * `to` (may be NULL). Returns 0 or -1. */

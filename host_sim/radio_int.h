@@ -2,23 +2,44 @@
 /*
  * host_sim/radio_int.h - what the radio's files share and nobody else
  * reads: the storage growth, the models' small helpers, and the calls
- * between the delivery loop (radio.c), the spatial index
- * (radio_index.c), the models (radio_pathloss.c, radio_occlusion.c,
- * radio_burst.c) and airtime (radio_airtime.c). The stages are those of
- * radio.h.
+ * between the send loop (radio.c), a pair's way through the stages
+ * (radio_link.c), the spatial index (radio_index.c), the models
+ * (radio_pathloss.c, radio_occlusion.c, radio_burst.c) and airtime
+ * (radio_airtime.c). The stages are those of radio.h. No two of these
+ * files call each other: radio.c calls the others, radio_airtime.c calls
+ * radio_link.c, and radio_link.c the models.
  */
 #ifndef HOST_SIM_RADIO_INT_H
 #define HOST_SIM_RADIO_INT_H
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include "radio.h"
 
 /* Grow *p to hold `need` elements (doubling). On failure (no memory, or a
  * size that would overflow size_t) *p and *cap are unchanged and
  * RADIO_ERR_NOMEM is returned. */
 #define GROW(p, cap, need) radio_grow((void **)&(p), &(cap), (need), sizeof *(p))
-int radio_grow(void **p, size_t *cap, size_t need, size_t elem);
+static inline int radio_grow(void **p, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap)
+        return 0;
+    size_t c = *cap ? *cap : 64;
+    while (c < need) {
+        if (c > SIZE_MAX / 2)
+            return RADIO_ERR_NOMEM;
+        c *= 2;
+    }
+    if (c > SIZE_MAX / elem)
+        return RADIO_ERR_NOMEM;
+    void *q = realloc(*p, c * elem);
+    if (!q)
+        return RADIO_ERR_NOMEM;
+    *p = q;
+    *cap = c;
+    return 0;
+}
 
 /* The tick's length, s. */
 static inline double radio_tick_s(const struct radio *r)
@@ -100,15 +121,27 @@ int radio_occl_setup(struct radio *r);
  * tick (stage 4). Returns 1 bad, 0 good, or RADIO_ERR_NOMEM. */
 int radio_ge_state(struct radio *r, int32_t tick, int src, int dst);
 
-/* radio.c */
+/* radio_link.c: one (frame, receiver) pair */
+/* The verdict of stages 1-3 on a pair (radio_link_eval). */
+#define LF_HEARD 1u
+#define LF_OCCLUDED 2u
+#define LF_FLOOR 4u
+#define LF_WALLED 8u
+/* Stages 1-3 of the pair i -> j at tick without a draw (shadowing is a
+ * hash; with tau = 0 a draw of its own stream): LF_ flags, and the
+ * received power in *p (path loss). */
+unsigned radio_link_eval(struct radio *r, int32_t tick, int i, int j, double *p);
+/* The counters of one pair's stages 1-3; 1 if heard, with its PER for a
+ * len-byte frame in *per. */
+int radio_link_count(struct radio *r, unsigned f, double p, size_t len, float *per);
 /* 1 if j hears i's frame by stages 1-3 without a draw (carrier sense):
  * no counter. */
 int radio_link_heard(struct radio *r, int32_t tick, int i, int j);
 /* Stages 3 (the PER draw) and 4 for a pair that was heard: 1 lost, 0
  * through, or RADIO_ERR_NOMEM. */
 int radio_draw_loss(struct radio *r, int32_t tick, int src, int dst, float per);
-/* Stage 6 and the queue for one (frame, receiver) pair that got through
- * the models. Returns 0 or RADIO_ERR_NOMEM. */
+/* Stage 6 and the queue for one pair that got through the models.
+ * Returns 0 or RADIO_ERR_NOMEM. */
 int radio_deliver_one(struct radio *r, int32_t tick, uint32_t fi, int ring, int dst, size_t len);
 
 #endif

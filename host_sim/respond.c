@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "respond.h"
-#include "world.h"
+#include "outfile.h"
 #include "vigil/agent.h"
 #include "vigil/info.h"
 
@@ -30,110 +30,128 @@ void respond_strip(const struct sim_scenario *sc, struct sim_scenario *out)
         out->uav[i].respond = 0;
 }
 
-int respond_init(struct world *w)
+int respond_init(struct respond *R, const struct respond_cfg *cfg, char *err, size_t cap)
 {
-    struct respond *R = &w->resp;
     memset(R, 0, sizeof *R);
     R->t_first_leave = R->t_last_rejoin = -1.0;
     for (int k = 0; k < SIM_MAX_INTRUDERS; k++) {
         struct resp_event *e = &R->ev[k];
         e->t_resp_know = e->t_claim = e->t_arrive = e->t_resolve = e->t_rejoin = -1.0;
     }
-    R->on = respond_wanted(w->sc);
+    const struct sim_scenario *sc = cfg->sc;
+    R->sc = sc;
+    R->n = cfg->n;
+    R->n_in = cfg->n_in < SIM_MAX_INTRUDERS ? cfg->n_in : SIM_MAX_INTRUDERS;
+    for (int k = 0; k < R->n_in; k++)
+        R->in_id[k] = cfg->in_id[k];
+    R->outdir = cfg->outdir;
+    R->suffix = cfg->suffix;
+    R->on = respond_wanted(sc);
     if (!R->on)
         return 0;
-    if (w->o.remote || w->o.target) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: responders (respond = 1) run as in-process "
-                 "agents only: not with --distributed or --target", w->sc->file);
+    if (!cfg->in_process) {
+        snprintf(err, cap, "%s: responders (respond = 1) run as in-process "
+                 "agents only: not with --distributed or --target", sc->file);
         return -1;
     }
-    R->u = calloc((size_t)w->n, sizeof *R->u);
-    R->seen = calloc((size_t)w->n * SIM_MAX_INTRUDERS, sizeof *R->seen);
-    if (!R->u || !R->seen) {
-        snprintf(w->errmsg, sizeof w->errmsg, "out of memory (responders)");
+    R->u = calloc((size_t)R->n, sizeof *R->u);
+    R->seen = calloc((size_t)R->n * SIM_MAX_INTRUDERS, sizeof *R->seen);
+    R->view = calloc((size_t)R->n, sizeof *R->view);
+    R->dq = calloc((size_t)R->n, sizeof *R->dq);
+    if (!R->u || !R->seen || !R->view || !R->dq) {
+        snprintf(err, cap, "out of memory (responders)");
         return -1;
     }
-    for (int i = 0; i < w->n; i++) {
+    for (int i = 0; i < R->n; i++) {
         R->u[i].ev = -1;
         for (int k = 0; k < SIM_MAX_INTRUDERS; k++)
             for (int p = 0; p < 3; p++)
                 R->seen[i * SIM_MAX_INTRUDERS + k].t[p] = -1.0;
     }
-    if (w->o.outdir) {
+    if (R->outdir) {
         char p[700];
-        snprintf(p, sizeof p, "%s/respond_track%s.csv", w->o.outdir, w->o.suffix);
+        snprintf(p, sizeof p, "%s/respond_track%s.csv", R->outdir, R->suffix);
         R->f_track = fopen(p, "w");
         if (!R->f_track) {
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
+            snprintf(err, cap, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(R->f_track, "t;uav;x;y;phase;intruder\n");
-        snprintf(p, sizeof p, "%s/respond_events%s.csv", w->o.outdir, w->o.suffix);
+        snprintf(p, sizeof p, "%s/respond_events%s.csv", R->outdir, R->suffix);
         FILE *fe = fopen(p, "w");
         if (!fe) {
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
+            snprintf(err, cap, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(fe, "intruder;x;y;t_appear\n");
-        for (int k = 0; k < w->sc->n_ev; k++)
-            if (w->sc->ev[k].kind == SIM_EV_INTRUDER)
-                fprintf(fe, "%d;%.3f;%.3f;%.1f\n", w->sc->ev[k].intruder,
-                        (double)w->sc->ev[k].x, (double)w->sc->ev[k].y, w->sc->ev[k].at);
+        for (int k = 0; k < sc->n_ev; k++)
+            if (sc->ev[k].kind == SIM_EV_INTRUDER)
+                fprintf(fe, "%d;%.3f;%.3f;%.1f\n", sc->ev[k].intruder,
+                        (double)sc->ev[k].x, (double)sc->ev[k].y, sc->ev[k].at);
         if (sim_close_file(fe, p) != 0) { /* named on stderr */
-            snprintf(w->errmsg, sizeof w->errmsg, "writing %s failed", p);
+            snprintf(err, cap, "writing %s failed", p);
             return -1;
         }
     }
     return 0;
 }
 
-int respond_close_outputs(struct world *w)
+int respond_close_outputs(struct respond *R)
 {
-    struct respond *R = &w->resp;
     if (!R->f_track)
         return 0;
     char p[700];
-    snprintf(p, sizeof p, "%s/respond_track%s.csv", w->o.outdir ? w->o.outdir : ".",
-             w->o.suffix ? w->o.suffix : "");
+    snprintf(p, sizeof p, "%s/respond_track%s.csv", R->outdir ? R->outdir : ".",
+             R->suffix ? R->suffix : "");
     int rc = sim_close_file(R->f_track, p);
     R->f_track = NULL;
     return rc;
 }
 
-void respond_free(struct world *w)
+void respond_free(struct respond *R)
 {
-    struct respond *R = &w->resp;
     if (R->f_track)
         fclose(R->f_track);
     free(R->u);
     free(R->seen);
+    free(R->view);
+    free(R->dq);
     memset(R, 0, sizeof *R);
 }
 
-static int intruder_index(const struct world *w, int id)
+int respond_away(const struct respond *R, int i)
 {
-    for (int k = 0; k < w->n_in; k++)
-        if (w->in[k].id == id)
+    return R->on && R->u[i].away;
+}
+
+static int intruder_index(const struct respond *R, int id)
+{
+    for (int k = 0; k < R->n_in; k++)
+        if (R->in_id[k] == id)
             return k;
     return -1;
 }
 
-void respond_tick(struct world *w)
+static void disturb(struct respond *R, int kind, int uav)
 {
-    struct respond *R = &w->resp;
+    R->dq[R->n_dq++] = (struct resp_dist){ kind, uav };
+}
+
+void respond_tick(struct respond *R, double t, int sample)
+{
     if (!R->on)
         return;
-    double t = (double)w->tick * w->sc->tick_ms / 1000.0;
-    for (int i = 0; i < w->n; i++) {
-        struct wuav *u = &w->u[i];
-        if (!u->ag || !u->joined || u->failed || u->left) {
-            u->away = 0;
+    for (int i = 0; i < R->n; i++) {
+        const struct resp_view *v = &R->view[i];
+        struct resp_uav *ru = &R->u[i];
+        if (!v->ag) {
+            ru->away = 0;
             continue;
         }
-        int id = w->sc->uav[i].id, resp = w->sc->uav[i].respond;
-        const struct vigil_info *info = vigil_agent_info(u->ag);
-        for (int k = 0; k < w->n_in; k++) {
-            const struct vigil_event *e = vigil_info_find(info, (uint16_t)w->in[k].id);
+        int id = R->sc->uav[i].id, resp = R->sc->uav[i].respond;
+        const struct vigil_info *info = vigil_agent_info(v->ag);
+        for (int k = 0; k < R->n_in; k++) {
+            const struct vigil_event *e = vigil_info_find(info, (uint16_t)R->in_id[k]);
             if (!e)
                 continue;
             unsigned ph = VIGIL_EV_PHASE(e->life);
@@ -158,17 +176,16 @@ void respond_tick(struct world *w)
         if (!resp)
             continue;
         uint16_t evid = 0;
-        int ph = vigil_agent_responding(u->ag, &evid);
-        const struct vigil_agent_stats *st = vigil_agent_stats(u->ag);
-        struct resp_uav *ru = &R->u[i];
+        int ph = vigil_agent_responding(v->ag, &evid);
+        const struct vigil_agent_stats *st = vigil_agent_stats(v->ag);
         if (st->claims < ru->claims || st->resolved < ru->resolved || st->yielded < ru->yielded) {
             /* rebooted: a fresh agent counts from 0 */
             ru->claims = ru->resolved = ru->yielded = 0;
             ru->phase = VIGIL_RESP_IDLE;
         }
-        int k = ph != VIGIL_RESP_IDLE ? intruder_index(w, evid) : -1;
+        int k = ph != VIGIL_RESP_IDLE ? intruder_index(R, evid) : -1;
         if (ph != VIGIL_RESP_IDLE && ru->phase == VIGIL_RESP_IDLE) {
-            world_disturb(w, SIM_EV_LEAVE, id);
+            disturb(R, SIM_EV_LEAVE, id);
             if (R->t_first_leave < 0)
                 R->t_first_leave = t;
         }
@@ -185,13 +202,13 @@ void respond_tick(struct world *w)
         if (ru->ev >= 0 && st->yielded > ru->yielded)
             R->ev[ru->ev].n_yields += (int)(st->yielded - ru->yielded);
         if (ph == VIGIL_RESP_IDLE && ru->phase != VIGIL_RESP_IDLE) {
-            world_disturb(w, SIM_EV_JOIN, id);
+            disturb(R, SIM_EV_JOIN, id);
             R->t_last_rejoin = t;
         }
-        if (R->f_track && ph != VIGIL_RESP_IDLE && w->tick % w->sample_ticks == 0)
-            fprintf(R->f_track, "%.1f;%d;%.3f;%.3f;%d;%d\n", t, id, (double)u->pos[0],
-                    (double)u->pos[1], ph, k >= 0 ? w->in[k].id : 0);
-        u->away = (uint8_t)(ph != VIGIL_RESP_IDLE);
+        if (R->f_track && ph != VIGIL_RESP_IDLE && sample)
+            fprintf(R->f_track, "%.1f;%d;%.3f;%.3f;%d;%d\n", t, id, (double)v->x,
+                    (double)v->y, ph, k >= 0 ? R->in_id[k] : 0);
+        ru->away = (uint8_t)(ph != VIGIL_RESP_IDLE);
         ru->phase = ph;
         if (k >= 0)
             ru->ev = k;
@@ -202,7 +219,7 @@ void respond_tick(struct world *w)
 }
 
 /* Largest sampled max area idleness with t0 <= t <= t1; -1 if none. */
-static double idle_peak(const struct world *w, double t0, double t1)
+static double idle_peak(const struct resp_run *w, double t0, double t1)
 {
     double pk = -1.0;
     for (int s = 0; s < w->n_smp; s++)
@@ -219,10 +236,10 @@ static void tfmt(char *b, size_t n, double t)
         snprintf(b, n, "%.1f", t);
 }
 
-void respond_report(const struct world *c, const struct world *nc,
-                    const struct world *twin, FILE *f, FILE *r)
+void respond_report(const struct resp_run *c, const struct resp_run *nc,
+                    const struct resp_run *twin, FILE *f, FILE *r)
 {
-    const struct respond *R = &c->resp;
+    const struct respond *R = c->R;
     if (!R->on || c->n_in == 0)
         return;
     fprintf(f, "\nResponding to events (responders:");
@@ -236,7 +253,7 @@ void respond_report(const struct world *c, const struct world *nc,
             "non-cooperative: detect, resolve, total");
     int open = 0, not_once = 0;
     for (int k = 0; k < c->n_in; k++) {
-        const struct intruder *in = &c->in[k];
+        const struct resp_intruder *in = &c->in[k];
         const struct resp_event *e = &R->ev[k];
         char a[5][32], cl[40], ar[40], rs[40];
         tfmt(a[0], sizeof a[0], in->t_appear);
@@ -249,7 +266,7 @@ void respond_report(const struct world *c, const struct world *nc,
                  e->resolve_by);
         char nb[128] = "(no baseline)";
         if (nc) {
-            const struct resp_event *ne = &nc->resp.ev[k];
+            const struct resp_event *ne = &nc->R->ev[k];
             char d[32], s[32], tt[32];
             tfmt(d, sizeof d, nc->in[k].t_detect);
             tfmt(s, sizeof s, ne->t_resolve);
@@ -275,7 +292,7 @@ void respond_report(const struct world *c, const struct world *nc,
                 e->n_yields, in->id, e->t_resolve >= 0 ? e->t_resolve - in->t_appear : -1.0);
     }
     for (int k = 0; k < c->n_in; k++) {
-        const struct intruder *in = &c->in[k];
+        const struct resp_intruder *in = &c->in[k];
         const struct resp_event *e = &R->ev[k];
         if (in->t_detect >= 0 && e->t_resp_know >= 0)
             fprintf(f, "  event %d: first detection to the first responder knowing it %.1f s "
@@ -290,8 +307,7 @@ void respond_report(const struct world *c, const struct world *nc,
             not_once ? "NO" : "yes", open);
     fprintf(r, "respond_open = %d\nrespond_not_once = %d\n", open, not_once);
     if (R->t_first_leave >= 0) {
-        double t1 = R->t_last_rejoin >= 0 ? R->t_last_rejoin
-                                          : (double)c->nticks * c->sc->tick_ms / 1000.0;
+        double t1 = R->t_last_rejoin >= 0 ? R->t_last_rejoin : c->t_end;
         double pk = idle_peak(c, R->t_first_leave, t1);
         double tw = twin ? idle_peak(twin, R->t_first_leave, t1) : -1.0;
         fprintf(f, "  patrol cost: max area idleness from the first leave (%.1f s) to the last "
@@ -318,9 +334,9 @@ void respond_report(const struct world *c, const struct world *nc,
     }
 }
 
-static void timeline(const struct world *w, const char *mode, FILE *f)
+static void timeline(const struct resp_run *w, const char *mode, FILE *f)
 {
-    const struct respond *R = &w->resp;
+    const struct respond *R = w->R;
     if (!R->on)
         return;
     for (int k = 0; k < w->n_in; k++)
@@ -331,7 +347,7 @@ static void timeline(const struct world *w, const char *mode, FILE *f)
         }
 }
 
-void respond_write_timeline(const struct world *c, const struct world *nc, FILE *f)
+void respond_write_timeline(const struct resp_run *c, const struct resp_run *nc, FILE *f)
 {
     fprintf(f, "mode;intruder;uav;responder;t_seen;t_claimed;t_resolved\n");
     timeline(c, "coop", f);

@@ -74,7 +74,7 @@ static void agent_cfg(const struct sim_scenario *sc, int slot,
     cfg->beacon_ms = (uint32_t)sc->beacon_ms;
     cfg->info_ms = (uint32_t)sc->info_ms;
     cfg->contact_ms = (uint32_t)sc->contact_ms;
-    /* responding (issue 13): patrol missions only, refused for grid at parse time */
+    /* responders: patrol missions only, refused for grid at parse time */
     if (cfg->mission == VIGIL_MISSION_PATROL && u->respond) {
         cfg->caps = VIGIL_CAP_RESPOND;
         cfg->dwell_ms = (uint32_t)(sc->dwell * 1000.0 + 0.5);

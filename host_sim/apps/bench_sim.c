@@ -243,18 +243,18 @@ struct model_case {
  * (and radio counter units) added to *tw, *tc (*tr). */
 static int model_turn(struct world *w, int32_t ticks, int prof, double *tw, double *tc, double *tr)
 {
-    w->o.prof = prof;
-    uint64_t r0 = w->prof.radio, t0 = w->prof.n_tick;
+    world_set_prof(w, prof);
+    uint64_t r0 = world_prof(w)->radio, t0 = world_prof(w)->n_tick;
     double a = wall(), c = cpu();
     for (int32_t k = 0; k < ticks; k++)
         if (world_tick(w) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w->errmsg);
+            fprintf(stderr, "bench-sim: %s\n", world_error(w));
             return 1;
         }
     *tc += cpu() - c;
     *tw += wall() - a;
     if (tr)
-        *tr += (double)(w->prof.radio - r0) - (double)(w->prof.n_tick - t0) * prof_read;
+        *tr += (double)(world_prof(w)->radio - r0) - (double)(world_prof(w)->n_tick - t0) * prof_read;
     return 0;
 }
 
@@ -301,7 +301,7 @@ static int models_bench(int quick, int check, int plain, int only_model)
         sc[m].radio.csma = mc[m].csma;
         struct world_opts o = { .coop = 1, .suffix = "", .prof = 0 };
         if (world_init(&w[m], &sc[m], &o) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w[m].errmsg);
+            fprintf(stderr, "bench-sim: %s\n", world_error(&w[m]));
             return 1;
         }
         act[na++] = m;
@@ -326,7 +326,7 @@ static int models_bench(int quick, int check, int plain, int only_model)
     double ws[NMC][MAX_REPS] = { { 0 } }, cs[NMC][MAX_REPS] = { { 0 } }, rs[NMC][MAX_REPS] = { { 0 } };
     uint64_t d0[NMC];
     for (int a = 0; a < na; a++)
-        d0[act[a]] = w[act[a]].radio.st.delivered;
+        d0[act[a]] = world_radio(&w[act[a]])->st.delivered;
     for (int r = 0; r < reps; r++) {
         /* a window without the cycle counters for the times, then one
          * with them for the radio's share */
@@ -356,14 +356,14 @@ static int models_bench(int quick, int check, int plain, int only_model)
         qsort(rv, (size_t)reps, sizeof *rv, cmp_d);
         qsort(xv, (size_t)reps, sizeof *xv, cmp_d);
         qsort(xr, (size_t)reps, sizeof *xr, cmp_d);
-        double dl = (double)(w[m].radio.st.delivered - d0[m]) / (2.0 * reps * wn * n);
-        double ut = (double)w[m].tick * n;
+        double dl = (double)(world_radio(&w[m])->st.delivered - d0[m]) / (2.0 * reps * wn * n);
+        double ut = (double)world_ticks(&w[m]) * n;
         if (mc[m].model == 1 && mc[m].occl && !mc[m].burst && mc[m].bitrate == 0.0)
             plocc = xv[reps / 2];
         printf("%-24s %12.0f %12.0f %10.0f %8.3f %8.2f %8.2f %9.1f %8.2f\n", mc[m].name,
                wv[reps / 2], cv[reps / 2], plain ? 0.0 : rv[reps / 2], dl, xv[reps / 2],
-               plain ? 0.0 : xr[reps / 2], (double)w[m].radio.st.pairs / ut,
-               (double)w[m].radio.st.occl_tests / ut);
+               plain ? 0.0 : xr[reps / 2], (double)world_radio(&w[m])->st.pairs / ut,
+               (double)world_radio(&w[m])->st.occl_tests / ut);
         fflush(stdout);
     }
     for (int a = 0; a < na; a++)
@@ -425,14 +425,14 @@ int main(int argc, char **argv)
         struct world_opts o = { .coop = 1, .suffix = "", .prof = !plain };
         size_t heap0 = heap_in_use();
         if (world_init(&w, &sc, &o) != 0) {
-            fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+            fprintf(stderr, "bench-sim: %s\n", world_error(&w));
             return 1;
         }
         int32_t wt = (int32_t)llround(warm * 1000.0 / sc.tick_ms);
         int32_t wn = (int32_t)llround(win * 1000.0 / sc.tick_ms);
-        while (w.tick < wt)
+        while (world_ticks(&w) < wt)
             if (world_tick(&w) != 0) {
-                fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                fprintf(stderr, "bench-sim: %s\n", world_error(&w));
                 return 1;
             }
         double kib = (double)(heap_in_use() - heap0) / 1024.0 / n;
@@ -441,56 +441,57 @@ int main(int argc, char **argv)
         for (int r = 0; r < reps; r++) {
             /* a window without the counters for the wall time, then one
              * with them for the split */
-            w.o.prof = 0;
+            world_set_prof(&w, 0);
             double tw = wall(), tc = cpu();
             for (int32_t k = 0; k < wn; k++)
                 if (world_tick(&w) != 0) {
-                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    fprintf(stderr, "bench-sim: %s\n", world_error(&w));
                     return 1;
                 }
             wall_off[r] = wall() - tw;
             cpu_off[r] = cpu() - tc;
-            w.o.prof = !plain;
-            uint64_t f0 = w.frames_out, d0 = w.radio.st.delivered, m0 = w.memq_pub;
+            world_set_prof(&w, !plain);
+            struct world_traffic tr0 = world_traffic(&w);
+            uint64_t f0 = tr0.frames_out, d0 = world_radio(&w)->st.delivered, m0 = tr0.lcm_pub;
             memset(&wv[r].p, 0, sizeof wv[r].p);
             wv[r].dirty = 0;
-            struct world_prof a0 = w.prof;
+            struct world_prof a0 = *world_prof(&w);
             double t0 = wall();
             for (int32_t k = 0; k < wn; k++) {
                 /* a tick counts only if this thread ran all of it: its CPU
                  * time matches its cycle count (no other job got the CPU) */
-                struct world_prof q = w.prof;
+                struct world_prof q = *world_prof(&w);
                 double c0 = thread_cpu();
                 if (world_tick(&w) != 0) {
-                    fprintf(stderr, "bench-sim: %s\n", w.errmsg);
+                    fprintf(stderr, "bench-sim: %s\n", world_error(&w));
                     return 1;
                 }
-                double dc = thread_cpu() - c0, dw = (double)(w.prof.tick - q.tick) * prof_unit;
+                double dc = thread_cpu() - c0, dw = (double)(world_prof(&w)->tick - q.tick) * prof_unit;
                 if (dw - dc > 0.02 * dw + 5e-6) {
                     wv[r].dirty++;
                     continue;
                 }
-                wv[r].p.core += w.prof.core - q.core;
-                wv[r].p.n_core += w.prof.n_core - q.n_core;
-                wv[r].p.lcm += w.prof.lcm - q.lcm;
-                wv[r].p.n_lcm += w.prof.n_lcm - q.n_lcm;
-                wv[r].p.radio += w.prof.radio - q.radio;
-                wv[r].p.metrics += w.prof.metrics - q.metrics;
-                wv[r].p.tick += w.prof.tick - q.tick;
-                wv[r].p.n_tick += w.prof.n_tick - q.n_tick;
+                wv[r].p.core += world_prof(&w)->core - q.core;
+                wv[r].p.n_core += world_prof(&w)->n_core - q.n_core;
+                wv[r].p.lcm += world_prof(&w)->lcm - q.lcm;
+                wv[r].p.n_lcm += world_prof(&w)->n_lcm - q.n_lcm;
+                wv[r].p.radio += world_prof(&w)->radio - q.radio;
+                wv[r].p.metrics += world_prof(&w)->metrics - q.metrics;
+                wv[r].p.tick += world_prof(&w)->tick - q.tick;
+                wv[r].p.n_tick += world_prof(&w)->n_tick - q.n_tick;
             }
             wv[r].wall = wall() - t0;
-            wv[r].all.core = w.prof.core - a0.core;
-            wv[r].all.n_core = w.prof.n_core - a0.n_core;
-            wv[r].all.lcm = w.prof.lcm - a0.lcm;
-            wv[r].all.n_lcm = w.prof.n_lcm - a0.n_lcm;
-            wv[r].all.radio = w.prof.radio - a0.radio;
-            wv[r].all.metrics = w.prof.metrics - a0.metrics;
-            wv[r].all.tick = w.prof.tick - a0.tick;
-            wv[r].all.n_tick = w.prof.n_tick - a0.n_tick;
-            wv[r].frames = w.frames_out - f0;
-            wv[r].delivered = w.radio.st.delivered - d0;
-            wv[r].msgs = w.memq_pub - m0;
+            wv[r].all.core = world_prof(&w)->core - a0.core;
+            wv[r].all.n_core = world_prof(&w)->n_core - a0.n_core;
+            wv[r].all.lcm = world_prof(&w)->lcm - a0.lcm;
+            wv[r].all.n_lcm = world_prof(&w)->n_lcm - a0.n_lcm;
+            wv[r].all.radio = world_prof(&w)->radio - a0.radio;
+            wv[r].all.metrics = world_prof(&w)->metrics - a0.metrics;
+            wv[r].all.tick = world_prof(&w)->tick - a0.tick;
+            wv[r].all.n_tick = world_prof(&w)->n_tick - a0.n_tick;
+            wv[r].frames = world_traffic(&w).frames_out - f0;
+            wv[r].delivered = world_radio(&w)->st.delivered - d0;
+            wv[r].msgs = world_traffic(&w).lcm_pub - m0;
         }
         /* wall figures from the plain windows; the split from the clean
          * ticks of the counted windows (core share's range over windows) */

@@ -2,7 +2,7 @@
 /*
  * host_sim/apps/vigil_node.c - `vigil-node SCENARIO --id N [--lcm URL]`: one UAV's
  * firmware agent as its own process, stepped by the world (vigil-sim
- * --distributed) through the lockstep protocol of world.h. It builds its
+ * --distributed) through the lockstep protocol of lockstep.h. It builds its
  * agent exactly as the in-process world does (sim_agent.h), so the
  * distributed run computes the same thing. Its seed comes from the world's
  * clock. It exits 0 when the world says quit, 1 with a message when the
@@ -23,14 +23,13 @@
 #include "vigil_done_t.h"
 #include "vigil_frame_t.h"
 #include "vigil_hello_t.h"
-#include "world.h" /* sim_up_url, sim_file_hash */
+#include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
 
 #define RX_MAX 4096            /* frames waiting for their tick */
 /* No clock this long after one: the world is gone. Well above the world's
- * WORLD_NODE_WAIT_MS (world.h): while the world waits out a lost node, the
+ * WORLD_NODE_WAIT_MS (lockstep.h): while the world waits out a lost node, the
  * others hear no clock, and must not take that for the world's death. */
 #define NODE_WORLD_GONE_S 10
-#include "world.h"
 _Static_assert(NODE_WORLD_GONE_S * 1000 >= 2 * WORLD_NODE_WAIT_MS,
                "nodes must outwait the world's wait for a lost node");
 #define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */

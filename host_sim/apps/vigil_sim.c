@@ -317,25 +317,19 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                             .target = target };
     double t0 = wall();
     if (world_init(&coop, sc, &o) != 0) {
-        fprintf(stderr, "vigil-sim: %s\n", coop.errmsg);
+        fprintf(stderr, "vigil-sim: %s\n", world_error(&coop));
         return 1;
     }
-    if (!quiet && radio_models_on(&coop.radio)) { /* -- radio models -- */
+    if (!quiet && radio_models_on(world_radio(&coop))) {
         char desc[600];
-        radio_describe(&coop.radio, desc, sizeof desc);
+        radio_describe(world_radio(&coop), desc, sizeof desc);
         printf("radio: %s\n", desc);
     }
     int rc = world_run(&coop);
-    if (distributed) {
-        vigil_clock_t q;
-        memset(&q, 0, sizeof q);
-        q.tick = coop.tick;
-        q.quit = 1;
-        for (int k = 0; k < 3; k++)
-            vigil_clock_t_publish(coop.lcm, "VIGIL_CLOCK", &q);
-    }
+    if (distributed)
+        world_stop_nodes(&coop);
     if (rc != 0) {
-        fprintf(stderr, "vigil-sim: %s\n", coop.errmsg);
+        fprintf(stderr, "vigil-sim: %s\n", world_error(&coop));
         return 1;
     }
     world_finish(&coop);
@@ -350,12 +344,12 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         on.write_log = 0;
         on.target = NULL;
         if (world_init(&nc, sc, &on) != 0 || world_run(&nc) != 0) {
-            fprintf(stderr, "vigil-sim: baseline: %s\n", nc.errmsg);
+            fprintf(stderr, "vigil-sim: baseline: %s\n", world_error(&nc));
             return 1;
         }
         world_finish(&nc);
     }
-    /* ---- responding (respond.h): the same run without responders ---- */
+    /* responders (respond.h): the same run without them, for the report */
     static struct world twin;
     static struct sim_scenario sc_twin;
     int with_twin = respond_wanted(sc);
@@ -367,11 +361,11 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         ot.write_log = 0;
         ot.progress = 0;
         if (world_init(&twin, &sc_twin, &ot) != 0 || world_run(&twin) != 0) {
-            fprintf(stderr, "vigil-sim: run without responders: %s\n", twin.errmsg);
+            fprintf(stderr, "vigil-sim: run without responders: %s\n", world_error(&twin));
             return 1;
         }
         world_finish(&twin);
-        coop.twin = &twin;
+        world_set_twin(&coop, &twin);
     }
     double t2 = wall();
     if (sim_write_outputs(&coop, with_nc ? &nc : NULL, dir, quiet ? NULL : stdout) != 0) {
@@ -386,16 +380,17 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         return 1;
     }
     {
-        double simt = (double)coop.nticks * sc->tick_ms / 1000.0;
+        double simt = world_duration(&coop);
+        struct world_traffic tr = world_traffic(&coop);
         fprintf(f, "cooperative run: %.2f s wall, %.0fx real time\n", t1 - t0,
                 simt / (t1 - t0 > 1e-9 ? t1 - t0 : 1e-9));
         if (with_nc)
             fprintf(f, "baseline run: %.2f s wall\n", t2 - t1);
         fprintf(f, "LCM messages: %llu published, %llu handled; log events %llu\n",
-                (unsigned long long)coop.memq_pub, (unsigned long long)coop.memq_handled,
-                (unsigned long long)coop.log_events);
+                (unsigned long long)tr.lcm_pub, (unsigned long long)tr.lcm_handled,
+                (unsigned long long)tr.log_events);
     }
-    /* checked closes (world.h): every failed file is named on stderr */
+    /* checked closes (outfile.h): every failed file is named on stderr */
     int bad = sim_close_file(f, p) != 0;
     bad |= world_close_outputs(&coop) != 0;
     if (with_nc)

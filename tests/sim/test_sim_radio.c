@@ -118,10 +118,9 @@ static void index_matches_brute_force(void **state)
     radio_free(&r);
 }
 
-/* 5000 UAVs at one point: every frame reaches the 4999 others. Fails on
- * the code before the fix, where radio_send kept its receivers in a
- * function-level int nb[4096]: 4096 deliveries, lost = 0, the other 903
- * vanished uncounted. */
+/* 5000 UAVs at one point: every frame reaches the 4999 others. A fixed
+ * receiver array (say int nb[4096]) would deliver 4096 with lost = 0 and
+ * let the other 903 vanish uncounted. */
 static void no_cap_on_receivers(void **state)
 {
     (void)state;
@@ -167,10 +166,10 @@ static void on_alarm(int sig)
 }
 
 /* A UAV at x = 1e30 m and others near the origin: the index must neither
- * hang nor overflow, and range gating stays exact. Fails on the code before
- * the fix: the grid width (1e30 / cell) overflowed int, so the index
- * memset a negative size (ASan stops there) or grow() looped forever once
- * its doubling capacity wrapped to 0 (the alarm ends that). */
+ * hang nor overflow, and range gating stays exact. A grid width of
+ * 1e30 / cell overflows int: the index would memset a negative size (ASan
+ * stops there) or a doubling capacity wrap to 0 and loop forever (the
+ * alarm ends that). */
 static void huge_extent(void **state)
 {
     (void)state;

@@ -1,0 +1,255 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * host_sim/world_int.h - the layout of the world (world.h includes it, so
+ * that a caller can hold a world by value) and the calls between the
+ * world's files: the tick and its set-up (world.c), scenario events and
+ * faults (world_events.c), the radio medium between the agents
+ * (world_radio.c), the agents' step (world_step.c), the LCM transport
+ * (world_lcm.c), the event log (world_log.c), measurement (world_measure.c),
+ * the reports (world_report.c) and the responders' record (world_respond.c).
+ * Only these files and output.c read the fields.
+ */
+#ifndef HOST_SIM_WORLD_INT_H
+#define HOST_SIM_WORLD_INT_H
+
+#ifndef HOST_SIM_WORLD_H
+#error "include world.h, which includes world_int.h"
+#endif
+
+#include <stdint.h>
+#include <stdio.h>
+#include <lcm/lcm.h>
+#include <lcm/eventlog.h>
+
+#include "lockstep.h"
+#include "metrics.h"
+#include "prof.h"
+#include "radio.h"
+#include "respond.h"
+#include "scenario.h"
+#include "sim_agent.h"
+#include "tamper.h"
+#include "vigil/agent.h"
+#include "vigil/err.h"
+#include "vigil_batch_t.h"
+#include "vigil_clock_t.h"
+#include "vigil_frame_t.h"
+
+struct qb;
+
+struct wuav {
+    struct vigil_agent *ag;  /* in-process mode only (w->agents[slot]) */
+    struct qb *qb;           /* in-process: an emulated UAV (qemu_bridge.h), or NULL */
+    struct vigil_wire_key key;
+    float pos[3];
+    float vmax;
+    uint8_t joined, failed, left, leaving;
+    uint8_t lost;            /* distributed: its node stopped answering */
+    uint8_t rejoin;          /* distributed: a new node said hello */
+    uint8_t has_hello;       /* distributed: its node has said hello */
+    uint32_t boot;           /* persisted boot count (reboots so far) */
+    double t_lost;           /* s, when it was lost; < 0 never */
+    uint8_t has_view;
+    struct vigil_cmd cmd;
+    float s, a, b, prev_s;
+    int8_t dir;
+    int32_t known;
+    uint8_t reported[SIM_MAX_INTRUDERS];
+    double t_know[SIM_MAX_INTRUDERS];  /* < 0: not yet */
+    /* remote: commands for the next clock, frames staged this tick */
+    int16_t det_id;
+    float det_x, det_y, set_speed;
+    int8_t do_leave;
+    int16_t nrx;
+    uint8_t (*stx)[RADIO_FRAME_MAX + 2];
+    int nstx, capstx, gotstx;
+    int got_done, want_tx;
+    float set_speed_local;   /* in-process: speed command of this tick */
+    uint32_t rx_ok, rx_rej;       /* this boot's agent counters */
+    uint64_t rx_ok_base, rx_rej_base; /* earlier boots' */
+    /* grid search */
+    int gcell;               /* last cell reached, -1 none */
+    double t_done;           /* reported VIGIL_CMD_DONE; < 0 not yet */
+    uint32_t moves, home_moves;
+    /* patrol: stuck detection (s unchanged while flying) */
+    float stall_s, stall_pos;
+    double stall_from, stall_max, stall_at;
+};
+
+struct intruder {
+    int id;
+    float x, y;
+    double t_appear;
+    int active;
+    double t_detect;   /* < 0: not yet */
+    int by;            /* first detector's UAV id */
+    double t_all;      /* every live UAV knows; < 0: not yet */
+    int n_live_at_all;
+    double bound;      /* eq. (18): N L / sum v at detection */
+};
+
+struct world {
+    const struct sim_scenario *sc;
+    struct world_opts o;
+    struct vigil_path path;
+    float L, c, q;
+    int n;
+    struct wuav *u;
+    struct vigil_agent *agents; /* apart from u[], which stays small and dense */
+    int32_t *slot_of;        /* id -> slot, -1 */
+    struct radio radio;
+    struct tamper tamper;    /* hostile medium on top of the radio */
+    int *ids;                /* n: UAV ids by slot (forged senders) */
+    float (*pos)[3];
+    uint8_t *live;
+    lcm_t *lcm;              /* in-process frames; distributed: world -> nodes */
+    lcm_t *lcm_up;           /* distributed: nodes -> world */
+    int64_t cfg_hash;        /* distributed: hash of the scenario file */
+    int memq;                /* the provider is memq:// */
+    void *sub_tx, *sub_txb, *sub_done, *sub_hello; /* generated subscriptions */
+    vigil_batch_t batch;     /* in-process frames of this tick, 32 a message */
+    vigil_frame_t logf;      /* VIGIL_TX log record being encoded */
+    vigil_clock_t clk;       /* distributed: the clock being sent */
+    struct seg_view *sv;     /* n: the segments of a sample */
+    int32_t tick, nticks;
+    int sample_ticks;
+    uint8_t ev_done[SIM_MAX_EVENTS];
+    struct intruder in[SIM_MAX_INTRUDERS];
+    int n_in;
+    struct area_idle area;
+    int grid;                /* 1: grid search mission */
+    unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
+    double t_cover;          /* every free cell reached D times; < 0 not yet */
+    struct path_idle pidle;
+    struct node_idle nodes;  /* patrolling_sim node idleness, nodes every c metres */
+    int n_nodes;
+    struct interf itf;       /* interferences (metrics.h) */
+    struct sample *smp;
+    int n_smp, cap_smp;
+    struct disturbance *dist;
+    int n_dist, cap_dist;
+    FILE *f_tracks, *f_idle;
+    lcm_eventlog_t *log;
+    uint64_t log_write_err; /* event-log writes that failed (world_close_outputs) */
+    /* counters */
+    uint64_t rx_ok, rx_rej, rx_corrupt, rx_corrupt_ok, rx_dead;
+    uint64_t rej_code[32];
+    uint64_t memq_pub, memq_handled; /* LCM messages of this process */
+    uint64_t frames_out;     /* frames the agents produced */
+    uint64_t log_events;
+    uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
+    uint64_t node_refused;   /* distributed: DONE messages refused (world_lcm.c) */
+    int n_lost;              /* distributed: nodes lost */
+    int bad_hello;           /* distributed: id of a node with another file */
+    struct world_prof prof;  /* o.prof */
+    int err;                 /* first fatal error */
+    char errmsg[1024];
+    struct respond resp;     /* the responders' record (respond.h) */
+    const struct world *twin; /* the same run without responders, for the report */
+};
+
+static inline int64_t world_tick_us(const struct world *w, int32_t k)
+{
+    return (int64_t)k * w->sc->tick_ms * 1000;
+}
+
+static inline double world_tick_s(const struct world *w, int32_t k)
+{
+    return (double)k * w->sc->tick_ms / 1000.0;
+}
+
+static inline int world_is_live(const struct wuav *u)
+{
+    return u->joined && !u->failed && !u->left;
+}
+
+/* The first fatal error of the run, "tick K: msg[: vigil error]"; returns
+ * -1. */
+static inline int world_fail(struct world *w, const char *msg, int code)
+{
+    if (!w->err) {
+        w->err = -1;
+        if (code)
+            snprintf(w->errmsg, sizeof w->errmsg, "tick %d: %s: %s", (int)w->tick,
+                     msg, vigil_strerror(code));
+        else
+            snprintf(w->errmsg, sizeof w->errmsg, "tick %d: %s", (int)w->tick, msg);
+    }
+    return -1;
+}
+
+/* A UAV's state after its step (its node's DONE, or the local step). */
+static inline void world_take_view(struct wuav *u, const struct sim_view *v)
+{
+    u->cmd = v->cmd;
+    u->s = v->s;
+    u->a = v->a;
+    u->b = v->b;
+    u->dir = v->dir;
+    u->vmax = v->vmax;
+    u->known = v->known;
+    u->moves = v->moves;
+    u->home_moves = v->home_moves;
+    u->rx_ok = v->rx_ok;
+    u->rx_rej = v->rx_rej;
+    u->has_view = 1;
+}
+
+/* world_events.c */
+/* A disturbance of the team at the current tick (merged with one already
+ * recorded at this tick). */
+void world_add_dist(struct world *w, int kind, int uav);
+/* Step 1: scenario events due now, joins and rejoins. 0 or -1. */
+int world_apply_events(struct world *w);
+/* Step 3: intruder detections. 0 or -1. */
+int world_detect(struct world *w);
+/* An emulated UAV whose emulator died or went silent fails now. */
+void world_target_lost(struct world *w, int i);
+
+/* world_radio.c */
+/* The radio and the tampering medium from the scenario. 0 or -1 (errmsg). */
+int world_radio_open(struct world *w);
+/* Step 2: the frames due now to their receivers. 0 or -1. */
+int world_deliver(struct world *w);
+/* Step 5: the tick's frames into the radio at the send-time positions. */
+int world_radio_gate(struct world *w);
+
+/* world_step.c */
+/* Step 4 in-process: every live agent (or emulated UAV) steps. 0 or -1. */
+int world_step_local(struct world *w);
+/* Step 6: the vehicles fly one tick. */
+void world_fly(struct world *w);
+
+/* world_lcm.c */
+/* The LCM instances and subscriptions of the mode. 0 or -1 (errmsg). */
+int world_lcm_open(struct world *w);
+void world_lcm_close(struct world *w);
+/* In-process: an agent's frame into the tick's batch (sim_agent emit). */
+struct world_emit { struct world *w; int slot; };
+int world_emit_local(void *user, const uint8_t *frame, int len);
+/* In-process: publish the batch, then handle our own messages. 0 or -1. */
+int world_lcm_flush(struct world *w);
+/* Distributed: one delivery to a node (VIGIL_RX_<id>). 0 or -1. */
+int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len);
+/* Step 4 distributed: the clock out, every node's DONE and frames in. */
+int world_step_remote(struct world *w);
+
+/* world_log.c: the LCM event log (vigil*.lcmlog) */
+void world_log_event(struct world *w, int kind, int uav, int eid, float x, float y);
+/* The frames every UAV sent this tick, in slot order. */
+void world_log_tx(struct world *w);
+/* UAV slot i's pose at the end of the tick. */
+void world_log_pose(struct world *w, int i);
+
+/* world_measure.c: after the vehicles flew (footprints, idleness, samples,
+ * tracks). */
+void world_measure(struct world *w);
+
+/* world_respond.c */
+/* The responders' record of the run (respond_init). 0 or -1 (errmsg). */
+int world_respond_open(struct world *w);
+/* After the agents' step: the record reads the agents; its disturbances
+ * are recorded. */
+void world_respond_tick(struct world *w);
+
+#endif

@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * host_sim/world_report.c - the world's own lines of the summary and
+ * results.txt: lost nodes and emulators, reboots, refused messages, the
+ * tampering medium's counts.
+ */
+#include <stdio.h>
+
+#include "world.h"
+#include "qemu_bridge.h"
+
+void world_report(const struct world *w, FILE *f, FILE *r)
+{
+    if (w->o.remote || w->n_lost > 0) {
+        if (w->o.remote)
+            fprintf(f, "\nDistributed run: %d vigil-node(s) lost (silent after %d ms), "
+                       "%llu scenario event(s) aimed at a lost UAV\n",
+                    w->n_lost, WORLD_NODE_WAIT_MS, (unsigned long long)w->ev_not_applied);
+        else
+            fprintf(f, "\nEmulated UAVs: %d emulator(s) lost (exited, or silent after %d "
+                       "ms), %llu scenario event(s) aimed at a lost UAV\n",
+                    w->n_lost, QB_WAIT_MS, (unsigned long long)w->ev_not_applied);
+        for (int d = 0; d < w->n_dist; d++) {
+            const struct disturbance *ds = &w->dist[d];
+            if (!ds->lost)
+                continue;
+            if (ds->conv >= 0)
+                fprintf(f, "  UAV %d lost at t = %.1f s: the team converged %.0f s after\n",
+                        ds->uav, ds->t, ds->conv);
+            else
+                fprintf(f, "  UAV %d lost at t = %.1f s: the team did NOT converge after\n",
+                        ds->uav, ds->t);
+            fprintf(r, "lost_%d_t = %.1f\nlost_%d_conv = %.1f\n", ds->uav, ds->t, ds->uav,
+                    ds->conv);
+        }
+        for (int i = 0; i < w->n; i++)
+            if (w->u[i].boot > 0)
+                fprintf(f, "  UAV %d booted %u time(s) more (rejoined)\n", w->sc->uav[i].id,
+                        (unsigned)w->u[i].boot);
+        if (w->node_refused)
+            fprintf(f, "  %llu message(s) from nodes refused (another tick or boot, a "
+                       "duplicate, or malformed)\n", (unsigned long long)w->node_refused);
+        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\nnode_refused = %llu\n",
+                w->n_lost, (unsigned long long)w->ev_not_applied,
+                (unsigned long long)w->node_refused);
+    }
+    if (tamper_on(&w->tamper)) {
+        const struct tamper_stats *t = &w->tamper.st;
+        uint64_t made = t->made[1] + t->made[2] + t->made[3];
+        uint64_t acc = t->accepted[1] + t->accepted[2] + t->accepted[3];
+        fprintf(f, "\nTampering (valid CRC, %s team): %llu rewritten, %llu forged, %llu "
+                   "replayed; accepted %llu (%llu rewritten, %llu forged, %llu replayed), "
+                   "rejected %llu (%llu tag, %llu replay, %llu other)\n",
+                w->sc->radio.use_key ? "keyed" : "keyless",
+                (unsigned long long)t->made[1], (unsigned long long)t->made[2],
+                (unsigned long long)t->made[3], (unsigned long long)acc,
+                (unsigned long long)t->accepted[1], (unsigned long long)t->accepted[2],
+                (unsigned long long)t->accepted[3], (unsigned long long)(made - acc),
+                (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
+                (unsigned long long)t->rej_other);
+        fprintf(r, "tamper_made = %llu\ntamper_rewritten = %llu\ntamper_forged = %llu\n"
+                   "tamper_replayed = %llu\ntamper_accepted = %llu\n"
+                   "tamper_accepted_rewritten = %llu\ntamper_accepted_forged = %llu\n"
+                   "tamper_accepted_replayed = %llu\ntamper_rej_auth = %llu\n"
+                   "tamper_rej_replay = %llu\ntamper_rej_other = %llu\n",
+                (unsigned long long)made, (unsigned long long)t->made[1],
+                (unsigned long long)t->made[2], (unsigned long long)t->made[3],
+                (unsigned long long)acc, (unsigned long long)t->accepted[1],
+                (unsigned long long)t->accepted[2], (unsigned long long)t->accepted[3],
+                (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
+                (unsigned long long)t->rej_other);
+    }
+    int reboots = 0;
+    for (int i = 0; i < w->n; i++)
+        reboots += (int)w->u[i].boot;
+    fprintf(r, "reboots = %d\n", reboots);
+}
