@@ -6,7 +6,7 @@
  *   timeseries.csv    t; max/mean area idleness (coop, baseline); path
  *                     idleness; segment and partition error; live UAVs
  *   tracks*.csv       per UAV and sample: pose, s, segment, info bits
- *                     (written during the run by world.c)
+ *                     (written during the run, world_measure.c)
  *   idleness*.csv     patrolling_sim style Time;Robot;Node;Idleness;Interferences
  *   info.csv          per UAV and intruder: when it knew (coop, baseline)
  *   path.csv, obstacles.csv, heatmap.csv   for the map figures

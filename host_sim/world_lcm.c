@@ -22,6 +22,8 @@
 
 #define REMOTE_TIMEOUT_MS 10000 /* --lcm in-process: own messages must come back */
 
+/* Frame k of what UAV slot sent this tick, staged for the radio (step 5);
+ * the store grows as needed. */
 static void stage_tx_at(struct world *w, int slot, int k, const uint8_t *data, int len)
 {
     struct wuav *u = &w->u[slot];
@@ -64,6 +66,7 @@ static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_
     stage_tx_at(w, slot, m->dst, m->data, m->len);
 }
 
+/* VIGIL_TXB (in-process: up to 32 frames of the tick a message). */
 static void on_batch(const lcm_recv_buf_t *rb, const char *chan, const vigil_batch_t *m,
                      void *user)
 {
@@ -202,6 +205,7 @@ void world_lcm_close(struct world *w)
     }
 }
 
+/* The tick's batch of in-process frames onto VIGIL_TXB. */
 static int flush_batch(struct world *w)
 {
     vigil_batch_t *b = &w->batch;

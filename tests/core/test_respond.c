@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Tests for responding to events (issue 13): the life cycle of events as a
+ * Tests for responding to events: the life cycle of events as a
  * join (info.c), and responder agents (agent.c, VIGIL_AGENT_RESPOND) that
  * claim, leave the patrol, fly along the coverage path, dwell, resolve and
  * rejoin. Everything goes through the real agents and frames; a small 2-D
