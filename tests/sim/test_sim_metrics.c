@@ -72,7 +72,7 @@ static void threshold_sees_one_missing_segment(void **state)
 }
 
 /* A window with no sample (the next disturbance in the same tick) cannot
- * converge: the world merges such disturbances (world.c add_dist). */
+ * converge: the world merges such disturbances (world_add_dist in world_events.c). */
 static void empty_window_never_converges(void **state)
 {
     (void)state;
