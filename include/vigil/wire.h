@@ -85,7 +85,7 @@
  *   45  1 flags uint8  VIGIL_BEACON_LEAVING 1, _KNOWN_LEFT 2, _KNOWN_RIGHT 4,
  *                      _RESPONDER 8 (the sender can respond to events,
  *                      VIGIL_CAP_RESPOND); other bits rejected
- *   46  4 build uint32 VIGIL_BUILD_ID of the sender: library version (low
+ *   46  4 build uint32 VIGIL_BUILD_ID of the sender: protocol version (low
  *                      16 bits) and fingerprint of the limits that change
  *                      what frames mean (high 16 bits). Checked first: any
  *                      difference is VIGIL_ERR_MISMATCH, a teammate built
@@ -116,12 +116,20 @@
 extern "C" {
 #endif
 
+/* Wire format version, the first byte of every frame: the envelope above
+ * (header fields, tag, CRC, the meaning of the flags). It changes only when
+ * the envelope changes; a receiver refuses a frame of any other version
+ * (VIGIL_ERR_VERSION) without reading its payload. */
 #define VIGIL_WIRE_VERSION 1u
 
-/* Library version carried in every beacon: major << 8 | minor. 1.3: INFO
- * events carry the life cycle (20 bytes each) and beacons the responder
- * capability bit, so 1.2 and 1.3 teammates refuse each other's beacons. */
-#define VIGIL_LIB_VERSION 0x0103u
+/* Protocol version, the low 16 bits of VIGIL_BUILD_ID in every beacon:
+ * major << 8 | minor. It changes whenever two builds would read the same
+ * payload differently (a field of BEACON, INFO, GRID or INTENT added,
+ * removed or given another meaning, or another rule for accepting one),
+ * with the envelope unchanged; teammates with different protocol versions
+ * refuse each other's beacons (VIGIL_ERR_MISMATCH). It is not the release
+ * version (vigil/version.h), which changes without it. */
+#define VIGIL_PROTO_VERSION 0x0103u
 
 /* Fingerprint of the compile-time limits that change what a frame means
  * or whether a teammate accepts it: FNV-1a-style mixing of each value,
@@ -137,7 +145,7 @@ extern "C" {
     (uint32_t)(VIGIL_SPEED_MAX)), (uint32_t)(VIGIL_BEACON_TOL_ABS * 1e6f)),          \
     (uint32_t)(VIGIL_BEACON_TOL_REL * 1e9f))
 #define VIGIL_BUILD_ID \
-    ((uint32_t)VIGIL_LIB_VERSION | ((VIGIL_LIMITS_HASH ^ (VIGIL_LIMITS_HASH >> 16)) << 16))
+    ((uint32_t)VIGIL_PROTO_VERSION | ((VIGIL_LIMITS_HASH ^ (VIGIL_LIMITS_HASH >> 16)) << 16))
 
 #define VIGIL_FRAME_BEACON 1u
 #define VIGIL_FRAME_INFO 2u
