@@ -19,6 +19,7 @@
 #include "scenario.h"
 #include "sim_agent.h"
 #include "vigil/err.h"
+#include "vigil/version.h"
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
 #include "vigil_frame_t.h"
@@ -221,28 +222,48 @@ static double now_s(void)
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/* The usage on f; --help prints it to stdout and exits 0, a wrong command
+ * line to stderr (after a message naming what is wrong) and exits 2. */
+static void usage(FILE *f, int status)
+{
+    fprintf(f, "usage: vigil-node SCENARIO --id N --lcm URL (or LCM_DEFAULT_URL)\n"
+               "       vigil-node --help | --version\n");
+    exit(status);
+}
+
 int main(int argc, char **argv)
 {
     const char *file = NULL, *url = NULL;
     int id = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--id") && i + 1 < argc)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            usage(stdout, 0);
+        else if (!strcmp(argv[i], "--version")) {
+            printf("vigil-node %s\n", VIGIL_VERSION_STRING);
+            return 0;
+        } else if (!strcmp(argv[i], "--id") && i + 1 < argc)
             id = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
             url = argv[++i];
         else if (!file && argv[i][0] != '-')
             file = argv[i];
         else {
-            fprintf(stderr, "usage: vigil-node SCENARIO --id N --lcm URL\n");
-            return 2;
+            if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--lcm"))
+                fprintf(stderr, "vigil-node: option '%s' needs a value\n", argv[i]);
+            else if (argv[i][0] == '-')
+                fprintf(stderr, "vigil-node: unknown option '%s'\n", argv[i]);
+            else
+                fprintf(stderr, "vigil-node: '%s': one scenario only\n", argv[i]);
+            usage(stderr, 2);
         }
     }
     /* --lcm, or LCM_DEFAULT_URL: a udpm URL (the nodes' replies go to port + 1) */
     if (!url)
         url = getenv("LCM_DEFAULT_URL");
     if (!file || id <= 0 || !url) {
-        fprintf(stderr, "usage: vigil-node SCENARIO --id N --lcm URL\n");
-        return 2;
+        fprintf(stderr, "vigil-node: %s\n", !file ? "no scenario file given"
+                : id <= 0 ? "--id N (N >= 1) is required" : "no --lcm URL and no LCM_DEFAULT_URL");
+        usage(stderr, 2);
     }
     static struct sim_scenario sc;
     char err[SIM_ERR_LEN];

@@ -32,17 +32,39 @@
 #include "qemu_bridge.h"
 #include "scenario.h"
 #include "world.h"
+#include "vigil/version.h"
 #include "vigil_clock_t.h"
 
-static void usage(void)
+/* The usage on f; exit with status: --help prints it to stdout (0), a wrong
+ * command line to stderr after the message that names what is wrong (2). */
+static void usage(FILE *f, int status)
 {
-    fprintf(stderr,
+    fprintf(f,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
             "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
-            "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n");
-    exit(2);
+            "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n"
+            "       vigil-sim --help | --version\n");
+    exit(status);
+}
+
+/* An argument that none of the options took: name it, then the usage. */
+static void bad_arg(const char *a, const char *file)
+{
+    static const char *const with_value[] = {
+        "--out", "--lcm", "--duration", "--seed", "--set", "--target",
+        "--target-image", "--qemu", "--target-icount", "--target-fault" };
+    for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
+        if (!strcmp(a, with_value[k])) {
+            fprintf(stderr, "vigil-sim: option '%s' needs a value\n", a);
+            usage(stderr, 2);
+        }
+    if (a[0] == '-')
+        fprintf(stderr, "vigil-sim: unknown option '%s'\n", a);
+    else
+        fprintf(stderr, "vigil-sim: '%s': one scenario only (already given: %s)\n", a, file);
+    usage(stderr, 2);
 }
 
 static int mkdirs(const char *p)
@@ -154,7 +176,12 @@ int main(int argc, char **argv)
     int n_sets = 0;
     /* -- end sweep */
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--out") && i + 1 < argc)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            usage(stdout, 0);
+        else if (!strcmp(argv[i], "--version")) {
+            printf("vigil-sim %s\n", VIGIL_VERSION_STRING);
+            return 0;
+        } else if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
         else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
             url = argv[++i];
@@ -210,12 +237,14 @@ int main(int argc, char **argv)
             }
             faults[n_faults++] = argv[++i];
         } else if (argv[i][0] == '-' || file)
-            usage();
+            bad_arg(argv[i], file);
         else
             file = argv[i];
     }
-    if (!file)
-        usage();
+    if (!file) {
+        fprintf(stderr, "vigil-sim: no scenario file given\n");
+        usage(stderr, 2);
+    }
     static struct sim_scenario sc;
     char err[SIM_ERR_LEN];
     /* -- sweep: overrides go through the parser; --seed too, so that a
