@@ -37,7 +37,9 @@ BOOTSTRAP ?= tools/scripts/bootstrap.sh
 # The core: every .c under firmware/ but firmware/target/ is part of it
 # (firmware/plan/ holds the coverage planner's files); the module's name is
 # its path below firmware/ without .c. Public headers: include/vigil/.
-CORE_SRC := $(sort $(filter-out firmware/target/%,$(wildcard firmware/*.c firmware/*/*.c)))
+# The list is the one firmware/vigil.mk gives a firmware's own build.
+include firmware/vigil.mk
+CORE_SRC := $(VIGIL_SRC)
 MODULES  ?= $(patsubst firmware/%.c,%,$(CORE_SRC))
 # The suites: every tests/core/test_*.c and tests/sim/test_*.c is one
 # CMocka executable, named after its file.
