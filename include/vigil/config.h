@@ -13,6 +13,13 @@
 
 #include "vigil/port.h"
 
+/* An installed library pins the limits it was built with: the flags of its
+ * package (pkg-config, CMake) define VIGIL_INSTALLED, and a consumer that
+ * sets another value of a limit stops here with an #error naming it. */
+#ifdef VIGIL_INSTALLED
+#include "vigil/limits_installed.h"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -4,6 +4,8 @@
 # Quiet and fast (one dpkg query per package) when everything is present.
 #   tools/scripts/bootstrap.sh            everything (host, target, harness, plots)
 #   tools/scripts/bootstrap.sh host       only what `make test` on the host needs
+#   tools/scripts/bootstrap.sh install    make install and test-install: host, target
+#                                 and harness, with cmake and pkg-config
 #   tools/scripts/bootstrap.sh spy        lcm-spy with the Vigil types (make spy, test-spy):
 #                                 Java LCM, a JDK, Xvfb and the screenshot/OCR check
 set -eu
@@ -12,6 +14,8 @@ host_pkgs="build-essential libcmocka-dev"
 target_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
 sim_pkgs="liblcm-dev liblcm-bin gnuplot-nox iproute2"
 dev_pkgs="clang libclang-rt-14-dev valgrind"
+# make test-install builds a consumer through pkg-config and CMake
+install_pkgs="cmake pkg-config"
 # make spy / test-spy only (not in "all": CI installs them through deps-spy)
 spy_pkgs="liblcm-java libjchart2d-java default-jdk-headless default-jre xvfb x11-utils imagemagick tesseract-ocr tesseract-ocr-eng"
 
@@ -19,9 +23,10 @@ case "${1:-all}" in
   host) want="$host_pkgs" ;;
   target) want="$host_pkgs $target_pkgs" ;;
   sim) want="$host_pkgs $sim_pkgs" ;;
-  all) want="$host_pkgs $target_pkgs $sim_pkgs $dev_pkgs" ;;
+  all) want="$host_pkgs $target_pkgs $sim_pkgs $dev_pkgs $install_pkgs" ;;
+  install) want="$host_pkgs $target_pkgs $sim_pkgs $install_pkgs" ;;
   spy) want="$host_pkgs $sim_pkgs $spy_pkgs" ;;
-  *) echo "bootstrap: unknown set '$1' (host, target, sim, all, spy)" >&2; exit 2 ;;
+  *) echo "bootstrap: unknown set '$1' (host, target, sim, install, all, spy)" >&2; exit 2 ;;
 esac
 
 find_missing() {
