@@ -98,3 +98,7 @@ install: deps-host deps-target deps-sim install-files ## headers, libvigil.a (re
 
 uninstall: ## remove exactly what make install wrote into DESTDIR+PREFIX (its manifest), and the folders it made
 	@tools/scripts/install-files.sh uninstall "$(INST_ROOT)"
+
+test-install: deps-install install-files ## install into a DESTDIR under build/, build and run a consumer out of tree (pkg-config; CMake config and pkg-config; Cortex-M4F via vigil.mk and CMake), uninstall
+	@BUILD=$(BUILD) MAKE="$(MAKE)" CC="$(CC)" ARM_CC="$(ARM_CC)" PREFIX="$(PREFIX)" \
+	  QEMU_RUN="$(QEMU_RUN)" QEMU_TIMEOUT=$(QEMU_TIMEOUT) sh tests/install/test-install.sh
