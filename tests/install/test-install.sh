@@ -14,7 +14,7 @@
 # limit, that the root CMakeLists.txt installs make install's layout, and
 # that make uninstall leaves nothing behind.
 # Environment (from tools/mk/install.mk): BUILD MAKE CC ARM_CC PREFIX
-# QEMU_RUN QEMU_TIMEOUT.
+# EXTRA_CFLAGS QEMU_RUN QEMU_TIMEOUT.
 . tests/support/lib.sh
 : "${MAKE:=make}" "${CC:=cc}" "${ARM_CC:=arm-none-eabi-gcc}" "${PREFIX:=/usr/local}"
 : "${QEMU_TIMEOUT:=120}" "${PKG_CONFIG:=pkg-config}" "${CMAKE:=cmake}"
@@ -94,7 +94,9 @@ echo "   another limit than the installed library's"
 w=$(sed -n 's/.*(VIGIL_GRID_MAX_W) != (\([0-9]*\)).*/\1/p' "$ROOT/include/vigil/limits_installed.h")
 other=64; [ "$w" = 64 ] && other=48
 # shellcheck disable=SC2086
-if $CC -std=c99 -DVIGIL_GRID_MAX_W=$other -c tests/install/consumer.c $($PKG_CONFIG --cflags vigil) \
+# (after the package's flags, which carry the library's value if it is not
+# the default: the last -D wins)
+if $CC -std=c99 -c tests/install/consumer.c $($PKG_CONFIG --cflags vigil) -DVIGIL_GRID_MAX_W=$other \
     -o "$T/pkgconfig/other.o" > "$T/pkgconfig/other.log" 2>&1; then
   bad "-DVIGIL_GRID_MAX_W=$other against a library built with $w compiled"
 elif grep -q "error: .*VIGIL_GRID_MAX_W: the installed libvigil was built with $w" "$T/pkgconfig/other.log"; then
@@ -146,7 +148,10 @@ if cmake_consumer "cmake arm-none-eabi" "$T/cmake-arm" -DVIGIL_VIA=source -DVIGI
 fi
 
 echo "the root CMakeLists.txt installs make install's layout"
-if run "cmake (root)" "$T/cmake-core.configure.log" $CMAKE -S . -B "$T/cmake-core" &&
+# the limits make install was given (EXTRA_CFLAGS), as VIGIL_LIMITS
+limits=""
+for f in ${EXTRA_CFLAGS:-}; do case $f in -DVIGIL_*) limits="$limits${limits:+;}${f#-D}" ;; esac; done
+if run "cmake (root)" "$T/cmake-core.configure.log" $CMAKE -S . -B "$T/cmake-core" -DVIGIL_LIMITS="$limits" &&
     run "cmake --build (root)" "$T/cmake-core.build.log" $CMAKE --build "$T/cmake-core" -j 2 &&
     run "cmake --install (root)" "$T/cmake-core.install.log" \
       $CMAKE --install "$T/cmake-core" --prefix "$T/cmake-root"; then

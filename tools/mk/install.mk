@@ -101,4 +101,5 @@ uninstall: ## remove exactly what make install wrote into DESTDIR+PREFIX (its ma
 
 test-install: deps-install install-files ## install into a DESTDIR under build/, build and run a consumer out of tree (pkg-config; CMake config and pkg-config; Cortex-M4F via vigil.mk and CMake), uninstall
 	@BUILD=$(BUILD) MAKE="$(MAKE)" CC="$(CC)" ARM_CC="$(ARM_CC)" PREFIX="$(PREFIX)" \
+	  EXTRA_CFLAGS="$(EXTRA_CFLAGS)" \
 	  QEMU_RUN="$(QEMU_RUN)" QEMU_TIMEOUT=$(QEMU_TIMEOUT) sh tests/install/test-install.sh
