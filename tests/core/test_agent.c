@@ -545,7 +545,7 @@ static void mismatched_build_is_refused_and_counted(void **state)
     int k = forge(VIGIL_FRAME_BEACON, 2, 5, copy, sizeof copy, g);
     assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 0), VIGIL_ERR_MISMATCH);
     copy[48] ^= 0x01;
-    copy[46] ^= 0x01; /* library version */
+    copy[46] ^= 0x01; /* protocol version */
     k = forge(VIGIL_FRAME_BEACON, 2, 6, copy, sizeof copy, g);
     assert_int_equal(vigil_agent_rx(&w.a, g, (size_t)k, 0), VIGIL_ERR_MISMATCH);
     assert_int_equal(vigil_agent_stats(&w.a)->mismatched, 2);

@@ -23,7 +23,7 @@ static const struct vigil_wire_key other_key = {
      0x08, 0x09, 0x0a, 0x0b, 0x0c, 0x0d, 0x0e, 0x0e}};
 
 /* sender 0x0102, seq 0x01020304, no key; beacon below, build id 0x40af0103
- * (VIGIL_LIB_VERSION 1.3 and the fingerprint of the default limits) */
+ * (VIGIL_PROTO_VERSION 1.3 and the fingerprint of the default limits) */
 static const uint8_t gold_beacon[64] = {
     0x01, 0x01, 0x00, 0x32, 0x02, 0x01, 0x04, 0x03, 0x02, 0x01, 0x00, 0x00,
     0xc0, 0x3f, 0x00, 0x00, 0x10, 0xc0, 0x00, 0x00, 0x20, 0x41, 0x00, 0x00,
@@ -464,7 +464,7 @@ static void beacon_nonfinite_and_range(void **state)
     }
     assert_int_equal(vigil_beacon_decode(pl, VIGIL_BEACON_LEN - 1, &st.beacon),
                      VIGIL_ERR_LENGTH);
-    /* another build (library version or limits): its own code, before any
+    /* another build (protocol version or limits): its own code, before any
      * field check, and nothing changes */
     for (unsigned byte = 46; byte < 50; byte++) {
         memcpy(pl, gold_beacon + 10, sizeof pl);
