@@ -162,19 +162,18 @@ int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
     int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
-    int no_gif = 0; /* -- [output] */
+    int no_gif = 0;
     double duration = 0;
     uint64_t seed = 0;
     static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
                                   .icount = 6 };
     const char *tgt_spec = NULL, *faults[QB_MAX_FAULTS + 1];
     int n_faults = 0, icount_set = 0;
-    /* -- sweep: --set section.key=value overrides (scenario.h), --seed last */
+    /* --set section.key=value overrides (scenario.h), --seed last */
     enum { MAX_SETS = 64 };
     const char *sets[MAX_SETS + 1];
     char seed_set[48];
     int n_sets = 0;
-    /* -- end sweep */
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             usage(stdout, 0);
@@ -193,7 +192,7 @@ int main(int argc, char **argv)
             log = 0;
         else if (!strcmp(argv[i], "--quiet"))
             quiet = 1;
-        else if (!strcmp(argv[i], "--no-gif")) /* -- [output] gif = 0 */
+        else if (!strcmp(argv[i], "--no-gif")) /* the same as [output] gif = 0 */
             no_gif = 1;
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
@@ -208,7 +207,7 @@ int main(int argc, char **argv)
                 return 2;
             }
             has_seed = 1;
-        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) { /* -- sweep */
+        } else if (!strcmp(argv[i], "--set") && i + 1 < argc) {
             if (n_sets == MAX_SETS) {
                 fprintf(stderr, "vigil-sim: more than %d --set options\n", MAX_SETS);
                 return 2;
@@ -247,10 +246,10 @@ int main(int argc, char **argv)
     }
     static struct sim_scenario sc;
     char err[SIM_ERR_LEN];
-    /* -- sweep: overrides go through the parser; --seed too, so that a
-     * generated [team] is drawn from the seed of the run (not with
-     * --distributed: each vigil-node draws its [team] from the file's seed,
-     * so the world does the same and --seed reaches the run as before) */
+    /* Overrides go through the parser; --seed too, so that a generated
+     * [team] is drawn from the seed of the run. Not with --distributed:
+     * each vigil-node draws its [team] from the file's seed, so the world
+     * does the same and --seed goes to the world's options only. */
     if (n_sets && distributed) {
         fprintf(stderr, "vigil-sim: --set is not available with --distributed (each "
                 "vigil-node reads the scenario file itself)\n");
@@ -260,14 +259,13 @@ int main(int argc, char **argv)
         snprintf(seed_set, sizeof seed_set, "world.seed=%llu", (unsigned long long)seed);
         sets[n_sets++] = seed_set;
     }
-    /* -- end sweep */
     if (sim_scenario_load_set(&sc, file, sets, n_sets, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
     }
     if (has_seed)
         sc.seed = seed;
-    if (no_gif) /* -- [output]: swarm.txt says gif = 0, plot_sim.sh draws none */
+    if (no_gif) /* as [output] gif = 0: swarm.txt says gif = 0, plot_sim.sh draws none */
         sc.gif = 0;
     if (tgt_spec && qb_parse_target(&tgt, tgt_spec, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
