@@ -1,0 +1,165 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* host_sim/scenario_path.c - the patrol path of a scenario (the rectangle
+ * planner, the polygon planner, or the inline points) and the estimate of
+ * what a run holds in memory and writes. */
+#include "scenario_int.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vigil/err.h"
+#include "vigil/plan.h"
+#include "vigil/poly.h"
+
+/* The polygon plan (vigil_poly_plan), back in the scenario's frame. The
+ * time cost uses v = the mean vmax of the UAVs and k = 2 s per turn;
+ * clearance and overlap are [area] clearance and overlap, as for rect. */
+static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
+                         char *why, size_t whycap)
+{
+    static const uint16_t four = 4;
+    struct vigil_pt area[VIGIL_POLY_MAX_VERTS];
+    struct vigil_pt ob[VIGIL_POLY_MAX_TOTAL + 4 * SIM_MAX_OBST];
+    uint16_t obn[VIGIL_POLY_MAX_OBST + SIM_MAX_OBST];
+    int na = sc->n_apoly, no = 0, nv = 0;
+    if (sc->path_src == SIM_PATH_PERIMETER) {
+        snprintf(why, whycap, "path = perimeter is not supported with polygons");
+        return VIGIL_ERR_INVAL;
+    }
+    if (na > 0) {
+        for (int i = 0; i < na; i++)
+            area[i] = (struct vigil_pt){ sc->apoly[i][0], sc->apoly[i][1] };
+    } else {
+        area[0] = (struct vigil_pt){ sc->area.x0, sc->area.y0 };
+        area[1] = (struct vigil_pt){ sc->area.x1, sc->area.y0 };
+        area[2] = (struct vigil_pt){ sc->area.x1, sc->area.y1 };
+        area[3] = (struct vigil_pt){ sc->area.x0, sc->area.y1 };
+        na = 4;
+    }
+    for (int i = 0; i < sc->n_opoly_pts; i++)
+        ob[nv++] = (struct vigil_pt){ sc->opoly[i][0], sc->opoly[i][1] };
+    for (int i = 0; i < sc->n_opoly; i++)
+        obn[no++] = (uint16_t)sc->opoly_n[i];
+    for (int i = 0; i < sc->n_obst; i++) {
+        const struct sim_rect *o = &sc->obst[i];
+        ob[nv++] = (struct vigil_pt){ o->x0, o->y0 };
+        ob[nv++] = (struct vigil_pt){ o->x1, o->y0 };
+        ob[nv++] = (struct vigil_pt){ o->x1, o->y1 };
+        ob[nv++] = (struct vigil_pt){ o->x0, o->y1 };
+        obn[no++] = four;
+    }
+    double v = 0.0;
+    for (int i = 0; i < sc->n_uav; i++)
+        v += sc->uav[i].vmax;
+    struct vigil_poly_cfg cfg = {
+        .area = area, .n_area = (uint16_t)na, .obst = ob, .obst_n = obn,
+        .n_obst = (uint16_t)no, .z = sc->z, .theta = sc->theta, .a_max = sc->a_max,
+        .overlap = sc->overlap, .clearance = sc->clearance,
+        .speed = sc->n_uav > 0 ? (float)(v / sc->n_uav) : 1.0f, .turn_s = 2.0f,
+    };
+    struct vigil_poly_ws *ws = malloc(sizeof *ws);
+    struct vigil_path *local = malloc(sizeof *local);
+    struct vigil_pt *pts = malloc(sizeof(struct vigil_pt) * VIGIL_PATH_MAX_PTS);
+    int rc = VIGIL_ERR_LIMIT;
+    snprintf(why, whycap, "out of memory");
+    if (ws && local && pts) {
+        struct vigil_poly_stats st;
+        rc = vigil_poly_plan(&cfg, ws, local, &st);
+        if (rc != 0) {
+            snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_poly_why(ws));
+        } else {
+            for (uint16_t i = 0; i < local->n; i++)
+                pts[i] = (struct vigil_pt){ st.origin_x + local->pt[i].x,
+                                            st.origin_y + local->pt[i].y };
+            rc = vigil_path_init(path, pts, local->n);
+            snprintf(why, whycap, "%s", rc ? vigil_strerror(rc) : "ok");
+            *q = st.q;
+        }
+    }
+    free(ws);
+    free(local);
+    free(pts);
+    return rc;
+}
+
+int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
+                      char *why, size_t whycap)
+{
+    *q = 1.0f;
+    snprintf(why, whycap, "ok");
+    if (sc->mission == 2) { /* grid search: no path */
+        vigil_path_clear(path);
+        return 0;
+    }
+    if (sc->path_src == SIM_PATH_INLINE) {
+        struct vigil_pt pts[SIM_MAX_POINTS];
+        for (int i = 0; i < sc->n_pts; i++)
+            pts[i] = (struct vigil_pt){ sc->pts[i][0], sc->pts[i][1] };
+        int rc = vigil_path_init(path, pts, (uint16_t)sc->n_pts);
+        if (rc != 0)
+            snprintf(why, whycap, "%s", rc == VIGIL_ERR_INVAL ? "the path has zero length"
+                                                              : vigil_strerror(rc));
+        return rc;
+    }
+    if (sim_scenario_is_poly(sc))
+        return sim_poly_path(sc, path, q, why, whycap);
+    struct vigil_plan_ws *ws = malloc(sizeof *ws);
+    if (!ws) {
+        snprintf(why, whycap, "out of memory");
+        return VIGIL_ERR_LIMIT;
+    }
+    struct vigil_rect ob[SIM_MAX_OBST];
+    for (int i = 0; i < sc->n_obst; i++)
+        ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
+                                     sc->obst[i].y1 };
+    struct vigil_plan_cfg pc = {
+        .area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 },
+        .obst = ob,
+        .n_obst = (uint16_t)sc->n_obst,
+        .z = sc->z,
+        .theta = sc->theta,
+        .a_max = sc->a_max,
+        .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
+        .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
+                                                             : VIGIL_PLAN_AREA),
+        .overlap = sc->overlap,
+        .clearance = sc->clearance,
+    };
+    struct vigil_plan_stats st;
+    int rc = vigil_plan(&pc, ws, path, &st);
+    if (rc != 0)
+        snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_plan_why(ws));
+    else
+        *q = st.q;
+    free(ws);
+    return rc;
+}
+
+void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
+                           double duration, int with_log, struct sim_estimate *e)
+{
+    double dur = duration > 0 ? duration : sc->duration;
+    double ticks = floor(dur * 1000.0 / sc->tick_ms + 0.5);
+    double st = floor(sc->sample * 1000.0 / sc->tick_ms + 0.5);
+    if (st < 1.0)
+        st = 1.0;
+    double n = (double)sc->n_uav, sumv = 0.0;
+    for (int i = 0; i < sc->n_uav; i++)
+        sumv += sc->uav[i].vmax;
+    memset(e, 0, sizeof *e);
+    e->samples = floor(ticks / st);
+    e->ram = e->samples * SIM_SAMPLE_BYTES;
+    e->tracks = e->samples * n * SIM_TRACK_BYTES;
+    /* idleness.csv: one line per node passed, nodes every c(z) >= 0.1 m */
+    double cz = vigil_plan_radius(sc->z, sc->theta, sc->a_max);
+    if (sc->mission != 2 && vigil_path_length(path) > 0.0f)
+        e->idle = dur * sumv / (cz > 0.1 ? cz : 0.1) * SIM_IDLE_BYTES;
+    if (with_log) {
+        /* one pose per UAV and sample, at most a beacon and an info frame
+         * per period and UAV */
+        double fps = 1000.0 / sc->beacon_ms + 1000.0 / sc->info_ms;
+        e->log = e->samples * n * SIM_LOG_POSE_BYTES + dur * n * fps * SIM_LOG_FRAME_BYTES;
+    }
+}
