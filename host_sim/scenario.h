@@ -14,7 +14,8 @@
  * is skipped; a NUL or other control byte (but tab and CR) is an error;
  * comments do not count towards the SIM_MAX_LINE limit.
  *
- * See host_sim/scenarios/urban6.ini for a commented example of every key.
+ * docs/scenario.md documents every key (unit, range, default, example);
+ * host_sim/scenarios/urban6.ini is a commented example.
  */
 #ifndef HOST_SIM_SCENARIO_H
 #define HOST_SIM_SCENARIO_H
@@ -69,8 +70,7 @@ struct sim_uav {
                         event in time order is a join) */
     int line;        /* line of its [uav] header */
     int line_start, line_s, line_z, line_join; /* lines of those keys, 0 if absent */
-    /* responding (issue 13, host_sim/respond.h) */
-    int respond;     /* 1: VIGIL_CAP_RESPOND */
+    int respond;     /* 1: a responder, VIGIL_CAP_RESPOND (respond.h) */
     int line_respond;
 };
 
@@ -101,7 +101,7 @@ struct sim_radio {
     float replay;    /* probability a replayed frame follows a delivery */
     int use_key;     /* 1: team key (MAC) in every frame */
     uint8_t key[16];
-    /* -- radio models (radio.h): all off is the disk of eq. (6) -- */
+    /* the radio models (radio.h): all off is the disk of eq. (6) */
     int model;       /* 0 disk, 1 pathloss */
     int occlusion;   /* 1: buildings block (disk) / attenuate (pathloss) */
     float tx_dbm, l0_db, exponent, sigma_db, noise_dbm, sens_dbm, max_range, wall_db, tau_s;
@@ -148,18 +148,16 @@ struct sim_scenario {
     float z, theta, a_max;
     int path_src;            /* enum sim_path_src */
     int plan_method;         /* 0 paper, 1 merged */
-    /* -- plan: [area] overlap, clearance (vigil_plan_cfg; 0 = none) */
-    float overlap;           /* lateral image overlap, [0, 0.9] */
-    float clearance;         /* vehicle radius + margin, m */
-    /* -- end plan */
+    float overlap;           /* lateral image overlap, [0, 0.9]; 0: none */
+    float clearance;         /* vehicle radius + margin, m; 0: none */
     float pts[SIM_MAX_POINTS][2];
     int n_pts;
     float idle_cell;         /* area idleness grid cell, m */
 
     int division;            /* 0 paper, 1 fast */
     int beacon_ms, info_ms, contact_ms;
-    /* responding (issue 13): [agent] dwell (s) and lease (s, 0: the core's
-     * VIGIL_CLAIM_LEASE_MS) of every responder */
+    /* [agent] dwell (s) and lease (s, 0: the core's VIGIL_CLAIM_LEASE_MS)
+     * of every responder */
     double dwell, lease;
 
     struct sim_radio radio;
@@ -173,17 +171,16 @@ struct sim_scenario {
     int n_ev;
     struct sim_grid grid;
 
-    /* ---- polygon areas (poly): [area] area_poly / obstacle_poly -------- */
+    /* polygon areas: [area] area_poly / obstacle_poly */
     float apoly[VIGIL_POLY_MAX_VERTS][2]; /* the area, when area_poly is set */
     int n_apoly, line_apoly;
     float opoly[VIGIL_POLY_MAX_TOTAL][2];  /* obstacle polygons, one after the other */
     int opoly_n[VIGIL_POLY_MAX_OBST];
     int n_opoly, n_opoly_pts, line_opoly;
 
-    /* -- [output]: optional products of a run (output.h) */
+    /* [output]: optional products of a run (output.h) */
     int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
-    /* -- end [output] */
-    /* -- sweep: a generated team ([team] section) */
+    /* [team]: a generated team */
     struct sim_team {
         int present;         /* 1: the UAVs come from [team], not [uav] blocks */
         int line;            /* line of the [team] header (or of its first --set) */
@@ -192,7 +189,6 @@ struct sim_scenario {
         int speeds;          /* 0 even (v_i = vmin + (vmax - vmin) i / (n - 1)), 1 random */
         int spread;          /* 0 even (s_i = i L / n), 1 random, uniform on [0, L) */
     } team;
-    /* -- end sweep */
 };
 
 /* Parse `text` (len bytes) as if read from file `name`. Returns 0, or -1
@@ -268,8 +264,7 @@ struct sim_estimate {
 void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
                            double duration, int with_log, struct sim_estimate *e);
 
-/* -- sweep: command-line overrides
- * sim_scenario_load with overrides "section.key=value" (or "uav.ID.key=value"
+/* sim_scenario_load with overrides "section.key=value" (or "uav.ID.key=value"
  * for the [uav] block of UAV ID) applied after the file and before the
  * cross-field checks, through the same key parsers: a value the file would
  * refuse is refused with "FILE: --set ARG: [section] key: message". Sections
@@ -278,7 +273,6 @@ void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_pat
  * sim_scenario_load. */
 int sim_scenario_load_set(struct sim_scenario *sc, const char *path,
                           const char *const *sets, int nsets, char *err, size_t errcap);
-/* -- end sweep */
 
 /* Index of UAV `id` in sc->uav, or -1. */
 int sim_scenario_slot(const struct sim_scenario *sc, int id);

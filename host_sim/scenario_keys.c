@@ -510,11 +510,11 @@ const struct scn_key scn_keys[] = {
       "convergence: segment error below this fraction of L / N",
       .off = SC(converge_eps) },
     { K(SEC_METRICS, "converge_hold", KT_FLOAT, "s", 0, 1e6, "60", "60")
-      "convergence: ... for this long",
+      "convergence: the error stays below converge_eps this long",
       .off = SC(converge_hold) },
 
     { K(SEC_OUTPUT, "gif", KT_INT, "-", 0, 1, "1", "0")
-      "1: draw swarm.gif after the run",
+      "1: the run's figures include swarm.gif",
       .off = SC(gif) },
 
     { K(SEC_UAV, "id", KT_INT, "-", 1, 65534, "(required)", "1")

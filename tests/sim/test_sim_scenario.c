@@ -1,10 +1,15 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* Tests for host_sim/scenario.c: a full scenario parses; every error names
- * file, line and field; a failed parse leaves the output untouched. */
+/* Tests for the scenario parser (host_sim/scenario*.c): a full scenario
+ * parses; every error names file, line and field; a failed parse leaves the
+ * output untouched; docs/scenario.md documents exactly the keys of the key
+ * table, with its defaults and examples.
+ *
+ * `test_sim_scenario --keys-md` prints the key tables of docs/scenario.md. */
 #include "vt.h"
 #include <dirent.h>
 #include <stdio.h>
 #include "scenario.h"
+#include "scenario_int.h"
 #include "sim_agent.h"
 #include "vigil/rng.h"
 
@@ -109,10 +114,9 @@ static void mutations_never_crash(void **state)
 }
 
 /* Every tests/fixtures/scenarios/bad/NAME.ini names, on its line "; expect: MSG",
- * the exact message it must be refused with; its first line says what the
- * code before the fix did with it (crash, hang, silent acceptance, a
- * run-time error without a line, or another message): each of those fails
- * this test. Run from the top of the tree, as make does. */
+ * the exact message it must be refused with; a crash, a hang, an
+ * acceptance or another message fails this test. Run from the top of the
+ * tree, as make does. */
 static void bad_files_give_their_exact_message(void **state)
 {
     (void)state;
@@ -148,8 +152,8 @@ static void bad_files_give_their_exact_message(void **state)
     assert_true(n >= 30);
 }
 
-/* tests/fixtures/scenarios/good/: a UTF-8 BOM, a 600-character comment line (both
- * refused before the fix), CRLF endings and a map file all parse. */
+/* tests/fixtures/scenarios/good/: a UTF-8 BOM, a 600-character comment
+ * line, CRLF endings and a map file all parse. */
 static void good_files_parse(void **state)
 {
     (void)state;
@@ -171,8 +175,7 @@ static void good_files_parse(void **state)
 }
 
 /* Numbers: the pi syntax yields finite values only, every list is range
- * checked, integers have no trailing garbage. Each line here was accepted
- * (or crashed) before the fix. */
+ * checked, integers have no trailing garbage. */
 static void numbers_are_finite_and_in_range(void **state)
 {
     (void)state;
@@ -259,8 +262,196 @@ static void estimate_counts_samples_and_lines(void **state)
     assert_true(e.log > SIM_MAX_OUTPUT_BYTES);
 }
 
-int main(void)
+
+/* ---- the key table and docs/scenario.md ---------------------------------- */
+
+/* One row of docs/scenario.md for key k (no newline). */
+static void key_row(const struct scn_key *k, char *out, size_t cap)
 {
+    char value[160] = "", range[64] = "-";
+    switch (k->type) {
+    case KT_REAL:
+    case KT_FLOAT: snprintf(value, sizeof value, "number"); break;
+    case KT_INT: snprintf(value, sizeof value, "integer"); break;
+    case KT_CHOICE:
+        for (int i = 0; i < k->n_choices; i++)
+            snprintf(value + strlen(value), sizeof value - strlen(value), "%s`%s`",
+                     i ? ", " : "", k->choices[i]);
+        break;
+    default: snprintf(value, sizeof value, "%s", k->form ? k->form : "text"); break;
+    }
+    if (k->lo < k->hi)
+        snprintf(range, sizeof range, "%g .. %g", k->lo, k->hi);
+    snprintf(out, cap, "| `%s` | %s | %s | %s | %s | `%s = %s` | %s |", k->name, value,
+             k->unit, range, k->def, k->name, k->example, k->help);
+}
+
+static const char key_head[] = "| Key | Value | Unit | Range | Default | Example | Meaning |\n"
+                               "|-----|-------|------|-------|---------|---------|---------|\n";
+
+/* The tables of docs/scenario.md, one per section under "## [name]". */
+static void print_keys_md(FILE *f)
+{
+    for (int sec = 1; sec < SEC_COUNT; sec++) {
+        fprintf(f, "## [%s]\n\n%s", scn_sec_names[sec], key_head);
+        for (int i = 0; i < scn_n_keys; i++)
+            if (scn_keys[i].sec == sec) {
+                char row[1024];
+                key_row(&scn_keys[i], row, sizeof row);
+                fprintf(f, "%s\n", row);
+            }
+        fprintf(f, "\n");
+    }
+}
+
+/* docs/scenario.md: a key row is a line "| `key` | ..." under a heading
+ * "## [section]" (before the next "## " heading). Every key of the table
+ * has exactly one row, in its section, equal to key_row's; every row names
+ * a key of the table. */
+static void every_key_documented_and_no_other(void **state)
+{
+    (void)state;
+    static const char doc[] = "docs/scenario.md";
+    FILE *f = fopen(doc, "rb");
+    assert_non_null(f);
+    static int rows_of[256];
+    assert_true(scn_n_keys <= 256);
+    memset(rows_of, 0, sizeof rows_of);
+    char line[2048];
+    int sec = -1, n = 0, bad = 0; /* -1: not under a section heading */
+    while (fgets(line, sizeof line, f)) {
+        n++;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (strncmp(line, "## [", 4) == 0) {
+            char *e = strchr(line + 4, ']');
+            sec = SEC_NONE;
+            for (int i = 1; e && i < SEC_COUNT; i++)
+                if ((size_t)(e - line - 4) == strlen(scn_sec_names[i]) &&
+                    strncmp(line + 4, scn_sec_names[i], (size_t)(e - line - 4)) == 0)
+                    sec = i;
+            if (sec == SEC_NONE) {
+                print_error("%s:%d: heading '%s' names no section of the parser\n", doc, n,
+                            line);
+                bad++;
+            }
+            continue;
+        }
+        if (strncmp(line, "## ", 3) == 0)
+            sec = -1;
+        if (sec < 0 || strncmp(line, "| `", 3) != 0)
+            continue;
+        char key[128];
+        size_t len = strcspn(line + 3, "`");
+        snprintf(key, sizeof key, "%.*s", (int)len, line + 3);
+        const struct scn_key *k = sec == SEC_NONE ? NULL : scn_key_find(sec, key);
+        if (!k) {
+            print_error("%s:%d: [%s] %s: documented, but the parser knows no such key\n", doc,
+                        n, scn_sec_names[sec], key);
+            bad++;
+            continue;
+        }
+        if (rows_of[k - scn_keys]++) {
+            print_error("%s:%d: [%s] %s: documented twice\n", doc, n, scn_sec_names[sec], key);
+            bad++;
+        }
+        char want[1024];
+        key_row(k, want, sizeof want);
+        if (strcmp(line, want) != 0) {
+            print_error("%s:%d: [%s] %s: the row differs from the key table "
+                        "(test_sim_scenario --keys-md prints it)\n  doc:   %s\n  table: %s\n",
+                        doc, n, scn_sec_names[sec], key, line, want);
+            bad++;
+        }
+    }
+    fclose(f);
+    for (int i = 0; i < scn_n_keys; i++) {
+        const struct scn_key *k = &scn_keys[i];
+        if (!rows_of[i]) {
+            print_error("%s: [%s] %s: a key of the parser that the document does not "
+                        "describe\n", doc, scn_sec_names[k->sec], k->name);
+            bad++;
+        }
+        if (strchr(k->help, '|') || strchr(k->def, '|') || strchr(k->example, '|') ||
+            (k->form && strchr(k->form, '|'))) {
+            print_error("[%s] %s: '|' would split its table row\n", scn_sec_names[k->sec],
+                        k->name);
+            bad++;
+        }
+    }
+    if (bad)
+        fail_msg("%d key(s) of the parser and docs/scenario.md disagree", bad);
+}
+
+/* The defaults the table documents are the parser's: for the sections
+ * that appear once, a numeric default or a choice equals the field ([team]
+ * gets its defaults with its first key). */
+static void key_defaults_are_the_parsers(void **state)
+{
+    (void)state;
+    static struct sim_scenario d;
+    scn_defaults(&d, "t.ini");
+    struct pctx c = { .sc = &d, .file = "t.ini", .line = 1, .sec = SEC_TEAM, .key = "speeds",
+                      .err = err, .errcap = sizeof err };
+    assert_int_equal(scn_key_set(&c, SEC_TEAM, "speeds", "even"), 0);
+    int checked = 0;
+    for (int i = 0; i < scn_n_keys; i++) {
+        const struct scn_key *k = &scn_keys[i];
+        if (k->sec == SEC_UAV || k->sec == SEC_EVENT)
+            continue;
+        const char *base = k->sec == SEC_RADIO  ? (const char *)&d.radio
+                           : k->sec == SEC_GRID ? (const char *)&d.grid
+                           : k->sec == SEC_TEAM ? (const char *)&d.team
+                                                : (const char *)&d;
+        const void *field = base + k->off;
+        double x;
+        if (k->type == KT_CHOICE) {
+            int idx = *(const int *)field - k->base;
+            assert_true(idx >= 0 && idx < k->n_choices);
+            if (strcmp(k->def, k->choices[idx]) != 0)
+                fail_msg("[%s] %s: documented default '%s', the parser's '%s'",
+                         scn_sec_names[k->sec], k->name, k->def, k->choices[idx]);
+        } else if (k->type != KT_CUSTOM && scn_parse_num(k->def, &x) == 0) {
+            double got = k->type == KT_REAL    ? *(const double *)field
+                         : k->type == KT_FLOAT ? (double)*(const float *)field
+                                               : (double)*(const int *)field;
+            double want = k->type == KT_FLOAT ? (double)(float)x : x;
+            if (got != want)
+                fail_msg("[%s] %s: documented default %s, the parser's %g",
+                         scn_sec_names[k->sec], k->name, k->def, got);
+        } else {
+            continue;
+        }
+        checked++;
+    }
+    assert_true(checked >= 40);
+}
+
+/* Every documented example is a value its key accepts. */
+static void key_examples_parse(void **state)
+{
+    (void)state;
+    static struct sim_scenario s;
+    for (int i = 0; i < scn_n_keys; i++) {
+        const struct scn_key *k = &scn_keys[i];
+        scn_defaults(&s, "t.ini");
+        s.uav[0] = (struct sim_uav){ .s = -1.0f, .line = 1 };
+        s.n_uav = 1;
+        s.ev[0] = (struct sim_event){ .line = 1 };
+        s.n_ev = 1;
+        struct pctx c = { .sc = &s, .file = "t.ini", .line = 2, .sec = k->sec, .key = k->name,
+                          .err = err, .errcap = sizeof err };
+        if (scn_key_set(&c, k->sec, k->name, k->example) != 0)
+            fail_msg("[%s] %s: its example '%s' is refused: %s", scn_sec_names[k->sec],
+                     k->name, k->example, err);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 2 && strcmp(argv[1], "--keys-md") == 0) {
+        print_keys_md(stdout);
+        return 0;
+    }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(good_scenario),
         cmocka_unit_test(errors_name_file_line_field),
@@ -270,6 +461,9 @@ int main(void)
         cmocka_unit_test(numbers_are_finite_and_in_range),
         cmocka_unit_test(accepted_scenarios_initialise_every_agent),
         cmocka_unit_test(estimate_counts_samples_and_lines),
+        cmocka_unit_test(every_key_documented_and_no_other),
+        cmocka_unit_test(key_defaults_are_the_parsers),
+        cmocka_unit_test(key_examples_parse),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
