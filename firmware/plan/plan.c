@@ -13,18 +13,6 @@
 
 /* ---- public helpers ---------------------------------------------------------- */
 
-float vigil_plan_radius(float z, float theta, float a_max)
-{
-    if (!isfinite(z) || !isfinite(theta) || !isfinite(a_max)) {
-        return 0.0f;
-    }
-    if (z < 0.0f || z > a_max || !(theta > 0.0f) || !(theta < HALF_PI)) {
-        return 0.0f;
-    }
-    float c = z * tanf(theta);
-    return isfinite(c) ? c : 0.0f;
-}
-
 float vigil_plan_lopt(float a_free, float c)
 {
     return c > 0.0f ? a_free / (2.0f * c) : 0.0f;

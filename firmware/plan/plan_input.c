@@ -12,6 +12,20 @@
 
 /* ---- input ------------------------------------------------------------------- */
 
+/* The sensing radius c = z tan(theta) of eq. 3: the input checks and the
+ * planner's lane spacing both start from it. */
+float vigil_plan_radius(float z, float theta, float a_max)
+{
+    if (!isfinite(z) || !isfinite(theta) || !isfinite(a_max)) {
+        return 0.0f;
+    }
+    if (z < 0.0f || z > a_max || !(theta > 0.0f) || !(theta < HALF_PI)) {
+        return 0.0f;
+    }
+    float c = z * tanf(theta);
+    return isfinite(c) ? c : 0.0f;
+}
+
 static bool rect_finite(const struct vigil_rect *r)
 {
     return isfinite(r->x0) && isfinite(r->y0) && isfinite(r->x1) &&
