@@ -31,7 +31,7 @@ int sim_scenario_parse(struct sim_scenario *out, const char *name,
         return scn_fail(&c, "out of memory");
     c.sc = sc;
     scn_defaults(sc, name);
-    int rc = scn_parse_text(&c, text, len);
+    int rc = scn_parse_text(&c, text, len, scn_key_set);
     if (rc == 0)
         rc = scn_finish(&c);
     if (rc == 0)
@@ -160,7 +160,7 @@ int sim_scenario_load_set(struct sim_scenario *out, const char *path,
         snprintf(err, errcap, "%s: larger than %d bytes", path, SIM_MAX_FILE - 1);
     else if (n == -3)
         snprintf(err, errcap, "%s: not a regular file", path);
-    else if (scn_defaults(sc, path), scn_parse_text(&c, buf, (size_t)n) == 0) {
+    else if (scn_defaults(sc, path), scn_parse_text(&c, buf, (size_t)n, scn_key_set) == 0) {
         int last = c.line;
         rc = 0;
         for (int k = 0; k < nsets && rc == 0; k++)

@@ -65,9 +65,13 @@ int scn_choice(struct pctx *c, const char *v, const char *const *names, int n, i
  * (NUL-terminated). Returns its length, -1 (errno) if it cannot be read,
  * -2 if too large, -3 if not a regular file. */
 long scn_read_file(const char *path, char *buf, size_t cap);
-/* The lines of text into c->sc (already set to its defaults); on success
- * *c is left at the last line. */
-int scn_parse_text(struct pctx *c, const char *text, size_t len);
+/* What a key = value line becomes: the lexer finds sections and lines, and
+ * hands each key to this (scn_key_set: the key table), so that the lexer
+ * knows no key. 0 or -1 (c->err holds the message). */
+typedef int (*scn_key_fn)(struct pctx *c, int sec, const char *key, const char *value);
+/* The lines of text into c->sc (already set to its defaults), each key
+ * through on_key; on success *c is left at the last line. */
+int scn_parse_text(struct pctx *c, const char *text, size_t len, scn_key_fn on_key);
 
 /* ---- scenario_keys.c ----------------------------------------------------- */
 

@@ -238,7 +238,7 @@ long scn_read_file(const char *path, char *buf, size_t cap)
 /* Line by line: a line ends at LF (a CR before it is white space), a
  * comment runs from ';' or '#' to the end of the line, a section header
  * opens a block, any other non-blank line is key = value. */
-int scn_parse_text(struct pctx *pc, const char *text, size_t len)
+int scn_parse_text(struct pctx *pc, const char *text, size_t len, scn_key_fn on_key)
 {
     struct pctx c = *pc;
     struct sim_scenario *sc = c.sc;
@@ -312,7 +312,7 @@ int scn_parse_text(struct pctx *pc, const char *text, size_t len)
             return scn_fail(&c, "key outside any section");
         if (*v == '\0')
             return scn_fail(&c, "empty value");
-        if (scn_key_set(&c, c.sec, k, v) != 0)
+        if (on_key(&c, c.sec, k, v) != 0)
             return -1;
     }
     *pc = c;
