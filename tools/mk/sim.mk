@@ -83,8 +83,9 @@ sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): sum
 	@tools/plot/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
 test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
-test-sim: $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
-	@fail=0; for t in $(SIM_UNIT_TESTS); do \
+test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
+	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
+	for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \
 	for t in tests/sim/test_*.sh; do \
 	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \

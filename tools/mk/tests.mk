@@ -16,11 +16,11 @@ test_sim_metrics_EXTRA := host_sim/metrics.c
 test_sim_metrics_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
-EXTRA_PHONY += test test-host check-core check-spdx
+EXTRA_PHONY += test test-host check-core check-spdx check-cycles
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles $(HOST_TESTS)
 	@fail=0; for t in $(HOST_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
@@ -32,6 +32,9 @@ check-core: ## the core's sources: libc only, no heap, no stdio, no double
 
 check-spdx: ## every tracked source carries its SPDX licence line
 	@tools/scripts/check-spdx.sh
+
+check-cycles: $(HOST_OBJ) ## no two files of the core call into each other (make test-sim checks the harness)
+	@tools/scripts/check-cycles.sh core $(HOST_OBJ)
 
 # Host objects of tests, tools and their extra sources.
 $(BUILD)/host/obj/%.o: %.c | deps-host
