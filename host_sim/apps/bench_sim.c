@@ -49,7 +49,7 @@
  * the segment-building tests per UAV-tick. Target (exit 1 on a miss):
  * path loss + occlusion within 2x the disk's process CPU time per
  * UAV-tick (median window ratio). Instruction counts, which load does not
- * move, for the README: valgrind --tool=callgrind
+ * move, for docs/measurements.md: valgrind --tool=callgrind
  * --toggle-collect=world_tick bench-sim --only 1000 --no-raw --quick
  * --no-check --plain --model K, less the run with --model 0.
  *

@@ -208,8 +208,8 @@ static void random_layouts(void **state)
     }
     print_message("random layouts: %u planned, %u infeasible, merged better on %u\n", ok,
                   infeasible, better);
-    /* The README's figures: 177 of the 200 layouts have a connected free
-     * space (a property of the generator, checked against the flood fill
+    /* As docs/measurements.md says: 177 of the 200 layouts have a connected
+     * free space (a property of the generator, checked against the flood fill
      * above), and the merged plan is strictly better on every one of them. */
     assert_int_equal(ok, 177u);
     assert_int_equal(better, ok);

@@ -66,8 +66,8 @@ static int load_text(struct map *m, const char *name, const char *text, size_t l
                            m->blocked, msg, sizeof msg);
     if (rc != 0) {
         snprintf(why, cap, "%s%s", msg,
-                 rc == VIGIL_ERR_LIMIT ? " (raise the grid limits: see README, 'Raising"
-                                         " the limits')" : "");
+                 rc == VIGIL_ERR_LIMIT ? " (raise the grid limits: see docs/integration.md,"
+                                         " 'Limits')" : "");
         return -1;
     }
     if (pgopt_check(m->w, m->h, m->blocked, msg, sizeof msg) != 0) {
@@ -627,7 +627,7 @@ int main(int argc, char **argv)
         }
     }
     printf("bench-grid: Nattero et al., Tables I and II, maps, radio range\n");
-    printf("PG* uses p_ij from tools/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
+    printf("PG* uses p_ij from tools/baselines/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
     static const char *lay[] = {"m0-4-4", "m1-4-4", "m0-6-6", "m1-6-6", "m2-6-6", "m3-6-6",
                                 "m1-8-8"};
     for (int i = 0; i < 7; i++) {

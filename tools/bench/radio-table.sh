@@ -1,8 +1,8 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # tools/bench/radio-table.sh - what the radio models change: urban6 and grid12
-# under each model against the disk, over SEEDS seeds, as the README's
-# "Radio models" table (markdown on stdout).
+# under each model against the disk, over SEEDS seeds: the `make
+# radio-table` table of docs/measurements.md (markdown on stdout).
 #
 #   tools/bench/radio-table.sh [BUILD_DIR] [SEEDS]     (make radio-table)
 #

@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # tools/scripts/check-rebuild.sh - a build with other limits must
-# really rebuild. Builds tools/limits_probe (header limits vs what the linked
+# really rebuild. Builds tools/bench/limits_probe (header limits vs what the linked
 # library accepts) in its own build directory three times: default limits,
 # 64 x 64, then the default again; each time the probe must report the
 # limits asked for and a library that agrees (stale objects would not).

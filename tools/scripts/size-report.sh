@@ -1,10 +1,10 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # make size: footprint of the core on Cortex-M4 (arm-none-eabi, -Os).
-#   tools/scripts/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR]]
+#   tools/scripts/size-report.sh LIB OBJDIR SIZEOF_OBJ [SIZEOF_OBJ_16x16 [PATROL_ONLY_DIR [IMAGE]]]
 # Prints .text/.data/.bss per module, the largest stack frames, the size of
 # each public state struct, and fails if the library references the heap
-# or stdio. With VIGIL_PLAN_IMAGES (link maps, set by tools/mk/poly.mk) it
+# or stdio. With VIGIL_PLAN_IMAGES (link maps, set by tools/mk/size.mk) it
 # also sums the planner's flash in linked images and holds its budget.
 set -eu
 lib=$1 objdir=$2 szobj=$3 szobj16=${4:-} patrol_only=${5:-} image=${6:-}

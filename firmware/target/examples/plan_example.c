@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * The planner in a minimal linked image, for `make size` (tools/mk/poly.mk):
+ * The planner in a minimal linked image, for `make size` (tools/mk/size.mk):
  * a flight firmware that plans its own coverage path on board. Built three
  * ways, linked with --gc-sections against libvigil (nano newlib, no
  * semihosting), so that only what each shape really calls is kept:
