@@ -47,8 +47,7 @@ endif()
 
 # The core: every .c under firmware/ except firmware/target/ (the list
 # firmware/vigil.mk gives a make-based firmware).
-file(GLOB VIGIL_SOURCES CONFIGURE_DEPENDS
-     "${PROJECT_SOURCE_DIR}/firmware/*.c" "${PROJECT_SOURCE_DIR}/firmware/*/*.c")
+file(GLOB_RECURSE VIGIL_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/firmware/*.c")
 list(FILTER VIGIL_SOURCES EXCLUDE REGEX "/firmware/target/")
 list(SORT VIGIL_SOURCES)
 

@@ -29,7 +29,7 @@ VIGIL_DIR ?= $(patsubst %/,%,$(dir $(VIGIL_MK_DIR_)))
 VIGIL_PRE_ := $(if $(filter .,$(VIGIL_DIR)),,$(VIGIL_DIR)/)
 
 VIGIL_SRC := $(sort $(filter-out $(VIGIL_PRE_)firmware/target/%, \
-  $(wildcard $(VIGIL_PRE_)firmware/*.c $(VIGIL_PRE_)firmware/*/*.c)))
+  $(shell find $(VIGIL_PRE_)firmware -name '*.c')))
 VIGIL_INC := $(VIGIL_PRE_)include
 VIGIL_CPPFLAGS := -I$(VIGIL_INC)
 VIGIL_CFLAGS := -std=c99 -ffp-contract=off -fno-math-errno
