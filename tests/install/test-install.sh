@@ -45,6 +45,31 @@ qemu() {
   timeout "$QEMU_TIMEOUT" $QEMU_RUN -kernel "$1" < /dev/null > "$2" 2>&1
 }
 
+echo "make install refuses what it could not install faithfully"
+# refused expect ARGS...: make install ARGS fails, says expect, writes nothing
+refused() {
+  want=$1; shift
+  # (its own build folder: other EXTRA_CFLAGS would mark the main build stale)
+  if $MAKE --no-print-directory install BUILD="$T/refused-build" DESTDIR="$T/refused" "$@" \
+      > "$T/refused.log" 2>&1; then
+    bad "make install $*: accepted"
+  elif ! grep -q "$want" "$T/refused.log"; then
+    bad "make install $*: refused without '$want':"; sed 's/^/    /' "$T/refused.log"
+  elif [ -e "$T/refused" ]; then bad "make install $*: refused, but wrote into DESTDIR"
+  else ok "make install $*: $(grep -m 1 "$want" "$T/refused.log" | cut -c1-90)"; fi
+}
+refused "is not an absolute path" PREFIX=relative/prefix
+refused "may not hold white space" "PREFIX=/opt/my vigil"
+refused "as -DVIGIL_NAME=VALUE words only" "EXTRA_CFLAGS=-D VIGIL_GRID_MAX_W=64"
+refused "as -DVIGIL_NAME=VALUE words only" "EXTRA_CFLAGS=-include my_limits.h"
+# a float limit away from its default cannot be pinned: its header is refused
+if $MAKE --no-print-directory BUILD="$T/float" EXTRA_CFLAGS="-DVIGIL_BEACON_TOL_ABS=2e-3f" \
+    "$T/float/install/include/vigil/limits_installed.h" > "$T/float.log" 2>&1; then
+  bad "a library with VIGIL_BEACON_TOL_ABS=2e-3f was pinned"
+elif grep -q "a float limit cannot be pinned" "$T/float.log"; then
+  ok "VIGIL_BEACON_TOL_ABS=2e-3f: not pinned, the install refused"
+else bad "float limit: refused without saying why:"; sed 's/^/    /' "$T/float.log"; fi
+
 echo "make install DESTDIR=$DESTDIR PREFIX=$PREFIX"
 run "make install" "$T/install.log" $MAKE --no-print-directory install DESTDIR="$DESTDIR" PREFIX="$PREFIX" ||
   { finish; exit 1; }
@@ -75,9 +100,9 @@ sed -n 's/^f //p' "$man" | sort > "$T/listed"
 cmp -s "$T/found" "$T/listed" && ok "the manifest lists every installed file ($(wc -l < "$T/listed"))" ||
   bad "installed files and manifest differ: $(diff "$T/found" "$T/listed" | tr '\n' ' ')"
 
-# 1. pkg-config, plain cc. PKG_CONFIG_SYSROOT_DIR: the package is staged
-# under DESTDIR, its .pc files name PREFIX.
-export PKG_CONFIG_LIBDIR="$ROOT/lib/pkgconfig" PKG_CONFIG_PATH="" PKG_CONFIG_SYSROOT_DIR="$DESTDIR"
+# 1. pkg-config, plain cc. The .pc files are relocatable (their prefix is
+# where they lie), so the copy staged under DESTDIR is used as it is.
+export PKG_CONFIG_LIBDIR="$ROOT/lib/pkgconfig" PKG_CONFIG_PATH=""
 echo "1. pkg-config + $CC"
 mkdir -p "$T/pkgconfig"
 v=$($PKG_CONFIG --modversion vigil 2>&1)
@@ -91,7 +116,8 @@ if run "cc $flags" "$T/pkgconfig/build.log" \
 fi
 
 echo "   another limit than the installed library's"
-w=$(sed -n 's/.*(VIGIL_GRID_MAX_W) != (\([0-9]*\)).*/\1/p' "$ROOT/include/vigil/limits_installed.h")
+w=$(sed -n 's/.*(VIGIL_GRID_MAX_W) != (\([0-9]*\)).*/\1/p' "$ROOT/include/vigil/limits_installed.h" | head -1)
+[ -n "$w" ] || bad "limits_installed.h pins no value of VIGIL_GRID_MAX_W"
 other=64; [ "$w" = 64 ] && other=48
 # shellcheck disable=SC2086
 # (after the package's flags, which carry the library's value if it is not
@@ -164,6 +190,15 @@ if run "cmake (root)" "$T/cmake-core.configure.log" $CMAKE -S . -B "$T/cmake-cor
   cmp -s "$ROOT/include/vigil/limits_installed.h" "$T/cmake-root/include/vigil/limits_installed.h" ||
     diff="$diff limits_installed.h"
   [ -z "$diff" ] && ok "headers and pinned limits identical to make install's" || bad "differ:$diff"
+  # the CMake install's own vigil.pc, used where it was installed
+  # shellcheck disable=SC2086
+  if run "cc against the CMake install's vigil.pc" "$T/cmake-root.build.log" \
+      $CC -std=c99 -Wall -Wextra -Werror tests/install/consumer.c \
+      $(PKG_CONFIG_LIBDIR="$T/cmake-root/lib/pkgconfig" $PKG_CONFIG --cflags --libs vigil) \
+      -o "$T/cmake-root-consumer"; then
+    "$T/cmake-root-consumer" > "$T/cmake-root.out" 2>&1
+    consumer_ok "$CC with the CMake install's vigil.pc (cmake --install --prefix)" "$T/cmake-root.out"
+  fi
 fi
 
 echo "make uninstall"

@@ -47,7 +47,18 @@ INST_FILES := \
   755:$(INST_SWEEP):bin/vigil-sweep
 
 ARM_PC_FLAGS := $(ARM_ARCH)
-EXTRA_PHONY += install uninstall test-install install-files deps-install
+EXTRA_PHONY += install uninstall test-install install-files install-check deps-install
+
+# Refused before anything is built or written: a prefix the package files
+# could not name (relative, or with white space), and limits given in a
+# form the pinning does not read (it reads -DVIGIL_NAME=VALUE words only,
+# so "-D NAME", -U, -include or -imacros could change a limit unpinned).
+INST_BAD_FLAGS := $(sort $(filter -D -U -U% -include -imacros,$(EXTRA_CFLAGS)) \
+  $(filter -D%,$(filter-out -DVIGIL_%,$(EXTRA_CFLAGS))))
+install-check:
+	@case "$(PREFIX)" in /*) ;; *) echo "make install: PREFIX '$(PREFIX)' is not an absolute path" >&2; exit 2 ;; esac
+	@case "$(DESTDIR)$(PREFIX)" in *[[:space:]]*) echo "make install: DESTDIR and PREFIX may not hold white space ('$(DESTDIR)$(PREFIX)')" >&2; exit 2 ;; esac
+	@$(if $(INST_BAD_FLAGS),echo "make install: EXTRA_CFLAGS may give limits as -DVIGIL_NAME=VALUE words only (not '$(INST_BAD_FLAGS)')" >&2; exit 2,:)
 
 deps-install:
 	@$(BOOTSTRAP) install
@@ -90,13 +101,13 @@ $(INST_SWEEP): host_sim/apps/vigil-sweep include/vigil/version.h $(INST_STAMP)
 	@grep -q '^VIGIL_VERSION=$(VIGIL_VERSION)$$' $@ || { echo "$@: no version line to set" >&2; exit 1; }
 
 INST_SOURCES := $(foreach f,$(INST_FILES),$(word 2,$(subst :, ,$(f))))
-install-files: $(INST_SOURCES)
+install-files: install-check $(INST_SOURCES)
 
 install: deps-host deps-target deps-sim install-files ## headers, libvigil.a (release host build), libvigil-cortex-m4f.a, .pc files, the CMake package, the programs into DESTDIR+PREFIX (/usr/local)
 	@printf '%s\n' $(INST_FILES) > $(INST_DIR)/files.list
 	@tools/scripts/install-files.sh install "$(INST_ROOT)" $(INST_DIR)/files.list
 
-uninstall: ## remove exactly what make install wrote into DESTDIR+PREFIX (its manifest), and the folders it made
+uninstall: install-check ## remove exactly what make install wrote into DESTDIR+PREFIX (its manifest), and the folders it made
 	@tools/scripts/install-files.sh uninstall "$(INST_ROOT)"
 
 test-install: deps-install install-files ## install into a DESTDIR under build/, build and run a consumer out of tree (pkg-config; CMake config and pkg-config; Cortex-M4F via vigil.mk and CMake), uninstall

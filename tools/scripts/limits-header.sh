@@ -69,11 +69,11 @@ echo "$built" | while read -r n v; do
     fi
   else
     if [ $float = 1 ]; then
-      # defined: its integer part at least is checked (a cast of a
-      # floating constant is an integer constant expression)
-      printf '#ifndef %s\n#error "%s: define it so (the package flags do)"\n#else\n' "$n" "$msg"
-      printf 'typedef char %s_differs_from_the_installed_libvigil[((long)(%s) == (long)(%s)) ? 1 : -1];\n#endif\n' \
-        "$n" "$n" "$v"
+      # the preprocessor cannot compare floats, and a C99 header has no
+      # static assertion that can: a library with another value of a float
+      # limit cannot be pinned, so it is not installed
+      echo "limits-header.sh: $n = $v is not its default ($d): a float limit cannot be pinned in an installed library; build the core from source (firmware/vigil.mk, CMakeLists.txt) for it" >&2
+      exit 1
     else
       printf '#if !defined(%s) || (%s) != (%s)\n#error "%s: build with -D%s=%s (the package flags give it), or build the core from source"\n#endif\n' \
         "$n" "$n" "$v" "$msg" "$n" "$v"
