@@ -310,6 +310,11 @@ int32_t world_ticks(const struct world *w)
     return w->tick;
 }
 
+int32_t world_length(const struct world *w)
+{
+    return w->nticks;
+}
+
 double world_duration(const struct world *w)
 {
     return (double)w->nticks * w->sc->tick_ms / 1000.0;

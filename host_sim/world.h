@@ -81,8 +81,9 @@ void world_free(struct world *w);
 
 /* The first fatal error ("" if none). */
 const char *world_error(const struct world *w);
-/* Ticks run so far. */
+/* Ticks run so far, and ticks of the whole run. */
 int32_t world_ticks(const struct world *w);
+int32_t world_length(const struct world *w);
 /* Simulated seconds of the whole run. */
 double world_duration(const struct world *w);
 /* The radio medium (radio_describe, its counters in st). */

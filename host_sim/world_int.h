@@ -7,7 +7,8 @@
  * (world_radio.c), the agents' step (world_step.c), the LCM transport
  * (world_lcm.c), the event log (world_log.c), measurement (world_measure.c),
  * the reports (world_report.c) and the responders' record (world_respond.c).
- * Only these files and output.c read the fields.
+ * Only these files and output.c read the fields (tests/fuzz/fuzz_scenario.c
+ * holds a world by value, through the accessors of world.h only).
  */
 #ifndef HOST_SIM_WORLD_INT_H
 #define HOST_SIM_WORLD_INT_H

@@ -29,6 +29,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include "vigil/config.h"
 #include "vigil/port.h"
 
 #ifdef __cplusplus

@@ -28,10 +28,6 @@ extern "C" {
 #define VIGIL_DIV_PAPER 0u /* one-to-one division, Algorithm 2 (default) */
 #define VIGIL_DIV_FAST 1u  /* coordination variables, finite time */
 
-#ifndef VIGIL_DIV_DEFAULT
-#define VIGIL_DIV_DEFAULT VIGIL_DIV_PAPER
-#endif
-
 /* Flags of a robot's view (same bits as the beacon flags on the wire). */
 #define VIGIL_PATROL_LEAVING 1u     /* announced leave */
 #define VIGIL_PATROL_KNOWN_LEFT 2u  /* V_l, n_l are exact-derived, not guessed */

@@ -78,13 +78,13 @@ static void check_accepted(void)
     struct world_opts o = { .coop = 1, .suffix = "" };
     int rc = world_init(&w, &sc, &o);
     if (rc != 0)
-        fprintf(stderr, "world_init: %s\n", w.errmsg);
+        fprintf(stderr, "world_init: %s\n", world_error(&w));
     CHECK(rc == 0);
     if (sc.n_uav <= FUZZ_RUN_MAX_UAV)
-        for (int t = 0; t < FUZZ_TICKS && t < w.nticks; t++) {
+        for (int t = 0; t < FUZZ_TICKS && t < world_length(&w); t++) {
             rc = world_tick(&w);
             if (rc != 0)
-                fprintf(stderr, "world_tick: %s\n", w.errmsg);
+                fprintf(stderr, "world_tick: %s\n", world_error(&w));
             CHECK(rc == 0);
         }
     world_free(&w);
