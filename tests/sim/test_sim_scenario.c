@@ -21,6 +21,27 @@ static int parse(const char *text)
     return sim_scenario_parse(&sc, "t.ini", text, strlen(text), err, sizeof err);
 }
 
+/* The fixtures' expected messages and docs/scenario.md's ranges are those
+ * of the default limits (include/vigil/config.h). Built with others (make
+ * test EXTRA_CFLAGS=-DVIGIL_GRID_MAX_W=64, say), the checks that compare
+ * those texts are skipped, saying so; every other check still runs. */
+static int default_limits(void)
+{
+    return VIGIL_GRID_MAX_W == 32 && VIGIL_GRID_MAX_H == 32 && VIGIL_GRID_MAX_UAVS == 16 &&
+           VIGIL_GRID_MAX_D == 1000 && VIGIL_TEAM_MAX == 16384 && VIGIL_PATH_MAX_PTS == 512 &&
+           VIGIL_POLY_MAX_VERTS == 32 && VIGIL_POLY_MAX_OBST == 16 &&
+           VIGIL_POLY_MAX_TOTAL == 160 && VIGIL_CLAIM_LEASE_MS == 1800000;
+}
+
+static int skip_unless_default_limits(const char *what)
+{
+    if (default_limits())
+        return 0;
+    print_message("skipped: %s are written for the default limits\n", what);
+    skip();
+    return 1;
+}
+
 static void good_scenario(void **state)
 {
     (void)state;
@@ -120,6 +141,8 @@ static void mutations_never_crash(void **state)
 static void bad_files_give_their_exact_message(void **state)
 {
     (void)state;
+    if (skip_unless_default_limits("the bad files' expected messages"))
+        return;
     DIR *d = opendir("tests/fixtures/scenarios/bad");
     assert_non_null(d);
     int n = 0;
@@ -179,6 +202,8 @@ static void good_files_parse(void **state)
 static void numbers_are_finite_and_in_range(void **state)
 {
     (void)state;
+    if (skip_unless_default_limits("the expected range messages"))
+        return;
     static const struct { const char *text, *want; } cases[] = {
         { "[area]\ntheta = nanpi\n", "t.ini:2: [area] theta: 'nanpi' is not a number" },
         { "[area]\ntheta = pi/1e-320\n", "t.ini:2: [area] theta: 'pi/1e-320' is not a number" },
@@ -356,7 +381,7 @@ static void every_key_documented_and_no_other(void **state)
         }
         char want[1024];
         key_row(k, want, sizeof want);
-        if (strcmp(line, want) != 0) {
+        if (default_limits() && strcmp(line, want) != 0) {
             print_error("%s:%d: [%s] %s: the row differs from the key table "
                         "(test_sim_scenario --keys-md prints it)\n  doc:   %s\n  table: %s\n",
                         doc, n, scn_sec_names[sec], key, line, want);
@@ -380,6 +405,9 @@ static void every_key_documented_and_no_other(void **state)
     }
     if (bad)
         fail_msg("%d key(s) of the parser and docs/scenario.md disagree", bad);
+    if (!default_limits())
+        print_message("the rows' text was not compared: docs/scenario.md gives the ranges "
+                      "of the default limits\n");
 }
 
 /* The defaults the table documents are the parser's: for the sections
