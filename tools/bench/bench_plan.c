@@ -49,6 +49,7 @@
 #include "vigil/plan.h"
 #include "vigil/poly_rect.h"
 #include "plan_cases.h"
+#include "merged_record.h"
 
 #define N_RANDOM 200u
 #define BENCH_V 0.5 /* m/s, cruise speed */
@@ -309,54 +310,74 @@ static double floor_q(const char *name)
  * says how far the polygon planner is from that. */
 static struct vigil_poly_ws pws;
 static struct vigil_poly_rects prects;
+
+/* MERGED's recorded result for row k (k >= K_RANDOM: random layout
+ * k - K_RANDOM), or NULL when the record has no such row. */
+static const struct merged_rec *merged_rec_of(size_t k)
+{
+    const size_t n = sizeof merged_record / sizeof merged_record[0];
+    for (size_t i = 0; i < n; i++) {
+        const struct merged_rec *r = &merged_record[i];
+        if (k < K_RANDOM ? strcmp(r->name, case_name(k)) == 0
+                         : strcmp(r->name, "random") == 0 && r->layout == k - K_RANDOM) {
+            return r;
+        }
+    }
+    return NULL;
+}
+
 static void poly_rects_table(void)
 {
     printf("\nrectangle cases through the polygon planner (vigil_poly_plan_rects: the "
-           "polygon-only image's planner), beside merged (Q poly = merged's L_opt / poly's L, "
-           "so both Q compare lengths; T with v and k above)\n%-10s %8s %8s %8s %8s %6s %6s\n",
+           "polygon-only image's planner), beside merged as recorded in "
+           "tools/bench/merged_record.h (Q poly = merged's L_opt / poly's L = Q merged x "
+           "L merged / L poly, so both Q compare lengths; T with v and k above)\n"
+           "%-10s %8s %8s %8s %8s %6s %6s\n",
            "case", "Q merged", "Q poly", "T merged", "T poly", "turns", "spurs");
     unsigned n_worse = 0;
     for (size_t k = 0; k < K_RANDOM; k++) {
         struct vigil_plan_cfg cfg = named_cfg(k, VIGIL_PLAN_MERGED);
-        struct vigil_plan_stats st;
         struct vigil_poly_stats ps;
-        int rc = vigil_plan(&cfg, &ws, &path, &st);
+        const struct merged_rec *m = merged_rec_of(k);
         int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
                                        &ps);
-        if (rc != VIGIL_OK || rp != VIGIL_OK) {
-            printf("%-10s merged %d, poly %d (%s)\n", case_name(k), rc, rp, vigil_poly_why(&pws));
+        if (m == NULL || m->rc != VIGIL_OK || rp != VIGIL_OK) {
+            printf("%-10s merged %s, poly %d (%s)\n", case_name(k),
+                   m == NULL ? "not recorded" : (m->rc ? "refused" : "planned"), rp,
+                   vigil_poly_why(&pws));
             n_worse++;
             continue;
         }
-        double q = (double)st.l_opt / ps.length; /* merged's L_opt: compares lengths */
-        printf("%-10s %8.4f %8.4f %8.1f %8.1f %6u %6u\n", case_name(k), st.q, q,
-               st.length / BENCH_V + BENCH_K * st.turns, ps.time, ps.turns, ps.spurs);
-        n_worse += q + 5e-5 < st.q;
+        double q = m->q * m->len / ps.length;
+        printf("%-10s %8.4f %8.4f %8.1f %8.1f %6u %6u\n", case_name(k), m->q, q, m->t, ps.time,
+               ps.turns, ps.spurs);
+        n_worse += q + 5e-5 < m->q;
     }
-    unsigned both = 0, worse = 0;
+    unsigned both = 0, worse = 0, worse2 = 0;
     double qm = 0.0, qp = 0.0;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
         struct vigil_plan_cfg cfg;
-        struct vigil_plan_stats st;
         struct vigil_poly_stats ps;
+        const struct merged_rec *m = merged_rec_of(K_RANDOM + i);
         plan_random_layout(i, &cfg, robst);
         cfg.method = VIGIL_PLAN_MERGED;
-        int rc = vigil_plan(&cfg, &ws, &path, &st);
         int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
                                        &ps);
-        if (rc != VIGIL_OK || rp != VIGIL_OK) {
-            worse += rc == VIGIL_OK; /* merged plans it, poly does not */
+        if (m == NULL || m->rc != VIGIL_OK || rp != VIGIL_OK) {
+            worse += m == NULL || (m->rc == VIGIL_OK); /* merged plans it, poly does not */
+            worse2 += m == NULL || (m->rc == VIGIL_OK);
             continue;
         }
         both++;
-        double q = (double)st.l_opt / ps.length;
-        qm += st.q;
+        double q = m->q * m->len / ps.length;
+        qm += m->q;
         qp += q;
-        worse += q + 5e-5 < st.q;
+        worse += q + 5e-5 < m->q;
+        worse2 += q < 0.98 * m->q;
     }
     printf("random: %u layouts planned by both, mean Q merged %.4f, poly %.4f; poly below "
-           "merged (or not planning what merged plans) on %u of %u\n", both,
-           both ? qm / both : 0.0, both ? qp / both : 0.0, worse, N_RANDOM);
+           "merged (or not planning what merged plans) on %u of %u, more than 2 %% below on %u\n",
+           both, both ? qm / both : 0.0, both ? qp / both : 0.0, worse, N_RANDOM, worse2);
     printf("one planner for both kinds of input (Q >= merged on every named case and "
            "layout): %s, %u named case(s) and %u layout(s) below (reported, not gated)\n",
            n_worse + worse ? "NOT MET" : "met", n_worse, worse);
@@ -492,6 +513,44 @@ int main(int argc, char **argv)
                        rc ? 0.0 : st.q, co, ce);
             }
         }
+        return 0;
+    }
+    if (argc == 3 && strcmp(argv[1], "record") == 0) {
+        /* MERGED's result on every named case and random layout, as the C
+         * table of tools/bench/merged_record.h (argv[2]: the commit) */
+        printf("/* SPDX-License-Identifier: BSD-3-Clause */\n"
+               "/*\n * tools/bench/merged_record.h - the merged rectangle planner's results,\n"
+               " * recorded with `bench_plan record COMMIT` from the planner of commit %s:\n"
+               " * Q, T = L / v + k turns (v = %.1f m/s, k = %.1f s),\n"
+               " * L (m) and turns per named case and per seeded random layout\n"
+               " * (tests/support/plan_cases.h; rc != 0: not planned). bench-plan holds\n"
+               " * the one planner to this record.\n */\n"
+               "#ifndef VIGIL_BENCH_MERGED_RECORD_H\n#define VIGIL_BENCH_MERGED_RECORD_H\n\n"
+               "struct merged_rec {\n    const char *name; /* case, or \"random\" */\n"
+               "    unsigned layout;  /* random layout index (0 for a named case) */\n"
+               "    int rc;\n    double q, t, len;\n    unsigned turns;\n};\n\n"
+               "static const struct merged_rec merged_record[] = {\n",
+               argv[2], BENCH_V, BENCH_K);
+        for (size_t k = 0; k < K_RANDOM + N_RANDOM; k++) {
+            struct vigil_plan_cfg cfg;
+            struct vigil_plan_stats st;
+            if (k < K_RANDOM) {
+                cfg = named_cfg(k, VIGIL_PLAN_MERGED);
+            } else {
+                plan_random_layout((uint32_t)(k - K_RANDOM), &cfg, robst);
+                cfg.method = VIGIL_PLAN_MERGED;
+            }
+            int rc = vigil_plan(&cfg, &ws, &path, &st);
+            if (rc != VIGIL_OK) {
+                memset(&st, 0, sizeof st);
+            }
+            printf("    {\"%s\", %u, %d, %.9g, %.9g, %.9g, %u},\n",
+                   k < K_RANDOM ? case_name(k) : "random",
+                   (unsigned)(k < K_RANDOM ? 0u : k - K_RANDOM), rc, (double)st.q,
+                   st.length / BENCH_V + BENCH_K * st.turns, (double)st.length,
+                   (unsigned)st.turns);
+        }
+        printf("};\n\n#endif\n");
         return 0;
     }
     if (argc == 2 && strcmp(argv[1], "cases") == 0) {
