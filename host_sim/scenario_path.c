@@ -13,7 +13,7 @@
 #include "vigil/plan.h"
 #include "vigil/poly.h"
 
-/* The polygon plan (vigil_poly_plan), back in the scenario's frame. The
+/* The sweep plan (vigil_poly_plan), back in the scenario's frame. The
  * time cost uses v = the mean vmax of the UAVs and k = 2 s per turn;
  * clearance and overlap are [area] clearance and overlap, as for rect. */
 static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
@@ -24,10 +24,6 @@ static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path,
     struct vigil_pt ob[VIGIL_POLY_MAX_TOTAL + 4 * SIM_MAX_OBST];
     uint16_t obn[VIGIL_POLY_MAX_OBST + SIM_MAX_OBST];
     int na = sc->n_apoly, no = 0, nv = 0;
-    if (sc->path_src == SIM_PATH_PERIMETER) {
-        snprintf(why, whycap, "path = perimeter is not supported with polygons");
-        return VIGIL_ERR_INVAL;
-    }
     if (na > 0) {
         for (int i = 0; i < na; i++)
             area[i] = (struct vigil_pt){ sc->apoly[i][0], sc->apoly[i][1] };
@@ -103,7 +99,18 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
                                                               : vigil_strerror(rc));
         return rc;
     }
-    if (sim_scenario_is_poly(sc))
+    if (sim_scenario_is_poly(sc) && sc->path_src == SIM_PATH_PERIMETER) {
+        snprintf(why, whycap, "path = perimeter is not supported with polygons");
+        return VIGIL_ERR_INVAL;
+    }
+    if (sim_scenario_is_poly(sc) && sc->plan_method == 0) {
+        snprintf(why, whycap, "method = paper plans rectangles only (Algorithm 3): "
+                              "polygons need method = sweep");
+        return VIGIL_ERR_INVAL;
+    }
+    /* the sweep planner covers rectangles and polygons; the perimeter mode
+     * and the paper's method are the rectangle planner's */
+    if (sc->plan_method != 0 && sc->path_src != SIM_PATH_PERIMETER)
         return sim_poly_path(sc, path, q, why, whycap);
     struct vigil_plan_ws *ws = malloc(sizeof *ws);
     if (!ws) {
@@ -121,7 +128,7 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
         .z = sc->z,
         .theta = sc->theta,
         .a_max = sc->a_max,
-        .method = (uint8_t)(sc->plan_method ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
+        .method = (uint8_t)VIGIL_PLAN_PAPER,
         .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
                                                              : VIGIL_PLAN_AREA),
         .overlap = sc->overlap,

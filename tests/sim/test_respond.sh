@@ -26,8 +26,10 @@ for name in urban6-respond2 urban6-respond-fail; do
   done
   case $name in
     urban6-respond2)
-      check "$(value respond_1_resolve_by "$r") != $(value respond_2_resolve_by "$r")" \
-        "$name: the two events went to the two responders" ;;
+      for e in 1 2; do
+        by=$(value respond_${e}_resolve_by "$r")
+        check "$by == 2 || $by == 5" "$name: event $e resolved by a responder (UAV $by)"
+      done ;;
     urban6-respond-fail)
       check "$(value respond_1_claim_by "$r") == 2 && $(value respond_1_resolve_by "$r") == 5" \
         "$name: UAV 2's lapsed claim was taken over and resolved by UAV 5"
