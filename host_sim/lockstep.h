@@ -16,6 +16,10 @@
  * run computes exactly what the in-process run computes, and logs frames
  * in slot order.
  *
+ * Every message carries the run's id (and, with --control-key, a tag);
+ * which ones are taken is decided by the rules of control.h, described
+ * with the threat model in docs/design/distributed.md.
+ *
  * A node that has not answered WORLD_NODE_WAIT_MS after a clock is lost:
  * that UAV fails silently at that tick (a disturbance, reported as lost in
  * the summary) and the run goes on. A node process started later says

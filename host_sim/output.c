@@ -532,6 +532,13 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
             world_respond_timeline(c, nc, rt);
         close_in(rt, dir, "respond.csv", &rc);
     }
+    if (c->o.remote) { /* about the run itself: the modes do not compare it */
+        FILE *cf = open_in(dir, "control.txt");
+        if (!cf || world_control_report(c, cf) != 0)
+            rc = -1;
+        if (cf)
+            close_in(cf, dir, "control.txt", &rc);
+    }
     if (rc == 0 && to) { /* the summary, copied: a failed read or write fails too */
         char p[512];
         snprintf(p, sizeof p, "%s/summary.txt", dir);

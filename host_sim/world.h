@@ -42,6 +42,7 @@ struct world_opts {
     int coop;               /* 0: non-cooperative baseline (no radio) */
     const char *lcm_url;    /* NULL: memq:// */
     int remote;             /* 1: agents live in vigil-node processes */
+    const char *control_key; /* distributed: key file of the control messages, or NULL */
     const char *outdir;     /* NULL: no files */
     const char *suffix;     /* file name suffix ("" or "_noncoop") */
     int write_log;          /* LCM event log */
@@ -70,6 +71,9 @@ int world_tick(struct world *w);
 void world_finish(struct world *w);
 /* Distributed: tell the nodes the run is over (a quit clock, 3 times). */
 void world_stop_nodes(struct world *w);
+/* Distributed: control.txt, the control channel's refusals by kind, for
+ * the run and per UAV (world_lcm.c). Returns 0, or -1 on a write error. */
+int world_control_report(const struct world *w, FILE *f);
 /* Checked close of what the run wrote as it went (tracks*.csv,
  * idleness*.csv, the event log, respond_track*.csv, target.txt; see
  * outfile.h); call it before reporting success. Returns 0, or -1 with

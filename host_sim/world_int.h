@@ -30,6 +30,7 @@
 #include "scenario.h"
 #include "sim_agent.h"
 #include "tamper.h"
+#include "control.h"
 #include "vigil/agent.h"
 #include "vigil/err.h"
 #include "vigil_batch_t.h"
@@ -48,6 +49,12 @@ struct wuav {
     uint8_t lost;            /* distributed: its node stopped answering */
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */
+    int64_t nonce;           /* distributed: nonce of the node admitted to the slot */
+    struct ctl_counts ref;   /* distributed: messages naming it that the world refused */
+    int64_t node_ref[CTL_N]; /* what its node refused (its last DONE) */
+    uint64_t node_ref_base[CTL_N]; /* the same of its earlier node processes */
+    int64_t node_ref_nonce;  /* the node process node_ref is of */
+    float vmax_cap;          /* distributed: the highest speed the scenario gives it */
     uint32_t boot;           /* persisted boot count (reboots so far) */
     double t_lost;           /* s, when it was lost; < 0 never */
     uint8_t has_view;
@@ -65,6 +72,7 @@ struct wuav {
     uint8_t (*stx)[RADIO_FRAME_MAX + 2];
     int nstx, capstx, gotstx;
     int got_done, want_tx;
+    uint64_t staged;         /* distributed: VIGIL_TX indices staged this tick */
     float set_speed_local;   /* in-process: speed command of this tick */
     uint32_t rx_ok, rx_rej;       /* this boot's agent counters */
     uint64_t rx_ok_base, rx_rej_base; /* earlier boots' */
@@ -139,7 +147,12 @@ struct world {
     uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
     uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
-    uint64_t node_refused;   /* distributed: DONE messages refused (world_lcm.c) */
+    uint64_t node_refused;   /* distributed: node messages refused (world_lcm.c) */
+    struct ctl_counts refused; /* distributed: refused messages by kind, no slot named */
+    int64_t run_id;          /* distributed: drawn at start, in every message */
+    struct ctl_key ckey;     /* distributed: --control-key */
+    struct ctl_bounds bounds; /* distributed: what a DONE may say */
+    int started;             /* distributed: tick 0's clock is out */
     int n_lost;              /* distributed: nodes lost */
     int bad_hello;           /* distributed: id of a node with another file */
     struct world_prof prof;  /* o.prof */

@@ -13,12 +13,14 @@
 #include <time.h>
 
 #include "world.h"
+#include "control_lcm.h"
 #include "vigil_batch_t.h"
 #include "vigil_clock_t.h"
 #include "vigil_done_t.h"
 #include "vigil_event_t.h"
 #include "vigil_frame_t.h"
 #include "vigil_hello_t.h"
+#include "vigil_netframe_t.h"
 
 #define REMOTE_TIMEOUT_MS 10000 /* --lcm in-process: own messages must come back */
 
@@ -49,20 +51,57 @@ static void stage_tx(struct world *w, int slot, const uint8_t *data, int len)
     stage_tx_at(w, slot, w->u[slot].nstx, data, len);
 }
 
+/* A refused message: counted against the UAV it names, or the run's. */
+static void refuse(struct world *w, int slot, int kind)
+{
+    w->node_refused++;
+    ctl_count(slot >= 0 ? &w->u[slot].ref : &w->refused, kind);
+}
+
+static int slot_of_id(const struct world *w, int32_t id)
+{
+    return id >= 1 && id <= 65534 ? w->slot_of[id] : -1;
+}
+
 /* VIGIL_TX (distributed: frames beyond those inline in done_t). */
-static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_t *m,
+static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_netframe_t *nm,
                   void *user)
 {
     (void)rb;
     (void)chan;
     struct world *w = user;
+    const vigil_frame_t *m = &nm->frame;
     w->memq_handled++;
-    if (m->tick != w->tick || m->src < 1 || m->src > 65534 || m->len < 0 ||
-        m->len > RADIO_FRAME_MAX || m->dst < 0 || m->dst >= 64)
+    int slot = slot_of_id(w, m->src);
+    if (slot < 0 || !w->o.remote) {
+        refuse(w, -1, CTL_SLOT);
         return;
-    int slot = w->slot_of[m->src];
-    if (slot < 0 || !w->o.remote)
+    }
+    struct wuav *u = &w->u[slot];
+    if (!CTL_TAG_OK(&w->ckey, ctl_tag_netframe, nm)) {
+        refuse(w, slot, CTL_TAG);
         return;
+    }
+    if (nm->run_id != w->run_id) {
+        refuse(w, slot, CTL_RUN);
+        return;
+    }
+    if (m->tick != w->tick) {
+        refuse(w, slot, m->tick < w->tick ? CTL_STALE : CTL_WINDOW);
+        return;
+    }
+    /* the 5th frame of the tick and later (the first 4 ride in the DONE),
+     * each index once, no more than the DONE says when it is in */
+    if (m->len < 0 || m->len > RADIO_FRAME_MAX || m->dst < 4 || m->dst >= 64 ||
+        (u->got_done && m->dst >= u->want_tx)) {
+        refuse(w, slot, CTL_MALFORMED);
+        return;
+    }
+    if (u->staged & (1ull << m->dst)) {
+        refuse(w, slot, CTL_DUPLICATE);
+        return;
+    }
+    u->staged |= 1ull << m->dst;
     stage_tx_at(w, slot, m->dst, m->data, m->len);
 }
 
@@ -90,26 +129,52 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
     (void)rb;
     (void)chan;
     struct world *w = user;
-    /* not for this tick, from no UAV of ours, from an earlier boot, a
-     * second one, or malformed: refused and counted (a late DONE of a node
-     * declared lost lands here too) */
-    if (m->tick != w->tick || m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0) {
-        w->node_refused++;
+    int slot = slot_of_id(w, m->id);
+    if (slot < 0) {
+        refuse(w, -1, CTL_SLOT);
         return;
     }
-    int slot = w->slot_of[m->id];
     struct wuav *u = &w->u[slot];
-    if (u->got_done || m->boot != (int32_t)u->boot || m->nin < 0 || m->nin > 4) {
-        w->node_refused++;
+    /* the key, the run, the tick, the node that holds the slot for this
+     * boot, once, well-formed, plausible: anything else is refused and
+     * counted (a late DONE of a node declared lost lands here too) */
+    int kind = -1;
+    if (!CTL_TAG_OK(&w->ckey, ctl_tag_done, m))
+        kind = CTL_TAG;
+    else if (m->run_id != w->run_id)
+        kind = CTL_RUN;
+    else if (m->tick != w->tick)
+        kind = m->tick < w->tick ? CTL_STALE : CTL_SEQUENCE;
+    else if (!world_is_live(u) || m->nonce != u->nonce || m->boot != (int32_t)u->boot)
+        kind = CTL_BOOT;
+    else if (u->got_done)
+        kind = CTL_DUPLICATE;
+    else if (m->nin < 0 || m->nin > 4 || m->ntx < m->nin || m->ntx > 64)
+        kind = CTL_MALFORMED;
+    for (int k = 0; kind < 0 && k < m->nin; k++)
+        if (m->inlen[k] < 0 || m->inlen[k] > RADIO_FRAME_MAX)
+            kind = CTL_MALFORMED;
+    if (kind < 0) {
+        float vcap = u->vmax_cap > u->vmax ? u->vmax_cap : u->vmax;
+        if (ctl_world_done_state(&w->bounds, vcap, m->cx, m->cy, m->cz, m->speed, m->mode, m->s,
+                                 m->a, m->b, m->vmax, m->dir) != 0)
+            kind = CTL_IMPLAUSIBLE;
+    }
+    if (kind >= 0) {
+        refuse(w, slot, kind);
         return;
     }
-    for (int k = 0; k < m->nin; k++)
-        if (m->inlen[k] < 0 || m->inlen[k] > RADIO_FRAME_MAX) {
-            w->node_refused++;
-            return;
-        }
     u->got_done = 1;
     u->want_tx = m->ntx;
+    if (m->nonce != u->node_ref_nonce) { /* another node process: keep the last one's */
+        for (int k = 0; k < CTL_N; k++)
+            u->node_ref_base[k] += (uint64_t)u->node_ref[k];
+        memset(u->node_ref, 0, sizeof u->node_ref);
+        u->node_ref_nonce = m->nonce;
+    }
+    for (int k = 0; k < CTL_N; k++)
+        if (m->refused[k] > u->node_ref[k])
+            u->node_ref[k] = m->refused[k];
     for (int k = 0; k < m->nin; k++)
         stage_tx_at(w, slot, k, m->in[k], m->inlen[k]);
     struct sim_view v = {
@@ -127,19 +192,70 @@ static void on_hello(const lcm_recv_buf_t *rb, const char *chan, const vigil_hel
     (void)rb;
     (void)chan;
     struct world *w = user;
-    if (m->id < 1 || m->id > 65534 || w->slot_of[m->id] < 0)
-        return;
-    struct wuav *u = &w->u[w->slot_of[m->id]];
-    if (m->cfg_hash != w->cfg_hash) {
-        w->bad_hello = m->id; /* a node that loaded another scenario file */
+    int slot = slot_of_id(w, m->id);
+    if (slot < 0) {
+        refuse(w, -1, CTL_SLOT);
         return;
     }
-    u->has_hello = 1;
-    /* a node process started for a UAV that is down: it rejoins */
-    if (u->joined && (u->failed || u->left))
-        u->rejoin = 1;
+    struct wuav *u = &w->u[slot];
+    if (!CTL_TAG_OK(&w->ckey, ctl_tag_hello, m)) {
+        refuse(w, slot, CTL_TAG);
+        return;
+    }
+    struct ctl_slot cs = { .live = world_is_live(u), .lost = u->lost, .started = w->started,
+                           .nonce = u->nonce };
+    int a = ctl_world_hello(&cs, w->run_id, w->cfg_hash, m->run_id, m->cfg_hash, m->nonce);
+    if (a < 0) {
+        refuse(w, slot, -1 - a);
+        if (-1 - a == CTL_HASH && !w->started)
+            w->bad_hello = m->id; /* named if that slot never starts */
+        return;
+    }
+    if (a == CTL_ADMIT) {
+        u->nonce = m->nonce;
+        u->has_hello = 1;
+        if (w->started) /* its node was lost; a new one rejoins */
+            u->rejoin = 1;
+    }
 }
 
+/* Where a DONE's setpoint may be: the area and every start, a metre
+ * around; the highest altitude any UAV is given; the path's length; the
+ * highest speed the scenario gives each UAV. */
+static void done_bounds(struct world *w)
+{
+    const struct sim_scenario *sc = w->sc;
+    struct ctl_bounds *b = &w->bounds;
+    b->x0 = sc->area.x0;
+    b->y0 = sc->area.y0;
+    b->x1 = sc->area.x1;
+    b->y1 = sc->area.y1;
+    b->z_max = sc->a_max > sc->z ? sc->a_max : sc->z;
+    for (int i = 0; i < w->n; i++) {
+        float p[3];
+        sim_start_pose(sc, i, &w->path, p);
+        b->x0 = p[0] < b->x0 ? p[0] : b->x0;
+        b->y0 = p[1] < b->y0 ? p[1] : b->y0;
+        b->x1 = p[0] > b->x1 ? p[0] : b->x1;
+        b->y1 = p[1] > b->y1 ? p[1] : b->y1;
+        b->z_max = p[2] > b->z_max ? p[2] : b->z_max;
+        b->z_max = sc->uav[i].z > b->z_max ? sc->uav[i].z : b->z_max;
+        w->u[i].vmax_cap = sc->uav[i].vmax;
+    }
+    for (int e = 0; e < sc->n_ev; e++) {
+        const struct sim_event *ev = &sc->ev[e];
+        int slot = ev->kind == SIM_EV_SPEED ? slot_of_id(w, ev->uav) : -1;
+        if (slot >= 0 && ev->speed > w->u[slot].vmax_cap)
+            w->u[slot].vmax_cap = ev->speed;
+    }
+    b->x0 -= 1.0f;
+    b->y0 -= 1.0f;
+    b->x1 += 1.0f;
+    b->y1 += 1.0f;
+    b->z_max += 1.0f;
+    b->path_len = w->grid ? 0.0f : vigil_path_length(&w->path);
+    b->n_modes = VIGIL_CMD_DONE + 1;
+}
 
 int world_lcm_open(struct world *w)
 {
@@ -170,8 +286,18 @@ int world_lcm_open(struct world *w)
     }
     if (o->remote) {
         w->cfg_hash = sim_file_hash(sc->file);
-        vigil_frame_t_subscription_t *s = vigil_frame_t_subscribe(w->lcm_up, "VIGIL_TX", on_tx, w);
-        vigil_frame_t_subscription_set_queue_capacity(s, 0);
+        if (ctl_random_id(&w->run_id) != 0) {
+            snprintf(w->errmsg, sizeof w->errmsg, "no random source for the run id "
+                     "(/dev/urandom)");
+            return -1;
+        }
+        if (o->control_key &&
+            ctl_key_load(o->control_key, &w->ckey, w->errmsg, sizeof w->errmsg) != 0)
+            return -1;
+        done_bounds(w);
+        vigil_netframe_t_subscription_t *s =
+            vigil_netframe_t_subscribe(w->lcm_up, "VIGIL_TX", on_tx, w);
+        vigil_netframe_t_subscription_set_queue_capacity(s, 0);
         w->sub_tx = s;
         vigil_done_t_subscription_t *d = vigil_done_t_subscribe(w->lcm_up, "VIGIL_DONE", on_done, w);
         vigil_done_t_subscription_set_queue_capacity(d, 0);
@@ -191,7 +317,7 @@ void world_lcm_close(struct world *w)
 {
     if (w->lcm_up) {
         if (w->sub_tx)
-            vigil_frame_t_unsubscribe(w->lcm_up, w->sub_tx);
+            vigil_netframe_t_unsubscribe(w->lcm_up, w->sub_tx);
         if (w->sub_done)
             vigil_done_t_unsubscribe(w->lcm_up, w->sub_done);
         if (w->sub_hello)
@@ -257,18 +383,18 @@ static int wait_hello(struct world *w)
         for (int i = 0; i < w->n && missing < 0; i++)
             if (!w->u[i].has_hello)
                 missing = i;
-        if (w->bad_hello) {
-            char msg[400];
-            snprintf(msg, sizeof msg, "vigil-node %d loaded another scenario file than %s "
-                     "(its hash differs)", w->bad_hello, w->sc->file);
-            return world_fail(w, msg, 0);
-        }
         if (missing < 0)
             return 0;
         if (ms_since(&t0) > WORLD_HELLO_WAIT_MS) {
-            char msg[160];
-            snprintf(msg, sizeof msg, "vigil-node %d did not start (no hello in %d ms)",
-                     w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS);
+            char msg[400];
+            if (w->bad_hello)
+                snprintf(msg, sizeof msg, "vigil-node %d did not start: the only hello for it "
+                         "in %d ms came from a node that loaded another scenario file than %s "
+                         "(its hash differs)", w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS,
+                         w->sc->file);
+            else
+                snprintf(msg, sizeof msg, "vigil-node %d did not start (no hello in %d ms)",
+                         w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS);
             return world_fail(w, msg, 0);
         }
         struct pollfd pfd = { fd, POLLIN, 0 };
@@ -306,13 +432,16 @@ int world_step_remote(struct world *w)
     m->n = w->n;
     m->seed = (int64_t)w->sc->seed;
     m->cfg_hash = w->cfg_hash;
+    m->run_id = w->run_id;
     int want = 0;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         u->got_done = 0;
+        u->staged = 0;
         u->want_tx = -1;
         u->nstx = u->gotstx = 0;
         m->boot[i] = (int32_t)u->boot;
+        m->nonce[i] = u->nonce;
         if (!world_is_live(u))
             continue;
         m->active[i] = 1;
@@ -331,8 +460,11 @@ int world_step_remote(struct world *w)
         u->do_leave = 0;
         want++;
     }
+    if (w->ckey.on)
+        m->tag = ctl_tag_clock(&w->ckey, m);
     if (vigil_clock_t_publish(w->lcm, "VIGIL_CLOCK", m) != 0)
         return world_fail(w, "publish VIGIL_CLOCK", 0);
+    w->started = 1;
     int fd = lcm_get_fileno(w->lcm_up);
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -391,27 +523,62 @@ int world_lcm_flush(struct world *w)
 
 int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len)
 {
-    vigil_frame_t m;
-    memset(&m, 0, sizeof m);
-    m.sim_us = world_tick_us(w, w->tick);
-    m.tick = w->tick;
-    m.src = w->sc->uav[src].id;
-    m.dst = w->sc->uav[dst].id;
-    m.len = (int32_t)len;
-    memcpy(m.data, p, len);
+    static vigil_netframe_t nm;
+    vigil_frame_t *m = &nm.frame;
+    memset(&nm, 0, sizeof nm);
+    nm.run_id = w->run_id;
+    m->sim_us = world_tick_us(w, w->tick);
+    m->tick = w->tick;
+    m->src = w->sc->uav[src].id;
+    m->dst = w->sc->uav[dst].id;
+    m->len = (int32_t)len;
+    memcpy(m->data, p, len);
+    if (w->ckey.on)
+        nm.tag = ctl_tag_netframe(&w->ckey, &nm);
     char chan[32];
-    snprintf(chan, sizeof chan, "VIGIL_RX_%d", (int)m.dst);
-    if (vigil_frame_t_publish(w->lcm, chan, &m) != 0)
+    snprintf(chan, sizeof chan, "VIGIL_RX_%d", (int)m->dst);
+    if (vigil_netframe_t_publish(w->lcm, chan, &nm) != 0)
         return world_fail(w, "publish VIGIL_RX", 0);
     return 0;
 }
 
 void world_stop_nodes(struct world *w)
 {
-    vigil_clock_t q;
-    memset(&q, 0, sizeof q);
-    q.tick = w->tick;
-    q.quit = 1;
+    vigil_clock_t *q = &w->clk;
+    memset(q, 0, sizeof *q);
+    q->tick = w->tick;
+    q->quit = 1;
+    q->run_id = w->run_id;
+    q->cfg_hash = w->cfg_hash;
+    if (w->ckey.on)
+        q->tag = ctl_tag_clock(&w->ckey, q);
     for (int k = 0; k < 3; k++)
-        vigil_clock_t_publish(w->lcm, "VIGIL_CLOCK", &q);
+        vigil_clock_t_publish(w->lcm, "VIGIL_CLOCK", q);
+}
+
+/* control.txt: what the control channel refused, by kind, for the run and
+ * for each UAV (the world's refusals of messages naming it, and its node's
+ * own). A file about the run itself: the modes do not compare it. */
+int world_control_report(const struct world *w, FILE *f)
+{
+    uint64_t total = ctl_total(&w->refused);
+    fprintf(f, "# control channel of the distributed run (host_sim/control.h)\n"
+               "key = %s\nrefused_total = ", w->ckey.on ? "on" : "off");
+    for (int i = 0; i < w->n; i++)
+        total += ctl_total(&w->u[i].ref);
+    fprintf(f, "%llu\nrefused_unnamed = ", (unsigned long long)total);
+    ctl_print(f, &w->refused);
+    fprintf(f, "\n");
+    for (int i = 0; i < w->n; i++) {
+        const struct wuav *u = &w->u[i];
+        struct ctl_counts nc;
+        for (int k = 0; k < CTL_N; k++)
+            nc.n[k] = u->node_ref_base[k] + (uint64_t)u->node_ref[k];
+        fprintf(f, "uav_%d_world_refused = ", w->sc->uav[i].id);
+        ctl_print(f, &u->ref);
+        fprintf(f, "\nuav_%d_node_refused = ", w->sc->uav[i].id);
+        ctl_print(f, &nc);
+        fprintf(f, "\n");
+    }
+    return ferror(f) ? -1 : 0;
 }

@@ -37,12 +37,12 @@ void world_report(const struct world *w, FILE *f, FILE *r)
             if (w->u[i].boot > 0)
                 fprintf(f, "  UAV %d booted %u time(s) more (rejoined)\n", w->sc->uav[i].id,
                         (unsigned)w->u[i].boot);
-        if (w->node_refused)
-            fprintf(f, "  %llu message(s) from nodes refused (another tick or boot, a "
-                       "duplicate, or malformed)\n", (unsigned long long)w->node_refused);
-        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\nnode_refused = %llu\n",
-                w->n_lost, (unsigned long long)w->ev_not_applied,
-                (unsigned long long)w->node_refused);
+        if (w->o.remote)
+            fprintf(f, "  control channel (%s): %llu message(s) to the world refused; by kind, "
+                       "and what each node refused, in control.txt\n",
+                    w->ckey.on ? "keyed" : "no key", (unsigned long long)w->node_refused);
+        fprintf(r, "n_lost = %d\nevents_not_applied = %llu\n", w->n_lost,
+                (unsigned long long)w->ev_not_applied);
     }
     if (tamper_on(&w->tamper)) {
         const struct tamper_stats *t = &w->tamper.st;

@@ -24,6 +24,8 @@
 #include "vigil_done_t.h"
 #include "vigil_frame_t.h"
 #include "vigil_hello_t.h"
+#include "vigil_netframe_t.h"
+#include "control_lcm.h"
 #include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
 
 #define RX_MAX 4096            /* frames waiting for their tick */
@@ -50,28 +52,43 @@ struct node {
     int64_t cfg_hash;
     vigil_frame_t *rx;   /* frames received, waiting for their tick */
     int nrx;
+    struct ctl_node ctl; /* which clocks and frames it takes (control.h) */
+    struct ctl_key ckey; /* --control-key */
+    struct ctl_counts refused;
+    int other_hash;      /* heard clocks of a world with another scenario file */
     vigil_clock_t clk;   /* the clock being waited on */
     int have_clk;
     int any_clk;
     int quit;
     int err;
     vigil_done_t done;   /* the answer being built */
-    vigil_frame_t f;     /* a frame beyond the inline ones */
+    vigil_netframe_t f;  /* a frame beyond the inline ones */
     float last_vmax;     /* vmax without a patrol view (grid search) */
 };
 
-static void on_rx(const lcm_recv_buf_t *rb, const char *chan, const vigil_frame_t *m,
+static void on_rx(const lcm_recv_buf_t *rb, const char *chan, const vigil_netframe_t *nm,
                   void *user)
 {
     (void)rb;
     (void)chan;
     struct node *n = user;
-    if (m->dst != n->id)
-        return;
-    if (n->nrx >= RX_MAX) {
-        fprintf(stderr, "vigil-node %d: more than %d frames waiting for their tick\n",
-                n->id, RX_MAX);
-        n->err = 1;
+    const vigil_frame_t *m = &nm->frame;
+    int kind = -1;
+    if (!CTL_TAG_OK(&n->ckey, ctl_tag_netframe, nm))
+        kind = CTL_TAG;
+    else if (m->dst != n->id)
+        kind = CTL_SLOT;
+    else if (m->len < 0 || m->len > 255)
+        kind = CTL_MALFORMED;
+    else {
+        int rc = ctl_node_frame(&n->ctl, nm->run_id, m->tick);
+        if (rc < 0)
+            kind = -1 - rc;
+        else if (n->nrx >= RX_MAX)
+            kind = CTL_FULL;
+    }
+    if (kind >= 0) {
+        ctl_count(&n->refused, kind);
         return;
     }
     n->rx[n->nrx++] = *m;
@@ -83,22 +100,33 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, const vigil_clo
     (void)rb;
     (void)chan;
     struct node *n = user;
-    n->any_clk = 1;
-    if (m->quit) {
+    if (!CTL_TAG_OK(&n->ckey, ctl_tag_clock, m)) {
+        ctl_count(&n->refused, CTL_TAG);
+        return;
+    }
+    int s = n->slot, in = s < m->n && m->n <= 64;
+    if (n->have_clk && m->run_id == n->ctl.run && m->tick <= n->clk.tick) {
+        /* the clock being stepped, again, or an older one */
+        ctl_count(&n->refused, m->tick == n->clk.tick ? CTL_DUPLICATE : CTL_STALE);
+        return;
+    }
+    int a = ctl_node_clock(&n->ctl, m->run_id, m->cfg_hash, m->tick, in && m->active[s],
+                           in ? m->boot[s] : 0, in ? m->nonce[s] : 0, m->quit);
+    if (a < 0) {
+        ctl_count(&n->refused, -1 - a);
+        if (-1 - a == CTL_HASH)
+            n->other_hash = 1;
+        return;
+    }
+    n->any_clk = 1; /* a clock of its world: the world is alive */
+    if (a == CTL_EXIT) {
         n->quit = 1;
         return;
     }
-    if (m->cfg_hash != n->cfg_hash) {
-        fprintf(stderr, "vigil-node %d: %s is not the scenario file the world loaded "
-                "(hash %016llx, the world's %016llx)\n", n->id, n->sc->file,
-                (unsigned long long)n->cfg_hash, (unsigned long long)m->cfg_hash);
-        n->err = 1;
-        return;
+    if (a == CTL_STEP) {
+        n->clk = *m;
+        n->have_clk = 1;
     }
-    if (n->slot >= m->n || !m->active[n->slot])
-        return;
-    n->clk = *m;
-    n->have_clk = 1;
 }
 
 static int emit(void *user, const uint8_t *frame, int len)
@@ -109,15 +137,19 @@ static int emit(void *user, const uint8_t *frame, int len)
         memcpy(d->in[d->nin], frame, (size_t)len);
         d->inlen[d->nin++] = (int16_t)len;
     } else {
-        vigil_frame_t *f = &n->f;
-        memset(f, 0, sizeof *f);
+        vigil_netframe_t *nf = &n->f;
+        vigil_frame_t *f = &nf->frame;
+        memset(nf, 0, sizeof *nf);
+        nf->run_id = n->ctl.run;
         f->sim_us = n->clk.sim_us;
         f->tick = n->clk.tick;
         f->src = n->id;
         f->dst = d->ntx; /* index of the frame in its tick */
         f->len = len;
         memcpy(f->data, frame, (size_t)len);
-        if (vigil_frame_t_publish(n->up, "VIGIL_TX", f) != 0)
+        if (n->ckey.on)
+            nf->tag = ctl_tag_netframe(&n->ckey, nf);
+        if (vigil_netframe_t_publish(n->up, "VIGIL_TX", nf) != 0)
             return -1;
     }
     d->ntx++;
@@ -193,6 +225,13 @@ static int try_step(struct node *n)
     d->rx_rejected = (int32_t)v.rx_rej;
     d->moves = (int32_t)v.moves;
     d->home_moves = (int32_t)v.home_moves;
+    d->run_id = n->ctl.run;
+    d->nonce = n->ctl.nonce;
+    for (int k = 0; k < CTL_N; k++)
+        d->refused[k] = (int64_t)n->refused.n[k];
+    if (n->ckey.on)
+        d->tag = ctl_tag_done(&n->ckey, d);
+    ctl_node_stepped(&n->ctl, c->tick, c->boot[s]);
     if (vigil_done_t_publish(n->up, "VIGIL_DONE", d) != 0) {
         fprintf(stderr, "vigil-node %d: publish VIGIL_DONE failed\n", n->id);
         n->err = 1;
@@ -225,14 +264,15 @@ static double now_s(void)
  * line to stderr (after a message naming what is wrong) and exits 2. */
 static void usage(FILE *f, int status)
 {
-    fprintf(f, "usage: vigil-node SCENARIO --id N --lcm URL (or LCM_DEFAULT_URL)\n"
+    fprintf(f, "usage: vigil-node SCENARIO --id N --lcm URL (or LCM_DEFAULT_URL) "
+               "[--control-key FILE]\n"
                "       vigil-node --help | --version\n");
     exit(status);
 }
 
 int main(int argc, char **argv)
 {
-    const char *file = NULL, *url = NULL;
+    const char *file = NULL, *url = NULL, *keyfile = NULL;
     int id = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
@@ -244,10 +284,13 @@ int main(int argc, char **argv)
             id = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
             url = argv[++i];
+        else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
+            keyfile = argv[++i];
         else if (!file && argv[i][0] != '-')
             file = argv[i];
         else {
-            if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--lcm"))
+            if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--lcm") ||
+                !strcmp(argv[i], "--control-key"))
                 fprintf(stderr, "vigil-node: option '%s' needs a value\n", argv[i]);
             else if (argv[i][0] == '-')
                 fprintf(stderr, "vigil-node: unknown option '%s'\n", argv[i]);
@@ -290,6 +333,16 @@ int main(int argc, char **argv)
         return 1;
     }
     n.cfg_hash = sim_file_hash(file);
+    int64_t nonce;
+    if (ctl_random_id(&nonce) != 0) {
+        fprintf(stderr, "vigil-node %d: no random source for its nonce (/dev/urandom)\n", id);
+        return 1;
+    }
+    ctl_node_init(&n.ctl, n.cfg_hash, nonce);
+    if (keyfile && ctl_key_load(keyfile, &n.ckey, err, sizeof err) != 0) {
+        fprintf(stderr, "vigil-node %d: %s\n", id, err);
+        return 2;
+    }
     char upurl[512];
     if (sim_up_url(url, upurl, sizeof upurl) != 0) {
         fprintf(stderr, "vigil-node %d: --lcm %s: expected udpm://ADDR:PORT...\n", id, url);
@@ -304,13 +357,15 @@ int main(int argc, char **argv)
     }
     char chan[32];
     snprintf(chan, sizeof chan, "VIGIL_RX_%d", id);
-    vigil_frame_t_subscription_set_queue_capacity(
-        vigil_frame_t_subscribe(n.lcm, chan, on_rx, &n), 0);
+    vigil_netframe_t_subscription_set_queue_capacity(
+        vigil_netframe_t_subscribe(n.lcm, chan, on_rx, &n), 0);
     vigil_clock_t_subscription_set_queue_capacity(
         vigil_clock_t_subscribe(n.lcm, "VIGIL_CLOCK", on_clock, &n), 0);
     int fd = lcm_get_fileno(n.lcm);
     double start = now_s(), last = start, hello = 0, armed = 0;
-    vigil_hello_t h = { .id = id, .cfg_hash = n.cfg_hash };
+    vigil_hello_t h = { .id = id, .cfg_hash = n.cfg_hash, .nonce = nonce };
+    if (n.ckey.on)
+        h.tag = ctl_tag_hello(&n.ckey, &h);
     snprintf(gone_msg, sizeof gone_msg, "vigil-node %d: no clock from the world for %d s: "
              "the world has stopped; exiting\n", id, NODE_WORLD_GONE_S);
     gone_len = strlen(gone_msg);
@@ -341,9 +396,14 @@ int main(int argc, char **argv)
             } else if (n.any_clk && t - last > NODE_WORLD_GONE_S) {
                 on_gone(0);
             } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
-                fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
-                        "--distributed running on %s?); exiting\n", id, NODE_FIRST_CLOCK_S,
-                        url);
+                if (n.other_hash)
+                    fprintf(stderr, "vigil-node %d: in %d s only a world that loaded another "
+                            "scenario file than %s was heard (its hash differs); exiting\n",
+                            id, NODE_FIRST_CLOCK_S, file);
+                else
+                    fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
+                            "--distributed running on %s?); exiting\n", id,
+                            NODE_FIRST_CLOCK_S, url);
                 n.err = 1;
             }
         }
@@ -351,6 +411,11 @@ int main(int argc, char **argv)
             n.have_clk = 0;
     }
     alarm(0);
+    if (ctl_total(&n.refused) > 0) {
+        fprintf(stderr, "vigil-node %d: refused ", id);
+        ctl_print(stderr, &n.refused);
+        fprintf(stderr, "\n");
+    }
     lcm_destroy(n.up);
     lcm_destroy(n.lcm);
     free(n.rx);

@@ -40,7 +40,7 @@
 static void usage(FILE *f, int status)
 {
     fprintf(f,
-            "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
+            "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed [--control-key FILE]]\n"
             "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
@@ -53,7 +53,7 @@ static void usage(FILE *f, int status)
 static void bad_arg(const char *a, const char *file)
 {
     static const char *const with_value[] = {
-        "--out", "--lcm", "--duration", "--seed", "--set", "--target",
+        "--out", "--lcm", "--duration", "--seed", "--set", "--target", "--control-key",
         "--target-image", "--qemu", "--target-icount", "--target-fault" };
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (!strcmp(a, with_value[k])) {
@@ -147,6 +147,9 @@ static int arg_num(const char *s, double lo, double hi, double *out)
     return 0;
 }
 
+/* --control-key FILE (distributed runs) */
+static const char *control_key;
+
 static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                int distributed, int baseline, int log, int quiet, double duration,
                const struct qb_opts *target, double *wall_s);
@@ -186,6 +189,8 @@ int main(int argc, char **argv)
             url = argv[++i];
         else if (!strcmp(argv[i], "--distributed"))
             distributed = 1;
+        else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
+            control_key = argv[++i];
         else if (!strcmp(argv[i], "--no-baseline"))
             baseline = 0;
         else if (!strcmp(argv[i], "--no-log"))
@@ -254,6 +259,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: --set is not available with --distributed (each "
                 "vigil-node reads the scenario file itself)\n");
         return 1;
+    }
+    if (control_key && !distributed) {
+        fprintf(stderr, "vigil-sim: --control-key keys the control channel of a "
+                "--distributed run; this run has none\n");
+        return 2;
     }
     if (has_seed && !distributed) {
         snprintf(seed_set, sizeof seed_set, "world.seed=%llu", (unsigned long long)seed);
@@ -339,6 +349,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
 {
     static struct world coop, nc;
     struct world_opts o = { .coop = 1, .lcm_url = url, .remote = distributed,
+                            .control_key = control_key,
                             .outdir = dir, .suffix = "", .write_log = log,
                             .progress = !quiet, .duration = duration,
                             .target = target };

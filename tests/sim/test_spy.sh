@@ -77,7 +77,7 @@ if shot "$TMP/neg.jar" "$TMP/neg.png"; then
 fi
 # a distributed run (host_sim/scripts/netns.sh in the spy's namespace): the spy on
 # the world -> nodes group sees the clock and every delivery (six UAVs:
-# at least four of their VIGIL_RX_<id> rows must read, OCR can blur a
+# at least four of their VIGIL_RX_<id> rows (netframe_t) must read, OCR can blur a
 # digit)
 SPY_IMPORT="-crop 910x200+0+0 -colorspace Gray -resize 300%" SPY_SCREENSHOT=$TMP/run.png \
   tools/scripts/spy.sh "$JAR" run "$BUILD/sim" tests/fixtures/sim/udpm6.ini "$TMP/run" 2>"$TMP/spy.err" ||
@@ -86,8 +86,8 @@ if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
   sed 's/^/    ocr: /' "$TMP/run.txt"
   row VIGIL_CLOCK clock_t "$TMP/run.txt" && ok "distributed run: VIGIL_CLOCK decoded as vigil.clock_t" ||
     bad "distributed run: no 'VIGIL_CLOCK clock_t' row"
-  n=$(tr -d ' _' < "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9S]+framet')
-  check "$n >= 4" "distributed run: $n VIGIL_RX_<id> channels decoded as vigil.frame_t"
+  n=$(tr -d ' _' < "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9S]+netframet')
+  check "$n >= 4" "distributed run: $n VIGIL_RX_<id> channels decoded as vigil.netframe_t"
 else
   bad "tesseract failed on the distributed run's screenshot"
 fi

@@ -20,7 +20,7 @@ SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -Ifirmware/target/fligh
 SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)
 SIM_LIBS  := -llcm -lm
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
-  $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
+  $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_sim_control $(BUILD)/host/test_link
 SIM_PROGS := vigil-sim vigil-node vigil-logcheck
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
@@ -74,6 +74,11 @@ endef
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-node,$(SIM_DIR)/obj/apps/vigil_node.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-logcheck,$(SIM_DIR)/obj/apps/vigil_logcheck.o,,))
+# A second process on a distributed run's channels (tests/sim/test_control.sh).
+$(SIM_DIR)/obj/tests/%.o: tests/support/%.c $(SIM_GEN)/.stamp
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
+$(eval $(call sim_prog,$(SIM_DIR)/lcm-forge,$(SIM_DIR)/obj/tests/lcm_forge.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o,$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
 
 sim-build: deps-sim $(SIM_BINS)
@@ -83,7 +88,7 @@ sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): sum
 	@tools/plot/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
 test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
-test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
+test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/lcm-forge $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
 	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
 	for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \

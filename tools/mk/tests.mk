@@ -14,6 +14,8 @@ test_sim_radio_EXTRA := $(sort $(wildcard host_sim/radio*.c))
 test_sim_radio_HOSTONLY := 1
 test_sim_metrics_EXTRA := host_sim/metrics.c
 test_sim_metrics_HOSTONLY := 1
+test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
+test_sim_control_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 EXTRA_PHONY += test test-host check-core check-spdx check-cycles
