@@ -97,6 +97,7 @@ int main(void)
 #include <errno.h> /* plot() */
 #include "close_checked.h"
 #include "poly_baseline.h"
+#include "poly_cover.h"
 
 static double lookup(const char *file, const char *c)
 {
@@ -115,76 +116,13 @@ static double lookup(const char *file, const char *c)
     return out;
 }
 
-static double dseg(double px, double py, double ax, double ay, double bx, double by)
-{
-    double ex = bx - ax, ey = by - ay, e2 = ex * ex + ey * ey;
-    double t = e2 > 0 ? ((px - ax) * ex + (py - ay) * ey) / e2 : 0;
-    t = t < 0 ? 0 : (t > 1 ? 1 : t);
-    return hypot(ax + t * ex - px, ay + t * ey - py);
-}
-
-static int din(const struct vigil_pt *v, int n, double x, double y)
-{
-    int in = 0;
-    for (int i = 0, j = n - 1; i < n; j = i++) {
-        if ((v[j].y <= y) != (v[i].y <= y) &&
-            v[j].x + (y - v[j].y) * ((double)v[i].x - v[j].x) / ((double)v[i].y - v[j].y) > x) {
-            in = !in;
-        }
-    }
-    return in;
-}
-
-/* Share of the open area (inside the area, outside every obstacle) farther
- * than c from a path (local frame, n points), on a grid of c / 4: the same
- * measure for the core's and the baseline's path. */
-static double uncovered(const struct poly_case *c, double cc, const double *px,
-                        const double *py, int n)
-{
-    double ox = c->area[0].x, oy = c->area[0].y, lx = 1e30, hx = -1e30, ly = 1e30, hy = -1e30;
-    for (int i = 0; i < c->n_area; i++) {
-        lx = fmin(lx, c->area[i].x);
-        hx = fmax(hx, c->area[i].x);
-        ly = fmin(ly, c->area[i].y);
-        hy = fmax(hy, c->area[i].y);
-    }
-    double h = cc / 4;
-    long open = 0, unc = 0;
-    int hit = 0;
-    for (double y = ly + h / 2; y < hy; y += h) {
-        for (double x = lx + h / 2; x < hx; x += h) {
-            int f = din(c->area, c->n_area, x, y);
-            for (int k = 0, at = 0; f && k < c->n_obst; at += c->obst_n[k++]) {
-                f = !din(c->obst + at, c->obst_n[k], x, y);
-            }
-            if (!f) {
-                continue;
-            }
-            open++;
-            double qx = x - ox, qy = y - oy;
-            if (hit + 1 < n && dseg(qx, qy, px[hit], py[hit], px[hit + 1], py[hit + 1]) <= cc) {
-                continue;
-            }
-            int ok = 0;
-            for (int i = 0; i + 1 < n && !ok; i++) {
-                if (dseg(qx, qy, px[i], py[i], px[i + 1], py[i + 1]) <= cc) {
-                    ok = 1;
-                    hit = i;
-                }
-            }
-            unc += !ok;
-        }
-    }
-    return open ? (double)unc / open : 0;
-}
-
 struct agg {
     unsigned n;
     double q, t, cells, turns, spurs, uncov, bq, bt, bcells, bturns, buncov;
     double nq, nt, nturns, nuncov; /* the core without coverage repair */
 };
 
-/* Path points in double, for uncovered() */
+/* Path points in double, for the coverage measure */
 static double cx[VIGIL_PATH_MAX_PTS], cy[VIGIL_PATH_MAX_PTS];
 static double path_uncovered(const struct poly_case *c, float cc)
 {
@@ -192,7 +130,7 @@ static double path_uncovered(const struct poly_case *c, float cc)
         cx[i] = path.pt[i].x;
         cy[i] = path.pt[i].y;
     }
-    return uncovered(c, cc, cx, cy, path.n);
+    return pcov_uncovered(c, cc, cx, cy, path.n);
 }
 
 /* The main comparison (core as planned, repaired, against the
@@ -230,7 +168,7 @@ static int compare(const struct poly_case *c, struct agg *a, unsigned *miss,
     a->turns += st.turns;
     a->spurs += st.spurs;
     a->uncov += path_uncovered(c, st.c);
-    a->buncov += uncovered(c, st.c, br.pts_x, br.pts_y, br.points);
+    a->buncov += pcov_uncovered(c, st.c, br.pts_x, br.pts_y, br.points);
     cfg.no_repair = 1u;
     struct vigil_poly_stats sn;
     rc = vigil_poly_plan(&cfg, &ws, &path, &sn);

@@ -68,7 +68,8 @@ POLY_VS_BASELINE ?= gate
 ALL_EXTRA += $(POLY_BENCH_HOST)
 
 $(eval $(call rel_tool,$(PLAN_BENCH_HOST),tools/bench/bench_plan.c))
-$(eval $(call rel_tool,$(POLY_BENCH_HOST),tools/bench/bench_poly.c tools/baselines/poly_baseline.c))
+$(eval $(call rel_tool,$(POLY_BENCH_HOST),tools/bench/bench_poly.c tools/bench/poly_cover.c \
+  tools/baselines/poly_baseline.c))
 
 $(BUILD)/arm/obj/tools/bench/bench_plan_arm.o: tools/bench/bench_plan.c | deps-target
 	@mkdir -p $(@D)
