@@ -24,12 +24,23 @@
  *     to the start, so the path is closed like the core's.
  * Lanes lie 2c(1 - overlap) apart or closer, evenly spread over the area's
  * height at that angle, as in the core. No coverage repair: F2C has none.
+ *
+ * poly_baseline_complete() adds a coverage completion of its own, for
+ * comparing at equal coverage (docs/design/plan.md, "Baseline and
+ * scenarios"): the open cells of the benchmark's c / 4 grid
+ * (tools/bench/poly_cover.c) farther than c from the path each get a
+ * flyable target, the nearest point on a c / 8 lattice around the cell at
+ * least d from every edge (none within 0.99 c: the cell lies in the
+ * clearance band and is left); the farthest cell still uncovered gets an
+ * out-and-back detour to its target from the path point where that costs
+ * least time, until every cell is covered or left.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "poly_baseline.h"
+#include "poly_cover.h"
 
 #define PB_MAXV (PC_MAX_V * (PC_MAX_OBST + 1))
 #define PB_MAXL 4096
@@ -39,7 +50,7 @@
 struct pb {
     double vx[PB_MAXV], vy[PB_MAXV], rx[PB_MAXV], ry[PB_MAXV];
     int first[PC_MAX_OBST + 2], np;
-    double d, s, ca, sa;
+    double d, s, c, ca, sa; /* margin, lane spacing, sensor radius, sweep angle */
     /* swaths of one angle */
     double l0[PB_MAXL], l1[PB_MAXL], ly[PB_MAXL];
     int nxt[PB_MAXL], prv[PB_MAXL], nl;
@@ -278,12 +289,14 @@ static void add(double x, double y)
     }
 }
 
-/* go from the last point to (x, y); 0 when no route exists */
-static int go(double x, double y)
+/* The shortest flyable route from a to b: straight when flyable, else over
+ * the offset corners (Dijkstra); the corners passed, in order, to st[0 ..
+ * *k - 1]. 0 when no route exists. */
+static int route(double ax, double ay, double x, double y, int *st, int *k)
 {
-    double ax = B.px[B.n - 1], ay = B.py[B.n - 1], r = B.d * 0.999;
+    double r = B.d * 0.999;
+    *k = 0;
     if (clear(ax, ay, x, y, r)) {
-        add(x, y);
         return 1;
     }
     int N = B.nn, s = N, t = N + 1;
@@ -321,22 +334,38 @@ static int go(double x, double y)
     if (!isfinite(dist[t])) {
         return 0;
     }
-    int st[PB_MAXN + 2], k = 0;
+    int n = 0;
     for (int i = pv[t]; i != s && i >= 0; i = pv[i]) {
-        st[k++] = i;
+        st[n++] = i;
     }
-    while (k > 0) {
-        k--;
-        add(B.nx[st[k]], B.ny[st[k]]);
+    for (int i = 0; i < n / 2; i++) { /* from a to b */
+        int tmp = st[i];
+        st[i] = st[n - 1 - i];
+        st[n - 1 - i] = tmp;
+    }
+    *k = n;
+    return 1;
+}
+
+/* go from the last point to (x, y); 0 when no route exists */
+static int go(double x, double y)
+{
+    static int st[PB_MAXN + 2];
+    int k;
+    if (!route(B.px[B.n - 1], B.py[B.n - 1], x, y, st, &k)) {
+        return 0;
+    }
+    for (int i = 0; i < k; i++) {
+        add(B.nx[st[i]], B.ny[st[i]]);
     }
     add(x, y);
     return 1;
 }
 
-int poly_baseline(const struct poly_case *c, struct pb_result *res)
+/* The geometry of case c in the local frame (area[0] origin), the flyable
+ * margin d, the lane spacing s and the offset corners the routes use. */
+static void load(const struct poly_case *c)
 {
-    memset(res, 0, sizeof *res);
-    B.over = 0;
     double ox = c->area[0].x, oy = c->area[0].y;
     B.np = 0;
     B.first[0] = 0;
@@ -359,6 +388,7 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
         ext = fmax(ext, fmax(fabs(B.vx[i]), fabs(B.vy[i])));
     }
     double cc = (double)c->z * tan((double)c->theta);
+    B.c = cc;
     B.d = c->clearance + 8e-5 * ext;
     B.s = 2.0 * cc * (1.0 - c->overlap);
     /* offset corners: each vertex pushed 1.5 x 8e-5 ext beyond d along the
@@ -388,6 +418,39 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
             }
         }
     }
+}
+
+/* 1 when the heading e -> f is a turn: it reverses or changes by more than
+ * 0.01 rad */
+static int turn(double ex, double ey, double fx, double fy)
+{
+    double cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
+    return dt <= 0 || fabs(cr) > 0.01 * dt;
+}
+
+/* Length, turns and points of the closed path B.px, B.py into res. */
+static void measure(struct pb_result *res)
+{
+    double L = 0;
+    int turns = 0;
+    for (int i = 0; i + 1 < B.n; i++) {
+        L += hypot(B.px[i + 1] - B.px[i], B.py[i + 1] - B.py[i]);
+        int a = i == 0 ? B.n - 2 : i - 1;
+        turns += turn(B.px[i] - B.px[a], B.py[i] - B.py[a], B.px[i + 1] - B.px[i],
+                      B.py[i + 1] - B.py[i]);
+    }
+    res->length = L;
+    res->turns = turns;
+    res->points = B.n;
+    res->pts_x = B.px;
+    res->pts_y = B.py;
+}
+
+int poly_baseline(const struct poly_case *c, struct pb_result *res)
+{
+    memset(res, 0, sizeof *res);
+    B.over = 0;
+    load(c);
     /* brute force over whole degrees: the fewest swaths */
     int best = -1, bestn = 0;
     double bestlen = 0;
@@ -439,24 +502,220 @@ int poly_baseline(const struct poly_case *c, struct pb_result *res)
     if (B.over > 0) {
         return -3; /* a swath, node or point did not fit (PB_MAXL, PB_MAXN, PB_MAXP) */
     }
-    double L = 0;
-    int turns = 0;
-    for (int i = 0; i + 1 < B.n; i++) {
-        L += hypot(B.px[i + 1] - B.px[i], B.py[i + 1] - B.py[i]);
-        int a = i == 0 ? B.n - 2 : i - 1;
-        double ex = B.px[i] - B.px[a], ey = B.py[i] - B.py[a];
-        double fx = B.px[i + 1] - B.px[i], fy = B.py[i + 1] - B.py[i];
-        double cr = ex * fy - ey * fx, dt = ex * fx + ey * fy;
-        turns += dt <= 0 || fabs(cr) > 0.01 * dt;
-    }
-    res->length = L;
-    res->turns = turns;
     res->cells = B.nc;
     res->swaths = B.nl;
     res->angle = best * M_PI / 180.0;
-    res->c = cc;
-    res->points = B.n;
-    res->pts_x = B.px;
-    res->pts_y = B.py;
+    res->c = B.c;
+    measure(res);
     return 0;
+}
+
+/* ---- coverage completion ------------------------------------------------ */
+
+#define PB_MAXG 65536 /* uncovered cells the completion takes */
+
+static struct {
+    double gx[PB_MAXG], gy[PB_MAXG], tx[PB_MAXG], ty[PB_MAXG], dist[PB_MAXG];
+    int state[PB_MAXG]; /* 0 open, 1 covered, 2 band, 3 cut off */
+} F;
+
+/* The flyable point nearest to (gx, gy) on the lattice of spacing c / 8
+ * around it, at most sqrt(63) / 8 c (0.992 c) away; 0 when none is. */
+static int target(double gx, double gy, double *tx, double *ty)
+{
+    static int off[289][2], noff;
+    if (noff == 0) { /* the lattice offsets, nearest first */
+        for (int r2 = 0; r2 <= 63; r2++) {
+            for (int i = -8; i <= 8; i++) {
+                for (int j = -8; j <= 8; j++) {
+                    if (i * i + j * j == r2) {
+                        off[noff][0] = i;
+                        off[noff++][1] = j;
+                    }
+                }
+            }
+        }
+    }
+    double e = B.c / 8;
+    for (int k = 0; k < noff; k++) {
+        double x = gx + e * off[k][0], y = gy + e * off[k][1];
+        if (clear(x, y, x, y, B.d)) {
+            *tx = x;
+            *ty = y;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* Out and back to (tx, ty) from the point of the path where that adds the
+ * least time (2 |qt| / v + k x the turns it adds) among the vertices and the
+ * nearest point of each edge that see (tx, ty) in a straight flyable line;
+ * when none does, from the nearest point of the path, routed as every
+ * transition is. *first, *end: the path's indices from the vertex before
+ * the detour to the one after it. 1, 0 when no route reaches (tx, ty), -1
+ * when the points do not fit (PB_MAXP). */
+static int detour(double tx, double ty, int *first, int *end)
+{
+    int bi = 0;
+    double bd = INFINITY, qx = B.px[0], qy = B.py[0];
+    double bc = INFINITY, r = B.d * 0.999, v = PC_SPEED, k_s = PC_TURN_S;
+    int ci = -1;
+    double cqx = 0, cqy = 0;
+    for (int i = 0; i + 1 < B.n; i++) {
+        double ax = B.px[i], ay = B.py[i], ex = B.px[i + 1] - ax, ey = B.py[i + 1] - ay;
+        double e2 = ex * ex + ey * ey;
+        double t = e2 > 0 ? ((tx - ax) * ex + (ty - ay) * ey) / e2 : 0;
+        t = t < 0 ? 0 : (t > 1 ? 1 : t);
+        double x = ax + t * ex, y = ay + t * ey, dd = hypot(tx - x, ty - y);
+        if (dd < bd) {
+            bd = dd;
+            bi = i;
+            qx = x;
+            qy = y;
+        }
+        if (t > 0 && t < 1) { /* the edge's nearest point: two turns and the tip */
+            double cost = 2 * dd / v + k_s * (turn(ex, ey, tx - x, ty - y) + 1 +
+                                              turn(x - tx, y - ty, ex, ey));
+            if (cost < bc && clear(x, y, tx, ty, r)) {
+                bc = cost;
+                ci = i;
+                cqx = x;
+                cqy = y;
+            }
+        }
+        if (i > 0) { /* vertex i: the turns it gains, the tip */
+            double wx = B.px[i - 1], wy = B.py[i - 1];
+            double px0 = ax - wx, py0 = ay - wy, dv = hypot(tx - ax, ty - ay);
+            int add = turn(px0, py0, tx - ax, ty - ay) + 1 + turn(ax - tx, ay - ty, ex, ey) -
+                      turn(px0, py0, ex, ey);
+            double cost = 2 * dv / v + k_s * add;
+            if (cost < bc && clear(ax, ay, tx, ty, r)) {
+                bc = cost;
+                ci = i;
+                cqx = ax;
+                cqy = ay;
+            }
+        }
+    }
+    if (ci >= 0) {
+        bi = ci;
+        qx = cqx;
+        qy = cqy;
+    }
+    static int st[PB_MAXN + 2];
+    static double sx[2 * PB_MAXN + 8], sy[2 * PB_MAXN + 8];
+    int k, m = 0;
+    if (!route(qx, qy, tx, ty, st, &k)) {
+        return 0;
+    }
+    /* q, the corners, t, the corners back, q; without repeating the
+     * vertices on either side */
+    if (qx != B.px[bi] || qy != B.py[bi]) {
+        sx[m] = qx;
+        sy[m++] = qy;
+    }
+    for (int i = 0; i < k; i++) {
+        sx[m] = B.nx[st[i]];
+        sy[m++] = B.ny[st[i]];
+    }
+    sx[m] = tx;
+    sy[m++] = ty;
+    for (int i = k - 1; i >= 0; i--) {
+        sx[m] = B.nx[st[i]];
+        sy[m++] = B.ny[st[i]];
+    }
+    if (qx != B.px[bi + 1] || qy != B.py[bi + 1]) {
+        sx[m] = qx;
+        sy[m++] = qy;
+    }
+    if (B.n + m > PB_MAXP) {
+        return -1;
+    }
+    memmove(B.px + bi + 1 + m, B.px + bi + 1, (size_t)(B.n - bi - 1) * sizeof B.px[0]);
+    memmove(B.py + bi + 1 + m, B.py + bi + 1, (size_t)(B.n - bi - 1) * sizeof B.py[0]);
+    memcpy(B.px + bi + 1, sx, (size_t)m * sizeof sx[0]);
+    memcpy(B.py + bi + 1, sy, (size_t)m * sizeof sy[0]);
+    B.n += m;
+    *first = bi;
+    *end = bi + m + 1;
+    return 1;
+}
+
+static double pathdist(double x, double y, int from, int to)
+{
+    double m = INFINITY;
+    for (int i = from; i < to && i + 1 < B.n; i++) {
+        m = fmin(m, pcov_dseg(x, y, B.px[i], B.py[i], B.px[i + 1], B.py[i + 1]));
+    }
+    return m;
+}
+
+int poly_baseline_complete(const struct poly_case *c, struct pb_result *res, struct pb_fill *f)
+{
+    memset(f, 0, sizeof *f);
+    load(c);
+    long open = 0;
+    long nf = pcov_far(c, B.c, B.px, B.py, B.n, F.gx, F.gy, PB_MAXG, &open);
+    if (nf > PB_MAXG) {
+        return -3;
+    }
+    double L0 = res->length;
+    int turns0 = res->turns;
+    for (long i = 0; i < nf; i++) {
+        F.state[i] = target(F.gx[i], F.gy[i], &F.tx[i], &F.ty[i]) ? 0 : 2;
+        F.dist[i] = pathdist(F.gx[i], F.gy[i], 0, B.n);
+        f->band += F.state[i] == 2;
+    }
+    for (long it = 0; it < nf; it++) { /* each pass settles one cell at least */
+        long g = -1;
+        for (long i = 0; i < nf; i++) {
+            if (F.state[i] == 0 && (g < 0 || F.dist[i] > F.dist[g])) {
+                g = i;
+            }
+        }
+        if (g < 0) {
+            break;
+        }
+        int a, b, rc = detour(F.tx[g], F.ty[g], &a, &b);
+        if (rc < 0) {
+            return -3;
+        }
+        if (rc == 0) {
+            F.state[g] = 3;
+            f->cut++;
+            continue;
+        }
+        f->detours++;
+        for (long i = 0; i < nf; i++) {
+            if (F.state[i] == 0) {
+                F.dist[i] = fmin(F.dist[i], pathdist(F.gx[i], F.gy[i], a, b));
+                F.state[i] = F.dist[i] <= B.c ? 1 : 0;
+            }
+        }
+    }
+    measure(res);
+    f->added_length = res->length - L0;
+    f->added_turns = res->turns - turns0;
+    return 0;
+}
+
+long poly_baseline_beyond(const struct poly_case *c, double cc, const double *px,
+                          const double *py, int n, long *band, long *open)
+{
+    load(c);
+    long nf = pcov_far(c, cc, px, py, n, F.gx, F.gy, PB_MAXG, open), beyond = 0;
+    if (nf > PB_MAXG) {
+        return -1;
+    }
+    *band = 0;
+    for (long i = 0; i < nf; i++) {
+        double tx, ty;
+        if (target(F.gx[i], F.gy[i], &tx, &ty)) {
+            beyond++;
+        } else {
+            (*band)++;
+        }
+    }
+    return beyond;
 }
