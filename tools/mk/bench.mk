@@ -7,7 +7,7 @@
 ICOUNT ?= -icount shift=0,sleep=off
 PLAN_ICOUNT ?= $(ICOUNT)
 POLY_ICOUNT ?= $(ICOUNT)
-EXTRA_PHONY += bench-core bench-wire bench-plan bench-poly bench-grid bench-grid-check \
+EXTRA_PHONY += bench-core bench-wire bench-plan bench-poly check-baseline bench-grid bench-grid-check \
   grid-check check-limits bench-sim bench-dist radio-table
 
 # ---- the patrol core: frames, fusion, division, agent step -------------------
@@ -52,11 +52,13 @@ bench-core: deps-all bench-wire $(BENCH_CORE_HOST) $(BENCH_CORE_ARM) ## instruct
 # bench-plan: cells, turns, L, L_opt, Q, time cost, the area clearance leaves
 # uncovered, instruction counts for the rectangle planner, then bench-poly:
 # per polygon case Q, time cost, cells, turns, spurs, instructions, with the
-# baseline's (tools/baselines/poly_baseline.c) beside them, then the same
-# with the core unrepaired. POLY_VS_BASELINE: gate (default) fails on every
-# missed target; report prints the misses against the baseline without
-# failing on them, and still fails on the M4 budget and on the floor (Q and
-# T no worse than recorded in tools/bench/bench_poly.c).
+# baseline (tools/baselines/poly_baseline.c) completed to equal coverage
+# beside them, then the core unrepaired beside the baseline as planned.
+# POLY_VS_BASELINE: gate (default) fails on every missed target; report
+# prints the misses against the completed baseline (mean T, share of random
+# layouts at or below it, none over 3 %) without failing on them, and still
+# fails on the M4 budget and on the floor (Q and T no worse than recorded in
+# tools/bench/bench_poly.c).
 
 PLAN_BENCH_HOST := $(BUILD)/rel/bench_plan
 PLAN_BENCH_ARM  := $(BUILD)/arm/bench_plan.elf
@@ -70,6 +72,10 @@ ALL_EXTRA += $(POLY_BENCH_HOST)
 $(eval $(call rel_tool,$(PLAN_BENCH_HOST),tools/bench/bench_plan.c))
 $(eval $(call rel_tool,$(POLY_BENCH_HOST),tools/bench/bench_poly.c tools/bench/poly_cover.c \
   tools/baselines/poly_baseline.c))
+
+# make test runs it (tests.mk): the named cases and the first 8 random layouts
+check-baseline: deps-host $(POLY_BENCH_HOST) ## the baseline's coverage completion: no open cell uncovered beyond its bound, no path through an obstacle (named cases, 8 random layouts)
+	@$(POLY_BENCH_HOST) check 8
 
 $(BUILD)/arm/obj/tools/bench/bench_plan_arm.o: tools/bench/bench_plan.c | deps-target
 	@mkdir -p $(@D)
@@ -122,6 +128,8 @@ bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs 
 	@echo "polygon planner (poly) against the baseline (tools/baselines/poly_baseline.c)"
 	@echo "(T = L / 5 m/s + 3 s x turns; base Q = the core's L_opt / the baseline's L;"
 	@echo " uncov% = share of the open area farther than c from the path, grid c/4, same for both;"
+	@echo " beyond% = the uncovered share a flyable point within c could cover, the same test for both;"
+	@echo " detrs, +T = the detours the baseline's completion added and their time, docs/design/plan.md;"
 	@echo " $$(grep '^#' $(POLY_BENCH_DIR)/target.txt | sed 's/^# //'))"
 	@$(POLY_BENCH_HOST) table $(POLY_BENCH_DIR)/host.txt $(POLY_BENCH_DIR)/target.txt \
 	  $(POLY_VS_BASELINE)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # tools/mk/tests.mk - the CMocka suites on the host (ASan + UBSan, -Werror)
-# and the checks on the sources themselves: make test.
+# and the checks on the sources themselves: make test (which also runs
+# check-baseline, tools/mk/bench.mk).
 #
 # test_<suite>_EXTRA: extra sources (host and target) a suite links with.
 # test_<suite>_HOSTONLY = 1: the suite does not run on the target.
@@ -20,7 +21,7 @@ EXTRA_PHONY += test test-host check-core check-spdx check-cycles
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx check-cycles $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
 	@fail=0; for t in $(HOST_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
