@@ -34,7 +34,8 @@
  *                               (default 8) leaves nothing uncovered beyond
  *                               its bound and keeps clear of every obstacle
  *   bench_poly plot CASE DIR    DIR/CASE.gp and data files: the polygons, the
- *                               core's path and the baseline's (gnuplot)
+ *                               core's path and the completed baseline's
+ *                               (gnuplot)
  *   bench_poly.elf (target)     plans every case on the Cortex-M4, prints
  *                               "case instructions" (FPGAIO counter; QEMU
  *                               with -icount shift=0,sleep=off)
@@ -525,16 +526,23 @@ static int plot_close(FILE *f, const char *fn)
     return close_checked(f, "bench_poly plot", fn);
 }
 
-/* the polygons and both paths, in the local frame */
+/* the polygons, the core's path and the completed baseline's, in the local
+ * frame */
 static int plot(int k, const char *dir)
 {
     pc_named(k < PC_NAMED ? k : 0, &pc);
     struct vigil_poly_cfg cfg = pc_cfg(&pc);
     struct vigil_poly_stats st;
     struct pb_result br;
+    struct pb_fill fl;
     int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
     if (rc != 0 || poly_baseline(&pc, &br) != 0) {
         fprintf(stderr, "bench_poly plot: %s does not plan (%s)\n", pc.name, vigil_poly_why(&ws));
+        return 1;
+    }
+    double bt0 = br.length / PC_SPEED + PC_TURN_S * br.turns;
+    if (poly_baseline_complete(&pc, &br, &fl) != 0) {
+        fprintf(stderr, "bench_poly plot: %s: the baseline's completion does not fit\n", pc.name);
         return 1;
     }
     char fn[512];
@@ -577,8 +585,9 @@ static int plot(int k, const char *dir)
             st.q, st.time, st.turns, st.c, pc.clearance);
     fprintf(f, "plot '%s_polys.dat' w l lw 2 lc rgb 'black', '%s_path.dat' w l lc rgb 'blue'\n",
             pc.name, pc.name);
-    fprintf(f, "set title 'baseline (Fields2Cover-style): Q %.3f, T %.0f s, %d turns'\n",
-            st.l_opt / br.length, bt, br.turns);
+    fprintf(f, "set title 'baseline, completed: Q %.3f, T %.0f s (%d "
+               "detours, +%.0f s), %d turns'\n", st.l_opt / br.length, bt, fl.detours, bt - bt0,
+            br.turns);
     fprintf(f, "plot '%s_polys.dat' w l lw 2 lc rgb 'black', '%s_base.dat' w l lc rgb 'red'\n",
             pc.name, pc.name);
     fprintf(f, "unset multiplot\n");

@@ -34,7 +34,7 @@ plan-plot: deps-all $(PLAN_PLOT) ## render PLAN_CASE with PLAN_METHOD to out/pla
 	cd $(PLAN_OUT) && gnuplot $(PLAN_CASE)_$(PLAN_METHOD).gp
 	@echo "plan-plot: $(PLAN_OUT)/$(PLAN_CASE)_$(PLAN_METHOD).png"
 
-poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
+poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside the completed baseline) to out/plan/<case>.png (gnuplot)
 	@mkdir -p $(PLAN_OUT)
 	@for c in cityblock lfield star urban6poly; do \
 	  $(POLY_BENCH_HOST) plot $$c $(PLAN_OUT) || exit 1; \
