@@ -305,28 +305,19 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         }
     }
     const struct radio_stats *rs = &c->radio.st;
-    fprintf(f, "\nRadio: %llu frames sent, %llu delivered, %llu lost, %llu duplicated, "
-               "%llu reordered, %llu corrupted\n",
-            (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
-            (unsigned long long)rs->lost, (unsigned long long)rs->duplicated,
-            (unsigned long long)rs->reordered, (unsigned long long)rs->corrupted);
-    if (rs->refused)
+    radio_identities(rs, f, r);
+    if (rs->refused || rs->dup_refused)
         fprintf(f, "Radio: %llu deliveries REFUSED (no memory to queue them)\n",
-                (unsigned long long)rs->refused);
-    fprintf(r, "frames_refused = %llu\n", (unsigned long long)rs->refused);
+                (unsigned long long)(rs->refused + rs->dup_refused));
     /* the radio models (radio.h): only when one is on, so a disk run's
      * summary and results carry no model lines */
     if (radio_models_on(&c->radio)) {
         char desc[600];
         radio_describe(&c->radio, desc, sizeof desc);
         fprintf(f, "Radio model: %s\n", desc);
-        fprintf(f, "Radio models: %llu occluded (disk), %llu through walls (path loss), %llu lost "
-                   "to path loss, %llu to bursts, %llu collided, %llu half-duplex; carrier sense "
-                   "%llu deferred, %llu skipped; %llu frames dropped (tick full)\n",
-                (unsigned long long)rs->occluded, (unsigned long long)rs->walled,
-                (unsigned long long)rs->pl_lost,
-                (unsigned long long)rs->burst_lost, (unsigned long long)rs->collided,
-                (unsigned long long)rs->halfduplex, (unsigned long long)rs->csma_defer,
+        fprintf(f, "Radio models: %llu pairs through walls (path loss); carrier sense %llu "
+                   "frames deferred, %llu skipped; %llu frames dropped (tick full)\n",
+                (unsigned long long)rs->walled, (unsigned long long)rs->csma_defer,
                 (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop);
         fprintf(r, "radio_model = %s\nradio_occlusion = %d\nradio_burst = %d\n"
                    "radio_bitrate = %.0f\nradio_csma = %d\n",
@@ -337,15 +328,10 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             fprintf(r, "radio_range50_32 = %.3f\nradio_range50_255 = %.3f\n",
                     radio_pl_range50(&c->radio.cfg, 32, &l), radio_pl_range50(&c->radio.cfg, 255, &l));
         }
-        fprintf(r, "frames_walled = %llu\n", (unsigned long long)rs->walled);
-        fprintf(r, "frames_occluded = %llu\nframes_pl_lost = %llu\nframes_burst_lost = %llu\n"
-                   "frames_collided = %llu\nframes_halfduplex = %llu\ncsma_deferred = %llu\n"
-                   "csma_skipped = %llu\nframes_air_dropped = %llu\nframes_lost = %llu\n",
-                (unsigned long long)rs->occluded, (unsigned long long)rs->pl_lost,
-                (unsigned long long)rs->burst_lost, (unsigned long long)rs->collided,
-                (unsigned long long)rs->halfduplex, (unsigned long long)rs->csma_defer,
-                (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop,
-                (unsigned long long)rs->lost);
+        fprintf(r, "pairs_walled = %llu\ncsma_deferred = %llu\ncsma_skipped = %llu\n"
+                   "frames_air_dropped = %llu\n",
+                (unsigned long long)rs->walled, (unsigned long long)rs->csma_defer,
+                (unsigned long long)rs->csma_skip, (unsigned long long)rs->air_drop);
     }
     if (c->o.remote)
         fprintf(f, "Agents (vigil-node stats): %llu frames accepted, %llu rejected; %llu "
@@ -361,11 +347,9 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                 (unsigned long long)(c->rx_rej - REJ(c, VIGIL_ERR_CRC) -
                                      REJ(c, VIGIL_ERR_REPLAY)),
                 (unsigned long long)c->rx_corrupt_ok, (unsigned long long)c->rx_corrupt);
-    fprintf(r, "frames_sent = %llu\nframes_delivered = %llu\nframes_corrupted = %llu\n"
-               "rx_ok = %llu\nrx_rejected = %llu\nrx_corrupt = %llu\nrx_corrupt_ok = %llu\n"
+    fprintf(r, "rx_ok = %llu\nrx_rejected = %llu\nrx_corrupt = %llu\nrx_corrupt_ok = %llu\n"
                "n_live = %d\nrx_rej_crc = %llu\nrx_rej_replay = %llu\nrx_rej_auth = %llu\n",
-            (unsigned long long)rs->sent, (unsigned long long)rs->delivered,
-            (unsigned long long)rs->corrupted, (unsigned long long)c->rx_ok,
+            (unsigned long long)c->rx_ok,
             (unsigned long long)c->rx_rej, (unsigned long long)c->rx_corrupt,
             (unsigned long long)c->rx_corrupt_ok, count_live(c),
             (unsigned long long)REJ(c, VIGIL_ERR_CRC), (unsigned long long)REJ(c, VIGIL_ERR_REPLAY),

@@ -148,13 +148,15 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
     if (len > RADIO_FRAME_MAX || slot < 0 || slot >= r->n)
         return RADIO_ERR_ARG;
     r->st.sent++;
-    if (!r->cfg.enabled)
+    if (!r->cfg.enabled || r->cell_of[slot] < 0) {
+        r->st.unheard++; /* no radio, or a dead sender: nobody */
         return 0;
-    if (r->cell_of[slot] < 0)
-        return 0; /* a dead sender reaches nobody */
+    }
     int airtime = r->cfg.bitrate > 0.0;
-    if (airtime && r->air_tick != tick && r->ntx > 0 && radio_flush(r, r->air_tick) != 0)
+    if (airtime && r->air_tick != tick && r->ntx > 0 && radio_flush(r, r->air_tick) != 0) {
+        r->st.unheard++;
         return RADIO_ERR_NOMEM;
+    }
     uint64_t np;
     /* stages 1-3 are a function of (tick, sender, receiver) unless the
      * shadowing is drawn per frame: a sender's next frames in the tick
@@ -194,7 +196,10 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
     }
     if (b->nf >= UINT32_MAX || GROW(b->f, b->capf, b->nf + 1) != 0 ||
         (airtime && GROW(r->tx, r->captx, r->ntx + 1) != 0)) {
+        /* the frame is refused whole: its candidates count as pairs in range */
+        r->st.rx_pairs += (uint64_t)k;
         r->st.refused += (uint64_t)k;
+        r->st.unheard++;
         return RADIO_ERR_NOMEM;
     }
     uint32_t fi = (uint32_t)b->nf++;
@@ -203,11 +208,19 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
     f->src = (uint16_t)slot;
     f->len = (uint16_t)len;
     memcpy(f->data, buf, len);
-    int rc = 0;
+    int rc = 0, got = 0;
     if (!radio_models_any(r)) {
-        for (int t = 0; t < k; t++)
-            if (radio_deliver_one(r, tick, fi, ring, r->nb[t], len) != 0)
+        for (int t = 0; t < k; t++) {
+            r->st.rx_pairs++;
+            int q;
+            if (radio_deliver_one(r, tick, fi, ring, r->nb[t], len, &q) != 0)
                 rc = RADIO_ERR_NOMEM;
+            got += q;
+        }
+        if (got)
+            r->st.heard++;
+        else
+            r->st.unheard++;
         return rc ? rc : k;
     }
     struct radio_tx *tx = NULL;
@@ -248,8 +261,18 @@ int radio_send(struct radio *r, int32_t tick, int slot, const uint8_t *buf, size
             rc = RADIO_ERR_NOMEM;
             continue;
         }
-        if (!lost && radio_deliver_one(r, tick, fi, ring, j, len) != 0)
+        if (lost)
+            continue;
+        int q;
+        if (radio_deliver_one(r, tick, fi, ring, j, len, &q) != 0)
             rc = RADIO_ERR_NOMEM;
+        got += q;
+    }
+    if (!airtime) { /* an airtime frame is heard or not in radio_flush */
+        if (got)
+            r->st.heard++;
+        else
+            r->st.unheard++;
     }
     return rc ? rc : k;
 }

@@ -239,21 +239,39 @@ struct radio_delivery {
     uint16_t flip[3]; /* bit positions to flip */
 };
 
+/* Two identities hold after every radio_send and radio_flush, each term
+ * counted where its event happens (no term is a difference):
+ *   per frame:  sent = heard + unheard
+ *   per (frame, receiver in range) pair:
+ *     rx_pairs = rx_intact + rx_corrupt + occluded + floor + pl_drop
+ *              + burst_lost + lost + collided + halfduplex + unsent + refused
+ * A receiver is in range when stage 1 admits it (disk: within rcomm; path
+ * loss: received power at or above the floor before walls, shadowing
+ * included). A pair's outcome is its first copy's; a duplicate copy is
+ * counted apart (duplicated, dup_refused). */
 struct radio_stats {
-    uint64_t sent;       /* frames sent */
-    uint64_t delivered;  /* deliveries handed out (copies included) */
-    uint64_t lost;
-    uint64_t duplicated;
-    uint64_t reordered;
-    uint64_t corrupted;  /* deliveries with flipped bits */
+    uint64_t sent;       /* frames offered to radio_send */
+    uint64_t heard;      /* frames with a copy queued for at least one receiver */
+    uint64_t unheard;    /* frames queued for no receiver */
+    uint64_t rx_pairs;   /* (frame, receiver in range) pairs */
+    uint64_t rx_intact;  /* pairs whose first copy was queued intact */
+    uint64_t rx_corrupt; /* pairs whose first copy was queued with flipped bits */
+    uint64_t delivered;  /* deliveries handed out by radio_due (copies included) */
+    uint64_t lost;       /* pairs dropped by the independent loss draw (stage 6) */
+    uint64_t duplicated; /* duplicate copies queued */
+    uint64_t dup_refused; /* duplicate copies not queued: no memory */
+    uint64_t reordered;  /* copies queued later than the delay */
+    uint64_t corrupted;  /* copies queued with flipped bits (duplicates included) */
     uint64_t pairs;      /* distance checks made by radio_send */
-    uint64_t refused;    /* deliveries refused because storage could not grow */
+    uint64_t refused;    /* pairs not queued because storage could not grow */
     /* radio models */
     uint64_t occluded;   /* disk: pairs dropped by a building */
-    uint64_t pl_lost;    /* path loss: pairs in range lost to the PER draw or put below the floor by walls */
-    uint64_t burst_lost; /* Gilbert-Elliott losses */
+    uint64_t floor;      /* path loss: pairs in range put below the floor by walls */
+    uint64_t pl_drop;    /* path loss: pairs dropped by the PER draw */
+    uint64_t burst_lost; /* pairs dropped by the Gilbert-Elliott loss draw */
     uint64_t collided;   /* pairs lost to an overlapping frame at the receiver */
     uint64_t halfduplex; /* pairs lost because the receiver was sending */
+    uint64_t unsent;     /* pairs of frames the sender never put on the air */
     uint64_t csma_defer; /* frames deferred by carrier sense */
     uint64_t csma_skip;  /* frames not sent: deferred past the tick's end */
     uint64_t air_drop;   /* frames not sent: the sender's tick was full */

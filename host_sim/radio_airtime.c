@@ -112,7 +112,12 @@ static int csma(struct radio *r, int32_t tick, double T)
 int radio_flush(struct radio *r, int32_t tick)
 {
     if (!(r->cfg.bitrate > 0.0) || r->ntx == 0 || r->air_tick != tick) {
-        if (r->air_tick != tick) {
+        if (r->air_tick != tick) { /* frames of another tick: never on the air */
+            for (size_t t = 0; t < r->ntx; t++) {
+                r->st.unheard++;
+                for (int32_t q = 0; q < r->tx[t].nrx; q++)
+                    r->st.unsent++;
+            }
             r->ntx = 0;
             r->nrx = 0;
         }
@@ -181,10 +186,17 @@ int radio_flush(struct radio *r, int32_t tick)
     int ring = radio_bucket_of(r, tick);
     for (size_t t = 0; t < r->ntx; t++) {
         const struct radio_tx *f = &r->tx[t];
-        if (!f->sent || rc != 0)
-            continue;
+        int heard = 0;
         for (int32_t q = f->rx0; q < f->rx0 + f->nrx; q++) {
             const struct radio_rx *x = &r->rx[q];
+            if (rc != 0) { /* the tick could not be placed: nothing of it is queued */
+                r->st.refused++;
+                continue;
+            }
+            if (!f->sent) {
+                r->st.unsent++;
+                continue;
+            }
             if (x->lost == 1) {
                 r->st.collided++;
                 continue;
@@ -199,9 +211,17 @@ int radio_flush(struct radio *r, int32_t tick)
                 rc = RADIO_ERR_NOMEM;
                 continue;
             }
-            if (!lost && radio_deliver_one(r, tick, f->fi, ring, x->dst, f->len) != 0)
+            if (lost)
+                continue;
+            int got;
+            if (radio_deliver_one(r, tick, f->fi, ring, x->dst, f->len, &got) != 0)
                 rc = RADIO_ERR_NOMEM;
+            heard += got;
         }
+        if (heard)
+            r->st.heard++;
+        else
+            r->st.unheard++;
     }
     r->ntx = 0;
     r->nrx = 0;

@@ -140,8 +140,9 @@ int radio_link_heard(struct radio *r, int32_t tick, int i, int j);
 /* Stages 3 (the PER draw) and 4 for a pair that was heard: 1 lost, 0
  * through, or RADIO_ERR_NOMEM. */
 int radio_draw_loss(struct radio *r, int32_t tick, int src, int dst, float per);
-/* Stage 6 and the queue for one pair that got through the models.
- * Returns 0 or RADIO_ERR_NOMEM. */
-int radio_deliver_one(struct radio *r, int32_t tick, uint32_t fi, int ring, int dst, size_t len);
+/* Stage 6 and the queue for one pair that got through the models; *got
+ * gets 1 if its first copy was queued. Returns 0 or RADIO_ERR_NOMEM. */
+int radio_deliver_one(struct radio *r, int32_t tick, uint32_t fi, int ring, int dst, size_t len,
+                      int *got);
 
 #endif

@@ -10,14 +10,14 @@
 
 #include "radio_int.h"
 
+/* One copy into the queue of its due tick, with its corruption drawn.
+ * Returns 1 corrupted, 0 intact, or RADIO_ERR_NOMEM (nothing queued). */
 static int schedule(struct radio *r, int32_t due, uint32_t frame, int ring, int dst,
                     size_t len)
 {
     struct radio_bucket *b = &r->b[radio_bucket_of(r, due)];
-    if (GROW(b->d, b->capd, b->nd + 1) != 0) {
-        r->st.refused++;
+    if (GROW(b->d, b->capd, b->nd + 1) != 0)
         return RADIO_ERR_NOMEM;
-    }
     struct radio_delivery *d = &b->d[b->nd++];
     memset(d, 0, sizeof *d);
     d->frame = frame;
@@ -40,32 +40,49 @@ static int schedule(struct radio *r, int32_t due, uint32_t frame, int ring, int 
             d->nflip = (uint8_t)bits;
         r->st.corrupted++;
     }
-    return 0;
+    return d->nflip != 0;
 }
 
 /* Stage 6 and the queue: one (frame, receiver) pair that got through the
  * models, with the independent faults drawn from the medium's first stream
- * in a fixed order. */
-int radio_deliver_one(struct radio *r, int32_t tick, uint32_t fi, int ring, int dst, size_t len)
+ * in a fixed order. The pair's outcome is its first copy's; *got gets 1
+ * if that copy was queued. Returns 0 or RADIO_ERR_NOMEM (a copy refused). */
+int radio_deliver_one(struct radio *r, int32_t tick, uint32_t fi, int ring, int dst, size_t len,
+                      int *got)
 {
     int rc = 0;
+    *got = 0;
     if (r->cfg.loss > 0.0f && vigil_rng_unit(&r->rng) < r->cfg.loss) {
         r->st.lost++;
         return 0;
     }
     int copies = 1;
-    if (r->cfg.dup > 0.0f && vigil_rng_unit(&r->rng) < r->cfg.dup) {
+    if (r->cfg.dup > 0.0f && vigil_rng_unit(&r->rng) < r->cfg.dup)
         copies = 2;
-        r->st.duplicated++;
-    }
     for (int c = 0; c < copies; c++) {
         int32_t due = tick + 1 + r->cfg.delay;
         if (r->cfg.reorder > 0.0f && vigil_rng_unit(&r->rng) < r->cfg.reorder) {
             due += 1 + (int32_t)vigil_rng_below(&r->rng, (uint32_t)r->cfg.reorder_max);
             r->st.reordered++;
         }
-        if (schedule(r, due, fi, ring, dst, len) != 0)
+        int s = schedule(r, due, fi, ring, dst, len);
+        if (c == 0) {
+            if (s < 0) {
+                r->st.refused++;
+                rc = RADIO_ERR_NOMEM;
+            } else if (s) {
+                r->st.rx_corrupt++;
+                *got = 1;
+            } else {
+                r->st.rx_intact++;
+                *got = 1;
+            }
+        } else if (s < 0) {
+            r->st.dup_refused++;
             rc = RADIO_ERR_NOMEM;
+        } else {
+            r->st.duplicated++;
+        }
     }
     return rc;
 }
@@ -123,18 +140,24 @@ unsigned radio_link_eval(struct radio *r, int32_t tick, int i, int j, double *p)
 }
 
 /* The counters of one (frame, receiver) pair's stages 1-3; 1 if heard,
- * with its PER for a len-byte frame in *per. */
+ * with its PER for a len-byte frame in *per. No flag: out of range (not
+ * a pair, as a disk receiver beyond rcomm). */
 int radio_link_count(struct radio *r, unsigned f, double p, size_t len, float *per)
 {
     *per = 0.0f;
-    if (f & LF_OCCLUDED)
-        r->st.occluded++;
+    if (f == 0)
+        return 0;
+    r->st.rx_pairs++;
     if (f & LF_WALLED)
         r->st.walled++;
-    if (f & LF_FLOOR)
-        r->st.pl_lost++;
-    if (!(f & LF_HEARD))
+    if (f & LF_OCCLUDED) {
+        r->st.occluded++;
         return 0;
+    }
+    if (f & LF_FLOOR) {
+        r->st.floor++;
+        return 0;
+    }
     if (r->cfg.model == RADIO_MODEL_PATHLOSS)
         *per = (float)radio_pl_per_drawn(r, p, len);
     return 1;
@@ -152,7 +175,7 @@ int radio_link_heard(struct radio *r, int32_t tick, int i, int j)
 int radio_draw_loss(struct radio *r, int32_t tick, int src, int dst, float per)
 {
     if (per > 0.0f && vigil_rng_unit(&r->rng_pl) < per) {
-        r->st.pl_lost++;
+        r->st.pl_drop++;
         return 1;
     }
     if (r->cfg.burst) {

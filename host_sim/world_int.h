@@ -214,6 +214,9 @@ int world_radio_open(struct world *w);
 int world_deliver(struct world *w);
 /* Step 5: the tick's frames into the radio at the send-time positions. */
 int world_radio_gate(struct world *w);
+/* The radio's two identities (radio.h) on the summary f, their terms as
+ * results.txt keys on r. */
+void radio_identities(const struct radio_stats *s, FILE *f, FILE *r);
 
 /* world_step.c */
 /* Step 4 in-process: every live agent (or emulated UAV) steps. 0 or -1. */

@@ -175,3 +175,32 @@ int world_radio_gate(struct world *w)
     return 0;
 }
 
+
+void radio_identities(const struct radio_stats *s, FILE *f, FILE *r)
+{
+#define U(x) ((unsigned long long)(x))
+    fprintf(f, "\nRadio frames: %llu sent = %llu heard by at least one receiver + %llu heard "
+               "by none\n", U(s->sent), U(s->heard), U(s->unheard));
+    fprintf(f, "Radio pairs (frame, receiver in range): %llu = %llu delivered + %llu corrupted "
+               "+ %llu occluded + %llu below the floor + %llu dropped by the loss draw (%llu "
+               "PER, %llu burst, %llu independent) + %llu collided (%llu overlap, %llu "
+               "half-duplex) + %llu not sent + %llu refused; apart: %llu duplicates, %llu "
+               "reordered copies\n",
+            U(s->rx_pairs), U(s->rx_intact), U(s->rx_corrupt), U(s->occluded), U(s->floor),
+            U(s->pl_drop + s->burst_lost + s->lost), U(s->pl_drop), U(s->burst_lost),
+            U(s->lost), U(s->collided + s->halfduplex), U(s->collided), U(s->halfduplex),
+            U(s->unsent), U(s->refused), U(s->duplicated), U(s->reordered));
+    fprintf(r, "frames_sent = %llu\nframes_heard = %llu\nframes_unheard = %llu\n"
+               "pairs = %llu\npairs_delivered = %llu\npairs_corrupted = %llu\n"
+               "pairs_occluded = %llu\npairs_below_floor = %llu\npairs_per_dropped = %llu\n"
+               "pairs_burst_lost = %llu\npairs_lost = %llu\npairs_collided = %llu\n"
+               "pairs_halfduplex = %llu\npairs_unsent = %llu\npairs_refused = %llu\n"
+               "copies_duplicated = %llu\ncopies_dup_refused = %llu\ncopies_reordered = %llu\n"
+               "frames_delivered = %llu\nframes_corrupted = %llu\n",
+            U(s->sent), U(s->heard), U(s->unheard), U(s->rx_pairs), U(s->rx_intact),
+            U(s->rx_corrupt), U(s->occluded), U(s->floor), U(s->pl_drop), U(s->burst_lost),
+            U(s->lost), U(s->collided), U(s->halfduplex), U(s->unsent), U(s->refused),
+            U(s->duplicated), U(s->dup_refused), U(s->reordered), U(s->delivered),
+            U(s->corrupted));
+#undef U
+}

@@ -23,12 +23,12 @@ grep -q '^radio: path loss .*50 % range [0-9.]* m (32 B)' "$TMP/a.txt" &&
   ok "the 50 % range is printed at load: $(grep -o '50 % range [^;]*' "$TMP/a.txt" | head -1)" ||
   bad "no 50 % range printed at load"
 r=$TMP/a/radio_all/results.txt
-for k in frames_walled frames_pl_lost frames_burst_lost csma_deferred; do
+for k in pairs_walled pairs_below_floor pairs_per_dropped pairs_burst_lost csma_deferred; do
   check "$(value $k "$r") > 0" "$k = $(value $k "$r") > 0"
 done
-check "$(value frames_collided "$r") + $(value frames_halfduplex "$r") >= 0" \
-  "collisions reported: $(value frames_collided "$r") collided, $(value frames_halfduplex "$r") half-duplex"
-grep -q '^Radio models: .* collided' "$TMP/a/radio_all/summary.txt" && ok "summary reports the model counters" ||
+check "$(value pairs_collided "$r") + $(value pairs_halfduplex "$r") >= 0" \
+  "collisions reported: $(value pairs_collided "$r") collided, $(value pairs_halfduplex "$r") half-duplex"
+grep -q '^Radio pairs (frame, receiver in range): .* collided' "$TMP/a/radio_all/summary.txt" && ok "summary reports the model counters" ||
   bad "summary has no model counters"
 
 # model = disk, written out, is the default: urban6's outputs unchanged
@@ -54,8 +54,8 @@ sed -e 's/^rcomm *=.*/rcomm = 10/' -e 's/^name *=.*/name = occl10/' \
   -e 's/^\[radio\]/[radio]\nocclusion = 1/' \
   host_sim/scenarios/urban6.ini > "$TMP/occl10.ini"
 $SIM "$TMP/occl10.ini" --out "$TMP/o" --quiet --no-log || bad "occl10 failed"
-check "$(value frames_occluded "$TMP/o/occl10/results.txt") > 0" \
-  "Rcomm 10 m + occlusion: $(value frames_occluded "$TMP/o/occl10/results.txt") pairs occluded"
+check "$(value pairs_occluded "$TMP/o/occl10/results.txt") > 0" \
+  "Rcomm 10 m + occlusion: $(value pairs_occluded "$TMP/o/occl10/results.txt") pairs occluded"
 
 # the sanitizer build runs every model (short)
 ASAN=$BUILD/sim/vigil-sim-asan

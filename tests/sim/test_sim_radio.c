@@ -319,7 +319,7 @@ static void pathloss_per(void **state)
         }
         double p = 1.0 - want[k], sd = sqrt(p * (1.0 - p) / F);
         assert_true(fabs((double)got / F - p) <= 4.0 * sd + 1e-3);
-        assert_int_equal(r.st.pl_lost + got, F);
+        assert_int_equal(r.st.pl_drop + got, F);
         radio_free(&r);
     }
     /* the medium draws with tables: within 1e-4 of the formula everywhere */
@@ -728,7 +728,7 @@ static uint64_t all_models_run(uint64_t seed)
         }
         radio_done(&r, t);
     }
-    assert_true(r.st.delivered > 100 && r.st.pl_lost > 0 && r.st.burst_lost > 0);
+    assert_true(r.st.delivered > 100 && r.st.pl_drop > 0 && r.st.burst_lost > 0);
     radio_free(&r);
     return h;
 }

@@ -123,7 +123,7 @@ coll() { # collided + half-duplex per seed, mean
   s=1; t=0
   while [ "$s" -le "$SEEDS" ]; do
     d=$OUT/$1-s$s/$1
-    c=$(key "$d" frames_collided); h=$(key "$d" frames_halfduplex)
+    c=$(key "$d" pairs_collided); h=$(key "$d" pairs_halfduplex)
     t=$((t + ${c:-0} + ${h:-0}))
     s=$((s + 1))
   done
@@ -136,7 +136,7 @@ echo "| model | deliveries vs disk | occluded / through walls | conv. start s | 
 echo "|---|---|---|---|---|---|---|---|---|"
 for v in u-disk u-occl u-disk10 u-occl10 u-pl u-pl-occl u-pl-occl-burst u-pl-occl-burst-air u-pl-occl-burst-csma; do
   printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${v#u-}" "$(frac "$v" frames_delivered u-disk)" \
-    "$(sum "$v" frames_occluded) / $(sum "$v" frames_walled)" "$(mean "$v" conv_0)" "$(mean "$v" conv_1)" "$(mean "$v" conv_2)" \
+    "$(sum "$v" pairs_occluded) / $(sum "$v" pairs_walled)" "$(mean "$v" conv_0)" "$(mean "$v" conv_1)" "$(mean "$v" conv_2)" \
     "$(mean "$v" coop_hmax_avg) / $(mean "$v" nc_hmax_avg)" \
     "$(ratio "$v" intruder_1_detect intruder_1_all intruder_1_bound)" "$(coll "$v")"
 done
@@ -147,6 +147,6 @@ echo "| model | deliveries vs disk | occluded / through walls | cover time s | m
 echo "|---|---|---|---|---|---|"
 for v in g-disk g-occl g-pl g-pl-occl g-pl-occl-burst g-pl-occl-burst-air g-pl-occl-burst-csma; do
   printf '| %s | %s | %s | %s | %s | %s |\n' "${v#g-}" "$(frac "$v" frames_delivered g-disk)" \
-    "$(sum "$v" frames_occluded) / $(sum "$v" frames_walled)" \
+    "$(sum "$v" pairs_occluded) / $(sum "$v" pairs_walled)" \
     "$(mean "$v" grid_cover)" "$(mean "$v" grid_lmax)" "$(coll "$v")"
 done

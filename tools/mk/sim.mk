@@ -20,6 +20,7 @@ SIM_CFLAGS := $(TEST_WARN) -O2 -g $(INCLUDES) -Ihost_sim -Ifirmware/target/fligh
 SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I$(SIM_GEN)
 SIM_LIBS  := -llcm -lm
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
+  $(BUILD)/host/test_sim_counters \
   $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
 SIM_PROGS := vigil-sim vigil-node vigil-logcheck
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)

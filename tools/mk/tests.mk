@@ -12,6 +12,8 @@ test_sim_scenario_EXTRA := $(SIM_SCENARIO_SRC)
 test_sim_scenario_HOSTONLY := 1
 test_sim_radio_EXTRA := $(sort $(wildcard host_sim/radio*.c))
 test_sim_radio_HOSTONLY := 1
+test_sim_counters_EXTRA := $(test_sim_radio_EXTRA)
+test_sim_counters_HOSTONLY := 1
 test_sim_metrics_EXTRA := host_sim/metrics.c
 test_sim_metrics_HOSTONLY := 1
 
