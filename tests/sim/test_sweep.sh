@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Parameter sweeps (host_sim/apps/vigil-sweep) and vigil-sim --set / [team]:
 # a tiny sweep (2 team sizes x 3 seeds, 1500 s runs): the CSVs' rows and
-# columns; the confidence-interval arithmetic on hand-checked values (a
+# columns; --dry-run lists every run and runs nothing; the confidence-interval arithmetic on hand-checked values (a
 # stand-in simulator that reports known numbers); resuming does no work;
 # a sweep killed midway and resumed gives the same CSVs as one run
 # straight through; a failed run is reported and counted; bad sweep files
@@ -145,6 +145,37 @@ grep -q "2 run(s) FAILED" "$TMP/d.log" && ok "2 failures counted" || bad "log: $
 grep -q 'run failed: .*radio.loss=2/s1: vigil-sim: host_sim/sweeps/team_base.ini: --set radio.loss=2: \[radio\] loss: 2 outside \[0, 1\]' "$TMP/d.log" &&
   ok "each failure with its message" || bad "log: $(cat "$TMP/d.log")"
 check "$(grep -c ',failed,"vigil-sim: ' "$TMP/d/fails/runs.csv") == 2" "failed runs are rows of runs.csv with status and message"
+
+echo "--dry-run: every run listed, nothing run or written"
+cat > "$TMP/dry.ini" <<'EOF'
+[sweep]
+name = dry
+scenario = host_sim/sweeps/team_base.ini
+seeds = 4
+seed0 = 7
+set = world.duration=100
+[grid]
+team.n = 2:4:1
+radio.loss = 0 0.1
+EOF
+# a simulator that leaves a mark if it is ever started
+printf '#!/bin/sh\ntouch "%s/sim-ran"\n' "$TMP" > "$TMP/marksim"
+chmod +x "$TMP/marksim"
+$SWEEP "$TMP/dry.ini" --out "$TMP/dry" --sim "$TMP/marksim" --dry-run > "$TMP/dry.log" 2>&1; rc=$?
+check "$rc == 0" "--dry-run exits 0"
+[ ! -e "$TMP/sim-ran" ] && ok "no simulator started" || bad "the simulator ran"
+[ ! -e "$TMP/dry" ] && ok "no output folder created" || bad "$TMP/dry was created"
+n=$(grep -c '^run [0-9]*: ' "$TMP/dry.log")
+check "$n == 3 * 2 * 4" "$n runs listed = 3 team sizes x 2 losses x 4 seeds"
+grep -q "^vigil-sweep: dry: 24 runs$" "$TMP/dry.log" && ok "the total is printed" || bad "no total: $(tail -n 1 "$TMP/dry.log")"
+grep -q "^run 1: --seed 7 --set team.n=2 --set radio.loss=0 -> $TMP/dry/dry/runs/team.n=2,radio.loss=0/s7$" "$TMP/dry.log" &&
+  ok "a run: its seed, parameters and folder" || bad "first run: $(grep '^run 1:' "$TMP/dry.log")"
+check "$(sed -n 's/^run [0-9]*: .* -> //p' "$TMP/dry.log" | sort -u | wc -l) == 24" "24 distinct output folders"
+grep -q -- "--set world.duration=100" "$TMP/dry.log" && ok "the fixed overrides are shown" || bad "no fixed set shown"
+msg=$($SWEEP "$TMP/dry.ini" --out "$TMP/dry" --jobs 0 2>&1 >/dev/null); rc=$?
+check "$rc == 2" "--jobs 0: exit 2"
+[ "$(echo "$msg" | head -n 1)" = "vigil-sweep: --jobs '0': expected a positive integer" ] &&
+  ok "--jobs 0 named: $(echo "$msg" | head -n 1)" || bad "--jobs 0: $msg"
 
 echo "bad sweep files"
 n=0
