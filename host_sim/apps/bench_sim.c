@@ -70,6 +70,7 @@
 #include "scenario.h"
 #include "world.h"
 #include "vigil_batch_t.h"
+#include "vigil/version.h"
 
 #define SPACING 1.5 /* m of path per UAV: two neighbours in range at the start */
 #define MAX_REPS 5
@@ -377,14 +378,43 @@ static int models_bench(int quick, int check, int plain, int only_model)
     return fail;
 }
 
+/* The usage on f, then exit: --help to stdout (0), a wrong command line
+ * to stderr after the message naming what is wrong (2). */
+static void usage(FILE *f, int status)
+{
+    fprintf(f, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain] "
+               "[--no-models] [--model K]\n"
+               "       bench-sim --help | --version\n"
+               "  --only N   only the swarm of N UAVs (10, 100, 1000, 10000 or 65534)\n"
+               "  --model K  only the radio model table, the disk and model K (0 .. %d)\n", NMC - 1);
+    exit(status);
+}
+
+/* An integer in [lo, hi], or a usage error naming the option. */
+static int int_arg(const char *opt, const char *s, long lo, long hi)
+{
+    char *e;
+    long v = strtol(s, &e, 10);
+    if (*s == '\0' || *e != '\0' || v < lo || v > hi) {
+        fprintf(stderr, "bench-sim: %s '%s': expected an integer in %ld .. %ld\n", opt, s, lo, hi);
+        usage(stderr, 2);
+    }
+    return (int)v;
+}
+
 int main(int argc, char **argv)
 {
     int quick = 0, only = 0, noraw = 0, check = 1, plain = 0, nomodels = 0, only_model = -1;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--quick"))
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+            usage(stdout, 0);
+        else if (!strcmp(argv[i], "--version")) {
+            printf("bench-sim %s\n", VIGIL_VERSION_STRING);
+            return 0;
+        } else if (!strcmp(argv[i], "--quick"))
             quick = 1;
         else if (!strcmp(argv[i], "--only") && i + 1 < argc)
-            only = atoi(argv[++i]);
+            only = int_arg("--only", argv[++i], 1, 65534);
         else if (!strcmp(argv[i], "--no-raw"))
             noraw = 1;
         else if (!strcmp(argv[i], "--no-check"))
@@ -394,10 +424,13 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--no-models"))
             nomodels = 1;
         else if (!strcmp(argv[i], "--model") && i + 1 < argc)
-            only_model = atoi(argv[++i]); /* the disk and model K only, no main table */
+            only_model = int_arg("--model", argv[++i], 0, NMC - 1); /* the disk and model K only, no main table */
         else {
-            fprintf(stderr, "usage: bench-sim [--quick] [--only N] [--no-raw] [--no-check] [--plain] [--no-models] [--model K]\n");
-            return 2;
+            if (!strcmp(argv[i], "--only") || !strcmp(argv[i], "--model"))
+                fprintf(stderr, "bench-sim: option '%s' needs a value\n", argv[i]);
+            else
+                fprintf(stderr, "bench-sim: unknown option '%s'\n", argv[i]);
+            usage(stderr, 2);
         }
     }
     static const int ns[] = { 10, 100, 1000, 10000, 65534 };

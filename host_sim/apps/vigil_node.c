@@ -240,8 +240,16 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--version")) {
             printf("vigil-node %s\n", VIGIL_VERSION_STRING);
             return 0;
-        } else if (!strcmp(argv[i], "--id") && i + 1 < argc)
-            id = atoi(argv[++i]);
+        } else if (!strcmp(argv[i], "--id") && i + 1 < argc) {
+            char *e;
+            const char *s = argv[++i];
+            long v = strtol(s, &e, 10);
+            if (*s == '\0' || *e != '\0' || v < 1 || v > 65534) {
+                fprintf(stderr, "vigil-node: --id '%s': expected a UAV id in 1 .. 65534\n", s);
+                usage(stderr, 2);
+            }
+            id = (int)v;
+        }
         else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
             url = argv[++i];
         else if (!file && argv[i][0] != '-')

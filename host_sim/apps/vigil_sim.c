@@ -198,19 +198,19 @@ int main(int argc, char **argv)
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
                 fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
                         "[0.1, 1e7]\n", argv[i]);
-                return 2;
+                usage(stderr, 2);
             }
         } else if (!strcmp(argv[i], "--seed") && i + 1 < argc) {
             if (arg_u64(argv[++i], &seed) != 0) {
                 fprintf(stderr, "vigil-sim: --seed '%s': not an unsigned 64-bit integer\n",
                         argv[i]);
-                return 2;
+                usage(stderr, 2);
             }
             has_seed = 1;
         } else if (!strcmp(argv[i], "--set") && i + 1 < argc) {
             if (n_sets == MAX_SETS) {
                 fprintf(stderr, "vigil-sim: more than %d --set options\n", MAX_SETS);
-                return 2;
+                usage(stderr, 2);
             }
             sets[n_sets++] = argv[++i];
         } else if (!strcmp(argv[i], "--target") && i + 1 < argc)
@@ -224,7 +224,7 @@ int main(int argc, char **argv)
             if (arg_num(argv[++i], 0, 10, &ic) != 0 || ic != (int)ic) {
                 fprintf(stderr, "vigil-sim: --target-icount '%s': expected 0 (off) .. 10\n",
                         argv[i]);
-                return 2;
+                usage(stderr, 2);
             }
             tgt.icount = (int)ic;
             icount_set = 1;
@@ -232,7 +232,7 @@ int main(int argc, char **argv)
             if (n_faults == QB_MAX_FAULTS) {
                 fprintf(stderr, "vigil-sim: more than %d --target-fault options\n",
                         QB_MAX_FAULTS);
-                return 2;
+                usage(stderr, 2);
             }
             faults[n_faults++] = argv[++i];
         } else if (argv[i][0] == '-' || file)
@@ -253,7 +253,7 @@ int main(int argc, char **argv)
     if (n_sets && distributed) {
         fprintf(stderr, "vigil-sim: --set is not available with --distributed (each "
                 "vigil-node reads the scenario file itself)\n");
-        return 1;
+        usage(stderr, 2);
     }
     if (has_seed && !distributed) {
         snprintf(seed_set, sizeof seed_set, "world.seed=%llu", (unsigned long long)seed);

@@ -7,10 +7,38 @@
 # only loopback exists (multicast must never reach a real interface).
 # Re-executes itself under `unshare -n` when not already inside one.
 set -eu
-bin=${1:?usage: netns.sh BINDIR SCENARIO OUTDIR [options]}
-sc=${2:?scenario}
-out=${3:?outdir}
+CLI_NAME=netns.sh
+CLI_USAGE="usage: netns.sh BINDIR SCENARIO OUTDIR [--seed N] [--duration S] [--quiet]
+                 [--no-log] [--no-gif] [--no-baseline] [--set section.key=value]...
+       netns.sh --help | --version
+  BINDIR  where vigil-sim and vigil-node are (build/sim); the options go to vigil-sim"
+. "$(dirname "$0")/../../tools/scripts/cli.sh"
+for a in "$@"; do case $a in --help|-h|--version) cli_common "$a" ;; esac; done
+if [ $# -lt 3 ]; then
+  for a in "$@"; do case $a in -*) cli_bad "unknown option '$a'" ;; esac; done
+  cli_bad "needs BINDIR, SCENARIO and OUTDIR"
+fi
+bin=$1 sc=$2 out=$3
 shift 3
+for a in "$bin" "$sc" "$out"; do
+  case $a in -*) cli_bad "unknown option '$a' (BINDIR, SCENARIO and OUTDIR come first)" ;; esac
+done
+[ -x "$bin/vigil-sim" ] && [ -x "$bin/vigil-node" ] || cli_bad "'$bin': no vigil-sim and vigil-node there"
+[ -f "$sc" ] || cli_bad "'$sc': no such scenario file"
+# the options vigil-sim takes here, checked before any process starts
+i=1
+while [ $i -le $# ]; do
+  eval "a=\${$i}"
+  case $a in
+    --quiet|--no-log|--no-gif|--no-baseline) ;;
+    --seed|--duration|--set)
+      [ $i -lt $# ] || cli_bad "option '$a' needs a value"
+      i=$((i + 1)); eval "v=\${$i}"
+      case $a in --seed) cli_uint --seed "$v" ;; --duration) cli_pos --duration "$v" ;; esac ;;
+    *) cli_bad "unknown option '$a'" ;;
+  esac
+  i=$((i + 1))
+done
 url=${VIGIL_LCM_URL:-udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304}
 if [ "${VIGIL_IN_NETNS:-}" != 1 ]; then
   exec unshare -n env VIGIL_IN_NETNS=1 sh -c \

@@ -9,9 +9,22 @@
 # multicast crosses the veth. Prints the veth packet counters (the frames
 # crossing hosts) and checks the metrics against the in-process run.
 set -eu
-bin=${1:?usage: netns2.sh BINDIR SCENARIO [OUTDIR]}
-sc=${2:?scenario}
-out=${3:-out/netns2}
+CLI_NAME=netns2.sh
+CLI_USAGE="usage: netns2.sh BINDIR SCENARIO [OUTDIR]
+       netns2.sh --help | --version
+  BINDIR  where vigil-sim and vigil-node are (build/sim); OUTDIR: out/netns2"
+. "$(dirname "$0")/../../tools/scripts/cli.sh"
+for a in "$@"; do
+  case $a in
+    --help|-h|--version) cli_common "$a" ;;
+    -*) cli_bad "unknown option '$a'" ;;
+  esac
+done
+[ $# -ge 2 ] || cli_bad "needs BINDIR and SCENARIO"
+[ $# -le 3 ] || cli_bad "'$4': one output folder only"
+bin=$1 sc=$2 out=${3:-out/netns2}
+[ -x "$bin/vigil-sim" ] && [ -x "$bin/vigil-node" ] || cli_bad "'$bin': no vigil-sim and vigil-node there"
+[ -f "$sc" ] || cli_bad "'$sc': no such scenario file"
 a=vigil-a-$$
 b=vigil-b-$$
 cleanup() {

@@ -158,6 +158,8 @@ check-limits: deps-host ## rebuild with other limits (64x64, 255x255, out of ran
 BENCH_SIM := $(SIM_DIR)/bench-sim
 $(eval $(call sim_prog,$(BENCH_SIM),$(SIM_DIR)/obj/apps/bench_sim.o,$(SIM_LIB),$(REL_LIB)))
 ALL_EXTRA += $(BENCH_SIM)
+# tests/sim/test_cli.sh checks its command line
+test-sim: $(BENCH_SIM)
 
 bench-sim: sim-build $(BENCH_SIM) ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
 	@$(BENCH_SIM)

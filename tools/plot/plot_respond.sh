@@ -3,7 +3,21 @@
 # tools/plot/plot_respond.sh OUTDIR - the responder figures of a vigil-sim run
 # (tools/plot/plot_respond.gp); nothing to do for a run without responders.
 set -eu
-d=${1:?usage: plot_respond.sh OUTDIR}
+CLI_NAME=plot_respond.sh
+CLI_USAGE="usage: plot_respond.sh OUTDIR
+       plot_respond.sh --help | --version
+  OUTDIR  a vigil-sim output folder: the responder figures are drawn into it"
+. "$(dirname "$0")/../../tools/scripts/cli.sh"
+d=
+for a in "$@"; do
+  case $a in
+    --help|-h|--version) cli_common "$a" ;;
+    -*) cli_bad "unknown option '$a'" ;;
+    *) [ -z "$d" ] || cli_bad "'$a': one output folder only (already given: $d)"; d=$a ;;
+  esac
+done
+[ -n "$d" ] || cli_bad "no output folder given"
+[ -d "$d" ] || cli_bad "'$d': no such folder"
 [ -f "$d/respond.csv" ] || exit 0
 here=$(dirname "$0")
 p=$d/plot

@@ -4,7 +4,21 @@
 # The tracks are split per UAV first (gnuplot joins lines only within one
 # series) into OUTDIR/plot/.
 set -eu
-d=${1:?usage: plot_sim.sh OUTDIR}
+CLI_NAME=plot_sim.sh
+CLI_USAGE="usage: plot_sim.sh OUTDIR
+       plot_sim.sh --help | --version
+  OUTDIR  a vigil-sim output folder (out/<world name>): its figures are drawn into it"
+. "$(dirname "$0")/../../tools/scripts/cli.sh"
+d=
+for a in "$@"; do
+  case $a in
+    --help|-h|--version) cli_common "$a" ;;
+    -*) cli_bad "unknown option '$a'" ;;
+    *) [ -z "$d" ] || cli_bad "'$a': one output folder only (already given: $d)"; d=$a ;;
+  esac
+done
+[ -n "$d" ] || cli_bad "no output folder given"
+[ -d "$d" ] || cli_bad "'$d': no such folder"
 here=$(dirname "$0")
 p=$d/plot
 rm -rf "$p" && mkdir -p "$p"

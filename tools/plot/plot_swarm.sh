@@ -26,15 +26,29 @@
 # obstacles.csv, intruders.csv. Work files go to OUTDIR/plot/swarm/.
 # swarm.txt with gif = 0 ([output] gif = 0, --no-gif): nothing is drawn.
 set -eu
-d=${1:?usage: plot_swarm.sh OUTDIR [--frame K PNG]}
+CLI_NAME=plot_swarm.sh
+CLI_USAGE="usage: plot_swarm.sh OUTDIR [--frame K PNG]
+       plot_swarm.sh --help | --version
+  OUTDIR         a vigil-sim output folder: OUTDIR/swarm.gif is drawn
+  --frame K PNG  only frame K (1-based), as the PNG file PNG"
+. "$(dirname "$0")/../../tools/scripts/cli.sh"
 here=$(dirname "$0")
+d=
 frame=0
 png=
-if [ $# -ge 2 ]; then
-  [ "$2" = --frame ] && [ $# -eq 4 ] || { echo "usage: plot_swarm.sh OUTDIR [--frame K PNG]" >&2; exit 2; }
-  frame=$3
-  png=$4
-fi
+while [ $# -gt 0 ]; do
+  case $1 in
+    --help|-h|--version) cli_common "$1" ;;
+    --frame)
+      [ $# -ge 3 ] || cli_bad "option '--frame' needs a frame number and a PNG file"
+      case $2 in ''|*[!0-9]*) cli_bad "--frame '$2': not a frame number" ;; esac
+      frame=$2; png=$3; shift 3 ;;
+    -*) cli_bad "unknown option '$1'" ;;
+    *) [ -z "$d" ] || cli_bad "'$1': one output folder only (already given: $d)"; d=$1; shift ;;
+  esac
+done
+[ -n "$d" ] || cli_bad "no output folder given"
+[ -d "$d" ] || cli_bad "'$d': no such folder"
 for f in swarm.txt tracks.csv path.csv obstacles.csv intruders.csv; do
   [ -f "$d/$f" ] || { echo "plot_swarm: $d/$f: missing (a vigil-sim output directory?)" >&2; exit 1; }
 done
