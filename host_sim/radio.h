@@ -239,8 +239,9 @@ struct radio_delivery {
     uint16_t flip[3]; /* bit positions to flip */
 };
 
-/* Two identities hold after every radio_send and radio_flush, each term
- * counted where its event happens (no term is a difference):
+/* Two identities hold whenever no frame waits for radio_flush (with
+ * airtime a frame's pairs are decided there), each term counted where its
+ * event happens (no term is a difference):
  *   per frame:  sent = heard + unheard
  *   per (frame, receiver in range) pair:
  *     rx_pairs = rx_intact + rx_corrupt + occluded + floor + pl_drop
