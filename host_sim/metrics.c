@@ -26,7 +26,15 @@ static int area_alloc(struct area_idle *m, const struct sim_scenario *sc, float 
     m->free = calloc(n, 1);
     m->last = calloc(n, sizeof *m->last);
     m->visits = calloc(n, sizeof *m->visits);
-    return (m->free && m->last && m->visits) ? 0 : -1;
+    m->acc = calloc(n, sizeof *m->acc);
+    m->gap = 1.5 * sc->tick_ms / 1000.0;
+    return (m->free && m->last && m->visits && m->acc) ? 0 : -1;
+}
+
+void area_idle_rule(struct area_idle *m, int first_visit, double from)
+{
+    m->first_visit = first_visit != 0;
+    m->from = first_visit ? 0.0 : from;
 }
 
 int area_idle_init(struct area_idle *m, const struct sim_scenario *sc)
@@ -66,7 +74,38 @@ void area_idle_free(struct area_idle *m)
     free(m->free);
     free(m->last);
     free(m->visits);
+    free(m->acc);
     memset(m, 0, sizeof *m);
+}
+
+/* Cell k covered at t (not yet at t): a visit when it was uncovered for
+ * more than gap s; the interval it closes when the cell's counting is open
+ * (metrics.h, struct cell_acc). */
+static void cell_visit(struct area_idle *m, size_t k, double t)
+{
+    struct cell_acc *a = &m->acc[k];
+    double h = t - m->last[k]; /* before the first cover: since the start */
+    int first = a->visits == 0;
+    if (!first && h <= m->gap)
+        return; /* the same visit, still covered */
+    a->visits++;
+    if (first && m->first_visit) {
+        a->open = 1; /* the first visit opens the first interval */
+        return;
+    }
+    if (first && m->from <= 0.0)
+        a->open = 1; /* the start, a visit of every cell, opened it */
+    if (first && h <= m->gap)
+        return; /* covered since the start: the start's own visit */
+    if (a->open) {
+        a->intervals++;
+        a->isum += h;
+        a->isq += h * h;
+        if (h > a->imax)
+            a->imax = h;
+    } else if (t >= m->from) {
+        a->open = 1;
+    }
 }
 
 void area_idle_cover(struct area_idle *m, float x, float y, float c, double t)
@@ -84,8 +123,10 @@ void area_idle_cover(struct area_idle *m, float x, float y, float c, double t)
             float dy = m->y0 + ((float)j + 0.5f) * m->cell - y;
             if (dx * dx + dy * dy <= cc) {
                 size_t k = (size_t)j * (size_t)m->gw + (size_t)i;
-                if (m->last[k] < t)
+                if (m->last[k] < t) {
                     m->visits[k]++;
+                    cell_visit(m, k, t);
+                }
                 m->last[k] = t;
             }
         }
@@ -105,6 +146,106 @@ void area_idle_stat(const struct area_idle *m, double t, double *max, double *me
     }
     *max = mx;
     *mean = sum / m->nfree;
+}
+
+/* population standard deviation from count, sum and sum of squares */
+static double pop_std(double n, double sum, double sq)
+{
+    if (n <= 0.0)
+        return 0.0;
+    double v = sq / n - (sum / n) * (sum / n);
+    return v > 0.0 ? sqrt(v) : 0.0;
+}
+
+void area_idle_sample(struct area_idle *m, double t, double *max, double *mean,
+                      double *std)
+{
+    double mx = 0, sum = 0, sq = 0, wmx = 0, wsum = 0;
+    uint32_t wn = 0;
+    size_t n = (size_t)m->gw * (size_t)m->gh;
+    for (size_t k = 0; k < n; k++) {
+        if (!m->free[k])
+            continue;
+        double h = t - m->last[k];
+        if (h > mx)
+            mx = h;
+        sum += h;
+        sq += h * h;
+        struct cell_acc *a = &m->acc[k];
+        if (m->first_visit ? a->visits > 0 : t >= m->from) {
+            a->samples++;
+            a->hsum += h;
+            if (h > a->hmax)
+                a->hmax = h;
+            if (h > wmx)
+                wmx = h;
+            wsum += h;
+            wn++;
+        }
+    }
+    *max = mx;
+    *mean = sum / m->nfree;
+    *std = pop_std((double)m->nfree, sum, sq);
+    if (wn) {
+        m->win_n++;
+        if (wmx > m->win_pk)
+            m->win_pk = wmx;
+        m->win_smax += wmx;
+        m->win_smean += wsum / wn;
+    }
+}
+
+void area_idle_window(const struct area_idle *m, struct area_window *o)
+{
+    memset(o, 0, sizeof *o);
+    o->samples = m->win_n;
+    o->peak = m->win_pk;
+    o->avg_max = m->win_n ? m->win_smax / m->win_n : 0.0;
+    o->avg_mean = m->win_n ? m->win_smean / m->win_n : 0.0;
+    o->cells = m->nfree;
+    double s1 = 0, s2 = 0, x1 = 0, x2 = 0, c1 = 0, c2 = 0, gi = 0, gq = 0;
+    int ns = 0, nc = 0;
+    size_t n = (size_t)m->gw * (size_t)m->gh;
+    for (size_t k = 0; k < n; k++) {
+        if (!m->free[k])
+            continue;
+        const struct cell_acc *a = &m->acc[k];
+        if (a->samples) {
+            double ca = a->hsum / a->samples;
+            s1 += ca;
+            s2 += ca * ca;
+            x1 += a->hmax;
+            x2 += a->hmax * a->hmax;
+            if (a->hmax > o->idle_max)
+                o->idle_max = a->hmax;
+            ns++;
+        } else {
+            o->cells_no_sample++;
+        }
+        if (a->intervals) {
+            double ci = a->isum / a->intervals;
+            c1 += ci;
+            c2 += ci * ci;
+            gi += a->isum;
+            gq += a->isq;
+            o->intervals += a->intervals;
+            if (a->imax > o->iv_max)
+                o->iv_max = a->imax;
+            nc++;
+        } else {
+            o->cells_no_interval++;
+        }
+    }
+    if (ns) {
+        o->idle_avg = s1 / ns;
+        o->idle_avg_std = pop_std(ns, s1, s2);
+        o->idle_max_std = pop_std(ns, x1, x2);
+    }
+    if (o->intervals) {
+        o->iv_avg = gi / (double)o->intervals;
+        o->iv_std = pop_std((double)o->intervals, gi, gq);
+        o->iv_cell_std = pop_std(nc, c1, c2);
+    }
 }
 
 int path_idle_init(struct path_idle *m, float length, float bin)
@@ -291,15 +432,6 @@ static int cmp_double(const void *x, const void *y)
 {
     double a = *(const double *)x, b = *(const double *)y;
     return (a > b) - (a < b);
-}
-
-/* population standard deviation from count, sum and sum of squares */
-static double pop_std(double n, double sum, double sq)
-{
-    if (n <= 0.0)
-        return 0.0;
-    double v = sq / n - (sum / n) * (sum / n);
-    return v > 0.0 ? sqrt(v) : 0.0;
 }
 
 void node_idle_stats(const struct node_idle *m, struct node_stats *st, double *ws)

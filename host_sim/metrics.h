@@ -42,6 +42,25 @@
 #define INTERF_DIST_M 1.0f    /* m: two UAVs closer than this interfere */
 #define INTERF_WINDOW_S 10.0  /* s: at most one interference per UAV per window */
 
+/* Per cell, what the summary's window ([metrics] warmup) counts.
+ * A visit of a cell starts when a footprint covers it after more than
+ * area_idle.gap s without one (a UAV flying over it covers it for several
+ * ticks: one visit); the interval between two visits is the idleness the
+ * later one ends, t - the previous cover. The cell's counting opens at
+ * its first visit at t >= from (rule "seconds": the start, t = 0, counts
+ * as a visit of every cell, as h counts from 0), or at its first visit
+ * (rule first_visit: patrolling_sim's, the first visit only opens the
+ * first interval). Samples count at t >= from (rule "seconds"), or once
+ * the cell has been visited (first_visit). */
+struct cell_acc {
+    uint32_t visits;     /* visits (not ticks covered) */
+    uint32_t intervals;  /* counted intervals */
+    uint32_t samples;    /* counted samples */
+    uint8_t open;        /* counting opened */
+    double isum, isq, imax; /* of the counted intervals, s */
+    double hsum, hmax;   /* of h at the counted samples, s */
+};
+
 struct area_idle {
     float x0, y0, cell;
     int gw, gh;
@@ -49,14 +68,44 @@ struct area_idle {
     double *last;  /* s */
     int nfree;
     unsigned *visits; /* footprint hits per cell (heatmap) */
+    /* the summary's window (area_idle_window) */
+    double gap;       /* s: one and a half ticks */
+    double from;      /* s: rule "seconds" */
+    int first_visit;  /* 1: rule first_visit */
+    struct cell_acc *acc;
+    uint32_t win_n;   /* samples with a counted cell */
+    double win_pk, win_smax, win_smean; /* max / sums of their max and mean */
 };
 
+/* area_idle_init*: rule "seconds" from 0 with a gap of 1.5 sc->tick_ms;
+ * area_idle_rule sets the rule (before the first cover). */
 int area_idle_init(struct area_idle *m, const struct sim_scenario *sc);
 /* Grid search runs: one idleness cell per free grid cell. */
 int area_idle_init_grid(struct area_idle *m, const struct sim_scenario *sc);
+void area_idle_rule(struct area_idle *m, int first_visit, double from);
 void area_idle_free(struct area_idle *m);
 void area_idle_cover(struct area_idle *m, float x, float y, float c, double t);
 void area_idle_stat(const struct area_idle *m, double t, double *max, double *mean);
+/* A sample at t: area_idle_stat's max and mean over every free cell and
+ * their population standard deviation over the cells (the time series);
+ * then the counted cells into their accumulators and the window. */
+void area_idle_sample(struct area_idle *m, double t, double *max, double *mean,
+                      double *std);
+
+/* The window over the cells (cells without a counted sample or interval
+ * are left out and counted). Standard deviations of the population. */
+struct area_window {
+    uint32_t samples;            /* samples with a counted cell */
+    double peak, avg_max, avg_mean; /* max of h; time-averages of the max and mean over cells */
+    int cells, cells_no_sample;  /* free cells; of them without a counted sample */
+    double idle_avg, idle_avg_std; /* per cell: time-average of h; its mean and std over cells */
+    double idle_max, idle_max_std; /* per cell: max of h; their max and std over cells */
+    uint64_t intervals;          /* counted intervals, all cells */
+    int cells_no_interval;
+    double iv_avg, iv_std, iv_max; /* over all intervals */
+    double iv_cell_std;          /* std over cells of the cells' mean interval */
+};
+void area_idle_window(const struct area_idle *m, struct area_window *out);
 int area_point_free(const struct sim_scenario *sc, float x, float y);
 
 struct path_idle {
@@ -128,6 +177,7 @@ int interf_update(struct interf *m, int i, int near, double t);
  * One sample of the time series (the world takes one every `sample` s). */
 struct sample {
     double t, hmax, hmean, phmax, seg, part, sumv;
+    double hstd;     /* s: standard deviation of h over the free cells */
     int nlive;       /* live UAVs counted in seg and part */
 };
 

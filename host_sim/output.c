@@ -54,20 +54,6 @@ static int count_live(const struct world *w)
     return n;
 }
 
-/* Warm-up: every run starts with all cells idle since t = 0; the window
- * that compares coop with baseline starts once the first patrol sweep is
- * done, 2 L / sum v of the starting team (eq. 15), or at 10% of the run. */
-static double warmup(const struct world *w)
-{
-    double sumv = 0;
-    for (int i = 0; i < w->n; i++)
-        if (w->sc->uav[i].join <= 0.0)
-            sumv += w->sc->uav[i].vmax;
-    double t = sumv > 0 ? 2.0 * w->L / sumv : 0;
-    double tenth = 0.1 * (double)w->nticks * w->sc->tick_ms / 1000.0;
-    return t > tenth ? t : tenth;
-}
-
 /* Grid search: l_i in edges per UAV (Tables I and II of seed 001), with
  * and without the trip home; cover time; all home. */
 static void grid_summary(const struct world *c, FILE *f, FILE *r)
@@ -153,6 +139,28 @@ static void node_summary(const struct world *w, const char *who, const char *pre
             (unsigned long long)w->itf.count);
 }
 
+/* The area idleness per cell over the window (metrics.h struct
+ * area_window): summary lines and keys prefixed `pre` in results.txt. */
+static void cell_summary(const struct area_window *a, const char *who,
+                         const char *pre, FILE *f, FILE *r)
+{
+    fprintf(f, "  %-16s idleness: average %.1f s (std over cells %.1f s), worst %.1f s "
+               "(std over cells %.1f s); %d of %d cells without a sample\n", who, a->idle_avg,
+            a->idle_avg_std, a->idle_max, a->idle_max_std, a->cells_no_sample, a->cells);
+    fprintf(f, "  %-16s between visits: %llu intervals, average %.1f s, std %.1f s, max %.1f s "
+               "(std over cells of their average %.1f s); %d cells without an interval\n", "",
+            (unsigned long long)a->intervals, a->iv_avg, a->iv_std, a->iv_max, a->iv_cell_std,
+            a->cells_no_interval);
+    fprintf(r, "%sidle_avg = %.3f\n%sidle_avg_std = %.3f\n%sidle_max = %.3f\n"
+               "%sidle_max_std = %.3f\n%sidle_cells = %d\n%sidle_no_sample = %d\n"
+               "%siv_count = %llu\n%siv_avg = %.3f\n%siv_std = %.3f\n%siv_max = %.3f\n"
+               "%siv_cell_std = %.3f\n%siv_no_interval = %d\n",
+            pre, a->idle_avg, pre, a->idle_avg_std, pre, a->idle_max, pre, a->idle_max_std, pre,
+            a->cells, pre, a->cells_no_sample, pre, (unsigned long long)a->intervals, pre,
+            a->iv_avg, pre, a->iv_std, pre, a->iv_max, pre, a->iv_cell_std, pre,
+            a->cells_no_interval);
+}
+
 static void summary(const struct world *c, const struct world *nc, FILE *f,
                     FILE *r)
 {
@@ -170,18 +178,22 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
     if (c->grid)
         grid_summary(c, f, r);
     fprintf(r, "L = %.3f\nc = %.4f\nn_uav = %d\n", (double)c->L, (double)c->c, c->n);
-    double w0 = warmup(c);
+    double w0 = world_warmup(c);
     fprintf(r, "warmup = %.1f\nconverge_eps = %.6f\n", w0, (double)sc->converge_eps);
-    double pk, avg, mavg;
-    world_idle_window(c, w0, &pk, &avg, &mavg);
-    fprintf(f, "\nArea idleness h(r,t) over the free cells, t >= %.0f s:\n", w0);
+    struct area_window cw, nw;
+    world_idle_window(c, &cw);
+    double pk = cw.peak, avg = cw.avg_max, mavg = cw.avg_mean;
+    if (w0 >= 0)
+        fprintf(f, "\nArea idleness h(r,t) over the free cells, t >= %.0f s:\n", w0);
+    else
+        fprintf(f, "\nArea idleness h(r,t) over the free cells, each from its first visit:\n");
     fprintf(f, "  cooperative:      max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
             pk, avg, mavg);
     fprintf(r, "coop_hmax_peak = %.3f\ncoop_hmax_avg = %.3f\ncoop_hmean_avg = %.3f\n",
             pk, avg, mavg);
     if (nc) {
-        double npk, navg, nmavg;
-        world_idle_window(nc, w0, &npk, &navg, &nmavg);
+        world_idle_window(nc, &nw);
+        double npk = nw.peak, navg = nw.avg_max, nmavg = nw.avg_mean;
         fprintf(f, "  non-cooperative:  max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
                 npk, navg, nmavg);
         fprintf(f, "  ratio cooperative / non-cooperative: max %.2f, average max %.2f, "
@@ -193,6 +205,10 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                    "ratio_hmax_peak = %.4f\nratio_hmax_avg = %.4f\n",
                 npk, navg, nmavg, npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0);
     }
+    fprintf(f, "  per cell (average and worst of its h(r,t); intervals between its visits):\n");
+    cell_summary(&cw, "cooperative:", "coop_", f, r);
+    if (nc)
+        cell_summary(&nw, "non-cooperative:", "nc_", f, r);
     if (c->n_smp > 0 && !c->grid) {
         const struct sample *last = &c->smp[c->n_smp - 1];
         fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) 2L/sum v = %.1f s, "
@@ -376,7 +392,7 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
 static void write_timeseries(const struct world *c, const struct world *nc, FILE *f)
 {
     fprintf(f, "t;coop_hmax;coop_hmean;nc_hmax;nc_hmean;path_hmax;seg_err;part_err;"
-               "n_live;sum_v\n");
+               "n_live;sum_v;coop_hstd;nc_hstd\n");
     for (int s = 0; s < c->n_smp; s++) {
         const struct sample *a = &c->smp[s];
         const struct sample *b = nc && s < nc->n_smp ? &nc->smp[s] : NULL;
@@ -385,8 +401,36 @@ static void write_timeseries(const struct world *c, const struct world *nc, FILE
             fprintf(f, "%.1f;%.2f;", b->hmax, b->hmean);
         else
             fprintf(f, ";;");
-        fprintf(f, "%.1f;%.5f;%.5f;%d;%.3f\n", a->phmax, a->seg, a->part, a->nlive, a->sumv);
+        fprintf(f, "%.1f;%.5f;%.5f;%d;%.3f;%.2f;", a->phmax, a->seg, a->part, a->nlive, a->sumv,
+                a->hstd);
+        if (b)
+            fprintf(f, "%.2f\n", b->hstd);
+        else
+            fprintf(f, "\n");
     }
+}
+
+/* cells*.csv: one row per free cell of the idleness grid, over the
+ * summary's window (metrics.h struct cell_acc). */
+static void write_cells(const struct world *w, FILE *f)
+{
+    const struct area_idle *a = &w->area;
+    fprintf(f, "x;y;visits;intervals;interval_avg;interval_std;interval_max;samples;idle_avg;"
+               "idle_max\n");
+    for (int j = 0; j < a->gh; j++)
+        for (int i = 0; i < a->gw; i++) {
+            size_t k = (size_t)j * (size_t)a->gw + (size_t)i;
+            if (!a->free[k])
+                continue;
+            const struct cell_acc *c = &a->acc[k];
+            double n = c->intervals, avg = n > 0 ? c->isum / n : 0.0;
+            double v = n > 0 ? c->isq / n - avg * avg : 0.0;
+            fprintf(f, "%.3f;%.3f;%u;%u;%.2f;%.2f;%.1f;%u;%.2f;%.1f\n",
+                    (double)(a->x0 + ((float)i + 0.5f) * a->cell),
+                    (double)(a->y0 + ((float)j + 0.5f) * a->cell), (unsigned)c->visits,
+                    (unsigned)c->intervals, avg, v > 0 ? sqrt(v) : 0.0, c->imax,
+                    (unsigned)c->samples, c->samples ? c->hsum / c->samples : 0.0, c->hmax);
+        }
 }
 
 static void write_info(const struct world *w, const char *mode, FILE *f)
@@ -445,11 +489,16 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     FILE *f = open_in(dir, "summary.txt"), *r = open_in(dir, "results.txt");
     FILE *ts = open_in(dir, "timeseries.csv"), *inf = open_in(dir, "info.csv");
     FILE *pa = open_in(dir, "path.csv"), *ob = open_in(dir, "obstacles.csv");
-    FILE *hm = open_in(dir, "heatmap.csv");
+    FILE *hm = open_in(dir, "heatmap.csv"), *ce = open_in(dir, "cells.csv");
+    FILE *cn = nc ? open_in(dir, "cells_noncoop.csv") : NULL;
     FILE *rt = c->resp.on ? open_in(dir, "respond.csv") : NULL; /* responders */
-    int rc = (f && r && ts && inf && pa && ob && hm && (rt || !c->resp.on)) ? 0 : -1;
+    int rc = (f && r && ts && inf && pa && ob && hm && ce && (cn || !nc) &&
+              (rt || !c->resp.on)) ? 0 : -1;
     if (rc == 0) {
         summary(c, nc, f, r);
+        write_cells(c, ce);
+        if (nc)
+            write_cells(nc, cn);
         if (write_anim(c, dir, f) != 0)
             rc = -1;
         write_timeseries(c, nc, ts);
@@ -527,6 +576,9 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     close_in(pa, dir, "path.csv", &rc);
     close_in(ob, dir, "obstacles.csv", &rc);
     close_in(hm, dir, "heatmap.csv", &rc);
+    close_in(ce, dir, "cells.csv", &rc);
+    if (nc)
+        close_in(cn, dir, "cells_noncoop.csv", &rc);
     if (rt) {
         if (rc == 0)
             world_respond_timeline(c, nc, rt);

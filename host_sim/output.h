@@ -10,6 +10,8 @@
  *   idleness*.csv     patrolling_sim style Time;Robot;Node;Idleness;Interferences
  *   info.csv          per UAV and intruder: when it knew (coop, baseline)
  *   path.csv, obstacles.csv, heatmap.csv   for the map figures
+ *   cells*.csv        per idleness cell: visits, intervals, idleness over
+ *                     the summary's window ([metrics] warmup)
  *   vigil.lcmlog      LCM event log (lcm-logplayer replays it)
  *   swarm.txt, intruders.csv   what tools/plot/plot_swarm.sh needs for swarm.gif
  *                     (below)

@@ -130,6 +130,9 @@ struct sim_grid {
     int line_start, line_cell, line_row; /* lines of those keys, 0 if absent */
 };
 
+enum sim_warmup { SIM_WARMUP_AUTO, SIM_WARMUP_SECONDS, SIM_WARMUP_FIRST_VISIT };
+enum sim_format { SIM_FORMAT_VIGIL, SIM_FORMAT_PSIM, SIM_FORMAT_BOTH };
+
 struct sim_scenario {
     char file[256];
     char name[64];
@@ -164,6 +167,11 @@ struct sim_scenario {
 
     float converge_eps;      /* segment error threshold for convergence */
     float converge_hold;     /* s the error must stay below eps */
+    /* [metrics] warmup: the area idleness window of the summary (metrics.h
+     * struct cell_acc): SIM_WARMUP_AUTO (2 L / sum v of the starting team,
+     * at least a tenth of the run), _SECONDS (warmup s) or _FIRST_VISIT */
+    int warmup_rule;
+    double warmup;
 
     struct sim_uav uav[SIM_MAX_UAV];
     int n_uav;
@@ -180,6 +188,7 @@ struct sim_scenario {
 
     /* [output]: optional products of a run (output.h) */
     int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
+    int format;              /* enum sim_format: Vigil's files, patrolling_sim's, or both */
     /* [team]: a generated team */
     struct sim_team {
         int present;         /* 1: the UAVs come from [team], not [uav] blocks */

@@ -323,6 +323,30 @@ static int set_grid_start(struct pctx *c, const struct scn_key *k, void *base, c
     return 0;
 }
 
+/* [metrics] warmup: seconds, auto or first_visit. */
+static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const char *v)
+{
+    struct sim_scenario *sc = base;
+    if (strcmp(v, "auto") == 0) {
+        sc->warmup_rule = SIM_WARMUP_AUTO;
+        sc->warmup = 0.0;
+        return 0;
+    }
+    if (strcmp(v, "first_visit") == 0) {
+        sc->warmup_rule = SIM_WARMUP_FIRST_VISIT;
+        sc->warmup = 0.0;
+        return 0;
+    }
+    double s;
+    if (scn_parse_num(v, &s) != 0)
+        return scn_fail(c, "'%s' is not a number of seconds, auto or first_visit", v);
+    if (!(s >= k->lo && s <= k->hi))
+        return scn_fail(c, "%g outside [%g, %g]", s, k->lo, k->hi);
+    sc->warmup_rule = SIM_WARMUP_SECONDS;
+    sc->warmup = s;
+    return 0;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 #define SC(f) offsetof(struct sim_scenario, f)
@@ -347,6 +371,7 @@ static const char *const model_names[] = { "disk", "pathloss" };
 static const char *const kind_names[] = { "join", "fail", "leave", "speed", "intruder" };
 static const char *const alg_names[] = { "nc", "lrta", "ec", "pg", "rw", "frontier" };
 static const char *const even_names[] = { "even", "random" };
+static const char *const format_names[] = { "vigil", "patrolling_sim", "both" };
 
 const struct scn_key scn_keys[] = {
     { K(SEC_WORLD, "name", KT_CUSTOM, "-", 0, 0, "scenario", "urban6")
@@ -512,10 +537,17 @@ const struct scn_key scn_keys[] = {
     { K(SEC_METRICS, "converge_hold", KT_FLOAT, "s", 0, 1e6, "60", "60")
       "convergence: the error stays below converge_eps this long",
       .off = SC(converge_hold) },
+    { K(SEC_METRICS, "warmup", KT_CUSTOM, "s", 0, 1e7, "auto", "first_visit")
+      "area idleness left out of the summary: before S s; auto: 2 L / sum v, at least 10% of "
+      "the run; first_visit: each cell until its first visit",
+      .set = set_warmup, .form = "S, auto or first_visit" },
 
     { K(SEC_OUTPUT, "gif", KT_INT, "-", 0, 1, "1", "0")
       "1: the run's figures include swarm.gif",
       .off = SC(gif) },
+    { K(SEC_OUTPUT, "format", KT_CHOICE, "-", 0, 0, "vigil", "both")
+      "the run's files: Vigil's, patrolling_sim's results/ tree, or both (docs/outputs.md)",
+      .off = SC(format), CH(format_names) },
 
     { K(SEC_UAV, "id", KT_INT, "-", 1, 65534, "(required)", "1")
       "the UAV's id, unique in the scenario",

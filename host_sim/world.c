@@ -17,6 +17,37 @@
 #include "outfile.h"
 #include "qemu_bridge.h"
 
+/* The area idleness window ([metrics] warmup). auto: the first patrol
+ * sweep, 2 L / sum v of the starting team (eq. 15), or a tenth of the
+ * run if longer: every cell starts idle since t = 0. 0 or -1 (errmsg). */
+static int world_set_warmup(struct world *w, double dur)
+{
+    const struct sim_scenario *sc = w->sc;
+    if (sc->warmup_rule == SIM_WARMUP_FIRST_VISIT) {
+        w->warmup = -1.0;
+        area_idle_rule(&w->area, 1, 0.0);
+        return 0;
+    }
+    if (sc->warmup_rule == SIM_WARMUP_SECONDS) {
+        w->warmup = sc->warmup;
+    } else {
+        double sumv = 0;
+        for (int i = 0; i < w->n; i++)
+            if (sc->uav[i].join <= 0.0)
+                sumv += sc->uav[i].vmax;
+        double t = sumv > 0 ? 2.0 * w->L / sumv : 0;
+        double tenth = 0.1 * (double)w->nticks * sc->tick_ms / 1000.0;
+        w->warmup = t > tenth ? t : tenth;
+    }
+    if (sc->warmup_rule == SIM_WARMUP_SECONDS && !(w->warmup < dur)) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: [metrics] warmup = %g s: not before the "
+                 "end of the run (%g s)", sc->file, w->warmup, dur);
+        return -1;
+    }
+    area_idle_rule(&w->area, 0, w->warmup);
+    return 0;
+}
+
 int world_init(struct world *w, const struct sim_scenario *sc,
                const struct world_opts *o)
 {
@@ -99,6 +130,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         snprintf(w->errmsg, sizeof w->errmsg, "%s: [area]: no free cell", sc->file);
         return -1;
     }
+    if (world_set_warmup(w, dur) != 0)
+        return -1;
     if (path_idle_init(&w->pidle, w->grid ? 1.0f : w->L, 0.25f) != 0)
         return -1;
     if (w->grid) {

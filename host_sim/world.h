@@ -109,9 +109,12 @@ void world_report(const struct world *w, FILE *f, FILE *r);
  * NULL) and the twin, if one was set; and respond.csv. */
 void world_respond_report(const struct world *c, const struct world *nc, FILE *f, FILE *r);
 void world_respond_timeline(const struct world *c, const struct world *nc, FILE *f);
-/* Maximum of h_max and the mean of h_max over samples with t >= from. */
-void world_idle_window(const struct world *w, double from, double *peak,
-                       double *avg, double *mean_avg);
+/* The area idleness over the summary's window ([metrics] warmup,
+ * metrics.h struct area_window). */
+struct area_window;
+void world_idle_window(const struct world *w, struct area_window *out);
+/* The window's start (s; < 0: each cell from its first visit). */
+double world_warmup(const struct world *w);
 
 #include "world_int.h"
 

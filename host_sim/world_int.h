@@ -118,6 +118,8 @@ struct world {
     struct intruder in[SIM_MAX_INTRUDERS];
     int n_in;
     struct area_idle area;
+    double warmup;           /* s: the area idleness window's start ([metrics] warmup);
+                                < 0: first_visit */
     int grid;                /* 1: grid search mission */
     unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
     double t_cover;          /* every free cell reached D times; < 0 not yet */

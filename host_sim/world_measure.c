@@ -97,7 +97,7 @@ static void measure_sample(struct world *w, double t)
     struct sample sm;
     memset(&sm, 0, sizeof sm);
     sm.t = t;
-    area_idle_stat(&w->area, t, &sm.hmax, &sm.hmean);
+    area_idle_sample(&w->area, t, &sm.hmax, &sm.hmean, &sm.hstd);
     sm.phmax = path_idle_max(&w->pidle, t);
     int n = 0;
     for (int i = 0; i < w->n; i++) {
@@ -182,21 +182,12 @@ void world_finish(struct world *w)
     }
 }
 
-void world_idle_window(const struct world *w, double from, double *peak, double *avg,
-                       double *mean_avg)
+void world_idle_window(const struct world *w, struct area_window *out)
 {
-    double pk = 0, sum = 0, msum = 0;
-    int n = 0;
-    for (int s = 0; s < w->n_smp; s++) {
-        if (w->smp[s].t < from)
-            continue;
-        if (w->smp[s].hmax > pk)
-            pk = w->smp[s].hmax;
-        sum += w->smp[s].hmax;
-        msum += w->smp[s].hmean;
-        n++;
-    }
-    *peak = pk;
-    *avg = n ? sum / n : 0;
-    *mean_avg = n ? msum / n : 0;
+    area_idle_window(&w->area, out);
+}
+
+double world_warmup(const struct world *w)
+{
+    return w->warmup;
 }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for host_sim/metrics.c: idleness on a grid, segment and partition
- * errors, convergence after a disturbance, patrolling_sim node idleness and
- * interferences (hand-computed). */
+ * errors, convergence after a disturbance, the cells' window under each
+ * warm-up rule, patrolling_sim node idleness and interferences
+ * (hand-computed). */
 #include <math.h>
 #include "vt.h"
 #include "metrics.h"
@@ -42,6 +43,168 @@ static void area_idleness(void **state)
     assert_near(mx, 3.0, 1e-9);
     assert_near(mean, (49.0 * 3.0 + 1.0) / 50.0, 1e-9);
     area_idle_free(&m);
+}
+
+/* Two cells of 1 m, A at (0.5, 0.5) and B at (1.5, 0.5), a tick of 1 s (a
+ * visit: a cover after more than 1.5 s without one). A is covered at 1,
+ * 2 (the same visit), 6, 12, 15; B at 5, 8, 14; samples at 3, 7, 9, 13, 16
+ * (h of A, B: 1 3 | 1 2 | 3 1 | 1 5 | 1 2). Rule `first_visit` when
+ * first_visit, else rule "seconds" from `from`. */
+static void two_cells(struct area_idle *m, int first_visit, double from, double smp[5][3])
+{
+    static struct sim_scenario sc;
+    memset(&sc, 0, sizeof sc);
+    sc.area = (struct sim_rect){ 0, 0, 2, 1 };
+    sc.idle_cell = 1.0f;
+    sc.tick_ms = 1000;
+    assert_int_equal(area_idle_init(m, &sc), 0);
+    assert_int_equal(m->nfree, 2);
+    area_idle_rule(m, first_visit, from);
+    static const struct { double t; int cell; } ev[] = {
+        { 1, 0 }, { 2, 0 }, { 3, -1 }, { 5, 1 }, { 6, 0 }, { 7, -1 }, { 8, 1 },
+        { 9, -1 }, { 12, 0 }, { 13, -1 }, { 14, 1 }, { 15, 0 }, { 16, -1 },
+    };
+    int k = 0;
+    for (size_t i = 0; i < sizeof ev / sizeof ev[0]; i++) {
+        if (ev[i].cell < 0) {
+            area_idle_sample(m, ev[i].t, &smp[k][0], &smp[k][1], &smp[k][2]);
+            k++;
+        } else {
+            area_idle_cover(m, 0.5f + (float)ev[i].cell, 0.5f, 0.1f, ev[i].t);
+            area_idle_cover(m, 0.5f + (float)ev[i].cell, 0.5f, 0.1f, ev[i].t); /* a second UAV */
+        }
+    }
+}
+
+/* The time series ignores the rule: max, mean and standard deviation of h
+ * over both cells at every sample. */
+static void cells_sample_stats(void **state)
+{
+    (void)state;
+    static const double want[5][3] = {
+        { 3, 2, 1 }, { 2, 1.5, 0.5 }, { 3, 2, 1 }, { 5, 3, 2 }, { 2, 1.5, 0.5 },
+    };
+    for (int rule = 0; rule < 2; rule++) {
+        struct area_idle m;
+        double smp[5][3];
+        two_cells(&m, rule, 7.0, smp);
+        for (int k = 0; k < 5; k++)
+            for (int j = 0; j < 3; j++)
+                assert_near(smp[k][j], want[k][j], 1e-12);
+        assert_int_equal(m.acc[0].visits, 4); /* 1-2, 6, 12, 15 */
+        assert_int_equal(m.acc[1].visits, 3);
+        assert_int_equal(m.visits[0], 5);     /* ticks covered (heatmap) */
+        area_idle_free(&m);
+    }
+}
+
+/* Rule "seconds" from 0: the start is a visit of every cell. A's
+ * intervals 4, 6, 3 (the cover at 1 continues the start's visit); B's 5
+ * (from the start), 3, 6. Per cell h: A 1 1 3 1 1, B 3 2 1 5 2. */
+static void cells_warmup_from_start(void **state)
+{
+    (void)state;
+    struct area_idle m;
+    double smp[5][3];
+    two_cells(&m, 0, 0.0, smp);
+    struct area_window w;
+    area_idle_window(&m, &w);
+    assert_int_equal(w.samples, 5);
+    assert_near(w.peak, 5.0, 1e-12);
+    assert_near(w.avg_max, 3.0, 1e-12);          /* (3 + 2 + 3 + 5 + 2) / 5 */
+    assert_near(w.avg_mean, 2.0, 1e-12);
+    assert_near(w.idle_avg, 2.0, 1e-12);         /* (7/5 + 13/5) / 2 */
+    assert_near(w.idle_avg_std, 0.6, 1e-12);
+    assert_near(w.idle_max, 5.0, 1e-12);
+    assert_near(w.idle_max_std, 1.0, 1e-12);     /* 3 and 5 */
+    assert_int_equal(w.intervals, 6);
+    assert_near(w.iv_avg, 27.0 / 6.0, 1e-12);
+    assert_near(w.iv_std, sqrt(131.0 / 6.0 - 4.5 * 4.5), 1e-9);
+    assert_near(w.iv_max, 6.0, 1e-12);
+    assert_near(w.iv_cell_std, 1.0 / 6.0, 1e-9); /* 13/3 and 14/3 */
+    assert_int_equal(w.cells_no_interval, 0);
+    assert_int_equal(w.cells_no_sample, 0);
+    assert_near(m.acc[0].imax, 6.0, 1e-12);
+    area_idle_free(&m);
+}
+
+/* Rule "seconds" from 7: samples 7, 9, 13, 16; a cell opens at its first
+ * visit at t >= 7 (A at 12, B at 8), so A keeps 3 and B 6. */
+static void cells_warmup_seconds(void **state)
+{
+    (void)state;
+    struct area_idle m;
+    double smp[5][3];
+    two_cells(&m, 0, 7.0, smp);
+    struct area_window w;
+    area_idle_window(&m, &w);
+    assert_int_equal(w.samples, 4);
+    assert_near(w.peak, 5.0, 1e-12);
+    assert_near(w.avg_max, 3.0, 1e-12);          /* (2 + 3 + 5 + 2) / 4 */
+    assert_near(w.avg_mean, 2.0, 1e-12);         /* (1.5 + 2 + 3 + 1.5) / 4 */
+    assert_near(w.idle_avg, 2.0, 1e-12);         /* (1.5 + 2.5) / 2 */
+    assert_near(w.idle_avg_std, 0.5, 1e-12);
+    assert_int_equal(m.acc[0].samples, 4);
+    assert_int_equal(w.intervals, 2);
+    assert_near(w.iv_avg, 4.5, 1e-12);
+    assert_near(w.iv_std, 1.5, 1e-12);
+    assert_near(w.iv_max, 6.0, 1e-12);
+    assert_near(w.iv_cell_std, 1.5, 1e-12);
+    area_idle_free(&m);
+}
+
+/* Rule first_visit (patrolling_sim's): a cell counts from its first visit
+ * (A at 1, B at 5), which closes no interval: A 4, 6, 3; B 3, 6. The
+ * sample at 3 counts A alone. */
+static void cells_warmup_first_visit(void **state)
+{
+    (void)state;
+    struct area_idle m;
+    double smp[5][3];
+    two_cells(&m, 1, 99.0, smp); /* from is ignored */
+    struct area_window w;
+    area_idle_window(&m, &w);
+    assert_int_equal(w.samples, 5);
+    assert_int_equal(m.acc[1].samples, 4);
+    assert_near(w.avg_max, 13.0 / 5.0, 1e-12);   /* (1 + 2 + 3 + 5 + 2) / 5 */
+    assert_near(w.avg_mean, 9.0 / 5.0, 1e-12);   /* (1 + 1.5 + 2 + 3 + 1.5) / 5 */
+    assert_near(w.idle_avg, 1.95, 1e-12);        /* (7/5 + 10/4) / 2 */
+    assert_near(w.idle_avg_std, 0.55, 1e-12);
+    assert_near(w.idle_max, 5.0, 1e-12);
+    assert_int_equal(w.intervals, 5);
+    assert_near(w.iv_avg, 4.4, 1e-12);
+    assert_near(w.iv_std, sqrt(106.0 / 5.0 - 4.4 * 4.4), 1e-9);
+    assert_near(w.iv_cell_std, (4.5 - 13.0 / 3.0) / 2.0, 1e-9);
+    area_idle_free(&m);
+}
+
+/* A cell no footprint reaches: idle since t = 0 under rule "seconds",
+ * left out (and counted) under first_visit. */
+static void cells_never_visited(void **state)
+{
+    (void)state;
+    static struct sim_scenario sc;
+    memset(&sc, 0, sizeof sc);
+    sc.area = (struct sim_rect){ 0, 0, 1, 1 };
+    sc.idle_cell = 1.0f;
+    sc.tick_ms = 100;
+    for (int rule = 0; rule < 2; rule++) {
+        struct area_idle m;
+        assert_int_equal(area_idle_init(&m, &sc), 0);
+        area_idle_rule(&m, rule, 2.0);
+        double mx, mean, sd;
+        area_idle_sample(&m, 1.0, &mx, &mean, &sd);
+        area_idle_sample(&m, 4.0, &mx, &mean, &sd);
+        assert_near(mx, 4.0, 1e-12);
+        assert_near(sd, 0.0, 1e-12);
+        struct area_window w;
+        area_idle_window(&m, &w);
+        assert_int_equal(w.cells_no_interval, 1);
+        assert_int_equal(w.cells_no_sample, rule ? 1 : 0);
+        assert_int_equal(w.samples, rule ? 0 : 1);
+        assert_near(w.idle_avg, rule ? 0.0 : 4.0, 1e-12);
+        area_idle_free(&m);
+    }
 }
 
 /* n samples, 1 s apart from t = 0, all with the same errors. */
@@ -190,6 +353,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(segment_and_partition),
         cmocka_unit_test(area_idleness),
+        cmocka_unit_test(cells_sample_stats),
+        cmocka_unit_test(cells_warmup_from_start),
+        cmocka_unit_test(cells_warmup_seconds),
+        cmocka_unit_test(cells_warmup_first_visit),
+        cmocka_unit_test(cells_never_visited),
         cmocka_unit_test(threshold_sees_one_missing_segment),
         cmocka_unit_test(empty_window_never_converges),
         cmocka_unit_test(node_span),
