@@ -483,19 +483,17 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
     return rc;
 }
 
-int sim_write_outputs(const struct world *c, const struct world *nc, const char *dir,
-                      FILE *to)
+/* Vigil's data files (all but summary.txt and results.txt) and the
+ * summary's animation line to f. 0 or -1. */
+static int write_data(const struct world *c, const struct world *nc, const char *dir, FILE *f)
 {
-    FILE *f = open_in(dir, "summary.txt"), *r = open_in(dir, "results.txt");
     FILE *ts = open_in(dir, "timeseries.csv"), *inf = open_in(dir, "info.csv");
     FILE *pa = open_in(dir, "path.csv"), *ob = open_in(dir, "obstacles.csv");
     FILE *hm = open_in(dir, "heatmap.csv"), *ce = open_in(dir, "cells.csv");
     FILE *cn = nc ? open_in(dir, "cells_noncoop.csv") : NULL;
     FILE *rt = c->resp.on ? open_in(dir, "respond.csv") : NULL; /* responders */
-    int rc = (f && r && ts && inf && pa && ob && hm && ce && (cn || !nc) &&
-              (rt || !c->resp.on)) ? 0 : -1;
+    int rc = (ts && inf && pa && ob && hm && ce && (cn || !nc) && (rt || !c->resp.on)) ? 0 : -1;
     if (rc == 0) {
-        summary(c, nc, f, r);
         write_cells(c, ce);
         if (nc)
             write_cells(nc, cn);
@@ -569,8 +567,6 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
             fprintf(hm, "\n");
         }
     }
-    close_in(f, dir, "summary.txt", &rc);
-    close_in(r, dir, "results.txt", &rc);
     close_in(ts, dir, "timeseries.csv", &rc);
     close_in(inf, dir, "info.csv", &rc);
     close_in(pa, dir, "path.csv", &rc);
@@ -584,6 +580,37 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
             world_respond_timeline(c, nc, rt);
         close_in(rt, dir, "respond.csv", &rc);
     }
+    return rc;
+}
+
+/* [output] format = patrolling_sim / both: where the files are. */
+static void psim_summary(const struct world *c, const struct world *nc, FILE *f)
+{
+    char rel[400];
+    psim_rel(c, rel, sizeof rel);
+    fprintf(f, "\npatrolling_sim's files: %s_{idleness.csv,timeresults.csv,results.txt,"
+               "info.csv}", rel);
+    if (nc) {
+        psim_rel(nc, rel, sizeof rel);
+        fprintf(f, "; baseline %s_*", rel);
+    }
+    fprintf(f, "; experiments.txt lists them\n");
+}
+
+int sim_write_outputs(const struct world *c, const struct world *nc, const char *dir,
+                      FILE *to)
+{
+    FILE *f = open_in(dir, "summary.txt"), *r = open_in(dir, "results.txt");
+    int rc = (f && r) ? 0 : -1;
+    if (rc == 0) {
+        summary(c, nc, f, r);
+        if (world_vigil_files(c) && write_data(c, nc, dir, f) != 0)
+            rc = -1;
+        if (world_psim_files(c))
+            psim_summary(c, nc, f);
+    }
+    close_in(f, dir, "summary.txt", &rc);
+    close_in(r, dir, "results.txt", &rc);
     if (rc == 0 && to) { /* the summary, copied: a failed read or write fails too */
         char p[512];
         snprintf(p, sizeof p, "%s/summary.txt", dir);

@@ -189,6 +189,7 @@ struct sim_scenario {
     /* [output]: optional products of a run (output.h) */
     int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
     int format;              /* enum sim_format: Vigil's files, patrolling_sim's, or both */
+    int line_format;
     /* [team]: a generated team */
     struct sim_team {
         int present;         /* 1: the UAVs come from [team], not [uav] blocks */

@@ -116,6 +116,11 @@ static int check_grid(struct pctx *c)
         scn_at(c, SEC_WORLD, "mission", 0, c->seen_once[SEC_WORLD]);
         return scn_fail(c, "grid mission needs a [grid] section");
     }
+    if (sc->format != SIM_FORMAT_VIGIL) {
+        scn_at(c, SEC_OUTPUT, "format", sc->line_format, sc->line_format);
+        return scn_fail(c, "patrolling_sim's files are of the nodes of a patrol path; a grid "
+                           "mission has none (format = vigil)");
+    }
     if (g->map[0] && g->nrows) {
         scn_at(c, SEC_GRID, "map", g->map_line, g->line);
         return scn_fail(c, "give either map or row lines, not both");

@@ -547,7 +547,7 @@ const struct scn_key scn_keys[] = {
       .off = SC(gif) },
     { K(SEC_OUTPUT, "format", KT_CHOICE, "-", 0, 0, "vigil", "both")
       "the run's files: Vigil's, patrolling_sim's results/ tree, or both (docs/outputs.md)",
-      .off = SC(format), CH(format_names) },
+      .off = SC(format), .line_off = SC(line_format), CH(format_names) },
 
     { K(SEC_UAV, "id", KT_INT, "-", 1, 65534, "(required)", "1")
       "the UAV's id, unique in the scenario",

@@ -163,20 +163,25 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->sv = calloc((size_t)w->n, sizeof *w->sv);
     if (!w->sv)
         return -1;
+    if (o->outdir && world_psim_files(w) && psim_open(w) != 0)
+        return -1;
     if (o->outdir) {
         char p[512];
-        snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
-        w->f_tracks = fopen(p, "w");
-        if (w->f_tracks) {
-            snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
-            w->f_idle = fopen(p, "w");
+        if (world_vigil_files(w)) {
+            snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
+            w->f_tracks = fopen(p, "w");
+            if (w->f_tracks) {
+                snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
+                w->f_idle = fopen(p, "w");
+            }
+            if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
+                snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p,
+                         strerror(errno));
+                return -1;
+            }
+            fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
+            fprintf(w->f_idle, "Time;Robot;Node;Idleness;Interferences\n");
         }
-        if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
-            return -1;
-        }
-        fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
-        fprintf(w->f_idle, "Time;Robot;Node;Idleness;Interferences\n");
         if (o->write_log) {
             snprintf(p, sizeof p, "%s/vigil%s.lcmlog", o->outdir, o->suffix);
             w->log = lcm_eventlog_create(p, "w");
@@ -204,6 +209,8 @@ int world_close_outputs(struct world *w)
     if (sim_close_file(w->f_idle, p) != 0)
         rc = -1;
     w->f_idle = NULL;
+    if (psim_close(&w->psim) != 0)
+        rc = -1;
     if (w->log) {
         /* lcm_eventlog_destroy() closes without a result: flush its FILE
          * (eventlog.h makes it public) and look at the error flag first */

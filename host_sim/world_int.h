@@ -24,6 +24,7 @@
 
 #include "lockstep.h"
 #include "metrics.h"
+#include "output_psim.h"
 #include "prof.h"
 #include "radio.h"
 #include "respond.h"
@@ -132,6 +133,7 @@ struct world {
     struct disturbance *dist;
     int n_dist, cap_dist;
     FILE *f_tracks, *f_idle;
+    struct psim_out psim;    /* patrolling_sim's files ([output] format) */
     lcm_eventlog_t *log;
     uint64_t log_write_err; /* event-log writes that failed (world_close_outputs) */
     /* counters */
@@ -159,6 +161,17 @@ static inline int64_t world_tick_us(const struct world *w, int32_t k)
 static inline double world_tick_s(const struct world *w, int32_t k)
 {
     return (double)k * w->sc->tick_ms / 1000.0;
+}
+
+/* [output] format: Vigil's own files; patrolling_sim's (output_psim.h). */
+static inline int world_vigil_files(const struct world *w)
+{
+    return w->sc->format != SIM_FORMAT_PSIM;
+}
+
+static inline int world_psim_files(const struct world *w)
+{
+    return w->sc->format != SIM_FORMAT_VIGIL;
 }
 
 static inline int world_is_live(const struct wuav *u)

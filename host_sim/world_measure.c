@@ -50,6 +50,8 @@ static void write_idleness(struct world *w, int i, float s0, float s1, double t)
         if (h >= 0 && w->f_idle)
             fprintf(w->f_idle, "%.1f;%d;%d;%.1f;%llu\n", t, w->sc->uav[i].id, nd, h,
                     (unsigned long long)w->itf.count);
+        if (h >= 0 && w->psim.on)
+            psim_interval(w, i, nd, h, t);
     }
 }
 
@@ -73,6 +75,8 @@ static void measure_visits(struct world *w, double t)
             if (u->t_know[k] < 0 && (u->known & (1 << w->in[k].id)))
                 u->t_know[k] = t;
     }
+    if (w->psim.on && !w->grid)
+        psim_tick(w, t);
     for (int k = 0; k < w->n_in; k++) {
         struct intruder *in = &w->in[k];
         if (in->t_detect < 0 || in->t_all >= 0)
@@ -168,6 +172,7 @@ void world_measure(struct world *w)
 
 void world_finish(struct world *w)
 {
+    psim_finish(w);
     if (w->o.remote) { /* acceptance counts come from the nodes' agent stats */
         w->rx_ok = w->rx_rej = 0;
         for (int i = 0; i < w->n; i++) {

@@ -16,7 +16,8 @@ int world_respond_open(struct world *w)
         ids[k] = w->in[k].id;
     struct respond_cfg cfg = {
         .sc = w->sc, .n = w->n, .in_process = !w->o.remote && !w->o.target,
-        .outdir = w->o.outdir, .suffix = w->o.suffix, .n_in = w->n_in, .in_id = ids,
+        .outdir = world_vigil_files(w) ? w->o.outdir : NULL, .suffix = w->o.suffix,
+        .n_in = w->n_in, .in_id = ids,
     };
     return respond_init(&w->resp, &cfg, w->errmsg, sizeof w->errmsg) != 0 ? -1 : 0;
 }
