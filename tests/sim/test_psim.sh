@@ -80,6 +80,40 @@ for l in 'Node idleness' '   worst_avg_idleness (graph) = ' '   median_idleness 
   c=$(grep -c "^$l" "$rp")
   check "$c == $nb" "'$l' in every block"
 done
+# every block against the intervals of _idleness.csv up to its time:
+# per vertex its count, average and deviation; the worst and the global
+# idleness; Visits = the sum of #Visits
+awk -F'\t' -v idl="${p}_idleness.csv" '
+  function blk(   k, n, s, q, m, x, a, w, sv) {
+    n = 0; s = 0; q = 0; w = 0; sv = 0
+    for (k = 0; k < nv; k++) { cnt[k] = 0; su[k] = 0; sq[k] = 0 }
+    for (j = 1; j <= ni; j++) if (it[j] <= te) {
+      cnt[in_[j]]++; su[in_[j]] += ih[j]; sq[in_[j]] += ih[j] ^ 2
+      n++; s += ih[j]; q += ih[j] ^ 2; if (n == 1 || ih[j] < m) m = ih[j]; if (ih[j] > x) x = ih[j]
+    }
+    for (k = 0; k < nv; k++) {
+      if (cnt[k] != vv[k]) bad++
+      a = cnt[k] ? su[k] / cnt[k] : 0
+      if ((a - va[k]) ^ 2 > 0.01 || (sqrt(cnt[k] ? sq[k] / cnt[k] - a * a : 0) - vs[k]) ^ 2 > 0.01) bad++
+      if (a > w) w = a; sv += vv[k]
+    }
+    if ((w - worst) ^ 2 > 0.01 || (m - gmin) ^ 2 > 0.01 || (s / n - gavg) ^ 2 > 0.01 ||
+        (sqrt(q / n - (s / n) ^ 2) - gsd) ^ 2 > 0.01 || (x - gmax) ^ 2 > 0.01 || sv != visits) bad++
+    nb++
+  }
+  BEGIN { FS = ";"; getline < idl; while ((getline line < idl) > 0) { split(line, f, ";"); ni++
+            it[ni] = f[1]; in_[ni] = f[3]; ih[ni] = f[4] } FS = "\t" }
+  /^Vertex\t/ { nv = 0; next }
+  NF == 4 && $1 ~ /^[0-9]+$/ { va[nv] = $2; vs[nv] = $3; vv[nv] = $4; nv++; next }
+  /worst_avg_idleness/ { split($0, g, "= "); worst = g[2] }
+  /^   min = / { split($0, g, "= "); gmin = g[2] }
+  /^   avg = / { split($0, g, "= "); gavg = g[2] }
+  /^   stddev = / { split($0, g, "= "); gsd = g[2] }
+  /^   max = / { split($0, g, "= "); gmax = g[2] }
+  $1 == "Visits" { visits = $2 }
+  $1 == "Time Elapsed" { te = $2 + 0.001; blk() }
+  END { printf "%d blocks, %d mismatches\n", nb, bad; exit bad > 0 || nb == 0 }' "$rp" > "$TMP/blk.txt" &&
+  ok "every block agrees with _idleness.csv: $(cat "$TMP/blk.txt")" || bad "blocks against _idleness.csv: $(cat "$TMP/blk.txt")"
 dash=$(awk 'length($0) == 160 && $0 ~ /^-+$/' "$rp" | wc -l)
 check "$dash == $nb" "each block ends with a line of 160 '-'"
 
