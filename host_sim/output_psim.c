@@ -170,6 +170,7 @@ void psim_finish(struct world *w)
         return;
     if (!(p->info = open_as(w, "_info.csv", "w"))) {
         fprintf(stderr, "vigil-sim: %s\n", w->errmsg);
+        p->bad = 1;
         return;
     }
     const struct node_idle *m = &w->nodes;
@@ -206,7 +207,8 @@ int psim_close(struct psim_out *p)
     static const char *const sfx[4] = { "_idleness.csv", "_timeresults.csv", "_results.txt",
                                         "_info.csv" };
     FILE **f[4] = { &p->idl, &p->tres, &p->rep, &p->info };
-    int rc = 0;
+    int rc = p->bad ? -1 : 0;
+    p->bad = 0;
     for (int k = 0; k < 4; k++) {
         char path[700];
         snprintf(path, sizeof path, "%s%s", p->stem, sfx[k]);

@@ -45,6 +45,7 @@ struct psim_out {
     uint32_t cycles;         /* report blocks written up to this cycle count */
     uint64_t seen;           /* node visits when the cycles were last counted */
     double last_report;      /* s: time of the last _timeresults.csv row */
+    int bad;                 /* _info.csv could not be created */
 };
 
 /* The results/ path of a run below the run's folder ("results/..."), for

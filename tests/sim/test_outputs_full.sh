@@ -8,7 +8,8 @@
 # with ENOSPC when the buffer is flushed, as on a full disk), the one in
 # VIGIL_TEST_DENY is refused (EACCES). For each file, one at a time, the
 # run must exit non-zero, name that file on stderr and leave the previous
-# outputs as they were. Also: --out under a regular file, and the summary
+# outputs as they were, patrolling_sim's files ([output] format = both)
+# too. Also: --out under a regular file, and the summary
 # printed into a full stdout; a figure plot_sim.sh cannot write. Uses the
 # release binary (ASan refuses to be preloaded after).
 . tests/support/lib.sh
@@ -45,11 +46,12 @@ EOF
 ${CC:-cc} -shared -fPIC -O1 -o "$TMP/full.so" "$TMP/full.c" -ldl || { bad "cannot build the preload library"; finish; }
 
 OUT=$TMP/out
+EXTRA= # more options of every run
 # run SCENARIO VAR FILE: one short run with VAR=FILE; status in $st, stderr in $TMP/err
 run() {
   st=0
   env "$2=$3" LD_PRELOAD="$TMP/full.so" "$SIM" "host_sim/scenarios/$1.ini" --out "$OUT" \
-    --quiet --duration 600 > /dev/null 2> "$TMP/err" || st=$?
+    --quiet --duration 600 $EXTRA > /dev/null 2> "$TMP/err" || st=$?
 }
 # expect SCENARIO VAR FILE: the run fails and names FILE; the old outputs stay
 expect() {
@@ -87,6 +89,14 @@ for f in respond_track.csv respond_events.csv respond.csv; do
   expect urban6-respond VIGIL_TEST_DENY "$f"
 done
 expect urban6-poly VIGIL_TEST_DENY polygons.csv
+# patrolling_sim's files ([output] format = both), full and refused
+EXTRA="--set output.format=both --duration 2000" # a complete patrol cycle: a report block
+for f in experiments.txt 00000000_000001_idleness.csv 00000000_000001_timeresults.csv \
+    00000000_000001_results.txt 00000000_000001_info.csv; do
+  expect urban6 VIGIL_TEST_FULL "$f"
+  expect urban6 VIGIL_TEST_DENY "$f"
+done
+EXTRA=
 
 # target.txt (the emulated UAVs' statistics, written as they are stopped)
 IMG=$BUILD/arm/uav.elf
