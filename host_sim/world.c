@@ -17,6 +17,37 @@
 #include "outfile.h"
 #include "qemu_bridge.h"
 
+/* The area idleness window ([metrics] warmup). auto: the first patrol
+ * sweep, 2 L / sum v of the starting team (eq. 15), or a tenth of the
+ * run if longer: every cell starts idle since t = 0. 0 or -1 (errmsg). */
+static int world_set_warmup(struct world *w, double dur)
+{
+    const struct sim_scenario *sc = w->sc;
+    if (sc->warmup_rule == SIM_WARMUP_FIRST_VISIT) {
+        w->warmup = -1.0;
+        area_idle_rule(&w->area, 1, 0.0);
+        return 0;
+    }
+    if (sc->warmup_rule == SIM_WARMUP_SECONDS) {
+        w->warmup = sc->warmup;
+    } else {
+        double sumv = 0;
+        for (int i = 0; i < w->n; i++)
+            if (sc->uav[i].join <= 0.0)
+                sumv += sc->uav[i].vmax;
+        double t = sumv > 0 ? 2.0 * w->L / sumv : 0;
+        double tenth = 0.1 * (double)w->nticks * sc->tick_ms / 1000.0;
+        w->warmup = t > tenth ? t : tenth;
+    }
+    if (sc->warmup_rule == SIM_WARMUP_SECONDS && !(w->warmup < dur)) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: [metrics] warmup = %g s: not before the "
+                 "end of the run (%g s)", sc->file, w->warmup, dur);
+        return -1;
+    }
+    area_idle_rule(&w->area, 0, w->warmup);
+    return 0;
+}
+
 int world_init(struct world *w, const struct sim_scenario *sc,
                const struct world_opts *o)
 {
@@ -99,6 +130,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         snprintf(w->errmsg, sizeof w->errmsg, "%s: [area]: no free cell", sc->file);
         return -1;
     }
+    if (world_set_warmup(w, dur) != 0)
+        return -1;
     if (path_idle_init(&w->pidle, w->grid ? 1.0f : w->L, 0.25f) != 0)
         return -1;
     if (w->grid) {
@@ -130,20 +163,25 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->sv = calloc((size_t)w->n, sizeof *w->sv);
     if (!w->sv)
         return -1;
+    if (o->outdir && world_psim_files(w) && psim_open(w) != 0)
+        return -1;
     if (o->outdir) {
         char p[512];
-        snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
-        w->f_tracks = fopen(p, "w");
-        if (w->f_tracks) {
-            snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
-            w->f_idle = fopen(p, "w");
+        if (world_vigil_files(w)) {
+            snprintf(p, sizeof p, "%s/tracks%s.csv", o->outdir, o->suffix);
+            w->f_tracks = fopen(p, "w");
+            if (w->f_tracks) {
+                snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
+                w->f_idle = fopen(p, "w");
+            }
+            if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
+                snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p,
+                         strerror(errno));
+                return -1;
+            }
+            fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
+            fprintf(w->f_idle, "Time;Robot;Node;Idleness;Interferences\n");
         }
-        if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
-            snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
-            return -1;
-        }
-        fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
-        fprintf(w->f_idle, "Time;Robot;Node;Idleness;Interferences\n");
         if (o->write_log) {
             snprintf(p, sizeof p, "%s/vigil%s.lcmlog", o->outdir, o->suffix);
             w->log = lcm_eventlog_create(p, "w");
@@ -171,6 +209,8 @@ int world_close_outputs(struct world *w)
     if (sim_close_file(w->f_idle, p) != 0)
         rc = -1;
     w->f_idle = NULL;
+    if (psim_close(&w->psim) != 0)
+        rc = -1;
     if (w->log) {
         /* lcm_eventlog_destroy() closes without a result: flush its FILE
          * (eventlog.h makes it public) and look at the error flag first */

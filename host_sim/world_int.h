@@ -24,6 +24,7 @@
 
 #include "lockstep.h"
 #include "metrics.h"
+#include "output_psim.h"
 #include "prof.h"
 #include "radio.h"
 #include "respond.h"
@@ -126,6 +127,8 @@ struct world {
     struct intruder in[SIM_MAX_INTRUDERS];
     int n_in;
     struct area_idle area;
+    double warmup;           /* s: the area idleness window's start ([metrics] warmup);
+                                < 0: first_visit */
     int grid;                /* 1: grid search mission */
     unsigned *gvisits;       /* arrivals per grid cell (all UAVs) */
     double t_cover;          /* every free cell reached D times; < 0 not yet */
@@ -138,6 +141,7 @@ struct world {
     struct disturbance *dist;
     int n_dist, cap_dist;
     FILE *f_tracks, *f_idle;
+    struct psim_out psim;    /* patrolling_sim's files ([output] format) */
     lcm_eventlog_t *log;
     uint64_t log_write_err; /* event-log writes that failed (world_close_outputs) */
     /* counters */
@@ -170,6 +174,17 @@ static inline int64_t world_tick_us(const struct world *w, int32_t k)
 static inline double world_tick_s(const struct world *w, int32_t k)
 {
     return (double)k * w->sc->tick_ms / 1000.0;
+}
+
+/* [output] format: Vigil's own files; patrolling_sim's (output_psim.h). */
+static inline int world_vigil_files(const struct world *w)
+{
+    return w->sc->format != SIM_FORMAT_PSIM;
+}
+
+static inline int world_psim_files(const struct world *w)
+{
+    return w->sc->format != SIM_FORMAT_VIGIL;
 }
 
 static inline int world_is_live(const struct wuav *u)
