@@ -4,36 +4,40 @@
 # in w (uav.dat, dead.dat, seg.dat, link.dat, visits.dat: one block per
 # frame) and defines: d (run directory), name, frames, every (s between
 # frames), c (footprint radius), rcomm, grid, gc (grid cell), nu, ni, vmax,
-# D, one (0: the whole GIF; k: frame k only, to png).
-# Both use libgd's terminals, so the PNG looks like the GIF's frame.
-if (one > 0) {
+# D, one (0: the whole GIF; k: frame k only, to the file png, .png, .pdf
+# or .svg), here (tools/plot/).
+# GIF and PNG use libgd's terminals, so the PNG looks like the GIF's frame;
+# a frame to .pdf or .svg uses the terminals of every figure.
+# A frame to a .pdf or .svg file: the cairo and svg terminals at the one
+# column width of every figure (terminal.gp), for a paper.
+fext = (one > 0) ? png[strlen(png) - 2:strlen(png)] : 'gif'
+if (fext eq 'pdf' || fext eq 'svg') {
+  fmt = fext
+  load here.'/terminal.gp'
+  eval figure(png[1:strlen(png) - 4], 4.15)
+} else { if (one > 0) {
   set terminal png size 640,760 font ',10'
   set output png
 } else {
   set terminal gif animate delay 12 loop 0 size 640,760 font ',10'
   set output d.'/swarm.gif'
-}
+} }
+load here.'/palette.gp'
+# fonts: the GIF's at 640 px, smaller at one column's 3.5 in
+vec = (fext eq 'pdf' || fext eq 'svg')
+kf = vec ? ',5' : ',10'
+tf = vec ? ',6' : ',9'
 load w.'/intruders.gp'
 load w.'/frames.gp'
 set datafile separator whitespace
 set size ratio -1
 set xlabel 'x (m)'
 set ylabel 'y (m)'
-set key outside below center horizontal maxrows 3 box opaque font ',10' width -2
+set key outside below center horizontal maxrows 3 box opaque font kf width -2
 set xrange [ax0 - c:ax1 + c]
 set yrange [ay0 - c:ay1 + c]
-# UAV colours (lc variable: the UAV id picks the line type; 8, then again)
-set linetype 1 lc rgb '#1f77b4'
-set linetype 2 lc rgb '#ff7f0e'
-set linetype 3 lc rgb '#2ca02c'
-set linetype 4 lc rgb '#9467bd'
-set linetype 5 lc rgb '#8c564b'
-set linetype 6 lc rgb '#e377c2'
-set linetype 7 lc rgb '#17becf'
-set linetype 8 lc rgb '#bcbd22'
-set linetype cycle 8
+# UAV colours: palette.gp (lc variable: the UAV id picks its linetype)
 if (grid) {
-  set palette defined (0 '#ffffff', 1 '#ffe9a8', 2 '#f4a442', 3 '#c2410c', 4 '#5b1a05')
   set cbrange [0:(vmax > 0 ? vmax : 1)]
   set cblabel 'arrivals per cell'
   set cbtics 1
@@ -57,10 +61,10 @@ do for [k = first:last] {
   }
   if (grid) {
     set title sprintf("%s   t = %.0f s   (frame %d of %d, one every %g s)\narrivals per cell so far: %d of %d free cells reached D = %d times\n%s", \
-      name, t, k, frames, every, nd[k], nfree, D, msg) font ',9'
+      name, t, k, frames, every, nd[k], nfree, D, msg) font tf
   } else {
     set title sprintf("%s   t = %.0f s   (frame %d of %d, one every %g s of simulated time)\n%s", \
-      name, t, k, frames, every, msg) font ',9'
+      name, t, k, frames, every, msg) font tf
   }
   b = k - 1
   if (grid) {
@@ -71,7 +75,7 @@ do for [k = first:last] {
          w.'/link.dat' index b using 1:2:3:4 with vectors nohead lw 4 lc rgb '#ff0000' title sprintf('link: within Rcomm = %g m', rcomm), \
          w.'/link.dat' index b using 1:2 with points pt 4 ps 2.4 lw 2 lc rgb '#ff0000' title 'UAV with a link', \
          w.'/link.dat' index b using ($1 + $3):($2 + $4) with points pt 4 ps 2.4 lw 2 lc rgb '#ff0000' notitle, \
-         w.'/uav.dat' index b using 1:2:(sprintf('%d', $3)) with labels offset 1.2, 1.0 font ',10' notitle, \
+         w.'/uav.dat' index b using 1:2:(sprintf('%d', $3)) with labels offset 1.2, 1.0 font kf notitle, \
          w.'/dead.dat' index b using 1:2 with points pt 2 ps 1.8 lw 2 lc rgb 'black' title 'UAV down (failed or left)'
   } else {
     plot ob every ::0::0 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs empty lc rgb 'black' notitle, \
@@ -86,7 +90,7 @@ do for [k = first:last] {
          w.'/link.dat' index b using 1:2:3:4 with vectors nohead lw 4 lc rgb '#ff0000' title sprintf('link: within Rcomm = %g m', rcomm), \
          w.'/link.dat' index b using 1:2 with points pt 4 ps 2.4 lw 2 lc rgb '#ff0000' title 'UAV with a link', \
          w.'/link.dat' index b using ($1 + $3):($2 + $4) with points pt 4 ps 2.4 lw 2 lc rgb '#ff0000' notitle, \
-         w.'/uav.dat' index b using 1:2:(sprintf('%d', $3)) with labels offset 1.2, 1.0 font ',10' notitle, \
+         w.'/uav.dat' index b using 1:2:(sprintf('%d', $3)) with labels offset 1.2, 1.0 font kf notitle, \
          w.'/dead.dat' index b using 1:2 with points pt 2 ps 1.8 lw 2 lc rgb 'black' title 'UAV down (failed or left)', \
          w.'/intruders.dat' using (t >= $4 ? $2 : 1/0):3 with points pt 3 ps 3 lw 2 lc rgb '#b00000' title 'intruder'
   }

@@ -1,12 +1,13 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
-# tools/plot/plot_swarm.sh OUTDIR [--frame K PNG]
+# tools/plot/plot_swarm.sh OUTDIR [--frame K FILE]
 #
 # OUTDIR/swarm.gif: a vigil-sim run animated with gnuplot (gif terminal,
 # animate), one frame every frame_every s of simulated time as the run's
 # swarm.txt says (host_sim/output.h: the smallest multiple of the sample
 # period that keeps the frames at or under SIM_GIF_MAX_FRAMES; the summary
-# prints it). With --frame K PNG only frame K (1-based) is drawn, as a PNG,
+# prints it). With --frame K FILE only frame K (1-based) is drawn, to FILE
+# (.png: as the GIF draws it; .pdf, .svg: at one column's width, figlib.sh),
 # from the same data: the picture of one moment, to look at or to test.
 #
 # A patrol frame shows the buildings, the coverage path, each live UAV with
@@ -26,14 +27,20 @@
 # obstacles.csv, intruders.csv. Work files go to OUTDIR/plot/swarm/.
 # swarm.txt with gif = 0 ([output] gif = 0, --no-gif): nothing is drawn.
 set -eu
-d=${1:?usage: plot_swarm.sh OUTDIR [--frame K PNG]}
+d=${1:?usage: plot_swarm.sh OUTDIR [--frame K FILE]}
 here=$(dirname "$0")
+. "$here/figlib.sh"
+fig_need_gnuplot plot_swarm
 frame=0
 png=
 if [ $# -ge 2 ]; then
-  [ "$2" = --frame ] && [ $# -eq 4 ] || { echo "usage: plot_swarm.sh OUTDIR [--frame K PNG]" >&2; exit 2; }
+  [ "$2" = --frame ] && [ $# -eq 4 ] || { echo "usage: plot_swarm.sh OUTDIR [--frame K FILE]" >&2; exit 2; }
   frame=$3
   png=$4
+  case $png in
+    *.png|*.pdf|*.svg) ;;
+    *) echo "plot_swarm: --frame $frame $png: the file must end in .png, .pdf or .svg" >&2; exit 2 ;;
+  esac
 fi
 for f in swarm.txt tracks.csv path.csv obstacles.csv intruders.csv; do
   [ -f "$d/$f" ] || { echo "plot_swarm: $d/$f: missing (a vigil-sim output directory?)" >&2; exit 1; }
@@ -180,7 +187,7 @@ gd=$(val grid_d)
 gst=0
 gnuplot -e "d='$d'; w='$w'; name='$name'; frames=$frames; every=$every; c=$(val c); \
   rcomm=$(val rcomm); grid=$(val grid); gc=${gcell:-1}; nu=$nu; ni=$ni; vmax=$(sed -n 's/^vmax = //p' "$w/stats.txt"); \
-  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'" "$here/plot_swarm.gp" \
+  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'; here='$here'" "$here/plot_swarm.gp" \
   > "$w/gnuplot.log" 2>&1 || gst=$?
 grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' "$w/gnuplot.log" >&2 || true
 [ "$gst" -eq 0 ] || { echo "plot_swarm: gnuplot failed (status $gst)" >&2; exit 1; }
@@ -188,7 +195,7 @@ grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' "$w/gn
 # a PNG ends with its IEND chunk, a GIF with the trailer byte 0x3b
 tail_hex() { tail -c "$1" "$2" | od -An -tx1 | tr -d ' \n'; }
 if [ -n "$png" ]; then
-  [ -s "$png" ] && [ "$(tail_hex 8 "$png")" = 49454e44ae426082 ] ||
+  fig_whole "$png" ||
     { echo "plot_swarm: $png not written or cut short" >&2; exit 1; }
   echo "frame $frame of $frames (t = $(awk -v k="$frame" '$1 == k { print $2 }' "$w/frames.txt") s): $png"
 else
