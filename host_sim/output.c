@@ -411,7 +411,7 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
     double every = k * smp;
     long frames = (long)floor(dur / every + 1e-9);
     if (sc->gif)
-        fprintf(f, "\nAnimation: swarm.gif, %ld frames, one every %.1f s of simulated time "
+        fprintf(f, "\nAnimation (for tools/plot/plot_swarm.sh): %ld frames, one every %.1f s of simulated time "
                    "(%.0f x the %.1f s sample period; at most %d frames, SIM_GIF_MAX_FRAMES)\n",
                 frames, every, k, smp, SIM_GIF_MAX_FRAMES);
     else

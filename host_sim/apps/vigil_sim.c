@@ -4,7 +4,7 @@
  * summary, write out/<scenario>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
- *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]
+ *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet] [--print-dir]
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
  * deterministic. --distributed: the agents run in vigil-node processes
@@ -16,7 +16,10 @@
  * silent 0). The outputs are written into a fresh directory next to
  * DIR/<name> (DIR/.<name>.tmp-XXXXXX) that replaces DIR/<name> only when
  * the run and every output succeeded: a failed or killed run leaves the
- * previous outputs as they were.
+ * previous outputs as they were. DIR/<name> is named after the scenario's
+ * [world] name (not its file), DIR is out unless --out; --print-dir prints
+ * it and runs nothing. The program writes data, not figures: it ends by
+ * printing the one command that draws them (tools/plot/plot_sim.sh).
  */
 #define _XOPEN_SOURCE 700
 #include <errno.h>
@@ -27,6 +30,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "output.h"
 #include "qemu_bridge.h"
@@ -42,6 +46,7 @@ static void usage(FILE *f, int status)
     fprintf(f,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
             "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
+            "                 [--print-dir (print the output directory, run nothing)]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
             "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n"
@@ -65,6 +70,37 @@ static void bad_arg(const char *a, const char *file)
     else
         fprintf(stderr, "vigil-sim: '%s': one scenario only (already given: %s)\n", a, file);
     usage(stderr, 2);
+}
+
+/* The plot scripts: tools/plot/ from the working directory when it is the
+ * source tree, else the source tree the program was built from. */
+#ifndef VIGIL_SRC_DIR
+#define VIGIL_SRC_DIR "."
+#endif
+static const char *plot_script(void)
+{
+    static const char rel[] = "tools/plot/plot_sim.sh";
+    static const char built[] = VIGIL_SRC_DIR "/tools/plot/plot_sim.sh";
+    if (access(rel, X_OK) == 0 || access(built, X_OK) != 0)
+        return rel;
+    return built;
+}
+
+/* Whether a program named name is on PATH. */
+static int on_path(const char *name)
+{
+    const char *path = getenv("PATH");
+    char b[1024];
+    while (path && *path) {
+        size_t n = strcspn(path, ":");
+        if (n > 0 && n + strlen(name) + 2 < sizeof b) {
+            snprintf(b, sizeof b, "%.*s/%s", (int)n, path, name);
+            if (access(b, X_OK) == 0)
+                return 1;
+        }
+        path += n + (path[n] == ':');
+    }
+    return 0;
 }
 
 static int mkdirs(const char *p)
@@ -162,7 +198,7 @@ int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
     int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
-    int no_gif = 0;
+    int no_gif = 0, print_dir = 0;
     double duration = 0;
     uint64_t seed = 0;
     static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
@@ -194,6 +230,8 @@ int main(int argc, char **argv)
             quiet = 1;
         else if (!strcmp(argv[i], "--no-gif")) /* the same as [output] gif = 0 */
             no_gif = 1;
+        else if (!strcmp(argv[i], "--print-dir"))
+            print_dir = 1;
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
                 fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
@@ -267,6 +305,10 @@ int main(int argc, char **argv)
         sc.seed = seed;
     if (no_gif) /* as [output] gif = 0: swarm.txt says gif = 0, plot_sim.sh draws none */
         sc.gif = 0;
+    if (print_dir) { /* for make sim and scripts: the directory, nothing run */
+        printf("%s/%s\n", out, sc.name);
+        return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+    }
     if (tgt_spec && qb_parse_target(&tgt, tgt_spec, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
@@ -321,8 +363,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: the run failed; %s is left as it was\n", dir);
         return 1;
     }
-    if (!quiet)
+    if (!quiet) {
         printf("\nOutputs in %s/ (wall clock: %.1f s, see wallclock.txt)\n", dir, wall_s);
+        /* figures are drawn by the plot script, never claimed here */
+        if (on_path("gnuplot"))
+            printf("Figures: not drawn by vigil-sim; to draw them: %s %s\n", plot_script(), dir);
+        else
+            printf("Figures: not drawn: gnuplot is not on PATH (tools/scripts/bootstrap.sh sim "
+                   "installs it); with it: %s %s\n", plot_script(), dir);
+    }
     errno = 0;
     if (fflush(stdout) != 0 || ferror(stdout)) { /* e.g. > /dev/full */
         fprintf(stderr, "vigil-sim: writing standard output failed: %s\n",

@@ -18,8 +18,8 @@ d=$TMP/urban6
 check "$(sw gif "$d") == 1" "swarm.txt: gif = 1 by default"
 check "$(sw frame_every "$d") == 8 && $(sw frames "$d") == 112" \
   "900 s at most 120 frames: one every $(sw frame_every "$d") s, $(sw frames "$d") frames (by hand: 8 s, 112)"
-grep -q '^Animation: swarm.gif, 112 frames, one every 8.0 s of simulated time' "$d/summary.txt" &&
-  ok "the summary says how the animation is sampled" || bad "summary: no 'Animation: swarm.gif, 112 frames' line"
+grep -q '^Animation (for tools/plot/plot_swarm.sh): 112 frames, one every 8.0 s of simulated time' "$d/summary.txt" &&
+  ok "the summary says how the animation is sampled" || bad "summary: no 'Animation (...): 112 frames' line"
 out=$(tools/plot/plot_sim.sh "$d" 2>&1) || bad "plot_sim.sh failed: $out"
 echo "$out" | grep -q '^animation: .*swarm.gif, 112 frames' && ok "plot_sim.sh draws the animation" ||
   bad "plot_sim.sh did not report swarm.gif: $out"

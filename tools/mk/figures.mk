@@ -7,6 +7,8 @@
 #   make plan-plot PLAN_CASE=holes160 PLAN_METHOD=paper   any named case
 #   make plan-ascii PLAN_CASE=urban6                      the same in text
 #   make sim-frame FRAME=K      frame K of the last make sim's swarm.gif
+# FIG=png,pdf,svg (the default) picks the formats of every figure
+# (tools/plot/figlib.sh).
 ##@ Figures
 
 PLAN_PLOT   := $(BUILD)/rel/plot_plan
@@ -15,6 +17,7 @@ PLAN_OUT    ?= out/plan
 PLAN_CASE   ?= urban6
 PLAN_METHOD ?= merged
 FRAME       ?= 1
+FIG         ?= png,pdf,svg
 ALL_EXTRA   += $(PLAN_PLOT) $(PLAN_ASCII)
 EXTRA_PHONY += plan-figure plan-plot poly-figure plan-ascii sim-frame
 
@@ -45,7 +48,8 @@ poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline)
 plan-ascii: deps-host $(PLAN_ASCII) ## draw PLAN_CASE (default urban6) with PLAN_METHOD in text
 	@$(PLAN_ASCII) $(PLAN_CASE) $(PLAN_METHOD)
 
-sim-frame: deps-sim ## frame FRAME of the last make sim's swarm.gif as out/<scenario>/swarm_FRAME.png
-	@n=out/$(basename $(notdir $(SIM_SCENARIO))); \
-	  [ -f $$n/swarm.txt ] || { echo "sim-frame: no $$n/swarm.txt: run make sim first"; exit 1; }; \
-	  tools/plot/plot_swarm.sh $$n --frame $(FRAME) $$n/swarm_$(FRAME).png
+sim-frame: deps-sim sim-build ## frame FRAME of the last make sim's swarm.gif as SIM_OUT/<world name>/swarm_FRAME.png (.pdf, .svg: FIG)
+	@n=$(call sim_dir,$(SIM_OUT)) || exit 1; \
+	  [ -f "$$n/swarm.txt" ] || { echo "sim-frame: no $$n/swarm.txt: run make sim first"; exit 1; }; \
+	  for f in $$(echo '$(FIG)' | tr ',' ' '); do \
+	    tools/plot/plot_swarm.sh "$$n" --frame $(FRAME) "$$n/swarm_$(FRAME).$$f" || exit 1; done

@@ -24,11 +24,15 @@ SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
 SIM_PROGS := vigil-sim vigil-node vigil-logcheck
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
+# make sim writes SIM_OUT/<the scenario's [world] name>/
+SIM_OUT ?= out
 SPY_DIR   := $(BUILD)/spy
 SPY_JAR   := $(SPY_DIR)/vigil-lcmtypes.jar
 LCM_JAR   ?= /usr/share/java/lcm.jar
-SPY_LOG_DEFAULT := out/$(basename $(notdir $(SIM_SCENARIO)))/vigil.lcmlog
-SPY_LOG   ?= $(SPY_LOG_DEFAULT)
+# The output directory of SIM_SCENARIO's run under DIR: DIR/<its [world]
+# name>, as vigil-sim --print-dir says (any file name). $(call sim_dir,DIR)
+sim_dir = $$($(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out $(1) --print-dir)
+SPY_LOG   ?=
 SPY_SPEED ?= 1
 SPY_MODE  ?= log
 
@@ -71,6 +75,9 @@ define sim_prog
 $(1): $(2) $(3) $(SIM_GEN_O) $(4)
 	$$(CC) $(5) $$^ -o $$@ $(SIM_LIBS)
 endef
+# vigil-sim names the plot script of this source tree when run elsewhere
+$(SIM_DIR)/obj/apps/vigil_sim.o $(SIM_DIR)/asan/apps/vigil_sim.o: \
+  SIM_CFLAGS += -DVIGIL_SRC_DIR='"$(CURDIR)"'
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-node,$(SIM_DIR)/obj/apps/vigil_node.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-logcheck,$(SIM_DIR)/obj/apps/vigil_logcheck.o,,))
@@ -78,9 +85,9 @@ $(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.
 
 sim-build: deps-sim $(SIM_BINS)
 
-sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): summary and figures in out/
-	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
-	@tools/plot/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
+sim: sim-build ## run SIM_SCENARIO (urban6 + non-cooperative baseline): summary, data and figures (FIG=png,pdf,svg) in SIM_OUT/<world name>/
+	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out $(SIM_OUT)
+	@d=$(call sim_dir,$(SIM_OUT)) && FIG='$(FIG)' tools/plot/plot_sim.sh "$$d"
 
 test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
 test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
@@ -99,17 +106,17 @@ sim-target: sim-build deps-target $(UAV_ELF) ## urban6 with all six UAVs on emul
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/host --quiet
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out/target --target all \
 	  --target-image $(UAV_ELF) --quiet
-	@n=$(basename $(notdir $(SIM_SCENARIO))); fail=0; \
+	@h=$(call sim_dir,out/host); t=$(call sim_dir,out/target); fail=0; \
 	for f in tracks.csv timeseries.csv idleness.csv summary.txt results.txt info.csv \
 	    tracks_noncoop.csv vigil.lcmlog; do \
-	  if cmp -s out/host/$$n/$$f out/target/$$n/$$f; then echo "  $$f: byte-identical"; \
+	  if cmp -s $$h/$$f $$t/$$f; then echo "  $$f: byte-identical"; \
 	  else echo "  $$f: DIFFERS"; fail=1; fi; \
 	done; \
-	sed 's/^/  /' out/target/$$n/wallclock.txt; \
+	sed 's/^/  /' $$t/wallclock.txt; \
 	awk '/^\[uav/ { u = $$2; sub(/\]/, "", u) } /^instr_per_tick_mean/ { m[u] = $$3 } /^instr_per_tick_max/ { x[u] = $$3 } \
 	  /^stack_used/ { s[u] = $$3 } END { for (k in m) printf "  UAV %s instructions per tick: mean %s, worst %s; stack %s B\n", k, m[k], x[k], s[k] }' \
-	  out/target/$$n/target.txt | sort; \
-	echo "  per-UAV counters: out/target/$$n/target.txt"; exit $$fail
+	  $$t/target.txt | sort; \
+	echo "  per-UAV counters: $$t/target.txt"; exit $$fail
 
 # ---- parameter sweeps (host_sim/apps/vigil-sweep) ----------------------------
 # A sweep resumes: run it again after an interruption and only the runs
@@ -123,7 +130,7 @@ sweep: sim-build ## parameter sweep SWEEP=host_sim/sweeps/NAME.ini: parallel, re
 
 # ---- lcm-spy with the Vigil types ---------------------------------------------
 #   make spy                 replay SPY_LOG (default: the last make sim's
-#                            out/<scenario>/vigil.lcmlog, run first if missing)
+#                            SIM_OUT/<world name>/vigil.lcmlog, run first if missing)
 #                            at SPY_SPEED x real time into lcm-spy
 #   make spy SPY_MODE=run    lcm-spy on a distributed run of SIM_SCENARIO
 #   make test-spy            headless: Xvfb, a replayed log, OCR of the screenshot
@@ -144,9 +151,10 @@ spy: deps-spy sim-build $(SPY_JAR) ## lcm-spy with the Vigil types: a replayed l
 	@if [ "$(SPY_MODE)" = run ]; then \
 	  LCM_JAR=$(LCM_JAR) tools/scripts/spy.sh $(SPY_JAR) run $(SIM_DIR) $(SIM_SCENARIO) out/spy; \
 	else \
-	  if [ ! -f "$(SPY_LOG)" ] && [ "$(SPY_LOG)" = "$(SPY_LOG_DEFAULT)" ]; then \
-	    $(MAKE) --no-print-directory sim || exit 1; fi; \
-	  LCM_JAR=$(LCM_JAR) tools/scripts/spy.sh $(SPY_JAR) log $(SPY_LOG) $(SPY_SPEED); \
+	  log='$(SPY_LOG)'; \
+	  if [ -z "$$log" ]; then log=$(call sim_dir,$(SIM_OUT))/vigil.lcmlog; \
+	    [ -f "$$log" ] || $(MAKE) --no-print-directory sim || exit 1; fi; \
+	  LCM_JAR=$(LCM_JAR) tools/scripts/spy.sh $(SPY_JAR) log "$$log" $(SPY_SPEED); \
 	fi
 
 test-spy: deps-spy sim-build $(SPY_JAR) ## lcm-spy headless (Xvfb, a replayed log): OCR of the screenshot finds the decoded Vigil types
