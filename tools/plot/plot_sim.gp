@@ -94,12 +94,12 @@ plot for [i=1:nu] u(i) every 3 using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.
 
 # Visit heatmap: visits per cell (viridis, palette.gp), blocked cells
 # white, the buildings drawn over it
-eval figure(d.'/heatmap', 3.3)
+eval figure(d.'/heatmap', 3.0)
 set key off
 set cbrange [0:*]
-set cblabel (grid ? 'arrivals per cell (count)' : 'footprint visits per cell (count)') offset 0.5, 0
+set cblabel (grid ? 'arrivals per cell (count)' : 'footprint visits per cell (count)') offset 1.5, 0
 set colorbox vertical user origin graph 1.03, graph 0 size character 1.2, graph 1
-set rmargin 9
+set rmargin 12
 set datafile separator whitespace
 heat = d.'/heatmap.csv'
 bldg = p.'/buildings.dat'
