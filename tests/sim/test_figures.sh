@@ -107,6 +107,26 @@ h=$(uav_hex "$r/respond_map.svg" "$u")
 [ "$h" = "$(echo "$want" | cut -d' ' -f"$u")" ] && ok "respond_map: responder UAV $u in its colour #$h" ||
   bad "respond_map: UAV $u drawn #$h"
 
+# the plan figures: plot_plan's and bench_poly's scripts, each format
+PP=$BUILD/rel/plot_plan; PB=$BUILD/rel/bench_poly
+if [ -x "$PP" ] && [ -x "$PB" ]; then
+  mkdir -p "$TMP/plan"
+  $PP "$TMP/plan" urban urban6 merged > /dev/null && sh tools/plot/draw_gp.sh "$TMP/plan" urban > "$TMP/pp.txt" 2>&1 ||
+    bad "plot_plan + draw_gp.sh failed: $(cat "$TMP/pp.txt")"
+  $PB plot star "$TMP/plan" > /dev/null && sh tools/plot/draw_gp.sh "$TMP/plan" star >> "$TMP/pp.txt" 2>&1 ||
+    bad "bench_poly plot + draw_gp.sh failed: $(cat "$TMP/pp.txt")"
+  k=0
+  for f in urban star; do
+    [ "$(magic "$TMP/plan/$f.png" 8)" = 89504e470d0a1a0a ] && [ "$(head -c 5 "$TMP/plan/$f.pdf")" = %PDF- ] &&
+      xmllint --noout "$TMP/plan/$f.svg" && k=$((k + 1))
+  done
+  check "$k == 2" "plan figures (urban, star) in PNG, PDF and SVG"
+  check "$(grep -o '[^ ]*\.\(png\|pdf\|svg\)' "$TMP/pp.txt" | while read -r p; do [ -f "$p" ] && echo "$p"; done | wc -l) == 6" \
+    "draw_gp.sh names the 6 files it wrote"
+else
+  bad "$PP or $PB not built (make test-sim builds them)"
+fi
+
 # more than 8 UAVs: viridis samples, one per UAV, all distinct
 gnuplot -e "nu = 12; load 'tools/plot/palette.gp'; do for [i = 1:12] { print sprintf('%06x', uavc(i)) }" \
   > "$TMP/v.txt" 2>&1

@@ -424,15 +424,19 @@ static int plot(int k, const char *dir)
     if ((f = plot_open(fn)) == NULL)
         return 1;
     double bt = br.length / PC_SPEED + PC_TURN_S * br.turns;
-    fprintf(f, "set terminal pngcairo size 1400,700\nset output '%s.png'\n", pc.name);
-    fprintf(f, "set multiplot layout 1,2\nset size ratio -1\nunset key\n");
-    fprintf(f, "set title 'poly (core): Q %.3f, T %.0f s, %u turns, c %.2f m, clearance %.1f m'\n",
-            st.q, st.time, st.turns, st.c, pc.clearance);
-    fprintf(f, "plot '%s_polys.dat' w l lw 2 lc rgb 'black', '%s_path.dat' w l lc rgb 'blue'\n",
+    /* one column wide, the two plans side by side (tools/plot/terminal.gp,
+     * drawn by tools/plot/draw_gp.sh in each format) */
+    fprintf(f, "fmt = exists('fmt') ? fmt : 'png'\nhere = exists('here') ? here : 'tools/plot'\n"
+               "load here.'/terminal.gp'\nload here.'/palette.gp'\n");
+    fprintf(f, "eval figure('%s', 1.9)\n", pc.name);
+    fprintf(f, "set multiplot layout 1,2\nset size ratio -1\nunset key\nset tics font ',6'\n");
+    fprintf(f, "set title \"poly (core): Q %.3f, T %.0f s,\\n%u turns, c %.2f m, clearance %.1f m\" "
+               "font ',6'\n", st.q, st.time, st.turns, st.c, pc.clearance);
+    fprintf(f, "plot '%s_polys.dat' w l lw 1.5 lc rgb 'black', '%s_path.dat' w l lw 0.7 lc rgb '#0072B2'\n",
             pc.name, pc.name);
-    fprintf(f, "set title 'baseline (Fields2Cover-style): Q %.3f, T %.0f s, %d turns'\n",
+    fprintf(f, "set title \"baseline (Fields2Cover-style):\\nQ %.3f, T %.0f s, %d turns\" font ',6'\n",
             st.l_opt / br.length, bt, br.turns);
-    fprintf(f, "plot '%s_polys.dat' w l lw 2 lc rgb 'black', '%s_base.dat' w l lc rgb 'red'\n",
+    fprintf(f, "plot '%s_polys.dat' w l lw 1.5 lc rgb 'black', '%s_base.dat' w l lw 0.7 lc rgb '#D55E00'\n",
             pc.name, pc.name);
     fprintf(f, "unset multiplot\n");
     return plot_close(f, fn);

@@ -2,7 +2,7 @@
 # tools/mk/figures.mk - plans and runs drawn (tools/plot/): gnuplot for the
 # figures, text for places a PNG cannot go.
 #
-#   make plan-figure            out/plan/urban.png (merged), urban_paper.png
+#   make plan-figure            out/plan/urban.* (merged), urban_paper.*
 #                               and the polygon cases beside the baseline
 #   make plan-plot PLAN_CASE=holes160 PLAN_METHOD=paper   any named case
 #   make plan-ascii PLAN_CASE=urban6                      the same in text
@@ -23,26 +23,26 @@ EXTRA_PHONY += plan-figure plan-plot poly-figure plan-ascii sim-frame
 
 $(eval $(call rel_tool,$(PLAN_PLOT),tools/plot/plot_plan.c))
 $(eval $(call rel_tool,$(PLAN_ASCII),tools/plot/plan_ascii.c))
+# tests/sim/test_figures.sh draws a plan and a polygon case too
+test-sim: $(PLAN_PLOT) $(POLY_BENCH_HOST)
 
-plan-figure: deps-all $(PLAN_PLOT) poly-figure ## render the urban block's plans and the polygon cases to out/plan/ (gnuplot)
+plan-figure: deps-all $(PLAN_PLOT) poly-figure ## render the urban block's plans and the polygon cases to out/plan/ (gnuplot; FIG formats)
 	@mkdir -p $(PLAN_OUT)
 	$(PLAN_PLOT) $(PLAN_OUT) urban urban6 merged
 	$(PLAN_PLOT) $(PLAN_OUT) urban_paper urban6 paper
-	cd $(PLAN_OUT) && gnuplot urban.gp && gnuplot urban_paper.gp
-	@echo "plan-figure: $(PLAN_OUT)/urban.png $(PLAN_OUT)/urban_paper.png"
+	@FIG='$(FIG)' tools/plot/draw_gp.sh $(PLAN_OUT) urban
+	@FIG='$(FIG)' tools/plot/draw_gp.sh $(PLAN_OUT) urban_paper
 
-plan-plot: deps-all $(PLAN_PLOT) ## render PLAN_CASE with PLAN_METHOD to out/plan/<case>_<method>.png
+plan-plot: deps-all $(PLAN_PLOT) ## render PLAN_CASE with PLAN_METHOD to out/plan/<case>_<method>.png (.pdf, .svg: FIG)
 	@mkdir -p $(PLAN_OUT)
 	$(PLAN_PLOT) $(PLAN_OUT) $(PLAN_CASE)_$(PLAN_METHOD) $(PLAN_CASE) $(PLAN_METHOD)
-	cd $(PLAN_OUT) && gnuplot $(PLAN_CASE)_$(PLAN_METHOD).gp
-	@echo "plan-plot: $(PLAN_OUT)/$(PLAN_CASE)_$(PLAN_METHOD).png"
+	@FIG='$(FIG)' tools/plot/draw_gp.sh $(PLAN_OUT) $(PLAN_CASE)_$(PLAN_METHOD)
 
-poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (gnuplot)
+poly-figure: deps-all $(POLY_BENCH_HOST) ## polygon plans (core beside baseline) to out/plan/<case>.png (.pdf, .svg: FIG)
 	@mkdir -p $(PLAN_OUT)
 	@for c in cityblock lfield star urban6poly; do \
 	  $(POLY_BENCH_HOST) plot $$c $(PLAN_OUT) || exit 1; \
-	  (cd $(PLAN_OUT) && gnuplot $$c.gp) || exit 1; \
-	  echo "poly-figure: $(PLAN_OUT)/$$c.png"; \
+	  FIG='$(FIG)' tools/plot/draw_gp.sh $(PLAN_OUT) $$c || exit 1; \
 	done
 
 plan-ascii: deps-host $(PLAN_ASCII) ## draw PLAN_CASE (default urban6) with PLAN_METHOD in text
