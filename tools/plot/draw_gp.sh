@@ -13,7 +13,7 @@ fig_need_gnuplot draw_gp.sh
 [ -f "$dir/$name.gp" ] || { echo "draw_gp.sh: $dir/$name.gp: missing" >&2; exit 1; }
 list=
 for fmt in $fmts; do
-  (cd "$dir" && gnuplot -e "fmt='$fmt'; here='$here'" "$name.gp") ||
+  (cd "$dir" && gnuplot -e "fmt='$fmt'; here='$here'; fig_dpi=$FIG_DPI" "$name.gp") ||
     { echo "draw_gp.sh: gnuplot failed drawing $dir/$name.$fmt" >&2; exit 1; }
   fig_whole "$dir/$name.$fmt" || { echo "draw_gp.sh: $dir/$name.$fmt: missing or cut short" >&2; exit 1; }
   list="$list $dir/$name.$fmt"

@@ -6,8 +6,15 @@
 # separated or fails naming the one it does not know; fig_need_gnuplot
 # stops with a plain message when gnuplot is not on PATH; fig_whole FILE
 # says whether a written figure is complete (a full disk leaves a short file
-# and gnuplot's status 0).
+# and gnuplot's status 0). FIG_DPI: pixels per inch of a PNG (200; the
+# PDF and SVG do not depend on it), given to gnuplot as fig_dpi.
 FIG=${FIG:-png,pdf,svg}
+FIG_DPI=${FIG_DPI:-200}
+case $FIG_DPI in
+  ''|*[!0-9]*) echo "FIG_DPI='$FIG_DPI': not a whole number of pixels per inch" >&2; exit 2 ;;
+esac
+[ "$FIG_DPI" -ge 50 ] && [ "$FIG_DPI" -le 1200 ] ||
+  { echo "FIG_DPI=$FIG_DPI: outside 50 .. 1200" >&2; exit 2; }
 fig_formats() {
   _ff=$(echo "$FIG" | tr ',' ' ')
   [ -n "$(echo "$_ff" | tr -d ' ')" ] || { echo "FIG='$FIG': no format (give png, pdf, svg, comma separated)" >&2; return 2; }

@@ -22,7 +22,7 @@ tmax=$(awk -F';' 'NR > 1 { t = $1 } END { print t + 0 }' "$d/timeseries.csv")
 nu=$(awk -F';' 'NR > 1 && $2 > m { m = $2 } END { print m + 0 }' "$d/tracks.csv")
 for fmt in $fmts; do
   gst=0
-  gnuplot -e "here='$here'; fmt='$fmt'; d='$d'; p='$p'; ids='$ids'; tmax=$tmax; nu=$nu" "$here/plot_respond.gp" \
+  gnuplot -e "here='$here'; fmt='$fmt'; fig_dpi=$FIG_DPI; d='$d'; p='$p'; ids='$ids'; tmax=$tmax; nu=$nu" "$here/plot_respond.gp" \
     > "$p/gnuplot_respond_$fmt.log" 2>&1 || gst=$?
   grep -v 'No data\|empty\|warning: Skipping' "$p/gnuplot_respond_$fmt.log" || true
   # as in plot_sim.sh: gnuplot's status, then each figure whole

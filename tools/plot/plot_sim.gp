@@ -78,18 +78,22 @@ set xlabel 'x (m)'
 set ylabel 'y (m)'
 set size ratio -1
 if (npoly < 0) {
-plot for [i=1:nu] u(i) every 3 using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.08 lc i title sprintf('UAV %d', i), \
+plot \
      d.'/obstacles.csv' every ::1::1 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs empty lc 'black' title 'area', \
      d.'/obstacles.csv' every ::2 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 1 noborder lc rgb c_building title (grid ? 'blocked' : 'buildings'), \
-     d.'/path.csv' using 2:3 with linespoints pt 7 ps (grid ? 0.3 : 0) lc 'black' lw 0.5 title (grid ? 'grid cells' : 'coverage path')
+     d.'/path.csv' using 2:3 with linespoints pt 7 ps (grid ? 0.3 : 0) lc rgb '#999999' lw 0.5 title (grid ? 'grid cells' : 'coverage path'), \
+     for [i=1:nu] u(i) every 3 using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.1 lc i notitle, \
+     for [i=1:nu] 1/0 with lines lw 2 lc i title sprintf('UAV %d', i)
 } else {
 # polygon areas (poly): polygons.csv (area first, then the obstacle
 # polygons) and the rect obstacles of obstacles.csv
-plot for [i=1:nu] u(i) every 3 using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.08 lc i title sprintf('UAV %d', i), \
+plot \
      d.'/polygons.csv' index 0 using 1:2 with lines lw 1 lc 'black' title 'area', \
      for [k=1:npoly] d.'/polygons.csv' index k using 1:2 with filledcurves closed fs solid 1 fc rgb c_building title (k == 1 ? 'buildings' : ''), \
      d.'/obstacles.csv' every ::2 using (($1+$3)/2):(($2+$4)/2):(($3-$1)/2):(($4-$2)/2) with boxxyerror fs solid 1 noborder lc rgb c_building notitle, \
-     d.'/path.csv' using 2:3 with linespoints pt 7 ps (grid ? 0.3 : 0) lc 'black' lw 0.5 title (grid ? 'grid cells' : 'coverage path')
+     d.'/path.csv' using 2:3 with linespoints pt 7 ps (grid ? 0.3 : 0) lc rgb '#999999' lw 0.5 title (grid ? 'grid cells' : 'coverage path'), \
+     for [i=1:nu] u(i) every 3 using ($3==1 ? $4 : 1/0):5 with points pt 7 ps 0.1 lc i notitle, \
+     for [i=1:nu] 1/0 with lines lw 2 lc i title sprintf('UAV %d', i)
 }
 
 # Visit heatmap: visits per cell (viridis, palette.gp), blocked cells

@@ -39,7 +39,7 @@ if [ $grid -eq 1 ]; then figs="area_idleness info_flags map heatmap"
 else figs="positions area_idleness segment_error info_flags map heatmap"; fi
 for fmt in $fmts; do
   gst=0
-  gnuplot -e "here='$here'; fmt='$fmt'; d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps; npoly=$npoly" \
+  gnuplot -e "here='$here'; fmt='$fmt'; fig_dpi=$FIG_DPI; d='$d'; p='$p'; nu=$nu; grid=$grid; warmup=$warmup; eps=$eps; npoly=$npoly" \
     "$here/plot_sim.gp" > "$p/gnuplot_$fmt.log" 2>&1 || gst=$?
   grep -v 'No data\|empty\|warning: Skipping' "$p/gnuplot_$fmt.log" || true
   # gnuplot's status covers a figure it cannot open, not a write that
