@@ -411,8 +411,9 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
     double every = k * smp;
     long frames = (long)floor(dur / every + 1e-9);
     if (sc->gif)
-        fprintf(f, "\nAnimation (for tools/plot/plot_swarm.sh): %ld frames, one every %.1f s of simulated time "
-                   "(%.0f x the %.1f s sample period; at most %d frames, SIM_GIF_MAX_FRAMES)\n",
+        fprintf(f, "\nAnimation (for tools/plot/plot_swarm.sh): %ld frames, one every %.1f s "
+                   "of simulated time (%.0f x the %.1f s sample period; at most %d frames, "
+                   "SIM_GIF_MAX_FRAMES)\n",
                 frames, every, k, smp, SIM_GIF_MAX_FRAMES);
     else
         fprintf(f, "\nAnimation: off ([output] gif = 0 or --no-gif)\n");

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * host_sim/apps/vigil_sim.c - `vigil-sim SCENARIO`: run a scenario, print the
- * summary, write out/<scenario>/ (see output.h).
+ * summary, write out/<world name>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
  *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet] [--print-dir]
