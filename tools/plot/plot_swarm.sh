@@ -1,12 +1,13 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
-# tools/plot/plot_swarm.sh OUTDIR [--frame K PNG]
+# tools/plot/plot_swarm.sh OUTDIR [--frame K FILE]
 #
 # OUTDIR/swarm.gif: a vigil-sim run animated with gnuplot (gif terminal,
 # animate), one frame every frame_every s of simulated time as the run's
 # swarm.txt says (host_sim/output.h: the smallest multiple of the sample
 # period that keeps the frames at or under SIM_GIF_MAX_FRAMES; the summary
-# prints it). With --frame K PNG only frame K (1-based) is drawn, as a PNG,
+# prints it). With --frame K FILE only frame K (1-based) is drawn, to FILE
+# (.png: as the GIF draws it; .pdf, .svg: at one column's width, figlib.sh),
 # from the same data: the picture of one moment, to look at or to test.
 #
 # A patrol frame shows the buildings, the coverage path, each live UAV with
@@ -27,10 +28,10 @@
 # swarm.txt with gif = 0 ([output] gif = 0, --no-gif): nothing is drawn.
 set -eu
 CLI_NAME=plot_swarm.sh
-CLI_USAGE="usage: plot_swarm.sh OUTDIR [--frame K PNG]
+CLI_USAGE="usage: plot_swarm.sh OUTDIR [--frame K FILE]
        plot_swarm.sh --help | --version
-  OUTDIR         a vigil-sim output folder: OUTDIR/swarm.gif is drawn
-  --frame K PNG  only frame K (1-based), as the PNG file PNG"
+  OUTDIR          a vigil-sim output folder: OUTDIR/swarm.gif is drawn
+  --frame K FILE  only frame K (1-based), as FILE (.png, .pdf or .svg)"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
 here=$(dirname "$0")
 d=
@@ -40,8 +41,9 @@ while [ $# -gt 0 ]; do
   case $1 in
     --help|-h|--version) cli_common "$1" ;;
     --frame)
-      [ $# -ge 3 ] || cli_bad "option '--frame' needs a frame number and a PNG file"
+      [ $# -ge 3 ] || cli_bad "option '--frame' needs a frame number and a file"
       case $2 in ''|*[!0-9]*) cli_bad "--frame '$2': not a frame number" ;; esac
+      case $3 in *.png|*.pdf|*.svg) ;; *) cli_bad "--frame $2 $3: the file must end in .png, .pdf or .svg" ;; esac
       frame=$2; png=$3; shift 3 ;;
     -*) cli_bad "unknown option '$1'" ;;
     *) [ -z "$d" ] || cli_bad "'$1': one output folder only (already given: $d)"; d=$1; shift ;;
@@ -49,6 +51,8 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$d" ] || cli_bad "no output folder given"
 [ -d "$d" ] || cli_bad "'$d': no such folder"
+. "$here/figlib.sh"
+fig_need_gnuplot plot_swarm
 for f in swarm.txt tracks.csv path.csv obstacles.csv intruders.csv; do
   [ -f "$d/$f" ] || { echo "plot_swarm: $d/$f: missing (a vigil-sim output directory?)" >&2; exit 1; }
 done
@@ -194,7 +198,7 @@ gd=$(val grid_d)
 gst=0
 gnuplot -e "d='$d'; w='$w'; name='$name'; frames=$frames; every=$every; c=$(val c); \
   rcomm=$(val rcomm); grid=$(val grid); gc=${gcell:-1}; nu=$nu; ni=$ni; vmax=$(sed -n 's/^vmax = //p' "$w/stats.txt"); \
-  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'" "$here/plot_swarm.gp" \
+  D=${gd:-0}; haspoly=$haspoly; one=$frame; png='$png'; here='$here'" "$here/plot_swarm.gp" \
   > "$w/gnuplot.log" 2>&1 || gst=$?
 grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' "$w/gnuplot.log" >&2 || true
 [ "$gst" -eq 0 ] || { echo "plot_swarm: gnuplot failed (status $gst)" >&2; exit 1; }
@@ -202,7 +206,7 @@ grep -v 'warning: Skipping\|No data\|empty\|frames in animation sequence' "$w/gn
 # a PNG ends with its IEND chunk, a GIF with the trailer byte 0x3b
 tail_hex() { tail -c "$1" "$2" | od -An -tx1 | tr -d ' \n'; }
 if [ -n "$png" ]; then
-  [ -s "$png" ] && [ "$(tail_hex 8 "$png")" = 49454e44ae426082 ] ||
+  fig_whole "$png" ||
     { echo "plot_swarm: $png not written or cut short" >&2; exit 1; }
   echo "frame $frame of $frames (t = $(awk -v k="$frame" '$1 == k { print $2 }' "$w/frames.txt") s): $png"
 else
