@@ -397,6 +397,27 @@ static void write_info(const struct world *w, const char *mode, FILE *f)
                     w->in[k].t_detect, w->u[i].t_know[k]);
 }
 
+/* The events of the run as events.csv and the log hold them, by kind
+ * (world.h: n_events is indexed by VIGIL_EVENT_T_*, 1..6). */
+static void events_summary(const struct world *c, FILE *f, FILE *r)
+{
+    static const char *const what[7] = { "", "join(s)", "silent failure(s)",
+                                         "announced leave(s)", "speed change(s)",
+                                         "intruder(s) appearing", "detection(s)" };
+    uint64_t n = 0;
+    for (int k = 1; k <= 6; k++)
+        n += c->n_events[k];
+    fprintf(f, "\nEvents: %llu (events.csv)", (unsigned long long)n);
+    for (int k = 1, first = 1; k <= 6; k++)
+        if (c->n_events[k]) {
+            fprintf(f, "%s %llu %s", first ? ":" : ",", (unsigned long long)c->n_events[k],
+                    what[k]);
+            first = 0;
+        }
+    fprintf(f, "\n");
+    fprintf(r, "events = %llu\n", (unsigned long long)n);
+}
+
 /* swarm.gif: swarm.txt and intruders.csv for tools/plot/plot_swarm.sh, and
  * one summary line saying how the animation is sampled (output.h). */
 static int write_anim(const struct world *c, const char *dir, FILE *f)
@@ -450,6 +471,7 @@ int sim_write_outputs(const struct world *c, const struct world *nc, const char 
     int rc = (f && r && ts && inf && pa && ob && hm && (rt || !c->resp.on)) ? 0 : -1;
     if (rc == 0) {
         summary(c, nc, f, r);
+        events_summary(c, f, r);
         if (write_anim(c, dir, f) != 0)
             rc = -1;
         write_timeseries(c, nc, ts);

@@ -138,12 +138,17 @@ int world_init(struct world *w, const struct sim_scenario *sc,
             snprintf(p, sizeof p, "%s/idleness%s.csv", o->outdir, o->suffix);
             w->f_idle = fopen(p, "w");
         }
-        if (!w->f_tracks || !w->f_idle) { /* p: the file that failed */
+        if (w->f_idle) {
+            snprintf(p, sizeof p, "%s/events%s.csv", o->outdir, o->suffix);
+            w->f_events = fopen(p, "w");
+        }
+        if (!w->f_tracks || !w->f_idle || !w->f_events) { /* p: the file that failed */
             snprintf(w->errmsg, sizeof w->errmsg, "cannot create %s: %s", p, strerror(errno));
             return -1;
         }
         fprintf(w->f_tracks, "t;id;alive;x;y;z;s;a;b;dir;known\n");
         fprintf(w->f_idle, "Time;Robot;Node;Idleness;Interferences\n");
+        fprintf(w->f_events, "t;kind;uav;intruder;x;y;speed\n");
         if (o->write_log) {
             snprintf(p, sizeof p, "%s/vigil%s.lcmlog", o->outdir, o->suffix);
             w->log = lcm_eventlog_create(p, "w");
@@ -171,6 +176,10 @@ int world_close_outputs(struct world *w)
     if (sim_close_file(w->f_idle, p) != 0)
         rc = -1;
     w->f_idle = NULL;
+    snprintf(p, sizeof p, "%s/events%s.csv", dir, sfx);
+    if (sim_close_file(w->f_events, p) != 0)
+        rc = -1;
+    w->f_events = NULL;
     if (w->log) {
         /* lcm_eventlog_destroy() closes without a result: flush its FILE
          * (eventlog.h makes it public) and look at the error flag first */

@@ -129,7 +129,8 @@ struct world {
     int n_smp, cap_smp;
     struct disturbance *dist;
     int n_dist, cap_dist;
-    FILE *f_tracks, *f_idle;
+    FILE *f_tracks, *f_idle, *f_events;
+    uint64_t n_events[7];    /* events.csv rows by VIGIL_EVENT_T_* kind (1..6) */
     lcm_eventlog_t *log;
     uint64_t log_write_err; /* event-log writes that failed (world_close_outputs) */
     /* counters */

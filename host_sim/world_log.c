@@ -4,6 +4,7 @@
  * events, frames sent and poses, with simulated timestamps, the same bytes
  * in both modes.
  */
+#include <stdio.h>
 #include <string.h>
 
 #include "world.h"
@@ -29,8 +30,21 @@ static void log_msg(struct world *w, const char *chan, int64_t us, const void *b
         w->log_write_err++; /* reported by world_close_outputs() */
 }
 
+/* events.csv names of VIGIL_EVENT_T_* 1..6 */
+static const char *const ev_name[7] = { "?", "join", "fail", "leave", "speed", "intruder",
+                                        "detect" };
+
 void world_log_event(struct world *w, int kind, int uav, int eid, float x, float y)
 {
+    if (kind >= 1 && kind <= 6) {
+        w->n_events[kind]++;
+        if (w->f_events) {
+            int sp = kind == VIGIL_EVENT_T_SPEED;
+            fprintf(w->f_events, "%.1f;%s;%d;%d;%.3f;%.3f;%.3f\n", world_tick_s(w, w->tick),
+                    ev_name[kind], uav, eid, sp ? 0.0 : (double)x, sp ? 0.0 : (double)y,
+                    sp ? (double)x : 0.0);
+        }
+    }
     vigil_event_t m = { .sim_us = world_tick_us(w, w->tick), .tick = w->tick,
                         .kind = (int8_t)kind, .uav = uav, .event_id = eid,
                         .x = x, .y = y };
