@@ -180,6 +180,7 @@ struct sim_scenario {
 
     /* [output]: optional products of a run (output.h) */
     int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
+    int replay;              /* 1 (default): the run writes replay.html (replay/replay.h) */
     /* [team]: a generated team */
     struct sim_team {
         int present;         /* 1: the UAVs come from [team], not [uav] blocks */

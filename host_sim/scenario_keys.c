@@ -516,6 +516,9 @@ const struct scn_key scn_keys[] = {
     { K(SEC_OUTPUT, "gif", KT_INT, "-", 0, 1, "1", "0")
       "1: the run's figures include swarm.gif",
       .off = SC(gif) },
+    { K(SEC_OUTPUT, "replay", KT_INT, "-", 0, 1, "1", "0")
+      "1: the run writes replay.html, the run in a browser",
+      .off = SC(replay) },
 
     { K(SEC_UAV, "id", KT_INT, "-", 1, 65534, "(required)", "1")
       "the UAV's id, unique in the scenario",
@@ -702,4 +705,5 @@ void scn_defaults(struct sim_scenario *sc, const char *name)
     sc->grid.cell = 1.0f;
     strcpy(sc->grid.algorithm, "nc");
     sc->gif = 1;
+    sc->replay = 1;
 }

@@ -4,7 +4,7 @@
  * summary, write out/<scenario>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
- *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]
+ *             [--no-log] [--no-gif] [--no-replay] [--duration S] [--seed N] [--quiet]
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
  * deterministic. --distributed: the agents run in vigil-node processes
@@ -30,6 +30,7 @@
 
 #include "output.h"
 #include "qemu_bridge.h"
+#include "replay/replay.h"
 #include "scenario.h"
 #include "world.h"
 #include "vigil/version.h"
@@ -41,7 +42,8 @@ static void usage(FILE *f, int status)
 {
     fprintf(f,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed]\n"
-            "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
+            "                 [--no-baseline] [--no-log] [--no-gif] [--no-replay] [--duration S]\n"
+            "                 [--seed N] [--quiet]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
             "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n"
@@ -162,7 +164,7 @@ int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
     int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
-    int no_gif = 0;
+    int no_gif = 0, no_replay = 0;
     double duration = 0;
     uint64_t seed = 0;
     static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
@@ -194,6 +196,8 @@ int main(int argc, char **argv)
             quiet = 1;
         else if (!strcmp(argv[i], "--no-gif")) /* the same as [output] gif = 0 */
             no_gif = 1;
+        else if (!strcmp(argv[i], "--no-replay")) /* the same as [output] replay = 0 */
+            no_replay = 1;
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
                 fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
@@ -267,6 +271,8 @@ int main(int argc, char **argv)
         sc.seed = seed;
     if (no_gif) /* as [output] gif = 0: swarm.txt says gif = 0, plot_sim.sh draws none */
         sc.gif = 0;
+    if (no_replay)
+        sc.replay = 0;
     if (tgt_spec && qb_parse_target(&tgt, tgt_spec, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-sim: %s\n", err);
         return 1;
@@ -321,8 +327,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: the run failed; %s is left as it was\n", dir);
         return 1;
     }
-    if (!quiet)
+    if (!quiet) {
         printf("\nOutputs in %s/ (wall clock: %.1f s, see wallclock.txt)\n", dir, wall_s);
+        if (sc.replay)
+            printf("Replay in a browser: %s/replay.html\n", dir);
+    }
     errno = 0;
     if (fflush(stdout) != 0 || ferror(stdout)) { /* e.g. > /dev/full */
         fprintf(stderr, "vigil-sim: writing standard output failed: %s\n",
@@ -424,6 +433,9 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         bad |= world_close_outputs(&nc) != 0;
     if (with_twin)
         bad |= world_close_outputs(&twin) != 0;
+    /* replay.html from the files just closed (replay/replay.h) */
+    if (!bad && sc->replay && replay_write(dir, NULL, "vigil-sim", NULL) != 0)
+        bad = 1;
     *wall_s = t2 - t0;
     world_free(&coop);
     if (with_nc)

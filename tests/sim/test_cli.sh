@@ -32,5 +32,6 @@ cli() {
 }
 cli vigil-sim "$SIM"
 cli vigil-node "$BUILD/sim/vigil-node"
+cli vigil-replay "$BUILD/sim/vigil-replay"
 cli vigil-sweep sh host_sim/apps/vigil-sweep
 finish

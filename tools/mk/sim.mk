@@ -21,7 +21,7 @@ SIM_GEN_CFLAGS := -std=gnu99 -O2 -g -Wall -Wno-pedantic -Wno-unused-parameter -I
 SIM_LIBS  := -llcm -lm
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
   $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
-SIM_PROGS := vigil-sim vigil-node vigil-logcheck
+SIM_PROGS := vigil-sim vigil-node vigil-logcheck vigil-replay
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
 SPY_DIR   := $(BUILD)/spy
@@ -65,16 +65,30 @@ $(SIM_ASAN_LIB): $(SIM_ASAN_LIB_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
+# replay.html (host_sim/replay/, docs/replay.md): the page's template and
+# script go into the programs through a generated header.
+REPLAY_GEN := $(SIM_DIR)/replay
+REPLAY_H   := $(REPLAY_GEN)/replay_tpl.h
+REPLAY_OBJ := $(SIM_DIR)/obj/replay/replay.o
+REPLAY_ASAN_OBJ := $(SIM_DIR)/asan/replay/replay.o
+$(REPLAY_H): host_sim/replay/replay.html.in host_sim/replay/replay.js tools/scripts/embed-replay.sh
+	@mkdir -p $(@D)
+	tools/scripts/embed-replay.sh host_sim/replay/replay.html.in host_sim/replay/replay.js $@
+$(REPLAY_OBJ) $(REPLAY_ASAN_OBJ): $(REPLAY_H)
+$(REPLAY_OBJ) $(REPLAY_ASAN_OBJ): SIM_CFLAGS += -I$(REPLAY_GEN)
+
 # A harness program: its main in host_sim/apps/, the harness library, the
 # LCM types and the core. $(call sim_prog,BIN,MAIN_OBJ,HARNESS_LIB,CORE_LIB[,FLAGS])
 define sim_prog
 $(1): $(2) $(3) $(SIM_GEN_O) $(4)
 	$$(CC) $(5) $$^ -o $$@ $(SIM_LIBS)
 endef
-$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o,$(SIM_LIB),$(REL_LIB)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o $(REPLAY_OBJ),$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-node,$(SIM_DIR)/obj/apps/vigil_node.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-logcheck,$(SIM_DIR)/obj/apps/vigil_logcheck.o,,))
-$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o,$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o $(REPLAY_ASAN_OBJ),$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
+$(SIM_DIR)/vigil-replay: $(SIM_DIR)/obj/apps/vigil_replay.o $(REPLAY_OBJ)
+	$(CC) $^ -o $@ -lm
 
 sim-build: deps-sim $(SIM_BINS)
 
