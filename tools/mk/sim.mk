@@ -32,7 +32,8 @@ SPY_LOG   ?= $(SPY_LOG_DEFAULT)
 SPY_SPEED ?= 1
 SPY_MODE  ?= log
 
-EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy
+EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy \
+  deps-browser test-replay
 
 deps-sim:
 	@$(BOOTSTRAP) sim
@@ -96,7 +97,7 @@ sim: sim-build ## run the urban 6-UAV scenario (+ non-cooperative baseline): sum
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out out
 	@tools/plot/plot_sim.sh out/$(basename $(notdir $(SIM_SCENARIO)))
 
-test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
+test-sim: sim-build deps-host deps-target deps-spy deps-browser ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
 test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
 	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
 	for t in $(SIM_UNIT_TESTS); do \
@@ -105,6 +106,19 @@ test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(GIFCHECK)
 	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
+
+# ---- replay.html in a headless browser (tests/sim/test_replay.sh) -------------
+# Chromium and zlib (for the screenshot reader, tests/support/pngstat.c) come
+# from tools/scripts/bootstrap.sh browser. When they cannot be installed the
+# test says so and skips; with VIGIL_REQUIRE_BROWSER=1 it fails instead.
+PNGSTAT := $(BUILD)/rel/pngstat
+$(PNGSTAT): $(BUILD)/rel/obj/tests/support/pngstat.o
+	$(CC) $(HOST_REL) $^ -o $@ -lz
+deps-browser:
+	@if $(BOOTSTRAP) browser; then $(MAKE) --no-print-directory $(PNGSTAT); else \
+	  echo "deps-browser: Chromium or zlib could not be installed (tools/scripts/bootstrap.sh browser)" >&2; fi
+test-replay: sim-build deps-browser ## replay.html in headless Chromium: it draws, its slider, UAVs and events match the run, no script error, a 50-UAV hour in 20 MB and 5 s
+	@echo "== tests/sim/test_replay.sh"; BUILD=$(BUILD) sh tests/sim/test_replay.sh
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
 	@host_sim/scripts/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2

@@ -8,6 +8,8 @@
 #                                 and harness, with cmake and pkg-config
 #   tools/scripts/bootstrap.sh spy        lcm-spy with the Vigil types (make spy, test-spy):
 #                                 Java LCM, a JDK, Xvfb and the screenshot/OCR check
+#   tools/scripts/bootstrap.sh browser    headless Chromium and zlib for the replay.html test
+#                                 (tests/sim/test_replay.sh), with a font for its text
 set -eu
 
 host_pkgs="build-essential libcmocka-dev"
@@ -17,6 +19,8 @@ dev_pkgs="clang libclang-rt-14-dev valgrind"
 # make test-install builds a consumer through pkg-config and CMake
 install_pkgs="cmake pkg-config"
 # make spy / test-spy only (not in "all": CI installs them through deps-spy)
+# the replay test only (make test-sim installs them through deps-browser)
+browser_pkgs="chromium fonts-dejavu-core zlib1g-dev"
 spy_pkgs="liblcm-java libjchart2d-java default-jdk-headless default-jre xvfb x11-utils imagemagick tesseract-ocr tesseract-ocr-eng"
 
 case "${1:-all}" in
@@ -26,7 +30,8 @@ case "${1:-all}" in
   all) want="$host_pkgs $target_pkgs $sim_pkgs $dev_pkgs $install_pkgs" ;;
   install) want="$host_pkgs $target_pkgs $sim_pkgs $install_pkgs" ;;
   spy) want="$host_pkgs $sim_pkgs $spy_pkgs" ;;
-  *) echo "bootstrap: unknown set '$1' (host, target, sim, install, all, spy)" >&2; exit 2 ;;
+  browser) want="$host_pkgs $sim_pkgs $browser_pkgs" ;;
+  *) echo "bootstrap: unknown set '$1' (host, target, sim, install, all, spy, browser)" >&2; exit 2 ;;
 esac
 
 find_missing() {
