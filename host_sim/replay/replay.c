@@ -209,7 +209,12 @@ static void write_summary(struct rp *r)
     if (!f)
         return;
     static char text[1 << 16];
-    size_t n = fread(text, 1, sizeof text - 1, f);
+    static const char cut[] = "\n[... the rest is in summary.txt]\n";
+    size_t n = fread(text, 1, sizeof text - sizeof cut, f);
+    if (n == sizeof text - sizeof cut && fgetc(f) != EOF) { /* longer: shown cut */
+        memcpy(text + n, cut, sizeof cut - 1);
+        n += sizeof cut - 1;
+    }
     close_r(r, f, "summary.txt");
     text[n] = '\0';
     const char *h = "Vigil swarm run: ";

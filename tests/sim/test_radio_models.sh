@@ -43,6 +43,11 @@ for f in "$TMP"/u0/urban6/*; do
   if [ "$n" = summary.txt ]; then
     tail -n +2 "$f" > "$TMP/s0"; tail -n +2 "$TMP/u1/urban6/$n" > "$TMP/s1"
     cmp -s "$TMP/s0" "$TMP/s1" || { same=0; bad "model = disk: summary.txt differs"; }
+  elif [ "$n" = replay.html ]; then # it holds the summary, file line included
+    for k in 0 1; do
+      sed 's/"summary":"Vigil swarm run: [^(]*([^)]*)/"summary":"/' "$TMP/u$k/urban6/$n" > "$TMP/r$k"
+    done
+    cmp -s "$TMP/r0" "$TMP/r1" || { same=0; bad "model = disk: replay.html differs"; }
   else
     cmp -s "$f" "$TMP/u1/urban6/$n" || { same=0; bad "model = disk: $n differs"; }
   fi
