@@ -190,6 +190,7 @@ struct sim_scenario {
     int gif;                 /* 1 (default): tools/plot/plot_sim.sh draws swarm.gif */
     int format;              /* enum sim_format: Vigil's files, patrolling_sim's, or both */
     int line_format;
+    int replay;              /* 1 (default): the run writes replay.html (replay/replay.h) */
     /* [team]: a generated team */
     struct sim_team {
         int present;         /* 1: the UAVs come from [team], not [uav] blocks */

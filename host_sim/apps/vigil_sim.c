@@ -4,7 +4,7 @@
  * summary, write out/<world name>/ (see output.h).
  *
  *   vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed] [--no-baseline]
- *             [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet] [--print-dir]
+ *             [--no-log] [--no-gif] [--no-replay] [--duration S] [--seed N] [--quiet] [--print-dir]
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
  * deterministic. --distributed: the agents run in vigil-node processes
@@ -34,6 +34,7 @@
 
 #include "output.h"
 #include "qemu_bridge.h"
+#include "replay/replay.h"
 #include "scenario.h"
 #include "world.h"
 #include "vigil/version.h"
@@ -45,8 +46,8 @@ static void usage(FILE *f, int status)
 {
     fprintf(f,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed [--control-key FILE]]\n"
-            "                 [--no-baseline] [--no-log] [--no-gif] [--duration S] [--seed N] [--quiet]\n"
-            "                 [--print-dir (print the output directory, run nothing)]\n"
+            "                 [--no-baseline] [--no-log] [--no-gif] [--no-replay] [--duration S]\n"
+            "                 [--seed N] [--quiet] [--print-dir (print the output directory, run nothing)]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
             "                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
             "                  [--target-icount SHIFT (6; 0: off)] [--target-fault kill|stop|flip|flipin|restart:ID@S]...]\n"
@@ -201,7 +202,7 @@ int main(int argc, char **argv)
 {
     const char *file = NULL, *out = "out", *url = NULL;
     int distributed = 0, baseline = 1, log = 1, quiet = 0, has_seed = 0;
-    int no_gif = 0, print_dir = 0;
+    int no_gif = 0, print_dir = 0, no_replay = 0;
     double duration = 0;
     uint64_t seed = 0;
     static struct qb_opts tgt = { .qemu = "qemu-system-arm", .image = "build/arm/uav.elf",
@@ -237,6 +238,8 @@ int main(int argc, char **argv)
             no_gif = 1;
         else if (!strcmp(argv[i], "--print-dir"))
             print_dir = 1;
+        else if (!strcmp(argv[i], "--no-replay")) /* the same as [output] replay = 0 */
+            no_replay = 1;
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc) {
             if (arg_num(argv[++i], 0.1, 1e7, &duration) != 0) {
                 fprintf(stderr, "vigil-sim: --duration '%s': not a number of seconds in "
@@ -315,6 +318,8 @@ int main(int argc, char **argv)
         sc.seed = seed;
     if (no_gif) /* as [output] gif = 0: swarm.txt says gif = 0, plot_sim.sh draws none */
         sc.gif = 0;
+    if (no_replay)
+        sc.replay = 0;
     if (print_dir) { /* for make sim and scripts: the directory, nothing run */
         printf("%s/%s\n", out, sc.name);
         return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
@@ -381,6 +386,8 @@ int main(int argc, char **argv)
         else
             printf("Figures: not drawn: gnuplot is not on PATH (tools/scripts/bootstrap.sh sim "
                    "installs it); with it: %s %s\n", plot_script(), dir);
+        if (sc.replay)
+            printf("Replay in a browser: %s/replay.html\n", dir);
     }
     errno = 0;
     if (fflush(stdout) != 0 || ferror(stdout)) { /* e.g. > /dev/full */
@@ -484,6 +491,9 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         bad |= world_close_outputs(&nc) != 0;
     if (with_twin)
         bad |= world_close_outputs(&twin) != 0;
+    /* replay.html from the files just closed (replay/replay.h) */
+    if (!bad && sc->replay && replay_write(dir, NULL, "vigil-sim", NULL) != 0)
+        bad = 1;
     *wall_s = t2 - t0;
     world_free(&coop);
     if (with_nc)

@@ -57,6 +57,9 @@ cli vigil-node usage "$BUILD/sim/vigil-node"
 bad_option vigil-node "--id 'x': expected a UAV id in 1 .. 65534" "$BUILD/sim/vigil-node" $sc --id x --lcm udpm://239.255.76.67:7667
 bad_option vigil-node "--id '0': expected a UAV id in 1 .. 65534" "$BUILD/sim/vigil-node" $sc --id 0
 
+cli vigil-replay usage "$BUILD/sim/vigil-replay"
+bad_option vigil-replay "unknown option '--bogus'" "$BUILD/sim/vigil-replay" "$TMP" --bogus
+
 cli vigil-sweep usage sh host_sim/apps/vigil-sweep
 bad_option vigil-sweep "--jobs '0': expected a positive integer" sh host_sim/apps/vigil-sweep host_sim/sweeps/team.ini --jobs 0
 bad_option vigil-sweep "--jobs 'x': expected a positive integer" sh host_sim/apps/vigil-sweep host_sim/sweeps/team.ini --jobs x

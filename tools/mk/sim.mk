@@ -22,7 +22,7 @@ SIM_LIBS  := -llcm -lm
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
   $(BUILD)/host/test_sim_counters $(BUILD)/host/test_sim_control \
   $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
-SIM_PROGS := vigil-sim vigil-node vigil-logcheck
+SIM_PROGS := vigil-sim vigil-node vigil-logcheck vigil-replay
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
 # make sim writes SIM_OUT/<the scenario's [world] name>/
@@ -37,7 +37,8 @@ SPY_LOG   ?=
 SPY_SPEED ?= 1
 SPY_MODE  ?= log
 
-EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy
+EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy \
+  deps-browser test-replay
 
 deps-sim:
 	@$(BOOTSTRAP) sim
@@ -70,6 +71,18 @@ $(SIM_ASAN_LIB): $(SIM_ASAN_LIB_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
+# replay.html (host_sim/replay/, docs/replay.md): the page's template and
+# script go into the programs through a generated header.
+REPLAY_GEN := $(SIM_DIR)/replay
+REPLAY_H   := $(REPLAY_GEN)/replay_tpl.h
+REPLAY_OBJ := $(SIM_DIR)/obj/replay/replay.o
+REPLAY_ASAN_OBJ := $(SIM_DIR)/asan/replay/replay.o
+$(REPLAY_H): host_sim/replay/replay.html.in host_sim/replay/replay.js tools/scripts/embed-replay.sh
+	@mkdir -p $(@D)
+	tools/scripts/embed-replay.sh host_sim/replay/replay.html.in host_sim/replay/replay.js $@
+$(REPLAY_OBJ) $(REPLAY_ASAN_OBJ): $(REPLAY_H)
+$(REPLAY_OBJ) $(REPLAY_ASAN_OBJ): SIM_CFLAGS += -I$(REPLAY_GEN)
+
 # A harness program: its main in host_sim/apps/, the harness library, the
 # LCM types and the core. $(call sim_prog,BIN,MAIN_OBJ,HARNESS_LIB,CORE_LIB[,FLAGS])
 define sim_prog
@@ -79,7 +92,7 @@ endef
 # vigil-sim names the plot script of this source tree when run elsewhere
 $(SIM_DIR)/obj/apps/vigil_sim.o $(SIM_DIR)/asan/apps/vigil_sim.o: \
   SIM_CFLAGS += -DVIGIL_SRC_DIR='"$(CURDIR)"'
-$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o,$(SIM_LIB),$(REL_LIB)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim,$(SIM_DIR)/obj/apps/vigil_sim.o $(REPLAY_OBJ),$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-node,$(SIM_DIR)/obj/apps/vigil_node.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-logcheck,$(SIM_DIR)/obj/apps/vigil_logcheck.o,,))
 # A second process on a distributed run's channels (tests/sim/test_control.sh).
@@ -87,7 +100,9 @@ $(SIM_DIR)/obj/tests/%.o: tests/support/%.c $(SIM_GEN)/.stamp
 	@mkdir -p $(@D)
 	$(CC) $(SIM_CFLAGS) -MMD -MP -c $< -o $@
 $(eval $(call sim_prog,$(SIM_DIR)/lcm-forge,$(SIM_DIR)/obj/tests/lcm_forge.o,$(SIM_LIB),$(REL_LIB)))
-$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o,$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
+$(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o $(REPLAY_ASAN_OBJ),$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
+$(SIM_DIR)/vigil-replay: $(SIM_DIR)/obj/apps/vigil_replay.o $(REPLAY_OBJ)
+	$(CC) $^ -o $@ -lm
 
 sim-build: deps-sim $(SIM_BINS)
 
@@ -95,7 +110,7 @@ sim: sim-build ## run SIM_SCENARIO (urban6 + non-cooperative baseline): summary,
 	@$(SIM_DIR)/vigil-sim $(SIM_SCENARIO) --out $(SIM_OUT)
 	@d=$(call sim_dir,$(SIM_OUT)) && FIG='$(FIG)' tools/plot/plot_sim.sh "$$d"
 
-test-sim: sim-build deps-host deps-target deps-spy ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
+test-sim: sim-build deps-host deps-target deps-spy deps-browser ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
 test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/lcm-forge $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
 	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
 	for t in $(SIM_UNIT_TESTS); do \
@@ -104,6 +119,19 @@ test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/
 	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
+
+# ---- replay.html in a headless browser (tests/sim/test_replay.sh) -------------
+# Chromium and zlib (for the screenshot reader, tests/support/pngstat.c) come
+# from tools/scripts/bootstrap.sh browser. When they cannot be installed the
+# test says so and skips; with VIGIL_REQUIRE_BROWSER=1 it fails instead.
+PNGSTAT := $(BUILD)/rel/pngstat
+$(PNGSTAT): $(BUILD)/rel/obj/tests/support/pngstat.o
+	$(CC) $(HOST_REL) $^ -o $@ -lz
+deps-browser:
+	@if $(BOOTSTRAP) browser; then $(MAKE) --no-print-directory $(PNGSTAT); else \
+	  echo "deps-browser: Chromium or zlib could not be installed (tools/scripts/bootstrap.sh browser)" >&2; fi
+test-replay: sim-build deps-browser ## replay.html in headless Chromium: it draws, its slider, UAVs and events match the run, no script error, a 50-UAV hour in 20 MB and 5 s
+	@echo "== tests/sim/test_replay.sh"; BUILD=$(BUILD) sh tests/sim/test_replay.sh
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
 	@host_sim/scripts/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
