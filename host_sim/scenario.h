@@ -150,7 +150,7 @@ struct sim_scenario {
     float obst_h[SIM_MAX_OBST]; /* building heights, m; INFINITY: taller than any flight */
     float z, theta, a_max;
     int path_src;            /* enum sim_path_src */
-    int plan_method;         /* 0 paper, 1 sweep */
+    int plan_method;         /* 0 paper, 1 merged, 2 sweep */
     float overlap;           /* lateral image overlap, [0, 0.9]; 0: none */
     float clearance;         /* vehicle radius + margin, m; 0: none */
     float pts[SIM_MAX_POINTS][2];

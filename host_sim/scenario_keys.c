@@ -365,27 +365,13 @@ static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const
 
 static const char *const mission_names[] = { "patrol", "grid" };
 static const char *const path_names[] = { "plan", "perimeter", "inline" };
-static const char *const method_names[] = { "paper", "sweep" };
+static const char *const method_names[] = { "paper", "merged", "sweep" };
 static const char *const division_names[] = { "paper", "fast" };
 static const char *const model_names[] = { "disk", "pathloss" };
 static const char *const kind_names[] = { "join", "fail", "leave", "speed", "intruder" };
 static const char *const alg_names[] = { "nc", "lrta", "ec", "pg", "rw", "frontier" };
 static const char *const even_names[] = { "even", "random" };
 static const char *const format_names[] = { "vigil", "patrolling_sim", "both" };
-
-/* method: a choice, with the name of the planner that replaced merged. */
-static int set_method(struct pctx *c, const struct scn_key *k, void *field, const char *v)
-{
-    int i;
-    if (strcmp(v, "merged") == 0)
-        return scn_fail(c, "'merged' is no longer a planner: 'sweep' replaces it (it plans "
-                        "rectangles and polygons); 'paper' is Algorithm 3 as published");
-    if (scn_choice(c, v, k->choices, k->n_choices, &i) != 0)
-        return -1;
-    *(int *)field = i;
-    return 0;
-}
-
 
 const struct scn_key scn_keys[] = {
     { K(SEC_WORLD, "name", KT_CUSTOM, "-", 0, 0, "scenario", "urban6")
@@ -431,9 +417,9 @@ const struct scn_key scn_keys[] = {
     { K(SEC_AREA, "path", KT_CHOICE, "-", 0, 0, "plan", "perimeter")
       "the patrol path: planned, the area's perimeter, or the point keys",
       .off = SC(path_src), CH(path_names) },
-    { K(SEC_AREA, "method", KT_CUSTOM, "-", 0, 0, "sweep", "paper")
-      "coverage planner: sweep (rectangles and polygons) or paper (Algorithm 3, rectangles)",
-      .off = SC(plan_method), CH(method_names), .set = set_method, .form = "paper or sweep" },
+    { K(SEC_AREA, "method", KT_CHOICE, "-", 0, 0, "merged", "sweep")
+      "coverage planner of a rectangle area: merged, sweep (the polygon planner) or paper (Algorithm 3); polygons: sweep",
+      .off = SC(plan_method), CH(method_names) },
     { K(SEC_AREA, "overlap", KT_FLOAT, "-", 0.0, 0.9, "0", "0.2")
       "lateral overlap of neighbouring camera strips, a fraction",
       .off = SC(overlap) },

@@ -108,9 +108,9 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
                               "polygons need method = sweep");
         return VIGIL_ERR_INVAL;
     }
-    /* the sweep planner covers rectangles and polygons; the perimeter mode
-     * and the paper's method are the rectangle planner's */
-    if (sc->plan_method != 0 && sc->path_src != SIM_PATH_PERIMETER)
+    /* polygons and method = sweep: the polygon planner; the perimeter mode,
+     * merged and the paper's method: the rectangle planner */
+    if (sim_scenario_is_poly(sc) || (sc->plan_method == 2 && sc->path_src != SIM_PATH_PERIMETER))
         return sim_poly_path(sc, path, q, why, whycap);
     struct vigil_plan_ws *ws = malloc(sizeof *ws);
     if (!ws) {
@@ -128,7 +128,7 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
         .z = sc->z,
         .theta = sc->theta,
         .a_max = sc->a_max,
-        .method = (uint8_t)VIGIL_PLAN_PAPER,
+        .method = (uint8_t)(sc->plan_method == 1 ? VIGIL_PLAN_MERGED : VIGIL_PLAN_PAPER),
         .mode = (uint8_t)(sc->path_src == SIM_PATH_PERIMETER ? VIGIL_PLAN_PERIMETER
                                                              : VIGIL_PLAN_AREA),
         .overlap = sc->overlap,

@@ -318,7 +318,7 @@ int main(int argc, char **argv)
         sc.seed = seed;
     if (no_gif) /* as [output] gif = 0: swarm.txt says gif = 0, plot_sim.sh draws none */
         sc.gif = 0;
-    if (no_replay)
+    if (no_replay || sc.format == SIM_FORMAT_PSIM) /* the page is drawn from Vigil's files */
         sc.replay = 0;
     if (print_dir) { /* for make sim and scripts: the directory, nothing run */
         printf("%s/%s\n", out, sc.name);

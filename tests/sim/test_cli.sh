@@ -81,7 +81,7 @@ cli plot_sim.sh usage sh tools/plot/plot_sim.sh
 bad_option plot_sim.sh "'$TMP/none': no such folder" sh tools/plot/plot_sim.sh "$TMP/none"
 cli plot_swarm.sh usage sh tools/plot/plot_swarm.sh
 bad_option plot_swarm.sh "--frame 'x': not a frame number" sh tools/plot/plot_swarm.sh "$TMP" --frame x "$TMP/f.png"
-bad_option plot_swarm.sh "option '--frame' needs a frame number and a PNG file" sh tools/plot/plot_swarm.sh "$TMP" --frame 3
+bad_option plot_swarm.sh "option '--frame' needs a frame number and a file" sh tools/plot/plot_swarm.sh "$TMP" --frame 3
 cli plot_respond.sh usage sh tools/plot/plot_respond.sh
 bad_option plot_respond.sh "'$TMP/none': no such folder" sh tools/plot/plot_respond.sh "$TMP/none"
 

@@ -44,12 +44,16 @@ shot() { # shot JAR PNG
   tesseract "$2" "${2%.png}" --psm 6 >/dev/null 2>&1 || { bad "tesseract failed on $2"; return 1; }
   sed 's/^/    ocr: /' "${2%.png}.txt"
 }
+# ocr_rows FILE: the OCR lines without blanks, underscores and table rules,
+# and with the "VI" of VIGIL restored where OCR read the row marker into it
+# ("Ml GIL_CLOCK", "| VIGIL_RX_2")
+ocr_rows() { tr -d ' _|' < "$1" | sed 's/^[^A-Za-z]*[A-Za-z]\{0,2\}GIL/VIGIL/'; }
 # row CHANNEL TYPE FILE: a line of the table that starts with CHANNEL and
-# TYPE, compared without blanks and underscores (OCR reads frame_t as
-# "frame t", "frame _t" or "fram et"; the numbers that follow do not count)
+# TYPE (OCR reads frame_t as "frame t", "frame _t" or "fram et"; the
+# numbers that follow do not count)
 row() {
   want=$(printf '%s%s' "$1" "$2" | tr -d ' _')
-  tr -d ' _' < "$3" | grep -q "^$want"
+  ocr_rows "$3" | grep -q "^$want"
 }
 if shot "$JAR" "$TMP/spy.png"; then
   row VIGIL_TX frame_t "$TMP/spy.txt" && ok "lcm-spy decoded VIGIL_TX as vigil.frame_t" ||
@@ -86,7 +90,7 @@ if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
   sed 's/^/    ocr: /' "$TMP/run.txt"
   row VIGIL_CLOCK clock_t "$TMP/run.txt" && ok "distributed run: VIGIL_CLOCK decoded as vigil.clock_t" ||
     bad "distributed run: no 'VIGIL_CLOCK clock_t' row"
-  n=$(tr -d ' _' < "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9S]+netframet')
+  n=$(ocr_rows "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9S]+netframet')
   check "$n >= 4" "distributed run: $n VIGIL_RX_<id> channels decoded as vigil.netframe_t"
 else
   bad "tesseract failed on the distributed run's screenshot"
