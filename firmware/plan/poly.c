@@ -10,9 +10,10 @@
 
 #define NONE 0xFFFFu
 #define TURN_TAN 0.01f /* a turn: heading change over 0.01 rad */
+#define ACROSS 0x8000u /* lane piece flag: laid across the sweep direction */
 
 VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_PTS <= VIGIL_PATH_MAX_PTS, "poly path fits a vigil_path");
-VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_LANES < NONE, "lane indices fit u16 below NONE");
+VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_LANES < ACROSS, "lane indices fit u16 below ACROSS");
 VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_TOTAL >= 3, "room for the area");
 VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_CELLS_ <= 255, "cell count fits");
 
@@ -615,8 +616,12 @@ static float end_inset(const struct vigil_poly_ws *ws, float xe, float Y, float 
     return nh > 0u && u < 0.0f ? -u : 0.0f;
 }
 
-/* Lanes and boustrophedon cells of sweep direction ang. */
-static int sweep(struct vigil_poly_ws *ws, float ang)
+static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi);
+
+/* Lanes and boustrophedon cells of sweep direction ang; with per_cell, a
+ * cell also ends where a piece's end moves more than s / 2 from the one
+ * before, and each cell then chooses its own lanes (relay()). */
+static int sweep(struct vigil_poly_ws *ws, float ang, bool per_cell)
 {
     rotate(ws, ang);
     float bx[4];
@@ -665,7 +670,9 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
                     a_at = a;
                 }
             }
-            if (cnt == 1u && ws->ln[a_at].next == NONE) {
+            if (cnt == 1u && ws->ln[a_at].next == NONE &&
+                !(VIGIL_POLY_PER_CELL && per_cell && (fabsf(ws->ln[a_at].x0 - ws->ln[b].x0) > 0.5f * ws->s ||
+                               fabsf(ws->ln[a_at].x1 - ws->ln[b].x1) > 0.5f * ws->s))) {
                 uint16_t cb = 0;
                 for (uint16_t b2 = c0; b2 < ws->n_ln; b2++) {
                     cb = (uint16_t)(cb + (overlaps(&ws->ln[a_at], &ws->ln[b2]) ? 1u : 0u));
@@ -687,8 +694,14 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
     }
     for (uint16_t c = 0; c < ws->n_cell; c++) {
         uint16_t i = ws->cell_first[c];
+        ws->cell_x[c][0] = ws->ln[i].x0;
+        ws->cell_x[c][1] = ws->ln[i].x1;
         for (uint16_t g = 0; g < VIGIL_POLY_MAX_LANES && ws->ln[i].next != NONE; g++) {
             i = ws->ln[i].next;
+            if (VIGIL_POLY_PER_CELL) {
+                ws->cell_x[c][0] = fminf(ws->cell_x[c][0], ws->ln[i].x0);
+                ws->cell_x[c][1] = fmaxf(ws->cell_x[c][1], ws->ln[i].x1);
+            }
         }
         ws->cell_last[c] = i;
     }
@@ -704,6 +717,12 @@ static int sweep(struct vigil_poly_ws *ws, float ang)
         float i1 = end_inset(ws, l->x1, Y, 1.0f, hd, hu);
         l->x0 += i0 < cap ? i0 : cap;
         l->x1 -= i1 < cap ? i1 : cap;
+    }
+    for (uint16_t c = 0; VIGIL_POLY_PER_CELL && c < ws->n_cell; c++) {
+        ws->cell_loop[c] = 0;
+    }
+    if (VIGIL_POLY_PER_CELL && per_cell) {
+        relay(ws, ang, (uint16_t)n, ylo, yhi);
     }
     return 0;
 }
@@ -844,10 +863,161 @@ static int join(struct vigil_poly_ws *ws, struct vigil_pt q)
     return push(ws, q);
 }
 
+/* End side (0: x0, 1: x1) of lane piece i. A piece laid across the sweep
+ * (lane bit ACROSS) lies on the line x = -ln_y of the sweep frame, from
+ * y = x0 to x1 (the frame turned by +90 degrees: x' = y, y' = -x). */
 static struct vigil_pt lane_end(const struct vigil_poly_ws *ws, uint16_t i, int side)
 {
     const struct vigil_poly_lane *l = &ws->ln[i];
-    return unrot(ws, side ? l->x1 : l->x0, ws->ln_y[l->lane]);
+    float u = side ? l->x1 : l->x0, v = ws->ln_y[l->lane & ~ACROSS];
+    return (l->lane & ACROSS) ? unrot(ws, -v, u) : unrot(ws, u, v);
+}
+
+/* ---- per-cell sweep direction -------------------------------------------- */
+
+/* Lanes laid anew over a box of the frame of the last rotate(): lines
+ * y = b[2] + (j + 1/2) w / n (w = b[3] - b[2], n = ceil(w / s) + extra;
+ * extra 1 or 2 only where that makes n even), on each its one piece of F
+ * meeting b[0] < x < b[1], an end that runs past b[0] (b[1]) cut back to
+ * b[4] (b[5]), an end at F's edge inset (end_inset()). Appended to ws->ln
+ * as one chain, its lines to ws->ln_y from *nl on (lane bits flag); e[0..1]
+ * gets the least and greatest x of the cut pieces before the insets.
+ *
+ * The way home: with n even, n >= 4, and the closing run from the last
+ * lane's low end straight back to the first's in F, the run covers a band
+ * c deep beside it, so each inner lane's low end moves up to
+ * c' - e + sqrt(c'^2 - hb^2) further in (e its distance from the run, hb
+ * = w / 2n, c' = 0.999 c; at most 0.45 of the lane): a point between two
+ * lanes beyond the band is then within c' of a lane's end; *loop = 1.
+ *
+ * Returns the time cost of flying the lanes back and forth and back to
+ * the first (straight links, two turns a lane), or INFINITY when a line
+ * has no such piece or several, or there is no room (nothing is kept). */
+static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsigned extra,
+                 uint16_t *nl, float *e, uint8_t *loop)
+{
+    float w = b[3] - b[2], n = fmaxf(1.0f, ceilf(w / ws->s)) + (float)extra, sp = w / n;
+    float cc = 0.999f * ws->c, hb = 0.5f * sp, len = 0.0f;
+    uint16_t m0 = ws->n_ln, k = *nl;
+    *loop = 0;
+    if ((extra > 0u && fmodf(n, 2.0f) != 0.0f) ||
+        !(n + (float)k < (float)VIGIL_POLY_MAX_LANES)) {
+        return INFINITY;
+    }
+    uint16_t nn = (uint16_t)n;
+    for (uint16_t j = 0; j < nn; j++) {
+        float Y = b[2] + ((float)j + 0.5f) * sp;
+        uint16_t m = ws->n_ln, hit = NONE, cnt = 0;
+        if (lane_pieces(ws, Y, (uint16_t)(k | flag), ws->d, true, &len) != 0) {
+            ws->n_ln = m0;
+            return INFINITY;
+        }
+        for (uint16_t q = m; q < ws->n_ln; q++) {
+            if (ws->ln[q].x1 > b[0] && ws->ln[q].x0 < b[1]) {
+                cnt++;
+                hit = q;
+            }
+        }
+        struct vigil_poly_lane l = ws->ln[cnt == 1u ? hit : m0];
+        bool c0 = l.x0 < b[0] - ws->tol, c1 = l.x1 > b[1] + ws->tol;
+        l.x0 = c0 ? b[4] : l.x0;
+        l.x1 = c1 ? b[5] : l.x1;
+        if (cnt != 1u || !(l.x1 > l.x0)) {
+            ws->n_ln = m0;
+            return INFINITY;
+        }
+        e[0] = j > 0u ? fminf(e[0], l.x0) : l.x0;
+        e[1] = j > 0u ? fmaxf(e[1], l.x1) : l.x1;
+        float cap = 0.45f * (l.x1 - l.x0);
+        float i0 = c0 ? 0.0f : end_inset(ws, l.x0, Y, -1.0f, hb, hb);
+        float i1 = c1 ? 0.0f : end_inset(ws, l.x1, Y, 1.0f, hb, hb);
+        l.x0 += fminf(i0, cap);
+        l.x1 -= fminf(i1, cap);
+        l.prev = j > 0u ? (uint16_t)(m - 1u) : NONE;
+        l.next = j + 1u < nn ? (uint16_t)(m + 1u) : NONE;
+        ws->ln[m] = l;
+        ws->n_ln = (uint16_t)(m + 1u);
+        ws->ln_y[k++] = Y;
+    }
+    struct vigil_poly_lane *f = &ws->ln[m0], *l = &ws->ln[ws->n_ln - 1u];
+    struct vigil_pt r0 = {f->x0, ws->ln_y[*nl]}, r1 = {l->x0, ws->ln_y[k - 1u]};
+    if (nn >= 4u && (nn & 1u) == 0u && hb < cc &&
+        seg_free(ws, unrot(ws, r0.x, r0.y), unrot(ws, r1.x, r1.y))) {
+        *loop = 1;
+        for (uint16_t j = 1; j + 1u < nn; j++) {
+            struct vigil_poly_lane *q = &ws->ln[m0 + j];
+            struct vigil_pt x = {q->x0, ws->ln_y[*nl + j]};
+            float de = cc - sqrtf(pt_seg_d2(x, r0, r1));
+            q->x0 += de > 0.0f ? fminf(de + sqrtf(cc * cc - hb * hb), 0.45f * (q->x1 - q->x0))
+                               : 0.0f;
+        }
+    }
+    /* back and forth: lane j runs from x0 when j is even, else from x1 */
+    len = 0.0f;
+    struct vigil_pt p = r0;
+    for (uint16_t j = 0; j < nn; j++) {
+        const struct vigil_poly_lane *q = &ws->ln[m0 + j];
+        float Y = ws->ln_y[*nl + j], xa = (j & 1u) ? q->x1 : q->x0, xb = (j & 1u) ? q->x0 : q->x1;
+        struct vigil_pt s0 = {xa, Y};
+        len += dist_pt(p, s0) + fabsf(xb - xa);
+        p.x = xb;
+        p.y = Y;
+    }
+    *nl = k;
+    return (len + dist_pt(p, r0)) / ws->spd + ws->tk * (float)(2u * nn);
+}
+
+/* Per-cell sweep direction: each cell of the sweep at ang is flown on
+ * lines across it (the sweep at ang + 90 degrees over the cell's band of
+ * lines, out to the neighbouring lines where F goes on, cut back to half
+ * way there) or on lines laid anew along the sweep over the extent those
+ * find, each with ceil(w / s) lines or one or two more when that makes
+ * an even number (a closed loop with a way home, lay()): the least cost
+ * wins; the cell keeps its pieces when no layout fits. Lines from nl on
+ * are free; ylo, yhi bound the area across the sweep. */
+static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi)
+{
+    uint16_t n0 = nl;
+    for (uint16_t c = 0; c < ws->n_cell; c++) {
+        uint16_t f = ws->cell_first[c], m = ws->n_ln, ml = nl;
+        uint16_t k0 = ws->ln[f].lane, k1 = ws->ln[ws->cell_last[c]].lane;
+        float lo = k0 > 0u ? ws->ln_y[k0 - 1u] : ylo;
+        float hi = k1 + 1u < n0 ? ws->ln_y[k1 + 1u] : yhi;
+        float xa = ws->cell_x[c][0], xb = ws->cell_x[c][1], e[2] = {0.0f, 0.0f};
+        float bb[6] = {lo, hi, -xb, -xa, k0 > 0u ? 0.5f * (lo + ws->ln_y[k0]) : lo,
+                       k1 + 1u < n0 ? 0.5f * (ws->ln_y[k1] + hi) : hi};
+        float ba[6] = {xa, xb, 0.0f, 0.0f, xa, xb}, best = INFINITY;
+        unsigned bo = 6u;
+        /* o = 0 .. 2: across, 3 .. 5: along, with 0, 1, 2 lines more; 6:
+         * the best again */
+        for (unsigned o = 0; o < 7u; o++) {
+            unsigned op = o < 6u ? o : bo;
+            bool across = op < 3u;
+            if (op == 6u || (!across && !(ba[3] > ba[2]))) {
+                continue;
+            }
+            rotate(ws, across ? ang + 1.5707964f : ang); /* across: x' = y, y' = -x */
+            float t = lay(ws, across ? bb : ba, across ? ACROSS : 0u, op % 3u, &nl, e,
+                          &ws->cell_loop[c]);
+            rotate(ws, ang);
+            if (o == 0u) {
+                ba[2] = e[0];
+                ba[3] = e[1];
+            }
+            if (o == 6u) {
+                ws->cell_first[c] = m;
+                ws->cell_last[c] = (uint16_t)(ws->n_ln - 1u);
+                break;
+            }
+            if (t < best) {
+                best = t;
+                bo = o;
+            }
+            ws->n_ln = m;
+            nl = ml;
+            ws->cell_loop[c] = 0;
+        }
+    }
 }
 
 /* Take the folds out of tour ws->t (closed): where the path turns back
@@ -892,14 +1062,46 @@ static int unfold(struct vigil_poly_ws *ws)
     return 0;
 }
 
-/* One candidate tour of the current sweep from start cell s0. */
+/* Fly closed-loop cell c (cell_loop) around from lane end q0 (q0 = 2 j +
+ * (side ^ (j & 1)), lane j of its chain) back to it: lanes, links and the
+ * way home. Returns 0, 1 when its first point cannot be reached, or a
+ * code. */
+static int loop(struct vigil_poly_ws *ws, uint16_t c, uint16_t q0)
+{
+    uint16_t n2 = 0, f = ws->cell_first[c], i = f;
+    for (uint16_t g = 0; g < VIGIL_POLY_MAX_LANES && i != NONE; g++) {
+        n2 = (uint16_t)(n2 + 2u);
+        i = ws->ln[i].next;
+    }
+    i = f;
+    for (uint16_t g = 0; g < q0 / 2u && ws->ln[i].next != NONE; g++) {
+        i = ws->ln[i].next;
+    }
+    for (uint16_t k = 0; k <= n2; k++) {
+        uint16_t q = (uint16_t)((q0 + k) % n2);
+        if (k > 0u && (q & 1u) == 0u) {
+            i = q == 0u ? f : ws->ln[i].next;
+        }
+        struct vigil_pt a = lane_end(ws, i, (int)((q ^ (q >> 1)) & 1u));
+        /* a lane (into an odd q) is in F; a link or the way home is joined */
+        int rc = ws->n_t == 0u || (k > 0u && (q & 1u)) ? push(ws, a) : join(ws, a);
+        if (rc != 0) {
+            return rc == VIGIL_ERR_INFEASIBLE && k == 0u ? 1 : rc;
+        }
+    }
+    return 0;
+}
+
+/* One candidate tour of the current sweep from start cell s0: each cell
+ * flown back and forth from the nearest of its four corner lane ends, or,
+ * a closed loop (cell_loop), around from its nearest lane end (loop()). */
 static int tour(struct vigil_poly_ws *ws, uint16_t s0)
 {
     ws->n_t = 0;
     for (uint16_t c = 0; c < ws->n_cell; c++) {
         ws->cell_done[c] = 0;
     }
-    uint16_t cell = s0;
+    uint16_t cell = s0, q0 = 0;
     int from_tail = 0, side = 0;
     for (uint16_t step = 0; step < ws->n_cell; step++) {
         if (step > 0) { /* the nearest open cell, at its nearest corner */
@@ -910,15 +1112,24 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
                 if (ws->cell_done[c]) {
                     continue;
                 }
-                for (int e = 0; e < 4; e++) {
-                    uint16_t i = (e >> 1) ? ws->cell_last[c] : ws->cell_first[c];
-                    struct vigil_pt q = lane_end(ws, i, e & 1);
+                /* a loop: every lane end, e = 2 j + (side ^ (j & 1)) */
+                bool lp = VIGIL_POLY_PER_CELL && ws->cell_loop[c];
+                uint16_t i = ws->cell_first[c];
+                for (uint16_t e = 0; e < (lp ? 2u * VIGIL_POLY_MAX_LANES : 4u); e++) {
+                    int sd = lp ? (int)((e ^ (e >> 1)) & 1u) : (int)(e & 1u);
+                    if (!lp) {
+                        i = (e >> 1) ? ws->cell_last[c] : ws->cell_first[c];
+                    } else if (e > 0u && (e & 1u) == 0u && (i = ws->ln[i].next) == NONE) {
+                        break;
+                    }
+                    struct vigil_pt q = lane_end(ws, i, sd);
                     float d2 = sq(q.x - p.x) + sq(q.y - p.y);
                     if (d2 < best) {
                         best = d2;
                         cell = c;
                         from_tail = e >> 1;
-                        side = e & 1;
+                        side = sd;
+                        q0 = e;
                     }
                 }
             }
@@ -927,6 +1138,15 @@ static int tour(struct vigil_poly_ws *ws, uint16_t s0)
             }
         }
         ws->cell_done[cell] = 1;
+        if (VIGIL_POLY_PER_CELL && ws->cell_loop[cell]) {
+            int rc = loop(ws, cell, q0);
+            if (rc == 1) {
+                ws->cell_done[cell] = 2; /* not reachable from here */
+            } else if (rc != 0) {
+                return rc;
+            }
+            continue;
+        }
         uint16_t i = from_tail ? ws->cell_last[cell] : ws->cell_first[cell];
         for (uint16_t g = 0; g < VIGIL_POLY_MAX_LANES && i != NONE; g++) {
             struct vigil_pt a = lane_end(ws, i, side), b = lane_end(ws, i, !side);
@@ -1703,7 +1923,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
             s0 = 1;
             s1 = VIGIL_POLY_STARTS;
         }
-        rc = sweep(ws, ws->ang[a]);
+        rc = sweep(ws, ws->ang[a], false);
         if (rc == 0 && ws->n_cell == 0) {
             ws->why = "no lane: no point of the area is clearance from every edge";
             rc = VIGIL_ERR_INFEASIBLE;
@@ -1732,6 +1952,19 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
             err = rc;
             err_why = ws->why;
         }
+        /* the same direction with a sweep direction per cell, from the
+         * first, middle and last cell */
+        if (VIGIL_POLY_PER_CELL && rc == 0 && pass < na && sweep(ws, ws->ang[a], true) == 0) {
+            for (uint16_t s = 0; s < VIGIL_POLY_STARTS; s++) {
+                uint16_t s2 = (uint16_t)((uint32_t)(ws->n_cell - 1u) * s / (VIGIL_POLY_STARTS - 1u));
+                if (tour(ws, s2) == 0) {
+                    float len;
+                    uint16_t turns;
+                    keep_candidate(ws, measure(ws, ws->t, ws->n_t, &len, &turns),
+                                   (uint16_t)(a | ACROSS), s2);
+                }
+            }
+        }
     }
     /* the VIGIL_POLY_REPAIRS best tours again, repaired: the least time
      * cost after repair wins (ties: the earlier candidate) */
@@ -1750,7 +1983,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         }
         uint16_t sp = 0, bn = 0, rs = 0;
         float au = 0.0f, hh = 0.0f;
-        rc = sweep(ws, ws->ang[ws->cand_a[k]]);
+        rc = sweep(ws, ws->ang[ws->cand_a[k] & ~ACROSS], (ws->cand_a[k] & ACROSS) != 0u);
         rc = rc != 0 ? rc : tour(ws, ws->cand_s[k]);
         rc = rc != 0 ? rc : repair(ws, lim, &sp, &bn, &rs, &au, &hh);
         if (rc == 1) {
@@ -1770,7 +2003,7 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
         if ((best_fold && !fl) || (fl == best_fold && tc < ws->best_time)) {
             best_fold = fl;
             ws->best_time = tc;
-            ws->best_angle = ws->ang[ws->cand_a[k]];
+            ws->best_angle = ws->ang[ws->cand_a[k] & ~ACROSS];
             ws->best_cells = ws->n_cell;
             ws->n_best = ws->n_t;
             for (uint16_t i = 0; i < ws->n_t; i++) {

@@ -48,6 +48,16 @@ extern "C" {
  * an uncovered run. */
 #define VIGIL_POLY_BENDS 64
 #define VIGIL_POLY_BEND_STEPS 8
+/* Per-cell sweep directions and closed loops with a way home
+ * (docs/design/plan.md): 1 adds the per-cell sweep of every direction
+ * to the candidates; 0 (the default) leaves that code out of the image,
+ * whose flash budget it does not fit yet. */
+#ifndef VIGIL_POLY_PER_CELL
+#define VIGIL_POLY_PER_CELL 0
+#endif
+#if VIGIL_POLY_PER_CELL != 0 && VIGIL_POLY_PER_CELL != 1
+#error "VIGIL_POLY_PER_CELL must be 0 or 1"
+#endif
 /* Samples of the coverage repair grid, at most. */
 #define VIGIL_POLY_SAMPLES 20000
 /* Largest extent of the area (metres, in the local frame). */
@@ -129,6 +139,9 @@ struct vigil_poly_ws {
     uint16_t cell_first[VIGIL_POLY_MAX_CELLS_];
     uint16_t cell_last[VIGIL_POLY_MAX_CELLS_];
     uint8_t cell_done[VIGIL_POLY_MAX_CELLS_];
+    float cell_x[VIGIL_POLY_MAX_CELLS_][2];      /* per-cell sweep: a cell's
+                                                    extent along the lanes */
+    uint8_t cell_loop[VIGIL_POLY_MAX_CELLS_];    /* flown as a closed loop  */
     uint16_t n_cell;
     float ca, sa;                                /* sweep direction        */
     /* tours: current and best */
