@@ -617,6 +617,7 @@ static float end_inset(const struct vigil_poly_ws *ws, float xe, float Y, float 
 }
 
 static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi);
+static uint8_t home(struct vigil_poly_ws *ws, uint16_t f, uint16_t l);
 
 /* Lanes and boustrophedon cells of sweep direction ang; with per_cell, a
  * cell also ends where a piece's end moves more than s / 2 from the one
@@ -671,8 +672,9 @@ static int sweep(struct vigil_poly_ws *ws, float ang, bool per_cell)
                 }
             }
             if (cnt == 1u && ws->ln[a_at].next == NONE &&
-                !(VIGIL_POLY_PER_CELL && per_cell && (fabsf(ws->ln[a_at].x0 - ws->ln[b].x0) > 0.5f * ws->s ||
-                               fabsf(ws->ln[a_at].x1 - ws->ln[b].x1) > 0.5f * ws->s))) {
+                !(VIGIL_POLY_PER_CELL && per_cell &&
+                  (fabsf(ws->ln[a_at].x0 - ws->ln[b].x0) > 0.5f * ws->s ||
+                   fabsf(ws->ln[a_at].x1 - ws->ln[b].x1) > 0.5f * ws->s))) {
                 uint16_t cb = 0;
                 for (uint16_t b2 = c0; b2 < ws->n_ln; b2++) {
                     cb = (uint16_t)(cb + (overlaps(&ws->ln[a_at], &ws->ln[b2]) ? 1u : 0u));
@@ -723,6 +725,8 @@ static int sweep(struct vigil_poly_ws *ws, float ang, bool per_cell)
     }
     if (VIGIL_POLY_PER_CELL && per_cell) {
         relay(ws, ang, (uint16_t)n, ylo, yhi);
+    } else if (ws->n_cell == 1u) {
+        (void)home(ws, ws->cell_first[0], ws->cell_last[0]);
     }
     return 0;
 }
@@ -873,31 +877,60 @@ static struct vigil_pt lane_end(const struct vigil_poly_ws *ws, uint16_t i, int 
     return (l->lane & ACROSS) ? unrot(ws, -v, u) : unrot(ws, u, v);
 }
 
-/* ---- per-cell sweep direction -------------------------------------------- */
+/* ---- the way home; per-cell sweep direction -------------------------------- */
+
+/* The way home of a cell flown as a closed loop, the merged planner's
+ * generalised: chain f .. l of n lanes on evenly spaced lines of the frame
+ * of the last rotate(), n even, n >= 4, and the closing run from the last
+ * lane's low end straight back to the first's in F. The run covers a band
+ * c deep beside it, so each inner lane's low end moves in by up to
+ * c' - e + sqrt(c'^2 - hb^2) (e its distance from the run, hb half the
+ * lane spacing, c' = 0.999 c; at most 0.45 of the lane): a point between
+ * two lanes beyond the band is then within c' of a lane's end (where the
+ * run meets the lanes' ends, e = 0 and the move is the merged planner's
+ * c + d). Returns 1 when applied, else 0. */
+static uint8_t home(struct vigil_poly_ws *ws, uint16_t f, uint16_t l)
+{
+    uint16_t n = 1;
+    for (uint16_t i = f; i != l && n < VIGIL_POLY_MAX_LANES; i = ws->ln[i].next) {
+        n++;
+    }
+    struct vigil_pt r0 = {ws->ln[f].x0, ws->ln_y[ws->ln[f].lane & ~ACROSS]};
+    struct vigil_pt r1 = {ws->ln[l].x0, ws->ln_y[ws->ln[l].lane & ~ACROSS]};
+    if (n < 4u || (n & 1u) != 0u || !seg_free(ws, unrot(ws, r0.x, r0.y), unrot(ws, r1.x, r1.y))) {
+        return 0;
+    }
+    float cc = 0.999f * ws->c;
+    for (uint16_t i = ws->ln[f].next, g = 0; i != l && g < n; i = ws->ln[i].next, g++) {
+        struct vigil_poly_lane *q = &ws->ln[i];
+        struct vigil_pt x = {q->x0, ws->ln_y[q->lane & ~ACROSS]};
+        float hb = 0.5f * fabsf(x.y - ws->ln_y[ws->ln[q->prev].lane & ~ACROSS]);
+        float de = cc - sqrtf(pt_seg_d2(x, r0, r1));
+        if (de > 0.0f && hb < cc) {
+            q->x0 += fminf(de + sqrtf(cc * cc - hb * hb), 0.45f * (q->x1 - q->x0));
+        }
+    }
+    return 1;
+}
 
 /* Lanes laid anew over a box of the frame of the last rotate(): lines
  * y = b[2] + (j + 1/2) w / n (w = b[3] - b[2], n = ceil(w / s) + extra;
  * extra 1 or 2 only where that makes n even), on each its one piece of F
  * meeting b[0] < x < b[1], an end that runs past b[0] (b[1]) cut back to
  * b[4] (b[5]), an end at F's edge inset (end_inset()). Appended to ws->ln
- * as one chain, its lines to ws->ln_y from *nl on (lane bits flag); e[0..1]
- * gets the least and greatest x of the cut pieces before the insets.
+ * as one chain of ACROSS pieces, its lines to ws->ln_y from *nl on.
  *
- * The way home: with n even, n >= 4, and the closing run from the last
- * lane's low end straight back to the first's in F, the run covers a band
- * c deep beside it, so each inner lane's low end moves up to
- * c' - e + sqrt(c'^2 - hb^2) further in (e its distance from the run, hb
- * = w / 2n, c' = 0.999 c; at most 0.45 of the lane): a point between two
- * lanes beyond the band is then within c' of a lane's end; *loop = 1.
+ * An even number of lines makes a closed loop when home() applies
+ * (*loop = 1).
  *
  * Returns the time cost of flying the lanes back and forth and back to
  * the first (straight links, two turns a lane), or INFINITY when a line
  * has no such piece or several, or there is no room (nothing is kept). */
-static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsigned extra,
-                 uint16_t *nl, float *e, uint8_t *loop)
+static float lay(struct vigil_poly_ws *ws, const float *b, unsigned extra, uint16_t *nl,
+                 uint8_t *loop)
 {
     float w = b[3] - b[2], n = fmaxf(1.0f, ceilf(w / ws->s)) + (float)extra, sp = w / n;
-    float cc = 0.999f * ws->c, hb = 0.5f * sp, len = 0.0f;
+    float hb = 0.5f * sp, len = 0.0f;
     uint16_t m0 = ws->n_ln, k = *nl;
     *loop = 0;
     if ((extra > 0u && fmodf(n, 2.0f) != 0.0f) ||
@@ -908,7 +941,7 @@ static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsign
     for (uint16_t j = 0; j < nn; j++) {
         float Y = b[2] + ((float)j + 0.5f) * sp;
         uint16_t m = ws->n_ln, hit = NONE, cnt = 0;
-        if (lane_pieces(ws, Y, (uint16_t)(k | flag), ws->d, true, &len) != 0) {
+        if (lane_pieces(ws, Y, (uint16_t)(k | ACROSS), ws->d, true, &len) != 0) {
             ws->n_ln = m0;
             return INFINITY;
         }
@@ -926,8 +959,6 @@ static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsign
             ws->n_ln = m0;
             return INFINITY;
         }
-        e[0] = j > 0u ? fminf(e[0], l.x0) : l.x0;
-        e[1] = j > 0u ? fmaxf(e[1], l.x1) : l.x1;
         float cap = 0.45f * (l.x1 - l.x0);
         float i0 = c0 ? 0.0f : end_inset(ws, l.x0, Y, -1.0f, hb, hb);
         float i1 = c1 ? 0.0f : end_inset(ws, l.x1, Y, 1.0f, hb, hb);
@@ -939,22 +970,10 @@ static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsign
         ws->n_ln = (uint16_t)(m + 1u);
         ws->ln_y[k++] = Y;
     }
-    struct vigil_poly_lane *f = &ws->ln[m0], *l = &ws->ln[ws->n_ln - 1u];
-    struct vigil_pt r0 = {f->x0, ws->ln_y[*nl]}, r1 = {l->x0, ws->ln_y[k - 1u]};
-    if (nn >= 4u && (nn & 1u) == 0u && hb < cc &&
-        seg_free(ws, unrot(ws, r0.x, r0.y), unrot(ws, r1.x, r1.y))) {
-        *loop = 1;
-        for (uint16_t j = 1; j + 1u < nn; j++) {
-            struct vigil_poly_lane *q = &ws->ln[m0 + j];
-            struct vigil_pt x = {q->x0, ws->ln_y[*nl + j]};
-            float de = cc - sqrtf(pt_seg_d2(x, r0, r1));
-            q->x0 += de > 0.0f ? fminf(de + sqrtf(cc * cc - hb * hb), 0.45f * (q->x1 - q->x0))
-                               : 0.0f;
-        }
-    }
+    *loop = home(ws, m0, (uint16_t)(ws->n_ln - 1u));
     /* back and forth: lane j runs from x0 when j is even, else from x1 */
     len = 0.0f;
-    struct vigil_pt p = r0;
+    struct vigil_pt r0 = {ws->ln[m0].x0, ws->ln_y[*nl]}, p = r0;
     for (uint16_t j = 0; j < nn; j++) {
         const struct vigil_poly_lane *q = &ws->ln[m0 + j];
         float Y = ws->ln_y[*nl + j], xa = (j & 1u) ? q->x1 : q->x0, xb = (j & 1u) ? q->x0 : q->x1;
@@ -967,56 +986,42 @@ static float lay(struct vigil_poly_ws *ws, const float *b, uint16_t flag, unsign
     return (len + dist_pt(p, r0)) / ws->spd + ws->tk * (float)(2u * nn);
 }
 
-/* Per-cell sweep direction: each cell of the sweep at ang is flown on
- * lines across it (the sweep at ang + 90 degrees over the cell's band of
- * lines, out to the neighbouring lines where F goes on, cut back to half
- * way there) or on lines laid anew along the sweep over the extent those
- * find, each with ceil(w / s) lines or one or two more when that makes
- * an even number (a closed loop with a way home, lay()): the least cost
- * wins; the cell keeps its pieces when no layout fits. Lines from nl on
- * are free; ylo, yhi bound the area across the sweep. */
+/* Per-cell sweep direction: each cell of the sweep at ang is laid anew
+ * across it (lay() at ang + 90 degrees over the cell's band of lines, out
+ * to the neighbouring lines where F goes on, cut back to half way there),
+ * with ceil(w / s) lines or one or two more where that makes an even
+ * number (a closed loop with a way home): the least cost wins; a cell
+ * none fits keeps its pieces. Lines from nl on are free; ylo, yhi bound
+ * the area across the sweep. */
 static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi)
 {
     uint16_t n0 = nl;
     for (uint16_t c = 0; c < ws->n_cell; c++) {
-        uint16_t f = ws->cell_first[c], m = ws->n_ln, ml = nl;
-        uint16_t k0 = ws->ln[f].lane, k1 = ws->ln[ws->cell_last[c]].lane;
+        uint16_t m = ws->n_ln, k0 = ws->ln[ws->cell_first[c]].lane;
+        uint16_t k1 = ws->ln[ws->cell_last[c]].lane;
         float lo = k0 > 0u ? ws->ln_y[k0 - 1u] : ylo;
-        float hi = k1 + 1u < n0 ? ws->ln_y[k1 + 1u] : yhi;
-        float xa = ws->cell_x[c][0], xb = ws->cell_x[c][1], e[2] = {0.0f, 0.0f};
-        float bb[6] = {lo, hi, -xb, -xa, k0 > 0u ? 0.5f * (lo + ws->ln_y[k0]) : lo,
+        float hi = k1 + 1u < n0 ? ws->ln_y[k1 + 1u] : yhi, best = INFINITY;
+        float bb[6] = {lo, hi, -ws->cell_x[c][1], -ws->cell_x[c][0],
+                       k0 > 0u ? 0.5f * (lo + ws->ln_y[k0]) : lo,
                        k1 + 1u < n0 ? 0.5f * (ws->ln_y[k1] + hi) : hi};
-        float ba[6] = {xa, xb, 0.0f, 0.0f, xa, xb}, best = INFINITY;
-        unsigned bo = 6u;
-        /* o = 0 .. 2: across, 3 .. 5: along, with 0, 1, 2 lines more; 6:
-         * the best again */
-        for (unsigned o = 0; o < 7u; o++) {
-            unsigned op = o < 6u ? o : bo;
-            bool across = op < 3u;
-            if (op == 6u || (!across && !(ba[3] > ba[2]))) {
-                continue;
-            }
-            rotate(ws, across ? ang + 1.5707964f : ang); /* across: x' = y, y' = -x */
-            float t = lay(ws, across ? bb : ba, across ? ACROSS : 0u, op % 3u, &nl, e,
-                          &ws->cell_loop[c]);
-            rotate(ws, ang);
-            if (o == 0u) {
-                ba[2] = e[0];
-                ba[3] = e[1];
-            }
-            if (o == 6u) {
+        unsigned bo = 3u;
+        rotate(ws, ang + 1.5707964f); /* x' = y, y' = -x */
+        for (unsigned o = 0; o < 4u; o++) { /* 0 .. 2 lines more; 3: the best again */
+            unsigned op = o < 3u ? o : bo;
+            uint16_t k = nl;
+            float t = op < 3u ? lay(ws, bb, op, &k, &ws->cell_loop[c]) : INFINITY;
+            if (o == 3u && t < INFINITY) {
                 ws->cell_first[c] = m;
                 ws->cell_last[c] = (uint16_t)(ws->n_ln - 1u);
-                break;
-            }
-            if (t < best) {
+                nl = k;
+            } else if (t < best) {
                 best = t;
                 bo = o;
             }
-            ws->n_ln = m;
-            nl = ml;
-            ws->cell_loop[c] = 0;
+            ws->n_ln = o == 3u ? ws->n_ln : m;
+            ws->cell_loop[c] = o == 3u ? ws->cell_loop[c] : 0u;
         }
+        rotate(ws, ang);
     }
 }
 
@@ -1956,7 +1961,8 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
          * first, middle and last cell */
         if (VIGIL_POLY_PER_CELL && rc == 0 && pass < na && sweep(ws, ws->ang[a], true) == 0) {
             for (uint16_t s = 0; s < VIGIL_POLY_STARTS; s++) {
-                uint16_t s2 = (uint16_t)((uint32_t)(ws->n_cell - 1u) * s / (VIGIL_POLY_STARTS - 1u));
+                uint16_t s2 =
+                    (uint16_t)((uint32_t)(ws->n_cell - 1u) * s / (VIGIL_POLY_STARTS - 1u));
                 if (tour(ws, s2) == 0) {
                     float len;
                     uint16_t turns;

@@ -21,8 +21,9 @@
  * c + h / sqrt(2) of it; no path point is closer than cfg.clearance to an
  * obstacle or the area's edge.
  *
- * Method (lanes, inset lane ends, cells, tours, candidates ranked by time
- * cost, coverage repair with spurs and bends): docs/design/plan.md.
+ * Method (lanes, inset lane ends, cells, the way home of a one-cell sweep,
+ * tours, candidates ranked by time cost, coverage repair with spurs and
+ * bends): docs/design/plan.md.
  */
 #ifndef VIGIL_POLY_H
 #define VIGIL_POLY_H
@@ -48,10 +49,10 @@ extern "C" {
  * an uncovered run. */
 #define VIGIL_POLY_BENDS 64
 #define VIGIL_POLY_BEND_STEPS 8
-/* Per-cell sweep directions and closed loops with a way home
- * (docs/design/plan.md): 1 adds the per-cell sweep of every direction
- * to the candidates; 0 (the default) leaves that code out of the image,
- * whose flash budget it does not fit yet. */
+/* Per-cell sweep directions and closed cell loops (docs/design/plan.md):
+ * 1 adds the per-cell sweep of every direction to the candidates; 0 (the
+ * default) leaves that code out of the image, whose flash and M4
+ * instruction budgets it does not fit yet. */
 #ifndef VIGIL_POLY_PER_CELL
 #define VIGIL_POLY_PER_CELL 0
 #endif

@@ -126,6 +126,27 @@ static void rect_cases(void **state)
     }
 }
 
+/* The empty field is one cell of eight lanes: a closed loop whose way home
+ * covers the inner lanes' low ends, so the plan comes within 0.5 % of the
+ * merged rectangle planner's length (a plain snake falls 5 % short), and
+ * still covers everything. */
+static void way_home(void **state)
+{
+    (void)state;
+    static struct vigil_plan_ws mws;
+    struct vigil_plan_cfg rc = plan_case_cfg(&plan_cases[0], VIGIL_PLAN_MERGED);
+    struct vigil_plan_stats ms;
+    struct vigil_poly_stats st;
+    assert_string_equal(plan_cases[0].name, "empty");
+    assert_int_equal(vigil_plan(&rc, &mws, &path, &ms), 0);
+    assert_int_equal(vigil_poly_plan_rects(&rc, V, K, &buf, &ws, &path, &st), 0);
+    check_rect_plan(&rc, &path, &st);
+    assert_int_equal(st.cells, 1);
+    if (!(st.length <= 1.005f * ms.length)) {
+        fail_msg("empty: L %.2f m, merged %.2f m", (double)st.length, (double)ms.length);
+    }
+}
+
 /* One bad input: code, a text naming it, and the output untouched. */
 static void expect(const struct vigil_plan_cfg *rc, int code, const char *why)
 {
@@ -204,6 +225,7 @@ int main(void)
         cmocka_unit_test(bad_inputs),
         cmocka_unit_test(same_as_polygons),
         cmocka_unit_test(rect_cases),
+        cmocka_unit_test(way_home),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -333,7 +333,7 @@ static void poly_rects_table(void)
                st.length / BENCH_V + BENCH_K * st.turns, ps.time, ps.turns, ps.spurs);
         n_worse += q + 5e-5 < st.q;
     }
-    unsigned both = 0, worse = 0;
+    unsigned both = 0, worse = 0, worse2 = 0;
     double qm = 0.0, qp = 0.0;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
         struct vigil_plan_cfg cfg;
@@ -346,6 +346,7 @@ static void poly_rects_table(void)
                                        &ps);
         if (rc != VIGIL_OK || rp != VIGIL_OK) {
             worse += rc == VIGIL_OK; /* merged plans it, poly does not */
+            worse2 += rc == VIGIL_OK;
             continue;
         }
         both++;
@@ -353,10 +354,11 @@ static void poly_rects_table(void)
         qm += st.q;
         qp += q;
         worse += q + 5e-5 < st.q;
+        worse2 += q < 0.98 * st.q;
     }
     printf("random: %u layouts planned by both, mean Q merged %.4f, poly %.4f; poly below "
-           "merged (or not planning what merged plans) on %u of %u\n", both,
-           both ? qm / both : 0.0, both ? qp / both : 0.0, worse, N_RANDOM);
+           "merged (or not planning what merged plans) on %u of %u, below 98 %% of merged on "
+           "%u\n", both, both ? qm / both : 0.0, both ? qp / both : 0.0, worse, N_RANDOM, worse2);
     printf("one planner for both kinds of input (Q >= merged on every named case and "
            "layout): %s, %u named case(s) and %u layout(s) below (reported, not gated)\n",
            n_worse + worse ? "NOT MET" : "met", n_worse, worse);
