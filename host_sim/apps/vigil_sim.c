@@ -14,20 +14,24 @@
  *
  * Every number on the command line is parsed strictly (no trailing text, no
  * silent 0). The outputs are written into a fresh directory next to
- * DIR/<name> (DIR/.<name>.tmp-XXXXXX) that replaces DIR/<name> only when
- * the run and every output succeeded: a failed or killed run leaves the
- * previous outputs as they were. DIR/<name> is named after the scenario's
+ * DIR/<name> (DIR/.<name>.tmp-XXXXXX) that replaces DIR/<name> in one step
+ * (publish()) only when the run and every output succeeded: a failed or
+ * killed run leaves the previous outputs as they were, and the next run of
+ * the same name removes what it left. DIR/<name> is named after the scenario's
  * [world] name (not its file), DIR is out unless --out; --print-dir prints
  * it and runs nothing. The program writes data, not figures: it ends by
  * printing the one command that draws them (tools/plot/plot_sim.sh).
  */
-#define _XOPEN_SOURCE 700
+#define _GNU_SOURCE /* renameat2, RENAME_EXCHANGE */
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <ftw.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -132,28 +136,108 @@ static int rm_tree(const char *p)
     return nftw(p, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-/* Put the finished tmp directory in the place of dir; the old dir, if any,
- * is removed only once the new one is in place. */
+/* Whether entry (a name in the output folder) is one of name's temporary
+ * directories: ".<name>.tmp-XXXXXX" (kind 't') or ".<name>.old-XXXXXX"
+ * (kind 'o'); 0 if not. */
+static int temp_kind(const char *entry, const char *name)
+{
+    size_t n = strlen(name);
+    if (entry[0] != '.' || strncmp(entry + 1, name, n) != 0)
+        return 0;
+    const char *t = entry + 1 + n;
+    if (strlen(t) != 11) /* ".tmp-" + the 6 characters of mkdtemp */
+        return 0;
+    if (!strncmp(t, ".tmp-", 5))
+        return 't';
+    if (!strncmp(t, ".old-", 5))
+        return 'o';
+    return 0;
+}
+
+/* Remove the temporary directories that runs of the same output name left
+ * when they were killed. A live run holds an flock on its .tmp- directory
+ * (lock_dir), so only those that no process holds are removed. An .old-
+ * directory is the previous run moved aside by the fallback of publish():
+ * when dir is missing it is put back, else removed. */
+static void clean_stale(const char *parent, const char *dir, const char *name)
+{
+    DIR *d = opendir(parent);
+    if (!d)
+        return;
+    struct dirent *e;
+    char p[1200];
+    struct stat st;
+    while ((e = readdir(d)) != NULL) {
+        int kind = temp_kind(e->d_name, name);
+        if (!kind)
+            continue;
+        snprintf(p, sizeof p, "%s/%s", parent, e->d_name);
+        if (kind == 't') {
+            int fd = open(p, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (fd < 0)
+                continue;
+            int unheld = flock(fd, LOCK_EX | LOCK_NB) == 0;
+            if (unheld)
+                rm_tree(p);
+            close(fd);
+        } else if (lstat(dir, &st) != 0 && errno == ENOENT && rename(p, dir) == 0) {
+            fprintf(stderr, "vigil-sim: %s: put back the previous run, left aside by a "
+                    "run that was killed while publishing\n", dir);
+        } else {
+            rm_tree(p);
+        }
+    }
+    closedir(d);
+}
+
+/* Hold an flock on the directory p for the life of the process, so that
+ * clean_stale() of another run leaves it alone; -1 when it cannot. */
+static int lock_dir(const char *p)
+{
+    int fd = open(p, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* Put the finished tmp directory in the place of dir in one step, so that
+ * at every instant dir is either the previous run or this one:
+ * renameat2(RENAME_EXCHANGE) swaps the two directories, then tmp (now the
+ * previous run) is removed. When there is no previous run, a plain
+ * rename(). Where the file system refuses the exchange (EINVAL, or ENOSYS
+ * from a kernel without renameat2), the fallback is two renames: dir to
+ * .<name>.old-XXXXXX, tmp to dir; a kill between the two leaves dir absent,
+ * and the next run of the same name puts the .old- directory back
+ * (clean_stale) before anything else. */
 static int publish(const char *tmp, const char *dir, const char *parent, const char *name)
 {
+    if (renameat2(AT_FDCWD, tmp, AT_FDCWD, dir, RENAME_EXCHANGE) == 0) {
+        rm_tree(tmp);
+        return 0;
+    }
+    if (errno == ENOENT) /* no previous run */
+        return rename(tmp, dir);
+    if (errno != EINVAL && errno != ENOSYS)
+        return -1;
     char old[600];
     snprintf(old, sizeof old, "%s/.%s.old-XXXXXX", parent, name);
     struct stat st;
-    int had = stat(dir, &st) == 0;
-    if (had) {
-        /* rename() replaces the empty directory mkdtemp() made */
-        if (!mkdtemp(old) || rename(dir, old) != 0)
-            return -1;
-    }
+    if (lstat(dir, &st) != 0)
+        return errno == ENOENT ? rename(tmp, dir) : -1;
+    /* rename() replaces the empty directory mkdtemp() made */
+    if (!mkdtemp(old) || rename(dir, old) != 0)
+        return -1;
     if (rename(tmp, dir) != 0) {
         int e = errno;
-        if (had)
-            rename(old, dir);
+        rename(old, dir);
         errno = e;
         return -1;
     }
-    if (had)
-        rm_tree(old);
+    rm_tree(old);
     return 0;
 }
 
@@ -366,6 +450,16 @@ int main(int argc, char **argv)
                 strerror(errno));
         return 1;
     }
+    /* mkdtemp() makes it 0700; the outputs take the umask as mkdir would */
+    mode_t mask = umask(0);
+    umask(mask);
+    if (lock_dir(tmp) < 0 || chmod(tmp, 0777 & ~mask) != 0) {
+        fprintf(stderr, "vigil-sim: cannot lock or set the mode of %s: %s\n", tmp,
+                strerror(errno));
+        rm_tree(tmp);
+        return 1;
+    }
+    clean_stale(out, dir, sc.name);
     double wall_s = 0;
     int rc = run(&sc, tmp, url, distributed, baseline, log, quiet, duration,
                  tgt_spec ? &tgt : NULL, &wall_s);
