@@ -45,6 +45,7 @@
 #define SIM_MAX_PATH_M 1e6         /* patrol path length (path metrics, m) */
 #define SIM_MAX_SAMPLE_BYTES 1e9   /* metric samples held in memory */
 #define SIM_MAX_OUTPUT_BYTES 4e9   /* tracks.csv + idleness.csv + event log */
+#define SIM_MAX_RADIO_BYTES 2e9    /* the radio's deliveries held in memory */
 #define SIM_SAMPLE_BYTES 64        /* one metric sample in memory */
 #define SIM_TRACK_BYTES 64         /* one tracks.csv line (upper estimate) */
 #define SIM_IDLE_BYTES 32          /* one idleness.csv line */
@@ -147,6 +148,7 @@ struct sim_scenario {
     struct sim_rect area;
     struct sim_rect obst[SIM_MAX_OBST];
     int n_obst;
+    int obst_line[SIM_MAX_OBST]; /* line of each obstacle key */
     float obst_h[SIM_MAX_OBST]; /* building heights, m; INFINITY: taller than any flight */
     float z, theta, a_max;
     int path_src;            /* enum sim_path_src */
@@ -172,6 +174,7 @@ struct sim_scenario {
      * at least a tenth of the run), _SECONDS (warmup s) or _FIRST_VISIT */
     int warmup_rule;
     double warmup;
+    int line_warmup;         /* line of the warmup key, 0 if absent */
 
     struct sim_uav uav[SIM_MAX_UAV];
     int n_uav;
@@ -271,6 +274,9 @@ struct sim_estimate {
     double samples;          /* metric samples */
     double ram;              /* bytes of samples held in memory */
     double tracks, idle, log; /* bytes of tracks.csv, idleness.csv, log */
+    double radio;            /* bytes of the radio's deliveries at the start
+                                positions (every frame of a tick to every
+                                UAV in range, in every bucket of its ring) */
 };
 void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
                            double duration, int with_log, struct sim_estimate *e);

@@ -242,6 +242,79 @@ static int check_radio(struct pctx *c)
     return 0;
 }
 
+/* Whether (x, y) is inside obstacle polygon k (even-odd rule). */
+static int in_opoly(const struct sim_scenario *sc, int k, float x, float y)
+{
+    int first = 0, in = 0;
+    for (int j = 0; j < k; j++)
+        first += sc->opoly_n[j];
+    int m = sc->opoly_n[k];
+    for (int i = 0, j = m - 1; i < m; j = i++) {
+        const float *p = sc->opoly[first + i], *q = sc->opoly[first + j];
+        if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0])
+            in = !in;
+    }
+    return in;
+}
+
+/* What has no effect on a run or cannot be flown, refused rather than run:
+ * an obstacle entirely outside the area (no cell of it is blocked), a UAV
+ * that starts inside an obstacle (below its top). */
+static int check_geometry(struct pctx *c)
+{
+    const struct sim_scenario *sc = c->sc;
+    const struct sim_rect *a = &sc->area;
+    for (int k = 0; k < sc->n_obst; k++) {
+        const struct sim_rect *o = &sc->obst[k];
+        if (o->x1 <= a->x0 || o->x0 >= a->x1 || o->y1 <= a->y0 || o->y0 >= a->y1) {
+            scn_at(c, SEC_AREA, "obstacle", sc->obst_line[k], c->seen_once[SEC_AREA]);
+            return scn_fail(c, "%g %g %g %g is entirely outside the area [%g, %g] x [%g, %g]",
+                            (double)o->x0, (double)o->y0, (double)o->x1, (double)o->y1,
+                            (double)a->x0, (double)a->x1, (double)a->y0, (double)a->y1);
+        }
+    }
+    for (int k = 0, first = 0; k < sc->n_opoly; first += sc->opoly_n[k++]) {
+        float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+        for (int i = 0; i < sc->opoly_n[k]; i++) {
+            x0 = fminf(x0, sc->opoly[first + i][0]);
+            x1 = fmaxf(x1, sc->opoly[first + i][0]);
+            y0 = fminf(y0, sc->opoly[first + i][1]);
+            y1 = fmaxf(y1, sc->opoly[first + i][1]);
+        }
+        if (x1 <= a->x0 || x0 >= a->x1 || y1 <= a->y0 || y0 >= a->y1) {
+            scn_at(c, SEC_AREA, "obstacle_poly", sc->line_opoly, c->seen_once[SEC_AREA]);
+            return scn_fail(c, "polygon %d (bounds %g %g %g %g) is entirely outside the area "
+                            "[%g, %g] x [%g, %g]", k + 1, (double)x0, (double)y0, (double)x1,
+                            (double)y1, (double)a->x0, (double)a->x1, (double)a->y0,
+                            (double)a->y1);
+        }
+    }
+    if (sc->mission == 2) /* a grid search starts at [grid] start, checked there */
+        return 0;
+    for (int i = 0; i < sc->n_uav; i++) {
+        const struct sim_uav *u = &sc->uav[i];
+        if (!u->has_xy)
+            continue;
+        for (int k = 0; k < sc->n_obst; k++) {
+            const struct sim_rect *o = &sc->obst[k];
+            if (u->x > o->x0 && u->x < o->x1 && u->y > o->y0 && u->y < o->y1 &&
+                !(u->z >= sc->obst_h[k])) {
+                scn_at(c, SEC_UAV, "start", u->line_start, u->line);
+                return scn_fail(c, "(%g, %g) is inside the obstacle %g %g %g %g (line %d)",
+                                (double)u->x, (double)u->y, (double)o->x0, (double)o->y0,
+                                (double)o->x1, (double)o->y1, sc->obst_line[k]);
+            }
+        }
+        for (int k = 0; k < sc->n_opoly; k++)
+            if (in_opoly(sc, k, u->x, u->y)) {
+                scn_at(c, SEC_UAV, "start", u->line_start, u->line);
+                return scn_fail(c, "(%g, %g) is inside obstacle polygon %d", (double)u->x,
+                                (double)u->y, k + 1);
+            }
+    }
+    return 0;
+}
+
 /* Whatever the core, the planner and the harness's own storage would refuse
  * at run time, refused here with its line. */
 static int check_values(struct pctx *c)
@@ -253,6 +326,12 @@ static int check_values(struct pctx *c)
     if (ticks > 2147483647.0)
         return scn_fail(c, "%g s at tick %d ms is %.3g ticks, more than 2^31 - 1", sc->duration,
                         sc->tick_ms, ticks);
+    /* a warm-up that ends at or after the run leaves no window to measure */
+    if (sc->warmup_rule == SIM_WARMUP_SECONDS && !(sc->warmup < sc->duration)) {
+        scn_at(c, SEC_METRICS, "warmup", sc->line_warmup, c->seen_once[SEC_METRICS]);
+        return scn_fail(c, "%g s is not before the end of the run (%g s)", sc->warmup,
+                        sc->duration);
+    }
     double st = sc->sample * 1000.0 / sc->tick_ms;
     scn_at(c, SEC_WORLD, "sample", sc->line_sample, c->seen_once[SEC_WORLD]);
     if (st < 1.0 - 1e-9 || fabs(st - floor(st + 0.5)) > 1e-6 * st)
@@ -296,6 +375,8 @@ static int check_values(struct pctx *c)
                             (double)sc->area.y0, (double)sc->area.y1);
         }
     }
+    if (check_geometry(c) != 0)
+        return -1;
     /* the path: planned (or given) as the world will, then every UAV on it */
     struct vigil_path *path = malloc(sizeof *path);
     if (!path)
@@ -314,6 +395,32 @@ static int check_values(struct pctx *c)
     }
     float L = vigil_path_length(path);
     if (sc->mission != 2) {
+        /* a path of one point: no UAV can move, no node is ever revisited */
+        if (!(L > 0.0f) || path->n < 2) {
+            int np = path->n;
+            free(path);
+            scn_at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point"
+                            : sc->n_apoly ? "area_poly" : "rect",
+                   sc->path_src == SIM_PATH_INLINE ? sc->line_point : sc->line_rect,
+                   sc->line_rect);
+            return scn_fail(c, "the path has length %g m (%d points): no UAV could move "
+                            "(the area is smaller than a camera footprint, c(z) = %g m)",
+                            (double)L, np,
+                            (double)vigil_plan_radius(sc->z, sc->theta, sc->a_max));
+        }
+        /* an area inside one footprint is seen whole at every instant: no
+         * cell's idleness ever grows, no patrol can be measured */
+        float cz = vigil_plan_radius(sc->z, sc->theta, sc->a_max);
+        float hw = 0.5f * (sc->area.x1 - sc->area.x0), hh = 0.5f * (sc->area.y1 - sc->area.y0);
+        if (sc->path_src != SIM_PATH_INLINE && sqrtf(hw * hw + hh * hh) <= cz) {
+            free(path);
+            scn_at(c, SEC_AREA, sc->n_apoly ? "area_poly" : "rect", sc->line_rect,
+                   sc->line_rect);
+            return scn_fail(c, "the area (%g x %g m) fits inside one camera footprint (radius "
+                            "c(z) = %g m at z = %g m): every point is seen at every instant, "
+                            "there is nothing to patrol", (double)(2.0f * hw),
+                            (double)(2.0f * hh), (double)cz, (double)sc->z);
+        }
         if (L > SIM_MAX_PATH_M) {
             free(path);
             scn_at(c, SEC_AREA, sc->path_src == SIM_PATH_INLINE ? "point"
@@ -351,6 +458,14 @@ static int check_values(struct pctx *c)
                         "idleness.csv (limit %g GB, SIM_MAX_OUTPUT_BYTES): raise sample or "
                         "shorten the run", e.samples, gb(e.ram), gb(SIM_MAX_SAMPLE_BYTES),
                         gb(files), gb(SIM_MAX_OUTPUT_BYTES));
+    }
+    if (e.radio > SIM_MAX_RADIO_BYTES) {
+        scn_at(c, SEC_RADIO, "rcomm", 0, sc->uav[0].line);
+        c->key = NULL;
+        return scn_fail(c, "%d UAVs: the radio's deliveries at the start positions would "
+                        "take about %.3g GB of memory (limit %g GB, SIM_MAX_RADIO_BYTES): "
+                        "spread the UAVs out or fly fewer", sc->n_uav, gb(e.radio),
+                        gb(SIM_MAX_RADIO_BYTES));
     }
     return 0;
 }

@@ -26,6 +26,13 @@ int scn_check_events(struct pctx *c)
                 c->key = "id";
                 return scn_fail(c, "missing intruder id");
             }
+            const struct sim_rect *a = &sc->area;
+            if (!(e->x >= a->x0 && e->x <= a->x1 && e->y >= a->y0 && e->y <= a->y1)) {
+                c->key = "pos"; /* no UAV could ever see it */
+                return scn_fail(c, "(%g, %g) is outside the area [%g, %g] x [%g, %g]",
+                                (double)e->x, (double)e->y, (double)a->x0, (double)a->x1,
+                                (double)a->y0, (double)a->y1);
+            }
         } else {
             c->key = "uav";
             if (e->uav == 0)

@@ -94,6 +94,7 @@ static int set_obstacle(struct pctx *c, const struct scn_key *k, void *base, con
     if (!(r[2] > r[0] && r[3] > r[1]))
         return scn_fail(c, "need x0 < x1 and y0 < y1");
     sc->obst_h[sc->n_obst] = nn == 5 ? r[4] : INFINITY;
+    sc->obst_line[sc->n_obst] = c->line;
     sc->obst[sc->n_obst++] = (struct sim_rect){ r[0], r[1], r[2], r[3] };
     return 0;
 }
@@ -344,6 +345,7 @@ static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const
         return scn_fail(c, "%g outside [%g, %g]", s, k->lo, k->hi);
     sc->warmup_rule = SIM_WARMUP_SECONDS;
     sc->warmup = s;
+    sc->line_warmup = c->line;
     return 0;
 }
 

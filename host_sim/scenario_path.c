@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "radio.h"
 #include "vigil/err.h"
 #include "vigil/plan.h"
 #include "vigil/poly.h"
@@ -144,6 +145,57 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
     return rc;
 }
 
+/* Bytes of the radio's deliveries at the start positions: every frame of
+ * one tick (a beacon and an info frame per UAV at most) to every UAV within
+ * range, the range rounded up to a grid of cells of that size (a pair in
+ * neighbouring cells counts as in range), kept in every bucket of the
+ * radio's ring (radio.c: delay + reorder_max + 3), one struct
+ * radio_delivery each. An upper estimate of the first ticks:
+ * the UAVs spread out from there. */
+static double radio_estimate(const struct sim_scenario *sc, const struct vigil_path *path)
+{
+    enum { G = 256 }; /* cells per side, at most */
+    int n = sc->n_uav;
+    double per = 2.0 * (double)sizeof(struct radio_delivery) *
+                 (sc->radio.delay + sc->radio.reorder_max + 3);
+    if (n < 2)
+        return 0.0;
+    int *cnt = sc->mission == 2 ? NULL : calloc((size_t)G * G, sizeof *cnt);
+    if (!cnt) /* a grid search's UAVs start in one cell; or no memory: all */
+        return (double)n * (n - 1) * per;
+    double range = sc->radio.model ? fmax(sc->radio.rcomm, sc->radio.max_range)
+                                   : sc->radio.rcomm;
+    const struct sim_rect *a = &sc->area;
+    double cw = fmax(range, fmax(a->x1 - a->x0, a->y1 - a->y0) / G);
+    int gw = (int)fmin(G, floor((a->x1 - a->x0) / cw) + 1);
+    int gh = (int)fmin(G, floor((a->y1 - a->y0) / cw) + 1);
+    float L = vigil_path_length(path);
+    for (int i = 0; i < n; i++) {
+        const struct sim_uav *u = &sc->uav[i];
+        struct vigil_pt p = { u->x, u->y };
+        if (!u->has_xy && L > 0.0f)
+            p = vigil_path_at(path, u->s);
+        int gx = (int)fmin(gw - 1, fmax(0, floor((p.x - a->x0) / cw)));
+        int gy = (int)fmin(gh - 1, fmax(0, floor((p.y - a->y0) / cw)));
+        cnt[gy * G + gx]++;
+    }
+    double pairs = 0.0;
+    for (int gy = 0; gy < gh; gy++)
+        for (int gx = 0; gx < gw; gx++) {
+            int k = cnt[gy * G + gx];
+            if (!k)
+                continue;
+            int around = 0;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++)
+                    if (gx + dx >= 0 && gx + dx < gw && gy + dy >= 0 && gy + dy < gh)
+                        around += cnt[(gy + dy) * G + gx + dx];
+            pairs += (double)k * (around - 1);
+        }
+    free(cnt);
+    return pairs * per;
+}
+
 void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_path *path,
                            double duration, int with_log, struct sim_estimate *e)
 {
@@ -169,4 +221,5 @@ void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_pat
         double fps = 1000.0 / sc->beacon_ms + 1000.0 / sc->info_ms;
         e->log = e->samples * n * SIM_LOG_POSE_BYTES + dur * n * fps * SIM_LOG_FRAME_BYTES;
     }
+    e->radio = radio_estimate(sc, path);
 }

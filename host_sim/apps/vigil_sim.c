@@ -241,6 +241,33 @@ static int publish(const char *tmp, const char *dir, const char *parent, const c
     return 0;
 }
 
+/* --target: the image and the emulator exist, so that a missing one is an
+ * error here rather than every emulated UAV lost at t = 0. 0 or -1 with
+ * the message printed. */
+static int check_target(const struct qb_opts *t)
+{
+    FILE *f = fopen(t->image, "rb");
+    unsigned char m[4] = { 0 };
+    size_t got = f ? fread(m, 1, sizeof m, f) : 0;
+    int e = errno;
+    if (f)
+        fclose(f);
+    if (!f || got != sizeof m || memcmp(m, "\177ELF", 4) != 0) {
+        fprintf(stderr, "vigil-sim: --target: the flight image %s %s%s%s; build it with "
+                "`make sim-target` (or `make build/arm/uav.elf`), or name another with "
+                "--target-image ELF\n", t->image, f ? "is not an ELF file" : "cannot be read",
+                f ? "" : ": ", f ? "" : strerror(e));
+        return -1;
+    }
+    if (strchr(t->qemu, '/') ? access(t->qemu, X_OK) != 0 : !on_path(t->qemu)) {
+        fprintf(stderr, "vigil-sim: --target: the emulator %s is not %s "
+                "(tools/scripts/bootstrap.sh target installs qemu-system-arm; --qemu PATH "
+                "names another)\n", t->qemu, strchr(t->qemu, '/') ? "executable" : "on PATH");
+        return -1;
+    }
+    return 0;
+}
+
 /* Strict numbers: the whole argument, nothing else. */
 static int arg_u64(const char *s, uint64_t *out)
 {
@@ -421,6 +448,19 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: --target-fault and --target-icount need --target\n");
         return 1;
     }
+    /* responders cannot run on the target at all: the world says so first */
+    int responders = 0;
+    for (int i = 0; i < sc.n_uav; i++)
+        responders += sc.uav[i].respond;
+    if (tgt_spec && !responders && check_target(&tgt) != 0)
+        return 1;
+    /* --duration against the scenario's warm-up, as the parser checks the file's */
+    if (duration > 0 && sc.warmup_rule == SIM_WARMUP_SECONDS && !(sc.warmup < duration)) {
+        fprintf(stderr, "vigil-sim: --duration %g: not after [metrics] warmup (%g s) of %s: "
+                "the run would end before its measurement window starts\n", duration,
+                sc.warmup, file);
+        return 1;
+    }
     /* what this run (its duration, with or without the log) would write */
     static struct vigil_path path;
     float q;
@@ -440,6 +480,13 @@ int main(int argc, char **argv)
                 "raise [world] sample, shorten the run or pass --no-log\n",
                 file, est.ram / 1e9, SIM_MAX_SAMPLE_BYTES / 1e9, files / 1e9,
                 est.tracks / 1e9, est.idle / 1e9, est.log / 1e9, SIM_MAX_OUTPUT_BYTES / 1e9);
+        return 1;
+    }
+    if (est.radio > SIM_MAX_RADIO_BYTES) {
+        fprintf(stderr, "vigil-sim: %s: %d UAVs: the radio's deliveries at the start positions "
+                "would take about %.3g GB of memory (limit %g GB, SIM_MAX_RADIO_BYTES): spread "
+                "the UAVs out or fly fewer\n", file, sc.n_uav, est.radio / 1e9,
+                SIM_MAX_RADIO_BYTES / 1e9);
         return 1;
     }
     char dir[512], tmp[600];

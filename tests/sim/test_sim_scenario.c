@@ -8,6 +8,7 @@
 #include "vt.h"
 #include <dirent.h>
 #include <stdio.h>
+#include "radio.h"
 #include "scenario.h"
 #include "scenario_int.h"
 #include "sim_agent.h"
@@ -285,6 +286,19 @@ static void estimate_counts_samples_and_lines(void **state)
     sim_scenario_estimate(&sc, &path, 1e7, 1, &e); /* --duration 1e7 */
     assert_near(e.samples, 1e7, 0.5);
     assert_true(e.log > SIM_MAX_OUTPUT_BYTES);
+    /* the radio: at most every other UAV in range, 2 frames a tick, in
+     * every bucket of the ring */
+    double ring = sc.radio.delay + sc.radio.reorder_max + 3;
+    double all = 6.0 * 5.0 * 2.0 * (double)sizeof(struct radio_delivery) * ring;
+    assert_true(e.radio >= 0.0 && e.radio <= all);
+    /* the same team at one point: every pair is in range */
+    for (int i = 0; i < sc.n_uav; i++) {
+        sc.uav[i].has_xy = 1;
+        sc.uav[i].x = sc.area.x0 + 1.0f;
+        sc.uav[i].y = sc.area.y0 + 1.0f;
+    }
+    sim_scenario_estimate(&sc, &path, 0.0, 0, &e);
+    assert_near(e.radio, all, 0.5);
 }
 
 
