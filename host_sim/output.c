@@ -101,10 +101,12 @@ static void grid_summary(const struct world *c, FILE *f, FILE *r)
         fprintf(f, ", at %.1f s", done);
     fprintf(f, "\n");
     fprintf(r, "grid_lmax = %.0f\ngrid_lsum = %.0f\ngrid_lstd = %.4f\ngrid_tmax = %.0f\n"
-               "grid_tsum = %.0f\ngrid_tstd = %.4f\ngrid_cover = %.1f\ngrid_done = %.1f\n"
-               "grid_free = %d\ngrid_all_done = %d\n",
-            lmax, lsum, lstd, tmax, tsum, tstd, c->t_cover, all_done ? done : -1.0,
-            c->area.nfree, all_done);
+               "grid_tsum = %.0f\ngrid_tstd = %.4f\n", lmax, lsum, lstd, tmax, tsum, tstd);
+    if (c->t_cover >= 0) /* not covered, not all done: the keys are left out */
+        fprintf(r, "grid_cover = %.1f\n", c->t_cover);
+    if (all_done)
+        fprintf(r, "grid_done = %.1f\n", done);
+    fprintf(r, "grid_free = %d\ngrid_all_done = %d\n", c->area.nfree, all_done);
 }
 
 /* patrolling_sim's metric set over the path nodes (metrics.h), one line
@@ -118,24 +120,37 @@ static void node_summary(const struct world *w, const char *who, const char *pre
         return;
     node_idle_stats(&w->nodes, &st, ws);
     free(ws);
-    fprintf(f, "  %-16s global over %llu intervals: min %.1f s, avg %.1f s, std %.1f s, "
-               "max %.1f s\n", who, (unsigned long long)st.intervals, st.gmin, st.gavg,
-            st.gstd, st.gmax);
-    fprintf(f, "  %-16s per node: worst avg %.1f s (node %d), avg %.1f s, median %.1f s, "
-               "std %.1f s; avg std %.1f s; %d of %d nodes without an interval\n", "",
-            st.worst_avg, st.worst_node, st.avg_avg, st.median_avg, st.std_avg, st.avg_std,
-            st.nodes_no_interval, st.nodes);
+    /* statistics of no interval do not exist: said in words, and their
+     * keys left out of results.txt (docs/outputs.md) */
+    if (st.intervals)
+        fprintf(f, "  %-16s global over %llu intervals: min %.1f s, avg %.1f s, std %.1f s, "
+                   "max %.1f s\n", who, (unsigned long long)st.intervals, st.gmin, st.gavg,
+                st.gstd, st.gmax);
+    else
+        fprintf(f, "  %-16s global: no interval (no node was visited twice)\n", who);
+    if (st.worst_node >= 0)
+        fprintf(f, "  %-16s per node: worst avg %.1f s (node %d), avg %.1f s, median %.1f s, "
+                   "std %.1f s; avg std %.1f s; %d of %d nodes without an interval\n", "",
+                st.worst_avg, st.worst_node, st.avg_avg, st.median_avg, st.std_avg, st.avg_std,
+                st.nodes_no_interval, st.nodes);
+    else
+        fprintf(f, "  %-16s per node: no interval (%d of %d nodes without one)\n", "",
+                st.nodes_no_interval, st.nodes);
     fprintf(f, "  %-16s visits %llu, complete patrol cycles %u, interferences %llu\n", "",
             (unsigned long long)st.visits, st.cycles, (unsigned long long)w->itf.count);
-    fprintf(r, "%snode_count = %d\n%snode_no_interval = %d\n%snode_intervals = %llu\n"
-               "%snode_gmin = %.3f\n%snode_gavg = %.3f\n%snode_gstd = %.3f\n%snode_gmax = %.3f\n"
-               "%snode_worst_avg = %.3f\n%snode_worst = %d\n%snode_avg_avg = %.3f\n"
-               "%snode_median_avg = %.3f\n%snode_std_avg = %.3f\n%snode_avg_std = %.3f\n"
-               "%snode_visits = %llu\n%snode_cycles = %u\n%sinterferences = %llu\n",
-            pre, st.nodes, pre, st.nodes_no_interval, pre, (unsigned long long)st.intervals,
-            pre, st.gmin, pre, st.gavg, pre, st.gstd, pre, st.gmax, pre, st.worst_avg, pre,
-            st.worst_node, pre, st.avg_avg, pre, st.median_avg, pre, st.std_avg, pre,
-            st.avg_std, pre, (unsigned long long)st.visits, pre, st.cycles, pre,
+    fprintf(r, "%snode_count = %d\n%snode_no_interval = %d\n%snode_intervals = %llu\n",
+            pre, st.nodes, pre, st.nodes_no_interval, pre, (unsigned long long)st.intervals);
+    if (st.intervals)
+        fprintf(r, "%snode_gmin = %.3f\n%snode_gavg = %.3f\n%snode_gstd = %.3f\n"
+                   "%snode_gmax = %.3f\n", pre, st.gmin, pre, st.gavg, pre, st.gstd, pre,
+                st.gmax);
+    if (st.worst_node >= 0)
+        fprintf(r, "%snode_worst_avg = %.3f\n%snode_worst = %d\n%snode_avg_avg = %.3f\n"
+                   "%snode_median_avg = %.3f\n%snode_std_avg = %.3f\n%snode_avg_std = %.3f\n",
+                pre, st.worst_avg, pre, st.worst_node, pre, st.avg_avg, pre, st.median_avg,
+                pre, st.std_avg, pre, st.avg_std);
+    fprintf(r, "%snode_visits = %llu\n%snode_cycles = %u\n%sinterferences = %llu\n",
+            pre, (unsigned long long)st.visits, pre, st.cycles, pre,
             (unsigned long long)w->itf.count);
 }
 
@@ -144,21 +159,33 @@ static void node_summary(const struct world *w, const char *who, const char *pre
 static void cell_summary(const struct area_window *a, const char *who,
                          const char *pre, FILE *f, FILE *r)
 {
-    fprintf(f, "  %-16s idleness: average %.1f s (std over cells %.1f s), worst %.1f s "
-               "(std over cells %.1f s); %d of %d cells without a sample\n", who, a->idle_avg,
-            a->idle_avg_std, a->idle_max, a->idle_max_std, a->cells_no_sample, a->cells);
-    fprintf(f, "  %-16s between visits: %llu intervals, average %.1f s, std %.1f s, max %.1f s "
-               "(std over cells of their average %.1f s); %d cells without an interval\n", "",
-            (unsigned long long)a->intervals, a->iv_avg, a->iv_std, a->iv_max, a->iv_cell_std,
-            a->cells_no_interval);
-    fprintf(r, "%sidle_avg = %.3f\n%sidle_avg_std = %.3f\n%sidle_max = %.3f\n"
-               "%sidle_max_std = %.3f\n%sidle_cells = %d\n%sidle_no_sample = %d\n"
-               "%siv_count = %llu\n%siv_avg = %.3f\n%siv_std = %.3f\n%siv_max = %.3f\n"
-               "%siv_cell_std = %.3f\n%siv_no_interval = %d\n",
-            pre, a->idle_avg, pre, a->idle_avg_std, pre, a->idle_max, pre, a->idle_max_std, pre,
-            a->cells, pre, a->cells_no_sample, pre, (unsigned long long)a->intervals, pre,
-            a->iv_avg, pre, a->iv_std, pre, a->iv_max, pre, a->iv_cell_std, pre,
-            a->cells_no_interval);
+    /* no cell with a sample, no interval: said in words, keys left out */
+    int sampled = a->cells_no_sample < a->cells;
+    if (sampled)
+        fprintf(f, "  %-16s idleness: average %.1f s (std over cells %.1f s), worst %.1f s "
+                   "(std over cells %.1f s); %d of %d cells without a sample\n", who,
+                a->idle_avg, a->idle_avg_std, a->idle_max, a->idle_max_std,
+                a->cells_no_sample, a->cells);
+    else
+        fprintf(f, "  %-16s idleness: no sample (%d cells)\n", who, a->cells);
+    if (a->intervals)
+        fprintf(f, "  %-16s between visits: %llu intervals, average %.1f s, std %.1f s, max "
+                   "%.1f s (std over cells of their average %.1f s); %d cells without an "
+                   "interval\n", "", (unsigned long long)a->intervals, a->iv_avg, a->iv_std,
+                a->iv_max, a->iv_cell_std, a->cells_no_interval);
+    else
+        fprintf(f, "  %-16s between visits: no interval (%d cells without one)\n", "",
+                a->cells_no_interval);
+    if (sampled)
+        fprintf(r, "%sidle_avg = %.3f\n%sidle_avg_std = %.3f\n%sidle_max = %.3f\n"
+                   "%sidle_max_std = %.3f\n", pre, a->idle_avg, pre, a->idle_avg_std, pre,
+                a->idle_max, pre, a->idle_max_std);
+    fprintf(r, "%sidle_cells = %d\n%sidle_no_sample = %d\n%siv_count = %llu\n", pre, a->cells,
+            pre, a->cells_no_sample, pre, (unsigned long long)a->intervals);
+    if (a->intervals)
+        fprintf(r, "%siv_avg = %.3f\n%siv_std = %.3f\n%siv_max = %.3f\n%siv_cell_std = %.3f\n",
+                pre, a->iv_avg, pre, a->iv_std, pre, a->iv_max, pre, a->iv_cell_std);
+    fprintf(r, "%siv_no_interval = %d\n", pre, a->cells_no_interval);
 }
 
 static void summary(const struct world *c, const struct world *nc, FILE *f,
@@ -166,7 +193,8 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
 {
     const struct sim_scenario *sc = c->sc;
     double dur = (double)c->nticks * sc->tick_ms / 1000.0;
-    fprintf(f, "Vigil swarm run: %s (%s), seed %llu, %.0f s of simulated time, "
+    /* %g keeps a run under a second (or of a fraction of one) its length */
+    fprintf(f, "Vigil swarm run: %s (%s), seed %llu, %.10g s of simulated time, "
                "tick %d ms\n", sc->name, sc->file, (unsigned long long)sc->seed, dur,
             sc->tick_ms);
     if (c->grid)
@@ -179,7 +207,9 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         grid_summary(c, f, r);
     fprintf(r, "L = %.3f\nc = %.4f\nn_uav = %d\n", (double)c->L, (double)c->c, c->n);
     double w0 = world_warmup(c);
-    fprintf(r, "warmup = %.1f\nconverge_eps = %.6f\n", w0, (double)sc->converge_eps);
+    if (w0 >= 0) /* first_visit: no single start, the key is left out */
+        fprintf(r, "warmup = %.1f\n", w0);
+    fprintf(r, "converge_eps = %.6f\n", (double)sc->converge_eps);
     struct area_window cw, nw;
     world_idle_window(c, &cw);
     double pk = cw.peak, avg = cw.avg_max, mavg = cw.avg_mean;
@@ -187,23 +217,38 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         fprintf(f, "\nArea idleness h(r,t) over the free cells, t >= %.0f s:\n", w0);
     else
         fprintf(f, "\nArea idleness h(r,t) over the free cells, each from its first visit:\n");
-    fprintf(f, "  cooperative:      max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
-            pk, avg, mavg);
-    fprintf(r, "coop_hmax_peak = %.3f\ncoop_hmax_avg = %.3f\ncoop_hmean_avg = %.3f\n",
-            pk, avg, mavg);
+    /* a window without a sample (the run ends before it opens, or no cell
+     * was reached) has no idleness: said in words, its keys left out */
+    if (cw.samples) {
+        fprintf(f, "  cooperative:      max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
+                pk, avg, mavg);
+        fprintf(r, "coop_hmax_peak = %.3f\ncoop_hmax_avg = %.3f\ncoop_hmean_avg = %.3f\n",
+                pk, avg, mavg);
+    } else {
+        fprintf(f, "  cooperative:      no sample in the window (the run is %.10g s)\n", dur);
+    }
     if (nc) {
         world_idle_window(nc, &nw);
         double npk = nw.peak, navg = nw.avg_max, nmavg = nw.avg_mean;
-        fprintf(f, "  non-cooperative:  max %.1f s, time-average of max %.1f s, of mean %.1f s\n",
-                npk, navg, nmavg);
-        fprintf(f, "  ratio cooperative / non-cooperative: max %.2f, average max %.2f, "
-                   "average mean %.2f (%s)\n",
-                npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0,
-                nmavg > 0 ? mavg / nmavg : 0,
-                pk < npk ? "cooperative is better" : "cooperative is NOT better");
-        fprintf(r, "nc_hmax_peak = %.3f\nnc_hmax_avg = %.3f\nnc_hmean_avg = %.3f\n"
-                   "ratio_hmax_peak = %.4f\nratio_hmax_avg = %.4f\n",
-                npk, navg, nmavg, npk > 0 ? pk / npk : 0, navg > 0 ? avg / navg : 0);
+        if (nw.samples) {
+            fprintf(f, "  non-cooperative:  max %.1f s, time-average of max %.1f s, of mean "
+                       "%.1f s\n", npk, navg, nmavg);
+            fprintf(r, "nc_hmax_peak = %.3f\nnc_hmax_avg = %.3f\nnc_hmean_avg = %.3f\n",
+                    npk, navg, nmavg);
+        } else {
+            fprintf(f, "  non-cooperative:  no sample in the window\n");
+        }
+        if (cw.samples && nw.samples && npk > 0 && navg > 0 && nmavg > 0)
+            fprintf(f, "  ratio cooperative / non-cooperative: max %.2f, average max %.2f, "
+                       "average mean %.2f (%s)\n", pk / npk, avg / navg, mavg / nmavg,
+                    pk < npk ? "cooperative is better" : "cooperative is NOT better");
+        else
+            fprintf(f, "  ratio cooperative / non-cooperative: none (no idleness to compare)\n");
+        /* a ratio over 0 or over no sample does not exist: left out */
+        if (cw.samples && nw.samples && npk > 0)
+            fprintf(r, "ratio_hmax_peak = %.4f\n", pk / npk);
+        if (cw.samples && nw.samples && navg > 0)
+            fprintf(r, "ratio_hmax_avg = %.4f\n", avg / navg);
     }
     fprintf(f, "  per cell (average and worst of its h(r,t); intervals between its visits):\n");
     cell_summary(&cw, "cooperative:", "coop_", f, r);
@@ -211,10 +256,14 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         cell_summary(&nw, "non-cooperative:", "nc_", f, r);
     if (c->n_smp > 0 && !c->grid) {
         const struct sample *last = &c->smp[c->n_smp - 1];
-        fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) 2L/sum v = %.1f s, "
-                   "eq. (9) L/sum v = %.1f s (%d live UAVs, sum v = %.2f m/s)\n",
-                last->phmax, 2.0 * c->L / last->sumv, c->L / last->sumv, last->nlive,
-                last->sumv);
+        if (last->sumv > 0)
+            fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) 2L/sum v = %.1f s, "
+                       "eq. (9) L/sum v = %.1f s (%d live UAVs, sum v = %.2f m/s)\n",
+                    last->phmax, 2.0 * c->L / last->sumv, c->L / last->sumv, last->nlive,
+                    last->sumv);
+        else /* eq. (15) and (9) need a moving team */
+            fprintf(f, "\nPath idleness, end of run: max %.1f s; eq. (15) and (9): no bound, "
+                       "no live UAV moves (%d live UAVs)\n", last->phmax, last->nlive);
         fprintf(f, "Segment error at the end: %.4f, partition error %.4f\n", last->seg,
                 last->part);
         fprintf(r, "path_hmax_end = %.3f\nseg_err_end = %.6f\npart_err_end = %.6f\n"
@@ -245,8 +294,14 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
             if (c->smp[k].t >= half && c->smp[k].phmax > late)
                 late = c->smp[k].phmax;
         const struct sample *last = &c->smp[c->n_smp - 1];
-        fprintf(r, "path_hmax_conv = %.3f\npath_hmax_late = %.3f\npath_eq15_end = %.3f\n", ph,
-                late, last->sumv > 0 ? 2.0 * c->L / last->sumv : -1.0);
+        /* a value that does not exist (never converged, no sample in the
+         * second half, no live UAV) is left out */
+        if (ph >= 0)
+            fprintf(r, "path_hmax_conv = %.3f\n", ph);
+        if (late >= 0)
+            fprintf(r, "path_hmax_late = %.3f\n", late);
+        if (last->sumv > 0)
+            fprintf(r, "path_eq15_end = %.3f\n", 2.0 * c->L / last->sumv);
     }
     if (!c->grid && c->nodes.n > 1) {
         fprintf(f, "\nNode idleness (patrolling_sim metric set: %d nodes every %.2f m of the "
@@ -275,8 +330,9 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
         else
             fprintf(f, "  t = %6.0f s  %s%s: NOT converged\n", ds->t, kind_name(ds->kind),
                     who);
-        fprintf(r, "conv_%d_kind = %d\nconv_%d_t = %.1f\nconv_%d = %.1f\n", d, ds->kind, d,
-                ds->t, d, ds->conv);
+        fprintf(r, "conv_%d_kind = %d\nconv_%d_t = %.1f\n", d, ds->kind, d, ds->t);
+        if (ds->conv >= 0) /* not converged: no time, the key is left out */
+            fprintf(r, "conv_%d = %.1f\n", d, ds->conv);
     }
     fprintf(r, "n_conv = %d\n", c->n_dist);
     world_report(c, f, r);
@@ -306,8 +362,11 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                     in->id, (double)in->x, (double)in->y, in->t_appear, in->t_detect, in->by,
                     in->n_live_at_all, in->t_all, in->t_all - in->t_detect, in->bound);
         }
-        fprintf(r, "intruder_%d_detect = %.1f\nintruder_%d_all = %.1f\nintruder_%d_bound = %.1f\n",
-                in->id, in->t_detect, in->id, in->t_all, in->id, in->bound);
+        if (in->t_detect >= 0)
+            fprintf(r, "intruder_%d_detect = %.1f\n", in->id, in->t_detect);
+        if (in->t_all >= 0)
+            fprintf(r, "intruder_%d_all = %.1f\n", in->id, in->t_all);
+        fprintf(r, "intruder_%d_bound = %.1f\n", in->id, in->bound);
         if (nc) {
             const struct intruder *ni = &nc->in[k];
             int known = 0, live = 0;
@@ -316,8 +375,12 @@ static void summary(const struct world *c, const struct world *nc, FILE *f,
                     live++;
                     known += nc->u[i].t_know[k] >= 0;
                 }
-            fprintf(f, "    non-cooperative: first detected at %.1f s; %d of %d live UAVs "
-                       "ever knew it\n", ni->t_detect, known, live);
+            if (ni->t_detect >= 0)
+                fprintf(f, "    non-cooperative: first detected at %.1f s; %d of %d live UAVs "
+                           "ever knew it\n", ni->t_detect, known, live);
+            else
+                fprintf(f, "    non-cooperative: never detected; %d of %d live UAVs ever "
+                           "knew it\n", known, live);
         }
     }
     const struct radio_stats *rs = &c->radio.st;

@@ -228,6 +228,14 @@ static double idle_peak(const struct resp_run *w, double t0, double t1)
     return pk;
 }
 
+/* "respond_ID_NAME = T" in results.txt when the time T exists (T >= 0);
+ * a time that does not exist (never detected, claimed, ...) is left out. */
+static void kv_time(FILE *r, int id, const char *name, double t)
+{
+    if (t >= 0)
+        fprintf(r, "respond_%d_%s = %.1f\n", id, name, t);
+}
+
 static void tfmt(char *b, size_t n, double t)
 {
     if (t < 0)
@@ -272,24 +280,29 @@ void respond_report(const struct resp_run *c, const struct resp_run *nc,
             tfmt(s, sizeof s, ne->t_resolve);
             tfmt(tt, sizeof tt, ne->t_resolve >= 0 ? ne->t_resolve - nc->in[k].t_appear : -1);
             snprintf(nb, sizeof nb, "%s, %s, %s", d, s, tt);
-            fprintf(r, "respond_%d_nc_detect = %.1f\nrespond_%d_nc_resolve = %.1f\n"
-                       "respond_%d_nc_total = %.1f\n", in->id, nc->in[k].t_detect, in->id,
-                    ne->t_resolve, in->id,
+            kv_time(r, in->id, "nc_detect", nc->in[k].t_detect);
+            kv_time(r, in->id, "nc_resolve", ne->t_resolve);
+            kv_time(r, in->id, "nc_total",
                     ne->t_resolve >= 0 ? ne->t_resolve - nc->in[k].t_appear : -1.0);
         }
         fprintf(f, "  %-3d %8s %8s %9s %12s %12s %12s %8s | %s\n", in->id, a[0], a[1], a[2], cl,
                 ar, rs, a[3], nb);
         open += e->t_resolve < 0;
         not_once += e->n_resolutions != 1;
-        fprintf(r, "respond_%d_appear = %.1f\nrespond_%d_detect = %.1f\n"
-                   "respond_%d_resp_know = %.1f\nrespond_%d_claim = %.1f\nrespond_%d_claim_by = %d\n"
-                   "respond_%d_arrive = %.1f\nrespond_%d_resolve = %.1f\n"
-                   "respond_%d_resolve_by = %d\nrespond_%d_resolutions = %d\n"
-                   "respond_%d_claims = %d\nrespond_%d_yields = %d\nrespond_%d_total = %.1f\n",
-                in->id, in->t_appear, in->id, in->t_detect, in->id, e->t_resp_know, in->id,
-                e->t_claim, in->id, e->claim_by, in->id, e->t_arrive, in->id, e->t_resolve,
-                in->id, e->resolve_by, in->id, e->n_resolutions, in->id, e->n_claims, in->id,
-                e->n_yields, in->id, e->t_resolve >= 0 ? e->t_resolve - in->t_appear : -1.0);
+        kv_time(r, in->id, "appear", in->t_appear);
+        kv_time(r, in->id, "detect", in->t_detect);
+        kv_time(r, in->id, "resp_know", e->t_resp_know);
+        kv_time(r, in->id, "claim", e->t_claim);
+        if (e->t_claim >= 0)
+            fprintf(r, "respond_%d_claim_by = %d\n", in->id, e->claim_by);
+        kv_time(r, in->id, "arrive", e->t_arrive);
+        kv_time(r, in->id, "resolve", e->t_resolve);
+        if (e->t_resolve >= 0)
+            fprintf(r, "respond_%d_resolve_by = %d\n", in->id, e->resolve_by);
+        fprintf(r, "respond_%d_resolutions = %d\nrespond_%d_claims = %d\n"
+                   "respond_%d_yields = %d\n", in->id, e->n_resolutions, in->id, e->n_claims,
+                in->id, e->n_yields);
+        kv_time(r, in->id, "total", e->t_resolve >= 0 ? e->t_resolve - in->t_appear : -1.0);
     }
     for (int k = 0; k < c->n_in; k++) {
         const struct resp_intruder *in = &c->in[k];
@@ -299,9 +312,9 @@ void respond_report(const struct resp_run *c, const struct resp_run *nc,
                        "(eq. 18 bound N L / sum v = %.1f s); %d resolution(s), %d claim(s), "
                        "%d abandoned\n", in->id, e->t_resp_know - in->t_detect, in->bound,
                     e->n_resolutions, e->n_claims, e->n_yields);
-        fprintf(r, "respond_%d_know_delay = %.1f\nrespond_%d_bound = %.1f\n", in->id,
-                in->t_detect >= 0 && e->t_resp_know >= 0 ? e->t_resp_know - in->t_detect : -1.0,
-                in->id, in->bound);
+        kv_time(r, in->id, "know_delay",
+                in->t_detect >= 0 && e->t_resp_know >= 0 ? e->t_resp_know - in->t_detect : -1.0);
+        fprintf(r, "respond_%d_bound = %.1f\n", in->id, in->bound);
     }
     fprintf(f, "  every event resolved exactly once: %s; open at the end: %d\n",
             not_once ? "NO" : "yes", open);
@@ -316,8 +329,9 @@ void respond_report(const struct resp_run *c, const struct resp_run *nc,
             fprintf(f, "    against %.0f s in the same run (scenario, seed) without responders: "
                        "ratio %.2f\n", tw, tw > 0 ? pk / tw : 0.0);
         fprintf(r, "respond_window_from = %.1f\nrespond_window_to = %.1f\n"
-                   "respond_idle_max = %.1f\nrespond_idle_max_twin = %.1f\n",
-                R->t_first_leave, t1, pk, tw);
+                   "respond_idle_max = %.1f\n", R->t_first_leave, t1, pk);
+        if (twin) /* no twin run: no value, the key is left out */
+            fprintf(r, "respond_idle_max_twin = %.1f\n", tw);
         /* convergence after the last rejoin: its disturbance (a join) */
         for (int d = 0; d < c->n_dist; d++) {
             const struct disturbance *ds = &c->dist[d];
@@ -329,7 +343,9 @@ void respond_report(const struct resp_run *c, const struct resp_run *nc,
             else
                 fprintf(f, "  after UAV %d rejoined at %.1f s the patrol did NOT converge before "
                            "the next disturbance or the end\n", ds->uav, ds->t);
-            fprintf(r, "respond_rejoin_t = %.1f\nrespond_rejoin_conv = %.1f\n", ds->t, ds->conv);
+            fprintf(r, "respond_rejoin_t = %.1f\n", ds->t);
+            if (ds->conv >= 0)
+                fprintf(r, "respond_rejoin_conv = %.1f\n", ds->conv);
         }
     }
 }
