@@ -116,6 +116,13 @@ for mode in exchange fallback; do
     "$mode: $kills kills, each left a whole run ($lost lost, $aside only as .old-, put back)"
 done
 
+# ENOSYS (a kernel without renameat2) takes the same fallback
+sim 300
+sim 400 -e inject=renameat2:error=ENOSYS
+[ "$st" -eq 0 ] && [ "$(whole "$OUT/urban6")" = B ] && [ -z "$(leftovers)" ] &&
+  ok "renameat2 refused with ENOSYS: published through the fallback" ||
+  bad "renameat2 refused with ENOSYS: exit $st, $(whole "$OUT/urban6"), left: $(leftovers)"
+
 # a killed run's directory is removed by the next start, a live one's is not
 rm -rf "$OUT"
 sim 300
