@@ -30,8 +30,9 @@ void world_report(const struct world *w, FILE *f, FILE *r)
             else
                 fprintf(f, "  UAV %d lost at t = %.1f s: the team did NOT converge after\n",
                         ds->uav, ds->t);
-            fprintf(r, "lost_%d_t = %.1f\nlost_%d_conv = %.1f\n", ds->uav, ds->t, ds->uav,
-                    ds->conv);
+            fprintf(r, "lost_%d_t = %.1f\n", ds->uav, ds->t);
+            if (ds->conv >= 0) /* did not converge: no time, the key is left out */
+                fprintf(r, "lost_%d_conv = %.1f\n", ds->uav, ds->conv);
         }
         for (int i = 0; i < w->n; i++)
             if (w->u[i].boot > 0)
