@@ -325,9 +325,12 @@ void respond_report(const struct resp_run *c, const struct resp_run *nc,
         double tw = twin ? idle_peak(twin, R->t_first_leave, t1) : -1.0;
         fprintf(f, "  patrol cost: max area idleness from the first leave (%.1f s) to the last "
                    "rejoin (%.1f s): %.0f s\n", R->t_first_leave, t1, pk);
-        if (twin)
+        if (twin && tw > 0)
             fprintf(f, "    against %.0f s in the same run (scenario, seed) without responders: "
-                       "ratio %.2f\n", tw, tw > 0 ? pk / tw : 0.0);
+                       "ratio %.2f\n", tw, pk / tw);
+        else if (twin) /* a ratio over 0 does not exist */
+            fprintf(f, "    against %.0f s in the same run (scenario, seed) without responders: "
+                       "no ratio\n", tw);
         fprintf(r, "respond_window_from = %.1f\nrespond_window_to = %.1f\n"
                    "respond_idle_max = %.1f\n", R->t_first_leave, t1, pk);
         if (twin) /* no twin run: no value, the key is left out */

@@ -41,6 +41,16 @@ for k in intruder_1_bound node_count node_intervals coop_idle_no_sample conv_0_t
 done
 check "$(value node_intervals "$r") == 0" "node_intervals = 0 is a count, written"
 
+# responders, none of whose events happens in 0.5 s
+"$SIM" host_sim/scenarios/urban6-respond.ini --out "$OUT" --duration 0.5 --quiet $FAST \
+  2> "$TMP/err" || bad "urban6-respond, 0.5 s: failed: $(head -c 200 "$TMP/err")"
+rr=$OUT/urban6-respond/results.txt
+[ -s "$rr" ] && [ -z "$(sentinels "$rr")" ] && ok "urban6-respond, 0.5 s: no sentinel value" ||
+  bad "urban6-respond, 0.5 s: sentinels: $(sentinels "$rr" | head -5 | tr '\n' ' ')"
+grep -q '^respond_1_bound = ' "$rr" && ! grep -q '^respond_1_resolve' "$rr" &&
+  ok "urban6-respond, 0.5 s: respond_1_resolve left out, respond_1_bound written" ||
+  bad "urban6-respond, 0.5 s: respond_1 keys wrong"
+
 # the same run long enough: the values exist and are written
 "$SIM" host_sim/scenarios/urban6.ini --out "$OUT" --duration 3000 --quiet $FAST 2> "$TMP/err" ||
   bad "a 3000 s run failed: $(head -c 200 "$TMP/err")"
