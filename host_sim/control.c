@@ -113,7 +113,7 @@ void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce)
     memset(n, 0, sizeof *n);
     n->cfg_hash = cfg_hash;
     n->nonce = nonce;
-    n->run_tick = n->last_tick = -1;
+    n->run_tick = n->last_tick = n->pending = -1;
 }
 
 int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
@@ -131,7 +131,9 @@ int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t ti
         return -1 - (quit ? CTL_QUIT : CTL_HASH);
     if (quit)
         return CTL_EXIT;
-    if (tick < 0 || tick <= n->run_tick - 1 || (active && tick <= n->last_tick))
+    if (active && n->pending >= 0 && tick <= n->pending)
+        return -1 - (tick == n->pending ? CTL_DUPLICATE : CTL_STALE);
+    if (tick < 0 || tick < n->run_tick || (active && tick <= n->last_tick))
         return -1 - CTL_STALE;
     if (!active) {
         if (tick > n->run_tick)
@@ -146,6 +148,7 @@ int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t ti
         return -1 - CTL_UNADMITTED;
     if (tick > n->run_tick)
         n->run_tick = tick;
+    n->pending = tick;
     return CTL_STEP;
 }
 
@@ -154,6 +157,7 @@ void ctl_node_stepped(struct ctl_node *n, int32_t tick, int32_t boot)
     n->last_tick = tick;
     n->boot = boot;
     n->stepped = 1;
+    n->pending = -1;
 }
 
 int ctl_node_frame(const struct ctl_node *n, int64_t run, int32_t tick)

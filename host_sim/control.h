@@ -17,6 +17,10 @@
 /* Frames a node keeps: stamped for one of the next CTL_RX_WINDOW ticks
  * after the last clock of its run. */
 #define CTL_RX_WINDOW 2
+/* Frames one UAV may send in one tick (4 inline in its DONE, the rest on
+ * VIGIL_TX at indices 4..CTL_MAX_TX - 1); a node that would send more stops
+ * with an error. */
+#define CTL_MAX_TX 64
 
 /* Why a message was refused. */
 enum ctl_kind {
@@ -78,6 +82,7 @@ struct ctl_node {
     int64_t run;        /* the run it was admitted to; 0 not yet */
     int32_t run_tick;   /* latest clock tick of its run; -1 none */
     int32_t last_tick;  /* last tick it was stepped; -1 none */
+    int32_t pending;    /* tick of the clock taken, not yet stepped; -1 none */
     int32_t boot;       /* boot count of its last step */
     int stepped;
 };
@@ -91,8 +96,9 @@ enum ctl_clock_action { CTL_STEP = 1, CTL_IDLE = 2, CTL_EXIT = 3 };
  * admitted for its slot, the quit flag. Returns CTL_STEP (step the agent
  * now), CTL_IDLE (a clock of its run, nothing to do), CTL_EXIT (the run's
  * world ended the run), or -1 - kind: refused. State changes only on
- * CTL_STEP, CTL_IDLE and CTL_EXIT. The step itself is recorded by
- * ctl_node_stepped(). */
+ * CTL_STEP, CTL_IDLE and CTL_EXIT. A clock taken (CTL_STEP) is pending
+ * until ctl_node_stepped() records the step; that clock again, or an older
+ * one, is refused meanwhile. */
 int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
                    int active, int32_t boot, int64_t admitted_nonce, int quit);
 void ctl_node_stepped(struct ctl_node *n, int32_t tick, int32_t boot);

@@ -74,6 +74,8 @@ void world_stop_nodes(struct world *w);
 /* Distributed: control.txt, the control channel's refusals by kind, for
  * the run and per UAV (world_lcm.c). Returns 0, or -1 on a write error. */
 int world_control_report(const struct world *w, FILE *f);
+/* Distributed: messages to the world refused, every kind and UAV. */
+uint64_t world_control_refused(const struct world *w);
 /* Checked close of what the run wrote as it went (tracks*.csv,
  * idleness*.csv, the event log, respond_track*.csv, target.txt; see
  * outfile.h); call it before reporting success. Returns 0, or -1 with

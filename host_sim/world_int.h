@@ -152,7 +152,6 @@ struct world {
     uint64_t frames_out;     /* frames the agents produced */
     uint64_t log_events;
     uint64_t ev_not_applied; /* events whose UAV was lost (distributed) */
-    uint64_t node_refused;   /* distributed: node messages refused (world_lcm.c) */
     struct ctl_counts refused; /* distributed: refused messages by kind, no slot named */
     int64_t run_id;          /* distributed: drawn at start, in every message */
     struct ctl_key ckey;     /* distributed: --control-key */

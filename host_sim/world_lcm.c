@@ -54,7 +54,6 @@ static void stage_tx(struct world *w, int slot, const uint8_t *data, int len)
 /* A refused message: counted against the UAV it names, or the run's. */
 static void refuse(struct world *w, int slot, int kind)
 {
-    w->node_refused++;
     ctl_count(slot >= 0 ? &w->u[slot].ref : &w->refused, kind);
 }
 
@@ -92,7 +91,7 @@ static void on_tx(const lcm_recv_buf_t *rb, const char *chan, const vigil_netfra
     }
     /* the 5th frame of the tick and later (the first 4 ride in the DONE),
      * each index once, no more than the DONE says when it is in */
-    if (m->len < 0 || m->len > RADIO_FRAME_MAX || m->dst < 4 || m->dst >= 64 ||
+    if (m->len < 0 || m->len > RADIO_FRAME_MAX || m->dst < 4 || m->dst >= CTL_MAX_TX ||
         (u->got_done && m->dst >= u->want_tx)) {
         refuse(w, slot, CTL_MALFORMED);
         return;
@@ -149,7 +148,7 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, const vigil_done
         kind = CTL_BOOT;
     else if (u->got_done)
         kind = CTL_DUPLICATE;
-    else if (m->nin < 0 || m->nin > 4 || m->ntx < m->nin || m->ntx > 64)
+    else if (m->nin < 0 || m->nin > 4 || m->ntx < m->nin || m->ntx > CTL_MAX_TX)
         kind = CTL_MALFORMED;
     for (int k = 0; kind < 0 && k < m->nin; k++)
         if (m->inlen[k] < 0 || m->inlen[k] > RADIO_FRAME_MAX)
@@ -559,14 +558,19 @@ void world_stop_nodes(struct world *w)
 /* control.txt: what the control channel refused, by kind, for the run and
  * for each UAV (the world's refusals of messages naming it, and its node's
  * own). A file about the run itself: the modes do not compare it. */
-int world_control_report(const struct world *w, FILE *f)
+uint64_t world_control_refused(const struct world *w)
 {
     uint64_t total = ctl_total(&w->refused);
-    fprintf(f, "# control channel of the distributed run (host_sim/control.h)\n"
-               "key = %s\nrefused_total = ", w->ckey.on ? "on" : "off");
     for (int i = 0; i < w->n; i++)
         total += ctl_total(&w->u[i].ref);
-    fprintf(f, "%llu\nrefused_unnamed = ", (unsigned long long)total);
+    return total;
+}
+
+int world_control_report(const struct world *w, FILE *f)
+{
+    fprintf(f, "# control channel of the distributed run (host_sim/control.h)\n"
+               "key = %s\nrefused_total = %llu\nrefused_unnamed = ", w->ckey.on ? "on" : "off",
+            (unsigned long long)world_control_refused(w));
     ctl_print(f, &w->refused);
     fprintf(f, "\n");
     for (int i = 0; i < w->n; i++) {

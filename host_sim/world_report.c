@@ -41,7 +41,7 @@ void world_report(const struct world *w, FILE *f, FILE *r)
         if (w->o.remote)
             fprintf(f, "  control channel (%s): %llu message(s) to the world refused; by kind, "
                        "and what each node refused, in control.txt\n",
-                    w->ckey.on ? "keyed" : "no key", (unsigned long long)w->node_refused);
+                    w->ckey.on ? "keyed" : "no key", (unsigned long long)world_control_refused(w));
         fprintf(r, "n_lost = %d\nevents_not_applied = %llu\n", w->n_lost,
                 (unsigned long long)w->ev_not_applied);
     }

@@ -105,11 +105,6 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, const vigil_clo
         return;
     }
     int s = n->slot, in = s < m->n && m->n <= 64;
-    if (n->have_clk && m->run_id == n->ctl.run && m->tick <= n->clk.tick) {
-        /* the clock being stepped, again, or an older one */
-        ctl_count(&n->refused, m->tick == n->clk.tick ? CTL_DUPLICATE : CTL_STALE);
-        return;
-    }
     int a = ctl_node_clock(&n->ctl, m->run_id, m->cfg_hash, m->tick, in && m->active[s],
                            in ? m->boot[s] : 0, in ? m->nonce[s] : 0, m->quit);
     if (a < 0) {
@@ -133,6 +128,12 @@ static int emit(void *user, const uint8_t *frame, int len)
 {
     struct node *n = user;
     vigil_done_t *d = &n->done;
+    if (d->ntx >= CTL_MAX_TX) {
+        fprintf(stderr, "vigil-node %d: more than %d frames in one tick (CTL_MAX_TX)\n",
+                n->id, CTL_MAX_TX);
+        n->err = 1;
+        return -1;
+    }
     if (d->nin < 4) {
         memcpy(d->in[d->nin], frame, (size_t)len);
         d->inlen[d->nin++] = (int16_t)len;

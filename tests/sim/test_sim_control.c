@@ -69,6 +69,9 @@ static void node_ticks_in_order(void **state)
     assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), CTL_STEP);
     ctl_node_stepped(&n, 0, 0);
     assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), CTL_STEP);
+    /* the clock taken, again, before its step (its frames still coming) */
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), -1 - CTL_DUPLICATE);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), -1 - CTL_STALE);
     ctl_node_stepped(&n, 1, 0);
     /* repeated and replayed clocks */
     assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), -1 - CTL_STALE);
