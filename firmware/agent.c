@@ -88,6 +88,9 @@ static void common_init(struct vigil_agent *ag, const struct vigil_agent_cfg *cf
     /* info and replay: both callers zeroed them, which is the state
      * vigil_info_init and vigil_replay_init give (empty table, no sender) */
     ag->replay.keyless = (uint8_t)!ag->has_key;
+#if VIGIL_AGENT_RESPOND
+    ag->info.self = (cfg->caps & VIGIL_CAP_RESPOND) != 0u ? cfg->id : VIGIL_SENDER_NONE;
+#endif
     ag->seq = cfg->seq0 != 0u ? cfg->seq0 : 1u;
 }
 
@@ -201,6 +204,10 @@ static void heard(struct vigil_agent *ag, uint32_t now)
     ag->last_contact_ms = now;
 }
 
+#if VIGIL_AGENT_RESPOND
+static void responder_heard(struct vigil_agent *ag, uint32_t now, uint16_t sender);
+#endif
+
 static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
                      const uint8_t *pl, int n, uint32_t now)
 {
@@ -213,6 +220,11 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
         return VIGIL_OK; /* heard before our first step: nothing to divide */
     }
     heard(ag, now);
+#if VIGIL_AGENT_RESPOND
+    if ((b.flags & VIGIL_BEACON_RESPONDER) != 0u) {
+        responder_heard(ag, now, hdr->sender);
+    }
+#endif
     float L = ag->m.p.patrol.cfg.length;
     if (fabsf(b.path_len - L) > VIGIL_BEACON_TOL_ABS + VIGIL_BEACON_TOL_REL * L) {
         return VIGIL_OK; /* another path (altitude): info only */
@@ -286,17 +298,36 @@ static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
 #define ARRIVE_M 0.3f
 
 /* Renew the lease of every entry that moved forward since the last scan,
- * or that its holder itself sent (sender; 0: none). */
+ * or whose holder sent this frame (sender; 0: none) and has been heard as
+ * a responder since the entry last moved (lresp, set by responder_heard):
+ * a claim naming a teammate that cannot respond, or an id never heard,
+ * is not renewed by that teammate's own frames and lapses. */
 static void leases(struct vigil_agent *ag, uint32_t now, uint16_t sender)
 {
     for (unsigned i = 0; i < ag->info.n_ev && i < VIGIL_EVENT_MAX; i++) {
         const struct vigil_event *e = &ag->info.ev[i];
         uint32_t k = e->life;
-        if (ag->r.lid[i] != e->id || ag->r.lkey[i] != k ||
-            (sender != VIGIL_SENDER_NONE && sender == VIGIL_EV_HOLDER(k))) {
+        if (ag->r.lid[i] != e->id || ag->r.lkey[i] != k) {
             ag->r.lid[i] = e->id;
             ag->r.lkey[i] = k;
             ag->r.lms[i] = now;
+            ag->r.lresp[i] = 0u;
+        } else if (sender != VIGIL_SENDER_NONE && sender == VIGIL_EV_HOLDER(k) &&
+                   ag->r.lresp[i] != 0u) {
+            ag->r.lms[i] = now;
+        }
+    }
+}
+
+/* A beacon of `sender` carried the responder flag: the claims it holds may
+ * be renewed by its frames from now on. */
+static void responder_heard(struct vigil_agent *ag, uint32_t now, uint16_t sender)
+{
+    leases(ag, now, VIGIL_SENDER_NONE);
+    for (unsigned i = 0; i < ag->info.n_ev && i < VIGIL_EVENT_MAX; i++) {
+        uint32_t k = ag->info.ev[i].life;
+        if (VIGIL_EV_PHASE(k) == VIGIL_EV_CLAIMED && VIGIL_EV_HOLDER(k) == sender) {
+            ag->r.lresp[i] = 1u;
         }
     }
 }
@@ -314,9 +345,14 @@ static int claim(struct vigil_agent *ag, uint32_t now)
             life = VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 0u, ag->cfg.id);
         } else if (ph == VIGIL_EV_CLAIMED && VIGIL_EV_HOLDER(e->life) == ag->cfg.id) {
             life = e->life; /* ours already (a claim heard back after a reboot) */
-        } else if (ph == VIGIL_EV_CLAIMED && gen < VIGIL_EV_GEN_MAX &&
-                   (uint32_t)(now - ag->r.lms[i]) >= lease) {
-            life = VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, gen + 1u, ag->cfg.id);
+        } else if (ph == VIGIL_EV_CLAIMED && (uint32_t)(now - ag->r.lms[i]) >= lease) {
+            /* the next generation; at the last one, the higher id, or (a
+             * lower id) the lapsed word itself: go on its holder's behalf
+             * and resolve it in that generation and holder */
+            life = gen < VIGIL_EV_GEN_MAX ? VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, gen + 1u, ag->cfg.id)
+                   : VIGIL_EV_HOLDER(e->life) < ag->cfg.id
+                       ? VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, gen, ag->cfg.id)
+                       : e->life;
             ag->stats.takeovers++;
         } else {
             continue;

@@ -9,7 +9,6 @@
  * the work in place (no scratch table on the stack) at O(VIGIL_EVENT_MAX)
  * moves per event.
  */
-#include <math.h>
 #include <stddef.h>
 #include <string.h>
 #include "vigil/info.h"
@@ -31,15 +30,37 @@ static unsigned ev_slot(const struct vigil_info *info, uint16_t event_id)
     return i < info->n_ev ? i : VIGIL_EVENT_MAX;
 }
 
-/* Join the life cycle l into d's (info.h: the larger word). step (a heard
- * chunk): move at most one phase, so a resolution over a seen entry
- * becomes the claim it implies (same generation and holder). */
-static void life_join(struct vigil_event *d, uint32_t l, int step)
+/* Join the life cycle l into d's (info.h: the larger word). heard (a
+ * received chunk) applies the three rules of a heard word, each of which
+ * only lowers l, so the result stays between d and the join:
+ *   H1 at most one generation above d's;
+ *   H2 a resolution is taken only over the claim it resolves (the same
+ *      generation and holder); over a seen entry or another claim it is
+ *      read as the claim it implies, so closing takes two frames unless
+ *      the claim was already known;
+ *   H3 a claim held by `self` (info.h) takes no heard resolution at all:
+ *      only its holder resolves it. */
+static void life_join(struct vigil_event *d, uint32_t l, int heard, uint16_t self)
 {
-    if (l > d->life) {
-        if (step && VIGIL_EV_PHASE(l) > VIGIL_EV_PHASE(d->life) + 1u) {
+    if (heard) {
+        const uint32_t d0 = d->life, gen = (uint32_t)63u << 16;
+        const uint32_t cap = (d0 & gen) + ((uint32_t)1 << 16);
+        if ((l & gen) > cap) {
+            l = (l & ~gen) | cap;
+        }
+        /* l resolved (bit 23: phase 2), d0 not; d0 seen is 0, whose
+         * generation and holder differ from any claim's */
+        uint32_t other = (l ^ d0) & (((uint32_t)1 << 22) - 1u);
+#if VIGIL_AGENT_RESPOND
+        other |= VIGIL_EV_HOLDER(d0) == self; /* self 0 matches only d0 seen */
+#else
+        (void)self;
+#endif
+        if ((l & ~d0 & ((uint32_t)1 << 23)) != 0u && other != 0u) {
             l -= (uint32_t)1 << 22; /* resolved -> claimed */
         }
+    }
+    if (l > d->life) {
         d->life = l;
     }
 }
@@ -48,9 +69,9 @@ static void life_join(struct vigil_event *d, uint32_t l, int step)
  * known (a local sighting replaces a teammate's), or VIGIL_ERR_NOSPC (full;
  * unchanged). A local sighting in a full table takes the place of the
  * teammate's entry heard last; heard ones never evict anything. The life
- * cycle is joined in every case (step: see life_join). */
+ * cycle is joined in every case (heard: see life_join). */
 static int ev_join(struct vigil_info *info, const struct vigil_event *e, int local,
-                   int step)
+                   int heard)
 {
     unsigned n = info->n_ev;
     for (unsigned i = 0; i < n; i++) {
@@ -61,7 +82,7 @@ static int ev_join(struct vigil_info *info, const struct vigil_event *e, int loc
                 *d = *e;
                 d->life = l;
             }
-            life_join(d, e->life, step);
+            life_join(d, e->life, heard, info->self);
             return 0;
         }
     }
@@ -79,7 +100,7 @@ static int ev_join(struct vigil_info *info, const struct vigil_event *e, int loc
     struct vigil_event *d = &info->ev[n];
     *d = *e;
     d->life = 0u;
-    life_join(d, e->life, step);
+    life_join(d, e->life, heard, info->self);
     info->n_ev = (uint8_t)(n + 1);
     return 1;
 }
@@ -123,7 +144,10 @@ static int ev_valid(const struct vigil_event *e)
     if (life_bad(e->life)) {
         return VIGIL_ERR_RANGE;
     }
-    if (!isfinite(e->x * 0.0f + e->y * 0.0f)) { /* x * 0: 0 if finite, else NaN */
+    uint32_t bx, by;
+    memcpy(&bx, &e->x, sizeof bx);
+    memcpy(&by, &e->y, sizeof by);
+    if ((~bx & 0x7F800000u) == 0u || (~by & 0x7F800000u) == 0u) { /* exponent all ones */
         return VIGIL_ERR_NONFINITE;
     }
     return 0;
@@ -158,9 +182,11 @@ int vigil_info_life(struct vigil_info *info, uint16_t event_id, uint32_t life)
         return VIGIL_ERR_RANGE;
     }
     struct vigil_event *d = &info->ev[i];
-    uint32_t was = d->life;
-    life_join(d, life, 0);
-    return d->life != was;
+    if (life <= d->life) {
+        return 0;
+    }
+    d->life = life;
+    return 1;
 }
 
 /* ---- chunks ---------------------------------------------------------------- */

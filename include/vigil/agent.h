@@ -68,7 +68,8 @@ struct vigil_agent_grid {
  * leaves the patrol announced, flies along the path to the point nearest
  * the event, dwells dwell_ms, resolves it and rejoins where it is. A claim
  * neither moved forward nor refreshed by its holder for lease_ms lapses
- * and may be taken over. Rules: docs/design/agent.md. */
+ * and may be taken over; only a holder heard as a responder refreshes its
+ * claim with its frames. Rules: docs/design/agent.md. */
 struct vigil_agent_cfg {
     uint16_t id;          /* 1..65534, unique in the team */
     uint8_t mission;      /* VIGIL_MISSION_* */
@@ -164,6 +165,7 @@ struct vigil_agent {
         uint16_t lid[VIGIL_EVENT_MAX];
         uint32_t lkey[VIGIL_EVENT_MAX];
         uint32_t lms[VIGIL_EVENT_MAX];
+        uint8_t lresp[VIGIL_EVENT_MAX]; /* holder heard as a responder since */
     } r;
 #endif
     union {

@@ -15,8 +15,10 @@
  *   4. a local sighting always enters, in a full table in place of the
  *      heard entry that came last (VIGIL_ERR_NOSPC only when every entry
  *      is an own sighting).
- * Life cycle: life = phase << 22 | gen << 16 | holder, joined by max; a
- * heard chunk moves an event one phase at most.
+ * Life cycle: life = phase << 22 | gen << 16 | holder, joined by max. A
+ * heard chunk moves an event one phase and one generation at most, and a
+ * claim held by `self` takes no heard resolution (only its holder resolves
+ * it), so a heard chunk moves an entry up to, never past, the join.
  *
  * Method, the chunk layout and its validation: docs/design/info.md.
  */
@@ -55,6 +57,8 @@ struct vigil_info {
     uint8_t v[VIGIL_INFO_LEN];             /* the information vector */
     struct vigil_event ev[VIGIL_EVENT_MAX]; /* sorted by id, ev[n_ev..] zero */
     uint8_t n_ev;                          /* events in ev */
+    uint16_t self; /* this UAV's id if it responds to events, else 0 (init):
+                      a heard resolution never closes a claim it holds */
 };
 
 #define VIGIL_INFO_EVENT_BYTES 20u

@@ -111,47 +111,82 @@ static void life_fusion_laws_random(void **state)
     assert_true(moved > 100); /* the draws really disagree often */
 }
 
-/* Chunks lost, duplicated and reordered reach the same join as whole-state
- * fusion, though each heard chunk moves an event at most one phase. */
+/* The rank of a word within its phase: generation, then holder. */
+static uint32_t life_who(uint32_t life)
+{
+    return life & (((uint32_t)1 << 22) - 1u);
+}
+
+/* Chunks lost, duplicated and reordered move a copy up, never past the
+ * join of what it heard; and once both senders have been heard often
+ * enough the copy reaches a fixed point that is the join itself, except
+ * for an event where a resolution ranks below a claim of the same event
+ * elsewhere (a later generation still open): there the copy keeps the
+ * claim until that claim's own resolution arrives (info.c, H2). */
 static void life_chunks_converge_to_the_join(void **state)
 {
     (void)state;
     struct vigil_rng r;
     vigil_rng_seed(&r, 77u, 1u);
+    unsigned joined = 0, waiting = 0;
     for (int it = 0; it < 1000; it++) {
-        struct vigil_info src[2], d, want;
+        struct vigil_info src[2], d, d0, want;
         life_state(&r, &src[0]);
         life_state(&r, &src[1]);
         life_state(&r, &d);
+        d0 = d;
         want = d;
         vigil_info_fuse(&want, &src[0]);
         vigil_info_fuse(&want, &src[1]);
         uint16_t cur[2] = {0, 0};
-        int rounds = 0;
-        for (; rounds < 40; rounds++) {
-            unsigned s = vigil_rng_below(&r, 2);
+        for (int round = 0; round < 80; round++) {
+            /* random loss and duplication, then a clean tail of both */
+            unsigned s = round < 40 ? vigil_rng_below(&r, 2) : (unsigned)round & 1u;
             uint8_t buf[VIGIL_INFO_CHUNK_MAX];
             int n = vigil_info_chunk_encode(&src[s], &cur[s], buf, sizeof buf);
             assert_true(n > 0);
-            if (vigil_rng_below(&r, 4) == 0) {
+            if (round < 40 && vigil_rng_below(&r, 4) == 0) {
                 continue; /* lost */
             }
-            unsigned times = 1 + (vigil_rng_below(&r, 4) == 0); /* duplicated */
+            unsigned times = 1 + (round < 40 && vigil_rng_below(&r, 4) == 0);
             for (unsigned t = 0; t < times; t++) {
+                struct vigil_info before = d;
                 assert_true(vigil_info_chunk_apply(&d, buf, (size_t)n) >= 0);
+                for (unsigned k = 0; k < before.n_ev; k++) { /* only up */
+                    const struct vigil_event *o = vigil_info_find(&d, before.ev[k].id);
+                    assert_non_null(o);
+                    assert_true(o->life >= before.ev[k].life);
+                }
             }
         }
-        /* every copy is still below the join, and a clean final pass of
-         * each sender (two rounds of two chunks) reaches it */
-        for (unsigned s = 0; s < 2; s++) {
-            for (int k = 0; k < 6; k++) {
-                uint8_t buf[VIGIL_INFO_CHUNK_MAX];
-                int n = vigil_info_chunk_encode(&src[s], &cur[s], buf, sizeof buf);
-                assert_true(vigil_info_chunk_apply(&d, buf, (size_t)n) >= 0);
+        assert_int_equal(d.n_ev, want.n_ev);
+        for (unsigned k = 0; k < want.n_ev; k++) {
+            const struct vigil_event *j = &want.ev[k];
+            const struct vigil_event *o = vigil_info_find(&d, j->id);
+            assert_non_null(o);
+            assert_true(o->life <= j->life); /* never past the join */
+            /* an open claim that outranks the joined resolution? */
+            int open_above = 0;
+            const struct vigil_info *in[3] = {&d0, &src[0], &src[1]};
+            for (unsigned m = 0; m < 3; m++) {
+                const struct vigil_event *x = vigil_info_find(in[m], j->id);
+                open_above |= x != NULL && VIGIL_EV_PHASE(j->life) == VIGIL_EV_RESOLVED &&
+                              VIGIL_EV_PHASE(x->life) == VIGIL_EV_CLAIMED &&
+                              life_who(x->life) > life_who(j->life);
+            }
+            if (open_above && o->life != j->life) {
+                assert_int_equal(VIGIL_EV_PHASE(o->life), VIGIL_EV_CLAIMED);
+                assert_true(life_who(o->life) > life_who(j->life));
+                waiting++;
+            } else {
+                assert_int_equal(o->life, j->life);
+                assert_memory_equal(o, j, sizeof *o);
+                joined++;
             }
         }
-        assert_same_events(&d, &want);
     }
+    print_message("%u events joined, %u wait for an open claim\n", joined, waiting);
+    assert_true(joined > 1000 && waiting > 50);
 }
 
 /* A heard resolution of an event never claimed here moves it one phase:
@@ -169,10 +204,16 @@ static void life_one_phase_per_frame_and_bad_cycles_refused(void **state)
     uint8_t buf[VIGIL_INFO_CHUNK_MAX];
     uint16_t cur = 0;
     int n = vigil_info_chunk_encode(&s, &cur, buf, sizeof buf);
-    assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
-    assert_int_equal(d.ev[0].life, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 2u, 7u));
-    assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
-    assert_int_equal(d.ev[0].life, VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 2u, 7u));
+    /* one generation a frame, and a resolution only over the claim it
+     * resolves: seen -> claimed in generation 1 -> the claim in generation
+     * 2 -> resolved */
+    static const uint32_t steps[3] = {VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 1u, 7u),
+                                      VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 2u, 7u),
+                                      VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 2u, 7u)};
+    for (unsigned k = 0; k < 3; k++) {
+        assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
+        assert_int_equal(d.ev[0].life, steps[k]);
+    }
     /* the last event's life word is the chunk's last 4 bytes (LE: holder,
      * then phase << 6 | gen, then 0) */
     keep = d;
@@ -226,7 +267,73 @@ static void forged_claim_keeps_the_first_sighting(void **state)
     assert_true(e->x == 12.0f && e->y == 4.0f);
     assert_int_equal(e->by, 2);
     assert_int_equal(e->t_ms, 70000u);
-    assert_int_equal(e->life, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 3u, 9u));
+    assert_int_equal(e->life, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 1u, 9u)); /* one generation */
+}
+
+/* A heard frame lifts the generation by one at most, so the last one (63)
+ * takes 63 frames, and the result never passes the sender's word; a claim
+ * held by `self` takes no heard resolution (not even one naming self),
+ * while its holder's own resolution goes through. */
+static void heard_generation_one_per_frame_and_holder_resolves(void **state)
+{
+    (void)state;
+    struct vigil_info s, d;
+    vigil_info_init(&s);
+    vigil_info_init(&d);
+    const struct vigil_event e = {6, 3, 10u, 1.0f, 2.0f, 0u};
+    assert_int_equal(vigil_info_note(&s, &e), 1);
+    const uint32_t top = 0x7FFFFEu; /* claimed, generation 63, holder 65534 */
+    assert_int_equal(top, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, VIGIL_EV_GEN_MAX, 65534u));
+    assert_int_equal(vigil_info_life(&s, 6, top), 1);
+    uint8_t buf[VIGIL_INFO_CHUNK_MAX];
+    uint16_t cur = 0;
+    int n = vigil_info_chunk_encode(&s, &cur, buf, sizeof buf);
+    for (unsigned k = 1; k <= VIGIL_EV_GEN_MAX + 3u; k++) {
+        assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
+        unsigned g = k < VIGIL_EV_GEN_MAX ? k : VIGIL_EV_GEN_MAX;
+        assert_int_equal(d.ev[0].life, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, g, 65534u));
+    }
+    /* d responds as UAV 5 and holds generation 63's claim... */
+    d.self = 5u;
+    assert_int_equal(vigil_info_life(&d, 6, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 63u, 5u)), 0);
+    vigil_info_init(&d);
+    d.self = 5u;
+    assert_int_equal(vigil_info_chunk_apply(&d, buf, (size_t)n), 0);
+    assert_int_equal(vigil_info_life(&d, 6, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 1u, 5u)), 0);
+    vigil_info_init(&d);
+    d.self = 5u;
+    const struct vigil_event mine = {6, 5, 10u, 1.0f, 2.0f, 0u};
+    assert_int_equal(vigil_info_note(&d, &mine), 1);
+    assert_int_equal(vigil_info_life(&d, 6, VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 4u, 5u)), 1);
+    /* ...heard resolutions of its own claim, and of a lower one, change
+     * nothing; a heard one of another holder above it is a claim */
+    static const uint32_t forged[] = {
+        VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 4u, 5u), VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 4u, 2u),
+        VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 3u, 65534u), VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 4u, 9u)};
+    static const uint32_t want[] = {
+        VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 4u, 5u), VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 4u, 5u),
+        VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 4u, 5u), VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 4u, 9u)};
+    for (unsigned k = 0; k < 4; k++) {
+        struct vigil_info f;
+        vigil_info_init(&f);
+        assert_int_equal(vigil_info_note(&f, &e), 1);
+        assert_int_equal(vigil_info_life(&f, 6, forged[k]), 1);
+        cur = 0;
+        n = vigil_info_chunk_encode(&f, &cur, buf, sizeof buf);
+        struct vigil_info t = d;
+        assert_int_equal(vigil_info_chunk_apply(&t, buf, (size_t)n), 0);
+        assert_int_equal(t.ev[0].life, want[k]);
+        /* a relay (self 0) takes the resolution of the claim it knows in
+         * one frame; any other as the claim it implies */
+        t = d;
+        t.self = 0u;
+        assert_int_equal(vigil_info_chunk_apply(&t, buf, (size_t)n), 0);
+        uint32_t implied = forged[k] - ((uint32_t)1 << 22);
+        assert_int_equal(t.ev[0].life,
+                         k == 0 ? forged[k] : implied > d.ev[0].life ? implied : d.ev[0].life);
+    }
+    /* the holder resolves its own claim locally */
+    assert_int_equal(vigil_info_life(&d, 6, VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 4u, 5u)), 1);
 }
 
 /* ---- a small 2-D team world ------------------------------------------------ */
@@ -466,6 +573,149 @@ static void claim_expires_after_a_silent_failure(void **state)
     }
 }
 
+/* ---- forged claims and resolutions in a keyless team ---------------------- */
+
+/* A forger's INFO frame, sent as `sender`, that carries event `id` at
+ * (x, y) with the life word `life` (any holder, any generation). */
+static int forge_info(uint16_t sender, uint32_t seq, uint16_t id, float x, float y,
+                      uint32_t life, uint8_t *out)
+{
+    struct vigil_info f;
+    vigil_info_init(&f);
+    const struct vigil_event e = {id, sender, 0u, x, y, 0u};
+    assert_int_equal(vigil_info_note(&f, &e), 1);
+    if (life != 0u) {
+        assert_int_equal(vigil_info_life(&f, id, life), 1);
+    }
+    uint8_t pl[VIGIL_INFO_CHUNK_MAX];
+    uint16_t cur = 0;
+    int n = vigil_info_chunk_encode(&f, &cur, pl, sizeof pl);
+    assert_true(n > 0);
+    int len = vigil_wire_seal(NULL, VIGIL_FRAME_INFO, sender, seq, pl, (size_t)n, out,
+                              VIGIL_FRAME_MAX);
+    assert_true(len > 0);
+    return len;
+}
+
+/* Hand the forged frames to every live agent, as a forger in range of all. */
+static void forge_to_all(struct tw *w, uint16_t sender, uint32_t seq0, unsigned count,
+                         uint16_t id, uint32_t life)
+{
+    for (unsigned k = 0; k < count; k++) {
+        uint8_t f[VIGIL_FRAME_MAX];
+        int n = forge_info(sender, seq0 + k, id, 150.0f, 0.0f, life, f);
+        for (int i = 0; i < w->n; i++) {
+            if (w->alive[i]) {
+                assert_int_equal(vigil_agent_rx(&w->ag[i], f, (size_t)n, w->now), 0);
+            }
+        }
+    }
+}
+
+/* UAV 1 patrols (no responder), UAV 2 responds, both in range of each
+ * other all along. Before either has seen event 3, forged frames tell
+ * both that it is claimed: by an id no one ever heard, at the last
+ * generation in one frame; by UAV 1 itself, whose own INFO frames then
+ * carry the claim; by UAV 1 at generation 63, reached frame by frame; by
+ * id 65534 at generation 63. Each claim lapses one lease after the last
+ * forged frame, UAV 2 takes the event over, goes and resolves it once. */
+static void forged_claims_lapse_after_one_lease(void **state)
+{
+    (void)state;
+    static const struct vigil_pt line[2] = {{0.0f, 0.0f}, {200.0f, 0.0f}};
+    const uint32_t lease = 300000u;
+    static const struct { uint32_t life; unsigned frames; uint32_t want; } cases[] = {
+        {0x7FFFFEu, 1u, VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 2u, 2u)},
+        {VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 0u, 1u), 1u, VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 1u, 2u)},
+        {VIGIL_EV_LIFE(VIGIL_EV_CLAIMED, 63u, 1u), 63u, VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 63u, 2u)},
+        {0x7FFFFEu, 63u, 0x7FFFFEu + ((uint32_t)1 << 22)}, /* on 65534's behalf */
+    };
+    for (unsigned c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        struct tw *w = &W;
+        tw_init(w, line, 2);
+        w->rcomm = 500.0f;
+        tw_add(w, 0.5f, 20.0f, 1, 0, lease);
+        tw_add(w, 0.5f, 20.5f, -1, 1, lease);
+        tw_tick(w);
+        forge_to_all(w, 9u, 1u, cases[c].frames, 3u, cases[c].life);
+        uint32_t t_forged = w->now, t_take = 0;
+        assert_int_equal(VIGIL_EV_PHASE(tw_event(w, 1, 3)->life), VIGIL_EV_CLAIMED);
+        while (w->now - t_forged < 4u * lease) {
+            tw_tick(w);
+            if (t_take == 0 && vigil_agent_stats(&w->ag[1])->takeovers > 0) {
+                t_take = w->now;
+            }
+        }
+        print_message("case %u: taken over %.1f s after the forgery (lease %.0f s)\n", c,
+                      (double)(t_take - t_forged) * 0.001, (double)lease * 0.001);
+        assert_true(t_take >= t_forged + lease);
+        assert_true(t_take <= t_forged + lease + 2000u);
+        for (int i = 0; i < 2; i++) {
+            assert_int_equal(tw_event(w, i, 3)->life, cases[c].want);
+        }
+        assert_int_equal(vigil_agent_stats(&w->ag[1])->resolved, 1);
+        assert_int_equal(vigil_agent_responding(&w->ag[1], NULL), VIGIL_RESP_IDLE);
+    }
+}
+
+/* Responder 2 holds its claim on event 3 and flies to it. A forged
+ * resolution of that claim (its own holder and generation, or another
+ * holder's below it) does not make it give up: it arrives, dwells and
+ * resolves the event itself, once. A forged resolution above its claim
+ * (another holder, the same generation) is read as that holder's claim:
+ * UAV 2 yields, takes the event over one lease later and resolves it. */
+static void forged_resolution_does_not_stop_the_holder(void **state)
+{
+    (void)state;
+    static const struct vigil_pt line[2] = {{0.0f, 0.0f}, {200.0f, 0.0f}};
+    const uint32_t lease = 900000u;
+    static const uint32_t forged[] = {
+        VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 0u, 2u), VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 0u, 1u),
+        VIGIL_EV_LIFE(VIGIL_EV_RESOLVED, 0u, 65534u)};
+    uint32_t t_res[4];
+    for (unsigned c = 0; c < 4; c++) {
+        struct tw *w = &W;
+        tw_init(w, line, 2);
+        w->rcomm = 500.0f;
+        tw_add(w, 0.5f, 20.0f, 1, 0, lease);
+        tw_add(w, 0.5f, 20.5f, -1, 1, lease);
+        tw_tick(w);
+        assert_int_equal(vigil_agent_detect(&w->ag[1], 3, 150.0f, 0.0f, w->now), 1);
+        for (int k = 0; k < 50; k++) {
+            tw_tick(w);
+        }
+        assert_int_equal(vigil_agent_responding(&w->ag[1], NULL), VIGIL_RESP_GOING);
+        uint32_t t0 = w->now;
+        if (c > 0) {
+            forge_to_all(w, 9u, 1u, 1u, 3u, forged[c - 1]);
+        }
+        t_res[c] = 0;
+        while (w->now - t0 < 3u * lease && t_res[c] == 0) {
+            tw_tick(w);
+            if (vigil_agent_stats(&w->ag[1])->resolved > 0) {
+                t_res[c] = w->now;
+            }
+        }
+        assert_true(t_res[c] != 0);
+        const struct vigil_agent_stats *st = vigil_agent_stats(&w->ag[1]);
+        assert_int_equal(st->yielded, c == 3 ? 1 : 0);
+        assert_int_equal(st->takeovers, c == 3 ? 1 : 0);
+        for (int k = 0; k < 20; k++) {
+            tw_tick(w);
+        }
+        assert_int_equal(st->resolved, 1);
+        assert_int_equal(VIGIL_EV_PHASE(tw_event(w, 1, 3)->life), VIGIL_EV_RESOLVED);
+        assert_int_equal(VIGIL_EV_PHASE(tw_event(w, 0, 3)->life), VIGIL_EV_RESOLVED);
+        print_message("forgery %u: resolved %.1f s after it\n", c,
+                      (double)(t_res[c] - t0) * 0.001);
+    }
+    for (unsigned c = 1; c < 3; c++) {
+        assert_int_equal(t_res[c], t_res[0]); /* not delayed at all */
+    }
+    /* one lease, then the way back to the event (at most L / v) */
+    assert_true(t_res[3] <= t_res[0] + lease + 400000u + 2000u);
+}
+
 /* ---- the route never enters an obstacle ------------------------------------ */
 
 static int inside(const struct vigil_rect *o, int n, float x, float y)
@@ -649,8 +899,11 @@ int main(void)
         cmocka_unit_test(life_chunks_converge_to_the_join),
         cmocka_unit_test(life_one_phase_per_frame_and_bad_cycles_refused),
         cmocka_unit_test(forged_claim_keeps_the_first_sighting),
+        cmocka_unit_test(heard_generation_one_per_frame_and_holder_resolves),
         cmocka_unit_test(two_responders_one_outcome_on_every_order),
         cmocka_unit_test(claim_expires_after_a_silent_failure),
+        cmocka_unit_test(forged_claims_lapse_after_one_lease),
+        cmocka_unit_test(forged_resolution_does_not_stop_the_holder),
         cmocka_unit_test(route_never_enters_an_obstacle),
         cmocka_unit_test(responder_rejoins_and_partition_is_restored),
         cmocka_unit_test(capability_in_beacon_and_config_checked),
