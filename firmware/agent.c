@@ -244,9 +244,14 @@ static int on_beacon(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
 static int on_grid(struct vigil_agent *ag, const struct vigil_frame_hdr *hdr,
                    const uint8_t *pl, int n, uint32_t now)
 {
-    /* a payload speaks for one UAV (byte 4, its grid id): only that UAV may
-     * send it, or anyone in range could rewrite a teammate's claims */
-    if (n > 4 && (uint16_t)(pl[4] + 1u) != hdr->sender) {
+    /* another build's payload is refused before its fields are read with
+     * our layout (counted as a mismatch, as for beacons) */
+    if (n >= 4 && vigil_le32_get(pl + VIGIL_GRID_AT_BUILD) != VIGIL_BUILD_ID) {
+        return VIGIL_ERR_MISMATCH;
+    }
+    /* a payload speaks for one UAV (its grid id): only that UAV may send
+     * it, or anyone in range could rewrite a teammate's claims */
+    if (n > (int)VIGIL_GRID_AT_ID && (uint16_t)(pl[VIGIL_GRID_AT_ID] + 1u) != hdr->sender) {
         return VIGIL_ERR_ID;
     }
     /* Merge credit (see agent.h): the visit counts of a faithful team sum

@@ -7,7 +7,6 @@
 
 #include "vigil/err.h"
 
-#define PAYLOAD_VERSION 1u
 #define DIST_UNSEEN 0xFFFFu
 #define DIST_BLOCKED 0xFFFEu
 #define DIR_NONE 255u
@@ -772,22 +771,32 @@ uint16_t vigil_grid_chunk_count(const struct vigil_grid *g)
 
 static void put_header(const struct vigil_grid *g, uint8_t *buf)
 {
-    buf[0] = PAYLOAD_VERSION;
-    buf[1] = g->alg;
-    buf[2] = (uint8_t)g->w;
-    buf[3] = (uint8_t)g->h;
-    buf[4] = g->id;
+    wr32(buf + VIGIL_GRID_AT_BUILD, VIGIL_BUILD_ID);
+    buf[VIGIL_GRID_AT_ALG] = g->alg;
+    buf[VIGIL_GRID_AT_W] = (uint8_t)g->w;
+    buf[VIGIL_GRID_AT_H] = (uint8_t)g->h;
+    buf[VIGIL_GRID_AT_ID] = g->id;
+}
+
+/* The build id first: it sits at byte 0 in every layout, so a payload of
+ * another build is named as such, whatever its length, before any field is
+ * read with our layout. */
+static int check_build(const uint8_t *buf, size_t len)
+{
+    if (len < 4u) {
+        return VIGIL_ERR_LENGTH;
+    }
+    return rd32(buf + VIGIL_GRID_AT_BUILD) == VIGIL_BUILD_ID ? VIGIL_OK
+                                                             : VIGIL_ERR_MISMATCH;
 }
 
 static int check_header(const struct vigil_grid *g, const uint8_t *buf)
 {
-    if (buf[0] != PAYLOAD_VERSION) {
-        return VIGIL_ERR_VERSION;
-    }
-    if (buf[1] != g->alg || buf[2] != (uint8_t)g->w || buf[3] != (uint8_t)g->h) {
+    if (buf[VIGIL_GRID_AT_ALG] != g->alg || buf[VIGIL_GRID_AT_W] != (uint8_t)g->w ||
+        buf[VIGIL_GRID_AT_H] != (uint8_t)g->h) {
         return VIGIL_ERR_KIND;
     }
-    if (buf[4] >= VIGIL_GRID_MAX_UAVS) {
+    if (buf[VIGIL_GRID_AT_ID] >= VIGIL_GRID_MAX_UAVS) {
         return VIGIL_ERR_ID;
     }
     return VIGIL_OK;
@@ -811,8 +820,8 @@ int vigil_grid_chunk_encode(const struct vigil_grid *g, uint16_t index,
         return VIGIL_ERR_NOSPC;
     }
     put_header(g, buf);
-    wr16(buf + 5, first);
-    buf[7] = (uint8_t)n;
+    wr16(buf + VIGIL_GRID_HDR, first);
+    buf[VIGIL_GRID_HDR + 2] = (uint8_t)n;
     uint8_t *q = buf + VIGIL_GRID_CHUNK_HDR;
     for (uint16_t i = 0u; i < n; i++) {
         uint16_t c = (uint16_t)(first + i);
@@ -846,15 +855,19 @@ int vigil_grid_chunk_merge(struct vigil_grid *g, const uint8_t *buf, size_t len,
     if (g == NULL || buf == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (len < VIGIL_GRID_CHUNK_HDR || len > VIGIL_GRID_PAYLOAD_MAX) {
-        return VIGIL_ERR_LENGTH;
-    }
-    int rc = check_header(g, buf);
+    int rc = check_build(buf, len);
     if (rc != VIGIL_OK) {
         return rc;
     }
-    uint16_t first = rd16(buf + 5);
-    uint16_t n = buf[7];
+    if (len < VIGIL_GRID_CHUNK_HDR || len > VIGIL_GRID_PAYLOAD_MAX) {
+        return VIGIL_ERR_LENGTH;
+    }
+    rc = check_header(g, buf);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    uint16_t first = rd16(buf + VIGIL_GRID_HDR);
+    uint16_t n = buf[VIGIL_GRID_HDR + 2];
     int nx = naux(g->alg);
     size_t rec = 2u + 2u * (size_t)nx;
     if (len != VIGIL_GRID_CHUNK_HDR + (size_t)n * rec) {
@@ -904,14 +917,15 @@ int vigil_grid_intent_encode(const struct vigil_grid *g, uint8_t *buf, size_t ca
         aux = g->x[g->last_from][g->last_dir];
     }
     put_header(g, buf);
-    buf[5] = g->phase;
-    wr32(buf + 6, g->moves + g->home_moves);
-    wr16(buf + 10, g->last_from);
-    wr16(buf + 12, g->cur);
-    wr16(buf + 14, g->u[g->cur]);
-    buf[16] = g->last_dir;
-    wr16(buf + 17, aux);
-    wr16(buf + 19, g->target);
+    uint8_t *q = buf + VIGIL_GRID_HDR;
+    q[0] = g->phase;
+    wr32(q + 1, g->moves + g->home_moves);
+    wr16(q + 5, g->last_from);
+    wr16(q + 7, g->cur);
+    wr16(q + 9, g->u[g->cur]);
+    q[11] = g->last_dir;
+    wr16(q + 12, aux);
+    wr16(q + 14, g->target);
     return (int)VIGIL_GRID_INTENT_LEN;
 }
 
@@ -927,18 +941,23 @@ int vigil_grid_intent_merge(struct vigil_grid *g, const uint8_t *buf, size_t len
     if (g == NULL || buf == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    if (len != VIGIL_GRID_INTENT_LEN) {
-        return VIGIL_ERR_LENGTH;
-    }
-    int rc = check_header(g, buf);
+    int rc = check_build(buf, len);
     if (rc != VIGIL_OK) {
         return rc;
     }
-    uint8_t phase = buf[5];
-    uint32_t step = rd32(buf + 6);
-    uint16_t from = rd16(buf + 10), to = rd16(buf + 12), uto = rd16(buf + 14);
-    uint8_t dir = buf[16];
-    uint16_t aux = rd16(buf + 17), target = rd16(buf + 19);
+    if (len != VIGIL_GRID_INTENT_LEN) {
+        return VIGIL_ERR_LENGTH;
+    }
+    rc = check_header(g, buf);
+    if (rc != VIGIL_OK) {
+        return rc;
+    }
+    const uint8_t *q = buf + VIGIL_GRID_HDR;
+    uint8_t phase = q[0];
+    uint32_t step = rd32(q + 1);
+    uint16_t from = rd16(q + 5), to = rd16(q + 7), uto = rd16(q + 9);
+    uint8_t dir = q[11];
+    uint16_t aux = rd16(q + 12), target = rd16(q + 14);
     int nx = naux(g->alg);
     if (phase > VIGIL_GRID_DONE || step == 0xFFFFFFFFu ||
         !vigil_grid_is_free(g, from) || !vigil_grid_is_free(g, to) ||
@@ -958,7 +977,7 @@ int vigil_grid_intent_merge(struct vigil_grid *g, const uint8_t *buf, size_t len
     } else if (nx == 4 && dir != DIR_NONE) {
         (void)raise_x(g, from, dir, aux);
     }
-    merge_peer(g, buf[4], step + 1u, to, target, phase);
+    merge_peer(g, buf[VIGIL_GRID_AT_ID], step + 1u, to, target, phase);
     return raised;
 }
 

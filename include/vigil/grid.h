@@ -43,8 +43,16 @@ extern "C" {
 
 #define VIGIL_GRID_NONE 0xFFFFu /* "no cell" */
 #define VIGIL_GRID_P_ONE 32768u /* p_ij fixed point: 32768 = 1.0 */
-#define VIGIL_GRID_INTENT_LEN 21u
-#define VIGIL_GRID_CHUNK_HDR 8u
+/* Payload header, common to GRID and INTENT (docs/design/grid.md): the
+ * sender's VIGIL_BUILD_ID (u32) at byte 0, then alg, W, H, grid id. */
+#define VIGIL_GRID_AT_BUILD 0u
+#define VIGIL_GRID_AT_ALG 4u
+#define VIGIL_GRID_AT_W 5u
+#define VIGIL_GRID_AT_H 6u
+#define VIGIL_GRID_AT_ID 7u
+#define VIGIL_GRID_HDR 8u
+#define VIGIL_GRID_INTENT_LEN (VIGIL_GRID_HDR + 16u)
+#define VIGIL_GRID_CHUNK_HDR (VIGIL_GRID_HDR + 3u)
 
 enum vigil_grid_alg {
     VIGIL_GRID_NC = 0,       /* Node Count, Alg. 2 */
@@ -173,8 +181,9 @@ VIGIL_CHECK int vigil_grid_chunk_encode(const struct vigil_grid *g,
 uint16_t vigil_grid_sync_next(struct vigil_grid *g);
 
 /* Validate a received GRID payload and merge it. Returns the number of
- * counters it raised (>= 0), or VIGIL_ERR_LENGTH / _VERSION / _RANGE /
- * _KIND (other algorithm or grid shape) / _ID, leaving g untouched. */
+ * counters it raised (>= 0), or VIGIL_ERR_LENGTH / _MISMATCH (another
+ * VIGIL_BUILD_ID, checked right after the header length) / _KIND (other
+ * algorithm or grid shape) / _ID / _RANGE, leaving g untouched. */
 VIGIL_CHECK int vigil_grid_chunk_decode(struct vigil_grid *g,
                                         const uint8_t *buf, size_t len);
 

@@ -34,14 +34,16 @@ extern "C" {
  * (VIGIL_ERR_VERSION) without reading its payload. */
 #define VIGIL_WIRE_VERSION 1u
 
-/* Protocol version, the low 16 bits of VIGIL_BUILD_ID in every beacon:
- * major << 8 | minor. It changes whenever two builds would read the same
- * payload differently (a field of BEACON, INFO, GRID or INTENT added,
- * removed or given another meaning, or another rule for accepting one),
- * with the envelope unchanged; teammates with different protocol versions
- * refuse each other's beacons (VIGIL_ERR_MISMATCH). It is not the release
- * version (vigil/version.h), which changes without it. */
-#define VIGIL_PROTO_VERSION 0x0103u
+/* Protocol version, the low 16 bits of VIGIL_BUILD_ID in every BEACON,
+ * GRID and INTENT payload: major << 8 | minor. It changes whenever two
+ * builds would read the same payload differently (a field of BEACON, INFO,
+ * GRID or INTENT added, removed or given another meaning, or another rule
+ * for accepting one), with the envelope unchanged; the major byte changes
+ * when old and new builds cannot read each other's payloads at all.
+ * Teammates with different protocol versions refuse each other's beacons
+ * and grid payloads (VIGIL_ERR_MISMATCH). It is not the release version
+ * (vigil/version.h), which changes without it. */
+#define VIGIL_PROTO_VERSION 0x0200u
 
 /* Fingerprint of the compile-time limits that change what a frame means
  * or whether a teammate accepts it: FNV-1a-style mixing of each value,

@@ -469,9 +469,10 @@ static void forged_grid_chunk_cannot_end_a_search(void **state)
     uint8_t pl[VIGIL_GRID_PAYLOAD_MAX], f[VIGIL_FRAME_MAX];
     int n = vigil_grid_chunk_encode(g, 0, pl, sizeof pl);
     assert_true(n > (int)VIGIL_GRID_CHUNK_HDR);
-    pl[4] = 1;
+    pl[VIGIL_GRID_AT_ID] = 1;
+    int first = pl[VIGIL_GRID_HDR] | (pl[VIGIL_GRID_HDR + 1] << 8);
     for (int i = VIGIL_GRID_CHUNK_HDR; i + 1 < n; i += 2) {
-        int cell = pl[5] + (i - (int)VIGIL_GRID_CHUNK_HDR) / 2;
+        int cell = first + (i - (int)VIGIL_GRID_CHUNK_HDR) / 2;
         pl[i] = pl[i + 1] = blocked[cell] ? 0 : 0xFF;
     }
     int k = forge(VIGIL_FRAME_GRID, 2, 1, pl, (size_t)n, f);
@@ -552,6 +553,61 @@ static void mismatched_build_is_refused_and_counted(void **state)
     assert_int_equal(vigil_agent_stats(&w.a)->contacts, 0);
 }
 
+/* A grid teammate of another build (its GRID and INTENT payloads carry
+ * another build id at bytes 0..3) is refused before its layout is read,
+ * counted as a mismatch, and changes nothing; our own build still merges. */
+static void mismatched_grid_build_is_refused_and_counted(void **state)
+{
+    (void)state;
+    static struct vigil_agent a;
+    static struct vigil_grid before;
+    struct vigil_agent_grid at;
+    memset(&at, 0, sizeof at);
+    at.grid.w = 8;
+    at.grid.h = 8;
+    at.grid.d = 1;
+    at.cell = 5.0f;
+    struct vigil_agent_cfg c = base_cfg(1, NULL);
+    c.mission = VIGIL_MISSION_GRID;
+    c.grid = &at;
+    c.vmax = 2.0f;
+    assert_int_equal(vigil_agent_init(&a, &c), 0);
+    struct vigil_pose home = {2.5f, 2.5f, 5.0f};
+    struct vigil_cmd cmd;
+    assert_int_equal(vigil_agent_step(&a, 0, &home, &cmd), 0);
+    const struct vigil_grid *g = vigil_agent_grid(&a);
+    uint8_t ch[VIGIL_GRID_PAYLOAD_MAX], it[VIGIL_GRID_INTENT_LEN], f[VIGIL_FRAME_MAX];
+    int n = vigil_grid_chunk_encode(g, 0, ch, sizeof ch);
+    int m = vigil_grid_intent_encode(g, it, sizeof it);
+    assert_true(n > (int)VIGIL_GRID_CHUNK_HDR && m == (int)VIGIL_GRID_INTENT_LEN);
+    ch[VIGIL_GRID_AT_ID] = it[VIGIL_GRID_AT_ID] = 1; /* from UAV 2 */
+    for (int i = VIGIL_GRID_CHUNK_HDR; i < n; i++) {
+        ch[i] = i & 1 ? 0 : 3; /* u = 3 wherever a record starts on an odd byte */
+    }
+    memcpy(&before, g, sizeof before);
+    uint32_t seq = 1u;
+    static const int flips[3] = {0, 1, 3}; /* protocol minor, major, limits */
+    for (int i = 0; i < 3; i++) {
+        ch[flips[i]] ^= 0x04;
+        it[flips[i]] ^= 0x04;
+        int k = forge(VIGIL_FRAME_GRID, 2, seq++, ch, (size_t)n, f);
+        assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 100), VIGIL_ERR_MISMATCH);
+        k = forge(VIGIL_FRAME_INTENT, 2, seq++, it, (size_t)m, f);
+        assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 100), VIGIL_ERR_MISMATCH);
+        /* a layout of another length from another build: still a mismatch */
+        k = forge(VIGIL_FRAME_INTENT, 2, seq++, it, (size_t)m - 3u, f);
+        assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 100), VIGIL_ERR_MISMATCH);
+        ch[flips[i]] ^= 0x04;
+        it[flips[i]] ^= 0x04;
+    }
+    assert_int_equal(vigil_agent_stats(&a)->mismatched, 9);
+    assert_memory_equal(g, &before, sizeof before);
+    int k = forge(VIGIL_FRAME_GRID, 2, seq++, ch, (size_t)n, f);
+    assert_int_equal(vigil_agent_rx(&a, f, (size_t)k, 100), 0);
+    assert_true(vigil_agent_stats(&a)->grid_merged > 0);
+    assert_int_equal(vigil_agent_stats(&a)->mismatched, 9);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -569,6 +625,7 @@ int main(void)
         cmocka_unit_test(forged_info_cannot_silence_detection),
         cmocka_unit_test(forged_grid_chunk_cannot_end_a_search),
         cmocka_unit_test(mismatched_build_is_refused_and_counted),
+        cmocka_unit_test(mismatched_grid_build_is_refused_and_counted),
     };
     return cmocka_run_group_tests_name("agent", tests, NULL, NULL);
 }

@@ -29,22 +29,22 @@ static void inject(struct vigil_grid *g, uint16_t cell, uint16_t v, int k, uint1
 {
     uint8_t b[VIGIL_GRID_PAYLOAD_MAX];
     int nx = g->alg == VIGIL_GRID_PG ? 4 : (g->alg == VIGIL_GRID_LRTA || g->alg == VIGIL_GRID_EC);
-    b[0] = 1;
-    b[1] = g->alg;
-    b[2] = (uint8_t)g->w;
-    b[3] = (uint8_t)g->h;
-    b[4] = 0;
-    b[5] = (uint8_t)(cell & 0xFF);
-    b[6] = (uint8_t)(cell >> 8);
-    b[7] = 1;
-    b[8] = (uint8_t)(v & 0xFF);
-    b[9] = (uint8_t)(v >> 8);
+    vigil_le32_put(b, VIGIL_BUILD_ID); /* the layout of grid.md, by hand */
+    b[4] = g->alg;
+    b[5] = (uint8_t)g->w;
+    b[6] = (uint8_t)g->h;
+    b[7] = 0;
+    b[8] = (uint8_t)(cell & 0xFF);
+    b[9] = (uint8_t)(cell >> 8);
+    b[10] = 1;
+    b[11] = (uint8_t)(v & 0xFF);
+    b[12] = (uint8_t)(v >> 8);
     for (int i = 0; i < nx; i++) {
         uint16_t val = (i == k) ? xv : 0;
-        b[10 + 2 * i] = (uint8_t)(val & 0xFF);
-        b[11 + 2 * i] = (uint8_t)(val >> 8);
+        b[13 + 2 * i] = (uint8_t)(val & 0xFF);
+        b[14 + 2 * i] = (uint8_t)(val >> 8);
     }
-    assert_true(vigil_grid_chunk_decode(g, b, (size_t)(10 + 2 * nx)) >= 0);
+    assert_true(vigil_grid_chunk_decode(g, b, (size_t)(13 + 2 * nx)) >= 0);
 }
 
 static uint16_t step(struct vigil_grid *g)
@@ -686,9 +686,10 @@ static void decoders_validate_and_never_change_state_on_failure(void **state)
     init_grid(&gb, 4, 4, b, 0, 2, VIGIL_GRID_PG, 1, 1, NULL);
     uint8_t good[VIGIL_GRID_PAYLOAD_MAX], bad[VIGIL_GRID_PAYLOAD_MAX + 4];
     int n = vigil_grid_chunk_encode(&ga, 0, good, sizeof good);
-    assert_int_equal(n, 8 + 16 * 10);
+    assert_int_equal(n, 11 + 16 * 10);
     assert_int_equal(vigil_grid_chunk_encode(&ga, 1, good, sizeof good), VIGIL_ERR_RANGE);
     assert_int_equal(vigil_grid_chunk_encode(&ga, 0, good, 20), VIGIL_ERR_NOSPC);
+    assert_int_equal(vigil_le32_get(good), VIGIL_BUILD_ID);
     memcpy(&gc, &gb, sizeof gc);
 #define EXPECT_CHUNK(mutate, len, code)                                   \
     do {                                                                  \
@@ -697,16 +698,21 @@ static void decoders_validate_and_never_change_state_on_failure(void **state)
         assert_int_equal(vigil_grid_chunk_decode(&gb, bad, (len)), code); \
         assert_memory_equal(&gb, &gc, sizeof gb);                         \
     } while (0)
-    EXPECT_CHUNK(bad[0] = 2, (size_t)n, VIGIL_ERR_VERSION);
-    EXPECT_CHUNK(bad[1] = VIGIL_GRID_NC, (size_t)n, VIGIL_ERR_KIND);
-    EXPECT_CHUNK(bad[2] = 5, (size_t)n, VIGIL_ERR_KIND);
-    EXPECT_CHUNK(bad[4] = VIGIL_GRID_MAX_UAVS, (size_t)n, VIGIL_ERR_ID);
+    /* another build: refused whatever follows, even at another length */
+    EXPECT_CHUNK(bad[0] ^= 1, (size_t)n, VIGIL_ERR_MISMATCH);
+    EXPECT_CHUNK(bad[2] ^= 0x80, (size_t)n, VIGIL_ERR_MISMATCH); /* limits hash */
+    EXPECT_CHUNK(bad[1] ^= 1, 5, VIGIL_ERR_MISMATCH);            /* protocol major */
+    EXPECT_CHUNK(bad[3] = (uint8_t)(bad[3] + 1), (size_t)n + 4, VIGIL_ERR_MISMATCH);
+    EXPECT_CHUNK(bad[4] = VIGIL_GRID_NC, (size_t)n, VIGIL_ERR_KIND);
+    EXPECT_CHUNK(bad[5] = 5, (size_t)n, VIGIL_ERR_KIND);
+    EXPECT_CHUNK(bad[7] = VIGIL_GRID_MAX_UAVS, (size_t)n, VIGIL_ERR_ID);
     EXPECT_CHUNK((void)0, (size_t)n - 1, VIGIL_ERR_LENGTH);
     EXPECT_CHUNK((void)0, 3, VIGIL_ERR_LENGTH);
-    EXPECT_CHUNK(bad[7] = 15, (size_t)n, VIGIL_ERR_LENGTH);
-    EXPECT_CHUNK(bad[5] = 1, (size_t)n, VIGIL_ERR_RANGE);            /* cells 1..16 */
-    EXPECT_CHUNK(bad[8 + 5 * 10] = 1, (size_t)n, VIGIL_ERR_RANGE);   /* blocked cell 5 */
-    EXPECT_CHUNK(bad[8 + 0 * 10 + 2] = 1, (size_t)n, VIGIL_ERR_RANGE); /* cell 0, N closed */
+    EXPECT_CHUNK((void)0, 10, VIGIL_ERR_LENGTH);
+    EXPECT_CHUNK(bad[10] = 15, (size_t)n, VIGIL_ERR_LENGTH);
+    EXPECT_CHUNK(bad[8] = 1, (size_t)n, VIGIL_ERR_RANGE);             /* cells 1..16 */
+    EXPECT_CHUNK(bad[11 + 5 * 10] = 1, (size_t)n, VIGIL_ERR_RANGE);   /* blocked cell 5 */
+    EXPECT_CHUNK(bad[11 + 0 * 10 + 2] = 1, (size_t)n, VIGIL_ERR_RANGE); /* cell 0, N closed */
     assert_true(vigil_grid_chunk_decode(&gb, good, (size_t)n) > 0);
     assert_true(vigil_grid_same_counters(&ga, &gb));
     assert_int_equal(vigil_grid_chunk_decode(&gb, good, (size_t)n), 0); /* idempotent */
@@ -727,15 +733,17 @@ static void decoders_validate_and_never_change_state_on_failure(void **state)
     } while (0)
     EXPECT_INTENT((void)0, sizeof it - 1, VIGIL_ERR_LENGTH);
     EXPECT_INTENT((void)0, sizeof it + 1, VIGIL_ERR_LENGTH);
-    EXPECT_INTENT(bi[0] = 0, sizeof it, VIGIL_ERR_VERSION);
-    EXPECT_INTENT(bi[3] = 3, sizeof it, VIGIL_ERR_KIND);
-    EXPECT_INTENT(bi[4] = 200, sizeof it, VIGIL_ERR_ID);
-    EXPECT_INTENT(bi[5] = 3, sizeof it, VIGIL_ERR_RANGE);             /* phase */
-    EXPECT_INTENT((bi[12] = 5, bi[13] = 0), sizeof it, VIGIL_ERR_RANGE); /* to blocked */
-    EXPECT_INTENT((bi[10] = 99, bi[11] = 0), sizeof it, VIGIL_ERR_RANGE); /* from outside */
-    EXPECT_INTENT(bi[16] = 7, sizeof it, VIGIL_ERR_RANGE);            /* dir */
-    EXPECT_INTENT((bi[16] = 255), sizeof it, VIGIL_ERR_RANGE);        /* to != from */
-    EXPECT_INTENT((bi[19] = 5, bi[20] = 0), sizeof it, VIGIL_ERR_RANGE); /* target blocked */
+    EXPECT_INTENT(bi[0] ^= 1, sizeof it, VIGIL_ERR_MISMATCH);
+    EXPECT_INTENT(bi[1] ^= 1, sizeof it - 3, VIGIL_ERR_MISMATCH); /* old length too */
+    EXPECT_INTENT(bi[3] ^= 0x10, sizeof it, VIGIL_ERR_MISMATCH);
+    EXPECT_INTENT(bi[6] = 3, sizeof it, VIGIL_ERR_KIND);
+    EXPECT_INTENT(bi[7] = 200, sizeof it, VIGIL_ERR_ID);
+    EXPECT_INTENT(bi[8] = 3, sizeof it, VIGIL_ERR_RANGE);              /* phase */
+    EXPECT_INTENT((bi[15] = 5, bi[16] = 0), sizeof it, VIGIL_ERR_RANGE); /* to blocked */
+    EXPECT_INTENT((bi[13] = 99, bi[14] = 0), sizeof it, VIGIL_ERR_RANGE); /* from outside */
+    EXPECT_INTENT(bi[19] = 7, sizeof it, VIGIL_ERR_RANGE);             /* dir */
+    EXPECT_INTENT((bi[19] = 255), sizeof it, VIGIL_ERR_RANGE);         /* to != from */
+    EXPECT_INTENT((bi[22] = 5, bi[23] = 0), sizeof it, VIGIL_ERR_RANGE); /* target blocked */
     assert_int_equal(vigil_grid_intent_decode(&gb, it, sizeof it), 0);
     assert_int_equal(vigil_grid_visits(&gb, vigil_grid_cell(&ga)),
                      vigil_grid_visits(&ga, vigil_grid_cell(&ga)));

@@ -411,8 +411,8 @@ static void op_payload(struct world *w, struct rd *r)
                                               pl, sizeof pl)
                     : vigil_grid_intent_encode(g, pl, sizeof pl);
         CHECK(m > 0);
-        pl[4] = (uint8_t)(sender - 1u); /* speaks for its sender */
-        hdr = kind == VIGIL_FRAME_GRID ? VIGIL_GRID_CHUNK_HDR : 5u;
+        pl[VIGIL_GRID_AT_ID] = (uint8_t)(sender - 1u); /* speaks for its sender */
+        hdr = kind == VIGIL_FRAME_GRID ? VIGIL_GRID_CHUNK_HDR : VIGIL_GRID_HDR;
         n = (size_t)m;
     } else if (kind == VIGIL_FRAME_BEACON) {
         n = VIGIL_BEACON_LEN;
