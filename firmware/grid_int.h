@@ -1,0 +1,126 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * firmware/grid_int.h - private to the grid module (grid.c: state, the
+ * paper's choosers, the frontier chooser, Algorithm 1; grid_search.c: BFS
+ * and the step helpers every chooser shares; grid_part.c: the partition
+ * chooser; grid_wire.c: fusion and payloads). Not installed.
+ */
+#ifndef VIGIL_GRID_INT_H
+#define VIGIL_GRID_INT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "vigil/grid.h"
+
+#define DIST_UNSEEN 0xFFFFu
+#define DIST_BLOCKED 0xFFFEu
+#define DIR_NONE 255u
+
+static inline uint16_t rd16(const uint8_t *b) { return (uint16_t)(b[0] | (b[1] << 8)); }
+static inline uint32_t rd32(const uint8_t *b)
+{
+    return (uint32_t)b[0] | ((uint32_t)b[1] << 8) | ((uint32_t)b[2] << 16) |
+           ((uint32_t)b[3] << 24);
+}
+static inline void wr16(uint8_t *b, uint16_t v)
+{
+    b[0] = (uint8_t)(v & 0xFFu);
+    b[1] = (uint8_t)(v >> 8);
+}
+static inline void wr32(uint8_t *b, uint32_t v)
+{
+    for (int i = 0; i < 4; i++) {
+        b[i] = (uint8_t)((v >> (8 * i)) & 0xFFu);
+    }
+}
+
+static inline bool blocked_bit(const struct vigil_grid *g, uint16_t c)
+{
+    return (g->blocked[c >> 3] & (1u << (c & 7u))) != 0u;
+}
+
+/* Neighbour of c towards dir inside a w x h grid, ignoring blocked cells. */
+static inline uint16_t step_in(uint16_t w, uint16_t h, uint16_t c, int dir)
+{
+    uint16_t x = (uint16_t)(c % w), y = (uint16_t)(c / w);
+    switch (dir) {
+    case VIGIL_GRID_N: return y > 0u ? (uint16_t)(c - w) : VIGIL_GRID_NONE;
+    case VIGIL_GRID_E: return x + 1u < w ? (uint16_t)(c + 1u) : VIGIL_GRID_NONE;
+    case VIGIL_GRID_S: return y + 1u < h ? (uint16_t)(c + w) : VIGIL_GRID_NONE;
+    case VIGIL_GRID_W: return x > 0u ? (uint16_t)(c - 1u) : VIGIL_GRID_NONE;
+    default: return VIGIL_GRID_NONE;
+    }
+}
+
+/* vigil_grid_neighbor() and vigil_grid_is_free() for the module's files. */
+static inline uint16_t gi_nb(const struct vigil_grid *g, uint16_t cell, int dir)
+{
+    if (cell >= g->ncells || blocked_bit(g, cell)) {
+        return VIGIL_GRID_NONE;
+    }
+    uint16_t n = step_in(g->w, g->h, cell, dir);
+    if (n == VIGIL_GRID_NONE || blocked_bit(g, n)) {
+        return VIGIL_GRID_NONE;
+    }
+    return n;
+}
+
+static inline bool gi_free(const struct vigil_grid *g, uint16_t cell)
+{
+    return cell < g->ncells && !blocked_bit(g, cell);
+}
+
+/* Extra counters per cell carried by alg: LRTA* u*, EC sw (1), PG* k (4). */
+static inline int naux(uint8_t alg)
+{
+    if (alg == VIGIL_GRID_PG) {
+        return 4;
+    }
+    return (alg == VIGIL_GRID_LRTA || alg == VIGIL_GRID_EC) ? 1 : 0;
+}
+
+/* Raise u(c) to at least v, keeping nunder right. Returns 1 if raised. */
+static inline int raise_u(struct vigil_grid *g, uint16_t c, uint16_t v)
+{
+    if (v <= g->u[c]) {
+        return 0;
+    }
+    if (g->u[c] < g->d && v >= g->d) {
+        g->nunder--;
+    }
+    g->u[c] = v;
+    return 1;
+}
+
+static inline int raise_x(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
+{
+    if (v <= g->x[c][k]) {
+        return 0;
+    }
+    g->x[c][k] = v;
+    return 1;
+}
+
+static inline uint16_t sat_inc(uint16_t v) { return v == 0xFFFFu ? v : (uint16_t)(v + 1u); }
+
+/* ---- grid_search.c ---- */
+
+/* Breadth-first search over ws->dist, which the caller pre-marks
+ * (DIST_BLOCKED / DIST_UNSEEN, vigil_gi_mark). Stops when `stop` is popped;
+ * returns the number of cells reached. */
+uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells, struct vigil_grid_ws *ws,
+                      uint16_t src, uint16_t stop);
+void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws);
+int vigil_gi_oneof(struct vigil_grid *g, unsigned mask);
+unsigned vigil_gi_open_mask(const struct vigil_grid *g, uint16_t c);
+unsigned vigil_gi_argmin(unsigned open, const uint64_t key[4]);
+bool vigil_gi_peer_active(const struct vigil_grid *g, int j);
+bool vigil_gi_claimed(const struct vigil_grid *g, uint16_t c, bool below_id);
+uint16_t vigil_gi_manhattan(const struct vigil_grid *g, uint16_t a, uint16_t b);
+unsigned vigil_gi_under(const struct vigil_grid *g, uint16_t c);
+int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t from);
+int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t);
+int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t);
+
+#endif

@@ -1,0 +1,165 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/* Breadth-first search and the step helpers the grid choosers share
+ * (grid_int.h). */
+#include "grid_int.h"
+
+uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells,
+                          struct vigil_grid_ws *ws, uint16_t src, uint16_t stop)
+{
+    uint16_t head = 0u, tail = 0u;
+    ws->dist[src] = 0u;
+    ws->queue[tail++] = src;
+    while (head < tail && head < ncells) {
+        uint16_t c = ws->queue[head++];
+        if (c == stop) {
+            break;
+        }
+        for (int k = 0; k < 4; k++) {
+            uint16_t n = step_in(w, h, c, k);
+            if (n != VIGIL_GRID_NONE && ws->dist[n] == DIST_UNSEEN && tail < ncells) {
+                ws->dist[n] = (uint16_t)(ws->dist[c] + 1u);
+                ws->queue[tail++] = n;
+            }
+        }
+    }
+    return tail;
+}
+
+void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws)
+{
+    for (uint16_t c = 0u; c < g->ncells; c++) {
+        ws->dist[c] = blocked_bit(g, c) ? DIST_BLOCKED : DIST_UNSEEN;
+    }
+}
+
+/* Uniform choice among the set bits of mask (nonzero). */
+int vigil_gi_oneof(struct vigil_grid *g, unsigned mask)
+{
+    unsigned n = 0u;
+    for (int k = 0; k < 4; k++) {
+        n += (mask >> k) & 1u;
+    }
+    uint32_t pick = vigil_rng_below(&g->rng, n);
+    for (int k = 0; k < 4; k++) {
+        if ((mask >> k) & 1u) {
+            if (pick == 0u) {
+                return k;
+            }
+            pick--;
+        }
+    }
+    return -1;
+}
+
+unsigned vigil_gi_open_mask(const struct vigil_grid *g, uint16_t c)
+{
+    unsigned m = 0u;
+    for (int k = 0; k < 4; k++) {
+        if (gi_nb(g, c, k) != VIGIL_GRID_NONE) {
+            m |= 1u << k;
+        }
+    }
+    return m;
+}
+
+/* Directions minimising key[k] among the open ones. */
+unsigned vigil_gi_argmin(unsigned open, const uint64_t key[4])
+{
+    uint64_t best = UINT64_MAX;
+    unsigned m = 0u;
+    for (int k = 0; k < 4; k++) {
+        if (((open >> k) & 1u) == 0u) {
+            continue;
+        }
+        if (key[k] < best) {
+            best = key[k];
+            m = 1u << k;
+        } else if (key[k] == best) {
+            m |= 1u << k;
+        }
+    }
+    return m;
+}
+
+bool vigil_gi_peer_active(const struct vigil_grid *g, int j)
+{
+    return j != (int)g->id && g->peer_step[j] != 0u &&
+           g->peer_phase[j] == VIGIL_GRID_SEARCH;
+}
+
+/* Claimed by a searching teammate (below_id: only by those with lower id). */
+bool vigil_gi_claimed(const struct vigil_grid *g, uint16_t c, bool below_id)
+{
+    for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
+        if (vigil_gi_peer_active(g, j) && g->peer_target[j] == c &&
+            (!below_id || j < (int)g->id)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+uint16_t vigil_gi_manhattan(const struct vigil_grid *g, uint16_t a, uint16_t b)
+{
+    int ax = a % g->w, ay = a / g->w, bx = b % g->w, by = b / g->w;
+    int dx = ax > bx ? ax - bx : bx - ax;
+    int dy = ay > by ? ay - by : by - ay;
+    return (uint16_t)(dx + dy);
+}
+
+unsigned vigil_gi_under(const struct vigil_grid *g, uint16_t c)
+{
+    unsigned n = 0u;
+    for (int k = 0; k < 4; k++) {
+        uint16_t m = gi_nb(g, c, k);
+        if (m != VIGIL_GRID_NONE && g->u[m] < g->d) {
+            n++;
+        }
+    }
+    return n;
+}
+
+/* Direction from `from` to the neighbour one BFS layer closer to the BFS
+ * source (first in N, E, S, W order), or -1. */
+int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws,
+                    uint16_t from)
+{
+    for (int k = 0; k < 4; k++) {
+        uint16_t n = gi_nb(g, from, k);
+        if (n != VIGIL_GRID_NONE && ws->dist[n] != DIST_UNSEEN &&
+            ws->dist[n] + 1u == ws->dist[from]) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+/* Direction of the first step from the current cell towards t along the BFS
+ * layers in ws (a BFS from the current cell). */
+int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws,
+                      uint16_t t)
+{
+    uint16_t c = t;
+    for (uint16_t guard = 0u; guard < g->ncells && ws->dist[c] > 1u; guard++) {
+        int k = vigil_gi_downhill(g, ws, c);
+        if (k < 0) {
+            return -1;
+        }
+        c = gi_nb(g, c, k);
+    }
+    for (int k = 0; k < 4; k++) {
+        if (gi_nb(g, g->cur, k) == c) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+/* Direction of a shortest-path step from the current cell towards t. */
+int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws,
+                        uint16_t t)
+{
+    vigil_gi_mark(g, ws);
+    (void)vigil_gi_bfs(g->w, g->h, g->ncells, ws, t, g->cur);
+    return vigil_gi_downhill(g, ws, g->cur);
+}
