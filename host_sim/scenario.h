@@ -99,6 +99,8 @@ struct sim_radio {
     int delay;       /* extra ticks beyond the next tick */
     float tamper;    /* tamper.h: probability a delivery is rewritten (CRC fixed) */
     float forge;     /* probability a forged frame follows a delivery */
+    int forge_max;   /* at most this many forged frames in the run (0: no limit) */
+    float forge_from; /* s: no forged frame before this time */
     float replay;    /* probability a replayed frame follows a delivery */
     int use_key;     /* 1: team key (MAC) in every frame */
     uint8_t key[16];

@@ -484,6 +484,12 @@ const struct scn_key scn_keys[] = {
     { K(SEC_RADIO, "forge", KT_FLOAT, "-", 0, 1, "0", "0.01")
       "probability that a forged frame follows a delivery",
       .off = RA(forge) },
+    { K(SEC_RADIO, "forge_max", KT_INT, "frames", 0, 1000000000, "0", "4")
+      "at most this many forged frames in the run (0: no limit)",
+      .off = RA(forge_max) },
+    { K(SEC_RADIO, "forge_from", KT_FLOAT, "s", 0, 1e9, "0", "2100")
+      "no forged frame before this time",
+      .off = RA(forge_from) },
     { K(SEC_RADIO, "replay", KT_FLOAT, "-", 0, 1, "0", "0.01")
       "probability that a replayed frame follows a delivery",
       .off = RA(replay) },

@@ -10,11 +10,16 @@
  * disturbed, so a run with every probability 0 is the run without it):
  *   rewrite (p = tamper): one payload field changed to another value the
  *       decoder accepts (BEACON: s, [a, b], vmax, a side's speed sum and
- *       count, or dir; other kinds: one payload byte), CRC recomputed, the
- *       tag left as it was;
- *   forge (p = forge): one more frame to the same receiver, a BEACON in a
- *       teammate's name with plausible in-range values, sealed without the
- *       team key (the attacker does not have it), random seq;
+ *       count, or dir, through the core's beacon codec; other kinds: one
+ *       payload byte), CRC recomputed, the tag left as it was;
+ *   forge (p = forge): one more frame to the same receiver, sealed without
+ *       the team key (the attacker does not have it), random seq, in a
+ *       teammate's name: a BEACON with plausible in-range values, or (half
+ *       the time, once an event of the scenario has appeared) an INFO
+ *       chunk with that event's real sighting and a forged claim or
+ *       resolution (any generation; a teammate, 65534 or any id as the
+ *       holder). Both are built by the core's encoders (wire.h, info.h),
+ *       so they have today's layout and build id;
  *   replay (p = replay): one more frame to the same receiver, a copy of an
  *       earlier frame that receiver accepted untouched.
  * The world counts, per kind, how many the agents accepted and rejected.
@@ -30,18 +35,33 @@
 enum { TAMPER_NONE = 0, TAMPER_REWRITE = 1, TAMPER_FORGE = 2, TAMPER_REPLAY = 3,
        TAMPER_KINDS = 4 };
 
+/* An event of the scenario, for forged claims: its id, when it appears and
+ * where (what a forger hears on the air once it is seen). */
+struct tamper_event {
+    uint16_t id;
+    uint32_t t_ms;
+    float x, y;
+};
+
 struct tamper_cfg {
     float tamper, forge, replay; /* probabilities per delivery */
+    uint64_t forge_max;          /* forged frames in all; 0: no limit */
+    uint32_t forge_from_ms;      /* no forged frame before this time */
     float L;                     /* path length, m (forged beacons) */
     float x0, y0, x1, y1;        /* area, m (forged poses) */
     const int *ids;              /* team ids, n of them (forged senders) */
     int n;
+    const struct tamper_event *ev; /* the scenario's events, n_ev (forged claims) */
+    int n_ev;
 };
 
 struct tamper_stats {
     uint64_t made[TAMPER_KINDS];     /* frames handed out, per kind */
     uint64_t accepted[TAMPER_KINDS]; /* of those, accepted by the agent */
-    uint64_t rej_auth, rej_replay, rej_other; /* rejected, by reason */
+    uint64_t forged_info;            /* forged frames that were INFO */
+    uint64_t rej_layout[TAMPER_KINDS]; /* rejected for their layout
+                                          (tamper_layout_error), per kind */
+    uint64_t rej_auth, rej_replay, rej_other; /* rejected for other reasons */
 };
 
 struct tamper {
@@ -66,9 +86,13 @@ int tamper_on(const struct tamper *t);
 const uint8_t *tamper_rewrite(struct tamper *t, const uint8_t *frame, size_t len,
                               size_t *olen, int *kind);
 /* An extra frame for receiver dst, after its delivery: returns its length
- * (0: none) and *kind TAMPER_FORGE or TAMPER_REPLAY. Valid until the next
- * call. */
-size_t tamper_inject(struct tamper *t, int dst, const uint8_t **out, int *kind);
+ * (0: none) and *kind TAMPER_FORGE or TAMPER_REPLAY; now_ms is the run's
+ * clock (which events have appeared). Valid until the next call. */
+size_t tamper_inject(struct tamper *t, int dst, uint32_t now_ms, const uint8_t **out,
+                     int *kind);
+/* 1 if an agent's rc refuses a frame for its layout (length, kind,
+ * version, build id), not for its values, tag or freshness. */
+int tamper_layout_error(int rc);
 /* What the agent of dst said (rc of vigil_agent_rx) about a frame of
  * `kind` (frame[0, len) as delivered): counted; a clean accepted frame is
  * kept for replays. */

@@ -280,6 +280,7 @@ void world_free(struct world *w)
     radio_free(&w->radio);
     tamper_free(&w->tamper);
     free(w->ids);
+    free(w->tev);
     area_idle_free(&w->area);
     path_idle_free(&w->pidle);
     memset(w, 0, sizeof *w);

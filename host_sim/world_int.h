@@ -110,6 +110,7 @@ struct world {
     struct radio radio;
     struct tamper tamper;    /* hostile medium on top of the radio */
     int *ids;                /* n: UAV ids by slot (forged senders) */
+    struct tamper_event *tev; /* the scenario's intruders, by time (forged claims) */
     float (*pos)[3];
     uint8_t *live;
     lcm_t *lcm;              /* in-process frames; distributed: world -> nodes */

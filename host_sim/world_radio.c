@@ -59,11 +59,28 @@ int world_radio_open(struct world *w)
         return -1;
     for (int i = 0; i < w->n; i++)
         w->ids[i] = sc->uav[i].id;
+    /* the intruders a forger hears of once they appear */
+    w->tev = calloc((size_t)(sc->n_ev > 0 ? sc->n_ev : 1), sizeof *w->tev);
+    if (!w->tev)
+        return -1;
+    int n_tev = 0;
+    for (int k = 0; k < sc->n_ev; k++) {
+        const struct sim_event *e = &sc->ev[k];
+        if (e->kind != SIM_EV_INTRUDER)
+            continue;
+        w->tev[n_tev].id = (uint16_t)e->intruder;
+        w->tev[n_tev].t_ms = (uint32_t)(e->at * 1000.0 + 0.5);
+        w->tev[n_tev].x = e->x;
+        w->tev[n_tev].y = e->y;
+        n_tev++;
+    }
     struct tamper_cfg tc = {
         .tamper = o->coop ? sc->radio.tamper : 0.0f, .forge = o->coop ? sc->radio.forge : 0.0f,
         .replay = o->coop ? sc->radio.replay : 0.0f, .L = w->L,
         .x0 = sc->area.x0, .y0 = sc->area.y0, .x1 = sc->area.x1, .y1 = sc->area.y1,
-        .ids = w->ids, .n = w->n,
+        .forge_max = (uint64_t)sc->radio.forge_max,
+        .forge_from_ms = (uint32_t)(sc->radio.forge_from * 1000.0f + 0.5f),
+        .ids = w->ids, .n = w->n, .ev = w->tev, .n_ev = n_tev,
     };
     if (tamper_init(&w->tamper, &tc, sc->seed ^ 0x5441u) != 0)
         return -1;
@@ -82,7 +99,7 @@ static void inject(struct world *w, int dst, const uint8_t *p, size_t len, int k
 {
     tamper_result(&w->tamper, dst, kind, p, len, rc);
     const uint8_t *x;
-    size_t n = tamper_inject(&w->tamper, dst, &x, &kind);
+    size_t n = tamper_inject(&w->tamper, dst, now, &x, &kind);
     if (!n)
         return;
     rc = vigil_agent_rx(w->u[dst].ag, x, n, now);

@@ -49,16 +49,19 @@ void world_report(const struct world *w, FILE *f, FILE *r)
         const struct tamper_stats *t = &w->tamper.st;
         uint64_t made = t->made[1] + t->made[2] + t->made[3];
         uint64_t acc = t->accepted[1] + t->accepted[2] + t->accepted[3];
+        uint64_t layout = t->rej_layout[1] + t->rej_layout[2] + t->rej_layout[3];
         fprintf(f, "\nTampering (valid CRC, %s team): %llu rewritten, %llu forged, %llu "
                    "replayed; accepted %llu (%llu rewritten, %llu forged, %llu replayed), "
-                   "rejected %llu (%llu tag, %llu replay, %llu other)\n",
+                   "rejected %llu (%llu tag, %llu replay, %llu layout, %llu other); "
+                   "%llu of the forged frames were INFO claims or resolutions\n",
                 w->sc->radio.use_key ? "keyed" : "keyless",
                 (unsigned long long)t->made[1], (unsigned long long)t->made[2],
                 (unsigned long long)t->made[3], (unsigned long long)acc,
                 (unsigned long long)t->accepted[1], (unsigned long long)t->accepted[2],
                 (unsigned long long)t->accepted[3], (unsigned long long)(made - acc),
                 (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
-                (unsigned long long)t->rej_other);
+                (unsigned long long)layout, (unsigned long long)t->rej_other,
+                (unsigned long long)t->forged_info);
         fprintf(r, "tamper_made = %llu\ntamper_rewritten = %llu\ntamper_forged = %llu\n"
                    "tamper_replayed = %llu\ntamper_accepted = %llu\n"
                    "tamper_accepted_rewritten = %llu\ntamper_accepted_forged = %llu\n"
@@ -70,6 +73,10 @@ void world_report(const struct world *w, FILE *f, FILE *r)
                 (unsigned long long)t->accepted[2], (unsigned long long)t->accepted[3],
                 (unsigned long long)t->rej_auth, (unsigned long long)t->rej_replay,
                 (unsigned long long)t->rej_other);
+        fprintf(r, "tamper_rej_layout = %llu\ntamper_rej_layout_forged = %llu\n"
+                   "tamper_forged_info = %llu\n",
+                (unsigned long long)layout, (unsigned long long)t->rej_layout[TAMPER_FORGE],
+                (unsigned long long)t->forged_info);
     }
     int reboots = 0;
     for (int i = 0; i < w->n; i++)

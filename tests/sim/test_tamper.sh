@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # The tampering medium (tamper.h): rewritten frames with a valid CRC,
-# forged beacons and replays. Keyed: every tampered frame is rejected (tag
+# forged beacons and INFO claims, and replays. Keyed: every tampered frame is rejected (tag
 # or replay filter). Keyless: the agents cannot tell, and the damage stays
 # bounded (wire.h): nobody is silenced or stuck, the information still
 # reaches every UAV, the run completes. (Bit flips alone would prove
@@ -25,6 +25,11 @@ echo "keyless team under tampering: bounded damage"
 $SIM tests/fixtures/sim/tamper.ini --out "$TMP" --quiet --no-log || bad "vigil-sim failed (keyless)"
 r=$TMP/tamper/results.txt
 check "$(value tamper_accepted "$r") > 0" "accepted (keyless cannot tell): $(value tamper_accepted "$r") of $(value tamper_made "$r")"
+# forged frames come from the core's encoders: none may be refused for its
+# layout (length, kind, build id), or the forgery would test nothing
+check "$(value tamper_accepted_forged "$r") > 0 && $(value tamper_rej_layout_forged "$r") == 0" \
+  "forged frames accepted: $(value tamper_accepted_forged "$r") of $(value tamper_forged "$r"), $(value tamper_rej_layout_forged "$r") refused for their layout"
+check "$(value tamper_forged_info "$r") > 0" "forged INFO claims and resolutions: $(value tamper_forged_info "$r")"
 check "$(value stalls "$r") == 0" "no UAV stuck on the path"
 check "$(value n_live_end "$r") == 4" "every UAV still flying"
 check "$(value intruder_1_all "$r") > 0" "the intruder still reaches every UAV: $(value intruder_1_all "$r") s"
