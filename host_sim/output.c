@@ -483,9 +483,16 @@ static void write_cells(const struct world *w, FILE *f)
 static void write_info(const struct world *w, const char *mode, FILE *f)
 {
     for (int k = 0; k < w->n_in; k++)
-        for (int i = 0; i < w->n; i++)
-            fprintf(f, "%s;%d;%d;%.1f;%.1f\n", mode, w->in[k].id, w->sc->uav[i].id,
-                    w->in[k].t_detect, w->u[i].t_know[k]);
+        for (int i = 0; i < w->n; i++) {
+            /* never detected / never known: the field stays empty */
+            fprintf(f, "%s;%d;%d;", mode, w->in[k].id, w->sc->uav[i].id);
+            if (w->in[k].t_detect >= 0)
+                fprintf(f, "%.1f", w->in[k].t_detect);
+            fputc(';', f);
+            if (w->u[i].t_know[k] >= 0)
+                fprintf(f, "%.1f", w->u[i].t_know[k]);
+            fputc('\n', f);
+        }
 }
 
 /* The events of the run as events.csv and the log hold them, by kind
@@ -542,10 +549,18 @@ static int write_anim(const struct world *c, const char *dir, FILE *f)
             fprintf(a, "grid_w = %d\ngrid_h = %d\ngrid_cell = %.4f\ngrid_d = %d\n",
                     sc->grid.w, sc->grid.h, (double)sc->grid.cell, sc->grid.d);
         fprintf(in, "id;x;y;t_appear;t_detect;by;t_all\n");
-        for (int i = 0; i < c->n_in; i++)
-            fprintf(in, "%d;%.3f;%.3f;%.1f;%.1f;%d;%.1f\n", c->in[i].id, (double)c->in[i].x,
-                    (double)c->in[i].y, c->in[i].t_appear, c->in[i].t_detect, c->in[i].by,
-                    c->in[i].t_all);
+        for (int i = 0; i < c->n_in; i++) {
+            /* never detected / never known by all: the fields stay empty */
+            const struct intruder *q = &c->in[i];
+            fprintf(in, "%d;%.3f;%.3f;%.1f;", q->id, (double)q->x, (double)q->y, q->t_appear);
+            if (q->t_detect >= 0)
+                fprintf(in, "%.1f;%d;", q->t_detect, q->by);
+            else
+                fputs(";;", in);
+            if (q->t_all >= 0)
+                fprintf(in, "%.1f", q->t_all);
+            fputc('\n', in);
+        }
     }
     close_in(a, dir, "swarm.txt", &rc);
     close_in(in, dir, "intruders.csv", &rc);

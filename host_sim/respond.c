@@ -361,8 +361,14 @@ static void timeline(const struct resp_run *w, const char *mode, FILE *f)
     for (int k = 0; k < w->n_in; k++)
         for (int i = 0; i < w->n; i++) {
             const struct resp_seen *s = &R->seen[i * SIM_MAX_INTRUDERS + k];
-            fprintf(f, "%s;%d;%d;%d;%.1f;%.1f;%.1f\n", mode, w->in[k].id, w->sc->uav[i].id,
-                    w->sc->uav[i].respond, s->t[0], s->t[1], s->t[2]);
+            fprintf(f, "%s;%d;%d;%d", mode, w->in[k].id, w->sc->uav[i].id,
+                    w->sc->uav[i].respond);
+            for (int j = 0; j < 3; j++) { /* never: an empty field */
+                fputc(';', f);
+                if (s->t[j] >= 0)
+                    fprintf(f, "%.1f", s->t[j]);
+            }
+            fputc('\n', f);
         }
 }
 

@@ -123,6 +123,32 @@ static int blank(const char *s)
 
 /* ---- JSON ------------------------------------------------------------------ */
 
+/* Like nums with ';', but fields from index `from` on may be empty (never
+ * happened): those are NaN, written as null. */
+static int nums_or_empty(char *s, double *v, int n, int from)
+{
+    int k = 0;
+    char *p = s;
+    for (; k < n; k++) {
+        if (k >= from && (*p == ';' || *p == '\n' || *p == '\r' || *p == '\0')) {
+            v[k] = NAN;
+        } else {
+            char *end;
+            errno = 0;
+            v[k] = strtod(p, &end);
+            if (end == p || errno == ERANGE || !isfinite(v[k]))
+                return -1;
+            p = end;
+        }
+        if (k + 1 < n) {
+            if (*p != ';')
+                return -1;
+            p++;
+        }
+    }
+    return (*p == '\0' || *p == '\n' || *p == '\r') ? k : -1;
+}
+
 static void jnum(FILE *o, double x)
 {
     if (!isfinite(x))
@@ -444,7 +470,7 @@ static void write_intruders(struct rp *r)
         double v[7];
         if (++line == 1 || blank(b))
             continue;
-        if (nums(b, ';', v, 7) != 7) {
+        if (nums_or_empty(b, v, 7, 4) != 7) {
             row_bad(r, "intruders.csv", line, "expected id;x;y;t_appear;t_detect;by;t_all");
             break;
         }
@@ -541,7 +567,7 @@ static void write_respond(struct rp *r)
         double v[6];
         if (++line == 1 || blank(b) || strncmp(b, "coop;", 5))
             continue;
-        if (nums(b + 5, ';', v, 6) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
+        if (nums_or_empty(b + 5, v, 6, 3) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
             row_bad(r, "respond.csv", line, "expected mode;intruder;uav;responder;...");
             break;
         }

@@ -348,7 +348,7 @@
     ctx.font = 'bold 11px "DejaVu Sans", sans-serif';
     for (const [id, x, y, ta, td] of D.intruders) {
       if (t < ta || ta >= dur) continue; // appears at or after the end: never in the run
-      const detected = td >= 0 && t >= td;
+      const detected = td !== null && t >= td; // null: never detected
       star(X(x), Y(y), 9);
       ctx.fillStyle = detected ? '#1a1a1a' : '#ffffff';
       ctx.fill();

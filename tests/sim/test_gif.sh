@@ -79,7 +79,7 @@ mkdir -p "$h"
 printf 'gif = 1\nframes = 2\nframe_every = 1.000\nrcomm = 2.0000\nc = 1.0000\nz = 5\ngrid = 0\narea = 0 0 10 10\n' > "$h/swarm.txt"
 printf 's;x;y\n0;0;0\n10;10;0\n20;10;10\n' > "$h/path.csv"
 printf 'x0;y0;x1;y1\n0;0;10;10\n6;6;8;8\n' > "$h/obstacles.csv"
-printf 'id;x;y;t_appear;t_detect;by;t_all\n1;3;3;1.0;2.0;1;-1.0\n' > "$h/intruders.csv"
+printf 'id;x;y;t_appear;t_detect;by;t_all\n1;3;3;1.0;2.0;1;\n' > "$h/intruders.csv"
 { echo 't;id;alive;x;y;z;s;a;b;dir;known'
   echo '1.0;1;1;1;1;5;2;0;5;1;0'
   echo '1.0;2;1;2.2;2.2;5;7;5;15;1;0'

@@ -19,7 +19,7 @@ o=${2:?usage: events.sh OUTDIR OUT.gp}
   fi
   if [ -f "$d/intruders.csv" ]; then
     awk -F';' 'NR > 1 { printf "%s;intruder %d appears\n", $4 + 0, $1
-      if ($5 + 0 >= 0) printf "%s;intruder %d found\n", $5 + 0, $1 }' "$d/intruders.csv"
+      if ($5 != "") printf "%s;intruder %d found\n", $5 + 0, $1 }' "$d/intruders.csv"
   fi
 } | sort -t';' -k1,1g | awk -F';' '{ t[NR] = $1; s[NR] = $2 }
   END { m = NR > 0 ? NR : 1

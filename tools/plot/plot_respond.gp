@@ -37,14 +37,16 @@ set ytics 1
 set xrange [0:tmax]
 set yrange [0:nu + 1]
 set offsets 0, 0, 0.5, 0.5
-# column 2 intruder, 3 UAV, 5..7 times (< 0: never); events side by side
+# column 2 intruder, 3 UAV, 5..7 times (empty: never, read as -1 through
+# valid()); events side by side
 # within a UAV's row, the UAV's colour (palette.gp) on all of them
 off(k) = 0.15 * (k - 1)
+t(c) = strcol(c) eq '' ? -1 : column(c)
 eval events_on
-plot d.'/respond.csv' every ::1 using ($5 >= 0 && strcol(1) eq 'coop' ? $5 : 1/0):($3 + off($2)):(($7 >= 0 ? $7 : tmax) - $5):(0):3 with vectors nohead lw 1 lc variable notitle, \
-     '' every ::1 using ($5 >= 0 && strcol(1) eq 'coop' ? $5 : 1/0):($3 + off($2)):3 with points pt 7 ps 0.6 lc variable notitle, \
-     '' every ::1 using ($6 >= 0 && strcol(1) eq 'coop' ? $6 : 1/0):($3 + off($2)):3 with points pt 9 ps 0.7 lc variable notitle, \
-     '' every ::1 using ($7 >= 0 && strcol(1) eq 'coop' ? $7 : 1/0):($3 + off($2)):3 with points pt 5 ps 0.6 lc variable notitle, \
+plot d.'/respond.csv' every ::1 using (t(5) >= 0 && strcol(1) eq 'coop' ? t(5) : 1/0):($3 + off($2)):((t(7) >= 0 ? t(7) : tmax) - t(5)):(0):3 with vectors nohead lw 1 lc variable notitle, \
+     '' every ::1 using (t(5) >= 0 && strcol(1) eq 'coop' ? t(5) : 1/0):($3 + off($2)):3 with points pt 7 ps 0.6 lc variable notitle, \
+     '' every ::1 using (t(6) >= 0 && strcol(1) eq 'coop' ? t(6) : 1/0):($3 + off($2)):3 with points pt 9 ps 0.7 lc variable notitle, \
+     '' every ::1 using (t(7) >= 0 && strcol(1) eq 'coop' ? t(7) : 1/0):($3 + off($2)):3 with points pt 5 ps 0.6 lc variable notitle, \
      1/0 with points pt 7 ps 0.6 lc rgb 'black' title 'seen', \
      1/0 with points pt 9 ps 0.7 lc rgb 'black' title 'claimed', \
      1/0 with points pt 5 ps 0.6 lc rgb 'black' title 'resolved'

@@ -183,8 +183,10 @@ if [ -f "$d/polygons.csv" ]; then
     NF == 2 { print $1, $2 > (k == 0 ? a : o) }' "$d/polygons.csv"
   haspoly=1
 fi
-# intruders: appear, detected, known by all (t < 0: never)
-awk -F';' 'NR > 1 { print $1, $2, $3, $4, $5, $6, $7 }' "$d/intruders.csv" > "$w/intruders.dat"
+# intruders: appear, detected, known by all (empty: never; -1 in the work
+# file, which gnuplot's arrays need as a number)
+awk -F';' 'NR > 1 { for (i = 5; i <= 7; i++) if ($i == "") $i = -1
+    print $1, $2, $3, $4, $5, $6, $7 }' "$d/intruders.csv" > "$w/intruders.dat"
 ni=$(wc -l < "$w/intruders.dat")
 awk -v n="$ni" 'BEGIN { m = n > 0 ? n : 1
     printf "array iid[%d]; array ix[%d]; array iy[%d]; array iapp[%d]\n", m, m, m, m
