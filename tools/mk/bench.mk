@@ -179,3 +179,45 @@ bench-dist: sim-build ## urban6 in-process vs distributed (vigil-node processes 
 RADIO_SEEDS ?= 5
 radio-table: sim-build ## urban6 and grid12 under each radio model vs the disk (RADIO_SEEDS seeds)
 	@tools/bench/radio-table.sh $(BUILD) $(RADIO_SEEDS)
+
+# ---- the cover-time table on Moving AI maps (docs/grid-benchmark.md) ----------
+#
+# grid-table builds its program with 255 x 255 grid limits in its own build
+# directory (the maps go up to 170 x 84 and 128 x 128) and runs every map of
+# MAPS (default: the committed benchmark maps) with SEEDS seeds on JOBS
+# processes; a call stops starting rows after BUDGET seconds, the next call
+# continues. GRID_TABLE_ROW="MAP_FILE M D CHOOSER SEED" reruns one row.
+
+GRID_TABLE_SRC := tools/bench/grid_table.c tools/bench/gtab.c tools/bench/gtab_table.c \
+  tools/baselines/pgopt.c host_sim/mapload.c
+GRID_TABLE := $(BUILD)/rel/grid_table
+$(eval $(call rel_tool,$(GRID_TABLE),$(GRID_TABLE_SRC)))
+GRID_TABLE_LIMITS := -DVIGIL_GRID_MAX_W=255 -DVIGIL_GRID_MAX_H=255
+GRID_TABLE_BUILD := $(BUILD)/grid255
+GRID_TABLE_BIG := $(GRID_TABLE_BUILD)/rel/grid_table
+GRID_MAPS := tools/bench/maps
+SEEDS ?= 20
+JOBS ?= 2
+BUDGET ?= 540
+OUT ?= $(BUILD)/grid-table
+GRID_TABLE_ROW ?=
+EXTRA_PHONY += grid-table grid-table-tool grid-table-figure grid-table-row check-grid-table
+
+grid-table-tool: deps-host
+	@$(MAKE) --no-print-directory BUILD=$(GRID_TABLE_BUILD) EXTRA_CFLAGS="$(GRID_TABLE_LIMITS)" \
+	  $(GRID_TABLE_BIG)
+
+grid-table: grid-table-tool ## cover-time table: MAPS (default the committed maps) x M 1..16 x D 1,2 x choosers x SEEDS into OUT (resumable, BUDGET s a call)
+	@$(GRID_TABLE_BIG) table -s $(SEEDS) -j $(JOBS) -b $(BUDGET) $(or $(MAPS),$(GRID_MAPS)) $(OUT)
+
+grid-table-figure: deps-sim ## the table's figure from OUT: max l_i / LB against M, a panel per map, a line per chooser, D = 1 and 2 (FIG formats)
+	@FIG='$(FIG)' tools/plot/plot_grid_table.sh $(OUT) 1
+	@FIG='$(FIG)' tools/plot/plot_grid_table.sh $(OUT) 2
+
+grid-table-row: grid-table-tool ## rerun one row of the table: GRID_TABLE_ROW="MAP_FILE M D CHOOSER SEED"
+	@$(GRID_TABLE_BIG) row $(GRID_TABLE_ROW)
+
+# make test runs it (tests.mk): the maps' checksums, resumability, the summary
+check-grid-table: deps-host $(GRID_TABLE) ## short form of grid-table: map checksums, sliced / killed / resumed runs give the same CSV, summary arithmetic, LB
+	@tools/bench/check-grid-table.sh $(GRID_TABLE)
+test-host: check-grid-table
