@@ -22,6 +22,9 @@ const char *vigil_strerror(int err)
     case VIGIL_ERR_STATE: return "invalid in current state";
     case VIGIL_ERR_LENGTH: return "payload length wrong for kind";
     case VIGIL_ERR_MISMATCH: return "teammate built with other limits";
+    case VIGIL_ERR_UNSIGNED: return "signature missing";
+    case VIGIL_ERR_STALE: return "timestamp too old";
+    case VIGIL_ERR_FLAGS: return "unknown frame flag";
     case VIGIL_ERR_POLY_FEW: return "polygon has fewer than 3 vertices";
     case VIGIL_ERR_POLY_DUP: return "polygon has duplicate vertices";
     case VIGIL_ERR_POLY_SELF: return "polygon is self-intersecting";

@@ -32,6 +32,9 @@ enum vigil_err {
     VIGIL_ERR_STATE = -15,    /* call not valid in the current state         */
     VIGIL_ERR_LENGTH = -16,   /* payload length wrong for its kind           */
     VIGIL_ERR_MISMATCH = -17, /* teammate built with other limits / version  */
+    VIGIL_ERR_UNSIGNED = -18, /* signature required (key set) but absent     */
+    VIGIL_ERR_STALE = -19,    /* signing timestamp too far behind the clock  */
+    VIGIL_ERR_FLAGS = -20,    /* a frame sets a flag this build does not know */
     /* polygon input (poly); numbered from -24 to leave room below */
     VIGIL_ERR_POLY_FEW = -24, /* polygon with fewer than 3 vertices          */
     VIGIL_ERR_POLY_DUP = -25, /* two vertices of a polygon coincide          */
