@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
  * The generic MAVLink codec: a typed struct to and from its payload, driven
- * by the field list of the message table, and the typed senders and
- * decoders of every message on top of it.
+ * by the field list of the message table (the typed senders and decoders
+ * of vigil/mavlink.h call these).
  */
 #include <string.h>
 #include "vigil/err.h"
@@ -85,16 +85,17 @@ int vigil_mav_unpack(const struct vigil_mav_msg *m, const uint8_t *payload, size
 int vigil_mav_send(struct vigil_mav_tx *tx, const struct vigil_mav_msg *m, const void *msg,
                    uint8_t *out, size_t cap)
 {
-    if (tx == NULL || m == NULL) {
+    if (tx == NULL || m == NULL || msg == NULL || out == NULL) {
         return VIGIL_ERR_INVAL;
     }
-    uint8_t payload[VIGIL_MAV_PAYLOAD_MAX];
-    int n = vigil_mav_pack(m, msg, payload);
-    if (n < 0) {
-        return n;
+    /* packed in place, where vigil_mav_frame_write puts the payload */
+    size_t h = tx->v1 ? VIGIL_MAV_HDR1 : VIGIL_MAV_HDR2;
+    if (cap < h + m->max_len) {
+        return VIGIL_ERR_NOSPC;
     }
+    int n = vigil_mav_pack(m, msg, out + h);
     size_t len = tx->v1 ? m->min_len : (size_t)n;
-    return vigil_mav_frame_write(tx, m->id, m->crc_extra, payload, len, out, cap);
+    return vigil_mav_frame_write(tx, m->id, m->crc_extra, out + h, len, out, cap);
 }
 
 int vigil_mav_decode(const struct vigil_mav_frame *f, const struct vigil_mav_msg *m, void *msg)
@@ -107,16 +108,3 @@ int vigil_mav_decode(const struct vigil_mav_frame *f, const struct vigil_mav_msg
     }
     return vigil_mav_unpack(m, f->payload, f->len, msg);
 }
-
-#define X_(N, n, id)                                                                \
-    int vigil_mav_##n##_send(struct vigil_mav_tx *tx, const struct vigil_mav_##n *msg, \
-                             uint8_t *out, size_t cap)                              \
-    {                                                                               \
-        return vigil_mav_send(tx, &vigil_mav_msgs[VIGIL_MAV_MSG_##N], msg, out, cap); \
-    }                                                                               \
-    int vigil_mav_##n##_decode(const struct vigil_mav_frame *f, struct vigil_mav_##n *msg) \
-    {                                                                               \
-        return vigil_mav_decode(f, &vigil_mav_msgs[VIGIL_MAV_MSG_##N], msg);        \
-    }
-VIGIL_MAV_MESSAGES(X_)
-#undef X_

@@ -265,8 +265,11 @@ int vigil_mav_pack(const struct vigil_mav_msg *m, const void *msg,
 int vigil_mav_unpack(const struct vigil_mav_msg *m, const uint8_t *payload, size_t len,
                      void *msg);
 /* Packs and writes one frame of m (MAVLink 1: the min_len bytes without
- * extensions). Returns the frame's length or a vigil_mav_frame_write
- * error. */
+ * extensions). The payload is packed in place, so out must hold the header
+ * and max_len bytes even when the frame is shorter (VIGIL_MAV_FRAME_MAX
+ * always does): VIGIL_ERR_NOSPC otherwise. Returns the frame's length or
+ * a vigil_mav_frame_write error; on an error out may have been written,
+ * tx is unchanged. */
 int vigil_mav_send(struct vigil_mav_tx *tx, const struct vigil_mav_msg *m, const void *msg,
                    uint8_t *out, size_t cap);
 /* Unpacks an accepted frame of m; VIGIL_ERR_KIND when it is of another
@@ -476,11 +479,21 @@ struct vigil_mav_statustext {
 };
 
 /* vigil_mav_<name>_send(tx, msg, out, cap) and
- * vigil_mav_<name>_decode(frame, msg) for every message of the table. */
+ * vigil_mav_<name>_decode(frame, msg) for every message of the table:
+ * vigil_mav_send and vigil_mav_decode with the message's entry (inline, so
+ * that an image pays for none it does not call). */
 #define VIGIL_MAV_X_(N, n, id)                                                  \
-    int vigil_mav_##n##_send(struct vigil_mav_tx *tx, const struct vigil_mav_##n *msg, \
-                             uint8_t *out, size_t cap);                         \
-    int vigil_mav_##n##_decode(const struct vigil_mav_frame *f, struct vigil_mav_##n *msg);
+    static inline int vigil_mav_##n##_send(struct vigil_mav_tx *tx,             \
+                                           const struct vigil_mav_##n *msg,     \
+                                           uint8_t *out, size_t cap)            \
+    {                                                                           \
+        return vigil_mav_send(tx, &vigil_mav_msgs[VIGIL_MAV_MSG_##N], msg, out, cap); \
+    }                                                                           \
+    static inline int vigil_mav_##n##_decode(const struct vigil_mav_frame *f,   \
+                                             struct vigil_mav_##n *msg)         \
+    {                                                                           \
+        return vigil_mav_decode(f, &vigil_mav_msgs[VIGIL_MAV_MSG_##N], msg);    \
+    }
 VIGIL_MAV_MESSAGES(VIGIL_MAV_X_)
 #undef VIGIL_MAV_X_
 

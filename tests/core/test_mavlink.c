@@ -515,6 +515,14 @@ static void writer_refusals_change_nothing(void **state)
     assert_int_equal(vigil_mav_sign_init(&sg, NULL, 0, 0, NULL, 0), VIGIL_ERR_INVAL);
     assert_int_equal(vigil_mav_sign_init(&sg, key, 0, 0, NULL, 3), VIGIL_ERR_INVAL);
     assert_int_equal(vigil_mav_pack(NULL, pl, out), VIGIL_ERR_INVAL);
+    /* vigil_mav_send packs in place: out holds the untruncated frame */
+    struct vigil_mav_heartbeat hb = {0};
+    tx.seq = 4;
+    assert_int_equal(vigil_mav_heartbeat_send(&tx, &hb, out, 10 + 9 - 1), VIGIL_ERR_NOSPC);
+    assert_int_equal(vigil_mav_heartbeat_send(&tx, &hb, out, 10 + 1 + 2), VIGIL_ERR_NOSPC);
+    assert_int_equal(tx.seq, 4);
+    assert_int_equal(vigil_mav_heartbeat_send(&tx, &hb, out, 10 + 9), 13); /* truncated to 1 */
+    assert_int_equal(tx.seq, 5);
 }
 
 int main(void)

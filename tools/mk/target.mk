@@ -93,6 +93,14 @@ $(PLAN_IMAGES): $(PLAN_IMG_DIR)/%.elf: firmware/target/examples/plan_example.c $
 	$(ARM_CC) $(ARM_IMAGE) $(PLAN_IMG_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
 	  -T$(ARM_LD_MPS2) -Wl,--entry=plan_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
 
+# firmware/target/examples/mav_example.c: the MAVLink module as a companion
+# uses it, in a linked image (link map kept) for make size.
+MAV_IMAGE := $(BUILD)/arm/mav-image/mav.elf
+$(MAV_IMAGE): firmware/target/examples/mav_example.c $(ARM_LIB) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_IMAGE) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
+	  -T$(ARM_LD_MPS2) -Wl,--entry=mav_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
+
 # ---- the suites on the target (tests.mk declares them) -----------------------
 $(foreach s,$(TARGET_SUITES),$(eval $(call arm_runner_elf,$(BUILD)/arm/test_$(s).elf,\
   $(patsubst %.c,$(BUILD)/arm/obj/%.o,$(call suite_src,$(s)) $(test_$(s)_EXTRA)) $(ARM_CMOCKA))))

@@ -162,6 +162,35 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
     esac
   done
 fi
+# The MAVLink module in a linked image (VIGIL_MAV_IMAGE, tools/mk/target.mk):
+# firmware/target/examples/mav_example.c parses signed MAVLink 2 and sends and
+# decodes what a companion does, --gc-sections. Its flash is the sum of the
+# input sections kept from mavlink*.o and sha256.o (libc apart: the flight
+# image links memcpy, memmove and memset anyway); its RAM is the image's
+# .data + .bss, the state a companion holds for it (a parser, a signing state
+# with four streams, one frame to send). Held to the budget of mavlink and
+# autopilot together (6144 B flash, 1536 B RAM), of which this is a share.
+if [ -n "${VIGIL_MAV_IMAGE:-}" ]; then
+  map=${VIGIL_MAV_IMAGE%.elf}.map
+  echo "== MAVLink in a linked image (firmware/target/examples/mav_example.c, --gc-sections)"
+  msum() { awk -v re="$2" -f "$(dirname "$0")/map-sum.awk" "$1"; }
+  mv=$(msum "$map" '\\((mavlink[a-z_]*)\\.o\\)$')
+  sh=$(msum "$map" '\\((sha256)\\.o\\)$')
+  lc=$(msum "$map" 'lib(c|c_nano|m|gcc)\\.a')
+  ram=$($SIZE -B "$VIGIL_MAV_IMAGE" | awk 'NR == 2 { print $2 + $3 }')
+  fl=$((mv + sh))
+  printf '  flash %d B (mavlink* %d, sha256 %d; libc %d apart), RAM %d B (.data + .bss)\n' \
+    "$fl" "$mv" "$sh" "$lc" "$ram"
+  if [ "$fl" -le 6144 ] && [ "$ram" -le 1536 ]; then
+    echo "    mavlink + autopilot budget 6144 B flash, 1536 B RAM: mavlink's share leaves $((6144 - fl)) B and $((1536 - ram)) B"
+  else
+    echo "    FAIL: mavlink alone is over the mavlink + autopilot budget (6144 B flash, 1536 B RAM)"; status=1
+  fi
+  for e in vigil_mav_parse vigil_mav_send; do
+    d=$(awk -v entry=$e -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
+    echo "    stack: $e needs $d B"
+  done
+fi
 if [ -f "$objdir/plan/poly.o" ]; then
   p_ws=$($NM -S "$szobj" | awk '$4 == "vigil_sizeof_poly_ws" { print $2 }')
   if [ -z "$p_ws" ]; then
