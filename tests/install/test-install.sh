@@ -90,7 +90,7 @@ cmp -s "$BUILD/rel/libvigil.a" "$ROOT/lib/libvigil.a" &&
 cmp -s "$BUILD/arm/libvigil.a" "$ROOT/lib/libvigil-cortex-m4f.a" &&
   ok "lib/libvigil-cortex-m4f.a is $BUILD/arm/libvigil.a" ||
   bad "lib/libvigil-cortex-m4f.a differs from $BUILD/arm/libvigil.a"
-for p in vigil-sim vigil-node vigil-sweep vigil-replay; do
+for p in vigil-sim vigil-node vigil-sweep vigil-replay vigil-mav; do
   v=$("$ROOT/bin/$p" --version 2>&1)
   [ "$v" = "$p $VERSION" ] && ok "bin/$p --version: $v" || bad "bin/$p --version: '$v'"
 done

@@ -1,8 +1,8 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
 # The command line of every program a user runs (vigil-sim, vigil-node,
-# vigil-sweep, vigil-logcheck, bench-sim, the plot scripts, the namespace
-# scripts): --version prints "PROGRAM X.Y.Z" (the version in
+# vigil-sweep, vigil-logcheck, vigil-replay, vigil-mav, bench-sim, the plot
+# scripts, the namespace scripts): --version prints "PROGRAM X.Y.Z" (the version in
 # include/vigil/version.h) on stdout and exits 0; --help prints the usage
 # on stdout and exits 0; an unknown or malformed option is named on the
 # first line of stderr ("PROGRAM: ..."), the usage follows, exit 2, and
@@ -59,6 +59,10 @@ bad_option vigil-node "--id '0': expected a UAV id in 1 .. 65534" "$BUILD/sim/vi
 
 cli vigil-replay usage "$BUILD/sim/vigil-replay"
 bad_option vigil-replay "unknown option '--bogus'" "$BUILD/sim/vigil-replay" "$TMP" --bogus
+
+cli vigil-mav usage "$BUILD/sim/vigil-mav"
+bad_option vigil-mav "unknown option '--bogus'" "$BUILD/sim/vigil-mav" decode --bogus
+bad_option vigil-mav "option '--key' needs a value" "$BUILD/sim/vigil-mav" decode --key
 
 cli vigil-sweep usage sh host_sim/apps/vigil-sweep
 bad_option vigil-sweep "--jobs '0': expected a positive integer" sh host_sim/apps/vigil-sweep host_sim/sweeps/team.ini --jobs 0

@@ -11,7 +11,7 @@
 #     lib/pkgconfig/vigil.pc, vigil-cortex-m4f.pc
 #     lib/cmake/vigil/                 find_package(vigil): vigil::vigil,
 #                                      vigil::vigil-cortex-m4f
-#     bin/vigil-sim, vigil-node, vigil-sweep, vigil-replay
+#     bin/vigil-sim, vigil-node, vigil-sweep, vigil-replay, vigil-mav
 #     share/vigil/install-manifest.txt what was written, for uninstall
 # Limits given at build time (make install EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64
 # ...") are pinned and carried by the package flags. Generated files are
@@ -45,6 +45,7 @@ INST_FILES := \
   755:$(SIM_DIR)/vigil-sim:bin/vigil-sim \
   755:$(SIM_DIR)/vigil-node:bin/vigil-node \
   755:$(SIM_DIR)/vigil-replay:bin/vigil-replay \
+  755:$(SIM_DIR)/vigil-mav:bin/vigil-mav \
   755:$(INST_SWEEP):bin/vigil-sweep
 
 ARM_PC_FLAGS := $(ARM_ARCH)

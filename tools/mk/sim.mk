@@ -22,7 +22,7 @@ SIM_LIBS  := -llcm -lm
 SIM_UNIT_TESTS := $(BUILD)/host/test_sim_scenario $(BUILD)/host/test_sim_radio \
   $(BUILD)/host/test_sim_counters $(BUILD)/host/test_sim_control \
   $(BUILD)/host/test_sim_metrics $(BUILD)/host/test_link
-SIM_PROGS := vigil-sim vigil-node vigil-logcheck vigil-replay
+SIM_PROGS := vigil-sim vigil-node vigil-logcheck vigil-replay vigil-mav
 SIM_BINS  := $(SIM_PROGS:%=$(SIM_DIR)/%)
 SIM_SCENARIO ?= host_sim/scenarios/urban6.ini
 # make sim writes SIM_OUT/<the scenario's [world] name>/
@@ -102,6 +102,9 @@ $(SIM_DIR)/obj/tests/%.o: tests/support/%.c $(SIM_GEN)/.stamp
 $(eval $(call sim_prog,$(SIM_DIR)/lcm-forge,$(SIM_DIR)/obj/tests/lcm_forge.o,$(SIM_LIB),$(REL_LIB)))
 $(eval $(call sim_prog,$(SIM_DIR)/vigil-sim-asan,$(SIM_DIR)/asan/apps/vigil_sim.o $(REPLAY_ASAN_OBJ),$(SIM_ASAN_LIB),$(HOST_LIB),$(HOST_DBG)))
 $(SIM_DIR)/vigil-replay: $(SIM_DIR)/obj/apps/vigil_replay.o $(REPLAY_OBJ)
+	$(CC) $^ -o $@ -lm
+# MAVLink capture decoder and frame writer (the core's mavlink module only).
+$(SIM_DIR)/vigil-mav: $(SIM_DIR)/obj/apps/vigil_mav.o $(REL_LIB)
 	$(CC) $^ -o $@ -lm
 
 sim-build: deps-sim $(SIM_BINS)
