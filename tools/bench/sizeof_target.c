@@ -5,6 +5,7 @@
 #include "vigil/agent.h"
 #include "vigil/grid.h"
 #include "vigil/info.h"
+#include "vigil/mavlink.h"
 #include "vigil/path.h"
 #include "vigil/patrol.h"
 #include "vigil/plan.h"
@@ -21,3 +22,6 @@ SZ(plan_ws, struct vigil_plan_ws);
 SZ(poly_ws, struct vigil_poly_ws); /* polygon planner */
 SZ(grid, struct vigil_grid);
 SZ(grid_ws, struct vigil_grid_ws);
+SZ(mav_rx, struct vigil_mav_rx);
+SZ(mav_sign, struct vigil_mav_sign);
+SZ(mav_stream, struct vigil_mav_stream);

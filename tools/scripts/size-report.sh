@@ -181,6 +181,12 @@ if [ -n "${VIGIL_MAV_IMAGE:-}" ]; then
   fl=$((mv + sh))
   printf '  flash %d B (mavlink* %d, sha256 %d; libc %d apart), RAM %d B (.data + .bss)\n' \
     "$fl" "$mv" "$sh" "$lc" "$ram"
+  $NM -S "$VIGIL_MAV_IMAGE" | awk '
+    function hex(h,  v, i) { v = 0; h = tolower(h); for (i = 1; i <= length(h); i++) v = v * 16 + index("0123456789abcdef", substr(h, i, 1)) - 1; return v }
+    NF == 4 && $4 == "vigil_mav_parse" { parse = hex($2) }
+    NF == 4 && ($4 ~ /^f_/ || $4 == "vigil_mav_msgs") { table += hex($2) }
+    NF == 4 && $4 == "sha_k" { k = hex($2) }
+    END { printf "    of which: vigil_mav_parse %d B, the table (entries and field lists) %d B, SHA-256 constants %d B\n", parse, table, k }'
   if [ "$fl" -le 6144 ] && [ "$ram" -le 1536 ]; then
     echo "    mavlink + autopilot budget 6144 B flash, 1536 B RAM: mavlink's share leaves $((6144 - fl)) B and $((1536 - ram)) B"
   else
