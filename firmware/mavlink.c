@@ -120,6 +120,9 @@ static int sign_accept(struct vigil_mav_sign *s, const uint8_t *frame, size_t si
 
 void vigil_mav_rx_init(struct vigil_mav_rx *rx, struct vigil_mav_sign *sign)
 {
+    if (rx == NULL) {
+        return;
+    }
     memset(rx, 0, sizeof *rx);
     rx->sign = sign;
 }
