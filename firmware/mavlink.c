@@ -137,6 +137,7 @@ static void rx_shift(struct vigil_mav_rx *rx, uint16_t k)
 {
     memmove(rx->buf, rx->buf + k, (size_t)(rx->n - k));
     rx->n = (uint16_t)(rx->n - k);
+    rx->shadow = rx->shadow > k ? (uint16_t)(rx->shadow - k) : 0u;
 }
 
 /* Drops bytes from index from up to the next start byte (the bytes skipped
@@ -147,7 +148,9 @@ static void rx_resync(struct vigil_mav_rx *rx, uint16_t from)
     while (i < rx->n && !is_stx(rx->buf[i])) {
         i++;
     }
-    rx->count.garbage += (uint32_t)(i - from);
+    /* bytes inside a returned unknown-id frame are not garbage */
+    uint16_t g0 = from > rx->shadow ? from : rx->shadow;
+    rx->count.garbage += i > g0 ? (uint32_t)(i - g0) : 0u;
     rx_shift(rx, i);
 }
 
@@ -168,7 +171,9 @@ static int refused(struct vigil_mav_counts *c, int rc)
     return rc;
 }
 
-/* Checks the complete frame of total bytes at the start of buf. */
+/* Checks the complete frame of total bytes at the start of buf; out is
+ * written only for a frame returned. Inside the shadow an unknown id is
+ * 0 (skipped, nothing checked or changed). */
 static int rx_check(struct vigil_mav_rx *rx, uint16_t total, struct vigil_mav_frame *out)
 {
     const uint8_t *f = rx->buf;
@@ -180,6 +185,9 @@ static int rx_check(struct vigil_mav_rx *rx, uint16_t total, struct vigil_mav_fr
     int is_signed = v2 && (f[2] & VIGIL_MAV_IFLAG_SIGNED) != 0u;
     size_t end = (size_t)h + len; /* the CRC's position */
     const struct vigil_mav_msg *m = vigil_mav_msg_by_id(id);
+    if (m == NULL && rx->shadow > 0u) {
+        return 0;
+    }
     if (m != NULL) {
         uint16_t crc = vigil_mav_crc(VIGIL_MAV_CRC_INIT, f + 1, end - 1u);
         crc = vigil_mav_crc(crc, &m->crc_extra, 1);
@@ -222,36 +230,49 @@ static int rx_check(struct vigil_mav_rx *rx, uint16_t total, struct vigil_mav_fr
 
 /* One step on the bytes held (buf starts with a start byte, or n = 0):
  * 0 while the frame at buf is incomplete (then n < VIGIL_MAV_FRAME_MAX),
- * else an event. */
+ * else an event. A frame of an id not in the table is returned, then its
+ * bytes after the start byte are rescanned (its length is only trusted,
+ * as its CRC cannot be checked): inside it (the shadow) only frames of the
+ * table are returned; anything else found there is skipped as garbage, so
+ * a real unknown frame is returned once and a fake header hides nothing. */
 static int rx_eval(struct vigil_mav_rx *rx, struct vigil_mav_frame *out)
 {
-    if (rx->n < 3u) {
-        return 0;
-    }
-    int v2 = rx->buf[0] == VIGIL_MAV_STX2;
-    if (v2 && (rx->buf[2] & (uint8_t)~VIGIL_MAV_IFLAG_SIGNED) != 0u) {
-        rx_resync(rx, 1);
-        return refused(&rx->count, VIGIL_ERR_FLAGS);
-    }
-    uint16_t total = (uint16_t)((v2 ? VIGIL_MAV_HDR2 : VIGIL_MAV_HDR1) + rx->buf[1] + 2u);
-    if (v2 && (rx->buf[2] & VIGIL_MAV_IFLAG_SIGNED) != 0u) {
-        total = (uint16_t)(total + VIGIL_MAV_SIG_LEN);
-    }
-    if (rx->n < total) {
-        return 0;
-    }
-    int rc = rx_check(rx, total, out);
-    if (rc > 0) {
-        rx->drop = total;
-        if (rc == VIGIL_MAV_FRAME) {
-            rx->count.frames++;
-        } else {
-            rx->count.unknown++;
+    /* each pass returns or drops at least one byte */
+    for (uint16_t pass = 0; pass <= VIGIL_MAV_FRAME_MAX; pass++) {
+        if (rx->n < 3u) {
+            return 0;
         }
-        return rc;
+        int inside = rx->shadow > 0u, v2 = rx->buf[0] == VIGIL_MAV_STX2, rc;
+        uint16_t total = 0;
+        if (v2 && (rx->buf[2] & (uint8_t)~VIGIL_MAV_IFLAG_SIGNED) != 0u) {
+            rc = VIGIL_ERR_FLAGS;
+        } else {
+            total = (uint16_t)((v2 ? VIGIL_MAV_HDR2 : VIGIL_MAV_HDR1) + rx->buf[1] + 2u);
+            if (v2 && (rx->buf[2] & VIGIL_MAV_IFLAG_SIGNED) != 0u) {
+                total = (uint16_t)(total + VIGIL_MAV_SIG_LEN);
+            }
+            if (rx->n < total) {
+                return 0;
+            }
+            rc = rx_check(rx, total, out);
+        }
+        if (rc == VIGIL_MAV_FRAME) {
+            rx->drop = total;
+            rx->count.frames++;
+            return rc;
+        }
+        if (rc == VIGIL_MAV_UNKNOWN) { /* never inside: rx_check gives 0 there */
+            rx->drop = 1u;
+            rx->shadow = total;
+            rx->count.unknown++;
+            return rc;
+        }
+        rx_resync(rx, 1);
+        if (!inside) {
+            return refused(&rx->count, rc);
+        }
     }
-    rx_resync(rx, 1);
-    return refused(&rx->count, rc);
+    return 0;
 }
 
 int vigil_mav_parse(struct vigil_mav_rx *rx, const uint8_t *in, size_t n, size_t *used,

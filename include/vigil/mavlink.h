@@ -209,6 +209,9 @@ struct vigil_mav_rx {
     struct vigil_mav_sign *sign; /* NULL: no signature is required         */
     uint16_t n;                  /* bytes held in buf                      */
     uint16_t drop;               /* the frame last returned, dropped next  */
+    uint16_t shadow;             /* buf[0, shadow): inside the unknown-id  */
+                                 /* frame last returned (rescanned for     */
+                                 /* frames of the table only)              */
     uint8_t buf[VIGIL_MAV_FRAME_MAX];
 };
 

@@ -250,10 +250,10 @@ static void unknown_id_is_given_raw(void **state)
 }
 
 /* The length of a frame whose id is not in the table cannot be checked
- * (its CRC needs the CRC_EXTRA), so it is trusted: garbage that looks like
- * such a header hides what follows for as long as it claims. A key lifts
- * this: such a header then fails its signature and is rescanned. */
-static void unknown_header_is_trusted_for_its_length(void **state)
+ * (its CRC needs the CRC_EXTRA), so after it is returned its bytes are
+ * rescanned for frames of the table: garbage that looks like such a header
+ * hides nothing. With a key such a header fails its signature instead. */
+static void unknown_header_hides_no_frame(void **state)
 {
     (void)state;
     uint8_t s[300], hb[VIGIL_MAV_FRAME_MAX];
@@ -264,11 +264,18 @@ static void unknown_header_is_trusted_for_its_length(void **state)
     memset(s + 6 + h, 0, 40);
     struct vigil_mav_rx rx;
     struct events ev = {{0}, {0}, {0}, 0};
-    vigil_mav_rx_init(&rx, NULL);
-    feed(&rx, s, 6 + h + 40, 1, &ev);
-    assert_int_equal(ev.n, 1);
-    assert_int_equal(ev.rc[0], VIGIL_MAV_UNKNOWN);
-    assert_int_equal(ev.msgid[0], 200);
+    for (size_t step = 1; step <= 300; step += 299) { /* byte by byte, and whole */
+        vigil_mav_rx_init(&rx, NULL);
+        ev.n = 0;
+        feed(&rx, s, 6 + h + 40, step, &ev);
+        assert_int_equal(ev.n, 2);
+        assert_int_equal(ev.rc[0], VIGIL_MAV_UNKNOWN);
+        assert_int_equal(ev.msgid[0], 200);
+        assert_int_equal(ev.rc[1], VIGIL_MAV_FRAME);
+        assert_int_equal(ev.msgid[1], 0);
+        assert_int_equal(rx.count.unknown, 1);
+        assert_int_equal(rx.count.frames, 1);
+    }
 
     struct signer rxs;
     uint8_t sg[VIGIL_MAV_FRAME_MAX];
@@ -436,6 +443,42 @@ static void signed_without_key_and_clock(void **state)
     assert_int_equal(tx.sign.timestamp, 1000);
 }
 
+/* A real frame of an id not in the table whose payload holds start bytes
+ * (and header-like runs of bytes) is returned once; nothing inside it is
+ * returned or counted as garbage, and the frame after it is found once the
+ * line has carried as many bytes as the last header-like run inside
+ * claims (here a MAVLink 1 header claiming 40 bytes; the line goes on with
+ * 60 bytes of idle zeros). */
+static void unknown_frame_with_start_bytes_inside(void **state)
+{
+    (void)state;
+    uint8_t s[400], hb[VIGIL_MAV_FRAME_MAX];
+    /* MAVLink 2, id 0x012345 (not in the table), 30 payload bytes */
+    uint8_t u[10 + 30 + 2] = {0xFD, 30, 0, 0, 7, 1, 1, 0x45, 0x23, 0x01};
+    for (int k = 0; k < 30; k++) {
+        u[10 + k] = (uint8_t)(k % 3 == 0 ? 0xFD : k % 3 == 1 ? 0xFE : 40);
+    }
+    u[40] = 0x12;
+    u[41] = 0x34; /* its CRC: unknowable here, so anything */
+    memcpy(s, u, sizeof u);
+    size_t h = heartbeat(hb, 1, 1, 9, NULL, 0);
+    memcpy(s + sizeof u, hb, h);
+    memset(s + sizeof u + h, 0, 60);
+    struct vigil_mav_rx rx;
+    struct events ev = {{0}, {0}, {0}, 0};
+    for (size_t step = 1; step <= 400; step += 399) {
+        vigil_mav_rx_init(&rx, NULL);
+        ev.n = 0;
+        feed(&rx, s, sizeof u + h + 60, step, &ev);
+        assert_int_equal(ev.n, 2);
+        assert_int_equal(ev.rc[0], VIGIL_MAV_UNKNOWN);
+        assert_int_equal(ev.msgid[0], 0x012345);
+        assert_int_equal(ev.rc[1], VIGIL_MAV_FRAME);
+        assert_int_equal(rx.count.garbage, 60); /* the idle zeros, nothing inside */
+        assert_int_equal(rx.count.bad_crc + rx.count.too_short + rx.count.bad_flags, 0);
+    }
+}
+
 /* An unknown id under a key: its signature is checked like any other. */
 static void unknown_id_signed(void **state)
 {
@@ -467,7 +510,8 @@ int main(void)
         cmocka_unit_test(resync_two_frames_inside),
         cmocka_unit_test(refusals_are_counted),
         cmocka_unit_test(unknown_id_is_given_raw),
-        cmocka_unit_test(unknown_header_is_trusted_for_its_length),
+        cmocka_unit_test(unknown_header_hides_no_frame),
+        cmocka_unit_test(unknown_frame_with_start_bytes_inside),
         cmocka_unit_test(signing_good_tampered_replayed_old),
         cmocka_unit_test(signed_without_key_and_clock),
         cmocka_unit_test(unknown_id_signed),
