@@ -357,6 +357,7 @@ int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *ne
     case VIGIL_GRID_EC: a = choose_ec(g, open); break;
     case VIGIL_GRID_PG: a = choose_pg(g, open); break;
     case VIGIL_GRID_FRONTIER: a = choose_frontier(g, ws, open); break;
+    case VIGIL_GRID_PART: a = vigil_gi_choose_part(g, ws, open); break;
     default: a = vigil_gi_oneof(g, open); break;
     }
     if (a < 0 || ((open >> a) & 1u) == 0u) {

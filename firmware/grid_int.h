@@ -123,4 +123,10 @@ int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws
 int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t);
 int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t);
 
+/* ---- grid_part.c ---- */
+
+/* The partition chooser's direction from the current cell (open: the open
+ * directions, nonzero), or -1. */
+int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigned open);
+
 #endif

@@ -371,7 +371,7 @@ static const char *const method_names[] = { "paper", "merged", "sweep" };
 static const char *const division_names[] = { "paper", "fast" };
 static const char *const model_names[] = { "disk", "pathloss" };
 static const char *const kind_names[] = { "join", "fail", "leave", "speed", "intruder" };
-static const char *const alg_names[] = { "nc", "lrta", "ec", "pg", "rw", "frontier" };
+static const char *const alg_names[] = { "nc", "lrta", "ec", "pg", "rw", "frontier", "part" };
 static const char *const even_names[] = { "even", "random" };
 static const char *const format_names[] = { "vigil", "patrolling_sim", "both" };
 
@@ -603,7 +603,7 @@ const struct scn_key scn_keys[] = {
       .set = set_row, .form = "cells . G @ T" },
     { K(SEC_GRID, "algorithm", KT_CUSTOM, "-", 0, 0, "nc", "lrta")
       "grid search algorithm (vigil/grid.h)",
-      .set = set_algorithm, CH(alg_names), .form = "nc, lrta, ec, pg, rw or frontier" },
+      .set = set_algorithm, CH(alg_names), .form = "nc, lrta, ec, pg, rw, frontier or part" },
     { K(SEC_GRID, "D", KT_INT, "-", 1, VIGIL_GRID_MAX_D, "1", "2")
       "visits each free cell needs",
       .off = GR(d) },

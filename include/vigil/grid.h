@@ -4,7 +4,8 @@
  * Recchiuto, Sgorbissa, Wanderlingh): each UAV picks its next cell from
  * counters it shares with its team until every free cell has been visited
  * D times, then flies home. Choosers: Node Count, LRTA*, Edge Counting,
- * PatrolGRAPH*, Random Walk, and a frontier chooser beyond the paper.
+ * PatrolGRAPH*, Random Walk, and two choosers beyond the paper (frontier,
+ * partition).
  *
  * Grid: W x H cells, row-major index c = y * W + x, row 0 on top, edges
  * listed per cell in the order N, E, S, W. Counters are grow-only and fuse
@@ -61,7 +62,8 @@ enum vigil_grid_alg {
     VIGIL_GRID_PG = 3,       /* PatrolGRAPH*, Alg. 5 */
     VIGIL_GRID_RW = 4,       /* Random Walk */
     VIGIL_GRID_FRONTIER = 5, /* beyond the paper (grid.md) */
-    VIGIL_GRID_ALG_COUNT = 6
+    VIGIL_GRID_PART = 6,     /* partition by nearest UAV, beyond the paper */
+    VIGIL_GRID_ALG_COUNT = 7
 };
 
 enum vigil_grid_phase {
@@ -119,6 +121,8 @@ struct vigil_grid {
 struct vigil_grid_ws {
     uint16_t queue[VIGIL_GRID_MAX_CELLS];
     uint16_t dist[VIGIL_GRID_MAX_CELLS];
+    uint8_t mine[(VIGIL_GRID_MAX_CELLS + 7) / 8];  /* PART: cells we own */
+    uint8_t claim[(VIGIL_GRID_MAX_CELLS + 7) / 8]; /* PART: teammates' targets */
 };
 
 /* Initialise g from cfg: checks ranges, that every free cell is reachable

@@ -35,7 +35,7 @@
 #define PG_ITERS 20000
 #define NALG VIGIL_GRID_ALG_COUNT
 
-static const char *alg_name[NALG] = {"NC", "LRTA*", "EC", "PG*", "RW", "FRONT"};
+static const char *alg_name[NALG] = {"NC", "LRTA*", "EC", "PG*", "RW", "FRONT", "PART"};
 
 struct map {
     char name[64];
@@ -556,6 +556,107 @@ static void maps_section(struct map *maps, int n, int seeds)
     }
 }
 
+/* Map class from a Moving AI file name: the part before the first '-'
+ * (empty, random, room, maze, warehouse; anything else is a game map);
+ * mazes with 1-cell corridors (maze-W-H-1) are reported, not gated. */
+static const char *map_class(const char *name, int *gated)
+{
+    static const char *known[][2] = {{"empty", "open"}, {"random", "random"}, {"room", "rooms"},
+                                     {"maze", "maze"}, {"warehouse", "warehouse"}};
+    *gated = 1;
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++) {
+        size_t l = strlen(known[i][0]);
+        if (strncmp(name, known[i][0], l) == 0 && name[l] == '-') {
+            const char *last = strrchr(name, '-');
+            if (i == 3 && last != NULL && strcmp(last, "-1") == 0) {
+                *gated = 0;
+                return "maze-1";
+            }
+            return known[i][1];
+        }
+    }
+    return "game";
+}
+
+#define PART_CLASSES 8
+
+/* The partition chooser's targets: per map class, the geometric mean of
+ * max l_i / LB over M = 3, 4, 6, 8 (D = 1: <= 1.25; D = 2, 3: <= 1.3),
+ * and on every map, M >= 3, D = 1: max l_i <= 0.40 x Node Count's. */
+static void part_section(struct map *maps, int n, int seeds)
+{
+    static const int teams[4] = {3, 4, 6, 8};
+    static const double limit[3] = {1.25, 1.3, 1.3};
+    const char *cls[PART_CLASSES];
+    double logsum[PART_CLASSES][3];
+    int logn[PART_CLASSES][3], gate[PART_CLASSES], ncls = 0, nc_miss = 0, nc_unreach = 0;
+    double nc_worst = 0;
+    memset(logsum, 0, sizeof logsum);
+    memset(logn, 0, sizeof logn);
+    printf("\n== PART (partition chooser) against LB and Node Count: M = 3, 4, 6, 8;"
+           " D = 1, 2, 3;\n   %d seeds; UAVs start together as above\n", seeds);
+    printf("%-18s %-9s %3s %2s %5s %8s %7s %8s %7s\n", "map", "class", "M", "D", "LB",
+           "PART", "/LB", "NC", "PART/NC");
+    for (int i = 0; i < n; i++) {
+        int gated;
+        const char *c = map_class(maps[i].name, &gated);
+        int k = 0;
+        while (k < ncls && strcmp(cls[k], c) != 0) {
+            k++;
+        }
+        if (k == ncls && ncls < PART_CLASSES) {
+            cls[ncls] = c;
+            gate[ncls++] = gated;
+        }
+        if (k >= PART_CLASSES) {
+            k = PART_CLASSES - 1;
+        }
+        for (int t = 0; t < 4; t++) {
+            for (int d = 1; d <= 3; d++) {
+                long lb = lower_bound(&maps[i], teams[t], d);
+                struct stats sp = run(&maps[i], VIGIL_GRID_PART, teams[t], d, seeds, 0, 0, lb);
+                logsum[k][d - 1] += sp.log_lb_ratio;
+                logn[k][d - 1] += sp.runs;
+                printf("%-18s %-9s %3d %2d %5ld %8.1f %7.3f", t == 0 && d == 1 ? maps[i].name : "",
+                       t == 0 && d == 1 ? c : "", teams[t], d, lb, sp.max_l, sp.max_l / lb);
+                if (d == 1) {
+                    struct stats sn = run(&maps[i], VIGIL_GRID_NC, teams[t], 1, seeds, 0, 0, lb);
+                    /* where 0.40 x NC is below LB no chooser can meet it:
+                     * printed as unreachable, not counted */
+                    double r = sp.max_l / sn.max_l;
+                    int reach = 0.40 * sn.max_l >= (double)lb;
+                    int bad = gated && reach && r > 0.40;
+                    nc_worst = gated && reach && r > nc_worst ? r : nc_worst;
+                    nc_miss += bad;
+                    nc_unreach += gated && !reach;
+                    printf(" %8.1f %7.3f%s", sn.max_l, r,
+                           bad ? "  MISSED (<= 0.40)"
+                               : (reach ? "" : "  (0.40 x NC < LB: unreachable)"));
+                }
+                int ok = sp.completed == sp.runs;
+                printf("%s\n", ok ? "" : "  MISSED (must always complete)");
+                misses += !ok;
+            }
+        }
+    }
+    printf("\nPART targets, geometric mean of max l_i / LB over M = 3, 4, 6, 8 per map class:\n");
+    for (int k = 0; k < ncls; k++) {
+        printf("   %-9s", cls[k]);
+        for (int d = 0; d < 3; d++) {
+            double gm = logn[k][d] ? exp(logsum[k][d] / logn[k][d]) : 0.0;
+            int bad = gate[k] && gm > limit[d];
+            misses += bad;
+            printf("  D = %d: %.3f (<= %.2f: %s)", d + 1, gm, limit[d],
+                   gate[k] ? (bad ? "MISSED" : "met") : "reported, not gated");
+        }
+        printf("\n");
+    }
+    misses += nc_miss != 0;
+    printf("PART / NC max l_i, M >= 3, D = 1, worst over the gated maps where 0.40 x NC >= LB:"
+           " %.3f (<= 0.40: %s); %d case(s) unreachable\n",
+           nc_worst, nc_miss ? "MISSED" : "met", nc_unreach);
+}
+
 static void radio_section(struct map *maps, int n, int seeds)
 {
     static const double rc[4] = {0, 8, 4, 2};
@@ -654,6 +755,7 @@ int main(int argc, char **argv)
     int n = load_dir(dir, &maps, &refused);
     if (n > 0) {
         maps_section(maps, n, seeds_maps);
+        part_section(maps, n, seeds_maps);
         radio_section(maps, n, seeds_maps);
     }
     free(maps);
