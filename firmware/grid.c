@@ -79,6 +79,11 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
     }
     memset(g, 0, sizeof(*g));
     memcpy(g->hd, ws->dist, sizeof(g->hd[0]) * ncells);
+    for (uint16_t c = 0u; c < ncells; c++) {
+        if (g->hd[c] < DIST_BLOCKED && g->hd[c] > g->hd_max) {
+            g->hd_max = g->hd[c];
+        }
+    }
     g->w = cfg->w;
     g->h = cfg->h;
     g->ncells = ncells;

@@ -53,6 +53,17 @@ static inline uint16_t step_in(uint16_t w, uint16_t h, uint16_t c, int dir)
     }
 }
 
+/* The four grid neighbours of c in N, E, S, W order (VIGIL_GRID_NONE off
+ * the grid), blocked or not, with one division: the BFS inner loop. */
+static inline void gi_around(uint16_t w, uint16_t ncells, uint16_t c, uint16_t n[4])
+{
+    uint16_t x = (uint16_t)(c % w);
+    n[0] = c >= w ? (uint16_t)(c - w) : VIGIL_GRID_NONE;
+    n[1] = x + 1u < w ? (uint16_t)(c + 1u) : VIGIL_GRID_NONE;
+    n[2] = (uint32_t)c + w < ncells ? (uint16_t)(c + w) : VIGIL_GRID_NONE;
+    n[3] = x > 0u ? (uint16_t)(c - 1u) : VIGIL_GRID_NONE;
+}
+
 /* vigil_grid_neighbor() and vigil_grid_is_free() for the module's files. */
 static inline uint16_t gi_nb(const struct vigil_grid *g, uint16_t cell, int dir)
 {

@@ -5,6 +5,8 @@
  * the tie and re-claim rules and the work per decision. */
 #include "grid_int.h"
 
+#include <string.h>
+
 static bool bit(const uint8_t *set, uint16_t c) { return (set[c >> 3] & (1u << (c & 7u))) != 0u; }
 static void set_bit(uint8_t *set, uint16_t c) { set[c >> 3] = (uint8_t)(set[c >> 3] | (1u << (c & 7u))); }
 
@@ -32,19 +34,38 @@ static bool neighbour_is_ours(const struct vigil_grid *g, uint16_t n)
     return true;
 }
 
+/* One candidate of the partition: keep c if its score s is lower. */
+struct best {
+    uint16_t c;
+    int32_t s;
+};
+
+static void consider(struct best *b, uint16_t c, int32_t s)
+{
+    if (b->c == VIGIL_GRID_NONE || s < b->s) {
+        b->c = c;
+        b->s = s;
+    }
+}
+
 /* Multi-source BFS from every known searching position, seeded in id
  * order (ours included), so a cell goes to the nearest UAV and, among
  * equally near ones, to the lowest id (a FIFO keeps each layer sorted by
- * owner). ws->dist: distance to the owner; ws->mine: owned by us. Returns
- * the cells reached (queue[0 .. n)). */
+ * owner). ws->dist: distance to the owner; ws->mine: owned by us. Each
+ * cell is scored as it is reached; the target is our nearest
+ * under-visited unclaimed cell, outward first (minimise 10 d - h, h the
+ * distance from the start); if we own none, the unclaimed under-visited
+ * cell far from its owner for what it costs us to get there (minimise
+ * 10 m - 5 e - h, m our Manhattan distance, e the owner's distance); if
+ * every under-visited cell is claimed, the first one reached. The search
+ * stops once no later layer can beat our best own cell (10 d - max h
+ * above its score), which changes no choice. */
 static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
 {
     vigil_gi_mark(g, ws);
-    for (uint16_t i = 0u; i < (uint16_t)sizeof ws->mine; i++) {
-        ws->mine[i] = 0u;
-        ws->claim[i] = 0u;
-    }
-    uint16_t head = 0u, tail = 0u;
+    memset(ws->mine, 0, (g->ncells + 7u) / 8u);
+    memset(ws->claim, 0, (g->ncells + 7u) / 8u);
+    uint16_t head = 0u, tail = 0u, w = g->w;
     for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
         bool me = j == (int)g->id;
         uint16_t p = me ? g->cur : g->peer_cell[j];
@@ -61,58 +82,59 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
             set_bit(ws->mine, p);
         }
     }
+    struct best own = {VIGIL_GRID_NONE, 0}, other = {VIGIL_GRID_NONE, 0};
+    uint16_t any = VIGIL_GRID_NONE, nc = g->ncells;
+    uint16_t *dist = ws->dist, *queue = ws->queue;
+    uint8_t *mine = ws->mine;
+    int32_t cy = g->cur / w, cx = g->cur - cy * w;
+    /* each cell is queued once (its distance is set when it is), so
+     * head < tail <= ncells bounds the loop */
     while (head < tail) {
-        uint16_t c = ws->queue[head++];
-        bool m = bit(ws->mine, c);
-        for (int k = 0; k < 4; k++) {
-            uint16_t n = step_in(g->w, g->h, c, k);
-            if (n != VIGIL_GRID_NONE && ws->dist[n] == DIST_UNSEEN && tail < g->ncells) {
-                ws->dist[n] = (uint16_t)(ws->dist[c] + 1u);
-                ws->queue[tail++] = n;
+        uint16_t c = queue[head++];
+        int32_t d = (int32_t)dist[c];
+        if (own.c != VIGIL_GRID_NONE && 10 * d - (int32_t)g->hd_max > own.s) {
+            break;
+        }
+        bool m = (mine[c >> 3] & (1u << (c & 7u))) != 0u;
+        uint16_t y = (uint16_t)(c / w), x = (uint16_t)(c - y * w);
+        if (g->u[c] < g->d && c != g->cur) {
+            any = any == VIGIL_GRID_NONE ? c : any;
+            if (!bit(ws->claim, c)) {
                 if (m) {
-                    set_bit(ws->mine, n);
+                    consider(&own, c, 10 * d - (int32_t)g->hd[c]);
+                } else if (own.c == VIGIL_GRID_NONE) {
+                    int32_t mh = (x > cx ? x - cx : cx - x) + (y > cy ? y - cy : cy - y);
+                    consider(&other, c, 10 * mh - 5 * (d > 1000 ? 1000 : d) - (int32_t)g->hd[c]);
                 }
             }
         }
+        uint16_t d1 = (uint16_t)(d + 1);
+#define PART_VISIT(n)                                                   \
+    do {                                                                \
+        uint16_t n_ = (n);                                              \
+        if (dist[n_] == DIST_UNSEEN) {                                  \
+            dist[n_] = d1;                                              \
+            queue[tail++] = n_;                                         \
+            if (m) {                                                    \
+                mine[n_ >> 3] = (uint8_t)(mine[n_ >> 3] | (1u << (n_ & 7u))); \
+            }                                                           \
+        }                                                               \
+    } while (0)
+        if (c >= w) {
+            PART_VISIT((uint16_t)(c - w));
+        }
+        if (x + 1u < w) {
+            PART_VISIT((uint16_t)(c + 1u));
+        }
+        if ((uint32_t)c + w < nc) {
+            PART_VISIT((uint16_t)(c + w));
+        }
+        if (x > 0u) {
+            PART_VISIT((uint16_t)(c - 1u));
+        }
+#undef PART_VISIT
     }
-    return tail;
-}
-
-/* Pick a target from the partition: our nearest under-visited unclaimed
- * cell (outward first: minimise 10 d - h, h the distance from the start);
- * if we own none, the cell far from its owner for what it costs us to get
- * there (minimise 10 m - 5 e - h, m our Manhattan distance, e the owner's
- * BFS distance). */
-static uint16_t pick(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t n)
-{
-    uint16_t own = VIGIL_GRID_NONE, other = VIGIL_GRID_NONE, any = VIGIL_GRID_NONE;
-    int32_t own_s = 0, other_s = 0;
-    for (uint16_t i = 0u; i < n; i++) {
-        uint16_t c = ws->queue[i];
-        if (g->u[c] >= g->d || c == g->cur) {
-            continue;
-        }
-        any = any == VIGIL_GRID_NONE ? c : any;
-        if (bit(ws->claim, c)) {
-            continue;
-        }
-        if (bit(ws->mine, c)) {
-            int32_t s = 10 * (int32_t)ws->dist[c] - (int32_t)g->hd[c];
-            if (own == VIGIL_GRID_NONE || s < own_s) {
-                own = c;
-                own_s = s;
-            }
-        } else if (own == VIGIL_GRID_NONE) {
-            uint16_t e = ws->dist[c] > 1000u ? 1000u : ws->dist[c];
-            int32_t mh = (int32_t)vigil_gi_manhattan(g, g->cur, c);
-            int32_t s = 10 * mh - 5 * (int32_t)e - (int32_t)g->hd[c];
-            if (other == VIGIL_GRID_NONE || s < other_s) {
-                other = c;
-                other_s = s;
-            }
-        }
-    }
-    return own != VIGIL_GRID_NONE ? own : (other != VIGIL_GRID_NONE ? other : any);
+    return own.c != VIGIL_GRID_NONE ? own.c : (other.c != VIGIL_GRID_NONE ? other.c : any);
 }
 
 /* A step along a shortest path to t that, among the shortest, prefers
@@ -131,6 +153,54 @@ static int travel(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t)
             continue;
         }
         unsigned key = (g->u[n] < g->d ? 0u : 2u) + ((unsigned)k == g->last_dir ? 0u : 1u);
+        if (best < 0 || key < best_key) {
+            best = k;
+            best_key = key;
+        }
+    }
+    return best;
+}
+
+/* The first step towards t, one of our cells, along the partition's BFS
+ * tree: every cell we own has a neighbour we own one layer closer to us
+ * (its BFS parent), so the walk back from t ends next to us. */
+static int first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t)
+{
+    uint16_t c = t;
+    for (uint16_t guard = 0u; guard < g->ncells && ws->dist[c] > 1u; guard++) {
+        uint16_t next = VIGIL_GRID_NONE;
+        for (int k = 0; k < 4 && next == VIGIL_GRID_NONE; k++) {
+            uint16_t n = gi_nb(g, c, k);
+            if (n != VIGIL_GRID_NONE && bit(ws->mine, n) && ws->dist[n] + 1u == ws->dist[c]) {
+                next = n;
+            }
+        }
+        if (next == VIGIL_GRID_NONE) {
+            return -1;
+        }
+        c = next;
+    }
+    for (int k = 0; k < 4; k++) {
+        if (gi_nb(g, g->cur, k) == c) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+/* An open direction that brings us nearest to t in Manhattan distance,
+ * preferring an under-visited neighbour, then straight on. */
+static int towards(const struct vigil_grid *g, uint16_t t, unsigned open)
+{
+    int best = -1;
+    uint32_t best_key = 0u;
+    for (int k = 0; k < 4; k++) {
+        uint16_t n = gi_nb(g, g->cur, k);
+        if (((open >> k) & 1u) == 0u || n == VIGIL_GRID_NONE) {
+            continue;
+        }
+        uint32_t key = ((uint32_t)vigil_gi_manhattan(g, n, t) << 2) |
+                       (g->u[n] < g->d ? 0u : 2u) | ((unsigned)k == g->last_dir ? 0u : 1u);
         if (best < 0 || key < best_key) {
             best = k;
             best_key = key;
@@ -169,11 +239,15 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
         t = VIGIL_GRID_NONE;
     }
     if (t == VIGIL_GRID_NONE) {
-        t = pick(g, ws, partition(g, ws));
+        t = partition(g, ws);
         if (t == VIGIL_GRID_NONE) {
             return vigil_gi_oneof(g, open);
         }
         g->target = t;
+        /* one BFS per decision at most: the first step follows the
+         * partition's tree to a cell we own, or heads for a teammate's by
+         * Manhattan distance; the BFS from t starts with the next one */
+        return bit(ws->mine, t) ? first_step(g, ws, t) : towards(g, t, open);
     }
     return travel(g, ws, t);
 }

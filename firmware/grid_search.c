@@ -3,9 +3,12 @@
  * (grid_int.h). */
 #include "grid_int.h"
 
+#include <string.h>
+
 uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells,
                           struct vigil_grid_ws *ws, uint16_t src, uint16_t stop)
 {
+    (void)h; /* the rows follow from ncells */
     uint16_t head = 0u, tail = 0u;
     ws->dist[src] = 0u;
     ws->queue[tail++] = src;
@@ -14,8 +17,10 @@ uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells,
         if (c == stop) {
             break;
         }
+        uint16_t nb[4];
+        gi_around(w, ncells, c, nb);
         for (int k = 0; k < 4; k++) {
-            uint16_t n = step_in(w, h, c, k);
+            uint16_t n = nb[k];
             if (n != VIGIL_GRID_NONE && ws->dist[n] == DIST_UNSEEN && tail < ncells) {
                 ws->dist[n] = (uint16_t)(ws->dist[c] + 1u);
                 ws->queue[tail++] = n;
@@ -25,10 +30,20 @@ uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells,
     return tail;
 }
 
+/* Every cell DIST_UNSEEN (all bytes 0xFF), then the blocked ones, a byte
+ * of the bit set at a time: free bytes cost one test. */
 void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws)
 {
-    for (uint16_t c = 0u; c < g->ncells; c++) {
-        ws->dist[c] = blocked_bit(g, c) ? DIST_BLOCKED : DIST_UNSEEN;
+    memset(ws->dist, 0xFF, sizeof(ws->dist[0]) * g->ncells);
+    uint16_t nbytes = (uint16_t)((g->ncells + 7u) / 8u);
+    for (uint16_t i = 0u; i < nbytes; i++) {
+        uint8_t b = g->blocked[i];
+        for (uint16_t k = 0u; b != 0u && k < 8u; k++, b = (uint8_t)(b >> 1)) {
+            uint16_t c = (uint16_t)(8u * i + k);
+            if ((b & 1u) != 0u && c < g->ncells) {
+                ws->dist[c] = DIST_BLOCKED;
+            }
+        }
     }
 }
 

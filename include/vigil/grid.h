@@ -98,6 +98,7 @@ struct vigil_grid {
     uint16_t w, h, ncells, nfree;
     uint16_t start, d, cur, target;
     uint16_t nunder;        /* open cells with u < d in this copy */
+    uint16_t hd_max;        /* largest BFS distance from the start */
     uint16_t sync_next;     /* next chunk to send (round-robin) */
     uint8_t alg, id, phase, last_dir;
     uint16_t last_from;

@@ -148,8 +148,33 @@ $(eval $(call rel_tool,$(GRID_PGOPT),tools/baselines/pg_opt.c tools/baselines/pg
 $(eval $(call rel_tool,$(GRID_CHECK),tools/bench/grid_check.c $(GRID_LAYOUTS_SRC)))
 $(eval $(call rel_tool,$(GRID_PROBE),tools/bench/limits_probe.c))
 
-bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range
-	$(GRID_BENCH) $(MAPS)
+# Instructions per decision on the emulated M4 (tools/bench/bench_grid_m4.c):
+# the image with the default limits runs 32 x 32 maps; the same source in a
+# build of its own with 64 x 64 limits runs 64 x 64 maps.
+GRID_M4 := $(BUILD)/arm/bench_grid_m4.elf
+GRID_M4_64_BUILD := $(BUILD)/grid64
+GRID_M4_64 := $(GRID_M4_64_BUILD)/arm/bench_grid_m4.elf
+$(eval $(call arm_runner_elf,$(GRID_M4),$(BUILD)/arm/obj/tools/bench/bench_grid_m4.o))
+EXTRA_PHONY += bench-grid-m4
+
+bench-grid-m4: deps-target $(GRID_M4) ## instructions per grid decision on the M4, every chooser, 32x32 and 64x64
+	@$(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
+	  EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_M4_64)
+	@mkdir -p $(BUILD)/bench; rm -f $(BUILD)/bench/grid-m4.txt
+	@echo "bench-grid: instructions per decision on the M4 (QEMU mps2-an386 $(ICOUNT)), 4 UAVs, D = 1"
+	@for e in $(GRID_M4) $(GRID_M4_64); do \
+	  timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(ICOUNT) -kernel $$e </dev/null \
+	    >>$(BUILD)/bench/grid-m4.txt || { cat $(BUILD)/bench/grid-m4.txt; \
+	    echo "bench-grid: M4 run of $$e failed"; exit 1; }; \
+	done
+	@grep -v '^# instructions per' $(BUILD)/bench/grid-m4.txt | grep -v 'grid-cost: done'
+	@m=$$(awk '/^grid-cost: done/ { s += $$3 } END { print s + 0 }' $(BUILD)/bench/grid-m4.txt); \
+	  if [ "$$m" -ne 0 ]; then echo "bench-grid: $$m M4 cost target(s) MISSED"; exit 1; fi; \
+	  echo "bench-grid: M4 cost targets met"
+
+bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range, instructions per decision on the M4
+	@st=0; $(GRID_BENCH) $(MAPS) || st=$$?; \
+	  $(MAKE) --no-print-directory bench-grid-m4 || st=$$((st | 1)); exit $$st
 
 grid-check: deps-host $(GRID_CHECK) $(GRID_PGOPT) ## check the M0-M3 layouts and the committed p_ij table
 	$(GRID_CHECK) tests/fixtures/grids
