@@ -232,10 +232,13 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
         return vigil_gi_oneof(g, vigil_gi_argmin(cand & open, key));
     }
     /* Re-claim: keep the target while it is under-visited and no lower id
-     * claims it; else partition again. */
+     * claims it (a target taken when every under-visited cell was claimed
+     * is kept whoever claims it, or two UAVs could trade it forever); else
+     * partition again. */
     uint16_t t = g->target;
     if (t != VIGIL_GRID_NONE &&
-        (g->u[t] >= g->d || t == g->cur || vigil_gi_claimed(g, t, true))) {
+        (g->u[t] >= g->d || t == g->cur ||
+         (g->target_held == 0u && vigil_gi_claimed(g, t, true)))) {
         t = VIGIL_GRID_NONE;
     }
     if (t == VIGIL_GRID_NONE) {
@@ -244,6 +247,7 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
             return vigil_gi_oneof(g, open);
         }
         g->target = t;
+        g->target_held = bit(ws->claim, t) ? 1u : 0u;
         /* one BFS per decision at most: the first step follows the
          * partition's tree to a cell we own, or heads for a teammate's by
          * Manhattan distance; the BFS from t starts with the next one */

@@ -101,6 +101,7 @@ struct vigil_grid {
     uint16_t hd_max;        /* largest BFS distance from the start */
     uint16_t sync_next;     /* next chunk to send (round-robin) */
     uint8_t alg, id, phase, last_dir;
+    uint8_t target_held;    /* PART: target taken although a teammate claims it */
     uint16_t last_from;
     uint32_t moves;         /* search moves (edges) of this UAV */
     uint32_t home_moves;    /* moves of the trip home */

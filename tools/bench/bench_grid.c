@@ -5,7 +5,9 @@
  * <dir>, and repeats Node Count and the frontier chooser under a limited
  * radio range. Prints tables; timing-free, deterministic for given seeds.
  *
- * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]
+ * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [-R] [maps_dir]
+ * (-R: only the radio table of the 64 x 64 maps, for a 64 x 64 build;
+ * 5 seeds unless -S is given)
  *
  * Every UAV of a run starts on the same cell: the first free cell in
  * row-major order (top row first, then left to right), printed per layout
@@ -140,7 +142,8 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
     memset(&s, 0, sizeof s);
     for (int k = 0; k < seeds; k++) {
         struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, (uint16_t)d,
-                                alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0};
+                                alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0,
+                                0, 0, 0, 0, 0, 0};
         struct gridsim_result r;
         int rc = gridsim_run(&c, &r);
         if (rc != 0) {
@@ -181,6 +184,97 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
     s.end /= seeds;
     s.home /= seeds * nuav;
     return s;
+}
+
+/* Loss models of the radio table: the harness's independent loss and
+ * its Gilbert-Elliott example (docs/scenario.md: loss = 0.1; burst =
+ * 0.01 0.2 0 0.8). */
+struct loss_model {
+    const char *name;
+    int kind;
+    double p, gb, bg, lg, lb;
+};
+static const struct loss_model losses[3] = {
+    {"none", 0, 0, 0, 0, 0, 0},
+    {"bern0.1", 1, 0.1, 0, 0, 0, 0},
+    {"GE", 2, 0, 0.01, 0.2, 0.0, 0.8},
+};
+
+struct rstats {
+    double max_l, frames_per, bytes_per;
+    int runs, completed;
+};
+
+static struct rstats run_radio(const struct map *m, int alg, int nuav, int seeds, double rcomm,
+                               const struct loss_model *lm)
+{
+    struct rstats s;
+    memset(&s, 0, sizeof s);
+    for (int k = 0; k < seeds; k++) {
+        struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, 1, alg,
+                                (uint64_t)(1000 + k), m->p, rcomm, 1, 0,
+                                lm->kind, lm->p, lm->gb, lm->bg, lm->lg, lm->lb};
+        struct gridsim_result r;
+        s.runs++;
+        if (gridsim_run(&c, &r) != 0) {
+            misses++;
+            continue;
+        }
+        s.completed += r.completed;
+        s.max_l += (double)r.max_l / seeds;
+        s.frames_per += (double)r.frames / (r.decisions ? r.decisions : 1) / seeds;
+        s.bytes_per += (double)r.bytes / (r.decisions ? r.decisions : 1) / seeds;
+    }
+    return s;
+}
+
+/* The radio table on the 64 x 64 maps (a build with 64 x 64 limits, -R):
+ * max l_i against range (4, 8, 16 cells, all-to-all) and loss for Node
+ * Count and the partition chooser, 8 UAVs, D = 1, one INTENT per decision
+ * and one GRID chunk per UAV per tick. Targets: PART below NC at every
+ * range and loss; PART at range 8 within 1.5 x its all-to-all result under
+ * the same loss. */
+static void radio64_section(struct map *maps, int n, int seeds)
+{
+    static const double rc[4] = {0, 16, 8, 4};
+    const int nuav = 8;
+    int any = 0;
+    printf("\n== Radio range on 64x64 maps: %d UAVs, D = 1, %d seeds; INTENT to teammates in\n"
+           "   range at once, one GRID chunk per UAV per tick; loss per delivery: none,\n"
+           "   Bernoulli 0.1, Gilbert-Elliott (p_gb 0.01, p_bg 0.2, loss 0 / 0.8); frames and\n"
+           "   bytes sent per decision per UAV (keyless envelope, 14 bytes a frame)\n",
+           nuav, seeds);
+    printf("%-18s %-8s %6s %10s %10s %8s %8s %10s %5s\n", "map", "loss", "Rcomm", "NC max l",
+           "PART max l", "PART/NC", "/all", "frames,B", "ok");
+    for (int i = 0; i < n; i++) {
+        if (maps[i].w != 64 || maps[i].h != 64) {
+            continue;
+        }
+        any++;
+        for (int l = 0; l < 3; l++) {
+            double all = 0;
+            for (int r = 0; r < 4; r++) {
+                struct rstats sn = run_radio(&maps[i], VIGIL_GRID_NC, nuav, seeds, rc[r], &losses[l]);
+                struct rstats sp = run_radio(&maps[i], VIGIL_GRID_PART, nuav, seeds, rc[r],
+                                             &losses[l]);
+                all = r == 0 ? sp.max_l : all;
+                char rs[16];
+                snprintf(rs, sizeof rs, rc[r] > 0 ? "%.0f" : "inf", rc[r]);
+                int beat = sp.max_l < sn.max_l, near = rc[r] != 8 || sp.max_l <= 1.5 * all;
+                int ok = sp.completed == sp.runs && sn.completed == sn.runs;
+                printf("%-18s %-8s %6s %10.1f %10.1f %8.3f %8.3f %4.2f,%5.1f %2d/%-2d%s%s%s\n",
+                       l == 0 && r == 0 ? maps[i].name : "", r == 0 ? losses[l].name : "", rs,
+                       sn.max_l, sp.max_l, sp.max_l / sn.max_l, sp.max_l / all, sp.frames_per,
+                       sp.bytes_per, sp.completed, sp.runs, beat ? "" : "  MISSED (PART < NC)",
+                       near ? "" : "  MISSED (range 8 <= 1.5 x all-to-all)",
+                       ok ? "" : "  MISSED (must always complete)");
+                misses += !beat + !near + !ok;
+            }
+        }
+    }
+    if (any == 0) {
+        printf("   (no 64x64 map among these)\n");
+    }
 }
 
 static void uniform_p(const struct map *m, uint16_t *p)
@@ -703,7 +797,7 @@ static void radio_section(struct map *maps, int n, int seeds)
 
 int main(int argc, char **argv)
 {
-    int seeds_tab = 50, seeds_maps = 20;
+    int seeds_tab = 50, seeds_maps = 20, radio64 = 0, seeds_given = 0;
     const char *dir = NULL;
     for (int i = 1; i < argc; i++) {
         if ((strcmp(argv[i], "-s") == 0 || strcmp(argv[i], "-S") == 0) && i + 1 < argc) {
@@ -715,9 +809,12 @@ int main(int argc, char **argv)
                 return 2;
             }
             *(argv[i][1] == 's' ? &seeds_tab : &seeds_maps) = (int)v;
+            seeds_given |= argv[i][1] == 'S';
             i++;
+        } else if (strcmp(argv[i], "-R") == 0) {
+            radio64 = 1;
         } else if (argv[i][0] == '-') {
-            fprintf(stderr, "usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]\n");
+            fprintf(stderr, "usage: bench_grid [-s seeds_tables] [-S seeds_maps] [-R] [maps_dir]\n");
             return 2;
         } else if (argv[i][0] != '\0') {
             if (dir != NULL) {
@@ -726,6 +823,18 @@ int main(int argc, char **argv)
             }
             dir = argv[i];
         }
+    }
+    if (radio64) {
+        struct map *maps = NULL;
+        int refused = 0, n = dir != NULL ? load_dir(dir, &maps, &refused) : 0;
+        if (n > 0) {
+            radio64_section(maps, n, seeds_given ? seeds_maps : 5);
+        }
+        free(maps);
+        if (misses != 0) {
+            printf("\nbench-grid: %d radio target(s) MISSED or run(s) failed\n", misses);
+        }
+        return (misses != 0 ? 1 : 0) | (n <= 0 ? 2 : 0);
     }
     printf("bench-grid: Nattero et al., Tables I and II, maps, radio range\n");
     printf("PG* uses p_ij from tools/baselines/pgopt (least squares, floor %.2f):\n", PG_FLOOR);

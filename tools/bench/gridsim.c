@@ -18,6 +18,26 @@ static int in_range(const struct gridsim_cfg *c, uint16_t a, uint16_t b)
     return dx * dx + dy * dy <= c->rcomm * c->rcomm;
 }
 
+#define ENVELOPE 14 /* header and CRC of a keyless frame (vigil/wire.h) */
+
+/* Is the delivery src -> dst lost? ge: the Gilbert-Elliott states. */
+static int lost(const struct gridsim_cfg *c, struct vigil_rng *rng,
+                uint8_t ge[GRIDSIM_MAX_UAVS][GRIDSIM_MAX_UAVS], int src, int dst)
+{
+    if (c->loss == 1) {
+        return (double)vigil_rng_unit(rng) < c->loss_p;
+    }
+    if (c->loss == 2) {
+        uint8_t *st = &ge[src][dst];
+        double flip = *st ? c->ge_bg : c->ge_gb;
+        if ((double)vigil_rng_unit(rng) < flip) {
+            *st = (uint8_t)!*st;
+        }
+        return (double)vigil_rng_unit(rng) < (*st ? c->ge_lb : c->ge_lg);
+    }
+    return 0;
+}
+
 int gridsim_run(const struct gridsim_cfg *c, struct gridsim_result *r)
 {
     if (c->m < 1 || c->m > GRIDSIM_MAX_UAVS) {
@@ -33,6 +53,10 @@ int gridsim_run(const struct gridsim_cfg *c, struct gridsim_result *r)
         goto out;
     }
     memset(r, 0, sizeof *r);
+    struct vigil_rng lrng;
+    vigil_rng_seed(&lrng, c->seed ^ 0x6c6f7373u, 0x6c6f7373u);
+    static uint8_t ge[GRIDSIM_MAX_UAVS][GRIDSIM_MAX_UAVS];
+    memset(ge, 0, sizeof ge);
     for (int i = 0; i < c->m; i++) {
         struct vigil_grid_config gc = {c->w, c->h, c->blocked, c->start, c->d,
                                        (uint8_t)c->alg, (uint8_t)i, c->seed, c->p};
@@ -69,6 +93,7 @@ int gridsim_run(const struct gridsim_cfg *c, struct gridsim_result *r)
                 done[i] = 1;
                 ndone++;
             } else {
+                r->decisions++;
                 if (truth[cell] + 1 == c->d) {
                     under--;
                 }
@@ -79,8 +104,11 @@ int gridsim_run(const struct gridsim_cfg *c, struct gridsim_result *r)
             }
             (void)phase;
             int n = vigil_grid_intent_encode(&g[i], buf, sizeof buf);
+            r->frames += n > 0;
+            r->bytes += n > 0 ? n + ENVELOPE : 0;
             for (int j = 0; j < c->m && n > 0; j++) {
-                if (j != i && in_range(c, vigil_grid_cell(&g[i]), vigil_grid_cell(&g[j]))) {
+                if (j != i && in_range(c, vigil_grid_cell(&g[i]), vigil_grid_cell(&g[j])) &&
+                    !lost(c, &lrng, ge, i, j)) {
                     if (vigil_grid_intent_decode(&g[j], buf, (size_t)n) != 0) {
                         rc = -2;
                         goto out;
@@ -95,8 +123,11 @@ int gridsim_run(const struct gridsim_cfg *c, struct gridsim_result *r)
                 }
                 int n = vigil_grid_chunk_encode(&g[i], vigil_grid_sync_next(&g[i]), buf,
                                                 sizeof buf);
+                r->frames += n > 0;
+                r->bytes += n > 0 ? n + ENVELOPE : 0;
                 for (int j = 0; j < c->m && n > 0; j++) {
-                    if (j != i && in_range(c, vigil_grid_cell(&g[i]), vigil_grid_cell(&g[j]))) {
+                    if (j != i && in_range(c, vigil_grid_cell(&g[i]), vigil_grid_cell(&g[j])) &&
+                        !lost(c, &lrng, ge, i, j)) {
                         if (vigil_grid_chunk_decode(&g[j], buf, (size_t)n) < 0) {
                             rc = -2;
                             goto out;

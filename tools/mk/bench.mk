@@ -172,8 +172,17 @@ bench-grid-m4: deps-target $(GRID_M4) ## instructions per grid decision on the M
 	  if [ "$$m" -ne 0 ]; then echo "bench-grid: $$m M4 cost target(s) MISSED"; exit 1; fi; \
 	  echo "bench-grid: M4 cost targets met"
 
-bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range, instructions per decision on the M4
+# The radio table of the 64 x 64 maps of MAPS (bench_grid -R) needs the
+# 64 x 64 limits on the host too: its own build, like the M4 one.
+GRID_BENCH_64 := $(GRID_M4_64_BUILD)/rel/bench_grid
+
+bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range (64x64 too), instructions per decision on the M4
 	@st=0; $(GRID_BENCH) $(MAPS) || st=$$?; \
+	  if [ -n "$(MAPS)" ]; then \
+	    $(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
+	      EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_BENCH_64) && \
+	    $(GRID_BENCH_64) -R $(MAPS) || st=$$((st | 1)); \
+	  fi; \
 	  $(MAKE) --no-print-directory bench-grid-m4 || st=$$((st | 1)); exit $$st
 
 grid-check: deps-host $(GRID_CHECK) $(GRID_PGOPT) ## check the M0-M3 layouts and the committed p_ij table
