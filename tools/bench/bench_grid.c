@@ -59,6 +59,9 @@ struct stats {
 /* Targets missed or runs failed; main exits with bit 0 set if any. */
 static int misses;
 
+/* -R: the main run has named every refused or ignored file already */
+static int quiet_load;
+
 /* Parse and check one map; on failure, the reason is in why (no output). */
 static int load_text(struct map *m, const char *name, const char *text, size_t len,
                      char *why, size_t cap)
@@ -561,7 +564,7 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         }
     }
     closedir(d);
-    if (ignored > 0) {
+    if (ignored > 0 && !quiet_load) {
         fflush(stdout);
         fprintf(stderr, "bench-grid: ignored %zu entr%s of %s without the .map suffix: %s\n",
                 ignored, ignored == 1 ? "y" : "ies", dir, ignored_list);
@@ -582,8 +585,10 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         if (len > 0 && load_text(&maps[k], names[i], text, (size_t)len, why, sizeof why) == 0) {
             k++;
         } else {
-            fflush(stdout);
-            fprintf(stderr, "bench-grid: skipped %s: %s\n", path, why);
+            if (!quiet_load) {
+                fflush(stdout);
+                fprintf(stderr, "bench-grid: skipped %s: %s\n", path, why);
+            }
             (*refused)++;
         }
         free(names[i]);
@@ -826,6 +831,7 @@ int main(int argc, char **argv)
     }
     if (radio64) {
         struct map *maps = NULL;
+        quiet_load = 1;
         int refused = 0, n = dir != NULL ? load_dir(dir, &maps, &refused) : 0;
         if (n > 0) {
             radio64_section(maps, n, seeds_given ? seeds_maps : 5);

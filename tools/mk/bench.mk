@@ -179,9 +179,10 @@ GRID_BENCH_64 := $(GRID_M4_64_BUILD)/rel/bench_grid
 bench-grid: deps-host $(GRID_BENCH) ## Nattero et al. Tables I-II, maps (MAPS=<dir>), radio range (64x64 too), instructions per decision on the M4
 	@st=0; $(GRID_BENCH) $(MAPS) || st=$$?; \
 	  if [ -n "$(MAPS)" ]; then \
-	    $(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
-	      EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_BENCH_64) && \
-	    $(GRID_BENCH_64) -R $(MAPS) || st=$$((st | 1)); \
+	    if $(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
+	      EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_BENCH_64); then \
+	      r=0; $(GRID_BENCH_64) -R $(MAPS) || r=$$?; st=$$((st | r)); \
+	    else st=$$((st | 1)); fi; \
 	  fi; \
 	  $(MAKE) --no-print-directory bench-grid-m4 || st=$$((st | 1)); exit $$st
 
