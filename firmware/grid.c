@@ -79,6 +79,11 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
     }
     memset(g, 0, sizeof(*g));
     memcpy(g->hd, ws->dist, sizeof(g->hd[0]) * ncells);
+    for (uint16_t c = 0u; c < ncells; c++) {
+        if (g->hd[c] < DIST_BLOCKED && g->hd[c] > g->hd_max) {
+            g->hd_max = g->hd[c];
+        }
+    }
     g->w = cfg->w;
     g->h = cfg->h;
     g->ncells = ncells;
@@ -357,6 +362,7 @@ int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *ne
     case VIGIL_GRID_EC: a = choose_ec(g, open); break;
     case VIGIL_GRID_PG: a = choose_pg(g, open); break;
     case VIGIL_GRID_FRONTIER: a = choose_frontier(g, ws, open); break;
+    case VIGIL_GRID_PART: a = vigil_gi_choose_part(g, ws, open); break;
     default: a = vigil_gi_oneof(g, open); break;
     }
     if (a < 0 || ((open >> a) & 1u) == 0u) {

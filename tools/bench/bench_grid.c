@@ -5,7 +5,9 @@
  * <dir>, and repeats Node Count and the frontier chooser under a limited
  * radio range. Prints tables; timing-free, deterministic for given seeds.
  *
- * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]
+ * Usage: bench_grid [-s seeds_tables] [-S seeds_maps] [-R] [maps_dir]
+ * (-R: only the radio table of the 64 x 64 maps, for a 64 x 64 build;
+ * 5 seeds unless -S is given)
  *
  * Every UAV of a run starts on the same cell: the first free cell in
  * row-major order (top row first, then left to right), printed per layout
@@ -35,7 +37,7 @@
 #define PG_ITERS 20000
 #define NALG VIGIL_GRID_ALG_COUNT
 
-static const char *alg_name[NALG] = {"NC", "LRTA*", "EC", "PG*", "RW", "FRONT"};
+static const char *alg_name[NALG] = {"NC", "LRTA*", "EC", "PG*", "RW", "FRONT", "PART"};
 
 struct map {
     char name[64];
@@ -56,6 +58,9 @@ struct stats {
 
 /* Targets missed or runs failed; main exits with bit 0 set if any. */
 static int misses;
+
+/* -R: the main run has named every refused or ignored file already */
+static int quiet_load;
 
 /* Parse and check one map; on failure, the reason is in why (no output). */
 static int load_text(struct map *m, const char *name, const char *text, size_t len,
@@ -140,7 +145,8 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
     memset(&s, 0, sizeof s);
     for (int k = 0; k < seeds; k++) {
         struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, (uint16_t)d,
-                                alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0};
+                                alg, (uint64_t)(1000 + k), m->p, rcomm, chunks, 0,
+                                0, 0, 0, 0, 0, 0};
         struct gridsim_result r;
         int rc = gridsim_run(&c, &r);
         if (rc != 0) {
@@ -181,6 +187,97 @@ static struct stats run(const struct map *m, int alg, int nuav, int d, int seeds
     s.end /= seeds;
     s.home /= seeds * nuav;
     return s;
+}
+
+/* Loss models of the radio table: the harness's independent loss and
+ * its Gilbert-Elliott example (docs/scenario.md: loss = 0.1; burst =
+ * 0.01 0.2 0 0.8). */
+struct loss_model {
+    const char *name;
+    int kind;
+    double p, gb, bg, lg, lb;
+};
+static const struct loss_model losses[3] = {
+    {"none", 0, 0, 0, 0, 0, 0},
+    {"bern0.1", 1, 0.1, 0, 0, 0, 0},
+    {"GE", 2, 0, 0.01, 0.2, 0.0, 0.8},
+};
+
+struct rstats {
+    double max_l, frames_per, bytes_per;
+    int runs, completed;
+};
+
+static struct rstats run_radio(const struct map *m, int alg, int nuav, int seeds, double rcomm,
+                               const struct loss_model *lm)
+{
+    struct rstats s;
+    memset(&s, 0, sizeof s);
+    for (int k = 0; k < seeds; k++) {
+        struct gridsim_cfg c = {m->w, m->h, m->blocked, m->start, nuav, 1, alg,
+                                (uint64_t)(1000 + k), m->p, rcomm, 1, 0,
+                                lm->kind, lm->p, lm->gb, lm->bg, lm->lg, lm->lb};
+        struct gridsim_result r;
+        s.runs++;
+        if (gridsim_run(&c, &r) != 0) {
+            misses++;
+            continue;
+        }
+        s.completed += r.completed;
+        s.max_l += (double)r.max_l / seeds;
+        s.frames_per += (double)r.frames / (r.decisions ? r.decisions : 1) / seeds;
+        s.bytes_per += (double)r.bytes / (r.decisions ? r.decisions : 1) / seeds;
+    }
+    return s;
+}
+
+/* The radio table on the 64 x 64 maps (a build with 64 x 64 limits, -R):
+ * max l_i against range (4, 8, 16 cells, all-to-all) and loss for Node
+ * Count and the partition chooser, 8 UAVs, D = 1, one INTENT per decision
+ * and one GRID chunk per UAV per tick. Targets: PART below NC at every
+ * range and loss; PART at range 8 within 1.5 x its all-to-all result under
+ * the same loss. */
+static void radio64_section(struct map *maps, int n, int seeds)
+{
+    static const double rc[4] = {0, 16, 8, 4};
+    const int nuav = 8;
+    int any = 0;
+    printf("\n== Radio range on 64x64 maps: %d UAVs, D = 1, %d seeds; INTENT to teammates in\n"
+           "   range at once, one GRID chunk per UAV per tick; loss per delivery: none,\n"
+           "   Bernoulli 0.1, Gilbert-Elliott (p_gb 0.01, p_bg 0.2, loss 0 / 0.8); frames and\n"
+           "   bytes sent per decision per UAV (keyless envelope, 14 bytes a frame)\n",
+           nuav, seeds);
+    printf("%-18s %-8s %6s %10s %10s %8s %8s %10s %5s\n", "map", "loss", "Rcomm", "NC max l",
+           "PART max l", "PART/NC", "/all", "frames,B", "ok");
+    for (int i = 0; i < n; i++) {
+        if (maps[i].w != 64 || maps[i].h != 64) {
+            continue;
+        }
+        any++;
+        for (int l = 0; l < 3; l++) {
+            double all = 0;
+            for (int r = 0; r < 4; r++) {
+                struct rstats sn = run_radio(&maps[i], VIGIL_GRID_NC, nuav, seeds, rc[r], &losses[l]);
+                struct rstats sp = run_radio(&maps[i], VIGIL_GRID_PART, nuav, seeds, rc[r],
+                                             &losses[l]);
+                all = r == 0 ? sp.max_l : all;
+                char rs[16];
+                snprintf(rs, sizeof rs, rc[r] > 0 ? "%.0f" : "inf", rc[r]);
+                int beat = sp.max_l < sn.max_l, near = rc[r] != 8 || sp.max_l <= 1.5 * all;
+                int ok = sp.completed == sp.runs && sn.completed == sn.runs;
+                printf("%-18s %-8s %6s %10.1f %10.1f %8.3f %8.3f %4.2f,%5.1f %2d/%-2d%s%s%s\n",
+                       l == 0 && r == 0 ? maps[i].name : "", r == 0 ? losses[l].name : "", rs,
+                       sn.max_l, sp.max_l, sp.max_l / sn.max_l, sp.max_l / all, sp.frames_per,
+                       sp.bytes_per, sp.completed, sp.runs, beat ? "" : "  MISSED (PART < NC)",
+                       near ? "" : "  MISSED (range 8 <= 1.5 x all-to-all)",
+                       ok ? "" : "  MISSED (must always complete)");
+                misses += !beat + !near + !ok;
+            }
+        }
+    }
+    if (any == 0) {
+        printf("   (no 64x64 map among these)\n");
+    }
 }
 
 static void uniform_p(const struct map *m, uint16_t *p)
@@ -467,7 +564,7 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         }
     }
     closedir(d);
-    if (ignored > 0) {
+    if (ignored > 0 && !quiet_load) {
         fflush(stdout);
         fprintf(stderr, "bench-grid: ignored %zu entr%s of %s without the .map suffix: %s\n",
                 ignored, ignored == 1 ? "y" : "ies", dir, ignored_list);
@@ -488,8 +585,10 @@ static int load_dir(const char *dir, struct map **out, int *refused)
         if (len > 0 && load_text(&maps[k], names[i], text, (size_t)len, why, sizeof why) == 0) {
             k++;
         } else {
-            fflush(stdout);
-            fprintf(stderr, "bench-grid: skipped %s: %s\n", path, why);
+            if (!quiet_load) {
+                fflush(stdout);
+                fprintf(stderr, "bench-grid: skipped %s: %s\n", path, why);
+            }
             (*refused)++;
         }
         free(names[i]);
@@ -556,6 +655,107 @@ static void maps_section(struct map *maps, int n, int seeds)
     }
 }
 
+/* Map class from a Moving AI file name: the part before the first '-'
+ * (empty, random, room, maze, warehouse; anything else is a game map);
+ * mazes with 1-cell corridors (maze-W-H-1) are reported, not gated. */
+static const char *map_class(const char *name, int *gated)
+{
+    static const char *known[][2] = {{"empty", "open"}, {"random", "random"}, {"room", "rooms"},
+                                     {"maze", "maze"}, {"warehouse", "warehouse"}};
+    *gated = 1;
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++) {
+        size_t l = strlen(known[i][0]);
+        if (strncmp(name, known[i][0], l) == 0 && name[l] == '-') {
+            const char *last = strrchr(name, '-');
+            if (i == 3 && last != NULL && strcmp(last, "-1") == 0) {
+                *gated = 0;
+                return "maze-1";
+            }
+            return known[i][1];
+        }
+    }
+    return "game";
+}
+
+#define PART_CLASSES 8
+
+/* The partition chooser's targets: per map class, the geometric mean of
+ * max l_i / LB over M = 3, 4, 6, 8 (D = 1: <= 1.25; D = 2, 3: <= 1.3),
+ * and on every map, M >= 3, D = 1: max l_i <= 0.40 x Node Count's. */
+static void part_section(struct map *maps, int n, int seeds)
+{
+    static const int teams[4] = {3, 4, 6, 8};
+    static const double limit[3] = {1.25, 1.3, 1.3};
+    const char *cls[PART_CLASSES];
+    double logsum[PART_CLASSES][3];
+    int logn[PART_CLASSES][3], gate[PART_CLASSES], ncls = 0, nc_miss = 0, nc_unreach = 0;
+    double nc_worst = 0;
+    memset(logsum, 0, sizeof logsum);
+    memset(logn, 0, sizeof logn);
+    printf("\n== PART (partition chooser) against LB and Node Count: M = 3, 4, 6, 8;"
+           " D = 1, 2, 3;\n   %d seeds; UAVs start together as above\n", seeds);
+    printf("%-18s %-9s %3s %2s %5s %8s %7s %8s %7s\n", "map", "class", "M", "D", "LB",
+           "PART", "/LB", "NC", "PART/NC");
+    for (int i = 0; i < n; i++) {
+        int gated;
+        const char *c = map_class(maps[i].name, &gated);
+        int k = 0;
+        while (k < ncls && strcmp(cls[k], c) != 0) {
+            k++;
+        }
+        if (k == ncls && ncls < PART_CLASSES) {
+            cls[ncls] = c;
+            gate[ncls++] = gated;
+        }
+        if (k >= PART_CLASSES) {
+            k = PART_CLASSES - 1;
+        }
+        for (int t = 0; t < 4; t++) {
+            for (int d = 1; d <= 3; d++) {
+                long lb = lower_bound(&maps[i], teams[t], d);
+                struct stats sp = run(&maps[i], VIGIL_GRID_PART, teams[t], d, seeds, 0, 0, lb);
+                logsum[k][d - 1] += sp.log_lb_ratio;
+                logn[k][d - 1] += sp.runs;
+                printf("%-18s %-9s %3d %2d %5ld %8.1f %7.3f", t == 0 && d == 1 ? maps[i].name : "",
+                       t == 0 && d == 1 ? c : "", teams[t], d, lb, sp.max_l, sp.max_l / lb);
+                if (d == 1) {
+                    struct stats sn = run(&maps[i], VIGIL_GRID_NC, teams[t], 1, seeds, 0, 0, lb);
+                    /* where 0.40 x NC is below LB no chooser can meet it:
+                     * printed as unreachable, not counted */
+                    double r = sp.max_l / sn.max_l;
+                    int reach = 0.40 * sn.max_l >= (double)lb;
+                    int bad = gated && reach && r > 0.40;
+                    nc_worst = gated && reach && r > nc_worst ? r : nc_worst;
+                    nc_miss += bad;
+                    nc_unreach += gated && !reach;
+                    printf(" %8.1f %7.3f%s", sn.max_l, r,
+                           bad ? "  MISSED (<= 0.40)"
+                               : (reach ? "" : "  (0.40 x NC < LB: unreachable)"));
+                }
+                int ok = sp.completed == sp.runs;
+                printf("%s\n", ok ? "" : "  MISSED (must always complete)");
+                misses += !ok;
+            }
+        }
+    }
+    printf("\nPART targets, geometric mean of max l_i / LB over M = 3, 4, 6, 8 per map class:\n");
+    for (int k = 0; k < ncls; k++) {
+        printf("   %-9s", cls[k]);
+        for (int d = 0; d < 3; d++) {
+            double gm = logn[k][d] ? exp(logsum[k][d] / logn[k][d]) : 0.0;
+            int bad = gate[k] && gm > limit[d];
+            misses += bad;
+            printf("  D = %d: %.3f (<= %.2f: %s)", d + 1, gm, limit[d],
+                   gate[k] ? (bad ? "MISSED" : "met") : "reported, not gated");
+        }
+        printf("\n");
+    }
+    misses += nc_miss != 0;
+    printf("PART / NC max l_i, M >= 3, D = 1, worst over the gated maps where 0.40 x NC >= LB:"
+           " %.3f (<= 0.40: %s); %d case(s) unreachable\n",
+           nc_worst, nc_miss ? "MISSED" : "met", nc_unreach);
+}
+
 static void radio_section(struct map *maps, int n, int seeds)
 {
     static const double rc[4] = {0, 8, 4, 2};
@@ -602,7 +802,7 @@ static void radio_section(struct map *maps, int n, int seeds)
 
 int main(int argc, char **argv)
 {
-    int seeds_tab = 50, seeds_maps = 20;
+    int seeds_tab = 50, seeds_maps = 20, radio64 = 0, seeds_given = 0;
     const char *dir = NULL;
     for (int i = 1; i < argc; i++) {
         if ((strcmp(argv[i], "-s") == 0 || strcmp(argv[i], "-S") == 0) && i + 1 < argc) {
@@ -614,9 +814,12 @@ int main(int argc, char **argv)
                 return 2;
             }
             *(argv[i][1] == 's' ? &seeds_tab : &seeds_maps) = (int)v;
+            seeds_given |= argv[i][1] == 'S';
             i++;
+        } else if (strcmp(argv[i], "-R") == 0) {
+            radio64 = 1;
         } else if (argv[i][0] == '-') {
-            fprintf(stderr, "usage: bench_grid [-s seeds_tables] [-S seeds_maps] [maps_dir]\n");
+            fprintf(stderr, "usage: bench_grid [-s seeds_tables] [-S seeds_maps] [-R] [maps_dir]\n");
             return 2;
         } else if (argv[i][0] != '\0') {
             if (dir != NULL) {
@@ -625,6 +828,19 @@ int main(int argc, char **argv)
             }
             dir = argv[i];
         }
+    }
+    if (radio64) {
+        struct map *maps = NULL;
+        quiet_load = 1;
+        int refused = 0, n = dir != NULL ? load_dir(dir, &maps, &refused) : 0;
+        if (n > 0) {
+            radio64_section(maps, n, seeds_given ? seeds_maps : 5);
+        }
+        free(maps);
+        if (misses != 0) {
+            printf("\nbench-grid: %d radio target(s) MISSED or run(s) failed\n", misses);
+        }
+        return (misses != 0 ? 1 : 0) | (n <= 0 ? 2 : 0);
     }
     printf("bench-grid: Nattero et al., Tables I and II, maps, radio range\n");
     printf("PG* uses p_ij from tools/baselines/pgopt (least squares, floor %.2f):\n", PG_FLOOR);
@@ -654,6 +870,7 @@ int main(int argc, char **argv)
     int n = load_dir(dir, &maps, &refused);
     if (n > 0) {
         maps_section(maps, n, seeds_maps);
+        part_section(maps, n, seeds_maps);
         radio_section(maps, n, seeds_maps);
     }
     free(maps);
