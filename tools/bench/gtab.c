@@ -14,7 +14,7 @@
 #define PG_FLOOR 0.02
 #define PG_ITERS 20000
 
-static const char *const alg_names[] = {"NC", "LRTA", "EC", "PG", "RW", "FRONT"};
+static const char *const alg_names[] = {"NC", "LRTA", "EC", "PG", "RW", "FRONT", "PART"};
 #define NAMED ((int)(sizeof alg_names / sizeof alg_names[0]))
 
 const char *gtab_alg_name(int alg)
