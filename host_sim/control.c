@@ -108,56 +108,89 @@ int ctl_random_id(int64_t *out)
     return 0;
 }
 
-void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce)
+void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce, struct ctl_uav *u,
+                   int nu)
 {
     memset(n, 0, sizeof *n);
     n->cfg_hash = cfg_hash;
     n->nonce = nonce;
-    n->run_tick = n->last_tick = n->pending = -1;
+    n->run_tick = -1;
+    n->n = nu;
+    n->u = u;
+    for (int i = 0; i < nu; i++)
+        u[i] = (struct ctl_uav){ .last_tick = -1, .pending = -1 };
 }
 
-int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
-                   int active, int32_t boot, int64_t admitted_nonce, int quit)
+int ctl_node_block(const int32_t *mine, int n_mine, const int32_t *ids, int count, int *map)
+{
+    for (int k = 0; k < count; k++) {
+        map[k] = -1;
+        for (int i = 0; i < n_mine && map[k] < 0; i++)
+            if (mine[i] == ids[k])
+                map[k] = i;
+        if (map[k] < 0)
+            return -1 - CTL_SLOT;
+        for (int j = 0; j < k; j++)
+            if (map[j] == map[k])
+                return -1 - CTL_MALFORMED;
+    }
+    return 0;
+}
+
+int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick, int quit,
+                   int admitted, const struct ctl_uav_clock *c, uint8_t *step)
 {
     if (n->run == 0) {
         /* only the world that admitted this node's HELLO is followed */
-        if (run == 0 || cfg_hash != n->cfg_hash || admitted_nonce != n->nonce)
+        if (run == 0 || cfg_hash != n->cfg_hash || !admitted)
             return -1 - (quit ? CTL_QUIT : cfg_hash != n->cfg_hash ? CTL_HASH : CTL_UNADMITTED);
-        n->run = run;
     } else if (run != n->run) {
         return -1 - (quit ? CTL_QUIT : CTL_RUN);
     }
     if (cfg_hash != n->cfg_hash)
         return -1 - (quit ? CTL_QUIT : CTL_HASH);
-    if (quit)
+    if (quit) {
+        n->run = run;
         return CTL_EXIT;
-    if (active && n->pending >= 0 && tick <= n->pending)
-        return -1 - (tick == n->pending ? CTL_DUPLICATE : CTL_STALE);
-    if (tick < 0 || tick < n->run_tick || (active && tick <= n->last_tick))
-        return -1 - CTL_STALE;
-    if (!active) {
-        if (tick > n->run_tick)
-            n->run_tick = tick;
-        return CTL_IDLE;
     }
-    /* a live slot is stepped every tick; it skips ahead only when the
-     * world rebooted it (a failure or a departure, then a join) */
-    if (n->stepped && boot == n->boot && tick != n->last_tick + 1)
-        return -1 - CTL_SEQUENCE;
-    if (admitted_nonce != n->nonce)
+    /* none of its UAVs in the clock: another node was admitted for them */
+    if (!admitted)
         return -1 - CTL_UNADMITTED;
+    if (tick < 0 || tick < n->run_tick)
+        return -1 - CTL_STALE;
+    int any = 0;
+    for (int i = 0; i < n->n; i++) {
+        const struct ctl_uav *u = &n->u[i];
+        if (!c[i].in || !c[i].active)
+            continue;
+        if (u->pending >= 0 && tick <= u->pending)
+            return -1 - (tick == u->pending ? CTL_DUPLICATE : CTL_STALE);
+        if (tick <= u->last_tick)
+            return -1 - CTL_STALE;
+        /* a live UAV is stepped every tick; it skips ahead only when the
+         * world rebooted it (a failure or a departure, then a join) */
+        if (u->stepped && c[i].boot == u->boot && tick != u->last_tick + 1)
+            return -1 - CTL_SEQUENCE;
+        any = 1;
+    }
+    n->run = run;
     if (tick > n->run_tick)
         n->run_tick = tick;
-    n->pending = tick;
-    return CTL_STEP;
+    for (int i = 0; i < n->n; i++) {
+        step[i] = (uint8_t)(c[i].in && c[i].active);
+        if (step[i])
+            n->u[i].pending = tick;
+    }
+    return any ? CTL_STEP : CTL_IDLE;
 }
 
-void ctl_node_stepped(struct ctl_node *n, int32_t tick, int32_t boot)
+void ctl_node_stepped(struct ctl_node *n, int i, int32_t tick, int32_t boot)
 {
-    n->last_tick = tick;
-    n->boot = boot;
-    n->stepped = 1;
-    n->pending = -1;
+    struct ctl_uav *u = &n->u[i];
+    u->last_tick = tick;
+    u->boot = boot;
+    u->stepped = 1;
+    u->pending = -1;
 }
 
 int ctl_node_frame(const struct ctl_node *n, int64_t run, int32_t tick)

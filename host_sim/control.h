@@ -17,9 +17,8 @@
 /* Frames a node keeps: stamped for one of the next CTL_RX_WINDOW ticks
  * after the last clock of its run. */
 #define CTL_RX_WINDOW 2
-/* Frames one UAV may send in one tick (4 inline in its DONE, the rest on
- * VIGIL_TX at indices 4..CTL_MAX_TX - 1); a node that would send more stops
- * with an error. */
+/* Frames one UAV may send in one tick (all in its shard's DONE); a node
+ * that would send more stops with an error. */
 #define CTL_MAX_TX 64
 
 /* Why a message was refused. */
@@ -76,34 +75,58 @@ int ctl_random_id(int64_t *out);
 
 /* ---- the node's side ---------------------------------------------------- */
 
-struct ctl_node {
-    int64_t cfg_hash;   /* of the scenario file it loaded */
-    int64_t nonce;      /* drawn at start, sent in every HELLO and DONE */
-    int64_t run;        /* the run it was admitted to; 0 not yet */
-    int32_t run_tick;   /* latest clock tick of its run; -1 none */
+/* A node process hosts a shard: one or more UAVs, one nonce. The run, the
+ * latest tick of its run and the adoption are the process's; the ticks
+ * stepped and the boot counts are each UAV's. */
+struct ctl_uav {
     int32_t last_tick;  /* last tick it was stepped; -1 none */
     int32_t pending;    /* tick of the clock taken, not yet stepped; -1 none */
     int32_t boot;       /* boot count of its last step */
     int stepped;
 };
 
-void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce);
+struct ctl_node {
+    int64_t cfg_hash;   /* of the scenario file it loaded */
+    int64_t nonce;      /* drawn at start, sent in every HELLO and DONE */
+    int64_t run;        /* the run it was admitted to; 0 not yet */
+    int32_t run_tick;   /* latest clock tick of its run; -1 none */
+    int n;              /* UAVs it hosts */
+    struct ctl_uav *u;  /* n, the caller's */
+};
+
+void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce, struct ctl_uav *u,
+                   int nu);
+
+/* The entries of the clock's block with this node's nonce (ids, count of
+ * them) against the ids it hosts (mine, n_mine): map[k] = the index in mine
+ * of entry k. Returns 0, or -1 - kind: an id it does not host (CTL_SLOT),
+ * one twice (CTL_MALFORMED). */
+int ctl_node_block(const int32_t *mine, int n_mine, const int32_t *ids, int count, int *map);
+
+/* What a clock says of one of the node's UAVs. */
+struct ctl_uav_clock {
+    int in;             /* listed in the block of the node's nonce */
+    int active;         /* step it now */
+    int32_t boot;       /* its boot count */
+};
 
 enum ctl_clock_action { CTL_STEP = 1, CTL_IDLE = 2, CTL_EXIT = 3 };
 
-/* A clock (tag already checked) for this node's slot: run id, file hash, its
- * tick, whether its slot is active, the boot count and the nonce the world
- * admitted for its slot, the quit flag. Returns CTL_STEP (step the agent
- * now), CTL_IDLE (a clock of its run, nothing to do), CTL_EXIT (the run's
- * world ended the run), or -1 - kind: refused. State changes only on
- * CTL_STEP, CTL_IDLE and CTL_EXIT. A clock taken (CTL_STEP) is pending
- * until ctl_node_stepped() records the step; that clock again, or an older
- * one, is refused meanwhile. */
-int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
-                   int active, int32_t boot, int64_t admitted_nonce, int quit);
-void ctl_node_stepped(struct ctl_node *n, int32_t tick, int32_t boot);
+/* A clock (tag already checked): run id, file hash, its tick, the quit
+ * flag, whether it has a block for this node's nonce (admitted), and per
+ * UAV of the node what it says (c, n->n of them). Returns CTL_STEP (step
+ * the UAVs marked in step[] now), CTL_IDLE (a clock of its run, nothing to
+ * do), CTL_EXIT (the run's world ended the run), or -1 - kind: refused,
+ * as a whole. State changes only on CTL_STEP, CTL_IDLE and CTL_EXIT. A
+ * UAV taken (CTL_STEP) is pending until ctl_node_stepped() records its
+ * step; that clock again, or an older one, is refused meanwhile. */
+int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick, int quit,
+                   int admitted, const struct ctl_uav_clock *c, uint8_t *step);
+/* UAV i of the node was stepped for tick with that boot count. */
+void ctl_node_stepped(struct ctl_node *n, int i, int32_t tick, int32_t boot);
 
-/* A frame for this node (tag checked): 0 keep it, or -1 - kind. */
+/* A batch of frames for this node (tag checked), stamped tick: 0 keep it,
+ * or -1 - kind. */
 int ctl_node_frame(const struct ctl_node *n, int64_t run, int32_t tick);
 
 /* ---- the world's side --------------------------------------------------- */

@@ -50,8 +50,8 @@ int respond_init(struct respond *R, const struct respond_cfg *cfg, char *err, si
     if (!R->on)
         return 0;
     if (!cfg->in_process) {
-        snprintf(err, cap, "%s: responders (respond = 1) run as in-process "
-                 "agents only: not with --distributed or --target", sc->file);
+        snprintf(err, cap, "%s: responders (respond = 1) run as host agents "
+                 "(in-process or --distributed), not with --target", sc->file);
         return -1;
     }
     R->u = calloc((size_t)R->n, sizeof *R->u);
@@ -137,6 +137,24 @@ static void disturb(struct respond *R, int kind, int uav)
     R->dq[R->n_dq++] = (struct resp_dist){ kind, uav };
 }
 
+void respond_read(const struct vigil_agent *ag, const int *in_id, int n_in,
+                  struct resp_agent *out)
+{
+    memset(out, 0, sizeof *out);
+    const struct vigil_info *info = vigil_agent_info(ag);
+    for (int k = 0; k < SIM_MAX_INTRUDERS; k++) {
+        const struct vigil_event *e = k < n_in ? vigil_info_find(info, (uint16_t)in_id[k]) : NULL;
+        out->life[k] = e ? (int32_t)e->life : -1;
+    }
+    uint16_t ev = 0;
+    out->phase = vigil_agent_responding(ag, &ev);
+    out->ev = ev;
+    const struct vigil_agent_stats *st = vigil_agent_stats(ag);
+    out->claims = st->claims;
+    out->resolved = st->resolved;
+    out->yielded = st->yielded;
+}
+
 void respond_tick(struct respond *R, double t, int sample)
 {
     if (!R->on)
@@ -144,17 +162,17 @@ void respond_tick(struct respond *R, double t, int sample)
     for (int i = 0; i < R->n; i++) {
         const struct resp_view *v = &R->view[i];
         struct resp_uav *ru = &R->u[i];
-        if (!v->ag) {
+        if (!v->st) {
             ru->away = 0;
             continue;
         }
         int id = R->sc->uav[i].id, resp = R->sc->uav[i].respond;
-        const struct vigil_info *info = vigil_agent_info(v->ag);
+        const struct resp_agent *st = v->st;
         for (int k = 0; k < R->n_in; k++) {
-            const struct vigil_event *e = vigil_info_find(info, (uint16_t)R->in_id[k]);
-            if (!e)
+            if (st->life[k] < 0)
                 continue;
-            unsigned ph = VIGIL_EV_PHASE(e->life);
+            uint32_t life = (uint32_t)st->life[k];
+            unsigned ph = VIGIL_EV_PHASE(life);
             struct resp_seen *s = &R->seen[i * SIM_MAX_INTRUDERS + k];
             for (unsigned p = 0; p <= ph && p < 3; p++)
                 if (s->t[p] < 0)
@@ -166,18 +184,17 @@ void respond_tick(struct respond *R, double t, int sample)
             }
             if (ph >= VIGIL_EV_CLAIMED && ev->t_claim < 0) {
                 ev->t_claim = t;
-                ev->claim_by = VIGIL_EV_HOLDER(e->life);
+                ev->claim_by = VIGIL_EV_HOLDER(life);
             }
             if (ph == VIGIL_EV_RESOLVED && ev->t_resolve < 0) {
                 ev->t_resolve = t;
-                ev->resolve_by = VIGIL_EV_HOLDER(e->life);
+                ev->resolve_by = VIGIL_EV_HOLDER(life);
             }
         }
         if (!resp)
             continue;
-        uint16_t evid = 0;
-        int ph = vigil_agent_responding(v->ag, &evid);
-        const struct vigil_agent_stats *st = vigil_agent_stats(v->ag);
+        uint16_t evid = st->ev;
+        int ph = st->phase;
         if (st->claims < ru->claims || st->resolved < ru->resolved || st->yielded < ru->yielded) {
             /* rebooted: a fresh agent counts from 0 */
             ru->claims = ru->resolved = ru->yielded = 0;

@@ -7,8 +7,9 @@
  * (VIGIL_CAP_RESPOND); `[agent] dwell = S` and `lease = S` set every
  * responder's dwell time and claim lease. In a scenario with a responder,
  * every intruder is an event that needs a response. Responders run as
- * in-process agents only (the world reads their state after each step);
- * --distributed and --target refuse a scenario with responders.
+ * in-process agents and in --distributed vigil-nodes (the world reads what
+ * the record needs of each agent after its step, struct resp_agent: a node
+ * sends it in its DONE); --target refuses a scenario with responders.
  *
  * Per tick (after the agents' step) respond_tick() reads every agent's
  * event table and response state and records, per intruder: when the first
@@ -20,8 +21,9 @@
  * is left out of the segment and partition errors (like a leaving UAV).
  *
  * The record sees the world through the small structs below and nothing
- * else: at init what the run is (struct respond_cfg), per tick each UAV's
- * agent and position (struct resp_view, filled by the world), and for the
+ * else: at init what the run is (struct respond_cfg), per tick what each
+ * UAV's agent says and its position (struct resp_view, filled by the
+ * world), and for the
  * report the finished run's times (struct resp_run). A responder's leave
  * and rejoin go back to the world as queued disturbances (struct
  * resp_dist), which the world drains after respond_tick.
@@ -73,16 +75,29 @@ struct resp_uav {
 struct respond_cfg {
     const struct sim_scenario *sc;
     int n;                   /* UAV slots, in sc->uav order */
-    int in_process;          /* 0: --distributed or --target, which refuse responders */
+    int in_process;          /* 0: --target, which refuses responders */
     const char *outdir;      /* NULL: no files */
     const char *suffix;      /* file name suffix */
     int n_in;                /* intruders, in the world's order */
     const int *in_id;        /* n_in intruder ids */
 };
 
+/* What the record reads of one agent after its step (respond_read): the
+ * same in-process and from a vigil-node's DONE. */
+struct resp_agent {
+    int32_t life[SIM_MAX_INTRUDERS]; /* intruder k's life word in its info; -1 absent */
+    int phase;                       /* vigil_agent_responding */
+    uint16_t ev;                     /* the event it responds to */
+    uint32_t claims, resolved, yielded; /* vigil_agent_stats */
+};
+
+/* Fill out from the agent, for the n_in intruders in_id (respond_cfg's). */
+void respond_read(const struct vigil_agent *ag, const int *in_id, int n_in,
+                  struct resp_agent *out);
+
 /* One UAV after the agents' step of a tick, filled by the world. */
 struct resp_view {
-    const struct vigil_agent *ag; /* NULL: not flying (not joined, failed or left) */
+    const struct resp_agent *st; /* NULL: not flying (not joined, failed or left) */
     float x, y;
 };
 

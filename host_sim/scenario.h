@@ -27,7 +27,7 @@
 #include "vigil/path.h"
 
 #define SIM_MAX_UAV 65534   /* slots of a scenario: the wire's id space (1 .. 65534) */
-#define SIM_MAX_NODES 64    /* slots of a distributed run (clock_t arrays) */
+#define SIM_MAX_NODES 64    /* UAVs --target ID,ID,... names */
 #define SIM_MAX_EVENTS 64
 #define SIM_MAX_OBST 16
 #define SIM_MAX_POINTS 512

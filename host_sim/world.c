@@ -71,11 +71,6 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     w->L = w->grid ? 0.0f : vigil_path_length(&w->path);
     w->c = sim_radius(sc, sc->z);
     w->n = sc->n_uav;
-    if (o->remote && w->n > SIM_MAX_NODES) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: a distributed run takes at most %d UAVs",
-                 sc->file, SIM_MAX_NODES);
-        return -1;
-    }
     w->u = calloc((size_t)w->n, sizeof *w->u);
     w->agents = o->remote ? NULL : calloc((size_t)w->n, sizeof *w->agents);
     if (!o->remote && !w->agents)
@@ -92,6 +87,7 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         w->u[i].vmax = sc->uav[i].vmax;
         w->u[i].ag = w->agents ? &w->agents[i] : NULL;
         w->u[i].gcell = -1;
+        w->u[i].shard = -1;
         w->u[i].t_done = -1.0;
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;

@@ -5,7 +5,7 @@
  * world's files: the tick and its set-up (world.c), scenario events and
  * faults (world_events.c), the radio medium between the agents
  * (world_radio.c), the agents' step (world_step.c), the LCM transport
- * (world_lcm.c), the event log (world_log.c), measurement (world_measure.c),
+ * (world_lcm.c), the distributed mode's exchanges (world_dist.c), the event log (world_log.c), measurement (world_measure.c),
  * the reports (world_report.c) and the responders' record (world_respond.c).
  * Only these files and output.c read the fields (tests/fuzz/fuzz_scenario.c
  * holds a world by value, through the accessors of world.h only).
@@ -32,6 +32,7 @@
 #include "sim_agent.h"
 #include "tamper.h"
 #include "control.h"
+#include "control_lcm.h"
 #include "vigil/agent.h"
 #include "vigil/err.h"
 #include "vigil_batch_t.h"
@@ -51,10 +52,9 @@ struct wuav {
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */
     int64_t nonce;           /* distributed: nonce of the node admitted to the slot */
+    int shard;               /* distributed: index in w->sh of that node; -1 none */
     struct ctl_counts ref;   /* distributed: messages naming it that the world refused */
-    int64_t node_ref[CTL_N]; /* what its node refused (its last DONE) */
-    uint64_t node_ref_base[CTL_N]; /* the same of its earlier node processes */
-    int64_t node_ref_nonce;  /* the node process node_ref is of */
+    struct resp_agent rs;    /* responders: what the record reads of its agent */
     float vmax_cap;          /* distributed: the highest speed the scenario gives it */
     uint32_t boot;           /* persisted boot count (reboots so far) */
     double t_lost;           /* s, when it was lost; < 0 never */
@@ -69,11 +69,8 @@ struct wuav {
     int16_t det_id;
     float det_x, det_y, set_speed;
     int8_t do_leave;
-    int16_t nrx;
     uint8_t (*stx)[RADIO_FRAME_MAX + 2];
     int nstx, capstx, gotstx;
-    int got_done, want_tx;
-    uint64_t staged;         /* distributed: VIGIL_TX indices staged this tick */
     float set_speed_local;   /* in-process: speed command of this tick */
     uint32_t rx_ok, rx_rej;       /* this boot's agent counters */
     uint64_t rx_ok_base, rx_rej_base; /* earlier boots' */
@@ -84,6 +81,22 @@ struct wuav {
     /* patrol: stuck detection (s unchanged while flying) */
     float stall_s, stall_pos;
     double stall_from, stall_max, stall_at;
+};
+
+/* Distributed: one vigil-node process (a shard: the UAVs admitted to its
+ * nonce) and what the world exchanges with it this tick. */
+struct wshard {
+    int64_t nonce;
+    char uavs[64];           /* the UAVs its first admitted HELLO named (control.txt) */
+    int first;               /* the lowest slot that HELLO named (control.txt's order) */
+    int *slot, n_slot, cap_slot; /* the slots admitted to it now, in slot order */
+    int want;                /* UAVs this tick's clock made active (0: no DONE awaited) */
+    int got_done;
+    int32_t *rsrc, *rdst;    /* this tick's VIGIL_RX batch: nrx frames */
+    int16_t *rlen;
+    uint8_t *rdata;
+    int nrx, caprx, nbytes, capbytes;
+    int64_t node_ref[CTL_N]; /* what its node refused (its last DONE) */
 };
 
 struct intruder {
@@ -117,10 +130,14 @@ struct world {
     lcm_t *lcm_up;           /* distributed: nodes -> world */
     int64_t cfg_hash;        /* distributed: hash of the scenario file */
     int memq;                /* the provider is memq:// */
-    void *sub_tx, *sub_txb, *sub_done, *sub_hello; /* generated subscriptions */
+    void *sub_txb;           /* in-process: the generated subscription */
+    void *sub_done, *sub_hello; /* distributed: raw subscriptions (control_lcm.h) */
     vigil_batch_t batch;     /* in-process frames of this tick, 32 a message */
     vigil_frame_t logf;      /* VIGIL_TX log record being encoded */
-    vigil_clock_t clk;       /* distributed: the clock being sent */
+    vigil_clock_t clk;       /* distributed: the clock being sent (arrays of n) */
+    struct wshard *sh;       /* distributed: every node process admitted so far */
+    int n_sh, cap_sh, sh_dirty; /* sh_dirty: an admission changed the shards' slots */
+    struct ctl_buf cbuf, cscratch; /* distributed: encoding and tag buffers */
     struct seg_view *sv;     /* n: the segments of a sample */
     int32_t tick, nticks;
     int sample_ticks;
@@ -262,7 +279,15 @@ struct world_emit { struct world *w; int slot; };
 int world_emit_local(void *user, const uint8_t *frame, int len);
 /* In-process: publish the batch, then handle our own messages. 0 or -1. */
 int world_lcm_flush(struct world *w);
-/* Distributed: one delivery to a node (VIGIL_RX_<id>). 0 or -1. */
+/* Frame k of what UAV slot sent this tick, staged for the radio (step 5). */
+void world_stage_tx(struct world *w, int slot, int k, const uint8_t *data, int len);
+
+/* world_dist.c: the distributed mode's side of the world */
+/* Run id, key, bounds, subscriptions on the "up" instance. 0 or -1 (errmsg). */
+int world_dist_open(struct world *w);
+/* Unsubscribes and frees the shards (before lcm_destroy of the instance). */
+void world_dist_close(struct world *w);
+/* Distributed: one delivery into its shard's batch of the tick (VIGIL_RX_<nonce>). 0 or -1. */
 int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len);
 /* Step 4 distributed: the clock out, every node's DONE and frames in. */
 int world_step_remote(struct world *w);

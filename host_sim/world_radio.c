@@ -130,7 +130,6 @@ int world_deliver(struct world *w)
         if (w->o.remote) {
             if (world_lcm_send_rx(w, src, d[i].dst, p, len) != 0)
                 return -1;
-            u->nrx++;
             if (d[i].nflip)
                 w->rx_corrupt++; /* whether it was accepted only the node knows */
             continue;

@@ -15,7 +15,7 @@ int world_respond_open(struct world *w)
     for (int k = 0; k < w->n_in; k++)
         ids[k] = w->in[k].id;
     struct respond_cfg cfg = {
-        .sc = w->sc, .n = w->n, .in_process = !w->o.remote && !w->o.target,
+        .sc = w->sc, .n = w->n, .in_process = !w->o.target,
         .outdir = world_vigil_files(w) ? w->o.outdir : NULL, .suffix = w->o.suffix,
         .n_in = w->n_in, .in_id = ids,
     };
@@ -28,9 +28,12 @@ void world_respond_tick(struct world *w)
     if (!R->on)
         return;
     for (int i = 0; i < w->n; i++) {
-        const struct wuav *u = &w->u[i];
-        R->view[i] = (struct resp_view){ u->ag && world_is_live(u) ? u->ag : NULL, u->pos[0],
-                                         u->pos[1] };
+        struct wuav *u = &w->u[i];
+        /* in-process the agent is read here; a node's DONE brought it */
+        int has = world_is_live(u) && (u->ag || w->o.remote);
+        if (has && u->ag)
+            respond_read(u->ag, R->in_id, R->n_in, &u->rs);
+        R->view[i] = (struct resp_view){ has ? &u->rs : NULL, u->pos[0], u->pos[1] };
     }
     respond_tick(R, world_tick_s(w, w->tick), w->tick % w->sample_ticks == 0);
     for (int k = 0; k < R->n_dq; k++)

@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * host_sim/apps/vigil_node.c - `vigil-node SCENARIO --id N [--lcm URL]`: one UAV's
- * firmware agent as its own process, stepped by the world (vigil-sim
- * --distributed) through the lockstep protocol of lockstep.h. It builds its
- * agent exactly as the in-process world does (sim_agent.h), so the
- * distributed run computes the same thing. Its seed comes from the world's
+ * host_sim/apps/vigil_node.c - `vigil-node SCENARIO --uavs LIST [--lcm URL]`:
+ * the firmware agents of a shard of UAVs (one, a range, a list) in one
+ * process, stepped by the world (vigil-sim --distributed) through the
+ * lockstep protocol of lockstep.h: one HELLO, one VIGIL_RX batch, one clock
+ * and one DONE a tick for the whole shard. It builds each agent exactly as
+ * the in-process world does (sim_agent.h), so the distributed run computes
+ * the same thing. Its seed comes from the world's
  * clock. It exits 0 when the world says quit, 1 with a message when the
  * world goes silent for NODE_WORLD_GONE_S or never shows up.
  */
@@ -20,15 +22,11 @@
 #include "sim_agent.h"
 #include "vigil/err.h"
 #include "vigil/version.h"
-#include "vigil_clock_t.h"
-#include "vigil_done_t.h"
-#include "vigil_frame_t.h"
-#include "vigil_hello_t.h"
-#include "vigil_netframe_t.h"
+#include "respond.h"
 #include "control_lcm.h"
 #include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
 
-#define RX_MAX 4096            /* frames waiting for their tick */
+#define RXB_MAX 4               /* frame batches waiting for their tick */
 /* No clock this long after one: the world is gone. Well above the world's
  * WORLD_NODE_WAIT_MS (lockstep.h): while the world waits out a lost node, the
  * others hear no clock, and must not take that for the world's death. */
@@ -38,203 +36,344 @@ _Static_assert(NODE_WORLD_GONE_S * 1000 >= 2 * WORLD_NODE_WAIT_MS,
 #define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
 #define NODE_HELLO_MS 100      /* hello period until the world steps us */
 
-struct node {
-    struct sim_scenario *sc;
+/* One UAV of the shard. */
+struct nuav {
     int slot, id;
-    struct vigil_path path;
     struct vigil_agent ag;
     struct vigil_wire_key key;
     int started;
     uint32_t boot;
+    float last_vmax;     /* vmax without a patrol view (grid search) */
+    /* from the clock being waited on */
+    float x, y, z, det_x, det_y, speed;
+    int16_t det_id;
+    int8_t leave;
+    int32_t cboot;
+    int rx0, nrx;        /* its frames of the batch: order[rx0 .. rx0 + nrx - 1] */
+};
+
+struct node {
+    struct sim_scenario *sc;
+    struct vigil_path path;
+    int nu;
+    struct nuav *u;
+    int32_t *ids;        /* nu: the UAV ids it hosts, ascending */
+    int16_t *local;      /* 65536: id -> index in u, -1 */
+    struct ctl_uav *cu;  /* nu: each UAV's tick rules */
+    uint8_t *step;       /* nu: stepped by the clock taken */
+    struct ctl_uav_clock *cc; /* nu: what a clock says of each */
+    int *map;            /* nu: a block's entries -> index in u */
     int stepped;         /* the world has stepped this node at least once */
     lcm_t *lcm;          /* world -> nodes */
     lcm_t *up;           /* nodes -> world */
     int64_t cfg_hash;
-    vigil_frame_t *rx;   /* frames received, waiting for their tick */
-    int nrx;
     struct ctl_node ctl; /* which clocks and frames it takes (control.h) */
     struct ctl_key ckey; /* --control-key */
     struct ctl_counts refused;
+    struct ctl_buf buf, scratch;
     int other_hash;      /* heard clocks of a world with another scenario file */
-    vigil_clock_t clk;   /* the clock being waited on */
-    int have_clk;
-    int any_clk;
-    int quit;
-    int err;
+    int have_clk, any_clk, quit, err;
+    int32_t tick;        /* the clock being waited on */
+    int64_t sim_us, seed;
+    int32_t want_rx;     /* frames of its batch for that tick */
+    vigil_rx_t rxb[RXB_MAX]; /* batches waiting (decoded, owned) */
+    int nrxb;
+    int *order;          /* frames of the batch in use, grouped by UAV */
+    int cap_order;
+    int nev;             /* responders: the scenario's intruders, in its order */
+    int in_id[SIM_MAX_INTRUDERS];
     vigil_done_t done;   /* the answer being built */
-    vigil_netframe_t f;  /* a frame beyond the inline ones */
-    float last_vmax;     /* vmax without a patrol view (grid search) */
+    int cap_frame, cap_bytes;
 };
 
-static void on_rx(const lcm_recv_buf_t *rb, const char *chan, const vigil_netframe_t *nm,
-                  void *user)
+static void on_rx(const lcm_recv_buf_t *rb, const char *chan, void *user)
 {
-    (void)rb;
     (void)chan;
     struct node *n = user;
-    const vigil_frame_t *m = &nm->frame;
+    vigil_rx_t m;
+    int t = ctl_dec_rx(rb, &n->ckey, &m, &n->scratch);
+    if (t <= 0) {
+        ctl_count(&n->refused, t < 0 ? CTL_MALFORMED : CTL_TAG);
+        return;
+    }
     int kind = -1;
-    if (!CTL_TAG_OK(&n->ckey, ctl_tag_netframe, nm))
-        kind = CTL_TAG;
-    else if (m->dst != n->id)
+    if (m.nonce != n->ctl.nonce)
         kind = CTL_SLOT;
-    else if (m->len < 0 || m->len > 255)
-        kind = CTL_MALFORMED;
     else {
-        int rc = ctl_node_frame(&n->ctl, nm->run_id, m->tick);
+        int rc = ctl_node_frame(&n->ctl, m.run_id, m.tick);
         if (rc < 0)
             kind = -1 - rc;
-        else if (n->nrx >= RX_MAX)
-            kind = CTL_FULL;
     }
+    int nb = 0;
+    for (int k = 0; kind < 0 && k < m.n; k++) {
+        if (m.len[k] < 0 || m.len[k] > 255 || m.dst[k] < 1 || m.dst[k] > 65534 ||
+            n->local[m.dst[k]] < 0)
+            kind = CTL_MALFORMED;
+        else
+            nb += m.len[k];
+    }
+    if (kind < 0 && nb != m.nbytes)
+        kind = CTL_MALFORMED;
+    for (int k = 0; kind < 0 && k < n->nrxb; k++)
+        if (n->rxb[k].tick == m.tick)
+            kind = CTL_DUPLICATE;
+    if (kind < 0 && n->nrxb == RXB_MAX)
+        kind = CTL_FULL;
     if (kind >= 0) {
         ctl_count(&n->refused, kind);
+        vigil_rx_t_decode_cleanup(&m);
         return;
     }
-    n->rx[n->nrx++] = *m;
+    n->rxb[n->nrxb++] = m; /* owned: freed once its tick is stepped or passed */
 }
 
-static void on_clock(const lcm_recv_buf_t *rb, const char *chan, const vigil_clock_t *m,
-                     void *user)
+static void on_clock(const lcm_recv_buf_t *rb, const char *chan, void *user)
 {
-    (void)rb;
     (void)chan;
     struct node *n = user;
-    if (!CTL_TAG_OK(&n->ckey, ctl_tag_clock, m)) {
-        ctl_count(&n->refused, CTL_TAG);
+    static vigil_clock_t m;
+    int t = ctl_dec_clock(rb, &n->ckey, &m, &n->scratch);
+    if (t <= 0) {
+        ctl_count(&n->refused, t < 0 ? CTL_MALFORMED : CTL_TAG);
         return;
     }
-    int s = n->slot, in = s < m->n && m->n <= 64;
-    int a = ctl_node_clock(&n->ctl, m->run_id, m->cfg_hash, m->tick, in && m->active[s],
-                           in ? m->boot[s] : 0, in ? m->nonce[s] : 0, m->quit);
+    /* its block: the one with its nonce; what it says of each of its UAVs */
+    int blk = -1, bad = -1;
+    for (int k = 0; k < m.nshard && blk < 0; k++)
+        if (m.nonce[k] == n->ctl.nonce)
+            blk = k;
+    for (int i = 0; i < n->nu; i++)
+        n->cc[i] = (struct ctl_uav_clock){ 0 };
+    if (blk >= 0) {
+        int first = m.first[blk], count = m.count[blk];
+        if (first < 0 || count < 0 || count > n->nu || first > m.nuav - count)
+            bad = CTL_MALFORMED;
+        else {
+            int rc = ctl_node_block(n->ids, n->nu, m.id + first, count, n->map);
+            if (rc < 0)
+                bad = -1 - rc;
+            for (int k = 0; rc == 0 && k < count; k++)
+                n->cc[n->map[k]] = (struct ctl_uav_clock){ 1, m.active[first + k] != 0,
+                                                           m.boot[first + k] };
+        }
+    }
+    int a = bad >= 0 ? -1 - bad
+                     : ctl_node_clock(&n->ctl, m.run_id, m.cfg_hash, m.tick, m.quit, blk >= 0,
+                                      n->cc, n->step);
     if (a < 0) {
         ctl_count(&n->refused, -1 - a);
         if (-1 - a == CTL_HASH)
             n->other_hash = 1;
-        return;
+    } else {
+        n->any_clk = 1; /* a clock of its world: the world is alive */
+        if (a == CTL_EXIT)
+            n->quit = 1;
+        if (a == CTL_STEP) {
+            int first = m.first[blk];
+            for (int k = 0; k < m.count[blk]; k++) {
+                struct nuav *u = &n->u[n->map[k]];
+                int e = first + k;
+                u->x = m.x[e];
+                u->y = m.y[e];
+                u->z = m.z[e];
+                u->det_id = m.det_id[e];
+                u->det_x = m.det_x[e];
+                u->det_y = m.det_y[e];
+                u->speed = m.speed[e];
+                u->leave = m.leave[e];
+                u->cboot = m.boot[e];
+            }
+            n->tick = m.tick;
+            n->sim_us = m.sim_us;
+            n->seed = m.seed;
+            n->want_rx = m.nrx[blk];
+            n->have_clk = 1;
+        }
     }
-    n->any_clk = 1; /* a clock of its world: the world is alive */
-    if (a == CTL_EXIT) {
-        n->quit = 1;
-        return;
-    }
-    if (a == CTL_STEP) {
-        n->clk = *m;
-        n->have_clk = 1;
-    }
+    vigil_clock_t_decode_cleanup(&m);
 }
+
+/* The frame being built belongs to UAV k of the DONE. */
+struct emit_ctx {
+    struct node *n;
+    int k;
+};
 
 static int emit(void *user, const uint8_t *frame, int len)
 {
-    struct node *n = user;
+    struct emit_ctx *e = user;
+    struct node *n = e->n;
     vigil_done_t *d = &n->done;
-    if (d->ntx >= CTL_MAX_TX) {
-        fprintf(stderr, "vigil-node %d: more than %d frames in one tick (CTL_MAX_TX)\n",
-                n->id, CTL_MAX_TX);
+    if (d->ntx[e->k] >= CTL_MAX_TX) {
+        fprintf(stderr, "vigil-node: UAV %d: more than %d frames in one tick (CTL_MAX_TX)\n",
+                d->id[e->k], CTL_MAX_TX);
         n->err = 1;
         return -1;
     }
-    if (d->nin < 4) {
-        memcpy(d->in[d->nin], frame, (size_t)len);
-        d->inlen[d->nin++] = (int16_t)len;
-    } else {
-        vigil_netframe_t *nf = &n->f;
-        vigil_frame_t *f = &nf->frame;
-        memset(nf, 0, sizeof *nf);
-        nf->run_id = n->ctl.run;
-        f->sim_us = n->clk.sim_us;
-        f->tick = n->clk.tick;
-        f->src = n->id;
-        f->dst = d->ntx; /* index of the frame in its tick */
-        f->len = len;
-        memcpy(f->data, frame, (size_t)len);
-        if (n->ckey.on)
-            nf->tag = ctl_tag_netframe(&n->ckey, nf);
-        if (vigil_netframe_t_publish(n->up, "VIGIL_TX", nf) != 0)
-            return -1;
+    if (d->nframe == n->cap_frame) {
+        n->cap_frame = n->cap_frame ? 2 * n->cap_frame : 64;
+        d->flen = realloc(d->flen, (size_t)n->cap_frame * sizeof *d->flen);
     }
-    d->ntx++;
+    while (d->nbytes + len > n->cap_bytes) {
+        n->cap_bytes = n->cap_bytes ? 2 * n->cap_bytes : 4096;
+        d->data = realloc(d->data, (size_t)n->cap_bytes);
+    }
+    if (!d->flen || !d->data)
+        abort();
+    memcpy(d->data + d->nbytes, frame, (size_t)len);
+    d->nbytes += len;
+    d->flen[d->nframe++] = (int16_t)len;
+    d->ntx[e->k]++;
     return 0;
 }
 
-/* Step once the clock and all its frames are in. Returns 1 if stepped. */
+/* The batch of tick t, or NULL; batches of earlier ticks are dropped. */
+static vigil_rx_t *batch_of(struct node *n, int32_t t)
+{
+    vigil_rx_t *got = NULL;
+    int keep = 0;
+    for (int k = 0; k < n->nrxb; k++) {
+        if (n->rxb[k].tick < t) {
+            vigil_rx_t_decode_cleanup(&n->rxb[k]);
+            continue;
+        }
+        n->rxb[keep++] = n->rxb[k];
+    }
+    n->nrxb = keep;
+    for (int k = 0; k < n->nrxb; k++)
+        if (n->rxb[k].tick == t)
+            got = &n->rxb[k];
+    return got;
+}
+
+/* Group the batch's frames by UAV, radio order kept within each. */
+static void group_frames(struct node *n, const vigil_rx_t *b)
+{
+    for (int i = 0; i < n->nu; i++)
+        n->u[i].nrx = 0;
+    if (!b)
+        return;
+    if (b->n > n->cap_order) {
+        n->cap_order = b->n;
+        n->order = realloc(n->order, (size_t)b->n * sizeof *n->order);
+        if (!n->order)
+            abort();
+    }
+    for (int k = 0; k < b->n; k++)
+        n->u[n->local[b->dst[k]]].nrx++;
+    int o = 0;
+    for (int i = 0; i < n->nu; i++) {
+        n->u[i].rx0 = o;
+        o += n->u[i].nrx;
+        n->u[i].nrx = 0;
+    }
+    for (int k = 0; k < b->n; k++) {
+        struct nuav *u = &n->u[n->local[b->dst[k]]];
+        n->order[u->rx0 + u->nrx++] = k;
+    }
+}
+
+/* Step once the clock and its batch are in. Returns 1 if stepped. */
 static int try_step(struct node *n)
 {
-    const vigil_clock_t *c = &n->clk;
-    int s = n->slot, have = 0;
-    for (int i = 0; i < n->nrx; i++)
-        have += n->rx[i].tick == c->tick;
-    if (have < c->nrx[s])
+    vigil_rx_t *b = n->want_rx > 0 ? batch_of(n, n->tick) : NULL;
+    if (n->want_rx > 0 && (!b || b->n != n->want_rx))
         return 0;
-    uint32_t now = (uint32_t)(c->sim_us / 1000);
-    if (!n->started || (uint32_t)c->boot[s] != n->boot) {
-        /* the world is the one source of configuration: its seed */
-        n->sc->seed = (uint64_t)c->seed;
-        n->boot = (uint32_t)c->boot[s];
-        n->last_vmax = n->sc->uav[s].vmax;
-        int rc = sim_agent_boot(&n->ag, n->sc, s, &n->path, &n->key, n->boot);
-        if (rc != 0) {
-            fprintf(stderr, "vigil-node %d: init: %s\n", n->id, vigil_strerror(rc));
-            n->err = 1;
-            return 1;
-        }
-        n->started = 1;
+    int *off = NULL;
+    if (b) {
+        off = malloc((size_t)(b->n + 1) * sizeof *off);
+        if (!off)
+            abort();
+        off[0] = 0;
+        for (int k = 0; k < b->n; k++)
+            off[k + 1] = off[k] + b->len[k];
     }
-    if (sim_agent_cmds(&n->ag, c->leave[s], c->speed[s]) != 0) {
-        fprintf(stderr, "vigil-node %d: speed %g refused\n", n->id, (double)c->speed[s]);
-        n->err = 1;
-        return 1;
-    }
-    int keep = 0;
-    for (int i = 0; i < n->nrx; i++) {
-        if (n->rx[i].tick == c->tick && n->rx[i].len >= 0 && n->rx[i].len <= 255) {
-            int rrc = vigil_agent_rx(&n->ag, n->rx[i].data, (size_t)n->rx[i].len, now);
-            (void)rrc; /* rejections are counted in the agent's stats */
-        } else if (n->rx[i].tick > c->tick) {
-            n->rx[keep++] = n->rx[i];
-        }
-    }
-    n->nrx = keep;
+    group_frames(n, b);
+    uint32_t now = (uint32_t)(n->sim_us / 1000);
     vigil_done_t *d = &n->done;
-    memset(d, 0, sizeof *d);
-    d->tick = c->tick;
-    d->id = n->id;
-    d->boot = (int32_t)n->boot;
-    struct vigil_pose pose = { c->x[s], c->y[s], c->z[s] };
-    struct sim_view v = { .vmax = c->speed[s] > 0.0f ? c->speed[s] : n->last_vmax };
-    const char *what = "";
-    int rc = sim_agent_step(&n->ag, now, &pose, c->det_id[s], c->det_x[s], c->det_y[s],
-                            emit, n, &v, &what);
-    if (rc != 0) {
-        fprintf(stderr, "vigil-node %d: %s: %s\n", n->id, what, vigil_strerror(rc));
-        n->err = 1;
-        return 1;
+    d->n = d->nframe = d->nbytes = 0;
+    for (int i = 0; i < n->nu && !n->err; i++) {
+        struct nuav *u = &n->u[i];
+        if (!n->step[i])
+            continue;
+        if (!u->started || (uint32_t)u->cboot != u->boot) {
+            /* the world is the one source of configuration: its seed */
+            n->sc->seed = (uint64_t)n->seed;
+            u->boot = (uint32_t)u->cboot;
+            u->last_vmax = n->sc->uav[u->slot].vmax;
+            int rc = sim_agent_boot(&u->ag, n->sc, u->slot, &n->path, &u->key, u->boot);
+            if (rc != 0) {
+                fprintf(stderr, "vigil-node: UAV %d: init: %s\n", u->id, vigil_strerror(rc));
+                n->err = 1;
+                break;
+            }
+            u->started = 1;
+        }
+        if (sim_agent_cmds(&u->ag, u->leave, u->speed) != 0) {
+            fprintf(stderr, "vigil-node: UAV %d: speed %g refused\n", u->id, (double)u->speed);
+            n->err = 1;
+            break;
+        }
+        for (int j = 0; j < u->nrx; j++) {
+            int k = n->order[u->rx0 + j];
+            int rrc = vigil_agent_rx(&u->ag, b->data + off[k], (size_t)b->len[k], now);
+            (void)rrc; /* rejections are counted in the agent's stats */
+        }
+        int k = d->n++;
+        d->id[k] = u->id;
+        d->boot[k] = (int32_t)u->boot;
+        d->ntx[k] = 0;
+        struct vigil_pose pose = { u->x, u->y, u->z };
+        struct sim_view v = { .vmax = u->speed > 0.0f ? u->speed : u->last_vmax };
+        const char *what = "";
+        struct emit_ctx ec = { n, k };
+        int rc = sim_agent_step(&u->ag, now, &pose, u->det_id, u->det_x, u->det_y, emit, &ec,
+                                &v, &what);
+        if (rc != 0) {
+            fprintf(stderr, "vigil-node: UAV %d: %s: %s\n", u->id, what, vigil_strerror(rc));
+            n->err = 1;
+            break;
+        }
+        u->last_vmax = v.vmax;
+        d->cx[k] = v.cmd.x;
+        d->cy[k] = v.cmd.y;
+        d->cz[k] = v.cmd.z;
+        d->speed[k] = v.cmd.speed;
+        d->mode[k] = (int8_t)v.cmd.mode;
+        d->s[k] = v.s;
+        d->a[k] = v.a;
+        d->b[k] = v.b;
+        d->vmax[k] = v.vmax;
+        d->dir[k] = v.dir;
+        d->known[k] = v.known;
+        d->rx_ok[k] = (int32_t)v.rx_ok;
+        d->rx_rejected[k] = (int32_t)v.rx_rej;
+        d->moves[k] = (int32_t)v.moves;
+        d->home_moves[k] = (int32_t)v.home_moves;
+        struct resp_agent ra;
+        respond_read(&u->ag, n->in_id, n->nev, &ra);
+        d->rphase[k] = (int8_t)ra.phase;
+        d->rev[k] = (int16_t)ra.ev;
+        d->claims[k] = (int32_t)ra.claims;
+        d->resolved[k] = (int32_t)ra.resolved;
+        d->yielded[k] = (int32_t)ra.yielded;
+        for (int e = 0; e < n->nev; e++)
+            d->life[k * n->nev + e] = ra.life[e];
+        ctl_node_stepped(&n->ctl, i, n->tick, u->cboot);
     }
-    n->last_vmax = v.vmax;
-    d->cx = v.cmd.x;
-    d->cy = v.cmd.y;
-    d->cz = v.cmd.z;
-    d->speed = v.cmd.speed;
-    d->mode = (int8_t)v.cmd.mode;
-    d->s = v.s;
-    d->a = v.a;
-    d->b = v.b;
-    d->vmax = v.vmax;
-    d->dir = v.dir;
-    d->known = v.known;
-    d->rx_ok = (int32_t)v.rx_ok;
-    d->rx_rejected = (int32_t)v.rx_rej;
-    d->moves = (int32_t)v.moves;
-    d->home_moves = (int32_t)v.home_moves;
+    free(off);
+    if (n->err)
+        return 1;
+    d->tick = n->tick;
+    d->nev = n->nev;
+    d->nlife = d->n * n->nev;
     d->run_id = n->ctl.run;
     d->nonce = n->ctl.nonce;
     for (int k = 0; k < CTL_N; k++)
         d->refused[k] = (int64_t)n->refused.n[k];
-    if (n->ckey.on)
-        d->tag = ctl_tag_done(&n->ckey, d);
-    ctl_node_stepped(&n->ctl, c->tick, c->boot[s]);
-    if (vigil_done_t_publish(n->up, "VIGIL_DONE", d) != 0) {
-        fprintf(stderr, "vigil-node %d: publish VIGIL_DONE failed\n", n->id);
+    if (ctl_pub_done(n->up, "VIGIL_DONE", &n->ckey, d, &n->buf) != 0) {
+        fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (%d UAVs, %d frames: over "
+                "CTL_MSG_MAX = %d bytes?)\n", d->n, d->nframe, CTL_MSG_MAX);
         n->err = 1;
     }
     n->stepped = 1;
@@ -265,41 +404,110 @@ static double now_s(void)
  * line to stderr (after a message naming what is wrong) and exits 2. */
 static void usage(FILE *f, int status)
 {
-    fprintf(f, "usage: vigil-node SCENARIO --id N --lcm URL (or LCM_DEFAULT_URL) "
+    fprintf(f, "usage: vigil-node SCENARIO --uavs LIST --lcm URL (or LCM_DEFAULT_URL) "
                "[--control-key FILE]\n"
+               "       LIST: UAV ids and ranges, e.g. 1-500 or 1,3,7-9 (--id N: one UAV)\n"
+               "       vigil-node --sizes (the control messages' sizes and the largest shard)\n"
                "       vigil-node --help | --version\n");
     exit(status);
 }
 
+/* --sizes: the encoded size of each control message, from LCM's own size
+ * functions (control_lcm.h), and the largest shard CTL_MSG_MAX allows. */
+static int print_sizes(void)
+{
+    vigil_clock_t c = { 0 };
+    vigil_done_t d = { 0 };
+    vigil_rx_t r = { 0 };
+    vigil_hello_t h = { 0 };
+    int c0 = vigil_clock_t_encoded_size(&c), d0 = vigil_done_t_encoded_size(&d);
+    int r0 = vigil_rx_t_encoded_size(&r), h0 = vigil_hello_t_encoded_size(&h);
+    c.nuav = 1;
+    int cu = vigil_clock_t_encoded_size(&c) - c0;
+    c.nuav = 0;
+    c.nshard = 1;
+    int cs = vigil_clock_t_encoded_size(&c) - c0;
+    d.n = 1;
+    int du = vigil_done_t_encoded_size(&d) - d0;
+    d.n = 0;
+    d.nframe = 1;
+    int df = vigil_done_t_encoded_size(&d) - d0;
+    r.n = 1;
+    int rf = vigil_rx_t_encoded_size(&r) - r0;
+    h.n = 1;
+    int hu = vigil_hello_t_encoded_size(&h) - h0;
+    /* a UAV at its most: CTL_MAX_TX frames of 255 bytes, every intruder's life word */
+    int worst = du + CTL_MAX_TX * (df + 255) + SIM_MAX_INTRUDERS * 4;
+    printf("message budget CTL_MSG_MAX = %d bytes\n", CTL_MSG_MAX);
+    printf("clock_t: %d + %d a shard + %d a UAV\n", c0, cs, cu);
+    printf("done_t: %d + %d a UAV + (%d + length) a frame + 4 an intruder of a UAV "
+           "(responders)\n", d0, du, df);
+    printf("rx_t: %d + (%d + length) a frame\n", r0, rf);
+    printf("hello_t: %d + %d a UAV\n", h0, hu);
+    printf("largest shard, every UAV at %d frames of 255 bytes in a tick: %d UAVs\n",
+           CTL_MAX_TX, (CTL_MSG_MAX - d0) / worst);
+    printf("largest shard, every UAV at one 64-byte frame a tick: %d UAVs\n",
+           (CTL_MSG_MAX - d0) / (du + df + 64));
+    printf("VIGIL_RX batch of 1000 UAVs with 20 deliveries of 64 bytes each: %d bytes\n",
+           r0 + 1000 * 20 * (rf + 64));
+    printf("largest run in one clock: %d UAVs (the [uav] id space: %d)\n",
+           (CTL_MSG_MAX - c0 - cs) / (cu + cs), SIM_MAX_UAV);
+    return fflush(stdout) == 0 ? 0 : 1;
+}
+
+/* "1-3,7,9-12" into sel[id] = 1. Returns the count, or -1. */
+static int parse_uavs(const char *s, uint8_t *sel)
+{
+    int n = 0;
+    while (*s) {
+        char *e;
+        long a = strtol(s, &e, 10), b = a;
+        if (e == s || a < 1 || a > 65534)
+            return -1;
+        s = e;
+        if (*s == '-') {
+            const char *q = s + 1;
+            b = strtol(q, &e, 10);
+            if (e == q || b < a || b > 65534)
+                return -1;
+            s = e;
+        }
+        for (long i = a; i <= b; i++)
+            n += !sel[i], sel[i] = 1;
+        if (*s == ',' && s[1])
+            s++;
+        else if (*s)
+            return -1;
+    }
+    return n;
+}
+
 int main(int argc, char **argv)
 {
-    const char *file = NULL, *url = NULL, *keyfile = NULL;
-    int id = 0;
+    const char *file = NULL, *url = NULL, *keyfile = NULL, *uavs = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             usage(stdout, 0);
         else if (!strcmp(argv[i], "--version")) {
             printf("vigil-node %s\n", VIGIL_VERSION_STRING);
             return 0;
-        } else if (!strcmp(argv[i], "--id") && i + 1 < argc) {
-            char *e;
-            const char *s = argv[++i];
-            long v = strtol(s, &e, 10);
-            if (*s == '\0' || *e != '\0' || v < 1 || v > 65534) {
-                fprintf(stderr, "vigil-node: --id '%s': expected a UAV id in 1 .. 65534\n", s);
+        } else if (!strcmp(argv[i], "--sizes")) {
+            return print_sizes();
+        } else if ((!strcmp(argv[i], "--id") || !strcmp(argv[i], "--uavs")) && i + 1 < argc) {
+            if (uavs) {
+                fprintf(stderr, "vigil-node: one --uavs (or --id) only\n");
                 usage(stderr, 2);
             }
-            id = (int)v;
-        }
-        else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
+            uavs = argv[++i];
+        } else if (!strcmp(argv[i], "--lcm") && i + 1 < argc)
             url = argv[++i];
         else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
             keyfile = argv[++i];
         else if (!file && argv[i][0] != '-')
             file = argv[i];
         else {
-            if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--lcm") ||
-                !strcmp(argv[i], "--control-key"))
+            if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--uavs") ||
+                !strcmp(argv[i], "--lcm") || !strcmp(argv[i], "--control-key"))
                 fprintf(stderr, "vigil-node: option '%s' needs a value\n", argv[i]);
             else if (argv[i][0] == '-')
                 fprintf(stderr, "vigil-node: unknown option '%s'\n", argv[i]);
@@ -311,9 +519,17 @@ int main(int argc, char **argv)
     /* --lcm, or LCM_DEFAULT_URL: a udpm URL (the nodes' replies go to port + 1) */
     if (!url)
         url = getenv("LCM_DEFAULT_URL");
-    if (!file || id <= 0 || !url) {
+    if (!file || !uavs || !url) {
         fprintf(stderr, "vigil-node: %s\n", !file ? "no scenario file given"
-                : id <= 0 ? "--id N (N >= 1) is required" : "no --lcm URL and no LCM_DEFAULT_URL");
+                : !uavs ? "--uavs LIST (or --id N) is required"
+                : "no --lcm URL and no LCM_DEFAULT_URL");
+        usage(stderr, 2);
+    }
+    static uint8_t sel[65536];
+    int nsel = parse_uavs(uavs, sel);
+    if (nsel <= 0) {
+        fprintf(stderr, "vigil-node: --uavs '%s': expected UAV ids in 1 .. 65534 and "
+                "ranges A-B (A <= B), separated by commas\n", uavs);
         usage(stderr, 2);
     }
     static struct sim_scenario sc;
@@ -324,18 +540,54 @@ int main(int argc, char **argv)
     }
     static struct node n;
     n.sc = &sc;
-    n.id = id;
-    n.slot = sim_scenario_slot(&sc, id);
-    if (n.slot < 0) {
-        fprintf(stderr, "vigil-node: %s: no [uav] with id %d\n", file, id);
+    n.nu = nsel;
+    n.u = calloc((size_t)nsel, sizeof *n.u);
+    n.ids = calloc((size_t)nsel, sizeof *n.ids);
+    n.local = malloc(65536 * sizeof *n.local);
+    n.cu = calloc((size_t)nsel, sizeof *n.cu);
+    n.step = calloc((size_t)nsel, 1);
+    n.cc = calloc((size_t)nsel, sizeof *n.cc);
+    n.map = calloc((size_t)nsel, sizeof *n.map);
+    vigil_done_t *d = &n.done;
+    d->id = calloc((size_t)nsel, sizeof *d->id);
+    d->boot = calloc((size_t)nsel, sizeof *d->boot);
+    d->ntx = calloc((size_t)nsel, sizeof *d->ntx);
+    float **fl[] = { &d->cx, &d->cy, &d->cz, &d->speed, &d->s, &d->a, &d->b, &d->vmax };
+    for (size_t k = 0; k < sizeof fl / sizeof fl[0]; k++)
+        *fl[k] = calloc((size_t)nsel, sizeof(float));
+    int32_t **il[] = { &d->known, &d->rx_ok, &d->rx_rejected, &d->moves, &d->home_moves,
+                       &d->claims, &d->resolved, &d->yielded };
+    for (size_t k = 0; k < sizeof il / sizeof il[0]; k++)
+        *il[k] = calloc((size_t)nsel, sizeof(int32_t));
+    d->mode = calloc((size_t)nsel, 1);
+    d->dir = calloc((size_t)nsel, 1);
+    d->rphase = calloc((size_t)nsel, 1);
+    d->rev = calloc((size_t)nsel, sizeof *d->rev);
+    d->life = calloc((size_t)nsel * SIM_MAX_INTRUDERS, sizeof *d->life);
+    if (!n.u || !n.ids || !n.local || !n.cu || !n.step || !n.cc || !n.map || !d->life) {
+        fprintf(stderr, "vigil-node: out of memory for %d UAVs\n", nsel);
         return 1;
     }
-    if (n.slot >= SIM_MAX_NODES) {
-        fprintf(stderr, "vigil-node: %s: UAV %d is slot %d; a distributed run takes the "
-                "first %d\n", file, id, n.slot, SIM_MAX_NODES);
-        return 1;
+    for (int i = 0; i < 65536; i++)
+        n.local[i] = -1;
+    int k = 0;
+    for (int id = 1; id <= 65534; id++) {
+        if (!sel[id])
+            continue;
+        int slot = sim_scenario_slot(&sc, id);
+        if (slot < 0) {
+            fprintf(stderr, "vigil-node: %s: no [uav] with id %d (--uavs %s)\n", file, id, uavs);
+            return 1;
+        }
+        n.ids[k] = id;
+        n.local[id] = (int16_t)k;
+        n.u[k] = (struct nuav){ .slot = slot, .id = id, .last_vmax = sc.uav[slot].vmax };
+        k++;
     }
-    n.last_vmax = sc.uav[n.slot].vmax;
+    if (respond_wanted(&sc))
+        for (int e = 0; e < sc.n_ev && n.nev < SIM_MAX_INTRUDERS; e++)
+            if (sc.ev[e].kind == SIM_EV_INTRUDER)
+                n.in_id[n.nev++] = sc.ev[e].intruder;
     float q;
     if (sim_build_path(&sc, &n.path, &q, err, sizeof err) != 0) {
         fprintf(stderr, "vigil-node: %s\n", err);
@@ -344,39 +596,34 @@ int main(int argc, char **argv)
     n.cfg_hash = sim_file_hash(file);
     int64_t nonce;
     if (ctl_random_id(&nonce) != 0) {
-        fprintf(stderr, "vigil-node %d: no random source for its nonce (/dev/urandom)\n", id);
+        fprintf(stderr, "vigil-node %s: no random source for its nonce (/dev/urandom)\n", uavs);
         return 1;
     }
-    ctl_node_init(&n.ctl, n.cfg_hash, nonce);
+    ctl_node_init(&n.ctl, n.cfg_hash, nonce, n.cu, n.nu);
     if (keyfile && ctl_key_load(keyfile, &n.ckey, err, sizeof err) != 0) {
-        fprintf(stderr, "vigil-node %d: %s\n", id, err);
+        fprintf(stderr, "vigil-node %s: %s\n", uavs, err);
         return 2;
     }
     char upurl[512];
     if (sim_up_url(url, upurl, sizeof upurl) != 0) {
-        fprintf(stderr, "vigil-node %d: --lcm %s: expected udpm://ADDR:PORT...\n", id, url);
+        fprintf(stderr, "vigil-node %s: --lcm %s: expected udpm://ADDR:PORT...\n", uavs, url);
         return 2;
     }
-    n.rx = calloc(RX_MAX, sizeof *n.rx);
     n.lcm = lcm_create(url);
     n.up = lcm_create(upurl);
-    if (!n.rx || !n.lcm || !n.up) {
-        fprintf(stderr, "vigil-node %d: lcm_create(%s) failed\n", id, n.lcm ? upurl : url);
+    if (!n.lcm || !n.up) {
+        fprintf(stderr, "vigil-node %s: lcm_create(%s) failed\n", uavs, n.lcm ? upurl : url);
         return 1;
     }
-    char chan[32];
-    snprintf(chan, sizeof chan, "VIGIL_RX_%d", id);
-    vigil_netframe_t_subscription_set_queue_capacity(
-        vigil_netframe_t_subscribe(n.lcm, chan, on_rx, &n), 0);
-    vigil_clock_t_subscription_set_queue_capacity(
-        vigil_clock_t_subscribe(n.lcm, "VIGIL_CLOCK", on_clock, &n), 0);
+    char chan[40];
+    ctl_rx_channel(nonce, chan, sizeof chan);
+    lcm_subscription_set_queue_capacity(lcm_subscribe(n.lcm, chan, on_rx, &n), 0);
+    lcm_subscription_set_queue_capacity(lcm_subscribe(n.lcm, "VIGIL_CLOCK", on_clock, &n), 0);
     int fd = lcm_get_fileno(n.lcm);
     double start = now_s(), last = start, hello = 0, armed = 0;
-    vigil_hello_t h = { .id = id, .cfg_hash = n.cfg_hash, .nonce = nonce };
-    if (n.ckey.on)
-        h.tag = ctl_tag_hello(&n.ckey, &h);
-    snprintf(gone_msg, sizeof gone_msg, "vigil-node %d: no clock from the world for %d s: "
-             "the world has stopped; exiting\n", id, NODE_WORLD_GONE_S);
+    vigil_hello_t h = { .n = n.nu, .cfg_hash = n.cfg_hash, .nonce = nonce, .id = n.ids };
+    snprintf(gone_msg, sizeof gone_msg, "vigil-node %.40s: no clock from the world for %d s: "
+             "the world has stopped; exiting\n", uavs, NODE_WORLD_GONE_S);
     gone_len = strlen(gone_msg);
     signal(SIGALRM, on_gone);
     while (!n.quit && !n.err) {
@@ -389,12 +636,15 @@ int main(int argc, char **argv)
                 armed = t;
             }
             if (lcm_handle(n.lcm) != 0) {
-                fprintf(stderr, "vigil-node %d: lcm_handle failed\n", id);
+                fprintf(stderr, "vigil-node %s: lcm_handle failed\n", uavs);
                 n.err = 1;
             }
         } else {
             if (t - hello >= NODE_HELLO_MS / 1000.0) {
-                vigil_hello_t_publish(n.up, "VIGIL_HELLO", &h);
+                if (ctl_pub_hello(n.up, "VIGIL_HELLO", &n.ckey, &h, &n.buf) != 0) {
+                    fprintf(stderr, "vigil-node %s: publish VIGIL_HELLO failed\n", uavs);
+                    n.err = 1;
+                }
                 hello = t;
             }
             struct pollfd p = { fd, POLLIN, 0 };
@@ -406,12 +656,12 @@ int main(int argc, char **argv)
                 on_gone(0);
             } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
                 if (n.other_hash)
-                    fprintf(stderr, "vigil-node %d: in %d s only a world that loaded another "
+                    fprintf(stderr, "vigil-node %s: in %d s only a world that loaded another "
                             "scenario file than %s was heard (its hash differs); exiting\n",
-                            id, NODE_FIRST_CLOCK_S, file);
+                            uavs, NODE_FIRST_CLOCK_S, file);
                 else
-                    fprintf(stderr, "vigil-node %d: no world clock in %d s (is vigil-sim "
-                            "--distributed running on %s?); exiting\n", id,
+                    fprintf(stderr, "vigil-node %s: no world clock in %d s (is vigil-sim "
+                            "--distributed running on %s?); exiting\n", uavs,
                             NODE_FIRST_CLOCK_S, url);
                 n.err = 1;
             }
@@ -421,12 +671,11 @@ int main(int argc, char **argv)
     }
     alarm(0);
     if (ctl_total(&n.refused) > 0) {
-        fprintf(stderr, "vigil-node %d: refused ", id);
+        fprintf(stderr, "vigil-node %s: refused ", uavs);
         ctl_print(stderr, &n.refused);
         fprintf(stderr, "\n");
     }
     lcm_destroy(n.up);
     lcm_destroy(n.lcm);
-    free(n.rx);
     return n.err ? 1 : 0;
 }

@@ -7,10 +7,14 @@
  *             [--no-log] [--no-gif] [--no-replay] [--duration S] [--seed N] [--quiet] [--print-dir]
  *
  * Default: everything in this process over memq://, lockstep, bit-for-bit
- * deterministic. --distributed: the agents run in vigil-node processes
- * (one per UAV, started by host_sim/scripts/netns.sh) and this process is the
- * world and radio; use it with --lcm udpm://... inside a network namespace.
- * The non-cooperative baseline always runs in this process.
+ * deterministic. --distributed: the agents run in vigil-node processes and
+ * this process is the world and radio; use it with --lcm udpm://... inside
+ * a network namespace (host_sim/scripts/netns.sh). --shards K: it starts K
+ * vigil-nodes itself, each with a contiguous range of the scenario's UAVs
+ * (default: one per online CPU, at most one per UAV); --shards 0: none, the
+ * nodes are started by hand (vigil-node --uavs LIST, any split). The
+ * non-cooperative baseline, and the twin run without responders, always
+ * run in this process.
  *
  * Every number on the command line is parsed strictly (no trailing text, no
  * silent 0). The outputs are written into a fresh directory next to
@@ -40,6 +44,7 @@
 #include "qemu_bridge.h"
 #include "replay/replay.h"
 #include "scenario.h"
+#include "shards.h"
 #include "world.h"
 #include "vigil/version.h"
 #include "vigil_clock_t.h"
@@ -49,7 +54,8 @@
 static void usage(FILE *f, int status)
 {
     fprintf(f,
-            "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL] [--distributed [--control-key FILE]]\n"
+            "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL]\n"
+            "                 [--distributed [--shards K (0: start no node)] [--control-key FILE]]\n"
             "                 [--no-baseline] [--no-log] [--no-gif] [--no-replay] [--duration S]\n"
             "                 [--seed N] [--quiet] [--print-dir (print the output directory, run nothing)]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
@@ -63,7 +69,7 @@ static void usage(FILE *f, int status)
 static void bad_arg(const char *a, const char *file)
 {
     static const char *const with_value[] = {
-        "--out", "--lcm", "--duration", "--seed", "--set", "--target", "--control-key",
+        "--out", "--lcm", "--duration", "--seed", "--set", "--target", "--control-key", "--shards",
         "--target-image", "--qemu", "--target-icount", "--target-fault" };
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (!strcmp(a, with_value[k])) {
@@ -297,6 +303,8 @@ static int arg_num(const char *s, double lo, double hi, double *out)
 
 /* --control-key FILE (distributed runs) */
 static const char *control_key;
+/* --shards K: vigil-nodes to start (-1: the default) */
+static int n_shards = -1;
 
 static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                int distributed, int baseline, int log, int quiet, double duration,
@@ -339,6 +347,15 @@ int main(int argc, char **argv)
             distributed = 1;
         else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
             control_key = argv[++i];
+        else if (!strcmp(argv[i], "--shards") && i + 1 < argc) {
+            double k;
+            if (arg_num(argv[++i], 0, 65534, &k) != 0 || k != (int)k) {
+                fprintf(stderr, "vigil-sim: --shards '%s': expected a number of vigil-node "
+                        "processes, 0 .. 65534\n", argv[i]);
+                usage(stderr, 2);
+            }
+            n_shards = (int)k;
+        }
         else if (!strcmp(argv[i], "--no-baseline"))
             baseline = 0;
         else if (!strcmp(argv[i], "--no-log"))
@@ -415,6 +432,11 @@ int main(int argc, char **argv)
     if (control_key && !distributed) {
         fprintf(stderr, "vigil-sim: --control-key keys the control channel of a "
                 "--distributed run; this run has none\n");
+        return 2;
+    }
+    if (n_shards >= 0 && !distributed) {
+        fprintf(stderr, "vigil-sim: --shards splits the UAVs of a --distributed run among "
+                "vigil-node processes; this run has none\n");
         return 2;
     }
     if (has_seed && !distributed) {
@@ -539,6 +561,22 @@ int main(int argc, char **argv)
     return 0;
 }
 
+/* vigil-node next to this program. */
+static int node_program(char *out, size_t cap)
+{
+    char self[4096];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0)
+        return -1;
+    self[n] = 0;
+    char *slash = strrchr(self, '/');
+    if (!slash)
+        return -1;
+    *slash = 0;
+    int r = snprintf(out, cap, "%s/vigil-node", self);
+    return r > 0 && (size_t)r < cap && access(out, X_OK) == 0 ? 0 : -1;
+}
+
 /* The runs of a scenario with every output in dir. Returns 0 or 1. */
 static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                int distributed, int baseline, int log, int quiet, double duration,
@@ -560,11 +598,38 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         radio_describe(world_radio(&coop), desc, sizeof desc);
         printf("radio: %s\n", desc);
     }
+    /* --shards: the nodes this process starts (the world waits for their
+     * hellos before tick 0) */
+    int k = distributed ? (n_shards >= 0 ? n_shards : sim_shards_default(sc)) : 0;
+    if (k > sc->n_uav) {
+        fprintf(stderr, "vigil-sim: --shards %d: more shards than the %d UAVs of %s\n", k,
+                sc->n_uav, sc->file);
+        return 1;
+    }
+    pid_t *pids = k > 0 ? calloc((size_t)k, sizeof *pids) : NULL;
+    char node[4200];
+    if (k > 0 && (!pids || node_program(node, sizeof node) != 0)) {
+        fprintf(stderr, "vigil-sim: --distributed: no vigil-node next to this program to "
+                "start (or --shards 0 and start them by hand)\n");
+        return 1;
+    }
+    if (k > 0 && sim_shards_start(node, sc, url, control_key, k, pids) != 0)
+        return 1;
+    if (k > 0 && !quiet)
+        printf("distributed: %d vigil-node shard(s) of about %d UAVs\n", k, sc->n_uav / k);
     int rc = world_run(&coop);
     if (distributed)
         world_stop_nodes(&coop);
     if (rc != 0) {
+        sim_shards_stop(pids, k);
+        free(pids);
         fprintf(stderr, "vigil-sim: %s\n", world_error(&coop));
+        return 1;
+    }
+    int nodes_bad = k > 0 ? sim_shards_wait(pids, k, 5.0) : 0;
+    free(pids);
+    if (nodes_bad) {
+        fprintf(stderr, "vigil-sim: %d of the %d vigil-node process(es) failed\n", nodes_bad, k);
         return 1;
     }
     world_finish(&coop);
@@ -591,6 +656,10 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
     if (with_twin) {
         respond_strip(sc, &sc_twin);
         struct world_opts ot = o;
+        if (distributed) { /* for the report only: the same numbers in-process */
+            ot.remote = 0;
+            ot.lcm_url = NULL;
+        }
         ot.outdir = NULL;
         ot.suffix = "_norespond";
         ot.write_log = 0;

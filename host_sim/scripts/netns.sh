@@ -2,14 +2,15 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # host_sim/scripts/netns.sh BINDIR SCENARIO OUTDIR [vigil-sim options...]
 #
-# Distributed run over udpm: one vigil-node process per UAV and the world
-# (vigil-sim --distributed), all inside a private network namespace where
-# only loopback exists (multicast must never reach a real interface).
-# Re-executes itself under `unshare -n` when not already inside one.
+# Distributed run over udpm: the world (vigil-sim --distributed), which
+# starts its vigil-node shards itself (--shards K, default one per CPU),
+# inside a private network namespace where only loopback exists (multicast
+# must never reach a real interface). Re-executes itself under `unshare -n`
+# when not already inside one.
 set -eu
 CLI_NAME=netns.sh
 CLI_USAGE="usage: netns.sh BINDIR SCENARIO OUTDIR [--seed N] [--duration S] [--quiet]
-                 [--no-log] [--no-gif] [--no-baseline] [--set section.key=value]...
+                 [--no-log] [--no-gif] [--no-baseline] [--shards K] [--control-key FILE]
        netns.sh --help | --version
   BINDIR  where vigil-sim and vigil-node are (build/sim); the options go to vigil-sim"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
@@ -31,10 +32,10 @@ while [ $i -le $# ]; do
   eval "a=\${$i}"
   case $a in
     --quiet|--no-log|--no-gif|--no-baseline) ;;
-    --seed|--duration|--set)
+    --seed|--duration|--shards|--control-key)
       [ $i -lt $# ] || cli_bad "option '$a' needs a value"
       i=$((i + 1)); eval "v=\${$i}"
-      case $a in --seed) cli_uint --seed "$v" ;; --duration) cli_pos --duration "$v" ;; esac ;;
+      case $a in --seed|--shards) cli_uint "$a" "$v" ;; --duration) cli_pos --duration "$v" ;; esac ;;
     *) cli_bad "unknown option '$a'" ;;
   esac
   i=$((i + 1))
@@ -45,25 +46,5 @@ if [ "${VIGIL_IN_NETNS:-}" != 1 ]; then
     'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "$0" "$@"' \
     "$0" "$bin" "$sc" "$out" "$@"
 fi
-# only the ids of [uav] blocks
-ids=$(awk '/^\[/{s=$0} s=="[uav]" && $1=="id"{print $3}' "$sc")
-pids=""
-for id in $ids; do
-  "$bin/vigil-node" "$sc" --id "$id" --lcm "$url" &
-  pids="$pids $!"
-done
 # no sleep: the world waits for every node's hello before tick 0
-rc=0
-"$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed "$@" || rc=$?
-# A node killed by a signal is a UAV lost in flight: the world reports it
-# (summary.txt) and the run stands; a node that failed by itself fails it.
-for p in $pids; do
-  st=0
-  wait "$p" || st=$?
-  if [ "$st" -gt 128 ]; then
-    echo "netns.sh: vigil-node (pid $p) was killed by signal $((st - 128))" >&2
-  elif [ "$st" -ne 0 ]; then
-    rc=1
-  fi
-done
-exit $rc
+exec "$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed "$@"

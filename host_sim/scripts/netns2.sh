@@ -4,8 +4,9 @@
 #
 # Two emulated hosts: network namespaces vigil-a-PID and vigil-b-PID joined
 # by a veth pair (10.199.0.1 <-> 10.199.0.2), nothing else. The first half
-# of the scenario's UAVs run as vigil-node processes on host A, the rest and
-# the world (vigil-sim --distributed) on host B, over udpm with ttl=1 so
+# of the scenario's UAVs run as one vigil-node shard on host A, the rest as
+# another with the world (vigil-sim --distributed) on host B, over udpm
+# with ttl=1 so
 # multicast crosses the veth. Prints the veth packet counters (the frames
 # crossing hosts) and checks the metrics against the in-process run.
 set -eu
@@ -48,19 +49,22 @@ done
 url='udpm://239.255.76.67:7667?ttl=1&recv_buf_size=4194304'
 ids=$(awk '/^\[/{s=$0} s=="[uav]" && $1=="id"{print $3}' "$sc")
 n=$(echo $ids | wc -w)
-k=0
-pids=""
+# one shard per host: the first half on A, the rest on B
+k=0 la="" lb=""
 for id in $ids; do
   k=$((k + 1))
-  if [ $k -le $((n / 2)) ]; then ns=$a; else ns=$b; fi
-  echo "netns2: UAV $id on host $( [ "$ns" = "$a" ] && echo A || echo B)"
-  ip netns exec "$ns" "$bin/vigil-node" "$sc" --id "$id" --lcm "$url" &
-  pids="$pids $!"
+  if [ $k -le $((n / 2)) ]; then la="$la${la:+,}$id"; else lb="$lb${lb:+,}$id"; fi
 done
+echo "netns2: UAVs $la on host A, $lb on host B"
+pids=""
+ip netns exec "$a" "$bin/vigil-node" "$sc" --uavs "$la" --lcm "$url" &
+pids="$pids $!"
+ip netns exec "$b" "$bin/vigil-node" "$sc" --uavs "$lb" --lcm "$url" &
+pids="$pids $!"
 sleep 0.5
 echo "netns2: world and radio on host B"
 rc=0
-ip netns exec "$b" "$bin/vigil-sim" "$sc" --out "$out/two-hosts" --lcm "$url" --distributed --quiet || rc=$?
+ip netns exec "$b" "$bin/vigil-sim" "$sc" --out "$out/two-hosts" --lcm "$url" --distributed --shards 0 --quiet || rc=$?
 for p in $pids; do wait "$p" || rc=1; done
 echo "netns2: veth counters on host A (every frame of A's UAVs crossed it):"
 ip -n "$a" -s link show va | sed 's/^/    /'

@@ -25,7 +25,7 @@ run_ns '
     "$SIM_BIN/vigil-node" $sc --id $id --lcm "$URL" 2>>"$TMP/nodes.err" &
     eval "p$id=\$!"
   done
-  "$SIM_BIN/vigil-sim" $sc --out "$TMP/kill" --lcm "$URL" --distributed --no-baseline \
+  "$SIM_BIN/vigil-sim" $sc --out "$TMP/kill" --lcm "$URL" --distributed --shards 0 --no-baseline \
     --no-log --duration 16000 >/dev/null 2>"$TMP/world.err" &
   world=$!
   # follow the simulated time on the world'"'"'s progress lines (one per wall
@@ -65,7 +65,7 @@ run_ns '
     "$SIM_BIN/vigil-node" $sc --id $id --lcm "$URL" 2>>"$TMP/orphans.err" &
     pids="$pids $!"
   done
-  "$SIM_BIN/vigil-sim" $sc --out "$TMP/wkill" --lcm "$URL" --distributed --no-baseline \
+  "$SIM_BIN/vigil-sim" $sc --out "$TMP/wkill" --lcm "$URL" --distributed --shards 0 --no-baseline \
     --no-log --duration 100000 --quiet 2>/dev/null &
   world=$!
   sleep 1.5; kill -9 $world
@@ -83,7 +83,7 @@ run_ns '
     "$SIM_BIN/vigil-node" tests/fixtures/sim/udpm6.ini --id $id --lcm "$URL" 2>/dev/null &
   done
   "$SIM_BIN/vigil-node" "$TMP/other.ini" --id 6 --lcm "$URL" 2>/dev/null &
-  "$SIM_BIN/vigil-sim" tests/fixtures/sim/udpm6.ini --out "$TMP/bad" --lcm "$URL" --distributed \
+  "$SIM_BIN/vigil-sim" tests/fixtures/sim/udpm6.ini --out "$TMP/bad" --lcm "$URL" --distributed --shards 0 \
     --no-baseline --no-log --quiet 2>"$TMP/bad.err"
   echo $? > "$TMP/bad.rc"
   wait

@@ -32,80 +32,166 @@ static void siphash_reference_vectors(void **state)
 
 static const int64_t HASH = 0x1234, NONCE = 77, RUN = 999;
 
+/* A node of one UAV: what the clock says of it (in: its nonce has a block
+ * listing it). */
+struct one {
+    struct ctl_node n;
+    struct ctl_uav u[1];
+    uint8_t step[1];
+};
+
+static void one_init(struct one *o)
+{
+    ctl_node_init(&o->n, HASH, NONCE, o->u, 1);
+}
+
+static int clk1(struct one *o, int64_t run, int64_t hash, int32_t tick, int active, int32_t boot,
+                int admitted, int quit)
+{
+    struct ctl_uav_clock c = { admitted, active, boot };
+    return ctl_node_clock(&o->n, run, hash, tick, quit, admitted, &c, o->step);
+}
+
 /* A node follows only the world that admitted its nonce, and quits only on
  * that world's word. */
 static void node_joins_only_its_world(void **state)
 {
     (void)state;
-    struct ctl_node n;
-    ctl_node_init(&n, HASH, NONCE);
+    struct one o;
+    one_init(&o);
     /* a stranger's quit, with any hash: refused, nothing changes */
-    assert_int_equal(ctl_node_clock(&n, 5, 0xbad, 0, 1, 0, 0, 1), -1 - CTL_QUIT);
-    assert_int_equal(ctl_node_clock(&n, 5, HASH, 0, 1, 0, 0, 1), -1 - CTL_QUIT);
+    assert_int_equal(clk1(&o, 5, 0xbad, 0, 1, 0, 0, 1), -1 - CTL_QUIT);
+    assert_int_equal(clk1(&o, 5, HASH, 0, 1, 0, 0, 1), -1 - CTL_QUIT);
     /* a clock with another file's hash: refused (no exit) */
-    assert_int_equal(ctl_node_clock(&n, RUN, 0xbad, 0, 1, 0, NONCE, 0), -1 - CTL_HASH);
+    assert_int_equal(clk1(&o, RUN, 0xbad, 0, 1, 0, 1, 0), -1 - CTL_HASH);
     /* a world that has not admitted this node */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, 12, 0), -1 - CTL_UNADMITTED);
-    assert_true(n.run == 0);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 0, 0), -1 - CTL_UNADMITTED);
+    assert_true(o.n.run == 0);
     /* its world */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), CTL_STEP);
-    assert_true(n.run == RUN);
-    ctl_node_stepped(&n, 0, 0);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 1, 0), CTL_STEP);
+    assert_true(o.n.run == RUN && o.step[0] == 1);
+    ctl_node_stepped(&o.n, 0, 0, 0);
     /* another run now: refused, even a quit */
-    assert_int_equal(ctl_node_clock(&n, RUN + 1, HASH, 1, 1, 0, NONCE, 0), -1 - CTL_RUN);
-    assert_int_equal(ctl_node_clock(&n, RUN + 1, HASH, 1, 1, 0, NONCE, 1), -1 - CTL_QUIT);
+    assert_int_equal(clk1(&o, RUN + 1, HASH, 1, 1, 0, 1, 0), -1 - CTL_RUN);
+    assert_int_equal(clk1(&o, RUN + 1, HASH, 1, 1, 0, 1, 1), -1 - CTL_QUIT);
     /* the run's id with another file's hash: not its world's quit */
-    assert_int_equal(ctl_node_clock(&n, RUN, 0xbad, 1, 1, 0, NONCE, 1), -1 - CTL_QUIT);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 1), CTL_EXIT);
+    assert_int_equal(clk1(&o, RUN, 0xbad, 1, 1, 0, 1, 1), -1 - CTL_QUIT);
+    assert_int_equal(clk1(&o, RUN, HASH, 1, 1, 0, 0, 1), CTL_EXIT);
 }
 
-/* Ticks strictly increase; a live slot does not skip ahead without a
- * reboot; a replaced node (another nonce admitted) is not stepped. */
+/* Ticks strictly increase; a live UAV does not skip ahead without a
+ * reboot; a replaced node (no block for its nonce) is not stepped. */
 static void node_ticks_in_order(void **state)
 {
     (void)state;
-    struct ctl_node n;
-    ctl_node_init(&n, HASH, NONCE);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), CTL_STEP);
-    ctl_node_stepped(&n, 0, 0);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), CTL_STEP);
+    struct one o;
+    one_init(&o);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 1, 0), CTL_STEP);
+    ctl_node_stepped(&o.n, 0, 0, 0);
+    assert_int_equal(clk1(&o, RUN, HASH, 1, 1, 0, 1, 0), CTL_STEP);
     /* the clock taken, again, before its step (its frames still coming) */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), -1 - CTL_DUPLICATE);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), -1 - CTL_STALE);
-    ctl_node_stepped(&n, 1, 0);
+    assert_int_equal(clk1(&o, RUN, HASH, 1, 1, 0, 1, 0), -1 - CTL_DUPLICATE);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 1, 0), -1 - CTL_STALE);
+    ctl_node_stepped(&o.n, 0, 1, 0);
     /* repeated and replayed clocks */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, NONCE, 0), -1 - CTL_STALE);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), -1 - CTL_STALE);
+    assert_int_equal(clk1(&o, RUN, HASH, 1, 1, 0, 1, 0), -1 - CTL_STALE);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 1, 0), -1 - CTL_STALE);
     /* 64 ticks ahead with the same boot */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 65, 1, 0, NONCE, 0), -1 - CTL_SEQUENCE);
-    assert_int_equal(n.last_tick, 1);
-    /* an idle clock (slot down) moves the run's tick, not the node's */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 2, 0, 0, NONCE, 0), CTL_IDLE);
-    assert_int_equal(n.run_tick, 2);
-    assert_int_equal(n.last_tick, 1);
+    assert_int_equal(clk1(&o, RUN, HASH, 65, 1, 0, 1, 0), -1 - CTL_SEQUENCE);
+    assert_int_equal(o.u[0].last_tick, 1);
+    assert_int_equal(o.n.run_tick, 1);
+    /* an idle clock (UAV down) moves the run's tick, not the UAV's */
+    assert_int_equal(clk1(&o, RUN, HASH, 2, 0, 0, 1, 0), CTL_IDLE);
+    assert_int_equal(o.n.run_tick, 2);
+    assert_int_equal(o.u[0].last_tick, 1);
     /* rebooted by the world later: the tick may jump */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 40, 1, 1, NONCE, 0), CTL_STEP);
-    ctl_node_stepped(&n, 40, 1);
-    /* another node was admitted to the slot: this one is not stepped */
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 41, 1, 1, NONCE + 1, 0),
-                     -1 - CTL_UNADMITTED);
+    assert_int_equal(clk1(&o, RUN, HASH, 40, 1, 1, 1, 0), CTL_STEP);
+    ctl_node_stepped(&o.n, 0, 40, 1);
+    /* another node was admitted for its UAV: no block for this one */
+    assert_int_equal(clk1(&o, RUN, HASH, 41, 1, 1, 0, 0), -1 - CTL_UNADMITTED);
+}
+
+/* A shard of three UAVs: each steps on its own ticks and boots, and a
+ * clock that breaks the rules for one of them is refused whole. */
+static void node_shard_rules(void **state)
+{
+    (void)state;
+    struct ctl_node n;
+    struct ctl_uav u[3];
+    uint8_t step[3];
+    ctl_node_init(&n, HASH, NONCE, u, 3);
+    /* UAV 3 has not joined: two stepped at tick 0 */
+    struct ctl_uav_clock c[3] = { { 1, 1, 0 }, { 1, 1, 0 }, { 1, 0, 0 } };
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 0, 1, c, step), CTL_STEP);
+    assert_true(step[0] && step[1] && !step[2]);
+    ctl_node_stepped(&n, 0, 0, 0);
+    ctl_node_stepped(&n, 1, 0, 0);
+    /* UAV 3 joins at tick 1 with the others */
+    c[2].active = 1;
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 0, 1, c, step), CTL_STEP);
+    assert_true(step[0] && step[1] && step[2]);
+    for (int i = 0; i < 3; i++)
+        ctl_node_stepped(&n, i, 1, 0);
+    /* UAV 2 is down for a while (not active), the others go on */
+    c[1].active = 0;
+    for (int t = 2; t < 10; t++) {
+        assert_int_equal(ctl_node_clock(&n, RUN, HASH, t, 0, 1, c, step), CTL_STEP);
+        assert_false(step[1]);
+        ctl_node_stepped(&n, 0, t, 0);
+        ctl_node_stepped(&n, 2, t, 0);
+    }
+    /* back with its old boot count: a skip ahead, the whole clock refused */
+    c[1].active = 1;
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 0, 1, c, step), -1 - CTL_SEQUENCE);
+    assert_int_equal(n.run_tick, 9);
+    assert_int_equal(u[0].pending, -1);
+    assert_int_equal(u[2].pending, -1);
+    /* rebooted by the world: taken */
+    c[1].boot = 1;
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 0, 1, c, step), CTL_STEP);
+    assert_true(step[0] && step[1] && step[2]);
+    assert_int_equal(u[1].pending, 10);
+    /* a UAV not in the node's block is not its own this time */
+    c[0].in = 0;
+    for (int i = 0; i < 3; i++)
+        ctl_node_stepped(&n, i, 10, i == 1);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 0, 1, c, step), CTL_STEP);
+    assert_true(!step[0] && step[1] && step[2]);
+}
+
+/* A block's entries must be the node's own UAVs, each once. */
+static void node_block_entries(void **state)
+{
+    (void)state;
+    const int32_t mine[3] = { 4, 5, 9 };
+    int map[4];
+    const int32_t ok[3] = { 9, 4, 5 };
+    assert_int_equal(ctl_node_block(mine, 3, ok, 3, map), 0);
+    assert_true(map[0] == 2 && map[1] == 0 && map[2] == 1);
+    const int32_t part[1] = { 5 };
+    assert_int_equal(ctl_node_block(mine, 3, part, 1, map), 0);
+    assert_int_equal(map[0], 1);
+    const int32_t other[2] = { 4, 6 }; /* UAV 6 is another shard's */
+    assert_int_equal(ctl_node_block(mine, 3, other, 2, map), -1 - CTL_SLOT);
+    const int32_t twice[2] = { 4, 4 };
+    assert_int_equal(ctl_node_block(mine, 3, twice, 2, map), -1 - CTL_MALFORMED);
 }
 
 /* Frames are kept only for the next CTL_RX_WINDOW ticks of its run. */
 static void node_frame_window(void **state)
 {
     (void)state;
-    struct ctl_node n;
-    ctl_node_init(&n, HASH, NONCE);
-    assert_int_equal(ctl_node_frame(&n, RUN, 1), -1 - CTL_UNADMITTED);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, NONCE, 0), CTL_STEP);
-    ctl_node_stepped(&n, 0, 0);
-    assert_int_equal(ctl_node_frame(&n, RUN, 1), 0);
-    assert_int_equal(ctl_node_frame(&n, RUN, CTL_RX_WINDOW), 0);
-    assert_int_equal(ctl_node_frame(&n, RUN, CTL_RX_WINDOW + 1), -1 - CTL_WINDOW);
-    assert_int_equal(ctl_node_frame(&n, RUN, INT32_MAX), -1 - CTL_WINDOW);
-    assert_int_equal(ctl_node_frame(&n, RUN, 0), -1 - CTL_WINDOW);
-    assert_int_equal(ctl_node_frame(&n, RUN + 1, 1), -1 - CTL_RUN);
+    struct one o;
+    one_init(&o);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 1), -1 - CTL_UNADMITTED);
+    assert_int_equal(clk1(&o, RUN, HASH, 0, 1, 0, 1, 0), CTL_STEP);
+    ctl_node_stepped(&o.n, 0, 0, 0);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 1), 0);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, CTL_RX_WINDOW), 0);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, CTL_RX_WINDOW + 1), -1 - CTL_WINDOW);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, INT32_MAX), -1 - CTL_WINDOW);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 0), -1 - CTL_WINDOW);
+    assert_int_equal(ctl_node_frame(&o.n, RUN + 1, 1), -1 - CTL_RUN);
 }
 
 /* The world admits the first node of each slot before the start; later
@@ -198,6 +284,8 @@ int main(void)
         cmocka_unit_test(siphash_reference_vectors),
         cmocka_unit_test(node_joins_only_its_world),
         cmocka_unit_test(node_ticks_in_order),
+        cmocka_unit_test(node_shard_rules),
+        cmocka_unit_test(node_block_entries),
         cmocka_unit_test(node_frame_window),
         cmocka_unit_test(world_hello_rules),
         cmocka_unit_test(world_done_plausible),

@@ -80,9 +80,9 @@ if shot "$TMP/neg.jar" "$TMP/neg.png"; then
     bad "control: no 'VIGIL_POSE pose_t' row"
 fi
 # a distributed run (host_sim/scripts/netns.sh in the spy's namespace): the spy on
-# the world -> nodes group sees the clock and every delivery (six UAVs:
-# at least four of their VIGIL_RX_<id> rows (netframe_t) must read, OCR can blur a
-# digit)
+# the world -> nodes group sees the clock and the shards' frame batches
+# (VIGIL_RX_<nonce> rows, rx_t: at least one must read, OCR can blur a
+# digit of the 16)
 SPY_IMPORT="-crop 910x200+0+0 -colorspace Gray -resize 300%" SPY_SCREENSHOT=$TMP/run.png \
   tools/scripts/spy.sh "$JAR" run "$BUILD/sim" tests/fixtures/sim/udpm6.ini "$TMP/run" 2>"$TMP/spy.err" ||
   bad "spy.sh run failed: $(cat "$TMP/spy.err")"
@@ -90,8 +90,8 @@ if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
   sed 's/^/    ocr: /' "$TMP/run.txt"
   row VIGIL_CLOCK clock_t "$TMP/run.txt" && ok "distributed run: VIGIL_CLOCK decoded as vigil.clock_t" ||
     bad "distributed run: no 'VIGIL_CLOCK clock_t' row"
-  n=$(ocr_rows "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9S]+netframet')
-  check "$n >= 4" "distributed run: $n VIGIL_RX_<id> channels decoded as vigil.netframe_t"
+  n=$(ocr_rows "$TMP/run.txt" | grep -Ec '^VIGILRX[0-9A-Za-z]+rxt')
+  check "$n >= 1" "distributed run: $n VIGIL_RX_<nonce> channels decoded as vigil.rx_t"
 else
   bad "tesseract failed on the distributed run's screenshot"
 fi

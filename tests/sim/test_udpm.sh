@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: BSD-3-Clause
-# The udpm multi-process run (6 vigil-node processes + the world, inside a
+# The udpm multi-process run (the world and its vigil-node shards, inside a
 # private network namespace) gives the same metrics as the in-process run:
 # tracks, time series, idleness and info files byte-identical.
 . tests/support/lib.sh
@@ -30,7 +30,7 @@ unshare -n sh -c 'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "
   bad "--lcm udpm run failed"
 if cmp -s "$TMP/lcm/udpm6/tracks.csv" "$TMP/mem/udpm6/tracks.csv"; then ok "--lcm udpm: tracks identical to memq"
 else bad "--lcm udpm: tracks differ"; fi
-echo "grid search over udpm (4 vigil-node processes)"
+echo "grid search over udpm (vigil-node shards)"
 host_sim/scripts/netns.sh "$BUILD/sim" host_sim/scenarios/grid12.ini "$TMP/gudpm" --duration 700 --quiet ||
   bad "distributed grid run failed"
 $SIM host_sim/scenarios/grid12.ini --out "$TMP/gmem" --duration 700 --quiet || bad "grid run failed"

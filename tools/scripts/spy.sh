@@ -10,9 +10,9 @@
 #   log   lcm-logplayer replays LOGFILE (a run's vigil.lcmlog) at SPEED
 #         times real time (default 1): VIGIL_TX (frame_t), VIGIL_POSE,
 #         VIGIL_EVENT
-#   run   a distributed run (host_sim/scripts/netns.sh: one vigil-node per UAV);
+#   run   a distributed run (host_sim/scripts/netns.sh: vigil-node shards);
 #         the spy listens on the world -> nodes group: VIGIL_CLOCK
-#         (clock_t), VIGIL_RX_<id> (frame_t, each delivery)
+#         (clock_t), VIGIL_RX_<nonce> (rx_t, a shard's frames of a tick)
 # The spy needs an X display: $DISPLAY, a local one (its Unix socket
 # is reachable from the namespace; a display forwarded over
 # TCP is not). It runs until its window is closed.
