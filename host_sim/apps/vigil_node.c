@@ -516,6 +516,13 @@ int main(int argc, char **argv)
             usage(stderr, 2);
         }
     }
+    static uint8_t sel[65536];
+    int nsel = uavs ? parse_uavs(uavs, sel) : 0;
+    if (uavs && nsel <= 0) {
+        fprintf(stderr, "vigil-node: --uavs '%s': expected UAV ids in 1 .. 65534 and "
+                "ranges A-B (A <= B), separated by commas\n", uavs);
+        usage(stderr, 2);
+    }
     /* --lcm, or LCM_DEFAULT_URL: a udpm URL (the nodes' replies go to port + 1) */
     if (!url)
         url = getenv("LCM_DEFAULT_URL");
@@ -523,13 +530,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-node: %s\n", !file ? "no scenario file given"
                 : !uavs ? "--uavs LIST (or --id N) is required"
                 : "no --lcm URL and no LCM_DEFAULT_URL");
-        usage(stderr, 2);
-    }
-    static uint8_t sel[65536];
-    int nsel = parse_uavs(uavs, sel);
-    if (nsel <= 0) {
-        fprintf(stderr, "vigil-node: --uavs '%s': expected UAV ids in 1 .. 65534 and "
-                "ranges A-B (A <= B), separated by commas\n", uavs);
         usage(stderr, 2);
     }
     static struct sim_scenario sc;

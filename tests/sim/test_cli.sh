@@ -54,8 +54,11 @@ bad_option vigil-sim "option '--out' needs a value" "$SIM" $sc --out
 [ ! -e "$TMP/o" ] && ok "vigil-sim: nothing written after a usage error" || bad "vigil-sim wrote $TMP/o"
 
 cli vigil-node usage "$BUILD/sim/vigil-node"
-bad_option vigil-node "--id 'x': expected a UAV id in 1 .. 65534" "$BUILD/sim/vigil-node" $sc --id x --lcm udpm://239.255.76.67:7667
-bad_option vigil-node "--id '0': expected a UAV id in 1 .. 65534" "$BUILD/sim/vigil-node" $sc --id 0
+uavs_msg="expected UAV ids in 1 .. 65534 and ranges A-B (A <= B), separated by commas"
+bad_option vigil-node "--uavs 'x': $uavs_msg" "$BUILD/sim/vigil-node" $sc --id x --lcm udpm://239.255.76.67:7667
+bad_option vigil-node "--uavs '0': $uavs_msg" "$BUILD/sim/vigil-node" $sc --id 0
+bad_option vigil-node "--uavs '3-1': $uavs_msg" "$BUILD/sim/vigil-node" $sc --uavs 3-1
+bad_option vigil-node "one --uavs (or --id) only" "$BUILD/sim/vigil-node" $sc --uavs 1 --id 2
 
 cli vigil-replay usage "$BUILD/sim/vigil-replay"
 bad_option vigil-replay "unknown option '--bogus'" "$BUILD/sim/vigil-replay" "$TMP" --bogus
