@@ -15,7 +15,7 @@
 int sim_shards_default(const struct sim_scenario *sc)
 {
     long c = sysconf(_SC_NPROCESSORS_ONLN);
-    int k = c > 0 ? (int)c : 1;
+    int k = c > 1 ? (int)c - 1 : 1; /* the world keeps one CPU */
     return k < sc->n_uav ? k : sc->n_uav;
 }
 

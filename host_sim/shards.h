@@ -11,7 +11,10 @@
 
 #include "scenario.h"
 
-/* The default K: one shard per online CPU, at most one per UAV. */
+/* The default K: one shard per online CPU but the one the world keeps (at
+ * least 1), at most one per UAV. The lockstep is bound by LCM's wake-ups,
+ * and every node hears every shard's messages on the group: on 2 CPUs one
+ * shard runs urban6 in a third of the time of two (make bench-dist). */
 int sim_shards_default(const struct sim_scenario *sc);
 
 /* Shard j of k (0-based): the --uavs list of its UAVs, e.g. "1-3" or

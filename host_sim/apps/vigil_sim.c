@@ -11,7 +11,8 @@
  * this process is the world and radio; use it with --lcm udpm://... inside
  * a network namespace (host_sim/scripts/netns.sh). --shards K: it starts K
  * vigil-nodes itself, each with a contiguous range of the scenario's UAVs
- * (default: one per online CPU, at most one per UAV); --shards 0: none, the
+ * (default: one per online CPU but the world's, at least 1, at most one per
+ * UAV); --shards 0: none, the
  * nodes are started by hand (vigil-node --uavs LIST, any split). The
  * non-cooperative baseline, and the twin run without responders, always
  * run in this process.

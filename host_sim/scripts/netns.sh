@@ -3,7 +3,8 @@
 # host_sim/scripts/netns.sh BINDIR SCENARIO OUTDIR [vigil-sim options...]
 #
 # Distributed run over udpm: the world (vigil-sim --distributed), which
-# starts its vigil-node shards itself (--shards K, default one per CPU),
+# starts its vigil-node shards itself (--shards K, default one per CPU but
+# the world's),
 # inside a private network namespace where only loopback exists (multicast
 # must never reach a real interface). Re-executes itself under `unshare -n`
 # when not already inside one.
