@@ -176,12 +176,14 @@ int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t ti
     n->run = run;
     if (tick > n->run_tick)
         n->run_tick = tick;
+    if (!any) /* a step still pending keeps its marks */
+        return CTL_IDLE;
     for (int i = 0; i < n->n; i++) {
         step[i] = (uint8_t)(c[i].in && c[i].active);
         if (step[i])
             n->u[i].pending = tick;
     }
-    return any ? CTL_STEP : CTL_IDLE;
+    return CTL_STEP;
 }
 
 void ctl_node_stepped(struct ctl_node *n, int i, int32_t tick, int32_t boot)

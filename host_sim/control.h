@@ -116,8 +116,9 @@ enum ctl_clock_action { CTL_STEP = 1, CTL_IDLE = 2, CTL_EXIT = 3 };
  * flag, whether it has a block for this node's nonce (admitted), and per
  * UAV of the node what it says (c, n->n of them). Returns CTL_STEP (step
  * the UAVs marked in step[] now), CTL_IDLE (a clock of its run, nothing to
- * do), CTL_EXIT (the run's world ended the run), or -1 - kind: refused,
- * as a whole. State changes only on CTL_STEP, CTL_IDLE and CTL_EXIT. A
+ * do; step[] is left as it was), CTL_EXIT (the run's world ended the
+ * run), or -1 - kind: refused, as a whole. State changes only on CTL_STEP,
+ * CTL_IDLE and CTL_EXIT. A
  * UAV taken (CTL_STEP) is pending until ctl_node_stepped() records its
  * step; that clock again, or an older one, is refused meanwhile. */
 int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick, int quit,

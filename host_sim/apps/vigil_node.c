@@ -276,8 +276,10 @@ static void group_frames(struct node *n, const vigil_rx_t *b)
 /* Step once the clock and its batch are in. Returns 1 if stepped. */
 static int try_step(struct node *n)
 {
-    vigil_rx_t *b = n->want_rx > 0 ? batch_of(n, n->tick) : NULL;
-    if (n->want_rx > 0 && (!b || b->n != n->want_rx))
+    vigil_rx_t *b = batch_of(n, n->tick); /* and the older ones dropped */
+    if (n->want_rx == 0)
+        b = NULL; /* none was sent: one stamped for this tick is not the world's */
+    else if (!b || b->n != n->want_rx)
         return 0;
     int *off = NULL;
     if (b) {

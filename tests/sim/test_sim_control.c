@@ -157,6 +157,12 @@ static void node_shard_rules(void **state)
         ctl_node_stepped(&n, i, 10, i == 1);
     assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 0, 1, c, step), CTL_STEP);
     assert_true(!step[0] && step[1] && step[2]);
+    /* while that step waits for its frames, a clock with every UAV idle is
+     * taken but leaves the step to come as it was */
+    struct ctl_uav_clock idle[3] = { { 1, 0, 0 }, { 1, 0, 1 }, { 1, 0, 0 } };
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 0, 1, idle, step), CTL_IDLE);
+    assert_true(!step[0] && step[1] && step[2]);
+    assert_int_equal(u[1].pending, 11);
 }
 
 /* A block's entries must be the node's own UAVs, each once. */
