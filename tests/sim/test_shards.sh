@@ -8,6 +8,8 @@
 #    (one node per UAV);
 #  - the grid search grid12 with K = 1, 2 and 4 (one node per UAV; its
 #    heat map too);
+#  - team50, 50 UAVs in 2 shards: clocks and DONEs over one datagram, so
+#    fragmented by udpm (UAV 7 fails at 600 s);
 #  - the responders of urban6-respond (K = 2; respond.csv,
 #    respond_events.csv, respond_track.csv too);
 #  - nodes started by hand with lists that are not ranges (--shards 0,
@@ -54,6 +56,11 @@ for k in 1 2 4; do
   shards host_sim/scenarios/grid12.ini grid12 $k 700
   same "grid12, $k shard(s)" grid12 "$TMP/g" "$TMP/grid12-$k" "$files heatmap.csv"
 done
+
+echo "team50 (50 UAVs: messages in fragments), K = 2"
+$SIM tests/fixtures/sim/team50.ini --out "$TMP/t50" --duration 700 --quiet || bad "in-process team50 run failed"
+shards tests/fixtures/sim/team50.ini team50 2 700
+same "team50, 2 shards" team50 "$TMP/t50" "$TMP/team50-2" "$files"
 
 echo "urban6-respond (responders), K = 2"
 sc=host_sim/scenarios/urban6-respond.ini
