@@ -4,7 +4,7 @@
  * (lockstep.h): which clock a node follows, which frame it keeps, which
  * HELLO and DONE the world takes, the run id, the optional key and the
  * refusal counts. Pure functions over small state structs, so the rules are
- * tested without a network (tests/sim/test_sim_control.c); world_lcm.c and
+ * tested without a network (tests/sim/test_sim_control.c); world_dist.c and
  * vigil_node.c apply them to the LCM messages. The threat model:
  * docs/design/distributed.md.
  */
