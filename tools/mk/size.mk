@@ -17,8 +17,8 @@ $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(SIZEOF_PO): tools/bench/sizeof_target.c $(wildca
 EXTRA_PHONY += size size-respond size-image grid-sizeof
 
 size: deps-target $(ARM_LIB) size-respond size-image ## flash/RAM per module, stack frames, struct sizes, linked images, no-heap check
-size: $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(AGENT_PATROL_ONLY) $(SIZEOF_PO) $(FLIGHT_EXAMPLE) $(PLAN_IMAGES) $(MAV_IMAGE)
-	@VIGIL_PLAN_IMAGES="$(PLAN_IMAGES:.elf=.map)" VIGIL_MAV_IMAGE="$(MAV_IMAGE)" ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) \
+size: $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(AGENT_PATROL_ONLY) $(SIZEOF_PO) $(FLIGHT_EXAMPLE) $(PLAN_IMAGES) $(MAV_IMAGE) $(AP_IMAGE)
+	@VIGIL_PLAN_IMAGES="$(PLAN_IMAGES:.elf=.map)" VIGIL_MAV_IMAGE="$(MAV_IMAGE)" VIGIL_AP_IMAGE="$(AP_IMAGE)" ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) \
 	  tools/scripts/size-report.sh $(ARM_LIB) $(BUILD)/arm/core \
 	  $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(BUILD)/arm/patrol-only $(FLIGHT_EXAMPLE)
 

@@ -101,6 +101,14 @@ $(MAV_IMAGE): firmware/target/examples/mav_example.c $(ARM_LIB) | deps-target
 	$(ARM_CC) $(ARM_IMAGE) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
 	  -T$(ARM_LD_MPS2) -Wl,--entry=mav_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
 
+# firmware/target/examples/ap_example.c: the autopilot module over MAVLink
+# as a companion runs it, in a linked image (link map kept) for make size.
+AP_IMAGE := $(BUILD)/arm/ap-image/ap.elf
+$(AP_IMAGE): firmware/target/examples/ap_example.c $(ARM_LIB) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_IMAGE) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
+	  -T$(ARM_LD_MPS2) -Wl,--entry=ap_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
+
 # ---- the suites on the target (tests.mk declares them) -----------------------
 $(foreach s,$(TARGET_SUITES),$(eval $(call arm_runner_elf,$(BUILD)/arm/test_$(s).elf,\
   $(patsubst %.c,$(BUILD)/arm/obj/%.o,$(call suite_src,$(s)) $(test_$(s)_EXTRA)) $(ARM_CMOCKA))))
