@@ -12,6 +12,9 @@
 #                                             bytes and scripted frame streams,
 #                                             keyed and not, fed whole and in
 #                                             chunks (tests/fuzz/fuzz_mavlink.c)
+#                                   autopilot the autopilot module fed MAVLink
+#                                             frames, bytes, ticks, setpoints
+#                                             and texts (tests/fuzz/fuzz_autopilot.c)
 #                                   scenario  the scenario parser, planner and
 #                                             world start
 #   make fuzz-<name>              one of them
@@ -23,12 +26,13 @@ FUZZ_SECONDS ?= 60
 FUZZ_DIR     := $(BUILD)/fuzz
 FUZZ_FLAGS   := -g -O1 -fno-omit-frame-pointer $(INCLUDES) -ffp-contract=off
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all
-FUZZERS      := wire agent mavlink
+FUZZERS      := wire agent mavlink autopilot
 FUZZ_HDRS    := $(wildcard include/vigil/*.h)
 
 fuzz_wire_SRC   := tests/fuzz/fuzz_wire.c $(patsubst %,firmware/%.c,wire info err)
 fuzz_agent_SRC  := tests/fuzz/fuzz_agent.c $(patsubst %,firmware/%.c,agent patrol info wire grid path rng err)
 fuzz_mavlink_SRC := tests/fuzz/fuzz_mavlink.c $(sort $(wildcard firmware/mavlink*.c)) firmware/sha256.c firmware/err.c
+fuzz_autopilot_SRC := tests/fuzz/fuzz_autopilot.c firmware/autopilot.c firmware/geo.c $(sort $(wildcard firmware/mavlink*.c)) firmware/sha256.c firmware/err.c
 # Longest input worth trying: a full frame plus slack; an agent script of
 # a few dozen operations.
 VIGIL_FUZZ_MAXLEN ?= 300
@@ -36,6 +40,7 @@ fuzz_wire_MAXLEN  ?= $(VIGIL_FUZZ_MAXLEN)
 fuzz_agent_MAXLEN ?= 256
 # a stream of a few frames (a script step is 3 bytes and a payload)
 fuzz_mavlink_MAXLEN ?= 1200
+fuzz_autopilot_MAXLEN ?= 4096
 # The agent fuzzer's time goes to frames' CRC and MAC loops; keeping them
 # out of the comparison tracing triples its speed (coverage elsewhere is
 # unchanged, and fuzz_wire covers them).
