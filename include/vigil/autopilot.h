@@ -154,7 +154,9 @@ VIGIL_CHECK int vigil_ap_init(struct vigil_ap *ap, const struct vigil_ap_cfg *cf
                               struct vigil_ap_fence *fence, struct vigil_ap_fence *stage);
 
 /* Bytes from the autopilot's serial port. Returns the number of frames
- * taken (frames of other systems are skipped), or VIGIL_ERR_INVAL. */
+ * the parser accepted (those of other systems or components than the
+ * autopilot's are then ignored; refusals are counted in count.rx_refused),
+ * or VIGIL_ERR_INVAL. */
 VIGIL_CHECK int vigil_ap_rx(struct vigil_ap *ap, const uint8_t *in, size_t n, uint32_t now_ms);
 
 /* Timeouts, heartbeat loss, control changes. Returns the VIGIL_AP_EV_*
@@ -185,8 +187,8 @@ VIGIL_CHECK int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *c
  * (the last one shorter or followed by a NUL). severity is MAV_SEVERITY
  * (0 emergency .. 7 debug). Returns the bytes written, VIGIL_ERR_INVAL,
  * VIGIL_ERR_RANGE (severity > 7, or over 255 chunks) or VIGIL_ERR_NOSPC
- * (nothing counted as sent then; 63 B per chunk, plus 13 when signed, and
- * VIGIL_MAV_FRAME_MAX of room for the last one). */
+ * (nothing written: cap must be at least (chunks - 1) x 79 +
+ * VIGIL_MAV_FRAME_MAX, 79 B being a signed chunk's frame). */
 VIGIL_CHECK int vigil_ap_text(struct vigil_ap *ap, uint8_t severity, const char *text,
                               uint8_t *buf, size_t cap);
 
