@@ -261,7 +261,10 @@ static void on_heartbeat(struct vigil_ap *ap, const struct vigil_mav_frame *f, u
         return;
     }
     if (ap->kind == VIGIL_AP_NONE) {
-        if (hb.autopilot != VIGIL_AP_PX4 && hb.autopilot != VIGIL_AP_ARDUPILOT) {
+        /* an autopilot, not a ground station (6) or another companion
+         * (18) that names the autopilot it serves */
+        if ((hb.autopilot != VIGIL_AP_PX4 && hb.autopilot != VIGIL_AP_ARDUPILOT) ||
+            hb.type == 6u || hb.type == 18u) {
             return;
         }
         ap->kind = hb.autopilot;

@@ -275,6 +275,9 @@ static void discovery_px4(void **state)
     /* a ground station's heartbeat first: not an autopilot */
     struct vigil_mav_heartbeat gcs = {6, 8, 0, 0, 4, 3};
     FEED(s, HEARTBEAT, &gcs);
+    /* nor another companion naming PX4 */
+    struct vigil_mav_heartbeat cc = {18, 12, 0, 0, 4, 3};
+    FEED(s, HEARTBEAT, &cc);
     run(s, 500, NULL);
     assert_int_equal(s->ap.kind, VIGIL_AP_NONE);
     assert_int_equal(s->n_cmd, 0);
