@@ -17,6 +17,28 @@
 #include "control_lcm.h"
 #include "vigil_event_t.h"
 
+/* Frame k of what UAV slot sent this tick, staged for the radio (step 5);
+ * the store grows as needed. */
+void world_stage_tx(struct world *w, int slot, int k, const uint8_t *data, int len)
+{
+    struct wuav *u = &w->u[slot];
+    if (k >= u->capstx) {
+        int cap = u->capstx ? 2 * u->capstx : 8;
+        while (cap <= k)
+            cap *= 2;
+        u->stx = realloc(u->stx, (size_t)cap * sizeof *u->stx);
+        if (!u->stx)
+            abort();
+        memset(u->stx + u->capstx, 0, (size_t)(cap - u->capstx) * sizeof *u->stx);
+        u->capstx = cap;
+    }
+    u->stx[k][0] = (uint8_t)len;
+    memcpy(&u->stx[k][1], data, (size_t)len);
+    if (k >= u->nstx)
+        u->nstx = k + 1;
+    u->gotstx++;
+}
+
 /* A refused message: counted against the UAV it names, or the run's. */
 static void refuse(struct world *w, int slot, int kind)
 {

@@ -279,7 +279,8 @@ struct world_emit { struct world *w; int slot; };
 int world_emit_local(void *user, const uint8_t *frame, int len);
 /* In-process: publish the batch, then handle our own messages. 0 or -1. */
 int world_lcm_flush(struct world *w);
-/* Frame k of what UAV slot sent this tick, staged for the radio (step 5). */
+/* Frame k of what UAV slot sent this tick, staged for the radio (step 5;
+ * world_dist.c, shared with the in-process transport). */
 void world_stage_tx(struct world *w, int slot, int k, const uint8_t *data, int len);
 
 /* world_dist.c: the distributed mode's side of the world */

@@ -13,28 +13,6 @@
 
 #define REMOTE_TIMEOUT_MS 10000 /* --lcm in-process: own messages must come back */
 
-/* Frame k of what UAV slot sent this tick, staged for the radio (step 5);
- * the store grows as needed. */
-void world_stage_tx(struct world *w, int slot, int k, const uint8_t *data, int len)
-{
-    struct wuav *u = &w->u[slot];
-    if (k >= u->capstx) {
-        int cap = u->capstx ? 2 * u->capstx : 8;
-        while (cap <= k)
-            cap *= 2;
-        u->stx = realloc(u->stx, (size_t)cap * sizeof *u->stx);
-        if (!u->stx)
-            abort();
-        memset(u->stx + u->capstx, 0, (size_t)(cap - u->capstx) * sizeof *u->stx);
-        u->capstx = cap;
-    }
-    u->stx[k][0] = (uint8_t)len;
-    memcpy(&u->stx[k][1], data, (size_t)len);
-    if (k >= u->nstx)
-        u->nstx = k + 1;
-    u->gotstx++;
-}
-
 static void stage_tx(struct world *w, int slot, const uint8_t *data, int len)
 {
     world_stage_tx(w, slot, w->u[slot].nstx, data, len);
