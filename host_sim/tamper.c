@@ -136,7 +136,7 @@ static int forge_beacon(struct tamper *t, uint8_t *p)
  * sighting copied from the air (its real place) and a forged life cycle:
  * a claim or a resolution in any generation (0 .. 63), naming a teammate,
  * the last id (65534) or any id. Built by the core's encoder (info.h). */
-static int forge_info(struct tamper *t, uint32_t now_ms, uint8_t *p, size_t cap)
+static int forge_info(struct tamper *t, uint64_t now_ms, uint8_t *p, size_t cap)
 {
     const struct tamper_cfg *c = &t->cfg;
     uint32_t seen = 0;
@@ -159,7 +159,8 @@ static int forge_info(struct tamper *t, uint32_t now_ms, uint8_t *p, size_t cap)
     uint32_t gen = vigil_rng_below(&t->rng, VIGIL_EV_GEN_MAX + 1u);
     struct vigil_info f;
     vigil_info_init(&f);
-    const struct vigil_event e = {te->id, team_id(t), te->t_ms, te->x, te->y, 0u};
+    /* the sighting's time on a flight clock: ms, wrapping at 2^32 */
+    const struct vigil_event e = {te->id, team_id(t), (uint32_t)te->t_ms, te->x, te->y, 0u};
     uint16_t cur = 0;
     if (vigil_info_note(&f, &e) != 1 ||
         vigil_info_life(&f, te->id, VIGIL_EV_LIFE(phase, gen, holder)) != 1)
@@ -167,7 +168,7 @@ static int forge_info(struct tamper *t, uint32_t now_ms, uint8_t *p, size_t cap)
     return vigil_info_chunk_encode(&f, &cur, p, cap);
 }
 
-static size_t forge(struct tamper *t, uint32_t now_ms, int *info)
+static size_t forge(struct tamper *t, uint64_t now_ms, int *info)
 {
     uint8_t p[VIGIL_WIRE_PAYLOAD_MAX];
     int n = 0;
@@ -185,7 +186,7 @@ static size_t forge(struct tamper *t, uint32_t now_ms, int *info)
     return len > 0 ? (size_t)len : 0;
 }
 
-size_t tamper_inject(struct tamper *t, int dst, uint32_t now_ms, const uint8_t **out,
+size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
                      int *kind)
 {
     *out = t->buf;

@@ -39,14 +39,14 @@ enum { TAMPER_NONE = 0, TAMPER_REWRITE = 1, TAMPER_FORGE = 2, TAMPER_REPLAY = 3,
  * where (what a forger hears on the air once it is seen). */
 struct tamper_event {
     uint16_t id;
-    uint32_t t_ms;
+    uint64_t t_ms; /* ms of the run */
     float x, y;
 };
 
 struct tamper_cfg {
     float tamper, forge, replay; /* probabilities per delivery */
     uint64_t forge_max;          /* forged frames in all; 0: no limit */
-    uint32_t forge_from_ms;      /* no forged frame before this time */
+    uint64_t forge_from_ms;      /* no forged frame before this time, ms of the run */
     float L;                     /* path length, m (forged beacons) */
     float x0, y0, x1, y1;        /* area, m (forged poses) */
     const int *ids;              /* team ids, n of them (forged senders) */
@@ -87,8 +87,9 @@ const uint8_t *tamper_rewrite(struct tamper *t, const uint8_t *frame, size_t len
                               size_t *olen, int *kind);
 /* An extra frame for receiver dst, after its delivery: returns its length
  * (0: none) and *kind TAMPER_FORGE or TAMPER_REPLAY; now_ms is the run's
- * clock (which events have appeared). Valid until the next call. */
-size_t tamper_inject(struct tamper *t, int dst, uint32_t now_ms, const uint8_t **out,
+ * time in ms, which does not wrap (which events have appeared). Valid
+ * until the next call. */
+size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
                      int *kind);
 /* 1 if an agent's rc refuses a frame for its layout (length, kind,
  * version, build id), not for its values, tag or freshness. */

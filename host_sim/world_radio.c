@@ -69,7 +69,7 @@ int world_radio_open(struct world *w)
         if (e->kind != SIM_EV_INTRUDER)
             continue;
         w->tev[n_tev].id = (uint16_t)e->intruder;
-        w->tev[n_tev].t_ms = (uint32_t)(e->at * 1000.0 + 0.5);
+        w->tev[n_tev].t_ms = (uint64_t)(e->at * 1000.0 + 0.5);
         w->tev[n_tev].x = e->x;
         w->tev[n_tev].y = e->y;
         n_tev++;
@@ -79,7 +79,7 @@ int world_radio_open(struct world *w)
         .replay = o->coop ? sc->radio.replay : 0.0f, .L = w->L,
         .x0 = sc->area.x0, .y0 = sc->area.y0, .x1 = sc->area.x1, .y1 = sc->area.y1,
         .forge_max = (uint64_t)sc->radio.forge_max,
-        .forge_from_ms = (uint32_t)(sc->radio.forge_from * 1000.0f + 0.5f),
+        .forge_from_ms = (uint64_t)((double)sc->radio.forge_from * 1000.0 + 0.5),
         .ids = w->ids, .n = w->n, .ev = w->tev, .n_ev = n_tev,
     };
     if (tamper_init(&w->tamper, &tc, sc->seed ^ 0x5441u) != 0)
@@ -99,7 +99,7 @@ static void inject(struct world *w, int dst, const uint8_t *p, size_t len, int k
 {
     tamper_result(&w->tamper, dst, kind, p, len, rc);
     const uint8_t *x;
-    size_t n = tamper_inject(&w->tamper, dst, now, &x, &kind);
+    size_t n = tamper_inject(&w->tamper, dst, world_tick_us(w, w->tick) / 1000u, &x, &kind);
     if (!n)
         return;
     rc = vigil_agent_rx(w->u[dst].ag, x, n, now);
