@@ -62,28 +62,58 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
     if (cfg->blocked != NULL && cfg->blocked[cfg->start] != 0u) {
         return VIGIL_ERR_RANGE;
     }
+#if VIGIL_GRID_COMPACT
+    /* EC's switch and PG*'s four edge counters, the frontier chooser's
+     * absolute BFS distances, and D beyond the saturation of u need the
+     * full layout */
+    if (cfg->alg == VIGIL_GRID_EC || cfg->alg == VIGIL_GRID_PG ||
+        cfg->alg == VIGIL_GRID_FRONTIER || cfg->d > VIGIL_GRID_U_MAX) {
+        return VIGIL_ERR_LIMIT;
+    }
+#endif
     if (cfg->p != NULL) {
         int rc = check_p(cfg, ncells);
         if (rc != VIGIL_OK) {
             return rc;
         }
     }
-    uint16_t nfree = 0u;
+    uint16_t nfree = 0u, lev;
+#if VIGIL_GRID_COMPACT
+    memset(ws->lay, 0xFF, (ncells + 3u) / 4u);
+#else
+    memset(ws->dist, 0xFF, sizeof(ws->dist[0]) * ncells);
+#endif
     for (uint16_t c = 0u; c < ncells; c++) {
         bool b = cfg->blocked != NULL && cfg->blocked[c] != 0u;
-        ws->dist[c] = b ? DIST_BLOCKED : DIST_UNSEEN;
+        if (b) {
+            ws_block(ws, c);
+        }
         nfree = (uint16_t)(nfree + (b ? 0u : 1u));
     }
-    if (vigil_gi_bfs(cfg->w, cfg->h, ncells, ws, cfg->start, VIGIL_GRID_NONE) != nfree) {
+    if (vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, NULL) != nfree) {
         return VIGIL_ERR_INFEASIBLE;
     }
     memset(g, 0, sizeof(*g));
-    memcpy(g->hd, ws->dist, sizeof(g->hd[0]) * ncells);
     for (uint16_t c = 0u; c < ncells; c++) {
-        if (g->hd[c] < DIST_BLOCKED && g->hd[c] > g->hd_max) {
-            g->hd_max = g->hd[c];
+        if (cfg->blocked != NULL && cfg->blocked[c] != 0u) {
+            g->blocked[c >> 3] = (uint8_t)(g->blocked[c >> 3] | (1u << (c & 7u)));
         }
     }
+    g->ncells = ncells;
+    g->hd_max = lev;
+#if VIGIL_GRID_COMPACT
+    if (cfg->alg != VIGIL_GRID_LRTA) {
+        /* the distance from the start, in the word LRTA* keeps u* in */
+        vigil_gi_mark(g, ws);
+        (void)vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, g->aux);
+    }
+#else
+    for (uint16_t c = 0u; c < ncells; c++) {
+        g->hd[c] = DIST_BLOCKED;
+    }
+    vigil_gi_mark(g, ws);
+    (void)vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, g->hd);
+#endif
     g->w = cfg->w;
     g->h = cfg->h;
     g->ncells = ncells;
@@ -100,11 +130,6 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
     g->p = cfg->p;
     vigil_rng_seed(&g->rng, cfg->seed, cfg->id);
     g->team_key = (uint32_t)(cfg->seed ^ (cfg->seed >> 32));
-    for (uint16_t c = 0u; c < ncells; c++) {
-        if (cfg->blocked != NULL && cfg->blocked[c] != 0u) {
-            g->blocked[c >> 3] = (uint8_t)(g->blocked[c >> 3] | (1u << (c & 7u)));
-        }
-    }
     for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
         g->peer_cell[j] = VIGIL_GRID_NONE;
         g->peer_target[j] = VIGIL_GRID_NONE;
@@ -120,17 +145,18 @@ static int choose_nc(struct vigil_grid *g, unsigned open, int lrta)
     for (int k = 0; k < 4; k++) {
         uint16_t n = vigil_grid_neighbor(g, g->cur, k);
         if (n != VIGIL_GRID_NONE) {
-            key[k] = lrta ? g->x[n][0] : g->u[n];
+            key[k] = lrta ? gi_x(g, n, 0) : g->u[n];
         }
     }
     int a = vigil_gi_oneof(g, vigil_gi_argmin(open, key));
     if (lrta && a >= 0) {
         uint16_t n = vigil_grid_neighbor(g, g->cur, a);
-        (void)raise_x(g, g->cur, 0, sat_inc(g->x[n][0]));
+        (void)raise_x(g, g->cur, 0, sat_inc(gi_x(g, n, 0)));
     }
     return a;
 }
 
+#if !VIGIL_GRID_COMPACT
 /* Edge Counting's first edge at cell c: a hash of the team seed and c, the
  * same in every copy, so the per-vertex edge order is a seeded choice. */
 static uint32_t edge_offset(const struct vigil_grid *g, uint16_t c)
@@ -286,7 +312,7 @@ static int choose_frontier(struct vigil_grid *g, struct vigil_grid_ws *ws,
             unsigned under = vigil_gi_under(g, n);
             cand |= 1u << k;
             key[k] = ((uint64_t)g->u[n] << 24) | ((uint64_t)(under != 0u) << 22) |
-                     ((uint64_t)(0xFFFFu - g->hd[n]) << 5) | ((uint64_t)under << 1) |
+                     ((uint64_t)(0xFFFFu - gi_hd(g, n)) << 5) | ((uint64_t)under << 1) |
                      ((unsigned)k == g->last_dir ? 0u : 1u);
         }
     }
@@ -309,10 +335,11 @@ static int choose_frontier(struct vigil_grid *g, struct vigil_grid_ws *ws,
     g->target = t;
     return vigil_gi_first_step(g, ws, t);
 }
+#endif
 
 /* ---- Algorithm 1 ---------------------------------------------------------- */
 
-static int home_step(struct vigil_grid *g, uint16_t *next)
+static int home_step(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *next)
 {
     g->last_from = g->cur;
     if (g->cur == g->start) {
@@ -323,9 +350,20 @@ static int home_step(struct vigil_grid *g, uint16_t *next)
     }
     g->phase = VIGIL_GRID_HOME;
     int k = -1;
+#if VIGIL_GRID_COMPACT
+    if (g->alg == VIGIL_GRID_LRTA) {
+        /* no distance from the start kept: one BFS from it, stopped here */
+        uint16_t lev;
+        vigil_gi_mark(g, ws);
+        (void)vigil_gi_bfs(g->w, g->ncells, ws, g->start, g->cur, &lev, NULL);
+        k = vigil_gi_downhill(g, ws, g->cur, lev);
+    }
+#else
+    (void)ws;
+#endif
     for (int j = 0; j < 4 && k < 0; j++) {
         uint16_t n = vigil_grid_neighbor(g, g->cur, j);
-        if (n != VIGIL_GRID_NONE && g->hd[n] + 1u == g->hd[g->cur]) {
+        if (n != VIGIL_GRID_NONE && gi_hd(g, n) + 1u == gi_hd(g, g->cur)) {
             k = j;
         }
     }
@@ -349,7 +387,7 @@ int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *ne
         g->target = VIGIL_GRID_NONE;
     }
     if (g->phase != VIGIL_GRID_SEARCH) {
-        return home_step(g, next);
+        return home_step(g, ws, next);
     }
     unsigned open = vigil_gi_open_mask(g, g->cur);
     if (open == 0u) {
@@ -359,9 +397,11 @@ int vigil_grid_next(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *ne
     switch (g->alg) {
     case VIGIL_GRID_NC: a = choose_nc(g, open, 0); break;
     case VIGIL_GRID_LRTA: a = choose_nc(g, open, 1); break;
+#if !VIGIL_GRID_COMPACT
     case VIGIL_GRID_EC: a = choose_ec(g, open); break;
     case VIGIL_GRID_PG: a = choose_pg(g, open); break;
     case VIGIL_GRID_FRONTIER: a = choose_frontier(g, ws, open); break;
+#endif
     case VIGIL_GRID_PART: a = vigil_gi_choose_part(g, ws, open); break;
     default: a = vigil_gi_oneof(g, open); break;
     }
@@ -428,7 +468,7 @@ uint16_t vigil_grid_visits(const struct vigil_grid *g, uint16_t cell)
 uint16_t vigil_grid_counter(const struct vigil_grid *g, uint16_t cell, int k)
 {
     VIGIL_ASSERT(g != NULL);
-    return (cell < g->ncells && k >= 0 && k < 4) ? g->x[cell][k] : 0u;
+    return (cell < g->ncells && k >= 0 && k < 4) ? gi_x(g, cell, k) : 0u;
 }
 
 int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
@@ -440,7 +480,8 @@ int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
     if (!vigil_grid_is_free(g, from) || !vigil_grid_is_free(g, to)) {
         return VIGIL_ERR_RANGE;
     }
+    uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->h, g->ncells, ws, from, to);
-    return ws->dist[to] == DIST_UNSEEN ? VIGIL_ERR_INFEASIBLE : (int)ws->dist[to];
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, from, to, &lev, NULL);
+    return lev == DIST_UNSEEN ? VIGIL_ERR_INFEASIBLE : (int)lev;
 }

@@ -91,25 +91,86 @@ static inline int naux(uint8_t alg)
     return (alg == VIGIL_GRID_LRTA || alg == VIGIL_GRID_EC) ? 1 : 0;
 }
 
-/* Raise u(c) to at least v, keeping nunder right. Returns 1 if raised. */
+/* The per-cell words of the two layouts (grid.h): the distance from the
+ * start, and extra counter k. The compact layout holds LRTA*'s u* only
+ * (in the word the other choosers use for the distance). */
+#if VIGIL_GRID_COMPACT
+static inline uint16_t gi_hd(const struct vigil_grid *g, uint16_t c) { return g->aux[c]; }
+static inline uint16_t gi_x(const struct vigil_grid *g, uint16_t c, int k)
+{
+    return k == 0 ? g->aux[c] : 0u;
+}
+static inline void gi_setx(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
+{
+    (void)k;
+    g->aux[c] = v;
+}
+#else
+static inline uint16_t gi_hd(const struct vigil_grid *g, uint16_t c) { return g->hd[c]; }
+static inline uint16_t gi_x(const struct vigil_grid *g, uint16_t c, int k) { return g->x[c][k]; }
+static inline void gi_setx(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
+{
+    g->x[c][k] = v;
+}
+#endif
+
+/* BFS layers in the workspace: ws_unseen (not reached, not blocked),
+ * ws_set (reached at layer d), ws_block (blocked: never entered), ws_at (n, a neighbour of a cell of layer
+ * d + 1, lies at layer d). Compact: the layer modulo 3, which tells a
+ * neighbour's three possible layers apart; blocked cells read as layer 0
+ * and are never asked about (callers test neighbours with gi_nb). */
+#if VIGIL_GRID_COMPACT
+static inline unsigned ws_lay(const struct vigil_grid_ws *ws, uint16_t c)
+{
+    return ((unsigned)ws->lay[c >> 2] >> (2u * (c & 3u))) & 3u;
+}
+static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c) { return ws_lay(ws, c) == 3u; }
+static inline void ws_set(struct vigil_grid_ws *ws, uint16_t c, uint16_t d)
+{
+    unsigned s = 2u * (c & 3u);
+    ws->lay[c >> 2] = (uint8_t)((ws->lay[c >> 2] & ~(3u << s)) | ((d % 3u) << s));
+}
+static inline bool ws_at(const struct vigil_grid_ws *ws, uint16_t c, uint16_t d)
+{
+    return ws_lay(ws, c) == d % 3u;
+}
+static inline void ws_block(struct vigil_grid_ws *ws, uint16_t c) { ws_set(ws, c, 0u); }
+#else
+static inline void ws_block(struct vigil_grid_ws *ws, uint16_t c) { ws->dist[c] = DIST_BLOCKED; }
+static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c) { return ws->dist[c] == DIST_UNSEEN; }
+static inline void ws_set(struct vigil_grid_ws *ws, uint16_t c, uint16_t d) { ws->dist[c] = d; }
+static inline bool ws_at(const struct vigil_grid_ws *ws, uint16_t c, uint16_t d) { return ws->dist[c] == d; }
+#endif
+
+/* Raise u(c) to at least v (saturating at VIGIL_GRID_U_MAX), keeping
+ * nunder right. Returns 1 if raised. */
 static inline int raise_u(struct vigil_grid *g, uint16_t c, uint16_t v)
 {
+#if VIGIL_GRID_COMPACT
+    if (v > VIGIL_GRID_U_MAX) {
+        v = VIGIL_GRID_U_MAX;
+    }
+#endif
     if (v <= g->u[c]) {
         return 0;
     }
     if (g->u[c] < g->d && v >= g->d) {
         g->nunder--;
     }
+#if VIGIL_GRID_COMPACT
+    g->u[c] = (uint8_t)v;
+#else
     g->u[c] = v;
+#endif
     return 1;
 }
 
 static inline int raise_x(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
 {
-    if (v <= g->x[c][k]) {
+    if (v <= gi_x(g, c, k)) {
         return 0;
     }
-    g->x[c][k] = v;
+    gi_setx(g, c, k, v);
     return 1;
 }
 
@@ -117,11 +178,13 @@ static inline uint16_t sat_inc(uint16_t v) { return v == 0xFFFFu ? v : (uint16_t
 
 /* ---- grid_search.c ---- */
 
-/* Breadth-first search over ws->dist, which the caller pre-marks
- * (DIST_BLOCKED / DIST_UNSEEN, vigil_gi_mark). Stops when `stop` is popped;
- * returns the number of cells reached. */
-uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells, struct vigil_grid_ws *ws,
-                      uint16_t src, uint16_t stop);
+/* Breadth-first search over the workspace layers, which the caller
+ * pre-marks (vigil_gi_mark). Stops when `stop` is popped; returns the
+ * number of cells reached. *lev: the layer of `stop` (DIST_UNSEEN if not
+ * reached); with stop = VIGIL_GRID_NONE, the last layer; out (NULL or one word a cell): the layer of each
+ * popped cell. */
+uint16_t vigil_gi_bfs(uint16_t w, uint16_t ncells, struct vigil_grid_ws *ws,
+                      uint16_t src, uint16_t stop, uint16_t *lev, uint16_t *out);
 void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws);
 int vigil_gi_oneof(struct vigil_grid *g, unsigned mask);
 unsigned vigil_gi_open_mask(const struct vigil_grid *g, uint16_t c);
@@ -130,7 +193,8 @@ bool vigil_gi_peer_active(const struct vigil_grid *g, int j);
 bool vigil_gi_claimed(const struct vigil_grid *g, uint16_t c, bool below_id);
 uint16_t vigil_gi_manhattan(const struct vigil_grid *g, uint16_t a, uint16_t b);
 unsigned vigil_gi_under(const struct vigil_grid *g, uint16_t c);
-int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t from);
+int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t from,
+                      uint16_t dfrom);
 int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t);
 int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t);
 

@@ -36,14 +36,15 @@ static bool neighbour_is_ours(const struct vigil_grid *g, uint16_t n)
 
 /* One candidate of the partition: keep c if its score s is lower. */
 struct best {
-    uint16_t c;
+    uint16_t c, d; /* the cell and its BFS layer */
     int32_t s;
 };
 
-static void consider(struct best *b, uint16_t c, int32_t s)
+static void consider(struct best *b, uint16_t c, uint16_t d, int32_t s)
 {
     if (b->c == VIGIL_GRID_NONE || s < b->s) {
         b->c = c;
+        b->d = d;
         b->s = s;
     }
 }
@@ -51,7 +52,7 @@ static void consider(struct best *b, uint16_t c, int32_t s)
 /* Multi-source BFS from every known searching position, seeded in id
  * order (ours included), so a cell goes to the nearest UAV and, among
  * equally near ones, to the lowest id (a FIFO keeps each layer sorted by
- * owner). ws->dist: distance to the owner; ws->mine: owned by us. Each
+ * owner). The layers: distance to the owner; ws->mine: owned by us. Each
  * cell is scored as it is reached; the target is our nearest
  * under-visited unclaimed cell, outward first (minimise 10 d - h, h the
  * distance from the start); if we own none, the unclaimed under-visited
@@ -59,8 +60,9 @@ static void consider(struct best *b, uint16_t c, int32_t s)
  * 10 m - 5 e - h, m our Manhattan distance, e the owner's distance); if
  * every under-visited cell is claimed, the first one reached. The search
  * stops once no later layer can beat our best own cell (10 d - max h
- * above its score), which changes no choice. */
-static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
+ * above its score), which changes no choice. *dt: the target's layer when
+ * it is ours. */
+static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *dt)
 {
     vigil_gi_mark(g, ws);
     memset(ws->mine, 0, (g->ncells + 7u) / 8u);
@@ -72,48 +74,73 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
         if (!me && vigil_gi_peer_active(g, j) && gi_free(g, g->peer_target[j])) {
             set_bit(ws->claim, g->peer_target[j]);
         }
-        if ((!me && !vigil_gi_peer_active(g, j)) || !gi_free(g, p) ||
-            ws->dist[p] != DIST_UNSEEN) {
+        if ((!me && !vigil_gi_peer_active(g, j)) || !gi_free(g, p) || !ws_unseen(ws, p)) {
             continue;
         }
-        ws->dist[p] = 0u;
+        ws_set(ws, p, 0u);
         ws->queue[tail++] = p;
         if (me) {
             set_bit(ws->mine, p);
         }
     }
-    struct best own = {VIGIL_GRID_NONE, 0}, other = {VIGIL_GRID_NONE, 0};
-    uint16_t any = VIGIL_GRID_NONE, nc = g->ncells;
-    uint16_t *dist = ws->dist, *queue = ws->queue;
+    struct best own = {VIGIL_GRID_NONE, 0, 0}, other = {VIGIL_GRID_NONE, 0, 0};
+    uint16_t any = VIGIL_GRID_NONE, any_d = 0u, nc = g->ncells;
+    uint16_t *queue = ws->queue;
     uint8_t *mine = ws->mine;
     int32_t cy = g->cur / w, cx = g->cur - cy * w;
-    /* each cell is queued once (its distance is set when it is), so
-     * head < tail <= ncells bounds the loop */
+    /* layer d is queue[.. end) (FIFO order keeps layers contiguous); each
+     * cell is queued once (marked when it is), so head < tail <= ncells
+     * bounds the loop */
+    uint16_t end = tail;
+    int32_t d = 0;
+#if VIGIL_GRID_COMPACT
+    uint8_t *lay = ws->lay;
+    unsigned d1m = 1u; /* (d + 1) mod 3 */
+#else
+    uint16_t *dist = ws->dist;
+#endif
     while (head < tail) {
+        if (head == end) {
+            d++;
+            end = tail;
+#if VIGIL_GRID_COMPACT
+            d1m = d1m == 2u ? 0u : d1m + 1u;
+#endif
+        }
         uint16_t c = queue[head++];
-        int32_t d = (int32_t)dist[c];
         if (own.c != VIGIL_GRID_NONE && 10 * d - (int32_t)g->hd_max > own.s) {
             break;
         }
         bool m = (mine[c >> 3] & (1u << (c & 7u))) != 0u;
         uint16_t y = (uint16_t)(c / w), x = (uint16_t)(c - y * w);
         if (g->u[c] < g->d && c != g->cur) {
-            any = any == VIGIL_GRID_NONE ? c : any;
+            if (any == VIGIL_GRID_NONE) {
+                any = c;
+                any_d = (uint16_t)d;
+            }
             if (!bit(ws->claim, c)) {
                 if (m) {
-                    consider(&own, c, 10 * d - (int32_t)g->hd[c]);
+                    consider(&own, c, (uint16_t)d, 10 * d - (int32_t)gi_hd(g, c));
                 } else if (own.c == VIGIL_GRID_NONE) {
                     int32_t mh = (x > cx ? x - cx : cx - x) + (y > cy ? y - cy : cy - y);
-                    consider(&other, c, 10 * mh - 5 * (d > 1000 ? 1000 : d) - (int32_t)g->hd[c]);
+                    consider(&other, c, (uint16_t)d,
+                             10 * mh - 5 * (d > 1000 ? 1000 : d) - (int32_t)gi_hd(g, c));
                 }
             }
         }
+#if VIGIL_GRID_COMPACT
+#define PART_SEEN(n_) ((((unsigned)lay[(n_) >> 2] >> (2u * ((n_) & 3u))) & 3u) != 3u)
+#define PART_MARK(n_) (lay[(n_) >> 2] = (uint8_t)(lay[(n_) >> 2] ^ ((3u ^ d1m) << (2u * ((n_) & 3u)))))
+#else
         uint16_t d1 = (uint16_t)(d + 1);
+#define PART_SEEN(n_) (dist[n_] != DIST_UNSEEN)
+#define PART_MARK(n_) (dist[n_] = d1)
+#endif
 #define PART_VISIT(n)                                                   \
     do {                                                                \
         uint16_t n_ = (n);                                              \
-        if (dist[n_] == DIST_UNSEEN) {                                  \
-            dist[n_] = d1;                                              \
+        if (!PART_SEEN(n_)) {                                           \
+            PART_MARK(n_);                                              \
             queue[tail++] = n_;                                         \
             if (m) {                                                    \
                 mine[n_ >> 3] = (uint8_t)(mine[n_ >> 3] | (1u << (n_ & 7u))); \
@@ -133,7 +160,10 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
             PART_VISIT((uint16_t)(c - 1u));
         }
 #undef PART_VISIT
+#undef PART_SEEN
+#undef PART_MARK
     }
+    *dt = own.c != VIGIL_GRID_NONE ? own.d : any_d; /* `other` is never ours */
     return own.c != VIGIL_GRID_NONE ? own.c : (other.c != VIGIL_GRID_NONE ? other.c : any);
 }
 
@@ -142,14 +172,17 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws)
  * on: one BFS from t, stopped when the current cell is reached. */
 static int travel(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t)
 {
+    uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->h, g->ncells, ws, t, g->cur);
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev, NULL);
+    if (lev == 0u || lev >= DIST_BLOCKED) {
+        return -1;
+    }
     int best = -1;
     unsigned best_key = 0u;
     for (int k = 0; k < 4; k++) {
         uint16_t n = gi_nb(g, g->cur, k);
-        if (n == VIGIL_GRID_NONE || ws->dist[n] >= DIST_BLOCKED ||
-            ws->dist[n] + 1u != ws->dist[g->cur]) {
+        if (n == VIGIL_GRID_NONE || !ws_at(ws, n, (uint16_t)(lev - 1u))) {
             continue;
         }
         unsigned key = (g->u[n] < g->d ? 0u : 2u) + ((unsigned)k == g->last_dir ? 0u : 1u);
@@ -161,17 +194,18 @@ static int travel(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t)
     return best;
 }
 
-/* The first step towards t, one of our cells, along the partition's BFS
- * tree: every cell we own has a neighbour we own one layer closer to us
- * (its BFS parent), so the walk back from t ends next to us. */
-static int first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t)
+/* The first step towards t (at layer dt), one of our cells, along the
+ * partition's BFS tree: every cell we own has a neighbour we own one layer
+ * closer to us (its BFS parent), so the walk back from t ends next to us. */
+static int first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws, uint16_t t,
+                      uint16_t dt)
 {
     uint16_t c = t;
-    for (uint16_t guard = 0u; guard < g->ncells && ws->dist[c] > 1u; guard++) {
+    for (uint16_t d = dt; d > 1u; d--) {
         uint16_t next = VIGIL_GRID_NONE;
         for (int k = 0; k < 4 && next == VIGIL_GRID_NONE; k++) {
             uint16_t n = gi_nb(g, c, k);
-            if (n != VIGIL_GRID_NONE && bit(ws->mine, n) && ws->dist[n] + 1u == ws->dist[c]) {
+            if (n != VIGIL_GRID_NONE && bit(ws->mine, n) && ws_at(ws, n, (uint16_t)(d - 1u))) {
                 next = n;
             }
         }
@@ -223,7 +257,7 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
             unsigned under = vigil_gi_under(g, n);
             cand |= 1u << k;
             key[k] = ((uint64_t)g->u[n] << 24) | ((uint64_t)(under != 0u) << 22) |
-                     ((uint64_t)(0xFFFFu - g->hd[n]) << 5) | ((uint64_t)under << 1) |
+                     ((uint64_t)(0xFFFFu - gi_hd(g, n)) << 5) | ((uint64_t)under << 1) |
                      ((unsigned)k == g->last_dir ? 0u : 1u);
         }
     }
@@ -242,7 +276,8 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
         t = VIGIL_GRID_NONE;
     }
     if (t == VIGIL_GRID_NONE) {
-        t = partition(g, ws);
+        uint16_t dt;
+        t = partition(g, ws, &dt);
         if (t == VIGIL_GRID_NONE) {
             return vigil_gi_oneof(g, open);
         }
@@ -251,7 +286,7 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
         /* one BFS per decision at most: the first step follows the
          * partition's tree to a cell we own, or heads for a teammate's by
          * Manhattan distance; the BFS from t starts with the next one */
-        return bit(ws->mine, t) ? first_step(g, ws, t) : towards(g, t, open);
+        return bit(ws->mine, t) ? first_step(g, ws, t, dt) : towards(g, t, open);
     }
     return travel(g, ws, t);
 }

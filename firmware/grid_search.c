@@ -5,43 +5,59 @@
 
 #include <string.h>
 
-uint16_t vigil_gi_bfs(uint16_t w, uint16_t h, uint16_t ncells,
-                          struct vigil_grid_ws *ws, uint16_t src, uint16_t stop)
+uint16_t vigil_gi_bfs(uint16_t w, uint16_t ncells, struct vigil_grid_ws *ws,
+                      uint16_t src, uint16_t stop, uint16_t *lev, uint16_t *out)
 {
-    (void)h; /* the rows follow from ncells */
-    uint16_t head = 0u, tail = 0u;
-    ws->dist[src] = 0u;
+    /* FIFO order keeps each layer contiguous in the queue, ending before
+     * queue[end], so the layer of a popped cell is counted, not stored */
+    uint16_t head = 0u, tail = 0u, level = 0u, end = 1u;
+    *lev = DIST_UNSEEN;
+    ws_set(ws, src, 0u);
     ws->queue[tail++] = src;
     while (head < tail && head < ncells) {
+        if (head == end) {
+            level++;
+            end = tail;
+        }
         uint16_t c = ws->queue[head++];
+        if (out != NULL) {
+            out[c] = level;
+        }
         if (c == stop) {
-            break;
+            *lev = level;
+            return tail;
         }
         uint16_t nb[4];
         gi_around(w, ncells, c, nb);
         for (int k = 0; k < 4; k++) {
             uint16_t n = nb[k];
-            if (n != VIGIL_GRID_NONE && ws->dist[n] == DIST_UNSEEN && tail < ncells) {
-                ws->dist[n] = (uint16_t)(ws->dist[c] + 1u);
+            if (n != VIGIL_GRID_NONE && ws_unseen(ws, n) && tail < ncells) {
+                ws_set(ws, n, (uint16_t)(level + 1u));
                 ws->queue[tail++] = n;
             }
         }
     }
+    *lev = stop == VIGIL_GRID_NONE ? level : DIST_UNSEEN;
     return tail;
 }
 
-/* Every cell DIST_UNSEEN (all bytes 0xFF), then the blocked ones, a byte
- * of the bit set at a time: free bytes cost one test. */
+/* Every cell not reached, then the blocked ones marked reached (so no
+ * search enters them), a byte of the bit set at a time: free bytes cost
+ * one test. */
 void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws)
 {
+#if VIGIL_GRID_COMPACT
+    memset(ws->lay, 0xFF, (g->ncells + 3u) / 4u);
+#else
     memset(ws->dist, 0xFF, sizeof(ws->dist[0]) * g->ncells);
+#endif
     uint16_t nbytes = (uint16_t)((g->ncells + 7u) / 8u);
     for (uint16_t i = 0u; i < nbytes; i++) {
         uint8_t b = g->blocked[i];
         for (uint16_t k = 0u; b != 0u && k < 8u; k++, b = (uint8_t)(b >> 1)) {
             uint16_t c = (uint16_t)(8u * i + k);
             if ((b & 1u) != 0u && c < g->ncells) {
-                ws->dist[c] = DIST_BLOCKED;
+                ws_block(ws, c);
             }
         }
     }
@@ -134,21 +150,24 @@ unsigned vigil_gi_under(const struct vigil_grid *g, uint16_t c)
     return n;
 }
 
-/* Direction from `from` to the neighbour one BFS layer closer to the BFS
- * source (first in N, E, S, W order), or -1. */
+/* Direction from `from` (at layer dfrom) to the neighbour one BFS layer
+ * closer to the BFS source (first in N, E, S, W order), or -1. */
 int vigil_gi_downhill(const struct vigil_grid *g, const struct vigil_grid_ws *ws,
-                    uint16_t from)
+                      uint16_t from, uint16_t dfrom)
 {
+    if (dfrom == 0u || dfrom >= DIST_BLOCKED) {
+        return -1;
+    }
     for (int k = 0; k < 4; k++) {
         uint16_t n = gi_nb(g, from, k);
-        if (n != VIGIL_GRID_NONE && ws->dist[n] != DIST_UNSEEN &&
-            ws->dist[n] + 1u == ws->dist[from]) {
+        if (n != VIGIL_GRID_NONE && ws_at(ws, n, (uint16_t)(dfrom - 1u))) {
             return k;
         }
     }
     return -1;
 }
 
+#if !VIGIL_GRID_COMPACT
 /* Direction of the first step from the current cell towards t along the BFS
  * layers in ws (a BFS from the current cell). */
 int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *ws,
@@ -156,7 +175,7 @@ int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *
 {
     uint16_t c = t;
     for (uint16_t guard = 0u; guard < g->ncells && ws->dist[c] > 1u; guard++) {
-        int k = vigil_gi_downhill(g, ws, c);
+        int k = vigil_gi_downhill(g, ws, c, ws->dist[c]);
         if (k < 0) {
             return -1;
         }
@@ -169,12 +188,14 @@ int vigil_gi_first_step(const struct vigil_grid *g, const struct vigil_grid_ws *
     }
     return -1;
 }
+#endif
 
 /* Direction of a shortest-path step from the current cell towards t. */
 int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws,
                         uint16_t t)
 {
+    uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->h, g->ncells, ws, t, g->cur);
-    return vigil_gi_downhill(g, ws, g->cur);
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev, NULL);
+    return vigil_gi_downhill(g, ws, g->cur, lev);
 }

@@ -12,6 +12,11 @@
 static int merge_u(struct vigil_grid *g, uint16_t c, uint16_t v, uint32_t *credit,
                    uint32_t *clipped)
 {
+#if VIGIL_GRID_COMPACT
+    if (v > VIGIL_GRID_U_MAX) {
+        v = VIGIL_GRID_U_MAX; /* a full-layout sender's count, saturated here */
+    }
+#endif
     if (credit != NULL && v > g->u[c] && (uint32_t)(v - g->u[c]) > *credit) {
         v = (uint16_t)(g->u[c] + *credit);
         (*clipped)++;
@@ -54,7 +59,7 @@ int vigil_grid_join(struct vigil_grid *dst, const struct vigil_grid *src)
     for (uint16_t c = 0u; c < dst->ncells; c++) {
         (void)raise_u(dst, c, src->u[c]);
         for (int k = 0; k < nx; k++) {
-            (void)raise_x(dst, c, k, src->x[c][k]);
+            (void)raise_x(dst, c, k, gi_x(src, c, k));
         }
     }
     for (int j = 0; j < VIGIL_GRID_MAX_UAVS; j++) {
@@ -74,8 +79,18 @@ bool vigil_grid_same_counters(const struct vigil_grid *a, const struct vigil_gri
     if (a->ncells != b->ncells || a->alg != b->alg) {
         return false;
     }
-    return memcmp(a->u, b->u, sizeof(a->u[0]) * a->ncells) == 0 &&
-           memcmp(a->x, b->x, sizeof(a->x[0]) * a->ncells) == 0;
+    if (memcmp(a->u, b->u, sizeof(a->u[0]) * a->ncells) != 0) {
+        return false;
+    }
+    int nx = naux(a->alg);
+    for (uint16_t c = 0u; c < a->ncells; c++) {
+        for (int k = 0; k < nx; k++) {
+            if (gi_x(a, c, k) != gi_x(b, c, k)) {
+                return false;
+            }
+        }
+    }
+    return true;
 }
 
 /* ---- payloads -------------------------------------------------------------- */
@@ -153,7 +168,7 @@ int vigil_grid_chunk_encode(const struct vigil_grid *g, uint16_t index,
         wr16(q, g->u[c]);
         q += 2;
         for (int k = 0; k < nx; k++) {
-            wr16(q, g->x[c][k]);
+            wr16(q, gi_x(g, c, k));
             q += 2;
         }
     }
@@ -237,9 +252,9 @@ int vigil_grid_intent_encode(const struct vigil_grid *g, uint8_t *buf, size_t ca
     int nx = naux(g->alg);
     uint16_t aux = 0u;
     if (nx == 1) {
-        aux = g->x[g->last_from][0];
+        aux = gi_x(g, g->last_from, 0);
     } else if (nx == 4 && g->last_dir < 4u) {
-        aux = g->x[g->last_from][g->last_dir];
+        aux = gi_x(g, g->last_from, g->last_dir);
     }
     put_header(g, buf);
     uint8_t *q = buf + VIGIL_GRID_HDR;

@@ -239,6 +239,19 @@ extern "C" {
 #define VIGIL_GRID_MAX_UAVS 16
 #endif
 
+/* Grid state layout. 0: the full layout, every chooser, u and the extra
+ * counters in 16 bits (about 12 bytes a cell plus a 4.25-byte workspace).
+ * 1: the compact layout for Node Count, LRTA*, Random Walk and the
+ * partition chooser: u in 8 bits saturating at 255, one 16-bit word a cell
+ * (LRTA* u*, else the distance from the start), the BFS layers in 2 bits
+ * (3.1 bytes a cell plus a 2.5-byte workspace: 64 x 64 in 24 KiB). Edge
+ * Counting, PatrolGRAPH* and the frontier chooser are refused there
+ * (docs/design/grid.md, "Storage"). Both lay out GRID and INTENT payloads
+ * alike. */
+#ifndef VIGIL_GRID_COMPACT
+#define VIGIL_GRID_COMPACT 0
+#endif
+
 /* Largest D (visits required per cell) a grid config may ask for. */
 #ifndef VIGIL_GRID_MAX_D
 #define VIGIL_GRID_MAX_D 1000
@@ -326,6 +339,9 @@ typedef char VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s
 #endif
 #if VIGIL_GRID_MAX_UAVS < 1 || VIGIL_GRID_MAX_UAVS > 255
 #error "VIGIL_GRID_MAX_UAVS must be in [1, 255]"
+#endif
+#if VIGIL_GRID_COMPACT != 0 && VIGIL_GRID_COMPACT != 1
+#error "VIGIL_GRID_COMPACT must be 0 or 1"
 #endif
 #if VIGIL_GRID_MAX_D < 1 || VIGIL_GRID_MAX_D > 10000
 #error "VIGIL_GRID_MAX_D must be in [1, 10000]"

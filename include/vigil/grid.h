@@ -43,6 +43,13 @@ extern "C" {
 #endif
 
 #define VIGIL_GRID_NONE 0xFFFFu /* "no cell" */
+/* Largest visit count a copy holds: counts saturate there (grid.md,
+ * "Storage"). The compact layout holds D <= VIGIL_GRID_U_MAX only. */
+#if VIGIL_GRID_COMPACT
+#define VIGIL_GRID_U_MAX 255u
+#else
+#define VIGIL_GRID_U_MAX 0xFFFFu
+#endif
 #define VIGIL_GRID_P_ONE 32768u /* p_ij fixed point: 32768 = 1.0 */
 /* Payload header, common to GRID and INTENT (docs/design/grid.md): the
  * sender's VIGIL_BUILD_ID (u32) at byte 0, then alg, W, H, grid id. */
@@ -113,16 +120,29 @@ struct vigil_grid {
     uint16_t peer_target[VIGIL_GRID_MAX_UAVS];
     uint8_t peer_phase[VIGIL_GRID_MAX_UAVS];
     uint8_t blocked[(VIGIL_GRID_MAX_CELLS + 7) / 8];
+#if VIGIL_GRID_COMPACT
+    uint8_t u[VIGIL_GRID_MAX_CELLS];     /* saturating at VIGIL_GRID_U_MAX */
+    uint16_t aux[VIGIL_GRID_MAX_CELLS];  /* LRTA*: u*; the others: BFS
+                                            distance from the start */
+#else
     uint16_t u[VIGIL_GRID_MAX_CELLS];
     uint16_t hd[VIGIL_GRID_MAX_CELLS];   /* BFS distance from the start */
     uint16_t x[VIGIL_GRID_MAX_CELLS][4]; /* LRTA*: x[c][0] = u*; EC: x[c][0] =
                                             sw; PG*: x[c][k] = k(a_c,k) */
+#endif
 };
 
-/* Caller-owned scratch for the BFS; contents are meaningless between calls. */
+/* Caller-owned scratch for the BFS; contents are meaningless between calls.
+ * The compact layout keeps a BFS layer modulo 3 (2 bits a cell, 3 = not
+ * reached): neighbours lie at most one layer apart, which is all a walk
+ * down the layers needs; searches count the layers themselves. */
 struct vigil_grid_ws {
     uint16_t queue[VIGIL_GRID_MAX_CELLS];
+#if VIGIL_GRID_COMPACT
+    uint8_t lay[(VIGIL_GRID_MAX_CELLS + 3) / 4];
+#else
     uint16_t dist[VIGIL_GRID_MAX_CELLS];
+#endif
     uint8_t mine[(VIGIL_GRID_MAX_CELLS + 7) / 8];  /* PART: cells we own */
     uint8_t claim[(VIGIL_GRID_MAX_CELLS + 7) / 8]; /* PART: teammates' targets */
 };
@@ -130,7 +150,10 @@ struct vigil_grid_ws {
 /* Initialise g from cfg: checks ranges, that every free cell is reachable
  * from start (4-connected) and the p table; u(start) = 1. Returns 0, or
  * VIGIL_ERR_INVAL / _RANGE / _LIMIT / _INFEASIBLE (disconnected) leaving g
- * untouched. ws is scratch. */
+ * untouched. ws is scratch. In the compact layout (VIGIL_GRID_COMPACT)
+ * Edge Counting, PatrolGRAPH* and the frontier chooser, and D above
+ * VIGIL_GRID_U_MAX, are VIGIL_ERR_LIMIT: their counters need the full
+ * layout. */
 VIGIL_CHECK int vigil_grid_init(struct vigil_grid *g,
                                 const struct vigil_grid_config *cfg,
                                 struct vigil_grid_ws *ws);

@@ -14,6 +14,13 @@ $(SIZEOF16_OBJ): SIZEOF_DEFS := -DVIGIL_GRID_MAX_W=16 -DVIGIL_GRID_MAX_H=16
 $(SIZEOF64_OBJ): SIZEOF_DEFS := -DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64
 $(SIZEOF128_OBJ): SIZEOF_DEFS := -DVIGIL_GRID_MAX_W=128 -DVIGIL_GRID_MAX_H=128
 $(SIZEOF_PO): SIZEOF_DEFS := -DVIGIL_AGENT_GRID=0
+# the compact grid layout (VIGIL_GRID_COMPACT) at the same sizes
+GRID_SIZES := 16 32 64 128
+SIZEOF_COMPACT := $(GRID_SIZES:%=$(BUILD)/arm/sizeof-compact%.o)
+$(SIZEOF_COMPACT): $(BUILD)/arm/sizeof-compact%.o: tools/bench/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) -DVIGIL_GRID_MAX_W=$* -DVIGIL_GRID_MAX_H=$* \
+	  -DVIGIL_GRID_COMPACT=1 -c $< -o $@
 $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(SIZEOF64_OBJ) $(SIZEOF128_OBJ) $(SIZEOF_PO): tools/bench/sizeof_target.c $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_ARCH) -fno-common $(INCLUDES) $(SIZEOF_DEFS) -c $< -o $@
@@ -21,19 +28,24 @@ $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(SIZEOF64_OBJ) $(SIZEOF128_OBJ) $(SIZEOF_PO): too
 EXTRA_PHONY += size size-respond size-image grid-sizeof
 
 size: deps-target $(ARM_LIB) size-respond size-image ## flash/RAM per module, stack frames, struct sizes, linked images, no-heap check
-size: $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(SIZEOF64_OBJ) $(SIZEOF128_OBJ) $(AGENT_PATROL_ONLY) $(SIZEOF_PO) $(FLIGHT_EXAMPLE) $(PLAN_IMAGES) $(MAV_IMAGE) $(AP_IMAGE)
+size: $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(SIZEOF64_OBJ) $(SIZEOF128_OBJ) $(SIZEOF_COMPACT) $(AGENT_PATROL_ONLY) $(SIZEOF_PO) $(FLIGHT_EXAMPLE) $(PLAN_IMAGES) $(MAV_IMAGE) $(AP_IMAGE)
 	@VIGIL_PLAN_IMAGES="$(PLAN_IMAGES:.elf=.map)" VIGIL_MAV_IMAGE="$(MAV_IMAGE)" VIGIL_AP_IMAGE="$(AP_IMAGE)" ARM_SIZE=$(ARM_SIZE) ARM_NM=$(ARM_NM) \
 	  tools/scripts/size-report.sh $(ARM_LIB) $(BUILD)/arm/core \
 	  $(SIZEOF_OBJ) $(SIZEOF16_OBJ) $(BUILD)/arm/patrol-only $(FLIGHT_EXAMPLE)
-	@echo "== grid state and workspace on the target at W = H = 16, 32, 64, 128 (bytes; budget at 64: 24576 for both, not yet met, so not gated)"
-	@for o in $(SIZEOF16_OBJ):16 $(SIZEOF_OBJ):32 $(SIZEOF64_OBJ):64 $(SIZEOF128_OBJ):128; do \
-	  n=$${o#*:}; \
-	  s=$$($(ARM_NM) -S $${o%:*} | awk '$$4 == "vigil_sizeof_grid" { print $$2 }'); \
-	  w=$$($(ARM_NM) -S $${o%:*} | awk '$$4 == "vigil_sizeof_grid_ws" { print $$2 }'); \
-	  s=$$((0x$$s)); w=$$((0x$$w)); \
-	  printf '  %3dx%-3d state %7d  workspace %7d  sum %7d  (%d + %d B per 100 cells)\n' \
-	    $$n $$n $$s $$w $$((s + w)) $$((100 * s / (n * n))) $$((100 * w / (n * n))); \
-	done
+	@echo "== grid state and workspace on the target at W = H = 16, 32, 64, 128 (bytes; budget: compact at 64, 24576 for both)"
+	@st=0; for o in full:$(SIZEOF16_OBJ):16 full:$(SIZEOF_OBJ):32 full:$(SIZEOF64_OBJ):64 full:$(SIZEOF128_OBJ):128 \
+	  $(foreach n,$(GRID_SIZES),compact:$(BUILD)/arm/sizeof-compact$(n).o:$(n)); do \
+	  lay=$${o%%:*}; f=$${o#*:}; n=$${f##*:}; f=$${f%:*}; \
+	  s=$$($(ARM_NM) -S $$f | awk '$$4 == "vigil_sizeof_grid" { print $$2 }'); \
+	  w=$$($(ARM_NM) -S $$f | awk '$$4 == "vigil_sizeof_grid_ws" { print $$2 }'); \
+	  s=$$((0x$$s)); w=$$((0x$$w)); mark=; \
+	  if [ $$lay = compact ] && [ $$n -eq 64 ]; then \
+	    if [ $$((s + w)) -le 24576 ]; then mark="  <= 24576: ok"; else mark="  > 24576: OVER BUDGET"; st=1; fi; \
+	  fi; \
+	  printf '  %-7s %3dx%-3d state %7d  workspace %7d  sum %7d  (%d + %d B per 100 cells)%s\n' \
+	    $$lay $$n $$n $$s $$w $$((s + w)) $$((100 * s / (n * n))) $$((100 * w / (n * n))) "$$mark"; \
+	done; \
+	if [ $$st -ne 0 ]; then echo "size: the compact grid layout at 64 x 64 is over its budget"; exit 1; fi
 
 size-respond: deps-target $(FLIGHT_EXAMPLE_RESPOND) $(FLIGHT_EXAMPLE) $(AGENT_PATROL_ONLY) ## what responding (VIGIL_AGENT_RESPOND) adds to the linked patrol core
 	@ARM_NM=$(ARM_NM) tools/scripts/size-respond.sh $(BUILD)/arm/core $(AGENT_PATROL_ONLY) \

@@ -12,15 +12,18 @@ ARM_START  := $(BUILD)/arm/startup.o
 UAV_ELF    := $(BUILD)/arm/uav.elf
 EXTRA_PHONY += test-target
 
-test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F)
-	@fail=0; for t in $(ARM_TESTS); do \
+GRID_COMPACT_ARM := $(GRID_COMPACT_BUILD)/arm/test_grid_compact.elf
+
+test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F), and a 64x64 grid in the compact layout
+	@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_ARM)
+	@fail=0; for t in $(ARM_TESTS) $(GRID_COMPACT_ARM); do \
 	  echo "== $$t (qemu mps2-an386)"; \
 	  timeout $(QEMU_TIMEOUT) $(QEMU_RUN) -kernel $$t </dev/null; rc=$$?; \
 	  if [ $$rc -eq 124 ]; then echo "$$t: emulator hung (timeout $(QEMU_TIMEOUT) s)"; fi; \
 	  if [ $$rc -ne 0 ]; then echo "$$t: exit status $$rc"; fail=1; fi; \
 	done; \
 	if [ $$fail -ne 0 ]; then echo "target tests: FAILED"; exit 1; fi; \
-	echo "target tests: all $(words $(ARM_TESTS)) suites passed on Cortex-M4"
+	echo "target tests: all $(words $(ARM_TESTS) $(GRID_COMPACT_ARM)) suites passed on Cortex-M4"
 
 # ---- the runner: CMocka built from source, startup, semihosting --------------
 

@@ -23,14 +23,23 @@ test_sim_control_HOSTONLY := 1
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 EXTRA_PHONY += test test-host check-core check-spdx check-cycles
 
+# The grid suite of the layouts also runs in a build of its own with
+# 64 x 64 limits in the compact layout (VIGIL_GRID_COMPACT), host and M4.
+GRID_COMPACT_BUILD := $(BUILD)/grid64c
+GRID_COMPACT_FLAGS := -DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64 -DVIGIL_GRID_COMPACT=1
+GRID_COMPACT_MAKE = $(MAKE) --no-print-directory -s BUILD=$(GRID_COMPACT_BUILD) \
+  EXTRA_CFLAGS="$(GRID_COMPACT_FLAGS)" SUITES=grid_compact
+GRID_COMPACT_HOST := $(GRID_COMPACT_BUILD)/host/test_grid_compact
+
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
 test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
-	@fail=0; for t in $(HOST_TESTS); do \
+	@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_HOST)
+	@fail=0; for t in $(HOST_TESTS) $(GRID_COMPACT_HOST); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
 	if [ $$fail -ne 0 ]; then echo "host tests: FAILED"; exit 1; fi; \
-	echo "host tests: all $(words $(HOST_TESTS)) suites passed"
+	echo "host tests: all $(words $(HOST_TESTS) $(GRID_COMPACT_HOST)) suites passed"
 
 check-core: ## the core's sources: libc only, no heap, no stdio, no double
 	@tools/scripts/check-core.sh
