@@ -90,7 +90,7 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
         }
         nfree = (uint16_t)(nfree + (b ? 0u : 1u));
     }
-    if (vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, NULL) != nfree) {
+    if (vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev) != nfree) {
         return VIGIL_ERR_INFEASIBLE;
     }
     memset(g, 0, sizeof(*g));
@@ -99,24 +99,30 @@ int vigil_grid_init(struct vigil_grid *g, const struct vigil_grid_config *cfg,
             g->blocked[c >> 3] = (uint8_t)(g->blocked[c >> 3] | (1u << (c & 7u)));
         }
     }
+    g->w = cfg->w;
+    g->h = cfg->h;
     g->ncells = ncells;
     g->hd_max = lev;
 #if VIGIL_GRID_COMPACT
     if (cfg->alg != VIGIL_GRID_LRTA) {
-        /* the distance from the start, in the word LRTA* keeps u* in */
-        vigil_gi_mark(g, ws);
-        (void)vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, g->aux);
+        /* the distance from the start, in the word LRTA* keeps u* in: in
+         * BFS order every cell's nearer neighbours come before it */
+        memset(g->aux, 0xFF, sizeof(g->aux[0]) * ncells);
+        g->aux[cfg->start] = 0u;
+        for (uint16_t i = 1u; i < nfree; i++) {
+            uint16_t c = ws->queue[i], best = DIST_UNSEEN;
+            for (int k = 0; k < 4; k++) {
+                uint16_t n = gi_nb(g, c, k);
+                if (n != VIGIL_GRID_NONE && g->aux[n] < best) {
+                    best = g->aux[n];
+                }
+            }
+            g->aux[c] = (uint16_t)(best + 1u);
+        }
     }
 #else
-    for (uint16_t c = 0u; c < ncells; c++) {
-        g->hd[c] = DIST_BLOCKED;
-    }
-    vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(cfg->w, ncells, ws, cfg->start, VIGIL_GRID_NONE, &lev, g->hd);
+    memcpy(g->hd, ws->dist, sizeof(g->hd[0]) * ncells);
 #endif
-    g->w = cfg->w;
-    g->h = cfg->h;
-    g->ncells = ncells;
     g->nfree = nfree;
     g->start = cfg->start;
     g->cur = cfg->start;
@@ -355,7 +361,7 @@ static int home_step(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t *n
         /* no distance from the start kept: one BFS from it, stopped here */
         uint16_t lev;
         vigil_gi_mark(g, ws);
-        (void)vigil_gi_bfs(g->w, g->ncells, ws, g->start, g->cur, &lev, NULL);
+        (void)vigil_gi_bfs(g->w, g->ncells, ws, g->start, g->cur, &lev);
         k = vigil_gi_downhill(g, ws, g->cur, lev);
     }
 #else
@@ -482,6 +488,6 @@ int vigil_grid_distance(const struct vigil_grid *g, struct vigil_grid_ws *ws,
     }
     uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->ncells, ws, from, to, &lev, NULL);
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, from, to, &lev);
     return lev == DIST_UNSEEN ? VIGIL_ERR_INFEASIBLE : (int)lev;
 }

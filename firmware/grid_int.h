@@ -107,7 +107,10 @@ static inline void gi_setx(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
 }
 #else
 static inline uint16_t gi_hd(const struct vigil_grid *g, uint16_t c) { return g->hd[c]; }
-static inline uint16_t gi_x(const struct vigil_grid *g, uint16_t c, int k) { return g->x[c][k]; }
+static inline uint16_t gi_x(const struct vigil_grid *g, uint16_t c, int k)
+{
+    return g->x[c][k];
+}
 static inline void gi_setx(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
 {
     g->x[c][k] = v;
@@ -115,16 +118,20 @@ static inline void gi_setx(struct vigil_grid *g, uint16_t c, int k, uint16_t v)
 #endif
 
 /* BFS layers in the workspace: ws_unseen (not reached, not blocked),
- * ws_set (reached at layer d), ws_block (blocked: never entered), ws_at (n, a neighbour of a cell of layer
- * d + 1, lies at layer d). Compact: the layer modulo 3, which tells a
- * neighbour's three possible layers apart; blocked cells read as layer 0
- * and are never asked about (callers test neighbours with gi_nb). */
+ * ws_set (reached at layer d), ws_block (blocked: never entered), ws_at
+ * (n, a neighbour of a cell of layer d + 1, lies at layer d). Compact:
+ * the layer modulo 3, which tells a neighbour's three possible layers
+ * apart; blocked cells read as layer 0 and are never asked about (callers
+ * test neighbours with gi_nb). */
 #if VIGIL_GRID_COMPACT
 static inline unsigned ws_lay(const struct vigil_grid_ws *ws, uint16_t c)
 {
     return ((unsigned)ws->lay[c >> 2] >> (2u * (c & 3u))) & 3u;
 }
-static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c) { return ws_lay(ws, c) == 3u; }
+static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c)
+{
+    return ws_lay(ws, c) == 3u;
+}
 static inline void ws_set(struct vigil_grid_ws *ws, uint16_t c, uint16_t d)
 {
     unsigned s = 2u * (c & 3u);
@@ -137,9 +144,15 @@ static inline bool ws_at(const struct vigil_grid_ws *ws, uint16_t c, uint16_t d)
 static inline void ws_block(struct vigil_grid_ws *ws, uint16_t c) { ws_set(ws, c, 0u); }
 #else
 static inline void ws_block(struct vigil_grid_ws *ws, uint16_t c) { ws->dist[c] = DIST_BLOCKED; }
-static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c) { return ws->dist[c] == DIST_UNSEEN; }
+static inline bool ws_unseen(const struct vigil_grid_ws *ws, uint16_t c)
+{
+    return ws->dist[c] == DIST_UNSEEN;
+}
 static inline void ws_set(struct vigil_grid_ws *ws, uint16_t c, uint16_t d) { ws->dist[c] = d; }
-static inline bool ws_at(const struct vigil_grid_ws *ws, uint16_t c, uint16_t d) { return ws->dist[c] == d; }
+static inline bool ws_at(const struct vigil_grid_ws *ws, uint16_t c, uint16_t d)
+{
+    return ws->dist[c] == d;
+}
 #endif
 
 /* Raise u(c) to at least v (saturating at VIGIL_GRID_U_MAX), keeping
@@ -180,11 +193,11 @@ static inline uint16_t sat_inc(uint16_t v) { return v == 0xFFFFu ? v : (uint16_t
 
 /* Breadth-first search over the workspace layers, which the caller
  * pre-marks (vigil_gi_mark). Stops when `stop` is popped; returns the
- * number of cells reached. *lev: the layer of `stop` (DIST_UNSEEN if not
- * reached); with stop = VIGIL_GRID_NONE, the last layer; out (NULL or one word a cell): the layer of each
- * popped cell. */
+ * number of cells reached, queued in BFS order in ws->queue. *lev: the
+ * layer of `stop` (DIST_UNSEEN if not reached); with stop =
+ * VIGIL_GRID_NONE, the last layer. */
 uint16_t vigil_gi_bfs(uint16_t w, uint16_t ncells, struct vigil_grid_ws *ws,
-                      uint16_t src, uint16_t stop, uint16_t *lev, uint16_t *out);
+                      uint16_t src, uint16_t stop, uint16_t *lev);
 void vigil_gi_mark(const struct vigil_grid *g, struct vigil_grid_ws *ws);
 int vigil_gi_oneof(struct vigil_grid *g, unsigned mask);
 unsigned vigil_gi_open_mask(const struct vigil_grid *g, uint16_t c);

@@ -88,26 +88,29 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws, 
     uint16_t *queue = ws->queue;
     uint8_t *mine = ws->mine;
     int32_t cy = g->cur / w, cx = g->cur - cy * w;
-    /* layer d is queue[.. end) (FIFO order keeps layers contiguous); each
-     * cell is queued once (marked when it is), so head < tail <= ncells
-     * bounds the loop */
-    uint16_t end = tail;
+    /* each cell is queued once (marked when it is), so head < tail <=
+     * ncells bounds the loop */
     int32_t d = 0;
 #if VIGIL_GRID_COMPACT
+    /* layer d ends before queue[end] (FIFO order keeps layers contiguous) */
+    uint16_t end = tail;
     uint8_t *lay = ws->lay;
     unsigned d1m = 1u; /* (d + 1) mod 3 */
 #else
     uint16_t *dist = ws->dist;
 #endif
     while (head < tail) {
+#if VIGIL_GRID_COMPACT
         if (head == end) {
             d++;
             end = tail;
-#if VIGIL_GRID_COMPACT
             d1m = d1m == 2u ? 0u : d1m + 1u;
-#endif
         }
         uint16_t c = queue[head++];
+#else
+        uint16_t c = queue[head++];
+        d = (int32_t)dist[c];
+#endif
         if (own.c != VIGIL_GRID_NONE && 10 * d - (int32_t)g->hd_max > own.s) {
             break;
         }
@@ -129,8 +132,10 @@ static uint16_t partition(const struct vigil_grid *g, struct vigil_grid_ws *ws, 
             }
         }
 #if VIGIL_GRID_COMPACT
+/* the 2 bits of n_ go from 3 (not reached) to (d + 1) mod 3 */
 #define PART_SEEN(n_) ((((unsigned)lay[(n_) >> 2] >> (2u * ((n_) & 3u))) & 3u) != 3u)
-#define PART_MARK(n_) (lay[(n_) >> 2] = (uint8_t)(lay[(n_) >> 2] ^ ((3u ^ d1m) << (2u * ((n_) & 3u)))))
+#define PART_MARK(n_) \
+    (lay[(n_) >> 2] = (uint8_t)(lay[(n_) >> 2] ^ ((3u ^ d1m) << (2u * ((n_) & 3u)))))
 #else
         uint16_t d1 = (uint16_t)(d + 1);
 #define PART_SEEN(n_) (dist[n_] != DIST_UNSEEN)
@@ -174,7 +179,7 @@ static int travel(struct vigil_grid *g, struct vigil_grid_ws *ws, uint16_t t)
 {
     uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev, NULL);
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev);
     if (lev == 0u || lev >= DIST_BLOCKED) {
         return -1;
     }

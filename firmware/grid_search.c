@@ -6,23 +6,27 @@
 #include <string.h>
 
 uint16_t vigil_gi_bfs(uint16_t w, uint16_t ncells, struct vigil_grid_ws *ws,
-                      uint16_t src, uint16_t stop, uint16_t *lev, uint16_t *out)
+                      uint16_t src, uint16_t stop, uint16_t *lev)
 {
+    uint16_t head = 0u, tail = 0u, level = 0u;
+#if VIGIL_GRID_COMPACT
     /* FIFO order keeps each layer contiguous in the queue, ending before
      * queue[end], so the layer of a popped cell is counted, not stored */
-    uint16_t head = 0u, tail = 0u, level = 0u, end = 1u;
-    *lev = DIST_UNSEEN;
+    uint16_t end = 1u;
+#endif
     ws_set(ws, src, 0u);
     ws->queue[tail++] = src;
     while (head < tail && head < ncells) {
+#if VIGIL_GRID_COMPACT
         if (head == end) {
             level++;
             end = tail;
         }
         uint16_t c = ws->queue[head++];
-        if (out != NULL) {
-            out[c] = level;
-        }
+#else
+        uint16_t c = ws->queue[head++];
+        level = ws->dist[c];
+#endif
         if (c == stop) {
             *lev = level;
             return tail;
@@ -196,6 +200,6 @@ int vigil_gi_step_towards(const struct vigil_grid *g, struct vigil_grid_ws *ws,
 {
     uint16_t lev;
     vigil_gi_mark(g, ws);
-    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev, NULL);
+    (void)vigil_gi_bfs(g->w, g->ncells, ws, t, g->cur, &lev);
     return vigil_gi_downhill(g, ws, g->cur, lev);
 }

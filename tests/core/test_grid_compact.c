@@ -32,9 +32,9 @@ static void compact_budget(void **state)
 {
     (void)state;
     size_t sum = sizeof(struct vigil_grid) + sizeof(struct vigil_grid_ws);
-    print_message("%dx%d %s layout: state %zu B + workspace %zu B = %zu B\n", W, H,
-                  VIGIL_GRID_COMPACT ? "compact" : "full", sizeof(struct vigil_grid),
-                  sizeof(struct vigil_grid_ws), sum);
+    print_message("%dx%d %s layout: state %lu B + workspace %lu B = %lu B\n", W, H,
+                  VIGIL_GRID_COMPACT ? "compact" : "full", (unsigned long)sizeof(struct vigil_grid),
+                  (unsigned long)sizeof(struct vigil_grid_ws), (unsigned long)sum);
     if (VIGIL_GRID_COMPACT) {
         /* 3.125 B a cell of state, 2.5 of workspace, under 300 B fixed */
         assert_true(sum <= (size_t)W * H * 45u / 8u + 300u);

@@ -5,7 +5,9 @@
  * (QEMU mps2-an386 with -icount), measured the way bench-plan measures the
  * planner: the FPGAIO counter around each call, calibrated into
  * instructions (m4_ticks.h). Run by `make bench-grid`, once built with the
- * default limits (32 x 32 maps) and once with VIGIL_GRID_MAX_W/_H = 64.
+ * default limits (32 x 32 maps), once with VIGIL_GRID_MAX_W/_H = 64 and
+ * once more at 64 x 64 in the compact layout (VIGIL_GRID_COMPACT: NC,
+ * LRTA*, RW and PART; size printed as 64x64c).
  *
  * Maps, VIGIL_GRID_MAX_W x VIGIL_GRID_MAX_H, generated here (no files on
  * the target): open; random, 10 % of the cells blocked (cells cut off from
@@ -163,9 +165,14 @@ int main(void)
     for (int k = 0; k < 3; k++) {
         make_map(k);
         for (int a = 0; a < VIGIL_GRID_ALG_COUNT; a++) {
+            if (VIGIL_GRID_COMPACT && (a == VIGIL_GRID_EC || a == VIGIL_GRID_PG ||
+                                       a == VIGIL_GRID_FRONTIER)) {
+                continue; /* refused by the compact layout */
+            }
             struct cost c = measure(a, k_ipt);
-            printf("grid-cost %dx%d %-6s %-5s %7ld %9.0f %9.0f%s\n", W, H, map_name[k],
-                   alg_name[a], c.decisions, c.mean, c.worst, c.ok ? "" : "  FAILED");
+            printf("grid-cost %dx%d%s %-6s %-5s %7ld %9.0f %9.0f%s\n", W, H,
+                   VIGIL_GRID_COMPACT ? "c" : "", map_name[k], alg_name[a], c.decisions, c.mean,
+                   c.worst, c.ok ? "" : "  FAILED");
             missed += !c.ok;
             if (a == VIGIL_GRID_PART && c.ok) {
                 double mean_max = W >= 64 ? 170000.0 : 0.0, worst_max = W >= 64 ? 840000.0 : 170000.0;

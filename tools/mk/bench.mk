@@ -154,15 +154,17 @@ $(eval $(call rel_tool,$(GRID_PROBE),tools/bench/limits_probe.c))
 GRID_M4 := $(BUILD)/arm/bench_grid_m4.elf
 GRID_M4_64_BUILD := $(BUILD)/grid64
 GRID_M4_64 := $(GRID_M4_64_BUILD)/arm/bench_grid_m4.elf
+GRID_M4_64C := $(GRID_COMPACT_BUILD)/arm/bench_grid_m4.elf
 $(eval $(call arm_runner_elf,$(GRID_M4),$(BUILD)/arm/obj/tools/bench/bench_grid_m4.o))
 EXTRA_PHONY += bench-grid-m4
 
-bench-grid-m4: deps-target $(GRID_M4) ## instructions per grid decision on the M4, every chooser, 32x32 and 64x64
+bench-grid-m4: deps-target $(GRID_M4) ## instructions per grid decision on the M4, every chooser, 32x32 and 64x64 (full and compact layout)
 	@$(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
 	  EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_M4_64)
+	+@$(GRID_COMPACT_MAKE) $(GRID_M4_64C)
 	@mkdir -p $(BUILD)/bench; rm -f $(BUILD)/bench/grid-m4.txt
 	@echo "bench-grid: instructions per decision on the M4 (QEMU mps2-an386 $(ICOUNT)), 4 UAVs, D = 1"
-	@for e in $(GRID_M4) $(GRID_M4_64); do \
+	@for e in $(GRID_M4) $(GRID_M4_64) $(GRID_M4_64C); do \
 	  timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(ICOUNT) -kernel $$e </dev/null \
 	    >>$(BUILD)/bench/grid-m4.txt || { cat $(BUILD)/bench/grid-m4.txt; \
 	    echo "bench-grid: M4 run of $$e failed"; exit 1; }; \
@@ -256,3 +258,24 @@ grid-table-row: grid-table-tool ## rerun one row of the table: GRID_TABLE_ROW="M
 check-grid-table: deps-host $(GRID_TABLE) ## short form of grid-table: map checksums, sliced / killed / resumed runs give the same CSV, summary arithmetic, LB
 	@tools/bench/check-grid-table.sh $(GRID_TABLE)
 test-host: check-grid-table
+
+# ---- the two grid state layouts: the same moves ------------------------------
+#
+# grid-compact-check: tools/bench/grid_trace.c in the full and the compact
+# layout (both 64 x 64 limits) on the 32 x 32 and 64 x 64 maps of
+# tools/bench/maps, NC, LRTA*, RW and PART, M = 1, 4, 8, D = 1 and 2,
+# SEEDS seeds: fails if a run differs where the compact layout's
+# saturation of u cannot matter (grid.md, "Storage"), and reports max l_i
+# of both where it can.
+GRID_TRACE_SRC := tools/bench/grid_trace.c tools/bench/gtab.c tools/baselines/pgopt.c host_sim/mapload.c
+$(eval $(call rel_tool,$(BUILD)/rel/grid_trace,$(GRID_TRACE_SRC)))
+GRID_TRACE_MAPS := $(sort $(wildcard tools/bench/maps/*-32-32*.map tools/bench/maps/*-64-64*.map))
+GRID_TRACE_SEEDS ?= 10
+EXTRA_PHONY += grid-compact-check
+
+grid-compact-check: deps-host ## the compact grid layout makes the full layout's moves (NC, LRTA*, RW, PART; 32x32 and 64x64 maps)
+	@$(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
+	  EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_M4_64_BUILD)/rel/grid_trace
+	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_BUILD)/rel/grid_trace
+	@SEEDS=$(GRID_TRACE_SEEDS) tools/bench/check-grid-compact.sh $(GRID_M4_64_BUILD)/rel/grid_trace \
+	  $(GRID_COMPACT_BUILD)/rel/grid_trace $(BUILD)/bench $(GRID_TRACE_MAPS)

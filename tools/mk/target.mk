@@ -15,7 +15,7 @@ EXTRA_PHONY += test-target
 GRID_COMPACT_ARM := $(GRID_COMPACT_BUILD)/arm/test_grid_compact.elf
 
 test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F), and a 64x64 grid in the compact layout
-	@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_ARM)
+	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_ARM)
 	@fail=0; for t in $(ARM_TESTS) $(GRID_COMPACT_ARM); do \
 	  echo "== $$t (qemu mps2-an386)"; \
 	  timeout $(QEMU_TIMEOUT) $(QEMU_RUN) -kernel $$t </dev/null; rc=$$?; \

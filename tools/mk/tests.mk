@@ -34,7 +34,7 @@ GRID_COMPACT_HOST := $(GRID_COMPACT_BUILD)/host/test_grid_compact
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
 test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
-	@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_HOST)
+	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_HOST)
 	@fail=0; for t in $(HOST_TESTS) $(GRID_COMPACT_HOST); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
