@@ -5,10 +5,11 @@
  * full layout and once in the compact one, both with 64 x 64 limits, and
  * compares the lines).
  *
- *   grid_trace MAP_FILE... : for each map, NC, LRTA*, RW and PART, M = 1,
- *   4, 8, D = 1 and 2, seeds 1..SEEDS (environment, default 10): M UAVs on
- *   the distinct start cells of the seed (gtab_starts), every INTENT heard
- *   by every teammate before the next decision, UAV 0 first.
+ *   grid_trace MAP_FILE... : for each map, NC, LRTA*, RW and PART, M in
+ *   TEAMS, D in DS, seeds 1..SEEDS (environment: space-separated lists,
+ *   defaults "1 4 8", "1 2" and 10): M UAVs on the distinct start cells of
+ *   the seed (gtab_starts), every INTENT heard by every teammate before the
+ *   next decision, UAV 0 first.
  *
  * One line a run: "trace MAP ALG M D SEED max_l hash max_u", hash an
  * FNV-1a of every UAV's sequence of cells (search and home), max_u the
@@ -96,6 +97,32 @@ static int run(const struct gtab_map *m, int alg, int nuav, uint16_t d, uint64_t
     return rc != 0 || active != 0 ? -1 : 0;
 }
 
+/* A space-separated list of at most 8 numbers in 1..max into v (NULL:
+ * keep the default); 0, or -1 if malformed. */
+static int list(const char *text, int *v, int *n, unsigned max)
+{
+    if (text == NULL) {
+        return 0;
+    }
+    int k = 0;
+    char *end;
+    for (const char *q = text; *q != '\0'; q = end) {
+        while (*q == ' ') {
+            q++;
+        }
+        if (*q == '\0') {
+            break;
+        }
+        long x = strtol(q, &end, 10);
+        if (end == q || x < 1 || (unsigned long)x > max || k == 8) {
+            return -1;
+        }
+        v[k++] = (int)x;
+    }
+    *n = k;
+    return k > 0 ? 0 : -1;
+}
+
 static char *slurp(const char *path, long *len)
 {
     FILE *f = fopen(path, "rb");
@@ -119,9 +146,15 @@ static char *slurp(const char *path, long *len)
 int main(int argc, char **argv)
 {
     static const int algs[4] = {VIGIL_GRID_NC, VIGIL_GRID_LRTA, VIGIL_GRID_RW, VIGIL_GRID_PART};
-    static const int teams[3] = {1, 4, 8};
+    int teams[8] = {1, 4, 8}, nteams = 3, ds[8] = {1, 2}, nds = 2;
     const char *e = getenv("SEEDS");
     int seeds = e != NULL && atoi(e) > 0 ? atoi(e) : 10, failed = 0;
+    if (list(getenv("TEAMS"), teams, &nteams, TEAM_MAX) != 0 ||
+        list(getenv("DS"), ds, &nds, VIGIL_GRID_U_MAX) != 0) {
+        fprintf(stderr, "grid_trace: TEAMS: numbers 1..%d, DS: numbers 1..%u\n", TEAM_MAX,
+                VIGIL_GRID_U_MAX);
+        return 2;
+    }
     for (int a = 1; a < argc; a++) {
         long len = 0;
         char *text = slurp(argv[a], &len), why[128];
@@ -135,8 +168,9 @@ int main(int argc, char **argv)
         }
         free(text);
         for (int k = 0; k < 4; k++) {
-            for (int t = 0; t < 3; t++) {
-                for (uint16_t d = 1; d <= 2; d++) {
+            for (int t = 0; t < nteams; t++) {
+                for (int di = 0; di < nds; di++) {
+                    uint16_t d = (uint16_t)ds[di];
                     for (int s = 1; s <= seeds; s++) {
                         long max_l = 0, max_u = 0;
                         uint64_t h = 0;

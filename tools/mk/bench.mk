@@ -262,20 +262,25 @@ test-host: check-grid-table
 # ---- the two grid state layouts: the same moves ------------------------------
 #
 # grid-compact-check: tools/bench/grid_trace.c in the full and the compact
-# layout (both 64 x 64 limits) on the 32 x 32 and 64 x 64 maps of
-# tools/bench/maps, NC, LRTA*, RW and PART, M = 1, 4, 8, D = 1 and 2,
-# SEEDS seeds: fails if a run differs where the compact layout's
-# saturation of u cannot matter (grid.md, "Storage"), and reports max l_i
-# of both where it can.
+# layout (both 64 x 64 limits), NC, LRTA*, RW and PART, seeds 1 to
+# GRID_TRACE_SEEDS, fails if a run differs where the compact layout's
+# saturation of u cannot matter (grid.md, "Storage"). "maps": the 32 x 32
+# and 64 x 64 maps of tools/bench/maps, M = 1, 4, 8, D = 1 and 2.
+# "saturation": where it can matter, open 8 x 8 and 16 x 16, M = 1, 4,
+# D = 100, 200, 255, reporting max l_i in both layouts.
 GRID_TRACE_SRC := tools/bench/grid_trace.c tools/bench/gtab.c tools/baselines/pgopt.c host_sim/mapload.c
 $(eval $(call rel_tool,$(BUILD)/rel/grid_trace,$(GRID_TRACE_SRC)))
 GRID_TRACE_MAPS := $(sort $(wildcard tools/bench/maps/*-32-32*.map tools/bench/maps/*-64-64*.map))
 GRID_TRACE_SEEDS ?= 10
 EXTRA_PHONY += grid-compact-check
 
-grid-compact-check: deps-host ## the compact grid layout makes the full layout's moves (NC, LRTA*, RW, PART; 32x32 and 64x64 maps)
+grid-compact-check: deps-host ## the compact grid layout makes the full layout's moves (NC, LRTA*, RW, PART; 32x32 and 64x64 maps; saturation)
 	@$(MAKE) --no-print-directory -s BUILD=$(GRID_M4_64_BUILD) \
 	  EXTRA_CFLAGS="-DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64" $(GRID_M4_64_BUILD)/rel/grid_trace
 	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_BUILD)/rel/grid_trace
-	@SEEDS=$(GRID_TRACE_SEEDS) tools/bench/check-grid-compact.sh $(GRID_M4_64_BUILD)/rel/grid_trace \
-	  $(GRID_COMPACT_BUILD)/rel/grid_trace $(BUILD)/bench $(GRID_TRACE_MAPS)
+	@SEEDS=$(GRID_TRACE_SEEDS) TEAMS="1 4 8" DS="1 2" tools/bench/check-grid-compact.sh \
+	  $(GRID_M4_64_BUILD)/rel/grid_trace $(GRID_COMPACT_BUILD)/rel/grid_trace $(BUILD)/bench maps \
+	  $(GRID_TRACE_MAPS)
+	@SEEDS=$(GRID_TRACE_SEEDS) TEAMS="1 4" DS="100 200 255" tools/bench/check-grid-compact.sh \
+	  $(GRID_M4_64_BUILD)/rel/grid_trace $(GRID_COMPACT_BUILD)/rel/grid_trace $(BUILD)/bench \
+	  saturation tools/bench/maps/empty-8-8.map tools/bench/maps/empty-16-16.map
