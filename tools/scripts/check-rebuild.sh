@@ -44,6 +44,7 @@ done
 for bad in "VIGIL_GRID_MAX_W=256:#error \"VIGIL_GRID_MAX_W must be in \[2, 255\]\"" \
            "VIGIL_GRID_MAX_H=1:#error \"VIGIL_GRID_MAX_H must be in \[2, 255\]\"" \
            "VIGIL_TEAM_MAX=1:#error \"VIGIL_TEAM_MAX must be in \[2, 65535\]\"" \
+           "VIGIL_GRID_COMPACT=2:#error \"VIGIL_GRID_COMPACT must be 0 or 1\"" \
            "VIGIL_SPEED_MAX=2000.0f:VIGIL_SPEED_MAX_must_be_in_1_to_1000_m_s. is negative"; do
   def=${bad%%:*}; msg=${bad#*:}
   if "$MAKE" --no-print-directory -s BUILD="$B" EXTRA_CFLAGS="-D$def" "$PROBE" \
