@@ -53,7 +53,10 @@ static int grid_team(uint8_t alg, unsigned drop_percent, struct grid_run *out)
         c.beacon_ms = 3000u;
         c.info_ms = 1000u;
         c.contact_ms = 9000u;
-        assert_int_equal(vigil_agent_init(&ag[i], &c), 0);
+        int rc = vigil_agent_init(&ag[i], &c);
+        if (rc != 0) {
+            return rc;
+        }
         pose[i] = (struct vigil_pose){0.5f, 0.5f, 5.0f};
         last_cell[i] = 0;
     }
@@ -137,6 +140,12 @@ static void grid_mission_covers_and_returns_home(void **state)
     int differs = 0;
     for (uint8_t alg = VIGIL_GRID_NC; alg < VIGIL_GRID_ALG_COUNT; alg++) {
         struct grid_run clean, lossy, deaf;
+        if (VIGIL_GRID_COMPACT && (alg == VIGIL_GRID_EC || alg == VIGIL_GRID_PG ||
+                                   alg == VIGIL_GRID_FRONTIER)) {
+            /* the compact layout cannot hold their counters (grid.h) */
+            assert_int_equal(grid_team(alg, 0, &clean), VIGIL_ERR_LIMIT);
+            continue;
+        }
         assert_int_equal(grid_team(alg, 0, &clean), 1);
         assert_int_equal(grid_team(alg, 30, &lossy), 1);
         /* a deaf random walk may outlast the 600 s budget; it proves nothing */
@@ -160,7 +169,8 @@ static void grid_mission_covers_and_returns_home(void **state)
             assert_true(clean.moves < deaf.moves);
         }
     }
-    assert_true(differs >= 4); /* the loss bites */
+    /* the loss bites: for NC, PART and the three the compact layout refuses */
+    assert_true(differs >= (VIGIL_GRID_COMPACT ? 2 : 4));
 }
 
 int main(void)

@@ -12,7 +12,7 @@ ARM_START  := $(BUILD)/arm/startup.o
 UAV_ELF    := $(BUILD)/arm/uav.elf
 EXTRA_PHONY += test-target
 
-GRID_COMPACT_ARM := $(GRID_COMPACT_BUILD)/arm/test_grid_compact.elf
+GRID_COMPACT_ARM := $(GRID_COMPACT_SUITES:%=$(GRID_COMPACT_BUILD)/arm/test_%.elf)
 
 test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F), and a 64x64 grid in the compact layout
 	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_ARM)

@@ -23,13 +23,15 @@ test_sim_control_HOSTONLY := 1
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 EXTRA_PHONY += test test-host check-core check-spdx check-cycles
 
-# The grid suite of the layouts also runs in a build of its own with
-# 64 x 64 limits in the compact layout (VIGIL_GRID_COMPACT), host and M4.
+# The grid suites of the layouts, the partition chooser and the agent's
+# grid mission also run in a build of their own with 64 x 64 limits in the
+# compact layout (VIGIL_GRID_COMPACT), host and M4.
 GRID_COMPACT_BUILD := $(BUILD)/grid64c
 GRID_COMPACT_FLAGS := -DVIGIL_GRID_MAX_W=64 -DVIGIL_GRID_MAX_H=64 -DVIGIL_GRID_COMPACT=1
+GRID_COMPACT_SUITES := grid_compact grid_part agent_grid
 GRID_COMPACT_MAKE = $(MAKE) --no-print-directory -s BUILD=$(GRID_COMPACT_BUILD) \
-  EXTRA_CFLAGS="$(GRID_COMPACT_FLAGS)" SUITES=grid_compact
-GRID_COMPACT_HOST := $(GRID_COMPACT_BUILD)/host/test_grid_compact
+  EXTRA_CFLAGS="$(GRID_COMPACT_FLAGS)" SUITES="$(GRID_COMPACT_SUITES)"
+GRID_COMPACT_HOST := $(GRID_COMPACT_SUITES:%=$(GRID_COMPACT_BUILD)/host/test_%)
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
