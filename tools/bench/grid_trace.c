@@ -11,9 +11,11 @@
  *   the seed (gtab_starts), every INTENT heard by every teammate before the
  *   next decision, UAV 0 first.
  *
- * One line a run: "trace MAP ALG M D SEED max_l hash max_u", hash an
+ * One line a run: "trace MAP ALG M D SEED max_l hash max_u wire", hash an
  * FNV-1a of every UAV's sequence of cells (search and home), max_u the
- * largest true visit count of a cell at the end of the search. Host tool:
+ * largest true visit count of a cell at the end of the search, wire an
+ * FNV-1a of every payload sent (each INTENT, then every UAV's GRID chunks
+ * at the end): equal wire hashes mean byte-identical payloads. Host tool:
  * libc, malloc.
  */
 #include <stdio.h>
@@ -36,9 +38,17 @@ static uint64_t fnv(uint64_t h, uint32_t v)
     return h;
 }
 
+static uint64_t fnv_bytes(uint64_t h, const uint8_t *b, int n)
+{
+    for (int i = 0; i < n; i++) {
+        h = (h ^ b[i]) * 1099511628211ull;
+    }
+    return h;
+}
+
 /* One run; 0, or -1 if a state refused its config or a decision failed. */
 static int run(const struct gtab_map *m, int alg, int nuav, uint16_t d, uint64_t seed,
-               long *max_l, uint64_t *hash, long *max_u)
+               long *max_l, uint64_t *hash, long *max_u, uint64_t *wire)
 {
     uint16_t start[GTAB_MAX_UAVS];
     gtab_starts(m, seed, nuav, start);
@@ -55,7 +65,7 @@ static int run(const struct gtab_map *m, int alg, int nuav, uint16_t d, uint64_t
         }
         visits[start[i]] = 1;
     }
-    uint64_t h = 14695981039346656037ull;
+    uint64_t h = 14695981039346656037ull, wh = h;
     int active = nuav, rc = 0;
     for (long round = 0; active > 0 && rc == 0 && round < 20000000L; round++) {
         active = 0;
@@ -75,6 +85,7 @@ static int run(const struct gtab_map *m, int alg, int nuav, uint16_t d, uint64_t
             }
             uint8_t buf[VIGIL_GRID_INTENT_LEN];
             int len = vigil_grid_intent_encode(&team[i], buf, sizeof buf);
+            wh = fnv_bytes(wh, buf, len);
             for (int j = 0; j < nuav; j++) {
                 if (j != i &&
                     (len < 0 || vigil_grid_intent_decode(&team[j], buf, (size_t)len) != 0)) {
@@ -92,7 +103,16 @@ static int run(const struct gtab_map *m, int alg, int nuav, uint16_t d, uint64_t
     for (long c = 0; c < (long)m->w * m->h; c++) {
         *max_u = visits[c] > *max_u ? visits[c] : *max_u;
     }
+    for (int i = 0; i < nuav; i++) {
+        for (uint16_t k = 0; k < vigil_grid_chunk_count(&team[i]); k++) {
+            uint8_t buf[VIGIL_GRID_PAYLOAD_MAX];
+            int len = vigil_grid_chunk_encode(&team[i], k, buf, sizeof buf);
+            rc = len < 0 ? -1 : rc;
+            wh = fnv_bytes(wh, buf, len);
+        }
+    }
     *hash = h;
+    *wire = wh;
     free(visits);
     return rc != 0 || active != 0 ? -1 : 0;
 }
@@ -173,11 +193,13 @@ int main(int argc, char **argv)
                     uint16_t d = (uint16_t)ds[di];
                     for (int s = 1; s <= seeds; s++) {
                         long max_l = 0, max_u = 0;
-                        uint64_t h = 0;
-                        int rc = run(&m, algs[k], teams[t], d, (uint64_t)s, &max_l, &h, &max_u);
-                        printf("trace %s %s %d %u %d %ld %016llx %ld%s\n", m.name,
+                        uint64_t h = 0, wh = 0;
+                        int rc = run(&m, algs[k], teams[t], d, (uint64_t)s, &max_l, &h, &max_u,
+                                     &wh);
+                        printf("trace %s %s %d %u %d %ld %016llx %ld %016llx%s\n", m.name,
                                gtab_alg_name(algs[k]), teams[t], d, s, max_l,
-                               (unsigned long long)h, max_u, rc == 0 ? "" : " FAILED");
+                               (unsigned long long)h, max_u, (unsigned long long)wh,
+                               rc == 0 ? "" : " FAILED");
                         failed |= rc != 0;
                     }
                 }
