@@ -12,6 +12,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,30 +89,43 @@ static void close_r(struct rp *r, FILE *f, const char *name)
     fclose(f);
 }
 
+static bool eol(char c) { return c == '\0' || c == '\n' || c == '\r'; }
+
 /* Split s at ';' (or blanks when sep is ' ') into at most n numbers;
- * returns how many, -1 if a field is not a number. */
-static int nums(char *s, char sep, double *v, int n)
+ * returns how many, -1 if a field is not a number. Fields from index
+ * empty_from on may be empty (an event that never happened): those are
+ * NaN, and the line must then hold exactly n fields. With empty_from = n
+ * every field is a number and fields after the n-th are left unread. */
+static int nums(char *s, char sep, double *v, int n, int empty_from)
 {
-    int k = 0;
+    bool exact = empty_from < n;
     char *p = s;
-    while (*p && *p != '\n' && *p != '\r' && k < n) {
-        char *end;
-        errno = 0;
-        v[k] = strtod(p, &end);
-        if (end == p || errno == ERANGE || !isfinite(v[k]))
-            return -1;
-        k++;
-        p = end;
-        while (*p == ' ' || *p == '\t')
-            p++;
-        if (sep == ';') {
-            if (*p == ';')
-                p++;
-            else if (*p && *p != '\n' && *p != '\r')
+    int k;
+    for (k = 0; k < n; k++) {
+        if (k >= empty_from && (*p == ';' || eol(*p))) {
+            v[k] = NAN;
+        } else {
+            char *end;
+            if (eol(*p))
+                return exact ? -1 : k;
+            errno = 0;
+            v[k] = strtod(p, &end);
+            if (end == p || errno == ERANGE || !isfinite(v[k]))
                 return -1;
+            p = end;
+            while (*p == ' ' || *p == '\t')
+                p++;
         }
+        if (sep != ';')
+            continue;
+        if (*p == ';' && !(exact && k + 1 == n))
+            p++;
+        else if (!eol(*p) || (exact && k + 1 < n))
+            return -1;
+        else
+            return k + 1;
     }
-    return k;
+    return exact && !eol(*p) ? -1 : k;
 }
 
 static int blank(const char *s)
@@ -122,32 +136,6 @@ static int blank(const char *s)
 }
 
 /* ---- JSON ------------------------------------------------------------------ */
-
-/* Like nums with ';', but fields from index `from` on may be empty (never
- * happened): those are NaN, written as null. */
-static int nums_or_empty(char *s, double *v, int n, int from)
-{
-    int k = 0;
-    char *p = s;
-    for (; k < n; k++) {
-        if (k >= from && (*p == ';' || *p == '\n' || *p == '\r' || *p == '\0')) {
-            v[k] = NAN;
-        } else {
-            char *end;
-            errno = 0;
-            v[k] = strtod(p, &end);
-            if (end == p || errno == ERANGE || !isfinite(v[k]))
-                return -1;
-            p = end;
-        }
-        if (k + 1 < n) {
-            if (*p != ';')
-                return -1;
-            p++;
-        }
-    }
-    return (*p == '\0' || *p == '\n' || *p == '\r') ? k : -1;
-}
 
 static void jnum(FILE *o, double x)
 {
@@ -193,7 +181,7 @@ static int read_swarm(struct rp *r)
             continue;
         *eq = '\0';
         char *val = eq + 3;
-        int n = nums(val, ' ', v, 4);
+        int n = nums(val, ' ', v, 4, 4);
         if (n < 1)
             continue;
         if (!strcmp(b, "duration"))
@@ -271,7 +259,7 @@ static void write_obstacles(struct rp *r)
         double v[4];
         if (++line == 1 || blank(b))
             continue;
-        if (nums(b, ';', v, 4) != 4) {
+        if (nums(b, ';', v, 4, 4) != 4) {
             row_bad(r, "obstacles.csv", line, "expected x0;y0;x1;y1");
             break;
         }
@@ -309,7 +297,7 @@ static void write_polygons(struct rp *r)
             }
             if (blank(b))
                 continue;
-            if (!open || nums(b, ';', v, 2) != 2) {
+            if (!open || nums(b, ';', v, 2, 2) != 2) {
                 row_bad(r, "polygons.csv", line, "expected '# polygon k' then x;y rows");
                 break;
             }
@@ -340,7 +328,7 @@ static void write_path(struct rp *r)
         double v[3];
         if (++line == 1 || blank(b))
             continue;
-        if (nums(b, ';', v, 3) != 3) {
+        if (nums(b, ';', v, 3, 3) != 3) {
             row_bad(r, "path.csv", line, "expected s;x;y");
             break;
         }
@@ -411,7 +399,7 @@ static void write_heat(struct rp *r)
                 }
                 continue;
             }
-            if (nums(b, ' ', v, 3) != 3) {
+            if (nums(b, ' ', v, 3, 3) != 3) {
                 row_bad(r, "heatmap.csv", line, "expected 'x y visits'");
                 break;
             }
@@ -470,7 +458,7 @@ static void write_intruders(struct rp *r)
         double v[7];
         if (++line == 1 || blank(b))
             continue;
-        if (nums_or_empty(b, v, 7, 4) != 7) {
+        if (nums(b, ';', v, 7, 4) != 7) {
             row_bad(r, "intruders.csv", line, "expected id;x;y;t_appear;t_detect;by;t_all");
             break;
         }
@@ -505,7 +493,7 @@ static void read_events(struct rp *r)
             break;
         }
         *k1 = '\0';
-        if (nums(b, ';', t, 1) != 1 || nums(k2 + 1, ';', v, 5) != 5 ||
+        if (nums(b, ';', t, 1, 1) != 1 || nums(k2 + 1, ';', v, 5, 5) != 5 ||
             (r->n_ev && t[0] < r->ev[r->n_ev - 1].t)) {
             row_bad(r, "events.csv", line, "expected t;kind;uav;intruder;x;y;speed in time order");
             break;
@@ -567,7 +555,7 @@ static void write_respond(struct rp *r)
         double v[6];
         if (++line == 1 || blank(b) || strncmp(b, "coop;", 5))
             continue;
-        if (nums_or_empty(b + 5, v, 6, 3) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
+        if (nums(b + 5, ';', v, 6, 3) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
             row_bad(r, "respond.csv", line, "expected mode;intruder;uav;responder;...");
             break;
         }
@@ -590,7 +578,7 @@ static void write_respond(struct rp *r)
         double v[6];
         if (++line == 1 || blank(b))
             continue;
-        if (nums(b, ';', v, 6) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
+        if (nums(b, ';', v, 6, 6) != 6 || v[1] < 1 || v[1] >= MAX_ID) {
             row_bad(r, "respond_track.csv", line, "expected t;uav;x;y;phase;intruder");
             break;
         }
@@ -694,7 +682,7 @@ static void read_tracks(struct rp *r)
         if (!eof) {
             if (++line == 1 || blank(b))
                 continue;
-            if (nums(b, ';', v, 11) != 11 || v[1] < 1 || v[1] >= MAX_ID) {
+            if (nums(b, ';', v, 11, 11) != 11 || v[1] < 1 || v[1] >= MAX_ID) {
                 row_bad(r, "tracks.csv", line, "expected t;id;alive;x;y;z;s;a;b;dir;known");
                 break;
             }
