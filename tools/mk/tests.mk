@@ -21,11 +21,11 @@ test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
-EXTRA_PHONY += test test-host check-core check-spdx check-cycles
+EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-links
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles check-links check-baseline $(HOST_TESTS)
 	@fail=0; for t in $(HOST_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
@@ -37,6 +37,9 @@ check-core: ## the core's sources: libc only, no heap, no stdio, no double
 
 check-spdx: ## every tracked source carries its SPDX licence line
 	@tools/scripts/check-spdx.sh
+
+check-links: ## every relative link in the Markdown documents names a file of the tree
+	@tools/scripts/check-links.sh
 
 check-cycles: $(HOST_OBJ) ## no two files of the core call into each other (make test-sim checks the harness)
 	@tools/scripts/check-cycles.sh core $(HOST_OBJ)
