@@ -37,7 +37,7 @@ SPY_LOG   ?=
 SPY_SPEED ?= 1
 SPY_MODE  ?= log
 
-EXTRA_PHONY += sim sim-build test-sim sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy \
+EXTRA_PHONY += sim sim-build test-sim test-modes sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy \
   deps-browser test-replay
 
 deps-sim:
@@ -122,6 +122,15 @@ test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/
 	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
+
+# MODES_SLICE=K/N runs every N-th mission from the K-th; MODES_DURATION
+# seconds of each scenario (600); MODES_STRICT=1 also fails on a refusal.
+MODES_SLICE ?= 1/1
+MODES_DURATION ?= 600
+MODES_STRICT ?= 0
+test-modes: sim-build deps-target $(UAV_ELF) ## every mission x mode (in-process, distributed 1 shard a UAV and 2, --target 1): outputs against the in-process run, a table
+	@MODES_DURATION=$(MODES_DURATION) MODES_STRICT=$(MODES_STRICT) MODES_IMAGE=$(UAV_ELF) \
+	  tools/scripts/test-modes.sh $(SIM_DIR) $(MODES_SLICE)
 
 # ---- replay.html in a headless browser (tests/sim/test_replay.sh) -------------
 # Chromium and zlib (for the screenshot reader, tests/support/pngstat.c) come
