@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -12,6 +13,7 @@
 #include <string.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -21,17 +23,23 @@
 #include "vigil/link.h"
 
 #define QB_FRAMES_MAX 256 /* frames heard in one tick (one 'R' batch each 40) */
+/* The image's byte stream: unknown until its first bytes arrive, then the
+ * UART (uav-uart.elf) or the semihosting FIFOs (uav.elf). */
+enum { QB_LINK_UNKNOWN = 0, QB_LINK_UART = 1, QB_LINK_SEMIHOST = 2 };
 
 struct qb {
     struct qb_opts o;
     int id;
     char log[512];
     pid_t pid;
-    int fd;
+    int fd;               /* the emulator's UART0 (its stdio): end of file when it exits */
+    int fin, fout;        /* the semihosting stream: FIFOs vigil-out (read), vigil-in */
+    int link;             /* QB_LINK_*: which one the image talks over */
+    char dir[64];         /* the emulator's working directory: the FIFOs, its RAM */
     int lost;
     int ran;              /* the emulator has booted an agent before */
     char err[256];
-    char ram[64];         /* the board's PSRAM (.noinit), a file: outlives the emulator */
+    char ram[80];         /* the board's PSRAM (.noinit), a file: outlives the emulator */
     uint16_t seq;
     struct vigil_link_rx rx;
     uint8_t rxbuf[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
@@ -127,6 +135,16 @@ int qb_selected(const struct qb_opts *o, int id)
 
 /* ---- the emulator ------------------------------------------------------------- */
 
+static void close_fds(struct qb *b)
+{
+    int *fds[] = { &b->fd, &b->fin, &b->fout };
+    for (int i = 0; i < 3; i++)
+        if (*fds[i] >= 0) {
+            close(*fds[i]);
+            *fds[i] = -1;
+        }
+}
+
 static int lose(struct qb *b, const char *fmt, ...)
 {
     if (!b->lost) {
@@ -141,10 +159,7 @@ static int lose(struct qb *b, const char *fmt, ...)
         waitpid(b->pid, NULL, 0);
         b->pid = -1;
     }
-    if (b->fd >= 0) {
-        close(b->fd);
-        b->fd = -1;
-    }
+    close_fds(b);
     return QB_LOST;
 }
 
@@ -156,21 +171,50 @@ struct qb *qb_new(const struct qb_opts *o, int id, const char *outdir)
     b->o = *o;
     b->id = id;
     b->pid = -1;
-    b->fd = -1;
-    if (outdir)
-        snprintf(b->log, sizeof b->log, "%s/qemu_%d.log", outdir, id);
-    /* a fresh file per run: the first boot finds no boot count */
+    b->fd = b->fin = b->fout = -1;
+    if (outdir) {
+        char abs[PATH_MAX];
+        snprintf(b->log, sizeof b->log, "%.400s/qemu_%d.log",
+                 realpath(outdir, abs) ? abs : outdir, id);
+    }
+    /* a fresh directory per run: the first boot finds no boot count */
     const char *tmp = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
-    snprintf(b->ram, sizeof b->ram, "%.40s/vigil-psram.XXXXXX", tmp);
-    int fd = mkstemp(b->ram);
+    char dir[PATH_MAX];
+    snprintf(dir, sizeof dir, "%.40s/vigil-qb.XXXXXX", tmp);
+    if (!mkdtemp(dir) || !realpath(dir, b->dir) || strlen(b->dir) >= 48) {
+        rmdir(dir);
+        free(b);
+        return NULL;
+    }
+    snprintf(b->ram, sizeof b->ram, "%s/psram", b->dir);
+    int fd = open(b->ram, O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd < 0 || ftruncate(fd, 16 << 20) != 0) {
         if (fd >= 0)
             close(fd);
+        unlink(b->ram);
+        rmdir(b->dir);
         free(b);
         return NULL;
     }
     close(fd);
     return b;
+}
+
+/* The FIFOs of the semihosting stream, new for each emulator (nothing a
+ * previous one left is read). Both ends open read-write here: opening never
+ * blocks, and the emulator's exit shows on its UART instead. */
+static int open_fifos(struct qb *b)
+{
+    char in[96], out[96];
+    snprintf(in, sizeof in, "%s/vigil-in", b->dir);
+    snprintf(out, sizeof out, "%s/vigil-out", b->dir);
+    unlink(in);
+    unlink(out);
+    if (mkfifo(in, 0600) != 0 || mkfifo(out, 0600) != 0)
+        return -1;
+    b->fout = open(in, O_RDWR | O_NONBLOCK | O_CLOEXEC);
+    b->fin = open(out, O_RDWR | O_NONBLOCK | O_CLOEXEC);
+    return b->fout >= 0 && b->fin >= 0 ? 0 : -1;
 }
 
 static int64_t now_ms(void)
@@ -185,11 +229,23 @@ static int launch(struct qb *b)
     int sv[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
         return lose(b, "socketpair: %s", strerror(errno));
-    char icount[64], ram[128];
+    char icount[64], ram[160], image[PATH_MAX];
+    close_fds(b);
+    if (open_fifos(b) != 0) {
+        close(sv[0]);
+        close(sv[1]);
+        return lose(b, "the semihosting FIFOs in %s: %s", b->dir, strerror(errno));
+    }
+    b->link = QB_LINK_UNKNOWN;
+    if (!realpath(b->o.image, image)) { /* the emulator runs in b->dir */
+        close(sv[0]);
+        close(sv[1]);
+        return lose(b, "flight image %s: %s", b->o.image, strerror(errno));
+    }
     snprintf(icount, sizeof icount, "shift=%d,sleep=off", b->o.icount);
     snprintf(ram, sizeof ram, "memory-backend-file,id=psram,size=16M,share=on,mem-path=%s",
              b->ram);
-    const char *argv[28];
+    const char *argv[32];
     int a = 0;
     argv[a++] = b->o.qemu;
     argv[a++] = "-M";
@@ -212,8 +268,10 @@ static int launch(struct qb *b)
         argv[a++] = "-icount";
         argv[a++] = icount;
     }
+    argv[a++] = "-semihosting-config";
+    argv[a++] = "enable=on,target=native";
     argv[a++] = "-kernel";
-    argv[a++] = b->o.image;
+    argv[a++] = image;
     argv[a] = NULL;
     pid_t pid = fork();
     if (pid < 0) {
@@ -231,6 +289,8 @@ static int launch(struct qb *b)
         int lg = open(b->log[0] ? b->log : "/dev/null", O_WRONLY | O_CREAT | O_APPEND, 0644);
         if (lg >= 0)
             dup2(lg, 2);
+        if (chdir(b->dir) != 0)
+            _exit(127);
         execvp(argv[0], (char *const *)argv);
         fprintf(stderr, "cannot run %s: %s\n", argv[0], strerror(errno));
         _exit(127);
@@ -267,8 +327,10 @@ static const char *exit_why(struct qb *b)
 static int write_all(struct qb *b, const uint8_t *p, size_t n)
 {
     int64_t t0 = now_ms();
+    int sh = b->link == QB_LINK_SEMIHOST;
     while (n > 0) {
-        ssize_t w = send(b->fd, p, n, MSG_NOSIGNAL); /* a dead emulator: EPIPE, not SIGPIPE */
+        /* a dead emulator: EPIPE, not SIGPIPE (the FIFO keeps our own reader) */
+        ssize_t w = sh ? write(b->fout, p, n) : send(b->fd, p, n, MSG_NOSIGNAL);
         if (w > 0) {
             p += w;
             n -= (size_t)w;
@@ -279,10 +341,33 @@ static int write_all(struct qb *b, const uint8_t *p, size_t n)
         int left = (int)(QB_WAIT_MS - (now_ms() - t0));
         if (left <= 0)
             return lose(b, "the emulator took no input for %d ms", QB_WAIT_MS);
-        struct pollfd pfd = { b->fd, POLLOUT, 0 };
+        struct pollfd pfd = { sh ? b->fout : b->fd, POLLOUT, 0 };
         poll(&pfd, 1, left);
     }
     return 0;
+}
+
+/* Bytes from the emulator, as read(2): from the stream its image uses
+ * (fixed by the first bytes that come), and end of file when it exits. */
+static ssize_t rd(struct qb *b, uint8_t *buf, size_t cap)
+{
+    if (b->link != QB_LINK_UART) {
+        ssize_t n = read(b->fin, buf, cap);
+        if (n > 0) {
+            b->link = QB_LINK_SEMIHOST;
+            return n;
+        }
+        if (n < 0 && errno != EAGAIN && errno != EINTR)
+            return n;
+    }
+    ssize_t n = read(b->fd, buf, cap);
+    if (n > 0 && b->link == QB_LINK_SEMIHOST) {
+        errno = EAGAIN; /* a semihosting image writes nothing on its UART */
+        return -1;
+    }
+    if (n > 0)
+        b->link = QB_LINK_UART;
+    return n;
 }
 
 /* Frame the request and send it; flip one bit in the body when asked. */
@@ -316,7 +401,7 @@ static int wait_msg(struct qb *b, uint8_t want)
             n = (ssize_t)(b->in_n - b->in_at);
         } else {
             b->in_at = b->in_n = 0;
-            n = read(b->fd, b->inbuf, sizeof b->inbuf);
+            n = rd(b, b->inbuf, sizeof b->inbuf);
             if (n > 0)
                 b->in_n = (size_t)n;
             for (ssize_t k = n / 2; b->flip_in && k < n; k++)
@@ -334,8 +419,8 @@ static int wait_msg(struct qb *b, uint8_t want)
             if (left <= 0)
                 return lose(b, "the emulator did not answer in %d ms (request '%c' %u)",
                             QB_WAIT_MS, b->req_len ? b->req[0] : '-', b->seq);
-            struct pollfd pfd = { b->fd, POLLIN, 0 };
-            poll(&pfd, 1, left);
+            struct pollfd pfd[2] = { { b->fd, POLLIN, 0 }, { b->fin, POLLIN, 0 } };
+            poll(pfd, b->link == QB_LINK_UART ? 1 : 2, left);
             continue;
         }
         while (b->in_at < b->in_n) {
@@ -720,6 +805,8 @@ void qb_close(struct qb *b, FILE *f, int tick_ms)
             fprintf(f, "started = 0\n");
         if (b->lost)
             fprintf(f, "lost = %s\n", b->err);
+        if (b->link != QB_LINK_UNKNOWN)
+            fprintf(f, "link = %s\n", b->link == QB_LINK_UART ? "uart" : "semihosting");
         if (!b->lost && b->pid > 0) {
             begin(b, 'S');
             if (transact(b, 's') == 0) {
@@ -752,9 +839,14 @@ void qb_close(struct qb *b, FILE *f, int tick_ms)
         kill(b->pid, SIGKILL);
         waitpid(b->pid, NULL, 0);
     }
-    if (b->fd >= 0)
-        close(b->fd);
+    close_fds(b);
+    char fn[96];
+    snprintf(fn, sizeof fn, "%s/vigil-in", b->dir);
+    unlink(fn);
+    snprintf(fn, sizeof fn, "%s/vigil-out", b->dir);
+    unlink(fn);
     unlink(b->ram);
+    rmdir(b->dir);
     free(b);
 }
 

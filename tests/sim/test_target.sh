@@ -31,6 +31,26 @@ for t in all 1,3,5; do
   check "$(grep -c '^boot = 0' "$TMP/t$t/urban6/target.txt") == $want" "$want booted once (boot count 0)"
   grep -q '^lost' "$TMP/t$t/urban6/target.txt" && bad "an emulator was lost" || ok "no emulator lost"
 done
+# the UART image: the same run over UART0 instead of semihosting
+UART_IMG=$BUILD/arm/uav-uart.elf
+if [ -f "$UART_IMG" ]; then
+  echo "urban6, 100 s, --target 1,3,5 with the UART image"
+  "$SIM" $sc --out "$TMP/host100u" --duration 100 --no-baseline --quiet 2>/dev/null
+  if "$SIM" $sc --out "$TMP/uart" --duration 100 --no-baseline --quiet --target 1,3,5 \
+      --target-image "$UART_IMG" 2>"$TMP/u.err"; then
+    for f in tracks.csv timeseries.csv results.txt vigil.lcmlog; do
+      cmp -s "$TMP/host100u/urban6/$f" "$TMP/uart/urban6/$f" && ok "UART image: $f byte-identical" ||
+        bad "UART image: $f differs from the host run"
+    done
+    check "$(grep -c '^link = uart' "$TMP/uart/urban6/target.txt") == 3" "the three images talk over UART0"
+  else
+    bad "UART image run failed: $(cat "$TMP/u.err")"
+  fi
+else
+  bad "no UART image $UART_IMG (make firmware)"
+fi
+check "$(grep -c '^link = semihosting' "$TMP/t1,3,5/urban6/target.txt") == 3" \
+  "uav.elf talks over semihosting"
 # the check above must be able to fail: a different seed is not identical
 "$SIM" $sc --out "$TMP/seed" --duration 100 --no-baseline --quiet --seed 2 --target 1 \
   --target-image "$IMG" 2>/dev/null

@@ -114,7 +114,7 @@ sim: sim-build ## run SIM_SCENARIO (urban6 + non-cooperative baseline): summary,
 	@d=$(call sim_dir,$(SIM_OUT)) && FIG='$(FIG)' tools/plot/plot_sim.sh "$$d"
 
 test-sim: sim-build deps-host deps-target deps-spy deps-browser ## harness tests: units, determinism, faults, scenario errors, udpm in a namespace, log replay, emulated UAVs
-test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/lcm-forge $(GIFCHECK) $(UAV_ELF) $(SPY_JAR)
+test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/lcm-forge $(GIFCHECK) $(UAV_ELF) $(UAV_UART_ELF) $(SPY_JAR)
 	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
 	for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \

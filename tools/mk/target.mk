@@ -10,6 +10,7 @@ CMOCKA_SRC := $(BUILD)/cmocka-src
 ARM_CMOCKA := $(BUILD)/arm/cmocka.o
 ARM_START  := $(BUILD)/arm/startup.o
 UAV_ELF    := $(BUILD)/arm/uav.elf
+UAV_UART_ELF := $(BUILD)/arm/uav-uart.elf
 EXTRA_PHONY += test-target
 
 test-target: deps-target $(ARM_TESTS) ## the same suites on QEMU mps2-an386 (Cortex-M4F)
@@ -59,11 +60,20 @@ $(BUILD)/arm/uav/uav_image.o: firmware/target/flight/uav_image.c \
     firmware/target/flight/uav_proto.h $(wildcard include/vigil/*.h) | deps-target
 	@mkdir -p $(@D)
 	$(ARM_CC) $(UAV_CFLAGS) $(INCLUDES) -c $< -o $@
+$(BUILD)/arm/uav/uav_image_uart.o: firmware/target/flight/uav_image.c \
+    firmware/target/flight/uav_proto.h $(wildcard include/vigil/*.h) | deps-target
+	@mkdir -p $(@D)
+	$(ARM_CC) $(UAV_CFLAGS) -DUAV_LINK_UART=1 $(INCLUDES) -c $< -o $@
+# uav.elf talks to the harness over semihosting (a message a trap);
+# uav-uart.elf over UART0, as a board without a debugger must
 $(UAV_ELF): $(BUILD)/arm/uav/uav_image.o $(ARM_LIB) firmware/target/flight/uav.ld
 	$(ARM_CC) $(ARM_ARCH) $(ARM_IMAGE_LD) -Tfirmware/target/flight/uav.ld \
 	  -Wl,--print-memory-usage $(BUILD)/arm/uav/uav_image.o $(ARM_LIB) -o $@ -lm
+$(UAV_UART_ELF): $(BUILD)/arm/uav/uav_image_uart.o $(ARM_LIB) firmware/target/flight/uav.ld
+	$(ARM_CC) $(ARM_ARCH) $(ARM_IMAGE_LD) -Tfirmware/target/flight/uav.ld \
+	  $(BUILD)/arm/uav/uav_image_uart.o $(ARM_LIB) -o $@ -lm
 
-firmware: $(UAV_ELF)
+firmware: $(UAV_ELF) $(UAV_UART_ELF)
 
 # ---- the examples: minimal linked images, for what the core costs in flash ---
 

@@ -3,8 +3,8 @@
  * firmware/target/flight/uav_image.c - the flight image: one UAV's firmware for
  * the mps2-an386 board (Cortex-M4F), the reference port of the core.
  *
- * Everything a flight controller must give the agent comes in over UART0
- * (CMSDK APB UART at 0x40004000) as framed messages (vigil/link.h,
+ * Everything a flight controller must give the agent comes in over one
+ * byte stream as framed messages (vigil/link.h,
  * firmware/target/flight/uav_proto.h): a boot message with the mission
  * configuration and the path, then one tick message per control period
  * with the time, the vehicle's pose and the frames the radio heard. Each
@@ -12,6 +12,15 @@
  * board the UART link becomes the flight controller's serial port or the
  * radio driver, and the tick a timer interrupt or an RTOS task; the
  * handling of a tick (tick() below) stays as it is.
+ *
+ * The byte stream is UART0 (CMSDK APB UART at 0x40004000) when built with
+ * UAV_LINK_UART = 1, and otherwise two host files opened over semihosting
+ * ("vigil-in" read, "vigil-out" written: FIFOs the harness makes in the
+ * emulator's working directory). The UART has no FIFO, so each byte costs
+ * the emulator a pass of its main loop; a semihosting read or write moves
+ * a whole message in one trap, which is what makes an emulated swarm fast.
+ * Semihosting needs a debugger or an emulator: a real board builds the
+ * UART link.
  *
  * State: one static object (struct uav) in .bss holds the agent, the path
  * and the link buffers; a boot count lives in no-init RAM (the PSRAM, which
@@ -83,11 +92,21 @@ struct uav {
     uint8_t reply[UAV_MSG_MAX];
     uint8_t wire[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
     uint8_t frame[VIGIL_FRAME_MAX];
+#if !UAV_LINK_UART
+    uint32_t sh_in, sh_out; /* semihosting handles of the stream */
+    uint16_t in_at, in_n;
+    uint8_t inbuf[256];
+#endif
 };
 static struct uav uav;
 
-/* ---- UART ------------------------------------------------------------------ */
+/* ---- the link: UART0 or semihosting ------------------------------------------ */
 
+#ifndef UAV_LINK_UART
+#define UAV_LINK_UART 0
+#endif
+
+#if UAV_LINK_UART
 static void uart_init(void)
 {
     UART_BAUDDIV = 16u;
@@ -117,6 +136,78 @@ static void uart_write(const uint8_t *p, size_t n)
         UART_DATA = p[i];
     }
 }
+
+static void uart_drain(void)
+{
+    while ((UART_STATE & 0x1u) != 0u) {
+    }
+}
+#else
+/* Arm semihosting: operation in r0, a parameter block in r1, BKPT 0xAB
+ * (M-profile); the result comes back in r0. */
+#define SH_OPEN 0x01u
+#define SH_WRITE 0x05u
+#define SH_READ 0x06u
+#define SH_MODE_RB 1u
+#define SH_MODE_WB 5u
+
+static uint32_t sh_call(uint32_t op, const uint32_t *arg)
+{
+    register uint32_t r0 __asm("r0") = op;
+    register const uint32_t *r1 __asm("r1") = arg;
+    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+static uint32_t sh_open(const char *name, uint32_t len, uint32_t mode)
+{
+    uint32_t a[3] = {(uint32_t)(uintptr_t)name, mode, len};
+    return sh_call(SH_OPEN, a);
+}
+
+static void uart_init(void)
+{
+    uav.sh_in = sh_open("vigil-in", 8u, SH_MODE_RB);
+    uav.sh_out = sh_open("vigil-out", 9u, SH_MODE_WB);
+    uav.in_at = uav.in_n = 0u;
+}
+
+/* One byte of the stream; a read takes what the host has written, up to
+ * the buffer, and blocks the emulated core until there is some. A closed
+ * or failed stream leaves the UAV silent, as a cut UART would. */
+static uint8_t uart_getc(void)
+{
+    while (uav.in_at == uav.in_n) {
+        uint32_t a[3] = {uav.sh_in, (uint32_t)(uintptr_t)uav.inbuf, (uint32_t)sizeof uav.inbuf};
+        uint32_t left = uav.sh_in == 0xFFFFFFFFu ? 0xFFFFFFFFu : sh_call(SH_READ, a);
+        if (left >= (uint32_t)sizeof uav.inbuf) {
+            for (;;) {
+                __asm volatile("wfi");
+            }
+        }
+        uav.in_at = 0u;
+        uav.in_n = (uint16_t)(sizeof uav.inbuf - left);
+    }
+    return uav.inbuf[uav.in_at++];
+}
+
+static void uart_write(const uint8_t *p, size_t n)
+{
+    while (n > 0u && uav.sh_out != 0xFFFFFFFFu) {
+        uint32_t a[3] = {uav.sh_out, (uint32_t)(uintptr_t)p, (uint32_t)n};
+        uint32_t left = sh_call(SH_WRITE, a);
+        if (left >= n) {
+            return; /* the host end is gone */
+        }
+        p += n - left;
+        n = left;
+    }
+}
+
+static void uart_drain(void)
+{
+}
+#endif
 
 static void send(const uint8_t *p, size_t n)
 {
@@ -460,8 +551,7 @@ static void handle(const uint8_t *p, size_t n)
     uav.reply_len = (uint16_t)w.n;
     send(uav.reply, w.n);
     if (reset != 0) {
-        while ((UART_STATE & 0x1u) != 0u) {
-        }
+        uart_drain();
         __asm volatile("dsb" ::: "memory");
         SCB_AIRCR = 0x05FA0004u; /* VECTKEY | SYSRESETREQ */
         for (;;) {
