@@ -21,7 +21,7 @@ test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
-EXTRA_PHONY += test test-host check-core check-spdx check-cycles
+EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-links
 
 # The grid suites of the layouts, the partition chooser and the agent's
 # grid mission also run in a build of their own with 64 x 64 limits in the
@@ -35,7 +35,7 @@ GRID_COMPACT_HOST := $(GRID_COMPACT_SUITES:%=$(GRID_COMPACT_BUILD)/host/test_%)
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles check-links check-baseline $(HOST_TESTS)
 	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_HOST)
 	@fail=0; for t in $(HOST_TESTS) $(GRID_COMPACT_HOST); do \
 	  echo "== $$t"; $$t || fail=1; \
@@ -48,6 +48,9 @@ check-core: ## the core's sources: libc only, no heap, no stdio, no double
 
 check-spdx: ## every tracked source carries its SPDX licence line
 	@tools/scripts/check-spdx.sh
+
+check-links: ## every relative link in the Markdown documents names a file of the tree
+	@tools/scripts/check-links.sh
 
 check-cycles: $(HOST_OBJ) ## no two files of the core call into each other (make test-sim checks the harness)
 	@tools/scripts/check-cycles.sh core $(HOST_OBJ)
