@@ -546,12 +546,10 @@ int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
     }
     struct vigil_wire_key key;
     struct vigil_agent_cfg cfg;
-    int rc = sim_agent_patrol_cfg(sc, slot, path, &key, &cfg);
-    if (rc != 0) {
-        lose(b, "an emulated UAV flies patrol missions only");
-        return rc;
-    }
-    begin(b, 'B');
+    struct sim_grid_scratch gs;
+    sim_agent_cfg(sc, slot, path, &key, &gs, &cfg);
+    const struct vigil_agent_grid *gr = cfg.mission == VIGIL_MISSION_GRID ? cfg.grid : NULL;
+    begin(b, gr ? 'G' : 'B');
     put_u(b, cfg.id, 2);
     put_u(b, cfg.division, 1);
     put_f(b, cfg.vmax);
@@ -567,10 +565,29 @@ int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
         memcpy(k, cfg.key->k, 16);
     put(b, k, 16);
     put_u(b, cfg.seed, 8);
-    put_u(b, path->n, 2);
-    for (int i = 0; i < path->n; i++) {
-        put_f(b, path->pt[i].x);
-        put_f(b, path->pt[i].y);
+    if (gr) { /* the grid, its cells as bits (row-major, bit i of byte i / 8) */
+        put_u(b, gr->grid.w, 2);
+        put_u(b, gr->grid.h, 2);
+        put_u(b, gr->grid.start, 2);
+        put_u(b, gr->grid.d, 2);
+        put_u(b, gr->grid.alg, 1);
+        put_u(b, gr->grid.seed, 8);
+        put_f(b, gr->cell);
+        put_f(b, gr->x0);
+        put_f(b, gr->y0);
+        unsigned nc = (unsigned)gr->grid.w * gr->grid.h;
+        for (unsigned i = 0; i < nc; i += 8) {
+            unsigned byte = 0;
+            for (unsigned j = 0; j < 8 && i + j < nc; j++)
+                byte |= (gr->grid.blocked[i + j] != 0) << j;
+            put_u(b, byte, 1);
+        }
+    } else {
+        put_u(b, path->n, 2);
+        for (int i = 0; i < path->n; i++) {
+            put_f(b, path->pt[i].x);
+            put_f(b, path->pt[i].y);
+        }
     }
     if (b->req_len > sizeof b->req) {
         lose(b, "the boot message does not fit %u bytes", UAV_MSG_MAX);
@@ -579,9 +596,12 @@ int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
     if (transact(b, 'b') != 0)
         return QB_LOST;
     g = (struct get){ b->reply, b->reply_len, 3, 0 };
-    rc = (int16_t)get_u(&g, 2);
+    int rc = (int16_t)get_u(&g, 2);
     if (g.bad)
         return lose(b, "short boot reply");
+    if (rc != 0)
+        snprintf(b->err, sizeof b->err, "the flight image refused its %s configuration (%s)",
+                 gr ? "grid mission's" : "patrol mission's", vigil_strerror(rc));
     b->ran = 1;
     b->nrx = b->nsent = 0;
     b->leave = 0;
@@ -746,6 +766,7 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
     int8_t dir = (int8_t)get_u(&g, 1);
     int32_t known = (int32_t)get_u(&g, 4);
     uint32_t rx_ok = (uint32_t)get_u(&g, 4), rx_rej = (uint32_t)get_u(&g, 4);
+    uint32_t moves = (uint32_t)get_u(&g, 4), home_moves = (uint32_t)get_u(&g, 4);
     uint32_t work = (uint32_t)get_u(&g, 4);
     if (rc != 0) { /* the agent's own error: fatal, like in-process */
         *what = wh < sizeof whats / sizeof whats[0] ? whats[wh] : "the image";
@@ -777,6 +798,8 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
     out->known = known;
     out->rx_ok = rx_ok;
     out->rx_rej = rx_rej;
+    out->moves = moves;
+    out->home_moves = home_moves;
     b->ticks++;
     b->work_sum += work;
     if (work > b->work_max)

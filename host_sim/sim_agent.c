@@ -26,16 +26,9 @@ float sim_radius(const struct sim_scenario *sc, float z)
     return vigil_plan_radius(z, sc->theta, sc->a_max);
 }
 
-/* What a grid agent's configuration points at until vigil_agent_init has
- * copied it. */
-struct grid_scratch {
-    struct vigil_agent_grid ag;
-    uint8_t blocked[64 * 64];
-};
-
 static void agent_cfg(const struct sim_scenario *sc, int slot,
                       const struct vigil_path *path, struct vigil_wire_key *key,
-                      struct grid_scratch *gs, struct vigil_agent_cfg *cfg)
+                      struct sim_grid_scratch *gs, struct vigil_agent_cfg *cfg)
 {
     const struct sim_uav *u = &sc->uav[slot];
     memset(cfg, 0, sizeof *cfg);
@@ -126,7 +119,7 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
                    uint32_t boot)
 {
     struct vigil_agent_cfg cfg;
-    struct grid_scratch *gs = sc->mission == 2 ? malloc(sizeof *gs) : NULL;
+    struct sim_grid_scratch *gs = sc->mission == 2 ? malloc(sizeof *gs) : NULL;
     if (sc->mission == 2 && !gs)
         return VIGIL_ERR_NOSPC;
     agent_cfg(sc, slot, path, key, gs, &cfg);
@@ -137,14 +130,11 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
     return rc;
 }
 
-int sim_agent_patrol_cfg(const struct sim_scenario *sc, int slot,
-                         const struct vigil_path *path, struct vigil_wire_key *key,
-                         struct vigil_agent_cfg *cfg)
+void sim_agent_cfg(const struct sim_scenario *sc, int slot, const struct vigil_path *path,
+                   struct vigil_wire_key *key, struct sim_grid_scratch *gs,
+                   struct vigil_agent_cfg *cfg)
 {
-    if (sc->mission == 2)
-        return VIGIL_ERR_INVAL;
-    agent_cfg(sc, slot, path, key, NULL, cfg);
-    return 0;
+    agent_cfg(sc, slot, path, key, gs, cfg);
 }
 
 int sim_agent_cmds(struct vigil_agent *ag, int leave, float speed)

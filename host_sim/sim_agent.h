@@ -38,12 +38,19 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
                    const struct vigil_path *path, struct vigil_wire_key *key,
                    uint32_t boot);
 
-/* The configuration sim_agent_boot gives a patrol agent (seq0 left 0), for
- * a driver that boots the agent elsewhere (qemu_bridge.c: the flight image
- * on an emulated MCU). Returns 0, or VIGIL_ERR_INVAL for a grid mission. */
-int sim_agent_patrol_cfg(const struct sim_scenario *sc, int slot,
-                         const struct vigil_path *path, struct vigil_wire_key *key,
-                         struct vigil_agent_cfg *cfg);
+/* What a grid agent's configuration points at until vigil_agent_init has
+ * copied it. */
+struct sim_grid_scratch {
+    struct vigil_agent_grid ag;
+    uint8_t blocked[64 * 64];
+};
+
+/* The configuration sim_agent_boot gives the agent of slot (seq0 left 0),
+ * for a driver that boots the agent elsewhere (qemu_bridge.c: the flight
+ * image on an emulated MCU); a grid mission's points into *gs. */
+void sim_agent_cfg(const struct sim_scenario *sc, int slot, const struct vigil_path *path,
+                   struct vigil_wire_key *key, struct sim_grid_scratch *gs,
+                   struct vigil_agent_cfg *cfg);
 
 /* Commands of this tick: leave (1: announce), speed (> 0: new vmax).
  * Returns 0 or a negative code. */

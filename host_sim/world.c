@@ -92,10 +92,10 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;
     }
-    if (o->target && (o->remote || sc->mission == 2 || sc->radio.tamper > 0.0f ||
+    if (o->target && (o->remote || sc->radio.tamper > 0.0f ||
                       sc->radio.forge > 0.0f || sc->radio.replay > 0.0f)) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process "
-                 "patrol missions without [radio] tamper / forge / replay", sc->file);
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process, "
+                 "without [radio] tamper / forge / replay", sc->file);
         return -1;
     }
     for (int i = 0; o->target && o->coop && i < w->n; i++)

@@ -31,6 +31,20 @@ for t in all 1,3,5; do
   check "$(grep -c '^boot = 0' "$TMP/t$t/urban6/target.txt") == $want" "$want booted once (boot count 0)"
   grep -q '^lost' "$TMP/t$t/urban6/target.txt" && bad "an emulator was lost" || ok "no emulator lost"
 done
+# a grid mission on the image: every UAV emulated, the same bytes as the host run
+g=host_sim/scenarios/grid12.ini
+echo "grid12, 300 s, --target all"
+"$SIM" $g --out "$TMP/gh" --duration 300 --no-baseline --quiet 2>/dev/null
+if "$SIM" $g --out "$TMP/gt" --duration 300 --no-baseline --quiet --target all \
+    --target-image "$IMG" 2>"$TMP/g.err"; then
+  for f in tracks.csv timeseries.csv summary.txt results.txt vigil.lcmlog; do
+    cmp -s "$TMP/gh/grid12/$f" "$TMP/gt/grid12/$f" && ok "grid: $f byte-identical" ||
+      bad "grid: $f differs from the host run"
+  done
+  check "$(value grid_lsum "$TMP/gt/grid12/results.txt") > 0" "the emulated team flies the search: $(value grid_lsum "$TMP/gt/grid12/results.txt") moves"
+else
+  bad "grid --target all failed: $(cat "$TMP/g.err")"
+fi
 # the UART image: the same run over UART0 instead of semihosting
 UART_IMG=$BUILD/arm/uav-uart.elf
 if [ -f "$UART_IMG" ]; then

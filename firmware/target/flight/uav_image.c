@@ -34,6 +34,7 @@
  * tick's work (instructions when QEMU runs with -icount), and the stack
  * high-water mark from painting the stack at reset.
  */
+#include <stdbool.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -92,6 +93,8 @@ struct uav {
     uint8_t reply[UAV_MSG_MAX];
     uint8_t wire[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
     uint8_t frame[VIGIL_FRAME_MAX];
+    struct vigil_agent_grid grid; /* a grid mission's configuration, and */
+    uint8_t cells[VIGIL_GRID_MAX_CELLS]; /* its cells, until the agent copied them */
 #if !UAV_LINK_UART
     uint32_t sh_in, sh_out; /* semihosting handles of the stream */
     uint16_t in_at, in_n;
@@ -298,39 +301,79 @@ static void wr_head(struct wr *w, uint8_t type, uint16_t seq)
 
 /* ---- requests ------------------------------------------------------------------ */
 
-static void do_boot(struct rd *r, struct wr *w)
+/* The fields every boot message starts with; false when they do not parse. */
+static bool boot_head(struct rd *r, struct vigil_agent_cfg *cfg, const uint8_t **key)
 {
-    struct vigil_agent_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.id = (uint16_t)rd_u(r, 2u);
-    cfg.mission = VIGIL_MISSION_PATROL;
-    cfg.division = (uint8_t)rd_u(r, 1u);
-    cfg.vmax = rd_f(r);
-    cfg.z = rd_f(r);
-    cfg.rcomm = rd_f(r);
-    cfg.s0 = rd_f(r);
-    cfg.beacon_ms = rd_u(r, 4u);
-    cfg.info_ms = rd_u(r, 4u);
-    cfg.contact_ms = rd_u(r, 4u);
+    memset(cfg, 0, sizeof *cfg);
+    cfg->id = (uint16_t)rd_u(r, 2u);
+    cfg->mission = VIGIL_MISSION_PATROL;
+    cfg->division = (uint8_t)rd_u(r, 1u);
+    cfg->vmax = rd_f(r);
+    cfg->z = rd_f(r);
+    cfg->rcomm = rd_f(r);
+    cfg->s0 = rd_f(r);
+    cfg->beacon_ms = rd_u(r, 4u);
+    cfg->info_ms = rd_u(r, 4u);
+    cfg->contact_ms = rd_u(r, 4u);
     uint32_t has_key = rd_u(r, 1u);
     const uint8_t *k = rd_take(r, 16u);
     uint64_t lo = rd_u(r, 4u), hi = rd_u(r, 4u);
-    cfg.seed = lo | (hi << 32);
-    uint32_t npts = rd_u(r, 2u);
+    cfg->seed = lo | (hi << 32);
+    *key = has_key != 0u ? k : NULL;
+    return r->bad == 0u;
+}
+
+/* 'B' (a path follows) or 'G' (a grid follows); the agent starts with
+ * the boot count's sequence numbers. */
+static void do_boot(struct rd *r, struct wr *w, bool grid)
+{
+    struct vigil_agent_cfg cfg;
+    const uint8_t *k = NULL;
     int rc = VIGIL_ERR_LENGTH;
-    if (r->bad == 0u && npts <= VIGIL_PATH_MAX_PTS && r->n - r->at == 8u * npts) {
-        for (uint32_t i = 0; i < npts; i++) {
-            uav.pts[i].x = rd_f(r);
-            uav.pts[i].y = rd_f(r);
+    if (boot_head(r, &cfg, &k) && !grid) {
+        uint32_t npts = rd_u(r, 2u);
+        if (r->bad == 0u && npts <= VIGIL_PATH_MAX_PTS && r->n - r->at == 8u * npts) {
+            for (uint32_t i = 0; i < npts; i++) {
+                uav.pts[i].x = rd_f(r);
+                uav.pts[i].y = rd_f(r);
+            }
+            rc = vigil_path_init(&uav.path, uav.pts, (uint16_t)npts);
+            cfg.path = &uav.path;
         }
-        rc = vigil_path_init(&uav.path, uav.pts, (uint16_t)npts);
+    } else if (r->bad == 0u) {
+        struct vigil_grid_config *g = &uav.grid.grid;
+        memset(&uav.grid, 0, sizeof uav.grid);
+        g->w = (uint16_t)rd_u(r, 2u);
+        g->h = (uint16_t)rd_u(r, 2u);
+        g->start = (uint16_t)rd_u(r, 2u);
+        g->d = (uint16_t)rd_u(r, 2u);
+        g->alg = (uint8_t)rd_u(r, 1u);
+        uint64_t glo = rd_u(r, 4u), ghi = rd_u(r, 4u);
+        g->seed = glo | (ghi << 32);
+        uav.grid.cell = rd_f(r);
+        uav.grid.x0 = rd_f(r);
+        uav.grid.y0 = rd_f(r);
+        uint32_t nc = (uint32_t)g->w * g->h;
+        rc = VIGIL_ERR_LIMIT;
+        if (r->bad == 0u && nc <= sizeof uav.cells) {
+            rc = VIGIL_ERR_LENGTH;
+            const uint8_t *bits = rd_take(r, (nc + 7u) / 8u);
+            if (bits != NULL && r->at == r->n) {
+                for (uint32_t i = 0; i < nc; i++) {
+                    uav.cells[i] = (uint8_t)((bits[i / 8u] >> (i % 8u)) & 1u);
+                }
+                g->blocked = uav.cells;
+                cfg.mission = VIGIL_MISSION_GRID;
+                cfg.grid = &uav.grid;
+                rc = 0;
+            }
+        }
     }
     if (rc == 0) {
-        if (has_key != 0u && k != NULL) {
+        if (k != NULL) {
             memcpy(uav.key.k, k, 16u);
             cfg.key = &uav.key;
         }
-        cfg.path = &uav.path;
         cfg.seq0 = uav.boot << UAV_SEQ_SHIFT;
         memset(&uav.agent, 0, sizeof uav.agent);
         rc = vigil_agent_init(&uav.agent, &cfg);
@@ -463,6 +506,9 @@ static void do_tick(struct rd *r, struct wr *w)
     const struct vigil_agent_stats *st = vigil_agent_stats(&uav.agent);
     wr_u(w, st->rx_ok, 4u);
     wr_u(w, st->rx_rejected, 4u);
+    const struct vigil_grid *g = vigil_agent_grid(&uav.agent);
+    wr_u(w, g != NULL ? vigil_grid_moves(g) : 0u, 4u);
+    wr_u(w, g != NULL ? vigil_grid_home_moves(g) : 0u, 4u);
     wr_u(w, 0u, 4u); /* work: the last field, filled in by the caller */
 }
 
@@ -502,8 +548,9 @@ static void handle(const uint8_t *p, size_t n)
     int reset = 0;
     switch (type) {
     case 'B':
+    case 'G':
         wr_head(&w, 'b', seq);
-        do_boot(&r, &w);
+        do_boot(&r, &w, type == 'G');
         break;
     case 'R':
         wr_head(&w, 'r', seq);

@@ -18,6 +18,10 @@
  *               npts u16, npts x (x, y) f32
  *               -> 'b' rc i16, boot u32 (the agent starts with
  *               seq0 = boot << UAV_SEQ_SHIFT)
+ *   'G' boot    a grid mission: the fields of 'B' up to seed, then w h
+ *               start d u16, alg u8, grid seed u64, cell x0 y0 f32, and
+ *               ceil(w h / 8) bytes of blocked cells (cell i, row-major,
+ *               is bit i % 8 of byte i / 8)                    -> 'b'
  *   'R' frames  now u32, n u8, n x (len u8, bytes)         -> 'r' n u8, n x rc i8
  *   'T' tick    now u32, x y z f32, flags u8 (UAV_TICK_*), then only the
  *               parts the flags name: speed f32; det_id i16, det_x det_y
@@ -28,7 +32,8 @@
  *               ntx x (len u8, bytes) (frames to send), rc i16 (step),
  *               what u8 (UAV_WHAT_*), cmd x y z speed f32, mode u8,
  *               has_view u8, s a b vmax f32, dir i8, known i32, rx_ok u32,
- *               rx_rej u32, work u32 (FPGAIO counter ticks spent on this
+ *               rx_rej u32, moves home_moves u32 (grid: edges flown searching
+ *               and home), work u32 (FPGAIO counter ticks spent on this
  *               tick's work, from the request decoded to the reply built)
  *   'S' stats   -> 's' boot u32, link_bad u32, stack_used u32, stack_size
  *               u32, ticks u32, work_sum u64, work_max u32
