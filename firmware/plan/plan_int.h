@@ -3,17 +3,28 @@
  * firmware/plan/plan_int.h - internal interface between the parts of the
  * coverage planner (not installed; callers use vigil/plan.h).
  *
- * The planner (vigil/plan.h) is one logical module in five files, one per
- * job:
- *   plan_free.c   the free-space predicate: a segment against the obstacles,
- *                 the seams where two of them meet, and corner contacts;
- *   plan_input.c  input preparation: validation, snapping, clipping, the
- *                 free area;
- *   plan_cells.c  decompositions, lane layout and each cell's loop;
- *   plan_tour.c   tours, routing around obstacles, joins and finishing;
- *   plan.c        the API and the loop over candidate plans.
+ * The planners (vigil/plan.h for rectangles, vigil/poly.h for polygons) are
+ * one module, one file per job:
+ *   plan_geom.c    the geometry kernel: segments, points, polygons;
+ *   plan_free.c    the rectangle free-space predicate: a segment against the
+ *                  obstacles, the seams where two of them meet, and corner
+ *                  contacts;
+ *   plan_input.c   rectangle input preparation: validation, snapping,
+ *                  clipping, the free area;
+ *   plan_cells.c   rectangle decompositions, lane layout and each cell's loop;
+ *   plan_tour.c    rectangle tours, routing around obstacles, joins and
+ *                  finishing;
+ *   plan.c         the rectangle API and the loop over candidate plans;
+ *   poly.c         the polygon API: validation, preparation, the open-space
+ *                  predicate, the routing graph, the loop over candidates;
+ *   poly_sweep.c   the lanes and cells of one sweep direction, the way home,
+ *                  the per-cell sweep direction;
+ *   poly_tour.c    routing, joins, tours and their time cost;
+ *   poly_repair.c  coverage repair: spurs and lane-end bends;
+ *   poly_rect.c    rectangles planned by the polygon planner.
  * Everything here has external linkage only so that the parts can call each
- * other; the names start with vigil_pl_ and are not part of the API.
+ * other; the names start with vigil_pl_ (the planners' parts) or vigil_geom_
+ * (the kernel) and are not part of the API.
  */
 #ifndef VIGIL_PLAN_INT_H
 #define VIGIL_PLAN_INT_H
@@ -22,6 +33,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "vigil/plan.h"
+#include "vigil/poly.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -46,6 +58,11 @@ static inline float mx(float a, float b)
 static inline float mn(float a, float b)
 {
     return a < b ? a : b;
+}
+
+static inline float sq(float a)
+{
+    return a * a;
 }
 
 static inline struct vigil_pt pt(float x, float y)
@@ -168,6 +185,66 @@ int vigil_pl_tour(struct vigil_plan_ws *ws, bool improved, struct vigil_pt **v,
                   uint32_t *n, float *len);
 /* Vertices of the closed tour v[0..n) where the heading changes. */
 uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n);
+
+/* ---- plan_geom.c: the geometry kernel ----------------------------------- */
+
+float vigil_geom_dist(struct vigil_pt a, struct vigil_pt b);
+/* The point of segment a-b nearest to p. */
+struct vigil_pt vigil_geom_closest(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
+/* Squared distance from p to segment a-b. */
+float vigil_geom_pt_seg_d2(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
+/* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
+void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b);
+/* Twice the signed area of triangle a, b, c (> 0: counter-clockwise). */
+float vigil_geom_orient(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c);
+/* Squared distance between segments a-b and c-d (0 when they cross). */
+float vigil_geom_seg_d2(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c,
+                        struct vigil_pt d);
+/* Crossing-number test: is p inside the polygon v[lo..hi)? */
+bool vigil_geom_inside(const struct vigil_pt *v, uint16_t lo, uint16_t hi, struct vigil_pt p);
+
+/* ---- the polygon planner's parts ---------------------------------------- */
+
+#define NONE 0xFFFFu
+#define TURN_TAN 0.01f /* a turn: heading change over 0.01 rad */
+#define ACROSS 0x8000u /* lane piece flag: laid across the sweep direction */
+
+/* poly_input.c: is the closed segment a-b in F shrunk by m/2 (at least r
+ * from every edge, inside the area, outside every obstacle)? a == b tests
+ * a point. vigil_pl_open: r = dpred. */
+bool vigil_pl_open_r(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vigil_pt b,
+                     float r);
+bool vigil_pl_open(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vigil_pt b);
+/* Validate cfg, then fill ws: polygons in the local frame, tolerances, c,
+ * spacing, the routing graph. 0 or a code (ws->why says why). */
+int vigil_pl_poly_prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws);
+
+/* poly_sweep.c */
+void vigil_pl_sort_f(float *x, uint16_t n);
+/* Open pieces of lane line Y (rotated frame) appended to ws->ln; with
+ * d <= 0 nothing is appended and the open length returned in *len. */
+int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d, bool emit,
+                         float *len);
+/* The polygons into ws->r in the frame turned by ang; back with unrot. */
+void vigil_pl_rotate(struct vigil_poly_ws *ws, float ang);
+struct vigil_pt vigil_pl_unrot(const struct vigil_poly_ws *ws, float x, float y);
+/* Lanes and boustrophedon cells of sweep direction ang. */
+int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell);
+
+/* poly_tour.c */
+int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add);
+int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p);
+/* Shortest route p -> q through the corner nodes (A*): inner node count,
+ * or -1. */
+int vigil_pl_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q);
+int vigil_pl_join(struct vigil_poly_ws *ws, struct vigil_pt q);
+int vigil_pl_unfold(struct vigil_poly_ws *ws);
+/* One candidate tour of the current sweep from start cell s0. */
+int vigil_pl_sweep_tour(struct vigil_poly_ws *ws, uint16_t s0);
+uint16_t vigil_pl_turn_at(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b);
+/* T = L / v + k x turns of the closed tour t[0..n); *len, *turns. */
+float vigil_pl_measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
+                       float *len, uint16_t *turns);
 
 #ifdef __cplusplus
 }

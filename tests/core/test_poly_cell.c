@@ -9,7 +9,14 @@
  * and the corridor between two bands, Q comes near the merged rectangle
  * planner's. */
 #define VIGIL_POLY_PER_CELL 1
-#include "poly.c" /* before vt.h: cmocka defines a macro fail, poly_rect.c a function */
+/* every part of the polygon planner and the kernel, so that none comes from
+ * the library (built with the switch off); before vt.h: cmocka defines a
+ * macro fail, poly_rect.c a function */
+#include "plan_geom.c"
+#include "poly_input.c"
+#include "poly_sweep.c"
+#include "poly_tour.c"
+#include "poly.c"
 #include "poly_rect.c"
 
 #include "vt.h"
