@@ -96,7 +96,7 @@ static int plan_perimeter(struct vigil_plan_ws *ws, struct vigil_path *out)
     }
     float len = 0.0f;
     for (uint32_t i = 0; i < 4u; i++) {
-        len += dist(v[i], v[(i + 1u) % 4u]);
+        len += vigil_geom_dist(v[i], v[(i + 1u) % 4u]);
     }
     ws->n_cell = 1u;
     ws->cell[0] = *r;

@@ -10,53 +10,6 @@
 #include "vigil/err.h"
 #include "plan_int.h"
 
-/* Does segment a-b meet the interior of r shrunk by tol (a set of positive
- * length, so grazing a corner does not count)? a == b tests a point. */
-bool vigil_pl_seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
-                     struct vigil_pt b)
-{
-    float lo[2], hi[2], p[2], d[2];
-    lo[0] = r->x0 + tol;
-    lo[1] = r->y0 + tol;
-    hi[0] = r->x1 - tol;
-    hi[1] = r->y1 - tol;
-    if (!(lo[0] < hi[0]) || !(lo[1] < hi[1]) || mx(a.x, b.x) <= lo[0] ||
-        mn(a.x, b.x) >= hi[0] || mx(a.y, b.y) <= lo[1] || mn(a.y, b.y) >= hi[1]) {
-        return false;
-    }
-    p[0] = a.x;
-    p[1] = a.y;
-    d[0] = b.x - a.x;
-    d[1] = b.y - a.y;
-    float t0 = 0.0f, t1 = 1.0f;
-    for (unsigned k = 0; k < 2u; k++) {
-        if (d[k] == 0.0f) {
-            if (p[k] <= lo[k] || p[k] >= hi[k]) {
-                return false;
-            }
-        } else {
-            float ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
-            if (ta > tb) {
-                float sw = ta;
-                ta = tb;
-                tb = sw;
-            }
-            t0 = mx(t0, ta);
-            t1 = mn(t1, tb);
-        }
-    }
-    if (d[0] == 0.0f && d[1] == 0.0f) {
-        return true;
-    }
-    return t0 < t1;
-}
-
-bool vigil_pl_in_area(const struct vigil_rect *r, float tol, struct vigil_pt p)
-{
-    return p.x >= r->x0 - tol && p.x <= r->x1 + tol && p.y >= r->y0 - tol &&
-           p.y <= r->y1 + tol;
-}
-
 /* Obstacle o as the planner sees it: clipped to the area, and ignored
  * (false) when thinner than 2 tol, so it has no interior to avoid. */
 bool vigil_pl_clip_one(const struct vigil_rect *area, const struct vigil_rect *o,
@@ -179,7 +132,8 @@ static bool squeezes(const struct vigil_rect *area, const struct vigil_rect *ob,
                 p.y < mn(a.y, b.y) - tol || p.y > mx(a.y, b.y) + tol) {
                 continue;
             }
-            if (pt_seg_dist(p, a, b) > tol || dist(p, a) <= tol || dist(p, b) <= tol) {
+            if (sqrtf(vigil_geom_pt_seg_d2(p, a, b)) > tol || vigil_geom_dist(p, a) <= tol ||
+                vigil_geom_dist(p, b) <= tol) {
                 continue;
             }
             for (uint32_t j = 0; j < n; j++) {
@@ -199,12 +153,12 @@ static bool squeezes(const struct vigil_rect *area, const struct vigil_rect *ob,
 bool vigil_pl_free_seg(const struct vigil_rect *area, const struct vigil_rect *ob,
                      uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b)
 {
-    if (!vigil_pl_in_area(area, tol, a) || !vigil_pl_in_area(area, tol, b)) {
+    if (!vigil_geom_in_box(area, tol, a) || !vigil_geom_in_box(area, tol, b)) {
         return false;
     }
     for (uint32_t i = 0; i < n; i++) {
         struct vigil_rect r;
-        if (vigil_pl_clip_one(area, &ob[i], tol, &r) && vigil_pl_seg_hits(&r, tol, a, b)) {
+        if (vigil_pl_clip_one(area, &ob[i], tol, &r) && vigil_geom_seg_box(&r, tol, a, b)) {
             return false;
         }
     }
@@ -239,11 +193,11 @@ bool vigil_plan_seg_clear(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
         return false;
     }
     float tol = vigil_pl_tol(&cfg->area);
-    if (!vigil_pl_in_area(&cfg->area, tol, a) || !vigil_pl_in_area(&cfg->area, tol, b)) {
+    if (!vigil_geom_in_box(&cfg->area, tol, a) || !vigil_geom_in_box(&cfg->area, tol, b)) {
         return false;
     }
     for (uint32_t i = 0; i < cfg->n_obst; i++) {
-        if (vigil_pl_seg_hits(&cfg->obst[i], margin, a, b)) {
+        if (vigil_geom_seg_box(&cfg->obst[i], margin, a, b)) {
             return false;
         }
     }

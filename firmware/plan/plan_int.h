@@ -47,7 +47,7 @@ extern "C" {
 
 enum { DEC_PAPER, DEC_SLAB_X, DEC_SLAB_Y };
 
-/* ---- small geometry (inline in every part) ------------------------------ */
+/* ---- small helpers (inline in every part; geometry is plan_geom.c's) ---- */
 
 /* fmaxf/fminf are library calls on the Cortex-M4; inputs here are finite */
 static inline float mx(float a, float b)
@@ -71,12 +71,6 @@ static inline struct vigil_pt pt(float x, float y)
     p.x = x;
     p.y = y;
     return p;
-}
-
-static inline float dist(struct vigil_pt a, struct vigil_pt b)
-{
-    float dx = b.x - a.x, dy = b.y - a.y;
-    return sqrtf(dx * dx + dy * dy);
 }
 
 static inline bool same_pt(struct vigil_pt a, struct vigil_pt b)
@@ -105,41 +99,8 @@ static inline struct vigil_rect rect(float x0, float y0, float x1, float y1)
 }
 
 
-/* Closest point to q on segment a-b, as the parameter t in [0, 1]. */
-static inline float seg_param(struct vigil_pt a, struct vigil_pt b, struct vigil_pt q)
-{
-    float ex = b.x - a.x, ey = b.y - a.y;
-    float e2 = ex * ex + ey * ey;
-    if (!(e2 > 0.0f)) {
-        return 0.0f;
-    }
-    float t = ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2;
-    return mn(mx(t, 0.0f), 1.0f);
-}
-
-static inline struct vigil_pt lerp(struct vigil_pt a, struct vigil_pt b, float t)
-{
-    return pt(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
-}
-
-static inline float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
-{
-    return dist(q, lerp(a, b, seg_param(a, b, q)));
-}
-
-static inline float cross3(struct vigil_pt o, struct vigil_pt a, struct vigil_pt b)
-{
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-
 /* ---- plan_free.c: the free-space predicate ------------------------------ */
 
-/* Does segment a-b meet the interior of r shrunk by tol? */
-bool vigil_pl_seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
-                       struct vigil_pt b);
-/* Is p inside the area grown by tol? */
-bool vigil_pl_in_area(const struct vigil_rect *r, float tol, struct vigil_pt p);
 /* o clipped to the area into *r; false when thinner than 2 tol there. */
 bool vigil_pl_clip_one(const struct vigil_rect *area, const struct vigil_rect *o,
                        float tol, struct vigil_rect *r);
@@ -188,20 +149,71 @@ uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n);
 
 /* ---- plan_geom.c: the geometry kernel ----------------------------------- */
 
+/* Points and segments. */
 float vigil_geom_dist(struct vigil_pt a, struct vigil_pt b);
-/* The point of segment a-b nearest to p. */
+float vigil_geom_dist2(struct vigil_pt a, struct vigil_pt b); /* squared */
+/* Twice the signed area of triangle a, b, c (> 0: counter-clockwise). */
+float vigil_geom_orient(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c);
+/* The point of segment a-b nearest to p (a when a == b). */
 struct vigil_pt vigil_geom_closest(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
 /* Squared distance from p to segment a-b. */
 float vigil_geom_pt_seg_d2(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
-/* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
-void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b);
-/* Twice the signed area of triangle a, b, c (> 0: counter-clockwise). */
-float vigil_geom_orient(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c);
+/* Do segments a-b and c-d cross properly (each one's ends strictly on
+ * either side of the other's line)? Then *t (if not NULL) is where, as the
+ * parameter along a-b. Touching, collinear and degenerate segments do not
+ * cross. */
+bool vigil_geom_cross(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c, struct vigil_pt d,
+                      float *t);
 /* Squared distance between segments a-b and c-d (0 when they cross). */
 float vigil_geom_seg_d2(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c,
                         struct vigil_pt d);
-/* Crossing-number test: is p inside the polygon v[lo..hi)? */
+/* Distance between segments a0-a1 and b0-b1, with the nearest points *p on
+ * the first and *q on the second. */
+float vigil_geom_seg_near(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                          struct vigil_pt b1, struct vigil_pt *p, struct vigil_pt *q);
+/* Nearest edge to g of the polyline t: over the edges t[i]-t[i + 1] for i
+ * in idx[0..n) (idx NULL: i = 0 .. n - 1), from best on and stopping once
+ * it is <= stop; the least squared distance, *hit its edge (untouched when
+ * none is below best). */
+float vigil_geom_nearest(const struct vigil_pt *t, const uint16_t *idx, uint16_t n,
+                         struct vigil_pt g, float stop, float best, uint16_t *hit);
+
+/* Axis-parallel boxes. */
+/* Squared distance between boxes a and b (0 when they meet). */
+float vigil_geom_box_gap2(const struct vigil_rect *a, const struct vigil_rect *b);
+/* The same between the bounding boxes of two segments: a lower bound of
+ * their distance squared that costs no square root. */
+float vigil_geom_seg_gap2(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                          struct vigil_pt b1);
+/* Is p inside r grown by tol? */
+bool vigil_geom_in_box(const struct vigil_rect *r, float tol, struct vigil_pt p);
+/* Does segment a-b meet the interior of r shrunk by tol (a set of positive
+ * length, so grazing a corner does not count)? a == b tests a point. */
+bool vigil_geom_seg_box(const struct vigil_rect *r, float tol, struct vigil_pt a,
+                        struct vigil_pt b);
+
+/* Polygons, as vertices v[lo..hi) (closed implicitly). */
+/* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
+void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b);
+/* Twice the signed area of polygon q[0..n) in the frame with origin o
+ * (> 0: counter-clockwise). */
+float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o);
+/* Crossing-number test: is p inside the polygon v[lo..hi)? A point on an
+ * edge may fall either way; callers keep a clearance from edges. */
 bool vigil_geom_inside(const struct vigil_pt *v, uint16_t lo, uint16_t hi, struct vigil_pt p);
+
+/* A lane line y = Y against polygon edges. */
+/* x[0..n) sorted ascending (insertion sort; n is small). */
+void vigil_geom_sort(float *x, uint16_t n);
+/* Where the line crosses the edges of v[lo..hi), sorted into ix (room for
+ * hi - lo); their count. */
+uint16_t vigil_geom_crossings(const struct vigil_pt *v, uint16_t lo, uint16_t hi, float Y,
+                              float *ix);
+/* The interval [*lo, *hi] where the line meets the capsule of radius d
+ * around a-b (a convex set: the hull of its disc and band parts); false
+ * when it misses. */
+bool vigil_geom_capsule(struct vigil_pt a, struct vigil_pt b, float Y, float d, float *lo,
+                        float *hi);
 
 /* ---- the polygon planner's parts ---------------------------------------- */
 
@@ -220,7 +232,6 @@ bool vigil_pl_open(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vig
 int vigil_pl_poly_prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws);
 
 /* poly_sweep.c */
-void vigil_pl_sort_f(float *x, uint16_t n);
 /* Open pieces of lane line Y (rotated frame) appended to ws->ln; with
  * d <= 0 nothing is appended and the open length returned in *len. */
 int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d, bool emit,

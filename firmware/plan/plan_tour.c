@@ -13,53 +13,6 @@
 /* shortcut passes over the finished tour */
 #define SHORTCUT_PASSES 8u
 
-/* Squared distance between the bounding boxes of two segments: a lower
- * bound of their distance that costs no square root. */
-static float box_gap2(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
-                      struct vigil_pt b1)
-{
-    float dx = mx(0.0f, mx(mn(b0.x, b1.x) - mx(a0.x, a1.x),
-                                 mn(a0.x, a1.x) - mx(b0.x, b1.x)));
-    float dy = mx(0.0f, mx(mn(b0.y, b1.y) - mx(a0.y, a1.y),
-                                 mn(a0.y, a1.y) - mx(b0.y, b1.y)));
-    return dx * dx + dy * dy;
-}
-
-/* Nearest points p on a0-a1 and q on b0-b1; returns |p - q|. */
-static float seg_seg(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
-                     struct vigil_pt b1, struct vigil_pt *p, struct vigil_pt *q)
-{
-    float d1 = cross3(a0, a1, b0), d2 = cross3(a0, a1, b1);
-    float d3 = cross3(b0, b1, a0), d4 = cross3(b0, b1, a1);
-    if (((d1 > 0.0f && d2 < 0.0f) || (d1 < 0.0f && d2 > 0.0f)) &&
-        ((d3 > 0.0f && d4 < 0.0f) || (d3 < 0.0f && d4 > 0.0f))) {
-        float t = d3 / (d3 - d4);
-        *p = lerp(a0, a1, t);
-        *q = *p;
-        return 0.0f;
-    }
-    struct vigil_pt cp[4], cq[4];
-    cp[0] = a0;
-    cq[0] = lerp(b0, b1, seg_param(b0, b1, a0));
-    cp[1] = a1;
-    cq[1] = lerp(b0, b1, seg_param(b0, b1, a1));
-    cq[2] = b0;
-    cp[2] = lerp(a0, a1, seg_param(a0, a1, b0));
-    cq[3] = b1;
-    cp[3] = lerp(a0, a1, seg_param(a0, a1, b1));
-    float best = INFINITY;
-    for (unsigned k = 0; k < 4u; k++) {
-        float d = dist(cp[k], cq[k]);
-        if (d < best) {
-            best = d;
-            *p = cp[k];
-            *q = cq[k];
-        }
-    }
-    return best;
-}
-
-
 /* ---- tours ------------------------------------------------------------------- */
 
 struct tour {
@@ -107,7 +60,7 @@ static float tour_len(const struct vigil_pt *v, uint32_t n)
 {
     float l = 0.0f;
     for (uint32_t i = 0; i < n; i++) {
-        l += dist(v[i], v[(i + 1u) % n]);
+        l += vigil_geom_dist(v[i], v[(i + 1u) % n]);
     }
     return l;
 }
@@ -134,9 +87,9 @@ void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
             const struct vigil_rect *o = &ws->ob[i];
             struct vigil_pt p = pt((k & 1u) ? o->x1 + d : o->x0 - d,
                                    (k & 2u) ? o->y1 + d : o->y0 - d);
-            bool ok = vigil_pl_in_area(&ws->area, 0.0f, p);
+            bool ok = vigil_geom_in_box(&ws->area, 0.0f, p);
             for (uint32_t j = 0; ok && j < ws->n_ob; j++) {
-                ok = !vigil_pl_seg_hits(&ws->ob[j], -0.5f * d, p, p);
+                ok = !vigil_geom_seg_box(&ws->ob[j], -0.5f * d, p, p);
             }
             if (ok) {
                 ws->node[ws->n_node++] = p;
@@ -203,7 +156,7 @@ static float route(struct vigil_plan_ws *ws, struct vigil_pt p, struct vigil_pt 
             if (ws->seen[v] || !node_sees(ws, u, v)) {
                 continue;
             }
-            float d = ws->dist[u] + dist(ws->node[u], ws->node[v]);
+            float d = ws->dist[u] + vigil_geom_dist(ws->node[u], ws->node[v]);
             if (d < ws->dist[v]) {
                 ws->dist[v] = d;
                 ws->prev[v] = (uint16_t)u;
@@ -252,15 +205,15 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
     float best = INFINITY;
     for (uint32_t i = 0; i < a->n; i++) {
         struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
-        if (box_gap2(a0, a1, blo, bhi) >= best * best) {
+        if (vigil_geom_seg_gap2(a0, a1, blo, bhi) >= best * best) {
             continue;
         }
         for (uint32_t j = 0; j < nb; j++) {
             struct vigil_pt p, q;
-            if (box_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >= best * best) {
+            if (vigil_geom_seg_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >= best * best) {
                 continue;
             }
-            float d = seg_seg(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
+            float d = vigil_geom_seg_near(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
             if (d < best) {
                 best = d;
                 lk->i = i;
@@ -284,10 +237,11 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
         struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
         for (uint32_t j = 0; j < nb; j++) {
             struct vigil_pt p, q;
-            if (4.0f * box_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >= lk->cost * lk->cost) {
+            if (4.0f * vigil_geom_seg_gap2(a0, a1, lv[j], lv[(j + 1u) % nb]) >=
+                lk->cost * lk->cost) {
                 continue;
             }
-            float d = seg_seg(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
+            float d = vigil_geom_seg_near(a0, a1, lv[j], lv[(j + 1u) % nb], &p, &q);
             if (2.0f * d < lk->cost && vigil_pl_ws_free(ws, p, q)) {
                 lk->cost = 2.0f * d;
                 lk->i = i;
@@ -321,16 +275,16 @@ static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
     for (uint32_t j = 0; j < nb; j++) {
         blo = pt(mn(blo.x, lv[j].x), mn(blo.y, lv[j].y));
         bhi = pt(mx(bhi.x, lv[j].x), mx(bhi.y, lv[j].y));
-        bmax = mx(bmax, dist(lv[j], lv[(j + 1u) % nb]));
+        bmax = mx(bmax, vigil_geom_dist(lv[j], lv[(j + 1u) % nb]));
     }
     for (uint32_t i = 0; i < a->n; i++) {
         if (a->l[i]) {
             continue;
         }
         struct vigil_pt a0 = a->v[i], a1 = a->v[(i + 1u) % a->n];
-        float da = dist(a0, a1);
+        float da = vigil_geom_dist(a0, a1);
         float reach = lk->cost + da + bmax;
-        if (reach <= 0.0f || 4.0f * box_gap2(a0, a1, blo, bhi) >= reach * reach) {
+        if (reach <= 0.0f || 4.0f * vigil_geom_seg_gap2(a0, a1, blo, bhi) >= reach * reach) {
             continue; /* no edge of the loop is near enough to pay off */
         }
         for (uint32_t j = 0; j < nb; j++) {
@@ -338,14 +292,14 @@ static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
                 continue;
             }
             struct vigil_pt b0 = lv[j], b1 = lv[(j + 1u) % nb];
-            float g2 = box_gap2(a0, a1, b0, b1);
-            float bound = lk->cost + da + dist(b0, b1);
+            float g2 = vigil_geom_seg_gap2(a0, a1, b0, b1);
+            float bound = lk->cost + da + vigil_geom_dist(b0, b1);
             if (bound <= 0.0f || 4.0f * g2 >= bound * bound) {
                 continue; /* both new edges span at least the box gap */
             }
-            float base = da + dist(b0, b1);
-            float c1 = dist(a0, b1) + dist(b0, a1) - base;
-            float c2 = dist(a0, b0) + dist(b1, a1) - base;
+            float base = da + vigil_geom_dist(b0, b1);
+            float c1 = vigil_geom_dist(a0, b1) + vigil_geom_dist(b0, a1) - base;
+            float c2 = vigil_geom_dist(a0, b0) + vigil_geom_dist(b1, a1) - base;
             if (c1 < lk->cost && vigil_pl_ws_free(ws, a0, b1) && vigil_pl_ws_free(ws, b0, a1)) {
                 lk->cost = c1;
                 lk->i = i;
@@ -439,13 +393,6 @@ static int start_tour(struct vigil_plan_ws *ws)
     return tour_commit(ws, &t);
 }
 
-static float rect_gap(const struct vigil_rect *a, const struct vigil_rect *b)
-{
-    float dx = mx(0.0f, mx(a->x0 - b->x1, b->x0 - a->x1));
-    float dy = mx(0.0f, mx(a->y0 - b->y1, b->y0 - a->y1));
-    return sqrtf(dx * dx + dy * dy);
-}
-
 /* Join every cell's loop into one tour: in the paper's order (Algorithm 3,
  * last cell first) or nearest cell first. */
 static int build_tour(struct vigil_plan_ws *ws, bool improved)
@@ -476,7 +423,7 @@ static int build_tour(struct vigil_plan_ws *ws, bool improved)
                     continue;
                 }
                 ws->cell_gap[k] = mn(ws->cell_gap[k],
-                                        rect_gap(&ws->cell[k], &ws->cell[last]));
+                                        sqrtf(vigil_geom_box_gap2(&ws->cell[k], &ws->cell[last])));
                 if (ws->cell_gap[k] < best || next == nc) {
                     best = ws->cell_gap[k];
                     next = k;
@@ -517,10 +464,10 @@ static void tour_tidy(struct tour *t)
             tour_remove(t, i);
             continue;
         }
-        float cr = cross3(a, b, c);
+        float cr = vigil_geom_orient(a, b, c);
         float dt = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
         if (t->l[ip] == t->l[i] && dt > 0.0f &&
-            fabsf(cr) <= 1e-6f * dist(a, b) * dist(b, c)) {
+            fabsf(cr) <= 1e-6f * vigil_geom_dist(a, b) * vigil_geom_dist(b, c)) {
             tour_remove(t, i);
             continue;
         }
@@ -555,9 +502,9 @@ uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n)
     uint32_t turns = 0;
     for (uint32_t i = 0; i < n; i++) {
         struct vigil_pt a = v[(i + n - 1u) % n], b = v[i], c = v[(i + 1u) % n];
-        float cr = cross3(a, b, c);
+        float cr = vigil_geom_orient(a, b, c);
         float dt = (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y);
-        if (!(dt > 0.0f) || fabsf(cr) > 1e-6f * dist(a, b) * dist(b, c)) {
+        if (!(dt > 0.0f) || fabsf(cr) > 1e-6f * vigil_geom_dist(a, b) * vigil_geom_dist(b, c)) {
             turns++;
         }
     }

@@ -118,15 +118,7 @@ static float near_d2(const struct vigil_poly_ws *ws, struct vigil_pt g, const ui
                      uint16_t n, float stop, float best, uint16_t *hit)
 {
     n = idx != NULL ? n : (ws->n_t > 0u ? (uint16_t)(ws->n_t - 1u) : 0u);
-    for (uint16_t k = 0; k < n && best > stop; k++) {
-        uint16_t i = idx != NULL ? idx[k] : k;
-        float d2 = vigil_geom_pt_seg_d2(g, ws->t[i], ws->t[i + 1u]);
-        if (d2 < best) {
-            best = d2;
-            *hit = i;
-        }
-    }
-    return best;
+    return vigil_geom_nearest(ws->t, idx, n, g, stop, best, hit);
 }
 
 /* Is x within c of the tour? */
@@ -225,7 +217,7 @@ static float bend_at(const struct vigil_poly_ws *ws, uint16_t i, unsigned mode, 
         if (tn < tv) {
             return INFINITY; /* keeps the repair's lower bound (repair()) */
         }
-        return (lam + sqrtf(sq(w->x - p->x) + sq(w->y - p->y)) - ew) / ws->spd +
+        return (lam + vigil_geom_dist(*w, *p) - ew) / ws->spd +
                ws->tk * (float)(tn - tv);
     }
     return INFINITY;
@@ -245,7 +237,7 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struc
 {
     /* a run longer than c along the row: the spur's tip covers all of it,
      * so a bend must reach its end ge too */
-    bool run = sq(ge.x - g.x) + sq(ge.y - g.y) > ws->c * ws->c;
+    bool run = vigil_geom_dist2(ge, g) > ws->c * ws->c;
     float bc = *cost;
     uint16_t bi = NONE;
     struct vigil_pt bp = g, bw = g, p, w;
@@ -253,7 +245,7 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struc
     uint16_t nv = 0;
     float bd = INFINITY;
     for (uint16_t k = 1; k + 1u < ws->n_t; k++) {
-        float d2 = sq(ws->t[k].x - g.x) + sq(ws->t[k].y - g.y);
+        float d2 = vigil_geom_dist2(ws->t[k], g);
         if (d2 < bd) {
             bd = d2;
             nv = k;
@@ -395,10 +387,10 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
             struct vigil_pt q = vigil_geom_closest(g, a, b);
             /* a spur from q costs about 2 |qg| and four turns; from an end
              * of the edge (already a turn) 2 |vg| and three: the cheaper */
-            float tq = 2.0f * sqrtf(sq(g.x - q.x) + sq(g.y - q.y)) / ws->spd + 4.0f * ws->tk;
+            float tq = 2.0f * vigil_geom_dist(g, q) / ws->spd + 4.0f * ws->tk;
             for (uint16_t e = 0; e < 2u; e++) {
                 struct vigil_pt vv = e ? b : a;
-                float tv = 2.0f * sqrtf(sq(g.x - vv.x) + sq(g.y - vv.y)) / ws->spd + 3.0f * ws->tk;
+                float tv = 2.0f * vigil_geom_dist(g, vv) / ws->spd + 3.0f * ws->tk;
                 if (tv < tq && vigil_pl_open(ws, vv, g)) {
                     tq = tv;
                     q = vv;
@@ -502,7 +494,7 @@ static float free_area(struct vigil_poly_ws *ws)
     for (uint16_t i = 0; i < n; i++) {
         ws->ys[i] = ws->v[i].y;
     }
-    vigil_pl_sort_f(ws->ys, n);
+    vigil_geom_sort(ws->ys, n);
     float a = 0.0f;
     const float g = 0.2113248654f; /* (1 - 1/sqrt 3) / 2 */
     for (uint16_t i = 0; i + 1u < n; i++) {

@@ -95,17 +95,16 @@ static int check_poly(const struct vigil_pt *q, uint16_t n, struct vigil_pt o,
     for (uint16_t i = 0; i < n; i++) {
         for (uint16_t j = (uint16_t)(i + 1u); j < n; j++) {
             struct vigil_pt a = rel(q, i, o), b = rel(q, j, o);
-            if (sq(a.x - b.x) + sq(a.y - b.y) <= t2) {
+            if (vigil_geom_dist2(a, b) <= t2) {
                 *why = "two vertices coincide";
                 return VIGIL_ERR_POLY_DUP;
             }
         }
     }
     for (uint16_t i = 0; i < n; i++) {
-        struct vigil_pt a = rel(q, i, o), b = rel(q, (uint16_t)((i + 1u) % n), o);
-        a2 += a.x * b.y - b.x * a.y;
-        per += sqrtf(sq(b.x - a.x) + sq(b.y - a.y));
+        per += vigil_geom_dist(rel(q, i, o), rel(q, (uint16_t)((i + 1u) % n), o));
     }
+    a2 = vigil_geom_area2(q, n, o);
     if (fabsf(0.5f * a2) <= tol * 0.5f * per) {
         *why = "area below tolerance x half the perimeter";
         return VIGIL_ERR_POLY_AREA;

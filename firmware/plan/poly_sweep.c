@@ -11,95 +11,19 @@
 
 /* ---- lanes of one sweep -------------------------------------------------- */
 
-void vigil_pl_sort_f(float *x, uint16_t n)
-{
-    for (uint16_t i = 1; i < n; i++) {
-        float t = x[i];
-        uint16_t j = i;
-        for (; j > 0 && x[j - 1u] > t; j--) {
-            x[j] = x[j - 1u];
-        }
-        x[j] = t;
-    }
-}
-
-/* Crossings of line y = Y with polygon p (rotated copy), sorted into ix. */
-static uint16_t crossings(const struct vigil_poly_ws *ws, uint16_t p, float Y, float *ix)
-{
-    uint16_t lo = ws->first[p], hi = ws->first[p + 1], n = 0;
-    uint16_t j = (uint16_t)(hi - 1u);
-    for (uint16_t i = lo; i < hi; j = i++) {
-        struct vigil_pt a = ws->r[j], b = ws->r[i];
-        if ((a.y <= Y) != (b.y <= Y)) {
-            ix[n++] = a.x + (Y - a.y) * (b.x - a.x) / (b.y - a.y);
-        }
-    }
-    vigil_pl_sort_f(ix, n);
-    return n;
-}
-
-/* The interval where line y = Y meets the capsule of radius d around a-b
- * (a convex set: the hull of its disc and band parts). */
-static bool capsule(struct vigil_pt a, struct vigil_pt b, float Y, float d,
-                    float *lo, float *hi)
-{
-    float l = INFINITY, h = -INFINITY, d2 = d * d;
-    for (int e = 0; e < 2; e++) {
-        struct vigil_pt c = e == 0 ? a : b;
-        float dy = Y - c.y;
-        if (dy * dy < d2) {
-            float w = sqrtf(d2 - dy * dy);
-            l = c.x - w < l ? c.x - w : l;
-            h = c.x + w > h ? c.x + w : h;
-        }
-    }
-    float ex = b.x - a.x, ey = b.y - a.y, le = sqrtf(ex * ex + ey * ey), ay = Y - a.y;
-    float bl, bh; /* the band |cross| <= d le, then 0 <= t <= 1 */
-    if (ey == 0.0f) {
-        if (fabsf(ay) > d) {
-            goto done;
-        }
-        bl = a.x < b.x ? a.x : b.x;
-        bh = a.x < b.x ? b.x : a.x;
-    } else {
-        float u = a.x + (ex * ay - d * le) / ey, w = a.x + (ex * ay + d * le) / ey;
-        bl = u < w ? u : w;
-        bh = u < w ? w : u;
-        if (ex == 0.0f) {
-            float t = ay * ey / (le * le);
-            if (t < 0.0f || t > 1.0f) {
-                goto done;
-            }
-        } else {
-            float u2 = a.x + (-ay * ey) / ex, w2 = a.x + (le * le - ay * ey) / ex;
-            float tl = u2 < w2 ? u2 : w2, th = u2 < w2 ? w2 : u2;
-            bl = tl > bl ? tl : bl;
-            bh = th < bh ? th : bh;
-        }
-    }
-    if (bl < bh) {
-        l = bl < l ? bl : l;
-        h = bh > h ? bh : h;
-    }
-done:
-    *lo = l;
-    *hi = h;
-    return l < h;
-}
-
 /* Open pieces of lane line Y (rotated frame): appended to ws->ln. With
  * d <= 0 nothing is appended and the open length (no clearance) returned. */
 int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d,
                          bool emit, float *len)
 {
-    uint16_t na = crossings(ws, 0, Y, ws->ix), nb = 0;
+    uint16_t na = vigil_geom_crossings(ws->r, ws->first[0], ws->first[1], Y, ws->ix), nb = 0;
     float total = 0.0f;
     if (na < 2) {
         *len = 0.0f;
         return 0;
     }
     for (uint16_t p = 1; p < ws->n_poly; p++) {
-        uint16_t nc = crossings(ws, p, Y, ws->ix2);
+        uint16_t nc = vigil_geom_crossings(ws->r, ws->first[p], ws->first[p + 1], Y, ws->ix2);
         for (uint16_t k = 0; k + 1u < nc; k = (uint16_t)(k + 2u)) {
             ws->blk[nb][0] = ws->ix2[k];
             ws->blk[nb++][1] = ws->ix2[k + 1u];
@@ -111,7 +35,7 @@ int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float
             uint16_t j = (uint16_t)(hi - 1u);
             for (uint16_t i = lo; i < hi; j = i++) {
                 float l, h;
-                if (capsule(ws->r[j], ws->r[i], Y, d, &l, &h)) {
+                if (vigil_geom_capsule(ws->r[j], ws->r[i], Y, d, &l, &h)) {
                     ws->blk[nb][0] = l;
                     ws->blk[nb++][1] = h;
                 }

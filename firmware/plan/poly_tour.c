@@ -260,7 +260,7 @@ int vigil_pl_sweep_tour(struct vigil_poly_ws *ws, uint16_t s0)
                         break;
                     }
                     struct vigil_pt q = lane_end(ws, i, sd);
-                    float d2 = sq(q.x - p.x) + sq(q.y - p.y);
+                    float d2 = vigil_geom_dist2(q, p);
                     if (d2 < best) {
                         best = d2;
                         cell = c;
@@ -334,7 +334,7 @@ float vigil_pl_measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t,
     float l = 0.0f;
     uint16_t k = 0;
     for (uint16_t i = 0; i + 1u < n; i++) {
-        l += sqrtf(sq(t[i + 1u].x - t[i].x) + sq(t[i + 1u].y - t[i].y));
+        l += vigil_geom_dist(t[i + 1u], t[i]);
         k = (uint16_t)(k + vigil_pl_turn_at(t[i == 0 ? n - 2u : i - 1u], t[i], t[i + 1u]));
     }
     *len = l;

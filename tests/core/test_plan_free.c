@@ -118,13 +118,13 @@ static void clip_to_area(void **state)
     assert_true(r.x0 == 0.0f && r.x1 == 10.0f && r.y0 == 10.0f && r.y1 == 20.0f);
     const struct vigil_rect out = {-5.0f, 10.0f, -1.0f, 20.0f};
     assert_false(vigil_pl_clip_one(&area, &out, TOL, &r));
-    assert_true(vigil_pl_in_area(&area, TOL, P(100.0005f, 0)));
-    assert_false(vigil_pl_in_area(&area, TOL, P(100.01f, 0)));
+    assert_true(vigil_geom_in_box(&area, TOL, P(100.0005f, 0)));
+    assert_false(vigil_geom_in_box(&area, TOL, P(100.01f, 0)));
     const struct vigil_rect box = {10.0f, 10.0f, 20.0f, 20.0f};
-    assert_true(vigil_pl_seg_hits(&box, TOL, P(0, 15), P(30, 15)));
-    assert_false(vigil_pl_seg_hits(&box, TOL, P(0, 20), P(30, 20)));
-    assert_false(vigil_pl_seg_hits(&box, -1.0f, P(0, 21.5f), P(30, 21.5f)) == true);
-    assert_true(vigil_pl_seg_hits(&box, -1.0f, P(0, 20.5f), P(30, 20.5f))); /* grown by 1 m */
+    assert_true(vigil_geom_seg_box(&box, TOL, P(0, 15), P(30, 15)));
+    assert_false(vigil_geom_seg_box(&box, TOL, P(0, 20), P(30, 20)));
+    assert_false(vigil_geom_seg_box(&box, -1.0f, P(0, 21.5f), P(30, 21.5f)) == true);
+    assert_true(vigil_geom_seg_box(&box, -1.0f, P(0, 20.5f), P(30, 20.5f))); /* grown by 1 m */
 }
 
 int main(void)
