@@ -113,9 +113,9 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
 
 /* The least squared distance from g to tour edges idx[0 .. n) (idx NULL:
  * every edge), from best on, stopping once it is <= stop; *hit gets the
- * edge that gave it. */
-static float near_d2(const struct vigil_poly_ws *ws, struct vigil_pt g, const uint16_t *idx,
-                     uint16_t n, float stop, float best, uint16_t *hit)
+ * edge that gave it (vigil_geom_nearest on the tour). */
+static float near_tour(const struct vigil_poly_ws *ws, struct vigil_pt g, const uint16_t *idx,
+                       uint16_t n, float stop, float best, uint16_t *hit)
 {
     n = idx != NULL ? n : (ws->n_t > 0u ? (uint16_t)(ws->n_t - 1u) : 0u);
     return vigil_geom_nearest(ws->t, idx, n, g, stop, best, hit);
@@ -126,7 +126,7 @@ static bool covered(const struct vigil_poly_ws *ws, struct vigil_pt x)
 {
     uint16_t k;
     float c2 = ws->c * ws->c;
-    return near_d2(ws, x, NULL, 0, c2, INFINITY, &k) <= c2;
+    return near_tour(ws, x, NULL, 0, c2, INFINITY, &k) <= c2;
 }
 
 static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
@@ -372,7 +372,7 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
             if (hit + 1u < ws->n_t && vigil_geom_pt_seg_d2(g, ws->t[hit], ws->t[hit + 1u]) <= c2) {
                 continue;
             }
-            float best = near_d2(ws, g, ws->row, nr, c2, INFINITY, &hit);
+            float best = near_tour(ws, g, ws->row, nr, c2, INFINITY, &hit);
             if (best <= c2) {
                 continue;
             }
@@ -382,7 +382,7 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                 continue;
             }
             /* the nearest point q of the whole path */
-            (void)near_d2(ws, g, NULL, 0, -1.0f, best, &hit);
+            (void)near_tour(ws, g, NULL, 0, -1.0f, best, &hit);
             struct vigil_pt a = ws->t[hit], b = ws->t[hit + 1u];
             struct vigil_pt q = vigil_geom_closest(g, a, b);
             /* a spur from q costs about 2 |qg| and four turns; from an end
@@ -406,7 +406,7 @@ static int repair(struct vigil_poly_ws *ws, float limit, uint16_t *spurs, uint16
                 }
                 struct vigil_pt g2 = vigil_pl_unrot(ws, X2, Y);
                 uint16_t k2;
-                if (near_d2(ws, g2, ws->row, nr, c2, INFINITY, &k2) <= c2) {
+                if (near_tour(ws, g2, ws->row, nr, c2, INFINITY, &k2) <= c2) {
                     break;
                 }
                 ge = g2;

@@ -21,11 +21,11 @@ test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
-EXTRA_PHONY += test test-host check-core check-spdx check-cycles
+EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-plan-geom
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx check-cycles check-baseline $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles check-plan-geom check-baseline $(HOST_TESTS)
 	@fail=0; for t in $(HOST_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; \
 	done; \
@@ -40,6 +40,10 @@ check-spdx: ## every tracked source carries its SPDX licence line
 
 check-cycles: $(HOST_OBJ) ## no two files of the core call into each other (make test-sim checks the harness)
 	@tools/scripts/check-cycles.sh core $(HOST_OBJ)
+
+PLAN_HOST_OBJ = $(filter $(BUILD)/host/core/plan/%,$(HOST_OBJ))
+check-plan-geom: $(PLAN_HOST_OBJ) ## each geometry primitive of the planners is defined once, in plan_geom.c (nm and debug info)
+	@tools/scripts/check-plan-geom.sh $(PLAN_HOST_OBJ)
 
 # Host objects of tests, tools and their extra sources.
 $(BUILD)/host/obj/%.o: %.c | deps-host
