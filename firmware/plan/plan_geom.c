@@ -198,9 +198,9 @@ void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b)
     }
 }
 
-float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o)
+float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o, float *per)
 {
-    float a2 = 0.0f;
+    float a2 = 0.0f, l = 0.0f;
     for (uint16_t i = 0; i < n; i++) {
         struct vigil_pt a = q[i], b = q[(i + 1u) % n];
         a.x -= o.x;
@@ -208,6 +208,10 @@ float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o)
         b.x -= o.x;
         b.y -= o.y;
         a2 += a.x * b.y - b.x * a.y;
+        l += vigil_geom_dist(a, b);
+    }
+    if (per != NULL) {
+        *per = l;
     }
     return a2;
 }

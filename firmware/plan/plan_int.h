@@ -196,8 +196,8 @@ bool vigil_geom_seg_box(const struct vigil_rect *r, float tol, struct vigil_pt a
 /* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
 void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b);
 /* Twice the signed area of polygon q[0..n) in the frame with origin o
- * (> 0: counter-clockwise). */
-float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o);
+ * (> 0: counter-clockwise); its perimeter into *per unless per is NULL. */
+float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o, float *per);
 /* Crossing-number test: is p inside the polygon v[lo..hi)? A point on an
  * edge may fall either way; callers keep a clearance from edges. */
 bool vigil_geom_inside(const struct vigil_pt *v, uint16_t lo, uint16_t hi, struct vigil_pt p);
@@ -244,6 +244,9 @@ int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell);
 
 /* poly_tour.c */
 int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add);
+/* Room for add vertices at t[at], at <= n_t: t[at..n_t) moves up by add
+ * and n_t grows by add. 0, or VIGIL_ERR_LIMIT (nothing moves). */
+int vigil_pl_make_room(struct vigil_poly_ws *ws, uint16_t at, uint32_t add);
 int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p);
 /* Shortest route p -> q through the corner nodes (A*): inner node count,
  * or -1. */

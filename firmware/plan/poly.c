@@ -90,13 +90,10 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
         return 1;
     }
     uint32_t add = 4u + 2u * (uint32_t)nr;
-    if (vigil_pl_room(ws, add) != 0) {
+    uint16_t at = (uint16_t)(k + 1u);
+    if (vigil_pl_make_room(ws, at, add) != 0) {
         return VIGIL_ERR_LIMIT;
     }
-    for (uint16_t i = (uint16_t)(ws->n_t - 1u); i > k; i--) {
-        ws->t[i + add] = ws->t[i];
-    }
-    uint16_t at = (uint16_t)(k + 1u);
     ws->t[at] = q;
     ws->t[at + 1u + (uint16_t)nr] = g1;
     ws->t[at + 2u + (uint16_t)nr] = g2;
@@ -107,7 +104,6 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
         ws->t[at + (uint16_t)nr - j] = ws->node[i];
         ws->t[at + 3u + (uint16_t)nr + j] = ws->node[i];
     }
-    ws->n_t = (uint16_t)(ws->n_t + add);
     return 0;
 }
 
@@ -279,13 +275,10 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struc
         return 0;
     }
     uint16_t add = bs >> 1 ? 2u : 1u; /* a corner keeps v */
-    if (vigil_pl_room(ws, add) != 0) {
-        return VIGIL_ERR_LIMIT;
-    }
     struct vigil_pt v = ws->t[bi];
     float yv = y_of(ws, v), yw = y_of(ws, bw);
-    for (uint16_t j = (uint16_t)(ws->n_t + add - 1u); j > bi + add; j--) {
-        ws->t[j] = ws->t[j - add];
+    if (vigil_pl_make_room(ws, (uint16_t)(bi + 1u), add) != 0) {
+        return VIGIL_ERR_LIMIT;
     }
     /* path order: a -> p -> w -> b, a -> w -> p -> b, a -> v -> p -> w -> b
      * or a -> w -> p -> v -> b */
@@ -295,7 +288,6 @@ static int bend(struct vigil_poly_ws *ws, uint16_t hit, struct vigil_pt g, struc
     if (bs == 3u) {
         ws->t[bi + 2u] = v;
     }
-    ws->n_t = (uint16_t)(ws->n_t + add);
     *cost = bc;
     *y_lo = yv < yw ? yv : yw;
     return 1;

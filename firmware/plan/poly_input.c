@@ -101,10 +101,7 @@ static int check_poly(const struct vigil_pt *q, uint16_t n, struct vigil_pt o,
             }
         }
     }
-    for (uint16_t i = 0; i < n; i++) {
-        per += vigil_geom_dist(rel(q, i, o), rel(q, (uint16_t)((i + 1u) % n), o));
-    }
-    a2 = vigil_geom_area2(q, n, o);
+    a2 = vigil_geom_area2(q, n, o, &per);
     if (fabsf(0.5f * a2) <= tol * 0.5f * per) {
         *why = "area below tolerance x half the perimeter";
         return VIGIL_ERR_POLY_AREA;

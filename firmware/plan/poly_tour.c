@@ -21,6 +21,16 @@ int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add)
     return 0;
 }
 
+int vigil_pl_make_room(struct vigil_poly_ws *ws, uint16_t at, uint32_t add)
+{
+    int rc = vigil_pl_room(ws, add);
+    for (uint16_t j = ws->n_t; rc == 0 && j > at; j--) {
+        ws->t[j - 1u + add] = ws->t[j - 1u];
+    }
+    ws->n_t = (uint16_t)(ws->n_t + (rc == 0 ? add : 0u));
+    return rc;
+}
+
 int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p)
 {
     if (ws->n_t > 0 && ws->t[ws->n_t - 1u].x == p.x && ws->t[ws->n_t - 1u].y == p.y) {
@@ -186,14 +196,10 @@ int vigil_pl_unfold(struct vigil_poly_ws *ws)
         if (!ok) {
             continue; /* left as it is: test_poly's contract check finds it */
         }
-        if (vigil_pl_room(ws, 1u) != 0) {
+        if (vigil_pl_make_room(ws, (uint16_t)(i + 1u), 1u) != 0) {
             return VIGIL_ERR_LIMIT;
         }
-        for (uint16_t j = ws->n_t; j > i + 1u; j--) {
-            ws->t[j] = ws->t[j - 1u];
-        }
         ws->t[i + 1u] = q;
-        ws->n_t++;
     }
     return 0;
 }

@@ -215,10 +215,12 @@ static void polygons(void **state)
     const struct vigil_pt cw[4] = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
     /* the L: a 2 x 2 square less its upper right unit square, area 3 */
     const struct vigil_pt ell[6] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
-    assert_true(vigil_geom_area2(sq1, 4u, P(0, 0)) == 2.0f);
-    assert_true(vigil_geom_area2(cw, 4u, P(0, 0)) == -2.0f);
-    assert_true(vigil_geom_area2(ell, 6u, P(0, 0)) == 6.0f);
-    assert_true(vigil_geom_area2(ell, 6u, P(-3, 5)) == 6.0f); /* any origin */
+    assert_true(vigil_geom_area2(sq1, 4u, P(0, 0), NULL) == 2.0f);
+    assert_true(vigil_geom_area2(cw, 4u, P(0, 0), NULL) == -2.0f);
+    float per = 0.0f;
+    assert_true(vigil_geom_area2(ell, 6u, P(0, 0), &per) == 6.0f);
+    assert_true(per == 8.0f);
+    assert_true(vigil_geom_area2(ell, 6u, P(-3, 5), NULL) == 6.0f); /* any origin */
     float b[4];
     vigil_geom_bbox(ell, 6u, b);
     assert_true(b[0] == 0.0f && b[1] == 0.0f && b[2] == 2.0f && b[3] == 2.0f);
