@@ -3,7 +3,7 @@
  * firmware/plan/plan_geom.c - the geometry kernel of the coverage planners
  * (declared in plan_int.h): points and segments, boxes, polygons, and a
  * lane line clipped against polygon edges. Every geometric primitive either
- * planner uses is defined here once; tools/scripts/check_plan_geom.sh
+ * planner uses is defined here once; tools/scripts/check-plan-geom.sh
  * checks that no other planner object defines one.
  */
 #include <math.h>

@@ -5,7 +5,10 @@
  *
  * The planners (vigil/plan.h for rectangles, vigil/poly.h for polygons) are
  * one module, one file per job:
- *   plan_geom.c    the geometry kernel: segments, points, polygons;
+ *   plan_geom.c    the geometry kernel: points, segments, boxes, polygons and
+ *                  a lane line against polygon edges; every geometric
+ *                  primitive of both planners is defined here once
+ *                  (make check-plan-geom);
  *   plan_free.c    the rectangle free-space predicate: a segment against the
  *                  obstacles, the seams where two of them meet, and corner
  *                  contacts;
@@ -15,12 +18,13 @@
  *   plan_tour.c    rectangle tours, routing around obstacles, joins and
  *                  finishing;
  *   plan.c         the rectangle API and the loop over candidate plans;
- *   poly.c         the polygon API: validation, preparation, the open-space
- *                  predicate, the routing graph, the loop over candidates;
+ *   poly_input.c   polygon input: validation, preparation, the open-space
+ *                  predicate, the routing graph;
  *   poly_sweep.c   the lanes and cells of one sweep direction, the way home,
  *                  the per-cell sweep direction;
  *   poly_tour.c    routing, joins, tours and their time cost;
- *   poly_repair.c  coverage repair: spurs and lane-end bends;
+ *   poly.c         the polygon API: the loop over candidates, the free area,
+ *                  coverage repair (spurs and lane-end bends);
  *   poly_rect.c    rectangles planned by the polygon planner.
  * Everything here has external linkage only so that the parts can call each
  * other; the names start with vigil_pl_ (the planners' parts) or vigil_geom_
