@@ -3,17 +3,32 @@
  * firmware/plan/plan_int.h - internal interface between the parts of the
  * coverage planner (not installed; callers use vigil/plan.h).
  *
- * The planner (vigil/plan.h) is one logical module in five files, one per
- * job:
- *   plan_free.c   the free-space predicate: a segment against the obstacles,
- *                 the seams where two of them meet, and corner contacts;
- *   plan_input.c  input preparation: validation, snapping, clipping, the
- *                 free area;
- *   plan_cells.c  decompositions, lane layout and each cell's loop;
- *   plan_tour.c   tours, routing around obstacles, joins and finishing;
- *   plan.c        the API and the loop over candidate plans.
+ * The planners (vigil/plan.h for rectangles, vigil/poly.h for polygons) are
+ * one module, one file per job:
+ *   plan_geom.c    the geometry kernel: points, segments, boxes, polygons and
+ *                  a lane line against polygon edges; every geometric
+ *                  primitive of both planners is defined here once
+ *                  (make check-plan-geom);
+ *   plan_free.c    the rectangle free-space predicate: a segment against the
+ *                  obstacles, the seams where two of them meet, and corner
+ *                  contacts;
+ *   plan_input.c   rectangle input preparation: validation, snapping,
+ *                  clipping, the free area;
+ *   plan_cells.c   rectangle decompositions, lane layout and each cell's loop;
+ *   plan_tour.c    rectangle tours, routing around obstacles, joins and
+ *                  finishing;
+ *   plan.c         the rectangle API and the loop over candidate plans;
+ *   poly_input.c   polygon input: validation, preparation, the open-space
+ *                  predicate, the routing graph;
+ *   poly_sweep.c   the lanes and cells of one sweep direction, the way home,
+ *                  the per-cell sweep direction;
+ *   poly_tour.c    routing, joins, tours and their time cost;
+ *   poly.c         the polygon API: the loop over candidates, the free area,
+ *                  coverage repair (spurs and lane-end bends);
+ *   poly_rect.c    rectangles planned by the polygon planner.
  * Everything here has external linkage only so that the parts can call each
- * other; the names start with vigil_pl_ and are not part of the API.
+ * other; the names start with vigil_pl_ (the planners' parts) or vigil_geom_
+ * (the kernel) and are not part of the API.
  */
 #ifndef VIGIL_PLAN_INT_H
 #define VIGIL_PLAN_INT_H
@@ -22,6 +37,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "vigil/plan.h"
+#include "vigil/poly.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,7 +51,7 @@ extern "C" {
 
 enum { DEC_PAPER, DEC_SLAB_X, DEC_SLAB_Y };
 
-/* ---- small geometry (inline in every part) ------------------------------ */
+/* ---- small helpers (inline in every part; geometry is plan_geom.c's) ---- */
 
 /* fmaxf/fminf are library calls on the Cortex-M4; inputs here are finite */
 static inline float mx(float a, float b)
@@ -48,18 +64,17 @@ static inline float mn(float a, float b)
     return a < b ? a : b;
 }
 
+static inline float sq(float a)
+{
+    return a * a;
+}
+
 static inline struct vigil_pt pt(float x, float y)
 {
     struct vigil_pt p;
     p.x = x;
     p.y = y;
     return p;
-}
-
-static inline float dist(struct vigil_pt a, struct vigil_pt b)
-{
-    float dx = b.x - a.x, dy = b.y - a.y;
-    return sqrtf(dx * dx + dy * dy);
 }
 
 static inline bool same_pt(struct vigil_pt a, struct vigil_pt b)
@@ -88,41 +103,8 @@ static inline struct vigil_rect rect(float x0, float y0, float x1, float y1)
 }
 
 
-/* Closest point to q on segment a-b, as the parameter t in [0, 1]. */
-static inline float seg_param(struct vigil_pt a, struct vigil_pt b, struct vigil_pt q)
-{
-    float ex = b.x - a.x, ey = b.y - a.y;
-    float e2 = ex * ex + ey * ey;
-    if (!(e2 > 0.0f)) {
-        return 0.0f;
-    }
-    float t = ((q.x - a.x) * ex + (q.y - a.y) * ey) / e2;
-    return mn(mx(t, 0.0f), 1.0f);
-}
-
-static inline struct vigil_pt lerp(struct vigil_pt a, struct vigil_pt b, float t)
-{
-    return pt(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
-}
-
-static inline float pt_seg_dist(struct vigil_pt q, struct vigil_pt a, struct vigil_pt b)
-{
-    return dist(q, lerp(a, b, seg_param(a, b, q)));
-}
-
-static inline float cross3(struct vigil_pt o, struct vigil_pt a, struct vigil_pt b)
-{
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-
 /* ---- plan_free.c: the free-space predicate ------------------------------ */
 
-/* Does segment a-b meet the interior of r shrunk by tol? */
-bool vigil_pl_seg_hits(const struct vigil_rect *r, float tol, struct vigil_pt a,
-                       struct vigil_pt b);
-/* Is p inside the area grown by tol? */
-bool vigil_pl_in_area(const struct vigil_rect *r, float tol, struct vigil_pt p);
 /* o clipped to the area into *r; false when thinner than 2 tol there. */
 bool vigil_pl_clip_one(const struct vigil_rect *area, const struct vigil_rect *o,
                        float tol, struct vigil_rect *r);
@@ -168,6 +150,119 @@ int vigil_pl_tour(struct vigil_plan_ws *ws, bool improved, struct vigil_pt **v,
                   uint32_t *n, float *len);
 /* Vertices of the closed tour v[0..n) where the heading changes. */
 uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n);
+
+/* ---- plan_geom.c: the geometry kernel ----------------------------------- */
+
+/* Points and segments. */
+float vigil_geom_dist(struct vigil_pt a, struct vigil_pt b);
+float vigil_geom_dist2(struct vigil_pt a, struct vigil_pt b); /* squared */
+/* Twice the signed area of triangle a, b, c (> 0: counter-clockwise). */
+float vigil_geom_orient(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c);
+/* The point of segment a-b nearest to p (a when a == b). */
+struct vigil_pt vigil_geom_closest(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
+/* Squared distance from p to segment a-b. */
+float vigil_geom_pt_seg_d2(struct vigil_pt p, struct vigil_pt a, struct vigil_pt b);
+/* Do segments a-b and c-d cross properly (each one's ends strictly on
+ * either side of the other's line)? Then *t (if not NULL) is where, as the
+ * parameter along a-b. Touching, collinear and degenerate segments do not
+ * cross. */
+bool vigil_geom_cross(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c, struct vigil_pt d,
+                      float *t);
+/* Squared distance between segments a-b and c-d (0 when they cross). */
+float vigil_geom_seg_d2(struct vigil_pt a, struct vigil_pt b, struct vigil_pt c,
+                        struct vigil_pt d);
+/* Distance between segments a0-a1 and b0-b1, with the nearest points *p on
+ * the first and *q on the second. */
+float vigil_geom_seg_near(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                          struct vigil_pt b1, struct vigil_pt *p, struct vigil_pt *q);
+/* Nearest edge to g of the polyline t: over the edges t[i]-t[i + 1] for i
+ * in idx[0..n) (idx NULL: i = 0 .. n - 1), from best on and stopping once
+ * it is <= stop; the least squared distance, *hit its edge (untouched when
+ * none is below best). */
+float vigil_geom_nearest(const struct vigil_pt *t, const uint16_t *idx, uint16_t n,
+                         struct vigil_pt g, float stop, float best, uint16_t *hit);
+
+/* Axis-parallel boxes. */
+/* Squared distance between boxes a and b (0 when they meet). */
+float vigil_geom_box_gap2(const struct vigil_rect *a, const struct vigil_rect *b);
+/* The same between the bounding boxes of two segments: a lower bound of
+ * their distance squared that costs no square root. */
+float vigil_geom_seg_gap2(struct vigil_pt a0, struct vigil_pt a1, struct vigil_pt b0,
+                          struct vigil_pt b1);
+/* Is p inside r grown by tol? */
+bool vigil_geom_in_box(const struct vigil_rect *r, float tol, struct vigil_pt p);
+/* Does segment a-b meet the interior of r shrunk by tol (a set of positive
+ * length, so grazing a corner does not count)? a == b tests a point. */
+bool vigil_geom_seg_box(const struct vigil_rect *r, float tol, struct vigil_pt a,
+                        struct vigil_pt b);
+
+/* Polygons, as vertices v[lo..hi) (closed implicitly). */
+/* Bounding box {min x, min y, max x, max y} of p[0..n), n >= 1. */
+void vigil_geom_bbox(const struct vigil_pt *p, uint16_t n, float *b);
+/* Twice the signed area of polygon q[0..n) in the frame with origin o
+ * (> 0: counter-clockwise); its perimeter into *per unless per is NULL. */
+float vigil_geom_area2(const struct vigil_pt *q, uint16_t n, struct vigil_pt o, float *per);
+/* Crossing-number test: is p inside the polygon v[lo..hi)? A point on an
+ * edge may fall either way; callers keep a clearance from edges. */
+bool vigil_geom_inside(const struct vigil_pt *v, uint16_t lo, uint16_t hi, struct vigil_pt p);
+
+/* A lane line y = Y against polygon edges. */
+/* x[0..n) sorted ascending (insertion sort; n is small). */
+void vigil_geom_sort(float *x, uint16_t n);
+/* Where the line crosses the edges of v[lo..hi), sorted into ix (room for
+ * hi - lo); their count. */
+uint16_t vigil_geom_crossings(const struct vigil_pt *v, uint16_t lo, uint16_t hi, float Y,
+                              float *ix);
+/* The interval [*lo, *hi] where the line meets the capsule of radius d
+ * around a-b (a convex set: the hull of its disc and band parts); false
+ * when it misses. */
+bool vigil_geom_capsule(struct vigil_pt a, struct vigil_pt b, float Y, float d, float *lo,
+                        float *hi);
+
+/* ---- the polygon planner's parts ---------------------------------------- */
+
+#define NONE 0xFFFFu
+#define TURN_TAN 0.01f /* a turn: heading change over 0.01 rad */
+#define ACROSS 0x8000u /* lane piece flag: laid across the sweep direction */
+
+/* poly_input.c: is the closed segment a-b in F shrunk by m/2 (at least r
+ * from every edge, inside the area, outside every obstacle)? a == b tests
+ * a point. vigil_pl_open: r = dpred. */
+bool vigil_pl_open_r(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vigil_pt b,
+                     float r);
+bool vigil_pl_open(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vigil_pt b);
+/* Validate cfg, then fill ws: polygons in the local frame, tolerances, c,
+ * spacing, the routing graph. 0 or a code (ws->why says why). */
+int vigil_pl_poly_prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws);
+
+/* poly_sweep.c */
+/* Open pieces of lane line Y (rotated frame) appended to ws->ln; with
+ * d <= 0 nothing is appended and the open length returned in *len. */
+int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float d, bool emit,
+                         float *len);
+/* The polygons into ws->r in the frame turned by ang; back with unrot. */
+void vigil_pl_rotate(struct vigil_poly_ws *ws, float ang);
+struct vigil_pt vigil_pl_unrot(const struct vigil_poly_ws *ws, float x, float y);
+/* Lanes and boustrophedon cells of sweep direction ang. */
+int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell);
+
+/* poly_tour.c */
+int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add);
+/* Room for add vertices at t[at], at <= n_t: t[at..n_t) moves up by add
+ * and n_t grows by add. 0, or VIGIL_ERR_LIMIT (nothing moves). */
+int vigil_pl_make_room(struct vigil_poly_ws *ws, uint16_t at, uint32_t add);
+int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p);
+/* Shortest route p -> q through the corner nodes (A*): inner node count,
+ * or -1. */
+int vigil_pl_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q);
+int vigil_pl_join(struct vigil_poly_ws *ws, struct vigil_pt q);
+int vigil_pl_unfold(struct vigil_poly_ws *ws);
+/* One candidate tour of the current sweep from start cell s0. */
+int vigil_pl_sweep_tour(struct vigil_poly_ws *ws, uint16_t s0);
+uint16_t vigil_pl_turn_at(struct vigil_pt a, struct vigil_pt v, struct vigil_pt b);
+/* T = L / v + k x turns of the closed tour t[0..n); *len, *turns. */
+float vigil_pl_measure(const struct vigil_poly_ws *ws, const struct vigil_pt *t, uint16_t n,
+                       float *len, uint16_t *turns);
 
 #ifdef __cplusplus
 }

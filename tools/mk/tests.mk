@@ -21,7 +21,7 @@ test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
-EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-links
+EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-links check-plan-geom
 
 # The grid suites of the layouts, the partition chooser and the agent's
 # grid mission also run in a build of their own with 64 x 64 limits in the
@@ -35,7 +35,7 @@ GRID_COMPACT_HOST := $(GRID_COMPACT_SUITES:%=$(GRID_COMPACT_BUILD)/host/test_%)
 
 test: test-host ## every CMocka suite on the host (ASan+UBSan, -Werror) and the source checks
 
-test-host: deps-host check-core check-spdx check-cycles check-links check-baseline $(HOST_TESTS)
+test-host: deps-host check-core check-spdx check-cycles check-links check-plan-geom check-baseline $(HOST_TESTS)
 	+@$(GRID_COMPACT_MAKE) $(GRID_COMPACT_HOST)
 	@fail=0; for t in $(HOST_TESTS) $(GRID_COMPACT_HOST); do \
 	  echo "== $$t"; $$t || fail=1; \
@@ -54,6 +54,10 @@ check-links: ## every relative link in the Markdown documents names a file of th
 
 check-cycles: $(HOST_OBJ) ## no two files of the core call into each other (make test-sim checks the harness)
 	@tools/scripts/check-cycles.sh core $(HOST_OBJ)
+
+PLAN_HOST_OBJ = $(filter $(BUILD)/host/core/plan/%,$(HOST_OBJ))
+check-plan-geom: $(PLAN_HOST_OBJ) ## each geometry primitive of the planners is defined once, in plan_geom.c (nm and debug info)
+	@tools/scripts/check-plan-geom.sh $(PLAN_HOST_OBJ)
 
 # Host objects of tests, tools and their extra sources.
 $(BUILD)/host/obj/%.o: %.c | deps-host

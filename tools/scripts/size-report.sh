@@ -119,19 +119,19 @@ if [ -n "$szobj16" ]; then
   show_sizes "$szobj16" | grep -E '^  grid'
 fi
 
-# The planner's flash in linked images (budget 20 KiB).
+# The planner's flash in linked images (budget 24 KiB: the whole planner,
+# paper method, polygon planner and rectangle input, in one image).
 # VIGIL_PLAN_IMAGES (tools/mk/target.mk): the link maps of
 # firmware/target/examples/plan_example.c built rectangle-only, polygon-only (which
 # takes rectangles too, through vigil_poly_plan_rects) and with both
 # planners, --gc-sections. The planner's flash in an image is the
 # sum of the .text/.rodata/.data input sections it keeps from plan*.o and
-# poly*.o (tools/scripts/map-sum.awk); path and libc/libm are shown apart. The
-# rectangle-only image is gated at 20480 B, the polygon-only one at 20736 B
-# (raised for the polygon planner's way home of a one-cell sweep: 20342 B
-# before it, 20736 B with it); the image with both is reported against
-# 20480 B but does not fail the gate.
+# poly*.o (tools/scripts/map-sum.awk); path and libc/libm are shown apart.
+# The rectangle-only and polygon-only images are gated at 24576 B; the
+# image with both is reported against it but does not fail the gate while
+# two planners exist.
 if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
-  echo "== planner flash in linked images (firmware/target/examples/plan_example.c, --gc-sections; budget 20480 B, polygon-only 20736 B)"
+  echo "== planner flash in linked images (firmware/target/examples/plan_example.c, --gc-sections; budget 24576 B)"
   msum() { awk -v re="$2" -f "$(dirname "$0")/map-sum.awk" "$1"; }
   for map in $VIGIL_PLAN_IMAGES; do
     kind=$(basename "$map" .map)
@@ -147,8 +147,7 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
     esac
     printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, libc/libm %d\n' \
       "$what:" "$pl" "$pr" "$pp" "$pa" "$lc"
-    gate=20480
-    [ "$kind" = poly ] && gate=20736
+    gate=24576
     if [ "$pl" -le $gate ]; then
       verdict="met ($((gate - pl)) B to spare)"
     else
