@@ -115,6 +115,7 @@ void ctl_node_init(struct ctl_node *n, int64_t cfg_hash, int64_t nonce, struct c
     n->cfg_hash = cfg_hash;
     n->nonce = nonce;
     n->run_tick = -1;
+    n->run_last = -1;
     n->n = nu;
     n->u = u;
     for (int i = 0; i < nu; i++)
@@ -137,8 +138,9 @@ int ctl_node_block(const int32_t *mine, int n_mine, const int32_t *ids, int coun
     return 0;
 }
 
-int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick, int quit,
-                   int admitted, const struct ctl_uav_clock *c, uint8_t *step)
+int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
+                   int32_t nstep, int quit, int admitted, const struct ctl_uav_clock *c,
+                   uint8_t *step)
 {
     if (n->run == 0) {
         /* only the world that admitted this node's HELLO is followed */
@@ -156,6 +158,8 @@ int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t ti
     /* none of its UAVs in the clock: another node was admitted for them */
     if (!admitted)
         return -1 - CTL_UNADMITTED;
+    if (nstep < 1 || nstep > CTL_WIN_MAX || tick > INT32_MAX - (nstep - 1))
+        return -1 - CTL_MALFORMED;
     if (tick < 0 || tick < n->run_tick)
         return -1 - CTL_STALE;
     int any = 0;
@@ -174,8 +178,10 @@ int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t ti
         any = 1;
     }
     n->run = run;
-    if (tick > n->run_tick)
+    if (tick > n->run_tick || (tick == n->run_tick && tick + nstep - 1 > n->run_last)) {
         n->run_tick = tick;
+        n->run_last = tick + nstep - 1;
+    }
     if (!any) /* a step still pending keeps its marks */
         return CTL_IDLE;
     for (int i = 0; i < n->n; i++) {
@@ -201,7 +207,7 @@ int ctl_node_frame(const struct ctl_node *n, int64_t run, int32_t tick)
         return -1 - CTL_UNADMITTED;
     if (run != n->run)
         return -1 - CTL_RUN;
-    if (tick <= n->run_tick || tick > n->run_tick + CTL_RX_WINDOW)
+    if (tick <= n->run_last || tick > n->run_last + CTL_RX_WINDOW)
         return -1 - CTL_WINDOW;
     return 0;
 }

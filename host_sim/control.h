@@ -15,8 +15,10 @@
 #include <stdio.h>
 
 /* Frames a node keeps: stamped for one of the next CTL_RX_WINDOW ticks
- * after the last clock of its run. */
+ * after the last tick the latest clock of its run granted. */
 #define CTL_RX_WINDOW 2
+/* The most ticks one clock grants (a window, docs/design/distributed.md). */
+#define CTL_WIN_MAX 256
 /* Frames one UAV may send in one tick (all in its shard's DONE); a node
  * that would send more stops with an error. */
 #define CTL_MAX_TX 64
@@ -89,7 +91,8 @@ struct ctl_node {
     int64_t cfg_hash;   /* of the scenario file it loaded */
     int64_t nonce;      /* drawn at start, sent in every HELLO and DONE */
     int64_t run;        /* the run it was admitted to; 0 not yet */
-    int32_t run_tick;   /* latest clock tick of its run; -1 none */
+    int32_t run_tick;   /* first tick of the latest clock of its run; -1 none */
+    int32_t run_last;   /* last tick that clock granted; -1 none */
     int n;              /* UAVs it hosts */
     struct ctl_uav *u;  /* n, the caller's */
 };
@@ -112,18 +115,22 @@ struct ctl_uav_clock {
 
 enum ctl_clock_action { CTL_STEP = 1, CTL_IDLE = 2, CTL_EXIT = 3 };
 
-/* A clock (tag already checked): run id, file hash, its tick, the quit
- * flag, whether it has a block for this node's nonce (admitted), and per
- * UAV of the node what it says (c, n->n of them). Returns CTL_STEP (step
- * the UAVs marked in step[] now), CTL_IDLE (a clock of its run, nothing to
+/* A clock (tag already checked): run id, file hash, its tick and the
+ * ticks it grants (nstep, the window tick .. tick + nstep - 1; 1 .. 
+ * CTL_WIN_MAX, any with quit), the quit flag, whether it has a block for
+ * this node's nonce (admitted), and per UAV of the node what it says (c,
+ * n->n of them). Returns CTL_STEP (step the UAVs marked in step[] through
+ * the window now), CTL_IDLE (a clock of its run, nothing to
  * do; step[] is left as it was), CTL_EXIT (the run's world ended the
  * run), or -1 - kind: refused, as a whole. State changes only on CTL_STEP,
  * CTL_IDLE and CTL_EXIT. A
  * UAV taken (CTL_STEP) is pending until ctl_node_stepped() records its
  * step; that clock again, or an older one, is refused meanwhile. */
-int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick, int quit,
-                   int admitted, const struct ctl_uav_clock *c, uint8_t *step);
-/* UAV i of the node was stepped for tick with that boot count. */
+int ctl_node_clock(struct ctl_node *n, int64_t run, int64_t cfg_hash, int32_t tick,
+                   int32_t nstep, int quit, int admitted, const struct ctl_uav_clock *c,
+                   uint8_t *step);
+/* UAV i of the node was stepped up to tick (a window's last) with that
+ * boot count. */
 void ctl_node_stepped(struct ctl_node *n, int i, int32_t tick, int32_t boot);
 
 /* A batch of frames for this node (tag checked), stamped tick: 0 keep it,

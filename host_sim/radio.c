@@ -303,3 +303,15 @@ void radio_done(struct radio *r, int32_t tick)
 {
     r->b[radio_bucket_of(r, tick)].nd = 0;
 }
+
+int32_t radio_next_due(const struct radio *r, int32_t from, int32_t to)
+{
+    /* deliveries are scheduled at most delay + reorder_max + 1 ticks after
+     * their send tick, inside the ring: later buckets hold none yet */
+    if (to - from > r->ring - 2)
+        to = from + r->ring - 2;
+    for (int32_t t = from; t <= to; t++)
+        if (r->b[radio_bucket_of(r, t)].nd > 0)
+            return t;
+    return -1;
+}

@@ -409,6 +409,10 @@ const uint8_t *radio_payload(struct radio *r, const struct radio_delivery *d,
 /* Forget what was delivered at `tick` (call after consuming radio_due). */
 void radio_done(struct radio *r, int32_t tick);
 
+/* The first tick in from .. to (from > the last tick sent) with a
+ * delivery already scheduled, or -1 if none. A query. */
+int32_t radio_next_due(const struct radio *r, int32_t from, int32_t to);
+
 /* Slots within range of slot i (i excluded), in index order, written to
  * out (cap entries). Returns their number, or RADIO_ERR_NOSPC when there
  * are more than cap (out then holds the first cap). A query: it changes no

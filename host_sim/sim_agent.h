@@ -11,6 +11,8 @@
 #ifndef HOST_SIM_SIM_AGENT_H
 #define HOST_SIM_SIM_AGENT_H
 
+#include <math.h>
+
 #include "scenario.h"
 #include "vigil/agent.h"
 #include "vigil/path.h"
@@ -48,6 +50,52 @@ int sim_agent_patrol_cfg(const struct sim_scenario *sc, int slot,
 /* Commands of this tick: leave (1: announce), speed (> 0: new vmax).
  * Returns 0 or a negative code. */
 int sim_agent_cmds(struct vigil_agent *ag, int leave, float speed);
+
+/* One tick of a vehicle's flight (step 6 of world.h) toward its setpoint
+ * in VIGIL_CMD_FLY mode at min(cmd speed, vmax) m/s for dt s: the world
+ * flies every UAV with it, and a vigil-node its shard's inside a window
+ * (docs/design/distributed.md), so both compute the same positions. */
+static inline void sim_fly(float pos[3], const struct vigil_cmd *cmd, float vmax, float dt)
+{
+    if (cmd->mode != VIGIL_CMD_FLY)
+        return;
+    float v = cmd->speed < vmax ? cmd->speed : vmax;
+    if (!(v > 0.0f))
+        return;
+    float dx = cmd->x - pos[0], dy = cmd->y - pos[1], dz = cmd->z - pos[2];
+    float d = sqrtf(dx * dx + dy * dy + dz * dz), step = v * dt;
+    if (d <= step) {
+        pos[0] = cmd->x;
+        pos[1] = cmd->y;
+        pos[2] = cmd->z;
+    } else {
+        pos[0] += dx / d * step;
+        pos[1] += dy / d * step;
+        pos[2] += dz / d * step;
+    }
+}
+
+/* 1 when the scenario's radio delivers a frame sent at tick k from i to j
+ * exactly when |p_j - p_i| <= rcomm at tick k (the disk, radio.h stage 1,
+ * in its float arithmetic), at tick k + 1 + delay, with no random draw and
+ * no model on top: then a vigil-node delivers the frames between its own
+ * UAVs inside a window as the world's radio would (sim_in_range). */
+static inline int sim_radio_gate_only(const struct sim_scenario *sc)
+{
+    const struct sim_radio *r = &sc->radio;
+    return r->model == 0 && !r->occlusion && !r->burst && !(r->bitrate > 0.0) &&
+           !(r->loss > 0.0f) && !(r->dup > 0.0f) && !(r->reorder > 0.0f) &&
+           !(r->corrupt > 0.0f) && !(r->tamper > 0.0f) && !(r->forge > 0.0f) &&
+           !(r->replay > 0.0f);
+}
+
+/* The disk's range test of radio_scan (radio_index.c), the same float
+ * operations: receiver at q, sender at p. */
+static inline int sim_in_range(const float q[3], const float p[3], float rcomm)
+{
+    float dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+    return dx * dx + dy * dy + dz * dz <= rcomm * rcomm;
+}
 
 /* What the world needs of an agent after its step. */
 struct sim_view {

@@ -43,6 +43,7 @@ struct world_opts {
     const char *lcm_url;    /* NULL: memq:// */
     int remote;             /* 1: agents live in vigil-node processes */
     const char *control_key; /* distributed: key file of the control messages, or NULL */
+    int no_windows;         /* distributed: every clock grants one tick (lockstep) */
     const char *outdir;     /* NULL: no files */
     const char *suffix;     /* file name suffix ("" or "_noncoop") */
     int write_log;          /* LCM event log */

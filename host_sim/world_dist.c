@@ -156,46 +156,47 @@ static void on_hello(const lcm_recv_buf_t *rb, const char *chan, void *user)
  * kind, with *at the slot it is counted against. */
 static int done_check(struct world *w, const struct wshard *s, const vigil_done_t *m, int *at)
 {
-    int nev = w->resp.on ? w->n_in : 0;
+    int nev = w->resp.on ? w->n_in : 0, nstep = w->win_end - w->win_start + 1;
     *at = first_slot(w, m->id, m->n);
-    if (m->nev != nev || m->nlife != m->n * nev)
+    if (m->nev != nev || m->nlife != m->n * nev || m->nstep != nstep)
         return CTL_MALFORMED;
     int nf = 0, nb = 0, k = 0;
-    for (int j = 0; j < s->n_slot; j++) {
-        int slot = s->slot[j];
-        struct wuav *u = &w->u[slot];
-        if (!world_is_live(u))
-            continue;
-        if (k == m->n)
-            return CTL_MALFORMED; /* one it was to step is missing */
-        int got = slot_of_id(w, m->id[k]);
-        if (got != slot) {
-            *at = got;
-            /* a UAV of another shard, or none */
-            return got < 0 || w->u[got].shard != s - w->sh ? CTL_SLOT : CTL_MALFORMED;
-        }
-        *at = slot;
-        if (m->boot[k] != (int32_t)u->boot)
-            return CTL_BOOT;
-        if (m->ntx[k] < 0 || m->ntx[k] > CTL_MAX_TX)
-            return CTL_MALFORMED;
-        for (int f = nf; f < nf + m->ntx[k]; f++) {
-            if (f >= m->nframe || m->flen[f] < 0 || m->flen[f] > RADIO_FRAME_MAX)
+    for (int t = 0; t < nstep; t++)
+        for (int j = 0; j < s->n_slot; j++) {
+            int slot = s->slot[j];
+            struct wuav *u = &w->u[slot];
+            if (!world_is_live(u))
+                continue;
+            if (k == m->n)
+                return CTL_MALFORMED; /* one it was to step is missing */
+            int got = slot_of_id(w, m->id[k]);
+            if (got != slot) {
+                *at = got;
+                /* a UAV of another shard, or none */
+                return got < 0 || w->u[got].shard != s - w->sh ? CTL_SLOT : CTL_MALFORMED;
+            }
+            *at = slot;
+            if (m->boot[k] != (int32_t)u->boot)
+                return CTL_BOOT;
+            if (m->ntx[k] < 0 || m->ntx[k] > CTL_MAX_TX)
                 return CTL_MALFORMED;
-            nb += m->flen[f];
-        }
-        nf += m->ntx[k];
-        float vcap = u->vmax_cap > u->vmax ? u->vmax_cap : u->vmax;
-        if (ctl_world_done_state(&w->bounds, vcap, m->cx[k], m->cy[k], m->cz[k], m->speed[k],
-                                 m->mode[k], m->s[k], m->a[k], m->b[k], m->vmax[k],
-                                 m->dir[k]) != 0 ||
-            m->rphase[k] < 0 || m->rphase[k] > 2)
-            return CTL_IMPLAUSIBLE;
-        for (int e = 0; e < nev; e++)
-            if (m->life[k * nev + e] < -1)
+            for (int f = nf; f < nf + m->ntx[k]; f++) {
+                if (f >= m->nframe || m->flen[f] < 0 || m->flen[f] > RADIO_FRAME_MAX)
+                    return CTL_MALFORMED;
+                nb += m->flen[f];
+            }
+            nf += m->ntx[k];
+            float vcap = u->vmax_cap > u->vmax ? u->vmax_cap : u->vmax;
+            if (ctl_world_done_state(&w->bounds, vcap, m->cx[k], m->cy[k], m->cz[k],
+                                     m->speed[k], m->mode[k], m->s[k], m->a[k], m->b[k],
+                                     m->vmax[k], m->dir[k]) != 0 ||
+                m->rphase[k] < 0 || m->rphase[k] > 2)
                 return CTL_IMPLAUSIBLE;
-        k++;
-    }
+            for (int e = 0; e < nev; e++)
+                if (m->life[k * nev + e] < -1)
+                    return CTL_IMPLAUSIBLE;
+            k++;
+        }
     if (k != m->n) { /* more than it was to step */
         *at = slot_of_id(w, m->id[k]);
         return *at >= 0 && w->u[*at].shard != s - w->sh ? CTL_SLOT : CTL_MALFORMED;
@@ -203,17 +204,55 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
     return nf == m->nframe && nb == m->nbytes ? -1 : CTL_MALFORMED;
 }
 
-static void take_done(struct world *w, struct wshard *s, const vigil_done_t *m)
+/* A DONE taken: the shard keeps it for the window's ticks (m is emptied),
+ * with where each entry's frames start. */
+static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
 {
-    int nev = m->nev, f = 0, off = 0;
+    (void)w;
     s->got_done = 1;
     for (int c = 0; c < CTL_N; c++)
         if (m->refused[c] > s->node_ref[c])
             s->node_ref[c] = m->refused[c];
-    for (int k = 0; k < m->n; k++) {
+    if (s->have_dm)
+        vigil_done_t_decode_cleanup(&s->dm);
+    s->dm = *m;
+    memset(m, 0, sizeof *m);
+    s->have_dm = 1;
+    if (s->dm.n + 1 > s->cap_e) {
+        int c = s->cap_e ? s->cap_e : 16;
+        while (c < s->dm.n + 1)
+            c *= 2;
+        s->f0 = realloc(s->f0, (size_t)c * sizeof *s->f0);
+        s->b0 = realloc(s->b0, (size_t)c * sizeof *s->b0);
+        if (!s->f0 || !s->b0)
+            abort();
+        s->cap_e = c;
+    }
+    int f = 0, off = 0;
+    for (int k = 0; k < s->dm.n; k++) {
+        s->f0[k] = f;
+        s->b0[k] = off;
+        for (int j = 0; j < s->dm.ntx[k]; j++, f++)
+            off += s->dm.flen[f];
+    }
+}
+
+/* Tick t of the window (0: its first) from the shard's DONE: each UAV's
+ * frames staged for the radio, its state taken, as its step in-process. */
+static void play_tick(struct world *w, struct wshard *s, int t)
+{
+    const vigil_done_t *m = &s->dm;
+    int nstep = w->win_end - w->win_start + 1, nev = m->nev;
+    if (!s->have_dm || !s->got_done || m->nstep != nstep || m->n % nstep)
+        return;
+    int per = m->n / nstep;
+    for (int k = t * per; k < (t + 1) * per; k++) {
         int slot = slot_of_id(w, m->id[k]);
         struct wuav *u = &w->u[slot];
-        for (int j = 0; j < m->ntx[k]; j++, f++) {
+        if (!world_is_live(u))
+            continue;
+        u->nstx = u->gotstx = 0;
+        for (int j = 0, f = s->f0[k], off = s->b0[k]; j < m->ntx[k]; j++, f++) {
             world_stage_tx(w, slot, j, m->data + off, m->flen[f]);
             off += m->flen[f];
         }
@@ -257,8 +296,8 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, void *user)
             s = &w->sh[k];
     if (m.run_id != w->run_id)
         kind = CTL_RUN;
-    else if (m.tick != w->tick)
-        kind = m.tick < w->tick ? CTL_STALE : CTL_SEQUENCE;
+    else if (m.tick != w->win_start || w->tick != w->win_start)
+        kind = m.tick < w->win_start ? CTL_STALE : CTL_SEQUENCE;
     else if (!s || s->want == 0)
         kind = CTL_BOOT; /* from a node not admitted for them, or none to step */
     else if (s->got_done)
@@ -323,6 +362,12 @@ int world_dist_open(struct world *w)
         ctl_key_load(o->control_key, &w->ckey, w->errmsg, sizeof w->errmsg) != 0)
         return -1;
     done_bounds(w);
+    /* test only: windows this many ticks longer than the range bound
+     * (tests/sim/test_windows.sh shows that the outputs then differ) */
+    const char *extra = getenv("VIGIL_WINDOW_EXTRA");
+    w->win_extra = extra ? atoi(extra) : 0;
+    w->win_local = sim_radio_gate_only(w->sc);
+    w->win_start = w->win_end = -1;
     vigil_clock_t *c = &w->clk;
     size_t n = (size_t)w->n;
     c->nonce = calloc(n, sizeof *c->nonce);
@@ -372,6 +417,10 @@ void world_dist_close(struct world *w)
         free(s->rdst);
         free(s->rlen);
         free(s->rdata);
+        if (s->have_dm)
+            vigil_done_t_decode_cleanup(&s->dm);
+        free(s->f0);
+        free(s->b0);
     }
     free(w->sh);
     vigil_clock_t *c = &w->clk;
@@ -474,17 +523,49 @@ static int send_batches(struct world *w)
     return 0;
 }
 
+/* A tick inside the window: each shard's DONE plays it. A detection now
+ * its node made itself (the same test); a command cannot be (events start
+ * windows): one is counted (the bound would be wrong) and dropped. */
+static void play_window_tick(struct world *w)
+{
+    for (int i = 0; i < w->n; i++) {
+        struct wuav *u = &w->u[i];
+        if (world_is_live(u) && (u->set_speed > 0.0f || u->do_leave))
+            w->win_missed++;
+        u->det_id = 0;
+        u->set_speed = 0;
+        u->do_leave = 0;
+    }
+    for (int k = 0; k < w->n_sh; k++)
+        if (w->sh[k].want > 0)
+            play_tick(w, &w->sh[k], w->tick - w->win_start);
+}
+
 int world_step_remote(struct world *w)
 {
+    if (world_in_window(w)) {
+        play_window_tick(w);
+        for (int i = 0; i < w->n; i++)
+            if (world_is_live(&w->u[i]))
+                w->frames_out += (uint64_t)w->u[i].nstx;
+        return 0;
+    }
     if (w->tick == 0 && wait_hello(w) != 0)
         return -1;
     if (w->sh_dirty)
         shard_slots(w);
     if (send_batches(w) != 0)
         return -1;
+    int32_t nstep = world_window_len(w);
+    w->win_start = w->tick;
+    w->win_end = w->tick + nstep - 1;
+    if (w->win_n++ == 0)
+        w->win_first = nstep;
+    w->win_ticks += (uint64_t)nstep;
     vigil_clock_t *m = &w->clk;
     m->sim_us = world_tick_us(w, w->tick);
     m->tick = w->tick;
+    m->nstep = nstep;
     m->seed = (int64_t)w->sc->seed;
     m->cfg_hash = w->cfg_hash;
     m->run_id = w->run_id;
@@ -556,6 +637,9 @@ int world_step_remote(struct world *w)
         if (poll(&pfd, 1, (int)left) > 0)
             lcm_handle(w->lcm_up);
     }
+    for (int k = 0; k < w->n_sh; k++)
+        if (w->sh[k].want > 0)
+            play_tick(w, &w->sh[k], 0);
     for (int i = 0; i < w->n; i++)
         if (world_is_live(&w->u[i]))
             w->frames_out += (uint64_t)w->u[i].nstx;
@@ -564,6 +648,13 @@ int world_step_remote(struct world *w)
 
 int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len)
 {
+    if (world_in_window(w)) { /* its node has stepped this tick already */
+        if (w->win_local && w->u[src].shard == w->u[dst].shard)
+            w->win_rx_local++; /* and delivered this one itself */
+        else
+            w->win_missed++;
+        return 0;
+    }
     int k = w->u[dst].shard;
     if (k < 0)
         return world_fail(w, "a frame for a UAV of no node", 0);
@@ -616,8 +707,15 @@ uint64_t world_control_refused(const struct world *w)
 int world_control_report(const struct world *w, FILE *f)
 {
     fprintf(f, "# control channel of the distributed run (host_sim/control.h)\n"
-               "key = %s\nrefused_total = %llu\nshards = %d\nrefused_unnamed = ",
-            w->ckey.on ? "on" : "off", (unsigned long long)world_control_refused(w), w->n_sh);
+               "key = %s\nrefused_total = %llu\nshards = %d\nwindows = %llu\n"
+            "window_ticks = %llu\nwindow_mean = %.2f\nwindow_first = %d\n"
+            "window_missed = %llu\n"
+            "window_rx_local = %llu\n"
+            "refused_unnamed = ",
+            w->ckey.on ? "on" : "off", (unsigned long long)world_control_refused(w), w->n_sh,
+            (unsigned long long)w->win_n, (unsigned long long)w->win_ticks,
+            w->win_n ? (double)w->win_ticks / (double)w->win_n : 0.0, (int)w->win_first,
+            (unsigned long long)w->win_missed, (unsigned long long)w->win_rx_local);
     ctl_print(f, &w->refused);
     fprintf(f, "\n");
     for (int i = 0; i < w->n; i++) {

@@ -93,7 +93,9 @@ int world_apply_events(struct world *w)
             if (!sc->uav[i].absent0 && uav_join(w, i) != 0)
                 return -1;
     for (int i = 0; i < w->n; i++) {
-        if (w->u[i].rejoin || /* distributed: a node started again; or an emulator */
+        /* distributed: a node started again (at a window's first tick);
+         * or an emulator */
+        if ((w->u[i].rejoin && !world_in_window(w)) ||
             (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick))) {
             if (uav_join(w, i) != 0)
                 return -1;

@@ -37,6 +37,7 @@
 #include "vigil/err.h"
 #include "vigil_batch_t.h"
 #include "vigil_clock_t.h"
+#include "vigil_done_t.h"
 #include "vigil_frame_t.h"
 
 struct qb;
@@ -97,6 +98,9 @@ struct wshard {
     uint8_t *rdata;
     int nrx, caprx, nbytes, capbytes;
     int64_t node_ref[CTL_N]; /* what its node refused (its last DONE) */
+    vigil_done_t dm;         /* its DONE of the window being played (owned) */
+    int have_dm;
+    int *f0, *b0, cap_e;     /* per entry of dm: its first frame, its first byte */
 };
 
 struct intruder {
@@ -176,6 +180,13 @@ struct world {
     struct ctl_bounds bounds; /* distributed: what a DONE may say */
     int started;             /* distributed: tick 0's clock is out */
     int n_lost;              /* distributed: nodes lost */
+    int32_t win_start, win_end; /* distributed: the window being played (ticks) */
+    int win_extra;           /* distributed: ticks added to the range bound (test only) */
+    uint64_t win_n, win_ticks; /* distributed: windows granted, ticks they held */
+    int32_t win_first;       /* distributed: the first window's ticks */
+    uint64_t win_missed;     /* distributed: frames or detections inside a window */
+    int win_local;           /* distributed: nodes deliver their shard's frames in a window */
+    uint64_t win_rx_local;   /* distributed: deliveries a node made in a window */
     int bad_hello;           /* distributed: id of a node with another file */
     struct world_prof prof;  /* o.prof */
     int err;                 /* first fatal error */
@@ -292,6 +303,17 @@ void world_dist_close(struct world *w);
 int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len);
 /* Step 4 distributed: the clock out, every node's DONE and frames in. */
 int world_step_remote(struct world *w);
+
+/* world_window.c: the distributed mode's windows */
+/* The ticks the world may grant from the current tick on (1 ..
+ * CTL_WIN_MAX): none of them can bring a frame or a detection to a UAV
+ * after the first, nor a scheduled event (docs/design/distributed.md). */
+int32_t world_window_len(const struct world *w);
+/* A tick inside a window, after its first: nothing may reach a UAV now. */
+static inline int world_in_window(const struct world *w)
+{
+    return w->o.remote && w->tick > w->win_start && w->tick <= w->win_end;
+}
 
 /* world_log.c: the LCM event log (vigil*.lcmlog) */
 void world_log_event(struct world *w, int kind, int uav, int eid, float x, float y);

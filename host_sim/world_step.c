@@ -70,20 +70,6 @@ void world_fly(struct world *w)
                 u->t_done = world_tick_s(w, w->tick + 1);
             continue;
         }
-        float v = u->cmd.speed < u->vmax ? u->cmd.speed : u->vmax;
-        if (!(v > 0.0f))
-            continue;
-        float dx = u->cmd.x - u->pos[0], dy = u->cmd.y - u->pos[1],
-              dz = u->cmd.z - u->pos[2];
-        float d = sqrtf(dx * dx + dy * dy + dz * dz), step = v * dt;
-        if (d <= step) {
-            u->pos[0] = u->cmd.x;
-            u->pos[1] = u->cmd.y;
-            u->pos[2] = u->cmd.z;
-        } else {
-            u->pos[0] += dx / d * step;
-            u->pos[1] += dy / d * step;
-            u->pos[2] += dz / d * step;
-        }
+        sim_fly(u->pos, &u->cmd, u->vmax, dt);
     }
 }

@@ -3,13 +3,16 @@
  * host_sim/apps/vigil_node.c - `vigil-node SCENARIO --uavs LIST [--lcm URL]`:
  * the firmware agents of a shard of UAVs (one, a range, a list) in one
  * process, stepped by the world (vigil-sim --distributed) through the
- * lockstep protocol of lockstep.h: one HELLO, one VIGIL_RX batch, one clock
- * and one DONE a tick for the whole shard. It builds each agent exactly as
+ * lockstep protocol of lockstep.h: one HELLO, then per window of ticks one
+ * VIGIL_RX batch, one clock and one DONE for the whole shard; inside a
+ * window it flies its UAVs itself with the world's code (sim_fly), as no
+ * frame reaches them there (docs/design/distributed.md "Windows"). It builds each agent exactly as
  * the in-process world does (sim_agent.h), so the distributed run computes
  * the same thing. Its seed comes from the world's
  * clock. It exits 0 when the world says quit, 1 with a message when the
  * world goes silent for NODE_WORLD_GONE_S or never shows up.
  */
+#include <math.h>
 #include <poll.h>
 #include <signal.h>
 #include <unistd.h>
@@ -49,6 +52,8 @@ struct nuav {
     int16_t det_id;
     int8_t leave;
     int32_t cboot;
+    float pos[3];        /* inside a window: where it flies */
+    uint8_t reported[SIM_MAX_INTRUDERS]; /* this boot has seen intruder k (world_detect) */
     int rx0, nrx;        /* its frames of the batch: order[rx0 .. rx0 + nrx - 1] */
 };
 
@@ -73,7 +78,8 @@ struct node {
     struct ctl_buf buf, scratch;
     int other_hash;      /* heard clocks of a world with another scenario file */
     int have_clk, any_clk, quit, err;
-    int32_t tick;        /* the clock being waited on */
+    int32_t tick;        /* the clock being waited on: its first tick */
+    int32_t nstep;       /* and the ticks it grants */
     int64_t sim_us, seed;
     int32_t want_rx;     /* frames of its batch for that tick */
     vigil_rx_t rxb[RXB_MAX]; /* batches waiting (decoded, owned) */
@@ -84,6 +90,19 @@ struct node {
     int in_id[SIM_MAX_INTRUDERS];
     vigil_done_t done;   /* the answer being built */
     int cap_frame, cap_bytes;
+    int cap_entry;       /* entries the DONE's per-entry arrays hold */
+    /* frames between its own UAVs inside a window (sim_radio_gate_only) */
+    int local_rx;
+    float (*epos)[3];    /* per entry: where the UAV was when it sent */
+    int *ef0, *eb0;      /* per entry: its first frame and byte in the DONE */
+    int *ord;            /* nu: a tick's entries in slot order (radio order) */
+    int *ix;             /* nu: a tick's entry p is UAV ix[p] */
+    /* the scenario's intruders as the world lists them (world.c), for the
+     * detections inside a window: id, where, the tick it appears */
+    int n_in;
+    int in_idv[SIM_MAX_INTRUDERS];
+    float in_x[SIM_MAX_INTRUDERS], in_y[SIM_MAX_INTRUDERS];
+    int64_t in_te[SIM_MAX_INTRUDERS];
 };
 
 static void on_rx(const lcm_recv_buf_t *rb, const char *chan, void *user)
@@ -158,8 +177,8 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, void *user)
         }
     }
     int a = bad >= 0 ? -1 - bad
-                     : ctl_node_clock(&n->ctl, m.run_id, m.cfg_hash, m.tick, m.quit, blk >= 0,
-                                      n->cc, n->step);
+                     : ctl_node_clock(&n->ctl, m.run_id, m.cfg_hash, m.tick, m.nstep, m.quit,
+                                      blk >= 0, n->cc, n->step);
     if (a < 0) {
         ctl_count(&n->refused, -1 - a);
         if (-1 - a == CTL_HASH)
@@ -184,6 +203,7 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, void *user)
                 u->cboot = m.boot[e];
             }
             n->tick = m.tick;
+            n->nstep = m.nstep;
             n->sim_us = m.sim_us;
             n->seed = m.seed;
             n->want_rx = m.nrx[blk];
@@ -273,7 +293,174 @@ static void group_frames(struct node *n, const vigil_rx_t *b)
     }
 }
 
-/* Step once the clock and its batch are in. Returns 1 if stepped. */
+/* The DONE's per-entry arrays for at least need entries. */
+static void done_reserve(struct node *n, int need)
+{
+    if (need <= n->cap_entry)
+        return;
+    int c = n->cap_entry ? n->cap_entry : 16;
+    while (c < need)
+        c *= 2;
+    vigil_done_t *d = &n->done;
+    size_t z = (size_t)c;
+#define RE(p) (p = realloc(p, z * sizeof *(p)), p ? 0 : (abort(), 0))
+    RE(d->id), RE(d->boot), RE(d->ntx), RE(d->cx), RE(d->cy), RE(d->cz), RE(d->speed);
+    RE(d->s), RE(d->a), RE(d->b), RE(d->vmax), RE(d->known), RE(d->rx_ok);
+    RE(d->rx_rejected), RE(d->moves), RE(d->home_moves), RE(d->claims), RE(d->resolved);
+    RE(d->yielded), RE(d->mode), RE(d->dir), RE(d->rphase), RE(d->rev);
+    RE(n->epos), RE(n->ef0), RE(n->eb0);
+#undef RE
+    d->life = realloc(d->life, z * SIM_MAX_INTRUDERS * sizeof *d->life);
+    if (!d->life)
+        abort();
+    n->cap_entry = c;
+}
+
+/* Inside a window, tick t (> 0) of it: the frames the shard's own UAVs
+ * sent at tick t - 1 - delay that reach UAV i (entry kr of that tick,
+ * per entries a tick), in the radio's order: senders by slot, each one's
+ * frames as sent. No other frame can reach it (world_window.c). */
+static void rx_local(struct node *n, int i, int p, int t, int per, uint32_t now)
+{
+    int s = t - 1 - (n->sc->radio.delay > 0 ? n->sc->radio.delay : 0);
+    if (!n->local_rx || s < 0)
+        return;
+    const vigil_done_t *d = &n->done;
+    int kr = s * per + p;
+    for (int q = 0; q < per; q++) {
+        int e = s * per + n->ord[q];
+        if (n->ord[q] == p || !sim_in_range(n->epos[kr], n->epos[e], n->sc->radio.rcomm))
+            continue;
+        for (int f = n->ef0[e], off = n->eb0[e]; f < n->ef0[e] + d->ntx[e]; f++) {
+            int rc = vigil_agent_rx(&n->u[i].ag, d->data + off, (size_t)d->flen[f], now);
+            (void)rc; /* rejections are counted in the agent's stats */
+            off += d->flen[f];
+        }
+    }
+}
+
+/* Inside a window, at tick: the detection world_detect makes of UAV u
+ * (world_events.c, the same float operations): the first intruder that
+ * has appeared, that this boot of it has not seen, within c(z). Returns
+ * its index, or -1. */
+static int detect_local(const struct node *n, struct nuav *u, int32_t tick)
+{
+    float c = sim_radius(n->sc, u->pos[2]);
+    for (int k = 0; k < n->n_in; k++) {
+        if (n->in_te[k] > tick || u->reported[k])
+            continue;
+        float dx = u->pos[0] - n->in_x[k], dy = u->pos[1] - n->in_y[k];
+        if (dx * dx + dy * dy > c * c)
+            continue;
+        u->reported[k] = 1;
+        return k;
+    }
+    return -1;
+}
+
+/* Step UAV u of the shard for tick now (ms) as entry k of the DONE; its
+ * frames are those of the batch when first (the window's first tick),
+ * else its shard's (rx_local: position p of per in tick t). 0 or -1
+ * (n->err). */
+static int step_one(struct node *n, int i, int k, uint32_t now, const vigil_rx_t *b,
+                    const int *off, int first, int p, int t, int per)
+{
+    struct nuav *u = &n->u[i];
+    vigil_done_t *d = &n->done;
+    if (first && (!u->started || (uint32_t)u->cboot != u->boot)) {
+        /* the world is the one source of configuration: its seed */
+        n->sc->seed = (uint64_t)n->seed;
+        u->boot = (uint32_t)u->cboot;
+        u->last_vmax = n->sc->uav[u->slot].vmax;
+        int rc = sim_agent_boot(&u->ag, n->sc, u->slot, &n->path, &u->key, u->boot);
+        if (rc != 0) {
+            fprintf(stderr, "vigil-node: UAV %d: init: %s\n", u->id, vigil_strerror(rc));
+            return n->err = -1;
+        }
+        u->started = 1;
+        memset(u->reported, 0, sizeof u->reported); /* as the world's join */
+    }
+    /* the world's commands and detection come with the window's first tick */
+    float speed = first ? u->speed : 0.0f;
+    if (sim_agent_cmds(&u->ag, first ? u->leave : 0, speed) != 0) {
+        fprintf(stderr, "vigil-node: UAV %d: speed %g refused\n", u->id, (double)speed);
+        return n->err = -1;
+    }
+    for (int j = 0; first && b && j < u->nrx; j++) {
+        int f = n->order[u->rx0 + j];
+        int rrc = vigil_agent_rx(&u->ag, b->data + off[f], (size_t)b->len[f], now);
+        (void)rrc; /* rejections are counted in the agent's stats */
+    }
+    if (!first)
+        rx_local(n, i, p, t, per, now);
+    d->id[k] = u->id;
+    d->boot[k] = (int32_t)u->boot;
+    d->ntx[k] = 0;
+    if (first) {
+        u->pos[0] = u->x;
+        u->pos[1] = u->y;
+        u->pos[2] = u->z;
+    }
+    n->epos[k][0] = u->pos[0];
+    n->epos[k][1] = u->pos[1];
+    n->epos[k][2] = u->pos[2];
+    n->ef0[k] = d->nframe;
+    n->eb0[k] = d->nbytes;
+    /* the world's detection of the window's first tick, ours after it */
+    int det = first ? u->det_id : 0;
+    float det_x = u->det_x, det_y = u->det_y;
+    for (int e = 0; first && det > 0 && e < n->n_in; e++)
+        if (n->in_idv[e] == det && !u->reported[e]) {
+            u->reported[e] = 1;
+            break;
+        }
+    int e = first ? -1 : detect_local(n, u, n->tick + t);
+    if (e >= 0) {
+        det = n->in_idv[e];
+        det_x = n->in_x[e];
+        det_y = n->in_y[e];
+    }
+    struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+    struct sim_view v = { .vmax = speed > 0.0f ? speed : u->last_vmax };
+    const char *what = "";
+    struct emit_ctx ec = { n, k };
+    int rc = sim_agent_step(&u->ag, now, &pose, det, det_x, det_y, emit, &ec, &v, &what);
+    if (rc != 0) {
+        fprintf(stderr, "vigil-node: UAV %d: %s: %s\n", u->id, what, vigil_strerror(rc));
+        return n->err = -1;
+    }
+    u->last_vmax = v.vmax;
+    /* where the world flies it for the next tick of the window */
+    sim_fly(u->pos, &v.cmd, v.vmax, (float)n->sc->tick_ms / 1000.0f);
+    d->cx[k] = v.cmd.x;
+    d->cy[k] = v.cmd.y;
+    d->cz[k] = v.cmd.z;
+    d->speed[k] = v.cmd.speed;
+    d->mode[k] = (int8_t)v.cmd.mode;
+    d->s[k] = v.s;
+    d->a[k] = v.a;
+    d->b[k] = v.b;
+    d->vmax[k] = v.vmax;
+    d->dir[k] = v.dir;
+    d->known[k] = v.known;
+    d->rx_ok[k] = (int32_t)v.rx_ok;
+    d->rx_rejected[k] = (int32_t)v.rx_rej;
+    d->moves[k] = (int32_t)v.moves;
+    d->home_moves[k] = (int32_t)v.home_moves;
+    struct resp_agent ra;
+    respond_read(&u->ag, n->in_id, n->nev, &ra);
+    d->rphase[k] = (int8_t)ra.phase;
+    d->rev[k] = (int16_t)ra.ev;
+    d->claims[k] = (int32_t)ra.claims;
+    d->resolved[k] = (int32_t)ra.resolved;
+    d->yielded[k] = (int32_t)ra.yielded;
+    for (int e = 0; e < n->nev; e++)
+        d->life[k * n->nev + e] = ra.life[e];
+    return 0;
+}
+
+/* Step once the clock and its batch are in: every tick of the window, each
+ * tick's UAVs in order. Returns 1 if stepped. */
 static int try_step(struct node *n)
 {
     vigil_rx_t *b = batch_of(n, n->tick); /* and the older ones dropped */
@@ -291,82 +478,33 @@ static int try_step(struct node *n)
             off[k + 1] = off[k] + b->len[k];
     }
     group_frames(n, b);
-    uint32_t now = (uint32_t)(n->sim_us / 1000);
     vigil_done_t *d = &n->done;
     d->n = d->nframe = d->nbytes = 0;
-    for (int i = 0; i < n->nu && !n->err; i++) {
-        struct nuav *u = &n->u[i];
-        if (!n->step[i])
-            continue;
-        if (!u->started || (uint32_t)u->cboot != u->boot) {
-            /* the world is the one source of configuration: its seed */
-            n->sc->seed = (uint64_t)n->seed;
-            u->boot = (uint32_t)u->cboot;
-            u->last_vmax = n->sc->uav[u->slot].vmax;
-            int rc = sim_agent_boot(&u->ag, n->sc, u->slot, &n->path, &u->key, u->boot);
-            if (rc != 0) {
-                fprintf(stderr, "vigil-node: UAV %d: init: %s\n", u->id, vigil_strerror(rc));
-                n->err = 1;
-                break;
-            }
-            u->started = 1;
+    int per = 0;
+    for (int i = 0; i < n->nu; i++)
+        if (n->step[i]) { /* a tick's entries in slot order (insertion) */
+            int q = per++;
+            for (; q > 0 && n->u[n->ix[n->ord[q - 1]]].slot > n->u[i].slot; q--)
+                n->ord[q] = n->ord[q - 1];
+            n->ord[q] = per - 1;
+            n->ix[per - 1] = i;
         }
-        if (sim_agent_cmds(&u->ag, u->leave, u->speed) != 0) {
-            fprintf(stderr, "vigil-node: UAV %d: speed %g refused\n", u->id, (double)u->speed);
-            n->err = 1;
-            break;
-        }
-        for (int j = 0; j < u->nrx; j++) {
-            int k = n->order[u->rx0 + j];
-            int rrc = vigil_agent_rx(&u->ag, b->data + off[k], (size_t)b->len[k], now);
-            (void)rrc; /* rejections are counted in the agent's stats */
-        }
-        int k = d->n++;
-        d->id[k] = u->id;
-        d->boot[k] = (int32_t)u->boot;
-        d->ntx[k] = 0;
-        struct vigil_pose pose = { u->x, u->y, u->z };
-        struct sim_view v = { .vmax = u->speed > 0.0f ? u->speed : u->last_vmax };
-        const char *what = "";
-        struct emit_ctx ec = { n, k };
-        int rc = sim_agent_step(&u->ag, now, &pose, u->det_id, u->det_x, u->det_y, emit, &ec,
-                                &v, &what);
-        if (rc != 0) {
-            fprintf(stderr, "vigil-node: UAV %d: %s: %s\n", u->id, what, vigil_strerror(rc));
-            n->err = 1;
-            break;
-        }
-        u->last_vmax = v.vmax;
-        d->cx[k] = v.cmd.x;
-        d->cy[k] = v.cmd.y;
-        d->cz[k] = v.cmd.z;
-        d->speed[k] = v.cmd.speed;
-        d->mode[k] = (int8_t)v.cmd.mode;
-        d->s[k] = v.s;
-        d->a[k] = v.a;
-        d->b[k] = v.b;
-        d->vmax[k] = v.vmax;
-        d->dir[k] = v.dir;
-        d->known[k] = v.known;
-        d->rx_ok[k] = (int32_t)v.rx_ok;
-        d->rx_rejected[k] = (int32_t)v.rx_rej;
-        d->moves[k] = (int32_t)v.moves;
-        d->home_moves[k] = (int32_t)v.home_moves;
-        struct resp_agent ra;
-        respond_read(&u->ag, n->in_id, n->nev, &ra);
-        d->rphase[k] = (int8_t)ra.phase;
-        d->rev[k] = (int16_t)ra.ev;
-        d->claims[k] = (int32_t)ra.claims;
-        d->resolved[k] = (int32_t)ra.resolved;
-        d->yielded[k] = (int32_t)ra.yielded;
-        for (int e = 0; e < n->nev; e++)
-            d->life[k * n->nev + e] = ra.life[e];
-        ctl_node_stepped(&n->ctl, i, n->tick, u->cboot);
+    done_reserve(n, per * n->nstep);
+    int64_t tick_us = (int64_t)n->sc->tick_ms * 1000;
+    for (int t = 0; t < n->nstep && !n->err; t++) {
+        uint32_t now = (uint32_t)((n->sim_us + t * tick_us) / 1000);
+        for (int p = 0; p < per && !n->err; p++)
+            if (step_one(n, n->ix[p], d->n, now, b, off, t == 0, p, t, per) == 0)
+                d->n++;
     }
+    for (int i = 0; i < n->nu && !n->err; i++)
+        if (n->step[i])
+            ctl_node_stepped(&n->ctl, i, n->tick + n->nstep - 1, n->u[i].cboot);
     free(off);
     if (n->err)
         return 1;
     d->tick = n->tick;
+    d->nstep = n->nstep;
     d->nev = n->nev;
     d->nlife = d->n * n->nev;
     d->run_id = n->ctl.run;
@@ -374,7 +512,7 @@ static int try_step(struct node *n)
     for (int k = 0; k < CTL_N; k++)
         d->refused[k] = (int64_t)n->refused.n[k];
     if (ctl_pub_done(n->up, "VIGIL_DONE", &n->ckey, d, &n->buf) != 0) {
-        fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (%d UAVs, %d frames: over "
+        fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (%d entries, %d frames: over "
                 "CTL_MSG_MAX = %d bytes?)\n", d->n, d->nframe, CTL_MSG_MAX);
         n->err = 1;
     }
@@ -442,12 +580,14 @@ static int print_sizes(void)
     int worst = du + CTL_MAX_TX * (df + 255) + SIM_MAX_INTRUDERS * 4;
     printf("message budget CTL_MSG_MAX = %d bytes\n", CTL_MSG_MAX);
     printf("clock_t: %d + %d a shard + %d a UAV\n", c0, cs, cu);
-    printf("done_t: %d + %d a UAV + (%d + length) a frame + 4 an intruder of a UAV "
-           "(responders)\n", d0, du, df);
+    printf("done_t: %d + %d an entry (a UAV's tick of the window) + (%d + length) a frame + "
+           "4 an intruder of an entry (responders)\n", d0, du, df);
     printf("rx_t: %d + (%d + length) a frame\n", r0, rf);
     printf("hello_t: %d + %d a UAV\n", h0, hu);
     printf("largest shard, every UAV at %d frames of 255 bytes in a tick: %d UAVs\n",
            CTL_MAX_TX, (CTL_MSG_MAX - d0) / worst);
+    printf("largest window of a shard of N UAVs: %d / N ticks (at most CTL_WIN_MAX = %d; "
+           "the world grants no more)\n", (CTL_MSG_MAX - d0) / worst, CTL_WIN_MAX);
     printf("largest shard, every UAV at one 64-byte frame a tick: %d UAVs\n",
            (CTL_MSG_MAX - d0) / (du + df + 64));
     printf("VIGIL_RX batch of 1000 UAVs with 20 deliveries of 64 bytes each: %d bytes\n",
@@ -550,23 +690,27 @@ int main(int argc, char **argv)
     n.step = calloc((size_t)nsel, 1);
     n.cc = calloc((size_t)nsel, sizeof *n.cc);
     n.map = calloc((size_t)nsel, sizeof *n.map);
-    vigil_done_t *d = &n.done;
-    d->id = calloc((size_t)nsel, sizeof *d->id);
-    d->boot = calloc((size_t)nsel, sizeof *d->boot);
-    d->ntx = calloc((size_t)nsel, sizeof *d->ntx);
-    float **fl[] = { &d->cx, &d->cy, &d->cz, &d->speed, &d->s, &d->a, &d->b, &d->vmax };
-    for (size_t k = 0; k < sizeof fl / sizeof fl[0]; k++)
-        *fl[k] = calloc((size_t)nsel, sizeof(float));
-    int32_t **il[] = { &d->known, &d->rx_ok, &d->rx_rejected, &d->moves, &d->home_moves,
-                       &d->claims, &d->resolved, &d->yielded };
-    for (size_t k = 0; k < sizeof il / sizeof il[0]; k++)
-        *il[k] = calloc((size_t)nsel, sizeof(int32_t));
-    d->mode = calloc((size_t)nsel, 1);
-    d->dir = calloc((size_t)nsel, 1);
-    d->rphase = calloc((size_t)nsel, 1);
-    d->rev = calloc((size_t)nsel, sizeof *d->rev);
-    d->life = calloc((size_t)nsel * SIM_MAX_INTRUDERS, sizeof *d->life);
-    if (!n.u || !n.ids || !n.local || !n.cu || !n.step || !n.cc || !n.map || !d->life) {
+    done_reserve(&n, nsel);
+    n.ord = calloc((size_t)nsel, sizeof *n.ord);
+    n.ix = calloc((size_t)nsel, sizeof *n.ix);
+    n.local_rx = sim_radio_gate_only(&sc);
+    for (int e = 0; e < sc.n_ev && n.n_in < SIM_MAX_INTRUDERS; e++) {
+        const struct sim_event *ev = &sc.ev[e];
+        if (ev->kind != SIM_EV_INTRUDER)
+            continue;
+        n.in_idv[n.n_in] = ev->intruder;
+        n.in_x[n.n_in] = ev->x;
+        n.in_y[n.n_in] = ev->y;
+        n.in_te[n.n_in] = INT64_MAX;
+        /* an event activates every intruder of its id not yet active */
+        for (int f = 0; f < sc.n_ev; f++)
+            if (sc.ev[f].kind == SIM_EV_INTRUDER && sc.ev[f].intruder == ev->intruder) {
+                int64_t te = llround(sc.ev[f].at * 1000.0 / sc.tick_ms);
+                n.in_te[n.n_in] = te < n.in_te[n.n_in] ? te : n.in_te[n.n_in];
+            }
+        n.n_in++;
+    }
+    if (!n.u || !n.ids || !n.local || !n.cu || !n.step || !n.cc || !n.map || !n.ord || !n.ix) {
         fprintf(stderr, "vigil-node: out of memory for %d UAVs\n", nsel);
         return 1;
     }

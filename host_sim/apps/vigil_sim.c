@@ -13,7 +13,9 @@
  * vigil-nodes itself, each with a contiguous range of the scenario's UAVs
  * (default: one per online CPU but the world's, at least 1, at most one per
  * UAV); --shards 0: none, the
- * nodes are started by hand (vigil-node --uavs LIST, any split). The
+ * nodes are started by hand (vigil-node --uavs LIST, any split). A clock
+ * grants a window of ticks when no frame can reach a UAV within it
+ * (docs/design/distributed.md); --no-windows: one tick a clock. The
  * non-cooperative baseline, and the twin run without responders, always
  * run in this process.
  *
@@ -56,7 +58,8 @@ static void usage(FILE *f, int status)
 {
     fprintf(f,
             "usage: vigil-sim SCENARIO [--out DIR] [--lcm URL]\n"
-            "                 [--distributed [--shards K (0: start no node)] [--control-key FILE]]\n"
+            "                 [--distributed [--shards K (0: start no node)] [--control-key FILE]\n"
+            "                  [--no-windows (one tick a clock)]]\n"
             "                 [--no-baseline] [--no-log] [--no-gif] [--no-replay] [--duration S]\n"
             "                 [--seed N] [--quiet] [--print-dir (print the output directory, run nothing)]\n"
             "                 [--set section.key=value]... (uav.ID.key=value for one [uav])\n"
@@ -304,6 +307,8 @@ static int arg_num(const char *s, double lo, double hi, double *out)
 
 /* --control-key FILE (distributed runs) */
 static const char *control_key;
+/* --no-windows: every clock of a --distributed run grants one tick */
+static int no_windows;
 /* --shards K: vigil-nodes to start (-1: the default) */
 static int n_shards = -1;
 
@@ -348,6 +353,8 @@ int main(int argc, char **argv)
             distributed = 1;
         else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
             control_key = argv[++i];
+        else if (!strcmp(argv[i], "--no-windows"))
+            no_windows = 1;
         else if (!strcmp(argv[i], "--shards") && i + 1 < argc) {
             double k;
             if (arg_num(argv[++i], 0, 65534, &k) != 0 || k != (int)k) {
@@ -429,6 +436,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: --set is not available with --distributed (each "
                 "vigil-node reads the scenario file itself)\n");
         usage(stderr, 2);
+    }
+    if (no_windows && !distributed) {
+        fprintf(stderr, "vigil-sim: --no-windows is about the clocks of a --distributed "
+                "run; this run has none\n");
+        return 2;
     }
     if (control_key && !distributed) {
         fprintf(stderr, "vigil-sim: --control-key keys the control channel of a "
@@ -585,7 +597,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
 {
     static struct world coop, nc;
     struct world_opts o = { .coop = 1, .lcm_url = url, .remote = distributed,
-                            .control_key = control_key,
+                            .control_key = control_key, .no_windows = no_windows,
                             .outdir = dir, .suffix = "", .write_log = log,
                             .progress = !quiet, .duration = duration,
                             .target = target };

@@ -11,7 +11,7 @@
 set -eu
 CLI_NAME=netns.sh
 CLI_USAGE="usage: netns.sh BINDIR SCENARIO OUTDIR [--seed N] [--duration S] [--quiet]
-                 [--no-log] [--no-gif] [--no-baseline] [--shards K] [--control-key FILE]
+                 [--no-log] [--no-gif] [--no-baseline] [--no-windows] [--shards K] [--control-key FILE]
        netns.sh --help | --version
   BINDIR  where vigil-sim and vigil-node are (build/sim); the options go to vigil-sim"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
@@ -32,7 +32,7 @@ i=1
 while [ $i -le $# ]; do
   eval "a=\${$i}"
   case $a in
-    --quiet|--no-log|--no-gif|--no-baseline) ;;
+    --quiet|--no-log|--no-gif|--no-baseline|--no-windows) ;;
     --seed|--duration|--shards|--control-key)
       [ $i -lt $# ] || cli_bad "option '$a' needs a value"
       i=$((i + 1)); eval "v=\${$i}"

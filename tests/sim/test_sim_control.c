@@ -49,7 +49,7 @@ static int clk1(struct one *o, int64_t run, int64_t hash, int32_t tick, int acti
                 int admitted, int quit)
 {
     struct ctl_uav_clock c = { admitted, active, boot };
-    return ctl_node_clock(&o->n, run, hash, tick, quit, admitted, &c, o->step);
+    return ctl_node_clock(&o->n, run, hash, tick, 1, quit, admitted, &c, o->step);
 }
 
 /* A node follows only the world that admitted its nonce, and quits only on
@@ -122,45 +122,45 @@ static void node_shard_rules(void **state)
     ctl_node_init(&n, HASH, NONCE, u, 3);
     /* UAV 3 has not joined: two stepped at tick 0 */
     struct ctl_uav_clock c[3] = { { 1, 1, 0 }, { 1, 1, 0 }, { 1, 0, 0 } };
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 0, 1, c, step), CTL_STEP);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 0, 1, 0, 1, c, step), CTL_STEP);
     assert_true(step[0] && step[1] && !step[2]);
     ctl_node_stepped(&n, 0, 0, 0);
     ctl_node_stepped(&n, 1, 0, 0);
     /* UAV 3 joins at tick 1 with the others */
     c[2].active = 1;
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 0, 1, c, step), CTL_STEP);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 1, 1, 0, 1, c, step), CTL_STEP);
     assert_true(step[0] && step[1] && step[2]);
     for (int i = 0; i < 3; i++)
         ctl_node_stepped(&n, i, 1, 0);
     /* UAV 2 is down for a while (not active), the others go on */
     c[1].active = 0;
     for (int t = 2; t < 10; t++) {
-        assert_int_equal(ctl_node_clock(&n, RUN, HASH, t, 0, 1, c, step), CTL_STEP);
+        assert_int_equal(ctl_node_clock(&n, RUN, HASH, t, 1, 0, 1, c, step), CTL_STEP);
         assert_false(step[1]);
         ctl_node_stepped(&n, 0, t, 0);
         ctl_node_stepped(&n, 2, t, 0);
     }
     /* back with its old boot count: a skip ahead, the whole clock refused */
     c[1].active = 1;
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 0, 1, c, step), -1 - CTL_SEQUENCE);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 1, 0, 1, c, step), -1 - CTL_SEQUENCE);
     assert_int_equal(n.run_tick, 9);
     assert_int_equal(u[0].pending, -1);
     assert_int_equal(u[2].pending, -1);
     /* rebooted by the world: taken */
     c[1].boot = 1;
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 0, 1, c, step), CTL_STEP);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 10, 1, 0, 1, c, step), CTL_STEP);
     assert_true(step[0] && step[1] && step[2]);
     assert_int_equal(u[1].pending, 10);
     /* a UAV not in the node's block is not its own this time */
     c[0].in = 0;
     for (int i = 0; i < 3; i++)
         ctl_node_stepped(&n, i, 10, i == 1);
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 0, 1, c, step), CTL_STEP);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 1, 0, 1, c, step), CTL_STEP);
     assert_true(!step[0] && step[1] && step[2]);
     /* while that step waits for its frames, a clock with every UAV idle is
      * taken but leaves the step to come as it was */
     struct ctl_uav_clock idle[3] = { { 1, 0, 0 }, { 1, 0, 1 }, { 1, 0, 0 } };
-    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 0, 1, idle, step), CTL_IDLE);
+    assert_int_equal(ctl_node_clock(&n, RUN, HASH, 11, 1, 0, 1, idle, step), CTL_IDLE);
     assert_true(!step[0] && step[1] && step[2]);
     assert_int_equal(u[1].pending, 11);
 }
@@ -198,6 +198,41 @@ static void node_frame_window(void **state)
     assert_int_equal(ctl_node_frame(&o.n, RUN, INT32_MAX), -1 - CTL_WINDOW);
     assert_int_equal(ctl_node_frame(&o.n, RUN, 0), -1 - CTL_WINDOW);
     assert_int_equal(ctl_node_frame(&o.n, RUN + 1, 1), -1 - CTL_RUN);
+}
+
+/* A window: one clock grants ticks t .. t + K - 1; the next clock must
+ * start right after it, frames are kept for the CTL_RX_WINDOW ticks after
+ * its last tick, and a window of 0 or over CTL_WIN_MAX ticks is refused. */
+static void node_window_rules(void **state)
+{
+    (void)state;
+    struct one o;
+    one_init(&o);
+    struct ctl_uav_clock c = { 1, 1, 0 };
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 0, 0, 0, 1, &c, o.step), -1 - CTL_MALFORMED);
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 0, CTL_WIN_MAX + 1, 0, 1, &c, o.step),
+                     -1 - CTL_MALFORMED);
+    assert_true(o.n.run == 0);
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 0, 8, 0, 1, &c, o.step), CTL_STEP);
+    assert_int_equal(o.n.run_last, 7);
+    ctl_node_stepped(&o.n, 0, 7, 0);
+    /* frames for the window's ticks are late; the next window's are kept */
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 3), -1 - CTL_WINDOW);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 7), -1 - CTL_WINDOW);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 8), 0);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 7 + CTL_RX_WINDOW), 0);
+    assert_int_equal(ctl_node_frame(&o.n, RUN, 8 + CTL_RX_WINDOW), -1 - CTL_WINDOW);
+    /* a clock inside the window stepped, or one that skips past its end */
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 5, 1, 0, 1, &c, o.step), -1 - CTL_STALE);
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 9, 4, 0, 1, &c, o.step), -1 - CTL_SEQUENCE);
+    /* the next window, right after */
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, 8, 3, 0, 1, &c, o.step), CTL_STEP);
+    assert_int_equal(o.n.run_last, 10);
+    /* a window that would run past the largest tick */
+    ctl_node_stepped(&o.n, 0, 10, 0);
+    c.boot = 1;
+    assert_int_equal(ctl_node_clock(&o.n, RUN, HASH, INT32_MAX - 1, 3, 0, 1, &c, o.step),
+                     -1 - CTL_MALFORMED);
 }
 
 /* The world admits the first node of each slot before the start; later
@@ -293,6 +328,7 @@ int main(void)
         cmocka_unit_test(node_shard_rules),
         cmocka_unit_test(node_block_entries),
         cmocka_unit_test(node_frame_window),
+        cmocka_unit_test(node_window_rules),
         cmocka_unit_test(world_hello_rules),
         cmocka_unit_test(world_done_plausible),
         cmocka_unit_test(key_file),

@@ -102,8 +102,14 @@ static void forge_done(struct forge *f, const vigil_clock_t *m, int k, int uav_o
     static float cx[MAXN], cy[MAXN], cz[MAXN], sp[MAXN], fz[MAXN], vm[MAXN];
     static int8_t mode[MAXN], dir[MAXN], z8[MAXN];
     static int16_t z16[MAXN];
-    int n = 0, t = m->tick, implausible = 0;
-    for (int e = m->first[k]; e < m->first[k] + m->count[k] && n < MAXN; e++) {
+    int n = 0, t = m->tick, implausible = 0, nstep = m->nstep > 0 ? m->nstep : 1;
+    /* an entry per tick of the clock's window and UAV, as a node's */
+    for (int e = m->first[k], j = 0; j < nstep && n < MAXN; e++) {
+        if (e == m->first[k] + m->count[k]) {
+            e = m->first[k] - 1;
+            j++;
+            continue;
+        }
         if (!m->active[e])
             continue;
         int two = m->id[e] == 2 && !uav_other;
@@ -125,7 +131,8 @@ static void forge_done(struct forge *f, const vigil_clock_t *m, int k, int uav_o
     }
     if (n == 0 || (!uav_other && !implausible))
         return;
-    vigil_done_t d = { .n = n, .tick = t, .run_id = m->run_id, .nonce = m->nonce[k],
+    vigil_done_t d = { .n = n, .tick = t, .nstep = nstep,
+                       .run_id = m->run_id, .nonce = m->nonce[k],
                        .id = id, .boot = boot, .ntx = z16, .cx = cx, .cy = cy, .cz = cz,
                        .speed = sp, .mode = mode, .s = fz, .a = fz, .b = fz, .vmax = vm,
                        .dir = dir, .known = mark, .rx_ok = z32, .rx_rejected = z32,
