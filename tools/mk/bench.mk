@@ -208,7 +208,7 @@ test-sim: $(BENCH_SIM)
 bench-sim: sim-build $(BENCH_SIM) ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
 	@$(BENCH_SIM)
 
-bench-dist: sim-build ## urban6 in-process vs distributed (vigil-node shards over udpm: 1 a UAV, 2, 1): wall time per tick, identical outputs
+bench-dist: sim-build ## urban6 in-process vs distributed (shards: 1 a UAV, 2, 1), windows on and off: wall time, us per tick, mean K, load, identical outputs
 	@tools/bench/bench_dist.sh $(SIM_DIR)
 
 RADIO_SEEDS ?= 5
