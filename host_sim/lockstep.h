@@ -3,19 +3,22 @@
  * host_sim/lockstep.h - the lockstep protocol between the world
  * (vigil-sim --distributed, world_lcm.c) and its vigil-node processes.
  *
- * A vigil-node process hosts a shard: one or more UAVs, one nonce. Two LCM
- * instances, so no process hears traffic it does not need: "down" (the
- * --lcm URL) world -> nodes: VIGIL_RX_<nonce> (rx_t: the frames the radio
- * delivers to one shard's UAVs this tick) then VIGIL_CLOCK (clock_t: a
- * block per shard with, per UAV, whether to step it, its pose, detection,
- * speed / leave commands and boot count; the seed and the scenario file's
- * hash); "up" (the same URL with port + 1, sim_up_url) nodes -> world:
- * VIGIL_DONE (done_t: one per shard, every UAV it stepped with its
- * setpoint, state, frames of the tick and responder state) and
- * VIGIL_HELLO (a node process started, naming its UAVs). The world waits
- * for every shard's DONE before the radio gates the tick's frames, so a
- * distributed run computes exactly what the in-process run computes, and
- * logs frames in slot order, whatever the split into shards.
+ * A vigil-node process hosts a shard: one or more UAVs, one nonce. The
+ * world grants ticks in windows (K ticks a clock, world_window.c; K = 1 is
+ * a clock a tick). Two LCM instances, so no process hears traffic it does
+ * not need: "down" (the --lcm URL) world -> nodes: VIGIL_RX_<nonce> (rx_t:
+ * the frames the radio delivers to one shard's UAVs at the window's first
+ * tick) then VIGIL_CLOCK (clock_t: the window, a block per shard with, per
+ * UAV, whether to step it, its pose, detection, speed / leave commands and
+ * boot count; the seed and the scenario file's hash); "up" (the same URL
+ * with port + 1, sim_up_url) nodes -> world: VIGIL_DONE (done_t: one per
+ * shard, every UAV it stepped, each tick of the window, with its setpoint,
+ * state, frames of the tick and responder state) and VIGIL_HELLO (a node
+ * process started, naming its UAVs). The world waits for every shard's
+ * DONE, then plays the window's ticks one by one from them (the radio
+ * gates each tick's frames), so a distributed run computes exactly what
+ * the in-process run computes, and logs frames in slot order, whatever
+ * the split into shards.
  *
  * Every message carries the run's id (and, with --control-key, a tag);
  * which ones are taken is decided by the rules of control.h, described
@@ -24,8 +27,8 @@
  * A node that has not answered WORLD_NODE_WAIT_MS after a clock is lost:
  * its UAVs fail silently at that tick (disturbances, reported as lost in
  * the summary) and the run goes on. A node process started later for them
- * says hello and they rejoin at the next tick with fresh agents (boot count
- * + 1).
+ * says hello and they rejoin at the next window with fresh agents (boot
+ * count + 1).
  * A node that hears no clock for NODE_WORLD_GONE_S (vigil_node.c) exits 1
  * with a message: the world has gone.
  */

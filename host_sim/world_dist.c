@@ -206,9 +206,8 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
 
 /* A DONE taken: the shard keeps it for the window's ticks (m is emptied),
  * with where each entry's frames start. */
-static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
+static void take_done(struct wshard *s, vigil_done_t *m)
 {
-    (void)w;
     s->got_done = 1;
     for (int c = 0; c < CTL_N; c++)
         if (m->refused[c] > s->node_ref[c])
@@ -307,7 +306,7 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, void *user)
     if (kind >= 0)
         refuse(w, at, kind);
     else
-        take_done(w, s, &m);
+        take_done(s, &m);
     vigil_done_t_decode_cleanup(&m);
 }
 

@@ -1,10 +1,11 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for host_sim/radio.c: range gating in 3-D, next-tick delivery,
- * delay, loss and corruption accounting, spatial index against brute force,
- * no cap on receivers, any finite extent; the radio models (radio.h):
- * occlusion, path-loss PER, Gilbert-Elliott statistics, airtime
- * collisions and carrier sense, the per-UAV shadowing (the bounded search
- * against brute force, its statistics), determinism with every model on. */
+ * delay, the next tick with a delivery due, loss and corruption
+ * accounting, spatial index against brute force, no cap on receivers,
+ * any finite extent; the radio models (radio.h): occlusion, path-loss
+ * PER, Gilbert-Elliott statistics, airtime collisions and carrier sense,
+ * the per-UAV shadowing (the bounded search against brute force, its
+ * statistics), determinism with every model on. */
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -34,6 +35,30 @@ static void gating_and_timing(void **state)
     assert_int_equal(src, 0);
     assert_memory_equal(p, f, 3);
     radio_done(&r, 11);
+    radio_free(&r);
+}
+
+/* radio_next_due: the first tick with a delivery already scheduled, as
+ * the distributed mode's windows ask (world_window.c). */
+static void next_due(void **state)
+{
+    (void)state;
+    struct radio r;
+    struct radio_cfg c = { .rcomm = 2.0f, .enabled = 1, .reorder_max = 1, .delay = 3 };
+    assert_int_equal(radio_init(&r, &c, 1), 0);
+    float pos[2][3] = { { 0, 0, 5 }, { 1, 0, 5 } };
+    uint8_t live[2] = { 1, 1 };
+    radio_index(&r, (const float(*)[3])pos, live, 2);
+    assert_int_equal(radio_next_due(&r, 11, 100), -1);
+    uint8_t f[2] = { 7, 8 };
+    assert_int_equal(radio_send(&r, 10, 0, f, 2), 1); /* due at 10 + 1 + 3 */
+    assert_int_equal(radio_next_due(&r, 11, 100), 14);
+    assert_int_equal(radio_next_due(&r, 11, 13), -1);
+    assert_int_equal(radio_next_due(&r, 14, 14), 14);
+    const struct radio_delivery *d;
+    assert_int_equal(radio_due(&r, 14, &d), 1);
+    radio_done(&r, 14);
+    assert_int_equal(radio_next_due(&r, 11, 100), -1);
     radio_free(&r);
 }
 
@@ -764,6 +789,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(gating_and_timing),
+        cmocka_unit_test(next_due),
         cmocka_unit_test(faults_counted),
         cmocka_unit_test(index_matches_brute_force),
         cmocka_unit_test(no_cap_on_receivers),
