@@ -158,8 +158,11 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
 {
     int nev = w->resp.on ? w->n_in : 0, nstep = w->win_end - w->win_start + 1;
     *at = first_slot(w, m->id, m->n);
-    if (m->nev != nev || m->nlife != m->n * nev || m->nstep != nstep)
+    if (m->nev != nev || m->nlife != m->n * nev || m->nstep != nstep || m->rej[0] != 0)
         return CTL_MALFORMED;
+    for (int c = 1; c < 32; c++)
+        if (m->rej[c] < 0)
+            return CTL_MALFORMED;
     int nf = 0, nb = 0, k = 0;
     for (int t = 0; t < nstep; t++)
         for (int j = 0; j < s->n_slot; j++) {
@@ -206,9 +209,11 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
 
 /* A DONE taken: the shard keeps it for the window's ticks (m is emptied),
  * with where each entry's frames start. */
-static void take_done(struct wshard *s, vigil_done_t *m)
+static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
 {
     s->got_done = 1;
+    for (int c = 1; c < 32; c++) /* its agents' refusals, by cause, as in-process */
+        w->rej_code[c] += (uint64_t)m->rej[c];
     for (int c = 0; c < CTL_N; c++)
         if (m->refused[c] > s->node_ref[c])
             s->node_ref[c] = m->refused[c];
@@ -306,7 +311,7 @@ static void on_done(const lcm_recv_buf_t *rb, const char *chan, void *user)
     if (kind >= 0)
         refuse(w, at, kind);
     else
-        take_done(s, &m);
+        take_done(w, s, &m);
     vigil_done_t_decode_cleanup(&m);
 }
 

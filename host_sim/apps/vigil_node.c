@@ -75,6 +75,7 @@ struct node {
     struct ctl_node ctl; /* which clocks and frames it takes (control.h) */
     struct ctl_key ckey; /* --control-key */
     struct ctl_counts refused;
+    int32_t rej[32];     /* frames its agents refused since the last DONE, by -code */
     struct ctl_buf buf, scratch;
     int other_hash;      /* heard clocks of a world with another scenario file */
     int have_clk, any_clk, quit, err;
@@ -333,7 +334,8 @@ static void rx_local(struct node *n, int i, int p, int t, int per, uint32_t now)
             continue;
         for (int f = n->ef0[e], off = n->eb0[e]; f < n->ef0[e] + d->ntx[e]; f++) {
             int rc = vigil_agent_rx(&n->u[i].ag, d->data + off, (size_t)d->flen[f], now);
-            (void)rc; /* rejections are counted in the agent's stats */
+            if (rc < 0 && -rc < 32)
+                n->rej[-rc]++; /* as the world counts its deliveries */
             off += d->flen[f];
         }
     }
@@ -389,7 +391,8 @@ static int step_one(struct node *n, int i, int k, uint32_t now, const vigil_rx_t
     for (int j = 0; first && b && j < u->nrx; j++) {
         int f = n->order[u->rx0 + j];
         int rrc = vigil_agent_rx(&u->ag, b->data + off[f], (size_t)b->len[f], now);
-        (void)rrc; /* rejections are counted in the agent's stats */
+        if (rrc < 0 && -rrc < 32)
+            n->rej[-rrc]++; /* as the world counts its deliveries */
     }
     if (!first)
         rx_local(n, i, p, t, per, now);
@@ -511,6 +514,8 @@ static int try_step(struct node *n)
     d->nonce = n->ctl.nonce;
     for (int k = 0; k < CTL_N; k++)
         d->refused[k] = (int64_t)n->refused.n[k];
+    memcpy(d->rej, n->rej, sizeof d->rej);
+    memset(n->rej, 0, sizeof n->rej);
     if (ctl_pub_done(n->up, "VIGIL_DONE", &n->ckey, d, &n->buf) != 0) {
         fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (%d entries, %d frames: over "
                 "CTL_MSG_MAX = %d bytes?)\n", d->n, d->nframe, CTL_MSG_MAX);
