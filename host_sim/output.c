@@ -42,6 +42,8 @@ static const char *kind_name(int k)
     case SIM_EV_FAIL: return "silent failure";
     case SIM_EV_LEAVE: return "announced leave";
     case SIM_EV_SPEED: return "speed change";
+    case SIM_EV_TAKEOVER: return "leave, its autopilot in control";
+    case SIM_EV_AP_REBOOT: return "autopilot reboot";
     default: return "?";
     }
 }

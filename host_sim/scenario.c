@@ -112,7 +112,7 @@ static int apply_set(struct pctx *c, int k, const char *arg)
             sec = i;
     if (sec == SEC_NONE || sec == SEC_EVENT)
         return scn_fail(c, "unknown section '%s' (world, area, agent, radio, metrics, grid, "
-                        "team, uav.ID)", secname);
+                        "team, autopilot, uav.ID)", secname);
     if (sec == SEC_UAV) {
         char *dot2 = strchr(key, '.'), *end;
         if (!dot2)

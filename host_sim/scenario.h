@@ -55,7 +55,7 @@
 enum sim_path_src { SIM_PATH_PLAN = 0, SIM_PATH_PERIMETER = 1, SIM_PATH_INLINE = 2 };
 enum sim_ev_kind {
     SIM_EV_JOIN = 1, SIM_EV_FAIL = 2, SIM_EV_LEAVE = 3, SIM_EV_SPEED = 4,
-    SIM_EV_INTRUDER = 5
+    SIM_EV_INTRUDER = 5, SIM_EV_TAKEOVER = 6, SIM_EV_AP_REBOOT = 7
 };
 
 struct sim_rect { float x0, y0, x1, y1; };
@@ -86,6 +86,7 @@ struct sim_event {
     float speed;     /* speed change, m/s */
     int intruder;    /* intruder id (1..15) */
     float x, y;      /* intruder position, metres */
+    double dur;      /* takeover, autopilot_reboot: s (the `for` key) */
     int line;
 };
 
@@ -115,6 +116,30 @@ struct sim_radio {
     int line_pl;     /* line of the first path-loss key, 0 if none */
     const char *key_pl; /* its name (a string constant) */
     int line_wall, line_bitrate, line_csma;
+};
+
+/* [autopilot]: the autopilot model of every UAV (autopilot_model.h).
+ * kind 0: no section, the UAVs fly the harness's own kinematics. */
+enum sim_ap_kind { SIM_AP_NONE = 0, SIM_AP_IDEAL = 1, SIM_AP_PX4 = 2, SIM_AP_ARDUPILOT = 3 };
+struct sim_autopilot {
+    int kind;            /* enum sim_ap_kind */
+    int line;            /* line of the [autopilot] header */
+    float accel;         /* m/s^2: top horizontal acceleration */
+    float pos_gain;      /* 1/s: position error to velocity */
+    float vel_gain;      /* 1/s: velocity error to acceleration */
+    float drag;          /* 1/s: the air's pull on the velocity (wind) */
+    float gps_sigma;     /* m: white noise of each position axis */
+    float gps_bias;      /* m: steady standard deviation of the bias */
+    float gps_tau;       /* s: correlation time of the bias */
+    float wind[2];       /* m/s: mean wind, east and north */
+    float gust;          /* m/s: standard deviation of the gusts, each axis */
+    float gust_tau;      /* s: correlation time of the gusts */
+    float of_detect;     /* s: setpoint gap after which offboard is lost */
+    float of_loss_t;     /* s: PX4 COM_OF_LOSS_T, lost to failsafe */
+    float guid_timeout;  /* s: ArduPilot GUID_TIMEOUT */
+    int home_lat, home_lon; /* degE7: the scenario's origin (0, 0) */
+    int line_noise;      /* line of the first key that needs dynamics, 0 if none */
+    const char *key_noise;
 };
 
 struct sim_grid {
@@ -168,6 +193,7 @@ struct sim_scenario {
     double dwell, lease;
 
     struct sim_radio radio;
+    struct sim_autopilot ap;
 
     float converge_eps;      /* segment error threshold for convergence */
     float converge_hold;     /* s the error must stay below eps */

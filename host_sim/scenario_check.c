@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "vigil/err.h"
+#include "vigil/geo.h"
 #include "vigil/plan.h"
 #include "vigil/rng.h"
 #include "radio.h" /* RADIO_FRAME_MAX */
@@ -239,6 +240,47 @@ static int check_radio(struct pctx *c)
         scn_at(c, SEC_RADIO, "csma", r->line_csma, sec);
         return scn_fail(c, "needs bitrate > 0 (carrier sense needs airtime)");
     }
+    return 0;
+}
+
+/* [autopilot]: a kind, dynamics keys only with a model that has dynamics,
+ * a patrol mission, and an area the fence can carry (vigil/autopilot.h). */
+static int check_autopilot(struct pctx *c)
+{
+    const struct sim_scenario *sc = c->sc;
+    const struct sim_autopilot *a = &sc->ap;
+    if (!a->line)
+        return 0;
+    if (a->kind == SIM_AP_NONE) {
+        scn_at(c, SEC_AUTOPILOT, "kind", 0, a->line);
+        return scn_fail(c, "missing");
+    }
+    if (a->kind == SIM_AP_IDEAL && a->line_noise) {
+        scn_at(c, SEC_AUTOPILOT, a->key_noise, a->line_noise, a->line);
+        return scn_fail(c, "kind = ideal has no dynamics, noise or wind (px4 or ardupilot "
+                        "have)");
+    }
+    scn_at(c, SEC_AUTOPILOT, "kind", 0, a->line);
+    if (sc->mission == 2)
+        return scn_fail(c, "the autopilot model flies patrol missions (a grid is no fence)");
+    if (sc->path_src != SIM_PATH_PLAN)
+        return scn_fail(c, "needs [area] path = plan: the path is planned from the fence");
+    int n_area = sc->n_apoly > 0 ? sc->n_apoly : 4;
+    int n_obst = sc->n_obst + sc->n_opoly, n_pts = 4 * sc->n_obst + sc->n_opoly_pts;
+    if (n_obst > VIGIL_POLY_MAX_OBST || n_area + n_pts > VIGIL_POLY_MAX_TOTAL)
+        return scn_fail(c, "the fence would have %d obstacles and %d vertices (the companion "
+                        "takes %d and %d)", n_obst, n_area + n_pts, VIGIL_POLY_MAX_OBST,
+                        VIGIL_POLY_MAX_TOTAL);
+    /* every vertex within the geodesy's range of the origin (vigil/geo.h) */
+    float far = 0.0f;
+    for (int k = 0; k < 4; k++) {
+        float x = k & 1 ? sc->area.x1 : sc->area.x0, y = k & 2 ? sc->area.y1 : sc->area.y0;
+        float d = sqrtf(x * x + y * y);
+        far = d > far ? d : far;
+    }
+    if (far > 0.5f * VIGIL_GEO_RANGE_M)
+        return scn_fail(c, "the area reaches %.0f m from the origin: the fence is served about "
+                        "it, at most %.0f m", (double)far, 0.5 * VIGIL_GEO_RANGE_M);
     return 0;
 }
 
@@ -579,7 +621,7 @@ int scn_finish(struct pctx *c)
             }
     }
     if (scn_check_events(c) != 0 || scn_check_timeline(c) != 0 || check_grid(c) != 0 ||
-        check_values(c) != 0 || check_radio(c) != 0)
+        check_values(c) != 0 || check_radio(c) != 0 || check_autopilot(c) != 0)
         return -1;
     return 0;
 }

@@ -44,6 +44,18 @@ int scn_check_events(struct pctx *c)
             c->key = "speed";
             return scn_fail(c, "missing");
         }
+        if (e->kind == SIM_EV_TAKEOVER || e->kind == SIM_EV_AP_REBOOT) {
+            c->key = "kind";
+            if (sc->ap.kind == SIM_AP_NONE)
+                return scn_fail(c, "%s needs an [autopilot] section",
+                                e->kind == SIM_EV_TAKEOVER ? "takeover" : "autopilot_reboot");
+            c->key = "for";
+            if (!(e->dur > 0.0))
+                return scn_fail(c, "missing");
+        } else if (e->dur > 0.0) {
+            c->key = "for";
+            return scn_fail(c, "only for takeover and autopilot_reboot");
+        }
     }
     return 0;
 }
@@ -97,7 +109,8 @@ int scn_check_timeline(struct pctx *c)
             }
         }
     }
-    static const char *const kname[] = { "", "join", "fail", "leave", "speed" };
+    static const char *const kname[] = { "", "join", "fail", "leave", "speed", "",
+                                         "takeover", "autopilot_reboot" };
     for (int k = 0; k < n; k++) {
         const struct sim_event *e = &sc->ev[ord[k]];
         const struct sim_uav *u = &sc->uav[sim_scenario_slot(sc, e->uav)];
@@ -115,7 +128,8 @@ int scn_check_timeline(struct pctx *c)
                 break;
             if (p->uav != u->id)
                 continue;
-            if (p->kind == SIM_EV_SPEED)
+            if (p->kind == SIM_EV_SPEED || p->kind == SIM_EV_TAKEOVER ||
+                p->kind == SIM_EV_AP_REBOOT) /* the world brings it back */
                 continue;
             st = p->kind == SIM_EV_JOIN ? TL_LIVE : p->kind == SIM_EV_FAIL ? TL_FAILED
                                                                             : TL_LEFT;

@@ -21,7 +21,7 @@
 #include "scenario.h"
 
 enum { SEC_NONE, SEC_WORLD, SEC_AREA, SEC_AGENT, SEC_RADIO, SEC_METRICS,
-       SEC_UAV, SEC_EVENT, SEC_GRID, SEC_OUTPUT, SEC_TEAM, SEC_COUNT };
+       SEC_UAV, SEC_EVENT, SEC_GRID, SEC_OUTPUT, SEC_TEAM, SEC_AUTOPILOT, SEC_COUNT };
 
 /* Section names by SEC_ value ("" for SEC_NONE). */
 extern const char *const scn_sec_names[SEC_COUNT];
@@ -84,6 +84,7 @@ enum scn_type {
 };
 
 #define KF_PATHLOSS 1u       /* a path-loss key: needs model = pathloss */
+#define KF_DYN 2u            /* an autopilot key of the dynamics: not with kind = ideal */
 
 struct scn_key;
 /* Parses v into field: the key's field, or the section's struct when the

@@ -349,6 +349,37 @@ static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const
     return 0;
 }
 
+/* [autopilot] wind: east and north, m/s. */
+static int set_wind(struct pctx *c, const struct scn_key *k, void *base, const char *v)
+{
+    struct sim_scenario *sc = base;
+    if (coords(c, k, v, 2, sc->ap.wind) != 0)
+        return -1;
+    if (!sc->ap.line_noise) {
+        sc->ap.line_noise = c->line;
+        sc->ap.key_noise = k->name;
+    }
+    return 0;
+}
+
+/* [autopilot] home: latitude in [-90, 90], longitude in [-180, 180], kept in degE7. */
+static int set_home(struct pctx *c, const struct scn_key *k, void *base, const char *v)
+{
+    struct sim_scenario *sc = base;
+    char buf[SIM_MAX_LINE + 1], *tok[3];
+    int n = scn_split_vals(c, v, buf, tok, 2);
+    if (n < 0)
+        return -1;
+    if (n != 2)
+        return scn_fail(c, "expected 2 numbers (latitude longitude), got %d", n);
+    double lat, lon;
+    if (scn_num(c, tok[0], -90.0, 90.0, &lat) != 0 || scn_num(c, tok[1], k->lo, k->hi, &lon) != 0)
+        return -1;
+    sc->ap.home_lat = (int)llround(lat * 1e7);
+    sc->ap.home_lon = (int)llround(lon * 1e7);
+    return 0;
+}
+
 /* ---- the table ----------------------------------------------------------- */
 
 #define SC(f) offsetof(struct sim_scenario, f)
@@ -357,6 +388,7 @@ static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const
 #define EV(f) offsetof(struct sim_event, f)
 #define GR(f) offsetof(struct sim_grid, f)
 #define TM(f) offsetof(struct sim_team, f)
+#define AP(f) offsetof(struct sim_autopilot, f)
 #define CH(a) .choices = a, .n_choices = (int)(sizeof a / sizeof a[0])
 /* section, key, type, unit, range, default, example; then the help line
  * and whatever else the key needs */
@@ -370,7 +402,9 @@ static const char *const path_names[] = { "plan", "perimeter", "inline" };
 static const char *const method_names[] = { "paper", "merged", "sweep" };
 static const char *const division_names[] = { "paper", "fast" };
 static const char *const model_names[] = { "disk", "pathloss" };
-static const char *const kind_names[] = { "join", "fail", "leave", "speed", "intruder" };
+static const char *const kind_names[] = { "join", "fail", "leave", "speed", "intruder",
+                                          "takeover", "autopilot_reboot" };
+static const char *const ap_names[] = { "ideal", "px4", "ardupilot" };
 static const char *const alg_names[] = { "nc", "lrta", "ec", "pg", "rw", "frontier", "part" };
 static const char *const even_names[] = { "even", "random" };
 static const char *const format_names[] = { "vigil", "patrolling_sim", "both" };
@@ -600,6 +634,9 @@ const struct scn_key scn_keys[] = {
     { K(SEC_EVENT, "pos", KT_CUSTOM, "m", -XY, XY, "0 0", "30 20")
       "position of the intruder",
       .set = set_event_pos, .form = "x y" },
+    { K(SEC_EVENT, "for", KT_REAL, "s", 0.1, 1e7, "(required for takeover, autopilot_reboot)", "60")
+      "takeover: how long the pilot keeps the UAV; autopilot_reboot: how long it is silent",
+      .off = EV(dur) },
 
     { K(SEC_GRID, "map", KT_CUSTOM, "-", 0, 0, "none", "maps/yard12.map")
       "a Moving AI .map file, relative to the scenario (or row lines)",
@@ -635,7 +672,54 @@ const struct scn_key scn_keys[] = {
     { K(SEC_TEAM, "spread", KT_CHOICE, "-", 0, 0, "even", "random")
       "start positions evenly spaced along the path, or uniform draws",
       .off = TM(spread), CH(even_names) },
+
+    { K(SEC_AUTOPILOT, "kind", KT_CHOICE, "-", 0, 0, "(required)", "px4")
+      "the autopilot model: ideal kinematics, PX4's OFFBOARD rules or ArduPilot's GUIDED",
+      .off = AP(kind), CH(ap_names), .base = 1 },
+    { K(SEC_AUTOPILOT, "accel", KT_FLOAT, "m/s^2", 0.01, 100, "3", "2")
+      "top acceleration of the vehicle (PX4 MPC_ACC_HOR)",
+      .off = AP(accel), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "pos_gain", KT_FLOAT, "1/s", 0.01, 100, "0.95", "1")
+      "position controller: velocity per metre of error (PX4 MPC_XY_P)",
+      .off = AP(pos_gain), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "vel_gain", KT_FLOAT, "1/s", 0.01, 100, "1.8", "2")
+      "velocity controller: acceleration per m/s of error (PX4 MPC_XY_VEL_P_ACC)",
+      .off = AP(vel_gain), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "drag", KT_FLOAT, "1/s", 0, 100, "0.3", "0.5")
+      "the air's pull on the vehicle's velocity towards the wind",
+      .off = AP(drag), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "gps_sigma", KT_FLOAT, "m", 0, 100, "0", "0.05")
+      "white noise of each reported position axis",
+      .off = AP(gps_sigma), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "gps_bias", KT_FLOAT, "m", 0, 100, "0", "0.1")
+      "random-walk bias of each position axis: its steady standard deviation",
+      .off = AP(gps_bias), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "gps_tau", KT_FLOAT, "s", 0.1, 1e6, "100", "60")
+      "correlation time of the bias",
+      .off = AP(gps_tau), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "wind", KT_CUSTOM, "m/s", -50, 50, "0 0", "0.1 -0.05")
+      "mean wind, east and north",
+      .set = set_wind, .form = "east north" },
+    { K(SEC_AUTOPILOT, "gust", KT_FLOAT, "m/s", 0, 50, "0", "0.1")
+      "gusts: standard deviation of each horizontal axis",
+      .off = AP(gust), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "gust_tau", KT_FLOAT, "s", 0.1, 1e6, "3", "5")
+      "correlation time of the gusts",
+      .off = AP(gust_tau), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "of_detect", KT_FLOAT, "s", 0.01, 100, "0.5", "0.5")
+      "px4: a setpoint gap this long loses offboard (the 2 Hz rule)",
+      .off = AP(of_detect), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "of_loss_t", KT_FLOAT, "s", 0, 100, "1", "1")
+      "px4: COM_OF_LOSS_T, offboard lost to the failsafe (Position mode)",
+      .off = AP(of_loss_t), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "guid_timeout", KT_FLOAT, "s", 0.1, 100, "3", "3")
+      "ardupilot: GUID_TIMEOUT, a setpoint older than this stops the vehicle",
+      .off = AP(guid_timeout), .flags = KF_DYN },
+    { K(SEC_AUTOPILOT, "home", KT_CUSTOM, "deg", -180, 180, "47.397742 8.545594", "52.0 4.37")
+      "latitude and longitude of the scenario's origin (0, 0); the fence is served about it",
+      .set = set_home, .form = "lat lon" },
 };
+
 
 const int scn_n_keys = (int)(sizeof scn_keys / sizeof scn_keys[0]);
 
@@ -657,6 +741,7 @@ static void *sec_base(struct sim_scenario *sc, int sec)
     case SEC_EVENT: return &sc->ev[sc->n_ev - 1];
     case SEC_GRID: return &sc->grid;
     case SEC_TEAM: return &sc->team;
+    case SEC_AUTOPILOT: return &sc->ap;
     default: return sc;
     }
 }
@@ -679,6 +764,12 @@ int scn_key_set(struct pctx *c, int sec, const char *name, const char *v)
     void *field = base + k->off;
     if (k->line_off)
         *(int *)(void *)(base + k->line_off) = c->line;
+    if (sec == SEC_AUTOPILOT && !sc->ap.line)
+        sc->ap.line = c->line; /* a --set override: no header */
+    if ((k->flags & KF_DYN) && !sc->ap.line_noise) {
+        sc->ap.line_noise = c->line;
+        sc->ap.key_noise = k->name;
+    }
     if ((k->flags & KF_PATHLOSS) && !sc->radio.line_pl) {
         sc->radio.line_pl = c->line;
         sc->radio.key_pl = k->name;
@@ -746,4 +837,16 @@ void scn_defaults(struct sim_scenario *sc, const char *name)
     strcpy(sc->grid.algorithm, "nc");
     sc->gif = 1;
     sc->replay = 1;
+    /* [autopilot]: PX4's defaults where it has the parameter (docs/design/autopilot.md) */
+    sc->ap.accel = 3.0f;
+    sc->ap.pos_gain = 0.95f;
+    sc->ap.vel_gain = 1.8f;
+    sc->ap.drag = 0.3f;
+    sc->ap.gps_tau = 100.0f;
+    sc->ap.gust_tau = 3.0f;
+    sc->ap.of_detect = 0.5f;
+    sc->ap.of_loss_t = 1.0f;
+    sc->ap.guid_timeout = 3.0f;
+    sc->ap.home_lat = 473977420;
+    sc->ap.home_lon = 85455940;
 }

@@ -15,7 +15,7 @@
 
 const char *const scn_sec_names[SEC_COUNT] = { "", "world", "area", "agent", "radio",
                                                "metrics", "uav", "event", "grid",
-                                               "output", "team" };
+                                               "output", "team", "autopilot" };
 
 int scn_fail(struct pctx *c, const char *fmt, ...)
 {
@@ -283,6 +283,8 @@ int scn_parse_text(struct pctx *pc, const char *text, size_t len, scn_key_fn on_
                 return scn_fail(&c, "unknown section [%s]", s + 1);
             if (sec == SEC_GRID)
                 sc->grid.line = c.line;
+            if (sec == SEC_AUTOPILOT)
+                sc->ap.line = c.line;
             if (sec == SEC_UAV) {
                 if (sc->n_uav >= SIM_MAX_UAV)
                     return scn_fail(&c, "more than %d [uav] blocks", SIM_MAX_UAV);

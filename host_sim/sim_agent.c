@@ -121,9 +121,9 @@ int32_t sim_known_mask(const struct vigil_agent *ag)
     return m;
 }
 
-int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+static int boot_at(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
                    const struct vigil_path *path, struct vigil_wire_key *key,
-                   uint32_t boot)
+                   uint32_t boot, int here)
 {
     struct vigil_agent_cfg cfg;
     struct grid_scratch *gs = sc->mission == 2 ? malloc(sizeof *gs) : NULL;
@@ -131,10 +131,26 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
         return VIGIL_ERR_NOSPC;
     agent_cfg(sc, slot, path, key, gs, &cfg);
     cfg.seq0 = boot << SIM_BOOT_SEQ_SHIFT;
+    if (here)
+        cfg.s0 = -1.0f;
     memset(ag, 0, sizeof *ag);
     int rc = vigil_agent_init(ag, &cfg);
     free(gs); /* copied by the init */
     return rc;
+}
+
+int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+                   const struct vigil_path *path, struct vigil_wire_key *key,
+                   uint32_t boot)
+{
+    return boot_at(ag, sc, slot, path, key, boot, 0);
+}
+
+int sim_agent_boot_here(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+                        const struct vigil_path *path, struct vigil_wire_key *key,
+                        uint32_t boot)
+{
+    return boot_at(ag, sc, slot, path, key, boot, 1);
 }
 
 int sim_agent_patrol_cfg(const struct sim_scenario *sc, int slot,

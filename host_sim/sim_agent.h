@@ -38,6 +38,12 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
                    const struct vigil_path *path, struct vigil_wire_key *key,
                    uint32_t boot);
 
+/* sim_agent_boot for a UAV that boots again in flight: its start on the
+ * path is the nearest point to its first pose (s0 < 0). */
+int sim_agent_boot_here(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+                        const struct vigil_path *path, struct vigil_wire_key *key,
+                        uint32_t boot);
+
 /* The configuration sim_agent_boot gives a patrol agent (seq0 left 0), for
  * a driver that boots the agent elsewhere (qemu_bridge.c: the flight image
  * on an emulated MCU). Returns 0, or VIGIL_ERR_INVAL for a grid mission. */

@@ -92,6 +92,8 @@ int world_init(struct world *w, const struct sim_scenario *sc,
         for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
             w->u[i].t_know[e] = -1.0;
     }
+    if (sc->ap.kind != SIM_AP_NONE && world_ap_open(w) != 0)
+        return -1;
     if (o->target && (o->remote || sc->mission == 2 || sc->radio.tamper > 0.0f ||
                       sc->radio.forge > 0.0f || sc->radio.replay > 0.0f)) {
         snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process "
@@ -259,6 +261,7 @@ void world_free(struct world *w)
      * failed close is still named, the run has failed anyway */
     (void)world_close_outputs(w);
     respond_free(&w->resp);
+    world_ap_close(w);
     world_lcm_close(w);
     free(w->sv);
     for (int i = 0; w->u && i < w->n; i++)

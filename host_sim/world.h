@@ -107,6 +107,8 @@ struct world_traffic {
 struct world_traffic world_traffic(const struct world *w);
 /* The same run without responders, for the responders' report. */
 void world_set_twin(struct world *w, const struct world *twin);
+/* [autopilot]: the same run with kind = ideal, for the report. */
+void world_set_ap_twin(struct world *w, const struct world *twin);
 
 /* Summary lines of the world's own (tamper, lost nodes, events): to f
  * (summary.txt) and r (results.txt). */

@@ -34,7 +34,7 @@ void world_add_dist(struct world *w, int kind, int uav)
 
 /* Join, or rejoin after a failure or a departure: a reboot with lost
  * state and the boot count + 1. */
-static int uav_join(struct world *w, int i)
+static int uav_join_at(struct world *w, int i, int here)
 {
     struct wuav *u = &w->u[i];
     int rejoin = u->joined;
@@ -56,7 +56,10 @@ static int uav_join(struct world *w, int i)
         u->do_leave = 0;
         u->vmax = w->sc->uav[i].vmax;
     }
-    sim_start_pose(w->sc, i, &w->path, u->pos);
+    if (!here) {
+        sim_start_pose(w->sc, i, &w->path, u->pos);
+        world_ap_place(w, i);
+    }
     if (u->qb) {
         u->joined = 1;
         u->prev_s = -1.0f;
@@ -68,12 +71,27 @@ static int uav_join(struct world *w, int i)
         return 0;
     }
     if (!w->o.remote) {
-        int rc = sim_agent_boot(u->ag, w->sc, i, &w->path, &u->key, u->boot);
+        int rc = here ? sim_agent_boot_here(u->ag, w->sc, i, &w->path, &u->key, u->boot)
+                      : sim_agent_boot(u->ag, w->sc, i, &w->path, &u->key, u->boot);
         if (rc != 0)
             return world_fail(w, "vigil_agent_init", rc);
     }
     u->joined = 1;
     u->prev_s = -1.0f;
+    return 0;
+}
+
+static int uav_join(struct world *w, int i)
+{
+    return uav_join_at(w, i, 0);
+}
+
+int world_rejoin_here(struct world *w, int i)
+{
+    if (uav_join_at(w, i, 1) != 0)
+        return -1;
+    world_log_event(w, VIGIL_EVENT_T_JOIN, w->sc->uav[i].id, 0, 0, 0);
+    world_add_dist(w, SIM_EV_JOIN, w->sc->uav[i].id);
     return 0;
 }
 
@@ -121,6 +139,13 @@ int world_apply_events(struct world *w)
         struct wuav *u = slot >= 0 ? &w->u[slot] : NULL;
         /* The parser refused impossible timelines; what is left is a UAV
          * lost in a distributed run (counted and reported) or a defect. */
+        if (ev->kind == SIM_EV_TAKEOVER || ev->kind == SIM_EV_AP_REBOOT) {
+            /* the autopilot's: it flies on, out of the patrol or not */
+            if (!u->joined || u->failed)
+                return ev_fail(w, ev, "is not flying");
+            world_ap_takeover(w, slot, ev->dur, ev->kind == SIM_EV_AP_REBOOT);
+            continue;
+        }
         if (u && ev->kind != SIM_EV_JOIN && !world_is_live(u)) {
             if (u->lost) {
                 w->ev_not_applied++;

@@ -6,7 +6,8 @@
  * faults (world_events.c), the radio medium between the agents
  * (world_radio.c), the agents' step (world_step.c), the LCM transport
  * (world_lcm.c), the distributed mode's exchanges (world_dist.c), the event log (world_log.c), measurement (world_measure.c),
- * the reports (world_report.c) and the responders' record (world_respond.c).
+ * the reports (world_report.c), the responders' record (world_respond.c)
+ * and the autopilot links of [autopilot] (world_ap.c).
  * Only these files and output.c read the fields (tests/fuzz/fuzz_scenario.c
  * holds a world by value, through the accessors of world.h only).
  */
@@ -40,6 +41,7 @@
 #include "vigil_frame_t.h"
 
 struct qb;
+struct wap;
 
 struct wuav {
     struct vigil_agent *ag;  /* in-process mode only (w->agents[slot]) */
@@ -182,6 +184,8 @@ struct world {
     char errmsg[1024];
     struct respond resp;     /* the responders' record (respond.h) */
     const struct world *twin; /* the same run without responders, for the report */
+    struct wap *ap;          /* [autopilot]: n links and vehicles (world_ap.c); NULL none */
+    const struct world *ap_twin; /* the same run with kind = ideal, for the report */
 };
 
 static inline int64_t world_tick_us(const struct world *w, int32_t k)
@@ -303,6 +307,36 @@ void world_log_pose(struct world *w, int i);
 /* world_measure.c: after the vehicles flew (footprints, idleness, samples,
  * tracks). */
 void world_measure(struct world *w);
+
+/* world_events.c: a UAV whose autopilot gave control back boots again
+ * where it is (its state lost, its boot count + 1). 0 or -1. */
+int world_rejoin_here(struct world *w, int i);
+
+/* world_ap.c: [autopilot] */
+/* The links, the fence read before take-off and the path planned from it
+ * (replaces w->path, w->L, w->q). 0 or -1 (errmsg). */
+int world_ap_open(struct world *w);
+void world_ap_close(struct world *w);
+/* The vehicle of slot i put at u->pos (a take-off). */
+void world_ap_place(struct world *w, int i);
+/* A takeover (reboot 0) or an autopilot reboot (1) of slot i for dur_s. */
+void world_ap_takeover(struct world *w, int i, double dur_s, int reboot);
+/* The model's frames to the companion and the pose the agent steps on.
+ * Returns WORLD_AP_LEAVE (the autopilot took control: the agent leaves)
+ * and / or WORLD_AP_REJOIN (control is back: the agent boots where it
+ * is), or 0. */
+#define WORLD_AP_LEAVE 1
+#define WORLD_AP_REJOIN 2
+int world_ap_link(struct world *w, int i, struct vigil_pose *pose);
+/* The agent's command (NULL: none this tick) as a setpoint; the
+ * companion's frames to the model. */
+void world_ap_send(struct world *w, int i, const struct vigil_cmd *cmd);
+/* Slot i's vehicle flies dt seconds (u->pos). */
+void world_ap_fly(struct world *w, int i, float dt);
+/* Per tick: the share of an out UAV's segment the others cover. */
+void world_ap_measure(struct world *w);
+/* Summary lines and results.txt keys. */
+void world_ap_report(const struct world *w, FILE *f, FILE *r);
 
 /* world_respond.c */
 /* The responders' record of the run (respond_init). 0 or -1 (errmsg). */

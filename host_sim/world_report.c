@@ -78,6 +78,8 @@ void world_report(const struct world *w, FILE *f, FILE *r)
                 (unsigned long long)layout, (unsigned long long)t->rej_layout[TAMPER_FORGE],
                 (unsigned long long)t->forged_info);
     }
+    if (w->ap)
+        world_ap_report(w, f, r);
     int reboots = 0;
     for (int i = 0; i < w->n; i++)
         reboots += (int)w->u[i].boot;

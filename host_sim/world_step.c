@@ -9,6 +9,7 @@
 #include "world.h"
 #include "qemu_bridge.h"
 #include "sim_agent.h"
+#include "vigil_event_t.h"
 
 int world_step_local(struct world *w)
 {
@@ -29,9 +30,24 @@ int world_step_local(struct world *w)
     struct qb_counts qc = { &w->rx_ok, &w->rx_rej, &w->rx_corrupt_ok, w->rej_code };
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
-        if (!world_is_live(u))
-            continue;
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+        /* [autopilot]: the link runs while the UAV flies, in the patrol or
+         * out of it; the agent steps on the position it reports */
+        int linked = w->ap && u->joined && !u->failed;
+        int ev = linked ? world_ap_link(w, i, &pose) : 0;
+        if (ev & WORLD_AP_LEAVE) { /* the others absorb its segment */
+            u->leaving = 1;
+            (void)sim_agent_cmds(u->ag, 1, 0.0f);
+            world_log_event(w, VIGIL_EVENT_T_LEAVE, w->sc->uav[i].id, 0, 0, 0);
+            world_add_dist(w, SIM_EV_TAKEOVER, w->sc->uav[i].id);
+        }
+        if ((ev & WORLD_AP_REJOIN) && world_rejoin_here(w, i) != 0)
+            return -1;
+        if (!world_is_live(u)) {
+            if (linked)
+                world_ap_send(w, i, NULL);
+            continue;
+        }
         uint64_t p0 = w->o.prof ? prof_now() : 0, lcm0 = w->prof.lcm;
         struct world_emit e = { w, i };
         struct sim_view v = { .s = u->s, .a = u->a, .b = u->b, .dir = u->dir,
@@ -52,6 +68,8 @@ int world_step_local(struct world *w)
             w->prof.n_core++;
         }
         world_take_view(u, &v);
+        if (linked)
+            world_ap_send(w, i, &v.cmd);
     }
     return world_lcm_flush(w);
 }
@@ -61,6 +79,8 @@ void world_fly(struct world *w)
     float dt = (float)w->sc->tick_ms / 1000.0f;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
+        if (w->ap && u->joined && !u->failed) /* the autopilot model flies it */
+            world_ap_fly(w, i, dt);
         if (!world_is_live(u))
             continue;
         if (u->cmd.mode != VIGIL_CMD_FLY) {
@@ -70,6 +90,8 @@ void world_fly(struct world *w)
                 u->t_done = world_tick_s(w, w->tick + 1);
             continue;
         }
+        if (w->ap)
+            continue;
         float v = u->cmd.speed < u->vmax ? u->cmd.speed : u->vmax;
         if (!(v > 0.0f))
             continue;
@@ -86,4 +108,6 @@ void world_fly(struct world *w)
             u->pos[2] += dz / d * step;
         }
     }
+    if (w->ap)
+        world_ap_measure(w);
 }

@@ -672,6 +672,25 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         world_finish(&twin);
         world_set_twin(&coop, &twin);
     }
+    /* [autopilot] with dynamics: the same run flown ideally, for the report */
+    static struct world ideal;
+    static struct sim_scenario sc_ideal;
+    int with_ideal = sc->ap.kind == SIM_AP_PX4 || sc->ap.kind == SIM_AP_ARDUPILOT;
+    if (with_ideal) {
+        sc_ideal = *sc;
+        sc_ideal.ap.kind = SIM_AP_IDEAL;
+        struct world_opts oi = o;
+        oi.outdir = NULL;
+        oi.suffix = "_ideal";
+        oi.write_log = 0;
+        oi.progress = 0;
+        if (world_init(&ideal, &sc_ideal, &oi) != 0 || world_run(&ideal) != 0) {
+            fprintf(stderr, "vigil-sim: the run with kind = ideal: %s\n", world_error(&ideal));
+            return 1;
+        }
+        world_finish(&ideal);
+        world_set_ap_twin(&coop, &ideal);
+    }
     double t2 = wall();
     if (sim_write_outputs(&coop, with_nc ? &nc : NULL, dir, quiet ? NULL : stdout) != 0) {
         fprintf(stderr, "vigil-sim: cannot write the outputs in %s\n", dir);
@@ -702,6 +721,8 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         bad |= world_close_outputs(&nc) != 0;
     if (with_twin)
         bad |= world_close_outputs(&twin) != 0;
+    if (with_ideal)
+        bad |= world_close_outputs(&ideal) != 0;
     /* replay.html from the files just closed (replay/replay.h) */
     if (!bad && sc->replay && replay_write(dir, NULL, "vigil-sim", NULL) != 0)
         bad = 1;
@@ -711,5 +732,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         world_free(&nc);
     if (with_twin)
         world_free(&twin);
+    if (with_ideal)
+        world_free(&ideal);
     return bad ? 1 : 0;
 }

@@ -443,10 +443,13 @@ static void key_defaults_are_the_parsers(void **state)
         const char *base = k->sec == SEC_RADIO  ? (const char *)&d.radio
                            : k->sec == SEC_GRID ? (const char *)&d.grid
                            : k->sec == SEC_TEAM ? (const char *)&d.team
+                           : k->sec == SEC_AUTOPILOT ? (const char *)&d.ap
                                                 : (const char *)&d;
         const void *field = base + k->off;
         double x;
-        if (k->type == KT_CHOICE) {
+        if (k->type == KT_CHOICE && k->def[0] == '(') { /* required: no default */
+            continue;
+        } else if (k->type == KT_CHOICE) {
             int idx = *(const int *)field - k->base;
             assert_true(idx >= 0 && idx < k->n_choices);
             if (strcmp(k->def, k->choices[idx]) != 0)

@@ -19,6 +19,8 @@ test_sim_metrics_EXTRA := host_sim/metrics.c
 test_sim_metrics_HOSTONLY := 1
 test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
+test_sim_apm_EXTRA := host_sim/autopilot_model.c
+test_sim_apm_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 EXTRA_PHONY += test test-host check-core check-spdx check-cycles
