@@ -4,9 +4,10 @@
  *
  * A scenario is a small INI file: `[section]` headers, `key = value` lines,
  * `;` or `#` comments. Sections [world], [area], [agent], [radio],
- * [metrics] and [grid] appear at most once; [uav] and [event] repeat, one
- * block per UAV / event. Lengths in metres, speeds in m/s, times in
- * seconds, angles in radians (`pi/8` and `0.125pi` are accepted).
+ * [metrics], [grid], [output], [team] and [autopilot] appear at most once;
+ * [uav] and [event] repeat, one block per UAV / event. Lengths in metres,
+ * speeds in m/s, times in seconds, angles in radians (`pi/8` and `0.125pi`
+ * are accepted).
  *
  * Every error names the file, the line and the field, e.g.
  *     host_sim/scenarios/x.ini:12: [radio] loss: 2 outside [0, 1]
@@ -313,9 +314,9 @@ void sim_scenario_estimate(const struct sim_scenario *sc, const struct vigil_pat
  * for the [uav] block of UAV ID) applied after the file and before the
  * cross-field checks, through the same key parsers: a value the file would
  * refuse is refused with "FILE: --set ARG: [section] key: message". Sections
- * world, area, agent, radio, metrics, grid and team; a key that the file
- * repeats (obstacle, point, row) gets one more entry. Same contract as
- * sim_scenario_load. */
+ * world, area, agent, radio, metrics, grid, team and autopilot; a key that
+ * the file repeats (obstacle, point, row) gets one more entry. Same
+ * contract as sim_scenario_load. */
 int sim_scenario_load_set(struct sim_scenario *sc, const char *path,
                           const char *const *sets, int nsets, char *err, size_t errcap);
 

@@ -51,6 +51,40 @@ cmp -s "$TMP/c/urban6-px4/tracks.csv" "$TMP/e/urban6-px4/tracks.csv" &&
   bad "two seeds flew the same tracks (the noise is not drawn from the seed)"
 ok "same seed, same bytes; another seed, other tracks"
 
+# an autopilot reboot: silent 10 s; the companion loses its heartbeat after
+# 3 s (the agent leaves), asks for the streams again when it hears it, and
+# the agent rejoins once OFFBOARD is back
+sed 's/^name = urban6-px4/name = reboot/' $SC > "$TMP/reboot.ini"
+printf '[event]\nat = 500\nkind = autopilot_reboot\nuav = 4\nfor = 10\n' >> "$TMP/reboot.ini"
+$SIM "$TMP/reboot.ini" --out "$TMP/r" $FAST --duration 900 > /dev/null || bad "the reboot run failed"
+r=$TMP/r/reboot/results.txt
+t=$(value ap_out_4_0_t "$r"); back=$(value ap_out_4_0_back "$r")
+check "${t:-0} >= 502 && ${t:-0} <= 503.1" "UAV 4 left 3 s after its autopilot's last heartbeat (t = $t s)"
+check "${back:-0} >= 511 && ${back:-0} <= 514" "and rejoined after the reboot (t = $back s)"
+check "$(value ap_stale_steps "$r") > 0 && $(value ap_held "$r") > 0" \
+  "$(value ap_stale_steps "$r") steps on a stale position, $(value ap_held "$r") setpoints held"
+check "$(value ap_entries "$r") == 6" "OFFBOARD entered again after the reboot (5 UAVs fly by 900 s)"
+grep -q "1 autopilot reboots, 1 heartbeat losses" "$TMP/r/reboot/summary.txt" ||
+  bad "the summary counts the reboot and the heartbeat loss"
+
+# ardupilot: GUIDED at once, no stream rule (UAV 6's too, on the ground
+# before its take-off)
+$SIM $SC --out "$TMP/ap" $FAST --duration 300 --set autopilot.kind=ardupilot > /dev/null ||
+  bad "kind = ardupilot failed"
+r=$TMP/ap/urban6-px4/results.txt
+check "$(value ap_kind "$r") == 3 && $(value ap_entries "$r") == 6 && $(value ap_leaves "$r") == 0" \
+  "ardupilot: 6 GUIDED entries, no leave in 300 s"
+
+# ideal: no comparison with itself; every UAV in OFFBOARD before take-off
+sed -n '1,/^\[event\]/p' host_sim/scenarios/urban6.ini | sed '$d' > "$TMP/ideal.ini"
+printf '[autopilot]\nkind = ideal\n' >> "$TMP/ideal.ini"
+$SIM "$TMP/ideal.ini" --out "$TMP/id" $FAST --duration 300 > /dev/null || bad "kind = ideal failed"
+r=$TMP/id/urban6/results.txt
+check "$(value ap_kind "$r") == 1 && $(value ap_entries "$r") == 6 && $(value ap_stale_steps "$r") == 0" \
+  "ideal: 6 OFFBOARD entries, never a stale position"
+grep -q "^Against the ideal run" "$TMP/id/urban6/summary.txt" && bad "ideal compared with itself"
+[ -z "$(value ideal_coverage "$r")" ] || bad "ideal has no ideal_* keys"
+
 # kind = ideal refuses the dynamics keys (the scenario's first is accel)
 $SIM $SC --out "$TMP/i" $FAST --set autopilot.kind=ideal --set autopilot.gps_sigma=0 \
   > "$TMP/ideal.err" 2>&1 && bad "kind = ideal with a dynamics key accepted"
