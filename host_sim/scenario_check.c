@@ -251,16 +251,19 @@ static int check_autopilot(struct pctx *c)
     const struct sim_autopilot *a = &sc->ap;
     if (!a->line)
         return 0;
-    if (a->kind == SIM_AP_NONE) {
-        scn_at(c, SEC_AUTOPILOT, "kind", 0, a->line);
+    /* the lines as they are: a --set override's is negative, and its
+     * message then names the override */
+    c->sec = SEC_AUTOPILOT;
+    c->key = "kind";
+    c->line = a->line;
+    if (a->kind == SIM_AP_NONE)
         return scn_fail(c, "missing");
-    }
     if (a->kind == SIM_AP_IDEAL && a->line_noise) {
-        scn_at(c, SEC_AUTOPILOT, a->key_noise, a->line_noise, a->line);
+        c->key = a->key_noise;
+        c->line = a->line_noise;
         return scn_fail(c, "kind = ideal has no dynamics, noise or wind (px4 or ardupilot "
                         "have)");
     }
-    scn_at(c, SEC_AUTOPILOT, "kind", 0, a->line);
     if (sc->mission == 2)
         return scn_fail(c, "the autopilot model flies patrol missions (a grid is no fence)");
     if (sc->path_src != SIM_PATH_PLAN)

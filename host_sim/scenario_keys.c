@@ -349,23 +349,24 @@ static int set_warmup(struct pctx *c, const struct scn_key *k, void *base, const
     return 0;
 }
 
-/* [autopilot] wind: east and north, m/s. */
+/* [autopilot] wind: east and north, m/s (base: the scenario's [autopilot]). */
 static int set_wind(struct pctx *c, const struct scn_key *k, void *base, const char *v)
 {
-    struct sim_scenario *sc = base;
-    if (coords(c, k, v, 2, sc->ap.wind) != 0)
+    struct sim_autopilot *ap = base;
+    if (coords(c, k, v, 2, ap->wind) != 0)
         return -1;
-    if (!sc->ap.line_noise) {
-        sc->ap.line_noise = c->line;
-        sc->ap.key_noise = k->name;
+    if (!ap->line_noise) {
+        ap->line_noise = c->line;
+        ap->key_noise = k->name;
     }
     return 0;
 }
 
-/* [autopilot] home: latitude in [-90, 90], longitude in [-180, 180], kept in degE7. */
+/* [autopilot] home: latitude in [-90, 90], longitude in [-180, 180], kept
+ * in degE7 (base: the scenario's [autopilot]). */
 static int set_home(struct pctx *c, const struct scn_key *k, void *base, const char *v)
 {
-    struct sim_scenario *sc = base;
+    struct sim_autopilot *ap = base;
     char buf[SIM_MAX_LINE + 1], *tok[3];
     int n = scn_split_vals(c, v, buf, tok, 2);
     if (n < 0)
@@ -375,8 +376,8 @@ static int set_home(struct pctx *c, const struct scn_key *k, void *base, const c
     double lat, lon;
     if (scn_num(c, tok[0], -90.0, 90.0, &lat) != 0 || scn_num(c, tok[1], k->lo, k->hi, &lon) != 0)
         return -1;
-    sc->ap.home_lat = (int)llround(lat * 1e7);
-    sc->ap.home_lon = (int)llround(lon * 1e7);
+    ap->home_lat = (int)llround(lat * 1e7);
+    ap->home_lon = (int)llround(lon * 1e7);
     return 0;
 }
 

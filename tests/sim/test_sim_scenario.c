@@ -43,6 +43,42 @@ static int skip_unless_default_limits(const char *what)
     return 1;
 }
 
+/* [autopilot]: every key into its field, the other blocks untouched. */
+static void autopilot_section(void **state)
+{
+    (void)state;
+    assert_int_equal(parse("[world]\nduration = 100\n[area]\nrect = 0 0 40 40\n"
+                           "[uav]\nid = 3\nvmax = 0.5\ns = 2\n"
+                           "[uav]\nid = 4\nvmax = 0.25\ns = 30\n"
+                           "[event]\nat = 10\nkind = takeover\nuav = 4\nfor = 20\n"
+                           "[event]\nat = 50\nkind = autopilot_reboot\nuav = 3\nfor = 5\n"
+                           "[autopilot]\nkind = ardupilot\naccel = 2\npos_gain = 1.5\n"
+                           "vel_gain = 2.5\ndrag = 0.4\ngps_sigma = 0.05\ngps_bias = 0.1\n"
+                           "gps_tau = 60\nwind = 0.1 -0.05\ngust = 0.2\ngust_tau = 4\n"
+                           "of_detect = 0.3\nof_loss_t = 2\nguid_timeout = 5\n"
+                           "home = -33.8688 151.2093\n"),
+                     0);
+    const struct sim_autopilot *a = &sc.ap;
+    assert_int_equal(a->kind, SIM_AP_ARDUPILOT);
+    assert_true(a->accel == 2.0f && a->pos_gain == 1.5f && a->vel_gain == 2.5f);
+    assert_true(a->drag == 0.4f && a->gps_sigma == 0.05f && a->gps_bias == 0.1f);
+    assert_true(a->gps_tau == 60.0f && a->gust == 0.2f && a->gust_tau == 4.0f);
+    assert_true(a->wind[0] == 0.1f && a->wind[1] == -0.05f);
+    assert_true(a->of_detect == 0.3f && a->of_loss_t == 2.0f && a->guid_timeout == 5.0f);
+    assert_int_equal(a->home_lat, -338688000);
+    assert_int_equal(a->home_lon, 1512093000);
+    assert_int_equal(sc.n_uav, 2);
+    assert_true(sc.uav[0].id == 3 && sc.uav[0].vmax == 0.5f && sc.uav[0].s == 2.0f);
+    assert_true(sc.uav[1].id == 4 && sc.uav[1].vmax == 0.25f && sc.uav[1].s == 30.0f);
+    assert_int_equal(sc.n_ev, 2);
+    assert_int_equal(sc.ev[0].kind, SIM_EV_TAKEOVER);
+    assert_true(sc.ev[0].dur == 20.0 && sc.ev[1].dur == 5.0);
+    assert_int_equal(sc.ev[1].kind, SIM_EV_AP_REBOOT);
+    /* without the section: none of it */
+    assert_int_equal(parse("[area]\nrect = 0 0 40 40\n[uav]\nid = 1\nvmax = 0.5\n"), 0);
+    assert_int_equal(sc.ap.kind, SIM_AP_NONE);
+}
+
 static void good_scenario(void **state)
 {
     (void)state;
@@ -499,6 +535,7 @@ int main(int argc, char **argv)
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(good_scenario),
+        cmocka_unit_test(autopilot_section),
         cmocka_unit_test(errors_name_file_line_field),
         cmocka_unit_test(mutations_never_crash),
         cmocka_unit_test(bad_files_give_their_exact_message),
