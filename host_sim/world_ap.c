@@ -154,6 +154,11 @@ void world_ap_close(struct world *w)
     w->ap = NULL;
 }
 
+int world_ap_out(const struct world *w, int i)
+{
+    return w->ap && w->ap[i].out;
+}
+
 void world_ap_place(struct world *w, int i)
 {
     if (w->ap)

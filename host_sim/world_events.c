@@ -151,7 +151,15 @@ int world_apply_events(struct world *w)
                 w->ev_not_applied++;
                 continue;
             }
-            return ev_fail(w, ev, "is not flying");
+            if (ev->kind == SIM_EV_FAIL && world_ap_out(w, slot)) {
+                /* out of the patrol, its autopilot in control: it fails there */
+                u->failed = 1;
+                world_log_event(w, VIGIL_EVENT_T_FAIL, ev->uav, 0, 0, 0);
+                world_add_dist(w, SIM_EV_FAIL, ev->uav);
+                continue;
+            }
+            return ev_fail(w, ev, world_ap_out(w, slot) ? "is out of the patrol, its autopilot "
+                           "in control (only a fail applies then)" : "is not flying");
         }
         switch (ev->kind) {
         case SIM_EV_JOIN: /* a UAV still landing after its leave reboots too */

@@ -317,6 +317,8 @@ int world_rejoin_here(struct world *w, int i);
  * (replaces w->path, w->L, w->q). 0 or -1 (errmsg). */
 int world_ap_open(struct world *w);
 void world_ap_close(struct world *w);
+/* 1 when slot i left the patrol because its autopilot took control. */
+int world_ap_out(const struct world *w, int i);
 /* The vehicle of slot i put at u->pos (a take-off). */
 void world_ap_place(struct world *w, int i);
 /* A takeover (reboot 0) or an autopilot reboot (1) of slot i for dur_s. */

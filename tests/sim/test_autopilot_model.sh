@@ -67,6 +67,14 @@ check "$(value ap_entries "$r") == 6" "OFFBOARD entered again after the reboot (
 grep -q "1 autopilot reboots, 1 heartbeat losses" "$TMP/r/reboot/summary.txt" ||
   bad "the summary counts the reboot and the heartbeat loss"
 
+# a UAV out of the patrol can still fail; it is not back then
+sed 's/^name = urban6-px4/name = failout/' $SC > "$TMP/failout.ini"
+printf '[event]\nat = 2700\nkind = fail\nuav = 2\n' >> "$TMP/failout.ini"
+$SIM "$TMP/failout.ini" --out "$TMP/fo" $FAST --duration 3600 > /dev/null || bad "a fail while out failed the run"
+r=$TMP/fo/failout/results.txt
+check "$(value ap_out_2_0_t "$r") == 2500 && $(grep -c '^ap_out_2_0_back' "$r") == 0" \
+  "UAV 2 failed while out: not back by the end"
+
 # ardupilot: GUIDED at once, no stream rule (UAV 6's too, on the ground
 # before its take-off)
 $SIM $SC --out "$TMP/ap" $FAST --duration 300 --set autopilot.kind=ardupilot > /dev/null ||
