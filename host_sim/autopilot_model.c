@@ -12,6 +12,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "vigil/geo.h"
+
 #define CMD_DO_SET_MODE 176u
 #define CMD_SET_MESSAGE_INTERVAL 511u
 #define FENCE_INCL 5001u
@@ -187,6 +189,41 @@ void apm_reboot(struct apm *m, int64_t now, int64_t dur)
     m->has_sp = 0;
     m->t_lost = -1;
     vigil_mav_rx_init(&m->rx, NULL);
+}
+
+int apm_fence_scenario(const struct sim_scenario *sc, struct sim_scenario *out)
+{
+    static struct apm m; /* its items only */
+    float pos[3] = { 0, 0, 0 };
+    struct vigil_geo_home g;
+    apm_init(&m, sc, 0, pos);
+    if (out != sc)
+        memcpy(out, sc, sizeof *out);
+    if (vigil_geo_home(&g, m.home_lat, m.home_lon) != 0)
+        return -1;
+    out->n_apoly = 0;
+    out->n_obst = 0;
+    out->n_opoly = 0;
+    out->n_opoly_pts = 0;
+    for (int k = 0; k < m.n_items; k++) {
+        float x, y;
+        if (vigil_geo_local(&g, m.item[k].lat, m.item[k].lon, &x, &y) != 0)
+            return -1;
+        if (m.item[k].cmd == FENCE_INCL) {
+            out->apoly[out->n_apoly][0] = x;
+            out->apoly[out->n_apoly][1] = y;
+            out->n_apoly++;
+        } else {
+            out->opoly[out->n_opoly_pts][0] = x;
+            out->opoly[out->n_opoly_pts][1] = y;
+            out->n_opoly_pts++;
+            if (k == 0 || m.item[k - 1].cmd != FENCE_EXCL || out->opoly_n[out->n_opoly - 1] ==
+                                                                  m.item[k - 1].n)
+                out->opoly_n[out->n_opoly++] = 0;
+            out->opoly_n[out->n_opoly - 1]++;
+        }
+    }
+    return 0;
 }
 
 /* ---- the mode rules ---------------------------------------------------------- */

@@ -119,6 +119,13 @@ void apm_fly(struct apm *m, double dt, float vmax, float pos[3]);
 /* 1 when the companion's setpoints fly the vehicle. */
 static inline int apm_auto(const struct apm *m) { return m->mode == APM_AUTO; }
 
+/* The area and obstacles of sc as a companion reads them from the fence
+ * the model serves: each vertex to degE7 about [autopilot] home and back
+ * with vigil_geo_local, into out (a copy of sc): out's area_poly is the
+ * fence's inclusion polygon, its obstacle_poly the exclusion polygons, no
+ * rect obstacle. 0, or -1 when a vertex is out of the geodesy's reach. */
+int apm_fence_scenario(const struct sim_scenario *sc, struct sim_scenario *out);
+
 /* (x east, y north) metres about (lat0, lon0) degE7 on the WGS-84
  * tangent plane to degE7, in double (the inverse of vigil_geo_local). */
 void apm_geodetic(int32_t lat0, int32_t lon0, double x, double y, int32_t *lat, int32_t *lon);

@@ -15,6 +15,7 @@
 #include "vigil/geo.h"
 #include "vigil/plan.h"
 #include "vigil/rng.h"
+#include "autopilot_model.h"
 #include "radio.h" /* RADIO_FRAME_MAX */
 #include "mapload.h"
 
@@ -284,7 +285,23 @@ static int check_autopilot(struct pctx *c)
     if (far > 0.5f * VIGIL_GEO_RANGE_M)
         return scn_fail(c, "the area reaches %.0f m from the origin: the fence is served about "
                         "it, at most %.0f m", (double)far, 0.5 * VIGIL_GEO_RANGE_M);
-    return 0;
+    /* the world plans from the fence the companions read: so does the check */
+    struct sim_scenario *f = malloc(sizeof *f);
+    if (!f)
+        return scn_fail(c, "out of memory");
+    char why[160];
+    struct vigil_path *path = malloc(sizeof *path);
+    float q;
+    int rc = !path ? scn_fail(c, "out of memory")
+             : apm_fence_scenario(sc, f) != 0 ? scn_fail(c, "a fence vertex is out of the "
+                                                         "geodesy's reach of home")
+             : sim_scenario_path(f, path, &q, why, sizeof why) != 0
+                 ? scn_fail(c, "no patrol path from the fence (the area in degE7 about home): "
+                            "%s", why)
+                 : 0;
+    free(path);
+    free(f);
+    return rc;
 }
 
 /* Whether (x, y) is inside obstacle polygon k (even-odd rule). */

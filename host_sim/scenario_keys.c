@@ -362,7 +362,7 @@ static int set_wind(struct pctx *c, const struct scn_key *k, void *base, const c
     return 0;
 }
 
-/* [autopilot] home: latitude in [-90, 90], longitude in [-180, 180], kept
+/* [autopilot] home: latitude in [-89, 89], longitude in [-180, 180], kept
  * in degE7 (base: the scenario's [autopilot]). */
 static int set_home(struct pctx *c, const struct scn_key *k, void *base, const char *v)
 {
@@ -374,7 +374,8 @@ static int set_home(struct pctx *c, const struct scn_key *k, void *base, const c
     if (n != 2)
         return scn_fail(c, "expected 2 numbers (latitude longitude), got %d", n);
     double lat, lon;
-    if (scn_num(c, tok[0], -90.0, 90.0, &lat) != 0 || scn_num(c, tok[1], k->lo, k->hi, &lon) != 0)
+    /* 89 degrees: the fence's 50 km (check_autopilot) stay clear of the pole */
+    if (scn_num(c, tok[0], -89.0, 89.0, &lat) != 0 || scn_num(c, tok[1], k->lo, k->hi, &lon) != 0)
         return -1;
     ap->home_lat = (int)llround(lat * 1e7);
     ap->home_lon = (int)llround(lon * 1e7);
@@ -717,7 +718,8 @@ const struct scn_key scn_keys[] = {
       "ardupilot: GUID_TIMEOUT, a setpoint older than this stops the vehicle",
       .off = AP(guid_timeout), .flags = KF_DYN },
     { K(SEC_AUTOPILOT, "home", KT_CUSTOM, "deg", -180, 180, "47.397742 8.545594", "52.0 4.37")
-      "latitude and longitude of the scenario's origin (0, 0); the fence is served about it",
+      "latitude (-89 .. 89) and longitude of the scenario's origin (0, 0); the fence is served "
+      "about it",
       .set = set_home, .form = "lat lon" },
 };
 

@@ -8,7 +8,8 @@
 ##@ Tests
 
 test_grid_map_EXTRA := host_sim/mapload.c tools/bench/grid_layouts.c tools/baselines/pgopt.c
-SIM_SCENARIO_SRC := $(sort $(wildcard host_sim/scenario*.c)) host_sim/sim_agent.c host_sim/mapload.c
+SIM_SCENARIO_SRC := $(sort $(wildcard host_sim/scenario*.c)) host_sim/sim_agent.c host_sim/mapload.c \
+  host_sim/autopilot_model.c
 test_sim_scenario_EXTRA := $(SIM_SCENARIO_SRC)
 test_sim_scenario_HOSTONLY := 1
 test_sim_radio_EXTRA := $(sort $(wildcard host_sim/radio*.c))
