@@ -12,8 +12,10 @@
 #include <string.h>
 
 #include "vigil/err.h"
+#include "vigil/geo.h"
 #include "vigil/plan.h"
 #include "vigil/rng.h"
+#include "autopilot_model.h"
 #include "radio.h" /* RADIO_FRAME_MAX */
 #include "mapload.h"
 
@@ -240,6 +242,66 @@ static int check_radio(struct pctx *c)
         return scn_fail(c, "needs bitrate > 0 (carrier sense needs airtime)");
     }
     return 0;
+}
+
+/* [autopilot]: a kind, dynamics keys only with a model that has dynamics,
+ * a patrol mission, and an area the fence can carry (vigil/autopilot.h). */
+static int check_autopilot(struct pctx *c)
+{
+    const struct sim_scenario *sc = c->sc;
+    const struct sim_autopilot *a = &sc->ap;
+    if (!a->line)
+        return 0;
+    /* the lines as they are: a --set override's is negative, and its
+     * message then names the override */
+    c->sec = SEC_AUTOPILOT;
+    c->key = "kind";
+    c->line = a->line;
+    if (a->kind == SIM_AP_NONE)
+        return scn_fail(c, "missing");
+    if (a->kind == SIM_AP_IDEAL && a->line_noise) {
+        c->key = a->key_noise;
+        c->line = a->line_noise;
+        return scn_fail(c, "kind = ideal has no dynamics, noise or wind (px4 or ardupilot "
+                        "have)");
+    }
+    if (sc->mission == 2)
+        return scn_fail(c, "the autopilot model flies patrol missions (a grid is no fence)");
+    if (sc->path_src != SIM_PATH_PLAN)
+        return scn_fail(c, "needs [area] path = plan: the path is planned from the fence");
+    int n_area = sc->n_apoly > 0 ? sc->n_apoly : 4;
+    int n_obst = sc->n_obst + sc->n_opoly, n_pts = 4 * sc->n_obst + sc->n_opoly_pts;
+    if (n_obst > VIGIL_POLY_MAX_OBST || n_area + n_pts > VIGIL_POLY_MAX_TOTAL)
+        return scn_fail(c, "the fence would have %d obstacles and %d vertices (the companion "
+                        "takes %d and %d)", n_obst, n_area + n_pts, VIGIL_POLY_MAX_OBST,
+                        VIGIL_POLY_MAX_TOTAL);
+    /* every vertex within the geodesy's range of the origin (vigil/geo.h) */
+    float far = 0.0f;
+    for (int k = 0; k < 4; k++) {
+        float x = k & 1 ? sc->area.x1 : sc->area.x0, y = k & 2 ? sc->area.y1 : sc->area.y0;
+        float d = sqrtf(x * x + y * y);
+        far = d > far ? d : far;
+    }
+    if (far > 0.5f * VIGIL_GEO_RANGE_M)
+        return scn_fail(c, "the area reaches %.0f m from the origin: the fence is served about "
+                        "it, at most %.0f m", (double)far, 0.5 * VIGIL_GEO_RANGE_M);
+    /* the world plans from the fence the companions read: so does the check */
+    struct sim_scenario *f = malloc(sizeof *f);
+    if (!f)
+        return scn_fail(c, "out of memory");
+    char why[160];
+    struct vigil_path *path = malloc(sizeof *path);
+    float q;
+    int rc = !path ? scn_fail(c, "out of memory")
+             : apm_fence_scenario(sc, f) != 0 ? scn_fail(c, "a fence vertex is out of the "
+                                                         "geodesy's reach of home")
+             : sim_scenario_path(f, path, &q, why, sizeof why) != 0
+                 ? scn_fail(c, "no patrol path from the fence (the area in degE7 about home): "
+                            "%s", why)
+                 : 0;
+    free(path);
+    free(f);
+    return rc;
 }
 
 /* Whether (x, y) is inside obstacle polygon k (even-odd rule). */
@@ -579,7 +641,7 @@ int scn_finish(struct pctx *c)
             }
     }
     if (scn_check_events(c) != 0 || scn_check_timeline(c) != 0 || check_grid(c) != 0 ||
-        check_values(c) != 0 || check_radio(c) != 0)
+        check_values(c) != 0 || check_radio(c) != 0 || check_autopilot(c) != 0)
         return -1;
     return 0;
 }

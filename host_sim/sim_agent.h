@@ -40,6 +40,12 @@ int sim_agent_boot(struct vigil_agent *ag, const struct sim_scenario *sc, int sl
                    const struct vigil_path *path, struct vigil_wire_key *key,
                    uint32_t boot);
 
+/* sim_agent_boot for a UAV that boots again in flight: its start on the
+ * path is the nearest point to its first pose (s0 < 0). */
+int sim_agent_boot_here(struct vigil_agent *ag, const struct sim_scenario *sc, int slot,
+                        const struct vigil_path *path, struct vigil_wire_key *key,
+                        uint32_t boot);
+
 /* What a grid agent's configuration points at until vigil_agent_init has
  * copied it. */
 struct sim_grid_scratch {

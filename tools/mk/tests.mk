@@ -8,7 +8,8 @@
 ##@ Tests
 
 test_grid_map_EXTRA := host_sim/mapload.c tools/bench/grid_layouts.c tools/baselines/pgopt.c
-SIM_SCENARIO_SRC := $(sort $(wildcard host_sim/scenario*.c)) host_sim/sim_agent.c host_sim/mapload.c
+SIM_SCENARIO_SRC := $(sort $(wildcard host_sim/scenario*.c)) host_sim/sim_agent.c host_sim/mapload.c \
+  host_sim/autopilot_model.c
 test_sim_scenario_EXTRA := $(SIM_SCENARIO_SRC)
 test_sim_scenario_HOSTONLY := 1
 test_sim_radio_EXTRA := $(sort $(wildcard host_sim/radio*.c))
@@ -19,6 +20,8 @@ test_sim_metrics_EXTRA := host_sim/metrics.c
 test_sim_metrics_HOSTONLY := 1
 test_sim_control_EXTRA := host_sim/control.c host_sim/siphash.c
 test_sim_control_HOSTONLY := 1
+test_sim_apm_EXTRA := host_sim/autopilot_model.c
+test_sim_apm_HOSTONLY := 1
 
 HOST_TESTS := $(SUITES:%=$(BUILD)/host/test_%)
 EXTRA_PHONY += test test-host check-core check-spdx check-cycles check-links check-plan-geom
