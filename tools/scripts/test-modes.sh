@@ -33,7 +33,8 @@ grid;host_sim/scenarios/grid12.ini;
 responders;host_sim/scenarios/urban6-respond.ini;
 tamper;tests/fixtures/sim/tamper.ini;
 radio-models;tests/fixtures/sim/radio_all.ini;
-radio-key;$tmp/urban6-key.ini;"
+radio-key;$tmp/urban6-key.ini;
+autopilot;host_sim/scenarios/urban6-px4.ini;"
 modes="dist-1 dist-2 target-1"
 sed 's/^\[radio\]/[radio]\nkey = 00112233445566778899aabbccddeeff/' host_sim/scenarios/urban6.ini > "$tmp/urban6-key.ini"
 refusal='in-process\|--target\|--distributed\|refuse\|not supported'
