@@ -58,7 +58,7 @@ static int publish(lcm_t *lcm, const char *chan, const struct ctl_key *k, struct
         *tag = ctl_tag(k, b->p, (size_t)n);
         put_be64(b->p + n - 8, (uint64_t)*tag);
     }
-    return lcm_publish(lcm, chan, b->p, (unsigned)n) == 0 ? 0 : -1;
+    return lcm_publish(lcm, chan, b->p, (unsigned)n) == 0 ? 0 : -2;
 }
 
 #define PUB(name, T)                                                                       \

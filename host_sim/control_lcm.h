@@ -41,8 +41,9 @@ struct ctl_buf {
 void ctl_buf_free(struct ctl_buf *b);
 
 /* Publish m on chan: encoded with tag 0, tagged under k when it is on
- * (m->tag is set too). Returns 0, or -1 when the message is over
- * CTL_MSG_MAX or publishing failed. */
+ * (m->tag is set too). Returns 0, -1 when the message is over
+ * CTL_MSG_MAX or does not encode, -2 when LCM could not send it (the
+ * network: a link down). */
 int ctl_pub_clock(lcm_t *lcm, const char *chan, const struct ctl_key *k, vigil_clock_t *m,
                   struct ctl_buf *b);
 int ctl_pub_done(lcm_t *lcm, const char *chan, const struct ctl_key *k, vigil_done_t *m,

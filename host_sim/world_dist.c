@@ -579,7 +579,15 @@ int world_step_remote(struct world *w)
     for (int k = 0; k < w->n_sh; k++) {
         struct wshard *s = &w->sh[k];
         s->want = s->got_done = 0;
-        if (s->n_slot == 0) {
+        /* a shard whose node was lost (none of its UAVs live, one lost)
+         * leaves the clock: its node, if it hears the clock again, starts
+         * anew and rejoins */
+        int live = 0, lost = 0;
+        for (int j = 0; j < s->n_slot; j++) {
+            live += world_is_live(&w->u[s->slot[j]]);
+            lost += w->u[s->slot[j]].lost;
+        }
+        if (s->n_slot == 0 || (!live && lost)) {
             s->nrx = s->nbytes = 0;
             continue;
         }

@@ -12,6 +12,7 @@
  * clock. It exits 0 when the world says quit, 1 with a message when the
  * world goes silent for NODE_WORLD_GONE_S or never shows up.
  */
+#include <errno.h>
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
@@ -38,6 +39,7 @@ _Static_assert(NODE_WORLD_GONE_S * 1000 >= 2 * WORLD_NODE_WAIT_MS,
                "nodes must outwait the world's wait for a lost node");
 #define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
 #define NODE_HELLO_MS 100      /* hello period until the world steps us */
+#define NODE_DROPPED 5         /* clocks of its run without it: start again */
 
 /* One UAV of the shard. */
 struct nuav {
@@ -78,6 +80,8 @@ struct node {
     int32_t rej[32];     /* frames its agents refused since the last DONE, by -code */
     struct ctl_buf buf, scratch;
     int other_hash;      /* heard clocks of a world with another scenario file */
+    int dropped;         /* clocks of its run in a row without its block */
+    unsigned pub_failed; /* publications the network refused (a link down) */
     int have_clk, any_clk, quit, err;
     int32_t tick;        /* the clock being waited on: its first tick */
     int32_t nstep;       /* and the ticks it grants */
@@ -180,6 +184,14 @@ static void on_clock(const lcm_recv_buf_t *rb, const char *chan, void *user)
     int a = bad >= 0 ? -1 - bad
                      : ctl_node_clock(&n->ctl, m.run_id, m.cfg_hash, m.tick, m.nstep, m.quit,
                                       blk >= 0, n->cc, n->step);
+    /* once stepped, clocks of its own run without its block mean the
+     * world dropped this node (a cut link, a stall: its UAVs declared
+     * lost); it starts again as a new node, which the world admits as a
+     * rejoin. UAVs the scenario failed stay in the block, inactive. */
+    if (n->stepped && bad < 0 && !m.quit && m.run_id == n->ctl.run && blk < 0)
+        n->dropped++;
+    else if (blk >= 0)
+        n->dropped = 0;
     if (a < 0) {
         ctl_count(&n->refused, -1 - a);
         if (-1 - a == CTL_HASH)
@@ -516,7 +528,12 @@ static int try_step(struct node *n)
         d->refused[k] = (int64_t)n->refused.n[k];
     memcpy(d->rej, n->rej, sizeof d->rej);
     memset(n->rej, 0, sizeof n->rej);
-    if (ctl_pub_done(n->up, "VIGIL_DONE", &n->ckey, d, &n->buf) != 0) {
+    int prc = ctl_pub_done(n->up, "VIGIL_DONE", &n->ckey, d, &n->buf);
+    if (prc == -2) { /* the network (a link down): the world will find us silent */
+        if (n->pub_failed++ == 0)
+            fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (the network is down?); "
+                    "going on\n");
+    } else if (prc != 0) {
         fprintf(stderr, "vigil-node: publish VIGIL_DONE failed (%d entries, %d frames: over "
                 "CTL_MSG_MAX = %d bytes?)\n", d->n, d->nframe, CTL_MSG_MAX);
         n->err = 1;
@@ -777,7 +794,7 @@ int main(int argc, char **argv)
              "the world has stopped; exiting\n", uavs, NODE_WORLD_GONE_S);
     gone_len = strlen(gone_msg);
     signal(SIGALRM, on_gone);
-    while (!n.quit && !n.err) {
+    while (!n.quit && !n.err && n.dropped < NODE_DROPPED) {
         double t = now_s();
         if (n.stepped) {
             /* lockstep: block in LCM (no poll per tick); a watchdog re-armed
@@ -792,7 +809,12 @@ int main(int argc, char **argv)
             }
         } else {
             if (t - hello >= NODE_HELLO_MS / 1000.0) {
-                if (ctl_pub_hello(n.up, "VIGIL_HELLO", &n.ckey, &h, &n.buf) != 0) {
+                int prc = ctl_pub_hello(n.up, "VIGIL_HELLO", &n.ckey, &h, &n.buf);
+                if (prc == -2) {
+                    if (n.pub_failed++ == 0)
+                        fprintf(stderr, "vigil-node %s: publish VIGIL_HELLO failed (the "
+                                "network is down?); trying again\n", uavs);
+                } else if (prc != 0) {
                     fprintf(stderr, "vigil-node %s: publish VIGIL_HELLO failed\n", uavs);
                     n.err = 1;
                 }
@@ -821,6 +843,18 @@ int main(int argc, char **argv)
             n.have_clk = 0;
     }
     alarm(0);
+    if (n.dropped >= NODE_DROPPED && !n.quit && !n.err) {
+        /* its UAVs were declared lost: a new node (fresh agents, a new
+         * nonce) says HELLO and the world admits it as a rejoin */
+        fprintf(stderr, "vigil-node %s: the world's clocks no longer name this node (its "
+                "UAVs declared lost); starting again to rejoin\n", uavs);
+        lcm_destroy(n.up);
+        lcm_destroy(n.lcm);
+        fflush(NULL);
+        execv("/proc/self/exe", argv);
+        fprintf(stderr, "vigil-node %s: cannot start again: %s\n", uavs, strerror(errno));
+        return 1;
+    }
     if (ctl_total(&n.refused) > 0) {
         fprintf(stderr, "vigil-node %s: refused ", uavs);
         ctl_print(stderr, &n.refused);

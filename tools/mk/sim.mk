@@ -37,7 +37,7 @@ SPY_LOG   ?=
 SPY_SPEED ?= 1
 SPY_MODE  ?= log
 
-EXTRA_PHONY += sim sim-build test-sim test-modes sim-target sim-netns2 sweep spy test-spy deps-sim deps-spy \
+EXTRA_PHONY += sim sim-build test-sim test-modes sim-target sim-hosts sim-netns2 sweep spy test-spy deps-sim deps-spy \
   deps-browser test-replay
 
 deps-sim:
@@ -144,6 +144,9 @@ deps-browser:
 	  echo "deps-browser: Chromium or zlib could not be installed (tools/scripts/bootstrap.sh browser)" >&2; fi
 test-replay: sim-build deps-browser ## replay.html in headless Chromium: it draws, its slider, UAVs and events match the run, no script error, a 50-UAV hour in 20 MB and 5 s
 	@echo "== tests/sim/test_replay.sh"; BUILD=$(BUILD) sh tests/sim/test_replay.sh
+
+sim-hosts: sim-build ## the world and 3 node hosts (ip netns on a bridge), urban6; netns-hosts.sh --cut K:AT:FOR cuts a link
+	@host_sim/scripts/netns-hosts.sh $(SIM_DIR) $(SIM_SCENARIO) out/hosts
 
 sim-netns2: sim-build ## two emulated hosts (ip netns + veth): 3 vigil-nodes on each, frames cross the veth
 	@host_sim/scripts/netns2.sh $(SIM_DIR) host_sim/scenarios/perimeter6.ini out/netns2
