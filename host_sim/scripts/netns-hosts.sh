@@ -21,7 +21,10 @@ CLI_USAGE="usage: netns-hosts.sh BINDIR SCENARIO OUTDIR [--hosts H] [--cut K:AT:
   BINDIR  where vigil-sim and vigil-node are (build/sim); H: node hosts (3)"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
 for a in "$@"; do case $a in --help|-h|--version) cli_common "$a" ;; esac; done
-[ $# -ge 3 ] || cli_bad "needs BINDIR, SCENARIO and OUTDIR"
+if [ $# -lt 3 ]; then
+  for a in "$@"; do case $a in -*) cli_bad "unknown option '$a'" ;; esac; done
+  cli_bad "needs BINDIR, SCENARIO and OUTDIR"
+fi
 bin=$1 sc=$2 out=$3
 shift 3
 for a in "$bin" "$sc" "$out"; do

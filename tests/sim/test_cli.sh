@@ -100,5 +100,9 @@ bad_option netns.sh "unknown option '--jobs'" sh host_sim/scripts/netns.sh "$BUI
 bad_option netns.sh "'$TMP': no vigil-sim and vigil-node there" sh host_sim/scripts/netns.sh "$TMP" $sc "$TMP/n"
 cli netns2.sh usage sh host_sim/scripts/netns2.sh
 bad_option netns2.sh "'$TMP/none.ini': no such scenario file" sh host_sim/scripts/netns2.sh "$BUILD/sim" "$TMP/none.ini"
+cli netns-hosts.sh usage sh host_sim/scripts/netns-hosts.sh
+bad_option netns-hosts.sh "--cut 9:1:1: node host 1 to 3" sh host_sim/scripts/netns-hosts.sh "$BUILD/sim" $sc "$TMP/n" --cut 9:1:1
+bad_option netns-hosts.sh "--cut x: expected K:AT:FOR (node host, seconds, seconds)" sh host_sim/scripts/netns-hosts.sh "$BUILD/sim" $sc "$TMP/n" --cut x
+bad_option netns-hosts.sh "unknown option '--jobs'" sh host_sim/scripts/netns-hosts.sh "$BUILD/sim" $sc "$TMP/n" --jobs 2
 [ ! -e "$TMP/n" ] && ok "netns.sh: nothing written after a usage error" || bad "netns.sh wrote $TMP/n"
 finish
