@@ -674,14 +674,27 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
         const struct qb_fault *ft = &b->o.fault[f];
         if (ft->id != b->id || ft->tick != tick)
             continue;
-        if (ft->kind == QB_FAULT_KILL && b->pid > 0)
-            kill(b->pid, SIGKILL); /* found out by the wait for its reply */
+        if (ft->kind == QB_FAULT_KILL && b->pid > 0) {
+            /* found out by the wait for its reply; wait until it is dead
+             * (not reaped: exit_why does that), so it answers nothing more */
+            siginfo_t si;
+            kill(b->pid, SIGKILL);
+            while (waitid(P_PID, (id_t)b->pid, &si, WEXITED | WNOWAIT) < 0 && errno == EINTR) {
+            }
+        }
         if (ft->kind == QB_FAULT_FLIP)
             b->flip_next = 1;
         if (ft->kind == QB_FAULT_FLIPIN)
             b->flip_in = 1;
-        if (ft->kind == QB_FAULT_STOP && b->pid > 0)
-            kill(b->pid, SIGSTOP); /* hung: found out by the timeout */
+        if (ft->kind == QB_FAULT_STOP && b->pid > 0) {
+            /* hung: found out by the timeout. Wait until it has stopped, so
+             * that it answers no request of this tick (over semihosting it
+             * could answer one before the signal takes effect) */
+            int st;
+            kill(b->pid, SIGSTOP);
+            while (waitpid(b->pid, &st, WUNTRACED) < 0 && errno == EINTR) {
+            }
+        }
     }
     /* frames beyond what one request holds go ahead in 'R' batches, each
      * answered at once; all verdicts are counted with the tick's */

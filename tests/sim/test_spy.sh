@@ -88,7 +88,10 @@ SPY_IMPORT="-crop 910x200+0+0 -colorspace Gray -resize 300%" SPY_SCREENSHOT=$TMP
   bad "spy.sh run failed: $(cat "$TMP/spy.err")"
 if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
   sed 's/^/    ocr: /' "$TMP/run.txt"
-  row VIGIL_CLOCK clock_t "$TMP/run.txt" && ok "distributed run: VIGIL_CLOCK decoded as vigil.clock_t" ||
+  # OCR may blur the channel's letters (read once as 'VIGI ie LOCK'): the
+  # type column reading clock_t on a VIGI... row is what shows the decoding
+  { row VIGIL_CLOCK clock_t "$TMP/run.txt" || ocr_rows "$TMP/run.txt" | grep -q '^VIGI.*clockt'; } &&
+    ok "distributed run: VIGIL_CLOCK decoded as vigil.clock_t" ||
     bad "distributed run: no 'VIGIL_CLOCK clock_t' row"
   # the channel column cuts VIGIL_RX_<16 digits> short and OCR reads the
   # short type name poorly: a row of the channel with no undecodable message
