@@ -61,7 +61,7 @@ if shot "$JAR" "$TMP/spy.png"; then
   row VIGIL_POSE pose_t "$TMP/spy.txt" && ok "lcm-spy decoded VIGIL_POSE as vigil.pose_t" ||
     bad "no 'VIGIL_POSE pose_t' row in the screenshot"
   u=$(awk '$1 == "VIGIL_TX" { v = $NF; gsub(/[^0-9Oo]/, "", v); print v }' "$TMP/spy.txt")
-  case $u in 0|O|o) ok "VIGIL_TX: 0 undecodable messages" ;; *) bad "VIGIL_TX: undecodable column reads '$u'" ;; esac
+  case $u in [0Oo]|[0Oo][0Oo]) ok "VIGIL_TX: 0 undecodable messages" ;; *) bad "VIGIL_TX: undecodable column reads '$u'" ;; esac
 fi
 # control: the same jar without frame_t
 mkdir -p "$TMP/neg"
@@ -95,7 +95,8 @@ if tesseract "$TMP/run.png" "$TMP/run" --psm 6 >/dev/null 2>&1; then
     bad "distributed run: no 'VIGIL_CLOCK clock_t' row"
   # the channel column cuts VIGIL_RX_<16 digits> short and OCR reads the
   # short type name poorly: a row of the channel with no undecodable message
-  n=$(awk '$1 ~ /^VIGIL_?RX/ { v = $NF; gsub(/[^0-9Oo]/, "", v); if (v ~ /^[0Oo]$/) k++ } END { print k + 0 }' "$TMP/run.txt")
+  # (the zero alone in its cell, read as '0', 'O' or doubled as 'O0')
+  n=$(awk '$1 ~ /^VIGIL_?RX/ { v = $NF; gsub(/[^0-9Oo]/, "", v); if (v ~ /^[0Oo][0Oo]?$/) k++ } END { print k + 0 }' "$TMP/run.txt")
   check "$n >= 1" "distributed run: $n VIGIL_RX_<nonce> channel(s) decoded (rx_t), none undecodable"
 else
   bad "tesseract failed on the distributed run's screenshot"
