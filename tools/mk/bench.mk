@@ -210,9 +210,10 @@ test-sim: $(BENCH_SIM)
 bench-sim: sim-build $(BENCH_SIM) ## swarm cost, N = 10 .. 65534 in-process: ns per UAV-tick, core share, memory, raw memq; fails on a missed target
 	@$(BENCH_SIM)
 
-bench-dist: sim-build ## urban6 in-process vs distributed (shards: 1 a UAV, 2, 1), windows on and off, and swarm1000 over 2 and 4 shards: wall time, us per tick, mean K, load, identical outputs
+bench-dist: sim-build deps-target $(UAV_ELF) ## urban6 in-process vs distributed (shards: 1 a UAV, 2, 1), windows on and off; swarm1000 over 2 and 4 shards; urban6 with 1, 3 and 6 emulated UAVs: wall time, us per tick, mean K, load, identical outputs
 	@st=0; tools/bench/bench_dist.sh $(SIM_DIR) || st=1; echo; \
-	tools/bench/bench_dist_swarm.sh $(SIM_DIR) || st=1; exit $$st
+	tools/bench/bench_dist_swarm.sh $(SIM_DIR) || st=1; echo; \
+	tools/bench/bench_dist_target.sh $(SIM_DIR) $(UAV_ELF) || st=1; exit $$st
 
 RADIO_SEEDS ?= 5
 radio-table: sim-build ## urban6 and grid12 under each radio model vs the disk (RADIO_SEEDS seeds)
