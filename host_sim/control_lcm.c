@@ -125,8 +125,8 @@ static int tag_ok(const lcm_recv_buf_t *rb, const struct ctl_key *k, struct ctl_
         return 1;                                                                          \
     }
 DEC(ctl_dec_clock, vigil_clock_t, 2, (z.nshard = c[0], z.nuav = c[1]))
-DEC(ctl_dec_done, vigil_done_t, 4,
-    (z.n = c[0], z.nframe = c[1], z.nbytes = c[2], z.nlife = c[3]))
+DEC(ctl_dec_done, vigil_done_t, 5,
+    (z.n = c[0], z.nframe = c[1], z.nbytes = c[2], z.nlife = c[3], z.nverd = c[4]))
 DEC(ctl_dec_hello, vigil_hello_t, 1, (z.n = c[0]))
 DEC(ctl_dec_rx, vigil_rx_t, 2, (z.n = c[0], z.nbytes = c[1]))
 

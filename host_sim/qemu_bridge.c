@@ -54,6 +54,9 @@ struct qb {
     uint8_t rxf[QB_FRAMES_MAX][VIGIL_FRAME_MAX];
     uint8_t rxl[QB_FRAMES_MAX];
     uint8_t rxflip[QB_FRAMES_MAX];
+    int8_t rxkind[QB_FRAMES_MAX]; /* what the tampering medium made of each (QB_KIND_*) */
+    uint8_t last[VIGIL_FRAME_MAX + 1]; /* the last clean frame the image accepted,
+                                          [0] = length: the medium's replays */
     int nrx, nsent;       /* frames queued; of them sent in 'R' batches */
     int8_t verd[QB_FRAMES_MAX]; /* verdicts of the frames heard */
     uint8_t inbuf[4096];  /* bytes read from the UART, not yet decoded */
@@ -619,15 +622,17 @@ void qb_cmds(struct qb *b, int leave, float speed)
         b->speed = speed;
 }
 
-int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped)
+int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped, int kind)
 {
-    if (b->nrx == QB_FRAMES_MAX || len < 0 || len > VIGIL_FRAME_MAX) {
+    if (b->nrx == QB_FRAMES_MAX || len < 0 || len > VIGIL_FRAME_MAX || kind < QB_KIND_CLEAN ||
+        kind > QB_KIND_REPLAY) {
         snprintf(b->err, sizeof b->err, "more than %d frames heard in one tick", QB_FRAMES_MAX);
         return -1;
     }
     memcpy(b->rxf[b->nrx], frame, (size_t)len);
     b->rxl[b->nrx] = (uint8_t)len;
     b->rxflip[b->nrx] = (uint8_t)flipped;
+    b->rxkind[b->nrx] = (int8_t)kind;
     b->nrx++;
     return 0;
 }
@@ -650,8 +655,13 @@ static void take_verdicts(struct qb *b, struct get *g, int from, int to)
         g->bad = 1;
         return;
     }
-    for (int i = from; i < to; i++)
+    for (int i = from; i < to; i++) {
         b->verd[i] = (int8_t)get_u(g, 1);
+        if (b->verd[i] == 0 && b->rxkind[i] == QB_KIND_CLEAN && !g->bad) {
+            b->last[0] = b->rxl[i];
+            memcpy(&b->last[1], b->rxf[i], b->rxl[i]);
+        }
+    }
 }
 
 /* Bytes frames [from, to) take in a request. */
@@ -664,6 +674,26 @@ static size_t frames_size(const struct qb *b, int from, int to)
 }
 
 #define QB_TICK_HEAD 38 /* 'T' request without its frames */
+
+/* One 'R' batch ahead of the tick: frames from b->nsent, as many before
+ * end as a message holds, their verdicts taken. 0 or QB_LOST. */
+static int send_batch(struct qb *b, uint32_t now, int end)
+{
+    int to = b->nsent;
+    while (to < end && 8 + frames_size(b, b->nsent, to + 1) <= UAV_MSG_MAX)
+        to++;
+    begin(b, 'R');
+    put_u(b, now, 4);
+    put_frames(b, b->nsent, to);
+    if (transact(b, 'r') != 0)
+        return QB_LOST;
+    struct get g = { b->reply, b->reply_len, 3, 0 };
+    take_verdicts(b, &g, b->nsent, to);
+    if (g.bad)
+        return lose(b, "bad reply to a frames request");
+    b->nsent = to;
+    return 0;
+}
 
 int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
                  const struct vigil_pose *pose, int det_id, float det_x, float det_y)
@@ -697,23 +727,35 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
         }
     }
     /* frames beyond what one request holds go ahead in 'R' batches, each
-     * answered at once; all verdicts are counted with the tick's */
+     * answered at once; all verdicts are counted with the tick's. A replay
+     * request of the tampering medium waits for the verdicts of the frames
+     * before it (they go ahead in 'R' batches), then carries the last clean
+     * frame the image accepted, or is dropped when there is none */
     b->nsent = 0;
-    while (QB_TICK_HEAD + frames_size(b, b->nsent, b->nrx) > UAV_MSG_MAX) {
-        int to = b->nsent;
-        while (to < b->nrx && 8 + frames_size(b, b->nsent, to + 1) <= UAV_MSG_MAX)
-            to++;
-        begin(b, 'R');
-        put_u(b, now, 4);
-        put_frames(b, b->nsent, to);
-        if (transact(b, 'r') != 0)
-            return QB_LOST;
-        struct get g = { b->reply, b->reply_len, 3, 0 };
-        take_verdicts(b, &g, b->nsent, to);
-        if (g.bad)
-            return lose(b, "bad reply to a frames request");
-        b->nsent = to;
+    for (;;) {
+        int r = b->nsent;
+        while (r < b->nrx && !(b->rxkind[r] == QB_KIND_REPLAY && b->rxl[r] == 0))
+            r++;
+        if (r == b->nrx)
+            break;
+        while (b->nsent < r)
+            if (send_batch(b, now, r) != 0)
+                return QB_LOST;
+        if (b->last[0]) {
+            b->rxl[r] = b->last[0];
+            memcpy(b->rxf[r], &b->last[1], b->last[0]);
+        } else { /* nothing to replay yet */
+            int k = b->nrx - r - 1;
+            memmove(&b->rxf[r], &b->rxf[r + 1], (size_t)k * sizeof b->rxf[0]);
+            memmove(&b->rxl[r], &b->rxl[r + 1], (size_t)k);
+            memmove(&b->rxflip[r], &b->rxflip[r + 1], (size_t)k);
+            memmove(&b->rxkind[r], &b->rxkind[r + 1], (size_t)k);
+            b->nrx--;
+        }
     }
+    while (QB_TICK_HEAD + frames_size(b, b->nsent, b->nrx) > UAV_MSG_MAX)
+        if (send_batch(b, now, b->nrx) != 0)
+            return QB_LOST;
     begin(b, 'T');
     put_u(b, now, 4);
     put_f(b, pose->x);
@@ -798,6 +840,8 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
             if (-v > 0 && -v < 32)
                 c->code[-v]++;
         }
+        if (c->medium && b->rxkind[i] != QB_KIND_CLEAN)
+            c->medium(c->user, b->rxkind[i], v);
     }
     b->nrx = b->nsent = 0;
     out->cmd = cmd;

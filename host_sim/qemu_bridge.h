@@ -87,10 +87,16 @@ struct qb *qb_new(const struct qb_opts *o, int id, const char *outdir);
 int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
             const struct vigil_path *path, uint32_t boot);
 
+/* What the tampering medium made of a frame heard (tamper.h's TAMPER_*). */
+#define QB_KIND_CLEAN 0
+#define QB_KIND_REPLAY 3  /* a request, length 0: the bridge fills it with the last
+                             clean frame the image accepted, or drops it */
+
 /* Commands for the next tick (leave, new vmax when > 0). */
 void qb_cmds(struct qb *b, int leave, float speed);
-/* A frame heard, for the next tick (flipped: the radio corrupted it). */
-int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped);
+/* A frame heard, for the next tick (flipped: the radio corrupted it; kind:
+ * the tampering medium's, QB_KIND_CLEAN without it). */
+int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped, int kind);
 
 /* Send the tick request (tick: the world's tick number, for faults). Returns
  * 0 or QB_LOST. */
@@ -102,6 +108,10 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now_ms,
 struct qb_counts {
     uint64_t *ok, *rej, *corrupt_ok;
     uint64_t *code;    /* [32], by -rc */
+    /* the tampering medium: each verdict of a frame it made (kind, rc; a
+     * replay only once filled), or NULL */
+    void (*medium)(void *user, int kind, int rc);
+    void *user;
 };
 
 /* Wait for the tick's reply: frames out through emit, view in *out.

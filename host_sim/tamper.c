@@ -186,8 +186,10 @@ static size_t forge(struct tamper *t, uint64_t now_ms, int *info)
     return len > 0 ? (size_t)len : 0;
 }
 
-size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
-                     int *kind)
+/* The draws of one injection; req: a replay is a request the receiver's
+ * side fills. */
+static size_t inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
+                     int *kind, int req)
 {
     *out = t->buf;
     if (t->cfg.forge > 0.0f && unit(t) < t->cfg.forge && now_ms >= t->cfg.forge_from_ms &&
@@ -201,16 +203,38 @@ size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t *
             return len;
         }
     }
-    if (t->cfg.replay > 0.0f && unit(t) < t->cfg.replay && t->last && dst >= 0 &&
-        dst < t->cfg.n && t->last[dst][0]) {
-        size_t len = t->last[dst][0];
-        memcpy(t->buf, &t->last[dst][1], len);
-        *kind = TAMPER_REPLAY;
-        t->st.made[TAMPER_REPLAY]++;
-        return len;
+    if (t->cfg.replay > 0.0f && unit(t) < t->cfg.replay) {
+        if (req) {
+            *kind = TAMPER_REPLAY;
+            return 0;
+        }
+        if (t->last && dst >= 0 && dst < t->cfg.n && t->last[dst][0]) {
+            size_t len = t->last[dst][0];
+            memcpy(t->buf, &t->last[dst][1], len);
+            *kind = TAMPER_REPLAY;
+            t->st.made[TAMPER_REPLAY]++;
+            return len;
+        }
     }
     *kind = TAMPER_NONE;
     return 0;
+}
+
+size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
+                     int *kind)
+{
+    return inject(t, dst, now_ms, out, kind, 0);
+}
+
+size_t tamper_inject_req(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
+                         int *kind)
+{
+    return inject(t, dst, now_ms, out, kind, 1);
+}
+
+void tamper_replayed(struct tamper *t)
+{
+    t->st.made[TAMPER_REPLAY]++;
 }
 
 void tamper_result(struct tamper *t, int dst, int kind, const uint8_t *frame,

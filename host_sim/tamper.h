@@ -91,6 +91,17 @@ const uint8_t *tamper_rewrite(struct tamper *t, const uint8_t *frame, size_t len
  * until the next call. */
 size_t tamper_inject(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
                      int *kind);
+/* tamper_inject for a receiver that keeps its own last clean accepted
+ * frame (a vigil-node, an emulated UAV's bridge: the verdicts come back
+ * after the tick's deliveries). The same draws in the same order; a
+ * replay comes out as a request (length 0, *kind TAMPER_REPLAY), which the
+ * receiver's side fills with its last clean accepted frame or drops when
+ * it has none. It is not counted as made: tamper_replayed does that when
+ * the receiver's side made one. */
+size_t tamper_inject_req(struct tamper *t, int dst, uint64_t now_ms, const uint8_t **out,
+                         int *kind);
+/* A replay request was filled (counted as made). */
+void tamper_replayed(struct tamper *t);
 /* 1 if an agent's rc refuses a frame for its layout (length, kind,
  * version, build id), not for its values, tag or freshness. */
 int tamper_layout_error(int rc);

@@ -94,10 +94,9 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     if (sc->ap.kind != SIM_AP_NONE && world_ap_open(w) != 0)
         return -1;
-    if (o->target && (o->remote || sc->radio.tamper > 0.0f ||
-                      sc->radio.forge > 0.0f || sc->radio.replay > 0.0f)) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process, "
-                 "without [radio] tamper / forge / replay", sc->file);
+    if (o->target && o->remote) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process",
+                 sc->file);
         return -1;
     }
     for (int i = 0; o->target && o->coop && i < w->n; i++)

@@ -158,8 +158,12 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
 {
     int nev = w->resp.on ? w->n_in : 0, nstep = w->win_end - w->win_start + 1;
     *at = first_slot(w, m->id, m->n);
-    if (m->nev != nev || m->nlife != m->n * nev || m->nstep != nstep || m->rej[0] != 0)
+    if (m->nev != nev || m->nlife != m->n * nev || m->nstep != nstep || m->rej[0] != 0 ||
+        m->nverd != s->nverd)
         return CTL_MALFORMED;
+    for (int f = 0; f < m->nverd; f++)
+        if (m->verd[f] > 1 || m->verd[f] < -31)
+            return CTL_MALFORMED;
     for (int c = 1; c < 32; c++)
         if (m->rej[c] < 0)
             return CTL_MALFORMED;
@@ -214,6 +218,19 @@ static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
     s->got_done = 1;
     for (int c = 1; c < 32; c++) /* its agents' refusals, by cause, as in-process */
         w->rej_code[c] += (uint64_t)m->rej[c];
+    /* the tampering medium: each delivery's verdict, counted as in-process
+     * (world_deliver); a replay request the node filled is a replay made */
+    for (int f = 0; f < m->nverd; f++) {
+        int v = m->verd[f], kind = s->rkind[f];
+        if (v == 1)
+            continue; /* not delivered: no frame to replay */
+        if (s->rflip[f] && v == 0)
+            w->rx_corrupt_ok++;
+        if (kind == TAMPER_REPLAY)
+            tamper_replayed(&w->tamper);
+        if (kind != TAMPER_NONE)
+            tamper_result(&w->tamper, slot_of_id(w, s->rdst[f]), kind, NULL, 0, v);
+    }
     for (int c = 0; c < CTL_N; c++)
         if (m->refused[c] > s->node_ref[c])
             s->node_ref[c] = m->refused[c];
@@ -420,6 +437,8 @@ void world_dist_close(struct world *w)
         free(s->rsrc);
         free(s->rdst);
         free(s->rlen);
+        free(s->rkind);
+        free(s->rflip);
         free(s->rdata);
         if (s->have_dm)
             vigil_done_t_decode_cleanup(&s->dm);
@@ -518,7 +537,7 @@ static int send_batches(struct world *w)
         m = (vigil_rx_t){ .n = s->nrx, .nbytes = s->nbytes, .run_id = w->run_id,
                           .nonce = s->nonce, .tick = w->tick,
                           .sim_us = world_tick_us(w, w->tick), .src = s->rsrc, .dst = s->rdst,
-                          .len = s->rlen, .data = s->rdata };
+                          .len = s->rlen, .kind = s->rkind, .data = s->rdata };
         char chan[40];
         ctl_rx_channel(s->nonce, chan, sizeof chan);
         if (ctl_pub_rx(w->lcm, chan, &w->ckey, &m, &w->cbuf) != 0)
@@ -587,10 +606,13 @@ int world_step_remote(struct world *w)
             live += world_is_live(&w->u[s->slot[j]]);
             lost += w->u[s->slot[j]].lost;
         }
+        s->nverd = 0;
         if (s->n_slot == 0 || (!live && lost)) {
             s->nrx = s->nbytes = 0;
             continue;
         }
+        if (tamper_on(&w->tamper))
+            s->nverd = s->nrx;
         m->nonce[nb] = s->nonce;
         m->nrx[nb] = s->nrx;
         m->first[nb] = e;
@@ -658,7 +680,8 @@ int world_step_remote(struct world *w)
     return 0;
 }
 
-int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len)
+int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len,
+                      int kind, int flipped)
 {
     if (world_in_window(w)) { /* its node has stepped this tick already */
         if (w->win_local && w->u[src].shard == w->u[dst].shard)
@@ -678,7 +701,9 @@ int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_
         s->rsrc = realloc(s->rsrc, (size_t)c * sizeof *s->rsrc);
         s->rdst = realloc(s->rdst, (size_t)c * sizeof *s->rdst);
         s->rlen = realloc(s->rlen, (size_t)c * sizeof *s->rlen);
-        if (!s->rsrc || !s->rdst || !s->rlen)
+        s->rkind = realloc(s->rkind, (size_t)c * sizeof *s->rkind);
+        s->rflip = realloc(s->rflip, (size_t)c * sizeof *s->rflip);
+        if (!s->rsrc || !s->rdst || !s->rlen || !s->rkind || !s->rflip)
             abort();
         s->caprx = c;
     }
@@ -686,6 +711,8 @@ int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_
     s->rsrc[s->nrx] = w->sc->uav[src].id;
     s->rdst[s->nrx] = w->sc->uav[dst].id;
     s->rlen[s->nrx] = (int16_t)len;
+    s->rkind[s->nrx] = (int8_t)kind;
+    s->rflip[s->nrx] = (uint8_t)(flipped != 0);
     memcpy(s->rdata + s->nbytes, p, len);
     s->nbytes += (int)len;
     s->nrx++;

@@ -97,8 +97,12 @@ struct wshard {
     int got_done;
     int32_t *rsrc, *rdst;    /* this tick's VIGIL_RX batch: nrx frames */
     int16_t *rlen;
+    int8_t *rkind;           /* each one's TAMPER_* (the tampering medium) */
+    uint8_t *rflip;          /* 1: the radio corrupted it */
     uint8_t *rdata;
     int nrx, caprx, nbytes, capbytes;
+    int nverd;               /* verdicts its DONE carries (the batch sent, under the
+                                tampering medium; else 0) */
     int64_t node_ref[CTL_N]; /* what its node refused (its last DONE) */
     vigil_done_t dm;         /* its DONE of the window being played (owned) */
     int have_dm;
@@ -304,7 +308,8 @@ int world_dist_open(struct world *w);
 /* Unsubscribes and frees the shards (before lcm_destroy of the instance). */
 void world_dist_close(struct world *w);
 /* Distributed: one delivery into its shard's batch of the tick (VIGIL_RX_<nonce>). 0 or -1. */
-int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len);
+int world_lcm_send_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len,
+                      int kind, int flipped);
 /* Step 4 distributed: the clock out, every node's DONE and frames in. */
 int world_step_remote(struct world *w);
 

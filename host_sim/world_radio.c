@@ -82,14 +82,7 @@ int world_radio_open(struct world *w)
         .forge_from_ms = (uint64_t)((double)sc->radio.forge_from * 1000.0 + 0.5),
         .ids = w->ids, .n = w->n, .ev = w->tev, .n_ev = n_tev,
     };
-    if (tamper_init(&w->tamper, &tc, sc->seed ^ 0x5441u) != 0)
-        return -1;
-    if (o->remote && tamper_on(&w->tamper)) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: [radio] tamper / forge / replay: only "
-                 "in-process runs (the world must see each frame's verdict)", sc->file);
-        return -1;
-    }
-    return 0;
+    return tamper_init(&w->tamper, &tc, sc->seed ^ 0x5441u) != 0 ? -1 : 0;
 }
 
 /* The tampering medium's verdicts, and what it injects after a delivery
@@ -113,6 +106,17 @@ static void inject(struct world *w, int dst, const uint8_t *p, size_t len, int k
     tamper_result(&w->tamper, dst, kind, x, n, rc);
 }
 
+/* A delivery to a node's UAV or an emulated one (kind: the medium's). */
+static int remote_rx(struct world *w, int src, int dst, const uint8_t *p, size_t len, int kind,
+                     int flipped)
+{
+    if (w->o.remote)
+        return world_lcm_send_rx(w, src, dst, p, len, kind, flipped);
+    if (qb_rx(w->u[dst].qb, p, (int)len, flipped, kind) != 0)
+        return world_fail(w, qb_error(w->u[dst].qb), 0);
+    return 0;
+}
+
 int world_deliver(struct world *w)
 {
     const struct radio_delivery *d;
@@ -127,21 +131,27 @@ int world_deliver(struct world *w)
             w->rx_dead++;
             continue;
         }
-        if (w->o.remote) {
-            if (world_lcm_send_rx(w, src, d[i].dst, p, len) != 0)
+        int kind = TAMPER_NONE;
+        if (w->o.remote || u->qb) {
+            /* the medium's draws as below; the node or the bridge delivers,
+             * fills the replays from its UAV's last clean accepted frame,
+             * and its verdicts come back after the tick's deliveries */
+            if (w->tamper.cfg.tamper > 0.0f)
+                p = tamper_rewrite(&w->tamper, p, len, &len, &kind);
+            if (remote_rx(w, src, d[i].dst, p, len, kind, d[i].nflip != 0) != 0)
                 return -1;
             if (d[i].nflip)
-                w->rx_corrupt++; /* whether it was accepted only the node knows */
-            continue;
-        }
-        if (u->qb) { /* verdicts come with the tick's reply */
-            if (qb_rx(u->qb, p, (int)len, d[i].nflip != 0) != 0)
-                return world_fail(w, qb_error(u->qb), 0);
-            if (d[i].nflip)
                 w->rx_corrupt++;
+            const uint8_t *x = NULL;
+            size_t n = tamper_on(&w->tamper)
+                           ? tamper_inject_req(&w->tamper, d[i].dst,
+                                               world_tick_us(w, w->tick) / 1000u, &x, &kind)
+                           : 0;
+            if ((n || kind == TAMPER_REPLAY) &&
+                remote_rx(w, src, d[i].dst, x, n, kind, 0) != 0)
+                return -1;
             continue;
         }
-        int kind = TAMPER_NONE;
         if (w->tamper.cfg.tamper > 0.0f)
             p = tamper_rewrite(&w->tamper, p, len, &len, &kind);
         uint64_t p0 = w->o.prof ? prof_now() : 0;

@@ -11,6 +11,20 @@
 #include "sim_agent.h"
 #include "vigil_event_t.h"
 
+_Static_assert(QB_KIND_CLEAN == TAMPER_NONE && QB_KIND_REPLAY == TAMPER_REPLAY,
+               "the bridge's kinds are the tampering medium's");
+
+/* An emulated UAV's verdict on a frame of the tampering medium, counted as
+ * in-process (world_radio.c); a replay comes here only once the bridge has
+ * filled it. */
+static void medium_verdict(void *user, int kind, int rc)
+{
+    struct world *w = user;
+    if (kind == TAMPER_REPLAY)
+        tamper_replayed(&w->tamper);
+    tamper_result(&w->tamper, -1, kind, NULL, 0, rc);
+}
+
 int world_step_local(struct world *w)
 {
     uint32_t now = (uint32_t)(world_tick_us(w, w->tick) / 1000u); /* ms, wraps at 2^32 ms like a flight clock */
@@ -27,7 +41,8 @@ int world_step_local(struct world *w)
             qb_send_tick(u->qb, w->tick, now, &pose, u->det_id, u->det_x, u->det_y) != 0)
             world_target_lost(w, i);
     }
-    struct qb_counts qc = { &w->rx_ok, &w->rx_rej, &w->rx_corrupt_ok, w->rej_code };
+    struct qb_counts qc = { &w->rx_ok, &w->rx_rej, &w->rx_corrupt_ok, w->rej_code,
+                            tamper_on(&w->tamper) ? medium_verdict : NULL, w };
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };

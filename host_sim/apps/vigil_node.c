@@ -27,6 +27,7 @@
 #include "vigil/err.h"
 #include "vigil/version.h"
 #include "respond.h"
+#include "tamper.h"
 #include "control_lcm.h"
 #include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
 
@@ -57,6 +58,8 @@ struct nuav {
     float pos[3];        /* inside a window: where it flies */
     uint8_t reported[SIM_MAX_INTRUDERS]; /* this boot has seen intruder k (world_detect) */
     int rx0, nrx;        /* its frames of the batch: order[rx0 .. rx0 + nrx - 1] */
+    uint8_t last[256];   /* the tampering medium's replays: the last clean frame it
+                            accepted, [0] = length (tamper.h) */
 };
 
 struct node {
@@ -91,6 +94,7 @@ struct node {
     int nrxb;
     int *order;          /* frames of the batch in use, grouped by UAV */
     int cap_order;
+    int verdicts;        /* the tampering medium: every delivery's verdict in the DONE */
     int nev;             /* responders: the scenario's intruders, in its order */
     int in_id[SIM_MAX_INTRUDERS];
     vigil_done_t done;   /* the answer being built */
@@ -130,8 +134,11 @@ static void on_rx(const lcm_recv_buf_t *rb, const char *chan, void *user)
     }
     int nb = 0;
     for (int k = 0; kind < 0 && k < m.n; k++) {
+        /* a replay request is empty; other kinds only under the medium */
         if (m.len[k] < 0 || m.len[k] > 255 || m.dst[k] < 1 || m.dst[k] > 65534 ||
-            n->local[m.dst[k]] < 0)
+            n->local[m.dst[k]] < 0 || m.kind[k] < TAMPER_NONE || m.kind[k] > TAMPER_REPLAY ||
+            (m.kind[k] != TAMPER_NONE && !n->verdicts) ||
+            (m.kind[k] == TAMPER_REPLAY && m.len[k] != 0))
             kind = CTL_MALFORMED;
         else
             nb += m.len[k];
@@ -402,9 +409,24 @@ static int step_one(struct node *n, int i, int k, uint32_t now, const vigil_rx_t
     }
     for (int j = 0; first && b && j < u->nrx; j++) {
         int f = n->order[u->rx0 + j];
-        int rrc = vigil_agent_rx(&u->ag, b->data + off[f], (size_t)b->len[f], now);
+        const uint8_t *fr = b->data + off[f];
+        size_t len = (size_t)b->len[f];
+        if (b->kind[f] == TAMPER_REPLAY) { /* the medium replays what it accepted */
+            if (!u->last[0])
+                continue; /* nothing yet: no replay (verdict 1) */
+            fr = &u->last[1];
+            len = u->last[0];
+        }
+        int rrc = vigil_agent_rx(&u->ag, fr, len, now);
         if (rrc < 0 && -rrc < 32)
             n->rej[-rrc]++; /* as the world counts its deliveries */
+        if (n->verdicts) {
+            d->verd[f] = (int8_t)rrc;
+            if (rrc == 0 && b->kind[f] == TAMPER_NONE) {
+                u->last[0] = (uint8_t)len;
+                memcpy(&u->last[1], fr, len);
+            }
+        }
     }
     if (!first)
         rx_local(n, i, p, t, per, now);
@@ -495,6 +517,13 @@ static int try_step(struct node *n)
     group_frames(n, b);
     vigil_done_t *d = &n->done;
     d->n = d->nframe = d->nbytes = 0;
+    d->nverd = n->verdicts && b ? b->n : 0;
+    if (d->nverd > 0) {
+        d->verd = realloc(d->verd, (size_t)d->nverd);
+        if (!d->verd)
+            abort();
+        memset(d->verd, 1, (size_t)d->nverd); /* 1: not delivered */
+    }
     int per = 0;
     for (int i = 0; i < n->nu; i++)
         if (n->step[i]) { /* a tick's entries in slot order (insertion) */
@@ -716,6 +745,7 @@ int main(int argc, char **argv)
     n.ord = calloc((size_t)nsel, sizeof *n.ord);
     n.ix = calloc((size_t)nsel, sizeof *n.ix);
     n.local_rx = sim_radio_gate_only(&sc);
+    n.verdicts = sc.radio.tamper > 0.0f || sc.radio.forge > 0.0f || sc.radio.replay > 0.0f;
     for (int e = 0; e < sc.n_ev && n.n_in < SIM_MAX_INTRUDERS; e++) {
         const struct sim_event *ev = &sc.ev[e];
         if (ev->kind != SIM_EV_INTRUDER)

@@ -194,10 +194,11 @@ static void attack(struct forge *f, const vigil_clock_t *m)
         snprintf(chan, sizeof chan, "VIGIL_RX_%016llx", (unsigned long long)m->nonce[k2]);
         static int32_t src = 1, dst = 2;
         static int16_t len = 16;
+        static int8_t kind = 0;
         static uint8_t data[16];
         vigil_rx_t b = { .n = 1, .nbytes = 16, .run_id = m->run_id, .nonce = m->nonce[k2],
                          .tick = INT32_MAX, .src = &src, .dst = &dst, .len = &len,
-                         .data = data };
+                         .kind = &kind, .data = data };
         /* batches from the far future, and of another run */
         if (!f->flooded && t >= 100) {
             for (int k = 0; k < 5000; k++) {
