@@ -58,6 +58,9 @@ struct qb {
     uint8_t last[VIGIL_FRAME_MAX + 1]; /* the last clean frame the image accepted,
                                           [0] = length: the medium's replays */
     int nrx, nsent;       /* frames queued; of them sent in 'R' batches */
+    int nev;              /* responders: the events the image reports on */
+    int ev_id[UAV_MAX_EVENTS];
+    struct resp_agent rs; /* and what its last tick reply said of them */
     int8_t verd[QB_FRAMES_MAX]; /* verdicts of the frames heard */
     uint8_t inbuf[4096];  /* bytes read from the UART, not yet decoded */
     size_t in_at, in_n;
@@ -568,6 +571,18 @@ int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
         memcpy(k, cfg.key->k, 16);
     put(b, k, 16);
     put_u(b, cfg.seed, 8);
+    /* responders: the capability, and the events whose life words the
+     * record reads each tick (respond.h: the scenario's intruders) */
+    put_u(b, cfg.caps, 1);
+    put_u(b, cfg.dwell_ms, 4);
+    put_u(b, cfg.lease_ms, 4);
+    b->nev = 0;
+    for (int e = 0; respond_wanted(sc) && e < sc->n_ev; e++)
+        if (sc->ev[e].kind == SIM_EV_INTRUDER && b->nev < UAV_MAX_EVENTS)
+            b->ev_id[b->nev++] = sc->ev[e].intruder;
+    put_u(b, (uint64_t)b->nev, 1);
+    for (int e = 0; e < b->nev; e++)
+        put_u(b, (uint64_t)b->ev_id[e], 2);
     if (gr) { /* the grid, its cells as bits (row-major, bit i of byte i / 8) */
         put_u(b, gr->grid.w, 2);
         put_u(b, gr->grid.h, 2);
@@ -822,6 +837,15 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
     int32_t known = (int32_t)get_u(&g, 4);
     uint32_t rx_ok = (uint32_t)get_u(&g, 4), rx_rej = (uint32_t)get_u(&g, 4);
     uint32_t moves = (uint32_t)get_u(&g, 4), home_moves = (uint32_t)get_u(&g, 4);
+    struct resp_agent rs;
+    memset(&rs, 0, sizeof rs);
+    rs.phase = (int)get_u(&g, 1);
+    rs.ev = (uint16_t)get_u(&g, 2);
+    rs.claims = (uint32_t)get_u(&g, 4);
+    rs.resolved = (uint32_t)get_u(&g, 4);
+    rs.yielded = (uint32_t)get_u(&g, 4);
+    for (int e = 0; e < SIM_MAX_INTRUDERS; e++)
+        rs.life[e] = e < b->nev ? (int32_t)get_u(&g, 4) : -1;
     uint32_t work = (uint32_t)get_u(&g, 4);
     if (rc != 0) { /* the agent's own error: fatal, like in-process */
         *what = wh < sizeof whats / sizeof whats[0] ? whats[wh] : "the image";
@@ -857,11 +881,17 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
     out->rx_rej = rx_rej;
     out->moves = moves;
     out->home_moves = home_moves;
+    b->rs = rs;
     b->ticks++;
     b->work_sum += work;
     if (work > b->work_max)
         b->work_max = work;
     return 0;
+}
+
+void qb_respond(const struct qb *b, struct resp_agent *out)
+{
+    *out = b->rs;
 }
 
 const char *qb_error(const struct qb *b)

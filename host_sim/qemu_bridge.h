@@ -25,6 +25,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "respond.h"
 #include "scenario.h"
 #include "sim_agent.h"
 #include "vigil/agent.h"
@@ -119,6 +120,10 @@ struct qb_counts {
  * agent (fatal) with *what naming the call. */
 int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *out,
                    const struct qb_counts *cnt, const char **what);
+
+/* The responders' record of the image's agent after its last tick
+ * (respond_read's, from the tick reply). */
+void qb_respond(const struct qb *b, struct resp_agent *out);
 
 /* A restart of this lost emulator is due at `tick`. */
 int qb_restart_due(const struct qb *b, int32_t tick);

@@ -49,11 +49,6 @@ int respond_init(struct respond *R, const struct respond_cfg *cfg, char *err, si
     R->on = respond_wanted(sc);
     if (!R->on)
         return 0;
-    if (!cfg->in_process) {
-        snprintf(err, cap, "%s: responders (respond = 1) run as host agents "
-                 "(in-process or --distributed), not with --target", sc->file);
-        return -1;
-    }
     R->u = calloc((size_t)R->n, sizeof *R->u);
     R->seen = calloc((size_t)R->n * SIM_MAX_INTRUDERS, sizeof *R->seen);
     R->view = calloc((size_t)R->n, sizeof *R->view);

@@ -7,9 +7,10 @@
  * (VIGIL_CAP_RESPOND); `[agent] dwell = S` and `lease = S` set every
  * responder's dwell time and claim lease. In a scenario with a responder,
  * every intruder is an event that needs a response. Responders run as
- * in-process agents and in --distributed vigil-nodes (the world reads what
- * the record needs of each agent after its step, struct resp_agent: a node
- * sends it in its DONE); --target refuses a scenario with responders.
+ * in-process agents, in --distributed vigil-nodes and on emulated flight
+ * images (the world reads what the record needs of each agent after its
+ * step, struct resp_agent: a node sends it in its DONE, the image in its
+ * tick reply).
  *
  * Per tick (after the agents' step) respond_tick() reads every agent's
  * event table and response state and records, per intruder: when the first
@@ -75,7 +76,6 @@ struct resp_uav {
 struct respond_cfg {
     const struct sim_scenario *sc;
     int n;                   /* UAV slots, in sc->uav order */
-    int in_process;          /* 0: --target, which refuses responders */
     const char *outdir;      /* NULL: no files */
     const char *suffix;      /* file name suffix */
     int n_in;                /* intruders, in the world's order */

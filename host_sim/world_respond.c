@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "world.h"
+#include "qemu_bridge.h"
 
 int world_respond_open(struct world *w)
 {
@@ -15,7 +16,7 @@ int world_respond_open(struct world *w)
     for (int k = 0; k < w->n_in; k++)
         ids[k] = w->in[k].id;
     struct respond_cfg cfg = {
-        .sc = w->sc, .n = w->n, .in_process = !w->o.target,
+        .sc = w->sc, .n = w->n,
         .outdir = world_vigil_files(w) ? w->o.outdir : NULL, .suffix = w->o.suffix,
         .n_in = w->n_in, .in_id = ids,
     };
@@ -29,9 +30,12 @@ void world_respond_tick(struct world *w)
         return;
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
-        /* in-process the agent is read here; a node's DONE brought it */
-        int has = world_is_live(u) && (u->ag || w->o.remote);
-        if (has && u->ag)
+        /* in-process the agent is read here, an emulated one's tick reply
+         * brought it, a node's DONE brought it */
+        int has = world_is_live(u) && (u->ag || u->qb || w->o.remote);
+        if (has && u->qb)
+            qb_respond(u->qb, &u->rs);
+        else if (has && u->ag)
             respond_read(u->ag, R->in_id, R->n_in, &u->rs);
         R->view[i] = (struct resp_view){ has ? &u->rs : NULL, u->pos[0], u->pos[1] };
     }

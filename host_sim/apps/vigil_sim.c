@@ -673,6 +673,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
             ot.remote = 0;
             ot.lcm_url = NULL;
         }
+        ot.target = NULL; /* host agents: the image's numbers (test_respond_target.sh) */
         ot.outdir = NULL;
         ot.suffix = "_norespond";
         ot.write_log = 0;

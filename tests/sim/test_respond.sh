@@ -64,7 +64,4 @@ line=$(grep -n '^respond = 2$' "$TMP/bad.ini" | head -1 | cut -d: -f1)
 msg=$($SIM "$TMP/bad.ini" --out "$TMP/c" --quiet 2>&1) && bad "respond = 2 accepted"
 case $msg in *"bad.ini:$line:"*respond*) ok "respond = 2 refused naming file, line and field" ;;
   *) bad "respond = 2: message '$msg'" ;; esac
-msg=$($SIM "$sc" --out "$TMP/c" --quiet --target 2 2>&1) && bad "--target with a responder accepted"
-case $msg in *"not with --target"*) ok "--target refused with responders" ;;
-  *) bad "--target: message '$msg'" ;; esac
 finish

@@ -93,6 +93,8 @@ struct uav {
     uint8_t reply[UAV_MSG_MAX];
     uint8_t wire[VIGIL_LINK_WIRE_MAX(UAV_MSG_MAX)];
     uint8_t frame[VIGIL_FRAME_MAX];
+    uint8_t nev;         /* responders: the events whose life words each tick reports */
+    uint16_t ev_id[UAV_MAX_EVENTS];
     struct vigil_agent_grid grid; /* a grid mission's configuration, and */
     uint8_t cells[VIGIL_GRID_MAX_CELLS]; /* its cells, until the agent copied them */
 #if !UAV_LINK_UART
@@ -319,6 +321,17 @@ static bool boot_head(struct rd *r, struct vigil_agent_cfg *cfg, const uint8_t *
     const uint8_t *k = rd_take(r, 16u);
     uint64_t lo = rd_u(r, 4u), hi = rd_u(r, 4u);
     cfg->seed = lo | (hi << 32);
+    cfg->caps = (uint8_t)rd_u(r, 1u);
+    cfg->dwell_ms = rd_u(r, 4u);
+    cfg->lease_ms = rd_u(r, 4u);
+    uint32_t nev = rd_u(r, 1u);
+    if (nev > UAV_MAX_EVENTS) {
+        r->bad = 1u;
+    }
+    for (uint32_t i = 0; i < nev && r->bad == 0u; i++) {
+        uav.ev_id[i] = (uint16_t)rd_u(r, 2u);
+    }
+    uav.nev = r->bad == 0u ? (uint8_t)nev : 0u;
     *key = has_key != 0u ? k : NULL;
     return r->bad == 0u;
 }
@@ -509,6 +522,16 @@ static void do_tick(struct rd *r, struct wr *w)
     const struct vigil_grid *g = vigil_agent_grid(&uav.agent);
     wr_u(w, g != NULL ? vigil_grid_moves(g) : 0u, 4u);
     wr_u(w, g != NULL ? vigil_grid_home_moves(g) : 0u, 4u);
+    uint16_t rev = 0u;
+    wr_u(w, (uint32_t)vigil_agent_responding(&uav.agent, &rev), 1u);
+    wr_u(w, rev, 2u);
+    wr_u(w, st->claims, 4u);
+    wr_u(w, st->resolved, 4u);
+    wr_u(w, st->yielded, 4u);
+    for (uint32_t i = 0; i < uav.nev; i++) {
+        const struct vigil_event *e = vigil_info_find(info, uav.ev_id[i]);
+        wr_u(w, e != NULL ? e->life : 0xFFFFFFFFu, 4u);
+    }
     wr_u(w, 0u, 4u); /* work: the last field, filled in by the caller */
 }
 

@@ -15,10 +15,13 @@
  * or refused frame is simply sent again):
  *   'B' boot    id u16, division u8, vmax z rcomm s0 f32, beacon_ms
  *               info_ms contact_ms u32, has_key u8, key[16], seed u64,
- *               npts u16, npts x (x, y) f32
+ *               caps u8 (VIGIL_CAP_*), dwell_ms lease_ms u32, nev u8,
+ *               nev x event id u16 (<= UAV_MAX_EVENTS: the events whose
+ *               life words each tick reply carries), npts u16, npts x
+ *               (x, y) f32
  *               -> 'b' rc i16, boot u32 (the agent starts with
  *               seq0 = boot << UAV_SEQ_SHIFT)
- *   'G' boot    a grid mission: the fields of 'B' up to seed, then w h
+ *   'G' boot    a grid mission: the fields of 'B' up to the event ids, then w h
  *               start d u16, alg u8, grid seed u64, cell x0 y0 f32, and
  *               ceil(w h / 8) bytes of blocked cells (cell i, row-major,
  *               is bit i % 8 of byte i / 8)                    -> 'b'
@@ -33,7 +36,10 @@
  *               what u8 (UAV_WHAT_*), cmd x y z speed f32, mode u8,
  *               has_view u8, s a b vmax f32, dir i8, known i32, rx_ok u32,
  *               rx_rej u32, moves home_moves u32 (grid: edges flown searching
- *               and home), work u32 (FPGAIO counter ticks spent on this
+ *               and home), rphase u8 (VIGIL_RESP_*), rev u16 (the event
+ *               it responds to), claims resolved yielded u32 (the agent's
+ *               stats), nev x life u32 (each boot event's life word in its
+ *               info, 0xFFFFFFFF absent), work u32 (FPGAIO counter ticks spent on this
  *               tick's work, from the request decoded to the reply built)
  *   'S' stats   -> 's' boot u32, link_bad u32, stack_used u32, stack_size
  *               u32, ticks u32, work_sum u64, work_max u32
@@ -50,6 +56,7 @@
 #define UAV_MSG_MAX 6144u     /* largest message either way (the boot message
                                  with VIGIL_PATH_MAX_PTS points is 4.1 KB) */
 #define UAV_MAX_FRAMES 64     /* frames per tick either way */
+#define UAV_MAX_EVENTS 8      /* event ids a boot names (responders' record) */
 
 #define UAV_TICK_LEAVE 0x1u   /* announce the leave */
 #define UAV_TICK_SPEED 0x2u   /* a new vmax follows */
