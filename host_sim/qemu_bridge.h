@@ -25,6 +25,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "respond.h"
 #include "scenario.h"
 #include "sim_agent.h"
 #include "vigil/agent.h"
@@ -87,10 +88,16 @@ struct qb *qb_new(const struct qb_opts *o, int id, const char *outdir);
 int qb_boot(struct qb *b, const struct sim_scenario *sc, int slot,
             const struct vigil_path *path, uint32_t boot);
 
+/* What the tampering medium made of a frame heard (tamper.h's TAMPER_*). */
+#define QB_KIND_CLEAN 0
+#define QB_KIND_REPLAY 3  /* a request, length 0: the bridge fills it with the last
+                             clean frame the image accepted, or drops it */
+
 /* Commands for the next tick (leave, new vmax when > 0). */
 void qb_cmds(struct qb *b, int leave, float speed);
-/* A frame heard, for the next tick (flipped: the radio corrupted it). */
-int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped);
+/* A frame heard, for the next tick (flipped: the radio corrupted it; kind:
+ * the tampering medium's, QB_KIND_CLEAN without it). */
+int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped, int kind);
 
 /* Send the tick request (tick: the world's tick number, for faults). Returns
  * 0 or QB_LOST. */
@@ -102,6 +109,10 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now_ms,
 struct qb_counts {
     uint64_t *ok, *rej, *corrupt_ok;
     uint64_t *code;    /* [32], by -rc */
+    /* the tampering medium: each verdict of a frame it made (kind, rc; a
+     * replay only once filled), or NULL */
+    void (*medium)(void *user, int kind, int rc);
+    void *user;
 };
 
 /* Wait for the tick's reply: frames out through emit, view in *out.
@@ -109,6 +120,10 @@ struct qb_counts {
  * agent (fatal) with *what naming the call. */
 int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *out,
                    const struct qb_counts *cnt, const char **what);
+
+/* The responders' record of the image's agent after its last tick
+ * (respond_read's, from the tick reply). */
+void qb_respond(const struct qb *b, struct resp_agent *out);
 
 /* A restart of this lost emulator is due at `tick`. */
 int qb_restart_due(const struct qb *b, int32_t tick);
