@@ -43,7 +43,7 @@ static int uav_join_at(struct world *w, int i, int here)
         u->rx_rej_base += u->rx_rej;
         u->rx_ok = u->rx_rej = 0;
         u->boot++;
-        u->failed = u->left = u->leaving = u->lost = 0;
+        u->failed = u->left = u->leaving = u->lost = u->fail_lost = 0;
         u->rejoin = 0;
         u->has_view = 0;
         u->known = 0;
@@ -113,6 +113,10 @@ int world_apply_events(struct world *w)
     for (int i = 0; i < w->n; i++) {
         /* distributed: a node started again (at a window's first tick);
          * or an emulator */
+        if (w->u[i].fail_lost) { /* failed by the scenario while lost: stays down */
+            w->u[i].rejoin = 0;
+            continue;
+        }
         if ((w->u[i].rejoin && !world_in_window(w)) ||
             (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick))) {
             if (uav_join(w, i) != 0)
@@ -150,6 +154,12 @@ int world_apply_events(struct world *w)
         }
         if (u && ev->kind != SIM_EV_JOIN && !world_is_live(u)) {
             if (u->lost) {
+                /* a failure still holds when its node or emulator is back:
+                 * the UAV does not rejoin; any other event is void */
+                if (ev->kind == SIM_EV_FAIL) {
+                    u->fail_lost = 1;
+                    world_log_event(w, VIGIL_EVENT_T_FAIL, ev->uav, 0, 0, 0);
+                }
                 w->ev_not_applied++;
                 continue;
             }

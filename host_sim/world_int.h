@@ -52,6 +52,7 @@ struct wuav {
     float vmax;
     uint8_t joined, failed, left, leaving;
     uint8_t lost;            /* distributed: its node stopped answering */
+    uint8_t fail_lost;       /* a scenario failure came while it was lost: no rejoin */
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */
     int64_t nonce;           /* distributed: nonce of the node admitted to the slot */
