@@ -7,6 +7,7 @@
  * the two autopilots' sources. docs/design/autopilot.md.
  */
 #include "vigil/autopilot.h"
+#include "vigil/fmath.h"
 
 #include <math.h>
 #include <string.h>
@@ -694,7 +695,7 @@ int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *cmd, uint32_t
     ap->sp[4] = dx * k; /* east */
     ap->sp[5] = -dz * k;
     if (k * (dx * dx + dy * dy) > 1e-6f) {
-        ap->sp[6] = atan2f(ap->sp[4], ap->sp[3]);
+        ap->sp[6] = vigil_atan2f(ap->sp[4], ap->sp[3]);
     }
     ap->has_sp = 1;
     return 0;

@@ -19,6 +19,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include "vigil/fmath.h"
 #include "vigil/geo.h"
 
 #define GEO_A 6378137.0f           /* WGS-84 semi-major axis, m */
@@ -39,14 +40,15 @@ int vigil_geo_home(struct vigil_geo_home *h, int32_t lat_e7, int32_t lon_e7)
     if (bad_latlon(lat_e7, lon_e7)) {
         return VIGIL_ERR_RANGE;
     }
-    /* from the colatitude, an exact int: near a pole cos(lat) is small and
-     * cosf of a float latitude would lose most of its digits */
-    const int32_t colat = 900000000 - (lat_e7 < 0 ? -lat_e7 : lat_e7);
-    const float th = (float)colat * GEO_RAD_E7;
+    /* both as sines of exact ints: cos(lat) as the sine of the
+     * colatitude, so that near a pole, where it is small, it keeps its
+     * digits */
+    const int32_t alat = lat_e7 < 0 ? -lat_e7 : lat_e7;
+    const float s0 = vigil_sinf((float)alat * GEO_RAD_E7);
     h->lat_e7 = lat_e7;
     h->lon_e7 = lon_e7;
-    h->c0 = sinf(th);
-    h->s0 = lat_e7 < 0 ? -cosf(th) : cosf(th);
+    h->c0 = vigil_sinf((float)(900000000 - alat) * GEO_RAD_E7);
+    h->s0 = lat_e7 < 0 ? -s0 : s0;
     h->w0 = sqrtf(1.0f - GEO_E2 * h->s0 * h->s0);
     h->n0 = GEO_A / h->w0;
     return VIGIL_OK;
@@ -71,13 +73,13 @@ int vigil_geo_local(const struct vigil_geo_home *h, int32_t lat_e7, int32_t lon_
     /* sin and cos of phi = phi0 + dphi by the addition formulas, and
      * ds = sin(phi) - sin(phi0), none of them a difference of near-equal
      * numbers (1 - cos(dphi) = 2 sin^2(dphi / 2)) */
-    const float sd = sinf(dphi), hd = sinf(0.5f * dphi), vd = 2.0f * hd * hd;
+    const float sd = vigil_sinf(dphi), hd = vigil_sinf(0.5f * dphi), vd = 2.0f * hd * hd;
     const float ds = h->c0 * sd - h->s0 * vd;
     const float s = h->s0 + ds, c = h->c0 - h->c0 * vd - h->s0 * sd;
     const float w = sqrtf(1.0f - GEO_E2 * s * s), n = GEO_A / w;
     const float dn = n * h->n0 * GEO_E2 * ds * (s + h->s0) / (GEO_A * (h->w0 + w));
-    const float hl = sinf(0.5f * dlam);
-    const float ex = n * c * sinf(dlam);
+    const float hl = vigil_sinf(0.5f * dlam);
+    const float ex = n * c * vigil_sinf(dlam);
     const float ny = n * (sd + 2.0f * h->s0 * c * hl * hl) - GEO_E2 * h->c0 * (dn * s + h->n0 * ds);
     if (!(ex * ex + ny * ny <= VIGIL_GEO_RANGE_M * VIGIL_GEO_RANGE_M)) {
         return VIGIL_ERR_RANGE;

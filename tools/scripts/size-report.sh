@@ -199,8 +199,9 @@ fi
 # The autopilot over MAVLink in a linked image (VIGIL_AP_IMAGE,
 # tools/mk/target.mk): firmware/target/examples/ap_example.c runs the
 # companion's loop, signed, --gc-sections. Its flash is mavlink*.o,
-# sha256.o, autopilot.o, geo.o and libm (sin/cos for home, atan2 for the
-# yaw), libc and libgcc apart as above; its RAM is the image's .data +
+# sha256.o, autopilot.o, geo.o, fmath.o (the sine for home and the fence,
+# the arc tangent for the yaw) and whatever libm it links, libc and libgcc
+# apart as above; its RAM is the image's .data +
 # .bss but the fence storage (the planner's input, counted there) and the
 # stage (reported beside it). Budget: 6144 B flash, 1536 B RAM.
 if [ -n "${VIGIL_AP_IMAGE:-}" ]; then
@@ -211,6 +212,7 @@ if [ -n "${VIGIL_AP_IMAGE:-}" ]; then
   sh=$(msum "$map" '\\((sha256)\\.o\\)$')
   au=$(msum "$map" '\\((autopilot)\\.o\\)$')
   ge=$(msum "$map" '\\((geo)\\.o\\)$')
+  fm=$(msum "$map" '\\((fmath)\\.o\\)$')
   lm=$(msum "$map" 'libm\\.a')
   lc=$(msum "$map" 'lib(c|c_nano|gcc)\\.a')
   all=$($SIZE -B "$VIGIL_AP_IMAGE" | awk 'NR == 2 { print $2 + $3 }')
@@ -219,9 +221,9 @@ if [ -n "${VIGIL_AP_IMAGE:-}" ]; then
   az=$($NM -S "$VIGIL_AP_IMAGE" | awk 'NF == 4 && $4 == "ap" { print $2 }')
   fz=$((0x$fz)); sz=$((0x$sz)); az=$((0x$az))
   ram=$((all - fz - sz))
-  fl=$((mv + sh + au + ge + lm))
-  printf '  flash %d B (mavlink* %d, sha256 %d, autopilot %d, geo %d, libm %d; libc and libgcc %d apart)\n' \
-    "$fl" "$mv" "$sh" "$au" "$ge" "$lm" "$lc"
+  fl=$((mv + sh + au + ge + fm + lm))
+  printf '  flash %d B (mavlink* %d, sha256 %d, autopilot %d, geo %d, fmath %d, libm %d; libc and libgcc %d apart)\n' \
+    "$fl" "$mv" "$sh" "$au" "$ge" "$fm" "$lm" "$lc"
   printf '  RAM %d B (.data + .bss: struct vigil_ap %d B, a signing state with 4 streams, one frame to send)\n' "$ram" "$az"
   printf '  beside it: the fence storage %d B (the planner input) and the download stage %d B\n' "$fz" "$sz"
   if [ "$fl" -le 6144 ]; then v="met ($((6144 - fl)) B to spare)"; else v="not met (over by $((fl - 6144)) B)"; fi

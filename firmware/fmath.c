@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Float sine and arc tangent (vigil/fmath.h).
+ *
+ * sin: x is reduced by whole turns to [-pi, pi] and folded to
+ * [-pi/2, pi/2] by sin(x) = sin(pi - x); there sin(x) = x + x^3 P(x^2),
+ * P of degree 3 fitted by weighted least squares on Chebyshev points of
+ * [0, (pi/2)^2] (error of the fit: 5e-9, under float's rounding).
+ *
+ * atan2: the ratio a = min(|x|, |y|) / max(|x|, |y|) in [0, 1]; above
+ * tan(pi/8) it becomes (a - 1) / (a + 1) and pi/4 is added, so the
+ * polynomial atan(a) = a + a^3 Q(a^2) (degree 3, fitted the same way on
+ * [0, tan^2(pi/8)], error 5.4e-9) only sees |a| <= 0.415; the octant
+ * (which of |x|, |y| is larger, the signs) gives the angle.
+ */
+#include <math.h>
+#include "vigil/fmath.h"
+
+/* pi = PI_HI + PI_LO (PI_HI the nearest float, the rest below it) */
+#define PI_HI 3.14159274101257324f
+#define PI_LO -8.74227766e-8f
+#define HALF_PI 1.57079637f
+#define QUARTER_PI 0.785398163f
+#define INV_TWO_PI 0.159154943f
+#define TAN_PI_8 0.414213562f
+
+float vigil_sinf(float x)
+{
+    if (fabsf(x) > PI_HI) {
+        if (!(fabsf(x) < 8.0e6f)) {
+            return x * 0.0f;
+        }
+        /* k whole turns, nearest; 2 pi = 2 PI_HI + 2 PI_LO */
+        float k = (float)(long)(x * INV_TWO_PI + (x < 0.0f ? -0.5f : 0.5f));
+        x = (x - k * (2.0f * PI_HI)) - k * (2.0f * PI_LO);
+    }
+    if (x > HALF_PI) {
+        x = (PI_HI - x) + PI_LO;
+    } else if (x < -HALF_PI) {
+        x = (-PI_HI - x) - PI_LO;
+    }
+    const float t = x * x;
+    const float p = ((2.599278020e-06f * t - 1.980620192e-04f) * t + 8.333010325e-03f) * t -
+                    1.666665673e-01f;
+    return x + x * t * p;
+}
+
+float vigil_atan2f(float y, float x)
+{
+    if (isnan(x) || isnan(y)) {
+        return x + y;
+    }
+    const float ax = fabsf(x), ay = fabsf(y);
+    const float hi = ax > ay ? ax : ay, lo = ax > ay ? ay : ax;
+    /* lo == hi: both infinite (the ratio is 1), or both 0 (the angle 0) */
+    float a = lo < hi ? lo / hi : (hi > 0.0f ? 1.0f : 0.0f), r = 0.0f;
+    if (a > TAN_PI_8) {
+        a = (a - 1.0f) / (a + 1.0f);
+        r = QUARTER_PI;
+    }
+    const float t = a * a;
+    const float q = ((7.882428335e-02f * t - 1.381710883e-01f) * t + 1.997103619e-01f) * t -
+                    3.333272682e-01f;
+    r += a + a * t * q;
+    if (ay > ax) {
+        r = HALF_PI - r;
+    }
+    if (x < 0.0f) {
+        r = PI_HI - r;
+    }
+    return y < 0.0f ? -r : r;
+}

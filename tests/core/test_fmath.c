@@ -1,0 +1,135 @@
+/* SPDX-License-Identifier: BSD-3-Clause */
+/*
+ * Tests for vigil/fmath.h against the C library's double sin and atan2,
+ * on the host and on the Cortex-M4: the error bounds the header states,
+ * the small angles geo.c feeds the sine, the octants and the special
+ * values of the arc tangent.
+ */
+#include "vt.h"
+#include "vigil/fmath.h"
+#include "vigil/rng.h"
+
+static const double PI = 3.14159265358979323846;
+
+/* [-pi, pi] evenly and at random: within 1.5e-7 absolute, 3e-7 relative. */
+static void sin_within_bounds_on_a_turn(void **state)
+{
+    (void)state;
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 31u, 4u);
+    double worst_abs = 0.0, worst_rel = 0.0;
+    for (int i = 0; i <= 40000; i++) {
+        float x = i <= 20000 ? (float)(PI * (i - 10000) / 10000.0)
+                             : (float)(PI * (2.0 * vigil_rng_unit(&r) - 1.0));
+        if (x > 3.14159274f || x < -3.14159274f) {
+            continue;
+        }
+        double ref = sin((double)x), e = fabs((double)vigil_sinf(x) - ref);
+        worst_abs = e > worst_abs ? e : worst_abs;
+        if (ref != 0.0 && e / fabs(ref) > worst_rel) {
+            worst_rel = e / fabs(ref);
+        }
+    }
+    print_message("sin on [-pi, pi]: worst %.3g absolute, %.3g relative\n", worst_abs, worst_rel);
+    assert_true(worst_abs <= 1.5e-7);
+    assert_true(worst_rel <= 3e-7);
+}
+
+/* The angles of geo.c (a degE7 difference is 1.745e-9 rad): relative
+ * error within 3e-7 from 1e-13 to 1 rad, both signs; sin(0) is 0. */
+static void sin_small_angles_relative(void **state)
+{
+    (void)state;
+    double worst = 0.0;
+    for (int d = -12; d <= -1; d++) {
+        for (int m = 1; m <= 99; m += 7) {
+            double v = m * 0.1 * pow(10.0, d);
+            for (int sg = -1; sg <= 1; sg += 2) {
+                float x = (float)(sg * v);
+                double ref = sin((double)x), e = fabs((double)vigil_sinf(x) - ref) / fabs(ref);
+                worst = e > worst ? e : worst;
+            }
+        }
+    }
+    print_message("sin of small angles: worst relative error %.3g\n", worst);
+    assert_true(worst <= 3e-7);
+    assert_true(vigil_sinf(0.0f) == 0.0f);
+    assert_true(vigil_sinf(1.74532925e-9f) == 1.74532925e-9f);
+}
+
+/* Beyond pi whole turns come off first (within 1e-5 up to 100 rad); from
+ * 8e6 on 0, NaN for NaN and infinities. */
+static void sin_reduction_and_specials(void **state)
+{
+    (void)state;
+    double worst = 0.0;
+    for (int i = -1000; i <= 1000; i++) {
+        float x = (float)i * 0.1f;
+        double e = fabs((double)vigil_sinf(x) - sin((double)x));
+        worst = e > worst ? e : worst;
+    }
+    print_message("sin on [-100, 100]: worst absolute error %.3g\n", worst);
+    assert_true(worst <= 1e-5);
+    assert_near(vigil_sinf(7.0f), sin(7.0), 1e-6);
+    assert_true(vigil_sinf(1.0e7f) == 0.0f);
+    assert_true(isnan(vigil_sinf(NAN)));
+    assert_true(isnan(vigil_sinf(INFINITY)));
+    assert_true(isnan(vigil_sinf(-INFINITY)));
+}
+
+/* Every direction at radii from 1e-6 to 1e6, and random pairs: within
+ * 3e-7 rad (1.7e-5 degrees) of the double atan2. */
+static void atan2_within_bound_all_around(void **state)
+{
+    (void)state;
+    struct vigil_rng r;
+    vigil_rng_seed(&r, 32u, 5u);
+    double worst = 0.0;
+    for (int i = 0; i < 36000; i++) {
+        double th = 2.0 * PI * i / 36000.0 - PI;
+        double rad = pow(10.0, (double)(i % 13) - 6.0);
+        float x = (float)(rad * cos(th)), y = (float)(rad * sin(th));
+        double e = fabs((double)vigil_atan2f(y, x) - atan2((double)y, (double)x));
+        worst = e > worst ? e : worst;
+    }
+    for (int i = 0; i < 4000; i++) {
+        float x = (float)(200.0 * vigil_rng_unit(&r) - 100.0);
+        float y = (float)(200.0 * vigil_rng_unit(&r) - 100.0);
+        double e = fabs((double)vigil_atan2f(y, x) - atan2((double)y, (double)x));
+        worst = e > worst ? e : worst;
+    }
+    print_message("atan2: worst error %.3g rad = %.3g degrees\n", worst, worst * 180.0 / PI);
+    assert_true(worst <= 3e-7);
+}
+
+/* The axes and diagonals exactly where they belong; (0, 0) is 0; infinities
+ * give the octant; NaN propagates. */
+static void atan2_axes_and_specials(void **state)
+{
+    (void)state;
+    assert_true(vigil_atan2f(0.0f, 1.0f) == 0.0f);
+    assert_near(vigil_atan2f(1.0f, 0.0f), PI / 2.0, 1e-7);
+    assert_near(vigil_atan2f(0.0f, -1.0f), PI, 2e-7);
+    assert_near(vigil_atan2f(-1.0f, 0.0f), -PI / 2.0, 1e-7);
+    assert_near(vigil_atan2f(1.0f, 1.0f), PI / 4.0, 1e-7);
+    assert_near(vigil_atan2f(-2.0f, -2.0f), -3.0 * PI / 4.0, 2e-7);
+    assert_near(vigil_atan2f(3.0f, -3.0f), 3.0 * PI / 4.0, 2e-7);
+    assert_true(vigil_atan2f(0.0f, 0.0f) == 0.0f);
+    assert_near(vigil_atan2f(INFINITY, INFINITY), PI / 4.0, 1e-7);
+    assert_near(vigil_atan2f(1.0f, -INFINITY), PI, 2e-7);
+    assert_near(vigil_atan2f(-INFINITY, 5.0f), -PI / 2.0, 1e-7);
+    assert_true(isnan(vigil_atan2f(NAN, 1.0f)));
+    assert_true(isnan(vigil_atan2f(1.0f, NAN)));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(sin_within_bounds_on_a_turn),
+        cmocka_unit_test(sin_small_angles_relative),
+        cmocka_unit_test(sin_reduction_and_specials),
+        cmocka_unit_test(atan2_within_bound_all_around),
+        cmocka_unit_test(atan2_axes_and_specials),
+    };
+    return cmocka_run_group_tests_name("fmath", tests, NULL, NULL);
+}
