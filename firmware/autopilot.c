@@ -31,13 +31,12 @@
 /* The fixed STATUSTEXTs (ap->pend_text bit i), severities of MAV_SEVERITY. */
 enum { T_TIMEOUT, T_ORDER, T_COUNT, T_TWO, T_MISMATCH, T_FEW, T_NOAREA, T_ITEM,
        T_LIMIT, T_OK, T_EMPTY, T_STREAM, T_MODE, T_LOST, T_N };
-static const char *const texts[T_N] = {
-    "fence: timeout", "fence: item out of order", "fence: count over limit",
-    "fence: two inclusion polygons", "fence: vertex counts disagree",
-    "fence: polygon under 3 vertices", "fence: no inclusion polygon",
-    "fence: item refused", "fence: over the vertex limits", "fence: area read",
-    "fence: empty", "stream request failed", "mode request failed",
-    "autopilot heartbeat lost"};
+/* NUL-separated in T_* order; those before T_STREAM follow "fence: " */
+static const char texts[] =
+    "timeout\0item out of order\0count over limit\0two inclusion polygons\0"
+    "vertex counts disagree\0polygon under 3 vertices\0no inclusion polygon\0"
+    "item refused\0over the vertex limits\0area read\0empty\0"
+    "stream request failed\0mode request failed\0autopilot heartbeat lost";
 /* 2 critical, 3 error, 4 warning, 5 notice, 6 info */
 static const uint8_t text_sev[T_N] = {4, 5, 3, 3, 3, 3, 3, 3, 3, 6, 4, 4, 4, 2};
 
@@ -47,6 +46,12 @@ static const uint16_t stream_id[CMD_STREAMS] = {
 static const float stream_us[CMD_STREAMS] = {
     (float)VIGIL_AP_LOCAL_US, (float)VIGIL_AP_GLOBAL_US, (float)VIGIL_AP_HOME_US,
     (float)VIGIL_AP_EXT_US};
+
+/* One frame of the table's message idx, from its typed struct. */
+static int send_msg(struct vigil_ap *ap, unsigned idx, const void *msg, uint8_t *buf, size_t cap)
+{
+    return vigil_mav_send(&ap->tx, &vigil_mav_msgs[idx], msg, buf, cap);
+}
 
 /* now - t >= d, across the wrap of the millisecond clock */
 static int after(uint32_t now, uint32_t t, uint32_t d)
@@ -110,10 +115,6 @@ static unsigned fence_item(struct vigil_ap *ap, const struct vigil_mav_mission_i
     if (it->command == FENCE_CIRCLE_EXCL) {
         /* the regular octagon whose apothem is the radius (times a margin
          * over float rounding) contains the circle */
-        static const float c8[VIGIL_AP_CIRCLE_N][2] = {
-            {1.0f, 0.0f}, {0.70710678f, 0.70710678f}, {0.0f, 1.0f},
-            {-0.70710678f, 0.70710678f}, {-1.0f, 0.0f}, {-0.70710678f, -0.70710678f},
-            {0.0f, -1.0f}, {0.70710678f, -0.70710678f}};
         if (ap->open_cmd != 0u) {
             return T_MISMATCH + 1u;
         }
@@ -123,10 +124,14 @@ static unsigned fence_item(struct vigil_ap *ap, const struct vigil_mav_mission_i
         if (s->n_obst >= VIGIL_POLY_MAX_OBST || total + VIGIL_AP_CIRCLE_N > VIGIL_POLY_MAX_TOTAL) {
             return T_LIMIT + 1u;
         }
-        float r = it->param1 * 1.0824f; /* 1 / cos(pi / 8) = 1.08239 */
+        /* (u, v): the vertex's offset, turned by 45 degrees each step */
+        float u = it->param1 * 1.0824f, v = 0.0f; /* 1 / cos(pi / 8) = 1.08239 */
         for (unsigned k = 0; k < VIGIL_AP_CIRCLE_N; k++) {
-            s->obst[s->n_pts + k].x = x + r * c8[k][0];
-            s->obst[s->n_pts + k].y = y + r * c8[k][1];
+            s->obst[s->n_pts + k].x = x + u;
+            s->obst[s->n_pts + k].y = y + v;
+            const float t = 0.70710678f * (u - v);
+            v = 0.70710678f * (u + v);
+            u = t;
         }
         s->obst_n[s->n_obst++] = VIGIL_AP_CIRCLE_N;
         s->n_pts = (uint16_t)(s->n_pts + VIGIL_AP_CIRCLE_N);
@@ -255,12 +260,10 @@ int vigil_ap_fence_reload(struct vigil_ap *ap, uint32_t now_ms)
 
 /* ---- receiving --------------------------------------------------------------- */
 
-static void on_heartbeat(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint32_t now)
+static void on_heartbeat(struct vigil_ap *ap, const struct vigil_mav_frame *f,
+                         const struct vigil_mav_heartbeat *h, uint32_t now)
 {
-    struct vigil_mav_heartbeat hb;
-    if (vigil_mav_heartbeat_decode(f, &hb) != 0) {
-        return;
-    }
+    const struct vigil_mav_heartbeat hb = *h;
     if (ap->kind == VIGIL_AP_NONE) {
         /* an autopilot, not a ground station (6) or another companion
          * (18) that names the autopilot it serves */
@@ -318,14 +321,30 @@ static void on_ack(struct vigil_ap *ap, const struct vigil_mav_command_ack *a)
 static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint32_t now)
 {
     union {
+        struct vigil_mav_heartbeat hb;
         struct vigil_mav_local_position_ned lp;
         struct vigil_mav_home_position home;
         struct vigil_mav_command_ack ack;
         struct vigil_mav_mission_count mc;
         struct vigil_mav_mission_item_int it;
     } m;
+    switch (f->msgid) {
+    case VIGIL_MAV_ID_HEARTBEAT:
+    case VIGIL_MAV_ID_LOCAL_POSITION_NED:
+    case VIGIL_MAV_ID_HOME_POSITION:
+    case VIGIL_MAV_ID_COMMAND_ACK:
+    case VIGIL_MAV_ID_MISSION_COUNT:
+    case VIGIL_MAV_ID_MISSION_ITEM_INT:
+        /* one of the messages the union holds: f->msg is its entry */
+        if (vigil_mav_decode(f, f->msg, &m) != 0) {
+            return;
+        }
+        break;
+    default:
+        return;
+    }
     if (f->msgid == VIGIL_MAV_ID_HEARTBEAT) {
-        on_heartbeat(ap, f, now);
+        on_heartbeat(ap, f, &m.hb, now);
         return;
     }
     if (ap->kind == VIGIL_AP_NONE || f->sys != ap->ap_sys || f->comp != ap->ap_comp) {
@@ -333,8 +352,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
     }
     switch (f->msgid) {
     case VIGIL_MAV_ID_LOCAL_POSITION_NED:
-        if (vigil_mav_local_position_ned_decode(f, &m.lp) == 0 && ap->has_home &&
-            isfinite(m.lp.x) && isfinite(m.lp.y) && isfinite(m.lp.z)) {
+        if (ap->has_home && isfinite(m.lp.x) && isfinite(m.lp.y) && isfinite(m.lp.z)) {
             ap->pos[0] = m.lp.y - ap->home[1];
             ap->pos[1] = m.lp.x - ap->home[0];
             ap->pos[2] = ap->home[2] - m.lp.z;
@@ -344,8 +362,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         break;
     case VIGIL_MAV_ID_HOME_POSITION:
         /* the first home stands: the fence and the setpoints are about it */
-        if (!ap->has_home && vigil_mav_home_position_decode(f, &m.home) == 0 &&
-            isfinite(m.home.x) && isfinite(m.home.y) && isfinite(m.home.z) &&
+        if (!ap->has_home && isfinite(m.home.x) && isfinite(m.home.y) && isfinite(m.home.z) &&
             vigil_geo_home(&ap->geo, m.home.latitude, m.home.longitude) == 0) {
             ap->home[0] = m.home.x;
             ap->home[1] = m.home.y;
@@ -354,21 +371,13 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         }
         break;
     case VIGIL_MAV_ID_COMMAND_ACK:
-        if (vigil_mav_command_ack_decode(f, &m.ack) == 0) {
-            on_ack(ap, &m.ack);
-        }
+        on_ack(ap, &m.ack);
         break;
     case VIGIL_MAV_ID_MISSION_COUNT:
-        if (vigil_mav_mission_count_decode(f, &m.mc) == 0) {
-            on_count(ap, &m.mc);
-        }
+        on_count(ap, &m.mc);
         break;
-    case VIGIL_MAV_ID_MISSION_ITEM_INT:
-        if (vigil_mav_mission_item_int_decode(f, &m.it) == 0) {
-            on_item(ap, &m.it);
-        }
-        break;
-    default:
+    default: /* VIGIL_MAV_ID_MISSION_ITEM_INT */
+        on_item(ap, &m.it);
         break;
     }
 }
@@ -471,16 +480,18 @@ unsigned vigil_ap_tick(struct vigil_ap *ap, uint32_t now)
 
 /* ---- sending ------------------------------------------------------------------- */
 
-static int send_text(struct vigil_ap *ap, uint8_t sev, const char *s, size_t n, uint16_t id,
-                     uint8_t chunk, uint8_t *buf, size_t cap)
+/* One STATUSTEXT of the n0 bytes at s0 then the n bytes at s (n0 + n <= 50). */
+static int send_text(struct vigil_ap *ap, uint8_t sev, const char *s0, size_t n0, const char *s,
+                     size_t n, uint16_t id, uint8_t chunk, uint8_t *buf, size_t cap)
 {
     struct vigil_mav_statustext st;
     memset(&st, 0, sizeof st);
     st.severity = sev;
-    memcpy(st.text, s, n);
+    memcpy(st.text, s0, n0);
+    memcpy(st.text + n0, s, n);
     st.id = id;
     st.chunk_seq = chunk;
-    int rc = vigil_mav_statustext_send(&ap->tx, &st, buf, cap);
+    int rc = send_msg(ap, VIGIL_MAV_MSG_STATUSTEXT, &st, buf, cap);
     if (rc > 0) {
         ap->count.texts++;
     }
@@ -515,7 +526,8 @@ int vigil_ap_text(struct vigil_ap *ap, uint8_t severity, const char *text, uint8
     size_t o = 0;
     for (size_t c = 0; c < chunks; c++) {
         size_t n = len - c * 50u < 50u ? len - c * 50u : 50u;
-        int rc = send_text(ap, severity, text + c * 50u, n, id, (uint8_t)c, buf + o, cap - o);
+        int rc = send_text(ap, severity, text, 0, text + c * 50u, n, id, (uint8_t)c, buf + o,
+                           cap - o);
         if (rc < 0) {
             return rc;
         }
@@ -540,18 +552,18 @@ static int send_cmd(struct vigil_ap *ap, uint8_t *buf, size_t cap)
         cl.param1 = (float)stream_id[ap->cmd];
         cl.param2 = stream_us[ap->cmd];
     }
-    return vigil_mav_command_long_send(&ap->tx, &cl, buf, cap);
+    return send_msg(ap, VIGIL_MAV_MSG_COMMAND_LONG, &cl, buf, cap);
 }
 
 static int send_mission(struct vigil_ap *ap, uint8_t *buf, size_t cap)
 {
     if (ap->fstate == VIGIL_AP_F_LIST) {
         struct vigil_mav_mission_request_list rl = {ap->ap_sys, ap->ap_comp, MISSION_TYPE_FENCE};
-        return vigil_mav_mission_request_list_send(&ap->tx, &rl, buf, cap);
+        return send_msg(ap, VIGIL_MAV_MSG_MISSION_REQUEST_LIST, &rl, buf, cap);
     }
     struct vigil_mav_mission_request_int ri = {ap->ap_sys, ap->ap_comp, ap->fidx,
                                                MISSION_TYPE_FENCE};
-    return vigil_mav_mission_request_int_send(&ap->tx, &ri, buf, cap);
+    return send_msg(ap, VIGIL_MAV_MSG_MISSION_REQUEST_INT, &ri, buf, cap);
 }
 
 static int send_sp(struct vigil_ap *ap, uint32_t now, uint8_t *buf, size_t cap)
@@ -570,7 +582,7 @@ static int send_sp(struct vigil_ap *ap, uint32_t now, uint8_t *buf, size_t cap)
     sp.vy = ap->sp[4];
     sp.vz = ap->sp[5];
     sp.yaw = ap->sp[6];
-    return vigil_mav_set_position_target_local_ned_send(&ap->tx, &sp, buf, cap);
+    return send_msg(ap, VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED, &sp, buf, cap);
 }
 
 int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
@@ -586,7 +598,7 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
         /* MAV_TYPE_ONBOARD_CONTROLLER (18), MAV_AUTOPILOT_INVALID (8),
          * MAV_STATE_ACTIVE (4), MAVLink 2 (3) */
         struct vigil_mav_heartbeat hb = {18, 8, 0, 0, 4, 3};
-        rc = vigil_mav_heartbeat_send(&ap->tx, &hb, buf, cap);
+        rc = send_msg(ap, VIGIL_MAV_MSG_HEARTBEAT, &hb, buf, cap);
         if (rc > 0) {
             ap->started = 1;
             ap->t_hb_tx = now;
@@ -598,7 +610,12 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
         while (i + 1u < T_N && !(ap->pend_text & (1u << i))) {
             i++;
         }
-        rc = send_text(ap, text_sev[i], texts[i], strlen(texts[i]), 0, 0, buf, cap);
+        const char *t = texts;
+        for (unsigned k = 0; k < i; k++) {
+            t += strlen(t) + 1u;
+        }
+        rc = send_text(ap, text_sev[i], "fence: ", i < T_STREAM ? 7u : 0u, t, strlen(t), 0, 0,
+                       buf, cap);
         if (rc > 0) {
             ap->pend_text &= (uint16_t)~(1u << i);
         }
@@ -610,7 +627,7 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
     if (ap->ack_due) {
         struct vigil_mav_mission_ack ma = {ap->ap_sys, ap->ap_comp, ap->ack_type,
                                            MISSION_TYPE_FENCE, 0};
-        rc = vigil_mav_mission_ack_send(&ap->tx, &ma, buf, cap);
+        rc = send_msg(ap, VIGIL_MAV_MSG_MISSION_ACK, &ma, buf, cap);
         if (rc > 0) {
             ap->ack_due = 0;
         }

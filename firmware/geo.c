@@ -69,7 +69,8 @@ int vigil_geo_local(const struct vigil_geo_home *h, int32_t lat_e7, int32_t lon_
     } else if (dlo < -1800000000) {
         dlo += 3600000000;
     }
-    const float dphi = (float)dla * GEO_RAD_E7, dlam = (float)dlo * GEO_RAD_E7;
+    /* both within +-1.8e9 now: int32 converts to float in one instruction */
+    const float dphi = (float)(int32_t)dla * GEO_RAD_E7, dlam = (float)(int32_t)dlo * GEO_RAD_E7;
     /* sin and cos of phi = phi0 + dphi by the addition formulas, and
      * ds = sin(phi) - sin(phi0), none of them a difference of near-equal
      * numbers (1 - cos(dphi) = 2 sin^2(dphi / 2)) */

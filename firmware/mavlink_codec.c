@@ -8,34 +8,28 @@
 #include "vigil/err.h"
 #include "vigil/mavlink.h"
 
-/* One element of size bytes, little-endian on the wire, native in the
- * struct. Going through an integer of the element's width keeps this
- * independent of the host's byte order. */
-static void put_elem(uint8_t *w, const uint8_t *s, unsigned size)
+/* 1 on a little-endian machine (a constant once compiled). */
+static int little_endian(void)
 {
-    uint64_t v = 0;
-    switch (size) {
-    case 1: v = *s; break;
-    case 2: { uint16_t x; memcpy(&x, s, 2); v = x; } break;
-    case 4: { uint32_t x; memcpy(&x, s, 4); v = x; } break;
-    default: memcpy(&v, s, 8); break;
-    }
-    for (unsigned i = 0; i < size; i++) {
-        w[i] = (uint8_t)(v >> (8u * i));
-    }
+    const uint16_t one = 1;
+    uint8_t b;
+    memcpy(&b, &one, 1);
+    return b == 1u;
 }
 
-static void get_elem(uint8_t *s, const uint8_t *w, unsigned size)
+/* n elements of size bytes from s to d, one byte order to the other (the
+ * wire's little-endian and the struct's native order): a plain copy on a
+ * little-endian machine, each element reversed on a big-endian one. */
+static void copy_elems(uint8_t *d, const uint8_t *s, unsigned size, unsigned n)
 {
-    uint64_t v = 0;
-    for (unsigned i = size; i-- > 0u;) {
-        v = (v << 8) | w[i];
+    if (little_endian()) {
+        memcpy(d, s, (size_t)size * n);
+        return;
     }
-    switch (size) {
-    case 1: *s = (uint8_t)v; break;
-    case 2: { uint16_t x = (uint16_t)v; memcpy(s, &x, 2); } break;
-    case 4: { uint32_t x = (uint32_t)v; memcpy(s, &x, 4); } break;
-    default: memcpy(s, &v, 8); break;
+    for (unsigned k = 0; k < size * n; k += size) {
+        for (unsigned i = 0; i < size; i++) {
+            d[k + i] = s[k + size - 1u - i];
+        }
     }
 }
 
@@ -50,9 +44,7 @@ int vigil_mav_pack(const struct vigil_mav_msg *m, const void *msg,
         const struct vigil_mav_field *f = &m->fields[i];
         unsigned size = vigil_mav_type_size(f->type);
         unsigned count = f->count > 0u ? f->count : 1u;
-        for (unsigned k = 0; k < count; k++) {
-            put_elem(payload + f->wire + k * size, s + f->offset + k * size, size);
-        }
+        copy_elems(payload + f->wire, s + f->offset, size, count);
     }
     return m->max_len;
 }
@@ -75,9 +67,7 @@ int vigil_mav_unpack(const struct vigil_mav_msg *m, const uint8_t *payload, size
         const struct vigil_mav_field *f = &m->fields[i];
         unsigned size = vigil_mav_type_size(f->type);
         unsigned count = f->count > 0u ? f->count : 1u;
-        for (unsigned k = 0; k < count; k++) {
-            get_elem(s + f->offset + k * size, full + f->wire + k * size, size);
-        }
+        copy_elems(s + f->offset, full + f->wire, size, count);
     }
     return VIGIL_OK;
 }
