@@ -149,7 +149,15 @@ struct vigil_ap {
 
 /* cfg is copied; fence is the planner's input storage, stage scratch of
  * the same shape (both caller-owned, distinct). VIGIL_ERR_INVAL for NULL
- * or fence == stage; *ap untouched then. */
+ * or fence == stage; *ap untouched then.
+ *
+ * The stage is written and read only while a download runs
+ * (vigil_ap_fence_busy): memory idle then may be lent to it, such as the
+ * planner's workspace in a union with it (the flight image's way, which
+ * spares a second fence of RAM). The caller then plans only when no
+ * download runs (as on VIGIL_AP_EV_AREA, which ends one); if the memory is
+ * used during a download, vigil_ap_fence_reload afterwards starts it over,
+ * so no item written before is kept. */
 VIGIL_CHECK int vigil_ap_init(struct vigil_ap *ap, const struct vigil_ap_cfg *cfg,
                               struct vigil_ap_fence *fence, struct vigil_ap_fence *stage);
 
@@ -192,8 +200,14 @@ VIGIL_CHECK int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *c
 VIGIL_CHECK int vigil_ap_text(struct vigil_ap *ap, uint8_t severity, const char *text,
                               uint8_t *buf, size_t cap);
 
+/* 1 while a fence download runs (the stage is in use), else 0. */
+static inline int vigil_ap_fence_busy(const struct vigil_ap *ap)
+{
+    return ap->fstate == VIGIL_AP_F_LIST || ap->fstate == VIGIL_AP_F_ITEM;
+}
+
 /* Downloads the fence again (after a failure, or when the operator changed
- * it). VIGIL_ERR_STATE without home. */
+ * it; from its start when one runs). VIGIL_ERR_STATE without home. */
 VIGIL_CHECK int vigil_ap_fence_reload(struct vigil_ap *ap, uint32_t now_ms);
 
 #ifdef __cplusplus

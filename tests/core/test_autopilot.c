@@ -668,6 +668,74 @@ static void text_chunked(void **state)
     assert_int_equal(vigil_ap_text(&s->ap, 8, "x", buf, sizeof buf), VIGIL_ERR_RANGE);
 }
 
+/* The stage lent by the planner's workspace (vigil_ap_init): the fence is
+ * planned from the storage with that workspace once read; a download over
+ * memory the planner used meanwhile, started over, still gives the whole
+ * new fence and nothing of the old one. */
+static union {
+    struct vigil_poly_ws ws;
+    struct vigil_ap_fence stage;
+} lent;
+
+static void plan_fence(const struct vigil_ap_fence *f)
+{
+    static struct vigil_path path;
+    struct vigil_poly_cfg pc;
+    struct vigil_poly_stats st;
+    memset(&pc, 0, sizeof pc);
+    vigil_ap_fence_cfg(f, &pc);
+    pc.z = 30.0f;
+    pc.theta = 0.6f;
+    pc.a_max = 100.0f;
+    pc.overlap = 0.2f;
+    pc.clearance = 2.0f;
+    pc.speed = 5.0f;
+    pc.turn_s = 1.0f;
+    int rc = vigil_poly_plan(&pc, &lent.ws, &path, &st);
+    if (rc != 0) {
+        fail_msg("plan: %d (%s)", rc, vigil_poly_why(&lent.ws));
+    }
+    assert_true(st.points > 4);
+}
+
+static void stage_lent_by_the_planner_workspace(void **state)
+{
+    (void)state;
+    struct sim *s = &S;
+    sim_init(s, VIGIL_AP_PX4, 1, 0);
+    struct vigil_ap_cfg cfg = {NULL, 1, 0};
+    assert_int_equal(vigil_ap_init(&s->ap, &cfg, &s->fence, &lent.stage), 0);
+    square_fence(s);
+    run(s, 3000, NULL);
+    assert_true(s->ev & VIGIL_AP_EV_AREA);
+    assert_false(vigil_ap_fence_busy(&s->ap));
+    plan_fence(&s->fence);
+    /* a new fence; the download stalls at item 5 while the planner runs
+     * over the stage, then starts over */
+    s->items[0].x = -120;
+    s->items[5].x = 30;
+    s->drop_seq = 5;
+    s->ev = 0;
+    assert_int_equal(vigil_ap_fence_reload(&s->ap, s->now), 0);
+    run(s, 200, NULL);
+    assert_true(vigil_ap_fence_busy(&s->ap));
+    plan_fence(&s->fence);
+    assert_int_equal(vigil_ap_fence_reload(&s->ap, s->now), 0);
+    run(s, 3000, NULL);
+    assert_true(s->ev & VIGIL_AP_EV_AREA);
+    assert_false(vigil_ap_fence_busy(&s->ap));
+    assert_int_equal(s->ap.count.fence_ok, 2);
+    assert_int_equal(s->ap.count.fence_errors, 0);
+    assert_int_equal(s->fence.n_area, 4);
+    assert_int_equal(s->fence.n_obst, 2);
+    assert_int_equal(s->fence.n_pts, 3 + VIGIL_AP_CIRCLE_N);
+    assert_near(s->fence.area[0].x, -120, 0.05);
+    assert_near(s->fence.area[3].y, 100, 0.05);
+    assert_near(s->fence.obst[1].x, 30, 0.05);
+    assert_near(s->fence.obst[2].y, 20, 0.05);
+    plan_fence(&s->fence);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -684,6 +752,7 @@ int main(void)
         cmocka_unit_test(stale_position_holds),
         cmocka_unit_test(offboard_only_when_configured),
         cmocka_unit_test(text_chunked),
+        cmocka_unit_test(stage_lent_by_the_planner_workspace),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

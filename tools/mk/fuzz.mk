@@ -32,7 +32,7 @@ FUZZ_HDRS    := $(wildcard include/vigil/*.h)
 fuzz_wire_SRC   := tests/fuzz/fuzz_wire.c $(patsubst %,firmware/%.c,wire info err)
 fuzz_agent_SRC  := tests/fuzz/fuzz_agent.c $(patsubst %,firmware/%.c,agent patrol info wire path rng err) $(sort $(wildcard firmware/grid*.c))
 fuzz_mavlink_SRC := tests/fuzz/fuzz_mavlink.c $(sort $(wildcard firmware/mavlink*.c)) firmware/sha256.c firmware/err.c
-fuzz_autopilot_SRC := tests/fuzz/fuzz_autopilot.c firmware/autopilot.c firmware/geo.c $(sort $(wildcard firmware/mavlink*.c)) firmware/sha256.c firmware/err.c
+fuzz_autopilot_SRC := tests/fuzz/fuzz_autopilot.c firmware/autopilot.c firmware/geo.c firmware/fmath.c $(sort $(wildcard firmware/mavlink*.c)) firmware/sha256.c firmware/err.c
 # Longest input worth trying: a full frame plus slack; an agent script of
 # a few dozen operations.
 VIGIL_FUZZ_MAXLEN ?= 300

@@ -201,9 +201,10 @@ fi
 # companion's loop, signed, --gc-sections. Its flash is mavlink*.o,
 # sha256.o, autopilot.o, geo.o, fmath.o (the sine for home and the fence,
 # the arc tangent for the yaw) and whatever libm it links, libc and libgcc
-# apart as above; its RAM is the image's .data +
-# .bss but the fence storage (the planner's input, counted there) and the
-# stage (reported beside it). Budget: 6144 B flash, 1536 B RAM.
+# apart as above; its RAM is the image's .data + .bss but the fence
+# storage (the planner's input) and the planner's workspace, which lends
+# the download its stage (both the planner's, counted there). Budget:
+# 6144 B flash, 1536 B RAM; RAM is gated, flash reported while over.
 if [ -n "${VIGIL_AP_IMAGE:-}" ]; then
   map=${VIGIL_AP_IMAGE%.elf}.map
   echo "== MAVLink + autopilot in a linked image (firmware/target/examples/ap_example.c, --gc-sections)"
@@ -217,22 +218,26 @@ if [ -n "${VIGIL_AP_IMAGE:-}" ]; then
   lc=$(msum "$map" 'lib(c|c_nano|gcc)\\.a')
   all=$($SIZE -B "$VIGIL_AP_IMAGE" | awk 'NR == 2 { print $2 + $3 }')
   fz=$($NM -S "$VIGIL_AP_IMAGE" | awk 'NF == 4 && $4 == "fence" { print $2 }')
-  sz=$($NM -S "$VIGIL_AP_IMAGE" | awk 'NF == 4 && $4 == "stage" { print $2 }')
+  sz=$($NM -S "$VIGIL_AP_IMAGE" | awk 'NF == 4 && $4 == "plan_ws" { print $2 }')
   az=$($NM -S "$VIGIL_AP_IMAGE" | awk 'NF == 4 && $4 == "ap" { print $2 }')
+  if [ -z "$fz" ] || [ -z "$sz" ] || [ -z "$az" ]; then
+    # a symbol missing would read as 0 B and pass the RAM budget unmeasured
+    echo "  FAIL: no fence, plan_ws or ap in $(basename "$VIGIL_AP_IMAGE")"; exit 1
+  fi
   fz=$((0x$fz)); sz=$((0x$sz)); az=$((0x$az))
   ram=$((all - fz - sz))
   fl=$((mv + sh + au + ge + fm + lm))
   printf '  flash %d B (mavlink* %d, sha256 %d, autopilot %d, geo %d, fmath %d, libm %d; libc and libgcc %d apart)\n' \
     "$fl" "$mv" "$sh" "$au" "$ge" "$fm" "$lm" "$lc"
   printf '  RAM %d B (.data + .bss: struct vigil_ap %d B, a signing state with 4 streams, one frame to send)\n' "$ram" "$az"
-  printf '  beside it: the fence storage %d B (the planner input) and the download stage %d B\n' "$fz" "$sz"
+  printf '  beside it, the planner'"'"'s: the fence storage %d B (its input) and its workspace %d B, which holds the download'"'"'s stage\n' "$fz" "$sz"
   if [ "$fl" -le 6144 ]; then v="met ($((6144 - fl)) B to spare)"; else v="not met (over by $((fl - 6144)) B)"; fi
   echo "    flash budget 6144 B: $v (reported, not gated)"
-  if [ "$ram" -le 1536 ]; then v="met ($((1536 - ram)) B to spare)"; else v="not met (over by $((ram - 1536)) B)"; fi
-  echo "    RAM budget 1536 B without the stage: $v (reported, not gated)"
-  r2=$((ram + sz))
-  if [ "$r2" -le 1536 ]; then v="met"; else v="not met (over by $((r2 - 1536)) B)"; fi
-  echo "    RAM budget 1536 B with the stage: $v (reported, not gated)"
+  if [ "$ram" -le 1536 ]; then
+    echo "    RAM budget 1536 B: met ($((1536 - ram)) B to spare)"
+  else
+    echo "    FAIL: RAM budget 1536 B: over by $((ram - 1536)) B"; status=1
+  fi
   for e in vigil_ap_rx vigil_ap_tx vigil_ap_tick; do
     d=$(awk -v entry=$e -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
     echo "    stack: $e needs $d B"

@@ -7,8 +7,10 @@
  * with a stream table of AP_STREAMS, as firmware/target/examples/
  * mav_example.c. Linked with --gc-sections against libvigil (nano newlib).
  * tools/scripts/size-report.sh sums the flash of mavlink*.o, sha256.o,
- * autopilot.o, geo.o and libm in it, and its RAM: the state below but the
- * fence storage (the planner's input, counted there) and the stage.
+ * autopilot.o, geo.o, fmath.o and libm in it, and its RAM: the state
+ * below but the fence storage (the planner's input) and the planner's
+ * workspace, both counted with the planner; the download's stage is lent
+ * by that workspace (vigil/autopilot.h, vigil_ap_init).
  */
 #include <stdint.h>
 #include "vigil/autopilot.h"
@@ -19,9 +21,13 @@ static struct vigil_ap ap;
 static struct vigil_mav_sign sign;
 static struct vigil_mav_stream streams[AP_STREAMS];
 static uint8_t txbuf[VIGIL_MAV_FRAME_MAX];
-/* caller-owned: the planner's input and the download's stage */
+/* caller-owned: the planner's input, and its workspace, idle while the
+ * fence downloads, which holds the download's stage meanwhile */
 static struct vigil_ap_fence fence __attribute__((section(".bss.ap_fence")));
-static struct vigil_ap_fence stage __attribute__((section(".bss.ap_stage")));
+static union {
+    struct vigil_poly_ws ws;
+    struct vigil_ap_fence stage;
+} plan_ws __attribute__((section(".bss.ap_plan_ws")));
 static volatile uint8_t uart_in;
 static volatile uint32_t clock_ms;
 static volatile float sink;
@@ -31,7 +37,7 @@ int main(void)
     static const uint8_t key[VIGIL_MAV_KEY_LEN] = {1};
     (void)vigil_mav_sign_init(&sign, key, 0, 0, streams, AP_STREAMS);
     struct vigil_ap_cfg cfg = {&sign, 1, 1};
-    if (vigil_ap_init(&ap, &cfg, &fence, &stage) != 0) {
+    if (vigil_ap_init(&ap, &cfg, &fence, &plan_ws.stage) != 0) {
         return 1;
     }
     for (int k = 0; k < 64; k++) {
