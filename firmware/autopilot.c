@@ -53,6 +53,11 @@ static int send_msg(struct vigil_ap *ap, unsigned idx, const void *msg, uint8_t 
     return vigil_mav_send(&ap->tx, &vigil_mav_msgs[idx], msg, buf, cap);
 }
 
+static int finite3(float a, float b, float c)
+{
+    return isfinite(a) && isfinite(b) && isfinite(c);
+}
+
 /* now - t >= d, across the wrap of the millisecond clock */
 static int after(uint32_t now, uint32_t t, uint32_t d)
 {
@@ -328,19 +333,8 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         struct vigil_mav_mission_count mc;
         struct vigil_mav_mission_item_int it;
     } m;
-    switch (f->msgid) {
-    case VIGIL_MAV_ID_HEARTBEAT:
-    case VIGIL_MAV_ID_LOCAL_POSITION_NED:
-    case VIGIL_MAV_ID_HOME_POSITION:
-    case VIGIL_MAV_ID_COMMAND_ACK:
-    case VIGIL_MAV_ID_MISSION_COUNT:
-    case VIGIL_MAV_ID_MISSION_ITEM_INT:
-        /* one of the messages the union holds: f->msg is its entry */
-        if (vigil_mav_decode(f, f->msg, &m) != 0) {
-            return;
-        }
-        break;
-    default:
+    /* a message of the table whose struct fits (those read below do) */
+    if (f->msg == NULL || f->msg->size > sizeof m || vigil_mav_decode(f, f->msg, &m) != 0) {
         return;
     }
     if (f->msgid == VIGIL_MAV_ID_HEARTBEAT) {
@@ -352,7 +346,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
     }
     switch (f->msgid) {
     case VIGIL_MAV_ID_LOCAL_POSITION_NED:
-        if (ap->has_home && isfinite(m.lp.x) && isfinite(m.lp.y) && isfinite(m.lp.z)) {
+        if (ap->has_home && finite3(m.lp.x, m.lp.y, m.lp.z)) {
             ap->pos[0] = m.lp.y - ap->home[1];
             ap->pos[1] = m.lp.x - ap->home[0];
             ap->pos[2] = ap->home[2] - m.lp.z;
@@ -362,7 +356,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         break;
     case VIGIL_MAV_ID_HOME_POSITION:
         /* the first home stands: the fence and the setpoints are about it */
-        if (!ap->has_home && isfinite(m.home.x) && isfinite(m.home.y) && isfinite(m.home.z) &&
+        if (!ap->has_home && finite3(m.home.x, m.home.y, m.home.z) &&
             vigil_geo_home(&ap->geo, m.home.latitude, m.home.longitude) == 0) {
             ap->home[0] = m.home.x;
             ap->home[1] = m.home.y;
@@ -376,8 +370,10 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
     case VIGIL_MAV_ID_MISSION_COUNT:
         on_count(ap, &m.mc);
         break;
-    default: /* VIGIL_MAV_ID_MISSION_ITEM_INT */
+    case VIGIL_MAV_ID_MISSION_ITEM_INT:
         on_item(ap, &m.it);
+        break;
+    default:
         break;
     }
 }
@@ -536,55 +532,6 @@ int vigil_ap_text(struct vigil_ap *ap, uint8_t severity, const char *text, uint8
     return (int)o;
 }
 
-static int send_cmd(struct vigil_ap *ap, uint8_t *buf, size_t cap)
-{
-    struct vigil_mav_command_long cl;
-    memset(&cl, 0, sizeof cl);
-    cl.target_system = ap->ap_sys;
-    cl.target_component = ap->ap_comp;
-    cl.confirmation = ap->cmd_tries;
-    if (ap->cmd == CMD_MODE) {
-        cl.command = CMD_DO_SET_MODE;
-        cl.param1 = 1.0f; /* MAV_MODE_FLAG_CUSTOM_MODE_ENABLED */
-        cl.param2 = ap->kind == VIGIL_AP_PX4 ? 6.0f : 4.0f;
-    } else {
-        cl.command = CMD_SET_MESSAGE_INTERVAL;
-        cl.param1 = (float)stream_id[ap->cmd];
-        cl.param2 = stream_us[ap->cmd];
-    }
-    return send_msg(ap, VIGIL_MAV_MSG_COMMAND_LONG, &cl, buf, cap);
-}
-
-static int send_mission(struct vigil_ap *ap, uint8_t *buf, size_t cap)
-{
-    if (ap->fstate == VIGIL_AP_F_LIST) {
-        struct vigil_mav_mission_request_list rl = {ap->ap_sys, ap->ap_comp, MISSION_TYPE_FENCE};
-        return send_msg(ap, VIGIL_MAV_MSG_MISSION_REQUEST_LIST, &rl, buf, cap);
-    }
-    struct vigil_mav_mission_request_int ri = {ap->ap_sys, ap->ap_comp, ap->fidx,
-                                               MISSION_TYPE_FENCE};
-    return send_msg(ap, VIGIL_MAV_MSG_MISSION_REQUEST_INT, &ri, buf, cap);
-}
-
-static int send_sp(struct vigil_ap *ap, uint32_t now, uint8_t *buf, size_t cap)
-{
-    struct vigil_mav_set_position_target_local_ned sp;
-    memset(&sp, 0, sizeof sp);
-    sp.time_boot_ms = now;
-    sp.target_system = ap->ap_sys;
-    sp.target_component = ap->ap_comp;
-    sp.coordinate_frame = 1; /* MAV_FRAME_LOCAL_NED */
-    sp.type_mask = VIGIL_AP_TYPE_MASK;
-    sp.x = ap->sp[0];
-    sp.y = ap->sp[1];
-    sp.z = ap->sp[2];
-    sp.vx = ap->sp[3];
-    sp.vy = ap->sp[4];
-    sp.vz = ap->sp[5];
-    sp.yaw = ap->sp[6];
-    return send_msg(ap, VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED, &sp, buf, cap);
-}
-
 int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
 {
     if (ap == NULL || buf == NULL) {
@@ -593,19 +540,25 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
     if (cap < VIGIL_MAV_FRAME_MAX) {
         return VIGIL_ERR_NOSPC;
     }
-    int rc;
+    union {
+        struct vigil_mav_heartbeat hb;
+        struct vigil_mav_mission_ack ma;
+        struct vigil_mav_command_long cl;
+        struct vigil_mav_mission_request_list rl;
+        struct vigil_mav_mission_request_int ri;
+        struct vigil_mav_set_position_target_local_ned sp;
+    } m;
+    memset(&m, 0, sizeof m);
+    unsigned idx;
     if (!ap->started || after(now, ap->t_hb_tx, VIGIL_AP_HB_MS)) {
         /* MAV_TYPE_ONBOARD_CONTROLLER (18), MAV_AUTOPILOT_INVALID (8),
          * MAV_STATE_ACTIVE (4), MAVLink 2 (3) */
-        struct vigil_mav_heartbeat hb = {18, 8, 0, 0, 4, 3};
-        rc = send_msg(ap, VIGIL_MAV_MSG_HEARTBEAT, &hb, buf, cap);
-        if (rc > 0) {
-            ap->started = 1;
-            ap->t_hb_tx = now;
-        }
-        return rc;
-    }
-    if (ap->pend_text != 0u) {
+        m.hb.type = 18;
+        m.hb.autopilot = 8;
+        m.hb.system_status = 4;
+        m.hb.mavlink_version = 3;
+        idx = VIGIL_MAV_MSG_HEARTBEAT;
+    } else if (ap->pend_text != 0u) {
         unsigned i = 0;
         while (i + 1u < T_N && !(ap->pend_text & (1u << i))) {
             i++;
@@ -614,61 +567,98 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
         for (unsigned k = 0; k < i; k++) {
             t += strlen(t) + 1u;
         }
-        rc = send_text(ap, text_sev[i], "fence: ", i < T_STREAM ? 7u : 0u, t, strlen(t), 0, 0,
-                       buf, cap);
+        int rc = send_text(ap, text_sev[i], "fence: ", i < T_STREAM ? 7u : 0u, t, strlen(t), 0,
+                           0, buf, cap);
         if (rc > 0) {
             ap->pend_text &= (uint16_t)~(1u << i);
         }
         return rc;
-    }
-    if (ap->kind == VIGIL_AP_NONE) {
+    } else if (ap->kind == VIGIL_AP_NONE) {
+        return 0;
+    } else if (ap->ack_due) {
+        m.ma.target_system = ap->ap_sys;
+        m.ma.target_component = ap->ap_comp;
+        m.ma.type = ap->ack_type;
+        m.ma.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_ACK;
+    } else if (!ap->hb_ok) {
+        return 0;
+    } else if (ap->cmd_due && ap->cmd < CMD_IDLE) {
+        m.cl.target_system = ap->ap_sys;
+        m.cl.target_component = ap->ap_comp;
+        m.cl.confirmation = ap->cmd_tries;
+        if (ap->cmd == CMD_MODE) {
+            m.cl.command = CMD_DO_SET_MODE;
+            m.cl.param1 = 1.0f; /* MAV_MODE_FLAG_CUSTOM_MODE_ENABLED */
+            m.cl.param2 = ap->kind == VIGIL_AP_PX4 ? 6.0f : 4.0f;
+        } else {
+            m.cl.command = CMD_SET_MESSAGE_INTERVAL;
+            m.cl.param1 = (float)stream_id[ap->cmd];
+            m.cl.param2 = stream_us[ap->cmd];
+        }
+        idx = VIGIL_MAV_MSG_COMMAND_LONG;
+    } else if (ap->mis_due && ap->fstate == VIGIL_AP_F_LIST) {
+        m.rl.target_system = ap->ap_sys;
+        m.rl.target_component = ap->ap_comp;
+        m.rl.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_REQUEST_LIST;
+    } else if (ap->mis_due && ap->fstate == VIGIL_AP_F_ITEM) {
+        m.ri.target_system = ap->ap_sys;
+        m.ri.target_component = ap->ap_comp;
+        m.ri.seq = ap->fidx;
+        m.ri.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_REQUEST_INT;
+    } else if (ap->has_sp && (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_SP_MS))) {
+        m.sp.time_boot_ms = now;
+        m.sp.target_system = ap->ap_sys;
+        m.sp.target_component = ap->ap_comp;
+        m.sp.coordinate_frame = 1; /* MAV_FRAME_LOCAL_NED */
+        m.sp.type_mask = VIGIL_AP_TYPE_MASK;
+        m.sp.x = ap->sp[0];
+        m.sp.y = ap->sp[1];
+        m.sp.z = ap->sp[2];
+        m.sp.vx = ap->sp[3];
+        m.sp.vy = ap->sp[4];
+        m.sp.vz = ap->sp[5];
+        m.sp.yaw = ap->sp[6];
+        idx = VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED;
+    } else {
         return 0;
     }
-    if (ap->ack_due) {
-        struct vigil_mav_mission_ack ma = {ap->ap_sys, ap->ap_comp, ap->ack_type,
-                                           MISSION_TYPE_FENCE, 0};
-        rc = send_msg(ap, VIGIL_MAV_MSG_MISSION_ACK, &ma, buf, cap);
-        if (rc > 0) {
-            ap->ack_due = 0;
-        }
+    int rc = send_msg(ap, idx, &m, buf, cap);
+    if (rc <= 0) {
         return rc;
     }
-    if (!ap->hb_ok) {
-        return 0;
-    }
-    if (ap->cmd_due && ap->cmd < CMD_IDLE) {
-        rc = send_cmd(ap, buf, cap);
-        if (rc > 0) {
-            ap->count.cmd_retries += ap->cmd_tries > 0u;
-            ap->cmd_tries++;
-            ap->cmd_due = 0;
-            ap->t_cmd = now;
+    switch (idx) {
+    case VIGIL_MAV_MSG_HEARTBEAT:
+        ap->started = 1;
+        ap->t_hb_tx = now;
+        break;
+    case VIGIL_MAV_MSG_MISSION_ACK:
+        ap->ack_due = 0;
+        break;
+    case VIGIL_MAV_MSG_COMMAND_LONG:
+        ap->count.cmd_retries += ap->cmd_tries > 0u;
+        ap->cmd_tries++;
+        ap->cmd_due = 0;
+        ap->t_cmd = now;
+        break;
+    case VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED:
+        if (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_STALE_MS)) {
+            ap->t_run = now; /* a new run of the stream */
         }
-        return rc;
+        ap->setpoints_ = 1;
+        ap->t_sp = now;
+        ap->count.setpoints++;
+        break;
+    default: /* a mission request */
+        ap->count.fence_retries += ap->mis_tries > 0u;
+        ap->mis_tries++;
+        ap->mis_due = 0;
+        ap->t_mis = now;
+        break;
     }
-    if (ap->mis_due && (ap->fstate == VIGIL_AP_F_LIST || ap->fstate == VIGIL_AP_F_ITEM)) {
-        rc = send_mission(ap, buf, cap);
-        if (rc > 0) {
-            ap->count.fence_retries += ap->mis_tries > 0u;
-            ap->mis_tries++;
-            ap->mis_due = 0;
-            ap->t_mis = now;
-        }
-        return rc;
-    }
-    if (ap->has_sp && (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_SP_MS))) {
-        rc = send_sp(ap, now, buf, cap);
-        if (rc > 0) {
-            if (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_STALE_MS)) {
-                ap->t_run = now; /* a new run of the stream */
-            }
-            ap->setpoints_ = 1;
-            ap->t_sp = now;
-            ap->count.setpoints++;
-        }
-        return rc;
-    }
-    return 0;
+    return rc;
 }
 
 /* ---- pose and setpoint ---------------------------------------------------------- */
@@ -692,7 +682,7 @@ int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *cmd, uint32_t
     if (ap == NULL || cmd == NULL || cmd->mode < VIGIL_CMD_FLY || cmd->mode > VIGIL_CMD_DONE) {
         return VIGIL_ERR_INVAL;
     }
-    if (!isfinite(cmd->x) || !isfinite(cmd->y) || !isfinite(cmd->z) || !isfinite(cmd->speed)) {
+    if (!finite3(cmd->x, cmd->y, cmd->z) || !isfinite(cmd->speed)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!ap->has_home || !ap->has_pos) {

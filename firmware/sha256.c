@@ -89,27 +89,19 @@ void vigil_sha256_update(struct vigil_sha256 *s, const uint8_t *data, size_t n)
 
 void vigil_sha256_final(struct vigil_sha256 *s, uint8_t out[VIGIL_SHA256_LEN])
 {
-    uint64_t bits = s->bytes * 8u;
-    /* 0x80, zeros to 56 mod 64, then the length as a 64-bit big-endian */
-    s->block[s->fill++] = 0x80u;
-    if (s->fill > 56u) {
-        while (s->fill < 64u) {
-            s->block[s->fill++] = 0;
-        }
-        sha_block(s->h, s->block);
-        s->fill = 0;
-    }
-    while (s->fill < 56u) {
-        s->block[s->fill++] = 0;
+    const uint64_t bits = s->bytes * 8u;
+    /* 0x80, zeros up to 56 mod 64 (at most 64 bytes), then the length as
+     * a 64-bit big-endian */
+    uint8_t b[8] = {0x80u};
+    for (unsigned k = 0; k < 64u && (k == 0u || s->fill != 56u); k++) {
+        vigil_sha256_update(s, b, 1);
+        b[0] = 0;
     }
     for (unsigned i = 0; i < 8u; i++) {
-        s->block[56u + i] = (uint8_t)(bits >> (56u - 8u * i));
+        b[i] = (uint8_t)(bits >> (56u - 8u * i));
     }
-    sha_block(s->h, s->block);
-    for (unsigned i = 0; i < 8u; i++) {
-        out[4u * i] = (uint8_t)(s->h[i] >> 24);
-        out[4u * i + 1u] = (uint8_t)(s->h[i] >> 16);
-        out[4u * i + 2u] = (uint8_t)(s->h[i] >> 8);
-        out[4u * i + 3u] = (uint8_t)s->h[i];
+    vigil_sha256_update(s, b, 8);
+    for (unsigned i = 0; i < VIGIL_SHA256_LEN; i++) {
+        out[i] = (uint8_t)(s->h[i / 4u] >> (24u - 8u * (i % 4u)));
     }
 }
