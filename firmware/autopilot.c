@@ -53,9 +53,11 @@ static int send_msg(struct vigil_ap *ap, unsigned idx, const void *msg, uint8_t 
     return vigil_mav_send(&ap->tx, &vigil_mav_msgs[idx], msg, buf, cap);
 }
 
+/* All three finite: x - x is 0 for a finite x, NaN for an infinity or
+ * NaN, and NaN survives the sum. */
 static int finite3(float a, float b, float c)
 {
-    return isfinite(a) && isfinite(b) && isfinite(c);
+    return (a - a) + (b - b) + (c - c) == 0.0f;
 }
 
 /* now - t >= d, across the wrap of the millisecond clock */

@@ -2,8 +2,8 @@
 /*
  * Float sine and arc tangent (vigil/fmath.h).
  *
- * sin: x is reduced by whole turns to [-pi, pi] and folded to
- * [-pi/2, pi/2] by sin(x) = sin(pi - x); there sin(x) = x + x^3 P(x^2),
+ * sin: x in [-3 pi/2, 3 pi/2] is folded to [-pi/2, pi/2] by
+ * sin(x) = sin(pi - x) (sin(-pi - x) below -pi/2); there sin(x) = x + x^3 P(x^2),
  * P of degree 3 fitted by weighted least squares on Chebyshev points of
  * [0, (pi/2)^2] (error of the fit: 5e-9, under float's rounding).
  *
@@ -12,27 +12,24 @@
  * polynomial atan(a) = a + a^3 Q(a^2) (degree 3, fitted the same way on
  * [0, tan^2(pi/8)], error 5.4e-9) only sees |a| <= 0.415; the octant
  * (which of |x|, |y| is larger, the signs) gives the angle.
+ *
+ * tools/scripts/fmath-fit.py computes both fits and prints their errors.
  */
 #include <math.h>
 #include "vigil/fmath.h"
 
-/* pi = PI_HI + PI_LO (PI_HI the nearest float, the rest below it) */
+/* pi = PI_HI + PI_LO: PI_HI the nearest float (above pi), PI_LO < 0 */
 #define PI_HI 3.14159274101257324f
 #define PI_LO -8.74227766e-8f
 #define HALF_PI 1.57079637f
 #define QUARTER_PI 0.785398163f
-#define INV_TWO_PI 0.159154943f
+#define THREE_HALF_PI 4.71238898f
 #define TAN_PI_8 0.414213562f
 
 float vigil_sinf(float x)
 {
-    if (fabsf(x) > PI_HI) {
-        if (!(fabsf(x) < 8.0e6f)) {
-            return x * 0.0f;
-        }
-        /* k whole turns, nearest; 2 pi = 2 PI_HI + 2 PI_LO */
-        float k = (float)(long)(x * INV_TWO_PI + (x < 0.0f ? -0.5f : 0.5f));
-        x = (x - k * (2.0f * PI_HI)) - k * (2.0f * PI_LO);
+    if (!(fabsf(x) <= THREE_HALF_PI)) {
+        return NAN;
     }
     if (x > HALF_PI) {
         x = (PI_HI - x) + PI_LO;

@@ -8,7 +8,8 @@
  * IEEE-754 target (no fused multiply-add, no libm).
  *
  * Accuracy (tests/core/test_fmath.c, against libm's double functions):
- * vigil_sinf within 1.5e-7 absolute and 3e-7 relative on [-pi, pi];
+ * vigil_sinf within 1.5e-7 absolute on [-3 pi/2, 3 pi/2] and 3e-7 relative
+ * on [-pi, pi];
  * vigil_atan2f within 3e-7 rad (1.7e-5 degrees) everywhere. The suite
  * prints the worst errors it meets.
  */
@@ -19,9 +20,8 @@
 extern "C" {
 #endif
 
-/* sin(x). Accurate for |x| <= pi; beyond, x is first reduced by whole
- * turns (the error grows with |x|). 0 for |x| >= 8e6 (float's spacing
- * there leaves no phase), NaN for NaN and infinities. */
+/* sin(x) for |x| <= 3 pi / 2 (the angles of geo.c are within pi); NaN
+ * beyond it and for NaN. */
 float vigil_sinf(float x);
 
 /* atan2(y, x) in [-pi, pi]: the angle of (x, y) from the +x axis. 0 for

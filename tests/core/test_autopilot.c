@@ -509,6 +509,22 @@ static void ned_mapping_of_a_setpoint(void **state)
     struct vigil_cmd bad = {NAN, 0, 0, 1, VIGIL_CMD_FLY};
     assert_int_equal(vigil_ap_setpoint(&s->ap, &bad, s->now), VIGIL_ERR_NONFINITE);
     bad.x = 0;
+    bad.z = INFINITY;
+    assert_int_equal(vigil_ap_setpoint(&s->ap, &bad, s->now), VIGIL_ERR_NONFINITE);
+    bad.z = 0;
+    bad.y = -INFINITY;
+    assert_int_equal(vigil_ap_setpoint(&s->ap, &bad, s->now), VIGIL_ERR_NONFINITE);
+    bad.y = 0;
+    bad.speed = INFINITY;
+    assert_int_equal(vigil_ap_setpoint(&s->ap, &bad, s->now), VIGIL_ERR_NONFINITE);
+    bad.speed = 1;
+    /* a position with an infinite coordinate is not taken */
+    struct vigil_pose before, after;
+    assert_int_equal(vigil_ap_pose(&s->ap, s->now, &before), 0);
+    struct vigil_mav_local_position_ned lp = {s->now, 1, INFINITY, 2, 0, 0, 0};
+    FEED(s, LOCAL_POSITION_NED, &lp);
+    assert_int_equal(vigil_ap_pose(&s->ap, s->now, &after), 0);
+    assert_memory_equal(&before, &after, sizeof before);
     bad.mode = 9;
     assert_int_equal(vigil_ap_setpoint(&s->ap, &bad, s->now), VIGIL_ERR_INVAL);
     run(s, 100, NULL);

@@ -57,21 +57,26 @@ static void sin_small_angles_relative(void **state)
     assert_true(vigil_sinf(1.74532925e-9f) == 1.74532925e-9f);
 }
 
-/* Beyond pi whole turns come off first (within 1e-5 up to 100 rad); from
- * 8e6 on 0, NaN for NaN and infinities. */
-static void sin_reduction_and_specials(void **state)
+/* On to 3 pi / 2 within the same bound; NaN beyond it, for NaN and for
+ * infinities. */
+static void sin_domain_and_specials(void **state)
 {
     (void)state;
     double worst = 0.0;
-    for (int i = -1000; i <= 1000; i++) {
-        float x = (float)i * 0.1f;
+    for (int i = -15000; i <= 15000; i++) {
+        float x = (float)(1.5 * PI * i / 15000.0);
+        if (x > 4.71238898f || x < -4.71238898f) {
+            continue;
+        }
         double e = fabs((double)vigil_sinf(x) - sin((double)x));
         worst = e > worst ? e : worst;
     }
-    print_message("sin on [-100, 100]: worst absolute error %.3g\n", worst);
-    assert_true(worst <= 1e-5);
-    assert_near(vigil_sinf(7.0f), sin(7.0), 1e-6);
-    assert_true(vigil_sinf(1.0e7f) == 0.0f);
+    print_message("sin on [-3 pi/2, 3 pi/2]: worst absolute error %.3g\n", worst);
+    assert_true(worst <= 1.5e-7);
+    assert_near(vigil_sinf(4.7f), sin(4.7), 1.5e-7);
+    assert_true(isnan(vigil_sinf(4.72f)));
+    assert_true(isnan(vigil_sinf(-4.72f)));
+    assert_true(isnan(vigil_sinf(1.0e7f)));
     assert_true(isnan(vigil_sinf(NAN)));
     assert_true(isnan(vigil_sinf(INFINITY)));
     assert_true(isnan(vigil_sinf(-INFINITY)));
@@ -127,7 +132,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(sin_within_bounds_on_a_turn),
         cmocka_unit_test(sin_small_angles_relative),
-        cmocka_unit_test(sin_reduction_and_specials),
+        cmocka_unit_test(sin_domain_and_specials),
         cmocka_unit_test(atan2_within_bound_all_around),
         cmocka_unit_test(atan2_axes_and_specials),
     };
