@@ -28,7 +28,7 @@ $(REL_LIB): $(REL_OBJ) $(MODULES_STAMP)
 # but costs the planner 270 B and stack, so it is applied per module.
 ARM_TUNE := -fno-inline-functions-called-once
 PATROL_CORE := patrol info wire agent
-# the autopilot too: 110 B less in the MAVLink + autopilot image (make size)
+# the autopilot too: 116 B less in the MAVLink + autopilot image (make size)
 TUNED_MODULES := $(PATROL_CORE) autopilot
 $(TUNED_MODULES:%=$(BUILD)/arm/core/%.o): ARM_MODULE_FLAGS := $(ARM_TUNE)
 
