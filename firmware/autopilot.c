@@ -7,6 +7,7 @@
  * the two autopilots' sources. docs/design/autopilot.md.
  */
 #include "vigil/autopilot.h"
+#include "vigil/fmath.h"
 
 #include <math.h>
 #include <string.h>
@@ -30,13 +31,12 @@
 /* The fixed STATUSTEXTs (ap->pend_text bit i), severities of MAV_SEVERITY. */
 enum { T_TIMEOUT, T_ORDER, T_COUNT, T_TWO, T_MISMATCH, T_FEW, T_NOAREA, T_ITEM,
        T_LIMIT, T_OK, T_EMPTY, T_STREAM, T_MODE, T_LOST, T_N };
-static const char *const texts[T_N] = {
-    "fence: timeout", "fence: item out of order", "fence: count over limit",
-    "fence: two inclusion polygons", "fence: vertex counts disagree",
-    "fence: polygon under 3 vertices", "fence: no inclusion polygon",
-    "fence: item refused", "fence: over the vertex limits", "fence: area read",
-    "fence: empty", "stream request failed", "mode request failed",
-    "autopilot heartbeat lost"};
+/* NUL-separated in T_* order; those before T_STREAM follow "fence: " */
+static const char texts[] =
+    "timeout\0item out of order\0count over limit\0two inclusion polygons\0"
+    "vertex counts disagree\0polygon under 3 vertices\0no inclusion polygon\0"
+    "item refused\0over the vertex limits\0area read\0empty\0"
+    "stream request failed\0mode request failed\0autopilot heartbeat lost";
 /* 2 critical, 3 error, 4 warning, 5 notice, 6 info */
 static const uint8_t text_sev[T_N] = {4, 5, 3, 3, 3, 3, 3, 3, 3, 6, 4, 4, 4, 2};
 
@@ -46,6 +46,19 @@ static const uint16_t stream_id[CMD_STREAMS] = {
 static const float stream_us[CMD_STREAMS] = {
     (float)VIGIL_AP_LOCAL_US, (float)VIGIL_AP_GLOBAL_US, (float)VIGIL_AP_HOME_US,
     (float)VIGIL_AP_EXT_US};
+
+/* One frame of the table's message idx, from its typed struct. */
+static int send_msg(struct vigil_ap *ap, unsigned idx, const void *msg, uint8_t *buf, size_t cap)
+{
+    return vigil_mav_send(&ap->tx, &vigil_mav_msgs[idx], msg, buf, cap);
+}
+
+/* All three finite: x - x is 0 for a finite x, NaN for an infinity or
+ * NaN, and NaN survives the sum. */
+static int finite3(float a, float b, float c)
+{
+    return (a - a) + (b - b) + (c - c) == 0.0f;
+}
 
 /* now - t >= d, across the wrap of the millisecond clock */
 static int after(uint32_t now, uint32_t t, uint32_t d)
@@ -109,10 +122,6 @@ static unsigned fence_item(struct vigil_ap *ap, const struct vigil_mav_mission_i
     if (it->command == FENCE_CIRCLE_EXCL) {
         /* the regular octagon whose apothem is the radius (times a margin
          * over float rounding) contains the circle */
-        static const float c8[VIGIL_AP_CIRCLE_N][2] = {
-            {1.0f, 0.0f}, {0.70710678f, 0.70710678f}, {0.0f, 1.0f},
-            {-0.70710678f, 0.70710678f}, {-1.0f, 0.0f}, {-0.70710678f, -0.70710678f},
-            {0.0f, -1.0f}, {0.70710678f, -0.70710678f}};
         if (ap->open_cmd != 0u) {
             return T_MISMATCH + 1u;
         }
@@ -122,10 +131,14 @@ static unsigned fence_item(struct vigil_ap *ap, const struct vigil_mav_mission_i
         if (s->n_obst >= VIGIL_POLY_MAX_OBST || total + VIGIL_AP_CIRCLE_N > VIGIL_POLY_MAX_TOTAL) {
             return T_LIMIT + 1u;
         }
-        float r = it->param1 * 1.0824f; /* 1 / cos(pi / 8) = 1.08239 */
+        /* (u, v): the vertex's offset, turned by 45 degrees each step */
+        float u = it->param1 * 1.0824f, v = 0.0f; /* 1 / cos(pi / 8) = 1.08239 */
         for (unsigned k = 0; k < VIGIL_AP_CIRCLE_N; k++) {
-            s->obst[s->n_pts + k].x = x + r * c8[k][0];
-            s->obst[s->n_pts + k].y = y + r * c8[k][1];
+            s->obst[s->n_pts + k].x = x + u;
+            s->obst[s->n_pts + k].y = y + v;
+            const float t = 0.70710678f * (u - v);
+            v = 0.70710678f * (u + v);
+            u = t;
         }
         s->obst_n[s->n_obst++] = VIGIL_AP_CIRCLE_N;
         s->n_pts = (uint16_t)(s->n_pts + VIGIL_AP_CIRCLE_N);
@@ -254,12 +267,10 @@ int vigil_ap_fence_reload(struct vigil_ap *ap, uint32_t now_ms)
 
 /* ---- receiving --------------------------------------------------------------- */
 
-static void on_heartbeat(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint32_t now)
+static void on_heartbeat(struct vigil_ap *ap, const struct vigil_mav_frame *f,
+                         const struct vigil_mav_heartbeat *h, uint32_t now)
 {
-    struct vigil_mav_heartbeat hb;
-    if (vigil_mav_heartbeat_decode(f, &hb) != 0) {
-        return;
-    }
+    const struct vigil_mav_heartbeat hb = *h;
     if (ap->kind == VIGIL_AP_NONE) {
         /* an autopilot, not a ground station (6) or another companion
          * (18) that names the autopilot it serves */
@@ -317,14 +328,19 @@ static void on_ack(struct vigil_ap *ap, const struct vigil_mav_command_ack *a)
 static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint32_t now)
 {
     union {
+        struct vigil_mav_heartbeat hb;
         struct vigil_mav_local_position_ned lp;
         struct vigil_mav_home_position home;
         struct vigil_mav_command_ack ack;
         struct vigil_mav_mission_count mc;
         struct vigil_mav_mission_item_int it;
     } m;
+    /* a message of the table whose struct fits (those read below do) */
+    if (f->msg == NULL || f->msg->size > sizeof m || vigil_mav_decode(f, f->msg, &m) != 0) {
+        return;
+    }
     if (f->msgid == VIGIL_MAV_ID_HEARTBEAT) {
-        on_heartbeat(ap, f, now);
+        on_heartbeat(ap, f, &m.hb, now);
         return;
     }
     if (ap->kind == VIGIL_AP_NONE || f->sys != ap->ap_sys || f->comp != ap->ap_comp) {
@@ -332,8 +348,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
     }
     switch (f->msgid) {
     case VIGIL_MAV_ID_LOCAL_POSITION_NED:
-        if (vigil_mav_local_position_ned_decode(f, &m.lp) == 0 && ap->has_home &&
-            isfinite(m.lp.x) && isfinite(m.lp.y) && isfinite(m.lp.z)) {
+        if (ap->has_home && finite3(m.lp.x, m.lp.y, m.lp.z)) {
             ap->pos[0] = m.lp.y - ap->home[1];
             ap->pos[1] = m.lp.x - ap->home[0];
             ap->pos[2] = ap->home[2] - m.lp.z;
@@ -343,8 +358,7 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         break;
     case VIGIL_MAV_ID_HOME_POSITION:
         /* the first home stands: the fence and the setpoints are about it */
-        if (!ap->has_home && vigil_mav_home_position_decode(f, &m.home) == 0 &&
-            isfinite(m.home.x) && isfinite(m.home.y) && isfinite(m.home.z) &&
+        if (!ap->has_home && finite3(m.home.x, m.home.y, m.home.z) &&
             vigil_geo_home(&ap->geo, m.home.latitude, m.home.longitude) == 0) {
             ap->home[0] = m.home.x;
             ap->home[1] = m.home.y;
@@ -353,19 +367,13 @@ static void on_frame(struct vigil_ap *ap, const struct vigil_mav_frame *f, uint3
         }
         break;
     case VIGIL_MAV_ID_COMMAND_ACK:
-        if (vigil_mav_command_ack_decode(f, &m.ack) == 0) {
-            on_ack(ap, &m.ack);
-        }
+        on_ack(ap, &m.ack);
         break;
     case VIGIL_MAV_ID_MISSION_COUNT:
-        if (vigil_mav_mission_count_decode(f, &m.mc) == 0) {
-            on_count(ap, &m.mc);
-        }
+        on_count(ap, &m.mc);
         break;
     case VIGIL_MAV_ID_MISSION_ITEM_INT:
-        if (vigil_mav_mission_item_int_decode(f, &m.it) == 0) {
-            on_item(ap, &m.it);
-        }
+        on_item(ap, &m.it);
         break;
     default:
         break;
@@ -470,16 +478,18 @@ unsigned vigil_ap_tick(struct vigil_ap *ap, uint32_t now)
 
 /* ---- sending ------------------------------------------------------------------- */
 
-static int send_text(struct vigil_ap *ap, uint8_t sev, const char *s, size_t n, uint16_t id,
-                     uint8_t chunk, uint8_t *buf, size_t cap)
+/* One STATUSTEXT of the n0 bytes at s0 then the n bytes at s (n0 + n <= 50). */
+static int send_text(struct vigil_ap *ap, uint8_t sev, const char *s0, size_t n0, const char *s,
+                     size_t n, uint16_t id, uint8_t chunk, uint8_t *buf, size_t cap)
 {
     struct vigil_mav_statustext st;
     memset(&st, 0, sizeof st);
     st.severity = sev;
-    memcpy(st.text, s, n);
+    memcpy(st.text, s0, n0);
+    memcpy(st.text + n0, s, n);
     st.id = id;
     st.chunk_seq = chunk;
-    int rc = vigil_mav_statustext_send(&ap->tx, &st, buf, cap);
+    int rc = send_msg(ap, VIGIL_MAV_MSG_STATUSTEXT, &st, buf, cap);
     if (rc > 0) {
         ap->count.texts++;
     }
@@ -514,62 +524,14 @@ int vigil_ap_text(struct vigil_ap *ap, uint8_t severity, const char *text, uint8
     size_t o = 0;
     for (size_t c = 0; c < chunks; c++) {
         size_t n = len - c * 50u < 50u ? len - c * 50u : 50u;
-        int rc = send_text(ap, severity, text + c * 50u, n, id, (uint8_t)c, buf + o, cap - o);
+        int rc = send_text(ap, severity, text, 0, text + c * 50u, n, id, (uint8_t)c, buf + o,
+                           cap - o);
         if (rc < 0) {
             return rc;
         }
         o += (size_t)rc;
     }
     return (int)o;
-}
-
-static int send_cmd(struct vigil_ap *ap, uint8_t *buf, size_t cap)
-{
-    struct vigil_mav_command_long cl;
-    memset(&cl, 0, sizeof cl);
-    cl.target_system = ap->ap_sys;
-    cl.target_component = ap->ap_comp;
-    cl.confirmation = ap->cmd_tries;
-    if (ap->cmd == CMD_MODE) {
-        cl.command = CMD_DO_SET_MODE;
-        cl.param1 = 1.0f; /* MAV_MODE_FLAG_CUSTOM_MODE_ENABLED */
-        cl.param2 = ap->kind == VIGIL_AP_PX4 ? 6.0f : 4.0f;
-    } else {
-        cl.command = CMD_SET_MESSAGE_INTERVAL;
-        cl.param1 = (float)stream_id[ap->cmd];
-        cl.param2 = stream_us[ap->cmd];
-    }
-    return vigil_mav_command_long_send(&ap->tx, &cl, buf, cap);
-}
-
-static int send_mission(struct vigil_ap *ap, uint8_t *buf, size_t cap)
-{
-    if (ap->fstate == VIGIL_AP_F_LIST) {
-        struct vigil_mav_mission_request_list rl = {ap->ap_sys, ap->ap_comp, MISSION_TYPE_FENCE};
-        return vigil_mav_mission_request_list_send(&ap->tx, &rl, buf, cap);
-    }
-    struct vigil_mav_mission_request_int ri = {ap->ap_sys, ap->ap_comp, ap->fidx,
-                                               MISSION_TYPE_FENCE};
-    return vigil_mav_mission_request_int_send(&ap->tx, &ri, buf, cap);
-}
-
-static int send_sp(struct vigil_ap *ap, uint32_t now, uint8_t *buf, size_t cap)
-{
-    struct vigil_mav_set_position_target_local_ned sp;
-    memset(&sp, 0, sizeof sp);
-    sp.time_boot_ms = now;
-    sp.target_system = ap->ap_sys;
-    sp.target_component = ap->ap_comp;
-    sp.coordinate_frame = 1; /* MAV_FRAME_LOCAL_NED */
-    sp.type_mask = VIGIL_AP_TYPE_MASK;
-    sp.x = ap->sp[0];
-    sp.y = ap->sp[1];
-    sp.z = ap->sp[2];
-    sp.vx = ap->sp[3];
-    sp.vy = ap->sp[4];
-    sp.vz = ap->sp[5];
-    sp.yaw = ap->sp[6];
-    return vigil_mav_set_position_target_local_ned_send(&ap->tx, &sp, buf, cap);
 }
 
 int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
@@ -580,77 +542,125 @@ int vigil_ap_tx(struct vigil_ap *ap, uint8_t *buf, size_t cap, uint32_t now)
     if (cap < VIGIL_MAV_FRAME_MAX) {
         return VIGIL_ERR_NOSPC;
     }
-    int rc;
+    union {
+        struct vigil_mav_heartbeat hb;
+        struct vigil_mav_mission_ack ma;
+        struct vigil_mav_command_long cl;
+        struct vigil_mav_mission_request_list rl;
+        struct vigil_mav_mission_request_int ri;
+        struct vigil_mav_set_position_target_local_ned sp;
+    } m;
+    memset(&m, 0, sizeof m);
+    unsigned idx;
     if (!ap->started || after(now, ap->t_hb_tx, VIGIL_AP_HB_MS)) {
         /* MAV_TYPE_ONBOARD_CONTROLLER (18), MAV_AUTOPILOT_INVALID (8),
          * MAV_STATE_ACTIVE (4), MAVLink 2 (3) */
-        struct vigil_mav_heartbeat hb = {18, 8, 0, 0, 4, 3};
-        rc = vigil_mav_heartbeat_send(&ap->tx, &hb, buf, cap);
-        if (rc > 0) {
-            ap->started = 1;
-            ap->t_hb_tx = now;
-        }
-        return rc;
-    }
-    if (ap->pend_text != 0u) {
+        m.hb.type = 18;
+        m.hb.autopilot = 8;
+        m.hb.system_status = 4;
+        m.hb.mavlink_version = 3;
+        idx = VIGIL_MAV_MSG_HEARTBEAT;
+    } else if (ap->pend_text != 0u) {
         unsigned i = 0;
         while (i + 1u < T_N && !(ap->pend_text & (1u << i))) {
             i++;
         }
-        rc = send_text(ap, text_sev[i], texts[i], strlen(texts[i]), 0, 0, buf, cap);
+        const char *t = texts;
+        for (unsigned k = 0; k < i; k++) {
+            t += strlen(t) + 1u;
+        }
+        int rc = send_text(ap, text_sev[i], "fence: ", i < T_STREAM ? 7u : 0u, t, strlen(t), 0,
+                           0, buf, cap);
         if (rc > 0) {
             ap->pend_text &= (uint16_t)~(1u << i);
         }
         return rc;
-    }
-    if (ap->kind == VIGIL_AP_NONE) {
+    } else if (ap->kind == VIGIL_AP_NONE) {
+        return 0;
+    } else if (ap->ack_due) {
+        m.ma.target_system = ap->ap_sys;
+        m.ma.target_component = ap->ap_comp;
+        m.ma.type = ap->ack_type;
+        m.ma.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_ACK;
+    } else if (!ap->hb_ok) {
+        return 0;
+    } else if (ap->cmd_due && ap->cmd < CMD_IDLE) {
+        m.cl.target_system = ap->ap_sys;
+        m.cl.target_component = ap->ap_comp;
+        m.cl.confirmation = ap->cmd_tries;
+        if (ap->cmd == CMD_MODE) {
+            m.cl.command = CMD_DO_SET_MODE;
+            m.cl.param1 = 1.0f; /* MAV_MODE_FLAG_CUSTOM_MODE_ENABLED */
+            m.cl.param2 = ap->kind == VIGIL_AP_PX4 ? 6.0f : 4.0f;
+        } else {
+            m.cl.command = CMD_SET_MESSAGE_INTERVAL;
+            m.cl.param1 = (float)stream_id[ap->cmd];
+            m.cl.param2 = stream_us[ap->cmd];
+        }
+        idx = VIGIL_MAV_MSG_COMMAND_LONG;
+    } else if (ap->mis_due && ap->fstate == VIGIL_AP_F_LIST) {
+        m.rl.target_system = ap->ap_sys;
+        m.rl.target_component = ap->ap_comp;
+        m.rl.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_REQUEST_LIST;
+    } else if (ap->mis_due && ap->fstate == VIGIL_AP_F_ITEM) {
+        m.ri.target_system = ap->ap_sys;
+        m.ri.target_component = ap->ap_comp;
+        m.ri.seq = ap->fidx;
+        m.ri.mission_type = MISSION_TYPE_FENCE;
+        idx = VIGIL_MAV_MSG_MISSION_REQUEST_INT;
+    } else if (ap->has_sp && (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_SP_MS))) {
+        m.sp.time_boot_ms = now;
+        m.sp.target_system = ap->ap_sys;
+        m.sp.target_component = ap->ap_comp;
+        m.sp.coordinate_frame = 1; /* MAV_FRAME_LOCAL_NED */
+        m.sp.type_mask = VIGIL_AP_TYPE_MASK;
+        m.sp.x = ap->sp[0];
+        m.sp.y = ap->sp[1];
+        m.sp.z = ap->sp[2];
+        m.sp.vx = ap->sp[3];
+        m.sp.vy = ap->sp[4];
+        m.sp.vz = ap->sp[5];
+        m.sp.yaw = ap->sp[6];
+        idx = VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED;
+    } else {
         return 0;
     }
-    if (ap->ack_due) {
-        struct vigil_mav_mission_ack ma = {ap->ap_sys, ap->ap_comp, ap->ack_type,
-                                           MISSION_TYPE_FENCE, 0};
-        rc = vigil_mav_mission_ack_send(&ap->tx, &ma, buf, cap);
-        if (rc > 0) {
-            ap->ack_due = 0;
-        }
+    int rc = send_msg(ap, idx, &m, buf, cap);
+    if (rc <= 0) {
         return rc;
     }
-    if (!ap->hb_ok) {
-        return 0;
-    }
-    if (ap->cmd_due && ap->cmd < CMD_IDLE) {
-        rc = send_cmd(ap, buf, cap);
-        if (rc > 0) {
-            ap->count.cmd_retries += ap->cmd_tries > 0u;
-            ap->cmd_tries++;
-            ap->cmd_due = 0;
-            ap->t_cmd = now;
+    switch (idx) {
+    case VIGIL_MAV_MSG_HEARTBEAT:
+        ap->started = 1;
+        ap->t_hb_tx = now;
+        break;
+    case VIGIL_MAV_MSG_MISSION_ACK:
+        ap->ack_due = 0;
+        break;
+    case VIGIL_MAV_MSG_COMMAND_LONG:
+        ap->count.cmd_retries += ap->cmd_tries > 0u;
+        ap->cmd_tries++;
+        ap->cmd_due = 0;
+        ap->t_cmd = now;
+        break;
+    case VIGIL_MAV_MSG_SET_POSITION_TARGET_LOCAL_NED:
+        if (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_STALE_MS)) {
+            ap->t_run = now; /* a new run of the stream */
         }
-        return rc;
+        ap->setpoints_ = 1;
+        ap->t_sp = now;
+        ap->count.setpoints++;
+        break;
+    default: /* a mission request */
+        ap->count.fence_retries += ap->mis_tries > 0u;
+        ap->mis_tries++;
+        ap->mis_due = 0;
+        ap->t_mis = now;
+        break;
     }
-    if (ap->mis_due && (ap->fstate == VIGIL_AP_F_LIST || ap->fstate == VIGIL_AP_F_ITEM)) {
-        rc = send_mission(ap, buf, cap);
-        if (rc > 0) {
-            ap->count.fence_retries += ap->mis_tries > 0u;
-            ap->mis_tries++;
-            ap->mis_due = 0;
-            ap->t_mis = now;
-        }
-        return rc;
-    }
-    if (ap->has_sp && (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_SP_MS))) {
-        rc = send_sp(ap, now, buf, cap);
-        if (rc > 0) {
-            if (!ap->setpoints_ || after(now, ap->t_sp, VIGIL_AP_STALE_MS)) {
-                ap->t_run = now; /* a new run of the stream */
-            }
-            ap->setpoints_ = 1;
-            ap->t_sp = now;
-            ap->count.setpoints++;
-        }
-        return rc;
-    }
-    return 0;
+    return rc;
 }
 
 /* ---- pose and setpoint ---------------------------------------------------------- */
@@ -674,7 +684,7 @@ int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *cmd, uint32_t
     if (ap == NULL || cmd == NULL || cmd->mode < VIGIL_CMD_FLY || cmd->mode > VIGIL_CMD_DONE) {
         return VIGIL_ERR_INVAL;
     }
-    if (!isfinite(cmd->x) || !isfinite(cmd->y) || !isfinite(cmd->z) || !isfinite(cmd->speed)) {
+    if (!finite3(cmd->x, cmd->y, cmd->z) || !isfinite(cmd->speed)) {
         return VIGIL_ERR_NONFINITE;
     }
     if (!ap->has_home || !ap->has_pos) {
@@ -694,7 +704,7 @@ int vigil_ap_setpoint(struct vigil_ap *ap, const struct vigil_cmd *cmd, uint32_t
     ap->sp[4] = dx * k; /* east */
     ap->sp[5] = -dz * k;
     if (k * (dx * dx + dy * dy) > 1e-6f) {
-        ap->sp[6] = atan2f(ap->sp[4], ap->sp[3]);
+        ap->sp[6] = vigil_atan2f(ap->sp[4], ap->sp[3]);
     }
     ap->has_sp = 1;
     return 0;
