@@ -251,8 +251,11 @@ static int towards(const struct vigil_grid *g, uint16_t t, unsigned open)
 int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigned open)
 {
     /* Local step: an under-visited, unclaimed neighbour that is ours, by
-     * the frontier chooser's key (fewest visits, dead ends first, farthest
-     * from the start, fewest under-visited neighbours, straight on). */
+     * the key (dead ends first, farthest from the start, fewest visits,
+     * fewest under-visited neighbours, straight on). With D >= 2 a dead
+     * end needs its visits anyway and costs one step now, a return trip
+     * later; with D = 1 every candidate has u = 0 and this is the frontier
+     * chooser's key. */
     uint64_t key[4] = {0u, 0u, 0u, 0u};
     unsigned cand = 0u;
     for (int k = 0; k < 4; k++) {
@@ -261,9 +264,9 @@ int vigil_gi_choose_part(struct vigil_grid *g, struct vigil_grid_ws *ws, unsigne
             neighbour_is_ours(g, n)) {
             unsigned under = vigil_gi_under(g, n);
             cand |= 1u << k;
-            key[k] = ((uint64_t)g->u[n] << 24) | ((uint64_t)(under != 0u) << 22) |
-                     ((uint64_t)(0xFFFFu - gi_hd(g, n)) << 5) | ((uint64_t)under << 1) |
-                     ((unsigned)k == g->last_dir ? 0u : 1u);
+            key[k] = ((uint64_t)(under != 0u) << 40) |
+                     ((uint64_t)(0xFFFFu - gi_hd(g, n)) << 22) | ((uint64_t)g->u[n] << 5) |
+                     ((uint64_t)under << 1) | ((unsigned)k == g->last_dir ? 0u : 1u);
         }
     }
     if ((cand & open) != 0u) {

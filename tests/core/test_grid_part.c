@@ -1,9 +1,10 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for firmware/grid_part.c, the partition chooser (VIGIL_GRID_PART):
- * the tie rule for a neighbour two UAVs are equally near, a team that
- * starts on one cell and splits, a teammate's claimed target left alone,
- * and whole teams covering open and walled grids D times, within a stated
- * factor of the lower bound on an open grid. */
+ * the tie rule for a neighbour two UAVs are equally near, a dead end taken
+ * before a less visited cell when D >= 2, a team that starts on one cell
+ * and splits, a teammate's claimed target left alone, and whole teams
+ * covering open and walled grids D times, within a stated factor of the
+ * lower bound on an open grid. */
 #include "vt.h"
 
 #include <string.h>
@@ -40,20 +41,22 @@ static void tell(const struct vigil_grid *from, struct vigil_grid *to)
     assert_int_equal(vigil_grid_intent_decode(to, buf, (size_t)n), 0);
 }
 
-/* Mark cell c visited in g's copy through a GRID chunk (no teammate is
- * heard of: a chunk carries counters only). */
-static void visit(struct vigil_grid *g, uint16_t c)
+/* Raise cell c of g's copy to at least v visits through a GRID chunk (no
+ * teammate is heard of: a chunk carries counters only). */
+static void visit_to(struct vigil_grid *g, uint16_t c, uint16_t v)
 {
     uint8_t buf[VIGIL_GRID_PAYLOAD_MAX];
     memcpy(&gc, g, sizeof gc);
-    gc.u[c] = gc.u[c] > 0 ? gc.u[c] : 1;
+    gc.u[c] = gc.u[c] > v ? gc.u[c] : v;
     for (uint16_t i = 0; i < vigil_grid_chunk_count(&gc); i++) {
         int n = vigil_grid_chunk_encode(&gc, i, buf, sizeof buf);
         assert_true(n > 0);
         assert_true(vigil_grid_chunk_decode(g, buf, (size_t)n) >= 0);
     }
-    assert_true(vigil_grid_visits(g, c) >= 1);
+    assert_true(vigil_grid_visits(g, c) >= v);
 }
+
+static void visit(struct vigil_grid *g, uint16_t c) { visit_to(g, c, 1); }
 
 static void tie_goes_to_the_lower_id(void **state)
 {
@@ -79,6 +82,27 @@ static void tie_goes_to_the_lower_id(void **state)
     tell(&gb, &ga);
     assert_int_equal(step(&ga), 2);
     assert_int_equal(vigil_grid_target(&ga), VIGIL_GRID_NONE); /* a local step */
+}
+
+static void dead_end_before_fewer_visits(void **state)
+{
+    (void)state;
+    /* 5x1 corridor, D = 3, one UAV on cell 2 with cells 0 and 2 done:
+     * cell 1 (2 visits) is a dead end, cell 3 (none) leads on to cell 4.
+     * The dead end goes first, though it has the more visits: leaving it
+     * would cost a trip back. */
+    init_grid(&ga, 5, 1, NULL, 2, 3, 0, 9);
+    visit_to(&ga, 0, 3);
+    visit_to(&ga, 1, 2);
+    visit_to(&ga, 2, 3);
+    assert_int_equal(step(&ga), 1);
+    assert_int_equal(vigil_grid_visits(&ga, 1), 3);
+    /* with cell 0 still open, cell 1 is no dead end: the key then
+     * compares the distance from the start (equal) and the visits */
+    init_grid(&ga, 5, 1, NULL, 2, 3, 0, 9);
+    visit_to(&ga, 1, 2);
+    visit_to(&ga, 2, 3);
+    assert_int_equal(step(&ga), 3);
 }
 
 static void team_on_one_cell_splits(void **state)
@@ -220,6 +244,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(tie_goes_to_the_lower_id),
+        cmocka_unit_test(dead_end_before_fewer_visits),
         cmocka_unit_test(team_on_one_cell_splits),
         cmocka_unit_test(claimed_target_is_left_alone),
         cmocka_unit_test(teams_cover_and_come_home),
