@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "scenario.h"
+
 void ctl_buf_free(struct ctl_buf *b)
 {
     free(b->p);
@@ -125,12 +127,56 @@ static int tag_ok(const lcm_recv_buf_t *rb, const struct ctl_key *k, struct ctl_
         return 1;                                                                          \
     }
 DEC(ctl_dec_clock, vigil_clock_t, 2, (z.nshard = c[0], z.nuav = c[1]))
-DEC(ctl_dec_done, vigil_done_t, 4,
-    (z.n = c[0], z.nframe = c[1], z.nbytes = c[2], z.nlife = c[3]))
+DEC(ctl_dec_done, vigil_done_t, 5,
+    (z.n = c[0], z.nframe = c[1], z.nbytes = c[2], z.nlife = c[3], z.nlost = c[4]))
 DEC(ctl_dec_hello, vigil_hello_t, 1, (z.n = c[0]))
 DEC(ctl_dec_rx, vigil_rx_t, 2, (z.n = c[0], z.nbytes = c[1]))
 
 void ctl_rx_channel(int64_t nonce, char *out, size_t cap)
 {
     snprintf(out, cap, "VIGIL_RX_%016llx", (unsigned long long)nonce);
+}
+
+/* vigil-node --sizes; see control_lcm.h. */
+int ctl_print_sizes(FILE *f)
+{
+    vigil_clock_t c = { 0 };
+    vigil_done_t d = { 0 };
+    vigil_rx_t r = { 0 };
+    vigil_hello_t h = { 0 };
+    int c0 = vigil_clock_t_encoded_size(&c), d0 = vigil_done_t_encoded_size(&d);
+    int r0 = vigil_rx_t_encoded_size(&r), h0 = vigil_hello_t_encoded_size(&h);
+    c.nuav = 1;
+    int cu = vigil_clock_t_encoded_size(&c) - c0;
+    c.nuav = 0;
+    c.nshard = 1;
+    int cs = vigil_clock_t_encoded_size(&c) - c0;
+    d.n = 1;
+    int du = vigil_done_t_encoded_size(&d) - d0;
+    d.n = 0;
+    d.nframe = 1;
+    int df = vigil_done_t_encoded_size(&d) - d0;
+    r.n = 1;
+    int rf = vigil_rx_t_encoded_size(&r) - r0;
+    h.n = 1;
+    int hu = vigil_hello_t_encoded_size(&h) - h0;
+    /* a UAV at its most: CTL_MAX_TX frames of 255 bytes, every intruder's life word */
+    int worst = du + CTL_MAX_TX * (df + 255) + SIM_MAX_INTRUDERS * 4;
+    fprintf(f, "message budget CTL_MSG_MAX = %d bytes\n", CTL_MSG_MAX);
+    fprintf(f, "clock_t: %d + %d a shard + %d a UAV\n", c0, cs, cu);
+    fprintf(f, "done_t: %d + %d an entry (a UAV's tick of the window) + (%d + length) a frame + "
+           "4 an intruder of an entry (responders)\n", d0, du, df);
+    fprintf(f, "rx_t: %d + (%d + length) a frame\n", r0, rf);
+    fprintf(f, "hello_t: %d + %d a UAV\n", h0, hu);
+    fprintf(f, "largest shard, every UAV at %d frames of 255 bytes in a tick: %d UAVs\n",
+           CTL_MAX_TX, (CTL_MSG_MAX - d0) / worst);
+    fprintf(f, "largest window of a shard of N UAVs: %d / N ticks (at most CTL_WIN_MAX = %d; "
+           "the world grants no more)\n", (CTL_MSG_MAX - d0) / worst, CTL_WIN_MAX);
+    fprintf(f, "largest shard, every UAV at one 64-byte frame a tick: %d UAVs\n",
+           (CTL_MSG_MAX - d0) / (du + df + 64));
+    fprintf(f, "VIGIL_RX batch of 1000 UAVs with 20 deliveries of 64 bytes each: %d bytes\n",
+           r0 + 1000 * 20 * (rf + 64));
+    fprintf(f, "largest run in one clock: %d UAVs (the [uav] id space: %d)\n",
+           (CTL_MSG_MAX - c0 - cs) / (cu + cs), SIM_MAX_UAV);
+    return fflush(f) == 0 && !ferror(f) ? 0 : -1;
 }

@@ -16,6 +16,7 @@
 #ifndef HOST_SIM_CONTROL_LCM_H
 #define HOST_SIM_CONTROL_LCM_H
 #include <stddef.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <lcm/lcm.h>
 
@@ -69,5 +70,10 @@ int ctl_dec_rx(const lcm_recv_buf_t *rb, const struct ctl_key *k, vigil_rx_t *ou
 
 /* The channel of a shard's frames: VIGIL_RX_<nonce, 16 hex digits>. */
 void ctl_rx_channel(int64_t nonce, char *out, size_t cap);
+
+/* The encoded size of each control message, from LCM's own size functions,
+ * and the largest shard and window CTL_MSG_MAX allows, to f (vigil-node
+ * --sizes). 0 or -1. */
+int ctl_print_sizes(FILE *f);
 
 #endif

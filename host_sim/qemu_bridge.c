@@ -886,11 +886,24 @@ void qb_close(struct qb *b, FILE *f, int tick_ms)
     free(b);
 }
 
-int qb_restart_due(const struct qb *b, int32_t tick)
+int qb_fault_due(const struct qb_opts *o, int id, int32_t tick, int kind)
 {
-    for (int f = 0; f < b->o.n_fault; f++)
-        if (b->o.fault[f].id == b->id && b->o.fault[f].tick == tick &&
-            b->o.fault[f].kind == QB_FAULT_RESTART)
+    for (int f = 0; f < o->n_fault; f++)
+        if (o->fault[f].id == id && o->fault[f].tick == tick && o->fault[f].kind == kind)
             return 1;
     return 0;
+}
+
+int32_t qb_fault_next(const struct qb_opts *o, int kind, int32_t after)
+{
+    int32_t t = INT32_MAX;
+    for (int f = 0; f < o->n_fault; f++)
+        if (o->fault[f].kind == kind && o->fault[f].tick > after && o->fault[f].tick < t)
+            t = o->fault[f].tick;
+    return t;
+}
+
+int qb_restart_due(const struct qb *b, int32_t tick)
+{
+    return qb_fault_due(&b->o, b->id, tick, QB_FAULT_RESTART);
 }

@@ -73,6 +73,10 @@ int qb_parse_fault(struct qb_opts *o, const char *spec, int tick_ms, char *err,
                    size_t cap);
 /* Is UAV id emulated? */
 int qb_selected(const struct qb_opts *o, int id);
+/* The first tick after `after` with a fault of that kind (QB_FAULT_*) for
+ * any UAV, or INT32_MAX; is one due for UAV id at tick? */
+int32_t qb_fault_next(const struct qb_opts *o, int kind, int32_t after);
+int qb_fault_due(const struct qb_opts *o, int id, int32_t tick, int kind);
 
 struct qb;
 

@@ -40,8 +40,11 @@ int sim_shard_list(const struct sim_scenario *sc, int k, int j, char *out, size_
 }
 
 int sim_shards_start(const char *node, const struct sim_scenario *sc, const char *url,
-                     const char *key, int k, pid_t *pids)
+                     const char *key, const char *const *extra, int k, pid_t *pids)
 {
+    int nx = 0;
+    while (extra && extra[nx])
+        nx++;
     static char list[1 << 16];
     for (int j = 0; j < k; j++) {
         if (sim_shard_list(sc, k, j, list, sizeof list) != 0) {
@@ -56,12 +59,22 @@ int sim_shards_start(const char *node, const struct sim_scenario *sc, const char
             return -1;
         }
         if (p == 0) {
-            const char *argv[10] = { node, sc->file, "--uavs", list, "--lcm", url };
-            int a = 6;
+            const char **argv = calloc((size_t)nx + 10, sizeof *argv);
+            if (!argv)
+                _exit(127);
+            int a = 0;
+            argv[a++] = node;
+            argv[a++] = sc->file;
+            argv[a++] = "--uavs";
+            argv[a++] = list;
+            argv[a++] = "--lcm";
+            argv[a++] = url;
             if (key) {
                 argv[a++] = "--control-key";
                 argv[a++] = key;
             }
+            for (int x = 0; x < nx; x++)
+                argv[a++] = extra[x];
             argv[a] = NULL;
             execv(node, (char *const *)argv);
             fprintf(stderr, "vigil-sim: cannot start %s: %s\n", node, strerror(errno));

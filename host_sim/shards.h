@@ -23,10 +23,11 @@ int sim_shards_default(const struct sim_scenario *sc);
 int sim_shard_list(const struct sim_scenario *sc, int k, int j, char *out, size_t cap);
 
 /* Start k vigil-nodes (the program `node`) on the scenario file, URL and
- * key file (or NULL): pids[0..k-1]. Returns 0, or -1 with a message on
- * stderr and the ones started stopped again. */
+ * key file (or NULL), each with the options in extra (NULL-terminated, or
+ * NULL: --target and its options): pids[0..k-1]. Returns 0, or -1 with a
+ * message on stderr and the ones started stopped again. */
 int sim_shards_start(const char *node, const struct sim_scenario *sc, const char *url,
-                     const char *key, int k, pid_t *pids);
+                     const char *key, const char *const *extra, int k, pid_t *pids);
 
 /* Wait for them; a node still running after wait_s seconds is sent
  * SIGTERM. Returns the number that failed (exit status not 0, or killed by

@@ -94,13 +94,14 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     if (sc->ap.kind != SIM_AP_NONE && world_ap_open(w) != 0)
         return -1;
-    if (o->target && (o->remote || sc->radio.tamper > 0.0f ||
-                      sc->radio.forge > 0.0f || sc->radio.replay > 0.0f)) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process, "
+    if (o->target && (sc->radio.tamper > 0.0f || sc->radio.forge > 0.0f ||
+                      sc->radio.replay > 0.0f)) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run "
                  "without [radio] tamper / forge / replay", sc->file);
         return -1;
     }
-    for (int i = 0; o->target && o->coop && i < w->n; i++)
+    /* --distributed: the vigil-nodes own the emulators of their UAVs */
+    for (int i = 0; o->target && o->coop && !o->remote && i < w->n; i++)
         if (qb_selected(o->target, sc->uav[i].id) &&
             !(w->u[i].qb = qb_new(o->target, sc->uav[i].id, o->outdir)))
             return -1;

@@ -7,6 +7,7 @@
  * go out, one DONE per shard comes back; a shard that does not answer in
  * time loses its UAVs. The rules are control.c's.
  */
+#include <limits.h>
 #include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 
 #include "world.h"
 #include "control_lcm.h"
+#include "qemu_bridge.h"
 #include "vigil_event_t.h"
 
 /* Frame k of what UAV slot sent this tick, staged for the radio (step 5);
@@ -129,8 +131,9 @@ static void on_hello(const lcm_recv_buf_t *rb, const char *chan, void *user)
             continue;
         }
         struct wuav *u = &w->u[slot];
-        struct ctl_slot cs = { .live = world_is_live(u), .lost = u->lost, .started = w->started,
-                               .nonce = u->nonce };
+        /* a UAV whose emulator was lost rejoins by its restart, not by a new node */
+        struct ctl_slot cs = { .live = world_is_live(u), .lost = u->lost && !u->emu_lost,
+                               .started = w->started, .nonce = u->nonce };
         int a = ctl_world_hello(&cs, w->run_id, w->cfg_hash, m.run_id, m.cfg_hash, m.nonce);
         if (a < 0) {
             refuse(w, slot, -1 - a);
@@ -150,6 +153,42 @@ static void on_hello(const lcm_recv_buf_t *rb, const char *chan, void *user)
     vigil_hello_t_decode_cleanup(&m);
 }
 
+/* The tick of the window (0: its first) from which DONE m says the node
+ * lost the emulator of UAV slot (no entry of it from then on), or INT_MAX. */
+static int lost_from(const struct world *w, const vigil_done_t *m, int slot)
+{
+    for (int j = 0; j < m->nlost; j++)
+        if (slot_of_id(w, m->lost_id[j]) == slot)
+            return m->lost_tick[j] - w->win_start;
+    return INT_MAX;
+}
+
+/* Does DONE m step UAV slot at tick t of the window? */
+static int steps(const struct world *w, const vigil_done_t *m, int slot, int t)
+{
+    return world_is_live(&w->u[slot]) && t < lost_from(w, m, slot);
+}
+
+/* The emulators a DONE says its node lost: emulated UAVs (--target) of
+ * the shard, live, each once, at a tick of the window. -1 or a kind. */
+static int lost_check(struct world *w, const struct wshard *s, const vigil_done_t *m, int *at)
+{
+    for (int j = 0; j < m->nlost; j++) {
+        int slot = slot_of_id(w, m->lost_id[j]);
+        *at = slot;
+        if (slot < 0 || w->u[slot].shard != s - w->sh)
+            return CTL_SLOT;
+        if (!w->o.target || !qb_selected(w->o.target, m->lost_id[j]) ||
+            !world_is_live(&w->u[slot]) || m->lost_tick[j] < w->win_start ||
+            m->lost_tick[j] > w->win_end)
+            return CTL_MALFORMED;
+        for (int q = 0; q < j; q++)
+            if (m->lost_id[q] == m->lost_id[j])
+                return CTL_MALFORMED;
+    }
+    return -1;
+}
+
 /* The checks of one DONE against the shard it claims to come from: every
  * UAV the clock made active, in the clock's order, each of its boot, its
  * frames and state well-formed and plausible. Returns -1 (take it) or a
@@ -163,12 +202,16 @@ static int done_check(struct world *w, const struct wshard *s, const vigil_done_
     for (int c = 1; c < 32; c++)
         if (m->rej[c] < 0)
             return CTL_MALFORMED;
+    int lk = lost_check(w, s, m, at);
+    if (lk >= 0)
+        return lk;
+    *at = first_slot(w, m->id, m->n);
     int nf = 0, nb = 0, k = 0;
     for (int t = 0; t < nstep; t++)
         for (int j = 0; j < s->n_slot; j++) {
             int slot = s->slot[j];
             struct wuav *u = &w->u[slot];
-            if (!world_is_live(u))
+            if (!steps(w, m, slot, t))
                 continue;
             if (k == m->n)
                 return CTL_MALFORMED; /* one it was to step is missing */
@@ -239,6 +282,34 @@ static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
         for (int j = 0; j < s->dm.ntx[k]; j++, f++)
             off += s->dm.flen[f];
     }
+    /* each tick's entries (done_check's walk: fewer after a lost emulator) */
+    GROW(s->tk0, s->cap_tk, s->dm.nstep + 1);
+    int k = 0;
+    for (int t = 0; t < s->dm.nstep; t++) {
+        s->tk0[t] = k;
+        for (int j = 0; j < s->n_slot; j++)
+            k += steps(w, &s->dm, s->slot[j], t);
+    }
+    s->tk0[s->dm.nstep] = k;
+}
+
+/* Its node lost the emulator of UAV slot i: a silent failure now, as an
+ * in-process emulator's loss (world_target_lost). */
+static void emulator_lost(struct world *w, int i)
+{
+    struct wuav *u = &w->u[i];
+    u->failed = 1;
+    u->lost = 1;
+    u->emu_lost = 1;
+    u->t_lost = world_tick_s(w, w->tick);
+    u->nstx = u->gotstx = 0;
+    w->n_lost++;
+    world_log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
+    world_add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
+    w->dist[w->n_dist - 1].lost = 1;
+    fprintf(stderr, "vigil-sim: t = %.1f s: emulated UAV %d: its vigil-node lost the "
+            "emulator: UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
+            w->sc->uav[i].id);
 }
 
 /* Tick t of the window (0: its first) from the shard's DONE: each UAV's
@@ -247,10 +318,12 @@ static void play_tick(struct world *w, struct wshard *s, int t)
 {
     const vigil_done_t *m = &s->dm;
     int nstep = w->win_end - w->win_start + 1, nev = m->nev;
-    if (!s->have_dm || !s->got_done || m->nstep != nstep || m->n % nstep)
+    if (!s->have_dm || !s->got_done || m->nstep != nstep)
         return;
-    int per = m->n / nstep;
-    for (int k = t * per; k < (t + 1) * per; k++) {
+    for (int j = 0; j < m->nlost; j++)
+        if (m->lost_tick[j] == w->tick)
+            emulator_lost(w, slot_of_id(w, m->lost_id[j]));
+    for (int k = s->tk0[t]; k < s->tk0[t + 1]; k++) {
         int slot = slot_of_id(w, m->id[k]);
         struct wuav *u = &w->u[slot];
         if (!world_is_live(u))
@@ -425,6 +498,7 @@ void world_dist_close(struct world *w)
             vigil_done_t_decode_cleanup(&s->dm);
         free(s->f0);
         free(s->b0);
+        free(s->tk0);
     }
     free(w->sh);
     vigil_clock_t *c = &w->clk;
@@ -585,7 +659,7 @@ int world_step_remote(struct world *w)
         int live = 0, lost = 0;
         for (int j = 0; j < s->n_slot; j++) {
             live += world_is_live(&w->u[s->slot[j]]);
-            lost += w->u[s->slot[j]].lost;
+            lost += w->u[s->slot[j]].lost && !w->u[s->slot[j]].emu_lost;
         }
         if (s->n_slot == 0 || (!live && lost)) {
             s->nrx = s->nbytes = 0;

@@ -43,7 +43,7 @@ static int uav_join_at(struct world *w, int i, int here)
         u->rx_rej_base += u->rx_rej;
         u->rx_ok = u->rx_rej = 0;
         u->boot++;
-        u->failed = u->left = u->leaving = u->lost = 0;
+        u->failed = u->left = u->leaving = u->lost = u->emu_lost = 0;
         u->rejoin = 0;
         u->has_view = 0;
         u->known = 0;
@@ -114,7 +114,9 @@ int world_apply_events(struct world *w)
         /* distributed: a node started again (at a window's first tick);
          * or an emulator */
         if ((w->u[i].rejoin && !world_in_window(w)) ||
-            (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick))) {
+            (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick)) ||
+            (w->u[i].emu_lost && w->o.target &&
+             qb_fault_due(w->o.target, sc->uav[i].id, w->tick, QB_FAULT_RESTART))) {
             if (uav_join(w, i) != 0)
                 return -1;
             world_log_event(w, VIGIL_EVENT_T_JOIN, sc->uav[i].id, 0, 0, 0);

@@ -52,6 +52,7 @@ struct wuav {
     float vmax;
     uint8_t joined, failed, left, leaving;
     uint8_t lost;            /* distributed: its node stopped answering */
+    uint8_t emu_lost;        /* --distributed --target: its node lost its emulator */
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */
     int64_t nonce;           /* distributed: nonce of the node admitted to the slot */
@@ -103,6 +104,7 @@ struct wshard {
     vigil_done_t dm;         /* its DONE of the window being played (owned) */
     int have_dm;
     int *f0, *b0, cap_e;     /* per entry of dm: its first frame, its first byte */
+    int *tk0, cap_tk;        /* per tick of the window: its first entry in dm (nstep + 1) */
 };
 
 struct intruder {

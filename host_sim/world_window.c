@@ -11,6 +11,7 @@
 #include <stdlib.h>
 
 #include "world.h"
+#include "qemu_bridge.h"
 #include "sim_agent.h"
 
 /* Relative slack on the speeds (the DONE plausibility check's, control.c)
@@ -66,6 +67,9 @@ int32_t world_window_len(const struct world *w)
         if (!w->ev_done[e] && te > t)
             k = min32(k, te - t);
     }
+    /* --distributed --target: an emulator's restart (--target-fault) too */
+    if (w->o.target && k > 1)
+        k = min32(k, (int64_t)qb_fault_next(w->o.target, QB_FAULT_RESTART, t) - t);
     for (int i = 0; i < w->n && k > 1; i++) {
         const struct wuav *u = &w->u[i];
         if (world_is_live(u) && u->leaving)

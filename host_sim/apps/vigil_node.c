@@ -9,8 +9,12 @@
  * frame reaches them there (docs/design/distributed.md "Windows"). It builds each agent exactly as
  * the in-process world does (sim_agent.h), so the distributed run computes
  * the same thing. Its seed comes from the world's
- * clock. It exits 0 when the world says quit, 1 with a message when the
- * world goes silent for NODE_WORLD_GONE_S or never shows up.
+ * clock. With --target SEL the UAVs of its shard that SEL names run as
+ * emulated flight images (qemu_bridge.h), each driven tick by tick inside
+ * the window as the world drives it in-process; an emulator lost is named
+ * in the DONE and its UAV fails silently (node_target.h). It exits 0 when
+ * the world says quit, 1 with a message when the world goes silent for
+ * NODE_WORLD_GONE_S or never shows up.
  */
 #include <errno.h>
 #include <math.h>
@@ -29,6 +33,7 @@
 #include "respond.h"
 #include "control_lcm.h"
 #include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
+#include "node_target.h"
 
 #define RXB_MAX 4               /* frame batches waiting for their tick */
 /* No clock this long after one: the world is gone. Well above the world's
@@ -57,6 +62,10 @@ struct nuav {
     float pos[3];        /* inside a window: where it flies */
     uint8_t reported[SIM_MAX_INTRUDERS]; /* this boot has seen intruder k (world_detect) */
     int rx0, nrx;        /* its frames of the batch: order[rx0 .. rx0 + nrx - 1] */
+    struct qb *qb;       /* --target: its emulated flight image, or NULL */
+    int lost;            /* its emulator is lost (until the world boots it again) */
+    int sdet;            /* the tick's detection (step_in to step_out) */
+    float sdet_x, sdet_y;
 };
 
 struct node {
@@ -102,6 +111,11 @@ struct node {
     int *ef0, *eb0;      /* per entry: its first frame and byte in the DONE */
     int *ord;            /* nu: a tick's entries in slot order (radio order) */
     int *ix;             /* nu: a tick's entry p is UAV ix[p] */
+    int *ent;            /* per tick t and position p: entry t * per + p of the DONE, -1 none */
+    int cap_ent;
+    struct node_target tgt; /* --target */
+    uint64_t qcode[32];  /* the emulated UAVs' refusals of a tick, by -code */
+    int32_t *lost_id, *lost_tick; /* nu: emulators lost in the window (the DONE's) */
     /* the scenario's intruders as the world lists them (world.c), for the
      * detections inside a window: id, where, the tick it appears */
     int n_in;
@@ -329,25 +343,41 @@ static void done_reserve(struct node *n, int need)
     n->cap_entry = c;
 }
 
+/* A frame for UAV u at tick now: its agent's verdict counted as the world
+ * counts its deliveries; an emulated UAV's comes with its tick's reply.
+ * 0 or -1 (n->err). */
+static int deliver(struct node *n, struct nuav *u, const uint8_t *p, int len, uint32_t now)
+{
+    if (u->qb) {
+        if (qb_rx(u->qb, p, len, 0) == 0)
+            return 0;
+        fprintf(stderr, "vigil-node: UAV %d: %s\n", u->id, qb_error(u->qb));
+        return n->err = -1;
+    }
+    int rc = vigil_agent_rx(&u->ag, p, (size_t)len, now);
+    if (rc < 0 && -rc < 32)
+        n->rej[-rc]++;
+    return 0;
+}
+
 /* Inside a window, tick t (> 0) of it: the frames the shard's own UAVs
- * sent at tick t - 1 - delay that reach UAV i (entry kr of that tick,
- * per entries a tick), in the radio's order: senders by slot, each one's
- * frames as sent. No other frame can reach it (world_window.c). */
+ * sent at tick t - 1 - delay that reach UAV i (at position p of per a
+ * tick), in the radio's order: senders by slot, each one's frames as
+ * sent. No other frame can reach it (world_window.c). */
 static void rx_local(struct node *n, int i, int p, int t, int per, uint32_t now)
 {
     int s = t - 1 - (n->sc->radio.delay > 0 ? n->sc->radio.delay : 0);
-    if (!n->local_rx || s < 0)
+    if (!n->local_rx || s < 0 || n->ent[s * per + p] < 0)
         return;
     const vigil_done_t *d = &n->done;
-    int kr = s * per + p;
-    for (int q = 0; q < per; q++) {
-        int e = s * per + n->ord[q];
-        if (n->ord[q] == p || !sim_in_range(n->epos[kr], n->epos[e], n->sc->radio.rcomm))
+    int kr = n->ent[s * per + p];
+    for (int q = 0; q < per && !n->err; q++) {
+        int e = n->ent[s * per + n->ord[q]];
+        if (n->ord[q] == p || e < 0 ||
+            !sim_in_range(n->epos[kr], n->epos[e], n->sc->radio.rcomm))
             continue;
-        for (int f = n->ef0[e], off = n->eb0[e]; f < n->ef0[e] + d->ntx[e]; f++) {
-            int rc = vigil_agent_rx(&n->u[i].ag, d->data + off, (size_t)d->flen[f], now);
-            if (rc < 0 && -rc < 32)
-                n->rej[-rc]++; /* as the world counts its deliveries */
+        for (int f = n->ef0[e], off = n->eb0[e]; f < n->ef0[e] + d->ntx[e] && !n->err; f++) {
+            deliver(n, &n->u[i], d->data + off, d->flen[f], now);
             off += d->flen[f];
         }
     }
@@ -372,74 +402,127 @@ static int detect_local(const struct node *n, struct nuav *u, int32_t tick)
     return -1;
 }
 
-/* Step UAV u of the shard for tick now (ms) as entry k of the DONE; its
- * frames are those of the batch when first (the window's first tick),
- * else its shard's (rx_local: position p of per in tick t). 0 or -1
- * (n->err). */
-static int step_one(struct node *n, int i, int k, uint32_t now, const vigil_rx_t *b,
-                    const int *off, int first, int p, int t, int per)
+/* UAV u's emulator is lost at tick t of the window: named in the DONE, no
+ * entry of it from t on; the world fails it silently, as in-process. */
+static void emu_lost(struct node *n, struct nuav *u, int t)
+{
+    vigil_done_t *d = &n->done;
+    u->lost = 1;
+    d->lost_id[d->nlost] = u->id;
+    d->lost_tick[d->nlost++] = n->tick + t;
+    fprintf(stderr, "vigil-node: t = %.1f s: emulated UAV %d: %s: UAV %d lost (silent "
+            "failure)\n", (double)(n->tick + t) * n->sc->tick_ms / 1000.0, u->id,
+            qb_error(u->qb), u->id);
+}
+
+/* The first half of UAV i's step at tick now (tick t of the window, at
+ * position p of per a tick): a boot at a new boot count, the world's
+ * commands and frames at the window's first tick (first), else its
+ * shard's (rx_local); where it is, its detection; an emulated UAV's tick
+ * request goes out here, so that the emulators of a tick run in parallel.
+ * 0, 1 (its emulator is lost) or -1 (n->err). */
+static int step_in(struct node *n, int i, uint32_t now, const vigil_rx_t *b, const int *off,
+                   int first, int p, int t, int per)
 {
     struct nuav *u = &n->u[i];
-    vigil_done_t *d = &n->done;
     if (first && (!u->started || (uint32_t)u->cboot != u->boot)) {
         /* the world is the one source of configuration: its seed */
         n->sc->seed = (uint64_t)n->seed;
         u->boot = (uint32_t)u->cboot;
         u->last_vmax = n->sc->uav[u->slot].vmax;
-        int rc = sim_agent_boot(&u->ag, n->sc, u->slot, &n->path, &u->key, u->boot);
-        if (rc != 0) {
-            fprintf(stderr, "vigil-node: UAV %d: init: %s\n", u->id, vigil_strerror(rc));
-            return n->err = -1;
-        }
+        u->lost = 0;
+        int rc = u->qb ? qb_boot(u->qb, n->sc, u->slot, &n->path, u->boot)
+                       : sim_agent_boot(&u->ag, n->sc, u->slot, &n->path, &u->key, u->boot);
         u->started = 1;
         memset(u->reported, 0, sizeof u->reported); /* as the world's join */
+        if (rc == QB_LOST && u->qb)
+            return 1;
+        if (rc != 0) {
+            fprintf(stderr, "vigil-node: UAV %d: init: %s%s%s\n", u->id,
+                    u->qb ? qb_error(u->qb) : "", u->qb ? ": " : "", vigil_strerror(rc));
+            return n->err = -1;
+        }
     }
     /* the world's commands and detection come with the window's first tick */
     float speed = first ? u->speed : 0.0f;
-    if (sim_agent_cmds(&u->ag, first ? u->leave : 0, speed) != 0) {
+    if (u->qb)
+        qb_cmds(u->qb, first ? u->leave : 0, speed);
+    else if (sim_agent_cmds(&u->ag, first ? u->leave : 0, speed) != 0) {
         fprintf(stderr, "vigil-node: UAV %d: speed %g refused\n", u->id, (double)speed);
         return n->err = -1;
     }
-    for (int j = 0; first && b && j < u->nrx; j++) {
+    for (int j = 0; first && b && j < u->nrx && !n->err; j++) {
         int f = n->order[u->rx0 + j];
-        int rrc = vigil_agent_rx(&u->ag, b->data + off[f], (size_t)b->len[f], now);
-        if (rrc < 0 && -rrc < 32)
-            n->rej[-rrc]++; /* as the world counts its deliveries */
+        deliver(n, u, b->data + off[f], b->len[f], now);
     }
     if (!first)
         rx_local(n, i, p, t, per, now);
-    d->id[k] = u->id;
-    d->boot[k] = (int32_t)u->boot;
-    d->ntx[k] = 0;
+    if (n->err)
+        return -1;
     if (first) {
         u->pos[0] = u->x;
         u->pos[1] = u->y;
         u->pos[2] = u->z;
     }
-    n->epos[k][0] = u->pos[0];
-    n->epos[k][1] = u->pos[1];
-    n->epos[k][2] = u->pos[2];
-    n->ef0[k] = d->nframe;
-    n->eb0[k] = d->nbytes;
     /* the world's detection of the window's first tick, ours after it */
-    int det = first ? u->det_id : 0;
+    u->sdet = first ? u->det_id : 0;
     float det_x = u->det_x, det_y = u->det_y;
-    for (int e = 0; first && det > 0 && e < n->n_in; e++)
-        if (n->in_idv[e] == det && !u->reported[e]) {
+    for (int e = 0; first && u->sdet > 0 && e < n->n_in; e++)
+        if (n->in_idv[e] == u->sdet && !u->reported[e]) {
             u->reported[e] = 1;
             break;
         }
     int e = first ? -1 : detect_local(n, u, n->tick + t);
     if (e >= 0) {
-        det = n->in_idv[e];
+        u->sdet = n->in_idv[e];
         det_x = n->in_x[e];
         det_y = n->in_y[e];
     }
+    u->sdet_x = det_x;
+    u->sdet_y = det_y;
+    struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
+    if (u->qb && qb_send_tick(u->qb, n->tick + t, now, &pose, u->sdet, det_x, det_y) != 0)
+        return 1;
+    return 0;
+}
+
+/* The second half: UAV i steps (or its emulator answers) as entry k of
+ * the DONE, and flies. 0, 1 (its emulator is lost: no entry) or -1. */
+static int step_out(struct node *n, int i, int k, uint32_t now, int first)
+{
+    struct nuav *u = &n->u[i];
+    vigil_done_t *d = &n->done;
+    d->id[k] = u->id;
+    d->boot[k] = (int32_t)u->boot;
+    d->ntx[k] = 0;
+    n->epos[k][0] = u->pos[0];
+    n->epos[k][1] = u->pos[1];
+    n->epos[k][2] = u->pos[2];
+    n->ef0[k] = d->nframe;
+    n->eb0[k] = d->nbytes;
+    float speed = first ? u->speed : 0.0f;
     struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };
     struct sim_view v = { .vmax = speed > 0.0f ? speed : u->last_vmax };
     const char *what = "";
     struct emit_ctx ec = { n, k };
-    int rc = sim_agent_step(&u->ag, now, &pose, det, det_x, det_y, emit, &ec, &v, &what);
+    int rc;
+    if (u->qb) {
+        uint64_t ok = 0, rej = 0, cok = 0;
+        struct qb_counts qc = { &ok, &rej, &cok, n->qcode };
+        rc = qb_finish_tick(u->qb, emit, &ec, &v, &qc, &what);
+        if (rc == QB_LOST) { /* frames of a reply it then found malformed: not sent */
+            d->nframe = n->ef0[k];
+            d->nbytes = n->eb0[k];
+            return 1;
+        }
+        for (int c = 1; c < 32; c++) {
+            n->rej[c] += (int32_t)n->qcode[c];
+            n->qcode[c] = 0;
+        }
+    } else {
+        rc = sim_agent_step(&u->ag, now, &pose, u->sdet, u->sdet_x, u->sdet_y, emit, &ec, &v,
+                            &what);
+    }
     if (rc != 0) {
         fprintf(stderr, "vigil-node: UAV %d: %s: %s\n", u->id, what, vigil_strerror(rc));
         return n->err = -1;
@@ -462,8 +545,12 @@ static int step_one(struct node *n, int i, int k, uint32_t now, const vigil_rx_t
     d->rx_rejected[k] = (int32_t)v.rx_rej;
     d->moves[k] = (int32_t)v.moves;
     d->home_moves[k] = (int32_t)v.home_moves;
-    struct resp_agent ra;
-    respond_read(&u->ag, n->in_id, n->nev, &ra);
+    struct resp_agent ra = { .phase = 0 };
+    if (!u->qb) /* the world refuses responders with --target */
+        respond_read(&u->ag, n->in_id, n->nev, &ra);
+    else
+        for (int e = 0; e < n->nev; e++)
+            ra.life[e] = -1;
     d->rphase[k] = (int8_t)ra.phase;
     d->rev[k] = (int16_t)ra.ev;
     d->claims[k] = (int32_t)ra.claims;
@@ -505,12 +592,33 @@ static int try_step(struct node *n)
             n->ix[per - 1] = i;
         }
     done_reserve(n, per * n->nstep);
+    if (per * n->nstep > n->cap_ent) {
+        n->cap_ent = per * n->nstep;
+        n->ent = realloc(n->ent, (size_t)n->cap_ent * sizeof *n->ent);
+        if (!n->ent)
+            abort();
+    }
+    d->nlost = 0;
     int64_t tick_us = (int64_t)n->sc->tick_ms * 1000;
     for (int t = 0; t < n->nstep && !n->err; t++) {
         uint32_t now = (uint32_t)((n->sim_us + t * tick_us) / 1000);
-        for (int p = 0; p < per && !n->err; p++)
-            if (step_one(n, n->ix[p], d->n, now, b, off, t == 0, p, t, per) == 0)
-                d->n++;
+        int *ent = n->ent + t * per;
+        for (int p = 0; p < per && !n->err; p++) { /* every request of the tick first */
+            struct nuav *u = &n->u[n->ix[p]];
+            int rc = t > 0 && u->lost ? 1 : step_in(n, n->ix[p], now, b, off, t == 0, p, t, per);
+            ent[p] = rc == 0 ? 0 : -1;
+            if (rc == 1 && !u->lost)
+                emu_lost(n, u, t);
+        }
+        for (int p = 0; p < per && !n->err; p++) {
+            if (ent[p] < 0)
+                continue;
+            struct nuav *u = &n->u[n->ix[p]];
+            int rc = step_out(n, n->ix[p], d->n, now, t == 0);
+            ent[p] = rc == 0 ? d->n++ : -1;
+            if (rc == 1)
+                emu_lost(n, u, t);
+        }
     }
     for (int i = 0; i < n->nu && !n->err; i++)
         if (n->step[i])
@@ -542,6 +650,16 @@ static int try_step(struct node *n)
     return 1;
 }
 
+/* The emulators stopped (with report: their statistics to target.txt). */
+static int close_bridges(struct node *n, int report)
+{
+    int rc = 0;
+    for (int i = 0; i < n->nu; i++)
+        if (n->u[i].qb)
+            rc |= node_target_close(&n->tgt, &n->u[i].qb, 1, (int)n->sc->tick_ms, report);
+    return rc;
+}
+
 /* The world has gone quiet: say so and exit 1 (async-signal-safe: write
  * and _exit only; the message is built before any signal can come). */
 static char gone_msg[160];
@@ -568,55 +686,14 @@ static void usage(FILE *f, int status)
 {
     fprintf(f, "usage: vigil-node SCENARIO --uavs LIST --lcm URL (or LCM_DEFAULT_URL) "
                "[--control-key FILE]\n"
+               "                  [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
+               "                   [--target-icount SHIFT] [--target-fault SPEC]... [--target-out DIR]]\n"
                "       LIST: UAV ids and ranges, e.g. 1-500 or 1,3,7-9 (--id N: one UAV)\n"
+               "       --target: those of its UAVs run as emulated flight images (vigil-sim "
+               "--distributed --target passes it)\n"
                "       vigil-node --sizes (the control messages' sizes and the largest shard)\n"
                "       vigil-node --help | --version\n");
     exit(status);
-}
-
-/* --sizes: the encoded size of each control message, from LCM's own size
- * functions (control_lcm.h), and the largest shard CTL_MSG_MAX allows. */
-static int print_sizes(void)
-{
-    vigil_clock_t c = { 0 };
-    vigil_done_t d = { 0 };
-    vigil_rx_t r = { 0 };
-    vigil_hello_t h = { 0 };
-    int c0 = vigil_clock_t_encoded_size(&c), d0 = vigil_done_t_encoded_size(&d);
-    int r0 = vigil_rx_t_encoded_size(&r), h0 = vigil_hello_t_encoded_size(&h);
-    c.nuav = 1;
-    int cu = vigil_clock_t_encoded_size(&c) - c0;
-    c.nuav = 0;
-    c.nshard = 1;
-    int cs = vigil_clock_t_encoded_size(&c) - c0;
-    d.n = 1;
-    int du = vigil_done_t_encoded_size(&d) - d0;
-    d.n = 0;
-    d.nframe = 1;
-    int df = vigil_done_t_encoded_size(&d) - d0;
-    r.n = 1;
-    int rf = vigil_rx_t_encoded_size(&r) - r0;
-    h.n = 1;
-    int hu = vigil_hello_t_encoded_size(&h) - h0;
-    /* a UAV at its most: CTL_MAX_TX frames of 255 bytes, every intruder's life word */
-    int worst = du + CTL_MAX_TX * (df + 255) + SIM_MAX_INTRUDERS * 4;
-    printf("message budget CTL_MSG_MAX = %d bytes\n", CTL_MSG_MAX);
-    printf("clock_t: %d + %d a shard + %d a UAV\n", c0, cs, cu);
-    printf("done_t: %d + %d an entry (a UAV's tick of the window) + (%d + length) a frame + "
-           "4 an intruder of an entry (responders)\n", d0, du, df);
-    printf("rx_t: %d + (%d + length) a frame\n", r0, rf);
-    printf("hello_t: %d + %d a UAV\n", h0, hu);
-    printf("largest shard, every UAV at %d frames of 255 bytes in a tick: %d UAVs\n",
-           CTL_MAX_TX, (CTL_MSG_MAX - d0) / worst);
-    printf("largest window of a shard of N UAVs: %d / N ticks (at most CTL_WIN_MAX = %d; "
-           "the world grants no more)\n", (CTL_MSG_MAX - d0) / worst, CTL_WIN_MAX);
-    printf("largest shard, every UAV at one 64-byte frame a tick: %d UAVs\n",
-           (CTL_MSG_MAX - d0) / (du + df + 64));
-    printf("VIGIL_RX batch of 1000 UAVs with 20 deliveries of 64 bytes each: %d bytes\n",
-           r0 + 1000 * 20 * (rf + 64));
-    printf("largest run in one clock: %d UAVs (the [uav] id space: %d)\n",
-           (CTL_MSG_MAX - c0 - cs) / (cu + cs), SIM_MAX_UAV);
-    return fflush(stdout) == 0 ? 0 : 1;
 }
 
 /* "1-3,7,9-12" into sel[id] = 1. Returns the count, or -1. */
@@ -649,14 +726,21 @@ static int parse_uavs(const char *s, uint8_t *sel)
 int main(int argc, char **argv)
 {
     const char *file = NULL, *url = NULL, *keyfile = NULL, *uavs = NULL;
+    static struct node n;
+    node_target_init(&n.tgt);
     for (int i = 1; i < argc; i++) {
+        int ta = node_target_arg(&n.tgt, argc, argv, &i);
+        if (ta < 0)
+            usage(stderr, 2);
+        if (ta > 0)
+            continue;
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             usage(stdout, 0);
         else if (!strcmp(argv[i], "--version")) {
             printf("vigil-node %s\n", VIGIL_VERSION_STRING);
             return 0;
         } else if (!strcmp(argv[i], "--sizes")) {
-            return print_sizes();
+            return ctl_print_sizes(stdout) == 0 ? 0 : 1;
         } else if ((!strcmp(argv[i], "--id") || !strcmp(argv[i], "--uavs")) && i + 1 < argc) {
             if (uavs) {
                 fprintf(stderr, "vigil-node: one --uavs (or --id) only\n");
@@ -702,7 +786,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-node: %s\n", err);
         return 1;
     }
-    static struct node n;
+    if (node_target_setup(&n.tgt, &sc, err, sizeof err) != 0) {
+        fprintf(stderr, "vigil-node %s: %s\n", uavs, err);
+        return 1;
+    }
     n.sc = &sc;
     n.nu = nsel;
     n.u = calloc((size_t)nsel, sizeof *n.u);
@@ -714,6 +801,8 @@ int main(int argc, char **argv)
     n.map = calloc((size_t)nsel, sizeof *n.map);
     done_reserve(&n, nsel);
     n.ord = calloc((size_t)nsel, sizeof *n.ord);
+    n.lost_id = n.done.lost_id = calloc((size_t)nsel, sizeof *n.lost_id);
+    n.lost_tick = n.done.lost_tick = calloc((size_t)nsel, sizeof *n.lost_tick);
     n.ix = calloc((size_t)nsel, sizeof *n.ix);
     n.local_rx = sim_radio_gate_only(&sc);
     for (int e = 0; e < sc.n_ev && n.n_in < SIM_MAX_INTRUDERS; e++) {
@@ -732,7 +821,8 @@ int main(int argc, char **argv)
             }
         n.n_in++;
     }
-    if (!n.u || !n.ids || !n.local || !n.cu || !n.step || !n.cc || !n.map || !n.ord || !n.ix) {
+    if (!n.u || !n.ids || !n.local || !n.cu || !n.step || !n.cc || !n.map || !n.ord || !n.ix ||
+        !n.lost_id || !n.lost_tick) {
         fprintf(stderr, "vigil-node: out of memory for %d UAVs\n", nsel);
         return 1;
     }
@@ -750,6 +840,12 @@ int main(int argc, char **argv)
         n.ids[k] = id;
         n.local[id] = (int16_t)k;
         n.u[k] = (struct nuav){ .slot = slot, .id = id, .last_vmax = sc.uav[slot].vmax };
+        if (n.tgt.spec && qb_selected(&n.tgt.o, id) &&
+            !(n.u[k].qb = qb_new(&n.tgt.o, id, n.tgt.out))) {
+            fprintf(stderr, "vigil-node: UAV %d: cannot make the emulator's directory "
+                    "(TMPDIR)\n", id);
+            return 1;
+        }
         k++;
     }
     if (respond_wanted(&sc))
@@ -850,6 +946,7 @@ int main(int argc, char **argv)
                 "UAVs declared lost); starting again to rejoin\n", uavs);
         lcm_destroy(n.up);
         lcm_destroy(n.lcm);
+        close_bridges(&n, 0);
         fflush(NULL);
         execv("/proc/self/exe", argv);
         fprintf(stderr, "vigil-node %s: cannot start again: %s\n", uavs, strerror(errno));
@@ -862,5 +959,7 @@ int main(int argc, char **argv)
     }
     lcm_destroy(n.up);
     lcm_destroy(n.lcm);
+    if (close_bridges(&n, 1) != 0)
+        n.err = 1;
     return n.err ? 1 : 0;
 }

@@ -311,6 +311,11 @@ static const char *control_key;
 static int no_windows;
 /* --shards K: vigil-nodes to start (-1: the default) */
 static int n_shards = -1;
+/* --distributed --target: the options each vigil-node this process starts
+ * takes, so that it runs the emulators of its own selected UAVs; run()
+ * adds --target-out and the end */
+static const char *node_args[2 * QB_MAX_FAULTS + 16];
+static int n_node_args;
 
 static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                int distributed, int baseline, int log, int quiet, double duration,
@@ -483,6 +488,18 @@ int main(int argc, char **argv)
         fprintf(stderr, "vigil-sim: --target-fault and --target-icount need --target\n");
         return 1;
     }
+    static char icount_arg[16];
+    if (tgt_spec && distributed) {
+        snprintf(icount_arg, sizeof icount_arg, "%d", tgt.icount);
+        const char *a[] = { "--target", tgt_spec, "--target-image", tgt.image, "--qemu",
+                            tgt.qemu, "--target-icount", icount_arg };
+        for (size_t j = 0; j < sizeof a / sizeof a[0]; j++)
+            node_args[n_node_args++] = a[j];
+        for (int j = 0; j < n_faults; j++) {
+            node_args[n_node_args++] = "--target-fault";
+            node_args[n_node_args++] = faults[j];
+        }
+    }
     /* responders cannot run on the target at all: the world says so first */
     int responders = 0;
     for (int i = 0; i < sc.n_uav; i++)
@@ -626,7 +643,13 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
                 "start (or --shards 0 and start them by hand)\n");
         return 1;
     }
-    if (k > 0 && sim_shards_start(node, sc, url, control_key, k, pids) != 0)
+    if (n_node_args) { /* the emulators' logs and statistics go with the outputs */
+        node_args[n_node_args] = "--target-out";
+        node_args[n_node_args + 1] = dir;
+        node_args[n_node_args + 2] = NULL;
+    }
+    if (k > 0 && sim_shards_start(node, sc, url, control_key, n_node_args ? node_args : NULL,
+                                  k, pids) != 0)
         return 1;
     if (k > 0 && !quiet)
         printf("distributed: %d vigil-node shard(s) of about %d UAVs\n", k, sc->n_uav / k);

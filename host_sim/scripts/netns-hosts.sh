@@ -2,6 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # host_sim/scripts/netns-hosts.sh BINDIR SCENARIO OUTDIR [--hosts H] [--cut K:AT:FOR]
 #                                 [--duration S] [--seed N] [--quiet]
+#                                 [--target SEL [--target-image ELF] [--qemu PATH]]
 #
 # A distributed run across emulated hosts: H + 1 network namespaces (the
 # world's host and H node hosts, vigil-nodes' shards of the scenario's UAVs
@@ -12,11 +13,15 @@
 # seconds later (ip link set down / up): its UAVs become silent failures,
 # and when the link is back their node starts again and they rejoin. Prints
 # each host's veth packet counters and the summary's lines on lost and
-# rejoined UAVs. Needs root (ip netns) and iproute2.
+# rejoined UAVs. --target SEL: the nodes run those of their UAVs as
+# emulated flight images (vigil-sim --distributed --target; no target.txt,
+# the nodes do not know the world's output directory). Needs root (ip
+# netns) and iproute2.
 set -eu
 CLI_NAME=netns-hosts.sh
 CLI_USAGE="usage: netns-hosts.sh BINDIR SCENARIO OUTDIR [--hosts H] [--cut K:AT:FOR]
                       [--duration S] [--seed N] [--quiet]
+                      [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]]
        netns-hosts.sh --help | --version
   BINDIR  where vigil-sim and vigil-node are (build/sim); H: node hosts (3)"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
@@ -32,7 +37,7 @@ for a in "$bin" "$sc" "$out"; do
 done
 [ -x "$bin/vigil-sim" ] && [ -x "$bin/vigil-node" ] || cli_bad "'$bin': no vigil-sim and vigil-node there"
 [ -f "$sc" ] || cli_bad "'$sc': no such scenario file"
-hosts=3 cut="" opts=""
+hosts=3 cut="" opts="" topts=""
 while [ $# -gt 0 ]; do
   case $1 in
     --hosts) [ $# -ge 2 ] || cli_bad "option '--hosts' needs a value"
@@ -44,6 +49,9 @@ while [ $# -gt 0 ]; do
     --duration|--seed) [ $# -ge 2 ] || cli_bad "option '$1' needs a value"
            opts="$opts $1 $2"; shift ;;
     --quiet) opts="$opts --quiet" ;;
+    --target|--target-image|--qemu) [ $# -ge 2 ] || cli_bad "option '$1' needs a value"
+           case $2 in *' '*) cli_bad "$1 '$2': no blanks" ;; esac
+           topts="$topts $1 $2"; shift ;;
     *) cli_bad "unknown option '$1'" ;;
   esac
   shift
@@ -90,7 +98,8 @@ for id in $ids; do
   list="$list${list:+,}$id"
   if [ $((j * hosts)) -ge $((k * n)) ]; then
     echo "netns-hosts: node host $k (10.199.1.$((k + 1))): UAVs $list"
-    ip netns exec $tag-$k "$bin/vigil-node" "$sc" --uavs "$list" --lcm "$url" \
+    # shellcheck disable=SC2086
+    ip netns exec $tag-$k "$bin/vigil-node" "$sc" --uavs "$list" --lcm "$url" $topts \
       2>>"${TMPDIR:-/tmp}/$tag-node$k.err" &
     pids="$pids $!"
     k=$((k + 1)) list=""
@@ -100,7 +109,7 @@ echo "netns-hosts: the world on 10.199.1.1"
 rc=0
 # shellcheck disable=SC2086
 ip netns exec $tag-w "$bin/vigil-sim" "$sc" --out "$out" --lcm "$url" --distributed --shards 0 \
-  --no-baseline $opts &
+  --no-baseline $opts $topts &
 world=$!
 if [ -n "$cut" ]; then
   rest=${cut#*:}; at=${rest%%:*}; for=${rest#*:}

@@ -12,8 +12,11 @@ set -eu
 CLI_NAME=netns.sh
 CLI_USAGE="usage: netns.sh BINDIR SCENARIO OUTDIR [--seed N] [--duration S] [--quiet]
                  [--no-log] [--no-gif] [--no-baseline] [--no-windows] [--shards K] [--control-key FILE]
+                 [--target all|ID,ID,... [--target-image ELF] [--qemu PATH] [--target-icount SHIFT]
+                  [--target-fault SPEC]...]
        netns.sh --help | --version
-  BINDIR  where vigil-sim and vigil-node are (build/sim); the options go to vigil-sim"
+  BINDIR  where vigil-sim and vigil-node are (build/sim); the options go to vigil-sim
+  --target: the nodes run those UAVs as emulated flight images (vigil-sim --distributed --target)"
 . "$(dirname "$0")/../../tools/scripts/cli.sh"
 for a in "$@"; do case $a in --help|-h|--version) cli_common "$a" ;; esac; done
 if [ $# -lt 3 ]; then
@@ -33,10 +36,10 @@ while [ $i -le $# ]; do
   eval "a=\${$i}"
   case $a in
     --quiet|--no-log|--no-gif|--no-baseline|--no-windows) ;;
-    --seed|--duration|--shards|--control-key)
+    --seed|--duration|--shards|--control-key|--target|--target-image|--qemu|--target-icount|--target-fault)
       [ $i -lt $# ] || cli_bad "option '$a' needs a value"
       i=$((i + 1)); eval "v=\${$i}"
-      case $a in --seed|--shards) cli_uint "$a" "$v" ;; --duration) cli_pos --duration "$v" ;; esac ;;
+      case $a in --seed|--shards|--target-icount) cli_uint "$a" "$v" ;; --duration) cli_pos --duration "$v" ;; esac ;;
     *) cli_bad "unknown option '$a'" ;;
   esac
   i=$((i + 1))
