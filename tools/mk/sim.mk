@@ -128,7 +128,7 @@ test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/
 MODES_SLICE ?= 1/1
 MODES_DURATION ?= 600
 MODES_STRICT ?= 0
-test-modes: sim-build deps-target $(UAV_ELF) ## every mission x mode (in-process, distributed 1 shard a UAV and 2, --target 1): outputs against the in-process run, a table
+test-modes: sim-build deps-target $(UAV_ELF) ## every mission x mode (in-process, distributed 1 shard a UAV and 2, --target 1, distributed --target 1): outputs against the in-process run, a table
 	@MODES_DURATION=$(MODES_DURATION) MODES_STRICT=$(MODES_STRICT) MODES_IMAGE=$(UAV_ELF) \
 	  tools/scripts/test-modes.sh $(SIM_DIR) $(MODES_SLICE)
 

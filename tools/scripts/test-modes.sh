@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # tools/scripts/test-modes.sh BINDIR [SLICE/SLICES] - every mission in every
 # mode: each mission of the matrix runs in-process, then distributed (one
-# vigil-node shard per UAV, and 2 shards) and with UAV 1 on an emulated
-# Cortex-M4 (--target 1), and each run's outputs are compared byte for byte
+# vigil-node shard per UAV, and 2 shards), with UAV 1 on an emulated
+# Cortex-M4 (--target 1), and distributed on 2 shards with UAV 1 emulated
+# in its node (dist+target: --distributed --target 1), and each run's
+# outputs are compared byte for byte
 # with the in-process run's. Prints the table mission x mode.
 #
 # Compared: every file the in-process run writes, but those that describe
@@ -35,7 +37,7 @@ tamper;tests/fixtures/sim/tamper.ini;
 radio-models;tests/fixtures/sim/radio_all.ini;
 radio-key;$tmp/urban6-key.ini;
 autopilot;host_sim/scenarios/urban6-px4.ini;"
-modes="dist-1 dist-2 target-1"
+modes="dist-1 dist-2 target-1 dist+target"
 sed 's/^\[radio\]/[radio]\nkey = 00112233445566778899aabbccddeeff/' host_sim/scenarios/urban6.ini > "$tmp/urban6-key.ini"
 refusal='in-process\|--target\|--distributed\|refuse\|not supported'
 run() { # mode scenario outdir extra...
@@ -46,6 +48,8 @@ run() { # mode scenario outdir extra...
             host_sim/scripts/netns.sh "$bin" "$sc" "$o" --shards "$n" --duration "$dur" --no-baseline --no-gif --quiet "$@" ;;
     dist-2) host_sim/scripts/netns.sh "$bin" "$sc" "$o" --shards 2 --duration "$dur" --no-baseline --no-gif --quiet "$@" ;;
     target-1) $ns "$bin/vigil-sim" "$sc" --out "$o" --duration "$dur" --no-baseline --no-gif --quiet \
+                --target 1 --target-image "$img" "$@" ;;
+    dist+target) host_sim/scripts/netns.sh "$bin" "$sc" "$o" --shards 2 --duration "$dur" --no-baseline --no-gif --quiet \
                 --target 1 --target-image "$img" "$@" ;;
   esac
 }
