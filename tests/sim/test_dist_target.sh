@@ -9,7 +9,8 @@
 #    each shard; windows of more than one tick with the images;
 #  - grid12 (grid search), 2 shards, UAVs 1 and 3 emulated (one a shard);
 #  - an emulator killed at 50 s and started again at 250 s (target4): the
-#    UAV fails silently and rejoins, as in-process, the same bytes;
+#    UAV fails silently and rejoins, as in-process, the same bytes; one
+#    that hangs is lost after the bridge's timeout, its node is not;
 #  - the comparison can fail: another seed gives other tracks.
 # And a missing flight image stops the run (and a node started by hand,
 # before it says HELLO) with a message naming it.
@@ -77,13 +78,13 @@ same "grid dist + target 1,3" grid12 "$TMP/ghost" "$TMP/gd" "tracks.csv timeseri
 same_results "grid dist + target 1,3" grid12 "$TMP/ghost" "$TMP/gd"
 check "$(value grid_lsum "$TMP/gd/grid12/results.txt") > 0" "the team flies the search: $(value grid_lsum "$TMP/gd/grid12/results.txt") moves"
 
-f=tests/fixtures/sim/target4.ini
+t4=tests/fixtures/sim/target4.ini
 F="--no-log --target-fault kill:2@50 --target-fault restart:2@250"
 echo "target4, 400 s, every UAV emulated: UAV 2's emulator killed at 50 s, a new one at 250 s"
 # shellcheck disable=SC2086
-inproc kin $f 400 --target all --target-image "$IMG" $F
+inproc kin $t4 400 --target all --target-image "$IMG" $F
 # shellcheck disable=SC2086
-dist kd $f 400 all $F
+dist kd $t4 400 all $F
 same "emulator killed and restarted" target4 "$TMP/kin" "$TMP/kd" "tracks.csv timeseries.csv idleness.csv info.csv events.csv"
 same_results "emulator killed and restarted" target4 "$TMP/kin" "$TMP/kd"
 grep -q "vigil-node: t = 50.0 s: emulated UAV 2: the emulator was killed (signal 9).*UAV 2 lost" \
@@ -94,6 +95,14 @@ check "$(value lost_2_t "$r") == 50" "UAV 2 lost at t = $(value lost_2_t "$r") s
 check "$(value reboots "$r") == 1" "UAV 2 rejoined (reboots $(value reboots "$r"))"
 check "$(awk '/^\[uav 2\]/ { u = 1; next } /^\[/ { u = 0 } u && /^boot = / { print $3 }' \
   "$TMP/kd/target4/target.txt") == 1" "its new emulator counted boot 1 (its PSRAM)"
+
+echo "target4, 30 s, UAV 1 emulated: its emulator hangs (SIGSTOP) at 10 s"
+dist st $t4 30 1 --target-fault stop:1@10
+grep -q "vigil-node: t = 10.0 s: emulated UAV 1: the emulator did not answer in 2000 ms.*UAV 1 lost" \
+  "$TMP/st.err" && ok "the node's bridge times out" || bad "no timeout reported: $(cat "$TMP/st.err")"
+check "$(value lost_1_t "$TMP/st/target4/results.txt") == 10" \
+  "UAV 1 lost at t = $(value lost_1_t "$TMP/st/target4/results.txt") s, its node not lost"
+check "$(value n_lost "$TMP/st/target4/results.txt") == 1" "one UAV lost"
 
 echo "the comparison can fail"
 dist seed $u 100 1 --seed 2
