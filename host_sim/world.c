@@ -16,6 +16,7 @@
 
 #include "outfile.h"
 #include "qemu_bridge.h"
+#include "respond.h"
 
 /* The area idleness window ([metrics] warmup). auto: the first patrol
  * sweep, 2 L / sum v of the starting team (eq. 15), or a tenth of the
@@ -94,12 +95,16 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     if (sc->ap.kind != SIM_AP_NONE && world_ap_open(w) != 0)
         return -1;
-    if (o->target && o->remote) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: --target: emulated UAVs run in-process",
-                 sc->file);
+    /* a node's emulated images give no verdicts and no responder record */
+    if (o->target && o->remote && (sc->radio.tamper > 0.0f || sc->radio.forge > 0.0f ||
+                                   sc->radio.replay > 0.0f || respond_wanted(sc))) {
+        snprintf(w->errmsg, sizeof w->errmsg, "%s: --distributed --target: emulated UAVs "
+                 "in vigil-nodes run without [radio] tamper / forge / replay and without "
+                 "responders (each runs in-process with --target, and --distributed)", sc->file);
         return -1;
     }
-    for (int i = 0; o->target && o->coop && i < w->n; i++)
+    /* --distributed: the vigil-nodes own the emulators of their UAVs */
+    for (int i = 0; o->target && o->coop && !o->remote && i < w->n; i++)
         if (qb_selected(o->target, sc->uav[i].id) &&
             !(w->u[i].qb = qb_new(o->target, sc->uav[i].id, o->outdir)))
             return -1;

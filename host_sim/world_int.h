@@ -53,6 +53,7 @@ struct wuav {
     uint8_t joined, failed, left, leaving;
     uint8_t lost;            /* distributed: its node stopped answering */
     uint8_t fail_lost;       /* a scenario failure came while it was lost: no rejoin */
+    uint8_t emu_lost;        /* --distributed --target: its node lost its emulator */
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */
     int64_t nonce;           /* distributed: nonce of the node admitted to the slot */
@@ -108,6 +109,7 @@ struct wshard {
     vigil_done_t dm;         /* its DONE of the window being played (owned) */
     int have_dm;
     int *f0, *b0, cap_e;     /* per entry of dm: its first frame, its first byte */
+    int *tk0, cap_tk;        /* per tick of the window: its first entry in dm (nstep + 1) */
 };
 
 struct intruder {
