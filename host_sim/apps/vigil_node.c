@@ -357,7 +357,7 @@ static void done_reserve(struct node *n, int need)
 static int deliver(struct node *n, struct nuav *u, const uint8_t *p, int len, uint32_t now)
 {
     if (u->qb) {
-        if (qb_rx(u->qb, p, len, 0) != 0) {
+        if (qb_rx(u->qb, p, len, 0, 0) != 0) {
             fprintf(stderr, "vigil-node: UAV %d: %s\n", u->id, qb_error(u->qb));
             n->err = -1;
         }
@@ -434,6 +434,7 @@ static int step_in(struct node *n, int i, uint32_t now, const vigil_rx_t *b, con
                    int first, int p, int t, int per)
 {
     struct nuav *u = &n->u[i];
+    vigil_done_t *d = &n->done;
     if (first && (!u->started || (uint32_t)u->cboot != u->boot)) {
         /* the world is the one source of configuration: its seed */
         n->sc->seed = (uint64_t)n->seed;
@@ -532,7 +533,7 @@ static int step_out(struct node *n, int i, int k, uint32_t now, int first)
     int rc;
     if (u->qb) {
         uint64_t ok = 0, rej = 0, cok = 0;
-        struct qb_counts qc = { &ok, &rej, &cok, n->qcode };
+        struct qb_counts qc = { &ok, &rej, &cok, n->qcode, NULL, NULL };
         rc = qb_finish_tick(u->qb, emit, &ec, &v, &qc, &what);
         if (rc == QB_LOST) { /* frames of a reply it then found malformed: not sent */
             d->nframe = n->ef0[k];

@@ -118,8 +118,10 @@ test-sim: $(SIM_LIB_OBJ) $(SIM_UNIT_TESTS) $(SIM_DIR)/vigil-sim-asan $(SIM_DIR)/
 	@fail=0; tools/scripts/check-cycles.sh harness $(SIM_LIB_OBJ) || fail=1; \
 	for t in $(SIM_UNIT_TESTS); do \
 	  echo "== $$t"; $$t || fail=1; done; \
-	for t in tests/sim/test_*.sh; do \
-	  echo "== $$t"; BUILD=$(BUILD) sh $$t || fail=1; done; \
+	t0=$$(date +%s); for t in tests/sim/test_*.sh; do \
+	  echo "== $$t"; a=$$(date +%s); BUILD=$(BUILD) sh $$t || fail=1; \
+	  echo "== $$t: $$(( $$(date +%s) - a )) s"; done; \
+	echo "harness scripts: $$(( $$(date +%s) - t0 )) s in all"; \
 	if [ $$fail -ne 0 ]; then echo "harness tests: FAILED"; exit 1; fi; \
 	echo "harness tests: all passed"
 
