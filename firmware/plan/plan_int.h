@@ -9,6 +9,9 @@
  *                  a lane line against polygon edges; every geometric
  *                  primitive of both planners is defined here once
  *                  (make check-plan-geom);
+ *   plan_route.c   the router: the shortest route among the obstacles
+ *                  through a planner's corner nodes, for every connector,
+ *                  way home and repair of both planners;
  *   plan_free.c    the rectangle free-space predicate: a segment against the
  *                  obstacles, the seams where two of them meet, and corner
  *                  contacts;
@@ -219,9 +222,37 @@ uint16_t vigil_geom_crossings(const struct vigil_pt *v, uint16_t lo, uint16_t hi
 bool vigil_geom_capsule(struct vigil_pt a, struct vigil_pt b, float Y, float d, float *lo,
                         float *hi);
 
+#define NONE 0xFFFFu
+
+/* ---- plan_route.c: the router ------------------------------------------- */
+
+/* Point r's arrays at a workspace's: n corner nodes, visibility rows of
+ * stride bytes. */
+#define VIGIL_PL_ROUTE_INIT(r, ws, nn)                                          \
+    do {                                                                       \
+        (r)->node = (ws)->node;                                                \
+        (r)->dist = (ws)->dist;                                                \
+        (r)->hq = (ws)->hq;                                                    \
+        (r)->prv = (ws)->prv;                                                  \
+        (r)->seen = (ws)->seen;                                                \
+        (r)->vis = &(ws)->vis[0][0];                                           \
+        (r)->stride = (uint16_t)sizeof (ws)->vis[0];                           \
+        (r)->n = (uint16_t)(nn);                                               \
+    } while (0)
+/* Asks of one search, at most: every selection relaxes every node. */
+#define VIGIL_PL_ROUTE_ASKS(n) (2u * ((uint32_t)(n) + 2u) * ((uint32_t)(n) + 3u))
+/* Start the search p -> q (p, q in r->node[n], r->node[n + 1]). */
+void vigil_pl_route_begin(struct vigil_route *r, struct vigil_pt p, struct vigil_pt q);
+/* Advance it: true when it needs to know whether r->a - r->b is open (set
+ * r->ok, then call again); false when done. */
+bool vigil_pl_route_step(struct vigil_route *r);
+/* The result: the number of inner nodes of the shortest route, left in
+ * r->prv as a chain from q (index n + 1) back to p (index n), its length
+ * in r->dist[n + 1]; -1 when q cannot be reached. */
+int vigil_pl_route_inner(const struct vigil_route *r);
+
 /* ---- the polygon planner's parts ---------------------------------------- */
 
-#define NONE 0xFFFFu
 #define TURN_TAN 0.01f /* a turn: heading change over 0.01 rad */
 #define ACROSS 0x8000u /* lane piece flag: laid across the sweep direction */
 
@@ -252,9 +283,9 @@ int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add);
  * and n_t grows by add. 0, or VIGIL_ERR_LIMIT (nothing moves). */
 int vigil_pl_make_room(struct vigil_poly_ws *ws, uint16_t at, uint32_t add);
 int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p);
-/* Shortest route p -> q through the corner nodes (A*): inner node count,
- * or -1. */
-int vigil_pl_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q);
+/* Shortest route p -> q through the corner nodes (the router over
+ * vigil_pl_open): inner node count, or -1. */
+int vigil_pl_poly_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q);
 int vigil_pl_join(struct vigil_poly_ws *ws, struct vigil_pt q);
 int vigil_pl_unfold(struct vigil_poly_ws *ws);
 /* One candidate tour of the current sweep from start cell s0. */

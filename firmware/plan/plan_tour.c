@@ -105,79 +105,30 @@ void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
             }
         }
     }
+    VIGIL_PL_ROUTE_INIT(&ws->rt, ws, ws->n_node);
 }
 
-static bool node_sees(const struct vigil_plan_ws *ws, uint32_t u, uint32_t v)
-{
-    uint32_t np = ws->n_node, nq = ws->n_node + 1u;
-    if (u == np || v == np) {
-        uint32_t o = u == np ? v : u;
-        return o < ws->n_node && ws->visp[o] != 0u;
-    }
-    if (u == nq || v == nq) {
-        uint32_t o = u == nq ? v : u;
-        return o < ws->n_node && ws->visq[o] != 0u;
-    }
-    return ((uint32_t)ws->vis[u][v >> 3] >> (v & 7u)) & 1u;
-}
-
-/* Shortest route p -> q through obstacle corners (Dijkstra on the
- * visibility graph); fills ws->route with the inner corners. Returns the
- * route's length, INFINITY if there is none. */
+/* Shortest route p -> q through obstacle corners (plan_route.c), the
+ * free-space test answering the router's asks; fills ws->route with the
+ * inner corners. Returns the route's length, INFINITY if there is none. */
 static float route(struct vigil_plan_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
-    uint32_t nn = ws->n_node, np = nn, nq = nn + 1u, nv = nn + 2u;
-    for (uint32_t i = 0; i < nn; i++) {
-        ws->visp[i] = vigil_pl_ws_free(ws, p, ws->node[i]) ? 1u : 0u;
-        ws->visq[i] = vigil_pl_ws_free(ws, ws->node[i], q) ? 1u : 0u;
+    struct vigil_route *r = &ws->rt;
+    vigil_pl_route_begin(r, p, q);
+    for (uint32_t k = 0; k < VIGIL_PL_ROUTE_ASKS(r->n) && vigil_pl_route_step(r); k++) {
+        r->ok = vigil_pl_ws_free(ws, r->a, r->b) ? 1u : 0u;
     }
-    ws->node[np] = p;
-    ws->node[nq] = q;
-    for (uint32_t i = 0; i < nv; i++) {
-        ws->dist[i] = INFINITY;
-        ws->seen[i] = 0u;
-        ws->prev[i] = (uint16_t)nv;
-    }
-    ws->dist[np] = 0.0f;
-    for (uint32_t it = 0; it < nv; it++) {
-        uint32_t u = nv;
-        float best = INFINITY;
-        for (uint32_t i = 0; i < nv; i++) {
-            if (!ws->seen[i] && ws->dist[i] < best) {
-                best = ws->dist[i];
-                u = i;
-            }
-        }
-        if (u == nv || u == nq) {
-            break;
-        }
-        ws->seen[u] = 1u;
-        for (uint32_t v = 0; v < nv; v++) {
-            if (ws->seen[v] || !node_sees(ws, u, v)) {
-                continue;
-            }
-            float d = ws->dist[u] + vigil_geom_dist(ws->node[u], ws->node[v]);
-            if (d < ws->dist[v]) {
-                ws->dist[v] = d;
-                ws->prev[v] = (uint16_t)u;
-            }
-        }
-    }
+    int n = vigil_pl_route_inner(r);
     ws->n_route = 0u;
-    if (!(ws->dist[nq] < INFINITY)) {
+    if (n < 0) {
         return INFINITY;
     }
-    uint32_t n = 0;
-    for (uint32_t v = ws->prev[nq]; v != np && v < nn && n < nn; v = ws->prev[v]) {
-        ws->route[n++] = ws->node[v];
-    }
-    for (uint32_t i = 0; i < n / 2u; i++) {
-        struct vigil_pt sw = ws->route[i];
-        ws->route[i] = ws->route[n - 1u - i];
-        ws->route[n - 1u - i] = sw;
+    uint16_t at = (uint16_t)n;
+    for (uint16_t v = ws->prv[r->n + 1u]; v != r->n && v != NONE && at > 0u; v = ws->prv[v]) {
+        ws->route[--at] = ws->node[v];
     }
     ws->n_route = (uint16_t)n;
-    return ws->dist[nq];
+    return ws->dist[r->n + 1u];
 }
 
 /* ---- join ------------------------------------------------------------------- */

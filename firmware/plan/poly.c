@@ -54,7 +54,7 @@ static int spur(struct vigil_poly_ws *ws, uint16_t k, struct vigil_pt q, struct 
 {
     int nr = 0;
     if (!vigil_pl_open(ws, q, g)) {
-        nr = vigil_pl_route(ws, q, g);
+        nr = vigil_pl_poly_route(ws, q, g);
         if (nr < 0) {
             /* F is split: g lies in a part the path cannot reach */
             ws->why = "open space split by a passage narrower than 2 clearance";

@@ -266,6 +266,7 @@ static int build_graph(struct vigil_poly_ws *ws)
             }
         }
     }
+    VIGIL_PL_ROUTE_INIT(&ws->rt, ws, ws->n_node);
     return 0;
 }
 

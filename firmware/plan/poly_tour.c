@@ -43,93 +43,16 @@ int vigil_pl_push(struct vigil_poly_ws *ws, struct vigil_pt p)
     return rc;
 }
 
-/* Shortest route p -> q through the corner nodes; the inner nodes are left
- * in ws->prv chain from q (index N + 1) back to p (index N). Returns the
- * number of inner nodes, or -1 when q cannot be reached. A* (the straight
- * distance to q as the estimate, which never overestimates and obeys the
- * triangle inequality, so the first time q is taken its route is
- * shortest), with the edges from p checked only when their far node is
- * taken (seen = 2 until then): one that is blocked gives that node the
- * best distance over the nodes already taken instead, as Dijkstra would
- * have. */
-int vigil_pl_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
+/* Shortest route p -> q through the corner nodes (plan_route.c), the open
+ * test answering the router's asks. */
+int vigil_pl_poly_route(struct vigil_poly_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
-    uint16_t nn = ws->n_node, src = nn, dst = (uint16_t)(nn + 1u);
-    ws->node[src] = p;
-    ws->node[dst] = q;
-    for (uint16_t i = 0; i < nn + 2u; i++) {
-        ws->dist[i] = INFINITY;
-        ws->prv[i] = NONE;
-        ws->seen[i] = 0;
-        ws->hq[i] = vigil_geom_dist(ws->node[i], q);
+    struct vigil_route *r = &ws->rt;
+    vigil_pl_route_begin(r, p, q);
+    for (uint32_t k = 0; k < VIGIL_PL_ROUTE_ASKS(r->n) && vigil_pl_route_step(r); k++) {
+        r->ok = vigil_pl_open(ws, r->a, r->b) ? 1u : 0u;
     }
-    ws->dist[src] = 0.0f;
-    for (uint16_t it = 0; it < 2u * (nn + 2u); it++) {
-        uint16_t u = NONE;
-        float best = INFINITY;
-        for (uint16_t i = 0; i < nn + 2u; i++) {
-            float f = ws->dist[i] + ws->hq[i];
-            if (ws->seen[i] != 1u && f < best) {
-                best = f;
-                u = i;
-            }
-        }
-        if (u == NONE) {
-            break;
-        }
-        if (ws->seen[u] == 2u) { /* its edge from p, unchecked so far */
-            ws->seen[u] = 0;
-            if (!vigil_pl_open(ws, p, ws->node[u])) {
-                ws->dist[u] = INFINITY;
-                ws->prv[u] = NONE;
-                for (uint16_t v = 0; v < nn; v++) {
-                    float dv = ws->dist[v] + vigil_geom_dist(ws->node[v], ws->node[u]);
-                    if (ws->seen[v] == 1u && dv < ws->dist[u] &&
-                        (((unsigned)ws->vis[v][u >> 3] >> (u & 7u)) & 1u)) {
-                        ws->dist[u] = dv;
-                        ws->prv[u] = v;
-                    }
-                }
-                continue;
-            }
-        }
-        if (u == dst) {
-            break;
-        }
-        ws->seen[u] = 1;
-        for (uint16_t w = 0; w < nn + 2u; w++) {
-            if (ws->seen[w] == 1u || w == u) {
-                continue;
-            }
-            float dw = ws->dist[u] + vigil_geom_dist(ws->node[w], ws->node[u]);
-            if (!(dw < ws->dist[w]) || !(dw + ws->hq[w] < ws->dist[dst])) {
-                continue; /* no shorter, or cannot beat the best route to q */
-            }
-            bool vis;
-            uint8_t tent = 0;
-            if (u < nn && w < nn) {
-                vis = ((unsigned)ws->vis[u][w >> 3] >> (w & 7u)) & 1u;
-            } else if (u == src && w < nn) {
-                vis = true; /* checked when w is taken */
-                tent = 2u;
-            } else {
-                vis = vigil_pl_open(ws, ws->node[u], ws->node[w]);
-            }
-            if (vis) {
-                ws->dist[w] = dw;
-                ws->prv[w] = u;
-                ws->seen[w] = tent;
-            }
-        }
-    }
-    if (!(ws->dist[dst] < INFINITY) || ws->seen[dst] == 2u) {
-        return -1;
-    }
-    int k = 0;
-    for (uint16_t i = ws->prv[dst]; i != src && i != NONE && k <= (int)nn; i = ws->prv[i]) {
-        k++;
-    }
-    return k;
+    return vigil_pl_route_inner(r);
 }
 
 /* Fly from the tour's last point to q: straight when clear, else routed. */
@@ -139,7 +62,7 @@ int vigil_pl_join(struct vigil_poly_ws *ws, struct vigil_pt q)
     if (vigil_pl_open(ws, p, q)) {
         return vigil_pl_push(ws, q);
     }
-    int k = vigil_pl_route(ws, p, q);
+    int k = vigil_pl_poly_route(ws, p, q);
     if (k < 0) {
         ws->why = "open space split by a passage narrower than 2 clearance";
         return VIGIL_ERR_INFEASIBLE;

@@ -80,6 +80,20 @@ struct vigil_plan_stats {
 
 /* ---- workspace (internal; do not touch fields) -------------------------- */
 
+/* The router's state over a planner's corner nodes (firmware/plan/
+ * plan_route.c): arrays of n + 2 entries (the query's ends last) and the
+ * visibility bit matrix, n rows of stride bytes, all in the workspace. */
+struct vigil_route {
+    struct vigil_pt *node;
+    float *dist, *hq;
+    uint16_t *prv;
+    uint8_t *seen;
+    const uint8_t *vis;
+    struct vigil_pt a, b;      /* segment the search asks about */
+    uint16_t n, stride, it, u, w;
+    uint8_t state, ok, found;
+};
+
 /* Corner nodes of the routing graph: 4 per obstacle plus 2 endpoints. */
 #define VIGIL_PLAN_NODES_ (4 * VIGIL_PLAN_MAX_OBST + 2)
 /* Obstacles plus the plugs that close corner-to-corner contacts. */
@@ -121,11 +135,12 @@ struct vigil_plan_ws {
     /* routing graph over obstacle corners; the last two nodes are p, q */
     struct vigil_pt node[VIGIL_PLAN_NODES_];
     float dist[VIGIL_PLAN_NODES_];
-    uint16_t prev[VIGIL_PLAN_NODES_];
+    float hq[VIGIL_PLAN_NODES_];
+    uint16_t prv[VIGIL_PLAN_NODES_];
     uint8_t seen[VIGIL_PLAN_NODES_];
-    uint8_t visp[VIGIL_PLAN_NODES_], visq[VIGIL_PLAN_NODES_];
     uint8_t vis[VIGIL_PLAN_NODES_][(VIGIL_PLAN_NODES_ + 7) / 8];
     uint16_t n_node;
+    struct vigil_route rt;
     struct vigil_pt route[VIGIL_PLAN_NODES_];      /* inner corners p -> q  */
     uint16_t n_route;
     const char *why;                               /* last failure reason   */

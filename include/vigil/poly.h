@@ -32,6 +32,7 @@
 #include <stdint.h>
 #include "vigil/config.h"
 #include "vigil/path.h"
+#include "vigil/plan.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -160,6 +161,7 @@ struct vigil_poly_ws {
     uint8_t seen[VIGIL_POLY_MAX_NODES + 2];
     uint8_t vis[VIGIL_POLY_MAX_NODES][(VIGIL_POLY_MAX_NODES + 7) / 8];
     uint16_t n_node;
+    struct vigil_route rt;
     float ang[VIGIL_POLY_MAX_ANGLES];
     float ang_t[VIGIL_POLY_MAX_ANGLES];          /* time cost per direction */
     float cand_t[VIGIL_POLY_REPAIRS];            /* candidates to repair   */

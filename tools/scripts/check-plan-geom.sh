@@ -8,7 +8,10 @@
 #   - plan_geom.o defines a global function outside the vigil_geom_ names;
 #   - another planner object defines a function named like a kernel one
 #     without its prefix (orient, closest, seg_d2, ...) or like one of the
-#     helpers the kernel replaced (dist_pt, cross3, seg_seg, ...).
+#     helpers the kernel replaced (dist_pt, cross3, seg_seg, ...);
+#   - the router (vigil_pl_route_*) is defined outside plan_route.o, or an
+#     object defines a router of its own by a former name (node_sees,
+#     vigil_pl_route).
 # Functions come from nm (what the object defines) and from the debug
 # information (DWARF subprograms that are not declarations), so a static
 # copy is found even where the compiler inlined it everywhere.
@@ -19,7 +22,7 @@ READELF=${READELF:-readelf}
 # the helpers the kernel replaced, by the names the planners gave them
 FORMER="dist dist_pt sq_dist closest pt_seg_d2 pt_seg_dist seg_param lerp cross3 orient
  seg_d2 seg_seg box_gap2 rect_gap bbox inside crossings capsule sort_f near_d2
- seg_hits in_area line_x seg_box area2"
+ seg_hits in_area line_x seg_box area2 node_sees vigil_pl_route"
 kernel=""
 for o in "$@"; do
   [ "$(basename "$o")" = plan_geom.o ] && kernel=$o
@@ -56,6 +59,12 @@ for o in "$@"; do
   "$NM" --defined-only "$o" | awk '$2 == "T" && $3 ~ /^vigil_geom_/ { print $3 }' >> "$dir/alldefs"
   [ "$o" = "$kernel" ] && continue
   funcs "$o" > "$dir/f"
+  if [ "$(basename "$o")" != plan_route.o ]; then
+    hits=$(grep '^vigil_pl_route_' "$dir/f" || true)
+    if [ -n "$hits" ]; then
+      echo "check-plan-geom: $o defines router functions: $(echo $hits) (use plan_route.c)"; status=1
+    fi
+  fi
   hits=$(grep '^vigil_geom_' "$dir/f" || true)
   if [ -n "$hits" ]; then
     echo "check-plan-geom: $o defines kernel functions: $(echo $hits)"; status=1
@@ -71,6 +80,6 @@ if [ -s "$dir/dups" ]; then
   echo "check-plan-geom: $(tr '\n' ';' < "$dir/dups")"; status=1
 fi
 if [ $status -eq 0 ]; then
-  echo "check-plan-geom: $# planner objects, $(wc -l < "$dir/kernel") geometry functions, each defined once (plan_geom.o)"
+  echo "check-plan-geom: $# planner objects, $(wc -l < "$dir/kernel") geometry functions, each defined once (plan_geom.o); one router (plan_route.o)"
 fi
 exit $status
