@@ -256,7 +256,7 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path,
 
 /* ---- polygon areas (poly) ---------------------------------------------
  * With area_poly or obstacle_poly in [area], the patrol path comes from the
- * polygon planner (vigil/poly.h): the area is area_poly (or rect as a
+ * polygon planner (vigil/plan.h, method sweep): the area is area_poly (or rect as a
  * 4-vertex polygon), the obstacles are the obstacle_poly polygons plus the
  * rect obstacles as 4-vertex polygons; rect is then the area's bounding box.
  * A grid mission without map or row lines rasterises the same polygons: a

@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "vigil/err.h"
-#include "vigil/poly.h"
+#include "vigil/plan.h"
 #include "radio.h" /* the radio models' defaults (macros only) */
 
 /* ---- values that need more than a range ---------------------------------- */
@@ -113,7 +113,7 @@ static int set_point(struct pctx *c, const struct scn_key *k, void *base, const 
 }
 
 /* A polygon "x y x y ...": at most cap vertices, at least 3, accepted by
- * vigil_poly_check (simple, no repeated vertex). */
+ * vigil_plan_check_poly (simple, no repeated vertex). */
 static int poly_pts(struct pctx *c, const struct scn_key *k, const char *v, float (*out)[2],
                     int cap, int *n)
 {
@@ -139,7 +139,7 @@ static int poly_pts(struct pctx *c, const struct scn_key *k, const char *v, floa
     for (int i = 0; i < nt / 2; i++)
         q[i] = (struct vigil_pt){ tmp[2 * i], tmp[2 * i + 1] };
     const char *why;
-    int rc = vigil_poly_check(q, (uint16_t)(nt / 2), &why);
+    int rc = vigil_plan_check_poly(q, (uint16_t)(nt / 2), &why);
     if (rc != 0)
         return scn_fail(c, "polygon refused: %s (%s)", vigil_strerror(rc), why);
     for (int i = 0; i < nt / 2; i++) {

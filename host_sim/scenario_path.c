@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* host_sim/scenario_path.c - the patrol path of a scenario (the rectangle
- * planner, the polygon planner, or the inline points) and the estimate of
+/* host_sim/scenario_path.c - the patrol path of a scenario (the planner,
+ * vigil_plan, or the inline points) and the estimate of
  * what a run holds in memory and writes. */
 #include "scenario_int.h"
 
@@ -12,11 +12,44 @@
 #include "radio.h"
 #include "vigil/err.h"
 #include "vigil/plan.h"
-#include "vigil/poly.h"
 
-/* The sweep plan (vigil_poly_plan), back in the scenario's frame. The
- * time cost uses v = the mean vmax of the UAVs and k = 2 s per turn;
- * clearance and overlap are [area] clearance and overlap, as for rect. */
+/* Plan cfg (vigil_plan, any method) into *path, in the scenario's frame
+ * (sweep plans in its local frame: shifted by stats.origin). */
+static int sim_plan(const struct vigil_plan_cfg *cfg, struct vigil_path *path, float *q,
+                    char *why, size_t whycap)
+{
+    struct vigil_plan_ws *ws = malloc(sizeof *ws);
+    struct vigil_path *local = malloc(sizeof *local);
+    struct vigil_pt *pts = malloc(sizeof(struct vigil_pt) * VIGIL_PATH_MAX_PTS);
+    int rc = VIGIL_ERR_LIMIT;
+    snprintf(why, whycap, "out of memory");
+    if (ws && local && pts) {
+        struct vigil_plan_stats st;
+        rc = vigil_plan(cfg, ws, local, &st);
+        if (rc != 0) {
+            snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_plan_why(ws));
+        } else if (cfg->method != VIGIL_PLAN_SWEEP) { /* the caller's frame */
+            *path = *local;
+            snprintf(why, whycap, "ok");
+            *q = st.q;
+        } else {
+            for (uint16_t i = 0; i < local->n; i++)
+                pts[i] = (struct vigil_pt){ st.origin_x + local->pt[i].x,
+                                            st.origin_y + local->pt[i].y };
+            rc = vigil_path_init(path, pts, local->n);
+            snprintf(why, whycap, "%s", rc ? vigil_strerror(rc) : "ok");
+            *q = st.q;
+        }
+    }
+    free(ws);
+    free(local);
+    free(pts);
+    return rc;
+}
+
+/* The sweep plan, back in the scenario's frame. The time cost uses v = the
+ * mean vmax of the UAVs and k = 2 s per turn; clearance and overlap are
+ * [area] clearance and overlap, as for rect. */
 static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
                          char *why, size_t whycap)
 {
@@ -50,35 +83,13 @@ static int sim_poly_path(const struct sim_scenario *sc, struct vigil_path *path,
     double v = 0.0;
     for (int i = 0; i < sc->n_uav; i++)
         v += sc->uav[i].vmax;
-    struct vigil_poly_cfg cfg = {
+    struct vigil_plan_cfg cfg = {
         .area = area, .n_area = (uint16_t)na, .obst = ob, .obst_n = obn,
         .n_obst = (uint16_t)no, .z = sc->z, .theta = sc->theta, .a_max = sc->a_max,
-        .overlap = sc->overlap, .clearance = sc->clearance,
+        .method = VIGIL_PLAN_SWEEP, .overlap = sc->overlap, .clearance = sc->clearance,
         .speed = sc->n_uav > 0 ? (float)(v / sc->n_uav) : 1.0f, .turn_s = 2.0f,
     };
-    struct vigil_poly_ws *ws = malloc(sizeof *ws);
-    struct vigil_path *local = malloc(sizeof *local);
-    struct vigil_pt *pts = malloc(sizeof(struct vigil_pt) * VIGIL_PATH_MAX_PTS);
-    int rc = VIGIL_ERR_LIMIT;
-    snprintf(why, whycap, "out of memory");
-    if (ws && local && pts) {
-        struct vigil_poly_stats st;
-        rc = vigil_poly_plan(&cfg, ws, local, &st);
-        if (rc != 0) {
-            snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_poly_why(ws));
-        } else {
-            for (uint16_t i = 0; i < local->n; i++)
-                pts[i] = (struct vigil_pt){ st.origin_x + local->pt[i].x,
-                                            st.origin_y + local->pt[i].y };
-            rc = vigil_path_init(path, pts, local->n);
-            snprintf(why, whycap, "%s", rc ? vigil_strerror(rc) : "ok");
-            *q = st.q;
-        }
-    }
-    free(ws);
-    free(local);
-    free(pts);
-    return rc;
+    return sim_plan(&cfg, path, q, why, whycap);
 }
 
 int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, float *q,
@@ -113,19 +124,12 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
      * merged and the paper's method: the rectangle planner */
     if (sim_scenario_is_poly(sc) || (sc->plan_method == 2 && sc->path_src != SIM_PATH_PERIMETER))
         return sim_poly_path(sc, path, q, why, whycap);
-    struct vigil_plan_ws *ws = malloc(sizeof *ws);
-    if (!ws) {
-        snprintf(why, whycap, "out of memory");
-        return VIGIL_ERR_LIMIT;
-    }
     struct vigil_rect ob[SIM_MAX_OBST];
     for (int i = 0; i < sc->n_obst; i++)
         ob[i] = (struct vigil_rect){ sc->obst[i].x0, sc->obst[i].y0, sc->obst[i].x1,
                                      sc->obst[i].y1 };
+    struct vigil_rect area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 };
     struct vigil_plan_cfg pc = {
-        .area = { sc->area.x0, sc->area.y0, sc->area.x1, sc->area.y1 },
-        .obst = ob,
-        .n_obst = (uint16_t)sc->n_obst,
         .z = sc->z,
         .theta = sc->theta,
         .a_max = sc->a_max,
@@ -135,14 +139,13 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
         .overlap = sc->overlap,
         .clearance = sc->clearance,
     };
-    struct vigil_plan_stats st;
-    int rc = vigil_plan(&pc, ws, path, &st);
-    if (rc != 0)
-        snprintf(why, whycap, "%s (%s)", vigil_strerror(rc), vigil_plan_why(ws));
-    else
-        *q = st.q;
-    free(ws);
-    return rc;
+    static struct vigil_plan_rects rects;
+    int rc = vigil_plan_rects(&pc, &rects, &area, ob, (uint16_t)sc->n_obst);
+    if (rc == VIGIL_ERR_INVAL) {
+        snprintf(why, whycap, "%s", vigil_strerror(rc));
+        return rc;
+    }
+    return sim_plan(&pc, path, q, why, whycap);
 }
 
 /* Bytes of the radio's deliveries at the start positions: every frame of

@@ -1,26 +1,87 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /*
- * Coverage planner, part 5 of 5: the API and the loop over candidate
- * plans (docs/design/plan.md holds the reconstruction of Algorithm 3 and
- * eqs. 3, 16, 17; firmware/plan/plan_int.h lists the parts).
+ * Coverage planner: the API (vigil/plan.h). vigil_plan() checks what every
+ * method shares and hands cfg to the method's part: plan_rect.c (paper,
+ * merged) or poly.c (sweep); the rectangle constructor (docs/design/plan.md;
+ * plan_int.h lists the parts).
  */
-#include <math.h>
 #include <stddef.h>
-#include <string.h>
 #include "vigil/plan.h"
 #include "vigil/err.h"
 #include "plan_int.h"
 
-/* ---- public helpers ---------------------------------------------------------- */
-
-float vigil_plan_lopt(float a_free, float c)
+static void corners(const struct vigil_rect *r, struct vigil_pt *p)
 {
-    return c > 0.0f ? a_free / (2.0f * c) : 0.0f;
+    p[0] = pt(r->x0, r->y0);
+    p[1] = pt(r->x1, r->y0);
+    p[2] = pt(r->x1, r->y1);
+    p[3] = pt(r->x0, r->y1);
 }
 
-float vigil_plan_quality(float a_free, float c, float length)
+int vigil_plan_rects(struct vigil_plan_cfg *cfg, struct vigil_plan_rects *buf,
+                     const struct vigil_rect *area, const struct vigil_rect *obst,
+                     uint16_t n_obst)
 {
-    return length > 0.0f ? vigil_plan_lopt(a_free, c) / length : 0.0f;
+    if (cfg == NULL || buf == NULL || area == NULL || (n_obst > 0u && obst == NULL)) {
+        return VIGIL_ERR_INVAL;
+    }
+    corners(area, buf->area);
+    uint16_t n = n_obst < VIGIL_PLAN_RECTS_MAX ? n_obst : (uint16_t)VIGIL_PLAN_RECTS_MAX;
+    for (uint16_t i = 0; i < n; i++) {
+        corners(&obst[i], &buf->obst[4u * i]);
+        buf->obst_n[i] = 4u;
+    }
+    cfg->area = buf->area;
+    cfg->n_area = 4u;
+    cfg->obst = n_obst > 0u ? buf->obst : NULL;
+    cfg->obst_n = buf->obst_n;
+    cfg->n_obst = n_obst;
+    return n_obst > VIGIL_PLAN_RECTS_MAX ? VIGIL_ERR_LIMIT : VIGIL_OK;
+}
+
+static int refuse(struct vigil_plan_ws *ws, int rc, const char *why)
+{
+    ws->why = why;
+    return rc;
+}
+
+int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
+               struct vigil_path *out, struct vigil_plan_stats *stats)
+{
+    if (ws == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    ws->method = (uint8_t)VIGIL_PLAN_PAPER;
+    ws->u.r.n_best_cell = 0u;
+    if (cfg == NULL || out == NULL) {
+        return refuse(ws, VIGIL_ERR_INVAL, "NULL argument");
+    }
+    if (cfg->method > (uint8_t)VIGIL_PLAN_SWEEP || cfg->mode > (uint8_t)VIGIL_PLAN_PERIMETER) {
+        return refuse(ws, VIGIL_ERR_INVAL, "unknown method or mode");
+    }
+    int rc;
+    if (cfg->method == (uint8_t)VIGIL_PLAN_SWEEP) {
+#if VIGIL_PLAN_WITH_SWEEP
+        if (cfg->mode != (uint8_t)VIGIL_PLAN_AREA) {
+            return refuse(ws, VIGIL_ERR_RANGE, "the perimeter mode is method paper's or merged's");
+        }
+        ws->method = (uint8_t)VIGIL_PLAN_SWEEP;
+        rc = vigil_pl_poly_plan(cfg, &ws->u.p, out, stats);
+        ws->why = ws->u.p.why;
+#else
+        return refuse(ws, VIGIL_ERR_RANGE, "method sweep is not in this build (VIGIL_PLAN_WITH_SWEEP)");
+#endif
+    } else {
+#if VIGIL_PLAN_WITH_RECT
+        ws->method = cfg->method;
+        rc = vigil_pl_rect_plan(cfg, &ws->u.r, out, stats);
+        ws->why = ws->u.r.why;
+#else
+        return refuse(ws, VIGIL_ERR_RANGE,
+                      "methods paper and merged are not in this build (VIGIL_PLAN_WITH_RECT)");
+#endif
+    }
+    return rc;
 }
 
 const char *vigil_plan_why(const struct vigil_plan_ws *ws)
@@ -31,133 +92,20 @@ const char *vigil_plan_why(const struct vigil_plan_ws *ws)
     return ws->why;
 }
 
-uint16_t vigil_plan_cells(const struct vigil_plan_ws *ws,
-                          const struct vigil_rect **cells)
+uint16_t vigil_plan_cells(const struct vigil_plan_ws *ws, const struct vigil_rect **cells)
 {
-    *cells = ws->best_cell;
-    return ws->n_best_cell;
+    *cells = ws->u.r.best_cell;
+    return ws->method == (uint8_t)VIGIL_PLAN_SWEEP ? 0u : ws->u.r.n_best_cell;
 }
 
-/* ---- planning ------------------------------------------------------------------ */
-
-/* The shortest closed tour so far goes straight to the caller's path: once
- * one candidate has succeeded the plan as a whole succeeds, so *out is still
- * untouched whenever vigil_plan() fails. v has room for the closing vertex. */
-static int keep_best(struct vigil_plan_ws *ws, struct vigil_pt *v, uint32_t n,
-                     float len, struct vigil_path *out)
+bool vigil_plan_seg_free(const struct vigil_plan_ws *ws, struct vigil_pt a, struct vigil_pt b)
 {
-    v[n] = v[0];
-    int rc = vigil_path_init(out, v, (uint16_t)(n + 1u));
-    if (rc != VIGIL_OK) {
-        return vigil_pl_fail(ws, rc, "path could not be stored");
-    }
-    ws->best_len = len;
-    ws->n_best = (uint16_t)(n + 1u);
-    ws->best_turns = (uint16_t)vigil_pl_count_turns(v, n);
-    ws->n_best_cell = ws->n_cell;
-    memcpy(ws->best_cell, ws->cell, ws->n_cell * sizeof ws->cell[0]);
-    return VIGIL_OK;
-}
-
-/* Plan one candidate and keep it if it is the shortest so far. */
-static int candidate(struct vigil_plan_ws *ws, unsigned dec, bool improved,
-                     unsigned inset, struct vigil_path *out)
-{
-    ws->inset = (uint8_t)inset;
-    int rc = vigil_pl_cells(ws, dec, improved);
-    if (rc != VIGIL_OK) {
-        return rc;
-    }
-    struct vigil_pt *v;
-    uint32_t n;
-    float len;
-    rc = vigil_pl_tour(ws, improved, &v, &n, &len);
-    if (rc != VIGIL_OK) {
-        return rc;
-    }
-    if (len < ws->best_len) {
-        return keep_best(ws, v, n, len, out);
-    }
-    return VIGIL_OK;
-}
-
-static int plan_perimeter(struct vigil_plan_ws *ws, struct vigil_path *out)
-{
-    const struct vigil_rect *r = &ws->area;
-    struct vigil_pt *v = ws->lv;
-    v[0] = pt(r->x0, r->y0);
-    v[1] = pt(r->x1, r->y0);
-    v[2] = pt(r->x1, r->y1);
-    v[3] = pt(r->x0, r->y1);
-    for (uint32_t i = 0; i < 4u; i++) {
-        if (!vigil_pl_ws_free(ws, v[i], v[(i + 1u) % 4u])) {
-            return vigil_pl_fail(ws, VIGIL_ERR_INFEASIBLE, "an obstacle blocks the perimeter");
-        }
-    }
-    float len = 0.0f;
-    for (uint32_t i = 0; i < 4u; i++) {
-        len += vigil_geom_dist(v[i], v[(i + 1u) % 4u]);
-    }
-    ws->n_cell = 1u;
-    ws->cell[0] = *r;
-    return keep_best(ws, v, 4u, len, out);
-}
-
-int vigil_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
-               struct vigil_path *out, struct vigil_plan_stats *stats)
-{
-    if (ws == NULL) {
-        return VIGIL_ERR_INVAL;
-    }
-    ws->n_best_cell = 0u;
-    if (cfg == NULL || out == NULL) {
-        return vigil_pl_fail(ws, VIGIL_ERR_INVAL, "NULL argument");
-    }
-    int rc = vigil_pl_prepare(cfg, ws);
-    if (rc != VIGIL_OK) {
-        return rc;
-    }
-    ws->best_len = INFINITY;
-    ws->n_best = 0u;
-    ws->cur = 0u;
-    if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {
-        rc = plan_perimeter(ws, out);
-    } else if (!(ws->a_free / ws->gap > ws->gap)) { /* a_free > gap^2, no overflow */
-        rc = vigil_pl_fail(ws, VIGIL_ERR_INFEASIBLE, "obstacles cover the whole area");
-    } else {
-        vigil_pl_build_nodes(ws);
-        rc = candidate(ws, DEC_PAPER, false, 0u, out);
-        if (cfg->method == (uint8_t)VIGIL_PLAN_MERGED) {
-            /* most inset first: on a tie the path stays off the walls */
-            static const uint8_t decs[3] = {DEC_SLAB_X, DEC_SLAB_Y, DEC_PAPER};
-            for (uint32_t k = 0; k < 9u; k++) {
-                int r2 = candidate(ws, decs[k % 3u], true, 2u - k / 3u, out);
-                rc = (rc == VIGIL_OK || r2 == VIGIL_OK) ? VIGIL_OK : rc;
-            }
-        }
-    }
-    if (rc != VIGIL_OK) {
-        ws->n_best_cell = 0u;
-        return rc;
-    }
-    ws->why = "ok";
-    if (stats != NULL) {
-        stats->cells = ws->n_best_cell;
-        stats->turns = ws->best_turns;
-        stats->points = out->n;
-        stats->c = vigil_plan_radius(cfg->z, cfg->theta, cfg->a_max);
-        stats->a_uncovered = ws->a_unc;
-        stats->length = out->length;
-        if (cfg->mode == (uint8_t)VIGIL_PLAN_PERIMETER) {
-            stats->a_free = 0.0f;
-            stats->a_uncovered = 0.0f;
-            stats->l_opt = out->length;
-            stats->q = 1.0f;
-        } else {
-            stats->a_free = ws->a_free;
-            stats->l_opt = vigil_plan_lopt(ws->a_free, ws->c);
-            stats->q = vigil_plan_quality(ws->a_free, ws->c, out->length);
-        }
-    }
-    return VIGIL_OK;
+#if VIGIL_PLAN_WITH_RECT
+    return ws != NULL && ws->method != (uint8_t)VIGIL_PLAN_SWEEP && vigil_pl_ws_free(&ws->u.r, a, b);
+#else
+    (void)ws;
+    (void)a;
+    (void)b;
+    return false;
+#endif
 }

@@ -12,13 +12,13 @@
 
 /* ---- decompositions ------------------------------------------------------------ */
 
-static bool cell_ok(const struct vigil_plan_ws *ws, const struct vigil_rect *r)
+static bool cell_ok(const struct vigil_rect_ws *ws, const struct vigil_rect *r)
 {
     return rect_w(r) > ws->gap && rect_h(r) > ws->gap;
 }
 
 /* Algorithm 3, "partition" applied to every cell an obstacle meets. */
-static int decompose_paper(struct vigil_plan_ws *ws)
+static int decompose_paper(struct vigil_rect_ws *ws)
 {
     ws->n_cell = 1u;
     ws->cell[0] = ws->area;
@@ -67,7 +67,7 @@ static void transpose(struct vigil_rect *r)
     r->y1 = b;
 }
 
-static void transpose_all(struct vigil_plan_ws *ws)
+static void transpose_all(struct vigil_rect_ws *ws)
 {
     transpose(&ws->area);
     for (uint32_t i = 0; i < ws->n_ob; i++) {
@@ -77,7 +77,7 @@ static void transpose_all(struct vigil_plan_ws *ws)
 
 
 
-static int add_slab_cell(struct vigil_plan_ws *ws, float xa, float xb, float lo,
+static int add_slab_cell(struct vigil_rect_ws *ws, float xa, float xb, float lo,
                          float hi)
 {
     for (uint32_t k = 0; k < ws->n_cell; k++) {
@@ -96,7 +96,7 @@ static int add_slab_cell(struct vigil_plan_ws *ws, float xa, float xb, float lo,
 
 /* Sweep along x: free intervals of each slab, extended across slabs while
  * they keep the same y extent (maximal slabs, a boustrophedon-like cut). */
-static int decompose_slabs(struct vigil_plan_ws *ws)
+static int decompose_slabs(struct vigil_rect_ws *ws)
 {
     ws->n_cell = 0u;
     uint32_t ns = vigil_pl_slab_edges(ws);
@@ -120,13 +120,13 @@ static int decompose_slabs(struct vigil_plan_ws *ws)
     return VIGIL_OK;
 }
 
-static void remove_cell(struct vigil_plan_ws *ws, uint32_t k)
+static void remove_cell(struct vigil_rect_ws *ws, uint32_t k)
 {
     memmove(&ws->cell[k], &ws->cell[k + 1u], (ws->n_cell - k - 1u) * sizeof ws->cell[0]);
     ws->n_cell--;
 }
 
-static void drop_thin_cells(struct vigil_plan_ws *ws)
+static void drop_thin_cells(struct vigil_rect_ws *ws)
 {
     uint32_t k = 0;
     while (k < ws->n_cell) {
@@ -139,7 +139,7 @@ static void drop_thin_cells(struct vigil_plan_ws *ws)
 }
 
 /* Merge any two cells whose union is a rectangle, until none is left. */
-static void merge_cells(struct vigil_plan_ws *ws)
+static void merge_cells(struct vigil_rect_ws *ws)
 {
     bool changed = true;
     for (uint32_t pass = 0; changed && pass < NCELL; pass++) {
@@ -168,7 +168,7 @@ static void merge_cells(struct vigil_plan_ws *ws)
     }
 }
 
-static int decompose(struct vigil_plan_ws *ws, unsigned dec)
+static int decompose(struct vigil_rect_ws *ws, unsigned dec)
 {
     int rc;
     if (dec == DEC_PAPER) {
@@ -293,7 +293,7 @@ static void cell_frame(const struct vigil_rect *r, unsigned dir, float *u0,
     }
 }
 
-static float cell_cost(const struct vigil_plan_ws *ws, const struct vigil_rect *r,
+static float cell_cost(const struct vigil_rect_ws *ws, const struct vigil_rect *r,
                        unsigned dir)
 {
     float u0, u1, v0, v1, len;
@@ -303,7 +303,7 @@ static float cell_cost(const struct vigil_plan_ws *ws, const struct vigil_rect *
 }
 
 /* The loop of cell k into ws->lv / ws->ll (edge i = lv[i] -> lv[i + 1]). */
-int vigil_pl_cell_loop(struct vigil_plan_ws *ws, uint32_t k)
+int vigil_pl_cell_loop(struct vigil_rect_ws *ws, uint32_t k)
 {
     const struct vigil_rect *r = &ws->cell[k];
     unsigned dir = ws->cell_dir[k];
@@ -340,7 +340,7 @@ int vigil_pl_cell_loop(struct vigil_plan_ws *ws, uint32_t k)
     return VIGIL_OK;
 }
 
-static void reset_extents(struct vigil_plan_ws *ws)
+static void reset_extents(struct vigil_rect_ws *ws)
 {
     for (uint32_t k = 0; k < ws->n_cell; k++) {
         float u0, u1, v0, v1;
@@ -354,7 +354,7 @@ static void reset_extents(struct vigil_plan_ws *ws)
 /* Let the lanes of cell k also cover a narrow neighbour j that lies beside
  * them (across the lanes) and within their length, when k's lanes spread
  * over both are shorter than the two loops. The lanes stay inside k. */
-static void absorb_slivers(struct vigil_plan_ws *ws)
+static void absorb_slivers(struct vigil_rect_ws *ws)
 {
     for (uint32_t k = 0; k < ws->n_cell; k++) {
         if (ws->cell_abs[k] == 1u) {
@@ -398,7 +398,7 @@ static void absorb_slivers(struct vigil_plan_ws *ws)
     }
 }
 
-int vigil_pl_cells(struct vigil_plan_ws *ws, unsigned dec, bool improved)
+int vigil_pl_cells(struct vigil_rect_ws *ws, unsigned dec, bool improved)
 {
     int rc = decompose(ws, dec);
     if (rc != VIGIL_OK) {

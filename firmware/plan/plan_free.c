@@ -168,7 +168,7 @@ bool vigil_pl_free_seg(const struct vigil_rect *area, const struct vigil_rect *o
 /* The clipped obstacles: an obstacle crossing the boundary ends flush with
  * it, and a wall flush with the edge is a seam, so the boundary line beside
  * it is blocked as the caller's unclipped obstacle would block it. */
-bool vigil_pl_ws_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
+bool vigil_pl_ws_free(const struct vigil_rect_ws *ws, struct vigil_pt a,
                     struct vigil_pt b)
 {
     return vigil_pl_free_seg(&ws->area, ws->ob, ws->n_ob, ws->tol, a, b);
@@ -180,24 +180,18 @@ float vigil_pl_tol(const struct vigil_rect *area)
            mx(area->x1 - area->x0, area->y1 - area->y0);
 }
 
-bool vigil_plan_seg_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
-                         struct vigil_pt b)
+bool vigil_plan_seg_clear(const struct vigil_rect *area, const struct vigil_rect *obst,
+                          uint16_t n_obst, struct vigil_pt a, struct vigil_pt b, float margin)
 {
-    return ws != NULL && vigil_pl_ws_free(ws, a, b);
-}
-
-bool vigil_plan_seg_clear(const struct vigil_plan_cfg *cfg, struct vigil_pt a,
-                          struct vigil_pt b, float margin)
-{
-    if (cfg == NULL || (cfg->obst == NULL && cfg->n_obst > 0u) || !(margin >= 0.0f)) {
+    if (area == NULL || (obst == NULL && n_obst > 0u) || !(margin >= 0.0f)) {
         return false;
     }
-    float tol = vigil_pl_tol(&cfg->area);
-    if (!vigil_geom_in_box(&cfg->area, tol, a) || !vigil_geom_in_box(&cfg->area, tol, b)) {
+    float tol = vigil_pl_tol(area);
+    if (!vigil_geom_in_box(area, tol, a) || !vigil_geom_in_box(area, tol, b)) {
         return false;
     }
-    for (uint32_t i = 0; i < cfg->n_obst; i++) {
-        if (vigil_geom_seg_box(&cfg->obst[i], margin, a, b)) {
+    for (uint32_t i = 0; i < n_obst; i++) {
+        if (vigil_geom_seg_box(&obst[i], margin, a, b)) {
             return false;
         }
     }

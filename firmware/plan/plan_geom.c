@@ -9,7 +9,6 @@
 #include <math.h>
 #include <stddef.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
 #include "plan_int.h"
 
 /* ---- points and segments -------------------------------------------------- */

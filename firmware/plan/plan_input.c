@@ -26,13 +26,23 @@ float vigil_plan_radius(float z, float theta, float a_max)
     return isfinite(c) ? c : 0.0f;
 }
 
+float vigil_plan_lopt(float a_free, float c)
+{
+    return c > 0.0f ? a_free / (2.0f * c) : 0.0f;
+}
+
+float vigil_plan_quality(float a_free, float c, float length)
+{
+    return length > 0.0f ? vigil_plan_lopt(a_free, c) / length : 0.0f;
+}
+
 static bool rect_finite(const struct vigil_rect *r)
 {
     return isfinite(r->x0) && isfinite(r->y0) && isfinite(r->x1) &&
            isfinite(r->y1);
 }
 
-int vigil_pl_fail(struct vigil_plan_ws *ws, int rc, const char *why)
+int vigil_pl_fail(struct vigil_rect_ws *ws, int rc, const char *why)
 {
     ws->why = why;
     return rc;
@@ -43,7 +53,7 @@ int vigil_pl_fail(struct vigil_plan_ws *ws, int rc, const char *why)
 /* float32 spacing near x is at most |x| * 2^-23 */
 #define FLT_SPACING 1.1920929e-7f
 
-static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+static int validate(const struct vigil_pl_rcfg *cfg, struct vigil_rect_ws *ws)
 {
     const struct vigil_rect *a = &cfg->area;
     if (cfg->method > (uint8_t)VIGIL_PLAN_MERGED) {
@@ -126,7 +136,7 @@ static int validate(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
  * moved to, so an edge cannot grow along a chain of close edges, gap per
  * link (tests/core/test_plan.c, snapping_grows_at_most_gap). ws->sx keeps
  * the starting edges. */
-static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
+static void snap_axis(struct vigil_rect_ws *ws, uint32_t n, unsigned axis)
 {
     float g = ws->gap;
     float alo = axis ? ws->area.y0 : ws->area.x0, ahi = axis ? ws->area.y1 : ws->area.x1;
@@ -170,7 +180,7 @@ static void snap_axis(struct vigil_plan_ws *ws, uint32_t n, unsigned axis)
 
 /* A plug over every point where two obstacles touch corner to corner, so
  * that no path (not even one with a vertex right there) slips through. */
-static int plug_contacts(struct vigil_plan_ws *ws)
+static int plug_contacts(struct vigil_rect_ws *ws)
 {
     float h = 1.5f * ws->tol;
     for (uint32_t i = 0; i < ws->n_real; i++) {
@@ -218,7 +228,7 @@ static void thicken(float *lo, float *hi, float tol)
 /* The caller's obstacles, each grown by `grow` on every side (clearance),
  * thickened, clipped to ws->area (those without interior there dropped),
  * snapped, clipped slivers dropped, and the corner contacts plugged. */
-static int prepare_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
+static int prepare_obstacles(const struct vigil_pl_rcfg *cfg, struct vigil_rect_ws *ws,
                              float grow)
 {
     const struct vigil_rect *a = &ws->area;
@@ -248,7 +258,7 @@ static int prepare_obstacles(const struct vigil_plan_cfg *cfg, struct vigil_plan
 }
 
 /* Sorted, distinct x coordinates of the area and the obstacles. */
-uint32_t vigil_pl_slab_edges(struct vigil_plan_ws *ws)
+uint32_t vigil_pl_slab_edges(struct vigil_rect_ws *ws)
 {
     uint32_t n = 0;
     ws->sx[n++] = ws->area.x0;
@@ -276,7 +286,7 @@ uint32_t vigil_pl_slab_edges(struct vigil_plan_ws *ws)
 }
 
 /* Obstacle y-intervals over the slab [xa, xb], sorted by lower end. */
-uint32_t vigil_pl_slab_blocked(struct vigil_plan_ws *ws, float xa, float xb)
+uint32_t vigil_pl_slab_blocked(struct vigil_rect_ws *ws, float xa, float xb)
 {
     uint32_t n = 0;
     for (uint32_t i = 0; i < ws->n_ob; i++) {
@@ -296,7 +306,7 @@ uint32_t vigil_pl_slab_blocked(struct vigil_plan_ws *ws, float xa, float xb)
 }
 
 /* Free area by a sweep over x slabs (exact union of the obstacles). */
-static float free_area(struct vigil_plan_ws *ws)
+static float free_area(struct vigil_rect_ws *ws)
 {
     uint32_t ns = vigil_pl_slab_edges(ws);
     float total = 0.0f;
@@ -316,7 +326,7 @@ static float free_area(struct vigil_plan_ws *ws)
     return total;
 }
 
-int vigil_pl_prepare(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws)
+int vigil_pl_prepare(const struct vigil_pl_rcfg *cfg, struct vigil_rect_ws *ws)
 {
     int rc = validate(cfg, ws);
     if (rc != VIGIL_OK) {

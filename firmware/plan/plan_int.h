@@ -3,8 +3,10 @@
  * firmware/plan/plan_int.h - internal interface between the parts of the
  * coverage planner (not installed; callers use vigil/plan.h).
  *
- * The planners (vigil/plan.h for rectangles, vigil/poly.h for polygons) are
- * one module, one file per job:
+ * The planner (vigil/plan.h: the rectangle methods paper and merged, the
+ * polygon method sweep) is one module, one file per job:
+ *   plan.c         the API: the entry point and its dispatch by method, the
+ *                  rectangle constructor, the formulas of the paper;
  *   plan_geom.c    the geometry kernel: points, segments, boxes, polygons and
  *                  a lane line against polygon edges; every geometric
  *                  primitive of both planners is defined here once
@@ -20,15 +22,15 @@
  *   plan_cells.c   rectangle decompositions, lane layout and each cell's loop;
  *   plan_tour.c    rectangle tours, routing around obstacles, joins and
  *                  finishing;
- *   plan.c         the rectangle API and the loop over candidate plans;
+ *   plan_rect.c    the rectangle methods: input as rectangles, the loop over
+ *                  candidate plans, the perimeter mode;
  *   poly_input.c   polygon input: validation, preparation, the open-space
  *                  predicate, the routing graph;
  *   poly_sweep.c   the lanes and cells of one sweep direction, the way home,
  *                  the per-cell sweep direction;
  *   poly_tour.c    routing, joins, tours and their time cost;
- *   poly.c         the polygon API: the loop over candidates, the free area,
- *                  coverage repair (spurs and lane-end bends);
- *   poly_rect.c    rectangles planned by the polygon planner.
+ *   poly.c         the sweep method: the loop over candidates, the free
+ *                  area, coverage repair (spurs and lane-end bends).
  * Everything here has external linkage only so that the parts can call each
  * other; the names start with vigil_pl_ (the planners' parts) or vigil_geom_
  * (the kernel) and are not part of the API.
@@ -40,7 +42,6 @@
 #include <stdbool.h>
 #include <stdint.h>
 #include "vigil/plan.h"
-#include "vigil/poly.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -106,6 +107,28 @@ static inline struct vigil_rect rect(float x0, float y0, float x1, float y1)
 }
 
 
+/* ---- the methods behind vigil_plan() ------------------------------------- */
+
+/* Which methods this build carries (VIGIL_PLAN_WITH_RECT, VIGIL_PLAN_WITH_SWEEP
+ * in config.h); a method left out is refused with VIGIL_ERR_RANGE. */
+/* paper and merged on cfg (method and mode checked by the caller). */
+int vigil_pl_rect_plan(const struct vigil_plan_cfg *cfg, struct vigil_rect_ws *ws,
+                       struct vigil_path *out, struct vigil_plan_stats *stats);
+/* sweep on cfg (area mode). */
+int vigil_pl_poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *ws,
+                       struct vigil_path *out, struct vigil_plan_stats *stats);
+
+/* The rectangle methods' view of the input: the rectangles cfg's polygons
+ * are (plan_rect.c), with the parameters they use. */
+struct vigil_pl_rcfg {
+    struct vigil_rect area;
+    const struct vigil_rect *obst;
+    uint16_t n_obst;
+    float z, theta, a_max;
+    uint8_t method, mode;
+    float overlap, clearance;
+};
+
 /* ---- plan_free.c: the free-space predicate ------------------------------ */
 
 /* o clipped to the area into *r; false when thinner than 2 tol there. */
@@ -118,7 +141,7 @@ bool vigil_pl_clip_one(const struct vigil_rect *area, const struct vigil_rect *o
 bool vigil_pl_free_seg(const struct vigil_rect *area, const struct vigil_rect *ob,
                        uint32_t n, float tol, struct vigil_pt a, struct vigil_pt b);
 /* The same on the obstacles ws holds. */
-bool vigil_pl_ws_free(const struct vigil_plan_ws *ws, struct vigil_pt a,
+bool vigil_pl_ws_free(const struct vigil_rect_ws *ws, struct vigil_pt a,
                       struct vigil_pt b);
 /* tol = VIGIL_PLAN_TOL_PPM * 1e-6 * max(width, height) of the area. */
 float vigil_pl_tol(const struct vigil_rect *area);
@@ -126,30 +149,30 @@ float vigil_pl_tol(const struct vigil_rect *area);
 /* ---- plan_input.c: input preparation ------------------------------------ */
 
 /* Record why in ws and return rc. */
-int vigil_pl_fail(struct vigil_plan_ws *ws, int rc, const char *why);
+int vigil_pl_fail(struct vigil_rect_ws *ws, int rc, const char *why);
 /* Validate cfg, then fill ws's area, tol, gap, c, prepared obstacles and
  * free area. Changes nothing the caller owns. */
-int vigil_pl_prepare(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws);
+int vigil_pl_prepare(const struct vigil_pl_rcfg *cfg, struct vigil_rect_ws *ws);
 /* Sorted, distinct x coordinates of the area and obstacles into ws->sx. */
-uint32_t vigil_pl_slab_edges(struct vigil_plan_ws *ws);
+uint32_t vigil_pl_slab_edges(struct vigil_rect_ws *ws);
 /* Obstacle y-intervals over [xa, xb] into ws->ylo/yhi, sorted by lower end. */
-uint32_t vigil_pl_slab_blocked(struct vigil_plan_ws *ws, float xa, float xb);
+uint32_t vigil_pl_slab_blocked(struct vigil_rect_ws *ws, float xa, float xb);
 
 /* ---- plan_cells.c: decomposition, lanes, cell loops --------------------- */
 
 /* Cells of decomposition dec into ws->cell (merged, with lane directions
  * and covered neighbours when improved); the tour part reads them. */
-int vigil_pl_cells(struct vigil_plan_ws *ws, unsigned dec, bool improved);
+int vigil_pl_cells(struct vigil_rect_ws *ws, unsigned dec, bool improved);
 /* The closed loop of cell k into ws->lv / ws->ll. */
-int vigil_pl_cell_loop(struct vigil_plan_ws *ws, uint32_t k);
+int vigil_pl_cell_loop(struct vigil_rect_ws *ws, uint32_t k);
 
 /* ---- plan_tour.c: tours, routing, joins --------------------------------- */
 
 /* The routing graph's nodes and visibility over the prepared obstacles. */
-void vigil_pl_build_nodes(struct vigil_plan_ws *ws);
+void vigil_pl_build_nodes(struct vigil_rect_ws *ws);
 /* Join every cell's loop into one closed tour and finish it; *v, *n and
  * *len describe it (in ws, valid until the next call). */
-int vigil_pl_tour(struct vigil_plan_ws *ws, bool improved, struct vigil_pt **v,
+int vigil_pl_tour(struct vigil_rect_ws *ws, bool improved, struct vigil_pt **v,
                   uint32_t *n, float *len);
 /* Vertices of the closed tour v[0..n) where the heading changes. */
 uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n);
@@ -264,7 +287,7 @@ bool vigil_pl_open_r(const struct vigil_poly_ws *ws, struct vigil_pt a, struct v
 bool vigil_pl_open(const struct vigil_poly_ws *ws, struct vigil_pt a, struct vigil_pt b);
 /* Validate cfg, then fill ws: polygons in the local frame, tolerances, c,
  * spacing, the routing graph. 0 or a code (ws->why says why). */
-int vigil_pl_poly_prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws);
+int vigil_pl_poly_prepare(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *ws);
 
 /* poly_sweep.c */
 /* Open pieces of lane line Y (rotated frame) appended to ws->ln; with

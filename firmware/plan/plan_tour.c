@@ -22,7 +22,7 @@ struct tour {
     bool over;
 };
 
-static struct tour tour_of(struct vigil_plan_ws *ws, unsigned which)
+static struct tour tour_of(struct vigil_rect_ws *ws, unsigned which)
 {
     struct tour t;
     t.v = ws->t[which];
@@ -65,7 +65,7 @@ static float tour_len(const struct vigil_pt *v, uint32_t n)
     return l;
 }
 
-static int tour_commit(struct vigil_plan_ws *ws, struct tour *t)
+static int tour_commit(struct vigil_rect_ws *ws, struct tour *t)
 {
     if (t->over) {
         return vigil_pl_fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
@@ -78,7 +78,7 @@ static int tour_commit(struct vigil_plan_ws *ws, struct tour *t)
 
 /* ---- routing around obstacles -------------------------------------------------- */
 
-void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
+void vigil_pl_build_nodes(struct vigil_rect_ws *ws)
 {
     float d = 4.0f * ws->tol;
     ws->n_node = 0u;
@@ -111,7 +111,7 @@ void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
 /* Shortest route p -> q through obstacle corners (plan_route.c), the
  * free-space test answering the router's asks; fills ws->route with the
  * inner corners. Returns the route's length, INFINITY if there is none. */
-static float route(struct vigil_plan_ws *ws, struct vigil_pt p, struct vigil_pt q)
+static float route(struct vigil_rect_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
     struct vigil_route *r = &ws->rt;
     vigil_pl_route_begin(r, p, q);
@@ -143,7 +143,7 @@ struct link {
 };
 
 /* Cheapest connector between the tour and ws->lv, flown out and back. */
-static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
+static int best_connector(struct vigil_rect_ws *ws, const struct tour *a,
                           struct link *lk)
 {
     const struct vigil_pt *lv = ws->lv;
@@ -216,7 +216,7 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
 
 /* Cheaper than lk: remove one non-lane edge of the tour and one of the
  * loop and close the two cycles with two free edges. */
-static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
+static void best_splice(const struct vigil_rect_ws *ws, const struct tour *a,
                         struct link *lk)
 {
     const struct vigil_pt *lv = ws->lv;
@@ -269,7 +269,7 @@ static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
     }
 }
 
-static int apply_link(struct vigil_plan_ws *ws, const struct link *lk)
+static int apply_link(struct vigil_rect_ws *ws, const struct link *lk)
 {
     struct tour a = tour_of(ws, ws->cur);
     struct tour t = tour_of(ws, ws->cur ^ 1u);
@@ -316,7 +316,7 @@ static int apply_link(struct vigil_plan_ws *ws, const struct link *lk)
 }
 
 /* Join ws->lv into the current tour. */
-static int join(struct vigil_plan_ws *ws, bool improved)
+static int join(struct vigil_rect_ws *ws, bool improved)
 {
     struct tour a = tour_of(ws, ws->cur);
     struct link lk;
@@ -334,7 +334,7 @@ static int join(struct vigil_plan_ws *ws, bool improved)
     return apply_link(ws, &lk);
 }
 
-static int start_tour(struct vigil_plan_ws *ws)
+static int start_tour(struct vigil_rect_ws *ws)
 {
     struct tour t = tour_of(ws, ws->cur ^ 1u);
     t.n = 0u;
@@ -346,7 +346,7 @@ static int start_tour(struct vigil_plan_ws *ws)
 
 /* Join every cell's loop into one tour: in the paper's order (Algorithm 3,
  * last cell first) or nearest cell first. */
-static int build_tour(struct vigil_plan_ws *ws, bool improved)
+static int build_tour(struct vigil_rect_ws *ws, bool improved)
 {
     uint32_t nc = ws->n_cell, todo = 0;
     uint32_t first = improved ? 0u : nc - 1u;
@@ -427,7 +427,7 @@ static void tour_tidy(struct tour *t)
 }
 
 /* Cut corners made of two non-lane edges when the shortcut is free. */
-static void tour_shortcut(const struct vigil_plan_ws *ws, struct tour *t)
+static void tour_shortcut(const struct vigil_rect_ws *ws, struct tour *t)
 {
     for (uint32_t pass = 0; pass < SHORTCUT_PASSES; pass++) {
         bool changed = false;
@@ -463,7 +463,7 @@ uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n)
 }
 
 
-int vigil_pl_tour(struct vigil_plan_ws *ws, bool improved, struct vigil_pt **v,
+int vigil_pl_tour(struct vigil_rect_ws *ws, bool improved, struct vigil_pt **v,
                   uint32_t *n, float *len)
 {
     int rc = build_tour(ws, improved);

@@ -8,7 +8,6 @@
 #include <math.h>
 #include <stddef.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
 #include "plan_int.h"
 
 VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_PTS <= VIGIL_PATH_MAX_PTS, "poly path fits a vigil_path");
@@ -130,7 +129,7 @@ static float y_of(const struct vigil_poly_ws *ws, struct vigil_pt p)
     return -p.x * ws->sa + p.y * ws->ca; /* sweep frame */
 }
 
-/* A lane-end bend (step 4 of poly.h) for the uncovered sample g, at an end
+/* A lane-end bend (step 4 in docs/design/plan.md) for the uncovered sample g, at an end
  * v = t[i] of tour edge hit or at the tour vertex nearest to g: with a -> v -> b around it, one of v's edges
  * (from -> v, from = a, or mirrored from = b) is extended past v to
  * p = v + lambda u (u = (v - from) / |v - from|), and the path rejoins the
@@ -317,7 +316,7 @@ static float tour_len(const struct vigil_poly_ws *ws)
     return l;
 }
 
-/* Step 4 of poly.h on ws->t, with the grid in the sweep frame of the last
+/* Step 4 (docs/design/plan.md) on ws->t, with the grid in the sweep frame of the last
  * sweep() (rows along the lanes, so a row meets few segments).
  * Returns 0, a code, or 1 when the repaired tour cannot cost less than
  * limit: L / v + k x the tour's turns before repair is a lower bound of
@@ -554,16 +553,9 @@ static void keep_candidate(struct vigil_poly_ws *ws, float tc, uint16_t a, uint1
     ws->cand_s[at] = start;
 }
 
-int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
-                    struct vigil_path *out, struct vigil_poly_stats *stats)
+int vigil_pl_poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *ws,
+                       struct vigil_path *out, struct vigil_plan_stats *stats)
 {
-    if (ws == NULL) {
-        return VIGIL_ERR_INVAL;
-    }
-    if (cfg == NULL || out == NULL) {
-        ws->why = "NULL cfg or out";
-        return VIGIL_ERR_INVAL;
-    }
     ws->why = "ok";
     int rc = vigil_pl_poly_prepare(cfg, ws);
     if (rc != 0) {
@@ -748,9 +740,4 @@ int vigil_poly_plan(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws,
     }
     ws->why = "ok";
     return 0;
-}
-
-const char *vigil_poly_why(const struct vigil_poly_ws *ws)
-{
-    return ws == NULL || ws->why == NULL ? "NULL workspace" : ws->why;
 }

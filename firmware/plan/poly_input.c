@@ -6,7 +6,6 @@
 #include <math.h>
 #include <stddef.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
 #include "plan_int.h"
 
 /* ---- the open-space predicate -------------------------------------------- */
@@ -131,7 +130,7 @@ static int check_poly(const struct vigil_pt *q, uint16_t n, struct vigil_pt o,
     return 0;
 }
 
-int vigil_poly_check(const struct vigil_pt *p, uint16_t n, const char **why)
+int vigil_plan_check_poly(const struct vigil_pt *p, uint16_t n, const char **why)
 {
     const char *w = "ok";
     float a2 = 0.0f;
@@ -270,7 +269,7 @@ static int build_graph(struct vigil_poly_ws *ws)
     return 0;
 }
 
-int vigil_pl_poly_prepare(const struct vigil_poly_cfg *cfg, struct vigil_poly_ws *ws)
+int vigil_pl_poly_prepare(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *ws)
 {
     if (cfg->area == NULL || (cfg->n_obst > 0 && (cfg->obst == NULL || cfg->obst_n == NULL))) {
         ws->why = "NULL area or obstacle array";

@@ -6,7 +6,6 @@
 #include <math.h>
 #include <stddef.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
 #include "plan_int.h"
 
 /* ---- lanes of one sweep -------------------------------------------------- */
@@ -104,7 +103,7 @@ static bool overlaps(const struct vigil_poly_lane *a, const struct vigil_poly_la
 }
 
 /* How far the end xe of a lane piece on line Y (rotated frame; sg = +1 for
- * its high end x1, -1 for x0) may stay inside F (step 1b of poly.h). The
+ * its high end x1, -1 for x0) may stay inside F (step 1b in docs/design/plan.md). The
  * lane covers the band of F from Y - hd to Y + hu beside it up to its end
  * E = (xe - sg i, Y); the part of the band past E must lie within
  * c' = 0.999 c of E. Where exactly one edge comes within 2c + d of the end

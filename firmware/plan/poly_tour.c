@@ -6,7 +6,6 @@
 #include <math.h>
 #include <stddef.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
 #include "plan_int.h"
 
 /* ---- routing and tours ----------------------------------------------------- */

@@ -31,7 +31,7 @@
 #include "vigil/geo.h"
 #include "vigil/mavlink.h"
 #include "vigil/path.h"
-#include "vigil/poly.h"
+#include "vigil/plan.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -90,7 +90,7 @@ struct vigil_ap_fence {
 };
 
 /* Points a planner config at the fence (the other fields are the caller's). */
-static inline void vigil_ap_fence_cfg(const struct vigil_ap_fence *f, struct vigil_poly_cfg *cfg)
+static inline void vigil_ap_fence_cfg(const struct vigil_ap_fence *f, struct vigil_plan_cfg *cfg)
 {
     cfg->area = f->area;
     cfg->n_area = f->n_area;

@@ -105,6 +105,21 @@ extern "C" {
 
 /* ---- coverage planner (plan) ------------------------------------------- */
 
+/* Methods a build carries behind vigil_plan(): 1 (the default) carries
+ * paper and merged, resp. sweep; 0 leaves that code out of an image linked
+ * with --gc-sections, and vigil_plan() refuses the method
+ * (VIGIL_ERR_RANGE). make size links the planner each way. */
+#ifndef VIGIL_PLAN_WITH_RECT
+#define VIGIL_PLAN_WITH_RECT 1
+#endif
+#ifndef VIGIL_PLAN_WITH_SWEEP
+#define VIGIL_PLAN_WITH_SWEEP 1
+#endif
+#if (VIGIL_PLAN_WITH_RECT != 0 && VIGIL_PLAN_WITH_RECT != 1) || \
+    (VIGIL_PLAN_WITH_SWEEP != 0 && VIGIL_PLAN_WITH_SWEEP != 1)
+#error "VIGIL_PLAN_WITH_RECT and VIGIL_PLAN_WITH_SWEEP must be 0 or 1"
+#endif
+
 /* Rectangular obstacles accepted by the planner. */
 #ifndef VIGIL_PLAN_MAX_OBST
 #define VIGIL_PLAN_MAX_OBST 16

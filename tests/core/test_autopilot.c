@@ -356,14 +356,14 @@ static void fence_with_dropped_item(void **state)
     assert_near(s->fence.obst[2].x, 10, 0.05);
     assert_near(s->fence.obst[2].y, 20, 0.05);
     /* the planner's input points at the storage */
-    struct vigil_poly_cfg pc;
+    struct vigil_plan_cfg pc;
     memset(&pc, 0, sizeof pc);
     vigil_ap_fence_cfg(&s->fence, &pc);
     assert_ptr_equal(pc.area, s->fence.area);
     assert_int_equal(pc.n_area, 4);
     assert_int_equal(pc.n_obst, 2);
-    assert_int_equal(vigil_poly_check(pc.area, pc.n_area, NULL), 0);
-    assert_int_equal(vigil_poly_check(pc.obst + 3, pc.obst_n[1], NULL), 0);
+    assert_int_equal(vigil_plan_check_poly(pc.area, pc.n_area, NULL), 0);
+    assert_int_equal(vigil_plan_check_poly(pc.obst + 3, pc.obst_n[1], NULL), 0);
 }
 
 static void circle_becomes_containing_polygon(void **state)

@@ -16,7 +16,7 @@ static void named_cases_both_methods(void **state)
         const struct plan_case *pc = &plan_cases[k];
         float q[2];
         for (uint8_t m = 0; m < 2u; m++) {
-            struct vigil_plan_cfg cfg = plan_case_cfg(pc, m);
+            struct plan_rcfg cfg = plan_case_cfg(pc, m);
             struct vigil_plan_stats st;
             int rc = plan(&cfg, &st);
             if (rc != VIGIL_OK) {
@@ -41,7 +41,7 @@ static void free_areas_are_exact(void **state)
         {"narrow", 840.0f},
     };
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
-        struct vigil_plan_cfg cfg = plan_case_cfg(find_case(want[k].name), VIGIL_PLAN_PAPER);
+        struct plan_rcfg cfg = plan_case_cfg(find_case(want[k].name), VIGIL_PLAN_PAPER);
         struct vigil_plan_stats st;
         assert_int_equal(plan(&cfg, &st), VIGIL_OK);
         assert_near(st.a_free, want[k].a, 1e-2f);
@@ -51,7 +51,7 @@ static void free_areas_are_exact(void **state)
 static void empty_rectangle_is_one_back_and_forth(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
     struct vigil_plan_stats st;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
     /* 40 / (2 * 2.071) -> 10 lanes of 30 m, 4 m apart, home along y = 0 */
@@ -67,7 +67,7 @@ static void empty_rectangle_is_one_back_and_forth(void **state)
 static void urban_block_merged_beats_paper(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_PAPER);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_PAPER);
     struct vigil_plan_stats sp, sm;
     assert_int_equal(plan(&cfg, &sp), VIGIL_OK);
     cfg.method = VIGIL_PLAN_MERGED;
@@ -79,7 +79,7 @@ static void urban_block_merged_beats_paper(void **state)
 
 /* Least distance from the path to the area's edge (at a vertex: the path is
  * inside) and, sampled every 5 cm, to the obstacles. */
-static void path_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+static void path_clearance(const struct plan_rcfg *cfg, const struct vigil_path *p,
                            float *edge, float *obst)
 {
     *edge = INFINITY;
@@ -99,7 +99,7 @@ static void path_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_
 static void merged_paths_keep_off_walls(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_MERGED);
     struct vigil_plan_stats st;
     float edge, obst;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
@@ -121,10 +121,10 @@ static void merged_paths_keep_off_walls(void **state)
 static void plans_are_deterministic(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     struct vigil_plan_stats st;
-    assert_int_equal(vigil_plan(&cfg, &ws, &path, &st), VIGIL_OK);
-    assert_int_equal(vigil_plan(&cfg, &ws, &path2, &st), VIGIL_OK);
+    assert_int_equal(plan_rect(&cfg, &ws, &path, &st), VIGIL_OK);
+    assert_int_equal(plan_rect(&cfg, &ws, &path2, &st), VIGIL_OK);
     assert_int_equal(path.n, path2.n);
     assert_memory_equal(path.pt, path2.pt, path.n * sizeof path.pt[0]);
 }
@@ -134,7 +134,7 @@ static void plans_are_deterministic(void **state)
 static void perimeter_mode_is_the_boundary(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     cfg.mode = VIGIL_PLAN_PERIMETER;
     struct vigil_plan_stats st;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
@@ -158,7 +158,7 @@ static void errors_name_their_cause(void **state)
 {
     (void)state;
     const struct plan_case *u = find_case("urban6");
-    struct vigil_plan_cfg cfg = plan_case_cfg(u, VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(u, VIGIL_PLAN_MERGED);
     struct vigil_rect all = {-1.0f, -1.0f, 41.0f, 41.0f};
     struct vigil_rect two[2] = {{-1.0f, -1.0f, 20.0f, 41.0f}, {19.0f, -5.0f, 45.0f, 45.0f}};
     struct vigil_rect wall = {19.0f, -1.0f, 21.0f, 41.0f};
@@ -241,10 +241,10 @@ static void errors_name_their_cause(void **state)
     struct vigil_plan_stats st;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
     assert_string_equal(vigil_plan_why(&ws), "ok");
-    assert_int_equal(vigil_plan(NULL, &ws, &path, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_plan(&cfg, NULL, &path, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_plan(&cfg, &ws, NULL, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_plan(&cfg, &ws, &path, NULL), VIGIL_OK);
+    assert_int_equal(plan_rect(NULL, &ws, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(plan_rect(&cfg, NULL, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(plan_rect(&cfg, &ws, NULL, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(plan_rect(&cfg, &ws, &path, NULL), VIGIL_OK);
 }
 
 /* ---- helpers ---------------------------------------------------------------- */
@@ -263,7 +263,7 @@ static void helpers(void **state)
     assert_true(vigil_plan_quality(1200.0f, 2.0f, 0.0f) == 0.0f);
 
     struct vigil_rect ob[2] = {{10.0f, 10.0f, 20.0f, 20.0f}, {20.0f, 20.0f, 30.0f, 30.0f}};
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("empty"), VIGIL_PLAN_PAPER);
     cfg.area.y1 = 40.0f;
     cfg.obst = ob;
     cfg.n_obst = 2;
@@ -271,15 +271,15 @@ static void helpers(void **state)
     assert_int_equal(plan(&cfg, &st), VIGIL_OK); /* the free-space test needs ws */
     struct vigil_pt a = {0.0f, 15.0f}, b = {40.0f, 15.0f};
     assert_false(vigil_plan_seg_free(&ws, a, b));              /* through */
-    assert_false(vigil_plan_seg_clear(&cfg, a, b, 0.0f));
+    assert_false(plan_seg_clear(&cfg, a, b, 0.0f));
     a.y = b.y = 10.0f;
     assert_true(vigil_plan_seg_free(&ws, a, b));               /* along a wall */
-    assert_true(vigil_plan_seg_clear(&cfg, a, b, 0.0f));
+    assert_true(plan_seg_clear(&cfg, a, b, 0.0f));
     struct vigil_pt c0 = {0.0f, 0.0f}, c1 = {40.0f, 40.0f};
     assert_false(vigil_plan_seg_free(&ws, c0, c1));            /* diagonal */
     struct vigil_pt d0 = {10.0f, 30.0f}, d1 = {30.0f, 10.0f};
     assert_false(vigil_plan_seg_free(&ws, d0, d1));            /* corner contact */
-    assert_true(vigil_plan_seg_clear(&cfg, d0, d1, 0.0f));     /* (plain check) */
+    assert_true(plan_seg_clear(&cfg, d0, d1, 0.0f));     /* (plain check) */
     struct vigil_pt m0 = {10.0f, 30.0f}, m1 = {20.0f, 20.0f};
     assert_false(vigil_plan_seg_free(&ws, m0, m1));            /* ... even to it */
     struct vigil_pt g0 = {0.0f, 20.0f}, g1 = {20.0f, 0.0f};
@@ -288,15 +288,15 @@ static void helpers(void **state)
     assert_false(vigil_plan_seg_free(&ws, h0, h1));            /* x = 20 past contact */
     struct vigil_pt e0 = {-1.0f, 5.0f}, e1 = {5.0f, 5.0f};
     assert_false(vigil_plan_seg_free(&ws, e0, e1));            /* leaves area */
-    assert_false(vigil_plan_seg_clear(&cfg, e0, e1, 0.0f));
+    assert_false(plan_seg_clear(&cfg, e0, e1, 0.0f));
     struct vigil_pt in = {15.0f, 15.0f}, on = {10.0f, 15.0f};
     assert_false(vigil_plan_seg_free(&ws, in, in));
     assert_true(vigil_plan_seg_free(&ws, on, on));
     struct vigil_pt n0 = {10.0f, 14.0f}, n1 = {10.0f, 16.0f};
-    assert_true(vigil_plan_seg_clear(&cfg, n0, n1, 0.0f));
+    assert_true(plan_seg_clear(&cfg, n0, n1, 0.0f));
     n0.x = n1.x = 10.5f;
-    assert_false(vigil_plan_seg_clear(&cfg, n0, n1, 0.4f));
-    assert_true(vigil_plan_seg_clear(&cfg, n0, n1, 0.6f));    /* margin */
+    assert_false(plan_seg_clear(&cfg, n0, n1, 0.4f));
+    assert_true(plan_seg_clear(&cfg, n0, n1, 0.6f));    /* margin */
 
     struct vigil_rect glued[2] = {{10.0f, 10.0f, 20.0f, 20.0f}, {20.0f, 12.0f, 30.0f, 18.0f}};
     cfg.obst = glued;
@@ -325,7 +325,7 @@ static void helpers(void **state)
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
     struct vigil_pt k0 = {20.0015f, 0.0f}, k1 = {20.0015f, 19.0f};
     assert_false(vigil_plan_seg_free(&ws, k0, k1));
-    assert_true(vigil_plan_seg_clear(&cfg, k0, k1, 0.0f));     /* raw: a slit */
+    assert_true(plan_seg_clear(&cfg, k0, k1, 0.0f));     /* raw: a slit */
 }
 
 /* path.c pieces the patrol relies on: arc length both ways on a square */
@@ -356,7 +356,7 @@ static void thin_walls_are_kept(void **state)
     (void)state;
     struct vigil_rect area = {0.0f, 0.0f, 300.0f, 200.0f};
     struct vigil_rect wall = {150.0f, -1.0f, 150.005f, 201.0f};
-    struct vigil_plan_cfg cfg = layout_cfg(area, &wall, 1, 10.0f, 0.5f, 20.0f);
+    struct plan_rcfg cfg = layout_cfg(area, &wall, 1, 10.0f, 0.5f, 20.0f);
     for (uint8_t m = 0; m < 2u; m++) {
         cfg.method = m;
         expect_error(&cfg, VIGIL_ERR_INFEASIBLE, "not connected");
@@ -396,7 +396,7 @@ static void far_coordinates_are_refused(void **state)
             ob[i].y0 += d;
             ob[i].y1 += d;
         }
-        struct vigil_plan_cfg cfg = layout_cfg(area, ob, 2, 10.0f, 0.5f, 20.0f);
+        struct plan_rcfg cfg = layout_cfg(area, ob, 2, 10.0f, 0.5f, 20.0f);
         if (k == 0u) {
             expect_error(&cfg, VIGIL_ERR_RANGE, "far from the origin");
         } else {
@@ -413,7 +413,7 @@ static void far_coordinates_are_refused(void **state)
 static void huge_numbers_are_refused_clearly(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     cfg.z = 3e38f;
     cfg.theta = 1.0f;
     cfg.a_max = 3.4e38f;
@@ -451,7 +451,7 @@ static void snapping_grows_at_most_gap(void **state)
         struct vigil_rect s = {x, 60.0f, x + 0.0025f, 70.0f};
         ob[k] = s;
     }
-    struct vigil_plan_cfg cfg = layout_cfg(area, ob, 9, 4.0f, 0.46364761f, 10.0f);
+    struct plan_rcfg cfg = layout_cfg(area, ob, 9, 4.0f, 0.46364761f, 10.0f);
     float c = vigil_plan_radius(cfg.z, cfg.theta, cfg.a_max);
     assert_near(c, 2.0f, 1e-5f);
     for (uint8_t m = 0; m < 2u; m++) {
@@ -474,6 +474,84 @@ static void snapping_grows_at_most_gap(void **state)
     }
 }
 
+static struct vigil_pt P(float x, float y)
+{
+    struct vigil_pt p = {x, y};
+    return p;
+}
+
+/* The rectangle methods take the one input, polygons: any axis-aligned
+ * rectangle, either orientation, from any corner, plans as the constructor's
+ * does, bit for bit; anything else is refused naming the polygon; sweep
+ * plans the same input and leaves no rectangle cells behind. */
+static void polygons_for_the_rectangle_methods(void **state)
+{
+    (void)state;
+    static struct vigil_plan_ws ws2;
+    static struct vigil_path p1, p2;
+    struct plan_rcfg rc = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    rc.speed = 0.5f;
+    rc.turn_s = 1.0f;
+    struct vigil_plan_stats s1, s2;
+    assert_int_equal(plan_rect(&rc, &ws, &p1, &s1), VIGIL_OK);
+    assert_near(s1.time, s1.length / 0.5f + 1.0f * (float)s1.turns, 1e-3f);
+    assert_true(s1.origin_x == 0.0f && s1.origin_y == 0.0f);
+    /* by hand: clockwise, each starting at its top-left corner */
+    static struct vigil_pt area[4], ob[4 * 6];
+    static uint16_t obn[6];
+    const struct vigil_rect *r = &rc.area;
+    area[0] = P(r->x0, r->y1);
+    area[1] = P(r->x1, r->y1);
+    area[2] = P(r->x1, r->y0);
+    area[3] = P(r->x0, r->y0);
+    for (uint16_t i = 0; i < rc.n_obst; i++) {
+        r = &rc.obst[i];
+        ob[4 * i] = P(r->x0, r->y1);
+        ob[4 * i + 1] = P(r->x1, r->y1);
+        ob[4 * i + 2] = P(r->x1, r->y0);
+        ob[4 * i + 3] = P(r->x0, r->y0);
+        obn[i] = 4;
+    }
+    struct vigil_plan_cfg cfg = {
+        .area = area, .n_area = 4, .obst = ob, .obst_n = obn, .n_obst = rc.n_obst,
+        .z = rc.z, .theta = rc.theta, .a_max = rc.a_max, .method = VIGIL_PLAN_MERGED,
+        .speed = 0.5f, .turn_s = 1.0f,
+    };
+    int e0 = vigil_plan(&cfg, &ws2, &p2, &s2);
+    if (e0 != VIGIL_OK) {
+        fail_msg("merged on polygons: %d (%s)", e0, vigil_plan_why(&ws2));
+    }
+    assert_int_equal(p1.n, p2.n);
+    assert_memory_equal(p1.pt, p2.pt, p1.n * sizeof p1.pt[0]);
+    assert_true(s1.q == s2.q && s1.cells == s2.cells);
+    /* a triangle, a rectangle turned by a little, a pentagon: refused */
+    struct vigil_pt tri[3] = {P(1, 1), P(3, 1), P(2, 3)};
+    uint16_t one = 3;
+    cfg.obst = tri;
+    cfg.obst_n = &one;
+    cfg.n_obst = 1;
+    expect_error_cfg(&cfg, VIGIL_ERR_RANGE, "obstacle: not an axis-aligned rectangle");
+    struct vigil_pt tilt[4] = {P(1, 1), P(3, 1.01f), P(3, 3), P(1, 3)};
+    uint16_t four = 4;
+    cfg.obst = tilt;
+    cfg.obst_n = &four;
+    expect_error_cfg(&cfg, VIGIL_ERR_RANGE, "obstacle: not an axis-aligned rectangle");
+    struct vigil_pt pent[5] = {P(0, 0), P(40, 0), P(40, 40), P(0, 40), P(0, 20)};
+    cfg.n_obst = 0;
+    cfg.area = pent;
+    cfg.n_area = 5;
+    expect_error_cfg(&cfg, VIGIL_ERR_RANGE, "area: not an axis-aligned rectangle");
+    /* sweep plans the pentagon; no rectangle cells after it */
+    cfg.method = VIGIL_PLAN_SWEEP;
+    assert_int_equal(vigil_plan(&cfg, &ws2, &p2, &s2), VIGIL_OK);
+    const struct vigil_rect *cells;
+    assert_int_equal(vigil_plan_cells(&ws2, &cells), 0);
+    assert_false(vigil_plan_seg_free(&ws2, P(1, 1), P(2, 2)));
+    /* the perimeter is the rectangle methods' */
+    cfg.mode = VIGIL_PLAN_PERIMETER;
+    expect_error_cfg(&cfg, VIGIL_ERR_RANGE, "perimeter");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -491,6 +569,7 @@ int main(void)
         cmocka_unit_test(far_coordinates_are_refused),
         cmocka_unit_test(huge_numbers_are_refused_clearly),
         cmocka_unit_test(snapping_grows_at_most_gap),
+        cmocka_unit_test(polygons_for_the_rectangle_methods),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -12,7 +12,7 @@ static float seg_rect_dist(struct vigil_pt a, struct vigil_pt b, const struct vi
     if (meets) {
         return 0.0f;
     }
-    struct vigil_plan_cfg one;
+    struct plan_rcfg one;
     memset(&one, 0, sizeof one);
     one.obst = r;
     one.n_obst = 1;
@@ -28,7 +28,7 @@ static float seg_rect_dist(struct vigil_pt a, struct vigil_pt b, const struct vi
  * edge (float rounding aside), and every point farther than
  * clearance + tol + 3 gap from both (L-infinity distance: obstacles grow
  * with square corners) within c + gap + tol of the path. */
-static void check_clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+static void check_clearance(const struct plan_rcfg *cfg, const struct vigil_path *p,
                             float c_cov, unsigned grid)
 {
     const struct vigil_rect *a = &cfg->area;
@@ -74,7 +74,7 @@ static void check_clearance(const struct vigil_plan_cfg *cfg, const struct vigil
 static void overlap_brings_lanes_closer(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     struct vigil_plan_stats s0, s1;
     assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
     cfg.overlap = 0.5f;
@@ -97,10 +97,10 @@ static void clearance_keeps_the_path_off_walls(void **state)
     (void)state;
     static const char *const names[] = {"urban6", "holes160", "touch", "cross", "overlap"};
     for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
-        struct vigil_plan_cfg cfg = plan_case_cfg(find_case(names[k]), VIGIL_PLAN_MERGED);
+        struct plan_rcfg cfg = plan_case_cfg(find_case(names[k]), VIGIL_PLAN_MERGED);
         struct vigil_plan_stats s0, st;
         assert_int_equal(plan(&cfg, &s0), VIGIL_OK);
-        assert_true(s0.a_uncovered == 0.0f);
+        assert_true(s0.a_uncov == 0.0f);
         cfg.clearance = 0.5f;
         for (uint8_t m = 0; m < 2u; m++) {
             cfg.method = m;
@@ -110,18 +110,18 @@ static void clearance_keeps_the_path_off_walls(void **state)
             }
             check_clearance(&cfg, &path, st.c, 80u);
             /* what clearance takes out of the guarantee is reported */
-            assert_true(st.a_uncovered > 0.0f);
-            assert_near(st.a_free + st.a_uncovered, s0.a_free, 1e-4f * s0.a_free);
+            assert_true(st.a_uncov > 0.0f);
+            assert_near(st.a_free + st.a_uncov, s0.a_free, 1e-4f * s0.a_free);
         }
     }
     /* the urban block's band: perimeter 160 m and six buildings' outlines,
      * 0.5 m + tol deep, square corners */
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     cfg.clearance = 0.5f;
     struct vigil_plan_stats st;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK);
-    assert_true(st.a_uncovered > 0.5f * 160.0f);
-    assert_true(st.a_uncovered < 0.51f * 160.0f + 0.51f * 2.0f * 94.0f + 6.0f * 4.0f * 0.27f);
+    assert_true(st.a_uncov > 0.5f * 160.0f);
+    assert_true(st.a_uncov < 0.51f * 160.0f + 0.51f * 2.0f * 94.0f + 6.0f * 4.0f * 0.27f);
 }
 
 /* Without clearance a connector threads a 4.5 cm gap 12 mm from a wall.
@@ -132,7 +132,7 @@ static void passages_narrower_than_twice_clearance_are_not_flown(void **state)
 {
     (void)state;
     struct vigil_rect ob[2] = {{0.0f, 10.0f, 19.9775f, 30.0f}, {20.0225f, 10.0f, 40.0f, 30.0f}};
-    struct vigil_plan_cfg cfg = layout_cfg(find_case("urban6")->area, ob, 2, 5.0f, PLAN_PI_8,
+    struct plan_rcfg cfg = layout_cfg(find_case("urban6")->area, ob, 2, 5.0f, PLAN_PI_8,
                                            10.0f);
     struct vigil_plan_stats st;
     assert_int_equal(plan(&cfg, &st), VIGIL_OK); /* clearance 0: through the gap */
@@ -162,7 +162,7 @@ static void passages_narrower_than_twice_clearance_are_not_flown(void **state)
 static void bad_overlap_and_clearance(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
+    struct plan_rcfg cfg = plan_case_cfg(find_case("urban6"), VIGIL_PLAN_MERGED);
     static const float bad_ov[] = {-0.01f, 0.91f, 1.0f};
     for (size_t k = 0; k < sizeof bad_ov / sizeof bad_ov[0]; k++) {
         cfg.overlap = bad_ov[k];

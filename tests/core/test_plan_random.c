@@ -73,7 +73,7 @@ static void thicken_side(float *lo, float *hi, float tol)
  * documented, then a flood fill over the grid of all their coordinates,
  * whose cells are each wholly free or wholly blocked; connected when every
  * free cell wider and taller than gap is reached. */
-static bool free_space_connected(const struct vigil_plan_cfg *cfg)
+static bool free_space_connected(const struct plan_rcfg *cfg)
 {
     enum { M = 2 * VIGIL_PLAN_MAX_OBST + 2 };
     float gap = gap_of(cfg), tol = tol_of(cfg);
@@ -176,7 +176,7 @@ static void random_layouts(void **state)
     static struct vigil_rect obst[VIGIL_PLAN_MAX_OBST];
     unsigned ok = 0, infeasible = 0, better = 0;
     for (uint32_t k = 0; k < N_RANDOM; k++) {
-        struct vigil_plan_cfg cfg;
+        struct plan_rcfg cfg;
         plan_random_layout(k, &cfg, obst);
         float q[2];
         int rc[2];

@@ -6,7 +6,7 @@
 #include "vt.h"
 #include "vigil/err.h"
 #include "vigil/path.h"
-#include "vigil/poly.h"
+#include "vigil/plan.h"
 #include "poly_cases.h"
 
 /* Random layouts planned and checked per run: every TEST_POLY_STRIDE-th
@@ -27,7 +27,7 @@
 #define TEST_POLY_STRIDE 1u
 #endif
 
-static struct vigil_poly_ws ws;
+static struct vigil_plan_ws ws;
 static struct vigil_path path, path2;
 static struct poly_case pc;
 
@@ -161,7 +161,7 @@ static int dfree(const struct poly_case *c, double x, double y)
  * outside every obstacle (exact: a segment that meets no edge lies on one
  * side of each, so its midpoint decides). */
 static void check_segments(const struct poly_case *c, const struct vigil_path *p,
-                           const struct vigil_poly_stats *st)
+                           const struct vigil_plan_stats *st)
 {
     double ox = st->origin_x, oy = st->origin_y;
     double need = c->clearance - 1e-4 * (1.0 + c->clearance);
@@ -189,7 +189,7 @@ static void check_closed(const struct vigil_path *p)
     assert_true(p->pt[0].x == p->pt[p->n - 1u].x && p->pt[0].y == p->pt[p->n - 1u].y);
 }
 
-/* The path contract of poly.h: no segment retraces the one before it (a
+/* The path contract of plan.h (sweep): no segment retraces the one before it (a
  * heading change within about 1 degree of 180), closing vertex included.
  * Such a fold stalls a UAV that aims past the vertex it reaches. */
 static void check_no_fold(const char *name, const struct vigil_path *p)
@@ -210,9 +210,9 @@ static void check_no_fold(const char *name, const struct vigil_path *p)
 
 /* Fine sample (c / 4): every free point at least clearance + m + h from
  * every edge (so in F, h from F's boundary) is within c + h / sqrt 2 of the
- * path (poly.h's guarantee; h = stats.sample); returns the share within c. */
+ * path (plan.h's guarantee for sweep; h = stats.sample); returns the share within c. */
 static double check_coverage(const struct poly_case *c, const struct vigil_path *p,
-                             const struct vigil_poly_stats *st)
+                             const struct vigil_plan_stats *st)
 {
     double lx = c->area[0].x, hx = lx, ly = c->area[0].y, hy = ly;
     for (uint16_t i = 0; i < c->n_area; i++) {
@@ -272,11 +272,11 @@ static double check_coverage(const struct poly_case *c, const struct vigil_path 
 
 static void plan_and_check(const struct poly_case *c)
 {
-    struct vigil_poly_cfg cfg = pc_cfg(c);
-    struct vigil_poly_stats st;
-    int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
+    struct vigil_plan_cfg cfg = pc_cfg(c);
+    struct vigil_plan_stats st;
+    int rc = poly_plan(&cfg, &ws, &path, &st);
     if (rc != 0) {
-        fail_msg("%s: rc %d (%s)", c->name, rc, vigil_poly_why(&ws));
+        fail_msg("%s: rc %d (%s)", c->name, rc, vigil_plan_why(&ws));
     }
     check_closed(&path);
     check_no_fold(c->name, &path);
@@ -289,9 +289,9 @@ static void plan_and_check(const struct poly_case *c)
     assert_true(st.time > st.length / cfg.speed);
     /* without repair: no spur, and at least the repaired plan's uncovered
      * area (the samples a spur would have fixed count instead) */
-    struct vigil_poly_stats sn;
+    struct vigil_plan_stats sn;
     cfg.no_repair = 1u;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &sn), 0);
+    assert_int_equal(poly_plan(&cfg, &ws, &path2, &sn), 0);
     check_closed(&path2);
     check_no_fold(c->name, &path2);
     assert_int_equal(sn.spurs, 0);
@@ -316,14 +316,14 @@ static void random_layouts(void **state)
     for (uint32_t k = TEST_POLY_FIRST; k < TEST_POLY_RANDOM; k += TEST_POLY_STRIDE) {
         tried++;
         pc_random(k, &pc);
-        struct vigil_poly_cfg cfg = pc_cfg(&pc);
-        struct vigil_poly_stats st;
-        int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
+        struct vigil_plan_cfg cfg = pc_cfg(&pc);
+        struct vigil_plan_stats st;
+        int rc = poly_plan(&cfg, &ws, &path, &st);
         if (rc == VIGIL_ERR_INFEASIBLE) {
             continue; /* split free space: refused, with the cause */
         }
         if (rc != 0) {
-            fail_msg("random %u: rc %d (%s)", (unsigned)k, rc, vigil_poly_why(&ws));
+            fail_msg("random %u: rc %d (%s)", (unsigned)k, rc, vigil_plan_why(&ws));
         }
         planned++;
         check_closed(&path);
@@ -342,19 +342,19 @@ static void random_layouts(void **state)
 
 /* Plan pc, check the plan (closed, no fold, segments, coverage) into *st;
  * then plan it without repair into *sn. */
-static void plan_checked_and_bare(struct vigil_poly_stats *st, struct vigil_poly_stats *sn)
+static void plan_checked_and_bare(struct vigil_plan_stats *st, struct vigil_plan_stats *sn)
 {
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, st), 0);
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    assert_int_equal(poly_plan(&cfg, &ws, &path, st), 0);
     check_closed(&path);
     check_no_fold(pc.name, &path);
     check_segments(&pc, &path, st);
     (void)check_coverage(&pc, &path, st);
     cfg.no_repair = 1u;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, sn), 0);
+    assert_int_equal(poly_plan(&cfg, &ws, &path2, sn), 0);
 }
 
-/* Inset lane ends (step 1b of poly.h): on a rectangle, turned or not, with
+/* Inset lane ends (step 1b in docs/design/plan.md): on a rectangle, turned or not, with
  * lateral overlap, each lane stops sqrt(c^2 - (H / 2n)^2) short of F's
  * edge at the walls it meets (n = ceil(H / s) lanes H / n apart across
  * the height H), and nothing needs repair: the insets alone keep every
@@ -377,7 +377,7 @@ static void lane_ends_inset(void **state)
         pc.theta = 0.5f; /* c = 5.46 m */
         pc.clearance = 1.0f;
         pc.overlap = 0.3f;
-        struct vigil_poly_stats sp, sn;
+        struct vigil_plan_stats sp, sn;
         plan_checked_and_bare(&sp, &sn);
         assert_int_equal(sp.spurs, 0);
         assert_int_equal(sp.bends, 0);
@@ -416,7 +416,7 @@ static void long_sliver_few_spurs(void **state)
     pc_add_poly(&pc, slope, 4);
     pc.z = 5.0f;
     pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
-    struct vigil_poly_stats st, sn;
+    struct vigil_plan_stats st, sn;
     plan_checked_and_bare(&st, &sn);
     /* the sweep alone leaves the sliver: more than 20 m^2 */
     assert_true(sn.a_uncov > 20.0f);
@@ -437,7 +437,7 @@ static void oblique_ends_bent(void **state)
     pc_set_area(&pc, area, 4);
     pc.z = 5.0f;
     pc.theta = 0.4636476f; /* tan = 0.5: c = 2.5 m, lanes 5 m apart */
-    struct vigil_poly_stats st, sn;
+    struct vigil_plan_stats st, sn;
     plan_checked_and_bare(&st, &sn);
     /* the sweep alone leaves the slivers: more than 5 m^2 */
     assert_true(sn.a_uncov > 5.0f);
@@ -454,9 +454,9 @@ static void folded_candidate_loses(void **state)
 {
     (void)state;
     pc_random(99u, &pc);
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    struct vigil_poly_stats st;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), 0);
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    struct vigil_plan_stats st;
+    assert_int_equal(poly_plan(&cfg, &ws, &path, &st), 0);
     check_closed(&path);
     check_no_fold("random99", &path);
     check_segments(&pc, &path, &st);
@@ -483,10 +483,10 @@ static void sealed_pocket_refused(void **state)
 {
     (void)state;
     pc_random(141u, &pc);
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    struct vigil_poly_stats st;
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    struct vigil_plan_stats st;
     path.n = 7u;
-    int rp = vigil_poly_plan(&cfg, &ws, &path, &st);
+    int rp = poly_plan(&cfg, &ws, &path, &st);
     if (rp == 0) {
         /* a candidate whose path sees all of the pocket from outside */
         check_closed(&path);
@@ -495,10 +495,10 @@ static void sealed_pocket_refused(void **state)
         return;
     }
     assert_int_equal(rp, VIGIL_ERR_INFEASIBLE);
-    assert_string_equal(vigil_poly_why(&ws), "open space split by a passage narrower than 2 clearance");
+    assert_string_equal(vigil_plan_why(&ws), "open space split by a passage narrower than 2 clearance");
     assert_int_equal(path.n, 7u); /* untouched */
     cfg.no_repair = 1u;
-    int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
+    int rc = poly_plan(&cfg, &ws, &path, &st);
     if (rc == 0) {
         assert_true(st.a_uncov > 100.0f);
     } else {
@@ -511,11 +511,11 @@ static void deterministic_and_local_frame(void **state)
 {
     (void)state;
     pc_named(1, &pc);
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    struct vigil_poly_stats s1, s2;
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &s1), 0);
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    struct vigil_plan_stats s1, s2;
+    assert_int_equal(poly_plan(&cfg, &ws, &path, &s1), 0);
     memset(&ws, 0xA5, sizeof ws);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &s2), 0);
+    assert_int_equal(poly_plan(&cfg, &ws, &path2, &s2), 0);
     assert_int_equal(path.n, path2.n);
     assert_memory_equal(path.pt, path2.pt, path.n * sizeof path.pt[0]);
     assert_memory_equal(&s1, &s2, sizeof s1);
@@ -534,9 +534,9 @@ static void deterministic_and_local_frame(void **state)
         pc.obst[i].y = roundf(pc.obst[i].y);
     }
     cfg = pc_cfg(&pc);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &s1), 0);
+    assert_int_equal(poly_plan(&cfg, &ws, &path, &s1), 0);
     cfg = pc_cfg(&far);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &s2), 0);
+    assert_int_equal(poly_plan(&cfg, &ws, &path2, &s2), 0);
     assert_true(s2.origin_x == 5.0e6f && s2.origin_y == 5.0e6f);
     assert_int_equal(path.n, path2.n);
     assert_memory_equal(path.pt, path2.pt, path.n * sizeof path.pt[0]);
@@ -556,11 +556,11 @@ static void thin_wall_is_refused(void **state)
     pc_add_poly(&pc, w, 4);
     pc.z = 10.0f;
     pc.theta = 0.5f;
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    struct vigil_poly_stats st;
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    struct vigil_plan_stats st;
     vigil_path_clear(&path);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
-    assert_string_equal(vigil_poly_why(&ws),
+    assert_int_equal(poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
+    assert_string_equal(vigil_plan_why(&ws),
                         "open space split by a passage narrower than 2 clearance");
     assert_int_equal(path.n, 0); /* untouched */
     /* with a door 6 m wide and clearance 2 m the far side is flown */
@@ -577,16 +577,16 @@ static void thin_wall_is_refused(void **state)
     pc_add_poly(&pc, w1, 4);
     pc_add_poly(&pc, w3, 4);
     cfg = pc_cfg(&pc);
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
+    assert_int_equal(poly_plan(&cfg, &ws, &path, &st), VIGIL_ERR_INFEASIBLE);
 }
 
-static void expect(const struct vigil_poly_cfg *cfg, int code, const char *why)
+static void expect(const struct vigil_plan_cfg *cfg, int code, const char *why)
 {
     static struct vigil_path keep;
     vigil_path_clear(&keep);
-    int rc = vigil_poly_plan(cfg, &ws, &keep, NULL);
-    if (rc != code || strcmp(vigil_poly_why(&ws), why) != 0) {
-        fail_msg("expected %d (%s), got %d (%s)", code, why, rc, vigil_poly_why(&ws));
+    int rc = poly_plan(cfg, &ws, &keep, NULL);
+    if (rc != code || strcmp(vigil_plan_why(&ws), why) != 0) {
+        fail_msg("expected %d (%s), got %d (%s)", code, why, rc, vigil_plan_why(&ws));
     }
     assert_int_equal(keep.n, 0);
     assert_true(strlen(vigil_strerror(rc)) > 3);
@@ -602,10 +602,10 @@ static void bad_inputs(void **state)
     pc_set_area(&pc, sq4, 4);
     pc.z = 10.0f;
     pc.theta = 0.5f;
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    assert_int_equal(vigil_poly_plan(NULL, &ws, &path, NULL), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_poly_plan(&cfg, NULL, &path, NULL), VIGIL_ERR_INVAL);
-    struct vigil_poly_cfg b = cfg;
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    assert_int_equal(poly_plan(NULL, &ws, &path, NULL), VIGIL_ERR_INVAL);
+    assert_int_equal(poly_plan(&cfg, NULL, &path, NULL), VIGIL_ERR_INVAL);
+    struct vigil_plan_cfg b = cfg;
     b.area = NULL;
     expect(&b, VIGIL_ERR_INVAL, "NULL area or obstacle array");
     b = cfg;
@@ -721,12 +721,12 @@ static void bad_inputs(void **state)
     b.obst_n = &n4;
     b.n_obst = 1;
     expect(&b, VIGIL_ERR_INFEASIBLE, "no lane: no point of the area is clearance from every edge");
-    /* vigil_poly_check on its own */
+    /* vigil_plan_check_poly on its own */
     const char *why = NULL;
-    assert_int_equal(vigil_poly_check(bow, 4, &why), VIGIL_ERR_POLY_SELF);
+    assert_int_equal(vigil_plan_check_poly(bow, 4, &why), VIGIL_ERR_POLY_SELF);
     assert_string_equal(why, "two edges cross or touch");
-    assert_int_equal(vigil_poly_check(sq4 == NULL ? NULL : nan_a, 4, &why), VIGIL_ERR_NONFINITE);
-    assert_int_equal(vigil_poly_check(cover, 4, &why), 0);
+    assert_int_equal(vigil_plan_check_poly(sq4 == NULL ? NULL : nan_a, 4, &why), VIGIL_ERR_NONFINITE);
+    assert_int_equal(vigil_plan_check_poly(cover, 4, &why), 0);
     assert_string_equal(why, "ok");
     assert_string_equal(vigil_strerror(VIGIL_ERR_POLY_SELF), "polygon is self-intersecting");
 }

@@ -11,20 +11,18 @@
 #define VIGIL_POLY_PER_CELL 1
 /* every part of the polygon planner and the kernel, so that none comes from
  * the library (built with the switch off); before vt.h: cmocka defines a
- * macro fail, poly_rect.c a function */
+ * macro fail */
 #include "plan_geom.c"
 #include "poly_input.c"
 #include "poly_sweep.c"
 #include "poly_tour.c"
 #include "poly.c"
-#include "poly_rect.c"
 
 #include "vt.h"
 #include "vigil/plan.h"
 #include "plan_cases.h"
 
-static struct vigil_poly_ws pws;
-static struct vigil_poly_rects buf;
+static struct vigil_plan_ws pws;
 static struct vigil_plan_ws mws;
 static struct vigil_path path;
 static struct vigil_rect robst[VIGIL_PLAN_MAX_OBST];
@@ -42,7 +40,7 @@ static double d_seg(double px, double py, double ax, double ay, double bx, doubl
 
 /* distance from (x, y) to the nearest obstacle or the area's edge (< 0
  * outside the area, 0 inside an obstacle) */
-static double wall(const struct vigil_plan_cfg *cfg, double x, double y)
+static double wall(const struct plan_rcfg *cfg, double x, double y)
 {
     double m = fmin(fmin(x - cfg->area.x0, cfg->area.x1 - x),
                     fmin(y - cfg->area.y0, cfg->area.y1 - y));
@@ -57,8 +55,8 @@ static double wall(const struct vigil_plan_cfg *cfg, double x, double y)
 
 /* Closed, out of every obstacle, and every free point at least h (the
  * repair grid's spacing) from every wall within c + h of the path. */
-static void check_plan(const char *name, const struct vigil_plan_cfg *cfg,
-                       const struct vigil_path *p, const struct vigil_poly_stats *st)
+static void check_plan(const char *name, const struct plan_rcfg *cfg,
+                       const struct vigil_path *p, const struct vigil_plan_stats *st)
 {
     double ox = st->origin_x, oy = st->origin_y;
     assert_true(p->n >= 3u && st->points == p->n);
@@ -98,11 +96,11 @@ static void rect_cases(void **state)
 {
     (void)state;
     for (unsigned k = 0; k < PLAN_N_CASES; k++) {
-        struct vigil_plan_cfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
-        struct vigil_poly_stats st;
-        int e = vigil_poly_plan_rects(&rc, V, K, &buf, &pws, &path, &st);
+        struct plan_rcfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
+        struct vigil_plan_stats st;
+        int e = plan_rect_sweep(&rc, V, K, &pws, &path, &st);
         if (e != 0) {
-            fail_msg("%s: %d (%s)", plan_cases[k].name, e, vigil_poly_why(&pws));
+            fail_msg("%s: %d (%s)", plan_cases[k].name, e, vigil_plan_why(&pws));
         }
         check_plan(plan_cases[k].name, &rc, &path, &st);
     }
@@ -116,22 +114,22 @@ static void random_layouts(void **state)
     (void)state;
     unsigned planned = 0;
     for (uint32_t i = 0; i < 24u; i++) {
-        struct vigil_plan_cfg rc;
+        struct plan_rcfg rc;
         struct vigil_plan_stats ms;
-        struct vigil_poly_stats st;
+        struct vigil_plan_stats st;
         char name[32];
         plan_random_layout(i, &rc, robst);
         rc.method = VIGIL_PLAN_MERGED;
         snprintf(name, sizeof name, "random %u", (unsigned)i);
-        int em = vigil_plan(&rc, &mws, &path, &ms);
-        int e = vigil_poly_plan_rects(&rc, V, K, &buf, &pws, &path, &st);
+        int em = plan_rect(&rc, &mws, &path, &ms);
+        int e = plan_rect_sweep(&rc, V, K, &pws, &path, &st);
         if (e == 0) {
             check_plan(name, &rc, &path, &st);
             planned++;
         } else if (e != VIGIL_ERR_INFEASIBLE || em == 0) {
-            fail_msg("%s: %d (%s), merged %d", name, e, vigil_poly_why(&pws), em);
+            fail_msg("%s: %d (%s), merged %d", name, e, vigil_plan_why(&pws), em);
         } else {
-            assert_non_null(strstr(vigil_poly_why(&pws), "open space split"));
+            assert_non_null(strstr(vigil_plan_why(&pws), "open space split"));
         }
     }
     assert_true(planned >= 18u);
@@ -145,11 +143,11 @@ static void both_q(const char *case_name, double *qm, double *qp)
         if (strcmp(plan_cases[k].name, case_name) != 0) {
             continue;
         }
-        struct vigil_plan_cfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
+        struct plan_rcfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
         struct vigil_plan_stats ms;
-        struct vigil_poly_stats st;
-        assert_int_equal(vigil_plan(&rc, &mws, &path, &ms), 0);
-        assert_int_equal(vigil_poly_plan_rects(&rc, V, K, &buf, &pws, &path, &st), 0);
+        struct vigil_plan_stats st;
+        assert_int_equal(plan_rect(&rc, &mws, &path, &ms), 0);
+        assert_int_equal(plan_rect_sweep(&rc, V, K, &pws, &path, &st), 0);
         *qm = ms.q;
         *qp = (double)ms.l_opt / st.length;
         return;

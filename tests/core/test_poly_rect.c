@@ -1,17 +1,17 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
-/* Tests for firmware/plan/poly_rect.c: rectangle layouts planned by the polygon
- * planner. The path equals the polygon planner's on the same polygons bit
- * for bit, stays out of every obstacle (exact segment-rectangle test in
- * double), is closed and covers every free point away from the walls; each
- * bad input gets its code and text and leaves the output untouched. */
+/* Tests for rectangles as input (vigil_plan_rects) planned by method sweep,
+ * the polygon planner. The path equals the polygon planner's on the same
+ * polygons written by hand bit for bit, stays out of every obstacle (exact
+ * segment-rectangle test in double), is closed and covers every free point
+ * away from the walls; each bad input gets its code and a text naming the
+ * polygon and leaves the output untouched. */
 #include "vt.h"
 #include "vigil/err.h"
 #include "vigil/path.h"
-#include "vigil/poly_rect.h"
+#include "vigil/plan.h"
 #include "plan_cases.h"
 
-static struct vigil_poly_ws ws;
-static struct vigil_poly_rects buf;
+static struct vigil_plan_ws ws;
 static struct vigil_path path, path2;
 
 #define V 0.5f /* the rectangle bench's speed, m/s, and s per turn */
@@ -26,7 +26,7 @@ static double d_seg(double px, double py, double ax, double ay, double bx, doubl
 }
 
 /* distance from (x, y) to the nearest obstacle or the area's edge */
-static double wall(const struct vigil_plan_cfg *cfg, double x, double y)
+static double wall(const struct plan_rcfg *cfg, double x, double y)
 {
     double m = fmin(fmin(x - cfg->area.x0, cfg->area.x1 - x), fmin(y - cfg->area.y0, cfg->area.y1 - y));
     for (uint16_t i = 0; i < cfg->n_obst; i++) {
@@ -41,8 +41,8 @@ static double wall(const struct vigil_plan_cfg *cfg, double x, double y)
     return m;
 }
 
-static void check_rect_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
-                            const struct vigil_poly_stats *st)
+static void check_rect_plan(const struct plan_rcfg *cfg, const struct vigil_path *p,
+                            const struct vigil_plan_stats *st)
 {
     double ox = st->origin_x, oy = st->origin_y;
     assert_true(ox == cfg->area.x0 && oy == cfg->area.y0);
@@ -59,7 +59,7 @@ static void check_rect_plan(const struct vigil_plan_cfg *cfg, const struct vigil
         }
     }
     /* every free point at least h from every wall within c + h of the path
-     * (poly.h: c + h / sqrt 2 for points h from F's boundary) */
+     * (plan.h: c + h / sqrt 2 for points h from F's boundary) */
     double c = st->c, h = st->sample, step = c / 2.0;
     for (double y = cfg->area.y0 + step / 2; y < cfg->area.y1; y += step) {
         for (double x = cfg->area.x0 + step / 2; x < cfg->area.x1; x += step) {
@@ -78,14 +78,14 @@ static void check_rect_plan(const struct vigil_plan_cfg *cfg, const struct vigil
     }
 }
 
-/* The same path as vigil_poly_plan() on the polygons built by hand. */
+/* The same path as method sweep on the polygons written by hand. */
 static void same_as_polygons(void **state)
 {
     (void)state;
     const struct plan_case *pc = &plan_cases[1]; /* urban6 */
-    struct vigil_plan_cfg rc = plan_case_cfg(pc, VIGIL_PLAN_MERGED);
-    struct vigil_poly_stats st, st2;
-    assert_int_equal(vigil_poly_plan_rects(&rc, V, K, &buf, &ws, &path, &st), 0);
+    struct plan_rcfg rc = plan_case_cfg(pc, VIGIL_PLAN_MERGED);
+    struct vigil_plan_stats st, st2;
+    assert_int_equal(plan_rect_sweep(&rc, V, K, &ws, &path, &st), 0);
     static struct vigil_pt area[4], ob[4 * 6];
     static uint16_t obn[6];
     const struct vigil_rect *r = &rc.area;
@@ -101,11 +101,12 @@ static void same_as_polygons(void **state)
         ob[4 * i + 3] = (struct vigil_pt){r->x0, r->y1};
         obn[i] = 4;
     }
-    struct vigil_poly_cfg cfg = {
+    struct vigil_plan_cfg cfg = {
         .area = area, .n_area = 4, .obst = ob, .obst_n = obn, .n_obst = rc.n_obst, .z = rc.z,
-        .theta = rc.theta, .a_max = rc.a_max, .speed = V, .turn_s = K,
+        .theta = rc.theta, .a_max = rc.a_max, .method = VIGIL_PLAN_SWEEP, .speed = V,
+        .turn_s = K,
     };
-    assert_int_equal(vigil_poly_plan(&cfg, &ws, &path2, &st2), 0);
+    assert_int_equal(vigil_plan(&cfg, &ws, &path2, &st2), 0);
     assert_int_equal(path.n, path2.n);
     assert_memory_equal(path.pt, path2.pt, path.n * sizeof path.pt[0]);
     assert_true(st.q == st2.q && st.time == st2.time && st.turns == st2.turns);
@@ -115,11 +116,11 @@ static void rect_cases(void **state)
 {
     (void)state;
     for (unsigned k = 0; k < PLAN_N_CASES; k++) {
-        struct vigil_plan_cfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
-        struct vigil_poly_stats st;
-        int e = vigil_poly_plan_rects(&rc, V, K, &buf, &ws, &path, &st);
+        struct plan_rcfg rc = plan_case_cfg(&plan_cases[k], VIGIL_PLAN_MERGED);
+        struct vigil_plan_stats st;
+        int e = plan_rect_sweep(&rc, V, K, &ws, &path, &st);
         if (e != 0) {
-            fail_msg("%s: %d (%s)", plan_cases[k].name, e, vigil_poly_why(&ws));
+            fail_msg("%s: %d (%s)", plan_cases[k].name, e, vigil_plan_why(&ws));
         }
         check_rect_plan(&rc, &path, &st);
         assert_true(st.q > 0.3f && st.q < 1.2f);
@@ -134,12 +135,12 @@ static void way_home(void **state)
 {
     (void)state;
     static struct vigil_plan_ws mws;
-    struct vigil_plan_cfg rc = plan_case_cfg(&plan_cases[0], VIGIL_PLAN_MERGED);
+    struct plan_rcfg rc = plan_case_cfg(&plan_cases[0], VIGIL_PLAN_MERGED);
     struct vigil_plan_stats ms;
-    struct vigil_poly_stats st;
+    struct vigil_plan_stats st;
     assert_string_equal(plan_cases[0].name, "empty");
-    assert_int_equal(vigil_plan(&rc, &mws, &path, &ms), 0);
-    assert_int_equal(vigil_poly_plan_rects(&rc, V, K, &buf, &ws, &path, &st), 0);
+    assert_int_equal(plan_rect(&rc, &mws, &path, &ms), 0);
+    assert_int_equal(plan_rect_sweep(&rc, V, K, &ws, &path, &st), 0);
     check_rect_plan(&rc, &path, &st);
     assert_int_equal(st.cells, 1);
     if (!(st.length <= 1.005f * ms.length)) {
@@ -148,17 +149,17 @@ static void way_home(void **state)
 }
 
 /* One bad input: code, a text naming it, and the output untouched. */
-static void expect(const struct vigil_plan_cfg *rc, int code, const char *why)
+static void expect(const struct plan_rcfg *rc, int code, const char *why)
 {
-    struct vigil_poly_stats st;
+    struct vigil_plan_stats st;
     memset(&st, 0x5a, sizeof st);
     memset(&path2, 0x5a, sizeof path2);
-    int e = vigil_poly_plan_rects(rc, V, K, &buf, &ws, &path2, &st);
+    int e = plan_rect(rc, &ws, &path2, &st);
     if (e != code) {
-        fail_msg("got %d (%s), expected %d (%s)", e, vigil_poly_why(&ws), code, why);
+        fail_msg("got %d (%s), expected %d (%s)", e, vigil_plan_why(&ws), code, why);
     }
-    if (strstr(vigil_poly_why(&ws), why) == NULL) {
-        fail_msg("why '%s' does not name '%s'", vigil_poly_why(&ws), why);
+    if (strstr(vigil_plan_why(&ws), why) == NULL) {
+        fail_msg("why '%s' does not name '%s'", vigil_plan_why(&ws), why);
     }
     const unsigned char *b = (const unsigned char *)&path2, *s = (const unsigned char *)&st;
     for (size_t i = 0; i < sizeof path2; i++) {
@@ -172,13 +173,28 @@ static void expect(const struct vigil_plan_cfg *rc, int code, const char *why)
 static void bad_inputs(void **state)
 {
     (void)state;
-    struct vigil_plan_cfg ok = plan_case_cfg(&plan_cases[1], VIGIL_PLAN_MERGED), rc;
+    struct plan_rcfg ok = plan_case_cfg(&plan_cases[1], VIGIL_PLAN_SWEEP), rc;
+    ok.speed = V;
+    ok.turn_s = K;
     static struct vigil_rect many[VIGIL_POLY_MAX_OBST + 1], bad[2];
-    struct vigil_poly_stats st;
-    assert_int_equal(vigil_poly_plan_rects(&ok, V, K, &buf, NULL, &path, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_poly_plan_rects(NULL, V, K, &buf, &ws, &path, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_poly_plan_rects(&ok, V, K, NULL, &ws, &path, &st), VIGIL_ERR_INVAL);
-    assert_int_equal(vigil_poly_plan_rects(&ok, V, K, &buf, &ws, NULL, &st), VIGIL_ERR_INVAL);
+    static struct vigil_plan_rects buf;
+    struct vigil_plan_cfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    struct vigil_plan_stats st;
+    assert_int_equal(plan_rect(&ok, NULL, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(plan_rect(NULL, &ws, &path, &st), VIGIL_ERR_INVAL);
+    assert_int_equal(plan_rect(&ok, &ws, NULL, &st), VIGIL_ERR_INVAL);
+    /* the constructor: NULL storage or rectangles, cfg untouched */
+    assert_int_equal(vigil_plan_rects(&cfg, NULL, &ok.area, ok.obst, ok.n_obst), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, NULL, ok.obst, ok.n_obst), VIGIL_ERR_INVAL);
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, &ok.area, NULL, 1), VIGIL_ERR_INVAL);
+    assert_null(cfg.area);
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, &ok.area, ok.obst, ok.n_obst), 0);
+    assert_ptr_equal(cfg.area, buf.area);
+    assert_int_equal(cfg.n_area, 4);
+    assert_int_equal(cfg.n_obst, ok.n_obst);
+    assert_true(buf.area[1].x == ok.area.x1 && buf.area[1].y == ok.area.y0);
+    assert_true(buf.obst[4 * 5 + 2].x == ok.obst[5].x1 && buf.obst[4 * 5 + 2].y == ok.obst[5].y1);
     rc = ok;
     rc.obst = NULL;
     expect(&rc, VIGIL_ERR_INVAL, "NULL");
@@ -189,31 +205,32 @@ static void bad_inputs(void **state)
     rc.mode = 9;
     expect(&rc, VIGIL_ERR_INVAL, "unknown method or mode");
     rc = ok;
-    rc.method = VIGIL_PLAN_PAPER;
-    expect(&rc, VIGIL_ERR_RANGE, "vigil_plan()");
-    rc = ok;
     rc.mode = VIGIL_PLAN_PERIMETER;
     expect(&rc, VIGIL_ERR_RANGE, "perimeter");
     rc = ok;
     rc.n_obst = VIGIL_POLY_MAX_OBST + 1;
     rc.obst = many;
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, &rc.area, rc.obst, rc.n_obst),
+                     VIGIL_PLAN_RECTS_MAX < VIGIL_POLY_MAX_OBST + 1 ? VIGIL_ERR_LIMIT : 0);
     expect(&rc, VIGIL_ERR_LIMIT, "VIGIL_POLY_MAX_OBST");
+    /* degenerate and non-finite rectangles: the polygon planner's refusals,
+     * naming the polygon */
     rc = ok;
     rc.area.x1 = rc.area.x0;
-    expect(&rc, VIGIL_ERR_RANGE, "area: x0 >= x1");
+    expect(&rc, VIGIL_ERR_POLY_DUP, "area");
     rc = ok;
     rc.area.y0 = NAN;
-    expect(&rc, VIGIL_ERR_NONFINITE, "area: non-finite");
+    expect(&rc, VIGIL_ERR_NONFINITE, "non-finite");
     bad[0] = ok.obst[0];
     bad[1] = ok.obst[1];
-    bad[1].y1 = bad[1].y0 - 1.0f;
+    bad[1].y1 = bad[1].y0;
     rc = ok;
     rc.obst = bad;
     rc.n_obst = 2;
-    expect(&rc, VIGIL_ERR_RANGE, "obstacle: x0 >= x1 or y0 >= y1");
+    expect(&rc, VIGIL_ERR_POLY_DUP, "obstacle 1");
     bad[1] = ok.obst[1];
     bad[1].x0 = INFINITY;
-    expect(&rc, VIGIL_ERR_NONFINITE, "obstacle: non-finite");
+    expect(&rc, VIGIL_ERR_NONFINITE, "non-finite");
     rc = ok;
     rc.z = 0.0f; /* the polygon planner's own checks still apply */
     expect(&rc, VIGIL_ERR_INFEASIBLE, "c(z) = 0");

@@ -11,6 +11,7 @@
 #include "vigil/agent.h"
 #include "vigil/err.h"
 #include "vigil/plan.h"
+#include "plan_cases.h"
 
 /* ---- the life cycle is a join ---------------------------------------------- */
 
@@ -740,12 +741,12 @@ static void route_never_enters_an_obstacle(void **state)
         {5, 21, 13, 30}, {19, 18, 26, 27}, {29, 24, 36, 35}};
     static struct vigil_plan_ws ws;
     static struct vigil_path path;
-    struct vigil_plan_cfg pc = {
+    struct plan_rcfg pc = {
         .area = {0, 0, 40, 40}, .obst = obst, .n_obst = 6, .z = 5.0f,
         .theta = 0.39269908f, .a_max = 10.0f, .method = VIGIL_PLAN_MERGED,
         .mode = VIGIL_PLAN_AREA};
     struct vigil_plan_stats st;
-    assert_int_equal(vigil_plan(&pc, &ws, &path, &st), 0);
+    assert_int_equal(plan_rect(&pc, &ws, &path, &st), 0);
     struct vigil_rng r;
     vigil_rng_seed(&r, 5u, 5u);
     for (int trial = 0; trial < 6; trial++) {

@@ -16,11 +16,19 @@ int main(void)
 {
     static struct vigil_plan_ws ws;
     static struct vigil_path path;
+    static struct vigil_plan_rects rects;
+    const struct vigil_rect area = { 0.0f, 0.0f, 100.0f, 60.0f };
     const struct vigil_rect obst = { 40.0f, 20.0f, 60.0f, 40.0f };
-    struct vigil_plan_cfg cfg = { { 0.0f, 0.0f, 100.0f, 60.0f }, &obst, 1, 20.0f, 0.5f,
-                                  100.0f, VIGIL_PLAN_MERGED, VIGIL_PLAN_AREA, 0.0f, 0.0f };
+    struct vigil_plan_cfg cfg = { 0 };
+    cfg.z = 20.0f;
+    cfg.theta = 0.5f;
+    cfg.a_max = 100.0f;
+    cfg.method = VIGIL_PLAN_MERGED;
+    cfg.mode = VIGIL_PLAN_AREA;
     struct vigil_plan_stats st;
-    int rc = vigil_plan(&cfg, &ws, &path, &st);
+    int rc = vigil_plan_rects(&cfg, &rects, &area, &obst, 1);
+    if (rc == VIGIL_OK)
+        rc = vigil_plan(&cfg, &ws, &path, &st);
     printf("vigil %s (protocol %u.%u, build id 0x%08lx)\n", VIGIL_VERSION_STRING,
            (unsigned)(VIGIL_PROTO_VERSION >> 8), (unsigned)(VIGIL_PROTO_VERSION & 0xFFu),
            (unsigned long)VIGIL_BUILD_ID);

@@ -17,6 +17,65 @@
 #include "vigil/plan.h"
 #include "vigil/rng.h"
 
+/* A rectangle mission as the tests and tools write it: the area and the
+ * obstacles as rectangles and the planner's parameters. plan_rect() turns
+ * it into the planner's input with vigil_plan_rects() and plans it. */
+struct plan_rcfg {
+    struct vigil_rect area;
+    const struct vigil_rect *obst;
+    uint16_t n_obst;
+    float z, theta, a_max;
+    uint8_t method, mode;
+    float overlap, clearance;
+    float speed, turn_s;
+};
+
+/* vigil_plan() on rc's rectangles (rc NULL: on a NULL cfg). */
+static inline int plan_rect(const struct plan_rcfg *rc, struct vigil_plan_ws *ws,
+                            struct vigil_path *out, struct vigil_plan_stats *st)
+{
+    static struct vigil_plan_rects buf;
+    if (rc == NULL) {
+        return vigil_plan(NULL, ws, out, st);
+    }
+    struct vigil_plan_cfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.z = rc->z;
+    cfg.theta = rc->theta;
+    cfg.a_max = rc->a_max;
+    cfg.method = rc->method;
+    cfg.mode = rc->mode;
+    cfg.overlap = rc->overlap;
+    cfg.clearance = rc->clearance;
+    cfg.speed = rc->speed;
+    cfg.turn_s = rc->turn_s;
+    /* INVAL (obst NULL) leaves cfg without an area: vigil_plan refuses it;
+     * LIMIT leaves the count for vigil_plan to name */
+    int e = vigil_plan_rects(&cfg, &buf, &rc->area, rc->obst, rc->n_obst);
+    (void)e;
+    return vigil_plan(&cfg, ws, out, st);
+}
+
+/* plan_rect() with method sweep, ranking plans by T = L / speed +
+ * turn_s x turns. */
+static inline int plan_rect_sweep(const struct plan_rcfg *rc, float speed, float turn_s,
+                                  struct vigil_plan_ws *ws, struct vigil_path *out,
+                                  struct vigil_plan_stats *st)
+{
+    struct plan_rcfg c = *rc;
+    c.method = VIGIL_PLAN_SWEEP;
+    c.speed = speed;
+    c.turn_s = turn_s;
+    return plan_rect(&c, ws, out, st);
+}
+
+/* plan_seg_clear() on rc's rectangles. */
+static inline bool plan_seg_clear(const struct plan_rcfg *rc, struct vigil_pt a, struct vigil_pt b,
+                                  float margin)
+{
+    return vigil_plan_seg_clear(&rc->area, rc->obst, rc->n_obst, a, b, margin);
+}
+
 #define PLAN_PI_8 0.39269908f /* pi / 8 */
 #define PLAN_PI_4 0.78539816f /* pi / 4 */
 
@@ -88,10 +147,10 @@ static inline int plan_seg_box(double ax, double ay, double bx, double by,
     return open_box ? t0 < t1 : t0 <= t1;
 }
 
-static inline struct vigil_plan_cfg plan_case_cfg(const struct plan_case *pc,
+static inline struct plan_rcfg plan_case_cfg(const struct plan_case *pc,
                                                   uint8_t method)
 {
-    struct vigil_plan_cfg cfg;
+    struct plan_rcfg cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.area = pc->area;
     cfg.obst = pc->obst;
@@ -109,7 +168,7 @@ static inline struct vigil_plan_cfg plan_case_cfg(const struct plan_case *pc,
  * snapped to a 5 m grid so that edges coincide, touch and overlap, and
  * every fourth one of those shaken by +-6 mm so that they nearly do (the
  * planner's gap is 10 mm here). */
-static inline void plan_random_layout(uint32_t k, struct vigil_plan_cfg *cfg,
+static inline void plan_random_layout(uint32_t k, struct plan_rcfg *cfg,
                                       struct vigil_rect *obst)
 {
     struct vigil_rng r;

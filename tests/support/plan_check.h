@@ -20,13 +20,13 @@
 static struct vigil_plan_ws ws;
 static struct vigil_path path, path2;
 
-static inline float tol_of(const struct vigil_plan_cfg *cfg)
+static inline float tol_of(const struct plan_rcfg *cfg)
 {
     return (float)VIGIL_PLAN_TOL_PPM * 1e-6f *
            fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
 }
 
-static inline float gap_of(const struct vigil_plan_cfg *cfg)
+static inline float gap_of(const struct plan_rcfg *cfg)
 {
     return (float)VIGIL_PLAN_GAP_PPM * 1e-6f *
            fmaxf(cfg->area.x1 - cfg->area.x0, cfg->area.y1 - cfg->area.y0);
@@ -53,7 +53,7 @@ static inline float path_dist(const struct vigil_path *p, struct vigil_pt q)
 }
 
 /* Distance from q to the nearest obstacle (0 inside one). */
-static inline float obst_dist(const struct vigil_plan_cfg *cfg, struct vigil_pt q)
+static inline float obst_dist(const struct plan_rcfg *cfg, struct vigil_pt q)
 {
     float best = INFINITY;
     for (uint16_t i = 0; i < cfg->n_obst; i++) {
@@ -66,7 +66,7 @@ static inline float obst_dist(const struct vigil_plan_cfg *cfg, struct vigil_pt 
 }
 
 /* Everything a plan must satisfy; grid = samples per axis for coverage. */
-static inline void check_plan(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+static inline void check_plan(const struct plan_rcfg *cfg, const struct vigil_path *p,
                               const struct vigil_plan_stats *st, unsigned grid)
 {
     float tol = tol_of(cfg), gap = gap_of(cfg);
@@ -77,7 +77,7 @@ static inline void check_plan(const struct vigil_plan_cfg *cfg, const struct vig
     /* free space only */
     for (uint16_t i = 0; i + 1u < p->n; i++) {
         if (!vigil_plan_seg_free(&ws, p->pt[i], p->pt[i + 1u]) ||
-            !vigil_plan_seg_clear(cfg, p->pt[i], p->pt[i + 1u], gap)) {
+            !plan_seg_clear(cfg, p->pt[i], p->pt[i + 1u], gap)) {
             fail_msg("segment %u (%g,%g)-(%g,%g) is not free", (unsigned)i,
                      (double)p->pt[i].x, (double)p->pt[i].y,
                      (double)p->pt[i + 1u].x, (double)p->pt[i + 1u].y);
@@ -122,7 +122,7 @@ static inline void check_plan(const struct vigil_plan_cfg *cfg, const struct vig
         struct vigil_pt e0 = {r->x0, r->y1}, e1 = {r->x1, r->y0};
         assert_true(vigil_plan_seg_free(&ws, d0, d1));
         assert_true(vigil_plan_seg_free(&ws, e0, e1));
-        assert_true(vigil_plan_seg_clear(cfg, d0, d1, gap));
+        assert_true(plan_seg_clear(cfg, d0, d1, gap));
         sum += (r->x1 - r->x0) * (r->y1 - r->y0);
     }
     assert_true(sum <= st->a_free * 1.0001f + 1e-3f);
@@ -137,9 +137,9 @@ static inline void check_plan(const struct vigil_plan_cfg *cfg, const struct vig
     }
 }
 
-static inline int plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_stats *st)
+static inline int plan(const struct plan_rcfg *cfg, struct vigil_plan_stats *st)
 {
-    return vigil_plan(cfg, &ws, &path, st);
+    return plan_rect(cfg, &ws, &path, st);
 }
 
 static inline const struct plan_case *find_case(const char *name)
@@ -153,7 +153,23 @@ static inline const struct plan_case *find_case(const char *name)
     return NULL;
 }
 
-static inline void expect_error(const struct vigil_plan_cfg *cfg, int rc, const char *why)
+static inline void expect_error(const struct plan_rcfg *cfg, int rc, const char *why)
+{
+    struct vigil_plan_stats st;
+    memset(&path, 0xA5, sizeof path);
+    memset(&st, 0x5A, sizeof st);
+    memcpy(&path2, &path, sizeof path);
+    struct vigil_plan_stats st2 = st;
+    assert_int_equal(plan_rect(cfg, &ws, &path, &st), rc);
+    assert_memory_equal(&path, &path2, sizeof path);
+    assert_memory_equal(&st, &st2, sizeof st);
+    if (strstr(vigil_plan_why(&ws), why) == NULL) {
+        fail_msg("why = \"%s\", expected it to mention \"%s\"", vigil_plan_why(&ws), why);
+    }
+}
+
+/* The same on the planner's own input, polygons. */
+static inline void expect_error_cfg(const struct vigil_plan_cfg *cfg, int rc, const char *why)
 {
     struct vigil_plan_stats st;
     memset(&path, 0xA5, sizeof path);
@@ -170,11 +186,11 @@ static inline void expect_error(const struct vigil_plan_cfg *cfg, int rc, const 
 
 /* A merged-method configuration of area, n obstacles ob[] and the sensing
  * parameters, everything else zero. */
-static inline struct vigil_plan_cfg layout_cfg(struct vigil_rect area,
-                                               const struct vigil_rect *ob, uint16_t n,
+static inline struct plan_rcfg layout_cfg(struct vigil_rect area,
+                                          const struct vigil_rect *ob, uint16_t n,
                                                float z, float theta, float a_max)
 {
-    struct vigil_plan_cfg cfg;
+    struct plan_rcfg cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.area = area;
     cfg.obst = ob;

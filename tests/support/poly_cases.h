@@ -10,7 +10,7 @@
 #include <stdint.h>
 #include <string.h>
 #include "vigil/path.h"
-#include "vigil/poly.h"
+#include "vigil/plan.h"
 
 #define PC_MAX_OBST 12
 #define PC_MAX_V 16
@@ -26,14 +26,26 @@ struct poly_case {
 };
 
 /* The time-cost parameters every case is planned with: T = L / v + k x
- * turns, v = 5 m/s, k = 3 s per turn (struct vigil_poly_cfg). */
+ * turns, v = 5 m/s, k = 3 s per turn (struct vigil_plan_cfg). */
 #define PC_SPEED 5.0f
 #define PC_TURN_S 3.0f
 
 /* The planner configuration of case c (a_max 100 m); c keeps the storage. */
-static inline struct vigil_poly_cfg pc_cfg(const struct poly_case *c)
+/* vigil_plan() with method sweep on cfg (cfg NULL: on a NULL cfg). */
+static inline int poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_plan_ws *ws,
+                            struct vigil_path *out, struct vigil_plan_stats *st)
 {
-    struct vigil_poly_cfg cfg;
+    if (cfg == NULL) {
+        return vigil_plan(NULL, ws, out, st);
+    }
+    struct vigil_plan_cfg c = *cfg;
+    c.method = VIGIL_PLAN_SWEEP;
+    return vigil_plan(&c, ws, out, st);
+}
+
+static inline struct vigil_plan_cfg pc_cfg(const struct poly_case *c)
+{
+    struct vigil_plan_cfg cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.area = c->area;
     cfg.n_area = c->n_area;

@@ -47,7 +47,6 @@
 #include <string.h>
 #include "vigil/err.h"
 #include "vigil/plan.h"
-#include "vigil/poly_rect.h"
 #include "plan_cases.h"
 #include "merged_record.h"
 
@@ -113,7 +112,7 @@ static double pt_seg(double px, double py, struct vigil_pt a, struct vigil_pt b)
 
 /* Least distance from the path to any obstacle of cfg (as the caller gave
  * them) and to the area's edge, metres. */
-static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path *p,
+static void clearance(const struct plan_rcfg *cfg, const struct vigil_path *p,
                       double *obst, double *edge)
 {
     double bo = INFINITY, be = INFINITY;
@@ -145,9 +144,9 @@ static void clearance(const struct vigil_plan_cfg *cfg, const struct vigil_path 
 
 /* Plan row k (named case, variant, or k == K_RANDOM: every random layout)
  * with method m. */
-static struct vigil_plan_cfg named_cfg(size_t k, uint8_t m)
+static struct plan_rcfg named_cfg(size_t k, uint8_t m)
 {
-    struct vigil_plan_cfg cfg;
+    struct plan_rcfg cfg;
     if (k < PLAN_N_CASES) {
         return plan_case_cfg(&plan_cases[k], m);
     }
@@ -166,9 +165,9 @@ static int run_case(size_t k, uint8_t m, struct row *r)
 {
     memset(r, 0, sizeof *r);
     if (k < K_RANDOM) {
-        struct vigil_plan_cfg cfg = named_cfg(k, m);
+        struct plan_rcfg cfg = named_cfg(k, m);
         struct vigil_plan_stats st;
-        int rc = vigil_plan(&cfg, &ws, &path, &st);
+        int rc = plan_rect(&cfg, &ws, &path, &st);
         if (rc != VIGIL_OK) {
             return rc;
         }
@@ -178,7 +177,7 @@ static int run_case(size_t k, uint8_t m, struct row *r)
         r->len = st.length;
         r->lopt = st.l_opt;
         r->q = st.q;
-        r->unc = st.a_uncovered;
+        r->unc = st.a_uncov;
 #ifndef BENCH_PLAN_TARGET /* soft double on the M4: keep it out of the counts */
         clearance(&cfg, &path, &r->clr_obst, &r->clr_edge);
 #endif
@@ -186,11 +185,11 @@ static int run_case(size_t k, uint8_t m, struct row *r)
     }
     r->clr_obst = r->clr_edge = INFINITY;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
-        struct vigil_plan_cfg cfg;
+        struct plan_rcfg cfg;
         struct vigil_plan_stats st;
         plan_random_layout(i, &cfg, robst);
         cfg.method = m;
-        if (vigil_plan(&cfg, &ws, &path, &st) != VIGIL_OK) {
+        if (plan_rect(&cfg, &ws, &path, &st) != VIGIL_OK) {
             continue; /* disconnected layouts: the tests check those */
         }
         r->planned++;
@@ -303,13 +302,12 @@ static double floor_q(const char *name)
     return -1.0;
 }
 
-/* The rectangle cases planned by the polygon planner (vigil_poly_plan_rects,
- * how an image with only the polygon planner flies them) beside MERGED:
+/* The rectangle cases planned by method sweep (vigil_plan_rects, how an
+ * image with only the polygon planner flies them) beside MERGED:
  * reported, not a target of the rectangle planner. One planner for both
  * kinds of input would need Q >= MERGED's on every case and layout; this
  * says how far the polygon planner is from that. */
-static struct vigil_poly_ws pws;
-static struct vigil_poly_rects prects;
+static struct vigil_plan_ws pws;
 
 /* MERGED's recorded result for row k (k >= K_RANDOM: random layout
  * k - K_RANDOM), or NULL when the record has no such row. */
@@ -328,7 +326,7 @@ static const struct merged_rec *merged_rec_of(size_t k)
 
 static void poly_rects_table(void)
 {
-    printf("\nrectangle cases through the polygon planner (vigil_poly_plan_rects: the "
+    printf("\nrectangle cases through the polygon planner (vigil_plan_rects, method sweep: the "
            "polygon-only image's planner), beside merged as recorded in "
            "tools/bench/merged_record.h (Q poly = merged's L_opt / poly's L = Q merged x "
            "L merged / L poly, so both Q compare lengths; T with v and k above)\n"
@@ -336,15 +334,15 @@ static void poly_rects_table(void)
            "case", "Q merged", "Q poly", "T merged", "T poly", "turns", "spurs");
     unsigned n_worse = 0;
     for (size_t k = 0; k < K_RANDOM; k++) {
-        struct vigil_plan_cfg cfg = named_cfg(k, VIGIL_PLAN_MERGED);
-        struct vigil_poly_stats ps;
+        struct plan_rcfg cfg = named_cfg(k, VIGIL_PLAN_MERGED);
+        struct vigil_plan_stats ps;
         const struct merged_rec *m = merged_rec_of(k);
-        int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
+        int rp = plan_rect_sweep(&cfg, (float)BENCH_V, (float)BENCH_K, &pws, &path,
                                        &ps);
         if (m == NULL || m->rc != VIGIL_OK || rp != VIGIL_OK) {
             printf("%-10s merged %s, poly %d (%s)\n", case_name(k),
                    m == NULL ? "not recorded" : (m->rc ? "refused" : "planned"), rp,
-                   vigil_poly_why(&pws));
+                   vigil_plan_why(&pws));
             n_worse++;
             continue;
         }
@@ -356,12 +354,12 @@ static void poly_rects_table(void)
     unsigned both = 0, worse = 0, worse2 = 0;
     double qm = 0.0, qp = 0.0;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
-        struct vigil_plan_cfg cfg;
-        struct vigil_poly_stats ps;
+        struct plan_rcfg cfg;
+        struct vigil_plan_stats ps;
         const struct merged_rec *m = merged_rec_of(K_RANDOM + i);
         plan_random_layout(i, &cfg, robst);
         cfg.method = VIGIL_PLAN_MERGED;
-        int rp = vigil_poly_plan_rects(&cfg, (float)BENCH_V, (float)BENCH_K, &prects, &pws, &path,
+        int rp = plan_rect_sweep(&cfg, (float)BENCH_V, (float)BENCH_K, &pws, &path,
                                        &ps);
         if (m == NULL || m->rc != VIGIL_OK || rp != VIGIL_OK) {
             worse += m == NULL || (m->rc == VIGIL_OK); /* merged plans it, poly does not */
@@ -434,19 +432,19 @@ static int table(const char *host, const char *target)
     }
     printf("\nT = L / v + k turns: multirotor time cost, v = %.1f m/s, k = v / a = %.1f s "
            "(a = %.1f m/s^2; see tools/bench/bench_plan.c)\n"
-           "unc: free area clearance takes out of the coverage guarantee (stats a_uncovered)\n",
+           "unc: free area clearance takes out of the coverage guarantee (stats a_uncov)\n",
            BENCH_V, BENCH_K, BENCH_A);
     /* the random layouts one by one, not only on average */
     unsigned worse = 0, better = 0, planned = 0;
     double gain_min = 1e9, gain_sum = 0.0;
     for (uint32_t i = 0; i < N_RANDOM; i++) {
-        struct vigil_plan_cfg cfg;
+        struct plan_rcfg cfg;
         struct vigil_plan_stats st[2];
         int rc[2];
         plan_random_layout(i, &cfg, robst);
         for (uint8_t m = 0; m < 2u; m++) {
             cfg.method = m;
-            rc[m] = vigil_plan(&cfg, &ws, &path, &st[m]);
+            rc[m] = plan_rect(&cfg, &ws, &path, &st[m]);
         }
         if (rc[0] != VIGIL_OK || rc[1] != VIGIL_OK) {
             continue;
@@ -493,7 +491,7 @@ int main(int argc, char **argv)
         /* one line per case, method and random layout: for comparing builds */
         for (size_t k = 0; k < PLAN_N_CASES + N_RANDOM; k++) {
             for (uint8_t m = 0; m < 2u; m++) {
-                struct vigil_plan_cfg cfg;
+                struct plan_rcfg cfg;
                 struct vigil_plan_stats st;
                 if (k < PLAN_N_CASES) {
                     cfg = plan_case_cfg(&plan_cases[k], m);
@@ -501,7 +499,7 @@ int main(int argc, char **argv)
                     plan_random_layout((uint32_t)(k - PLAN_N_CASES), &cfg, robst);
                     cfg.method = m;
                 }
-                int rc = vigil_plan(&cfg, &ws, &path, &st);
+                int rc = plan_rect(&cfg, &ws, &path, &st);
                 double co = 0.0, ce = 0.0;
                 if (rc == VIGIL_OK) {
                     clearance(&cfg, &path, &co, &ce);
@@ -532,7 +530,7 @@ int main(int argc, char **argv)
                "static const struct merged_rec merged_record[] = {\n",
                argv[2], BENCH_V, BENCH_K);
         for (size_t k = 0; k < K_RANDOM + N_RANDOM; k++) {
-            struct vigil_plan_cfg cfg;
+            struct plan_rcfg cfg;
             struct vigil_plan_stats st;
             if (k < K_RANDOM) {
                 cfg = named_cfg(k, VIGIL_PLAN_MERGED);
@@ -540,7 +538,7 @@ int main(int argc, char **argv)
                 plan_random_layout((uint32_t)(k - K_RANDOM), &cfg, robst);
                 cfg.method = VIGIL_PLAN_MERGED;
             }
-            int rc = vigil_plan(&cfg, &ws, &path, &st);
+            int rc = plan_rect(&cfg, &ws, &path, &st);
             if (rc != VIGIL_OK) {
                 memset(&st, 0, sizeof st);
             }

@@ -4,7 +4,7 @@
  *
  *   bench_poly one CASE         plan CASE once (or "random": every seeded
  *                               layout); run under callgrind
- *                               --toggle-collect=vigil_poly_plan; prints
+ *                               --toggle-collect=vigil_pl_poly_plan; prints
  *                               "CASE planned"
  *   bench_poly table HOST TGT [gate|report]
  *                               two tables. First, at equal coverage: per
@@ -41,7 +41,7 @@
  *                               with -icount shift=0,sleep=off)
  *
  * Time cost T = L / v + k x turns with v = 5 m/s and k = 3 s per turn (the
- * parameters of struct vigil_poly_cfg). Both Q use the core's
+ * parameters of struct vigil_plan_cfg). Both Q use the core's
  * L_opt = A_free / (2c), so comparing them compares path lengths.
  */
 #include <math.h>
@@ -50,12 +50,12 @@
 #include <stdlib.h>
 #include <string.h>
 #include "vigil/err.h"
-#include "vigil/poly.h"
+#include "vigil/plan.h"
 #include "poly_cases.h"
 
 #define N_RANDOM 100u
 
-static struct vigil_poly_ws ws;
+static struct vigil_plan_ws ws;
 static struct vigil_path path;
 static struct poly_case pc;
 
@@ -68,7 +68,7 @@ static const char *case_name(int k)
 }
 
 /* plan case k (random: all layouts); returns layouts planned */
-static unsigned run(int k, struct vigil_poly_stats *st)
+static unsigned run(int k, struct vigil_plan_stats *st)
 {
     unsigned planned = 0;
     uint32_t n = k < PC_NAMED ? 1u : N_RANDOM;
@@ -78,8 +78,8 @@ static unsigned run(int k, struct vigil_poly_stats *st)
         } else {
             pc_random(i, &pc);
         }
-        struct vigil_poly_cfg cfg = pc_cfg(&pc);
-        if (vigil_poly_plan(&cfg, &ws, &path, st) == 0) {
+        struct vigil_plan_cfg cfg = pc_cfg(&pc);
+        if (poly_plan(&cfg, &ws, &path, st) == 0) {
             planned++;
         }
     }
@@ -95,7 +95,7 @@ int main(void)
     double k_ipt = m4_instr_per_tick();
     printf("# instructions per counter tick: %.2f\n", k_ipt);
     for (int k = 0; k < N_CASES; k++) {
-        struct vigil_poly_stats st;
+        struct vigil_plan_stats st;
         uint32_t t0 = FPGAIO_COUNTER;
         unsigned planned = run(k, &st);
         uint32_t t1 = FPGAIO_COUNTER;
@@ -193,20 +193,20 @@ static void eq_note(const char *fmt, ...)
 static int compare(const struct poly_case *c, struct agg *a, struct eqgate *g,
                    unsigned *miss_eq, int named)
 {
-    struct vigil_poly_cfg cfg = pc_cfg(c);
-    struct vigil_poly_stats st;
+    struct vigil_plan_cfg cfg = pc_cfg(c);
+    struct vigil_plan_stats st;
     struct pb_result br;
     struct pb_fill fl;
-    int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
+    int rc = poly_plan(&cfg, &ws, &path, &st);
     int brc = poly_baseline(c, &br);
     if (rc != 0 || brc != 0) {
         if (rc != 0 && brc == 0) {
             g->refused++;
             printf("  MISS %s: core rc %d (%s), baseline planned\n", c->name, rc,
-                   vigil_poly_why(&ws));
+                   vigil_plan_why(&ws));
         } else if (named) {
             printf("  %s: core rc %d (%s), baseline rc %d: not compared\n", c->name, rc,
-                   rc ? vigil_poly_why(&ws) : "ok", brc);
+                   rc ? vigil_plan_why(&ws) : "ok", brc);
         }
         return -1;
     }
@@ -260,12 +260,12 @@ static int compare(const struct poly_case *c, struct agg *a, struct eqgate *g,
     a->bturns += bturns;
     a->buncov += buncov;
     cfg.no_repair = 1u;
-    struct vigil_poly_stats sn;
-    rc = vigil_poly_plan(&cfg, &ws, &path, &sn);
+    struct vigil_plan_stats sn;
+    rc = poly_plan(&cfg, &ws, &path, &sn);
     if (rc != 0) {
         (*miss_eq)++;
         eq_note("  (no repair) %s: core without repair rc %d (%s)\n", c->name, rc,
-               vigil_poly_why(&ws));
+               vigil_plan_why(&ws));
     } else {
         if (sn.q + 1e-6 < bq || sn.time > bt + 1e-3) {
             (*miss_eq)++;
@@ -531,13 +531,13 @@ static int plot_close(FILE *f, const char *fn)
 static int plot(int k, const char *dir)
 {
     pc_named(k < PC_NAMED ? k : 0, &pc);
-    struct vigil_poly_cfg cfg = pc_cfg(&pc);
-    struct vigil_poly_stats st;
+    struct vigil_plan_cfg cfg = pc_cfg(&pc);
+    struct vigil_plan_stats st;
     struct pb_result br;
     struct pb_fill fl;
-    int rc = vigil_poly_plan(&cfg, &ws, &path, &st);
+    int rc = poly_plan(&cfg, &ws, &path, &st);
     if (rc != 0 || poly_baseline(&pc, &br) != 0) {
-        fprintf(stderr, "bench_poly plot: %s does not plan (%s)\n", pc.name, vigil_poly_why(&ws));
+        fprintf(stderr, "bench_poly plot: %s does not plan (%s)\n", pc.name, vigil_plan_why(&ws));
         return 1;
     }
     double bt0 = br.length / PC_SPEED + PC_TURN_S * br.turns;
@@ -605,7 +605,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_poly: unknown case %s\n", argv[2]);
             return 2;
         }
-        struct vigil_poly_stats st;
+        struct vigil_plan_stats st;
         printf("%s %u\n", argv[2], run(k, &st));
         return 0;
     }

@@ -9,7 +9,6 @@
 #include "vigil/path.h"
 #include "vigil/patrol.h"
 #include "vigil/plan.h"
-#include "vigil/poly.h" /* polygon planner */
 #include "vigil/wire.h"
 
 #define SZ(name, type) char vigil_sizeof_##name[sizeof(type)]

@@ -115,9 +115,9 @@ bench-poly: deps-all $(POLY_BENCH_HOST) $(POLY_BENCH_ARM) ## polygon planner vs 
 	@timeout $(QEMU_TIMEOUT) $(QEMU_RUN) $(POLY_ICOUNT) -kernel $(POLY_BENCH_ARM) \
 	  </dev/null >$(POLY_BENCH_DIR)/target.txt || \
 	  { echo "bench-poly: target run failed"; cat $(POLY_BENCH_DIR)/target.txt; exit 1; }
-	@echo "bench-poly: host counts (callgrind, instructions inside vigil_poly_plan)"
+	@echo "bench-poly: host counts (callgrind, instructions inside the sweep method, vigil_pl_poly_plan)"
 	@for c in $$($(POLY_BENCH_HOST) cases); do \
-	  valgrind --tool=callgrind --toggle-collect=vigil_poly_plan \
+	  valgrind --tool=callgrind --toggle-collect=vigil_pl_poly_plan \
 	    --callgrind-out-file=$(POLY_BENCH_DIR)/cg.$$c \
 	    $(POLY_BENCH_HOST) one $$c >$(POLY_BENCH_DIR)/one.$$c 2>/dev/null || exit 1; \
 	  tot=$$(awk '/^(summary|totals):/ { print $$2; exit }' $(POLY_BENCH_DIR)/cg.$$c); \

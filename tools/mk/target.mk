@@ -94,17 +94,26 @@ $(FLIGHT_EXAMPLE) $(FLIGHT_EXAMPLE_RESPOND): firmware/target/examples/flight_exa
 	$(ARM_CC) $(ARM_IMAGE) $(EXAMPLE_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
 	  -T$(ARM_LD_MPS2) -Wl,--entry=flight_reset $< $(EXAMPLE_AGENT) $(PATROL_ONLY_OBJ) -o $@ -lm
 
-# firmware/target/examples/plan_example.c three ways: a rectangle-only
-# image, a polygon-capable one and one with both planners (link maps kept).
+# firmware/target/examples/plan_example.c three ways: the methods paper and
+# merged only, sweep only, and all three (link maps kept). Each image gets
+# its own firmware/plan/plan.c, the entry point, compiled with the methods it
+# carries (VIGIL_PLAN_WITH_RECT, VIGIL_PLAN_WITH_SWEEP) into an archive of
+# its own linked before the core's, so the map names it plan.o as well.
 PLAN_IMG_DIR := $(BUILD)/arm/plan-image
 PLAN_IMAGES  := $(PLAN_IMG_DIR)/rect.elf $(PLAN_IMG_DIR)/poly.elf $(PLAN_IMG_DIR)/both.elf
-$(PLAN_IMG_DIR)/rect.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=0
-$(PLAN_IMG_DIR)/poly.elf: PLAN_IMG_DEFS := -DPLAN_RECT=0 -DPLAN_POLY=1
-$(PLAN_IMG_DIR)/both.elf: PLAN_IMG_DEFS := -DPLAN_RECT=1 -DPLAN_POLY=1
-$(PLAN_IMAGES): $(PLAN_IMG_DIR)/%.elf: firmware/target/examples/plan_example.c $(ARM_LIB) | deps-target
-	@mkdir -p $(@D)
+$(PLAN_IMG_DIR)/rect.elf: PLAN_IMG_DEFS := -DVIGIL_PLAN_WITH_RECT=1 -DVIGIL_PLAN_WITH_SWEEP=0
+$(PLAN_IMG_DIR)/poly.elf: PLAN_IMG_DEFS := -DVIGIL_PLAN_WITH_RECT=0 -DVIGIL_PLAN_WITH_SWEEP=1
+$(PLAN_IMG_DIR)/both.elf: PLAN_IMG_DEFS := -DVIGIL_PLAN_WITH_RECT=1 -DVIGIL_PLAN_WITH_SWEEP=1
+$(PLAN_IMAGES): $(PLAN_IMG_DIR)/%.elf: firmware/target/examples/plan_example.c firmware/plan/plan.c \
+    $(ARM_LIB) | deps-target
+	@mkdir -p $(@D)/$*
+	$(ARM_CC) $(ARM_CORE) $(PLAN_IMG_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) -c firmware/plan/plan.c \
+	  -o $(@D)/$*/plan.o
+	@rm -f $(@D)/$*/libplan-entry.a
+	$(ARM_AR) rcs $(@D)/$*/libplan-entry.a $(@D)/$*/plan.o
 	$(ARM_CC) $(ARM_IMAGE) $(PLAN_IMG_DEFS) $(INCLUDES) $(EXTRA_CFLAGS) $(ARM_IMAGE_LD) \
-	  -T$(ARM_LD_MPS2) -Wl,--entry=plan_reset -Wl,-Map=$(@:.elf=.map) $< $(ARM_LIB) -o $@ -lm
+	  -T$(ARM_LD_MPS2) -Wl,--entry=plan_reset -Wl,-Map=$(@:.elf=.map) $< \
+	  $(@D)/$*/libplan-entry.a $(ARM_LIB) -o $@ -lm
 
 # firmware/target/examples/mav_example.c: the MAVLink module as a companion
 # uses it, in a linked image (link map kept) for make size.

@@ -37,9 +37,9 @@ int main(int argc, char **argv)
     }
     uint8_t method = argc > 2 && strcmp(argv[2], "paper") == 0 ? VIGIL_PLAN_PAPER
                                                                : VIGIL_PLAN_MERGED;
-    struct vigil_plan_cfg cfg = plan_case_cfg(pc, method);
+    struct plan_rcfg cfg = plan_case_cfg(pc, method);
     struct vigil_plan_stats st;
-    int rc = vigil_plan(&cfg, &ws, &path, &st);
+    int rc = plan_rect(&cfg, &ws, &path, &st);
     if (rc < 0) {
         fprintf(stderr, "plan_ascii: %s: %s\n", pc->name, vigil_plan_why(&ws));
         return 1;

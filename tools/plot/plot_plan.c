@@ -66,7 +66,7 @@ static int parse_floats(int argc, char **argv, int *i, float *out, int n)
     return 0;
 }
 
-static int parse_args(int argc, char **argv, struct vigil_plan_cfg *cfg, char *label,
+static int parse_args(int argc, char **argv, struct plan_rcfg *cfg, char *label,
                       size_t label_n)
 {
     memset(cfg, 0, sizeof *cfg);
@@ -167,13 +167,13 @@ int main(int argc, char **argv)
         return usage();
     }
     const char *dir = argv[1], *name = argv[2];
-    struct vigil_plan_cfg cfg;
+    struct plan_rcfg cfg;
     char label[128];
     if (parse_args(argc, argv, &cfg, label, sizeof label) != 0) {
         return usage();
     }
     struct vigil_plan_stats st;
-    int rc = vigil_plan(&cfg, &ws, &path, &st);
+    int rc = plan_rect(&cfg, &ws, &path, &st);
     if (rc != VIGIL_OK) {
         fprintf(stderr, "plot_plan: %s: %s (%s)\n", label, vigil_strerror(rc),
                 vigil_plan_why(&ws));

@@ -122,9 +122,10 @@ fi
 # The planner's flash in linked images (budget 24 KiB: the whole planner,
 # paper method, polygon planner and rectangle input, in one image).
 # VIGIL_PLAN_IMAGES (tools/mk/target.mk): the link maps of
-# firmware/target/examples/plan_example.c built rectangle-only, polygon-only (which
-# takes rectangles too, through vigil_poly_plan_rects) and with both
-# planners, --gc-sections. The planner's flash in an image is the
+# firmware/target/examples/plan_example.c built with the methods paper and
+# merged only, sweep only (which takes rectangles too, through
+# vigil_plan_rects) and all three (firmware/plan/plan.c compiled for each
+# with VIGIL_PLAN_WITH_RECT / _SWEEP), --gc-sections. The planner's flash in an image is the
 # sum of the .text/.rodata/.data input sections it keeps from plan*.o and
 # poly*.o (tools/scripts/map-sum.awk); path and libc/libm are shown apart.
 # The rectangle-only and polygon-only images are gated at 24576 B; the
@@ -141,9 +142,9 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
     pa=$(msum "$map" '\\(path\\.o\\)$')
     lc=$(msum "$map" 'lib(c|c_nano|m|gcc)\\.a')
     case $kind in
-      rect) what="rectangle-only (vigil_plan)" ;;
-      poly) what="polygons + rectangles (poly only)" ;;
-      *) what="both planners" ;;
+      rect) what="paper + merged only" ;;
+      poly) what="sweep only (polygons, rectangles)" ;;
+      *) what="all three methods" ;;
     esac
     printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, libc/libm %d\n' \
       "$what:" "$pl" "$pr" "$pp" "$pa" "$lc"
@@ -249,17 +250,11 @@ if [ -f "$objdir/plan/poly.o" ]; then
       echo "== FAIL: polygon planner workspace: sizeof(struct vigil_poly_ws) = $p_ws B, over the 32768 B budget"; status=1
     fi
   fi
-  d=$(awk -v entry=vigil_poly_plan -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
+  d=$(awk -v entry=vigil_pl_poly_plan -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
   if [ -n "$d" ]; then
-    echo "== polygon planner stack: vigil_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
+    echo "== method sweep's stack: vigil_pl_poly_plan needs $d B (budget 1024 B deepest, 512 B per frame)"
   else
-    echo "== FAIL: polygon planner stack: no call-graph depth for vigil_poly_plan"; status=1
-  fi
-  d=$(awk -v entry=vigil_poly_plan_rects -f "$(dirname "$0")/stack-depth.awk" $cis | awk 'NR == 1 { print $1 }')
-  if [ -n "$d" ]; then
-    echo "== rectangles through the polygon planner: vigil_poly_plan_rects needs $d B of stack"
-  else
-    echo "== FAIL: no call-graph depth for vigil_poly_plan_rects"; status=1
+    echo "== FAIL: method sweep's stack: no call-graph depth for vigil_pl_poly_plan"; status=1
   fi
 fi
 
