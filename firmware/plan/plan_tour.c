@@ -22,7 +22,7 @@ struct tour {
     bool over;
 };
 
-static struct tour tour_of(struct vigil_plan_ws *ws, unsigned which)
+static struct tour tour_of(struct vigil_rect_ws *ws, unsigned which)
 {
     struct tour t;
     t.v = ws->t[which];
@@ -65,7 +65,7 @@ static float tour_len(const struct vigil_pt *v, uint32_t n)
     return l;
 }
 
-static int tour_commit(struct vigil_plan_ws *ws, struct tour *t)
+static int tour_commit(struct vigil_rect_ws *ws, struct tour *t)
 {
     if (t->over) {
         return vigil_pl_fail(ws, VIGIL_ERR_LIMIT, "path needs more than VIGIL_PATH_MAX_PTS vertices");
@@ -78,7 +78,7 @@ static int tour_commit(struct vigil_plan_ws *ws, struct tour *t)
 
 /* ---- routing around obstacles -------------------------------------------------- */
 
-void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
+void vigil_pl_build_nodes(struct vigil_rect_ws *ws)
 {
     float d = 4.0f * ws->tol;
     ws->n_node = 0u;
@@ -105,79 +105,30 @@ void vigil_pl_build_nodes(struct vigil_plan_ws *ws)
             }
         }
     }
+    VIGIL_PL_ROUTE_INIT(&ws->rt, ws, ws->n_node);
 }
 
-static bool node_sees(const struct vigil_plan_ws *ws, uint32_t u, uint32_t v)
+/* Shortest route p -> q through obstacle corners (plan_route.c), the
+ * free-space test answering the router's asks; fills ws->route with the
+ * inner corners. Returns the route's length, INFINITY if there is none. */
+static float route(struct vigil_rect_ws *ws, struct vigil_pt p, struct vigil_pt q)
 {
-    uint32_t np = ws->n_node, nq = ws->n_node + 1u;
-    if (u == np || v == np) {
-        uint32_t o = u == np ? v : u;
-        return o < ws->n_node && ws->visp[o] != 0u;
+    struct vigil_route *r = &ws->rt;
+    vigil_pl_route_begin(r, p, q);
+    for (uint32_t k = 0; k < VIGIL_PL_ROUTE_ASKS(r->n) && vigil_pl_route_step(r); k++) {
+        r->ok = vigil_pl_ws_free(ws, r->a, r->b) ? 1u : 0u;
     }
-    if (u == nq || v == nq) {
-        uint32_t o = u == nq ? v : u;
-        return o < ws->n_node && ws->visq[o] != 0u;
-    }
-    return ((uint32_t)ws->vis[u][v >> 3] >> (v & 7u)) & 1u;
-}
-
-/* Shortest route p -> q through obstacle corners (Dijkstra on the
- * visibility graph); fills ws->route with the inner corners. Returns the
- * route's length, INFINITY if there is none. */
-static float route(struct vigil_plan_ws *ws, struct vigil_pt p, struct vigil_pt q)
-{
-    uint32_t nn = ws->n_node, np = nn, nq = nn + 1u, nv = nn + 2u;
-    for (uint32_t i = 0; i < nn; i++) {
-        ws->visp[i] = vigil_pl_ws_free(ws, p, ws->node[i]) ? 1u : 0u;
-        ws->visq[i] = vigil_pl_ws_free(ws, ws->node[i], q) ? 1u : 0u;
-    }
-    ws->node[np] = p;
-    ws->node[nq] = q;
-    for (uint32_t i = 0; i < nv; i++) {
-        ws->dist[i] = INFINITY;
-        ws->seen[i] = 0u;
-        ws->prev[i] = (uint16_t)nv;
-    }
-    ws->dist[np] = 0.0f;
-    for (uint32_t it = 0; it < nv; it++) {
-        uint32_t u = nv;
-        float best = INFINITY;
-        for (uint32_t i = 0; i < nv; i++) {
-            if (!ws->seen[i] && ws->dist[i] < best) {
-                best = ws->dist[i];
-                u = i;
-            }
-        }
-        if (u == nv || u == nq) {
-            break;
-        }
-        ws->seen[u] = 1u;
-        for (uint32_t v = 0; v < nv; v++) {
-            if (ws->seen[v] || !node_sees(ws, u, v)) {
-                continue;
-            }
-            float d = ws->dist[u] + vigil_geom_dist(ws->node[u], ws->node[v]);
-            if (d < ws->dist[v]) {
-                ws->dist[v] = d;
-                ws->prev[v] = (uint16_t)u;
-            }
-        }
-    }
+    int n = vigil_pl_route_inner(r);
     ws->n_route = 0u;
-    if (!(ws->dist[nq] < INFINITY)) {
+    if (n < 0) {
         return INFINITY;
     }
-    uint32_t n = 0;
-    for (uint32_t v = ws->prev[nq]; v != np && v < nn && n < nn; v = ws->prev[v]) {
-        ws->route[n++] = ws->node[v];
-    }
-    for (uint32_t i = 0; i < n / 2u; i++) {
-        struct vigil_pt sw = ws->route[i];
-        ws->route[i] = ws->route[n - 1u - i];
-        ws->route[n - 1u - i] = sw;
+    uint16_t at = (uint16_t)n;
+    for (uint16_t v = ws->prv[r->n + 1u]; v != r->n && v != NONE && at > 0u; v = ws->prv[v]) {
+        ws->route[--at] = ws->node[v];
     }
     ws->n_route = (uint16_t)n;
-    return ws->dist[nq];
+    return ws->dist[r->n + 1u];
 }
 
 /* ---- join ------------------------------------------------------------------- */
@@ -192,7 +143,7 @@ struct link {
 };
 
 /* Cheapest connector between the tour and ws->lv, flown out and back. */
-static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
+static int best_connector(struct vigil_rect_ws *ws, const struct tour *a,
                           struct link *lk)
 {
     const struct vigil_pt *lv = ws->lv;
@@ -265,7 +216,7 @@ static int best_connector(struct vigil_plan_ws *ws, const struct tour *a,
 
 /* Cheaper than lk: remove one non-lane edge of the tour and one of the
  * loop and close the two cycles with two free edges. */
-static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
+static void best_splice(const struct vigil_rect_ws *ws, const struct tour *a,
                         struct link *lk)
 {
     const struct vigil_pt *lv = ws->lv;
@@ -318,7 +269,7 @@ static void best_splice(const struct vigil_plan_ws *ws, const struct tour *a,
     }
 }
 
-static int apply_link(struct vigil_plan_ws *ws, const struct link *lk)
+static int apply_link(struct vigil_rect_ws *ws, const struct link *lk)
 {
     struct tour a = tour_of(ws, ws->cur);
     struct tour t = tour_of(ws, ws->cur ^ 1u);
@@ -365,7 +316,7 @@ static int apply_link(struct vigil_plan_ws *ws, const struct link *lk)
 }
 
 /* Join ws->lv into the current tour. */
-static int join(struct vigil_plan_ws *ws, bool improved)
+static int join(struct vigil_rect_ws *ws, bool improved)
 {
     struct tour a = tour_of(ws, ws->cur);
     struct link lk;
@@ -383,7 +334,7 @@ static int join(struct vigil_plan_ws *ws, bool improved)
     return apply_link(ws, &lk);
 }
 
-static int start_tour(struct vigil_plan_ws *ws)
+static int start_tour(struct vigil_rect_ws *ws)
 {
     struct tour t = tour_of(ws, ws->cur ^ 1u);
     t.n = 0u;
@@ -395,7 +346,7 @@ static int start_tour(struct vigil_plan_ws *ws)
 
 /* Join every cell's loop into one tour: in the paper's order (Algorithm 3,
  * last cell first) or nearest cell first. */
-static int build_tour(struct vigil_plan_ws *ws, bool improved)
+static int build_tour(struct vigil_rect_ws *ws, bool improved)
 {
     uint32_t nc = ws->n_cell, todo = 0;
     uint32_t first = improved ? 0u : nc - 1u;
@@ -476,7 +427,7 @@ static void tour_tidy(struct tour *t)
 }
 
 /* Cut corners made of two non-lane edges when the shortcut is free. */
-static void tour_shortcut(const struct vigil_plan_ws *ws, struct tour *t)
+static void tour_shortcut(const struct vigil_rect_ws *ws, struct tour *t)
 {
     for (uint32_t pass = 0; pass < SHORTCUT_PASSES; pass++) {
         bool changed = false;
@@ -512,7 +463,7 @@ uint32_t vigil_pl_count_turns(const struct vigil_pt *v, uint32_t n)
 }
 
 
-int vigil_pl_tour(struct vigil_plan_ws *ws, bool improved, struct vigil_pt **v,
+int vigil_pl_tour(struct vigil_rect_ws *ws, bool improved, struct vigil_pt **v,
                   uint32_t *n, float *len)
 {
     int rc = build_tour(ws, improved);
