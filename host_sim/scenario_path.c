@@ -141,8 +141,9 @@ int sim_scenario_path(const struct sim_scenario *sc, struct vigil_path *path, fl
     };
     static struct vigil_plan_rects rects;
     int rc = vigil_plan_rects(&pc, &rects, &area, ob, (uint16_t)sc->n_obst);
-    if (rc == VIGIL_ERR_INVAL) {
-        snprintf(why, whycap, "%s", vigil_strerror(rc));
+    if (rc == VIGIL_ERR_INVAL || rc == VIGIL_ERR_RANGE) {
+        snprintf(why, whycap, "%s%s", vigil_strerror(rc),
+                 rc == VIGIL_ERR_RANGE ? ": an inverted rectangle (x0 > x1 or y0 > y1)" : "");
         return rc;
     }
     return sim_plan(&pc, path, q, why, whycap);

@@ -5,6 +5,8 @@
  * merged) or poly.c (sweep); the rectangle constructor (docs/design/plan.md;
  * plan_int.h lists the parts).
  */
+#include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include "vigil/plan.h"
 #include "vigil/err.h"
@@ -25,8 +27,18 @@ int vigil_plan_rects(struct vigil_plan_cfg *cfg, struct vigil_plan_rects *buf,
     if (cfg == NULL || buf == NULL || area == NULL || (n_obst > 0u && obst == NULL)) {
         return VIGIL_ERR_INVAL;
     }
-    corners(area, buf->area);
+    /* an inverted rectangle would be a valid polygon turned the other way:
+     * refused here, where it is still one (a non-finite one passes:
+     * vigil_plan names it) */
     uint16_t n = n_obst < VIGIL_PLAN_RECTS_MAX ? n_obst : (uint16_t)VIGIL_PLAN_RECTS_MAX;
+    for (uint16_t i = 0; i <= n; i++) {
+        const struct vigil_rect *r = i < n ? &obst[i] : area;
+        bool fin = isfinite(r->x0) && isfinite(r->x1) && isfinite(r->y0) && isfinite(r->y1);
+        if (fin && (r->x0 > r->x1 || r->y0 > r->y1)) {
+            return VIGIL_ERR_RANGE;
+        }
+    }
+    corners(area, buf->area);
     for (uint16_t i = 0; i < n; i++) {
         corners(&obst[i], &buf->obst[4u * i]);
         buf->obst_n[i] = 4u;

@@ -146,7 +146,9 @@ struct vigil_plan_rects {
  * (x0, y1), its numbers copied as they are (vigil_plan() validates them:
  * paper and merged as rectangles, sweep as polygons). The other fields of
  * cfg are left alone. Returns 0; VIGIL_ERR_INVAL for a NULL cfg, buf or
- * area, or obst NULL with n_obst > 0 (cfg untouched); VIGIL_ERR_LIMIT when
+ * area, or obst NULL with n_obst > 0, VIGIL_ERR_RANGE for an inverted
+ * rectangle (x0 > x1 or y0 > y1: the area or one of the first
+ * VIGIL_PLAN_RECTS_MAX obstacles), cfg untouched; VIGIL_ERR_LIMIT when
  * n_obst > VIGIL_PLAN_RECTS_MAX (cfg says n_obst obstacles all the same,
  * so that vigil_plan() refuses it and names the limit). */
 VIGIL_CHECK int vigil_plan_rects(struct vigil_plan_cfg *cfg, struct vigil_plan_rects *buf,

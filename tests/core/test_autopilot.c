@@ -689,17 +689,18 @@ static void text_chunked(void **state)
  * memory the planner used meanwhile, started over, still gives the whole
  * new fence and nothing of the old one. */
 static union {
-    struct vigil_poly_ws ws;
+    struct vigil_plan_ws ws;
     struct vigil_ap_fence stage;
 } lent;
 
 static void plan_fence(const struct vigil_ap_fence *f)
 {
     static struct vigil_path path;
-    struct vigil_poly_cfg pc;
-    struct vigil_poly_stats st;
+    struct vigil_plan_cfg pc;
+    struct vigil_plan_stats st;
     memset(&pc, 0, sizeof pc);
     vigil_ap_fence_cfg(f, &pc);
+    pc.method = VIGIL_PLAN_SWEEP;
     pc.z = 30.0f;
     pc.theta = 0.6f;
     pc.a_max = 100.0f;
@@ -707,9 +708,9 @@ static void plan_fence(const struct vigil_ap_fence *f)
     pc.clearance = 2.0f;
     pc.speed = 5.0f;
     pc.turn_s = 1.0f;
-    int rc = vigil_poly_plan(&pc, &lent.ws, &path, &st);
+    int rc = vigil_plan(&pc, &lent.ws, &path, &st);
     if (rc != 0) {
-        fail_msg("plan: %d (%s)", rc, vigil_poly_why(&lent.ws));
+        fail_msg("plan: %d (%s)", rc, vigil_plan_why(&lent.ws));
     }
     assert_true(st.points > 4);
 }

@@ -189,6 +189,17 @@ static void bad_inputs(void **state)
     assert_int_equal(vigil_plan_rects(&cfg, &buf, NULL, ok.obst, ok.n_obst), VIGIL_ERR_INVAL);
     assert_int_equal(vigil_plan_rects(&cfg, &buf, &ok.area, NULL, 1), VIGIL_ERR_INVAL);
     assert_null(cfg.area);
+    /* an inverted rectangle, the area or an obstacle: refused, cfg untouched */
+    rc = ok;
+    rc.area.x0 = ok.area.x1;
+    rc.area.x1 = ok.area.x0;
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, &rc.area, rc.obst, rc.n_obst), VIGIL_ERR_RANGE);
+    bad[0] = ok.obst[0];
+    bad[1] = ok.obst[1];
+    bad[1].y0 = ok.obst[1].y1;
+    bad[1].y1 = ok.obst[1].y0;
+    assert_int_equal(vigil_plan_rects(&cfg, &buf, &ok.area, bad, 2), VIGIL_ERR_RANGE);
+    assert_null(cfg.area);
     assert_int_equal(vigil_plan_rects(&cfg, &buf, &ok.area, ok.obst, ok.n_obst), 0);
     assert_ptr_equal(cfg.area, buf.area);
     assert_int_equal(cfg.n_area, 4);

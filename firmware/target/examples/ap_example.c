@@ -25,7 +25,7 @@ static uint8_t txbuf[VIGIL_MAV_FRAME_MAX];
  * fence downloads, which holds the download's stage meanwhile */
 static struct vigil_ap_fence fence __attribute__((section(".bss.ap_fence")));
 static union {
-    struct vigil_poly_ws ws;
+    struct vigil_plan_ws ws;
     struct vigil_ap_fence stage;
 } plan_ws __attribute__((section(".bss.ap_plan_ws")));
 static volatile uint8_t uart_in;
