@@ -40,6 +40,16 @@
 
 #define WORLD_NODE_WAIT_MS 4000   /* a node silent this long after a clock is lost */
 #define WORLD_HELLO_WAIT_MS 10000 /* every node must say hello before tick 0 */
+/* and this much more for each node the world starts itself (a thousand
+ * processes load the scenario and plan the path on a few cores); a node
+ * it starts waits as long for its first clock, plus NODE_FIRST_CLOCK_S */
+#define WORLD_HELLO_PER_NODE_MS 100
+#define NODE_FIRST_CLOCK_S 30  /* a node: no clock at all this long, no world */
+/* The hello wait for a world that starts `nodes` nodes, ms. */
+static inline int64_t sim_hello_wait_ms(int nodes)
+{
+    return WORLD_HELLO_WAIT_MS + (int64_t)WORLD_HELLO_PER_NODE_MS * (nodes > 0 ? nodes : 0);
+}
 
 /* The "up" URL (nodes -> world) for a --lcm URL: the same with port + 1
  * (7668 when none is given). Returns 0 or -1. */

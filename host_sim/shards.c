@@ -2,6 +2,7 @@
 /* host_sim/shards.c - the shards of a distributed run and their vigil-node
  * processes (shards.h). */
 #include "shards.h"
+#include "lockstep.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -59,7 +60,10 @@ int sim_shards_start(const char *node, const struct sim_scenario *sc, const char
             return -1;
         }
         if (p == 0) {
-            const char **argv = calloc((size_t)nx + 10, sizeof *argv);
+            const char **argv = calloc((size_t)nx + 12, sizeof *argv);
+            static char first[24]; /* its wait for the first clock, s */
+            snprintf(first, sizeof first, "%lld",
+                     (long long)(sim_hello_wait_ms(k) / 1000 + NODE_FIRST_CLOCK_S));
             if (!argv)
                 _exit(127);
             int a = 0;
@@ -69,6 +73,8 @@ int sim_shards_start(const char *node, const struct sim_scenario *sc, const char
             argv[a++] = list;
             argv[a++] = "--lcm";
             argv[a++] = url;
+            argv[a++] = "--first-clock";
+            argv[a++] = first;
             if (key) {
                 argv[a++] = "--control-key";
                 argv[a++] = key;

@@ -42,6 +42,7 @@ struct world_opts {
     int coop;               /* 0: non-cooperative baseline (no radio) */
     const char *lcm_url;    /* NULL: memq:// */
     int remote;             /* 1: agents live in vigil-node processes */
+    int nodes;              /* distributed: nodes this process starts (hello wait) */
     const char *control_key; /* distributed: key file of the control messages, or NULL */
     int no_windows;         /* distributed: every clock grants one tick (lockstep) */
     const char *outdir;     /* NULL: no files */

@@ -542,6 +542,7 @@ static int wait_hello(struct world *w)
     int fd = lcm_get_fileno(w->lcm_up);
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
+    const int64_t wait = sim_hello_wait_ms(w->o.nodes);
     for (;;) {
         int missing = -1;
         for (int i = 0; i < w->n && missing < 0; i++)
@@ -549,16 +550,16 @@ static int wait_hello(struct world *w)
                 missing = i;
         if (missing < 0)
             return 0;
-        if (ms_since(&t0) > WORLD_HELLO_WAIT_MS) {
+        if (ms_since(&t0) > wait) {
             char msg[400];
             if (w->bad_hello)
                 snprintf(msg, sizeof msg, "vigil-node %d did not start: the only hello for it "
-                         "in %d ms came from a node that loaded another scenario file than %s "
-                         "(its hash differs)", w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS,
+                         "in %lld ms came from a node that loaded another scenario file than %s "
+                         "(its hash differs)", w->sc->uav[missing].id, (long long)wait,
                          w->sc->file);
             else
                 snprintf(msg, sizeof msg, "vigil-node %d did not start (no node said hello "
-                         "for it in %d ms)", w->sc->uav[missing].id, WORLD_HELLO_WAIT_MS);
+                         "for it in %lld ms)", w->sc->uav[missing].id, (long long)wait);
             return world_fail(w, msg, 0);
         }
         struct pollfd pfd = { fd, POLLIN, 0 };

@@ -43,7 +43,6 @@
 #define NODE_WORLD_GONE_S 10
 _Static_assert(NODE_WORLD_GONE_S * 1000 >= 2 * WORLD_NODE_WAIT_MS,
                "nodes must outwait the world's wait for a lost node");
-#define NODE_FIRST_CLOCK_S 30  /* no clock at all this long: no world */
 #define NODE_HELLO_MS 100      /* hello period until the world steps us */
 #define NODE_DROPPED 5         /* clocks of its run without it: start again */
 
@@ -717,10 +716,12 @@ static double now_s(void)
 static void usage(FILE *f, int status)
 {
     fprintf(f, "usage: vigil-node SCENARIO --uavs LIST --lcm URL (or LCM_DEFAULT_URL) "
-               "[--control-key FILE]\n"
+               "[--control-key FILE] [--first-clock S]\n"
                "                  [--target all|ID,ID,... [--target-image ELF] [--qemu PATH]\n"
                "                   [--target-icount SHIFT] [--target-fault SPEC]... [--target-out DIR]]\n"
                "       LIST: UAV ids and ranges, e.g. 1-500 or 1,3,7-9 (--id N: one UAV)\n"
+               "       --first-clock S: exit when no world clock came in S s (30; vigil-sim "
+               "passes more for many nodes)\n"
                "       --target: those of its UAVs run as emulated flight images (vigil-sim "
                "--distributed --target passes it)\n"
                "       vigil-node --sizes (the control messages' sizes and the largest shard)\n"
@@ -758,6 +759,7 @@ static int parse_uavs(const char *s, uint8_t *sel)
 int main(int argc, char **argv)
 {
     const char *file = NULL, *url = NULL, *keyfile = NULL, *uavs = NULL;
+    int first_clock_s = NODE_FIRST_CLOCK_S;
     static struct node n;
     node_target_init(&n.tgt);
     for (int i = 1; i < argc; i++) {
@@ -783,11 +785,20 @@ int main(int argc, char **argv)
             url = argv[++i];
         else if (!strcmp(argv[i], "--control-key") && i + 1 < argc)
             keyfile = argv[++i];
-        else if (!file && argv[i][0] != '-')
+        else if (!strcmp(argv[i], "--first-clock") && i + 1 < argc) {
+            char *end;
+            long v = strtol(argv[++i], &end, 10);
+            if (*argv[i] == 0 || *end != 0 || v < 1 || v > 3600) {
+                fprintf(stderr, "vigil-node: --first-clock %s: seconds, 1 to 3600\n", argv[i]);
+                usage(stderr, 2);
+            }
+            first_clock_s = (int)v;
+        } else if (!file && argv[i][0] != '-')
             file = argv[i];
         else {
             if (!strcmp(argv[i], "--id") || !strcmp(argv[i], "--uavs") ||
-                !strcmp(argv[i], "--lcm") || !strcmp(argv[i], "--control-key"))
+                !strcmp(argv[i], "--lcm") || !strcmp(argv[i], "--control-key") ||
+                !strcmp(argv[i], "--first-clock"))
                 fprintf(stderr, "vigil-node: option '%s' needs a value\n", argv[i]);
             else if (argv[i][0] == '-')
                 fprintf(stderr, "vigil-node: unknown option '%s'\n", argv[i]);
@@ -956,15 +967,15 @@ int main(int argc, char **argv)
                     last = now_s();
             } else if (n.any_clk && t - last > NODE_WORLD_GONE_S) {
                 on_gone(0);
-            } else if (!n.any_clk && t - start > NODE_FIRST_CLOCK_S) {
+            } else if (!n.any_clk && t - start > first_clock_s) {
                 if (n.other_hash)
                     fprintf(stderr, "vigil-node %s: in %d s only a world that loaded another "
                             "scenario file than %s was heard (its hash differs); exiting\n",
-                            uavs, NODE_FIRST_CLOCK_S, file);
+                            uavs, first_clock_s, file);
                 else
                     fprintf(stderr, "vigil-node %s: no world clock in %d s (is vigil-sim "
                             "--distributed running on %s?); exiting\n", uavs,
-                            NODE_FIRST_CLOCK_S, url);
+                            first_clock_s, url);
                 n.err = 1;
             }
         }

@@ -648,6 +648,7 @@ static int run(const struct sim_scenario *sc, const char *dir, const char *url,
         node_args[n_node_args + 1] = dir;
         node_args[n_node_args + 2] = NULL;
     }
+    coop.o.nodes = k;
     if (k > 0 && sim_shards_start(node, sc, url, control_key, n_node_args ? node_args : NULL,
                                   k, pids) != 0)
         return 1;

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # tools/bench/bench_dist.sh BINDIR [SCENARIO] - wall time of one run
 # in-process and distributed (vigil-node shards over udpm, in a private
-# network namespace: netns.sh) with one shard per UAV, 2 shards, 1 and the
+# network namespace: netns.sh) with one shard per UAV, 2 shards, 4, 1 and the
 # default, each with windows (a clock grants K ticks, docs/design/
 # distributed.md "Windows") and without (--no-windows: one tick a clock):
 # wall time, us per tick, mean K granted, the load average while it ran,
@@ -31,7 +31,7 @@ rows="in-process;-;$t0;$t1;-;$l0;-;-
 "
 ticks=$(awk -F';' 'END { print $1 * 10 }' "$tmp/mem/$name/timeseries.csv")
 bad=0
-layouts="$n 2 1"
+layouts="$n 2 4 1"
 case " $layouts " in *" $def "*) ;; *) layouts="$layouts $def" ;; esac
 for k in $layouts; do
   for w in on off; do
