@@ -43,7 +43,7 @@ static int uav_join_at(struct world *w, int i, int here)
         u->rx_rej_base += u->rx_rej;
         u->rx_ok = u->rx_rej = 0;
         u->boot++;
-        u->failed = u->left = u->leaving = u->lost = u->fail_lost = u->emu_lost = 0;
+        u->failed = u->left = u->leaving = u->lost = u->emu_lost = 0;
         u->rejoin = 0;
         u->has_view = 0;
         u->known = 0;
@@ -113,10 +113,6 @@ int world_apply_events(struct world *w)
     for (int i = 0; i < w->n; i++) {
         /* distributed: a node started again (at a window's first tick);
          * or an emulator */
-        if (w->u[i].fail_lost) { /* failed by the scenario while lost: stays down */
-            w->u[i].rejoin = 0;
-            continue;
-        }
         if ((w->u[i].rejoin && !world_in_window(w)) ||
             (w->u[i].qb && w->u[i].lost && qb_restart_due(w->u[i].qb, w->tick)) ||
             (w->u[i].emu_lost && w->o.target &&
@@ -156,12 +152,8 @@ int world_apply_events(struct world *w)
         }
         if (u && ev->kind != SIM_EV_JOIN && !world_is_live(u)) {
             if (u->lost) {
-                /* a failure still holds when its node or emulator is back:
-                 * the UAV does not rejoin; any other event is void */
-                if (ev->kind == SIM_EV_FAIL) {
-                    u->fail_lost = 1;
-                    world_log_event(w, VIGIL_EVENT_T_FAIL, ev->uav, 0, 0, 0);
-                }
+                /* void: a node or emulator started again is a new boot
+                 * of that UAV, as a join after a failure */
                 w->ev_not_applied++;
                 continue;
             }

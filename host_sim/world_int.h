@@ -52,7 +52,6 @@ struct wuav {
     float vmax;
     uint8_t joined, failed, left, leaving;
     uint8_t lost;            /* distributed: its node stopped answering */
-    uint8_t fail_lost;       /* a scenario failure came while it was lost: no rejoin */
     uint8_t emu_lost;        /* --distributed --target: its node lost its emulator */
     uint8_t rejoin;          /* distributed: a new node said hello */
     uint8_t has_hello;       /* distributed: its node has said hello */

@@ -35,10 +35,6 @@ void world_report(const struct world *w, FILE *f, FILE *r)
                 fprintf(r, "lost_%d_conv = %.1f\n", ds->uav, ds->conv);
         }
         for (int i = 0; i < w->n; i++)
-            if (w->u[i].fail_lost)
-                fprintf(f, "  UAV %d failed by the scenario while lost: it does not rejoin\n",
-                        w->sc->uav[i].id);
-        for (int i = 0; i < w->n; i++)
             if (w->u[i].boot > 0)
                 fprintf(f, "  UAV %d booted %u time(s) more (rejoined)\n", w->sc->uav[i].id,
                         (unsigned)w->u[i].boot);

@@ -31,18 +31,25 @@ host_sim/scripts/netns-hosts.sh "$BUILD/sim" $sc "$TMP/c" --quiet --duration 100
 s=$TMP/c/urban6/summary.txt
 grep -q "node host 2's link down" "$TMP/c.txt" && ok "the link went down mid-run" ||
   bad "the run ended before the cut"
-# the cut lands at a wall time: before UAV 3's failure on a loaded machine
-# (UAVs 3 and 4 lost together, named by the first; UAV 3 then fails while
-# lost and stays down), after it on a quiet one (UAV 4 alone)
-grep -Eq "UAV [34] lost at t = " "$s" && ok "host 2's UAVs lost: $(grep -Eo 'UAV [34] lost at t = [0-9.]* s' "$s")" ||
-  bad "UAV 4 was not lost"
+# the cut lands at a wall time: on a quiet machine after UAV 3's failure
+# at 3000 s (UAV 4 lost alone, 5 flying at the end), on a loaded one before
+# it (UAVs 3 and 4 lost together, named by the first; the failure aimed at
+# a lost UAV is not applied, counted, and both rejoin: 6 flying)
+lt=$(sed -n 's/^  UAV [34] lost at t = \([0-9]*\).*/\1/p' "$s" | head -1)
+if [ -z "$lt" ]; then bad "no UAV of host 2 was lost"; finish; fi
+ok "host 2's UAVs lost: $(grep -Eo 'UAV [34] lost at t = [0-9.]* s' "$s")"
 grep -q "UAV 4 booted 1 time(s) more (rejoined)" "$s" && ok "UAV 4 rejoined when the link came back" ||
   bad "UAV 4 did not rejoin"
 grep -Eq "UAV [1256] lost at" "$s" && bad "a UAV of another host was lost" ||
   ok "the other hosts' UAVs flew on"
 grep -q "starting again to rejoin" "$TMP/c.txt" && ok "host 2's node started again to rejoin" ||
   bad "host 2's node did not start again"
-grep -q "UAV 3 booted" "$s" && bad "UAV 3 rejoined after the scenario failed it" ||
-  ok "UAV 3, failed by the scenario, did not rejoin"
-check "$(value n_live_end "$TMP/c/urban6/results.txt") == 5" "5 UAVs flying at the end (UAV 3 failed by the scenario)"
+r=$TMP/c/urban6/results.txt
+if [ "$lt" -lt 3000 ]; then
+  check "$(value events_not_applied "$r") == 1" "cut at $lt s, before UAV 3's failure: that event not applied ($(value events_not_applied "$r"))"
+  check "$(value n_live_end "$r") == 6" "6 UAVs flying at the end (UAV 3 rejoined with UAV 4)"
+else
+  check "$(value events_not_applied "$r") == 0" "cut at $lt s, after UAV 3's failure: every event applied"
+  check "$(value n_live_end "$r") == 5" "5 UAVs flying at the end (UAV 3 failed by the scenario)"
+fi
 finish
