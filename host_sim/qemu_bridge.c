@@ -23,6 +23,7 @@
 #include "vigil/link.h"
 
 #define QB_FRAMES_MAX 256 /* frames heard in one tick (one 'R' batch each 40) */
+_Static_assert(QB_FRAMES_MAX <= 256, "a frame's place in its tick is a byte (rxpos)");
 /* The image's byte stream: unknown until its first bytes arrive, then the
  * UART (uav-uart.elf) or the semihosting FIFOs (uav.elf). */
 enum { QB_LINK_UNKNOWN = 0, QB_LINK_UART = 1, QB_LINK_SEMIHOST = 2 };
@@ -55,6 +56,7 @@ struct qb {
     uint8_t rxl[QB_FRAMES_MAX];
     uint8_t rxflip[QB_FRAMES_MAX];
     int8_t rxkind[QB_FRAMES_MAX]; /* what the tampering medium made of each (QB_KIND_*) */
+    uint8_t rxpos[QB_FRAMES_MAX]; /* each one's place among the tick's qb_rx calls */
     uint8_t last[VIGIL_FRAME_MAX + 1]; /* the last clean frame the image accepted,
                                           [0] = length: the medium's replays */
     int nrx, nsent;       /* frames queued; of them sent in 'R' batches */
@@ -648,6 +650,7 @@ int qb_rx(struct qb *b, const uint8_t *frame, int len, int flipped, int kind)
     b->rxl[b->nrx] = (uint8_t)len;
     b->rxflip[b->nrx] = (uint8_t)flipped;
     b->rxkind[b->nrx] = (int8_t)kind;
+    b->rxpos[b->nrx] = (uint8_t)b->nrx; /* no frame is dropped before the tick goes out */
     b->nrx++;
     return 0;
 }
@@ -765,6 +768,7 @@ int qb_send_tick(struct qb *b, int32_t tick, uint32_t now,
             memmove(&b->rxl[r], &b->rxl[r + 1], (size_t)k);
             memmove(&b->rxflip[r], &b->rxflip[r + 1], (size_t)k);
             memmove(&b->rxkind[r], &b->rxkind[r + 1], (size_t)k);
+            memmove(&b->rxpos[r], &b->rxpos[r + 1], (size_t)k);
             b->nrx--;
         }
     }
@@ -866,6 +870,8 @@ int qb_finish_tick(struct qb *b, sim_emit_fn emit, void *user, struct sim_view *
         }
         if (c->medium && b->rxkind[i] != QB_KIND_CLEAN)
             c->medium(c->user, b->rxkind[i], v);
+        if (c->verd)
+            c->verd[c->at[b->rxpos[i]]] = (int8_t)v;
     }
     b->nrx = b->nsent = 0;
     out->cmd = cmd;

@@ -117,6 +117,10 @@ struct qb_counts {
      * replay only once filled), or NULL */
     void (*medium)(void *user, int kind, int rc);
     void *user;
+    /* or NULL: the verdict of the j-th frame qb_rx took this tick goes to
+     * verd[at[j]]; a replay with nothing to replay leaves its byte alone */
+    int8_t *verd;
+    const int *at;
 };
 
 /* Wait for the tick's reply: frames out through emit, view in *out.

@@ -95,14 +95,6 @@ int world_init(struct world *w, const struct sim_scenario *sc,
     }
     if (sc->ap.kind != SIM_AP_NONE && world_ap_open(w) != 0)
         return -1;
-    /* a node's emulated images give no verdicts and no responder record */
-    if (o->target && o->remote && (sc->radio.tamper > 0.0f || sc->radio.forge > 0.0f ||
-                                   sc->radio.replay > 0.0f || respond_wanted(sc))) {
-        snprintf(w->errmsg, sizeof w->errmsg, "%s: --distributed --target: emulated UAVs "
-                 "in vigil-nodes run without [radio] tamper / forge / replay and without "
-                 "responders (each runs in-process with --target, and --distributed)", sc->file);
-        return -1;
-    }
     /* --distributed: the vigil-nodes own the emulators of their UAVs */
     for (int i = 0; o->target && o->coop && !o->remote && i < w->n; i++)
         if (qb_selected(o->target, sc->uav[i].id) &&

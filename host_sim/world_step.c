@@ -42,7 +42,7 @@ int world_step_local(struct world *w)
             world_target_lost(w, i);
     }
     struct qb_counts qc = { &w->rx_ok, &w->rx_rej, &w->rx_corrupt_ok, w->rej_code,
-                            tamper_on(&w->tamper) ? medium_verdict : NULL, w };
+                            tamper_on(&w->tamper) ? medium_verdict : NULL, w, NULL, NULL };
     for (int i = 0; i < w->n; i++) {
         struct wuav *u = &w->u[i];
         struct vigil_pose pose = { u->pos[0], u->pos[1], u->pos[2] };

@@ -6,14 +6,15 @@
  * lockstep protocol of lockstep.h: one HELLO, then per window of ticks one
  * VIGIL_RX batch, one clock and one DONE for the whole shard; inside a
  * window it flies its UAVs itself with the world's code (sim_fly), as no
- * frame reaches them there (docs/design/distributed.md "Windows"). It builds each agent exactly as
- * the in-process world does (sim_agent.h), so the distributed run computes
- * the same thing. Its seed comes from the world's
- * clock. With --target SEL the UAVs of its shard that SEL names run as
- * emulated flight images (qemu_bridge.h), each driven tick by tick inside
- * the window as the world drives it in-process; an emulator lost is named
- * in the DONE and its UAV fails silently (node_target.h). It exits 0 when
- * the world says quit, 1 with a message when the world goes silent for
+ * frame reaches them there (docs/design/distributed.md "Windows"). It
+ * builds each agent exactly as the in-process world does (sim_agent.h), so
+ * the distributed run computes the same thing; its seed comes from the
+ * world's clock. With --target SEL the UAVs of its shard that SEL names run
+ * as emulated flight images (qemu_bridge.h), driven tick by tick inside the
+ * window as the world drives them in-process: their verdicts and responder
+ * record go in the DONE as a host agent's; an emulator lost is named in the
+ * DONE and its UAV fails silently (node_target.h). It exits 0 when the
+ * world says quit, 1 with a message when the world goes silent for
  * NODE_WORLD_GONE_S or never shows up.
  */
 #include <errno.h>
@@ -63,8 +64,8 @@ struct nuav {
     float pos[3];        /* inside a window: where it flies */
     uint8_t reported[SIM_MAX_INTRUDERS]; /* this boot has seen intruder k (world_detect) */
     int rx0, nrx;        /* its frames of the batch: order[rx0 .. rx0 + nrx - 1] */
-    uint8_t last[256];   /* the tampering medium's replays: the last clean frame it
-                            accepted, [0] = length (tamper.h) */
+    uint8_t last[256];   /* a host agent's last clean accepted frame, [0] = length: the
+                            tampering medium's replays (tamper.h); a bridge keeps its own */
     struct qb *qb;       /* --target: its emulated flight image, or NULL */
     int lost;            /* its emulator is lost (until the world boots it again) */
     int sdet;            /* the tick's detection (step_in to step_out) */
@@ -350,18 +351,20 @@ static void done_reserve(struct node *n, int need)
     n->cap_entry = c;
 }
 
-/* A frame for UAV u at tick now: its agent's verdict counted as the world
- * counts its deliveries, and returned (0 or a negative VIGIL_ERR_*); an
- * emulated UAV's comes with its tick's reply (0 returned, n->err = -1 when
- * the bridge fails). */
-static int deliver(struct node *n, struct nuav *u, const uint8_t *p, int len, uint32_t now)
+/* A frame for UAV u at tick now (kind: the tampering medium's): its
+ * agent's verdict counted as the world counts its deliveries, and returned
+ * (0 or a negative VIGIL_ERR_*); an emulated UAV's comes with its tick's
+ * reply (step_out; 0 returned, n->err = -1 when the bridge fails), and its
+ * bridge fills a replay request. */
+static int deliver(struct node *n, struct nuav *u, const uint8_t *p, int len, int kind,
+                   uint32_t now)
 {
     if (u->qb) {
-        if (qb_rx(u->qb, p, len, 0, 0) != 0) {
+        if (qb_rx(u->qb, p, len, 0, kind) != 0) {
             fprintf(stderr, "vigil-node: UAV %d: %s\n", u->id, qb_error(u->qb));
             n->err = -1;
         }
-        return 0; /* the image's verdicts: not in a node (world.c refuses the medium) */
+        return 0;
     }
     int rc = vigil_agent_rx(&u->ag, p, (size_t)len, now);
     if (rc < 0 && -rc < 32)
@@ -386,7 +389,7 @@ static void rx_local(struct node *n, int i, int p, int t, int per, uint32_t now)
             !sim_in_range(n->epos[kr], n->epos[e], n->sc->radio.rcomm))
             continue;
         for (int f = n->ef0[e], off = n->eb0[e]; f < n->ef0[e] + d->ntx[e] && !n->err; f++) {
-            deliver(n, &n->u[i], d->data + off, d->flen[f], now);
+            deliver(n, &n->u[i], d->data + off, d->flen[f], TAMPER_NONE, now);
             off += d->flen[f];
         }
     }
@@ -465,14 +468,14 @@ static int step_in(struct node *n, int i, uint32_t now, const vigil_rx_t *b, con
         int f = n->order[u->rx0 + j];
         const uint8_t *fr = b->data + off[f];
         int len = b->len[f];
-        if (b->kind[f] == TAMPER_REPLAY) { /* the medium replays what it accepted */
+        if (b->kind[f] == TAMPER_REPLAY && !u->qb) { /* the medium replays what it accepted */
             if (!u->last[0])
                 continue; /* nothing yet: no replay (verdict 1) */
             fr = &u->last[1];
             len = u->last[0];
         }
-        int rrc = deliver(n, u, fr, len, now);
-        if (n->verdicts) {
+        int rrc = deliver(n, u, fr, len, b->kind[f], now);
+        if (n->verdicts && !u->qb) { /* an image's come with its reply (step_out) */
             d->verd[f] = (int8_t)rrc;
             if (rrc == 0 && b->kind[f] == TAMPER_NONE) {
                 u->last[0] = (uint8_t)len;
@@ -484,11 +487,8 @@ static int step_in(struct node *n, int i, uint32_t now, const vigil_rx_t *b, con
         rx_local(n, i, p, t, per, now);
     if (n->err)
         return -1;
-    if (first) {
-        u->pos[0] = u->x;
-        u->pos[1] = u->y;
-        u->pos[2] = u->z;
-    }
+    if (first) /* where the world has it */
+        u->pos[0] = u->x, u->pos[1] = u->y, u->pos[2] = u->z;
     /* the world's detection of the window's first tick, ours after it */
     u->sdet = first ? u->det_id : 0;
     float det_x = u->det_x, det_y = u->det_y;
@@ -520,9 +520,7 @@ static int step_out(struct node *n, int i, int k, uint32_t now, int first)
     d->id[k] = u->id;
     d->boot[k] = (int32_t)u->boot;
     d->ntx[k] = 0;
-    n->epos[k][0] = u->pos[0];
-    n->epos[k][1] = u->pos[1];
-    n->epos[k][2] = u->pos[2];
+    memcpy(n->epos[k], u->pos, sizeof u->pos);
     n->ef0[k] = d->nframe;
     n->eb0[k] = d->nbytes;
     float speed = first ? u->speed : 0.0f;
@@ -533,7 +531,9 @@ static int step_out(struct node *n, int i, int k, uint32_t now, int first)
     int rc;
     if (u->qb) {
         uint64_t ok = 0, rej = 0, cok = 0;
-        struct qb_counts qc = { &ok, &rej, &cok, n->qcode, NULL, NULL };
+        int vd = first && d->nverd > 0; /* its verdicts on the batch, at their places */
+        struct qb_counts qc = { &ok, &rej, &cok, n->qcode, NULL, NULL, vd ? d->verd : NULL,
+                                vd ? n->order + u->rx0 : NULL };
         rc = qb_finish_tick(u->qb, emit, &ec, &v, &qc, &what);
         if (rc == QB_LOST) { /* frames of a reply it then found malformed: not sent */
             d->nframe = n->ef0[k];
@@ -571,11 +571,10 @@ static int step_out(struct node *n, int i, int k, uint32_t now, int first)
     d->moves[k] = (int32_t)v.moves;
     d->home_moves[k] = (int32_t)v.home_moves;
     struct resp_agent ra = { .phase = 0 };
-    if (!u->qb) /* the world refuses responders with --target */
-        respond_read(&u->ag, n->in_id, n->nev, &ra);
+    if (u->qb) /* the record as its tick reply gave it */
+        qb_respond(u->qb, &ra);
     else
-        for (int e = 0; e < n->nev; e++)
-            ra.life[e] = -1;
+        respond_read(&u->ag, n->in_id, n->nev, &ra);
     d->rphase[k] = (int8_t)ra.phase;
     d->rev[k] = (int16_t)ra.ev;
     d->claims[k] = (int32_t)ra.claims;

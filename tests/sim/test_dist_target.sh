@@ -8,6 +8,12 @@
 #  - urban6 (patrol), 2 shards, UAV 1 emulated; then UAVs 1 and 4, one in
 #    each shard; windows of more than one tick with the images;
 #  - grid12 (grid search), 2 shards, UAVs 1 and 3 emulated (one a shard);
+#  - the tampering medium (tamper.ini, 900 s, 2 shards, UAVs 1 and 3
+#    emulated): the bridges fill the replays, the images' verdicts come
+#    back in the DONE, the medium's counts are the in-process ones;
+#  - responders (urban6-respond, 3300 s, 2 shards, the responder UAV 2
+#    emulated): the image's record in the DONE, both intruders resolved
+#    by it, the responder files byte for byte;
 #  - an emulator killed at 50 s and started again at 250 s (target4): the
 #    UAV fails silently and rejoins, as in-process, the same bytes; one
 #    that hangs is lost after the bridge's timeout, its node is not;
@@ -15,6 +21,7 @@
 # And a missing flight image stops the run (and a node started by hand,
 # before it says HELLO) with a message naming it.
 . tests/support/lib.sh
+. tests/support/compare.sh
 if ! can_unshare; then
   echo "  SKIP: cannot create a network namespace (unshare -n); not run"
   exit 0
@@ -77,6 +84,42 @@ dist gd $g 200 1,3
 same "grid dist + target 1,3" grid12 "$TMP/ghost" "$TMP/gd" "tracks.csv timeseries.csv heatmap.csv cells.csv vigil.lcmlog"
 same_results "grid dist + target 1,3" grid12 "$TMP/ghost" "$TMP/gd"
 check "$(value grid_lsum "$TMP/gd/grid12/results.txt") > 0" "the team flies the search: $(value grid_lsum "$TMP/gd/grid12/results.txt") moves"
+
+tm=tests/fixtures/sim/tamper.ini
+echo "tamper.ini, 900 s, 2 shards, UAVs 1 and 3 emulated (one in each shard)"
+inproc tin $tm 900 --no-gif
+dist td $tm 900 1,3 --no-gif
+same_outputs "$TMP/tin/tamper" "$TMP/td/tamper"
+r=$TMP/td/tamper/results.txt
+# counts of the whole team: an image's verdict lost (or a replay not
+# filled) makes them fall short of the in-process ones
+for k in tamper_accepted_rewritten tamper_accepted_forged tamper_replayed tamper_rej_replay \
+    tamper_rej_other rx_rejected rx_rej_replay; do
+  check "$(value $k "$r") > 0 && $(value $k "$r") == $(value $k "$TMP/tin/tamper/results.txt")" \
+    "$k = $(value $k "$r"), as in-process"
+done
+# an image's bridge sends the frames before a replay ahead ('R'), then fills it
+for id in 1 3; do
+  q=$(awk -v u="[uav $id]" '$0 == u { p = 1; next } /^\[/ { p = 0 }
+    p && $1 == "requests" { r = $3 } p && $1 == "image_ticks" { t = $3 } END { print r - t }' \
+    "$TMP/td/tamper/target.txt")
+  check "${q:-0} > 0" "UAV $id's image was sent replays: $q requests ahead of its ticks"
+done
+
+rs=host_sim/scenarios/urban6-respond.ini
+echo "urban6-respond, 3300 s, 2 shards, the responder (UAV 2) emulated"
+inproc rin $rs 3300 --no-gif
+dist rd $rs 3300 2 --no-gif
+same_outputs "$TMP/rin/urban6-respond" "$TMP/rd/urban6-respond"
+r=$TMP/rd/urban6-respond/results.txt
+for e in 1 2; do
+  n1=$(value respond_${e}_resolutions "$r") by=$(value respond_${e}_resolve_by "$r")
+  check "${n1:-0} == 1 && ${by:-0} == 2" \
+    "intruder $e claimed and resolved once, by the emulated responder (UAV $by, $(value respond_${e}_resolve "$r") s)"
+done
+# the image's life words: what UAV 2 knew of each intruder, and when
+check "$(awk -F';' '$1 == "coop" && $3 == 2 && $4 == 1 && $7 != "" { n++ } END { print n + 0 }' \
+  "$TMP/rd/urban6-respond/respond.csv") == 2" "respond.csv: UAV 2 saw both intruders resolved"
 
 t4=tests/fixtures/sim/target4.ini
 F="--no-log --target-fault kill:2@50 --target-fault restart:2@250"
