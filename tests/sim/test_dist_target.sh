@@ -98,12 +98,14 @@ for k in tamper_accepted_rewritten tamper_accepted_forged tamper_replayed tamper
   check "$(value $k "$r") > 0 && $(value $k "$r") == $(value $k "$TMP/tin/tamper/results.txt")" \
     "$k = $(value $k "$r"), as in-process"
 done
-# an image's bridge sends the frames before a replay ahead ('R'), then fills it
+# an image's bridge sends the frames before a replay ahead ('R'), then
+# fills it: its requests beyond its ticks, those sent again, its boot and
+# the counters' request at the end
 for id in 1 3; do
   q=$(awk -v u="[uav $id]" '$0 == u { p = 1; next } /^\[/ { p = 0 }
-    p && $1 == "requests" { r = $3 } p && $1 == "image_ticks" { t = $3 } END { print r - t }' \
-    "$TMP/td/tamper/target.txt")
-  check "${q:-0} > 0" "UAV $id's image was sent replays: $q requests ahead of its ticks"
+    p && $1 == "requests" { r = $3 } p && $1 == "image_ticks" { t = $3 }
+    p && $1 == "resent" { s = $3 } END { print r - t - s - 2 }' "$TMP/td/tamper/target.txt")
+  check "${q:-0} > 0" "UAV $id's image was sent replays: $q 'R' requests ahead of them"
 done
 
 rs=host_sim/scenarios/urban6-respond.ini
