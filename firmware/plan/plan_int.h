@@ -299,6 +299,8 @@ void vigil_pl_rotate(struct vigil_poly_ws *ws, float ang);
 struct vigil_pt vigil_pl_unrot(const struct vigil_poly_ws *ws, float x, float y);
 /* Lanes and boustrophedon cells of sweep direction ang. */
 int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell);
+/* Each cell of the last per-cell sweep at ang laid anew across it. */
+void vigil_pl_relay(struct vigil_poly_ws *ws, float ang);
 
 /* poly_tour.c */
 int vigil_pl_room(struct vigil_poly_ws *ws, uint32_t add);

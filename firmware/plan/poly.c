@@ -633,19 +633,19 @@ int vigil_pl_poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *w
             err = rc;
             err_why = ws->why;
         }
-        /* the same direction with a sweep direction per cell, from the
-         * first, middle and last cell */
-        if (VIGIL_POLY_PER_CELL && rc == 0 && pass < na &&
+        /* the best direction again with a sweep direction per cell, from
+         * its middle cell (a corridor between two bands is entered there);
+         * the other directions and starts would cost the M4 budget more
+         * than they gain on the rectangle cases */
+        if (VIGIL_POLY_PER_CELL && rc == 0 && pass == na &&
             vigil_pl_sweep(ws, ws->ang[a], true) == 0) {
-            for (uint16_t s = 0; s < VIGIL_POLY_STARTS; s++) {
-                uint16_t s2 =
-                    (uint16_t)((uint32_t)(ws->n_cell - 1u) * s / (VIGIL_POLY_STARTS - 1u));
-                if (vigil_pl_sweep_tour(ws, s2) == 0) {
-                    float len;
-                    uint16_t turns;
-                    keep_candidate(ws, vigil_pl_measure(ws, ws->t, ws->n_t, &len, &turns),
-                                   (uint16_t)(a | ACROSS), s2);
-                }
+            vigil_pl_relay(ws, ws->ang[a]);
+            uint16_t s2 = (uint16_t)((ws->n_cell - 1u) / 2u);
+            if (vigil_pl_sweep_tour(ws, s2) == 0) {
+                float len;
+                uint16_t turns;
+                keep_candidate(ws, vigil_pl_measure(ws, ws->t, ws->n_t, &len, &turns),
+                               (uint16_t)(a | ACROSS), s2);
             }
         }
     }
@@ -666,7 +666,11 @@ int vigil_pl_poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *w
         }
         uint16_t sp = 0, bn = 0, rs = 0;
         float au = 0.0f, hh = 0.0f;
-        rc = vigil_pl_sweep(ws, ws->ang[ws->cand_a[k] & ~ACROSS], (ws->cand_a[k] & ACROSS) != 0u);
+        bool pc = VIGIL_POLY_PER_CELL && (ws->cand_a[k] & ACROSS) != 0u;
+        rc = vigil_pl_sweep(ws, ws->ang[ws->cand_a[k] & ~ACROSS], pc);
+        if (rc == 0 && pc) {
+            vigil_pl_relay(ws, ws->ang[ws->cand_a[k] & ~ACROSS]);
+        }
         rc = rc != 0 ? rc : vigil_pl_sweep_tour(ws, ws->cand_s[k]);
         rc = rc != 0 ? rc : repair(ws, lim, &sp, &bn, &rs, &au, &hh);
         if (rc == 1) {

@@ -8,6 +8,10 @@
 #include "vigil/err.h"
 #include "plan_int.h"
 
+VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_TOTAL >= 10, "ws->ys holds the boxes of vigil_pl_relay()");
+
+VIGIL_STATIC_ASSERT(VIGIL_POLY_MAX_TOTAL >= 6, "ws->ys holds a cell's box (vigil_pl_relay)");
+
 /* ---- lanes of one sweep -------------------------------------------------- */
 
 /* Open pieces of lane line Y (rotated frame): appended to ws->ln. With
@@ -188,12 +192,11 @@ static float end_inset(const struct vigil_poly_ws *ws, float xe, float Y, float 
     return nh > 0u && u < 0.0f ? -u : 0.0f;
 }
 
-static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi);
 static uint8_t home(struct vigil_poly_ws *ws, uint16_t f, uint16_t l);
 
 /* Lanes and boustrophedon cells of sweep direction ang; with per_cell, a
  * cell also ends where a piece's end moves more than s / 2 from the one
- * before, and each cell then chooses its own lanes (relay()). */
+ * before, for vigil_pl_relay() to lay each cell anew. */
 int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell)
 {
     vigil_pl_rotate(ws, ang);
@@ -295,9 +298,8 @@ int vigil_pl_sweep(struct vigil_poly_ws *ws, float ang, bool per_cell)
     for (uint16_t c = 0; VIGIL_POLY_PER_CELL && c < ws->n_cell; c++) {
         ws->cell_loop[c] = 0;
     }
-    if (VIGIL_POLY_PER_CELL && per_cell) {
-        relay(ws, ang, (uint16_t)n, ylo, yhi);
-    } else if (ws->n_cell == 1u) {
+    ws->n_lines = (uint16_t)n;
+    if (!(VIGIL_POLY_PER_CELL && per_cell) && ws->n_cell == 1u) {
         (void)home(ws, ws->cell_first[0], ws->cell_last[0]);
     }
     return 0;
@@ -413,24 +415,32 @@ static float lay(struct vigil_poly_ws *ws, const float *b, unsigned extra, uint1
     return (len + vigil_geom_dist(p, r0)) / ws->spd + ws->tk * (float)(2u * nn);
 }
 
-/* Per-cell sweep direction: each cell of the sweep at ang is laid anew
- * across it (lay() at ang + 90 degrees over the cell's band of lines, out
+/* Per-cell sweep direction: each cell of the last vigil_pl_sweep() at ang
+ * (per_cell) is laid anew across it (lay() at ang + 90 degrees over the cell's band of lines, out
  * to the neighbouring lines where F goes on, cut back to half way there),
  * with ceil(w / s) lines or one or two more where that makes an even
  * number (a closed loop with a way home): the least cost wins; a cell
- * none fits keeps its pieces. Lines from nl on are free; ylo, yhi bound
- * the area across the sweep. */
-static void relay(struct vigil_poly_ws *ws, float ang, uint16_t nl, float ylo, float yhi)
+ * none fits keeps its pieces. Called apart from vigil_pl_sweep(), so that
+ * the two frames never stack (the planner's stack budget). */
+void vigil_pl_relay(struct vigil_poly_ws *ws, float ang)
 {
-    uint16_t n0 = nl;
+    /* a cell's box (bb[0 .. 5]) and the area's (bb[6 .. 9]) in the
+     * scratch ws->ys, off the stack: only free_area() uses it otherwise,
+     * before any sweep */
+    float *bb = ws->ys;
+    vigil_geom_bbox(ws->r, ws->first[1], bb + 6); /* the area, as rotated by the sweep */
+    uint16_t n0 = ws->n_lines, nl = n0;
     for (uint16_t c = 0; c < ws->n_cell; c++) {
         uint16_t m = ws->n_ln, k0 = ws->ln[ws->cell_first[c]].lane;
         uint16_t k1 = ws->ln[ws->cell_last[c]].lane;
-        float lo = k0 > 0u ? ws->ln_y[k0 - 1u] : ylo;
-        float hi = k1 + 1u < n0 ? ws->ln_y[k1 + 1u] : yhi, best = INFINITY;
-        float bb[6] = {lo, hi, -ws->cell_x[c][1], -ws->cell_x[c][0],
-                       k0 > 0u ? 0.5f * (lo + ws->ln_y[k0]) : lo,
-                       k1 + 1u < n0 ? 0.5f * (ws->ln_y[k1] + hi) : hi};
+        float lo = k0 > 0u ? ws->ln_y[k0 - 1u] : bb[7];
+        float hi = k1 + 1u < n0 ? ws->ln_y[k1 + 1u] : bb[9], best = INFINITY;
+        bb[0] = lo;
+        bb[1] = hi;
+        bb[2] = -ws->cell_x[c][1];
+        bb[3] = -ws->cell_x[c][0];
+        bb[4] = k0 > 0u ? 0.5f * (lo + ws->ln_y[k0]) : lo;
+        bb[5] = k1 + 1u < n0 ? 0.5f * (ws->ln_y[k1] + hi) : hi;
         unsigned bo = 3u;
         vigil_pl_rotate(ws, ang + 1.5707964f); /* x' = y, y' = -x */
         for (unsigned o = 0; o < 4u; o++) { /* 0 .. 2 lines more; 3: the best again */

@@ -170,11 +170,10 @@ VIGIL_CHECK int vigil_plan_rects(struct vigil_plan_cfg *cfg, struct vigil_plan_r
 #define VIGIL_POLY_BENDS 64
 #define VIGIL_POLY_BEND_STEPS 8
 /* Per-cell sweep directions and closed cell loops (docs/design/plan.md):
- * 1 adds the per-cell sweep of every direction to the candidates; 0 (the
- * default) leaves that code out of the image, whose flash and M4
- * instruction budgets it does not fit yet. */
+ * 1 (the default) adds the per-cell sweep of the best direction to the
+ * candidates; 0 leaves that code out of the image. */
 #ifndef VIGIL_POLY_PER_CELL
-#define VIGIL_POLY_PER_CELL 0
+#define VIGIL_POLY_PER_CELL 1
 #endif
 #if VIGIL_POLY_PER_CELL != 0 && VIGIL_POLY_PER_CELL != 1
 #error "VIGIL_POLY_PER_CELL must be 0 or 1"
@@ -285,6 +284,7 @@ struct vigil_poly_ws {
                                                     extent along the lanes */
     uint8_t cell_loop[VIGIL_POLY_MAX_CELLS_];    /* flown as a closed loop  */
     uint16_t n_cell;
+    uint16_t n_lines;                            /* lane lines of the sweep */
     float ca, sa;                                /* sweep direction        */
     /* tours: current and best */
     struct vigil_pt t[VIGIL_POLY_MAX_PTS];

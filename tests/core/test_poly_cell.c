@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* Tests for the polygon planner built with VIGIL_POLY_PER_CELL = 1 (a sweep
  * direction per cell, closed cell loops with a way home; docs/design/plan.md):
- * the planner's sources are compiled here with the switch on, since the
- * library is built with it off. On the rectangle cases and seeded random
+ * the planner's sources are compiled here with the switch on, whatever the
+ * library is built with. On the rectangle cases and seeded random
  * layouts every path is closed, stays out of every obstacle (exact
  * segment-rectangle test in double) and covers every free point away from
  * the walls; on the two cases the per-cell sweep is for, the empty field
@@ -10,7 +10,7 @@
  * planner's. */
 #define VIGIL_POLY_PER_CELL 1
 /* every part of the polygon planner and the kernel, so that none comes from
- * the library (built with the switch off); before vt.h: cmocka defines a
+ * the library (which may be built with the switch off); before vt.h: cmocka defines a
  * macro fail */
 #include "plan_geom.c"
 #include "poly_input.c"
