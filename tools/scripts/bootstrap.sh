@@ -16,8 +16,9 @@ host_pkgs="build-essential libcmocka-dev"
 target_pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
 # gnuplot-nox holds the pngcairo, pdfcairo and svg terminals of the figures;
 # strace kills runs at each step of publishing (tests/sim/test_publish.sh);
-# libxml2-utils the xmllint that the figure tests parse the SVGs with
-sim_pkgs="liblcm-dev liblcm-bin gnuplot-nox iproute2 libxml2-utils strace"
+# libxml2-utils the xmllint that the figure tests parse the SVGs with;
+# python3 runs the independent MAVLink of tests/sim/test_mav_py.sh
+sim_pkgs="liblcm-dev liblcm-bin gnuplot-nox iproute2 libxml2-utils strace python3"
 dev_pkgs="clang libclang-rt-14-dev valgrind"
 # make test-install builds a consumer through pkg-config and CMake
 install_pkgs="cmake pkg-config"
