@@ -25,6 +25,7 @@ const char *vigil_strerror(int err)
     case VIGIL_ERR_UNSIGNED: return "signature missing";
     case VIGIL_ERR_STALE: return "timestamp too old";
     case VIGIL_ERR_FLAGS: return "unknown frame flag";
+    case VIGIL_ERR_EOF: return "input ended inside a frame";
     case VIGIL_ERR_POLY_FEW: return "polygon has fewer than 3 vertices";
     case VIGIL_ERR_POLY_DUP: return "polygon has duplicate vertices";
     case VIGIL_ERR_POLY_SELF: return "polygon is self-intersecting";

@@ -304,6 +304,21 @@ int vigil_mav_parse(struct vigil_mav_rx *rx, const uint8_t *in, size_t n, size_t
     return 0;
 }
 
+int vigil_mav_flush(struct vigil_mav_rx *rx, struct vigil_mav_frame *out)
+{
+    if (rx == NULL || out == NULL) {
+        return VIGIL_ERR_INVAL;
+    }
+    size_t used;
+    int rc = vigil_mav_parse(rx, NULL, 0u, &used, out);
+    if (rc != 0 || rx->n == 0u) {
+        return rc;
+    }
+    rx->count.incomplete++;
+    rx_resync(rx, 1u);
+    return VIGIL_ERR_EOF;
+}
+
 const char *vigil_mav_reason(int rc)
 {
     switch (rc) {
@@ -316,6 +331,7 @@ const char *vigil_mav_reason(int rc)
     case VIGIL_ERR_REPLAY: return "replay";
     case VIGIL_ERR_STALE: return "old-timestamp";
     case VIGIL_ERR_NOSPC: return "no-stream";
+    case VIGIL_ERR_EOF: return "incomplete";
     default: return "error";
     }
 }

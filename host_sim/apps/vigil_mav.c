@@ -36,7 +36,8 @@ static void usage(FILE *f)
         "    arrays as a double-quoted string up to the first NUL (\\\" \\\\ \\xHH escapes)\n"
         "  <msgid> UNKNOWN sys=<n> comp=<n> seq=<n> len=<n>   an id not in the table\n"
         "  ! <reason>   a refused frame; reason is one of bad-crc, bad-incompat-flags,\n"
-        "    too-short, too-long, unsigned, bad-signature, replay, old-timestamp, no-stream\n"
+        "    too-short, too-long, unsigned, bad-signature, replay, old-timestamp, no-stream,\n"
+        "    incomplete (the input ended inside a frame)\n"
         "  With --key (the 32-byte secret key as 64 hex digits) every frame must be signed\n"
         "  with it; unsigned frames are refused.\n"
         "encode writes one frame of message NAME to stdout: MAVLink 2 (trailing zeros\n"
@@ -219,6 +220,20 @@ static int cmd_decode(int argc, char **argv)
     if (ferror(stdin)) {
         fprintf(stderr, "vigil-mav: reading stdin: %s\n", strerror(errno));
         return 1;
+    }
+    /* the end of the input: a frame cut short is named, and what it held
+     * rescanned (at most one pass a held byte) */
+    for (unsigned k = 0; k <= VIGIL_MAV_FRAME_MAX; k++) {
+        struct vigil_mav_frame f;
+        int rc = vigil_mav_flush(&rx, &f);
+        if (rc == 0) {
+            break;
+        }
+        if (rc > 0) {
+            print_frame(stdout, &f);
+        } else {
+            printf("! %s\n", vigil_mav_reason(rc));
+        }
     }
     if (fflush(stdout) != 0) {
         return 1;

@@ -35,6 +35,7 @@ enum vigil_err {
     VIGIL_ERR_UNSIGNED = -18, /* signature required (key set) but absent     */
     VIGIL_ERR_STALE = -19,    /* signing timestamp too far behind the clock  */
     VIGIL_ERR_FLAGS = -20,    /* a frame sets a flag this build does not know */
+    VIGIL_ERR_EOF = -21,      /* the input ended inside a frame              */
     /* polygon input (poly); numbered from -24 to leave room below */
     VIGIL_ERR_POLY_FEW = -24, /* polygon with fewer than 3 vertices          */
     VIGIL_ERR_POLY_DUP = -25, /* two vertices of a polygon coincide          */

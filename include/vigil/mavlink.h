@@ -202,6 +202,7 @@ struct vigil_mav_counts {
     uint32_t replay;        /* timestamp not after the stream's last       */
     uint32_t old_timestamp; /* new stream a minute behind the local clock  */
     uint32_t no_stream;     /* new stream, the stream table full           */
+    uint32_t incomplete;    /* held when the input ended (vigil_mav_flush) */
 };
 
 struct vigil_mav_rx {
@@ -234,9 +235,18 @@ void vigil_mav_rx_init(struct vigil_mav_rx *rx, struct vigil_mav_sign *sign);
  * VIGIL_ERR_INVAL for NULL arguments. */
 int vigil_mav_parse(struct vigil_mav_rx *rx, const uint8_t *in, size_t n, size_t *used,
                     struct vigil_mav_frame *out);
+/* At the end of the input (a capture read to its end, a link closed):
+ * returns the next event the held bytes give, as vigil_mav_parse with no
+ * bytes would; when none is complete but bytes are held, gives up the
+ * frame they begin (counted in count.incomplete), rescans them from the
+ * second byte and returns VIGIL_ERR_EOF; 0 once nothing is held. Call
+ * until it returns 0: a frame that starts inside the incomplete one is
+ * returned, not lost. VIGIL_ERR_INVAL for NULL arguments. */
+int vigil_mav_flush(struct vigil_mav_rx *rx, struct vigil_mav_frame *out);
 /* The reason word of a refusal code: "bad-crc", "bad-incompat-flags",
  * "too-short", "too-long", "unsigned", "bad-signature", "replay",
- * "old-timestamp", "no-stream"; "error" for any other code. */
+ * "old-timestamp", "no-stream", "incomplete" (VIGIL_ERR_EOF); "error" for
+ * any other code. */
 const char *vigil_mav_reason(int rc);
 
 /* ---- sending ------------------------------------------------------------------ */

@@ -118,6 +118,56 @@ static void resync_inside_bad_frame(void **state)
     }
 }
 
+/* The input ends inside a frame whose header claims more bytes than came:
+ * vigil_mav_flush names it and still returns the whole frame inside it,
+ * then a second cut one; nothing is held after. */
+static void flush_at_end_of_input(void **state)
+{
+    (void)state;
+    uint8_t s[256], hb[VIGIL_MAV_FRAME_MAX];
+    size_t n = 0;
+    static const uint8_t cut[] = {0xFD, 200, 0, 0, 3, 1, 1, 76, 0, 0};
+    memcpy(s + n, cut, sizeof cut); /* claims 212 bytes, gets far fewer */
+    n += sizeof cut;
+    size_t h = heartbeat(hb, 1, 1, 333, NULL, 0);
+    memcpy(s + n, hb, h);
+    n += h;
+    memcpy(s + n, hb, 5); /* the start of another, cut short */
+    n += 5;
+    struct vigil_mav_rx rx;
+    struct events ev = {{0}, {0}, {0}, 0};
+    vigil_mav_rx_init(&rx, NULL);
+    feed(&rx, s, n, 0, &ev);
+    assert_int_equal(ev.n, 0); /* all held: the first header waits */
+    assert_true(rx.n > 0u);
+    int got[8], k = 0;
+    uint32_t mode = 0;
+    struct vigil_mav_frame f;
+    for (int guard = 0; guard < 8; guard++) {
+        int rc = vigil_mav_flush(&rx, &f);
+        if (rc == 0) {
+            break;
+        }
+        got[k++] = rc;
+        if (rc == VIGIL_MAV_FRAME) {
+            struct vigil_mav_heartbeat m;
+            assert_int_equal(vigil_mav_heartbeat_decode(&f, &m), 0);
+            mode = m.custom_mode;
+        }
+    }
+    assert_int_equal(k, 3);
+    assert_int_equal(got[0], VIGIL_ERR_EOF);
+    assert_int_equal(got[1], VIGIL_MAV_FRAME);
+    assert_int_equal(mode, 333);
+    assert_int_equal(got[2], VIGIL_ERR_EOF);
+    assert_int_equal(rx.count.incomplete, 2);
+    assert_int_equal(rx.count.frames, 1);
+    assert_int_equal(rx.n, 0);
+    assert_int_equal(vigil_mav_flush(&rx, &f), 0);
+    assert_int_equal(vigil_mav_flush(NULL, &f), VIGIL_ERR_INVAL);
+    assert_string_equal(vigil_mav_reason(VIGIL_ERR_EOF), "incomplete");
+}
+
 /* Three frames back to back inside a bad one's length, then false
  * MAVLink 1 starts of a known id (each refused and rescanned): nothing
  * valid is lost. */
@@ -508,6 +558,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(resync_inside_bad_frame),
         cmocka_unit_test(resync_two_frames_inside),
+        cmocka_unit_test(flush_at_end_of_input),
         cmocka_unit_test(refusals_are_counted),
         cmocka_unit_test(unknown_id_is_given_raw),
         cmocka_unit_test(unknown_header_hides_no_frame),

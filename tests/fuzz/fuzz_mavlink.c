@@ -150,6 +150,27 @@ static void parse_stream(const uint8_t *s, size_t n, const uint8_t *sizes, size_
         }
         CHECK(sign.used <= sign.cap);
         if (rc == 0 && off == n) {
+            /* the end of the input: every held byte is given up or read,
+             * at most one event a held byte */
+            for (unsigned k2 = 0; k2 <= VIGIL_MAV_FRAME_MAX + 1u; k2++) {
+                struct vigil_mav_frame g;
+                int fr = vigil_mav_flush(&rx, &g);
+                CHECK(rx.n <= VIGIL_MAV_FRAME_MAX);
+                if (fr == 0) {
+                    break;
+                }
+                CHECK(k2 <= VIGIL_MAV_FRAME_MAX);
+                if (fr > 0) {
+                    check_frame(&rx, &g, fr);
+                }
+                CHECK(r->n < EVENT_MAX);
+                struct event *e = &r->ev[r->n++];
+                e->rc = fr;
+                e->msgid = fr > 0 ? g.msgid : 0u;
+                e->raw_len = fr > 0 ? g.raw_len : 0u;
+                e->crc = fr > 0 ? vigil_mav_crc(VIGIL_MAV_CRC_INIT, g.raw, g.raw_len) : 0u;
+            }
+            CHECK(rx.n == 0u);
             r->count = rx.count;
             /* the counters add up to the events */
             unsigned pos = 0, neg = 0;
@@ -160,7 +181,8 @@ static void parse_stream(const uint8_t *s, size_t n, const uint8_t *sizes, size_
             const struct vigil_mav_counts *c = &rx.count;
             CHECK(c->frames + c->unknown == pos);
             CHECK(c->bad_crc + c->bad_flags + c->too_short + c->too_long + c->unsigned_frames +
-                      c->bad_signature + c->replay + c->old_timestamp + c->no_stream == neg);
+                      c->bad_signature + c->replay + c->old_timestamp + c->no_stream +
+                      c->incomplete == neg);
             return;
         }
     }

@@ -160,4 +160,11 @@ err "--key: MAVLink 1 frames cannot be signed" encode --v1 --key $KEY HEARTBEAT
 err "--key 'abc': expected 64 hex digits" decode --key abc
 err "--seq '256': expected an integer in 0 .. 255" encode --seq 256 HEARTBEAT
 err "--link and --timestamp sign a frame: they need --key" encode --timestamp 5 HEARTBEAT
+# the input ends inside a frame: it is named, and the frame inside it read
+out=$( { printf '\375\310\000\000\003\001\001\114\000\000'
+          "$MAV" encode --sys 1 --comp 1 HEARTBEAT custom_mode=77; } |
+  "$MAV" decode | sed 's/^\(0 HEARTBEAT\) .* \(custom_mode=[0-9]*\) .*/\1 \2/' | tr '\n' '|')
+[ "$out" = "! incomplete|0 HEARTBEAT custom_mode=77|" ] &&
+  ok "a frame cut by the end of the input is named, the frame inside it read" ||
+  bad "end of input inside a frame: '$out'"
 finish
