@@ -7,6 +7,12 @@
  * P of degree 3 fitted by weighted least squares on Chebyshev points of
  * [0, (pi/2)^2] (error of the fit: 5e-9, under float's rounding).
  *
+ * cos and tan come from the sine: cos(x) = sin(pi/2 - |x|) up to pi and
+ * sin(|x| - 3 pi/2) beyond, the constants split in two floats so that the
+ * subtraction (exact there, by Sterbenz's lemma) loses nothing;
+ * tan(x) = sin(x) / cos(x), whose relative error stays that of the two
+ * (cos near pi/2 is a small argument of the sine, accurate relative to it).
+ *
  * atan2: the ratio a = min(|x|, |y|) / max(|x|, |y|) in [0, 1]; above
  * tan(pi/8) it becomes (a - 1) / (a + 1) and pi/4 is added, so the
  * polynomial atan(a) = a + a^3 Q(a^2) (degree 3, fitted the same way on
@@ -22,6 +28,10 @@
 #define PI_HI 3.14159274101257324f
 #define PI_LO -8.74227766e-8f
 #define HALF_PI 1.57079637f
+/* pi/2 = HALF_PI + HALF_PI_LO, 3 pi/2 = THREE_HALF_PI + THREE_HALF_PI_LO */
+#define HALF_PI_LO -4.37113901e-8f
+#define THREE_HALF_PI_LO -1.19248806e-8f
+#define TWO_PI 6.28318548f
 #define QUARTER_PI 0.785398163f
 #define THREE_HALF_PI 4.71238898f
 #define TAN_PI_8 0.414213562f
@@ -40,6 +50,26 @@ float vigil_sinf(float x)
     const float p = ((2.599278020e-06f * t - 1.980620192e-04f) * t + 8.333010325e-03f) * t -
                     1.666665673e-01f;
     return x + x * t * p;
+}
+
+float vigil_cosf(float x)
+{
+    const float a = fabsf(x);
+    if (!(a <= TWO_PI)) {
+        return NAN;
+    }
+    if (a <= PI_HI) {
+        return vigil_sinf((HALF_PI - a) + HALF_PI_LO);
+    }
+    return vigil_sinf((a - THREE_HALF_PI) - THREE_HALF_PI_LO);
+}
+
+float vigil_tanf(float x)
+{
+    if (!(fabsf(x) < HALF_PI)) {
+        return NAN;
+    }
+    return vigil_sinf(x) / vigil_cosf(x);
 }
 
 float vigil_atan2f(float y, float x)
