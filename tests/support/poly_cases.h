@@ -203,8 +203,12 @@ static inline void pc_random(uint32_t k, struct poly_case *c)
     uint16_t m = (uint16_t)(pc_rand(&s) % 6u);
     for (uint16_t i = 0; i < m; i++) {
         float t = pc_unif(&s, 0.0f, 6.2831853f), r = r0 * pc_unif(&s, 0.0f, 0.7f);
-        pc_add_box(c, 200.0f + r * cosf(t), 200.0f + r * sinf(t), pc_unif(&s, 8.0f, 40.0f),
-                   pc_unif(&s, 8.0f, 30.0f), pc_unif(&s, 0.0f, 3.1415926f));
+        /* one draw per statement: the order of a call's arguments is
+         * unspecified, and compilers for two targets pick differently */
+        float a = pc_unif(&s, 0.0f, 3.1415926f);
+        float h = pc_unif(&s, 8.0f, 30.0f);
+        float w = pc_unif(&s, 8.0f, 40.0f);
+        pc_add_box(c, 200.0f + r * cosf(t), 200.0f + r * sinf(t), w, h, a);
     }
 }
 
