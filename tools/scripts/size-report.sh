@@ -127,7 +127,9 @@ fi
 # vigil_plan_rects) and all three (firmware/plan/plan.c compiled for each
 # with VIGIL_PLAN_WITH_RECT / _SWEEP), --gc-sections. The planner's flash in an image is the
 # sum of the .text/.rodata/.data input sections it keeps from plan*.o and
-# poly*.o (tools/scripts/map-sum.awk); path and libc/libm are shown apart.
+# poly*.o (tools/scripts/map-sum.awk); path, fmath (the sine, cosine,
+# tangent and arc tangent) and libc/libm are shown apart, with the members
+# of libc, libm and libgcc the image keeps and their bytes.
 # The rectangle-only and polygon-only images are gated at 24576 B; the
 # image with both is reported against it but does not fail the gate while
 # two planners exist.
@@ -146,8 +148,12 @@ if [ -n "${VIGIL_PLAN_IMAGES:-}" ]; then
       poly) what="sweep only (polygons, rectangles)" ;;
       *) what="all three methods" ;;
     esac
-    printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, libc/libm %d\n' \
-      "$what:" "$pl" "$pr" "$pp" "$pa" "$lc"
+    fm=$(msum "$map" '\\(fmath\\.o\\)$')
+    printf '  %-34s planner %6d B (plan* %d, poly* %d); + path %d, fmath %d, libc/libm %d\n' \
+      "$what:" "$pl" "$pr" "$pp" "$pa" "$fm" "$lc"
+    printf '    libc/libm/libgcc kept:'
+    awk -v re='lib(c|c_nano|m|gcc)\\.a' -v list=1 -f "$(dirname "$0")/map-sum.awk" "$map" |
+      sed 's/^lib_a-//; s/^libc_a-//; s/^libm_a-//' | awk '{ printf " %s %s", $1, $2 } END { print "" }'
     gate=24576
     if [ "$pl" -le $gate ]; then
       verdict="met ($((gate - pl)) B to spare)"
