@@ -7,9 +7,19 @@
 #include "vigil/path.h"
 #include "vigil/err.h"
 
+/* |b - a| from IEEE operations alone (sqrtf is exact, hypotf is not and
+ * rounds differently in two C libraries), so that a path's lengths have
+ * the same bits on the host and the M4; scaled when the squares overflow. */
 static float seg_len(struct vigil_pt a, struct vigil_pt b)
 {
-    return hypotf(b.x - a.x, b.y - a.y);
+    float dx = b.x - a.x, dy = b.y - a.y, d = sqrtf(dx * dx + dy * dy);
+    if (isinf(d) && isfinite(dx) && isfinite(dy)) {
+        float m = fabsf(dx) > fabsf(dy) ? fabsf(dx) : fabsf(dy);
+        dx /= m;
+        dy /= m;
+        d = m * sqrtf(dx * dx + dy * dy);
+    }
+    return d;
 }
 
 void vigil_path_clear(struct vigil_path *p)

@@ -22,7 +22,7 @@ float vigil_plan_radius(float z, float theta, float a_max)
     if (z < 0.0f || z > a_max || !(theta > 0.0f) || !(theta < HALF_PI)) {
         return 0.0f;
     }
-    float c = z * tanf(theta);
+    float c = z * vigil_tanf(theta);
     return isfinite(c) ? c : 0.0f;
 }
 
@@ -111,7 +111,7 @@ static int validate(const struct vigil_pl_rcfg *cfg, struct vigil_rect_ws *ws)
         return vigil_pl_fail(ws, VIGIL_ERR_RANGE,
                              "clearance < 0 or larger than VIGIL_PLAN_MAX_KM");
     }
-    if (cfg->z >= 0.0f && cfg->z <= cfg->a_max && !(cfg->z * tanf(cfg->theta) <= MAX_M)) {
+    if (cfg->z >= 0.0f && cfg->z <= cfg->a_max && !(cfg->z * vigil_tanf(cfg->theta) <= MAX_M)) {
         return vigil_pl_fail(ws, VIGIL_ERR_RANGE,
                              "coverage radius c(z) larger than VIGIL_PLAN_MAX_KM");
     }

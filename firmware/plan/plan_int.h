@@ -41,6 +41,9 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
+/* sine, cosine, tangent, arc tangent: the core's own (vigil/fmath.h), which
+ * round alike on every target, so the M4 plans the host's path bit for bit */
+#include "vigil/fmath.h"
 #include "vigil/plan.h"
 
 #ifdef __cplusplus

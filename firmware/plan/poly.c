@@ -572,7 +572,7 @@ int vigil_pl_poly_plan(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws *w
         }
         for (uint16_t i = ws->first[p]; p < ws->n_poly && i < ws->first[p + 1u]; i++) {
             uint16_t j = (uint16_t)(i + 1u == ws->first[p + 1u] ? ws->first[p] : i + 1u);
-            add_angle(ws, atan2f(ws->v[j].y - ws->v[i].y, ws->v[j].x - ws->v[i].x), &na,
+            add_angle(ws, vigil_atan2f(ws->v[j].y - ws->v[i].y, ws->v[j].x - ws->v[i].x), &na,
                       &dropped);
         }
     }

@@ -358,7 +358,7 @@ int vigil_pl_poly_prepare(const struct vigil_plan_cfg *cfg, struct vigil_poly_ws
         ws->bb[p][3] += ws->d;
     }
     /* c(z) = z tan(theta) on 0 < z <= a_max (eq. 3) */
-    float c = cfg->z > 0.0f && cfg->z <= cfg->a_max ? cfg->z * tanf(cfg->theta) : 0.0f;
+    float c = cfg->z > 0.0f && cfg->z <= cfg->a_max ? cfg->z * vigil_tanf(cfg->theta) : 0.0f;
     if (!(c > 0.0f)) {
         ws->why = "c(z) = 0: z <= 0 or z > a_max";
         return VIGIL_ERR_INFEASIBLE;

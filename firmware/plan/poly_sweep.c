@@ -82,8 +82,8 @@ int vigil_pl_lane_pieces(struct vigil_poly_ws *ws, float Y, uint16_t lane, float
 
 void vigil_pl_rotate(struct vigil_poly_ws *ws, float ang)
 {
-    ws->ca = cosf(ang);
-    ws->sa = sinf(ang);
+    ws->ca = vigil_cosf(ang);
+    ws->sa = vigil_sinf(ang);
     for (uint16_t i = 0; i < ws->first[ws->n_poly]; i++) {
         struct vigil_pt p = ws->v[i];
         ws->r[i].x = p.x * ws->ca + p.y * ws->sa;

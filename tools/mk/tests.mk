@@ -83,6 +83,19 @@ $(1): $(patsubst %.c,$(BUILD)/rel/obj/%.o,$(2)) $(REL_LIB)
 	$$(CC) $(HOST_REL) $$^ -o $$@ -lm
 endef
 
+# test_plan_bits compares the planner's bits on the host and the M4 with
+# hashes the host's release build writes at build time (never committed).
+PLAN_BITS_GEN := $(BUILD)/rel/plan_bits_gen
+PLAN_BITS_H   := $(BUILD)/gen/plan_bits_expect.h
+PLAN_BITS_OBJ := $(BUILD)/host/obj/tests/core/test_plan_bits.o \
+  $(BUILD)/arm/obj/tests/core/test_plan_bits.o
+$(eval $(call rel_tool,$(PLAN_BITS_GEN),tests/support/plan_bits_gen.c))
+$(PLAN_BITS_H): $(PLAN_BITS_GEN)
+	@mkdir -p $(@D)
+	$(PLAN_BITS_GEN) >$@.tmp && mv $@.tmp $@
+$(PLAN_BITS_OBJ): $(PLAN_BITS_H)
+$(PLAN_BITS_OBJ): TOOL_INCLUDES += -I$(BUILD)/gen
+
 # The GIF checker that test-sim runs on swarm.gif (tests/support/gifcheck.c).
 GIFCHECK := $(BUILD)/rel/gifcheck
 ALL_EXTRA += $(GIFCHECK)
