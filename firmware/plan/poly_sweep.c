@@ -362,11 +362,13 @@ static float lay(struct vigil_poly_ws *ws, const float *b, unsigned extra, uint1
     float hb = 0.5f * sp, len = 0.0f;
     uint16_t m0 = ws->n_ln, k = *nl;
     *loop = 0;
-    if ((extra > 0u && fmodf(n, 2.0f) != 0.0f) ||
-        !(n + (float)k < (float)VIGIL_POLY_MAX_LANES)) {
+    if (!(n + (float)k < (float)VIGIL_POLY_MAX_LANES)) {
         return INFINITY;
     }
-    uint16_t nn = (uint16_t)n;
+    uint16_t nn = (uint16_t)n; /* n is whole: ceilf plus a count */
+    if (extra > 0u && (nn & 1u) != 0u) {
+        return INFINITY;
+    }
     for (uint16_t j = 0; j < nn; j++) {
         float Y = b[2] + ((float)j + 0.5f) * sp;
         uint16_t m = ws->n_ln, hit = NONE, cnt = 0;

@@ -170,10 +170,11 @@ VIGIL_CHECK int vigil_plan_rects(struct vigil_plan_cfg *cfg, struct vigil_plan_r
 #define VIGIL_POLY_BENDS 64
 #define VIGIL_POLY_BEND_STEPS 8
 /* Per-cell sweep directions and closed cell loops (docs/design/plan.md):
- * 1 (the default) adds the per-cell sweep of the best direction to the
- * candidates; 0 leaves that code out of the image. */
+ * 1 adds the per-cell sweep of the best direction to the candidates; 0
+ * (the default: with it the city block case costs 51.9 M instructions on
+ * the M4, over the 50 M budget) leaves that code out of the image. */
 #ifndef VIGIL_POLY_PER_CELL
-#define VIGIL_POLY_PER_CELL 1
+#define VIGIL_POLY_PER_CELL 0
 #endif
 #if VIGIL_POLY_PER_CELL != 0 && VIGIL_POLY_PER_CELL != 1
 #error "VIGIL_POLY_PER_CELL must be 0 or 1"
