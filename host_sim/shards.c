@@ -40,6 +40,33 @@ int sim_shard_list(const struct sim_scenario *sc, int k, int j, char *out, size_
     return a < b ? 0 : -1;
 }
 
+/* The inverse of sim_shard_list (shards.h). */
+int sim_shard_parse(const char *s, uint8_t *sel)
+{
+    int n = 0;
+    while (*s) {
+        char *e;
+        long a = strtol(s, &e, 10), b = a;
+        if (e == s || a < 1 || a > 65534)
+            return -1;
+        s = e;
+        if (*s == '-') {
+            const char *q = s + 1;
+            b = strtol(q, &e, 10);
+            if (e == q || b < a || b > 65534)
+                return -1;
+            s = e;
+        }
+        for (long i = a; i <= b; i++)
+            n += !sel[i], sel[i] = 1;
+        if (*s == ',' && s[1])
+            s++;
+        else if (*s)
+            return -1;
+    }
+    return n;
+}
+
 int sim_shards_start(const char *node, const struct sim_scenario *sc, const char *url,
                      const char *key, const char *const *extra, int k, pid_t *pids)
 {

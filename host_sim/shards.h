@@ -7,6 +7,7 @@
 #ifndef HOST_SIM_SHARDS_H
 #define HOST_SIM_SHARDS_H
 #include <stddef.h>
+#include <stdint.h>
 #include <sys/types.h>
 
 #include "scenario.h"
@@ -21,6 +22,11 @@ int sim_shards_default(const struct sim_scenario *sc);
  * "1-3,7" (the ids of slots j*n/k .. (j+1)*n/k - 1). Returns 0, or -1 when
  * out does not hold it. */
 int sim_shard_list(const struct sim_scenario *sc, int k, int j, char *out, size_t cap);
+
+/* A --uavs list ("1-3,7,9-12", ids 1 to 65534) into sel[id] = 1 (sel holds
+ * 65535 entries). Returns the number of ids it names, or -1 when it is
+ * malformed. */
+int sim_shard_parse(const char *s, uint8_t *sel);
 
 /* Start k vigil-nodes (the program `node`) on the scenario file, URL and
  * key file (or NULL), each with the options in extra (NULL-terminated, or

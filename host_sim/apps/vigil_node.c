@@ -34,6 +34,7 @@
 #include "respond.h"
 #include "tamper.h"
 #include "control_lcm.h"
+#include "shards.h"     /* sim_shard_parse */
 #include "lockstep.h" /* sim_up_url, sim_file_hash, WORLD_NODE_WAIT_MS */
 #include "node_target.h"
 
@@ -728,33 +729,6 @@ static void usage(FILE *f, int status)
     exit(status);
 }
 
-/* "1-3,7,9-12" into sel[id] = 1. Returns the count, or -1. */
-static int parse_uavs(const char *s, uint8_t *sel)
-{
-    int n = 0;
-    while (*s) {
-        char *e;
-        long a = strtol(s, &e, 10), b = a;
-        if (e == s || a < 1 || a > 65534)
-            return -1;
-        s = e;
-        if (*s == '-') {
-            const char *q = s + 1;
-            b = strtol(q, &e, 10);
-            if (e == q || b < a || b > 65534)
-                return -1;
-            s = e;
-        }
-        for (long i = a; i <= b; i++)
-            n += !sel[i], sel[i] = 1;
-        if (*s == ',' && s[1])
-            s++;
-        else if (*s)
-            return -1;
-    }
-    return n;
-}
-
 int main(int argc, char **argv)
 {
     const char *file = NULL, *url = NULL, *keyfile = NULL, *uavs = NULL;
@@ -807,7 +781,7 @@ int main(int argc, char **argv)
         }
     }
     static uint8_t sel[65536];
-    int nsel = uavs ? parse_uavs(uavs, sel) : 0;
+    int nsel = uavs ? sim_shard_parse(uavs, sel) : 0;
     if (uavs && nsel <= 0) {
         fprintf(stderr, "vigil-node: --uavs '%s': expected UAV ids in 1 .. 65534 and "
                 "ranges A-B (A <= B), separated by commas\n", uavs);
