@@ -315,15 +315,9 @@ static void take_done(struct world *w, struct wshard *s, vigil_done_t *m)
 static void emulator_lost(struct world *w, int i)
 {
     struct wuav *u = &w->u[i];
-    u->failed = 1;
-    u->lost = 1;
-    u->emu_lost = 1;
-    u->t_lost = world_tick_s(w, w->tick);
+    world_mark_lost(w, i);
     u->nstx = u->gotstx = 0;
-    w->n_lost++;
-    world_log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
-    world_add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
-    w->dist[w->n_dist - 1].lost = 1;
+    u->emu_lost = 1;
     fprintf(stderr, "vigil-sim: t = %.1f s: emulated UAV %d: its vigil-node lost the "
             "emulator: UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
             w->sc->uav[i].id);
@@ -572,14 +566,8 @@ static int wait_hello(struct world *w)
 static void node_lost(struct world *w, int i)
 {
     struct wuav *u = &w->u[i];
-    u->failed = 1;
-    u->lost = 1;
-    u->t_lost = world_tick_s(w, w->tick);
+    world_mark_lost(w, i);
     u->nstx = u->gotstx = 0;
-    w->n_lost++;
-    world_log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
-    world_add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
-    w->dist[w->n_dist - 1].lost = 1;
     fprintf(stderr, "vigil-sim: t = %.1f s: the vigil-node of UAV %d did not answer in %d ms: "
             "UAV %d lost (silent failure)\n", u->t_lost, w->sc->uav[i].id,
             WORLD_NODE_WAIT_MS, w->sc->uav[i].id);

@@ -263,11 +263,9 @@ int world_detect(struct world *w)
 
 /* An emulated UAV whose emulator died or went silent: its UAV fails
  * silently now, as a lost node does. */
-void world_target_lost(struct world *w, int i)
+void world_mark_lost(struct world *w, int i)
 {
     struct wuav *u = &w->u[i];
-    if (u->lost)
-        return;
     u->failed = 1;
     u->lost = 1;
     u->t_lost = world_tick_s(w, w->tick);
@@ -275,6 +273,14 @@ void world_target_lost(struct world *w, int i)
     world_log_event(w, VIGIL_EVENT_T_FAIL, w->sc->uav[i].id, 0, 0, 0);
     world_add_dist(w, SIM_EV_FAIL, w->sc->uav[i].id);
     w->dist[w->n_dist - 1].lost = 1;
+}
+
+void world_target_lost(struct world *w, int i)
+{
+    struct wuav *u = &w->u[i];
+    if (u->lost)
+        return;
+    world_mark_lost(w, i);
     fprintf(stderr, "vigil-sim: t = %.1f s: emulated UAV %d: %s: UAV %d lost (silent "
             "failure)\n", u->t_lost, w->sc->uav[i].id, qb_error(u->qb), w->sc->uav[i].id);
 }

@@ -273,6 +273,9 @@ int world_apply_events(struct world *w);
 int world_detect(struct world *w);
 /* An emulated UAV whose emulator died or went silent fails now. */
 void world_target_lost(struct world *w, int i);
+/* UAV slot i lost (its node, its emulator): a silent failure now,
+ * counted and logged as a disturbance. */
+void world_mark_lost(struct world *w, int i);
 
 /* world_radio.c */
 /* The radio and the tampering medium from the scenario. 0 or -1 (errmsg). */
